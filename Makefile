@@ -1,0 +1,120 @@
+# libsqwell - plain Makefile (GNU make).  `make help` lists the targets.
+
+VERSION  := 0.1.0
+SOMAJOR  := 0
+PREFIX   ?= /usr/local
+DESTDIR  ?=
+LIBDIR   ?= $(PREFIX)/lib
+INCDIR   ?= $(PREFIX)/include
+BINDIR   ?= $(PREFIX)/bin
+PCDIR    ?= $(LIBDIR)/pkgconfig
+
+CC       ?= cc
+OPT      ?= -O2 -g
+WARN     := -Wall -Wextra -Werror
+CFLAGS   ?=
+LDFLAGS  ?=
+# Recursive (=) so that pkg-config is asked only when a rule runs, after
+# `make deps` has had the chance to install it.
+GSL_CFLAGS = $(shell pkg-config --cflags gsl 2>/dev/null)
+GSL_LIBS   = $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -lm)
+
+ALL_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 $(WARN) $(OPT) -Iinclude $(GSL_CFLAGS) $(CFLAGS)
+LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
+
+B        := build
+LIB_SRC  := $(wildcard lib/*.c)
+LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
+CLI_SRC  := $(wildcard cli/*.c)
+TEST_SRC := $(wildcard tests/test_*.c)
+HDR      := include/sqwell.h lib/internal.h
+
+STATIC   := $(B)/libsqwell.a
+SHARED   := $(B)/libsqwell.so.$(VERSION)
+SONAME   := libsqwell.so.$(SOMAJOR)
+CLI      := $(B)/sqwell
+TESTBIN  := $(B)/tests/test_sqwell
+REFGEN   := $(B)/tests/refgen
+
+.PHONY: all lib cli deps run check tests install uninstall clean reference help
+
+all: lib cli
+
+help:
+	@echo "make          build $(STATIC), $(SHARED) and $(CLI)"
+	@echo "make run      install missing packages, build, print the main job"
+	@echo "make check    install missing packages, build, run every test"
+	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
+	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
+
+lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
+cli: $(CLI)
+
+$(B)/lib/%.o: lib/%.c $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(LIB_CFLAGS) -c $< -o $@
+
+$(STATIC): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(LIB_OBJ)
+	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm
+
+$(B)/$(SONAME): $(SHARED)
+	ln -sf libsqwell.so.$(VERSION) $@
+$(B)/libsqwell.so: $(B)/$(SONAME)
+	ln -sf $(SONAME) $@
+
+# The CLI links the static library, so build/sqwell runs from the tree.
+$(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+$(TESTBIN): $(TEST_SRC) tests/harness.h $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+$(REFGEN): tests/refgen/refgen.c
+	@mkdir -p $(@D)
+	$(CC) -std=c11 $(WARN) -O2 -o $@ $< -lm
+
+deps:
+	@sh scripts/deps.sh
+
+run:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory all >/dev/null
+	@./$(CLI)
+
+tests: $(TESTBIN) $(CLI)
+
+check:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory tests
+	@sh tests/run.sh $(TESTBIN) $(CLI)
+
+reference: $(REFGEN)
+	./$(REFGEN) > tests/reference_integrals.txt
+
+$(B)/sqwell.pc: pkgconfig/sqwell.pc.in Makefile
+	@mkdir -p $(@D)
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' $< > $@
+
+install: lib cli $(B)/sqwell.pc
+	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR)
+	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
+	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libsqwell.so
+	install -m 755 $(CLI) $(DESTDIR)$(BINDIR)/sqwell
+	install -m 644 $(B)/sqwell.pc $(DESTDIR)$(PCDIR)/sqwell.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
+	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
+	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
+	  $(DESTDIR)$(PCDIR)/sqwell.pc
+
+clean:
+	rm -rf $(B)

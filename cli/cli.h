@@ -1,0 +1,54 @@
+/* cli.h - shared pieces of the sqwell command-line tool. */
+#ifndef SQW_CLI_H
+#define SQW_CLI_H
+
+#include "output.h"
+#include "sqwell.h"
+
+/* Exit statuses of the tool. */
+enum {
+  EXIT_OK = 0,
+  EXIT_NOSOL = 1, /* no solution exists                        */
+  EXIT_USAGE = 2, /* usage error or invalid input              */
+  EXIT_NUM = 3    /* numerical failure (no convergence, range) */
+};
+
+#define MAX_OPTS 8
+
+/* A subcommand: its own options (besides the global ones) and handler. */
+typedef struct cli_ctx cli_ctx;
+typedef struct command {
+  const char *name;
+  const char *summary;
+  const char *usage;               /* options line for --help          */
+  const char *opts[MAX_OPTS];      /* names without "--", NULL-ended    */
+  const char *required[MAX_OPTS];  /* subset that must be given         */
+  out_format default_format;
+  int (*run)(cli_ctx *cx, doc *d);
+} command;
+
+struct cli_ctx {
+  sqw_params params;
+  const command *cmd;
+  const char *opt_val[MAX_OPTS];   /* value of cmd->opts[i] or NULL     */
+  sqw_model *model;
+  out_format format;
+};
+
+/* Reads numeric option `name` of the command; returns EXIT_OK or prints
+ * the error and returns EXIT_USAGE.  `*out` keeps its value when the
+ * option was not given and `given` (if not NULL) says whether it was. */
+int opt_double(cli_ctx *cx, const char *name, double *out, int *given);
+int opt_string(cli_ctx *cx, const char *name, const char **out);
+/* Prints "sqwell: MESSAGE" for a failed library call and maps the status
+ * to an exit code. */
+int report(int status, const sqw_error *err);
+/* Parses a whole string as a decimal floating-point number ("nan" and
+ * "inf" included, so that the range check can name them); hexadecimal,
+ * empty strings and trailing characters are rejected. */
+int parse_double(const char *s, double *out);
+
+extern const command commands[];
+extern const int ncommands;
+
+#endif

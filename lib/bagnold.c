@@ -1,0 +1,32 @@
+/* bagnold.c - hard-sphere Grad results of Santos et al. (2004)
+ * (PHYSICS.md section 8), the high-shear reference of the flow curve. */
+#include <math.h>
+
+#include "internal.h"
+
+SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
+                             sqw_bagnold *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  if ((st = sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0)))
+    return st;
+  double e = m->p.e, phi = m->p.phi;
+  if (!(e < 1))
+    return sqw_fail(err, SQW_ENOSOL,
+                    "e = 1: elastic hard spheres have no sheared steady state "
+                    "(nothing balances the viscous heating); need e < 1");
+  double g2 = gammadot * gammadot / (phi * phi);
+  double ep = 1 + e, em = 3 - e;
+  sqw_bagnold b;
+  b.gammadot = gammadot;
+  b.T = 5 * M_PI * (2 + e) / (432 * (1 - e) * ep * ep * em * em) * g2;
+  b.eta = 5 * (2 + e) / (72 * ep * ep * em * em * em) *
+          sqrt(5 * (2 + e) / (3 * (1 - e))) * gammadot / phi;
+  b.dT = 25 * M_PI * (2 + e) / (432 * ep * ep * em * em * em) * g2;
+  if ((st = sqw_check_finite(err, "bagnold", &b.T, 3)))
+    return sqw_fail(err, SQW_ERANGE,
+                    "Bagnold values at gammadot = %.17g overflow", gammadot);
+  *out = b;
+  return SQW_OK;
+}

@@ -1,0 +1,111 @@
+/* internal.h - shared declarations of libsqwell; not installed. */
+#ifndef SQW_INTERNAL_H
+#define SQW_INTERNAL_H
+
+#include "sqwell.h"
+
+/* The model: parameters plus constants derived from them.  Written once in
+ * sqw_model_new(), read-only afterwards. */
+struct sqw_model {
+  sqw_params p;
+  double delta;   /* 1 - e                                      */
+  double lambda2; /* lambda^2                                   */
+  double cl2;     /* c_lambda^2 = 2/(lambda^2 - 1)              */
+  double cl;      /* c_lambda, edge of the grazing region in c   */
+  double nstar;   /* n* = 6 phi/pi                              */
+  double Pn;      /* n* sqrt(pi)                                */
+  double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
+};
+
+/* errors.c */
+/* Fills err (if any) with status and a printf-style message; returns status. */
+int sqw_fail(sqw_error *err, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* SQW_OK if x is finite and lo < x (strict) / x < hi, else SQW_EINVAL with
+ * a message naming `name`.  Pass +-INFINITY for an open side. */
+int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
+                    int lo_closed, double hi, int hi_closed);
+int sqw_check_ptr(sqw_error *err, const char *name, const void *p);
+/* SQW_ENOCONV unless every value is finite. */
+int sqw_check_finite(sqw_error *err, const char *what, const double *v,
+                     size_t n);
+
+/* quadrature.c: adaptive Gauss-Kronrod (GSL's 21-point rule) bisection.
+ * Unlike gsl_integration_qag it never calls gsl_error: failure is a
+ * status.  Stops when err <= max(epsabs, epsrel*|I|, epsfloor*Int|f|).
+ * epsfloor is raised to 64 DBL_EPSILON, the rule's own roundoff floor.
+ * Uses no heap.  Returns SQW_OK or SQW_ENOCONV. */
+typedef double (*sqw_integrand)(double x, void *ctx);
+typedef struct sqw_quad_result {
+  double value, abserr, resabs;
+  long nevals;
+} sqw_quad_result;
+int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
+             double epsrel, double epsfloor, sqw_quad_result *r);
+
+/* geometry.c (PHYSICS.md section 2) ---------------------------------- */
+
+/* Everything about one relative speed c that the b-kernels need. */
+typedef struct sqw_speed {
+  double c;
+  double N2m1;  /* N^2 - 1 = 2/c^2, exact                              */
+  double N2;    /* N^2                                                 */
+  double N;     /* refractive index                                    */
+  double kappa; /* N^2 - lambda^2 = 2 (cl^2 - c^2)/(c^2 cl^2), accurate */
+  double lambda, lambda2;
+  int grazing;  /* c > c_lambda: bmax = N < lambda, grazing band exists */
+} sqw_speed;
+
+/* cl2_minus_c2 = c_lambda^2 - c^2, passed in so that a caller who knows it
+ * exactly (c = c_lambda -+ u^2) keeps kappa accurate near c_lambda. */
+void sqw_speed_init(sqw_speed *s, double c, double cl2_minus_c2,
+                    double lambda, double cl2);
+
+/* Elastic deflection angles and the first-order correction, straight from
+ * PHYSICS.md (no rewriting): the oracle of the well-conditioned forms. */
+double sqw_chi0_core(const sqw_speed *s, double b);
+double sqw_chi0_grazing(const sqw_speed *s, double b);
+double sqw_chi1(const sqw_speed *s, double b);
+/* Exact deflection of a core hit with restitution e, by following the
+ * trajectory (refraction in, inelastic hit, refraction out).  Returns NaN
+ * when the pair does not escape the well (capture). */
+double sqw_chi_exact(const sqw_speed *s, double b, double e);
+
+/* The b-kernels, one per reduced integral. */
+typedef enum sqw_kernel {
+  SQW_K_ZETA1 = 0, /* b (N^2 - b^2)                            */
+  SQW_K_NU0 = 1,   /* b sin^2 chi0, core and grazing           */
+  SQW_K_NU11 = 2,  /* b (N^2 - b^2) (1 - 3 cos^2(chi0/2))     */
+  SQW_K_NU12 = 3,  /* b chi1 sin(2 chi0)   (without K12)       */
+  SQW_K_COUNT = 4
+} sqw_kernel;
+
+/* integrals.c ------------------------------------------------------- */
+
+/* Inner b-integral B_k(c) of kernel k (adaptive).  nevals accumulates. */
+int sqw_inner(const sqw_model *m, sqw_kernel k, double c, double *out,
+              long *nevals);
+/* Inner b-integral of kernel k evaluated with the plain formulas of
+ * geometry.c (no hard-sphere subtraction): an oracle for tests. */
+int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
+                     double *out);
+/* Closed form of the zeta1 b-integral, Int_0^bmax b (N^2 - b^2) db. */
+double sqw_inner_zeta1_exact(const sqw_speed *s);
+
+/* Outer moments: value, d/dT, d2/dT2 of Int_0^inf c^p w(c) B_k(c) dc
+ * with w = exp(-c^2/(2T)), by adaptive quadrature.  Prefactors not
+ * applied. */
+int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, sqw_fn3 *out,
+                    long *nevals);
+
+/* zeta1 closed form (incomplete gamma functions of integer order). */
+void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out);
+
+/* Power of c in the outer integral of kernel k, and the prefactor. */
+int sqw_kernel_cpow(sqw_kernel k);
+double sqw_kernel_prefactor(const sqw_model *m, sqw_kernel k);
+
+/* Checks m and T (finite, > 0); shared by every T entry point. */
+int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);
+
+#endif
