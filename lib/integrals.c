@@ -311,10 +311,10 @@ static int outer_moment(const sqw_model *m, sqw_kernel k, int j, double T,
   return st;
 }
 
-int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, sqw_fn3 *out,
-                    long *nevals) {
-  double v[3];
-  for (int j = 0; j < 3; j++) {
+int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, int nderiv,
+                    sqw_fn3 *out, long *nevals) {
+  double v[3] = {NAN, NAN, NAN};
+  for (int j = 0; j <= nderiv && j < 3; j++) {
     int st = outer_moment(m, k, j, T, &v[j], nevals);
     if (st != SQW_OK) return st;
   }

@@ -43,6 +43,13 @@ typedef struct sqw_quad_result {
 int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
              double epsrel, double epsfloor, sqw_quad_result *r);
 
+/* roots.c: Brent-Dekker on a bracket [a, b] with f(a) f(b) <= 0 given.
+ * f writes a non-OK status through its last argument to stop the search.
+ * Converges to |dx| <= xtol_rel |x| + 2 eps |x|. */
+typedef double (*sqw_scalar_fn)(double x, void *ctx, int *status);
+int sqw_brent(sqw_scalar_fn f, void *ctx, double a, double b, double fa,
+              double fb, double xtol_rel, double *root);
+
 /* geometry.c (PHYSICS.md section 2) ---------------------------------- */
 
 /* Everything about one relative speed c that the b-kernels need. */
@@ -93,10 +100,11 @@ int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
 double sqw_inner_zeta1_exact(const sqw_speed *s);
 
 /* Outer moments: value, d/dT, d2/dT2 of Int_0^inf c^p w(c) B_k(c) dc
- * with w = exp(-c^2/(2T)), by adaptive quadrature.  Prefactors not
+ * with w = exp(-c^2/(2T)), by adaptive quadrature; derivatives above
+ * nderiv (0..2) are not computed and set to NaN.  Prefactors not
  * applied. */
-int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, sqw_fn3 *out,
-                    long *nevals);
+int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, int nderiv,
+                    sqw_fn3 *out, long *nevals);
 
 /* zeta1 closed form (incomplete gamma functions of integer order). */
 void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out);
@@ -104,6 +112,14 @@ void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out);
 /* Power of c in the outer integral of kernel k, and the prefactor. */
 int sqw_kernel_cpow(sqw_kernel k);
 double sqw_kernel_prefactor(const sqw_model *m, sqw_kernel k);
+
+/* rates.c: the reduced integrals and rates with derivatives up to nderiv
+ * (0..2; higher ones NaN), for internal callers that checked T already.
+ * nevals (may be NULL) accumulates integrand evaluations. */
+int sqw_integrals_n(const sqw_model *m, double T, int nderiv,
+                    sqw_integrals *out, long *nevals);
+int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
+                long *nevals);
 
 /* Checks m and T (finite, > 0); shared by every T entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);

@@ -3,7 +3,7 @@
 # Usage: scripts/deps.sh [extra-package ...]
 set -eu
 need=""
-for pkg in libgsl-dev pkg-config make gcc "$@"; do
+for pkg in libgsl-dev pkg-config make gcc libc6-dev "$@"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
     need="$need $pkg"
   fi

@@ -79,8 +79,9 @@ static void inner(const model *m, const gl_rule *g, int K, ld q, ld c,
       /* x^2 - b^2 = (x^2 - bmax^2) + bmax^2 cos^2: the same numbers, kept
        * finite at the endpoint where x = bmax */
       ld bc2 = bmax * bmax * cs * cs;
-      ld l2mb2 = (l * l - bmax * bmax) + bc2, N2mb2 = (N2 - bmax * bmax) + bc2;
-      ld N2l2mb2 = (N2 * l * l - bmax * bmax) + bc2;
+      ld l2mb2 = (grazing ? l * l - N2 : 0) + bc2;
+      ld N2mb2 = (grazing ? 0 : N2 - l * l) + bc2;
+      ld N2l2mb2 = (grazing ? N2 * (l * l - 1) : l * l * (N2 - 1)) + bc2;
       /* b/bmax may round above 1: clamp before asin */
       ld chi = PI - 2 * asinl(fminl(1, b / l)) - 2 * asinl(fminl(1, b / N)) +
                2 * asinl(b / (N * l));

@@ -1,0 +1,84 @@
+#!/bin/sh
+# CLI tests: keys, formats, exit codes, error messages, values against the
+# reference file.  Usage: tests/cli.sh build/sqwell
+set -u
+S=$1
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# expect_fail CODE PARAM ARGS...: exit CODE, PARAM named on stderr, stdout empty
+expect_fail() {
+  code=$1 param=$2; shift 2
+  "$S" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  if [ "$rc" -ne "$code" ]; then bad "sqwell $* exited $rc, want $code"; return; fi
+  if [ -s "$tmp/out" ]; then bad "sqwell $* wrote to stdout"; return; fi
+  if ! grep -q -- "$param" "$tmp/err"; then bad "sqwell $*: stderr does not name $param: $(cat "$tmp/err")"; return; fi
+  ok
+}
+
+# json_keys CMD...: the keys of the flat JSON object, in order
+json_keys() { "$S" --format json "$@" | tr -d '{}' | tr ',' '\n' | sed 's/^ *"\([^"]*\)".*/\1/' | tr '\n' ' '; }
+check_keys() {
+  want=$1; shift
+  got=$(json_keys "$@")
+  [ "$got" = "$want" ] && ok || bad "keys of $*: '$got' want '$want'"
+}
+
+check_keys "lambda T zeta1 nu0 nu11 nu12 dzeta1_dT dnu0_dT dnu11_dT dnu12_dT " integrals --T 0.91
+check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
+check_keys "gammadot T eta dT " bagnold --gammadot 0.05
+
+# 17 significant digits in JSON
+"$S" --format json rates --T 0.91 | grep -q '"nu": 0\.[0-9]\{17\}' && ok || bad "17 digits in JSON"
+# CSV: header + one row; text: readable table
+[ "$("$S" --format csv rates --T 1 | wc -l)" -eq 2 ] && ok || bad "csv has 2 lines"
+"$S" rates --T 1 | grep -q '^nu ' && ok || bad "text table"
+"$S" --help | grep -q integrals && ok || bad "--help lists commands"
+"$S" rates --help | grep -q -- '--T' && ok || bad "rates --help"
+"$S" version | grep -q "0.1.0" && ok || bad "version"
+"$S" --e=0.9 --format=json rates --T=2 >/dev/null && ok || bad "--name=value form"
+"$S" rates --T 2 --lambda 2 >/dev/null && ok || bad "global option after the command"
+
+# CLI values against the independent reference (1e-10 relative)
+ref=tests/reference_integrals.txt
+for lam in 1.05 1.5 5; do
+  for T in 0.001 0.91 10000; do
+    line=$("$S" --lambda $lam --nu12 derived --format csv integrals --T $T | tail -n 1)
+    awk -v l=$lam -v t=$T -v line="$line" '
+      BEGIN { split(line, v, ","); name["zeta1"]=3; name["nu0"]=4; name["nu11"]=5; name["nu12_noK"]=6; bad=0; n=0 }
+      $1 == l && $2 + 0 == t + 0 && ($3 in name) {
+        want = $4; if ($3 == "nu12_noK") want = want * 0.2
+        got = v[name[$3]]; r = (got - want) / want; if (r < 0) r = -r
+        n++; if (r > 1e-10) { bad = 1; print "rel " r " " $3 > "/dev/stderr" }
+      }
+      END { exit (bad || n != 4) }' "$ref" && ok || bad "CLI integrals vs reference lambda=$lam T=$T"
+  done
+done
+
+# Bad input: exit 2, parameter named, nothing on stdout
+for v in nan inf -inf 0 -1 1.5 "" abc 0.9x 0x1p-1 " 0.5"; do
+  expect_fail 2 "e" --e "$v" rates --T 1
+done
+for v in nan inf 1 0.5 -3 "" 1.5y 0x2; do expect_fail 2 "lambda" --lambda "$v" rates --T 1; done
+for v in nan inf 0 0.5 0.7 -0.01 "" 1e; do expect_fail 2 "phi" --phi "$v" rates --T 1; done
+for v in nan inf -inf 0 -1 "" x 1e-3q 0x10; do
+  expect_fail 2 "T" rates --T "$v"
+  expect_fail 2 "T" integrals --T "$v"
+  expect_fail 2 "gammadot" bagnold --gammadot "$v"
+done
+expect_fail 2 "T" rates
+expect_fail 2 "gammadot" bagnold
+expect_fail 2 "nu12" --nu12 both rates --T 1
+expect_fail 2 "format" --format xml rates --T 1
+expect_fail 2 "bogus" rates --T 1 --bogus 3
+expect_fail 2 "frobnicate" frobnicate
+expect_fail 2 "twice" rates --T 1 --T 2
+expect_fail 2 "twice" --e 0.9 --e 0.8 rates --T 1
+expect_fail 2 "needs a value" rates --T
+expect_fail 1 "e = 1" --e 1 bagnold --gammadot 0.1
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,56 @@
+/* harness.h - a minimal test harness: counts checks, reports failures. */
+#ifndef SQW_HARNESS_H
+#define SQW_HARNESS_H
+
+#include <math.h>
+#include <stdio.h>
+
+extern int h_pass, h_fail;
+
+#define CHECK(cond, ...)                                          \
+  do {                                                            \
+    if (cond) {                                                   \
+      h_pass++;                                                   \
+    } else {                                                      \
+      h_fail++;                                                   \
+      fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);        \
+      fprintf(stderr, __VA_ARGS__);                               \
+      fputc('\n', stderr);                                        \
+    }                                                             \
+  } while (0)
+
+/* Relative difference, safe for b = 0. */
+static inline double rel_diff(double a, double b) {
+  double s = fabs(b) > 0 ? fabs(b) : 1;
+  return fabs(a - b) / s;
+}
+
+#define CHECK_REL(a, b, tol, ...)                                          \
+  do {                                                                     \
+    double a_ = (a), b_ = (b), r_ = rel_diff(a_, b_);                      \
+    if (r_ <= (tol) && isfinite(a_)) {                                     \
+      h_pass++;                                                            \
+    } else {                                                               \
+      h_fail++;                                                            \
+      fprintf(stderr, "FAIL %s:%d: got %.17g want %.17g (rel %.2e > %.1e): ", \
+              __FILE__, __LINE__, a_, b_, r_, (double)(tol));              \
+      fprintf(stderr, __VA_ARGS__);                                        \
+      fputc('\n', stderr);                                                 \
+    }                                                                      \
+  } while (0)
+
+/* Richardson-extrapolated central difference of samples f(x -+ h) and
+ * f(x -+ h/2): error O(h^4). */
+static inline double fd_richardson(double fm, double fp, double fm2,
+                                   double fp2, double h) {
+  double d1 = (fp - fm) / (2 * h), d2 = (fp2 - fm2) / h;
+  return (4 * d2 - d1) / 3;
+}
+
+/* Every suite is a void function registered in test_main.c. */
+void suite_geometry(void);
+void suite_integrals(void);
+void suite_rates(void);
+void suite_errors(void);
+
+#endif

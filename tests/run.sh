@@ -1,0 +1,21 @@
+#!/bin/sh
+# Runs the C test binary and the CLI tests; the last line sums them as
+# "N passed, M failed".  Usage: tests/run.sh TESTBIN CLI
+set -u
+testbin=$1 cli=$2
+out=$(mktemp)
+trap 'rm -f "$out"' EXIT
+total_p=0 total_f=0
+count() { # $1: file with a "N passed, M failed" last line
+  line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$1" | tail -n 1)
+  if [ -z "$line" ]; then echo "run.sh: no summary line from $2" >&2; total_f=$((total_f + 1)); return; fi
+  p=${line%% passed*}; f=${line#*passed, }; f=${f%% failed*}
+  total_p=$((total_p + p)); total_f=$((total_f + f))
+}
+"$testbin" >"$out"; cat "$out" | sed 's/^/C tests: /'
+count "$out" "$testbin"
+sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli.sh
+echo "$total_p passed, $total_f failed"
+[ "$total_f" -eq 0 ]

@@ -1,0 +1,102 @@
+/* test_errors.c - bad input gets SQW_EINVAL and a message naming the
+ * parameter; never an abort (GSL's default handler stays installed). */
+#include <math.h>
+#include <string.h>
+
+#include "harness.h"
+#include "internal.h"
+
+#define CHECK_EINVAL(call, param)                                            \
+  do {                                                                       \
+    sqw_error err_ = {0, ""};                                                \
+    int st_ = (call);                                                        \
+    CHECK(st_ == SQW_EINVAL && err_.status == SQW_EINVAL &&                  \
+              strstr(err_.message, param) != NULL,                           \
+          "%s: status %d message '%s'", #call, st_, err_.message);           \
+  } while (0)
+
+static void bad_params(void) {
+  const double bad_e[] = {0, -0.5, 1.0000001, NAN, INFINITY, -INFINITY, 1e300};
+  const double bad_lambda[] = {1, 0.5, -2, NAN, INFINITY, 1 + 1e-17, 1e200};
+  const double bad_phi[] = {0, 0.5, -0.1, NAN, INFINITY, 0.6, -INFINITY};
+  for (int i = 0; i < 7; i++) {
+    sqw_params p;
+    sqw_model *m = (sqw_model *)&p; /* must be reset to NULL on failure */
+    sqw_params_default(&p);
+    p.e = bad_e[i];
+    CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "e");
+    CHECK(m == NULL, "out reset");
+    sqw_params_default(&p);
+    p.lambda = bad_lambda[i];
+    CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "lambda");
+    sqw_params_default(&p);
+    p.phi = bad_phi[i];
+    CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "phi");
+  }
+  sqw_params p;
+  sqw_params_default(&p);
+  p.nu12 = (sqw_nu12_convention)7;
+  sqw_model *m;
+  CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "nu12");
+  CHECK_EINVAL(sqw_model_new(NULL, &m, &err_), "params");
+  sqw_params_default(&p);
+  CHECK_EINVAL(sqw_model_new(&p, NULL, &err_), "out");
+  CHECK(sqw_model_new(&p, &m, NULL) == SQW_OK, "NULL err is allowed");
+  sqw_model_free(m);
+  sqw_model_free(NULL);
+}
+
+static void bad_temperatures(void) {
+  sqw_params p;
+  sqw_params_default(&p);
+  sqw_model *m;
+  sqw_model_new(&p, &m, NULL);
+  const double bad_T[] = {0, -1, NAN, INFINITY, -INFINITY, -1e-300};
+  sqw_integrals I;
+  sqw_rates r;
+  sqw_fn3 f;
+  sqw_bagnold b;
+  for (int i = 0; i < 6; i++) {
+    CHECK_EINVAL(sqw_integrals_eval(m, bad_T[i], &I, &err_), "T");
+    CHECK_EINVAL(sqw_rates_eval(m, bad_T[i], &r, &err_), "T");
+    CHECK_EINVAL(sqw_zeta1_quadrature(m, bad_T[i], &f, &err_), "T");
+    CHECK_EINVAL(sqw_bagnold_eval(m, bad_T[i], &b, &err_), "gammadot");
+  }
+  CHECK_EINVAL(sqw_integrals_eval(NULL, 1, &I, &err_), "model");
+  CHECK_EINVAL(sqw_integrals_eval(m, 1, NULL, &err_), "out");
+  CHECK_EINVAL(sqw_rates_eval(NULL, 1, &r, &err_), "model");
+  CHECK_EINVAL(sqw_rates_eval(m, 1, NULL, &err_), "out");
+  CHECK_EINVAL(sqw_bagnold_eval(NULL, 1, &b, &err_), "model");
+  CHECK_EINVAL(sqw_model_params(NULL, &p, &err_), "model");
+  sqw_model_free(m);
+}
+
+static void elastic_bagnold_has_no_solution(void) {
+  sqw_params p;
+  sqw_params_default(&p);
+  p.e = 1;
+  sqw_model *m;
+  CHECK(sqw_model_new(&p, &m, NULL) == SQW_OK, "e = 1 is a valid model");
+  sqw_bagnold b;
+  sqw_error err = {0, ""};
+  CHECK(sqw_bagnold_eval(m, 0.1, &b, &err) == SQW_ENOSOL && strstr(err.message, "e = 1"),
+        "Bagnold at e = 1: %s", err.message);
+  sqw_rates r;
+  CHECK(sqw_rates_eval(m, 1.0, &r, NULL) == SQW_OK && r.zeta.value == 0,
+        "zeta = 0 at e = 1");
+  sqw_model_free(m);
+}
+
+static void strings(void) {
+  CHECK(strcmp(sqw_version(), SQW_VERSION_STRING) == 0, "version");
+  CHECK(sqw_version_number() == SQW_VERSION_NUMBER, "version number");
+  for (int s = 0; s <= 6; s++) CHECK(sqw_strerror(s) && *sqw_strerror(s), "strerror %d", s);
+  CHECK(strcmp(sqw_strerror(SQW_OK), "success") == 0, "strerror ok");
+}
+
+void suite_errors(void) {
+  bad_params();
+  bad_temperatures();
+  elastic_bagnold_has_no_solution();
+  strings();
+}

@@ -1,0 +1,28 @@
+/* test_main.c - runs every suite; the last line is "N passed, M failed".
+ * GSL's default error handler (abort) stays installed throughout: a
+ * library path that let gsl_error fire would kill this process. */
+#include <stdio.h>
+#include <string.h>
+
+#include "harness.h"
+
+int h_pass, h_fail;
+
+static const struct { const char *name; void (*run)(void); } suites[] = {
+    {"geometry", suite_geometry},
+    {"integrals", suite_integrals},
+    {"rates", suite_rates},
+    {"errors", suite_errors},
+};
+
+int main(int argc, char **argv) {
+  for (size_t i = 0; i < sizeof suites / sizeof suites[0]; i++) {
+    if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
+    int p0 = h_pass, f0 = h_fail;
+    suites[i].run();
+    fprintf(stderr, "suite %-12s %4d passed, %d failed\n", suites[i].name,
+            h_pass - p0, h_fail - f0);
+  }
+  printf("%d passed, %d failed\n", h_pass, h_fail);
+  return h_fail ? 1 : 0;
+}
