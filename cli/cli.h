@@ -10,7 +10,8 @@ enum {
   EXIT_OK = 0,
   EXIT_NOSOL = 1, /* no solution exists                        */
   EXIT_USAGE = 2, /* usage error or invalid input              */
-  EXIT_NUM = 3    /* numerical failure (no convergence, range) */
+  EXIT_NUM = 3,   /* numerical failure (no convergence, range) */
+  EXIT_SUMMARY_PRINTED = 100 /* handler printed its own output: success */
 };
 
 #define MAX_OPTS 8

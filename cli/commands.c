@@ -1,6 +1,7 @@
 /* commands.c - the subcommands of sqwell. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -67,21 +68,211 @@ static int cmd_bagnold(cli_ctx *cx, doc *d) {
   return EXIT_OK;
 }
 
-/* The main job: what a newcomer wants to see first. */
-static int cmd_summary(cli_ctx *cx, doc *d) {
-  sqw_rates r;
+static const char *branch_name(sqw_branch b) {
+  return b == SQW_BRANCH_UPPER ? "upper" : "lower";
+}
+
+/* The fields of one steady state, as a row or as scalars. */
+static void steady_row(row *r, const sqw_steady *s, int with_branch) {
+  if (with_branch) row_str(r, "branch", branch_name(s->branch));
+  row_num(r, "T", s->T);
+  row_num(r, "gammadot", s->gammadot);
+  row_num(r, "eta", s->eta);
+  row_num(r, "Pxy", s->Pxy);
+  row_num(r, "dP", s->dP);
+  row_num(r, "dT", s->dT);
+  row_bool(r, "stable", s->stable);
+}
+
+static int cmd_steady(cli_ctx *cx, doc *d) {
+  double T = NAN;
+  int rc = get_T(cx, &T);
+  if (rc) return rc;
+  sqw_steady s;
   sqw_error err = {0, ""};
-  double T = 1.0;
-  int st = sqw_rates_eval(cx->model, T, &r, &err);
+  int st = sqw_steady_at_T(cx->model, T, &s, &err);
   if (st) return report(st, &err);
-  doc_num(d, "e", cx->params.e);
-  doc_num(d, "lambda", cx->params.lambda);
-  doc_num(d, "phi", cx->params.phi);
-  doc_str(d, "nu12", cx->params.nu12 == SQW_NU12_PRINTED ? "printed" : "derived");
-  doc_num(d, "T", T);
-  doc_num(d, "nu", r.nu.value);
-  doc_num(d, "zeta", r.zeta.value);
+  row r = {.n = 0};
+  steady_row(&r, &s, 0);
+  for (int i = 0; i < r.n; i++) d->scalars[d->nscalars++] = r.f[i];
   return EXIT_OK;
+}
+
+static int cmd_shear(cli_ctx *cx, doc *d) {
+  double g = NAN;
+  int rc = opt_double(cx, "gammadot", &g, NULL);
+  if (rc) return rc;
+  sqw_steady s[2];
+  int n;
+  sqw_error err = {0, ""};
+  int st = sqw_shear_states(cx->model, g, s, &n, &err);
+  if (st) return report(st, &err);
+  doc_num(d, "gammadot", g);
+  doc_list(d, "states");
+  for (int i = 0; i < n; i++) {
+    row *r = doc_row(d);
+    if (r) steady_row(r, &s[i], 1);
+  }
+  return EXIT_OK;
+}
+
+static int cmd_flow(cli_ctx *cx, doc *d) {
+  double Tmin = NAN, Tmax = NAN, nd = NAN;
+  int rc;
+  if ((rc = opt_double(cx, "Tmin", &Tmin, NULL)) ||
+      (rc = opt_double(cx, "Tmax", &Tmax, NULL)) ||
+      (rc = opt_double(cx, "n", &nd, NULL)))
+    return rc;
+  if (!(isfinite(Tmin) && Tmin > 0)) {
+    fprintf(stderr, "sqwell: --Tmin = %g is out of range: need Tmin > 0\n", Tmin);
+    return EXIT_USAGE;
+  }
+  if (!(isfinite(Tmax) && Tmax > Tmin)) {
+    fprintf(stderr, "sqwell: --Tmax = %g is out of range: need Tmax > Tmin = %g\n", Tmax, Tmin);
+    return EXIT_USAGE;
+  }
+  if (!(nd >= 2 && nd <= 1e6 && nd == floor(nd))) {
+    fprintf(stderr, "sqwell: --n = %g is out of range: need an integer 2 <= n <= 1000000\n", nd);
+    return EXIT_USAGE;
+  }
+  size_t n = (size_t)nd;
+  double *T = malloc(n * sizeof *T);
+  sqw_steady *s = malloc(n * sizeof *s);
+  int *ps = malloc(n * sizeof *ps);
+  if (!T || !s || !ps) {
+    free(T); free(s); free(ps);
+    fprintf(stderr, "sqwell: out of memory for %zu points\n", n);
+    return EXIT_NUM;
+  }
+  for (size_t i = 0; i < n; i++)
+    T[i] = Tmin * pow(Tmax / Tmin, (double)i / (double)(n - 1));
+  T[n - 1] = Tmax;
+  sqw_error err = {0, ""};
+  int st = sqw_flow_curve(cx->model, T, n, s, ps, &err);
+  if (st) {
+    free(T); free(s); free(ps);
+    return report(st, &err);
+  }
+  doc_list(d, "points");
+  for (size_t i = 0; i < n; i++) {
+    row *r = doc_row(d);
+    if (!r) break;
+    if (ps[i] == SQW_OK) {
+      row_bool(r, "exists", 1);
+      steady_row(r, &s[i], 1);
+    } else { /* no steady state at this T: the row says so */
+      row_bool(r, "exists", 0);
+      row_str(r, "branch", "none");
+      row_num(r, "T", T[i]);
+      const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT"};
+      for (int k = 0; k < 5; k++) row_num(r, keys[k], NAN);
+      row_bool(r, "stable", 0);
+    }
+  }
+  free(T); free(s); free(ps);
+  return EXIT_OK;
+}
+
+static int cmd_critical(cli_ctx *cx, doc *d) {
+  sqw_critical c;
+  sqw_error err = {0, ""};
+  int st = sqw_critical_point(cx->model, &c, &err);
+  if (st) return report(st, &err);
+  doc_num(d, "T_c", c.T_c);
+  doc_num(d, "gammadot_c", c.gammadot_c);
+  doc_num(d, "eta_c", c.eta_c);
+  doc_num(d, "C1", c.C1);
+  doc_num(d, "C2", c.C2);
+  doc_num(d, "sqrt_law", c.sqrt_law);
+  if (isfinite(c.T_lb)) doc_num(d, "T_lb", c.T_lb); else doc_null(d, "T_lb");
+  if (isfinite(c.T_nu0)) doc_num(d, "T_nu0", c.T_nu0); else doc_null(d, "T_nu0");
+  return EXIT_OK;
+}
+
+static int cmd_stability(cli_ctx *cx, doc *d) {
+  double T = NAN;
+  const char *which = "fixed-shear";
+  int rc = get_T(cx, &T);
+  if (rc) return rc;
+  opt_string(cx, "matrix", &which);
+  sqw_matrix mk;
+  if (strcmp(which, "fixed-shear") == 0) mk = SQW_MATRIX_FIXED_SHEAR;
+  else if (strcmp(which, "paper") == 0) mk = SQW_MATRIX_PAPER;
+  else {
+    fprintf(stderr, "sqwell: --matrix: '%s' is not one of fixed-shear, paper\n", which);
+    return EXIT_USAGE;
+  }
+  sqw_stability s;
+  sqw_error err = {0, ""};
+  int st = sqw_stability_at_T(cx->model, T, mk, &s, &err);
+  if (st) return report(st, &err);
+  doc_num(d, "T", T);
+  doc_str(d, "matrix", which);
+  doc_num(d, "s_linear", s.s_linear);
+  doc_list(d, "eigenvalues");
+  for (int i = 0; i < 3; i++) {
+    row *r = doc_row(d);
+    if (!r) break;
+    row_num(r, "re", s.eig[i].re);
+    row_num(r, "im", s.eig[i].im);
+  }
+  return EXIT_OK;
+}
+
+/* The main job: the critical point and a short flow curve, with the
+ * paper's numbers beside ours. */
+static int cmd_summary(cli_ctx *cx, doc *d) {
+  (void)d;
+  sqw_critical c;
+  sqw_error err = {0, ""};
+  int st = sqw_critical_point(cx->model, &c, &err);
+  if (st) return report(st, &err);
+  const sqw_params *p = &cx->params;
+  printf("libsqwell %s: sheared dilute cohesive granular gas (square well)\n", sqw_version());
+  printf("e = %g, lambda = %g, phi = %g, nu12 %s (reduced units m = d = eps = 1)\n\n",
+         p->e, p->lambda, p->phi, p->nu12 == SQW_NU12_PRINTED ? "printed" : "derived");
+  printf("critical point      T_c        = %.10f\n", c.T_c);
+  printf("                    gammadot_c = %.10f\n", c.gammadot_c);
+  printf("                    eta_c      = %.10f\n", c.eta_c);
+  printf("expansion           C1 = %.8g, C2 = %.8g;  eta - eta_c = +-%.6g (gammadot - gammadot_c)^1/2\n",
+         c.C1, c.C2, c.sqrt_law);
+  if (isfinite(c.T_lb)) printf("lower bound         T_lb       = %.10f   (nu = zeta)\n", c.T_lb);
+  else printf("lower bound         T_lb       = none above T = %g\n", c.T_floor);
+  if (isfinite(c.T_nu0)) printf("nu = 0 at           T_nu0      = %.10f\n", c.T_nu0);
+  else printf("nu = 0 at           T_nu0      = none above T = %g\n", c.T_floor);
+  int paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
+  if (paper) {
+    printf("\nthe paper quotes    T_c = 0.910, gammadot_c* = 0.0228 (3 digits): %s\n",
+           p->nu12 == SQW_NU12_PRINTED && fabs(c.T_c - 0.910) < 5e-4 &&
+                   fabs(c.gammadot_c - 0.0228) < 5e-5
+               ? "reproduced"
+               : "compare with --nu12 printed");
+    printf("                    T_LB = 0.0144, nu = 0 at 0.00451, T_CL = 0.04: not reproducible\n"
+           "                    from its printed equations (PHYSICS.md s.9); ours are above.\n");
+  }
+  /* a short flow curve: both branches around T_c, and the Bagnold regime */
+  double lo = isfinite(c.T_lb) ? c.T_lb : c.T_floor;
+  double Ts[] = {lo * 1.05, lo * 1.5, lo * 3, 0.3 * c.T_c, 0.7 * c.T_c, c.T_c,
+                 1.5 * c.T_c, 3 * c.T_c, 10 * c.T_c, 100 * c.T_c};
+  size_t n = sizeof Ts / sizeof Ts[0];
+  sqw_steady s[10];
+  int ps[10];
+  if ((st = sqw_flow_curve(cx->model, Ts, n, s, ps, &err))) return report(st, &err);
+  printf("\nflow curve (unstable: fixed-shear Jacobian has an eigenvalue with Re > 0)\n");
+  printf("%14s %14s %14s %14s %7s %9s %14s\n", "T", "gammadot", "eta", "dT", "branch",
+         "stable", "T/T_Bagnold");
+  for (size_t i = 0; i < n; i++) {
+    if (ps[i] != SQW_OK) {
+      printf("%14.6g %14s\n", Ts[i], "no steady state");
+      continue;
+    }
+    sqw_bagnold b;
+    double ratio = sqw_bagnold_eval(cx->model, s[i].gammadot, &b, NULL) == SQW_OK
+                       ? s[i].T / b.T : NAN;
+    printf("%14.6g %14.6g %14.6g %14.6g %7s %9s %14.6g\n", s[i].T, s[i].gammadot,
+           s[i].eta, s[i].dT, branch_name(s[i].branch), s[i].stable ? "yes" : "no", ratio);
+  }
+  return EXIT_SUMMARY_PRINTED;
 }
 
 const command commands[] = {
@@ -97,5 +288,17 @@ const command commands[] = {
     {"bagnold", "hard-sphere Bagnold T, eta, dT at a shear rate",
      "--gammadot G", {"gammadot", NULL}, {"gammadot", NULL}, FMT_TEXT,
      cmd_bagnold},
+    {"steady", "steady state at T: gammadot, eta, Pxy, dP, dT, stability",
+     "--T T", {"T", NULL}, {"T", NULL}, FMT_TEXT, cmd_steady},
+    {"shear", "all steady states at a shear rate (upper and lower branch)",
+     "--gammadot G", {"gammadot", NULL}, {"gammadot", NULL}, FMT_TEXT, cmd_shear},
+    {"flow", "flow curve at N log-spaced temperatures in [Tmin, Tmax]",
+     "--Tmin A --Tmax B --n N", {"Tmin", "Tmax", "n", NULL}, {"Tmin", "Tmax", "n", NULL},
+     FMT_CSV, cmd_flow},
+    {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0",
+     "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
+    {"stability", "eigenvalues of the fixed-shear Jacobian or the paper's matrix at T",
+     "--T T [--matrix fixed-shear|paper]", {"T", "matrix", NULL}, {"T", NULL}, FMT_TEXT,
+     cmd_stability},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

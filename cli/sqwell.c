@@ -198,7 +198,9 @@ int main(int argc, char **argv) {
   doc d;
   doc_init(&d);
   int rc = cmd->run(&cx, &d);
-  if (rc == EXIT_OK && doc_render(&d, cx.format, stdout)) {
+  if (rc == EXIT_SUMMARY_PRINTED) {
+    rc = EXIT_OK;
+  } else if (rc == EXIT_OK && doc_render(&d, cx.format, stdout)) {
     fprintf(stderr, "sqwell: out of memory\n");
     rc = EXIT_NUM;
   }

@@ -170,6 +170,102 @@ typedef struct sqw_bagnold {
 SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
                              sqw_bagnold *out, sqw_error *err);
 
+
+/* ------------------------------------------------------------------ */
+/* Steady states of simple shear (PHYSICS.md section 5)                */
+/* ------------------------------------------------------------------ */
+
+typedef enum sqw_branch {
+  SQW_BRANCH_LOWER = 0, /* d gammadot/dT < 0: T_lb < T < T_c, unstable    */
+  SQW_BRANCH_UPPER = 1  /* d gammadot/dT >= 0: T >= T_c, the stable one   */
+} sqw_branch;
+
+/* A uniformly sheared steady state, in reduced units. */
+typedef struct sqw_steady {
+  double T;            /* temperature                                   */
+  double gammadot;     /* shear rate sqrt(3/2 nu^2 zeta/(nu - zeta))    */
+  double eta;          /* viscosity n* T (nu - zeta)/nu^2               */
+  double Pxy;          /* shear stress -(T/nu) sqrt(3/2 zeta (nu-zeta)) */
+  double dP;           /* normal stress difference Pxx - Pyy = 3 zeta T/nu */
+  double dT;           /* temperature difference, equal to dP           */
+  double dgammadot_dT; /* slope of the flow curve gammadot(T)           */
+  sqw_branch branch;   /* from the sign of dgammadot_dT                 */
+  int stable;          /* 1 if every eigenvalue of the fixed-shear
+                          Jacobian has a negative real part             */
+} sqw_steady;
+
+/* The steady state at temperature T.  SQW_ENOSOL where none exists:
+ * nu <= zeta (below T_lb) or zeta <= 0 (e = 1). */
+SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
+                            sqw_error *err);
+
+/* All steady states at shear rate gammadot > 0: none below gammadot_c, one
+ * at it, two above (out[0] upper branch, out[1] lower branch).  Found by
+ * bracketing on the monotone pieces of gammadot(T) either side of T_c.
+ * *n is 0, 1 or 2; an empty result is SQW_OK. */
+SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
+                             sqw_steady out[2], int *n, sqw_error *err);
+
+/* The flow curve at the n temperatures T[i] (any order).  For each point
+ * point_status[i] is SQW_OK (out[i] written) or SQW_ENOSOL (no steady
+ * state there).  Returns SQW_OK unless an argument is invalid or a
+ * computation fails. */
+SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
+                           sqw_steady *out, int *point_status,
+                           sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Critical point (PHYSICS.md section 6)                               */
+/* ------------------------------------------------------------------ */
+
+typedef struct sqw_critical {
+  double T_c;        /* minimum of gammadot(T): F(T) = 0, F = (nu - 2 zeta)
+                        zeta nu' + nu^2 zeta', solved with analytic nu', zeta' */
+  double gammadot_c; /* critical shear rate gammadot(T_c)                */
+  double eta_c;      /* eta(T_c) = n* T_c (nu - zeta)/nu^2               */
+  double C1;         /* gammadot/gammadot_c = 1 + C1 (T-T_c)^2: G''/(4G)  */
+  double C2;         /* eta/eta_c = 1 + C2 (T-T_c): eta'/eta              */
+  double C1_paper;   /* Appendix G closed forms (equal at F = 0)          */
+  double C2_paper;
+  double sqrt_law;   /* eta - eta_c = +-sqrt_law (gammadot - gammadot_c)^(1/2),
+                        sqrt_law = sqrt(C2^2 eta_c^2 / (C1 gammadot_c))    */
+  double T_lb;       /* largest T < T_c with nu = zeta; NaN if none >= T_floor */
+  double T_nu0;      /* largest T < T_lb with nu = 0; NaN if none >= T_floor */
+  double T_floor;    /* lowest temperature searched                      */
+} sqw_critical;
+
+/* SQW_ENOSOL when there is no sheared steady state at all (e = 1). */
+SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
+                               sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Linear stability (PHYSICS.md section 7)                             */
+/* ------------------------------------------------------------------ */
+
+typedef enum sqw_matrix {
+  SQW_MATRIX_FIXED_SHEAR = 0, /* physical: gammadot held fixed (default) */
+  SQW_MATRIX_PAPER = 1        /* the paper's M (Appendix F): adds the
+                                 gammadot_T terms; has a zero mode      */
+} sqw_matrix;
+
+typedef struct sqw_complex {
+  double re, im;
+} sqw_complex;
+
+typedef struct sqw_stability {
+  double T;
+  sqw_matrix matrix;
+  double M[3][3];       /* the matrix, state order (T, dP, Pxy)         */
+  sqw_complex eig[3];   /* eigenvalues, by decreasing real part         */
+  double A1, A2, A3;    /* det(s - M) = s^3 + A1 s^2 + A2 s + A3        */
+  double s_linear;      /* -A3/A2: the paper's approximation of the
+                           eigenvalue of smallest modulus               */
+} sqw_stability;
+
+/* Stability of the steady state at T.  SQW_ENOSOL where there is none. */
+SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
+                               sqw_stability *out, sqw_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -121,6 +121,28 @@ int sqw_integrals_n(const sqw_model *m, double T, int nderiv,
 int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
                 long *nevals);
 
+/* steady.c: the steady state at T from rates with nderiv >= 1 (no
+ * stability yet).  SQW_ENOSOL where nu <= zeta or zeta <= 0. */
+int sqw_state_from_rates(const sqw_model *m, double T, const sqw_rates *r,
+                         sqw_steady *s);
+/* The steady state at T with its stability, for internal callers. */
+int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s);
+/* F(T) = (nu - 2 zeta) zeta nu' + nu^2 zeta' (sign of d gammadot/dT). */
+double sqw_critical_F(const sqw_rates *r);
+/* All shear states at gammadot given the critical point. */
+int sqw_shear_states_crit(const sqw_model *m, const sqw_critical *crit,
+                          double gammadot, sqw_steady out[2], int *n);
+
+/* stability.c: matrix and eigenvalues at a steady state s with rates r. */
+void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
+                        sqw_matrix which, sqw_stability *out);
+
+/* critical.c: the critical point, for internal callers. */
+int sqw_critical_n(const sqw_model *m, sqw_critical *out);
+
+/* Lowest temperature any search goes down to. */
+#define SQW_T_FLOOR 1e-4
+
 /* Checks m and T (finite, > 0); shared by every T entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);
 
