@@ -52,5 +52,6 @@ void suite_geometry(void);
 void suite_integrals(void);
 void suite_rates(void);
 void suite_errors(void);
+void suite_rheology(void);
 
 #endif

@@ -13,6 +13,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"integrals", suite_integrals},
     {"rates", suite_rates},
     {"errors", suite_errors},
+    {"rheology", suite_rheology},
 };
 
 int main(int argc, char **argv) {

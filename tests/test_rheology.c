@@ -1,0 +1,294 @@
+/* test_rheology.c - steady states, critical point and stability
+ * (PHYSICS.md sections 5-7, 9). */
+#include <math.h>
+#include <string.h>
+
+#include "harness.h"
+#include "internal.h"
+
+static sqw_model *model(double e, double lambda, double phi,
+                        sqw_nu12_convention conv) {
+  sqw_params p = {e, lambda, phi, conv};
+  sqw_model *m = NULL;
+  sqw_model_new(&p, &m, NULL);
+  return m;
+}
+
+static sqw_model *paper(void) { return model(0.99, 1.5, 0.01, SQW_NU12_PRINTED); }
+
+/* The steady state solves the moment equations of s.5. */
+static void steady_state_solves_moment_equations(void) {
+  sqw_model *m = paper();
+  const double Ts[] = {0.03, 0.5, 0.91, 3.0, 300.0};
+  for (int i = 0; i < 5; i++) {
+    sqw_steady s;
+    sqw_rates r;
+    CHECK(sqw_steady_at_T(m, Ts[i], &s, NULL) == SQW_OK, "steady at T=%g", Ts[i]);
+    sqw_rates_eval(m, Ts[i], &r, NULL);
+    double nu = r.nu.value, z = r.zeta.value, g = s.gammadot, T = s.T;
+    double rT = -2.0 / 3 * g * s.Pxy - z * T;
+    double rP = -2 * g * s.Pxy - nu * s.dP;
+    double rX = -g * (T - s.dP / 3) - nu * s.Pxy;
+    CHECK(fabs(rT) < 1e-14 * z * T && fabs(rP) < 1e-14 * nu * s.dP &&
+              fabs(rX) < 1e-14 * g * T,
+          "residuals %g %g %g at T=%g", rT, rP, rX, T);
+    CHECK_REL(s.eta, -m->nstar * s.Pxy / s.gammadot, 1e-14, "eta = -n* Pxy/gammadot");
+    CHECK(s.dT == s.dP, "dT = dP");
+  }
+  sqw_model_free(m);
+}
+
+/* s.9: the paper's T_c = 0.910 and gammadot_c = 0.0228 at its 3 digits
+ * (printed convention); derived moves T_c by ~0.3 %, gammadot_c ~0.05 %. */
+static void paper_critical_point(void) {
+  sqw_model *m = paper(), *d = model(0.99, 1.5, 0.01, SQW_NU12_DERIVED);
+  sqw_critical c, cd;
+  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical status");
+  CHECK(fabs(c.T_c - 0.910) < 5e-4, "T_c = %.6f, paper 0.910", c.T_c);
+  CHECK(fabs(c.gammadot_c - 0.0228) < 5e-5, "gammadot_c = %.6f, paper 0.0228", c.gammadot_c);
+  CHECK(sqw_critical_point(d, &cd, NULL) == SQW_OK, "critical status derived");
+  double dT = cd.T_c / c.T_c - 1, dg = cd.gammadot_c / c.gammadot_c - 1;
+  CHECK(dT > 0.002 && dT < 0.004, "derived T_c shift %g (~0.3%%)", dT);
+  CHECK(dg > 0.0003 && dg < 0.0007, "derived gammadot_c shift %g (~0.05%%)", dg);
+  CHECK(c.T_lb < c.T_c && c.T_nu0 < c.T_lb, "T_nu0 < T_lb < T_c");
+  sqw_rates r;
+  sqw_rates_eval(m, c.T_lb, &r, NULL);
+  CHECK_REL(r.nu.value, r.zeta.value, 1e-12, "nu = zeta at T_lb");
+  sqw_rates_eval(m, c.T_nu0, &r, NULL);
+  CHECK(fabs(r.nu.value) < 1e-12 * r.zeta.value, "nu = 0 at T_nu0: %g", r.nu.value);
+  sqw_model_free(m);
+  sqw_model_free(d);
+}
+
+/* T_c does not depend on phi, gammadot_c is proportional to it. */
+static void phi_scaling(void) {
+  sqw_model *a = model(0.95, 2.0, 0.01, SQW_NU12_PRINTED);
+  sqw_model *b = model(0.95, 2.0, 0.0003, SQW_NU12_PRINTED);
+  sqw_critical ca, cb;
+  sqw_critical_point(a, &ca, NULL);
+  sqw_critical_point(b, &cb, NULL);
+  CHECK_REL(cb.T_c, ca.T_c, 1e-10, "T_c independent of phi");
+  CHECK_REL(cb.gammadot_c / 0.0003, ca.gammadot_c / 0.01, 1e-10, "gammadot_c ~ phi");
+  CHECK_REL(cb.eta_c, ca.eta_c, 1e-10, "eta_c independent of phi");
+  CHECK_REL(cb.T_lb, ca.T_lb, 1e-10, "T_lb independent of phi");
+  sqw_model_free(a);
+  sqw_model_free(b);
+}
+
+/* C1 and C2 against finite differences of the computed flow curve, and
+ * the paper's closed forms against the definitions. */
+static void expansion_coefficients(void) {
+  sqw_model *m = paper();
+  sqw_critical c;
+  sqw_critical_point(m, &c, NULL);
+  CHECK_REL(c.C1_paper, c.C1, 1e-9, "C1 closed form = G''/(4G)");
+  CHECK_REL(c.C2_paper, c.C2, 1e-12, "C2 closed form = eta'/eta");
+  double h = 1e-3 * c.T_c;
+  sqw_steady sp, sm, s0;
+  sqw_steady_at_T(m, c.T_c + h, &sp, NULL);
+  sqw_steady_at_T(m, c.T_c - h, &sm, NULL);
+  sqw_steady_at_T(m, c.T_c, &s0, NULL);
+  CHECK_REL(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
+  CHECK_REL(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
+  double C1 = (sp.gammadot + sm.gammadot - 2 * s0.gammadot) / (2 * h * h * s0.gammadot);
+  double C2 = (sp.eta - sm.eta) / (2 * h * s0.eta);
+  CHECK_REL(C1, c.C1, 1e-4, "C1 vs flow curve");
+  CHECK_REL(C2, c.C2, 1e-5, "C2 vs flow curve");
+  /* the square-root law: a state near gammadot_c */
+  double g = c.gammadot_c * (1 + 1e-6);
+  sqw_steady st[2];
+  int n;
+  sqw_shear_states(m, g, st, &n, NULL);
+  double pred = c.sqrt_law * sqrt(g - c.gammadot_c);
+  CHECK(n == 2, "two states near gammadot_c");
+  CHECK_REL(st[0].eta - c.eta_c, pred, 1e-2, "upper: eta - eta_c = +law");
+  CHECK_REL(st[1].eta - c.eta_c, -pred, 1e-2, "lower: eta - eta_c = -law");
+  sqw_model_free(m);
+}
+
+/* d gammadot/dT = 0 at T_c makes det J vanish there: the leading
+ * fixed-shear eigenvalue crosses zero at T_c. */
+static double lead_eig(double T, void *p, int *status) {
+  sqw_stability s;
+  *status = sqw_stability_at_T(p, T, SQW_MATRIX_FIXED_SHEAR, &s, NULL);
+  return s.eig[0].re;
+}
+
+static void eigenvalue_crosses_zero_at_Tc(void) {
+  sqw_model *m = paper();
+  sqw_critical c;
+  sqw_critical_point(m, &c, NULL);
+  int st = 0;
+  double a = 0.9 * c.T_c, b = 1.1 * c.T_c;
+  double fa = lead_eig(a, m, &st), fb = lead_eig(b, m, &st), root = 0;
+  CHECK(fa > 0 && fb < 0, "lower branch unstable, upper stable: %g %g", fa, fb);
+  CHECK(sqw_brent(lead_eig, m, a, b, fa, fb, 1e-13, &root) == SQW_OK, "root");
+  CHECK_REL(root, c.T_c, 1e-9, "eigenvalue zero at T_c");
+  sqw_model_free(m);
+}
+
+/* The paper's M maps the tangent of the steady curve to zero: one
+ * eigenvalue vanishes at every T (relative to the others). */
+static void paper_matrix_zero_mode(void) {
+  sqw_model *m = paper();
+  const double Ts[] = {0.025, 0.04, 0.3, 0.91, 5.0, 200.0};
+  for (int i = 0; i < 6; i++) {
+    sqw_stability s;
+    CHECK(sqw_stability_at_T(m, Ts[i], SQW_MATRIX_PAPER, &s, NULL) == SQW_OK, "M at %g", Ts[i]);
+    double smallest = INFINITY, largest = 0;
+    for (int k = 0; k < 3; k++) {
+      double a = hypot(s.eig[k].re, s.eig[k].im);
+      smallest = fmin(smallest, a);
+      largest = fmax(largest, a);
+    }
+    CHECK(smallest < 1e-12 * largest, "zero mode of M at T=%g: %g vs %g", Ts[i], smallest, largest);
+    CHECK(fabs(s.s_linear) < 1e-12 * largest, "s_linear ~ 0 for M at T=%g", Ts[i]);
+    CHECK(s.eig[0].re >= s.eig[1].re && s.eig[1].re >= s.eig[2].re, "sorted");
+  }
+  /* fixed-shear: s_linear approximates the eigenvalue s of smallest
+   * modulus; the neglected s^2 term of the cubic bounds its relative
+   * error by about A1 |s| / A2 */
+  sqw_stability j;
+  sqw_stability_at_T(m, 3.0, SQW_MATRIX_FIXED_SHEAR, &j, NULL);
+  double s0 = j.eig[0].re;
+  CHECK_REL(j.s_linear, s0, 2 * j.A1 * fabs(s0) / j.A2, "s_linear ~ leading eigenvalue");
+  sqw_model_free(m);
+}
+
+/* gammadot(T) is monotone on each branch: decreasing on (T_lb, T_c),
+ * increasing above T_c. */
+static void branches_are_monotone(void) {
+  sqw_model *m = paper();
+  sqw_critical c;
+  sqw_critical_point(m, &c, NULL);
+  double prev = INFINITY;
+  int ok = 1;
+  for (int i = 1; i <= 40; i++) {
+    double T = c.T_lb * pow(c.T_c / c.T_lb, i / 40.0);
+    sqw_steady s;
+    if (sqw_steady_at_T(m, T, &s, NULL) != SQW_OK) { ok = 0; break; }
+    if (!(s.gammadot <= prev * (1 + 1e-15))) ok = 0;
+    prev = s.gammadot;
+  }
+  CHECK(ok, "lower branch decreasing");
+  prev = 0;
+  ok = 1;
+  for (int i = 0; i <= 40; i++) {
+    double T = c.T_c * pow(1e4 / c.T_c, i / 40.0);
+    sqw_steady s;
+    sqw_steady_at_T(m, T, &s, NULL);
+    if (!(s.gammadot >= prev * (1 - 1e-15))) ok = 0;
+    prev = s.gammadot;
+  }
+  CHECK(ok, "upper branch increasing");
+  sqw_model_free(m);
+}
+
+/* States at a shear rate: none below gammadot_c, two above, each solving
+ * gammadot(T) = G, on the right side of T_c, with the right stability. */
+static void shear_states(void) {
+  sqw_model *m = paper();
+  sqw_critical c;
+  sqw_critical_point(m, &c, NULL);
+  sqw_steady s[2];
+  int n = -1;
+  CHECK(sqw_shear_states(m, 0.999 * c.gammadot_c, s, &n, NULL) == SQW_OK && n == 0,
+        "no state below gammadot_c (n=%d)", n);
+  const double gs[] = {1.000001, 1.5, 10.0};
+  for (int i = 0; i < 3; i++) {
+    double g = gs[i] * c.gammadot_c;
+    CHECK(sqw_shear_states(m, g, s, &n, NULL) == SQW_OK && n == 2, "two states at %g", g);
+    if (n != 2) continue;
+    CHECK(s[0].T > c.T_c && s[1].T < c.T_c && s[1].T > c.T_lb, "either side of T_c");
+    CHECK_REL(s[0].gammadot, g, 1e-12, "upper solves gammadot(T) = G");
+    CHECK_REL(s[1].gammadot, g, 1e-12, "lower solves gammadot(T) = G");
+    CHECK(s[0].branch == SQW_BRANCH_UPPER && s[1].branch == SQW_BRANCH_LOWER, "labels");
+    CHECK(s[0].stable && !s[1].stable, "upper stable, lower unstable");
+  }
+  /* T_c +- sqrt(1e-6/C1) at gammadot_c (1 + 1e-6) */
+  sqw_shear_states(m, c.gammadot_c * (1 + 1e-6), s, &n, NULL);
+  double off = sqrt(1e-6 / c.C1);
+  CHECK_REL(s[0].T - c.T_c, off, 2e-2, "upper offset");
+  CHECK_REL(c.T_c - s[1].T, off, 2e-2, "lower offset");
+  sqw_model_free(m);
+}
+
+/* Upper branch at high shear: T/T_B and eta/eta_B tend to the limits L
+ * that the first-order rates give against the all-order hard-sphere ones
+ * (1 - 5 delta/6 etc., derived in the README), like 1/T. */
+static void upper_branch_tends_to_bagnold(void) {
+  double e = 0.99, d = 1 - e;
+  sqw_model *m = paper();
+  double LT = (1 - 5 * d / 6) * 3 * (1 + e) * (1 + e) * (3 - e) * (3 - e) / (16 * (2 + e));
+  double Leta = (1 - 5 * d / 6) * 6 * (1 + e) * (3 - e) * (3 - e) / (16 * (2 + e)) * sqrt(LT);
+  double prevT = 0, prevE = 0;
+  for (double T = 1e2; T <= 1e4; T *= 10) {
+    sqw_steady s;
+    sqw_bagnold b;
+    sqw_steady_at_T(m, T, &s, NULL);
+    sqw_bagnold_eval(m, s.gammadot, &b, NULL);
+    double devT = s.T / b.T - LT, devE = s.eta / b.eta - Leta;
+    CHECK(fabs(devT) < 5 / T && fabs(devE) < 5 / T, "T=%g devs %g %g", T, devT, devE);
+    if (prevT != 0) {
+      CHECK(fabs(prevT / devT - 10) < 1, "T/T_B - L ~ 1/T: %g", prevT / devT);
+      CHECK(fabs(prevE / devE - 10) < 1, "eta/eta_B - L ~ 1/T: %g", prevE / devE);
+    }
+    prevT = devT;
+    prevE = devE;
+  }
+  CHECK(fabs(LT - 1) < d && fabs(Leta - 1) < d, "limits are 1 + O(delta)");
+  sqw_model_free(m);
+}
+
+static void bad_inputs(void) {
+  sqw_model *m = paper();
+  sqw_error err;
+  sqw_steady s[2];
+  sqw_stability stab;
+  sqw_critical c;
+  int n, ps[2];
+  const double bad[] = {0, -1, NAN, INFINITY, -INFINITY};
+  for (int i = 0; i < 5; i++) {
+    CHECK(sqw_steady_at_T(m, bad[i], s, &err) == SQW_EINVAL && strstr(err.message, "T"), "steady T");
+    CHECK(sqw_shear_states(m, bad[i], s, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
+          "shear gammadot");
+    CHECK(sqw_stability_at_T(m, bad[i], 0, &stab, &err) == SQW_EINVAL && strstr(err.message, "T"),
+          "stability T");
+    double Ts[2] = {1.0, bad[i]};
+    CHECK(sqw_flow_curve(m, Ts, 2, s, ps, &err) == SQW_EINVAL && strstr(err.message, "T[i]"), "flow T");
+  }
+  CHECK(sqw_stability_at_T(m, 1, (sqw_matrix)5, &stab, &err) == SQW_EINVAL &&
+            strstr(err.message, "matrix"), "matrix kind");
+  CHECK(sqw_critical_point(NULL, &c, &err) == SQW_EINVAL && strstr(err.message, "model"), "crit NULL");
+  CHECK(sqw_critical_point(m, NULL, &err) == SQW_EINVAL, "crit out NULL");
+  CHECK(sqw_shear_states(m, 1, NULL, &n, &err) == SQW_EINVAL, "shear out NULL");
+  CHECK(sqw_shear_states(m, 1, s, NULL, &err) == SQW_EINVAL, "shear n NULL");
+  CHECK(sqw_flow_curve(m, NULL, 2, s, ps, &err) == SQW_EINVAL, "flow T NULL");
+  /* below T_lb: no solution, a status, not a NaN */
+  CHECK(sqw_steady_at_T(m, 0.015, s, &err) == SQW_ENOSOL && strstr(err.message, "nu > zeta"),
+        "no steady state below T_lb: %s", err.message);
+  CHECK(sqw_stability_at_T(m, 0.015, 0, &stab, &err) == SQW_ENOSOL, "no stability below T_lb");
+  double Ts[2] = {0.015, 1.0};
+  CHECK(sqw_flow_curve(m, Ts, 2, s, ps, &err) == SQW_OK && ps[0] == SQW_ENOSOL && ps[1] == SQW_OK,
+        "flow flags the point without a state");
+  sqw_model_free(m);
+  /* e = 1: no sheared steady state anywhere */
+  sqw_model *el = model(1.0, 1.5, 0.01, SQW_NU12_PRINTED);
+  CHECK(sqw_critical_point(el, &c, &err) == SQW_ENOSOL, "no critical point at e = 1");
+  CHECK(sqw_steady_at_T(el, 1.0, s, &err) == SQW_ENOSOL, "no steady state at e = 1");
+  CHECK(sqw_shear_states(el, 0.1, s, &n, &err) == SQW_OK && n == 0, "no shear state at e = 1");
+  sqw_model_free(el);
+}
+
+void suite_rheology(void) {
+  steady_state_solves_moment_equations();
+  paper_critical_point();
+  phi_scaling();
+  expansion_coefficients();
+  eigenvalue_crosses_zero_at_Tc();
+  paper_matrix_zero_mode();
+  branches_are_monotone();
+  shear_states();
+  upper_branch_tends_to_bagnold();
+  bad_inputs();
+}
