@@ -88,14 +88,25 @@ typedef enum sqw_nu12_convention {
   SQW_NU12_DERIVED = 1   /* K12 = 1/5, first order in delta of Eq. (nu)  */
 } sqw_nu12_convention;
 
+/* How the T-dependent integrals are computed. */
+typedef enum sqw_method {
+  SQW_METHOD_FAST = 0,  /* default: the T-independent inner b-integrals are
+                           tabulated once at model creation as piecewise
+                           Chebyshev series in c; each T then costs one
+                           1D integral.  Agrees with PLAIN to 1e-12.     */
+  SQW_METHOD_PLAIN = 1  /* adaptive 2D quadrature at every T: the oracle */
+} sqw_method;
+
 typedef struct sqw_params {
   double e;                  /* restitution coefficient, 0 < e <= 1      */
   double lambda;             /* well range / diameter, lambda > 1        */
   double phi;                /* packing fraction, 0 < phi < 0.5          */
   sqw_nu12_convention nu12;  /* K12 convention                           */
+  sqw_method method;         /* fast (default) or plain                  */
 } sqw_params;
 
-/* The paper's parameters: e = 0.99, lambda = 1.5, phi = 0.01, printed. */
+/* The paper's parameters: e = 0.99, lambda = 1.5, phi = 0.01, printed,
+ * fast path. */
 SQW_API void sqw_params_default(sqw_params *p);
 
 /* Checks every field; SQW_OK or SQW_EINVAL with the parameter named. */
@@ -103,7 +114,8 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err);
 
 typedef struct sqw_model sqw_model;
 
-/* Creates an immutable model for `p` (copied).  *out is NULL on failure. */
+/* Creates an immutable model for `p` (copied).  *out is NULL on failure.
+ * With SQW_METHOD_FAST this builds the Chebyshev tables (a few ms). */
 SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
                           sqw_error *err);
 /* Frees a model; NULL is a no-op. */

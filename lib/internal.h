@@ -4,6 +4,9 @@
 
 #include "sqwell.h"
 
+/* fastpath.c: Chebyshev tables of the inner integrals (opaque here). */
+typedef struct sqw_fast sqw_fast;
+
 /* The model: parameters plus constants derived from them.  Written once in
  * sqw_model_new(), read-only afterwards. */
 struct sqw_model {
@@ -15,6 +18,7 @@ struct sqw_model {
   double nstar;   /* n* = 6 phi/pi                              */
   double Pn;      /* n* sqrt(pi)                                */
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
+  sqw_fast *fast; /* NULL on the plain path                     */
 };
 
 /* errors.c */
@@ -42,6 +46,15 @@ typedef struct sqw_quad_result {
 } sqw_quad_result;
 int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
              double epsrel, double epsfloor, sqw_quad_result *r);
+
+/* Several integrands at the same nodes: adaptive Gauss-Legendre (16
+ * points, error from 8), bisecting the interval worst for any component
+ * until every component meets max(epsrel |I|, epsfloor Int|f|).  For
+ * smooth (analytic) integrands; out[n] is written even on failure. */
+#define SQW_QVEC_MAX 9
+typedef void (*sqw_vintegrand)(double x, void *ctx, double *out);
+int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
+                 double epsrel, double epsfloor, double *out, long *nevals);
 
 /* roots.c: Brent-Dekker on a bracket [a, b] with f(a) f(b) <= 0 given.
  * f writes a non-OK status through its last argument to stop the search.
@@ -89,6 +102,13 @@ typedef enum sqw_kernel {
 
 /* integrals.c ------------------------------------------------------- */
 
+/* Inner b-integral B_k at speed s, relative tolerance epsrel. */
+int sqw_inner_at(const sqw_speed *s, sqw_kernel k, double epsrel,
+                 double *out, long *nevals);
+/* B0, B11, B12 at once by the vector quadrature (for the fast path's
+ * tables; the plain path keeps sqw_inner_at, one kernel at a time). */
+int sqw_inner_nu_all(const sqw_speed *s, double epsrel, double out[3],
+                     long *nevals);
 /* Inner b-integral B_k(c) of kernel k (adaptive).  nevals accumulates. */
 int sqw_inner(const sqw_model *m, sqw_kernel k, double c, double *out,
               long *nevals);
@@ -112,6 +132,42 @@ void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out);
 /* Power of c in the outer integral of kernel k, and the prefactor. */
 int sqw_kernel_cpow(sqw_kernel k);
 double sqw_kernel_prefactor(const sqw_model *m, sqw_kernel k);
+
+/* chebyshev.c: piecewise Chebyshev tables of nfunc functions at once.
+ * The sampler fills out[nfunc] at x and returns a status. */
+typedef int (*sqw_sampler)(double x, void *ctx, double *out);
+typedef struct sqw_cheb_seg {
+  double a, b;
+  int len;       /* coefficients per function    */
+  size_t offset; /* into coef: nfunc x len       */
+} sqw_cheb_seg;
+typedef struct sqw_chebtab {
+  int nfunc, nseg;
+  sqw_cheb_seg *segs;
+  double *coef;
+} sqw_chebtab;
+/* Fits each [breaks[i], breaks[i+1]] to tol (relative to each function's
+ * size there), tripling the nodes from 24 up to max_nodes, then bisecting. */
+int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
+                      const double *breaks, int nbreaks, double tol,
+                      int max_nodes);
+void sqw_chebtab_free(sqw_chebtab *t);
+/* The first nout functions at x; SQW_EINVAL outside the table. */
+int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out);
+
+/* fastpath.c: builds m->fast (SQW_OK, SQW_ENOMEM or SQW_ENOCONV);
+ * nevals accumulates the inner integrand evaluations spent. */
+int sqw_fast_build(sqw_model *m, long *nevals);
+void sqw_fast_free(sqw_fast *f);
+int sqw_fast_segments(const sqw_fast *f);        /* level-1 segments */
+int sqw_fast_moment_segments(const sqw_fast *f); /* level-2 segments */
+long sqw_fast_build_evals(const sqw_fast *f);
+/* The nu0, nu11, nu12 outer moments (no prefactors) from the tables
+ * (level 2 inside [1e-3, 1e4], else level 1), and by level 1 only. */
+int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
+                   long *nevals);
+int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
+                          sqw_fn3 out[3], long *nevals);
 
 /* rates.c: the reduced integrals and rates with derivatives up to nderiv
  * (0..2; higher ones NaN), for internal callers that checked T already.

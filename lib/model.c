@@ -10,6 +10,7 @@ SQW_API void sqw_params_default(sqw_params *p) {
   p->lambda = 1.5;
   p->phi = 0.01;
   p->nu12 = SQW_NU12_PRINTED;
+  p->method = SQW_METHOD_FAST;
 }
 
 SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
@@ -24,6 +25,11 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
                     "nu12 = %d is not a convention: need SQW_NU12_PRINTED (0) "
                     "or SQW_NU12_DERIVED (1)",
                     (int)p->nu12);
+  if (p->method != SQW_METHOD_FAST && p->method != SQW_METHOD_PLAIN)
+    return sqw_fail(err, SQW_EINVAL,
+                    "method = %d is not a method: need SQW_METHOD_FAST (0) "
+                    "or SQW_METHOD_PLAIN (1)",
+                    (int)p->method);
   return SQW_OK;
 }
 
@@ -49,11 +55,23 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
   m->nstar = 6 * p->phi / M_PI;
   m->Pn = m->nstar * sqrt(M_PI);
   m->K12 = p->nu12 == SQW_NU12_PRINTED ? 2.0 / 5.0 : 1.0 / 5.0;
+  m->fast = NULL;
+  /* Where the tables cannot reach their tolerance (lambda very close to
+   * 1) the model keeps the plain path: slower, never less accurate. */
+  if (p->method == SQW_METHOD_FAST && (st = sqw_fast_build(m, NULL)) &&
+      st != SQW_ENOCONV) {
+    free(m);
+    return sqw_fail(err, st, "model: %s", sqw_strerror(st));
+  }
   *out = m;
   return SQW_OK;
 }
 
-SQW_API void sqw_model_free(sqw_model *m) { free(m); }
+SQW_API void sqw_model_free(sqw_model *m) {
+  if (!m) return;
+  sqw_fast_free(m->fast);
+  free(m);
+}
 
 SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
                              sqw_error *err) {

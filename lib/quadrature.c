@@ -100,3 +100,111 @@ int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
   r->nevals = cf.n;
   return status;
 }
+
+/* ------------------------------------------------------------------ */
+/* Vector version: several integrands sharing their nodes              */
+/* ------------------------------------------------------------------ */
+
+/* Gauss-Legendre 16 and 8 points on [-1, 1] (positive half, symmetric). */
+static const double gl16[8][2] = {
+    {0.989400934991649932601, 0.027152459411754094807},
+    {0.944575023073232576090, 0.062253523938647892836},
+    {0.865631202387831743866, 0.095158511682492784821},
+    {0.755404408355003033891, 0.124628971255533872049},
+    {0.617876244402643748452, 0.149595988816576732093},
+    {0.458016777657227386350, 0.169156519395002538251},
+    {0.281603550779258913231, 0.182603415044923588872},
+    {0.095012509837637440174, 0.189450610455068496301}};
+static const double gl8[4][2] = {
+    {0.960289856497536231661, 0.101228536290376259222},
+    {0.796666477413626739621, 0.222381034453374470600},
+    {0.525532409916328985830, 0.313706645877887287284},
+    {0.183434642495649804950, 0.362683783378361983003}};
+
+#define VLIMIT 256
+#define ERR_SAFETY 1e3
+
+typedef struct vinterval {
+  double a, b, val[SQW_QVEC_MAX], err[SQW_QVEC_MAX], abs[SQW_QVEC_MAX];
+} vinterval;
+
+/* G16 on the interval, with |G16 - G8| as the measure of G8's error.  For
+ * the analytic integrands it is used on, G16 squares that error relative
+ * to the size of the integral; kept with a safety factor and never below
+ * the rounding level. */
+static void vrule(sqw_vintegrand f, void *ctx, int n, vinterval *iv,
+                  long *nevals) {
+  double mid = 0.5 * (iv->a + iv->b), half = 0.5 * (iv->b - iv->a);
+  double v16[SQW_QVEC_MAX] = {0}, v8[SQW_QVEC_MAX] = {0}, a16[SQW_QVEC_MAX] = {0};
+  double y[SQW_QVEC_MAX];
+  for (int i = 0; i < 8; i++)
+    for (int side = -1; side <= 1; side += 2) {
+      f(mid + side * half * gl16[i][0], ctx, y);
+      for (int q = 0; q < n; q++) {
+        v16[q] += gl16[i][1] * y[q];
+        a16[q] += gl16[i][1] * fabs(y[q]);
+      }
+    }
+  for (int i = 0; i < 4; i++)
+    for (int side = -1; side <= 1; side += 2) {
+      f(mid + side * half * gl8[i][0], ctx, y);
+      for (int q = 0; q < n; q++) v8[q] += gl8[i][1] * y[q];
+    }
+  *nevals += 24;
+  for (int q = 0; q < n; q++) {
+    double d = half * fabs(v16[q] - v8[q]), size = half * a16[q];
+    iv->val[q] = half * v16[q];
+    iv->abs[q] = size;
+    iv->err[q] = size > 0 ? fmax(ERR_SAFETY * d * (d / size), 1e-16 * size) : d;
+  }
+}
+
+int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
+                 double epsrel, double epsfloor, double *out, long *nevals) {
+  vinterval iv[VLIMIT];
+  long count = 0;
+  int nint = 1, status = SQW_OK;
+  double tot[SQW_QVEC_MAX];
+  iv[0].a = a;
+  iv[0].b = b;
+  vrule(f, ctx, n, &iv[0], &count);
+  for (;;) {
+    double err[SQW_QVEC_MAX] = {0}, ab[SQW_QVEC_MAX] = {0}, tol[SQW_QVEC_MAX];
+    for (int q = 0; q < n; q++) tot[q] = 0;
+    for (int i = 0; i < nint; i++)
+      for (int q = 0; q < n; q++) {
+        tot[q] += iv[i].val[q];
+        err[q] += iv[i].err[q];
+        ab[q] += iv[i].abs[q];
+      }
+    int done = 1;
+    for (int q = 0; q < n; q++) {
+      tol[q] = fmax(epsrel * fabs(tot[q]), epsfloor * ab[q]);
+      if (!(err[q] <= tol[q])) done = 0;
+      if (!isfinite(tot[q])) status = SQW_ENOCONV;
+    }
+    if (done || status) break;
+    if (nint == VLIMIT) { status = SQW_ENOCONV; break; }
+    /* split the interval that is worst for any component */
+    int worst = 0;
+    double wv = -1;
+    for (int i = 0; i < nint; i++)
+      for (int q = 0; q < n; q++) {
+        double r = tol[q] > 0 ? iv[i].err[q] / tol[q] : iv[i].err[q];
+        if (r > wv) { wv = r; worst = i; }
+      }
+    vinterval *w = &iv[worst];
+    double mid = 0.5 * (w->a + w->b);
+    if (!(mid > w->a && mid < w->b)) { status = SQW_ENOCONV; break; }
+    vinterval right;
+    right.a = mid;
+    right.b = w->b;
+    w->b = mid;
+    vrule(f, ctx, n, w, &count);
+    vrule(f, ctx, n, &right, &count);
+    iv[nint++] = right;
+  }
+  for (int q = 0; q < n; q++) out[q] = tot[q];
+  if (nevals) *nevals += count;
+  return status;
+}

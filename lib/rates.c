@@ -9,10 +9,18 @@ int sqw_integrals_n(const sqw_model *m, double T, int nderiv,
   sqw_integrals r;
   sqw_zeta1_closed(m, T, &r.zeta1);
   sqw_fn3 *nu[3] = {&r.nu0, &r.nu11, &r.nu12};
+  if (m->fast) {
+    sqw_fn3 v[3];
+    int st = sqw_outer_fast(m, T, nderiv, v, nevals);
+    if (st) return st;
+    for (int i = 0; i < 3; i++) *nu[i] = v[i];
+  }
   for (int i = 0; i < 3; i++) {
     sqw_kernel k = (sqw_kernel)(SQW_K_NU0 + i);
-    int st = sqw_outer_plain(m, k, T, nderiv, nu[i], nevals);
-    if (st) return st;
+    if (!m->fast) {
+      int st = sqw_outer_plain(m, k, T, nderiv, nu[i], nevals);
+      if (st) return st;
+    }
     double K = sqw_kernel_prefactor(m, k);
     nu[i]->value *= K;
     nu[i]->d1 *= K;

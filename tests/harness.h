@@ -53,5 +53,6 @@ void suite_integrals(void);
 void suite_rates(void);
 void suite_errors(void);
 void suite_rheology(void);
+void suite_fastpath(void);
 
 #endif

@@ -9,14 +9,20 @@
 #include "harness.h"
 #include "internal.h"
 
-static sqw_model *model(double lambda, sqw_nu12_convention conv) {
+static sqw_model *model_m(double lambda, sqw_nu12_convention conv,
+                          sqw_method method) {
   sqw_params p;
   sqw_params_default(&p);
   p.lambda = lambda;
   p.nu12 = conv;
+  p.method = method;
   sqw_model *m = NULL;
   sqw_model_new(&p, &m, NULL);
   return m;
+}
+
+static sqw_model *model(double lambda, sqw_nu12_convention conv) {
+  return model_m(lambda, conv, SQW_METHOD_FAST);
 }
 
 static const sqw_fn3 *pick(const sqw_integrals *I, const char *name) {
@@ -27,8 +33,8 @@ static const sqw_fn3 *pick(const sqw_integrals *I, const char *name) {
 }
 
 /* tests/reference_integrals.txt: long double Gauss-Legendre of the spec
- * formulas (tests/refgen/refgen.c).  Target: 1e-10 relative. */
-static void against_reference(void) {
+ * formulas (tests/refgen/refgen.c).  Target: 1e-10 relative, both paths. */
+static void against_reference(sqw_method method) {
   const char *path = getenv("SQW_REFERENCE");
   if (!path) path = "tests/reference_integrals.txt";
   FILE *fp = fopen(path, "r");
@@ -48,7 +54,7 @@ static void against_reference(void) {
     if (lambda != cur_l) {
       sqw_model_free(m);
       /* reference nu12 has no prefactor: take the derived K12 = 1/5 */
-      m = model(lambda, SQW_NU12_DERIVED);
+      m = model_m(lambda, SQW_NU12_DERIVED, method);
       cur_l = lambda;
       cur_T = 0;
     }
@@ -146,7 +152,8 @@ static void nu12_conventions(void) {
 }
 
 void suite_integrals(void) {
-  against_reference();
+  against_reference(SQW_METHOD_PLAIN);
+  against_reference(SQW_METHOD_FAST);
   zeta1_closed_vs_quadrature();
   derivatives_vs_finite_differences();
   hard_sphere_limits();

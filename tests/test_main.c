@@ -14,6 +14,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"rates", suite_rates},
     {"errors", suite_errors},
     {"rheology", suite_rheology},
+    {"fastpath", suite_fastpath},
 };
 
 int main(int argc, char **argv) {

@@ -8,7 +8,12 @@
 
 static sqw_model *model(double e, double lambda, double phi,
                         sqw_nu12_convention conv) {
-  sqw_params p = {e, lambda, phi, conv};
+  sqw_params p;
+  sqw_params_default(&p);
+  p.e = e;
+  p.lambda = lambda;
+  p.phi = phi;
+  p.nu12 = conv;
   sqw_model *m = NULL;
   sqw_model_new(&p, &m, NULL);
   return m;

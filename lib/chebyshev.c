@@ -1,0 +1,168 @@
+/* chebyshev.c - piecewise Chebyshev tables of several functions at once.
+ *
+ * Each initial interval is fitted on first-kind Chebyshev nodes; if the
+ * tail of any function's series is above tol times that function's size
+ * on the interval, the node count is tripled (the old nodes are reused:
+ * first-kind nodes of order 3n contain those of order n) up to max_nodes,
+ * and beyond that the interval is bisected.  Stored series are truncated
+ * where their remaining tail is below tol/4 of the size. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+#define CHEB_MIN_NODES 24
+#define CHEB_DEPTH 12
+
+typedef struct fitter {
+  sqw_chebtab *t;
+  sqw_sampler f;
+  void *ctx;
+  double tol;
+  int max_nodes;
+  size_t cap_segs, cap_coef, used_coef;
+} fitter;
+
+static int push_segment(fitter *ft, double a, double b, int len,
+                        const double *coef) {
+  sqw_chebtab *t = ft->t;
+  size_t need = (size_t)len * (size_t)t->nfunc;
+  if (t->nseg == (int)ft->cap_segs) {
+    size_t cap = ft->cap_segs ? 2 * ft->cap_segs : 16;
+    sqw_cheb_seg *s = realloc(t->segs, cap * sizeof *s);
+    if (!s) return SQW_ENOMEM;
+    t->segs = s;
+    ft->cap_segs = cap;
+  }
+  if (ft->used_coef + need > ft->cap_coef) {
+    size_t cap = ft->cap_coef ? 2 * ft->cap_coef : 4096;
+    while (cap < ft->used_coef + need) cap *= 2;
+    double *c = realloc(t->coef, cap * sizeof *c);
+    if (!c) return SQW_ENOMEM;
+    t->coef = c;
+    ft->cap_coef = cap;
+  }
+  sqw_cheb_seg *s = &t->segs[t->nseg++];
+  s->a = a;
+  s->b = b;
+  s->len = len;
+  s->offset = ft->used_coef;
+  memcpy(t->coef + ft->used_coef, coef, need * sizeof *coef);
+  ft->used_coef += need;
+  return SQW_OK;
+}
+
+/* Coefficients of one function from n samples on first-kind nodes. */
+static void dct(const double *v, int n, double *c) {
+  for (int j = 0; j < n; j++) {
+    double s = 0;
+    for (int i = 0; i < n; i++) s += v[i] * cos(M_PI * j * (i + 0.5) / n);
+    c[j] = (j == 0 ? 1.0 : 2.0) / n * s;
+  }
+}
+
+static int fit(fitter *ft, double a, double b, int depth) {
+  int nf = ft->t->nfunc, maxn = ft->max_nodes;
+  double *vals = malloc((size_t)nf * maxn * sizeof *vals);
+  double *next = malloc((size_t)nf * maxn * sizeof *next);
+  double *coef = malloc((size_t)nf * maxn * sizeof *coef);
+  double *y = malloc((size_t)nf * sizeof *y);
+  int st = (vals && next && coef && y) ? SQW_OK : SQW_ENOMEM;
+  int n = 0, accepted = 0;
+  for (int target = CHEB_MIN_NODES; st == SQW_OK && target <= maxn; target *= 3) {
+    /* samples of order `target`; reuse the previous order's (every third) */
+    for (int i = 0; i < target && st == SQW_OK; i++) {
+      if (n && i % 3 == 1) {
+        for (int q = 0; q < nf; q++) next[q * maxn + i] = vals[q * maxn + i / 3];
+        continue;
+      }
+      double x = 0.5 * (a + b) + 0.5 * (b - a) * cos(M_PI * (i + 0.5) / target);
+      st = ft->f(x, ft->ctx, y);
+      for (int q = 0; q < nf; q++) next[q * maxn + i] = y[q];
+    }
+    if (st) break;
+    n = target;
+    memcpy(vals, next, (size_t)nf * maxn * sizeof *vals);
+    int ok = 1, len = 3;
+    for (int q = 0; q < nf; q++) {
+      double *c = coef + (size_t)q * maxn, size = 0;
+      for (int i = 0; i < n; i++) {
+        if (!isfinite(vals[q * maxn + i])) st = SQW_ENOCONV;
+        size = fmax(size, fabs(vals[q * maxn + i]));
+      }
+      dct(vals + (size_t)q * maxn, n, c);
+      double tail = fabs(c[n - 1]) + fabs(c[n - 2]) + fabs(c[n - 3]);
+      if (!(tail <= ft->tol * size)) ok = 0;
+      /* shortest series whose dropped tail is below tol/4 of the size */
+      double drop = 0;
+      int L = n;
+      while (L > 3 && drop + fabs(c[L - 1]) <= 0.25 * ft->tol * size) drop += fabs(c[--L]);
+      if (L > len) len = L;
+    }
+    if (st) break;
+    if (ok) {
+      double *packed = malloc((size_t)nf * len * sizeof *packed);
+      if (!packed) { st = SQW_ENOMEM; break; }
+      for (int q = 0; q < nf; q++)
+        memcpy(packed + (size_t)q * len, coef + (size_t)q * maxn, (size_t)len * sizeof *packed);
+      st = push_segment(ft, a, b, len, packed);
+      free(packed);
+      accepted = 1;
+      break;
+    }
+  }
+  free(vals);
+  free(next);
+  free(coef);
+  free(y);
+  if (st || accepted) return st;
+  if (depth >= CHEB_DEPTH) return SQW_ENOCONV;
+  double mid = 0.5 * (a + b);
+  if ((st = fit(ft, a, mid, depth + 1))) return st;
+  return fit(ft, mid, b, depth + 1);
+}
+
+int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
+                      const double *breaks, int nbreaks, double tol,
+                      int max_nodes) {
+  memset(t, 0, sizeof *t);
+  t->nfunc = nfunc;
+  fitter ft = {t, f, ctx, tol, max_nodes, 0, 0, 0};
+  int st = SQW_OK;
+  for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++)
+    st = fit(&ft, breaks[i], breaks[i + 1], 0);
+  if (st) sqw_chebtab_free(t);
+  return st;
+}
+
+void sqw_chebtab_free(sqw_chebtab *t) {
+  free(t->segs);
+  free(t->coef);
+  t->segs = NULL;
+  t->coef = NULL;
+  t->nseg = 0;
+}
+
+int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out) {
+  if (t->nseg == 0 || !(x >= t->segs[0].a) || !(x <= t->segs[t->nseg - 1].b))
+    return SQW_EINVAL;
+  int lo = 0, hi = t->nseg - 1;
+  while (lo < hi) { /* last segment with a <= x */
+    int mid = (lo + hi + 1) / 2;
+    if (t->segs[mid].a <= x) lo = mid; else hi = mid - 1;
+  }
+  const sqw_cheb_seg *s = &t->segs[lo];
+  double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
+  for (int q = 0; q < nout; q++) { /* Clenshaw */
+    const double *c = t->coef + s->offset + (size_t)q * s->len;
+    double b1 = 0, b2 = 0;
+    for (int j = s->len - 1; j >= 1; j--) {
+      double b0 = c[j] + u2 * b1 - b2;
+      b2 = b1;
+      b1 = b0;
+    }
+    out[q] = c[0] + u * b1 - b2;
+  }
+  return SQW_OK;
+}
