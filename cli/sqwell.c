@@ -13,7 +13,7 @@
 #include "cli.h"
 
 static const char *global_opts[] = {"e", "lambda", "phi", "nu12", "format",
-                                    NULL};
+                                    "method", NULL};
 
 static void print_global_help(FILE *fp) {
   fprintf(fp,
@@ -29,6 +29,8 @@ static void print_global_help(FILE *fp) {
           "  --phi PHI          packing fraction, 0 < PHI < 0.5 (0.01)\n"
           "  --nu12 printed|derived  prefactor of nu12: 2/5 or 1/5 (printed)\n"
           "  --format text|csv|json  output format (text; csv for flow)\n"
+          "  --method fast|plain     tabulated fast path (default) or adaptive 2D\n"
+          "                     quadrature at every T (the oracle; ~10 ms per T)\n"
           "  -h, --help         this help; sqwell COMMAND --help for one command\n"
           "\n"
           "commands:\n");
@@ -106,6 +108,12 @@ static int set_global(cli_ctx *cx, const char *name, const char *val) {
     else if (strcmp(val, "csv") == 0) cx->format = FMT_CSV;
     else if (strcmp(val, "json") == 0) cx->format = FMT_JSON;
     else return usage_error("--format: '%s' is not one of text, csv, json%s", val, "");
+    return EXIT_OK;
+  }
+  if (strcmp(name, "method") == 0) {
+    if (strcmp(val, "fast") == 0) cx->params.method = SQW_METHOD_FAST;
+    else if (strcmp(val, "plain") == 0) cx->params.method = SQW_METHOD_PLAIN;
+    else return usage_error("--method: '%s' is not one of fast, plain%s", val, "");
     return EXIT_OK;
   }
   if (strcmp(name, "nu12") == 0) {

@@ -32,7 +32,8 @@ check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
 check_keys "gammadot T eta dT " bagnold --gammadot 0.05
 
 # 17 significant digits in JSON
-"$S" --format json rates --T 0.91 | grep -q '"nu": 0\.[0-9]\{17\}' && ok || bad "17 digits in JSON"
+# %.17g: 17 significant digits, trailing zeros dropped
+"$S" --format json rates --T 0.91 | grep -q '"nu": 0\.[0-9]\{15,17\}[,}]' && ok || bad "17 digits in JSON"
 # CSV: header + one row; text: readable table
 [ "$("$S" --format csv rates --T 1 | wc -l)" -eq 2 ] && ok || bad "csv has 2 lines"
 "$S" rates --T 1 | grep -q '^nu ' && ok || bad "text table"
