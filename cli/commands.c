@@ -183,7 +183,6 @@ static int cmd_critical(cli_ctx *cx, doc *d) {
   doc_num(d, "eta_c", c.eta_c);
   doc_num(d, "C1", c.C1);
   doc_num(d, "C2", c.C2);
-  doc_num(d, "sqrt_law", c.sqrt_law);
   if (isfinite(c.T_lb)) doc_num(d, "T_lb", c.T_lb); else doc_null(d, "T_lb");
   if (isfinite(c.T_nu0)) doc_num(d, "T_nu0", c.T_nu0); else doc_null(d, "T_nu0");
   return EXIT_OK;
@@ -208,7 +207,15 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
   if (st) return report(st, &err);
   doc_num(d, "T", T);
   doc_str(d, "matrix", which);
-  doc_num(d, "s_linear", s.s_linear);
+  const char *lin = NULL;
+  opt_string(cx, "s-linear", &lin);
+  if (lin) {
+    if (strcmp(lin, "yes") != 0 && strcmp(lin, "no") != 0) {
+      fprintf(stderr, "sqwell: --s-linear: '%s' is not one of yes, no\n", lin);
+      return EXIT_USAGE;
+    }
+    if (strcmp(lin, "yes") == 0) doc_num(d, "s_linear", s.s_linear);
+  }
   doc_list(d, "eigenvalues");
   for (int i = 0; i < 3; i++) {
     row *r = doc_row(d);
@@ -216,6 +223,50 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
     row_num(r, "re", s.eig[i].re);
     row_num(r, "im", s.eig[i].im);
   }
+  return EXIT_OK;
+}
+
+static int cmd_evolve(cli_ctx *cx, doc *d) {
+  sqw_evolve_opts o = {NAN, NAN, 0, 0, NAN, 0};
+  double npts = 200;
+  int rc;
+  if ((rc = opt_double(cx, "gammadot", &o.gammadot, NULL)) ||
+      (rc = opt_double(cx, "T0", &o.T0, NULL)) ||
+      (rc = opt_double(cx, "dP0", &o.dP0, NULL)) ||
+      (rc = opt_double(cx, "Pxy0", &o.Pxy0, NULL)) ||
+      (rc = opt_double(cx, "tmax", &o.tmax, NULL)) ||
+      (rc = opt_double(cx, "points", &npts, NULL)))
+    return rc;
+  if (!(npts >= 2 && npts <= 1e6 && npts == floor(npts))) {
+    fprintf(stderr, "sqwell: --points = %g is out of range: need an integer 2 <= points <= 1000000\n", npts);
+    return EXIT_USAGE;
+  }
+  size_t cap = (size_t)npts, n = 0;
+  sqw_evolve_point *pts = malloc(cap * sizeof *pts);
+  if (!pts) {
+    fprintf(stderr, "sqwell: out of memory for %zu points\n", cap);
+    return EXIT_NUM;
+  }
+  sqw_evolve_stop why;
+  sqw_error err = {0, ""};
+  int st = sqw_evolve(cx->model, &o, pts, cap, &n, &why, &err);
+  if (st) {
+    free(pts);
+    return report(st, &err);
+  }
+  static const char *reasons[] = {"steady", "cold", "time"};
+  doc_num(d, "gammadot", o.gammadot);
+  doc_str(d, "reason", reasons[why]);
+  doc_list(d, "series");
+  for (size_t i = 0; i < n; i++) {
+    row *r = doc_row(d);
+    if (!r) break;
+    row_num(r, "t", pts[i].t);
+    row_num(r, "T", pts[i].T);
+    row_num(r, "dP", pts[i].dP);
+    row_num(r, "Pxy", pts[i].Pxy);
+  }
+  free(pts);
   return EXIT_OK;
 }
 
@@ -297,8 +348,13 @@ const command commands[] = {
      FMT_CSV, cmd_flow},
     {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
+    {"evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
+     "--gammadot G --T0 T [--dP0 X --Pxy0 Y] --tmax t [--points N]",
+     {"gammadot", "T0", "dP0", "Pxy0", "tmax", "points", NULL}, {"gammadot", "T0", "tmax", NULL},
+     FMT_TEXT, cmd_evolve},
     {"stability", "eigenvalues of the fixed-shear Jacobian or the paper's matrix at T",
-     "--T T [--matrix fixed-shear|paper]", {"T", "matrix", NULL}, {"T", NULL}, FMT_TEXT,
+     "--T T [--matrix fixed-shear|paper] [--s-linear yes|no]",
+     {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -278,6 +278,43 @@ typedef struct sqw_stability {
 SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
                                sqw_stability *out, sqw_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Transients at a fixed shear rate (PHYSICS.md section 5)             */
+/* ------------------------------------------------------------------ */
+
+/* Why sqw_evolve stopped. */
+typedef enum sqw_evolve_stop {
+  SQW_STOP_STEADY = 0, /* reached a steady state: every rate of change
+                          below steady_tol * nu * T                        */
+  SQW_STOP_COLD = 1,   /* T fell below T_lb (or the search floor 1e-4 if
+                          there is no T_lb): no uniform sheared state, the
+                          gas keeps cooling (clusters form)               */
+  SQW_STOP_TIME = 2    /* reached tmax                                  */
+} sqw_evolve_stop;
+
+typedef struct sqw_evolve_opts {
+  double gammadot;   /* shear rate, > 0                                  */
+  double T0;         /* initial temperature, > 0                         */
+  double dP0, Pxy0;  /* initial normal stress difference and shear stress
+                        (0, 0: an isotropic start)                       */
+  double tmax;       /* time limit (units of t0), > 0                    */
+  double steady_tol; /* 0 for the default 1e-11                          */
+} sqw_evolve_opts;
+
+typedef struct sqw_evolve_point {
+  double t, T, dP, Pxy;
+} sqw_evolve_point;
+
+/* Integrates dT/dt = -(2/3) gammadot Pxy - zeta T, ddP/dt = -2 gammadot
+ * Pxy - nu dP, dPxy/dt = -gammadot (T - dP/3) - nu Pxy with GSL's odeiv2
+ * (adaptive Runge-Kutta-Fehlberg 4(5), relative tolerance 1e-10).  Writes
+ * at most cap points into pts (the start, the end and, when the run is
+ * longer, every k-th accepted step with k doubling as the buffer fills),
+ * their number into *n and the reason it stopped into *why.  cap >= 2. */
+SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
+                       sqw_evolve_point *pts, size_t cap, size_t *n,
+                       sqw_evolve_stop *why, sqw_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -16,12 +16,13 @@
 typedef struct crit_ctx {
   const sqw_model *m;
   int which; /* 0: F, 1: nu - zeta, 2: nu */
+  long *nevals;
 } crit_ctx;
 
 static double crit_fn(double T, void *p, int *status) {
   const crit_ctx *cc = p;
   sqw_rates r;
-  int st = sqw_rates_n(cc->m, T, cc->which == 0 ? 1 : 0, &r, NULL);
+  int st = sqw_rates_n(cc->m, T, cc->which == 0 ? 1 : 0, &r, cc->nevals);
   if (st) {
     *status = st;
     return 0;
@@ -37,8 +38,8 @@ static double crit_fn(double T, void *p, int *status) {
  * falls below SQW_T_FLOOR; on a sign change solves for the root.  *root is
  * NaN when there is none above the floor. */
 static int march_root(const sqw_model *m, int which, double start,
-                      double fstart, double *root) {
-  crit_ctx cc = {m, which};
+                      double fstart, double *root, long *nevals) {
+  crit_ctx cc = {m, which, nevals};
   double hi = start, fhi = fstart;
   int st = SQW_OK;
   *root = NAN;
@@ -56,13 +57,13 @@ static int march_root(const sqw_model *m, int which, double start,
 /* Same search, but for the first T below `start` where either F < 0 or
  * nu - zeta <= 0, whichever comes first; returns the bracket. */
 static int march_to_minimum(const sqw_model *m, double start, double *lo,
-                            double *hi, int *hit_lb) {
+                            double *hi, int *hit_lb, long *nevals) {
   double T = start;
   for (;;) {
     double next = T / MARCH;
     if (next < SQW_T_FLOOR) return SQW_ENOCONV;
     sqw_rates r;
-    int st = sqw_rates_n(m, next, 1, &r, NULL);
+    int st = sqw_rates_n(m, next, 1, &r, nevals);
     if (st) return st;
     if (!(r.nu.value > r.zeta.value)) {
       *hit_lb = 1;
@@ -80,13 +81,13 @@ static int march_to_minimum(const sqw_model *m, double start, double *lo,
   }
 }
 
-int sqw_critical_n(const sqw_model *m, sqw_critical *out) {
+int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals) {
   sqw_rates r;
   int st;
   /* a start where gammadot rises with T (Bagnold regime) */
   double T0 = 10;
   for (;;) {
-    if ((st = sqw_rates_n(m, T0, 1, &r, NULL))) return st;
+    if ((st = sqw_rates_n(m, T0, 1, &r, nevals))) return st;
     if (!(r.zeta.value > 0)) return SQW_ENOSOL; /* e = 1 */
     if (r.nu.value > r.zeta.value && sqw_critical_F(&r) > 0) break;
     T0 *= 4;
@@ -94,8 +95,8 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out) {
   }
   double lo, hi;
   int hit_lb;
-  if ((st = march_to_minimum(m, T0, &lo, &hi, &hit_lb))) return st;
-  crit_ctx cF = {m, 0}, cG = {m, 1};
+  if ((st = march_to_minimum(m, T0, &lo, &hi, &hit_lb, nevals))) return st;
+  crit_ctx cF = {m, 0, nevals}, cG = {m, 1, nevals};
   double T_lb = NAN, T_c;
   int fst = SQW_OK;
   if (hit_lb) {
@@ -114,19 +115,19 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out) {
     if ((st = sqw_brent(crit_fn, &cF, lo, hi, Flo, Fhi, 1e-14, &T_c))) return st;
     double glo = crit_fn(lo, &cG, &fst);
     if (fst) return fst;
-    if ((st = march_root(m, 1, lo, glo, &T_lb))) return st;
+    if ((st = march_root(m, 1, lo, glo, &T_lb, nevals))) return st;
   }
   double T_nu0 = NAN;
   if (isfinite(T_lb)) {
     /* nu > zeta > 0 just above T_lb; start the nu march there */
-    crit_ctx cN = {m, 2};
+    crit_ctx cN = {m, 2, nevals};
     double start = T_lb, fs = crit_fn(start, &cN, &fst);
     if (fst) return fst;
-    if (fs > 0 && (st = march_root(m, 2, start, fs, &T_nu0))) return st;
+    if (fs > 0 && (st = march_root(m, 2, start, fs, &T_nu0, nevals))) return st;
   }
 
   /* the expansion around T_c */
-  if ((st = sqw_rates_n(m, T_c, 2, &r, NULL))) return st;
+  if ((st = sqw_rates_n(m, T_c, 2, &r, nevals))) return st;
   double nu = r.nu.value, n1 = r.nu.d1, n2 = r.nu.d2;
   double z = r.zeta.value, z1 = r.zeta.d1, z2 = r.zeta.d2;
   double gap = nu - z, F = sqw_critical_F(&r);
@@ -160,7 +161,7 @@ SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
-  st = sqw_critical_n(m, out);
+  st = sqw_critical_n(m, out, NULL);
   if (st == SQW_ENOSOL)
     return sqw_fail(err, st,
                     "e = %.17g: no sheared steady state exists (zeta = 0 "

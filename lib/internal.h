@@ -182,7 +182,7 @@ int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
 int sqw_state_from_rates(const sqw_model *m, double T, const sqw_rates *r,
                          sqw_steady *s);
 /* The steady state at T with its stability, for internal callers. */
-int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s);
+int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s, long *nevals);
 /* F(T) = (nu - 2 zeta) zeta nu' + nu^2 zeta' (sign of d gammadot/dT). */
 double sqw_critical_F(const sqw_rates *r);
 /* All shear states at gammadot given the critical point. */
@@ -193,8 +193,9 @@ int sqw_shear_states_crit(const sqw_model *m, const sqw_critical *crit,
 void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
                         sqw_matrix which, sqw_stability *out);
 
-/* critical.c: the critical point, for internal callers. */
-int sqw_critical_n(const sqw_model *m, sqw_critical *out);
+/* critical.c: the critical point, for internal callers; nevals (may be
+ * NULL) accumulates integrand evaluations. */
+int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
 
 /* Lowest temperature any search goes down to. */
 #define SQW_T_FLOOR 1e-4

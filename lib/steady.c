@@ -30,9 +30,9 @@ int sqw_state_from_rates(const sqw_model *m, double T, const sqw_rates *r,
                                                              : SQW_ERANGE;
 }
 
-int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s) {
+int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s, long *nevals) {
   sqw_rates r;
-  int st = sqw_rates_n(m, T, 1, &r, NULL);
+  int st = sqw_rates_n(m, T, 1, &r, nevals);
   if (st) return st;
   if ((st = sqw_state_from_rates(m, T, &r, s))) return st;
   sqw_stability stab;
@@ -57,7 +57,7 @@ SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
   if ((st = sqw_check_model_T(err, m, T))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   sqw_steady s;
-  st = sqw_steady_n(m, T, &s);
+  st = sqw_steady_n(m, T, &s, NULL);
   if (st == SQW_ENOSOL) return nosol(err, m, T);
   if (st) return sqw_fail(err, st, "steady state at T = %.17g: %s", T,
                           sqw_strerror(st));
@@ -78,7 +78,7 @@ SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
     if ((st = sqw_check_range(err, "T[i]", T[i], 0, 0, INFINITY, 0)))
       return st;
   for (size_t i = 0; i < n; i++) {
-    st = sqw_steady_n(m, T[i], &out[i]);
+    st = sqw_steady_n(m, T[i], &out[i], NULL);
     point_status[i] = st;
     if (st != SQW_OK && st != SQW_ENOSOL)
       return sqw_fail(err, st, "flow curve at T = %.17g: %s", T[i],
@@ -117,7 +117,7 @@ static int branch_root(const sqw_model *m, shear_ctx *sc, double a,
   double T;
   int st = sqw_brent(shear_gap, sc, a, b, fa, fb, 1e-14, &T);
   if (st) return st;
-  return sqw_steady_n(m, T, out);
+  return sqw_steady_n(m, T, out, NULL);
 }
 
 int sqw_shear_states_crit(const sqw_model *m, const sqw_critical *crit,
@@ -129,7 +129,7 @@ int sqw_shear_states_crit(const sqw_model *m, const sqw_critical *crit,
   double Tc = crit->T_c, fc = crit->gammadot_c - gammadot;
   if (fc == 0) {
     *n = 1;
-    return sqw_steady_n(m, Tc, &out[0]);
+    return sqw_steady_n(m, Tc, &out[0], NULL);
   }
   /* upper branch: gammadot increases on (T_c, inf) */
   double b = Tc, fb = fc;
@@ -166,7 +166,7 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
   if ((st = sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0)))
     return st;
   sqw_critical crit;
-  st = sqw_critical_n(m, &crit);
+  st = sqw_critical_n(m, &crit, NULL);
   if (st == SQW_ENOSOL) { /* e = 1: no sheared steady state at all */
     *n = 0;
     return SQW_OK;

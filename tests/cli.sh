@@ -31,6 +31,26 @@ check_keys "lambda T zeta1 nu0 nu11 nu12 dzeta1_dT dnu0_dT dnu11_dT dnu12_dT " i
 check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
 check_keys "gammadot T eta dT " bagnold --gammadot 0.05
 
+check_keys "T gammadot eta Pxy dP dT stable " steady --T 0.91
+check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 " critical
+"$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", .*"stable": false}\]}$' \
+  && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
+[ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
+"$S" flow --Tmin 0.01 --Tmax 10 --n 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,T,gammadot,eta,Pxy,dP,dT,stable" ] \
+  && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow: CSV by default, header and 5 rows"
+"$S" --format json flow --Tmin 0.5 --Tmax 2 --n 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "T": 0.5,' && ok || bad "flow JSON"
+"$S" --format json stability --T 0.5 | grep -q '^{"T": 0.5, "matrix": "fixed-shear", "eigenvalues": \[{"re": [0-9.e-]*, "im": 0}, {"re": -' && ok || bad "stability JSON"
+"$S" --format json stability --T 0.5 --matrix paper --s-linear yes | grep -q '"matrix": "paper", "s_linear": ' && ok || bad "stability paper s_linear"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --tmax 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
+"$S" --format json evolve --gammadot 0.01 --T0 1 --tmax 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
+"$S" --format json evolve --gammadot 0.05 --T0 1 --tmax 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
+# shear and evolve agree on the final state
+Tshear=$("$S" --format csv shear --gammadot 0.03 | awk -F, 'NR == 2 {print $3}')
+Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --tmax 1e7 | tail -n 1 | awk -F, '{print $4}')
+awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit !(r < 1e-6) }' && ok || bad "evolve ends on the shear state ($Tev vs $Tshear)"
+"$S" | grep -q "reproduced" && ok || bad "main job says the paper's critical point is reproduced"
+"$S" --method plain critical --format csv | tail -n 1 | awk -F, '{ exit !($1 > 0.9100 && $1 < 0.9102) }' && ok || bad "plain path critical"
+
 # 17 significant digits in JSON
 # %.17g: 17 significant digits, trailing zeros dropped
 "$S" --format json rates --T 0.91 | grep -q '"nu": 0\.[0-9]\{15,17\}[,}]' && ok || bad "17 digits in JSON"
@@ -80,6 +100,29 @@ expect_fail 2 "twice" rates --T 1 --T 2
 expect_fail 2 "twice" --e 0.9 --e 0.8 rates --T 1
 expect_fail 2 "needs a value" rates --T
 expect_fail 1 "e = 1" --e 1 bagnold --gammadot 0.1
+expect_fail 1 "e = 1" --e 1 critical
+expect_fail 1 "T = 0.01" steady --T 0.01
+expect_fail 1 "T = 0.01" stability --T 0.01
+for v in nan inf 0 -1 "" x; do
+  expect_fail 2 "T" steady --T "$v"
+  expect_fail 2 "T" stability --T "$v"
+  expect_fail 2 "gammadot" shear --gammadot "$v"
+  expect_fail 2 "gammadot" evolve --gammadot "$v" --T0 1 --tmax 10
+  expect_fail 2 "T0" evolve --gammadot 0.03 --T0 "$v" --tmax 10
+  expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax "$v"
+  expect_fail 2 "Tmin" flow --Tmin "$v" --Tmax 10 --n 3
+done
+for v in nan inf "" x; do
+  expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 "$v"
+  expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 "$v"
+done
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --n 3
+for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "n" flow --Tmin 0.1 --Tmax 1 --n "$v"; done
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1
+expect_fail 2 "matrix" stability --T 1 --matrix jacobian
+expect_fail 2 "s-linear" stability --T 1 --s-linear maybe
+expect_fail 2 "T0" evolve --gammadot 0.03 --tmax 10
+expect_fail 2 "method" --method fastest rates --T 1
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

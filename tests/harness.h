@@ -54,5 +54,6 @@ void suite_rates(void);
 void suite_errors(void);
 void suite_rheology(void);
 void suite_fastpath(void);
+void suite_evolve(void);
 
 #endif

@@ -15,6 +15,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"errors", suite_errors},
     {"rheology", suite_rheology},
     {"fastpath", suite_fastpath},
+    {"evolve", suite_evolve},
 };
 
 int main(int argc, char **argv) {

@@ -297,3 +297,72 @@ void suite_rheology(void) {
   upper_branch_tends_to_bagnold();
   bad_inputs();
 }
+
+/* Transients: above gammadot_c the gas settles on the upper branch (the
+ * state sqw_shear_states finds), below it T runs away towards zero. */
+void suite_evolve(void) {
+  sqw_params p;
+  sqw_params_default(&p);
+  sqw_model *m;
+  sqw_model_new(&p, &m, NULL);
+  sqw_critical c;
+  sqw_critical_point(m, &c, NULL);
+  sqw_evolve_point pts[64];
+  size_t n;
+  sqw_evolve_stop why;
+  sqw_error err;
+  const double gs[] = {1.01, 1.3, 3.0};
+  const double T0s[] = {0.05, 0.5, 20.0};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double g = gs[i] * c.gammadot_c;
+      sqw_evolve_opts o = {g, T0s[j], 0, 0, 1e8, 0};
+      int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
+      sqw_steady s[2];
+      int ns;
+      sqw_shear_states(m, g, s, &ns, NULL);
+      /* from a start on the lower branch's cold side it may fall below T_lb */
+      if (st == SQW_OK && why == SQW_STOP_COLD && T0s[j] < s[1].T) continue;
+      CHECK(st == SQW_OK && why == SQW_STOP_STEADY, "evolve g=%g T0=%g: st %d why %d", g, T0s[j], st, why);
+      CHECK_REL(pts[n - 1].T, s[0].T, 1e-6, "ends on the upper state g=%g T0=%g", g, T0s[j]);
+      CHECK_REL(pts[n - 1].Pxy, s[0].Pxy, 1e-6, "Pxy of the upper state");
+      CHECK(n >= 2 && n <= 64 && pts[0].t == 0 && pts[0].T == T0s[j], "series bounds");
+      int mono = 1;
+      for (size_t k = 1; k < n; k++) mono &= pts[k].t > pts[k - 1].t;
+      CHECK(mono, "times increase");
+    }
+  sqw_evolve_opts below = {0.8 * c.gammadot_c, 1.0, 0, 0, 1e8, 0};
+  CHECK(sqw_evolve(m, &below, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_COLD &&
+            pts[n - 1].T < c.T_lb,
+        "below gammadot_c: T runs away (why %d, T %g)", why, pts[n - 1].T);
+  sqw_evolve_opts brief = {2 * c.gammadot_c, 1.0, 0, 0, 10.0, 0};
+  CHECK(sqw_evolve(m, &brief, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_TIME &&
+            pts[n - 1].t == 10.0,
+        "time limit");
+  /* bad inputs */
+  const double bad[] = {0, -1, NAN, INFINITY};
+  for (int i = 0; i < 4; i++) {
+    sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};
+    CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "gammadot");
+    o.gammadot = 0.03;
+    o.T0 = bad[i];
+    CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "T0"), "T0");
+    o.T0 = 1;
+    o.tmax = bad[i];
+    CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "tmax"), "tmax");
+    o.tmax = 10;
+    if (i >= 2) {
+      o.dP0 = bad[i];
+      CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0");
+      o.dP0 = 0;
+      o.Pxy0 = bad[i];
+      CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "Pxy0"), "Pxy0");
+    }
+  }
+  sqw_evolve_opts ok = {0.03, 1, 0, 0, 10, 0};
+  CHECK(sqw_evolve(m, &ok, pts, 1, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "cap"), "cap");
+  CHECK(sqw_evolve(m, NULL, pts, 64, &n, &why, &err) == SQW_EINVAL, "opts NULL");
+  ok.T0 = 0.5 * c.T_lb;
+  CHECK(sqw_evolve(m, &ok, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "T_lb"), "T0 below T_lb");
+  sqw_model_free(m);
+}

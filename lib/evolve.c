@@ -1,0 +1,138 @@
+/* evolve.c - transients of the three moment equations at a fixed shear
+ * rate (PHYSICS.md section 5), with GSL's odeiv2.
+ *
+ * The only GSL calls here that can reach gsl_error() on a path we do not
+ * rule out beforehand are the three gsl_odeiv2_*_alloc, and only when
+ * malloc itself fails (README.md, "GSL error handler"). */
+#include <math.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "internal.h"
+
+#define ODE_EPSREL 1e-10
+#define ODE_EPSABS 1e-14
+#define DEFAULT_STEADY_TOL 1e-11
+
+typedef struct ode_ctx {
+  const sqw_model *m;
+  double gammadot;
+  int status; /* a failure of the rates, reported after the step */
+} ode_ctx;
+
+static int rhs(double t, const double y[], double dydt[], void *p) {
+  (void)t;
+  ode_ctx *oc = p;
+  double T = y[0], dP = y[1], Pxy = y[2], g = oc->gammadot;
+  if (!(T > 0) || !isfinite(T)) return GSL_EBADFUNC;
+  sqw_rates r;
+  int st = sqw_rates_n(oc->m, T, 0, &r, NULL);
+  if (st) {
+    oc->status = st;
+    return GSL_EBADFUNC;
+  }
+  dydt[0] = -2.0 / 3.0 * g * Pxy - r.zeta.value * T;
+  dydt[1] = -2 * g * Pxy - r.nu.value * dP;
+  dydt[2] = -g * (T - dP / 3) - r.nu.value * Pxy;
+  return GSL_SUCCESS;
+}
+
+/* Largest rate of change relative to nu T; < 0 when it cannot be told. */
+static double residual(ode_ctx *oc, const double y[]) {
+  double f[3];
+  if (rhs(0, y, f, oc) != GSL_SUCCESS) return -1;
+  sqw_rates r;
+  if (sqw_rates_n(oc->m, y[0], 0, &r, NULL)) return -1;
+  double scale = fabs(r.nu.value) * y[0];
+  return fmax(fabs(f[0]), fmax(fabs(f[1]), fabs(f[2]))) / scale;
+}
+
+/* Appends a point, halving the stored trajectory when the buffer is full
+ * (keeping the first point); returns the new stride. */
+static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
+                   size_t *stride, size_t *since, double t, const double y[],
+                   int force) {
+  if (!force && ++*since < *stride) return;
+  *since = 0;
+  if (*n == cap) {
+    size_t k = 1;
+    for (size_t i = 2; i < cap; i += 2) pts[k++] = pts[i];
+    *n = k;
+    *stride *= 2;
+  }
+  sqw_evolve_point p = {t, y[0], y[1], y[2]};
+  pts[(*n)++] = p;
+}
+
+SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
+                       sqw_evolve_point *pts, size_t cap, size_t *n,
+                       sqw_evolve_stop *why, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_ptr(err, "opts", o))) return st;
+  if ((st = sqw_check_ptr(err, "pts", pts))) return st;
+  if ((st = sqw_check_ptr(err, "n", n))) return st;
+  if ((st = sqw_check_ptr(err, "why", why))) return st;
+  if (cap < 2)
+    return sqw_fail(err, SQW_EINVAL, "cap = %zu is out of range: need cap >= 2", cap);
+  if ((st = sqw_check_range(err, "gammadot", o->gammadot, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "T0", o->T0, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "dP0", o->dP0, -INFINITY, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "Pxy0", o->Pxy0, -INFINITY, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)))
+    return st;
+  double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
+  sqw_critical crit;
+  double T_cold = SQW_T_FLOOR;
+  st = sqw_critical_n(m, &crit, NULL);
+  if (st == SQW_OK && isfinite(crit.T_lb)) T_cold = crit.T_lb;
+  else if (st != SQW_OK && st != SQW_ENOSOL)
+    return sqw_fail(err, st, "critical point: %s", sqw_strerror(st));
+  if (!(o->T0 > T_cold))
+    return sqw_fail(err, SQW_EINVAL,
+                    "T0 = %.17g is out of range: need T0 > T_lb = %.17g", o->T0, T_cold);
+
+  ode_ctx oc = {m, o->gammadot, SQW_OK};
+  gsl_odeiv2_system sys = {rhs, NULL, 3, &oc};
+  gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, 3);
+  gsl_odeiv2_control *con = gsl_odeiv2_control_y_new(ODE_EPSABS, ODE_EPSREL);
+  gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(3);
+  if (!step || !con || !ev) {
+    gsl_odeiv2_evolve_free(ev);
+    gsl_odeiv2_control_free(con);
+    gsl_odeiv2_step_free(step);
+    return sqw_fail(err, SQW_ENOMEM, "evolve: out of memory");
+  }
+  double y[3] = {o->T0, o->dP0, o->Pxy0}, t = 0, h = 1e-3;
+  size_t count = 0, stride = 1, since = 0;
+  record(pts, cap, &count, &stride, &since, t, y, 1);
+  sqw_evolve_stop reason = SQW_STOP_TIME;
+  st = SQW_OK;
+  for (long steps = 0;; steps++) {
+    int gs = gsl_odeiv2_evolve_apply(ev, con, step, &sys, &t, o->tmax, &h, y);
+    if (gs != GSL_SUCCESS || !isfinite(y[0] + y[1] + y[2])) {
+      st = oc.status ? oc.status : SQW_ENOCONV;
+      break;
+    }
+    if (y[0] < T_cold) { reason = SQW_STOP_COLD; break; }
+    double res = residual(&oc, y);
+    if (res >= 0 && res < tol) { reason = SQW_STOP_STEADY; break; }
+    if (t >= o->tmax) { reason = SQW_STOP_TIME; break; }
+    if (steps > 100000000L) { st = SQW_ENOCONV; break; }
+    record(pts, cap, &count, &stride, &since, t, y, 0);
+  }
+  gsl_odeiv2_evolve_free(ev);
+  gsl_odeiv2_control_free(con);
+  gsl_odeiv2_step_free(step);
+  if (st)
+    return sqw_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0],
+                    sqw_strerror(st));
+  /* the end point, replacing the last sample if that is where it was */
+  if (count > 1 && pts[count - 1].t == t) count--;
+  record(pts, cap, &count, &stride, &since, t, y, 1);
+  *n = count;
+  *why = reason;
+  return SQW_OK;
+}
