@@ -36,7 +36,7 @@ CLI      := $(B)/sqwell
 TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
-.PHONY: all lib cli deps run check tests install uninstall clean reference help
+.PHONY: all lib cli deps run check tests install uninstall clean reference help bench
 
 all: lib cli
 
@@ -45,6 +45,7 @@ help:
 	@echo "make run      install missing packages, build, print the main job"
 	@echo "make check    install missing packages, build, run every test"
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
+	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
@@ -73,6 +74,16 @@ $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 $(TESTBIN): $(TEST_SRC) tests/harness.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+BENCH    := $(B)/bench/bench
+$(BENCH): bench/bench.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+bench:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory $(BENCH) >/dev/null
+	@./$(BENCH)
 
 $(REFGEN): tests/refgen/refgen.c
 	@mkdir -p $(@D)

@@ -12,7 +12,6 @@
 
 #include "internal.h"
 
-#define CHEB_MIN_NODES 24
 #define CHEB_DEPTH 12
 
 typedef struct fitter {
@@ -20,7 +19,7 @@ typedef struct fitter {
   sqw_sampler f;
   void *ctx;
   double tol;
-  int max_nodes;
+  int min_nodes, max_nodes;
   size_t cap_segs, cap_coef, used_coef;
 } fitter;
 
@@ -53,11 +52,12 @@ static int push_segment(fitter *ft, double a, double b, int len,
   return SQW_OK;
 }
 
-/* Coefficients of one function from n samples on first-kind nodes. */
-static void dct(const double *v, int n, double *c) {
+/* Coefficients of one function from n samples on first-kind nodes;
+ * ctab[j n + i] = cos(pi j (i + 1/2) / n), shared by all functions. */
+static void dct(const double *v, int n, const double *ctab, double *c) {
   for (int j = 0; j < n; j++) {
     double s = 0;
-    for (int i = 0; i < n; i++) s += v[i] * cos(M_PI * j * (i + 0.5) / n);
+    for (int i = 0; i < n; i++) s += v[i] * ctab[j * n + i];
     c[j] = (j == 0 ? 1.0 : 2.0) / n * s;
   }
 }
@@ -68,9 +68,10 @@ static int fit(fitter *ft, double a, double b, int depth) {
   double *next = malloc((size_t)nf * maxn * sizeof *next);
   double *coef = malloc((size_t)nf * maxn * sizeof *coef);
   double *y = malloc((size_t)nf * sizeof *y);
-  int st = (vals && next && coef && y) ? SQW_OK : SQW_ENOMEM;
+  double *ctab = malloc((size_t)maxn * maxn * sizeof *ctab);
+  int st = (vals && next && coef && y && ctab) ? SQW_OK : SQW_ENOMEM;
   int n = 0, accepted = 0;
-  for (int target = CHEB_MIN_NODES; st == SQW_OK && target <= maxn; target *= 3) {
+  for (int target = ft->min_nodes; st == SQW_OK && target <= maxn; target *= 3) {
     /* samples of order `target`; reuse the previous order's (every third) */
     for (int i = 0; i < target && st == SQW_OK; i++) {
       if (n && i % 3 == 1) {
@@ -85,13 +86,15 @@ static int fit(fitter *ft, double a, double b, int depth) {
     n = target;
     memcpy(vals, next, (size_t)nf * maxn * sizeof *vals);
     int ok = 1, len = 3;
+    for (int j = 0; j < n; j++)
+      for (int i = 0; i < n; i++) ctab[j * n + i] = cos(M_PI * j * (i + 0.5) / n);
     for (int q = 0; q < nf; q++) {
       double *c = coef + (size_t)q * maxn, size = 0;
       for (int i = 0; i < n; i++) {
         if (!isfinite(vals[q * maxn + i])) st = SQW_ENOCONV;
         size = fmax(size, fabs(vals[q * maxn + i]));
       }
-      dct(vals + (size_t)q * maxn, n, c);
+      dct(vals + (size_t)q * maxn, n, ctab, c);
       double tail = fabs(c[n - 1]) + fabs(c[n - 2]) + fabs(c[n - 3]);
       if (!(tail <= ft->tol * size)) ok = 0;
       /* shortest series whose dropped tail is below tol/4 of the size */
@@ -116,6 +119,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
   free(next);
   free(coef);
   free(y);
+  free(ctab);
   if (st || accepted) return st;
   if (depth >= CHEB_DEPTH) return SQW_ENOCONV;
   double mid = 0.5 * (a + b);
@@ -125,10 +129,11 @@ static int fit(fitter *ft, double a, double b, int depth) {
 
 int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
                       const double *breaks, int nbreaks, double tol,
-                      int max_nodes) {
+                      int min_nodes, int max_nodes) {
   memset(t, 0, sizeof *t);
   t->nfunc = nfunc;
-  fitter ft = {t, f, ctx, tol, max_nodes, 0, 0, 0};
+  if (min_nodes < 4 || max_nodes < min_nodes) return SQW_EINVAL;
+  fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0};
   int st = SQW_OK;
   for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++)
     st = fit(&ft, breaks[i], breaks[i + 1], 0);

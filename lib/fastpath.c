@@ -27,11 +27,13 @@
 
 #include "internal.h"
 
-#define B_TOL 1e-13            /* level-1 tables, relative to size    */
-#define B_INNER_EPSREL 1e-14   /* inner integrals behind them         */
-#define B_MAX_NODES 24
-#define M_TOL 1e-12            /* level-2 tables                      */
-#define M_MAX_NODES 24
+#define B_TOL 5e-13
+#define B_INNER_EPSREL 3e-14
+#define B_MIN_NODES 16
+#define B_MAX_NODES 48
+#define M_TOL 1e-12
+#define M_MIN_NODES 16
+#define M_MAX_NODES 48
 #define LOG_TMIN (-3.0)
 #define LOG_TMAX 4.0
 #define QUAD_EPSREL 1e-13
@@ -211,7 +213,7 @@ int sqw_fast_build(sqw_model *m, long *nevals) {
     for (int k = grading[piece]; k >= 0; k--) breaks[nb++] = ldexp(ends[piece], -k);
     bc.piece = piece;
     st = sqw_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
-                           B_MAX_NODES);
+                           B_MIN_NODES, B_MAX_NODES);
   }
   m_sampler_ctx mc = {m, f, 0};
   if (st == SQW_OK) {
@@ -219,7 +221,7 @@ int sqw_fast_build(sqw_model *m, long *nevals) {
     int nb = 0;
     for (double x = LOG_TMIN; x <= LOG_TMAX + 0.5; x += 1) breaks[nb++] = x;
     st = sqw_chebtab_build(&f->M, NM, m_sampler, &mc, breaks, nb, M_TOL,
-                           M_MAX_NODES);
+                           M_MIN_NODES, M_MAX_NODES);
   }
   f->build_evals = bc.nevals + mc.nevals;
   if (nevals) *nevals += f->build_evals;

@@ -147,10 +147,11 @@ typedef struct sqw_chebtab {
   double *coef;
 } sqw_chebtab;
 /* Fits each [breaks[i], breaks[i+1]] to tol (relative to each function's
- * size there), tripling the nodes from 24 up to max_nodes, then bisecting. */
+ * size there), tripling the nodes from min_nodes up to max_nodes, then
+ * bisecting. */
 int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
                       const double *breaks, int nbreaks, double tol,
-                      int max_nodes);
+                      int min_nodes, int max_nodes);
 void sqw_chebtab_free(sqw_chebtab *t);
 /* The first nout functions at x; SQW_EINVAL outside the table. */
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out);

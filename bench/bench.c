@@ -1,0 +1,222 @@
+/* bench.c - plain adaptive 2D path against the fast (tabulated) path on
+ * the same work, in one run: `make bench`.  Not a test: it reports.
+ *
+ * Every fast-path figure includes the model creation it needs (the
+ * tables are built in sqw_model_new); times are medians over repeats,
+ * since these machines are shared and noisy; ratios are what to read. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "internal.h"
+
+#define NFLOW 1000
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *v, int n) {
+  qsort(v, (size_t)n, sizeof *v, cmp);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
+
+static sqw_model *make(sqw_method method) {
+  sqw_params p;
+  sqw_params_default(&p);
+  p.method = method;
+  sqw_model *m = NULL;
+  if (sqw_model_new(&p, &m, NULL) != SQW_OK) {
+    fprintf(stderr, "bench: cannot create the model\n");
+    exit(1);
+  }
+  return m;
+}
+
+/* One operation's work on a model; fills a result vector for the
+ * deviation and counts integrand evaluations. */
+typedef struct op {
+  const char *name;
+  int plain_reps;
+  double target; /* required ratio plain/fast, 0 if none */
+  int (*run)(const sqw_model *m, double *res, int *nres, long *nevals);
+} op;
+
+static double flow_T[NFLOW];
+
+static int op_rates(const sqw_model *m, double *res, int *nres, long *nevals) {
+  sqw_rates r;
+  int st = sqw_rates_n(m, 0.91, 2, &r, nevals);
+  memcpy(res, &r, sizeof r);
+  *nres = 6;
+  return st;
+}
+
+static int op_flow(const sqw_model *m, double *res, int *nres, long *nevals) {
+  for (int i = 0; i < NFLOW; i++) {
+    sqw_steady s;
+    int st = sqw_steady_n(m, flow_T[i], &s, nevals);
+    if (st) return st;
+    res[2 * i] = s.gammadot;
+    res[2 * i + 1] = s.eta;
+  }
+  *nres = 2 * NFLOW;
+  return SQW_OK;
+}
+
+static int op_critical(const sqw_model *m, double *res, int *nres, long *nevals) {
+  sqw_critical c;
+  int st = sqw_critical_n(m, &c, nevals);
+  double v[] = {c.T_c, c.gammadot_c, c.eta_c, c.C1, c.C2, c.T_lb, c.T_nu0};
+  memcpy(res, v, sizeof v);
+  *nres = 7;
+  return st;
+}
+
+static int op_stability(const sqw_model *m, double *res, int *nres, long *nevals) {
+  for (int i = 0; i < NFLOW; i++) {
+    sqw_rates r;
+    sqw_steady s;
+    sqw_stability stab;
+    int st = sqw_rates_n(m, flow_T[i], 1, &r, nevals);
+    if (st || (st = sqw_state_from_rates(m, flow_T[i], &r, &s))) return st;
+    sqw_stability_from(&s, &r, SQW_MATRIX_FIXED_SHEAR, &stab);
+    /* the leading eigenvalue, the one that decides stability, and the
+     * largest modulus, its scale */
+    res[2 * i] = stab.eig[0].re;
+    res[2 * i + 1] = fabs(stab.eig[2].re);
+  }
+  *nres = 2 * NFLOW;
+  return SQW_OK;
+}
+
+static int op_create(const sqw_model *m, double *res, int *nres, long *nevals) {
+  (void)m;
+  (void)nevals;
+  res[0] = 0;
+  *nres = 0;
+  return SQW_OK;
+}
+
+int main(void) {
+  /* the flow-curve temperatures: 1000 log-spaced over [1.01 T_lb, 100] */
+  sqw_model *fm = make(SQW_METHOD_FAST);
+  sqw_critical crit;
+  if (sqw_critical_n(fm, &crit, NULL)) return 1;
+  sqw_model_free(fm);
+  for (int i = 0; i < NFLOW; i++)
+    flow_T[i] = 1.01 * crit.T_lb * pow(100 / (1.01 * crit.T_lb), i / (NFLOW - 1.0));
+
+  const op ops[] = {
+      {"rates + d1 + d2 at one T", 11, 0, op_rates},
+      {"flow curve, 1000 T", 3, 300, op_flow},
+      {"critical point", 5, 10, op_critical},
+      {"stability, 1000 T", 3, 0, op_stability},
+      {"model creation", 11, 0, op_create},
+  };
+  const int nops = (int)(sizeof ops / sizeof ops[0]);
+  const int fast_reps = 9;
+  static double res_p[2 * NFLOW], res_f[2 * NFLOW];
+  double plain_rates_median = 0, creation_median = 0;
+  int all_met = 1;
+
+  printf("libsqwell %s bench: e = 0.99, lambda = 1.5, phi = 0.01; medians of repeats\n", sqw_version());
+  printf("fast-path times include the model creation they need\n\n");
+  printf("%-26s %12s %12s %9s %13s %11s %10s %s\n", "operation", "plain", "fast",
+         "ratio", "evals plain", "evals fast", "max dev", "target");
+  for (int o = 0; o < nops; o++) {
+    const op *op = &ops[o];
+    double tp[16], tf[16];
+    long np = 0, nf = 0;
+    int nres = 0;
+    sqw_model *pm = make(SQW_METHOD_PLAIN);
+    for (int r = 0; r < op->plain_reps; r++) {
+      long n = 0;
+      double t0 = now();
+      if (op->run(pm, res_p, &nres, &n)) return 1;
+      tp[r] = now() - t0;
+      np = n;
+    }
+    sqw_model_free(pm);
+    if (op->run == op_create) { /* plain creation: the model struct only */
+      for (int r = 0; r < op->plain_reps; r++) {
+        double t0 = now();
+        sqw_model *m = make(SQW_METHOD_PLAIN);
+        tp[r] = now() - t0;
+        sqw_model_free(m);
+      }
+    }
+    for (int r = 0; r < fast_reps; r++) {
+      long n = 0;
+      double t0 = now();
+      sqw_model *m = make(SQW_METHOD_FAST);
+      n += sqw_fast_build_evals(m->fast);
+      if (op->run(m, res_f, &nres, &n)) return 1;
+      tf[r] = now() - t0;
+      nf = n;
+      sqw_model_free(m);
+    }
+    double dev = 0;
+    for (int i = 0; i < nres; i++) {
+      /* eigenvalues relative to the largest one at the same T: the
+       * leading one crosses zero at T_c */
+      double d = op->run == op_stability
+                     ? fabs(res_f[i] - res_p[i]) / res_p[i | 1]
+                     : rel(res_f[i], res_p[i]);
+      if (d > dev) dev = d;
+    }
+    double mp = median(tp, op->plain_reps), mf = median(tf, fast_reps);
+    if (op->run == op_rates) plain_rates_median = mp;
+    if (op->run == op_create) creation_median = mf;
+    char target[64] = "";
+    if (op->target > 0) {
+      int met = mp / mf >= op->target;
+      all_met &= met;
+      snprintf(target, sizeof target, ">= %gx: %s", op->target, met ? "met" : "MISSED");
+    }
+    if (op->run == op_create) {
+      int met = creation_median <= 3 * plain_rates_median;
+      all_met &= met;
+      snprintf(target, sizeof target, "<= 3 plain rates: %.2f, %s",
+               creation_median / plain_rates_median, met ? "met" : "MISSED");
+    }
+    printf("%-26s %10.3f ms %10.3f ms %9.1f %13ld %11ld %10.1e %s\n", op->name, 1e3 * mp,
+           1e3 * mf, mp / mf, np, nf, dev, target);
+  }
+
+  /* what one temperature costs on the fast path, and the exponentials */
+  sqw_model *m = make(SQW_METHOD_FAST);
+  const int N = 200000;
+  double t0 = now(), sink = 0;
+  for (int i = 0; i < N; i++) {
+    sqw_rates r;
+    sqw_rates_n(m, flow_T[i % NFLOW], 1, &r, NULL);
+    sink += r.nu.value;
+  }
+  double per_T = (now() - t0) / N;
+  t0 = now();
+  for (int i = 0; i < N; i++) sink += exp(-flow_T[i % NFLOW] * 1.7);
+  double per_exp = (now() - t0) / N;
+  t0 = now();
+  for (int i = 0; i < N; i++) sink += pow(flow_T[i % NFLOW], -3.5);
+  double per_pow = (now() - t0) / N;
+  sqw_model_free(m);
+  printf("\nfast path, one T (nu, zeta, first derivatives): %.0f ns; one exp(): %.0f ns, one pow(): %.0f ns\n",
+         1e9 * per_T, 1e9 * per_exp, 1e9 * per_pow);
+  printf("  unavoidable per T: exp(-c_lambda^2/2T) of the zeta1 closed form, pow(T, -7/2), pow(T, -5/2)\n"
+         "  and log10(T) for the table lookup: about %.0f ns, so the tables cost %.1fx that%s\n",
+         1e9 * (per_exp + 3 * per_pow), per_T / (per_exp + 3 * per_pow), sink == 0 ? " " : "");
+  printf("\n%s\n", all_met ? "all targets met" : "SOME TARGETS MISSED");
+  return 0;
+}
