@@ -11,6 +11,7 @@ PCDIR    ?= $(LIBDIR)/pkgconfig
 
 CC       ?= cc
 OPT      ?= -O2 -g
+SAN      ?=
 WARN     := -Wall -Wextra -Werror
 CFLAGS   ?=
 LDFLAGS  ?=
@@ -19,10 +20,11 @@ LDFLAGS  ?=
 GSL_CFLAGS = $(shell pkg-config --cflags gsl 2>/dev/null)
 GSL_LIBS   = $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -lm)
 
-ALL_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 $(WARN) $(OPT) -Iinclude $(GSL_CFLAGS) $(CFLAGS)
+ALL_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 $(WARN) $(OPT) $(SAN) -Iinclude $(GSL_CFLAGS) $(CFLAGS)
+LDFLAGS += $(SAN)
 LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
 
-B        := build
+B        ?= build
 LIB_SRC  := $(wildcard lib/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
@@ -36,7 +38,8 @@ CLI      := $(B)/sqwell
 TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
-.PHONY: all lib cli deps run check tests install uninstall clean reference help bench
+.PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
+        check-asan check-tsan check-valgrind fuzz
 
 all: lib cli
 
@@ -90,7 +93,7 @@ $(REFGEN): tests/refgen/refgen.c
 	$(CC) -std=c11 $(WARN) -O2 -o $@ $< -lm
 
 deps:
-	@sh scripts/deps.sh
+	@sh scripts/deps.sh $(EXTRA_DEPS)
 
 run:
 	@$(MAKE) --no-print-directory deps
@@ -103,6 +106,50 @@ check:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory tests
 	@sh tests/run.sh $(TESTBIN) $(CLI)
+
+# Sanitizer and valgrind runs of the whole suite, each in its own build dir.
+ASAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+check-asan:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory B=build/asan SAN="$(ASAN_FLAGS)" OPT="-O1 -g" tests >/dev/null
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  sh tests/run.sh build/asan/tests/test_sqwell build/asan/sqwell
+
+check-tsan:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
+
+check-valgrind:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
+	@$(MAKE) --no-print-directory tests >/dev/null
+	@SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
+	  sh tests/run.sh $(TESTBIN) $(CLI)
+
+# libFuzzer harnesses (clang): the CLI parser and the API with arbitrary
+# doubles; each runs FUZZ_SECONDS on its corpus in fuzz/corpus/, which
+# keeps what it finds (commit it).
+FUZZ_SECONDS ?= 60
+FUZZ_CC      ?= clang
+FUZZ_FLAGS   := -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -fsanitize=fuzzer,address,undefined \
+                -fno-sanitize-recover=all -Iinclude -Ilib
+$(B)/fuzz/fuzz_cli: fuzz/fuzz_cli.c $(LIB_SRC) $(CLI_SRC) $(HDR) $(wildcard cli/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -Dmain=sqwell_cli_main -o $@ fuzz/fuzz_cli.c $(CLI_SRC) $(LIB_SRC) $(GSL_LIBS) -lm
+$(B)/fuzz/fuzz_api: fuzz/fuzz_api.c $(LIB_SRC) $(HDR)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ fuzz/fuzz_api.c $(LIB_SRC) $(GSL_LIBS) -lm
+
+fuzz:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="clang libclang-rt-14-dev"
+	@$(MAKE) --no-print-directory $(B)/fuzz/fuzz_cli $(B)/fuzz/fuzz_api >/dev/null
+	@for h in cli api; do \
+	  echo "fuzz: $$h for $(FUZZ_SECONDS) s"; \
+	  if ! ./$(B)/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=30 -rss_limit_mb=2048 \
+	       -close_fd_mask=1 -print_final_stats=1 -artifact_prefix=$(B)/fuzz/ fuzz/corpus/$$h >$(B)/fuzz/$$h.log 2>&1; then \
+	    tail -n 60 $(B)/fuzz/$$h.log; echo "fuzz: $$h FAILED"; exit 1; fi; \
+	  grep -E "stat::number_of_executed_units|stat::peak_rss" $(B)/fuzz/$$h.log | sed "s/^/fuzz: $$h /"; \
+	done; echo "fuzz: no crash, no non-finite success"
 
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt

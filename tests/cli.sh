@@ -2,12 +2,20 @@
 # CLI tests: keys, formats, exit codes, error messages, values against the
 # reference file.  Usage: tests/cli.sh build/sqwell
 set -u
-S=$1
+# SQW_RUNNER (e.g. valgrind) wraps every call of the tool
+if [ -n "${SQW_RUNNER:-}" ]; then
+  wrapped=$(mktemp)
+  printf '#!/bin/sh\nexec %s %s "$@"\n' "$SQW_RUNNER" "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" >"$wrapped"
+  chmod +x "$wrapped"
+  S=$wrapped
+else
+  S=$1
+fi
 pass=0 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp" ${wrapped:-}' EXIT
 
 # expect_fail CODE PARAM ARGS...: exit CODE, PARAM named on stderr, stdout empty
 expect_fail() {

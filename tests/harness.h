@@ -55,5 +55,6 @@ void suite_errors(void);
 void suite_rheology(void);
 void suite_fastpath(void);
 void suite_evolve(void);
+void suite_threads(void);
 
 #endif

@@ -12,7 +12,9 @@ count() { # $1: file with a "N passed, M failed" last line
   p=${line%% passed*}; f=${line#*passed, }; f=${f%% failed*}
   total_p=$((total_p + p)); total_f=$((total_f + f))
 }
-"$testbin" >"$out"; cat "$out" | sed 's/^/C tests: /'
+# SQW_RUNNER (e.g. valgrind) wraps every binary that runs
+run=${SQW_RUNNER:-}
+$run "$testbin" >"$out"; sed 's/^/C tests: /' "$out"
 count "$out" "$testbin"
 sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true

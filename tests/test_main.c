@@ -16,6 +16,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"rheology", suite_rheology},
     {"fastpath", suite_fastpath},
     {"evolve", suite_evolve},
+    {"threads", suite_threads},
 };
 
 int main(int argc, char **argv) {
