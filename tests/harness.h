@@ -56,5 +56,6 @@ void suite_rheology(void);
 void suite_fastpath(void);
 void suite_evolve(void);
 void suite_threads(void);
+void suite_extremes(void);
 
 #endif

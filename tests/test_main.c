@@ -17,6 +17,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"fastpath", suite_fastpath},
     {"evolve", suite_evolve},
     {"threads", suite_threads},
+    {"extremes", suite_extremes},
 };
 
 int main(int argc, char **argv) {

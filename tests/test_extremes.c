@@ -1,0 +1,175 @@
+/* test_extremes.c - valid but extreme inputs, and GSL's error handler.
+ *
+ * Every result is within the stated accuracy (sampled against the plain
+ * path) or a clear status: never NaN or Inf with a success code. */
+#include <float.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "harness.h"
+#include "internal.h"
+
+static sqw_model *model(double e, double lambda, double phi, sqw_method method) {
+  sqw_params p;
+  sqw_params_default(&p);
+  p.e = e;
+  p.lambda = lambda;
+  p.phi = phi;
+  p.method = method;
+  sqw_model *m = NULL;
+  int st = sqw_model_new(&p, &m, NULL);
+  CHECK(st == SQW_OK, "model e=%g lambda=%g phi=%g: %d", e, lambda, phi, st);
+  return m;
+}
+
+static int all_finite(const double *v, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+/* T from 1e-4 to 1e6 and lambda from 1.001 to 10: fast against plain. */
+static void extreme_T_and_lambda(void) {
+  const double lambdas[] = {1.001, 1.01, 1.05, 5.0, 10.0};
+  const double Ts[] = {1e-4, 3e-4, 1e-3, 1.0, 1e4, 1e5, 1e6};
+  for (int i = 0; i < 5; i++) {
+    sqw_model *f = model(0.99, lambdas[i], 0.01, SQW_METHOD_FAST);
+    sqw_model *p = model(0.99, lambdas[i], 0.01, SQW_METHOD_PLAIN);
+    for (int j = 0; j < 7; j++) {
+      sqw_rates a, b;
+      int sa = sqw_rates_eval(f, Ts[j], &a, NULL), sb = sqw_rates_eval(p, Ts[j], &b, NULL);
+      CHECK(sa == SQW_OK && sb == SQW_OK, "rates lambda=%g T=%g: %d %d", lambdas[i], Ts[j], sa, sb);
+      if (sa || sb) continue;
+      CHECK(all_finite(&a.nu.value, 6), "finite");
+      /* 1e-10 where the spec promises it, 1e-9 outside (README) */
+      double tol = lambdas[i] >= 1.05 && lambdas[i] <= 5 && Ts[j] >= 1e-3 && Ts[j] <= 1e4 ? 1e-10 : 1e-9;
+      CHECK_REL(a.nu.value, b.nu.value, tol, "nu lambda=%g T=%g", lambdas[i], Ts[j]);
+      CHECK_REL(a.nu.d1, b.nu.d1, tol, "nu' lambda=%g T=%g", lambdas[i], Ts[j]);
+      CHECK_REL(a.zeta.value, b.zeta.value, 1e-13, "zeta lambda=%g T=%g", lambdas[i], Ts[j]);
+    }
+    sqw_model_free(f);
+    sqw_model_free(p);
+  }
+}
+
+/* e from 0.01 to 1, phi from 1e-8 to just under 0.5: statuses, finiteness,
+ * and the phi scaling at its ends. */
+static void extreme_e_and_phi(void) {
+  const double es[] = {0.01, 0.3, 0.7, 0.9, 0.999999, 1.0};
+  for (int i = 0; i < 6; i++) {
+    sqw_model *m = model(es[i], 1.5, 0.01, SQW_METHOD_FAST);
+    sqw_critical c;
+    sqw_error err;
+    int st = sqw_critical_point(m, &c, &err);
+    if (es[i] == 1.0)
+      CHECK(st == SQW_ENOSOL && strstr(err.message, "e = 1"), "e = 1: no critical point");
+    else
+      CHECK(st == SQW_OK ? all_finite(&c.T_c, 8) : (st == SQW_ENOSOL || st == SQW_ENOCONV),
+            "critical at e=%g: status %d", es[i], st);
+    for (double T = 1e-4; T <= 1e6; T *= 10) {
+      sqw_steady s;
+      sqw_stability stab;
+      st = sqw_steady_at_T(m, T, &s, NULL);
+      CHECK(st == SQW_OK ? all_finite(&s.T, 7) : st == SQW_ENOSOL, "steady e=%g T=%g: %d", es[i], T, st);
+      st = sqw_stability_at_T(m, T, SQW_MATRIX_PAPER, &stab, NULL);
+      CHECK(st == SQW_OK ? all_finite(&stab.eig[0].re, 6) : st == SQW_ENOSOL, "stability e=%g T=%g", es[i], T);
+    }
+    sqw_model_free(m);
+  }
+  sqw_model *a = model(0.95, 1.5, 1e-8, SQW_METHOD_FAST), *b = model(0.95, 1.5, 0.4999, SQW_METHOD_FAST);
+  sqw_critical ca, cb;
+  CHECK(sqw_critical_point(a, &ca, NULL) == SQW_OK && sqw_critical_point(b, &cb, NULL) == SQW_OK, "phi ends");
+  CHECK_REL(ca.T_c, cb.T_c, 1e-10, "T_c independent of phi from 1e-8 to 0.4999");
+  CHECK_REL(ca.gammadot_c / 1e-8, cb.gammadot_c / 0.4999, 1e-10, "gammadot_c ~ phi");
+  sqw_model_free(a);
+  sqw_model_free(b);
+}
+
+/* Huge and tiny valid values: a status or finite numbers. */
+static void overflow_edges(void) {
+  sqw_model *m = model(0.99, 1.5, 0.01, SQW_METHOD_FAST);
+  const double Ts[] = {1e-300, 1e-12, 1e12, 1e300, DBL_MAX};
+  for (int i = 0; i < 5; i++) {
+    sqw_rates r;
+    sqw_integrals I;
+    sqw_steady s;
+    int st = sqw_rates_eval(m, Ts[i], &r, NULL);
+    CHECK(st == SQW_OK ? all_finite(&r.nu.value, 6) : (st == SQW_ERANGE || st == SQW_ENOCONV),
+          "rates at T=%g: %d", Ts[i], st);
+    st = sqw_integrals_eval(m, Ts[i], &I, NULL);
+    CHECK(st == SQW_OK ? all_finite(&I.zeta1.value, 12) : (st == SQW_ERANGE || st == SQW_ENOCONV),
+          "integrals at T=%g: %d", Ts[i], st);
+    st = sqw_steady_at_T(m, Ts[i], &s, NULL);
+    CHECK(st == SQW_OK ? all_finite(&s.T, 7) : st != SQW_EINVAL, "steady at T=%g: %d", Ts[i], st);
+  }
+  sqw_bagnold b;
+  CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, NULL) == SQW_ERANGE, "Bagnold overflow is a status");
+  sqw_steady s[2];
+  int n;
+  int st = sqw_shear_states(m, 1e200, s, &n, NULL);
+  CHECK(st == SQW_OK ? (n == 2 && all_finite(&s[0].T, 7)) : st == SQW_ENOCONV, "shear 1e200: %d", st);
+  sqw_model_free(m);
+}
+
+/* The library never lets GSL's handler fire and never replaces it: with
+ * a counting handler installed, every failure path leaves the count at 0
+ * and the handler in place. */
+static int gsl_calls;
+static void counting_handler(const char *reason, const char *file, int line, int err) {
+  (void)reason;
+  (void)file;
+  (void)line;
+  (void)err;
+  gsl_calls++;
+}
+
+static void gsl_handler_untouched(void) {
+  gsl_error_handler_t *old = gsl_set_error_handler(counting_handler);
+  sqw_model *m = model(0.99, 1.5, 0.01, SQW_METHOD_FAST);
+  sqw_model *p = model(0.99, 1.5, 0.01, SQW_METHOD_PLAIN);
+  const double bad[] = {0, -1, NAN, INFINITY, -INFINITY, 1e-300, 1e300};
+  sqw_error err;
+  for (int i = 0; i < 7; i++) {
+    sqw_rates r;
+    sqw_steady s[2];
+    sqw_stability stab;
+    sqw_bagnold b;
+    int n, ps[1];
+    sqw_rates_eval(m, bad[i], &r, &err);
+    sqw_rates_eval(p, bad[i], &r, &err);
+    sqw_steady_at_T(m, bad[i], s, &err);
+    sqw_stability_at_T(m, bad[i], SQW_MATRIX_PAPER, &stab, &err);
+    sqw_shear_states(m, bad[i], s, &n, &err);
+    sqw_bagnold_eval(m, bad[i], &b, &err);
+    sqw_flow_curve(m, &bad[i], 1, s, ps, &err);
+    sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};
+    sqw_evolve_point pts[4];
+    size_t np;
+    sqw_evolve_stop why;
+    sqw_evolve(m, &o, pts, 4, &np, &why, &err);
+    o.gammadot = 0.01; /* below gammadot_c: runs cold */
+    o.T0 = 1;
+    o.tmax = 1e7;
+    sqw_evolve(m, &o, pts, 4, &np, &why, &err);
+    sqw_params q = {bad[i], bad[i], bad[i], SQW_NU12_PRINTED, SQW_METHOD_FAST};
+    sqw_model *x = NULL;
+    sqw_model_new(&q, &x, &err);
+    sqw_model_free(x);
+  }
+  sqw_model *el = model(1.0, 1.5, 0.01, SQW_METHOD_FAST);
+  sqw_critical c;
+  sqw_critical_point(el, &c, &err);
+  sqw_model_free(el);
+  CHECK(gsl_calls == 0, "GSL's handler was called %d times", gsl_calls);
+  CHECK(gsl_set_error_handler(old) == counting_handler, "the caller's handler is still installed");
+  sqw_model_free(m);
+  sqw_model_free(p);
+}
+
+void suite_extremes(void) {
+  extreme_T_and_lambda();
+  extreme_e_and_phi();
+  overflow_edges();
+  gsl_handler_untouched();
+}
