@@ -39,7 +39,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz
+        check-asan check-tsan check-valgrind fuzz figures
 
 all: lib cli
 
@@ -48,6 +48,7 @@ help:
 	@echo "make run      install missing packages, build, print the main job"
 	@echo "make check    install missing packages, build, run every test"
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
+	@echo "make figures  PNG figures into build/figures/ (gnuplot)"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
@@ -103,9 +104,16 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory tests
-	@sh tests/run.sh $(TESTBIN) $(CLI)
+	@$(MAKE) --no-print-directory figures >/dev/null
+	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)
+
+# The paper's kinetic-theory figures and two more, from the CLI's numbers.
+figures:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
+	@$(MAKE) --no-print-directory cli >/dev/null
+	@sh scripts/figures.sh $(CLI)
 
 # Sanitizer and valgrind runs of the whole suite, each in its own build dir.
 ASAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
