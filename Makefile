@@ -8,6 +8,7 @@ LIBDIR   ?= $(PREFIX)/lib
 INCDIR   ?= $(PREFIX)/include
 BINDIR   ?= $(PREFIX)/bin
 PCDIR    ?= $(LIBDIR)/pkgconfig
+MANDIR   ?= $(PREFIX)/share/man
 
 CC       ?= cc
 OPT      ?= -O2 -g
@@ -104,7 +105,7 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base"
 	@$(MAKE) --no-print-directory tests
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)
@@ -162,25 +163,27 @@ fuzz:
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt
 
-$(B)/sqwell.pc: pkgconfig/sqwell.pc.in Makefile
-	@mkdir -p $(@D)
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' $< > $@
-
-install: lib cli $(B)/sqwell.pc
-	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR)
+# sqwell.pc is written at install time: it records this PREFIX.
+install: lib cli
+	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR) \
+	  $(DESTDIR)$(MANDIR)/man1
+	install -m 644 sqwell.1 $(DESTDIR)$(MANDIR)/man1/sqwell.1
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libsqwell.so
 	install -m 755 $(CLI) $(DESTDIR)$(BINDIR)/sqwell
-	install -m 644 $(B)/sqwell.pc $(DESTDIR)$(PCDIR)/sqwell.pc
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCDIR@|$(INCDIR)|g' \
+	  -e 's|@VERSION@|$(VERSION)|g' pkgconfig/sqwell.pc.in \
+	  > $(DESTDIR)$(PCDIR)/sqwell.pc
+	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
 
 uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
-	  $(DESTDIR)$(PCDIR)/sqwell.pc
+	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1
 
 clean:
 	rm -rf $(B)

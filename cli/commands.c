@@ -123,12 +123,14 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
       (rc = opt_double(cx, "Tmax", &Tmax, NULL)) ||
       (rc = opt_double(cx, "n", &nd, NULL)))
     return rc;
-  if (!(isfinite(Tmin) && Tmin > 0)) {
-    fprintf(stderr, "sqwell: --Tmin = %g is out of range: need Tmin > 0\n", Tmin);
+  if (!(Tmin >= SQW_T_MIN && Tmin <= SQW_T_MAX)) {
+    fprintf(stderr, "sqwell: --Tmin = %g is out of range: need %g <= Tmin <= %g\n", Tmin,
+            SQW_T_MIN, SQW_T_MAX);
     return EXIT_USAGE;
   }
-  if (!(isfinite(Tmax) && Tmax > Tmin)) {
-    fprintf(stderr, "sqwell: --Tmax = %g is out of range: need Tmax > Tmin = %g\n", Tmax, Tmin);
+  if (!(Tmax > Tmin && Tmax <= SQW_T_MAX)) {
+    fprintf(stderr, "sqwell: --Tmax = %g is out of range: need Tmin = %g < Tmax <= %g\n", Tmax,
+            Tmin, SQW_T_MAX);
     return EXIT_USAGE;
   }
   if (!(nd >= 2 && nd <= 1e6 && nd == floor(nd))) {

@@ -67,6 +67,16 @@ enum sqw_status {
   SQW_ERANGE = 5     /* result not representable (overflow/underflow)   */
 };
 
+/* Accepted ranges, besides the physical ones (0 < e <= 1, lambda > 1,
+ * 0 < phi < 0.5, T > 0): the numerics are verified up to them, and
+ * inputs beyond are SQW_EINVAL like any other invalid input. */
+#define SQW_T_MIN 1e-8        /* temperatures T, T0, Tmin, Tmax         */
+#define SQW_T_MAX 1e12
+#define SQW_LAMBDA_MAX 100.0  /* 1 < lambda <= SQW_LAMBDA_MAX           */
+#define SQW_PHI_MIN 1e-12     /* SQW_PHI_MIN <= phi < 0.5               */
+#define SQW_TMAX_MAX 1e15     /* time limit of sqw_evolve                */
+/* Shear rates: 0 < gammadot with a Bagnold temperature <= SQW_T_MAX. */
+
 /* A short, static, English description of a status code. */
 SQW_API const char *sqw_strerror(int status);
 

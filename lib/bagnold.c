@@ -4,13 +4,33 @@
 
 #include "internal.h"
 
+/* T_B = coef gammadot^2 */
+static double bagnold_T_coef(const sqw_model *m) {
+  double e = m->p.e, phi = m->p.phi, ep = 1 + e, em = 3 - e;
+  return 5 * M_PI * (2 + e) / (432 * (1 - e) * ep * ep * em * em) / (phi * phi);
+}
+
+double sqw_gammadot_max(const sqw_model *m) {
+  if (!(m->p.e < 1)) return INFINITY;
+  return sqrt(SQW_T_MAX / bagnold_T_coef(m));
+}
+
+int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot) {
+  double gmax = sqw_gammadot_max(m);
+  if (isfinite(gammadot) && gammadot > gmax)
+    return sqw_fail(err, SQW_EINVAL,
+                    "gammadot = %.17g is out of range: need 0 < gammadot <= "
+                    "%.17g (its Bagnold temperature would exceed T = %g)",
+                    gammadot, gmax, SQW_T_MAX);
+  return sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0);
+}
+
 SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
                              sqw_bagnold *out, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
-  if ((st = sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0)))
-    return st;
+  if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
   double e = m->p.e, phi = m->p.phi;
   if (!(e < 1))
     return sqw_fail(err, SQW_ENOSOL,

@@ -76,11 +76,15 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   if ((st = sqw_check_ptr(err, "why", why))) return st;
   if (cap < 2)
     return sqw_fail(err, SQW_EINVAL, "cap = %zu is out of range: need cap >= 2", cap);
-  if ((st = sqw_check_range(err, "gammadot", o->gammadot, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "T0", o->T0, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "dP0", o->dP0, -INFINITY, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "Pxy0", o->Pxy0, -INFINITY, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, INFINITY, 0)) ||
+  if ((st = sqw_check_gammadot(err, m, o->gammadot)) ||
+      (st = sqw_check_range(err, "T0", o->T0, SQW_T_MIN, 1, SQW_T_MAX, 1)) ||
+      /* a realizable start: Pxx = T + 2dP/3 >= 0, Pyy = Pzz = T - dP/3 >= 0 */
+      (st = sqw_check_range(err, "dP0", o->dP0, -1.5 * o->T0, 1, 3 * o->T0, 1)))
+    return st;
+  double pxx = o->T0 + 2 * o->dP0 / 3, pyy = o->T0 - o->dP0 / 3;
+  double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
+  if ((st = sqw_check_range(err, "Pxy0", o->Pxy0, -pxy_max, 1, pxy_max, 1)) ||
+      (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
       (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)))
     return st;
   double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;

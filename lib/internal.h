@@ -200,6 +200,10 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
 
 /* Lowest temperature any search goes down to. */
 #define SQW_T_FLOOR 1e-4
+/* bagnold.c: the shear rate whose Bagnold temperature is SQW_T_MAX
+ * (+inf at e = 1); larger shear rates are SQW_EINVAL. */
+double sqw_gammadot_max(const sqw_model *m);
+int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot);
 
 /* Checks m and T (finite, > 0); shared by every T entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);

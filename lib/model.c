@@ -17,9 +17,9 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
   if ((st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
-  if ((st = sqw_check_range(err, "lambda", p->lambda, 1, 0, INFINITY, 0)))
+  if ((st = sqw_check_range(err, "lambda", p->lambda, 1, 0, SQW_LAMBDA_MAX, 1)))
     return st;
-  if ((st = sqw_check_range(err, "phi", p->phi, 0, 0, 0.5, 0))) return st;
+  if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.5, 0))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)
     return sqw_fail(err, SQW_EINVAL,
                     "nu12 = %d is not a convention: need SQW_NU12_PRINTED (0) "
@@ -85,5 +85,5 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
-  return sqw_check_range(err, "T", T, 0, 0, INFINITY, 0);
+  return sqw_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
 }

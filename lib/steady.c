@@ -75,7 +75,7 @@ SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if ((st = sqw_check_ptr(err, "point_status", point_status))) return st;
   for (size_t i = 0; i < n; i++)
-    if ((st = sqw_check_range(err, "T[i]", T[i], 0, 0, INFINITY, 0)))
+    if ((st = sqw_check_range(err, "T[i]", T[i], SQW_T_MIN, 1, SQW_T_MAX, 1)))
       return st;
   for (size_t i = 0; i < n; i++) {
     st = sqw_steady_n(m, T[i], &out[i], NULL);
@@ -163,8 +163,7 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
   if ((st = sqw_check_ptr(err, "model", m))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if ((st = sqw_check_ptr(err, "n", n))) return st;
-  if ((st = sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0)))
-    return st;
+  if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
   sqw_critical crit;
   st = sqw_critical_n(m, &crit, NULL);
   if (st == SQW_ENOSOL) { /* e = 1: no sheared steady state at all */

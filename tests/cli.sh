@@ -59,6 +59,12 @@ awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit
 "$S" | grep -q "reproduced" && ok || bad "main job says the paper's critical point is reproduced"
 "$S" --method plain critical --format csv | tail -n 1 | awk -F, '{ exit !($1 > 0.9100 && $1 < 0.9102) }' && ok || bad "plain path critical"
 
+# the man page formats without a warning and documents every command
+groff -man -Tutf8 -ww -z sqwell.1 2>"$tmp/man.err" && [ ! -s "$tmp/man.err" ] && ok || bad "man page warnings: $(cat "$tmp/man.err")"
+for c in version integrals rates bagnold steady shear flow critical stability evolve; do
+  grep -q "^\.B.* $c\|^\.B $c\|^\.BI \"$c" sqwell.1 && ok || bad "man page lacks $c"
+done
+
 # 17 significant digits in JSON
 # %.17g: 17 significant digits, trailing zeros dropped
 "$S" --format json rates --T 0.91 | grep -q '"nu": 0\.[0-9]\{15,17\}[,}]' && ok || bad "17 digits in JSON"
@@ -124,6 +130,21 @@ for v in nan inf "" x; do
   expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 "$v"
   expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 "$v"
 done
+# absurdly large or small values are outside the accepted ranges
+expect_fail 2 "need 1e-08 <= T <= 1000000000000" rates --T 1e300
+expect_fail 2 "T" steady --T 1e-300
+expect_fail 2 "gammadot" shear --gammadot 1e300
+expect_fail 2 "gammadot" bagnold --gammadot 1e300
+expect_fail 2 "lambda" --lambda 1e300 rates --T 1
+expect_fail 2 "lambda" --lambda 101 rates --T 1
+expect_fail 2 "phi" --phi 1e-300 rates --T 1
+expect_fail 2 "e" --e 1e300 rates --T 1
+expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e300
+expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 -1e300
+expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax 1e300
+expect_fail 2 "T0" evolve --gammadot 0.03 --T0 1e300 --tmax 10
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 1e300 --n 3
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1e300
 expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --n 3
 for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "n" flow --Tmin 0.1 --Tmax 1 --n "$v"; done
 expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1

@@ -19,6 +19,13 @@ count "$out" "$testbin"
 sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli.sh
+# the downstream example against an installed copy (not under a runner)
+if [ -z "$run" ]; then
+  sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
+  grep '^FAIL' "$out" || true
+  count "$out" tests/example.sh
+fi
+
 # the figures of `make figures`, when given: each a valid, non-empty PNG
 if [ -n "${SQW_FIGURES:-}" ]; then
   fp=0 ff=0

@@ -86,30 +86,64 @@ static void extreme_e_and_phi(void) {
   sqw_model_free(b);
 }
 
-/* Huge and tiny valid values: a status or finite numbers. */
-static void overflow_edges(void) {
+/* The ends of the accepted ranges work (fast against plain); beyond them
+ * an input is SQW_EINVAL naming the parameter and the range. */
+static void range_edges(void) {
   sqw_model *m = model(0.99, 1.5, 0.01, SQW_METHOD_FAST);
-  const double Ts[] = {1e-300, 1e-12, 1e12, 1e300, DBL_MAX};
+  sqw_model *p = model(0.99, 1.5, 0.01, SQW_METHOD_PLAIN);
+  const double edges[] = {SQW_T_MIN, SQW_T_MAX};
+  for (int i = 0; i < 2; i++) {
+    sqw_rates a, b;
+    CHECK(sqw_rates_eval(m, edges[i], &a, NULL) == SQW_OK && all_finite(&a.nu.value, 6), "rates at %g", edges[i]);
+    CHECK(sqw_rates_eval(p, edges[i], &b, NULL) == SQW_OK, "plain rates at %g", edges[i]);
+    CHECK_REL(a.nu.value, b.nu.value, 1e-9, "nu at T=%g", edges[i]);
+    CHECK_REL(a.nu.d1, b.nu.d1, 1e-9, "nu' at T=%g", edges[i]);
+  }
+  const double beyond[] = {1e-300, 0.5 * SQW_T_MIN, 2 * SQW_T_MAX, 1e300, DBL_MAX};
+  sqw_error err;
   for (int i = 0; i < 5; i++) {
     sqw_rates r;
     sqw_integrals I;
     sqw_steady s;
-    int st = sqw_rates_eval(m, Ts[i], &r, NULL);
-    CHECK(st == SQW_OK ? all_finite(&r.nu.value, 6) : (st == SQW_ERANGE || st == SQW_ENOCONV),
-          "rates at T=%g: %d", Ts[i], st);
-    st = sqw_integrals_eval(m, Ts[i], &I, NULL);
-    CHECK(st == SQW_OK ? all_finite(&I.zeta1.value, 12) : (st == SQW_ERANGE || st == SQW_ENOCONV),
-          "integrals at T=%g: %d", Ts[i], st);
-    st = sqw_steady_at_T(m, Ts[i], &s, NULL);
-    CHECK(st == SQW_OK ? all_finite(&s.T, 7) : st != SQW_EINVAL, "steady at T=%g: %d", Ts[i], st);
+    CHECK(sqw_rates_eval(m, beyond[i], &r, &err) == SQW_EINVAL && strstr(err.message, "T = ") &&
+              strstr(err.message, "need 1e-08 <= T <= 1000000000000"),
+          "rates at T=%g: %s", beyond[i], err.message);
+    CHECK(sqw_integrals_eval(m, beyond[i], &I, &err) == SQW_EINVAL, "integrals at T=%g", beyond[i]);
+    CHECK(sqw_steady_at_T(m, beyond[i], &s, &err) == SQW_EINVAL, "steady at T=%g", beyond[i]);
   }
+  double gmax = sqw_gammadot_max(m);
   sqw_bagnold b;
-  CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, NULL) == SQW_ERANGE, "Bagnold overflow is a status");
+  CHECK(sqw_bagnold_eval(m, gmax, &b, NULL) == SQW_OK && all_finite(&b.T, 3), "Bagnold at gammadot_max");
+  CHECK_REL(b.T, SQW_T_MAX, 1e-12, "gammadot_max has T_B = T_MAX");
+  CHECK(sqw_bagnold_eval(m, 1.01 * gmax, &b, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
+        "Bagnold beyond gammadot_max: %s", err.message);
+  CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, &err) == SQW_EINVAL, "Bagnold at DBL_MAX");
   sqw_steady s[2];
   int n;
-  int st = sqw_shear_states(m, 1e200, s, &n, NULL);
-  CHECK(st == SQW_OK ? (n == 2 && all_finite(&s[0].T, 7)) : st == SQW_ENOCONV, "shear 1e200: %d", st);
+  CHECK(sqw_shear_states(m, 1e200, s, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
+  CHECK(sqw_shear_states(m, 0.1 * gmax, s, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
+        "shear at 0.1 gammadot_max: %s", err.message);
+  sqw_evolve_point pts[4];
+  size_t np;
+  sqw_evolve_stop why;
+  sqw_evolve_opts o = {0.03, 1, 3.5, 0, 10, 0}; /* dP0 > 3 T0: Pyy < 0 */
+  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0 unrealizable");
+  o.dP0 = 0;
+  o.Pxy0 = 1.01; /* |Pxy| > sqrt(Pxx Pyy) = T */
+  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "Pxy0"), "Pxy0 unrealizable");
+  o.Pxy0 = 0;
+  o.tmax = 1e300;
+  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "tmax"), "tmax absurd");
   sqw_model_free(m);
+  sqw_model_free(p);
+  sqw_params q;
+  sqw_params_default(&q);
+  sqw_model *x;
+  q.lambda = 1.01 * SQW_LAMBDA_MAX;
+  CHECK(sqw_model_new(&q, &x, &err) == SQW_EINVAL && strstr(err.message, "lambda"), "lambda absurd");
+  sqw_params_default(&q);
+  q.phi = 0.5 * SQW_PHI_MIN;
+  CHECK(sqw_model_new(&q, &x, &err) == SQW_EINVAL && strstr(err.message, "phi"), "phi absurdly small");
 }
 
 /* The library never lets GSL's handler fire and never replaces it: with
@@ -170,6 +204,6 @@ static void gsl_handler_untouched(void) {
 void suite_extremes(void) {
   extreme_T_and_lambda();
   extreme_e_and_phi();
-  overflow_edges();
+  range_edges();
   gsl_handler_untouched();
 }
