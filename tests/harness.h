@@ -47,6 +47,13 @@ static inline double fd_richardson(double fm, double fp, double fm2,
   return (4 * d2 - d1) / 3;
 }
 
+#include "sqwell.h"
+
+/* A model with the paper's defaults but for the given fields; checks that
+ * creation succeeds (test_main.c). */
+sqw_model *test_model(double e, double lambda, double phi,
+                      sqw_nu12_convention nu12, sqw_method method);
+
 /* Every suite is a void function registered in test_main.c. */
 void suite_geometry(void);
 void suite_integrals(void);

@@ -11,16 +11,7 @@
 #include "internal.h"
 
 static sqw_model *model(double e, double lambda, double phi, sqw_method method) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.e = e;
-  p.lambda = lambda;
-  p.phi = phi;
-  p.method = method;
-  sqw_model *m = NULL;
-  int st = sqw_model_new(&p, &m, NULL);
-  CHECK(st == SQW_OK, "model e=%g lambda=%g phi=%g: %d", e, lambda, phi, st);
-  return m;
+  return test_model(e, lambda, phi, SQW_NU12_PRINTED, method);
 }
 
 static int all_finite(const double *v, size_t n) {

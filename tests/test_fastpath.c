@@ -7,13 +7,7 @@
 #include "internal.h"
 
 static sqw_model *model(double lambda, sqw_method method) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.lambda = lambda;
-  p.method = method;
-  sqw_model *m = NULL;
-  sqw_model_new(&p, &m, NULL);
-  return m;
+  return test_model(0.99, lambda, 0.01, SQW_NU12_PRINTED, method);
 }
 
 /* Deviation relative to the value, or to the size of the value's family

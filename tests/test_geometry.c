@@ -6,12 +6,7 @@
 #include "internal.h"
 
 static sqw_model *model(double lambda) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.lambda = lambda;
-  sqw_model *m = NULL;
-  sqw_model_new(&p, &m, NULL);
-  return m;
+  return test_model(0.99, lambda, 0.01, SQW_NU12_PRINTED, SQW_METHOD_FAST);
 }
 
 /* chi1 is d chi/d delta at delta = 0 of the exact inelastic trajectory:

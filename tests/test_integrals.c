@@ -11,14 +11,7 @@
 
 static sqw_model *model_m(double lambda, sqw_nu12_convention conv,
                           sqw_method method) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.lambda = lambda;
-  p.nu12 = conv;
-  p.method = method;
-  sqw_model *m = NULL;
-  sqw_model_new(&p, &m, NULL);
-  return m;
+  return test_model(0.99, lambda, 0.01, conv, method);
 }
 
 static sqw_model *model(double lambda, sqw_nu12_convention conv) {

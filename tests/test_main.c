@@ -8,6 +8,21 @@
 
 int h_pass, h_fail;
 
+sqw_model *test_model(double e, double lambda, double phi,
+                      sqw_nu12_convention nu12, sqw_method method) {
+  sqw_params p;
+  sqw_params_default(&p);
+  p.e = e;
+  p.lambda = lambda;
+  p.phi = phi;
+  p.nu12 = nu12;
+  p.method = method;
+  sqw_model *m = NULL;
+  int st = sqw_model_new(&p, &m, NULL);
+  CHECK(st == SQW_OK, "model e=%g lambda=%g phi=%g: status %d", e, lambda, phi, st);
+  return m;
+}
+
 static const struct { const char *name; void (*run)(void); } suites[] = {
     {"geometry", suite_geometry},
     {"integrals", suite_integrals},

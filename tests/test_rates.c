@@ -6,14 +6,7 @@
 #include "internal.h"
 
 static sqw_model *model_e(double e, double lambda, double phi) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.e = e;
-  p.lambda = lambda;
-  p.phi = phi;
-  sqw_model *m = NULL;
-  sqw_model_new(&p, &m, NULL);
-  return m;
+  return test_model(e, lambda, phi, SQW_NU12_PRINTED, SQW_METHOD_FAST);
 }
 
 /* The rates are the reduced integrals times Pn T^-a: recompute them. */

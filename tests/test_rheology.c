@@ -8,15 +8,7 @@
 
 static sqw_model *model(double e, double lambda, double phi,
                         sqw_nu12_convention conv) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.e = e;
-  p.lambda = lambda;
-  p.phi = phi;
-  p.nu12 = conv;
-  sqw_model *m = NULL;
-  sqw_model_new(&p, &m, NULL);
-  return m;
+  return test_model(e, lambda, phi, conv, SQW_METHOD_FAST);
 }
 
 static sqw_model *paper(void) { return model(0.99, 1.5, 0.01, SQW_NU12_PRINTED); }
