@@ -147,19 +147,16 @@ set output OUT.'/rates.png'
 set multiplot
 set logscale x
 set xlabel "temperature T* = T/{/Symbol e}"
-set ylabel "{/Symbol n}* = {/Symbol n} (md^2/{/Symbol e})^{1/2}" tc rgb "#1f5fbf"
-set y2label "{/Symbol z}* = {/Symbol z} (md^2/{/Symbol e})^{1/2}" tc rgb "#c0392b"
-set ytics nomirror tc rgb "#1f5fbf"; set y2tics tc rgb "#c0392b"
+set ylabel "rate {/Symbol \264} (md^2/{/Symbol e})^{1/2}"
 set key top left
 set title "Collision frequency {/Symbol n} and cooling rate {/Symbol z} (e = 0.99, {/Symbol l} = 1.5, {/Symbol f} = 0.01)"
 set arrow 1 from Tlb, graph 0 to Tlb, graph 1 nohead dt 3 lc rgb "gray"
 set label 1 "T_{lb}: {/Symbol n} = {/Symbol z}" at Tlb*1.1, graph 0.08
-plot [0.002:3] D.'/rates.csv' u 1:2 axes x1y1 w l lw 2 lc rgb "#1f5fbf" t "{/Symbol n}* (left axis)", \
-     D.'/rates.csv' u 1:3 axes x1y2 w l dt 2 lw 2 lc rgb "#c0392b" t "{/Symbol z}* (right axis)", \
-     0 axes x1y1 w l lc rgb "gray" notitle
-unset title; unset arrow 1; unset label 1; unset y2tics; unset y2label
-set ytics mirror tc rgb "black"
-set origin 0.3, 0.5; set size 0.42, 0.38
+plot [0.002:3] D.'/rates.csv' u 1:2 w l lw 2 lc rgb "#1f5fbf" t "{/Symbol n}*", \
+     D.'/rates.csv' u 1:3 w l dt 2 lw 2 lc rgb "#c0392b" t "{/Symbol z}*", \
+     0 w l lc rgb "gray" notitle
+unset title; unset arrow 1; unset label 1
+set origin 0.12, 0.42; set size 0.42, 0.4
 set xlabel "T*" offset 0,0.5 font ",9"; set ylabel "{/Symbol z}*/T*^{1/2}" offset 1.5,0 font ",9" tc rgb "black"
 set tics font ",8"; unset key
 set label 2 "5{/Symbol d}/6 {/Symbol \327} (16/5) n* {/Symbol p}^{1/2}" at graph 0.25, graph 0.25 font ",8"
