@@ -322,8 +322,11 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
     sqw_bagnold b;
     double ratio = sqw_bagnold_eval(cx->model, s[i].gammadot, &b, NULL) == SQW_OK
                        ? s[i].T / b.T : NAN;
+    /* at T_c itself the slope and the leading eigenvalue are zero */
+    int at_c = Ts[i] == c.T_c;
     printf("%14.6g %14.6g %14.6g %14.6g %7s %9s %14.6g\n", s[i].T, s[i].gammadot,
-           s[i].eta, s[i].dT, branch_name(s[i].branch), s[i].stable ? "yes" : "no", ratio);
+           s[i].eta, s[i].dT, at_c ? "both" : branch_name(s[i].branch),
+           at_c ? "marginal" : s[i].stable ? "yes" : "no", ratio);
   }
   return EXIT_SUMMARY_PRINTED;
 }
