@@ -3,7 +3,9 @@
  *
  * Every fast-path figure includes the model creation it needs (the
  * tables are built in sqw_model_new); times are medians over repeats,
- * since these machines are shared and noisy; ratios are what to read. */
+ * since these machines are shared and noisy; ratios are what to read.
+ * Times are process CPU time, which another tenant's load disturbs less
+ * than wall time. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,7 +18,7 @@
 
 static double now(void) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
@@ -132,7 +134,7 @@ int main(void) {
   int all_met = 1;
 
   printf("libsqwell %s bench: e = 0.99, lambda = 1.5, phi = 0.01; medians of repeats\n", sqw_version());
-  printf("fast-path times include the model creation they need\n\n");
+  printf("fast-path times include the model creation they need; CPU time\n\n");
   printf("%-26s %12s %12s %9s %13s %11s %10s %s\n", "operation", "plain", "fast",
          "ratio", "evals plain", "evals fast", "max dev", "target");
   for (int o = 0; o < nops; o++) {

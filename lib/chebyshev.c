@@ -132,7 +132,7 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
                       int min_nodes, int max_nodes) {
   memset(t, 0, sizeof *t);
   t->nfunc = nfunc;
-  if (min_nodes < 4 || max_nodes < min_nodes) return SQW_EINVAL;
+  if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQW_CHEB_MAXF) return SQW_EINVAL;
   fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0};
   int st = SQW_OK;
   for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++)
@@ -149,25 +149,35 @@ void sqw_chebtab_free(sqw_chebtab *t) {
   t->nseg = 0;
 }
 
-int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out) {
+int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
+                     int *hint) {
   if (t->nseg == 0 || !(x >= t->segs[0].a) || !(x <= t->segs[t->nseg - 1].b))
     return SQW_EINVAL;
-  int lo = 0, hi = t->nseg - 1;
-  while (lo < hi) { /* last segment with a <= x */
-    int mid = (lo + hi + 1) / 2;
-    if (t->segs[mid].a <= x) lo = mid; else hi = mid - 1;
+  int lo;
+  if (hint && *hint >= 0 && *hint < t->nseg && t->segs[*hint].a <= x &&
+      x <= t->segs[*hint].b) {
+    lo = *hint; /* successive calls mostly land in the same segment */
+  } else {
+    int hi = t->nseg - 1;
+    lo = 0;
+    while (lo < hi) { /* last segment with a <= x */
+      int mid = (lo + hi + 1) / 2;
+      if (t->segs[mid].a <= x) lo = mid; else hi = mid - 1;
+    }
+    if (hint) *hint = lo;
   }
   const sqw_cheb_seg *s = &t->segs[lo];
   double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
-  for (int q = 0; q < nout; q++) { /* Clenshaw */
-    const double *c = t->coef + s->offset + (size_t)q * s->len;
-    double b1 = 0, b2 = 0;
-    for (int j = s->len - 1; j >= 1; j--) {
-      double b0 = c[j] + u2 * b1 - b2;
-      b2 = b1;
-      b1 = b0;
+  const double *c = t->coef + s->offset;
+  int len = s->len;
+  /* Clenshaw for all functions at once: independent recurrences */
+  double b1[SQW_CHEB_MAXF] = {0}, b2[SQW_CHEB_MAXF] = {0};
+  for (int j = len - 1; j >= 1; j--)
+    for (int q = 0; q < nout; q++) {
+      double b0 = c[(size_t)q * len + j] + u2 * b1[q] - b2[q];
+      b2[q] = b1[q];
+      b1[q] = b0;
     }
-    out[q] = c[0] + u * b1 - b2;
-  }
+  for (int q = 0; q < nout; q++) out[q] = c[(size_t)q * len] + u * b1[q] - b2[q];
   return SQW_OK;
 }

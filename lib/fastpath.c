@@ -108,7 +108,7 @@ static int b_sampler(double x, void *p, double *out) {
 typedef struct moment_ctx {
   const sqw_model *m;
   const sqw_fast *f;
-  int piece, nm;
+  int piece, nm, hint;
   double T;
   long nevals;
 } moment_ctx;
@@ -130,7 +130,7 @@ static void moment_integrands(moment_ctx *mc, double v, double *out) {
   double c2 = c * c, T = mc->T;
   double w = exp(-c2 / (2 * T)) * jac;
   double fk[NK];
-  if (!(w > 0) || !(c > 0) || sqw_chebtab_eval(&f->B[mc->piece], x, NK, fk)) {
+  if (!(w > 0) || !(c > 0) || sqw_chebtab_eval(&f->B[mc->piece], x, NK, fk, &mc->hint)) {
     for (int i = 0; i < mc->nm; i++) out[i] = 0;
     return;
   }
@@ -158,17 +158,19 @@ static int vquad(moment_ctx *mc, double a, double b, double *sum) {
 /* The nm = 3 (nderiv + 1) moments at T, by the level-1 integral. */
 static int moments_direct(const sqw_model *m, const sqw_fast *f, double T,
                           int nm, double *sum, long *nevals) {
-  moment_ctx mc = {m, f, 0, nm, T, 0};
+  moment_ctx mc = {m, f, 0, nm, -1, T, 0};
   for (int q = 0; q < NM; q++) sum[q] = 0;
   double cmax = sqrt(140 * T); /* the plain path's Gaussian tail cut */
   double x0_lo = cmax < m->cl ? sqrt(m->cl - cmax) : 0;
   int st = vquad(&mc, x0_lo, sqrt(m->cl), sum);
   if (st == SQW_OK && cmax > m->cl) {
     mc.piece = 1;
+    mc.hint = -1;
     st = vquad(&mc, 0, sqrt(fmin(cmax, f->c1) - m->cl), sum);
   }
   if (st == SQW_OK && cmax > f->c1) {
     mc.piece = 2;
+    mc.hint = -1;
     st = vquad(&mc, f->c1, cmax, sum);
   }
   if (nevals) *nevals += mc.nevals;
@@ -256,7 +258,7 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
   double logT = log10(T);
   int st;
   if (logT >= LOG_TMIN && logT <= LOG_TMAX &&
-      sqw_chebtab_eval(&f->M, logT, nm, v) == SQW_OK) {
+      sqw_chebtab_eval(&f->M, logT, nm, v, NULL) == SQW_OK) {
     double Tp[5];
     powers(T, Tp);
     for (int q = 0; q < nm; q++) v[q] *= Tp[moment_power(q)];

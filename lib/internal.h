@@ -153,8 +153,11 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
                       const double *breaks, int nbreaks, double tol,
                       int min_nodes, int max_nodes);
 void sqw_chebtab_free(sqw_chebtab *t);
-/* The first nout functions at x; SQW_EINVAL outside the table. */
-int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out);
+/* The first nout functions at x; SQW_EINVAL outside the table.  hint (may
+ * be NULL) remembers the last segment, tried first next time. */
+#define SQW_CHEB_MAXF 9
+int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
+                     int *hint);
 
 /* fastpath.c: builds m->fast (SQW_OK, SQW_ENOMEM or SQW_ENOCONV);
  * nevals accumulates the inner integrand evaluations spent. */
