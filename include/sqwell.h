@@ -18,9 +18,10 @@
  *    the offending parameter and its accepted range.
  *  - A sqw_model is immutable after sqw_model_new() and may be shared by
  *    any number of threads without locking.
- *  - The library never calls abort() or exit(), never prints, and never
- *    lets GSL's error handler fire; it does not touch the caller's handler
- *    either (see README.md, "GSL error handler").
+ *  - The library never calls abort() or exit(), never prints, and does not
+ *    let GSL's error handler fire (the one exception: malloc failing inside
+ *    GSL's own ODE workspace allocation in sqw_evolve); it does not touch
+ *    the caller's handler either (README.md, "GSL error handler").
  *  - A success status comes with finite numbers only.
  */
 #ifndef SQWELL_H
