@@ -136,7 +136,8 @@ static void moment_integrands(moment_ctx *mc, double v, double *out) {
   }
   double c7 = c2 * c2 * c2 * c;
   double base[NK] = {c7 * fk[0], c7 * fk[1] / c2, c7 * fk[2] / c2};
-  double P[3] = {1, c2 / (2 * T * T), c2 * c2 / (4 * T * T * T * T) - c2 / (T * T * T)};
+  double P[3];
+  sqw_dT_factors(c2, T, P);
   for (int q = 0; q < mc->nm; q++) out[q] = w * base[q % 3] * P[q / 3];
 }
 
@@ -250,6 +251,16 @@ int sqw_fast_moment_segments(const sqw_fast *f) { return f ? f->M.nseg : 0; }
 
 long sqw_fast_build_evals(const sqw_fast *f) { return f ? f->build_evals : 0; }
 
+/* Moments q = 3 j + k into value, d1, d2 of the three kernels; orders
+ * above nderiv were not computed and are NaN. */
+static void unpack_moments(const double *v, int nderiv, sqw_fn3 out[3]) {
+  for (int k = 0; k < NK; k++) {
+    out[k].value = v[k];
+    out[k].d1 = nderiv >= 1 ? v[3 + k] : NAN;
+    out[k].d2 = nderiv >= 2 ? v[6 + k] : NAN;
+  }
+}
+
 int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals) {
   const sqw_fast *f = m->fast;
@@ -266,11 +277,7 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
   } else if ((st = moments_direct(m, f, T, nm, v, nevals))) {
     return st;
   }
-  for (int k = 0; k < NK; k++) {
-    out[k].value = v[k];
-    out[k].d1 = nderiv >= 1 ? v[3 + k] : NAN;
-    out[k].d2 = nderiv >= 2 ? v[6 + k] : NAN;
-  }
+  unpack_moments(v, nderiv, out);
   return SQW_OK;
 }
 
@@ -279,10 +286,6 @@ int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
   double v[NM];
   int st = moments_direct(m, m->fast, T, NK * (nderiv + 1), v, nevals);
   if (st) return st;
-  for (int k = 0; k < NK; k++) {
-    out[k].value = v[k];
-    out[k].d1 = nderiv >= 1 ? v[3 + k] : NAN;
-    out[k].d2 = nderiv >= 2 ? v[6 + k] : NAN;
-  }
+  unpack_moments(v, nderiv, out);
   return SQW_OK;
 }

@@ -300,12 +300,9 @@ int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
 
 /* c^p d^j/dT^j w(c) for j = 0, 1, 2. */
 static double weight(double c, int p, int j, double T) {
-  double c2 = c * c, w = pow(c, p) * exp(-c2 / (2 * T));
-  switch (j) {
-  case 0: return w;
-  case 1: return w * c2 / (2 * T * T);
-  default: return w * (c2 * c2 / (4 * T * T * T * T) - c2 / (T * T * T));
-  }
+  double c2 = c * c, P[3];
+  sqw_dT_factors(c2, T, P);
+  return pow(c, p) * exp(-c2 / (2 * T)) * P[j];
 }
 
 typedef struct outer_ctx {

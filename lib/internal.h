@@ -119,6 +119,16 @@ int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
 /* Closed form of the zeta1 b-integral, Int_0^bmax b (N^2 - b^2) db. */
 double sqw_inner_zeta1_exact(const sqw_speed *s);
 
+/* The T-derivatives of the Gaussian weight w = exp(-c^2/(2T)), as factors:
+ * d^j w/dT^j = P[j] w with P = {1, c^2/(2T^2), c^4/(4T^4) - c^2/T^3}.
+ * Shared by the plain and the fast outer integrals. */
+static inline void sqw_dT_factors(double c2, double T, double P[3]) {
+  double T2 = T * T;
+  P[0] = 1;
+  P[1] = c2 / (2 * T2);
+  P[2] = c2 * c2 / (4 * T2 * T2) - c2 / (T2 * T);
+}
+
 /* Outer moments: value, d/dT, d2/dT2 of Int_0^inf c^p w(c) B_k(c) dc
  * with w = exp(-c^2/(2T)), by adaptive quadrature; derivatives above
  * nderiv (0..2) are not computed and set to NaN.  Prefactors not

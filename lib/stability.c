@@ -12,20 +12,28 @@
 
 #include "internal.h"
 
-/* Newton polish of a root of s^3 + a s^2 + b s + c. */
+/* s^3 + a s^2 + b s + c and its derivative, at complex z (Horner). */
+static gsl_complex cubic(gsl_complex z, double a, double b, double c) {
+  return gsl_complex_add_real(
+      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul(gsl_complex_add_real(z, a), z), b), z), c);
+}
+
+static gsl_complex cubic_slope(gsl_complex z, double a, double b) {
+  return gsl_complex_add_real(
+      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul_real(z, 3), 2 * a), z), b);
+}
+
+/* Newton polish of a root of s^3 + a s^2 + b s + c, kept while it helps. */
 static sqw_complex polish(sqw_complex z0, double a, double b, double c) {
-  gsl_complex z = gsl_complex_rect(z0.re, z0.im);
+  gsl_complex z = gsl_complex_rect(z0.re, z0.im), p = cubic(z, a, b, c);
   for (int it = 0; it < 3; it++) {
-    gsl_complex p = gsl_complex_add_real(
-        gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul(gsl_complex_add_real(z, a), z), b), z), c);
-    gsl_complex dp = gsl_complex_add_real(
-        gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul_real(z, 3), 2 * a), z), b);
+    gsl_complex dp = cubic_slope(z, a, b);
     if (gsl_complex_abs(dp) == 0) break;
     gsl_complex zn = gsl_complex_sub(z, gsl_complex_div(p, dp));
-    gsl_complex pn = gsl_complex_add_real(
-        gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul(gsl_complex_add_real(zn, a), zn), b), zn), c);
+    gsl_complex pn = cubic(zn, a, b, c);
     if (!(gsl_complex_abs(pn) < gsl_complex_abs(p))) break;
     z = zn;
+    p = pn;
   }
   sqw_complex r = {GSL_REAL(z), GSL_IMAG(z)};
   return r;
