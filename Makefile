@@ -26,11 +26,11 @@ LDFLAGS += $(SAN)
 LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
 
 B        ?= build
-LIB_SRC  := $(wildcard lib/*.c)
+LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
 TEST_SRC := $(wildcard tests/test_*.c)
-HDR      := include/sqwell.h lib/internal.h
+HDR      := include/sqwell.h include/sqwell_md.h lib/internal.h lib/md/md_internal.h
 
 STATIC   := $(B)/libsqwell.a
 SHARED   := $(B)/libsqwell.so.$(VERSION)

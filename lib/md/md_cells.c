@@ -1,0 +1,221 @@
+/* md_cells.c - the cell list, its crossing events and the neighbour
+ * search, valid under Lees-Edwards at O(1) cost per event.
+ *
+ * Cells are nc^3 cubes of width w >= interaction range; cell (cx, cy, cz)
+ * covers x in [cx w, (cx+1) w), y in [cy w - L/2, ...), z likewise.  Under
+ * Lees-Edwards the image of the bottom row seen above the top row is
+ * shifted by D(t) and slides; instead of scanning the whole shifted row
+ * (DynamO's choice, O(N^(1/3)) per event), every particle of the top row
+ * is filed a second time, in an image list, by the x-cell of its image
+ * x - D(t) below the bottom row, and that image's cell crossings are
+ * events like any other.  The pair (i in the bottom row, k in the top
+ * row) is then searched by one rule only, |icell(k) - cx(i)| <= 1 (mod
+ * nc): the bottom particle scans the image list, the top one scans row 0
+ * around its icell, so whichever index changes, the particle whose index
+ * changed finds the other.  Needs nc >= 4 (no cell is its own neighbour
+ * twice, and the minimum image of a neighbour is unique). */
+#include <math.h>
+
+#include "md_internal.h"
+
+static inline int wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
+
+int md_cell_index(const sqw_md *md, const int32_t c[3]) {
+  return (c[1] * md->nc + c[2]) * md->nc + c[0];
+}
+
+/* Doubly linked lists through next/prev (or inext/iprev); -1 ends. */
+#define LINK(headp, nx, pv)                                  \
+  do {                                                       \
+    md_part *P = md->part;                                   \
+    P[i].pv = -1;                                            \
+    P[i].nx = *(headp);                                      \
+    if (*(headp) >= 0) P[*(headp)].pv = i;                   \
+    *(headp) = i;                                            \
+  } while (0)
+#define UNLINK(headp, nx, pv)                                \
+  do {                                                       \
+    md_part *P = md->part;                                   \
+    if (P[i].pv >= 0) P[P[i].pv].nx = P[i].nx; else *(headp) = P[i].nx; \
+    if (P[i].nx >= 0) P[P[i].nx].pv = P[i].pv;               \
+  } while (0)
+
+void md_cell_insert(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  p->cell = md_cell_index(md, p->ci);
+  LINK(&md->head[p->cell], next, prev);
+}
+void md_cell_remove(sqw_md *md, int32_t i) {
+  UNLINK(&md->head[md->part[i].cell], next, prev);
+}
+void md_image_insert(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  LINK(&md->ihead[p->ci[2] * md->nc + p->icell], inext, iprev);
+}
+void md_image_remove(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  UNLINK(&md->ihead[p->ci[2] * md->nc + p->icell], inext, iprev);
+  p->icell = -1;
+}
+
+static int cell_of(const sqw_md *md, double x) {
+  int c = (int)floor(x * md->inv_w);
+  return c < 0 ? 0 : c >= md->nc ? md->nc - 1 : c;
+}
+
+/* x reduced into [0, L). */
+static double wrap_x(const sqw_md *md, double x) {
+  x = fmod(x, md->L);
+  return x < 0 ? x + md->L : x;
+}
+
+void md_cell_file(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  p->ci[0] = cell_of(md, p->r[0]);
+  p->ci[1] = cell_of(md, p->r[1] + md->half);
+  p->ci[2] = cell_of(md, p->r[2]);
+  md_cell_insert(md, i);
+  p->icell = -1;
+  if (md->le && p->ci[1] == md->nc - 1) {
+    p->icell = cell_of(md, wrap_x(md, p->r[0] - md->D));
+    md_image_insert(md, i);
+  }
+}
+
+/* Time after now at which coordinate x (velocity v) leaves [lo, lo + w),
+ * clamped at 0 when round-off put it outside already. */
+static double leave_time(double x, double v, double lo, double w) {
+  double dt = v > 0 ? (lo + w - x) / v : v < 0 ? (lo - x) / v : INFINITY;
+  return dt > 0 ? dt : 0;
+}
+
+/* x moved by whole periods to within L/2 of the centre of x-cell c, so
+ * that a position and the cell it is filed in never disagree by a period
+ * after round-off. */
+static double near_cell(const sqw_md *md, double x, int c) {
+  return x - md->L * rint((x - (c + 0.5) * md->w) / md->L);
+}
+
+void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
+  const md_part *p = &md->part[i];
+  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0};
+  best->t = INFINITY;
+  best->kind = MD_NONE;
+  best->partner = 0;
+  for (int d = 0; d < 3; d++) {
+    double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
+    int kind = MD_CELL;
+    if (d == 1 && md->walls &&
+        ((p->ci[1] == md->nc - 1 && v > 0) || (p->ci[1] == 0 && v < 0))) {
+      /* the sphere touches a wall when its centre is at |y| = L/2 - d/2 */
+      dt = ((v > 0 ? 1 : -1) * (md->half - 0.5) - x) / v;
+      if (!(dt > 0)) dt = 0;
+      kind = MD_WALL;
+    } else {
+      dt = leave_time(x, v, p->ci[d] * md->w + off[d], md->w);
+    }
+    if (dt < best->t) {
+      best->t = dt;
+      best->kind = kind;
+      best->partner = 2 * d + (v > 0);
+    }
+  }
+  if (p->icell >= 0) {
+    /* the image x - D(t) below the bottom row moves with v_x - gammadot L */
+    double v = p->v[0] - md->gL;
+    double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->D, p->icell);
+    double dt = leave_time(xm, v, p->icell * md->w, md->w);
+    if (dt < best->t) {
+      best->t = dt;
+      best->kind = MD_IMAGE;
+      best->partner = v > 0;
+    }
+  }
+  best->t += md->now;
+}
+
+void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
+  md_part *p = &md->part[i];
+  int nc = md->nc, d = what >> 1, step = (what & 1) ? 1 : -1;
+  int icell = p->icell, new_icell = -1;
+  if (image) {
+    md_image_remove(md, i);
+    p->icell = wrap(icell + step, nc);
+    md_image_insert(md, i);
+    return;
+  }
+  md_cell_remove(md, i);
+  if (icell >= 0) md_image_remove(md, i);
+  int c = p->ci[d] + step;
+  if (c >= 0 && c < nc) {
+    p->ci[d] = c;
+  } else if (d != 1 || !md->le) {
+    p->ci[d] = wrap(c, nc); /* periodic */
+    p->r[d] -= step * md->L;
+  } else if (step > 0) {
+    /* out through y = +L/2: the particle becomes its own image below the
+     * bottom row, which was filed in x-cell icell */
+    p->ci[1] = 0;
+    p->ci[0] = icell;
+    p->r[1] -= md->L;
+    p->r[0] = near_cell(md, p->r[0] - md->D, icell);
+    p->v[0] -= md->gL;
+  } else {
+    /* out through y = -L/2: into the top row at x + D; its image there
+     * (x + D - D) is where it was, so its image cell is its old cell */
+    new_icell = p->ci[0];
+    p->ci[1] = nc - 1;
+    p->r[1] += md->L;
+    p->r[0] = wrap_x(md, p->r[0] + md->D);
+    p->v[0] += md->gL;
+    p->ci[0] = cell_of(md, p->r[0]);
+  }
+  md_cell_insert(md, i);
+  if (md->le && p->ci[1] == nc - 1) {
+    p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->D));
+    md_image_insert(md, i);
+  }
+}
+
+/* Visits every particle filed in x-cells cx-1..cx+1, z-cells cz-1..cz+1 of
+ * row y (regular) or of the image list (y < 0). */
+static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
+                     void *ctx) {
+  int nc = md->nc;
+  for (int dz = -1; dz <= 1; dz++) {
+    int z = wrap(cz + dz, nc);
+    for (int dx = -1; dx <= 1; dx++) {
+      int x = wrap(cx + dx, nc);
+      if (y >= 0) {
+        for (int32_t k = md->head[(y * nc + z) * nc + x]; k >= 0; k = md->part[k].next)
+          if (k != i && f(md, i, k, ctx)) return 1;
+      } else {
+        for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)
+          if (f(md, i, k, ctx)) return 1;
+      }
+    }
+  }
+  return 0;
+}
+
+int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
+  const md_part *p = &md->part[i];
+  int nc = md->nc;
+  for (int dy = -1; dy <= 1; dy++) {
+    int y = p->ci[1] + dy;
+    if (y >= 0 && y < nc) {
+      if (visit_row(md, i, p->ci[0], y, p->ci[2], f, ctx)) return 1;
+    } else if (md->walls) {
+      continue;
+    } else if (!md->le) {
+      if (visit_row(md, i, p->ci[0], wrap(y, nc), p->ci[2], f, ctx)) return 1;
+    } else if (y == nc) {
+      /* top row: the bottom row around this particle's image cell */
+      if (visit_row(md, i, p->icell, 0, p->ci[2], f, ctx)) return 1;
+    } else {
+      /* bottom row: the images of the top row */
+      if (visit_row(md, i, p->ci[0], -1, p->ci[2], f, ctx)) return 1;
+    }
+  }
+  return 0;
+}

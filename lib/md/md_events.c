@@ -1,0 +1,286 @@
+/* md_events.c - pair-event prediction and execution (SIMULATION.md s.2 and
+ * s.4) and the main loop.  m = 1, so the reduced mass is 1/2 and the
+ * normal relative kinetic energy is vn^2/4: an energy change dE of the
+ * pair changes vn^2 by 4 dE. */
+#include <math.h>
+
+#include "md_internal.h"
+
+/* Overlap beyond this (|r| < 1 - tolerance) is an error, not round-off. */
+#define MD_OVERLAP_TOL 1e-6
+
+void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
+                 double v[3]) {
+  const md_part *a = &md->part[i], *b = &md->part[k];
+  double ta = md->now - a->t, tb = md->now - b->t, L = md->L;
+  for (int d = 0; d < 3; d++) {
+    r[d] = (a->r[d] + a->v[d] * ta) - (b->r[d] + b->v[d] * tb);
+    v[d] = a->v[d] - b->v[d];
+  }
+  if (md->le) {
+    /* the image of b across y = +-L/2 is shifted by +-D and moves with
+     * +-gammadot L (SIMULATION.md s.3) */
+    if (r[1] > md->half) {
+      r[1] -= L, r[0] -= md->D, v[0] -= md->gL;
+    } else if (r[1] < -md->half) {
+      r[1] += L, r[0] += md->D, v[0] += md->gL;
+    }
+  } else if (!md->walls) {
+    r[1] -= L * rint(r[1] / L);
+  }
+  r[0] -= L * rint(r[0] / L);
+  r[2] -= L * rint(r[2] / L);
+}
+
+/* The captured set: each particle lists its partners inside the well. */
+int md_is_captured(const sqw_md *md, int32_t i, int32_t k) {
+  const int32_t *c = md->cap + (size_t)i * MD_MAXCAP;
+  for (int j = 0; j < md->ncap[i]; j++)
+    if (c[j] == k) return 1;
+  return 0;
+}
+
+static int cap_add1(sqw_md *md, int32_t i, int32_t k) {
+  if (md->ncap[i] >= MD_MAXCAP) return 0;
+  md->cap[(size_t)i * MD_MAXCAP + md->ncap[i]++] = k;
+  return 1;
+}
+
+static void cap_del1(sqw_md *md, int32_t i, int32_t k) {
+  int32_t *c = md->cap + (size_t)i * MD_MAXCAP;
+  for (int j = 0; j < md->ncap[i]; j++)
+    if (c[j] == k) {
+      c[j] = c[--md->ncap[i]];
+      return;
+    }
+}
+
+int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err) {
+  if (!cap_add1(md, i, k) || !cap_add1(md, k, i))
+    return sqw_fail(err, SQW_ENOCONV,
+                    "more than %d particles inside the well of particle %d "
+                    "(overlapping particles?)", MD_MAXCAP, (int)i);
+  md->inside++;
+  return SQW_OK;
+}
+
+static void release(sqw_md *md, int32_t i, int32_t k) {
+  cap_del1(md, i, k);
+  cap_del1(md, k, i);
+  md->inside--;
+}
+
+/* Time until the pair's next event from now, and its kind (Bannerman et
+ * al. 2014): the approaching root as c / (-b + sqrt(disc)) (no
+ * cancellation), clamped to 0 when round-off already put the pair past
+ * the surface; a well exit always the larger root.  INFINITY: none. */
+typedef struct pair_ctx {
+  md_event best;
+  int overlap;
+  int32_t who;
+  double r2;
+} pair_ctx;
+
+static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
+  pair_ctx *cx = vctx;
+  double r[3], v[3];
+  md_pair_sep(md, i, k, r, v);
+  double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  double b = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
+  double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  double dt = INFINITY;
+  int kind = MD_NONE;
+  if (r2 < (1 - MD_OVERLAP_TOL) * (1 - MD_OVERLAP_TOL)) {
+    cx->overlap = 1, cx->who = k, cx->r2 = r2;
+    return 1;
+  }
+  if (md->p.eps > 0 && md_is_captured(md, i, k)) {
+    double disc;
+    if (b < 0 && (disc = b * b - v2 * (r2 - 1)) > 0) {
+      dt = (r2 - 1) / (-b + sqrt(disc));
+      kind = MD_CORE;
+    } else if (v2 > 0) {
+      double s = sqrt(fmax(b * b - v2 * (r2 - md->lam2), 0));
+      dt = b < 0 ? (s - b) / v2 : (md->lam2 - r2) / (b + s);
+      kind = MD_EXIT;
+    }
+  } else if (b < 0) {
+    double R2 = md->range2, disc = b * b - v2 * (r2 - R2);
+    if (disc > 0) {
+      dt = (r2 - R2) / (-b + sqrt(disc));
+      kind = md->p.eps > 0 ? MD_ENTRY : MD_CORE;
+    }
+  }
+  if (dt < 0) dt = 0;
+  double t = md->now + dt;
+  if (t < cx->best.t || isnan(dt)) {
+    cx->best.t = isnan(dt) ? NAN : t;
+    cx->best.kind = kind;
+    cx->best.partner = k;
+    cx->best.pcoll = md->part[k].coll;
+    if (isnan(dt)) return 1;
+  }
+  return 0;
+}
+
+int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
+  pair_ctx cx = {.overlap = 0};
+  md_next_crossing(md, i, &cx.best);
+  md_for_neighbours(md, i, predict_pair, &cx);
+  if (cx.overlap)
+    return sqw_fail(err, SQW_ENOCONV,
+                    "particles %d and %d overlap at t = %.17g (|r| = %.17g)",
+                    (int)i, (int)cx.who, md->now, sqrt(cx.r2));
+  if (isnan(cx.best.t))
+    return sqw_fail(err, SQW_ENOCONV,
+                    "non-finite event time for particle %d at t = %.17g",
+                    (int)i, md->now);
+  md->ev[i] = cx.best;
+  if (md->heap_ready) md_heap_update(md, i);
+  return SQW_OK;
+}
+
+/* Brings particle i's stored position to the clock. */
+static inline void to_now(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  double dt = md->now - p->t;
+  for (int d = 0; d < 3; d++) p->r[d] += p->v[d] * dt;
+  p->t = md->now;
+}
+
+/* Core-hit counter of one particle: too many hits in collapse_time means
+ * inelastic collapse, which would spin forever. */
+static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
+  md_part *p = &md->part[i];
+  if (md->now - p->hit_t0 > md->p.collapse_time) p->hit_t0 = md->now, p->hits = 0;
+  if (++p->hits > md->p.collapse_hits)
+    return sqw_fail(err, SQW_ENOCONV,
+                    "inelastic collapse: particle %d had more than %g core "
+                    "hits within %g t0 (t = %.17g)", (int)i,
+                    md->p.collapse_hits, md->p.collapse_time, md->now);
+  return SQW_OK;
+}
+
+static int pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
+                      sqw_error *err) {
+  to_now(md, i);
+  to_now(md, k);
+  double r[3], v[3];
+  md_pair_sep(md, i, k, r, v);
+  double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  double n[3] = {r[0] / rn, r[1] / rn, r[2] / rn};
+  double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+  double dvn = 0, eps = md->p.eps, e = md->p.e;
+  int st = SQW_OK, ev = kind;
+  switch (kind) {
+  case MD_CORE:
+    if (vn < 0) {
+      dvn = -(1 + e) * vn;
+      md->diss += (1 - e * e) * vn * vn / 4;
+    }
+    if ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err)))
+      return st;
+    break;
+  case MD_ENTRY:
+    if (vn < 0) { /* vn' = -sqrt(vn^2 + 4 eps); vn' - vn = 4 eps/(vn' + vn) */
+      dvn = 4 * eps / (-sqrt(vn * vn + 4 * eps) + vn);
+      if ((st = md_capture(md, i, k, err))) return st;
+    }
+    break;
+  default: /* exit */
+    if (vn > 0 && vn * vn > 4 * eps) { /* escape: vn' = +sqrt(vn^2 - 4 eps) */
+      dvn = -4 * eps / (sqrt(vn * vn - 4 * eps) + vn);
+      release(md, i, k);
+      ev = SQW_MD_EV_ESCAPE;
+    } else {
+      if (vn > 0) dvn = -2 * vn; /* bounce off the edge */
+      ev = SQW_MD_EV_BOUNCE;
+    }
+  }
+  md->events[ev]++;
+  if (dvn != 0) {
+    md_obs_S(md, i, -1);
+    md_obs_S(md, k, -1);
+    double dp[3];
+    for (int d = 0; d < 3; d++) {
+      dp[d] = 0.5 * dvn * n[d];
+      md->part[i].v[d] += dp[d];
+      md->part[k].v[d] -= dp[d];
+    }
+    /* collisional virial sum dp_1 r_12: xx yy zz xy xz yz */
+    md->W[0] += dp[0] * r[0], md->W[1] += dp[1] * r[1], md->W[2] += dp[2] * r[2];
+    md->W[3] += dp[0] * r[1], md->W[4] += dp[0] * r[2], md->W[5] += dp[1] * r[2];
+    md_obs_S(md, i, +1);
+    md_obs_S(md, k, +1);
+  }
+  md->part[i].coll++;
+  md->part[k].coll++;
+  if ((st = md_predict(md, i, err))) return st;
+  return md_predict(md, k, err);
+}
+
+static int wall_event(sqw_md *md, int32_t i, sqw_error *err) {
+  to_now(md, i);
+  md_part *p = &md->part[i];
+  int top = p->v[1] > 0;
+  double Uw = top ? md->U : -md->U, vx0 = p->v[0];
+  double V[3];
+  md_peculiar(md, i, V);
+  double K0 = 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+  md_obs_S(md, i, -1);
+  if (md->p.wall == SQW_MD_WALL_PRINTED)
+    p->v[0] += Uw;
+  else
+    p->v[0] = 2 * Uw - p->v[0];
+  p->v[1] = -p->v[1];
+  md_obs_S(md, i, +1);
+  md_peculiar(md, i, V);
+  md->wall_dK += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]) - K0;
+  md->wall_px[top] += p->v[0] - vx0;
+  md->events[SQW_MD_EV_WALL]++;
+  p->coll++;
+  return md_predict(md, i, err);
+}
+
+int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
+  int st = SQW_OK;
+  for (uint64_t done = 0; done < max_events; done++) {
+    int32_t i = md->heap[0];
+    md_event e = md->ev[i];
+    if (!(e.t <= t_end)) {
+      md_obs_flight(md, t_end);
+      md->now = t_end;
+      md->D = md_shift(md, t_end);
+      return SQW_OK;
+    }
+    md_obs_flight(md, e.t);
+    md->now = e.t;
+    md->D = md_shift(md, e.t);
+    if (e.kind < MD_CELL) {
+      if (md->part[e.partner].coll != e.pcoll) {
+        md->events[SQW_MD_EV_STALE]++;
+        st = md_predict(md, i, err);
+      } else {
+        st = pair_event(md, i, e.partner, e.kind, err);
+      }
+    } else if (e.kind == MD_WALL) {
+      st = wall_event(md, i, err);
+    } else {
+      to_now(md, i);
+      md_do_crossing(md, i, e.partner, e.kind == MD_IMAGE);
+      md->events[SQW_MD_EV_CELL]++;
+      st = md_predict(md, i, err);
+    }
+    if (st) return st;
+  }
+  if (isinf(t_end)) return SQW_OK;
+  if (!(md->ev[md->heap[0]].t <= t_end)) { /* the budget ended just there */
+    md_obs_flight(md, t_end);
+    md->now = t_end;
+    md->D = md_shift(md, t_end);
+    return SQW_OK;
+  }
+  return sqw_fail(err, SQW_ERANGE,
+                  "event budget of %llu events ran out at t = %.17g before "
+                  "t_end = %.17g", (unsigned long long)max_events, md->now, t_end);
+}

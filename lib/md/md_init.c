@@ -1,0 +1,232 @@
+/* md_init.c - parameters, the FCC start and the simulation's lifetime. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "md_internal.h"
+
+SQW_API void sqw_md_params_default(sqw_md_params *p) {
+  if (!p) return;
+  memset(p, 0, sizeof *p);
+  p->cells = 7;
+  p->phi = 0.01;
+  p->e = 0.99;
+  p->lambda = 1.5;
+  p->eps = 1;
+  p->gammadot = 0.1;
+  p->T0 = NAN;
+  p->boundary = SQW_MD_LEES_EDWARDS;
+  p->wall = SQW_MD_WALL_BOUNCE_BACK;
+  p->seed = 1;
+  p->cell_width = 1;
+  p->collapse_hits = 1e4;
+  p->collapse_time = 1;
+}
+
+static double box_side(const sqw_md_params *p) {
+  double n = 4.0 * p->cells * p->cells * p->cells;
+  return cbrt(n * (M_PI / 6) / p->phi);
+}
+
+SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "params", p))) return st;
+  /* 4 k^3 <= 2^31 - 1 particles: int32 indices */
+  if (p->cells < 1 || p->cells > 812)
+    return sqw_fail(err, SQW_EINVAL,
+                    "cells = %d is out of range: need 1 <= cells <= 812 "
+                    "(N = 4 cells^3)", p->cells);
+  if ((st = sqw_check_range(err, "phi", p->phi, 0, 0, 0.74, 0)) ||
+      (st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1)) ||
+      (st = sqw_check_range(err, "lambda", p->lambda, 1, 0, 2, 1)) ||
+      (st = sqw_check_range(err, "gammadot", p->gammadot, 0, 1, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "cell_width", p->cell_width, 1, 1, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "collapse_hits", p->collapse_hits, 1, 1, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "collapse_time", p->collapse_time, 0, 0, INFINITY, 0)))
+    return st;
+  if (!(p->eps == 0 || p->eps == 1))
+    return sqw_fail(err, SQW_EINVAL,
+                    "eps = %.17g is out of range: need eps = 1 (square well) "
+                    "or 0 (hard spheres)", p->eps);
+  if (!isnan(p->T0) && (st = sqw_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
+    return st;
+  if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
+      p->boundary != SQW_MD_WALLS)
+    return sqw_fail(err, SQW_EINVAL, "boundary = %d is not a boundary kind",
+                    (int)p->boundary);
+  if (p->wall != SQW_MD_WALL_BOUNCE_BACK && p->wall != SQW_MD_WALL_PRINTED)
+    return sqw_fail(err, SQW_EINVAL, "wall = %d is not a wall rule", (int)p->wall);
+  if (p->boundary == SQW_MD_PERIODIC && p->gammadot != 0)
+    return sqw_fail(err, SQW_EINVAL,
+                    "gammadot = %.17g with periodic boundaries: need gammadot = 0 "
+                    "(shear needs lees-edwards or walls)", p->gammadot);
+  /* the FCC start: nearest neighbours a/sqrt(2) apart must not overlap,
+   * and with walls the outer layers (a/4 from the wall) must fit */
+  double L = box_side(p), a = L / p->cells;
+  double amin = p->boundary == SQW_MD_WALLS ? 2 : M_SQRT2;
+  if (!(a > amin * (1 + 1e-9))) {
+    double phimax = 4 * (M_PI / 6) / (amin * amin * amin);
+    return sqw_fail(err, SQW_EINVAL,
+                    "phi = %.17g is too high for the FCC start%s: need phi < %.6g",
+                    p->phi, p->boundary == SQW_MD_WALLS ? " between walls" : "",
+                    phimax);
+  }
+  double range = p->eps > 0 ? p->lambda : 1;
+  if (!(L >= 4 * range * p->cell_width))
+    return sqw_fail(err, SQW_EINVAL,
+                    "cells = %d: the box (L = %.6g) is narrower than 4 cells of "
+                    "width %.6g (cell_width x interaction range); use more cells "
+                    "or a smaller phi", p->cells, L, range * p->cell_width);
+  return SQW_OK;
+}
+
+/* T0 default: the Bagnold temperature of the shear rate (the paper). */
+static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
+  if (!isnan(p->T0)) {
+    *T0 = p->T0;
+    return SQW_OK;
+  }
+  if (!(p->gammadot > 0) || !(p->e < 1))
+    return sqw_fail(err, SQW_EINVAL,
+                    "T0 = nan (the default, the Bagnold temperature) needs "
+                    "gammadot > 0 and e < 1: give T0");
+  sqw_params tp;
+  sqw_params_default(&tp);
+  tp.e = p->e, tp.lambda = p->lambda, tp.phi = p->phi;
+  tp.method = SQW_METHOD_PLAIN; /* Bagnold is closed form: no tables */
+  sqw_model *m = NULL;
+  int st = sqw_model_new(&tp, &m, err);
+  if (st) return st;
+  sqw_bagnold b;
+  st = sqw_bagnold_eval(m, p->gammadot, &b, err);
+  sqw_model_free(m);
+  if (!st) *T0 = b.T;
+  return st;
+}
+
+static void *alloc(sqw_md *md, size_t n, size_t size) {
+  md->bytes += n * size;
+  return calloc(n ? n : 1, size);
+}
+
+/* Captured pairs from the distances, once (SIMULATION.md s.4). */
+static int build_captured(sqw_md *md, int32_t i, int32_t k, void *ctx) {
+  sqw_error *err = ctx;
+  if (k < i) return 0;
+  double r[3], v[3];
+  md_pair_sep(md, i, k, r, v);
+  if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < md->lam2)
+    return md_capture(md, i, k, err) != SQW_OK;
+  return 0;
+}
+
+static int setup(sqw_md *md, double T0, sqw_error *err) {
+  const sqw_md_params *p = &md->p;
+  size_t n = md->n;
+  int k = p->cells;
+  double a = md->L / k;
+  static const double basis[4][3] = {{0, 0, 0}, {.5, .5, 0}, {.5, 0, .5}, {0, .5, .5}};
+  size_t i = 0;
+  for (int ix = 0; ix < k; ix++)
+    for (int iy = 0; iy < k; iy++)
+      for (int iz = 0; iz < k; iz++)
+        for (int b = 0; b < 4; b++, i++) {
+          md_part *q = &md->part[i];
+          q->r[0] = (ix + basis[b][0] + 0.25) * a;
+          q->r[1] = (iy + basis[b][1] + 0.25) * a - md->half;
+          q->r[2] = (iz + basis[b][2] + 0.25) * a;
+        }
+  /* Maxwellian peculiar velocities, zero momentum, rescaled to T0 */
+  md_rng rng;
+  md_rng_seed(&rng, p->seed);
+  double mean[3] = {0, 0, 0}, s2 = 0;
+  for (i = 0; i < n; i++)
+    for (int d = 0; d < 3; d++) mean[d] += (md->part[i].v[d] = md_rng_normal(&rng));
+  for (int d = 0; d < 3; d++) mean[d] /= (double)n;
+  for (i = 0; i < n; i++)
+    for (int d = 0; d < 3; d++) {
+      double V = md->part[i].v[d] -= mean[d];
+      s2 += V * V;
+    }
+  double scale = s2 > 0 ? sqrt(3 * (double)n * T0 / s2) : 0;
+  for (i = 0; i < n; i++) {
+    md_part *q = &md->part[i];
+    for (int d = 0; d < 3; d++) q->v[d] *= scale;
+    q->v[0] += p->gammadot * q->r[1];
+  }
+  for (i = 0; i < n; i++) md_cell_file(md, (int32_t)i);
+  for (i = 0; i < n; i++)
+    if (md_for_neighbours(md, (int32_t)i, build_captured, err)) return SQW_ENOCONV;
+  for (i = 0; i < n; i++) {
+    int st = md_predict(md, (int32_t)i, err);
+    if (st) return st;
+  }
+  md_heap_build(md);
+  md->heap_ready = 1;
+  md_obs_recompute_S(md);
+  return SQW_OK;
+}
+
+SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
+  int st;
+  double T0 = NAN;
+  if ((st = sqw_check_ptr(err, "out", out)) || (st = sqw_md_params_check(p, err)) ||
+      (st = resolve_T0(p, &T0, err)))
+    return st;
+  sqw_md *md = calloc(1, sizeof *md);
+  if (!md) return sqw_fail(err, SQW_ENOMEM, "out of memory for the simulation");
+  md->bytes = sizeof *md;
+  md->p = *p;
+  md->p.T0 = T0;
+  md->n = (size_t)4 * p->cells * p->cells * p->cells;
+  md->L = box_side(p);
+  md->half = md->L / 2;
+  md->range = p->eps > 0 ? p->lambda : 1;
+  md->range2 = md->range * md->range;
+  md->lam2 = p->lambda * p->lambda;
+  md->nc = (int)floor(md->L / (md->range * p->cell_width));
+  md->w = md->L / md->nc;
+  md->inv_w = 1 / md->w;
+  md->le = p->boundary == SQW_MD_LEES_EDWARDS;
+  md->walls = p->boundary == SQW_MD_WALLS;
+  md->gL = md->le ? p->gammadot * md->L : 0;
+  md->U = md->walls ? p->gammadot * md->half : 0;
+  size_t n = md->n, nc = (size_t)md->nc;
+  md->part = alloc(md, n, sizeof *md->part);
+  md->ev = alloc(md, n, sizeof *md->ev);
+  md->head = alloc(md, nc * nc * nc, sizeof *md->head);
+  md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
+  md->ncap = alloc(md, n, sizeof *md->ncap);
+  md->cap = alloc(md, n * MD_MAXCAP, sizeof *md->cap);
+  md->heap = alloc(md, n, sizeof *md->heap);
+  md->hpos = alloc(md, n, sizeof *md->hpos);
+  if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
+      !md->heap || !md->hpos) {
+    sqw_md_free(md);
+    return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
+  }
+  for (size_t c = 0; c < nc * nc * nc; c++) md->head[c] = -1;
+  for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
+  if ((st = setup(md, T0, err))) {
+    sqw_md_free(md);
+    return st;
+  }
+  sqw_md_energy E;
+  sqw_md_get_energy(md, &E, NULL);
+  md->K0U0 = E.K + E.U;
+  *out = md;
+  return SQW_OK;
+}
+
+SQW_API void sqw_md_free(sqw_md *md) {
+  if (!md) return;
+  free(md->part);
+  free(md->ev);
+  free(md->head);
+  free(md->ihead);
+  free(md->ncap);
+  free(md->cap);
+  free(md->heap);
+  free(md->hpos);
+  free(md);
+}

@@ -1,0 +1,131 @@
+/* md_internal.h - the event-driven engine's private state (not installed). */
+#ifndef SQW_MD_INTERNAL_H
+#define SQW_MD_INTERNAL_H
+
+#include <math.h>
+
+#include "../internal.h"
+#include "sqwell_md.h"
+
+/* md_rng.c: xoshiro256** seeded by splitmix64 (Blackman & Vigna). */
+typedef struct md_rng { uint64_t s[4]; } md_rng;
+void md_rng_seed(md_rng *r, uint64_t seed);
+uint64_t md_rng_next(md_rng *r);
+double md_rng_uniform(md_rng *r);  /* in (0, 1), 53 bits  */
+double md_rng_normal(md_rng *r);   /* Box-Muller, N(0, 1) */
+
+/* Kinds of scheduled events (the first four are pair kinds and map onto
+ * sqw_md_event_kind). */
+enum {
+  MD_CORE = 0, MD_ENTRY = 1, MD_EXIT = 2, /* exit: escape or bounce, decided
+                                             when it happens */
+  MD_CELL = 4, MD_IMAGE = 5, MD_WALL = 6, MD_NONE = 7
+};
+
+/* One particle; its position is stored at its own time t (lazy update:
+ * r(now) = r + v (now - t)).  coll counts the velocity changes, so that a
+ * prediction made with an older value is recognised as stale. */
+typedef struct md_part {
+  double r[3], v[3], t;
+  uint32_t coll;
+  int32_t cell;       /* index of the cell the particle is filed in      */
+  int32_t next, prev; /* doubly linked list of that cell                 */
+  int32_t icell;      /* top row under Lees-Edwards: x-index of the image
+                         shifted by -D(t), filed in the image list; -1   */
+  int32_t inext, iprev;
+  int32_t ci[3];      /* cell coordinates                                */
+  double hit_t0;      /* collapse guard: start of the counting interval  */
+  uint32_t hits;
+} md_part;
+
+/* A particle's next event. */
+typedef struct md_event {
+  double t;
+  int32_t kind, partner; /* partner: other particle, or the dimension and
+                            direction of a crossing (2*dim + (dir > 0))  */
+  uint32_t pcoll;        /* partner's coll at prediction                 */
+} md_event;
+
+#define MD_MAXCAP 32 /* partners inside the well per particle (geometric
+                        bound for lambda <= 2 is below 32)              */
+
+struct sqw_md {
+  sqw_md_params p;
+  size_t n;
+  double L, half, range, range2, lam2, w, inv_w, gL, U;
+  int nc;                  /* cells per side                              */
+  int le, walls;
+  double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
+  md_part *part;
+  md_event *ev;
+  int32_t *head;           /* nc^3 cell heads                             */
+  int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
+  uint8_t *ncap;           /* captured partners per particle              */
+  int32_t *cap;            /* n x MD_MAXCAP                               */
+  int32_t *heap, *hpos;    /* calendar: binary min-heap of particles      */
+  size_t inside;
+  uint64_t events[SQW_MD_EV_KINDS];
+  /* running sums: S_ab = sum m V_a V_b now; integrals since creation */
+  double S[6];
+  double intS[6], W[6], diss, wall_dK, wall_px[2];
+  double t_obs;            /* time up to which intS is integrated         */
+  double int_inside;
+  /* the window: copies of the totals at its start */
+  double w_t0, w_intS[6], w_W[6], w_wall_px[2], w_int_inside;
+  uint64_t w_events[SQW_MD_EV_KINDS];
+  double K0U0;             /* K + U at creation                           */
+  size_t bytes;
+  int heap_ready;          /* md_predict also reschedules              */
+};
+
+/* Lees-Edwards offset at time t, from the absolute time. */
+static inline double md_shift(const sqw_md *md, double t) {
+  if (!md->le) return 0;
+  double D = fmod(md->gL * t, md->L);
+  return D < 0 ? D + md->L : D;
+}
+
+/* md_cells.c */
+int md_cell_index(const sqw_md *md, const int32_t c[3]);
+void md_cell_insert(sqw_md *md, int32_t i);
+void md_cell_remove(sqw_md *md, int32_t i);
+void md_image_insert(sqw_md *md, int32_t i);
+void md_image_remove(sqw_md *md, int32_t i);
+/* Files particle i (position at md->now) in its cell and image list. */
+void md_cell_file(sqw_md *md, int32_t i);
+/* Earliest crossing of i's cell (or image cell) walls after now. */
+void md_next_crossing(const sqw_md *md, int32_t i, md_event *best);
+/* Executes the crossing event of i (already moved to now). */
+void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
+/* Calls f(md, i, k, ctx) for every particle k filed in a cell next to i's
+ * (Lees-Edwards images included); stops when f returns non-zero. */
+typedef int (*md_visit)(sqw_md *md, int32_t i, int32_t k, void *ctx);
+int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx);
+
+/* md_calendar.c: binary min-heap of the particles keyed by ev[i].t. */
+void md_heap_build(sqw_md *md);
+void md_heap_update(sqw_md *md, int32_t i); /* after ev[i].t changed */
+
+/* md_events.c */
+/* Separation r = r_i - r_k (minimum image) and relative velocity at now. */
+void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
+                 double v[3]);
+int md_is_captured(const sqw_md *md, int32_t i, int32_t k);
+/* Predicts i's next event at now and reschedules it. */
+int md_predict(sqw_md *md, int32_t i, sqw_error *err);
+/* Adds the pair (i, k) to the captured set. */
+int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
+/* The main loop of sqw_md_advance (arguments checked). */
+int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);
+
+/* md_observables.c */
+/* Adds the integral of S over [t_obs, t] (free flight). */
+void md_obs_flight(sqw_md *md, double t);
+/* Peculiar velocity of i (its v and its stored y). */
+void md_peculiar(const sqw_md *md, int32_t i, double V[3]);
+/* S update for a velocity change of i: call with sign -1 before and +1
+ * after the change. */
+void md_obs_S(sqw_md *md, int32_t i, double sign);
+void md_obs_recompute_S(sqw_md *md);
+
+#endif
