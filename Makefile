@@ -128,6 +128,7 @@ check-tsan:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind

@@ -64,5 +64,7 @@ void suite_fastpath(void);
 void suite_evolve(void);
 void suite_threads(void);
 void suite_extremes(void);
+void suite_md(void);
+void suite_md_threads(void);
 
 #endif

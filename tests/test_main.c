@@ -33,6 +33,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"evolve", suite_evolve},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
+    {"md", suite_md},
+    {"md_threads", suite_md_threads},
 };
 
 int main(int argc, char **argv) {

@@ -1,0 +1,365 @@
+/* test_md.c - exact properties of the event-driven engine (SIMULATION.md
+ * section 6, first part): conservation to round-off, the sheared energy
+ * balance to round-off, the Lees-Edwards crossing rule against a closed
+ * form, a brute-force audit of the captured set and of overlaps (a missed
+ * event shows up there), determinism, independence of the cell size,
+ * threads, and every failure as a status. */
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+#include "md/md_internal.h"
+
+static sqw_md *make(const sqw_md_params *p) {
+  sqw_md *md = NULL;
+  sqw_error err = {0, ""};
+  int st = sqw_md_new(p, &md, &err);
+  CHECK(st == SQW_OK, "sqw_md_new: %d %s", st, err.message);
+  return md;
+}
+
+static int run(sqw_md *md, double t) {
+  sqw_error err = {0, ""};
+  int st = sqw_md_advance(md, t, UINT64_MAX, &err);
+  CHECK(st == SQW_OK, "advance to %g: %d %s", t, st, err.message);
+  return st;
+}
+
+static uint64_t all_events(const sqw_md *md) {
+  sqw_md_info f;
+  sqw_md_get_info(md, &f, NULL);
+  uint64_t s = 0;
+  for (int k = 0; k < SQW_MD_EV_STALE; k++) s += f.events[k];
+  return s;
+}
+
+/* e = 1, gammadot = 0, square wells at phi = 0.1: E = K - eps N_inside and
+ * the momentum are conserved to round-off over ~1e6 events. */
+static void conservation(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3, p.phi = 0.1, p.e = 1, p.gammadot = 0, p.T0 = 1;
+  p.boundary = SQW_MD_PERIODIC;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  sqw_md_energy E0, E;
+  sqw_md_get_energy(md, &E0, NULL);
+  double worst = 0, pmax = 0;
+  uint64_t n = 0;
+  for (int s = 1; s <= 100 && n < 1000000; s++) {
+    if (run(md, 15.0 * s)) break;
+    sqw_md_get_energy(md, &E, NULL);
+    worst = fmax(worst, fabs((E.K + E.U) - (E0.K + E0.U)) / E0.K);
+    for (int d = 0; d < 3; d++) pmax = fmax(pmax, fabs(E.P[d]));
+    n = all_events(md);
+  }
+  sqw_md_info f;
+  sqw_md_get_info(md, &f, NULL);
+  CHECK(n >= 1000000, "only %llu events", (unsigned long long)n);
+  CHECK(f.events[SQW_MD_EV_ENTRY] > 1000 && f.events[SQW_MD_EV_BOUNCE] > 1000,
+        "the well was exercised: %llu entries, %llu bounces",
+        (unsigned long long)f.events[SQW_MD_EV_ENTRY],
+        (unsigned long long)f.events[SQW_MD_EV_BOUNCE]);
+  /* measured 6.2e-13 after 1.01e6 events (round-off random walk, ~sqrt(n)
+   * DBL_EPSILON); the run is seeded, so the margin cannot flake */
+  CHECK(worst < 2e-12, "energy drift %.3e over %llu events", worst,
+        (unsigned long long)n);
+  /* |P| in units of one particle's thermal momentum (~1) */
+  CHECK(pmax < 1e-11, "momentum %.3e", pmax);
+  sqw_md_free(md);
+}
+
+/* The exact balance under Lees-Edwards (SIMULATION.md s.5):
+ * Delta(K_pec - eps N_inside) = -gammadot (Int S_xy dt + sum dp_x r_y)
+ * - dissipation, with K summed directly from the particles. */
+static void energy_balance(sqw_md_boundary bc) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3, p.phi = 0.05, p.e = 0.9, p.gammadot = 0.2, p.T0 = 4;
+  p.boundary = bc;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  sqw_md_energy E0, E;
+  sqw_md_get_energy(md, &E0, NULL);
+  double worst = 0;
+  for (int s = 1; s <= 20; s++) {
+    if (run(md, 5.0 * s)) break;
+    sqw_md_get_energy(md, &E, NULL);
+    double lhs = (E.K + E.U) - (E0.K + E0.U) - E.wall_work;
+    double rhs = -E.work - E.dissipated;
+    worst = fmax(worst, fabs(lhs - rhs) / (fabs(E.work) + E.dissipated));
+  }
+  CHECK(E.dissipated > 0.1 * E0.K && fabs(E.work) > 0.1 * E0.K,
+        "balance terms are sizeable: work %g dissipated %g K0 %g", E.work,
+        E.dissipated, E0.K);
+  /* measured 6.2e-15 (Lees-Edwards), 7.6e-15 (walls) */
+  CHECK(worst < 1e-12, "sheared energy balance off by %.3e (relative)", worst);
+  for (int d = 0; d < 3 && bc == SQW_MD_LEES_EDWARDS; d++) /* walls take some */
+    CHECK(fabs(E.P[d]) < 1e-11, "peculiar momentum %d: %.3e", d, E.P[d]);
+  sqw_md_free(md);
+}
+
+/* Brute force over all pairs: no overlap, and the captured flags agree
+ * with the distances away from the edge (a missed entry, exit or core hit
+ * would break one of these). */
+static void audit(const sqw_md *md, const char *what) {
+  size_t n = md->n, bad_cap = 0, overlaps = 0, inside = 0;
+  double *x = malloc(3 * n * sizeof *x);
+  sqw_md_get_state(md, x, NULL, NULL);
+  double L = md->L, D = md->D;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = i + 1; k < n; k++) {
+      double r[3];
+      for (int d = 0; d < 3; d++) r[d] = x[3 * i + d] - x[3 * k + d];
+      if (md->le) {
+        if (r[1] > L / 2) r[1] -= L, r[0] -= D;
+        else if (r[1] < -L / 2) r[1] += L, r[0] += D;
+      } else if (!md->walls) {
+        r[1] -= L * rint(r[1] / L);
+      }
+      r[0] -= L * rint(r[0] / L);
+      r[2] -= L * rint(r[2] / L);
+      double rr = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      int cap = md_is_captured(md, (int32_t)i, (int32_t)k);
+      inside += cap;
+      if (rr < 1 - 1e-9) overlaps++;
+      if (md->p.eps > 0 && ((rr < md->p.lambda - 1e-9 && !cap) ||
+                            (rr > md->p.lambda + 1e-9 && cap)))
+        bad_cap++;
+    }
+  CHECK(overlaps == 0, "%s: %zu overlapping pairs", what, overlaps);
+  CHECK(bad_cap == 0, "%s: %zu pairs with a wrong captured flag", what, bad_cap);
+  CHECK(inside == md->inside, "%s: %zu captured pairs, counter %zu", what,
+        inside, md->inside);
+  free(x);
+}
+
+static void audits(void) {
+  const struct { sqw_md_boundary bc; double e, g, phi; int cells; } c[] = {
+      {SQW_MD_LEES_EDWARDS, 0.9, 0.3, 0.05, 4}, /* shifted-row pairs often */
+      {SQW_MD_WALLS, 0.9, 0.3, 0.05, 3},
+      {SQW_MD_PERIODIC, 1, 0, 0.15, 3},
+  };
+  for (size_t j = 0; j < sizeof c / sizeof c[0]; j++) {
+    sqw_md_params p;
+    sqw_md_params_default(&p);
+    p.cells = c[j].cells, p.phi = c[j].phi, p.e = c[j].e, p.gammadot = c[j].g;
+    p.T0 = 2, p.boundary = c[j].bc;
+    sqw_md *md = make(&p);
+    if (!md) continue;
+    for (int s = 1; s <= 10; s++) {
+      if (run(md, 3.0 * s)) break;
+      audit(md, j == 0 ? "lees-edwards" : j == 1 ? "walls" : "periodic");
+    }
+    sqw_md_free(md);
+  }
+}
+
+/* One particle flying alone across y = +-L/2 many times: the closed form
+ * of the Lees-Edwards rule, x(t) = x0 + (v_x - gammadot L k) t mod L after
+ * k upward crossings (D from the absolute time), v_x -> v_x - gammadot L k. */
+static void le_crossing(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 1, p.phi = 1e-4, p.eps = 0, p.gammadot = 0.1, p.T0 = 1, p.seed = 7;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  /* make particle 0 fast in y so it crosses before anything else happens */
+  md_part *q = &md->part[0];
+  double v0[3] = {0.3, 40, -0.2}, r0[3];
+  memcpy(r0, q->r, sizeof r0);
+  md_cell_remove(md, 0);
+  if (q->icell >= 0) md_image_remove(md, 0);
+  memcpy(q->v, v0, sizeof v0);
+  md_cell_file(md, 0);
+  md_predict(md, 0, NULL);
+  double L = md->L, t = 3 * L / v0[1] + 0.1; /* three upward crossings */
+  if (run(md, t)) return;
+  sqw_md_info f;
+  sqw_md_get_info(md, &f, NULL);
+  double x[3 * 4], v[3 * 4];
+  sqw_md_get_state(md, x, v, NULL);
+  int k = (int)floor((r0[1] + v0[1] * t + L / 2) / L);
+  double gL = p.gammadot * L;
+  double xe = fmod(r0[0] + (v0[0] - k * gL) * t, L);
+  if (xe < 0) xe += L;
+  double ye = r0[1] + v0[1] * t - k * L;
+  CHECK(k == 3, "three crossings expected, got %d", k);
+  CHECK(f.events[SQW_MD_EV_CORE] == 0, "no collision in this test");
+  CHECK(fabs(x[0] - xe) < 1e-11 * L, "x after crossings %.17g want %.17g", x[0], xe);
+  CHECK(fabs(x[1] - ye) < 1e-11 * L, "y after crossings %.17g want %.17g", x[1], ye);
+  CHECK(fabs(v[0] - (v0[0] - k * gL)) < 1e-12 * gL, "v_x %.17g want %.17g", v[0],
+        v0[0] - k * gL);
+  CHECK(fabs(f.shift - fmod(gL * t, L)) < 1e-12 * L, "D(t) %.17g", f.shift);
+  sqw_md_free(md);
+}
+
+/* Same seed: bitwise the same; another seed: different. */
+static void determinism(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3, p.phi = 0.05, p.e = 0.95, p.gammadot = 0.2, p.T0 = 4;
+  double *s[3];
+  for (int j = 0; j < 3; j++) {
+    p.seed = j < 2 ? 11 : 12;
+    sqw_md *md = make(&p);
+    s[j] = calloc(6 * md->n, sizeof(double));
+    run(md, 30);
+    sqw_md_get_state(md, s[j], s[j] + 3 * md->n, NULL);
+    sqw_md_free(md);
+  }
+  CHECK(memcmp(s[0], s[1], 6 * 108 * sizeof(double)) == 0, "same seed differs");
+  CHECK(memcmp(s[0], s[2], 6 * 108 * sizeof(double)) != 0, "seed is ignored");
+  for (int j = 0; j < 3; j++) free(s[j]);
+}
+
+/* The cell width is a performance choice only: over a short run (a few
+ * collisions per particle, before round-off differences are amplified)
+ * the trajectories agree to round-off, and the event counts exactly. */
+static void cell_size(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.02, p.e = 0.9, p.gammadot = 0.2, p.T0 = 4;
+  double *s[2];
+  uint64_t ev[2][SQW_MD_EV_KINDS];
+  int nc[2];
+  double L = 0;
+  for (int j = 0; j < 2; j++) {
+    p.cell_width = j ? 2.2 : 1;
+    sqw_md *md = make(&p);
+    s[j] = calloc(3 * md->n, sizeof(double));
+    run(md, 4);
+    sqw_md_get_state(md, s[j], NULL, NULL);
+    sqw_md_info f;
+    sqw_md_get_info(md, &f, NULL);
+    memcpy(ev[j], f.events, sizeof ev[j]);
+    nc[j] = f.ncell;
+    L = f.L;
+    sqw_md_free(md);
+  }
+  double worst = 0;
+  for (size_t i = 0; i < 3 * 256; i++) {
+    double d = s[0][i] - s[1][i];
+    worst = fmax(worst, fabs(d - L * rint(d / L))); /* a wrap may differ */
+  }
+  CHECK(nc[0] > nc[1] + 3, "cells per side %d vs %d", nc[0], nc[1]);
+  CHECK(worst < 1e-8, "trajectories differ by %.3e with the cell size", worst);
+  for (int k = 0; k < SQW_MD_EV_CELL; k++)
+    CHECK(ev[0][k] == ev[1][k], "event kind %d: %llu vs %llu", k,
+          (unsigned long long)ev[0][k], (unsigned long long)ev[1][k]);
+  CHECK(ev[0][SQW_MD_EV_CORE] > 50, "enough collisions: %llu",
+        (unsigned long long)ev[0][SQW_MD_EV_CORE]);
+  free(s[0]);
+  free(s[1]);
+}
+
+/* Failures are statuses with the parameter named. */
+static void errors(void) {
+  sqw_md_params p, q;
+  sqw_md_params_default(&p);
+  sqw_error err = {0, ""};
+  sqw_md *md = NULL;
+  q = p, q.cells = 0;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "cells"),
+        "cells 0: %s", err.message);
+  q = p, q.phi = 0.7;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "phi"),
+        "phi 0.7: %s", err.message);
+  q = p, q.gammadot = -1;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
+        "gammadot < 0: %s", err.message);
+  q = p, q.boundary = (sqw_md_boundary)9;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "boundary"),
+        "boundary: %s", err.message);
+  q = p, q.boundary = SQW_MD_PERIODIC;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
+        "periodic with shear: %s", err.message);
+  q = p, q.e = 1;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "T0"),
+        "e = 1 without T0: %s", err.message);
+  q = p, q.eps = 0.5;
+  CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "eps"),
+        "eps: %s", err.message);
+  CHECK(md == NULL, "no output on failure");
+  CHECK(sqw_md_new(NULL, &md, NULL) == SQW_EINVAL, "NULL params");
+
+  q = p, q.cells = 3, q.T0 = 1;
+  md = make(&q);
+  if (!md) return;
+  CHECK(sqw_md_advance(md, -1, 10, &err) == SQW_EINVAL && strstr(err.message, "t_end"),
+        "negative time: %s", err.message);
+  CHECK(sqw_md_advance(md, NAN, 10, &err) == SQW_EINVAL, "NaN time");
+  CHECK(sqw_md_advance(md, 1e9, 1000, &err) == SQW_ERANGE, "event budget: %s",
+        err.message);
+  CHECK(sqw_md_advance(md, INFINITY, 500, &err) == SQW_OK, "by a number of events");
+  sqw_md_window w;
+  sqw_md_window_reset(md);
+  CHECK(sqw_md_get_window(md, &w, &err) == SQW_EINVAL, "empty window");
+  /* an overlap planted by hand is reported, not followed */
+  md_part *a = &md->part[0], *b = &md->part[1];
+  for (int d = 0; d < 3; d++) b->r[d] = a->r[d] + a->v[d] * (md->now - a->t) + 0.3 * (d == 0),
+                              b->v[d] = a->v[d];
+  b->t = md->now;
+  md_cell_remove(md, 1);
+  if (b->icell >= 0) md_image_remove(md, 1);
+  md_cell_file(md, 1);
+  CHECK(md_predict(md, 1, &err) == SQW_ENOCONV && strstr(err.message, "overlap"),
+        "overlap: %s", err.message);
+  sqw_md_free(md);
+
+  /* inelastic collapse: a dense, very inelastic gas cools into clusters
+   * whose core-hit rate diverges; the guard stops it */
+  q = p, q.cells = 3, q.phi = 0.3, q.e = 0.05, q.eps = 0, q.gammadot = 0, q.T0 = 1;
+  q.boundary = SQW_MD_PERIODIC;
+  md = make(&q);
+  if (!md) return;
+  int st = sqw_md_advance(md, 1e6, 50000000, &err);
+  CHECK(st == SQW_ENOCONV && strstr(err.message, "collapse"), "collapse: %d %s", st,
+        err.message);
+  sqw_md_free(md);
+}
+
+/* Two simulations in two threads: each bitwise equal to its sequential
+ * run (no shared state).  `make check-tsan` runs this suite. */
+typedef struct tjob { sqw_md_params p; double x[6 * 108]; int st; } tjob;
+
+static void *tmain(void *v) {
+  tjob *j = v;
+  sqw_md *md = NULL;
+  j->st = sqw_md_new(&j->p, &md, NULL);
+  if (!j->st) j->st = sqw_md_advance(md, 20, UINT64_MAX, NULL);
+  if (!j->st) sqw_md_get_state(md, j->x, j->x + 3 * 108, NULL);
+  sqw_md_free(md);
+  return NULL;
+}
+
+void suite_md_threads(void) {
+  static tjob seq[2], par[2];
+  for (int j = 0; j < 2; j++) {
+    sqw_md_params_default(&seq[j].p);
+    seq[j].p.cells = 3, seq[j].p.phi = 0.05, seq[j].p.T0 = 3, seq[j].p.seed = 5 + j;
+    seq[j].p.gammadot = 0.1 + 0.1 * j;
+    par[j].p = seq[j].p;
+    tmain(&seq[j]);
+  }
+  pthread_t th[2];
+  for (int j = 0; j < 2; j++) pthread_create(&th[j], NULL, tmain, &par[j]);
+  for (int j = 0; j < 2; j++) pthread_join(th[j], NULL);
+  for (int j = 0; j < 2; j++) {
+    CHECK(seq[j].st == SQW_OK && par[j].st == SQW_OK, "thread %d status", j);
+    CHECK(memcmp(seq[j].x, par[j].x, sizeof seq[j].x) == 0,
+          "thread %d differs from its sequential run", j);
+  }
+}
+
+void suite_md(void) {
+  conservation();
+  energy_balance(SQW_MD_LEES_EDWARDS);
+  energy_balance(SQW_MD_WALLS);
+  audits();
+  le_crossing();
+  determinism();
+  cell_size();
+  errors();
+}
