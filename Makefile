@@ -26,11 +26,11 @@ LDFLAGS += $(SAN)
 LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
 
 B        ?= build
-LIB_SRC  := $(wildcard lib/*.c)
+LIB_SRC  := $(wildcard lib/*.c) $(wildcard lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
 TEST_SRC := $(wildcard tests/test_*.c)
-HDR      := include/sqwell.h lib/internal.h
+HDR      := include/sqwell.h lib/internal.h include/sqwell_cluster.h
 
 STATIC   := $(B)/libsqwell.a
 SHARED   := $(B)/libsqwell.so.$(VERSION)
@@ -169,6 +169,7 @@ install: lib cli
 	  $(DESTDIR)$(MANDIR)/man1
 	install -m 644 sqwell.1 $(DESTDIR)$(MANDIR)/man1/sqwell.1
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
+	install -m 644 include/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
@@ -180,7 +181,7 @@ install: lib cli
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
+	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1

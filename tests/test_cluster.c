@@ -1,0 +1,313 @@
+/* test_cluster.c - sqw_clusters on configurations with known clusters,
+ * against an O(n^2) oracle, on bad input, and its cost. */
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "harness.h"
+#include "sqwell_cluster.h"
+
+static const sqw_cluster_box cube20 = {{20, 20, 20}, 0, 1};
+
+/* Runs sqw_clusters and checks the identities every result must obey:
+ * sizes add up to n (M1 = 1), the histogram matches the labels, M2 and
+ * largest agree with the histogram, labels appear in first-index order. */
+static sqw_cluster_stats run(const double *pos, size_t n,
+                             const sqw_cluster_box *box, double cutoff,
+                             size_t *labels) {
+  size_t *hist = malloc((n + 1) * sizeof *hist);
+  size_t *lab = labels ? labels : malloc((n + 1) * sizeof *lab);
+  sqw_cluster_stats s = {0, 0, 0, NAN};
+  sqw_error err = {0, ""};
+  int st = sqw_clusters(pos, n, box, cutoff, lab, hist, &s, &err);
+  CHECK(st == SQW_OK, "sqw_clusters: status %d '%s'", st, err.message);
+  size_t m1 = 0, nclu = 0, largest = 0, next = 0;
+  double m2 = 0;
+  for (size_t k = 0; k <= n; k++) {
+    m1 += k * hist[k];
+    nclu += hist[k];
+    m2 += (double)k * k * hist[k];
+    if (hist[k]) largest = k;
+  }
+  int order_ok = 1;
+  for (size_t i = 0; i < n; i++) {
+    if (lab[i] > next) order_ok = 0;
+    if (lab[i] == next) next++;
+  }
+  CHECK(m1 == n && nclu == s.n_clusters && largest == s.largest && s.n == n,
+        "M1 = %zu/%zu, clusters %zu/%zu, largest %zu/%zu", m1, n, nclu,
+        s.n_clusters, largest, s.largest);
+  CHECK(next == s.n_clusters && order_ok, "labels not in first-index order");
+  CHECK(n == 0 || fabs(s.M2 - m2 / (double)n) <= 1e-15 * s.M2, "M2 %g", s.M2);
+  free(hist);
+  if (!labels) free(lab);
+  return s;
+}
+
+/* Number of clusters of a two-particle configuration. */
+static size_t pair_clusters(const double a[3], const double b[3],
+                            const sqw_cluster_box *box, double cutoff) {
+  double p[6] = {a[0], a[1], a[2], b[0], b[1], b[2]};
+  return run(p, 2, box, cutoff, NULL).n_clusters;
+}
+
+static void known_configurations(void) {
+  /* a chain of 5 at spacing 1.4 (joined), 2 monomers, a pair, a monomer;
+   * listed interleaved so that the label order is tested */
+  const double p[] = {
+      1, 1, 1,    10, 10, 10,  2.4, 1, 1,   -5, -5, -5,   3.8, 1, 1,
+      6, 6, 6,    6, 7.2, 6,   5.2, 1, 1,   6.6, 1, 1,    0, 8, -8,
+  };
+  size_t lab[10];
+  sqw_cluster_stats s = run(p, 10, &cube20, 1.5, lab);
+  const size_t want[10] = {0, 1, 0, 2, 0, 3, 3, 0, 0, 4};
+  CHECK(memcmp(lab, want, sizeof want) == 0, "labels %zu %zu %zu %zu %zu %zu",
+        lab[0], lab[1], lab[2], lab[3], lab[4], lab[5]);
+  CHECK(s.n_clusters == 5 && s.largest == 5, "%zu clusters", s.n_clusters);
+  CHECK_REL(s.M2, (25.0 + 4 + 1 + 1 + 1) / 10, 1e-15, "M2 of sizes 5,2,1,1,1");
+
+  /* the same chain at exactly the cutoff: the comparison is strict */
+  const double chain[] = {1, 1, 1, 2.5, 1, 1, 4, 1, 1, 5.5, 1, 1};
+  s = run(chain, 4, &cube20, 1.5, NULL);
+  CHECK(s.n_clusters == 4 && s.M2 == 1, "spacing = cutoff: %zu", s.n_clusters);
+  s = run(chain, 4, &cube20, nextafter(1.5, 2), NULL);
+  CHECK(s.n_clusters == 1 && s.M2 == 4, "spacing < cutoff: %zu", s.n_clusters);
+
+  /* one cluster of everything, all monomers */
+  double line[60];
+  for (int i = 0; i < 20; i++) line[3 * i] = i, line[3 * i + 1] = 0, line[3 * i + 2] = 0;
+  s = run(line, 20, &cube20, 1.1, NULL); /* closes through the x image */
+  CHECK(s.n_clusters == 1 && s.largest == 20 && s.M2 == 20, "ring M2 %g", s.M2);
+  s = run(line, 20, &cube20, 0.9, NULL);
+  CHECK(s.n_clusters == 20 && s.M2 == 1, "monomers M2 %g", s.M2);
+
+  /* x and z periodic images */
+  const double a[3] = {0.5, 0, 3}, bx[3] = {19.6, 0, 3}, bz[3] = {0.5, 0, -16.6};
+  CHECK(pair_clusters(a, bx, &cube20, 1.5) == 1, "x image");
+  CHECK(pair_clusters(a, bz, &cube20, 1.5) == 1, "z image");
+  const double far[3] = {10.5, 0, 3};
+  CHECK(pair_clusters(a, far, &cube20, 1.5) == 2, "x half box");
+  /* n = 0 */
+  s = run(NULL, 0, &cube20, 1.5, NULL);
+  CHECK(s.n_clusters == 0 && s.largest == 0 && s.M2 == 0, "empty");
+}
+
+/* Pairs that touch only through the sheared image, and the reverse. */
+static void lees_edwards_images(void) {
+  sqw_cluster_box le = {{20, 20, 20}, 7, 1}, per = {{20, 20, 20}, 0, 1},
+                  walls = {{20, 20, 20}, 7, 0};
+  /* B's image above is at (x_B + 7, y_B + 20) = (3, 10.2): 0.4 from A */
+  const double A[3] = {3, 9.8, 5}, B[3] = {16, -9.8, 5};
+  CHECK(pair_clusters(A, B, &le, 1.5) == 1, "LE image touches");
+  CHECK(pair_clusters(B, A, &le, 1.5) == 1, "LE image, order swapped");
+  CHECK(pair_clusters(A, B, &per, 1.5) == 2, "naive periodic image does not");
+  CHECK(pair_clusters(A, B, &walls, 1.5) == 2, "walls: no y image");
+  /* the reverse: straight above in x touches only without the shift */
+  const double C[3] = {3, 9.8, 10}, E[3] = {3, -9.8, 10};
+  CHECK(pair_clusters(C, E, &per, 1.5) == 1, "periodic touches");
+  CHECK(pair_clusters(C, E, &le, 1.5) == 2, "sheared image does not");
+  CHECK(pair_clusters(E, C, &le, 1.5) == 2, "sheared image, order swapped");
+  /* the shift is taken mod Lx, of either sign */
+  for (int m = -3; m <= 3; m++) {
+    sqw_cluster_box b = le;
+    b.shift = 7 + 20.0 * m;
+    CHECK(pair_clusters(A, B, &b, 1.5) == 1 && pair_clusters(C, E, &b, 1.5) == 2,
+          "shift 7 %+d Lx", m);
+  }
+  /* coordinates given as images, up to two boxes away, are the same point:
+   * (x, y) ~ (x + k D + a Lx, y + k Ly) */
+  for (int k = -2; k <= 2; k++)
+    for (int ax = -1; ax <= 1; ax++) {
+      const double Bk[3] = {B[0] + 7.0 * k + 20.0 * ax, B[1] + 20.0 * k, B[2] - 40.0 * ax};
+      CHECK(pair_clusters(A, Bk, &le, 1.5) == 1, "B as image k=%d a=%d", k, ax);
+    }
+  /* just below / at the cutoff across the boundary: dx = 0, |dy| = 1.5 */
+  const double P[3] = {3, 9.25, 5}, Q[3] = {16, -9.25, 5};
+  CHECK(pair_clusters(P, Q, &le, 1.5) == 2, "LE at the cutoff");
+  CHECK(pair_clusters(P, Q, &le, 1.5000001) == 1, "LE below the cutoff");
+  /* walls: the x image still counts */
+  const double W1[3] = {0.2, 9, 0}, W2[3] = {19.5, 9, 0};
+  CHECK(pair_clusters(W1, W2, &walls, 1.5) == 1, "walls: x image");
+}
+
+/* O(n^2) oracle: a pair touches if one of its images (y image b = -1, 0,
+ * 1 shifted by b D in x, then the nearest x and z images) is closer than
+ * the cutoff; components by label propagation.  Positions in the box. */
+typedef struct oracle_box { double L[3], D; int pery; } oracle_box;
+
+/* d (within two periods of 0) moved to its nearest image, |d| <= L/2 */
+static double nearest(double d, double L) {
+  while (d > L / 2) d -= L;
+  while (d < -L / 2) d += L;
+  return d;
+}
+
+static int oracle_touch(const double *a, const double *b, const oracle_box *o,
+                        double rc) {
+  double dz = nearest(a[2] - b[2], o->L[2]);
+  if (fabs(dz) >= rc) return 0;
+  for (int img = -1; img <= 1; img++) {
+    if (img && !o->pery) continue;
+    double dy = a[1] - (b[1] + img * o->L[1]);
+    if (fabs(dy) >= rc) continue;
+    double dx = nearest(a[0] - (b[0] + img * o->D), o->L[0]);
+    if (dx * dx + dy * dy + dz * dz < rc * rc) return 1;
+  }
+  return 0;
+}
+
+static void oracle_labels(const double *p, size_t n, const oracle_box *o,
+                          double rc, size_t *lab) {
+  size_t *edges = NULL, ne = 0, cap = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++)
+      if (oracle_touch(p + 3 * i, p + 3 * j, o, rc)) {
+        if (ne == cap) cap = cap ? 2 * cap : 1024, edges = realloc(edges, 2 * cap * sizeof *edges);
+        edges[2 * ne] = i, edges[2 * ne + 1] = j, ne++;
+      }
+  for (size_t i = 0; i < n; i++) lab[i] = i;
+  for (int changed = 1; changed;) {
+    changed = 0;
+    for (size_t e = 0; e < ne; e++) {
+      size_t *a = lab + edges[2 * e], *b = lab + edges[2 * e + 1];
+      if (*a < *b) *b = *a, changed = 1;
+      else if (*b < *a) *a = *b, changed = 1;
+    }
+  }
+  /* minimum member index -> 0, 1, 2 ... in order of first appearance */
+  size_t *map = malloc(n * sizeof *map), next = 0;
+  for (size_t i = 0; i < n; i++) map[i] = SIZE_MAX;
+  for (size_t i = 0; i < n; i++) {
+    if (map[lab[i]] == SIZE_MAX) map[lab[i]] = next++;
+    lab[i] = map[lab[i]];
+  }
+  free(map);
+  free(edges);
+}
+
+static void against_oracle(void) {
+  const double shifts[] = {0, 7.3, -12.9, 1000.1, 20.0};
+  const double density[] = {0.05, 0.25}; /* below and above percolation */
+  size_t n = 2000;
+  double *p = malloc(3 * n * sizeof *p), *raw = malloc(3 * n * sizeof *raw);
+  size_t *lab = malloc(n * sizeof *lab), *ref = malloc(n * sizeof *ref);
+  for (unsigned long seed = 1; seed <= 3; seed++)
+    for (int di = 0; di < 2; di++)
+      for (int si = 0; si < 6; si++) {
+        gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+        gsl_rng_set(r, seed * 100 + (unsigned long)(di * 10 + si));
+        double V = (double)n / density[di], c = cbrt(V);
+        oracle_box o = {{1.2 * c, c, c / 1.2}, 0, si < 5};
+        o.D = si < 5 ? fmod(shifts[si], o.L[0]) : 0;
+        if (o.D < 0) o.D += o.L[0];
+        sqw_cluster_box box = {{o.L[0], o.L[1], o.L[2]}, si < 5 ? shifts[si] : 3.3, o.pery};
+        for (size_t i = 0; i < n; i++) {
+          for (int d = 0; d < 3; d++) p[3 * i + d] = (gsl_rng_uniform(r) - 0.5) * o.L[d];
+          /* hand the library an arbitrary image of the same point */
+          long k = (long)gsl_rng_uniform_int(r, 5) - 2, a = (long)gsl_rng_uniform_int(r, 3) - 1;
+          if (!o.pery) k = 0;
+          raw[3 * i] = p[3 * i] + k * o.D + a * o.L[0];
+          raw[3 * i + 1] = p[3 * i + 1] + k * o.L[1];
+          raw[3 * i + 2] = p[3 * i + 2] - a * o.L[2];
+        }
+        gsl_rng_free(r);
+        oracle_labels(p, n, &o, 1.5, ref);
+        sqw_cluster_stats s = run(raw, n, &box, 1.5, lab);
+        CHECK(memcmp(lab, ref, n * sizeof *lab) == 0,
+              "oracle: seed %lu density %g shift case %d (%zu clusters)", seed,
+              density[di], si, s.n_clusters);
+        if (seed == 1 && si == 1)
+          CHECK(di == 0 ? s.largest < 50 : s.largest > 500,
+                "density %g: largest %zu (a non-trivial test needs both regimes)",
+                density[di], s.largest);
+      }
+  free(p), free(raw), free(lab), free(ref);
+}
+
+static int is_einval(int st, const sqw_error *err, const char *param) {
+  return st == SQW_EINVAL && err->status == SQW_EINVAL && strstr(err->message, param);
+}
+
+static void bad_input(void) {
+  double p[6] = {1, 1, 1, 2, 1, 1};
+  size_t lab[2] = {77, 77}, hist[3] = {77, 77, 77};
+  sqw_cluster_stats s = {77, 77, 77, 77};
+  struct { sqw_cluster_box box; double rc; const char *param; } cases[] = {
+      {{{0, 20, 20}, 0, 1}, 1.5, "box->L[0]"},
+      {{{20, -1, 20}, 0, 1}, 1.5, "box->L[1]"},
+      {{{20, 20, NAN}, 0, 1}, 1.5, "box->L[2]"},
+      {{{20, 20, INFINITY}, 0, 1}, 1.5, "box->L[2]"},
+      {{{20, 20, 20}, NAN, 1}, 1.5, "box->shift"},
+      {{{20, 20, 20}, INFINITY, 0}, 1.5, "box->shift"},
+      {{{20, 20, 20}, 0, 2}, 1.5, "box->periodic_y"},
+      {{{20, 20, 20}, 0, 1}, 0, "cutoff"},
+      {{{20, 20, 20}, 0, 1}, -1, "cutoff"},
+      {{{20, 20, 20}, 0, 1}, NAN, "cutoff"},
+      {{{20, 20, 20}, 0, 1}, 10, "cutoff"},
+      {{{20, 2.9, 20}, 0, 0}, 1.5, "cutoff"},
+  };
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    sqw_error err = {0, ""};
+    int st = sqw_clusters(p, 2, &cases[c].box, cases[c].rc, lab, hist, &s, &err);
+    CHECK(is_einval(st, &err, cases[c].param), "case %zu: %d '%s'", c, st, err.message);
+  }
+  sqw_error err = {0, ""};
+  CHECK(is_einval(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos"), "pos");
+  CHECK(is_einval(sqw_clusters(p, 2, NULL, 1.5, lab, hist, &s, &err), &err, "box"), "box");
+  CHECK(is_einval(sqw_clusters(p, 2, &cube20, 1.5, lab, hist, NULL, &err), &err, "out"), "out");
+  for (int i = 0; i < 6; i++) {
+    double q[6] = {1, 1, 1, 2, 1, 1};
+    q[i] = i % 2 ? NAN : -INFINITY;
+    char want[16];
+    snprintf(want, sizeof want, "pos[%d]", i);
+    CHECK(is_einval(sqw_clusters(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
+          "non-finite pos[%d]: '%s'", i, err.message);
+  }
+  CHECK(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, NULL) == SQW_EINVAL, "NULL err");
+  CHECK(lab[0] == 77 && lab[1] == 77 && hist[0] == 77 && hist[2] == 77 && s.n == 77 &&
+            s.M2 == 77, "outputs written on failure");
+  /* labels and size_hist may be NULL */
+  CHECK(sqw_clusters(p, 2, &cube20, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
+        "NULL labels and size_hist");
+  /* a huge box with a tiny cutoff: the grid stays bounded */
+  sqw_cluster_box huge = {{1e300, 1e300, 1e300}, 1e299, 1};
+  CHECK(sqw_clusters(p, 2, &huge, 1e-300, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 2,
+        "huge box");
+}
+
+/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6, cutoff 1.5) take
+ * about 40 ms of CPU here (make -j2 build, -O2); an O(n^2) search would
+ * take seconds.  The bound of 1 s leaves room for sanitizers. */
+static void cost(void) {
+  size_t n = 100000;
+  double L = cbrt((double)n * M_PI / (6 * 0.01));
+  double *p = malloc(3 * n * sizeof *p);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 42);
+  for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
+  gsl_rng_free(r);
+  sqw_cluster_box box = {{L, L, L}, 0.37 * L, 1};
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
+  sqw_cluster_stats s;
+  int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+  double cpu = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+  /* random points: M2 - 1 = the mean number of others in one's cluster,
+   * n* (4/3) pi rc^3 = 0.27 to first order in the density */
+  CHECK(st == SQW_OK && s.M2 > 1.2 && s.M2 < 1.5, "M2 %g", s.M2);
+  CHECK(cpu < 1.0, "n = 1e5 took %.3f s CPU", cpu);
+  if (getenv("SQW_VERBOSE")) fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, M2 %.4f\n", cpu, s.M2);
+  free(p);
+}
+
+void suite_cluster(void) {
+  known_configurations();
+  lees_edwards_images();
+  against_oracle();
+  bad_input();
+  cost();
+}
