@@ -60,6 +60,115 @@ SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box
                          double cutoff, size_t *labels, size_t *size_hist,
                          sqw_cluster_stats *out, sqw_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Smoluchowski coagulation with the product kernel (PHYSICS.md s.10)  */
+/* ------------------------------------------------------------------ */
+
+/* The equation as the paper prints it,
+ *   dc_k/dt = (1/2) sum_{i+j=k} K_ij c_i c_j - c_k sum_j K_kj c_j,
+ * with K_ij = K0 i j, gives dM2/dt = K0 M2^2.  The paper's
+ * M2(0)/(1 - 2 M2(0) K0 t) is this law for the kernel 2 K0 i j: to use
+ * the paper's K0, pass 2 K0 here.  (Dropping only the 1/2 of the gain term
+ * instead would break the conservation of mass, sum k c_k.)
+ *
+ * From a monodisperse start, c_1(0) = 1, the exact solution up to the gel
+ * time t_g = 1/K0 is the Borel distribution
+ *   c_k(t) = k^(k-3) (K0 t)^(k-1) exp(-k K0 t) / (k-1)!,
+ * with M1 = 1 and M2 = 1/(1 - K0 t); at t_g, c_k ~ k^(-5/2)/sqrt(2 pi).
+ * Writes ck[0] = 0 and ck[k] = c_k(t) for 1 <= k <= kmax (kmax + 1
+ * entries), computed in logarithms (lgamma), so that it is accurate to a
+ * few 1e-9 relative even at k = 1e6; values below ~1e-308 underflow to 0.
+ * Needs K0 > 0 and t >= 0 finite, kmax >= 1.  Past the gel time (K0 t > 1)
+ * the pre-gel solution does not apply: SQW_ERANGE; t = t_g is allowed. */
+SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
+                                sqw_error *err);
+
+/* M2(t) = M2_0 / (1 - K0 M2_0 t) of the printed equation from any start
+ * with M1 = 1 and M2(0) = M2_0 >= 1 (the monodisperse start: M2_0 = 1).
+ * Needs K0 > 0, t >= 0 finite; at or past the gel time t_g = 1/(K0 M2_0)
+ * M2 is infinite: SQW_ERANGE.  *t_gel (may be NULL) receives t_g. */
+SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
+                                double *t_gel, sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Fits to measured cluster statistics                                 */
+/* ------------------------------------------------------------------ */
+
+/* Which points of a time series a fit of 1/M2 uses, and how. */
+typedef struct sqw_m2_fit_opts {
+  double t_c;          /* origin of the time axis of the fit (the paper: 180) */
+  double t_lo, t_hi;   /* window: the points with t_lo <= t <= t_hi           */
+  int fix_alpha1;      /* 1: alpha1 held at alpha1_value, only alpha2 fitted  */
+  double alpha1_value; /* e.g. 1 = 1/M2(0) for 1/M2 = 1 - K0 t, t_c = 0        */
+} sqw_m2_fit_opts;
+
+typedef struct sqw_m2_fit {
+  double alpha1, alpha2;         /* 1/M2 = alpha1 - alpha2 (t - t_c)             */
+  double alpha1_err, alpha2_err; /* standard errors (alpha1_err = 0 when fixed)  */
+  double cov;                    /* covariance of alpha1 and alpha2              */
+  double K0;                     /* = alpha2: the printed kernel's K0 (the
+                                    paper's K0 is alpha2/2); M2(t_c) = 1/alpha1  */
+  double rms;                    /* root-mean-square residual of 1/M2           */
+  size_t n_used;                 /* points in the window                         */
+} sqw_m2_fit;
+
+/* Least squares of 1/M2 = alpha1 - alpha2 (t - t_c) over the points of the
+ * window, unweighted (1/M2 is roughly equally noisy along a run), with
+ * standard errors from the scatter: s^2 = RSS/(n_used - p), p the number
+ * of fitted parameters.  The points of a time series are correlated, so
+ * these errors are a lower bound; compare runs (seeds) for the real one.
+ * t and M2: n values; every t must be finite, every M2 in the window
+ * finite and > 0.  Needs n_used >= p + 1 (3 or 2) points with distinct t. */
+SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
+                       const sqw_m2_fit_opts *opts, sqw_m2_fit *out,
+                       sqw_error *err);
+
+typedef struct sqw_powerlaw_fit {
+  double beta, beta_err;   /* counts_k = exp(ln_amp) k^(-beta)                  */
+  double ln_amp, ln_amp_err;
+  double cov;              /* covariance of ln_amp and beta                     */
+  double chi2_dof;         /* chi^2 per degree of freedom (Poisson weights)     */
+  size_t n_used;           /* bins of [kmin, kmax] with counts > 0               */
+  size_t n_skipped;        /* empty bins of [kmin, kmax], left out               */
+} sqw_powerlaw_fit;
+
+/* Power law counts_k ~ k^(-beta) over kmin <= k <= kmax by weighted least
+ * squares of ln counts_k against ln k.  counts[k] (len entries, k = 0 ..
+ * len-1; counts[0] unused) are numbers of clusters of size k, summed over
+ * the snapshots (not averaged: the weights assume Poisson counts,
+ * var(ln n_k) = 1/n_k, so w_k = n_k).  Empty bins are skipped and
+ * counted in n_skipped.  beta_err is the Poisson error; when chi2_dof is
+ * well above 1 the counts scatter more than Poisson (correlated
+ * snapshots) and sqrt(chi2_dof) beta_err is the honest error.  Bins with
+ * a handful of counts bias ln n_k (by about -1/(2 n_k)).  Needs counts
+ * finite and >= 0, 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
+SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
+                             size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Effective cluster scaling (PHYSICS.md s.10, SIMULATION.md s.7)      */
+/* ------------------------------------------------------------------ */
+
+/* A cluster of M2 particles as one sphere of mass M2 m, diameter
+ * M2^(1/3) d: the units of eta (sqrt(m eps)/d^2) and gammadot (1/t0)
+ * change by the factors M2^(-1/6) and M2^(5/6). */
+typedef enum sqw_cluster_scaling {
+  /* the paper's plot: eta_eff = eta M2^(-1/6), gammadot_eff = gammadot
+   * M2^(-5/6), applied to the measured eta(t) and the imposed gammadot */
+  SQW_SCALING_PAPER = 0,
+  /* the consistent gas of cluster-spheres (same phi), both in cluster
+   * units: eta_eff = eta M2^(+1/6), gammadot_eff = gammadot M2^(+5/6);
+   * Bagnold for such a gas, eta = M2^(2/3) eta_B(gammadot), maps onto
+   * eta_B(gammadot_eff) under this form and not under the paper's */
+  SQW_SCALING_CLUSTER_GAS = 1
+} sqw_cluster_scaling;
+
+/* eta and gammadot (finite) in the chosen effective form at mean cluster
+ * size M2 >= 1 (finite).  Both outputs must not be NULL. */
+SQW_API int sqw_cluster_scale(sqw_cluster_scaling form, double M2, double eta,
+                              double gammadot, double *eta_eff,
+                              double *gammadot_eff, sqw_error *err);
+
 #ifdef __cplusplus
 }
 #endif

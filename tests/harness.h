@@ -65,5 +65,6 @@ void suite_evolve(void);
 void suite_threads(void);
 void suite_extremes(void);
 void suite_cluster(void);
+void suite_cluster_theory(void);
 
 #endif

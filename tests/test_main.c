@@ -34,6 +34,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"threads", suite_threads},
     {"extremes", suite_extremes},
     {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
 };
 
 int main(int argc, char **argv) {

@@ -1,0 +1,53 @@
+/* smoluchowski.c - exact pre-gel solution of Smoluchowski's equation with
+ * the product kernel (PHYSICS.md section 10). */
+#include <gsl/gsl_sf_gamma.h>
+#include <math.h>
+#include <stdint.h>
+
+#include "internal.h"
+#include "sqwell_cluster.h"
+
+SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
+                                sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "ck", ck)) ||
+      (st = sqw_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+    return st;
+  if (kmax < 1 || kmax == SIZE_MAX)
+    return sqw_fail(err, SQW_EINVAL, "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
+  double x = K0 * t;
+  if (!(x <= 1))
+    return sqw_fail(err, SQW_ERANGE,
+                    "K0 t = %.17g is past the gel time t_g = 1/K0: the pre-gel "
+                    "solution ends at K0 t = 1", x);
+  double lnx = log(x); /* -inf at t = 0: then only c_1 = 1 survives */
+  ck[0] = 0;
+  for (size_t k = 1; k <= kmax; k++) {
+    if (k == 1) { ck[1] = exp(-x); continue; }
+    if (x == 0) { ck[k] = 0; continue; }
+    double dk = (double)k;
+    gsl_sf_result lg; /* ln (k-1)!; no error path for an argument >= 1 */
+    gsl_sf_lngamma_e(dk, &lg);
+    ck[k] = exp((dk - 3) * log(dk) + (dk - 1) * lnx - dk * x - lg.val);
+  }
+  return SQW_OK;
+}
+
+SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
+                                double *t_gel, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "M2", M2)) ||
+      (st = sqw_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "M2_0", M2_0, 1, 1, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+    return st;
+  double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
+  if (!(d > 0) || !isfinite(M2_0 / d))
+    return sqw_fail(err, SQW_ERANGE,
+                    "t = %.17g is at or past the gel time t_g = 1/(K0 M2_0) = "
+                    "%.17g: M2 is infinite there", t, tg);
+  *M2 = M2_0 / d;
+  if (t_gel) *t_gel = tg;
+  return SQW_OK;
+}
