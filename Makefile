@@ -30,7 +30,8 @@ LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
 TEST_SRC := $(wildcard tests/test_*.c)
-HDR      := include/sqwell.h include/sqwell_md.h lib/internal.h lib/md/md_internal.h
+HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
+            lib/md/md_internal.h
 
 STATIC   := $(B)/libsqwell.a
 SHARED   := $(B)/libsqwell.so.$(VERSION)
@@ -170,6 +171,7 @@ install: lib cli
 	  $(DESTDIR)$(MANDIR)/man1
 	install -m 644 sqwell.1 $(DESTDIR)$(MANDIR)/man1/sqwell.1
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
+	install -m 644 include/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
@@ -181,7 +183,7 @@ install: lib cli
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
+	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1

@@ -35,6 +35,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"extremes", suite_extremes},
     {"md", suite_md},
     {"md_threads", suite_md_threads},
+    {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
 };
 
 int main(int argc, char **argv) {
