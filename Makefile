@@ -172,6 +172,7 @@ install: lib cli
 	install -m 644 sqwell.1 $(DESTDIR)$(MANDIR)/man1/sqwell.1
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
 	install -m 644 include/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h
+	install -m 644 include/sqwell_md.h $(DESTDIR)$(INCDIR)/sqwell_md.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
@@ -183,7 +184,7 @@ install: lib cli
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
+	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_md.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1

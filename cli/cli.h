@@ -14,7 +14,7 @@ enum {
   EXIT_SUMMARY_PRINTED = 100 /* handler printed its own output: success */
 };
 
-#define MAX_OPTS 8
+#define MAX_OPTS 16
 
 /* A subcommand: its own options (besides the global ones) and handler. */
 typedef struct cli_ctx cli_ctx;

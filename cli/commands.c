@@ -331,6 +331,8 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   return EXIT_SUMMARY_PRINTED;
 }
 
+int cmd_md(cli_ctx *cx, doc *d); /* md.c */
+
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},
@@ -361,5 +363,11 @@ const command commands[] = {
      "--T T [--matrix fixed-shear|paper] [--s-linear yes|no]",
      {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
+    {"md", "event-driven MD: time series and steady T, eta, dT with error bars",
+     "[--gammadot G --cells K --boundary lees-edwards|walls|periodic --wall bounce-back|printed "
+     "--T0 T --time t --discard t --sample dt --seed S --eps 1|0 --snapshot FILE "
+     "--snapshot-every dt]",
+     {"gammadot", "cells", "boundary", "wall", "T0", "time", "discard", "sample", "seed", "eps",
+      "snapshot", "snapshot-every", NULL}, {NULL}, FMT_TEXT, cmd_md},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);
