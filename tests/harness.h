@@ -66,6 +66,7 @@ void suite_threads(void);
 void suite_extremes(void);
 void suite_md(void);
 void suite_md_threads(void);
+void suite_md_stats(void);
 void suite_cluster(void);
 void suite_cluster_theory(void);
 

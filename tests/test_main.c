@@ -35,6 +35,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"extremes", suite_extremes},
     {"md", suite_md},
     {"md_threads", suite_md_threads},
+    {"md_stats", suite_md_stats},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
 };
