@@ -41,7 +41,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures
+        check-asan check-tsan check-valgrind fuzz figures bench-md validate
 
 all: lib cli
 
@@ -52,6 +52,8 @@ help:
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot)"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
+	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
+	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
@@ -85,6 +87,17 @@ BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+BENCH_MD := $(B)/bench/bench_md
+$(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+# The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
+bench-md:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory $(BENCH_MD) >/dev/null
+	@./$(BENCH_MD)
 
 bench:
 	@$(MAKE) --no-print-directory deps
