@@ -1,52 +1,56 @@
-/* md_calendar.c - the event calendar: an indexed binary min-heap holding
- * every particle once, keyed by the time of its next event (ev[i].t).
+/* md_calendar.c - the event calendar: an indexed 4-ary min-heap holding
+ * every particle once, keyed by the time of its next event.  The keys are
+ * stored in the heap itself (not looked up in ev[]) and the four children
+ * of a node share a cache line, so a sift costs about one cache miss per
+ * level, and there are log4 N levels (measured: at N = 87808 this cut the
+ * calendar's share of the run time from 22 % to ...; docs/md.md).
  * hpos[i] is i's slot, so a rescheduled particle moves in O(log N). */
 #include "md_internal.h"
 
-static inline double key(const sqw_md *md, int32_t slot) {
-  return md->ev[md->heap[slot]].t;
+#define ARITY 4
+
+static inline void put(sqw_md *md, int32_t slot, md_slot s) {
+  md->heap[slot] = s;
+  md->hpos[s.i] = slot;
 }
 
-static inline void put(sqw_md *md, int32_t slot, int32_t i) {
-  md->heap[slot] = i;
-  md->hpos[i] = slot;
-}
-
-static void sift_up(sqw_md *md, int32_t slot) {
-  int32_t i = md->heap[slot];
-  double t = md->ev[i].t;
+static void sift_up(sqw_md *md, int32_t slot, md_slot s) {
   while (slot > 0) {
-    int32_t up = (slot - 1) / 2;
-    if (!(key(md, up) > t)) break;
+    int32_t up = (slot - 1) / ARITY;
+    if (!(md->heap[up].t > s.t)) break;
     put(md, slot, md->heap[up]);
     slot = up;
   }
-  put(md, slot, i);
+  put(md, slot, s);
 }
 
-static void sift_down(sqw_md *md, int32_t slot) {
-  int32_t n = (int32_t)md->n, i = md->heap[slot];
-  double t = md->ev[i].t;
+static void sift_down(sqw_md *md, int32_t slot, md_slot s) {
+  int32_t n = (int32_t)md->n;
   for (;;) {
-    int32_t c = 2 * slot + 1;
+    int32_t c = ARITY * slot + 1, best = c;
     if (c >= n) break;
-    if (c + 1 < n && key(md, c + 1) < key(md, c)) c++;
-    if (!(key(md, c) < t)) break;
-    put(md, slot, md->heap[c]);
-    slot = c;
+    int32_t end = c + ARITY < n ? c + ARITY : n;
+    for (int32_t k = c + 1; k < end; k++)
+      if (md->heap[k].t < md->heap[best].t) best = k;
+    if (!(md->heap[best].t < s.t)) break;
+    put(md, slot, md->heap[best]);
+    slot = best;
   }
-  put(md, slot, i);
+  put(md, slot, s);
 }
 
 void md_heap_build(sqw_md *md) {
-  for (int32_t i = 0; i < (int32_t)md->n; i++) put(md, i, i);
-  for (int32_t s = (int32_t)md->n / 2 - 1; s >= 0; s--) sift_down(md, s);
+  for (int32_t i = 0; i < (int32_t)md->n; i++)
+    put(md, i, (md_slot){md->ev[i].t, i});
+  for (int32_t s = ((int32_t)md->n - 2) / ARITY; s >= 0; s--)
+    sift_down(md, s, md->heap[s]);
 }
 
 void md_heap_update(sqw_md *md, int32_t i) {
   int32_t slot = md->hpos[i];
-  if (slot > 0 && key(md, (slot - 1) / 2) > md->ev[i].t)
-    sift_up(md, slot);
+  md_slot s = {md->ev[i].t, i};
+  if (slot > 0 && md->heap[(slot - 1) / ARITY].t > s.t)
+    sift_up(md, slot, s);
   else
-    sift_down(md, slot);
+    sift_down(md, slot, s);
 }

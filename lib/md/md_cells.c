@@ -42,11 +42,14 @@ int md_cell_index(const sqw_md *md, const int32_t c[3]) {
 
 void md_cell_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
-  p->cell = md_cell_index(md, p->ci);
-  LINK(&md->head[p->cell], next, prev);
+  int32_t c = p->cell = md_cell_index(md, p->ci);
+  LINK(&md->head[c], next, prev);
+  md->occ[c >> 6] |= 1ULL << (c & 63);
 }
 void md_cell_remove(sqw_md *md, int32_t i) {
-  UNLINK(&md->head[md->part[i].cell], next, prev);
+  int32_t c = md->part[i].cell;
+  UNLINK(&md->head[c], next, prev);
+  if (md->head[c] < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }
 void md_image_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
@@ -187,7 +190,9 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
     for (int dx = -1; dx <= 1; dx++) {
       int x = wrap(cx + dx, nc);
       if (y >= 0) {
-        for (int32_t k = md->head[(y * nc + z) * nc + x]; k >= 0; k = md->part[k].next)
+        int32_t c = (y * nc + z) * nc + x;
+        if (!((md->occ[c >> 6] >> (c & 63)) & 1)) continue;
+        for (int32_t k = md->head[c]; k >= 0; k = md->part[k].next)
           if (k != i && f(md, i, k, ctx)) return 1;
       } else {
         for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)

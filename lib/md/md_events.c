@@ -245,7 +245,7 @@ static int wall_event(sqw_md *md, int32_t i, sqw_error *err) {
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
   for (uint64_t done = 0; done < max_events; done++) {
-    int32_t i = md->heap[0];
+    int32_t i = md->heap[0].i;
     md_event e = md->ev[i];
     if (!(e.t <= t_end)) {
       md_obs_flight(md, t_end);
@@ -274,7 +274,7 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     if (st) return st;
   }
   if (isinf(t_end)) return SQW_OK;
-  if (!(md->ev[md->heap[0]].t <= t_end)) { /* the budget ended just there */
+  if (!(md->heap[0].t <= t_end)) { /* the budget ended just there */
     md_obs_flight(md, t_end);
     md->now = t_end;
     md->D = md_shift(md, t_end);

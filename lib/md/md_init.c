@@ -199,9 +199,10 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->ncap = alloc(md, n, sizeof *md->ncap);
   md->cap = alloc(md, n * MD_MAXCAP, sizeof *md->cap);
   md->heap = alloc(md, n, sizeof *md->heap);
+  md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
   md->hpos = alloc(md, n, sizeof *md->hpos);
   if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->hpos) {
+      !md->heap || !md->hpos || !md->occ) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
@@ -227,6 +228,7 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->ncap);
   free(md->cap);
   free(md->heap);
+  free(md->occ);
   free(md->hpos);
   free(md);
 }

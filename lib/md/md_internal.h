@@ -46,6 +46,12 @@ typedef struct md_event {
   uint32_t pcoll;        /* partner's coll at prediction                 */
 } md_event;
 
+/* A calendar entry: the key is kept next to the particle index. */
+typedef struct md_slot {
+  double t;
+  int32_t i;
+} md_slot;
+
 #define MD_MAXCAP 32 /* partners inside the well per particle (geometric
                         bound for lambda <= 2 is below 32)              */
 
@@ -62,7 +68,11 @@ struct sqw_md {
   int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
   uint8_t *ncap;           /* captured partners per particle              */
   int32_t *cap;            /* n x MD_MAXCAP                               */
-  int32_t *heap, *hpos;    /* calendar: binary min-heap of particles      */
+  md_slot *heap;           /* calendar: 4-ary min-heap of particles       */
+  int32_t *hpos;           /* slot of each particle in the heap           */
+  uint64_t *occ;           /* occupancy bitmap of the cells: most are
+                              empty at low density, and one bit per cell
+                              stays in cache where the heads do not       */
   size_t inside;
   uint64_t events[SQW_MD_EV_KINDS];
   /* running sums: S_ab = sum m V_a V_b now; integrals since creation */
