@@ -4,7 +4,8 @@
  * inelastic hard spheres against Bagnold/Grad with the g(d) correction.
  * Fixed seeds; each tolerance is a few measured block-average error bars
  * plus, where a theory is approximate, its stated accuracy.  Set
- * SQW_MD_VERBOSE=1 to print the measured values. */
+ * SQW_MD_VERBOSE=1 to print the measured values; SQW_MD_SCALE=K runs every
+ * average K times longer (`make validate` uses K = 10). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +13,12 @@
 #include "sqwell_md.h"
 
 static int verbose(void) { return getenv("SQW_MD_VERBOSE") != NULL; }
+
+static double scale(void) {
+  const char *s = getenv("SQW_MD_SCALE");
+  double k = s ? atof(s) : 1;
+  return k >= 1 && k <= 1000 ? floor(k) : 1;
+}
 
 /* Carnahan-Starling contact value and compressibility. */
 static double g_cs(double phi) { return (1 - phi / 2) / pow(1 - phi, 3); }
@@ -65,6 +72,7 @@ static void hard_sphere_eos(double phi, int cells, double t) {
   p.cells = cells, p.phi = phi, p.e = 1, p.eps = 0, p.gammadot = 0, p.T0 = 1;
   p.boundary = SQW_MD_PERIODIC, p.seed = 3;
   double m[NS], s[NS];
+  t *= scale();
   if (steady(&p, 10, 10 + t, t / 64, m, s)) return;
   double n = 6 * phi / M_PI, g = g_cs(phi);
   double Zt = Z_cs(phi), rate = 4 * n * sqrt(M_PI) * g;
@@ -89,8 +97,9 @@ static void haff(void) {
   double n = 6 * phi / M_PI, g = g_cs(phi);
   double a2 = 16 * (1 - e) * (1 - 2 * e * e) / (81 - 17 * e + 30 * e * e * (1 - e));
   double zeta0 = (4.0 / 3) * (1 - e * e) * n * sqrt(M_PI) * g * (1 + 3 * a2 / 16);
-  enum { NSEED = 4, NT = 40 };
-  double slope[NSEED], mean = 0, var = 0;
+  enum { NT = 40 };
+  int NSEED = (int)fmin(4 * scale(), 64);
+  double slope[64], mean = 0, var = 0;
   for (int sd = 0; sd < NSEED; sd++) {
     sqw_md_params p;
     sqw_md_params_default(&p);
@@ -143,7 +152,8 @@ static void sheared_hs(void) {
   /* time in units of the mean free time at T_B: ~1/(4 n sqrt(pi T) g) */
   double tau = 1 / (4 * (6 * phi / M_PI) * sqrt(M_PI * b.T) * g);
   double m[NS], s[NS];
-  if (steady(&p, 30 * tau, 430 * tau, 400 * tau / 64, m, s)) return;
+  double span = 400 * tau * scale();
+  if (steady(&p, 30 * tau, 30 * tau + span, span / 64, m, s)) return;
   double rT = m[S_T] * g2 / b.T, rE = m[S_ETAK] * g2 / b.eta;
   if (verbose())
     fprintf(stderr, "sheared hs e=%g phi=%g: T g^2/T_B = %.4f +- %.4f, eta_k g^2/eta_B = "
@@ -155,6 +165,30 @@ static void sheared_hs(void) {
   CHECK(fabs(rE - 1) < 0.02 + 3 * s[S_ETAK] * g2 / b.eta, "eta_k g^2 / eta_B = %.5f", rE);
 }
 
+/* Elastic square wells at equilibrium: Z - 1 = n B2(T) + O(n^2) with
+ * B2 = (2 pi/3)[1 - (lambda^3 - 1)(exp(eps/T) - 1)], at the measured T
+ * (it rises from T0 = 1 as bound pairs form through three-body events,
+ * which takes ~500 t0 here).  n^2 B3 is ~0.4 % of n B2 at phi = 0.01: the
+ * tolerance is 1 % of n B2 plus 4 error bars. */
+static void square_well_B2(int cells, double t_discard, double t) {
+  const double phi = 0.01, lambda = 1.5;
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = cells, p.phi = phi, p.e = 1, p.gammadot = 0, p.T0 = 1;
+  p.boundary = SQW_MD_PERIODIC, p.seed = 21;
+  double m[NS], s[NS];
+  t *= scale();
+  if (steady(&p, t_discard, t_discard + t, t / 64, m, s)) return;
+  double n = 6 * phi / M_PI, T = m[S_T];
+  double nB2 = n * (2 * M_PI / 3) * (1 - (pow(lambda, 3) - 1) * (exp(1 / T) - 1));
+  if (verbose())
+    fprintf(stderr, "square well phi=%g N=%d: T = %.4f, Z-1 = %.5f +- %.5f, n B2(T) = %.5f "
+            "(rel %.4f)\n", phi, 4 * cells * cells * cells, T, m[S_Z] - 1, s[S_Z], nB2,
+            (m[S_Z] - 1) / nB2 - 1);
+  CHECK(fabs(m[S_Z] - 1 - nB2) < 4 * s[S_Z] + 0.01 * fabs(nB2),
+        "square well: Z - 1 = %.5f +- %.5f, n B2 = %.5f", m[S_Z] - 1, s[S_Z], nB2);
+}
+
 void suite_md_stats(void) {
   /* measured (SQW_MD_VERBOSE=1): Z - 1 = 0.5240 +- 0.0016 (CS 0.5213),
    * 0.04081 +- 0.00017 (CS 0.04102); rates within 1.3 error bars */
@@ -162,4 +196,5 @@ void suite_md_stats(void) {
   hard_sphere_eos(0.01, 5, 3000);
   haff();
   sheared_hs();
+  square_well_B2(5, 1000, 4000);
 }
