@@ -99,6 +99,15 @@ bench-md:
 	@$(MAKE) --no-print-directory $(BENCH_MD) >/dev/null
 	@./$(BENCH_MD)
 
+# Long MD validation: the statistical suite with 10x longer averages (its
+# measured values printed), then theory beside simulation
+# (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+validate:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory tests >/dev/null
+	@SQW_MD_SCALE=10 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_stats
+	@sh scripts/md_theory.sh $(CLI)
+
 bench:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory $(BENCH) >/dev/null
