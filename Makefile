@@ -156,7 +156,7 @@ check-tsan:
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
 	@$(MAKE) --no-print-directory tests >/dev/null
-	@SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
+	@SQW_MD_SCALE=0.1 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
 # libFuzzer harnesses (clang): the CLI parser and the API with arbitrary

@@ -5,7 +5,8 @@
  * Fixed seeds; each tolerance is a few measured block-average error bars
  * plus, where a theory is approximate, its stated accuracy.  Set
  * SQW_MD_VERBOSE=1 to print the measured values; SQW_MD_SCALE=K runs every
- * average K times longer (`make validate` uses K = 10). */
+ * average K times longer (`make validate` uses K = 10, `make
+ * check-valgrind` K = 0.1: the tolerances follow the error bars). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,7 +18,7 @@ static int verbose(void) { return getenv("SQW_MD_VERBOSE") != NULL; }
 static double scale(void) {
   const char *s = getenv("SQW_MD_SCALE");
   double k = s ? atof(s) : 1;
-  return k >= 1 && k <= 1000 ? floor(k) : 1;
+  return k >= 0.05 && k <= 1000 ? k : 1;
 }
 
 /* Carnahan-Starling contact value and compressibility. */
@@ -98,7 +99,7 @@ static void haff(void) {
   double a2 = 16 * (1 - e) * (1 - 2 * e * e) / (81 - 17 * e + 30 * e * e * (1 - e));
   double zeta0 = (4.0 / 3) * (1 - e * e) * n * sqrt(M_PI) * g * (1 + 3 * a2 / 16);
   enum { NT = 40 };
-  int NSEED = (int)fmin(4 * scale(), 64);
+  int NSEED = (int)fmin(fmax(4 * scale(), 3), 64);
   double slope[64], mean = 0, var = 0;
   for (int sd = 0; sd < NSEED; sd++) {
     sqw_md_params p;
