@@ -188,9 +188,11 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
                            double *vx, sqw_error *err);
 
 /* Mean of n correlated samples and its standard error by block averaging
- * (Flyvbjerg & Petersen 1989: the samples are paired repeatedly; the
- * error is the largest estimate over the levels that keep >= 8 blocks).
- * Needs n >= 2 (err_out is 0 for n < 8 blocks... see docs/md.md). */
+ * (Flyvbjerg & Petersen 1989): neighbouring samples are averaged in pairs
+ * repeatedly, and the error is the largest naive standard error over the
+ * levels that keep at least 32 blocks (with n < 64 samples: the naive
+ * error of the samples themselves, so give windows longer than the
+ * correlation time).  Needs n >= 2; SQW_EINVAL, SQW_ENOMEM. */
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err);
 

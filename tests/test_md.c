@@ -353,7 +353,33 @@ void suite_md_threads(void) {
   }
 }
 
+/* Block averaging: exact small cases, then iid and block-correlated
+ * samples from the engine's own generator, whose true errors are known. */
+static void block_mean(void) {
+  double m, e, two[2] = {1, 4}, c[64];
+  CHECK(sqw_md_block_mean(two, 2, &m, &e, NULL) == SQW_OK && m == 2.5 && fabs(e - 1.5) < 1e-15,
+        "two samples: mean %g err %g", m, e);
+  for (int i = 0; i < 64; i++) c[i] = 3;
+  CHECK(sqw_md_block_mean(c, 64, &m, &e, NULL) == SQW_OK && m == 3 && e == 0, "constant");
+  CHECK(sqw_md_block_mean(c, 1, &m, &e, NULL) == SQW_EINVAL, "one sample");
+  enum { N = 1 << 14 };
+  static double x[N], y[N];
+  md_rng r;
+  md_rng_seed(&r, 3);
+  for (int i = 0; i < N; i++) x[i] = md_rng_normal(&r);
+  for (int i = 0; i < N; i++) y[i] = x[i / 16]; /* 1024 independent values, each 16 times */
+  sqw_md_block_mean(x, N, &m, &e, NULL);
+  /* the largest of the levels with >= 32 blocks: each estimate has
+   * relative noise 1/sqrt(2 (nb - 1)) <= 13 %; measured 1.02 and 1.06
+   * times the true error */
+  CHECK(e > 0.95 / sqrt(N) && e < 1.25 / sqrt(N), "iid: err %g, want ~%g", e, 1 / sqrt(N));
+  sqw_md_block_mean(y, N, &m, &e, NULL);
+  CHECK(e > 0.95 / sqrt(N / 16) && e < 1.25 / sqrt(N / 16), "blocks of 16: err %g, want ~%g", e,
+        1 / sqrt(N / 16));
+}
+
 void suite_md(void) {
+  block_mean();
   conservation();
   energy_balance(SQW_MD_LEES_EDWARDS);
   energy_balance(SQW_MD_WALLS);

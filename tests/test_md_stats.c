@@ -133,9 +133,9 @@ static void haff(void) {
 
 /* Sheared inelastic hard spheres: T g^2 against T_B and the kinetic
  * viscosity eta_k g^2 against eta_B (SIMULATION.md s.6; Grad + Enskog
- * scaling, expected within ~2 %).  Measured: T g^2/T_B = 0.998 +- 0.005,
- * eta_k g^2/eta_B = 0.999 +- 0.010, uncorrected T/T_B = 0.950 (-5 %),
- * dT g^2/dT_B = 1.05 +- 0.02. */
+ * scaling, expected within ~2 %).  Measured: T g^2/T_B = 0.998 +- 0.004,
+ * eta_k g^2/eta_B = 0.999 +- 0.008, uncorrected T/T_B = 0.950 (-5 %),
+ * dT g^2/dT_B = 1.05 +- 0.016. */
 static void sheared_hs(void) {
   const double e = 0.9, phi = 0.01, gd = 1;
   sqw_params tp;
@@ -170,7 +170,8 @@ static void sheared_hs(void) {
  * B2 = (2 pi/3)[1 - (lambda^3 - 1)(exp(eps/T) - 1)], at the measured T
  * (it rises from T0 = 1 as bound pairs form through three-body events,
  * which takes ~500 t0 here).  n^2 B3 is ~0.4 % of n B2 at phi = 0.01: the
- * tolerance is 1 % of n B2 plus 4 error bars. */
+ * tolerance is 1 % of n B2 plus 4 error bars.  Measured at N = 500:
+ * Z - 1 = -0.0896 +- 0.0008 against n B2(T = 1.151) = -0.0915 (-2 %). */
 static void square_well_B2(int cells, double t_discard, double t) {
   const double phi = 0.01, lambda = 1.5;
   sqw_md_params p;
@@ -192,7 +193,7 @@ static void square_well_B2(int cells, double t_discard, double t) {
 
 void suite_md_stats(void) {
   /* measured (SQW_MD_VERBOSE=1): Z - 1 = 0.5240 +- 0.0016 (CS 0.5213),
-   * 0.04081 +- 0.00017 (CS 0.04102); rates within 1.3 error bars */
+   * 0.04081 +- 0.00015 (CS 0.04102); rates within 1.5 error bars */
   hard_sphere_eos(0.1, 4, 600);
   hard_sphere_eos(0.01, 5, 3000);
   haff();

@@ -2,8 +2,8 @@
  * every particle once, keyed by the time of its next event.  The keys are
  * stored in the heap itself (not looked up in ev[]) and the four children
  * of a node share a cache line, so a sift costs about one cache miss per
- * level, and there are log4 N levels (measured: at N = 87808 this cut the
- * calendar's share of the run time from 22 % to ...; docs/md.md).
+ * level, and there are log4 N levels (perf at N = 87808: the binary heap
+ * with keys looked up in ev[] took 22 % of the run time).
  * hpos[i] is i's slot, so a rescheduled particle moves in O(log N). */
 #include "md_internal.h"
 

@@ -198,7 +198,13 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
   md->cap = alloc(md, n * MD_MAXCAP, sizeof *md->cap);
-  md->heap = alloc(md, n, sizeof *md->heap);
+  /* the heap's four children of slot s are 4s+1..4s+4: with &heap[1] on a
+   * 64-byte boundary each group of children is exactly one cache line */
+  md->heap_mem = alloc(md, n + 8, sizeof *md->heap);
+  if (md->heap_mem) {
+    uintptr_t a = (uintptr_t)(md->heap_mem + 1);
+    md->heap = md->heap_mem + ((64 - a % 64) % 64) / sizeof *md->heap;
+  }
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
   md->hpos = alloc(md, n, sizeof *md->hpos);
   if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
@@ -227,7 +233,7 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->ihead);
   free(md->ncap);
   free(md->cap);
-  free(md->heap);
+  free(md->heap_mem);
   free(md->occ);
   free(md->hpos);
   free(md);

@@ -69,6 +69,7 @@ struct sqw_md {
   uint8_t *ncap;           /* captured partners per particle              */
   int32_t *cap;            /* n x MD_MAXCAP                               */
   md_slot *heap;           /* calendar: 4-ary min-heap of particles       */
+  md_slot *heap_mem;       /* its allocation (heap is aligned inside)     */
   int32_t *hpos;           /* slot of each particle in the heap           */
   uint64_t *occ;           /* occupancy bitmap of the cells: most are
                               empty at low density, and one bit per cell

@@ -234,9 +234,10 @@ SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
     double v = 0;
     for (size_t i = 0; i < nb; i++) v += (b[i] - m) * (b[i] - m);
     double e = sqrt(v / ((double)nb * (double)(nb - 1)));
-    /* below 8 blocks the estimate is itself too noisy to trust as a max */
-    if (e > best && (nb >= 8 || best == 0)) best = e;
-    if (nb < 16) break;
+    /* with fewer blocks the estimate is itself too noisy (relative
+     * 1/sqrt(2 (nb - 1))) to take the maximum over levels */
+    if (e > best && (nb >= 32 || best == 0)) best = e;
+    if (nb < 64) break;
     for (size_t i = 0; i < nb / 2; i++) b[i] = 0.5 * (b[2 * i] + b[2 * i + 1]);
   }
   free(b);
