@@ -129,6 +129,19 @@ static int clusters(const sqw_md *md, const sqw_md_params *p, double *pos,
   return sqw_clusters(pos, f.n, &box, p->lambda, NULL, NULL, cs, err);
 }
 
+/* Walls: the bulk shear rate, the least-squares slope of the mean v_x
+ * profile over the central NSLAB - 4 slabs (two slabs next to each wall
+ * slip and are left out; Appendix A takes the rate from the bulk). */
+#define NSLAB 12
+static double bulk_rate(const double *vx_sum, double L) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+  for (int s = 2; s < NSLAB - 2; s++) {
+    double y = (s + 0.5) * L / NSLAB - L / 2, v = vx_sum[s];
+    sx += y, sy += v, sxx += y * y, sxy += y * v, n += 1;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
 /* The steady-window series, the quantities of the summary. */
 enum { Q_T, Q_ETA, Q_DT, Q_PXY, Q_PKR, Q_P, Q_M2, Q_INSIDE, NQ };
 static const char *qname[NQ] = {"T", "eta", "dT", "Pxy", "Pk_ratio", "p", "M2", "inside"};
@@ -156,6 +169,7 @@ int cmd_md(cli_ctx *cx, doc *d) {
     goto done;
   }
   int tty = isatty(2);
+  double vx_sum[NSLAB] = {0}, vx[NSLAB];
   size_t nsteady = 0, nsnap = 0;
   double next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   doc_list(d, "series");
@@ -200,6 +214,8 @@ int cmd_md(cli_ctx *cx, doc *d) {
       double q[NQ] = {w.T, w.eta, w.dT, w.P[3] / nd, w.Pk_ratio, w.p / nd, cs.M2, w.inside};
       for (int j = 0; j < NQ; j++) series[j * nsamp + nsteady] = q[j];
       nsteady++;
+      sqw_md_profile(md, NSLAB, NULL, vx, NULL);
+      for (int s = 0; s < NSLAB; s++) vx_sum[s] += isfinite(vx[s]) ? vx[s] : 0;
     }
     if (tty)
       fprintf(stderr, "\rsqwell md: t = %.6g of %.6g, T = %.6g, eta = %.6g, M2 = %.4g   ",
@@ -212,12 +228,18 @@ int cmd_md(cli_ctx *cx, doc *d) {
   doc_str(d, "boundary", bc_name(p.boundary));
   doc_num(d, "gammadot", p.gammadot);
   doc_num(d, "T0", info.T0);
-  doc_num(d, "time", run.time);
-  doc_num(d, "discard", run.discard);
   doc_num(d, "steady_samples", (double)nsteady);
+  /* walls: eta from the wall stress over the measured bulk shear rate */
+  double gb = NAN;
+  if (p.boundary == SQW_MD_WALLS && nsteady > 0) {
+    for (int s = 0; s < NSLAB; s++) vx_sum[s] /= (double)nsteady;
+    gb = bulk_rate(vx_sum, info.L);
+  }
+  doc_num(d, "gammadot_bulk", gb);
   for (int j = 0; j < NQ; j++) {
     double m = NAN, e = NAN;
     if (nsteady >= 2) sqw_md_block_mean(series + j * nsamp, nsteady, &m, &e, NULL);
+    if (j == Q_ETA && isfinite(gb)) m *= p.gammadot / gb, e *= p.gammadot / gb;
     doc_num(d, qname[j], m);
     doc_num(d, qerr[j], e);
   }
