@@ -331,6 +331,7 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   return EXIT_SUMMARY_PRINTED;
 }
 
+int cmd_clusters(cli_ctx *cx, doc *d); /* clusters.c */
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},
@@ -361,5 +362,8 @@ const command commands[] = {
      "--T T [--matrix fixed-shear|paper] [--s-linear yes|no]",
      {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
+    {"clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
+     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]",
+     {"snapshot", "cutoff", "shift", "boundary", NULL}, {"snapshot", NULL}, FMT_TEXT, cmd_clusters},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -1,0 +1,309 @@
+/* clusters.c - `sqwell clusters`: cluster statistics of a snapshot in the
+ * extended XYZ layout of docs/clusters.md. */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "sqwell_cluster.h"
+
+/* What the snapshot holds. */
+typedef struct snapshot {
+  size_t n;
+  double *pos;            /* 3n */
+  double L[3];
+  double shift, time, gammadot;
+  int has_shift, has_time, has_gammadot;
+  const char *boundary;   /* from the file, or NULL (points into text) */
+} snapshot;
+
+/* The file as lines: the text is cut in place at each '\n'. */
+typedef struct reader {
+  const char *file;
+  char *text, *next;
+  long line;
+} reader;
+
+static int bad(const reader *r, const char *fmt, const char *a) {
+  fprintf(stderr, "sqwell: %s:%ld: ", r->file, r->line);
+  fprintf(stderr, fmt, a);
+  fputc('\n', stderr);
+  return EXIT_USAGE;
+}
+
+static char *next_line(reader *r) {
+  char *s = r->next;
+  if (!s) return NULL;
+  char *nl = strchr(s, '\n');
+  if (nl) {
+    *nl = '\0';
+    r->next = nl + 1;
+  } else {
+    r->next = NULL;
+    if (!*s) return NULL; /* the empty remainder after the last '\n' */
+  }
+  r->line++;
+  return s;
+}
+
+static int blank(int c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/* Cuts the next blank-separated word out of *s (NULL when none). */
+static char *word(char **s) {
+  char *p = *s;
+  while (blank((unsigned char)*p)) p++;
+  if (!*p) return *s = p, NULL;
+  char *w = p;
+  while (*p && !blank((unsigned char)*p)) p++;
+  if (*p) *p++ = '\0';
+  *s = p;
+  return w;
+}
+
+static int number(const reader *r, const char *w, const char *what, double *out) {
+  if (parse_double(w, out) || !isfinite(*out)) {
+    fprintf(stderr, "sqwell: %s:%ld: %s: '%s' is not a finite decimal number\n", r->file,
+            r->line, what, w);
+    return EXIT_USAGE;
+  }
+  return EXIT_OK;
+}
+
+static int parse_lattice(const reader *r, char *v, snapshot *s) {
+  double m[9];
+  char *w;
+  for (int i = 0; i < 9; i++) {
+    if (!(w = word(&v))) return bad(r, "Lattice needs 9 numbers%s", "");
+    int rc = number(r, w, "Lattice", &m[i]);
+    if (rc) return rc;
+  }
+  if (word(&v)) return bad(r, "Lattice needs 9 numbers%s", "");
+  for (int i = 0; i < 9; i++)
+    if (i % 4 != 0 && m[i] != 0)
+      return bad(r, "Lattice: the box must be orthorhombic (off-diagonal entries 0; "
+                    "the Lees-Edwards offset goes in shift=)%s", "");
+  for (int d = 0; d < 3; d++) {
+    if (!(m[4 * d] > 0)) return bad(r, "Lattice: the diagonal entries must be > 0%s", "");
+    s->L[d] = m[4 * d];
+  }
+  return EXIT_OK;
+}
+
+/* Line 2: key=value pairs; *ncol gets 4 or 7 from Properties, else 0. */
+static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
+  int have_lattice = 0, seen_props = 0;
+  *ncol = 0;
+  for (;;) {
+    while (blank((unsigned char)*p)) p++;
+    if (!*p) break;
+    char *key = p;
+    while (*p && *p != '=' && !blank((unsigned char)*p)) p++;
+    if (*p != '=') {
+      if (*p) *p = '\0';
+      return bad(r, "'%s' is not key=value", key);
+    }
+    *p++ = '\0';
+    char *val = p;
+    if (*p == '"') {
+      val = ++p;
+      while (*p && *p != '"') p++;
+      if (*p != '"') return bad(r, "%s: unterminated quoted value", key);
+    } else {
+      while (*p && !blank((unsigned char)*p)) p++;
+    }
+    if (*p) *p++ = '\0';
+    int rc = EXIT_OK;
+    if (strcmp(key, "Lattice") == 0) {
+      if (have_lattice++) return bad(r, "Lattice given twice%s", "");
+      rc = parse_lattice(r, val, s);
+    } else if (strcmp(key, "Properties") == 0) {
+      if (seen_props++) return bad(r, "Properties given twice%s", "");
+      if (strcmp(val, "species:S:1:pos:R:3") == 0) *ncol = 4;
+      else if (strcmp(val, "species:S:1:pos:R:3:vel:R:3") == 0) *ncol = 7;
+      else return bad(r, "Properties=%s: need species:S:1:pos:R:3[:vel:R:3]", val);
+    } else if (strcmp(key, "shift") == 0) {
+      if (s->has_shift++) return bad(r, "shift given twice%s", "");
+      rc = number(r, val, "shift", &s->shift);
+    } else if (strcmp(key, "time") == 0) {
+      if (s->has_time++) return bad(r, "time given twice%s", "");
+      rc = number(r, val, "time", &s->time);
+    } else if (strcmp(key, "gammadot") == 0) {
+      if (s->has_gammadot++) return bad(r, "gammadot given twice%s", "");
+      rc = number(r, val, "gammadot", &s->gammadot);
+    } else if (strcmp(key, "boundary") == 0) {
+      if (s->boundary) return bad(r, "boundary given twice%s", "");
+      s->boundary = val;
+    } /* other keys: ignored */
+    if (rc) return rc;
+  }
+  if (!have_lattice) return bad(r, "no Lattice=\"Lx 0 0 0 Ly 0 0 0 Lz\"%s", "");
+  return EXIT_OK;
+}
+
+/* Line 1: N, digits only; bounded by the file size (8 bytes a particle). */
+static int parse_count(reader *r, char *p, size_t bytes, size_t *n) {
+  char *w = word(&p), *end;
+  if (!w || word(&p)) return bad(r, "line 1 must hold N alone%s", "");
+  for (char *c = w; *c; c++)
+    if (!isdigit((unsigned char)*c)) return bad(r, "N = '%s' is not a non-negative integer", w);
+  unsigned long long v = strtoull(w, &end, 10);
+  if (v > bytes / 8) return bad(r, "N = %s: more particles than the file can hold", w);
+  *n = (size_t)v;
+  return EXIT_OK;
+}
+
+static int parse_particles(reader *r, snapshot *s, int ncol) {
+  for (size_t i = 0; i < s->n; i++) {
+    char *p = next_line(r);
+    if (!p) {
+      r->line++;
+      return bad(r, "end of file: fewer particle lines than N%s", "");
+    }
+    char *w[8];
+    int k = 0;
+    while (k < 8 && (w[k] = word(&p))) k++;
+    if (k != 4 && k != 7) return bad(r, "need 4 columns (species x y z) or 7 (with vx vy vz)%s", "");
+    if (ncol && k != ncol) return bad(r, "the number of columns differs from Properties%s", "");
+    ncol = k;
+    static const char *const name[3] = {"x", "y", "z"};
+    for (int d = 0; d < 3; d++) {
+      int rc = number(r, w[1 + d], name[d], &s->pos[3 * i + d]);
+      if (rc) return rc;
+    }
+    for (int d = 4; d < k; d++) {
+      double v;
+      int rc = number(r, w[d], "velocity", &v);
+      if (rc) return rc;
+    }
+  }
+  for (char *p; (p = next_line(r));) {
+    char *w = word(&p);
+    if (w) return bad(r, "text after the last particle ('%s'): one frame per file", w);
+  }
+  return EXIT_OK;
+}
+
+static char *slurp(const char *file, size_t *bytes) {
+  FILE *fp = fopen(file, "rb");
+  if (!fp) return NULL;
+  size_t cap = 1 << 16, n = 0;
+  char *buf = malloc(cap + 1);
+  while (buf) {
+    n += fread(buf + n, 1, cap - n, fp);
+    if (n < cap) break;
+    char *b = cap < ((size_t)-1) / 4 ? realloc(buf, 2 * cap + 1) : NULL;
+    if (!b) free(buf);
+    buf = b, cap *= 2;
+  }
+  int failed = ferror(fp);
+  fclose(fp);
+  if (!buf || failed) {
+    free(buf);
+    return NULL;
+  }
+  buf[n] = '\0';
+  *bytes = n;
+  return buf;
+}
+
+static int read_snapshot(const char *file, snapshot *s, char **text) {
+  size_t bytes = 0;
+  reader r = {file, NULL, NULL, 0};
+  r.text = r.next = *text = slurp(file, &bytes);
+  if (!r.text) {
+    fprintf(stderr, "sqwell: --snapshot: cannot read '%s'\n", file);
+    return EXIT_USAGE;
+  }
+  if (strlen(r.text) != bytes) {
+    r.line = 1;
+    return bad(&r, "the file holds a NUL byte: not a text file%s", "");
+  }
+  char *p = next_line(&r);
+  int ncol = 0, rc;
+  if (!p) return r.line = 1, bad(&r, "empty file%s", "");
+  if ((rc = parse_count(&r, p, bytes, &s->n))) return rc;
+  if (!(p = next_line(&r))) return r.line = 2, bad(&r, "no comment line with Lattice=%s", "");
+  if ((rc = parse_comment(&r, p, s, &ncol))) return rc;
+  s->pos = malloc((3 * s->n + 1) * sizeof *s->pos);
+  if (!s->pos) {
+    fprintf(stderr, "sqwell: out of memory for %zu particles\n", s->n);
+    return EXIT_NUM;
+  }
+  return parse_particles(&r, s, ncol);
+}
+
+/* --boundary, else the file's boundary=, else lees-edwards. */
+static int boundary_of(const char *b, int *periodic_y, int *sheared) {
+  if (strcmp(b, "lees-edwards") == 0) *periodic_y = 1, *sheared = 1;
+  else if (strcmp(b, "periodic") == 0) *periodic_y = 1, *sheared = 0;
+  else if (strcmp(b, "walls") == 0) *periodic_y = 0, *sheared = 0;
+  else {
+    fprintf(stderr, "sqwell: boundary '%s' is not one of lees-edwards, walls, periodic\n", b);
+    return EXIT_USAGE;
+  }
+  return EXIT_OK;
+}
+
+int cmd_clusters(cli_ctx *cx, doc *d) {
+  const char *file = NULL, *bopt = NULL;
+  double cutoff = cx->params.lambda, shift = 0;
+  int shift_given = 0, rc;
+  opt_string(cx, "snapshot", &file);
+  opt_string(cx, "boundary", &bopt);
+  if ((rc = opt_double(cx, "cutoff", &cutoff, NULL)) ||
+      (rc = opt_double(cx, "shift", &shift, &shift_given)))
+    return rc;
+  snapshot s = {0};
+  char *text = NULL;
+  rc = read_snapshot(file, &s, &text);
+  size_t *hist = NULL;
+  if (rc) goto done;
+  static const char *const names[3] = {"lees-edwards", "periodic", "walls"};
+  const char *b = bopt ? bopt : s.boundary ? s.boundary : names[0];
+  int periodic_y, sheared;
+  if ((rc = boundary_of(b, &periodic_y, &sheared))) goto done;
+  if (!shift_given) shift = s.has_shift ? s.shift : 0;
+  sqw_cluster_box box = {{s.L[0], s.L[1], s.L[2]}, sheared ? shift : 0, periodic_y};
+  hist = malloc((s.n + 1) * sizeof *hist);
+  if (!hist) {
+    fprintf(stderr, "sqwell: out of memory\n");
+    rc = EXIT_NUM;
+    goto done;
+  }
+  sqw_cluster_stats st;
+  sqw_error err = {0, ""};
+  int status = sqw_clusters(s.pos, s.n, &box, cutoff, NULL, hist, &st, &err);
+  if (status) {
+    rc = report(status, &err);
+    goto done;
+  }
+  doc_num(d, "n", (double)st.n);
+  doc_num(d, "Lx", s.L[0]);
+  doc_num(d, "Ly", s.L[1]);
+  doc_num(d, "Lz", s.L[2]);
+  doc_str(d, "boundary", sheared ? names[0] : periodic_y ? names[1] : names[2]);
+  doc_num(d, "shift", box.shift);
+  doc_num(d, "cutoff", cutoff);
+  if (s.has_time) doc_num(d, "time", s.time); else doc_null(d, "time");
+  if (s.has_gammadot) doc_num(d, "gammadot", s.gammadot); else doc_null(d, "gammadot");
+  doc_num(d, "n_clusters", (double)st.n_clusters);
+  doc_num(d, "largest", (double)st.largest);
+  doc_num(d, "M2", st.M2);
+  /* c_k = n_k / N for the sizes that occur */
+  doc_list(d, "sizes");
+  for (size_t k = 1; k <= s.n; k++) {
+    if (!hist[k]) continue;
+    row *r = doc_row(d);
+    if (!r) break;
+    row_num(r, "k", (double)k);
+    row_num(r, "n_k", (double)hist[k]);
+    row_num(r, "c_k", (double)hist[k] / (double)s.n);
+  }
+done:
+  free(hist);
+  free(s.pos);
+  free(text);
+  return rc;
+}
