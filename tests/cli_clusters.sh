@@ -1,0 +1,99 @@
+#!/bin/sh
+# CLI tests of `sqwell clusters`: values on known snapshots, formats,
+# options against the file's keys, and malformed files (exit 2, the line
+# named).  Usage: tests/cli_clusters.sh build/sqwell
+set -u
+S=$1
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+# SQW_RUNNER (e.g. valgrind) wraps every call of the tool
+sq() { ${SQW_RUNNER:-} "$S" "$@"; }
+json() { sq --format json clusters "$@"; }
+
+# B's image above, at (x_B + shift, y_B + 20), is 0.4 from A; C and D are
+# 1.4 apart; E is alone.  The periodic image of B is far from A.
+cat >"$tmp/le.xyz" <<'EOF'
+5
+Lattice="20 0 0 0 20 0 0 0 20" Properties=species:S:1:pos:R:3 time=12.5 shift=7 gammadot=0.01
+A 3 9.8 5
+A 16 -9.8 5
+A 1 1 1
+A 2.4 1 1
+A -8 -8 -8
+EOF
+f=$tmp/le.xyz
+want='{"n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift": 7, "cutoff": 1.5, "time": 12.5, "gammadot": 0.01, "n_clusters": 3, "largest": 2, "M2": 1.8, "sizes": [{"k": 1, "n_k": 1, "c_k": 0.20000000000000001}, {"k": 2, "n_k": 2, "c_k": 0.40000000000000002}]}'
+[ "$(json --snapshot "$f")" = "$want" ] && ok || bad "LE snapshot JSON: $(json --snapshot "$f")"
+json --snapshot "$f" --boundary periodic | grep -q '"boundary": "periodic", "shift": 0, .*"n_clusters": 4, "largest": 2, "M2": 1.399999' && ok || bad "periodic: B apart from A"
+json --snapshot "$f" --shift 0 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift overrides shift="
+json --snapshot "$f" --shift 27 | grep -q '"shift": 27, .*"n_clusters": 3,' && ok || bad "--shift 27 = 7 mod Lx"
+json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0, .*"n_clusters": 4,' && ok || bad "walls"
+# the cutoff defaults to lambda: C and D (1.4 apart) split at lambda = 1.3
+sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
+json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
+sq clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output"
+[ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,k,n_k,c_k" ] \
+  && [ "$(sq --format csv clusters --snapshot "$f" | wc -l)" -eq 3 ] && ok || bad "CSV header and one row per size"
+
+# velocities, boundary= in the file, no time/gammadot, CRLF line ends
+printf '3\r\nLattice="10 0 0 0 10 0 0 0 10" boundary=walls\r\nA 1 4.8 1 0.1 0 0\r\nA 1 -4.8 1 0 0 0\r\nA 5 0 5 1 1 1\r\n\r\n' >"$tmp/walls.xyz"
+json --snapshot "$tmp/walls.xyz" | grep -q '"boundary": "walls", .*"time": null, "gammadot": null, "n_clusters": 3,' && ok || bad "boundary=walls from the file"
+json --snapshot "$tmp/walls.xyz" --boundary periodic | grep -q '"n_clusters": 2,' && ok || bad "--boundary overrides boundary="
+printf '0\nLattice="10 0 0 0 10 0 0 0 10"\n' >"$tmp/empty.xyz"
+json --snapshot "$tmp/empty.xyz" | grep -q '"n": 0, .*"n_clusters": 0, "largest": 0, "M2": 0, "sizes": \[\]' && ok || bad "N = 0"
+
+# a random gas: M1 = sum k n_k / N = 1 and M2 = sum k^2 n_k / N from the rows
+awk 'BEGIN { srand(7); n = 3000; L = 40; print n; printf "Lattice=\"%d 0 0 0 %d 0 0 0 %d\" shift=13.7\n", L, L, L;
+  for (i = 0; i < n; i++) printf "A %.6f %.6f %.6f\n", L * rand(), L * (rand() - 0.5), L * rand() }' >"$tmp/gas.xyz"
+sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, 'NR > 1 { n = $1; m2 = $12; s1 += $13 * $14; s2 += $13 * $13 * $14 }
+  END { d = s2 / n - m2; if (d < 0) d = -d; exit !(s1 == n && d < 1e-12 * m2 && m2 > 1.3) }' && ok || bad "gas: M1 = 1 and M2 from the size rows"
+
+# malformed files: exit 2, FILE:LINE on stderr, nothing on stdout
+expect_bad() { # LINE WHAT CONTENT
+  printf '%b' "$3" >"$tmp/bad.xyz"
+  sq clusters --snapshot "$tmp/bad.xyz" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  if [ "$rc" -ne 2 ]; then bad "$2: exit $rc, want 2"; return; fi
+  if [ -s "$tmp/out" ]; then bad "$2: wrote to stdout"; return; fi
+  grep -q "bad.xyz:$1: " "$tmp/err" && ok || bad "$2: stderr does not name line $1: $(cat "$tmp/err")"
+}
+L='Lattice="10 0 0 0 10 0 0 0 10"'
+expect_bad 1 "empty file" ''
+expect_bad 1 "N not a number" "two\n$L\n"
+expect_bad 1 "negative N" "-1\n$L\n"
+expect_bad 1 "N with more" "1 2\n$L\nA 1 1 1\n"
+expect_bad 1 "N beyond the file" "100000000\n$L\nA 1 1 1\n"
+expect_bad 2 "no comment line" "0\n"
+expect_bad 2 "no Lattice" "1\ntime=3\nA 1 1 1\n"
+expect_bad 2 "tilted Lattice" "1\nLattice=\"10 0 0 2 10 0 0 0 10\"\nA 1 1 1\n"
+expect_bad 2 "short Lattice" "1\nLattice=\"10 0 0 0 10 0 0 0\"\nA 1 1 1\n"
+expect_bad 2 "negative side" "1\nLattice=\"10 0 0 0 -10 0 0 0 10\"\nA 1 1 1\n"
+expect_bad 2 "unterminated quote" "1\nLattice=\"10 0 0 0 10 0 0 0 10\nA 1 1 1\n"
+expect_bad 2 "not key=value" "1\n$L junk\nA 1 1 1\n"
+expect_bad 2 "shift not a number" "1\n$L shift=abc\nA 1 1 1\n"
+expect_bad 2 "infinite shift" "1\n$L shift=inf\nA 1 1 1\n"
+expect_bad 2 "hexadecimal time" "1\n$L time=0x10\nA 1 1 1\n"
+expect_bad 2 "duplicate key" "1\n$L time=1 time=2\nA 1 1 1\n"
+expect_bad 2 "other Properties" "1\n$L Properties=species:S:1:pos:R:2\nA 1 1 1\n"
+expect_bad 3 "columns against Properties" "1\n$L Properties=species:S:1:pos:R:3:vel:R:3\nA 1 1 1\n"
+expect_bad 3 "too few columns" "1\n$L\nA 1 1\n"
+expect_bad 4 "too many columns" "2\n$L\nA 1 1 1\nA 1 1 1 2 2 2 2\n"
+expect_bad 4 "4 then 7 columns" "2\n$L\nA 1 1 1\nA 1 1 1 2 2 2\n"
+expect_bad 4 "coordinate not a number" "2\n$L\nA 1 1 1\nA 1 y 1\n"
+expect_bad 3 "NaN coordinate" "1\n$L\nA 1 nan 1\n"
+expect_bad 3 "velocity not a number" "1\n$L\nA 1 1 1 0 0 v\n"
+expect_bad 5 "fewer lines than N" "3\n$L\nA 1 1 1\nA 2 2 2\n"
+expect_bad 5 "a second frame" "2\n$L\nA 1 1 1\nA 2 2 2\n2\n"
+expect_bad 1 "NUL byte" "1\n$L\nA 1 1 1\n\0000x\n"
+# bad options: exit 2 naming them
+sq clusters --snapshot "$f" --boundary slab >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "slab" "$tmp/err" && ok || bad "--boundary slab"
+sq clusters --snapshot "$f" --cutoff 10 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "cutoff" "$tmp/err" && ok || bad "--cutoff 10 >= L/2"
+sq clusters --snapshot "$f" --cutoff -1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "cutoff" "$tmp/err" && ok || bad "--cutoff -1"
+sq clusters --snapshot "$f" --shift x >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "shift" "$tmp/err" && ok || bad "--shift x"
+sq clusters --snapshot "$tmp/none.xyz" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "none.xyz" "$tmp/err" && ok || bad "missing file"
+sq clusters >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "snapshot" "$tmp/err" && ok || bad "no --snapshot"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
