@@ -261,7 +261,7 @@ static void bad_input(void) {
   for (int i = 0; i < 6; i++) {
     double q[6] = {1, 1, 1, 2, 1, 1};
     q[i] = i % 2 ? NAN : -INFINITY;
-    char want[16];
+    char want[32];
     snprintf(want, sizeof want, "pos[%d]", i);
     CHECK(is_einval(sqw_clusters(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
           "non-finite pos[%d]: '%s'", i, err.message);
@@ -278,30 +278,47 @@ static void bad_input(void) {
         "huge box");
 }
 
-/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6, cutoff 1.5) take
- * about 40 ms of CPU here (make -j2 build, -O2); an O(n^2) search would
- * take seconds.  The bound of 1 s leaves room for sanitizers. */
-static void cost(void) {
-  size_t n = 100000;
-  double L = cbrt((double)n * M_PI / (6 * 0.01));
+/* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff
+ * 1.5, a Lees-Edwards shift), the best of `reps` runs after one untimed
+ * run (the first call pays the page faults of fresh memory); M2 through
+ * *M2. */
+static double cpu_time(size_t n, int reps, double *M2) {
+  double L = cbrt((double)n * M_PI / (6 * 0.01)), best = INFINITY;
   double *p = malloc(3 * n * sizeof *p);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 42);
   for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
   gsl_rng_free(r);
   sqw_cluster_box box = {{L, L, L}, 0.37 * L, 1};
-  struct timespec t0, t1;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
-  sqw_cluster_stats s;
-  int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
-  double cpu = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+  for (int k = -1; k < reps; k++) {
+    struct timespec t0, t1;
+    sqw_cluster_stats s;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
+    int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+    CHECK(st == SQW_OK, "status %d", st);
+    *M2 = s.M2;
+    if (k >= 0) best = fmin(best, (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+  }
+  free(p);
+  return best;
+}
+
+/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 17 ms of CPU
+ * here (-O2, shared machine; 60 ms for a first call into fresh memory),
+ * n = 12500 1.7 ms: 8 times the particles, about 10 times the time (O(n);
+ * O(n^2) would give 64).  The ratio, unlike the time, holds under
+ * sanitizers and valgrind. */
+static void cost(void) {
+  double M2s, M2b;
+  double small = cpu_time(12500, 3, &M2s), big = cpu_time(100000, 3, &M2b);
   /* random points: M2 - 1 = the mean number of others in one's cluster,
    * n* (4/3) pi rc^3 = 0.27 to first order in the density */
-  CHECK(st == SQW_OK && s.M2 > 1.2 && s.M2 < 1.5, "M2 %g", s.M2);
-  CHECK(cpu < 1.0, "n = 1e5 took %.3f s CPU", cpu);
-  if (getenv("SQW_VERBOSE")) fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, M2 %.4f\n", cpu, s.M2);
-  free(p);
+  CHECK(M2b > 1.2 && M2b < 1.5 && fabs(M2s - M2b) < 0.05, "M2 %g %g", M2s, M2b);
+  CHECK(big / small < 24, "8x the particles took %.1fx the CPU time", big / small);
+  if (getenv("SQW_VERBOSE"))
+    fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, n = 12500 in %.4f s (ratio %.1f), M2 %.4f\n",
+            big, small, big / small, M2b);
 }
 
 void suite_cluster(void) {
