@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "sqwell_cluster.h"
@@ -185,9 +186,16 @@ static int parse_particles(reader *r, snapshot *s, int ncol) {
   return EXIT_OK;
 }
 
+/* The whole of a regular file (not a device or pipe, which might never
+ * end), NUL-terminated; NULL if it cannot be read. */
 static char *slurp(const char *file, size_t *bytes) {
   FILE *fp = fopen(file, "rb");
   if (!fp) return NULL;
+  struct stat sb;
+  if (fstat(fileno(fp), &sb) != 0 || !S_ISREG(sb.st_mode)) {
+    fclose(fp);
+    return NULL;
+  }
   size_t cap = 1 << 16, n = 0;
   char *buf = malloc(cap + 1);
   while (buf) {
@@ -213,7 +221,7 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   reader r = {file, NULL, NULL, 0};
   r.text = r.next = *text = slurp(file, &bytes);
   if (!r.text) {
-    fprintf(stderr, "sqwell: --snapshot: cannot read '%s'\n", file);
+    fprintf(stderr, "sqwell: --snapshot: cannot read '%s' as a regular file\n", file);
     return EXIT_USAGE;
   }
   if (strlen(r.text) != bytes) {

@@ -93,6 +93,7 @@ sq clusters --snapshot "$f" --cutoff 10 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] &&
 sq clusters --snapshot "$f" --cutoff -1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "cutoff" "$tmp/err" && ok || bad "--cutoff -1"
 sq clusters --snapshot "$f" --shift x >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "shift" "$tmp/err" && ok || bad "--shift x"
 sq clusters --snapshot "$tmp/none.xyz" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "none.xyz" "$tmp/err" && ok || bad "missing file"
+sq clusters --snapshot /dev/null >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "regular file" "$tmp/err" && ok || bad "a device is refused"
 sq clusters >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "snapshot" "$tmp/err" && ok || bad "no --snapshot"
 
 echo "$pass passed, $fail failed"
