@@ -19,6 +19,10 @@
 extern "C" {
 #endif
 
+/* Largest box side that sqw_clusters accepts (keeps every image shift
+ * finite). */
+#define SQW_CLUSTER_L_MAX 1e100
+
 /* The simulation box. */
 typedef struct sqw_cluster_box {
   double L[3];      /* box sides Lx, Ly, Lz, each > 0                                  */
@@ -53,9 +57,11 @@ typedef struct sqw_cluster_stats {
  *  - out must not be NULL.  Since cluster sizes add up to n, M1 = sum k c_k
  *    = 1 exactly for n > 0.
  *  - SQW_EINVAL, naming the parameter, for: pos NULL with n > 0, a
- *    non-finite coordinate (its index in pos), box or out NULL, L[i] not
- *    finite and > 0, a non-finite shift, periodic_y not 0 or 1, cutoff
- *    not in (0, min(L)/2). */
+ *    non-finite coordinate (its index in pos), with periodic_y = 1 a y
+ *    farther than 2^50 Ly from 0 (the image would need more digits than
+ *    a double has), box or out NULL, L[i] not in (0, SQW_CLUSTER_L_MAX],
+ *    a non-finite shift, periodic_y not 0 or 1, cutoff not in
+ *    (0, min(L)/2). */
 SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box,
                          double cutoff, size_t *labels, size_t *size_hist,
                          sqw_cluster_stats *out, sqw_error *err);

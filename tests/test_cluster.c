@@ -189,21 +189,23 @@ static void oracle_labels(const double *p, size_t n, const oracle_box *o,
 }
 
 static void against_oracle(void) {
-  const double shifts[] = {0, 7.3, -12.9, 1000.1, 20.0};
+  /* shifts in units of Lx; the last case is walls */
+  const double shifts[] = {0, 0.179, -0.41, 25.03, 0.5, 1 - 1e-13};
   const double density[] = {0.05, 0.25}; /* below and above percolation */
   size_t n = 2000;
   double *p = malloc(3 * n * sizeof *p), *raw = malloc(3 * n * sizeof *raw);
   size_t *lab = malloc(n * sizeof *lab), *ref = malloc(n * sizeof *ref);
   for (unsigned long seed = 1; seed <= 3; seed++)
     for (int di = 0; di < 2; di++)
-      for (int si = 0; si < 6; si++) {
+      for (int si = 0; si < 7; si++) {
         gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
         gsl_rng_set(r, seed * 100 + (unsigned long)(di * 10 + si));
         double V = (double)n / density[di], c = cbrt(V);
-        oracle_box o = {{1.2 * c, c, c / 1.2}, 0, si < 5};
-        o.D = si < 5 ? fmod(shifts[si], o.L[0]) : 0;
+        oracle_box o = {{1.2 * c, c, c / 1.2}, 0, si < 6};
+        double D = si < 6 ? shifts[si] * o.L[0] : 3.3;
+        o.D = si < 6 ? fmod(D, o.L[0]) : 0;
         if (o.D < 0) o.D += o.L[0];
-        sqw_cluster_box box = {{o.L[0], o.L[1], o.L[2]}, si < 5 ? shifts[si] : 3.3, o.pery};
+        sqw_cluster_box box = {{o.L[0], o.L[1], o.L[2]}, D, o.pery};
         for (size_t i = 0; i < n; i++) {
           for (int d = 0; d < 3; d++) p[3 * i + d] = (gsl_rng_uniform(r) - 0.5) * o.L[d];
           /* hand the library an arbitrary image of the same point */
@@ -240,6 +242,7 @@ static void bad_input(void) {
       {{{20, -1, 20}, 0, 1}, 1.5, "box->L[1]"},
       {{{20, 20, NAN}, 0, 1}, 1.5, "box->L[2]"},
       {{{20, 20, INFINITY}, 0, 1}, 1.5, "box->L[2]"},
+      {{{20, 20, 1.1e100}, 0, 1}, 1.5, "box->L[2]"},
       {{{20, 20, 20}, NAN, 1}, 1.5, "box->shift"},
       {{{20, 20, 20}, INFINITY, 0}, 1.5, "box->shift"},
       {{{20, 20, 20}, 0, 2}, 1.5, "box->periodic_y"},
@@ -266,6 +269,9 @@ static void bad_input(void) {
     CHECK(is_einval(sqw_clusters(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
           "non-finite pos[%d]: '%s'", i, err.message);
   }
+  double far[6] = {1, 0x1p50 * 20 * 1.01, 1, 2, 1, 1};
+  CHECK(is_einval(sqw_clusters(far, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos[1]"),
+        "y beyond 2^50 Ly: '%s'", err.message);
   CHECK(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, NULL) == SQW_EINVAL, "NULL err");
   CHECK(lab[0] == 77 && lab[1] == 77 && hist[0] == 77 && hist[2] == 77 && s.n == 77 &&
             s.M2 == 77, "outputs written on failure");
@@ -273,9 +279,14 @@ static void bad_input(void) {
   CHECK(sqw_clusters(p, 2, &cube20, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
         "NULL labels and size_hist");
   /* a huge box with a tiny cutoff: the grid stays bounded */
-  sqw_cluster_box huge = {{1e300, 1e300, 1e300}, 1e299, 1};
+  sqw_cluster_box huge = {{1e100, 1e100, 1e100}, 3e99, 1};
   CHECK(sqw_clusters(p, 2, &huge, 1e-300, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 2,
         "huge box");
+  /* far images, with walls any y: still the same point */
+  sqw_cluster_box walls = {{20, 20, 20}, 0, 0};
+  double w[6] = {1e300, 1e300, -1e300, 1e300 + 0, 1e300, -1e300};
+  CHECK(sqw_clusters(w, 2, &walls, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
+        "far coordinates with walls");
 }
 
 /* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff

@@ -15,7 +15,8 @@ typedef struct grid {
   size_t nc[3];       /* cells per side                                   */
   double D;           /* Lees-Edwards shift reduced mod Lx                */
   int pery;           /* periodic / Lees-Edwards in y                     */
-  double rc2, reach;  /* cutoff^2; cutoff plus a round-off margin         */
+  double rc2;         /* cutoff^2                                         */
+  double reach[3];    /* cutoff plus a round-off margin, per side         */
 } grid;
 
 static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
@@ -27,7 +28,7 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if (n > 0 && (st = sqw_check_ptr(err, "pos", pos))) return st;
   for (int d = 0; d < 3; d++)
-    if ((st = sqw_check_range(err, side[d], box->L[d], 0, 0, INFINITY, 0)))
+    if ((st = sqw_check_range(err, side[d], box->L[d], 0, 0, SQW_CLUSTER_L_MAX, 1)))
       return st;
   if ((st = sqw_check_range(err, "box->shift", box->shift, -INFINITY, 0,
                             INFINITY, 0)))
@@ -39,11 +40,17 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
   double Lmin = fmin(box->L[0], fmin(box->L[1], box->L[2]));
   if ((st = sqw_check_range(err, "cutoff", cutoff, 0, 0, Lmin / 2, 0)))
     return st;
-  for (size_t i = 0; i < 3 * n; i++)
+  for (size_t i = 0; i < 3 * n; i++) {
     if (!isfinite(pos[i]))
       return sqw_fail(err, SQW_EINVAL,
                       "pos[%zu] = %g (%c of particle %zu) is not finite", i,
                       pos[i], "xyz"[i % 3], i / 3);
+    /* the Lees-Edwards image needs the number of periods in y exactly */
+    if (i % 3 == 1 && box->periodic_y && fabs(pos[i]) > 0x1p50 * box->L[1])
+      return sqw_fail(err, SQW_EINVAL,
+                      "pos[%zu] = %g (y of particle %zu): need |y| <= 2^50 Ly "
+                      "with Lees-Edwards images", i, pos[i], i / 3);
+  }
   return SQW_OK;
 }
 
@@ -62,7 +69,6 @@ static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
     if (nc[2] > nc[d]) d = 2;
     nc[d] = floor(nc[d] / 2);
   }
-  double Lmax = fmax(g->L[0], fmax(g->L[1], g->L[2]));
   for (int d = 0; d < 3; d++) {
     g->nc[d] = (size_t)nc[d];
     g->w[d] = g->L[d] / nc[d];
@@ -70,17 +76,21 @@ static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
   g->pery = box->periodic_y;
   g->D = g->pery ? fmod(box->shift, g->L[0]) : 0;
   g->rc2 = cutoff * cutoff;
-  /* the cell of a partner is found from coordinates within this reach */
-  g->reach = cutoff + 1e-7 * cutoff + 8 * DBL_EPSILON * Lmax;
+  /* the cell of a partner is found from coordinates within this reach
+   * (coordinates along d are below 2 L[d]: the margin covers their
+   * round-off, and stays far below a cell, so a window spans <= 4 cells) */
+  for (int d = 0; d < 3; d++)
+    g->reach[d] = cutoff + 1e-7 * cutoff + 8 * DBL_EPSILON * g->L[d];
 }
 
-/* u wrapped into [0, L), and the number of periods k taken off. */
+/* u wrapped into [0, L) (fmod is exact), and the number of periods k
+ * taken off (exact while |u| <= 2^50 L, which check_input ensures where
+ * k matters). */
 static double wrap(double u, double L, double *k) {
-  double q = floor(u / L), r = u - q * L;
-  if (r < 0) r += L, q -= 1;
-  if (r >= L) r -= L, q += 1;
-  if (r < 0 || r >= L) r = 0; /* only for |u| beyond 2^53 L */
-  if (k) *k = q;
+  double r = fmod(u, L);
+  if (r < 0) r += L;
+  if (r >= L) r = 0; /* r + L rounded up to L: u is a multiple of L */
+  if (k) *k = nearbyint((u - r) / L);
   return r;
 }
 
@@ -139,8 +149,8 @@ static void unite(size_t *parent, size_t *rank, size_t i, size_t j) {
  * unwrapped indices, or the whole side when the window covers it. */
 static void window(const grid *g, int d, double u, long long *lo,
                    long long *hi) {
-  *lo = (long long)floor((u - g->reach) / g->w[d]);
-  *hi = (long long)floor((u + g->reach) / g->w[d]);
+  *lo = (long long)floor((u - g->reach[d]) / g->w[d]);
+  *hi = (long long)floor((u + g->reach[d]) / g->w[d]);
   if (*hi - *lo + 1 >= (long long)g->nc[d]) *lo = 0, *hi = (long long)g->nc[d] - 1;
 }
 
@@ -157,11 +167,11 @@ static void join_neighbours(const grid *g, const double *q, const size_t *start,
   const double *qs = q + 3 * s;
   long long ylo, yhi, zlo, zhi;
   if (g->pery) {
-    ylo = (long long)floor((qs[1] - g->reach) / g->w[1]);
-    yhi = (long long)floor((qs[1] + g->reach) / g->w[1]);
+    ylo = (long long)floor((qs[1] - g->reach[1]) / g->w[1]);
+    yhi = (long long)floor((qs[1] + g->reach[1]) / g->w[1]);
   } else {
-    ylo = (long long)cell_of(g, 1, qs[1] - g->reach);
-    yhi = (long long)cell_of(g, 1, qs[1] + g->reach);
+    ylo = (long long)cell_of(g, 1, qs[1] - g->reach[1]);
+    yhi = (long long)cell_of(g, 1, qs[1] + g->reach[1]);
   }
   window(g, 2, qs[2], &zlo, &zhi);
   for (long long ry = ylo; ry <= yhi; ry++) {
