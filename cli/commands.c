@@ -75,6 +75,7 @@ static const char *branch_name(sqw_branch b) {
 /* The fields of one steady state, as a row or as scalars. */
 static void steady_row(row *r, const sqw_steady *s, int with_branch) {
   if (with_branch) row_str(r, "branch", branch_name(s->branch));
+  row_num(r, "piece", s->piece);
   row_num(r, "T", s->T);
   row_num(r, "gammadot", s->gammadot);
   row_num(r, "eta", s->eta);
@@ -102,17 +103,26 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   double g = NAN;
   int rc = opt_double(cx, "gammadot", &g, NULL);
   if (rc) return rc;
-  sqw_steady s[2];
-  int n;
+  size_t n;
   sqw_error err = {0, ""};
-  int st = sqw_shear_states(cx->model, g, s, &n, &err);
+  int st = sqw_shear_states(cx->model, g, NULL, 0, &n, &err);
   if (st) return report(st, &err);
+  sqw_steady *s = malloc((n ? n : 1) * sizeof *s);
+  if (!s) {
+    fprintf(stderr, "sqwell: out of memory for %zu states\n", n);
+    return EXIT_NUM;
+  }
+  if ((st = sqw_shear_states(cx->model, g, s, n, &n, &err))) {
+    free(s);
+    return report(st, &err);
+  }
   doc_num(d, "gammadot", g);
   doc_list(d, "states");
-  for (int i = 0; i < n; i++) {
+  for (size_t i = 0; i < n; i++) {
     row *r = doc_row(d);
     if (r) steady_row(r, &s[i], 1);
   }
+  free(s);
   return EXIT_OK;
 }
 
@@ -165,6 +175,7 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
     } else { /* no steady state at this T: the row says so */
       row_bool(r, "exists", 0);
       row_str(r, "branch", "none");
+      row_num(r, "piece", NAN);
       row_num(r, "T", T[i]);
       const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT"};
       for (int k = 0; k < 5; k++) row_num(r, keys[k], NAN);
@@ -172,6 +183,38 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
     }
   }
   free(T); free(s); free(ps);
+  return EXIT_OK;
+}
+
+static const char *fold_kind_name(sqw_fold_kind k) {
+  return k == SQW_FOLD_MIN ? "minimum" : "maximum";
+}
+
+/* Every fold of the flow curve as a list "folds" (hottest first). */
+static int folds_list(cli_ctx *cx, doc *d) {
+  size_t n;
+  sqw_error err = {0, ""};
+  int st = sqw_folds(cx->model, NULL, 0, &n, &err);
+  if (st) return report(st, &err);
+  sqw_fold *f = malloc((n ? n : 1) * sizeof *f);
+  if (!f) {
+    fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
+    return EXIT_NUM;
+  }
+  if ((st = sqw_folds(cx->model, f, n, &n, &err))) {
+    free(f);
+    return report(st, &err);
+  }
+  doc_list(d, "folds");
+  for (size_t i = 0; i < n; i++) {
+    row *r = doc_row(d);
+    if (!r) break;
+    row_str(r, "kind", fold_kind_name(f[i].kind));
+    row_num(r, "T", f[i].T);
+    row_num(r, "gammadot", f[i].gammadot);
+    row_num(r, "eta", f[i].eta);
+  }
+  free(f);
   return EXIT_OK;
 }
 
@@ -187,7 +230,8 @@ static int cmd_critical(cli_ctx *cx, doc *d) {
   doc_num(d, "C2", c.C2);
   if (isfinite(c.T_lb)) doc_num(d, "T_lb", c.T_lb); else doc_null(d, "T_lb");
   if (isfinite(c.T_nu0)) doc_num(d, "T_nu0", c.T_nu0); else doc_null(d, "T_nu0");
-  return EXIT_OK;
+  doc_num(d, "n_folds", (double)c.n_folds);
+  return folds_list(cx, d);
 }
 
 static int cmd_stability(cli_ctx *cx, doc *d) {
@@ -290,9 +334,19 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   printf("expansion           C1 = %.8g, C2 = %.8g;  eta - eta_c = +-%.6g (gammadot - gammadot_c)^1/2\n",
          c.C1, c.C2, c.sqrt_law);
   if (isfinite(c.T_lb)) printf("lower bound         T_lb       = %.10f   (nu = zeta)\n", c.T_lb);
-  else printf("lower bound         T_lb       = none above T = %g\n", c.T_floor);
+  else printf("lower bound         T_lb       = none above T = %g\n", SQW_T_MIN);
   if (isfinite(c.T_nu0)) printf("nu = 0 at           T_nu0      = %.10f\n", c.T_nu0);
-  else printf("nu = 0 at           T_nu0      = none above T = %g\n", c.T_floor);
+  else printf("nu = 0 at           T_nu0      = none above T = %g\n", SQW_T_MIN);
+  sqw_fold folds[64];
+  size_t nf = 0;
+  if (c.n_folds > 1 && c.n_folds <= 64 &&
+      sqw_folds(cx->model, folds, 64, &nf, &err) == SQW_OK) {
+    printf("the flow curve folds %zu times (pieces numbered from the hottest):\n", nf);
+    for (size_t i = 0; i < nf; i++)
+      printf("  fold %zu  %s  T = %.10g  gammadot = %.10g%s\n", i,
+             fold_kind_name(folds[i].kind), folds[i].T, folds[i].gammadot,
+             folds[i].T == c.T_c ? "  (global minimum: T_c)" : "");
+  }
   int paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
   if (paper) {
     printf("\nthe paper quotes    T_c = 0.910, gammadot_c* = 0.0228 (3 digits): %s\n",
@@ -304,7 +358,7 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
            "                    from its printed equations (PHYSICS.md s.9); ours are above.\n");
   }
   /* a short flow curve: both branches around T_c, and the Bagnold regime */
-  double lo = isfinite(c.T_lb) ? c.T_lb : c.T_floor;
+  double lo = isfinite(c.T_lb) ? c.T_lb : SQW_T_MIN;
   double Ts[] = {lo * 1.05, lo * 1.5, lo * 3, 0.3 * c.T_c, 0.7 * c.T_c, c.T_c,
                  1.5 * c.T_c, 3 * c.T_c, 10 * c.T_c, 100 * c.T_c};
   size_t n = sizeof Ts / sizeof Ts[0];
@@ -312,8 +366,8 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   int ps[10];
   if ((st = sqw_flow_curve(cx->model, Ts, n, s, ps, &err))) return report(st, &err);
   printf("\nflow curve (unstable: fixed-shear Jacobian has an eigenvalue with Re > 0)\n");
-  printf("%14s %14s %14s %14s %7s %9s %14s\n", "T", "gammadot", "eta", "dT", "branch",
-         "stable", "T/T_Bagnold");
+  printf("%14s %14s %14s %14s %7s %5s %9s %14s\n", "T", "gammadot", "eta", "dT", "branch",
+         "piece", "stable", "T/T_Bagnold");
   for (size_t i = 0; i < n; i++) {
     if (ps[i] != SQW_OK) {
       printf("%14.6g %14s\n", Ts[i], "no steady state");
@@ -324,8 +378,8 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
                        ? s[i].T / b.T : NAN;
     /* at T_c itself the slope and the leading eigenvalue are zero */
     int at_c = Ts[i] == c.T_c;
-    printf("%14.6g %14.6g %14.6g %14.6g %7s %9s %14.6g\n", s[i].T, s[i].gammadot,
-           s[i].eta, s[i].dT, at_c ? "both" : branch_name(s[i].branch),
+    printf("%14.6g %14.6g %14.6g %14.6g %7s %5d %9s %14.6g\n", s[i].T, s[i].gammadot,
+           s[i].eta, s[i].dT, at_c ? "both" : branch_name(s[i].branch), s[i].piece,
            at_c ? "marginal" : s[i].stable ? "yes" : "no", ratio);
   }
   return EXIT_SUMMARY_PRINTED;
@@ -346,12 +400,12 @@ const command commands[] = {
      cmd_bagnold},
     {"steady", "steady state at T: gammadot, eta, Pxy, dP, dT, stability",
      "--T T", {"T", NULL}, {"T", NULL}, FMT_TEXT, cmd_steady},
-    {"shear", "all steady states at a shear rate (upper and lower branch)",
+    {"shear", "every steady state at a shear rate, one per monotone piece",
      "--gammadot G", {"gammadot", NULL}, {"gammadot", NULL}, FMT_TEXT, cmd_shear},
     {"flow", "flow curve at N log-spaced temperatures in [Tmin, Tmax]",
      "--Tmin A --Tmax B --n N", {"Tmin", "Tmax", "n", NULL}, {"Tmin", "Tmax", "n", NULL},
      FMT_CSV, cmd_flow},
-    {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0",
+    {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0, every fold",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
     {"evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
      "--gammadot G --T0 T [--dP0 X --Pxy0 Y] --tmax t [--points N]",

@@ -74,10 +74,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     break;
   }
   case 4: {
-    sqw_steady s[2];
-    int n;
-    if (sqw_shear_states(shared, d[0], s, &n, &err) == SQW_OK)
-      for (int i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
+    sqw_steady s[16];
+    size_t n;
+    if (sqw_shear_states(shared, d[0], s, 16, &n, &err) == SQW_OK)
+      for (size_t i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
   case 5: {

@@ -38,11 +38,11 @@ extern "C" {
 /* ------------------------------------------------------------------ */
 
 #define SQW_VERSION_MAJOR 0
-#define SQW_VERSION_MINOR 1
+#define SQW_VERSION_MINOR 2
 #define SQW_VERSION_PATCH 0
 #define SQW_VERSION_NUMBER \
   (SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH)
-#define SQW_VERSION_STRING "0.1.0"
+#define SQW_VERSION_STRING "0.2.0"
 
 #if defined(SQW_BUILDING_LIBRARY) && defined(__GNUC__)
 #define SQW_API __attribute__((visibility("default")))
@@ -50,7 +50,7 @@ extern "C" {
 #define SQW_API
 #endif
 
-/* The version of the library actually linked, e.g. "0.1.0". */
+/* The version of the library actually linked, e.g. "0.2.0". */
 SQW_API const char *sqw_version(void);
 /* SQW_VERSION_NUMBER of the library actually linked. */
 SQW_API int sqw_version_number(void);
@@ -157,10 +157,6 @@ typedef struct sqw_integrals {
 SQW_API int sqw_integrals_eval(const sqw_model *m, double T,
                                sqw_integrals *out, sqw_error *err);
 
-/* zeta1 by 2D quadrature of its definition instead of the closed form:
- * the test oracle of the closed form. */
-SQW_API int sqw_zeta1_quadrature(const sqw_model *m, double T, sqw_fn3 *out,
-                                 sqw_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Rates (PHYSICS.md section 4)                                        */
@@ -198,9 +194,17 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
 /* Steady states of simple shear (PHYSICS.md section 5)                */
 /* ------------------------------------------------------------------ */
 
+/* The flow curve gammadot(T) is defined on (T_lb, SQW_T_MAX] (T_lb the
+ * largest T with nu = zeta, or SQW_T_MIN when nu > zeta down to it).  It
+ * rises to infinity at T_lb and with T (Bagnold), and in between it may
+ * fold several times (PHYSICS.md section 5).  Its folds (extrema) split it
+ * into monotone pieces, numbered from the hottest: piece 0 is the Bagnold
+ * piece, piece k lies between fold k-1 and fold k (sqw_folds).  A piece
+ * where gammadot rises with T is stable in the paper's case; where it
+ * falls, unstable (a saddle-node at every fold, section 7). */
 typedef enum sqw_branch {
-  SQW_BRANCH_LOWER = 0, /* d gammadot/dT < 0: T_lb < T < T_c, unstable    */
-  SQW_BRANCH_UPPER = 1  /* d gammadot/dT >= 0: T >= T_c, the stable one   */
+  SQW_BRANCH_LOWER = 0, /* d gammadot/dT < 0: a falling piece (unstable)  */
+  SQW_BRANCH_UPPER = 1  /* d gammadot/dT >= 0: a rising piece             */
 } sqw_branch;
 
 /* A uniformly sheared steady state, in reduced units. */
@@ -215,35 +219,72 @@ typedef struct sqw_steady {
   sqw_branch branch;   /* from the sign of dgammadot_dT                 */
   int stable;          /* 1 if every eigenvalue of the fixed-shear
                           Jacobian has a negative real part             */
+  int piece;           /* monotone piece of gammadot(T) holding T: 0 is
+                          the hottest (Bagnold), counted down in T      */
 } sqw_steady;
 
 /* The steady state at temperature T.  SQW_ENOSOL where none exists:
- * nu <= zeta (below T_lb) or zeta <= 0 (e = 1). */
+ * T <= T_lb, or zeta <= 0 (e = 1).  Within 1 % of T_lb the gap nu - zeta
+ * is integrated from T_lb (where it is zero) instead of subtracted, so
+ * that gammadot, eta and Pxy keep their digits where nu - zeta is many
+ * orders below nu.  The first call on a model finds the folds
+ * (sqw_folds) and keeps them. */
 SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
                             sqw_error *err);
 
-/* All steady states at shear rate gammadot > 0: none below gammadot_c, one
- * at it, two above (out[0] upper branch, out[1] lower branch).  Found by
- * bracketing on the monotone pieces of gammadot(T) either side of T_c.
- * *n is 0, 1 or 2; an empty result is SQW_OK. */
+/* Every steady state at shear rate gammadot > 0, however many, hottest
+ * first: at most one per monotone piece, each solved on its piece (next to
+ * T_lb in the distance T - T_lb, in which the root is well conditioned),
+ * so each reproduces gammadot to 1e-12 relative.  None below gammadot_c.
+ * Writes *n; with out = NULL and cap = 0 it only counts.  If cap is less
+ * than the count: SQW_ERANGE, nothing written.  A state exactly at a fold
+ * is listed once.  An empty result is SQW_OK. */
 SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
-                             sqw_steady out[2], int *n, sqw_error *err);
+                             sqw_steady *out, size_t cap, size_t *n,
+                             sqw_error *err);
 
 /* The flow curve at the n temperatures T[i] (any order).  For each point
- * point_status[i] is SQW_OK (out[i] written) or SQW_ENOSOL (no steady
- * state there).  Returns SQW_OK unless an argument is invalid or a
- * computation fails. */
+ * point_status[i] is SQW_OK (out[i] holds the state, with its piece) or
+ * SQW_ENOSOL (no steady state there; out[i] is then zeroed).  Returns
+ * SQW_OK unless an argument is invalid or a computation fails; on failure
+ * neither out nor point_status is touched. */
 SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
                            sqw_steady *out, int *point_status,
                            sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Folds of the flow curve (PHYSICS.md sections 5-6)                   */
+/* ------------------------------------------------------------------ */
+
+typedef enum sqw_fold_kind {
+  SQW_FOLD_MIN = 0, /* local minimum of gammadot(T)                     */
+  SQW_FOLD_MAX = 1  /* local maximum                                    */
+} sqw_fold_kind;
+
+typedef struct sqw_fold {
+  double T, gammadot, eta;
+  sqw_fold_kind kind;
+} sqw_fold;
+
+/* Every extremum of gammadot(T) on (T_lb, SQW_T_MAX], hottest first (so
+ * the kinds alternate, starting with a minimum): the roots of
+ * F(T) = (nu - 2 zeta) zeta nu' + nu^2 zeta', to 1e-14 relative in T.
+ * Found on a log-T grid of 24 points per decade over the whole accepted
+ * range; in a grid interval where F keeps its sign but F' changes sign, the
+ * extremum of F is checked, so that a close pair of folds is not missed.
+ * A pair whose shear rates agree to 1e-12 relative is flat to rounding and
+ * not listed.  Same count/cap rule as sqw_shear_states.  With no fold
+ * (possible only without a T_lb) *n = 0.  SQW_ENOSOL at e = 1. */
+SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
+                      size_t *n, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Critical point (PHYSICS.md section 6)                               */
 /* ------------------------------------------------------------------ */
 
 typedef struct sqw_critical {
-  double T_c;        /* minimum of gammadot(T): F(T) = 0, F = (nu - 2 zeta)
-                        zeta nu' + nu^2 zeta', solved with analytic nu', zeta' */
+  double T_c;        /* the GLOBAL minimum of gammadot(T): the minimum fold
+                        with the smallest gammadot (sqw_folds)            */
   double gammadot_c; /* critical shear rate gammadot(T_c)                */
   double eta_c;      /* eta(T_c) = n* T_c (nu - zeta)/nu^2               */
   double C1;         /* gammadot/gammadot_c = 1 + C1 (T-T_c)^2: G''/(4G)  */
@@ -252,12 +293,14 @@ typedef struct sqw_critical {
   double C2_paper;
   double sqrt_law;   /* eta - eta_c = +-sqrt_law (gammadot - gammadot_c)^(1/2),
                         sqrt_law = sqrt(C2^2 eta_c^2 / (C1 gammadot_c))    */
-  double T_lb;       /* largest T < T_c with nu = zeta; NaN if none >= T_floor */
-  double T_nu0;      /* largest T < T_lb with nu = 0; NaN if none >= T_floor */
-  double T_floor;    /* lowest temperature searched                      */
+  double T_lb;       /* largest T with nu = zeta; NaN if none >= SQW_T_MIN */
+  double T_nu0;      /* largest T < T_lb with nu = 0; NaN if none >= SQW_T_MIN */
+  size_t n_folds;    /* number of folds (sqw_folds); 1 in the paper's case */
 } sqw_critical;
 
-/* SQW_ENOSOL when there is no sheared steady state at all (e = 1). */
+/* SQW_ENOSOL when there is no sheared steady state at all (e = 1), or when
+ * gammadot(T) has no minimum on the accepted range (it keeps falling down
+ * to SQW_T_MIN: the critical shear rate is below what the range reaches). */
 SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
                                sqw_error *err);
 
@@ -297,9 +340,9 @@ SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
 typedef enum sqw_evolve_stop {
   SQW_STOP_STEADY = 0, /* reached a steady state: every rate of change
                           below steady_tol * nu * T                        */
-  SQW_STOP_COLD = 1,   /* T fell below T_lb (or the search floor 1e-4 if
-                          there is no T_lb): no uniform sheared state, the
-                          gas keeps cooling (clusters form)               */
+  SQW_STOP_COLD = 1,   /* T fell below T_lb (or SQW_T_MIN if there is no
+                          T_lb): no uniform sheared state, the gas keeps
+                          cooling (clusters form)                         */
   SQW_STOP_TIME = 2    /* reached tmax                                  */
 } sqw_evolve_stop;
 

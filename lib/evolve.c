@@ -89,7 +89,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
     return st;
   double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
   sqw_critical crit;
-  double T_cold = SQW_T_FLOOR;
+  double T_cold = SQW_T_MIN;
   st = sqw_critical_n(m, &crit, NULL);
   if (st == SQW_OK && isfinite(crit.T_lb)) T_cold = crit.T_lb;
   else if (st != SQW_OK && st != SQW_ENOSOL)

@@ -2,10 +2,25 @@
 #ifndef SQW_INTERNAL_H
 #define SQW_INTERNAL_H
 
+#include <stdatomic.h>
+
 #include "sqwell.h"
 
 /* fastpath.c: Chebyshev tables of the inner integrals (opaque here). */
 typedef struct sqw_fast sqw_fast;
+
+/* folds.c: the shape of the flow curve, computed once per model on first
+ * use (sqw_landscape_get) and kept in the model. */
+typedef struct sqw_landscape {
+  int status;       /* SQW_OK, or why the analysis failed (nothing else set) */
+  double T_lb;      /* largest T with nu = zeta; NaN if none >= SQW_T_MIN */
+  double T_nu0;     /* largest T < T_lb with nu = 0; NaN if none          */
+  double T_bottom;  /* T_lb, or SQW_T_MIN without one                      */
+  double G_bottom;  /* gammadot at T_bottom: +inf at T_lb                  */
+  double G_top;     /* gammadot(SQW_T_MAX)                                */
+  size_t nfolds;
+  sqw_fold *folds;  /* hottest first; kinds alternate from a minimum      */
+} sqw_landscape;
 
 /* The model: parameters plus constants derived from them.  Written once in
  * sqw_model_new(), read-only afterwards. */
@@ -19,6 +34,8 @@ struct sqw_model {
   double Pn;      /* n* sqrt(pi)                                */
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
   sqw_fast *fast; /* NULL on the plain path                     */
+  /* A cache, not part of the value: set once by sqw_landscape_get. */
+  _Atomic(sqw_landscape *) land;
 };
 
 /* errors.c */
@@ -191,28 +208,54 @@ int sqw_integrals_n(const sqw_model *m, double T, int nderiv,
 int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
                 long *nevals);
 
-/* steady.c: the steady state at T from rates with nderiv >= 1 (no
- * stability yet).  SQW_ENOSOL where nu <= zeta or zeta <= 0. */
-int sqw_state_from_rates(const sqw_model *m, double T, const sqw_rates *r,
-                         sqw_steady *s);
-/* The steady state at T with its stability, for internal callers. */
-int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s, long *nevals);
-/* F(T) = (nu - 2 zeta) zeta nu' + nu^2 zeta' (sign of d gammadot/dT). */
-double sqw_critical_F(const sqw_rates *r);
-/* All shear states at gammadot given the critical point. */
-int sqw_shear_states_crit(const sqw_model *m, const sqw_critical *crit,
-                          double gammadot, sqw_steady out[2], int *n);
+/* zeta1 by 2D quadrature of its definition instead of the closed form:
+ * the test oracle of the closed form (a test hook, not API). */
+int sqw_zeta1_quadrature(const sqw_model *m, double T, sqw_fn3 *out,
+                         sqw_error *err);
 
-/* stability.c: matrix and eigenvalues at a steady state s with rates r. */
+/* folds.c ------------------------------------------------------------ */
+/* F(T) = (nu - 2 zeta) zeta nu' + nu^2 zeta' (sign of d gammadot/dT) and
+ * dF/dT (needs rates with nderiv = 2). */
+double sqw_critical_F(const sqw_rates *r);
+double sqw_critical_F1(const sqw_rates *r);
+/* The model's landscape (computed on first use); returns its status. */
+int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
+                      long *nevals);
+void sqw_landscape_free(sqw_landscape *L);
+/* The piece holding T: the number of folds hotter than T. */
+size_t sqw_landscape_piece(const sqw_landscape *L, double T);
+/* nu - zeta at T_lb + s, integrated from T_lb (4-point Gauss-Legendre of
+ * nu' - zeta'): full relative accuracy however small s. */
+int sqw_gap_above_lb(const sqw_model *m, const sqw_landscape *L, double s,
+                     double *gap, long *nevals);
+/* s = T - T_lb is close enough to T_lb for sqw_gap_above_lb (1 %). */
+int sqw_near_lb(const sqw_landscape *L, double s);
+/* nu - zeta at T: integrated from T_lb within 1 % of it, else r's
+ * difference. */
+int sqw_gap_at(const sqw_model *m, const sqw_landscape *L, double T,
+               const sqw_rates *r, double *gap, long *nevals);
+
+/* jacobian.c: matrix and eigenvalues at a steady state s with rates r. */
 void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
                         sqw_matrix which, sqw_stability *out);
+
+/* steady.c: the steady state at T from rates with nderiv >= 1 and the gap
+ * nu - zeta (sqw_gap_at), with its stability.  SQW_ENOSOL where gap <= 0
+ * or zeta <= 0.  piece is left to the caller. */
+int sqw_state_from_gap(const sqw_model *m, double T, const sqw_rates *r,
+                       double gap, sqw_steady *s);
+/* The same with the direct gap nu - zeta and without stability. */
+int sqw_state_from_rates(const sqw_model *m, double T, const sqw_rates *r,
+                         sqw_steady *s);
+/* The steady state at T (landscape, gap, stability, piece), for internal
+ * callers; SQW_ENOSOL at or below T_lb. */
+int sqw_steady_n(const sqw_model *m, double T, sqw_steady *s, long *nevals);
+/* SQW_ENOSOL with a message saying why there is no state at T. */
+int sqw_nosol_at_T(sqw_error *err, const sqw_model *m, double T);
 
 /* critical.c: the critical point, for internal callers; nevals (may be
  * NULL) accumulates integrand evaluations. */
 int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
-
-/* Lowest temperature any search goes down to. */
-#define SQW_T_FLOOR 1e-4
 /* bagnold.c: the shear rate whose Bagnold temperature is SQW_T_MAX
  * (+inf at e = 1); larger shear rates are SQW_EINVAL. */
 double sqw_gammadot_max(const sqw_model *m);

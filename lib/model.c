@@ -56,6 +56,7 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
   m->Pn = m->nstar * sqrt(M_PI);
   m->K12 = p->nu12 == SQW_NU12_PRINTED ? 2.0 / 5.0 : 1.0 / 5.0;
   m->fast = NULL;
+  atomic_init(&m->land, NULL);
   /* Where the tables cannot reach their tolerance (lambda very close to
    * 1) the model keeps the plain path: slower, never less accurate. */
   if (p->method == SQW_METHOD_FAST && (st = sqw_fast_build(m, NULL)) &&
@@ -70,6 +71,7 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
 SQW_API void sqw_model_free(sqw_model *m) {
   if (!m) return;
   sqw_fast_free(m->fast);
+  sqw_landscape_free(atomic_load(&m->land));
   free(m);
 }
 

@@ -50,8 +50,8 @@ SQW_API int sqw_integrals_eval(const sqw_model *m, double T,
   return SQW_OK;
 }
 
-SQW_API int sqw_zeta1_quadrature(const sqw_model *m, double T, sqw_fn3 *out,
-                                 sqw_error *err) {
+int sqw_zeta1_quadrature(const sqw_model *m, double T, sqw_fn3 *out,
+                         sqw_error *err) {
   int st;
   if ((st = sqw_check_model_T(err, m, T))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;

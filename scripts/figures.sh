@@ -19,14 +19,14 @@ C2=$(awk -F, 'NR==2{print $5}' "$D/critical.csv")
 Tlb=$(awk -F, 'NR==2{print $6}' "$D/critical.csv")
 Tlo=$(awk -v t="$Tlb" 'BEGIN{printf "%.17g", t * 1.0005}')
 
-# flow curve, upper and lower branch (columns: exists,branch,T,gammadot,eta,Pxy,dP,dT,stable)
+# flow curve, upper and lower branch (columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable)
 csv flow --Tmin "$Tlo" --Tmax 3000 --n 600 | awk -F, 'NR>1 && $1=="true"' >"$D/flow.csv"
 # near the critical point, for the insets
 csv flow --Tmin "$(awk -v t="$Tc" 'BEGIN{print 0.7*t}')" --Tmax "$(awk -v t="$Tc" 'BEGIN{print 1.4*t}')" --n 200 |
   awk -F, 'NR>1 && $1=="true"' >"$D/flow_zoom.csv"
 # Bagnold references at the same shear rates (gammadot,T,eta,dT)
 : >"$D/bagnold.csv"
-for g in $(awk -F, 'NR % 12 == 1 {print $4}' "$D/flow.csv"); do
+for g in $(awk -F, 'NR % 12 == 1 {print $5}' "$D/flow.csv"); do
   csv bagnold --gammadot "$g" | tail -n 1 >>"$D/bagnold.csv"
 done
 # rates over T (T,nu,zeta,dnu_dT,dzeta_dT)
@@ -72,8 +72,8 @@ set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set label 1 "no steady state" at graph 0.02, graph 0.6 tc rgb "#555555"
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):3 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):3 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):4 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):4 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:2 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold, hard spheres (Santos et al.)"
 unset object 1; unset label 1; unset title
 set origin 0.5, 0.12; set size 0.45, 0.42
@@ -82,8 +82,8 @@ set xlabel "{/Symbol g}*" offset 0,0.5 font ",9"; set ylabel "T*" offset 1.5,0 f
 set tics font ",8"; unset key
 set object 2 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set xtics 0.0002 format "%.4f"; set format y "%g"
-plot [gc*0.996:gc*1.013] [0.5:1.6] D.'/flow_zoom.csv' u (strcol(9) eq "true" ? $4 : 1/0):3 w l lw 2 lc rgb "#1f5fbf", \
-     D.'/flow_zoom.csv' u (strcol(9) eq "false" ? $4 : 1/0):3 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
+plot [gc*0.996:gc*1.013] [0.5:1.6] D.'/flow_zoom.csv' u (strcol(10) eq "true" ? $5 : 1/0):4 w l lw 2 lc rgb "#1f5fbf", \
+     D.'/flow_zoom.csv' u (strcol(10) eq "false" ? $5 : 1/0):4 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
      '+' u (gc):(Tc) every ::0::0 w p pt 7 ps 0.8 lc rgb "black"
 unset multiplot
 EOF
@@ -104,8 +104,8 @@ set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set samples 400
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):5 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):5 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):6 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):6 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:3 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold", \
      [gc:gc*1.05] etac + law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" t "{/Symbol h}_c {/Symbol \261} (C_2^2{/Symbol h}_c^2/C_1{/Symbol g}_c)^{1/2}({/Symbol g}-{/Symbol g}_c)^{1/2}", \
      [gc:gc*1.05] etac - law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" notitle
@@ -116,8 +116,8 @@ set xlabel "{/Symbol g}*" offset 0,0.5 font ",9"; set ylabel "{/Symbol h}*" offs
 set tics font ",8"; unset key
 set object 2 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set xtics 0.0002 format "%.4f"; set format y "%g"
-plot [gc*0.996:gc*1.013] D.'/flow_zoom.csv' u (strcol(9) eq "true" ? $4 : 1/0):5 w l lw 2 lc rgb "#1f5fbf", \
-     D.'/flow_zoom.csv' u (strcol(9) eq "false" ? $4 : 1/0):5 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
+plot [gc*0.996:gc*1.013] D.'/flow_zoom.csv' u (strcol(10) eq "true" ? $5 : 1/0):6 w l lw 2 lc rgb "#1f5fbf", \
+     D.'/flow_zoom.csv' u (strcol(10) eq "false" ? $5 : 1/0):6 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
      [gc:gc*1.013] etac + law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60", \
      [gc:gc*1.013] etac - law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60"
 unset multiplot
@@ -135,8 +135,8 @@ set title "Temperature difference against shear rate (e = 0.99, {/Symbol l} = 1.
 set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):8 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):8 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):9 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):9 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:4 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold {/Symbol D}T_B"
 EOF
 

@@ -39,21 +39,21 @@ check_keys "lambda T zeta1 nu0 nu11 nu12 dzeta1_dT dnu0_dT dnu11_dT dnu12_dT " i
 check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
 check_keys "gammadot T eta dT " bagnold --gammadot 0.05
 
-check_keys "T gammadot eta Pxy dP dT stable " steady --T 0.91
-check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 " critical
-"$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", .*"stable": false}\]}$' \
+check_keys "piece T gammadot eta Pxy dP dT stable " steady --T 0.91
+check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds folds T gammadot eta " critical
+"$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
 [ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
-"$S" flow --Tmin 0.01 --Tmax 10 --n 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,T,gammadot,eta,Pxy,dP,dT,stable" ] \
+"$S" flow --Tmin 0.01 --Tmax 10 --n 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
   && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow: CSV by default, header and 5 rows"
-"$S" --format json flow --Tmin 0.5 --Tmax 2 --n 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "T": 0.5,' && ok || bad "flow JSON"
+"$S" --format json flow --Tmin 0.5 --Tmax 2 --n 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
 "$S" --format json stability --T 0.5 | grep -q '^{"T": 0.5, "matrix": "fixed-shear", "eigenvalues": \[{"re": [0-9.e-]*, "im": 0}, {"re": -' && ok || bad "stability JSON"
 "$S" --format json stability --T 0.5 --matrix paper --s-linear yes | grep -q '"matrix": "paper", "s_linear": ' && ok || bad "stability paper s_linear"
 "$S" --format json evolve --gammadot 0.03 --T0 1 --tmax 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
 "$S" --format json evolve --gammadot 0.01 --T0 1 --tmax 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
 "$S" --format json evolve --gammadot 0.05 --T0 1 --tmax 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
 # shear and evolve agree on the final state
-Tshear=$("$S" --format csv shear --gammadot 0.03 | awk -F, 'NR == 2 {print $3}')
+Tshear=$("$S" --format csv shear --gammadot 0.03 | awk -F, 'NR == 2 {print $4}')
 Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --tmax 1e7 | tail -n 1 | awk -F, '{print $4}')
 awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit !(r < 1e-6) }' && ok || bad "evolve ends on the shear state ($Tev vs $Tshear)"
 "$S" | grep -q "reproduced" && ok || bad "main job says the paper's critical point is reproduced"
@@ -73,7 +73,7 @@ done
 "$S" rates --T 1 | grep -q '^nu ' && ok || bad "text table"
 "$S" --help | grep -q integrals && ok || bad "--help lists commands"
 "$S" rates --help | grep -q -- '--T' && ok || bad "rates --help"
-"$S" version | grep -q "0.1.0" && ok || bad "version"
+"$S" version | grep -q "0.2.0" && ok || bad "version"
 "$S" --e=0.9 --format=json rates --T=2 >/dev/null && ok || bad "--name=value form"
 "$S" rates --T 2 --lambda 2 >/dev/null && ok || bad "global option after the command"
 

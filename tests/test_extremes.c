@@ -110,9 +110,9 @@ static void range_edges(void) {
         "Bagnold beyond gammadot_max: %s", err.message);
   CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, &err) == SQW_EINVAL, "Bagnold at DBL_MAX");
   sqw_steady s[2];
-  int n;
-  CHECK(sqw_shear_states(m, 1e200, s, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
-  CHECK(sqw_shear_states(m, 0.1 * gmax, s, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
+  size_t n;
+  CHECK(sqw_shear_states(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
+  CHECK(sqw_shear_states(m, 0.1 * gmax, s, 2, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
         "shear at 0.1 gammadot_max: %s", err.message);
   sqw_evolve_point pts[4];
   size_t np;
@@ -160,12 +160,13 @@ static void gsl_handler_untouched(void) {
     sqw_steady s[2];
     sqw_stability stab;
     sqw_bagnold b;
-    int n, ps[1];
+    size_t n;
+    int ps[1];
     sqw_rates_eval(m, bad[i], &r, &err);
     sqw_rates_eval(p, bad[i], &r, &err);
     sqw_steady_at_T(m, bad[i], s, &err);
     sqw_stability_at_T(m, bad[i], SQW_MATRIX_PAPER, &stab, &err);
-    sqw_shear_states(m, bad[i], s, &n, &err);
+    sqw_shear_states(m, bad[i], s, 2, &n, &err);
     sqw_bagnold_eval(m, bad[i], &b, &err);
     sqw_flow_curve(m, &bad[i], 1, s, ps, &err);
     sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};

@@ -94,8 +94,8 @@ static void expansion_coefficients(void) {
   /* the square-root law: a state near gammadot_c */
   double g = c.gammadot_c * (1 + 1e-6);
   sqw_steady st[2];
-  int n;
-  sqw_shear_states(m, g, st, &n, NULL);
+  size_t n;
+  sqw_shear_states(m, g, st, 2, &n, NULL);
   double pred = c.sqrt_law * sqrt(g - c.gammadot_c);
   CHECK(n == 2, "two states near gammadot_c");
   CHECK_REL(st[0].eta - c.eta_c, pred, 1e-2, "upper: eta - eta_c = +law");
@@ -188,13 +188,13 @@ static void shear_states(void) {
   sqw_critical c;
   sqw_critical_point(m, &c, NULL);
   sqw_steady s[2];
-  int n = -1;
-  CHECK(sqw_shear_states(m, 0.999 * c.gammadot_c, s, &n, NULL) == SQW_OK && n == 0,
-        "no state below gammadot_c (n=%d)", n);
+  size_t n = 99;
+  CHECK(sqw_shear_states(m, 0.999 * c.gammadot_c, s, 2, &n, NULL) == SQW_OK && n == 0,
+        "no state below gammadot_c (n=%zu)", n);
   const double gs[] = {1.000001, 1.5, 10.0};
   for (int i = 0; i < 3; i++) {
     double g = gs[i] * c.gammadot_c;
-    CHECK(sqw_shear_states(m, g, s, &n, NULL) == SQW_OK && n == 2, "two states at %g", g);
+    CHECK(sqw_shear_states(m, g, s, 2, &n, NULL) == SQW_OK && n == 2, "two states at %g", g);
     if (n != 2) continue;
     CHECK(s[0].T > c.T_c && s[1].T < c.T_c && s[1].T > c.T_lb, "either side of T_c");
     CHECK_REL(s[0].gammadot, g, 1e-12, "upper solves gammadot(T) = G");
@@ -203,7 +203,7 @@ static void shear_states(void) {
     CHECK(s[0].stable && !s[1].stable, "upper stable, lower unstable");
   }
   /* T_c +- sqrt(1e-6/C1) at gammadot_c (1 + 1e-6) */
-  sqw_shear_states(m, c.gammadot_c * (1 + 1e-6), s, &n, NULL);
+  sqw_shear_states(m, c.gammadot_c * (1 + 1e-6), s, 2, &n, NULL);
   double off = sqrt(1e-6 / c.C1);
   CHECK_REL(s[0].T - c.T_c, off, 2e-2, "upper offset");
   CHECK_REL(c.T_c - s[1].T, off, 2e-2, "lower offset");
@@ -243,11 +243,12 @@ static void bad_inputs(void) {
   sqw_steady s[2];
   sqw_stability stab;
   sqw_critical c;
-  int n, ps[2];
+  size_t n;
+  int ps[2];
   const double bad[] = {0, -1, NAN, INFINITY, -INFINITY};
   for (int i = 0; i < 5; i++) {
     CHECK(sqw_steady_at_T(m, bad[i], s, &err) == SQW_EINVAL && strstr(err.message, "T"), "steady T");
-    CHECK(sqw_shear_states(m, bad[i], s, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
+    CHECK(sqw_shear_states(m, bad[i], s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
           "shear gammadot");
     CHECK(sqw_stability_at_T(m, bad[i], 0, &stab, &err) == SQW_EINVAL && strstr(err.message, "T"),
           "stability T");
@@ -258,11 +259,11 @@ static void bad_inputs(void) {
             strstr(err.message, "matrix"), "matrix kind");
   CHECK(sqw_critical_point(NULL, &c, &err) == SQW_EINVAL && strstr(err.message, "model"), "crit NULL");
   CHECK(sqw_critical_point(m, NULL, &err) == SQW_EINVAL, "crit out NULL");
-  CHECK(sqw_shear_states(m, 1, NULL, &n, &err) == SQW_EINVAL, "shear out NULL");
-  CHECK(sqw_shear_states(m, 1, s, NULL, &err) == SQW_EINVAL, "shear n NULL");
+  CHECK(sqw_shear_states(m, 1, NULL, 2, &n, &err) == SQW_EINVAL, "shear out NULL");
+  CHECK(sqw_shear_states(m, 1, s, 2, NULL, &err) == SQW_EINVAL, "shear n NULL");
   CHECK(sqw_flow_curve(m, NULL, 2, s, ps, &err) == SQW_EINVAL, "flow T NULL");
   /* below T_lb: no solution, a status, not a NaN */
-  CHECK(sqw_steady_at_T(m, 0.015, s, &err) == SQW_ENOSOL && strstr(err.message, "nu > zeta"),
+  CHECK(sqw_steady_at_T(m, 0.015, s, &err) == SQW_ENOSOL && strstr(err.message, "T_lb"),
         "no steady state below T_lb: %s", err.message);
   CHECK(sqw_stability_at_T(m, 0.015, 0, &stab, &err) == SQW_ENOSOL, "no stability below T_lb");
   double Ts[2] = {0.015, 1.0};
@@ -273,7 +274,7 @@ static void bad_inputs(void) {
   sqw_model *el = model(1.0, 1.5, 0.01, SQW_NU12_PRINTED);
   CHECK(sqw_critical_point(el, &c, &err) == SQW_ENOSOL, "no critical point at e = 1");
   CHECK(sqw_steady_at_T(el, 1.0, s, &err) == SQW_ENOSOL, "no steady state at e = 1");
-  CHECK(sqw_shear_states(el, 0.1, s, &n, &err) == SQW_OK && n == 0, "no shear state at e = 1");
+  CHECK(sqw_shear_states(el, 0.1, s, 2, &n, &err) == SQW_OK && n == 0, "no shear state at e = 1");
   sqw_model_free(el);
 }
 
@@ -311,8 +312,8 @@ void suite_evolve(void) {
       sqw_evolve_opts o = {g, T0s[j], 0, 0, 1e8, 0};
       int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
       sqw_steady s[2];
-      int ns;
-      sqw_shear_states(m, g, s, &ns, NULL);
+      size_t ns;
+      sqw_shear_states(m, g, s, 2, &ns, NULL);
       /* from a start on the lower branch's cold side it may fall below T_lb */
       if (st == SQW_OK && why == SQW_STOP_COLD && T0s[j] < s[1].T) continue;
       CHECK(st == SQW_OK && why == SQW_STOP_STEADY, "evolve g=%g T0=%g: st %d why %d", g, T0s[j], st, why);

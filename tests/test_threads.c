@@ -18,7 +18,8 @@ typedef struct job {
   int status[NPTS];
   sqw_critical crit;
   sqw_steady shear[2];
-  int nshear, ok;
+  size_t nshear;
+  int ok;
 } job;
 
 static double T_of(int i) { return 0.02 * pow(5000.0, i / (NPTS - 1.0)); }
@@ -37,7 +38,7 @@ static void work(job *j) {
     j->status[(i + 37 * j->seed) % NPTS] = st[i];
   }
   j->ok &= sqw_critical_point(j->m, &j->crit, NULL) == SQW_OK;
-  j->ok &= sqw_shear_states(j->m, 0.04, j->shear, &j->nshear, NULL) == SQW_OK;
+  j->ok &= sqw_shear_states(j->m, 0.04, j->shear, 2, &j->nshear, NULL) == SQW_OK;
 }
 
 static void *thread_main(void *p) {

@@ -1,0 +1,82 @@
+/* jacobian.c - the 3x3 matrices of linear stability at a steady state and
+ * their eigenvalues (PHYSICS.md section 7).
+ *
+ * Eigenvalues from the characteristic cubic (gsl_poly_complex_solve_cubic,
+ * a closed form with no error path and no allocation), each polished by
+ * Newton steps on the cubic. */
+#include <math.h>
+
+#include <gsl/gsl_complex.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_poly.h>
+
+#include "internal.h"
+
+/* s^3 + a s^2 + b s + c and its derivative, at complex z (Horner). */
+static gsl_complex cubic(gsl_complex z, double a, double b, double c) {
+  return gsl_complex_add_real(
+      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul(gsl_complex_add_real(z, a), z), b), z), c);
+}
+
+static gsl_complex cubic_slope(gsl_complex z, double a, double b) {
+  return gsl_complex_add_real(
+      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul_real(z, 3), 2 * a), z), b);
+}
+
+/* Newton polish of a root of s^3 + a s^2 + b s + c, kept while it helps. */
+static sqw_complex polish(sqw_complex z0, double a, double b, double c) {
+  gsl_complex z = gsl_complex_rect(z0.re, z0.im), p = cubic(z, a, b, c);
+  for (int it = 0; it < 3; it++) {
+    gsl_complex dp = cubic_slope(z, a, b);
+    if (gsl_complex_abs(dp) == 0) break;
+    gsl_complex zn = gsl_complex_sub(z, gsl_complex_div(p, dp));
+    gsl_complex pn = cubic(zn, a, b, c);
+    if (!(gsl_complex_abs(pn) < gsl_complex_abs(p))) break;
+    z = zn;
+    p = pn;
+  }
+  sqw_complex r = {GSL_REAL(z), GSL_IMAG(z)};
+  return r;
+}
+
+void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
+                        sqw_matrix which, sqw_stability *out) {
+  double g = s->gammadot, T = s->T, dP = s->dP, Pxy = s->Pxy;
+  double nu = r->nu.value, nuT = r->nu.d1, zeta = r->zeta.value, zetaT = r->zeta.d1;
+  double (*M)[3] = out->M;
+  /* fixed shear rate: linearisation of the moment equations of s.5 */
+  M[0][0] = -(zeta + zetaT * T); M[0][1] = 0;      M[0][2] = -2.0 / 3.0 * g;
+  M[1][0] = -nuT * dP;           M[1][1] = -nu;    M[1][2] = -2 * g;
+  M[2][0] = -(g + nuT * Pxy);    M[2][1] = g / 3;  M[2][2] = -nu;
+  if (which == SQW_MATRIX_PAPER) { /* gammadot follows T along the curve */
+    double gT = s->dgammadot_dT;
+    M[0][0] -= 2.0 / 3.0 * gT * Pxy;
+    M[1][0] -= 2 * gT * Pxy;
+    M[2][0] -= gT * (T - dP / 3);
+  }
+  out->T = T;
+  out->matrix = which;
+  out->A1 = -(M[0][0] + M[1][1] + M[2][2]);
+  out->A2 = M[0][0] * M[1][1] - M[0][1] * M[1][0] + M[0][0] * M[2][2] -
+            M[0][2] * M[2][0] + M[1][1] * M[2][2] - M[1][2] * M[2][1];
+  double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+               M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+               M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  out->A3 = -det;
+  out->s_linear = -out->A3 / out->A2;
+  gsl_complex z[3];
+  gsl_poly_complex_solve_cubic(out->A1, out->A2, out->A3, &z[0], &z[1], &z[2]);
+  for (int i = 0; i < 3; i++) {
+    sqw_complex zi = {GSL_REAL(z[i]), GSL_IMAG(z[i])};
+    out->eig[i] = polish(zi, out->A1, out->A2, out->A3);
+  }
+  /* sort by decreasing real part (then imaginary part) */
+  for (int i = 0; i < 3; i++)
+    for (int j = i + 1; j < 3; j++) {
+      sqw_complex a = out->eig[i], b = out->eig[j];
+      if (b.re > a.re || (b.re == a.re && b.im > a.im)) {
+        out->eig[i] = b;
+        out->eig[j] = a;
+      }
+    }
+}
