@@ -58,6 +58,7 @@ sqw_model *test_model(double e, double lambda, double phi,
 void suite_geometry(void);
 void suite_integrals(void);
 void suite_rates(void);
+void suite_folds(void);
 void suite_errors(void);
 void suite_rheology(void);
 void suite_fastpath(void);
