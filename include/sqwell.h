@@ -73,7 +73,9 @@ enum sqw_status {
  * inputs beyond are SQW_EINVAL like any other invalid input. */
 #define SQW_T_MIN 1e-8        /* temperatures T, T0, Tmin, Tmax         */
 #define SQW_T_MAX 1e12
-#define SQW_LAMBDA_MAX 100.0  /* 1 < lambda <= SQW_LAMBDA_MAX           */
+#define SQW_LAMBDA_MIN 1.0001 /* SQW_LAMBDA_MIN <= lambda: thinner wells
+                                 defeat the quadrature at high T          */
+#define SQW_LAMBDA_MAX 100.0  /* lambda <= SQW_LAMBDA_MAX                 */
 #define SQW_PHI_MIN 1e-12     /* SQW_PHI_MIN <= phi < 0.5               */
 #define SQW_TMAX_MAX 1e15     /* time limit of sqw_evolve                */
 /* Shear rates: 0 < gammadot with a Bagnold temperature <= SQW_T_MAX. */

@@ -17,7 +17,7 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
   if ((st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
-  if ((st = sqw_check_range(err, "lambda", p->lambda, 1, 0, SQW_LAMBDA_MAX, 1)))
+  if ((st = sqw_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)))
     return st;
   if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.5, 0))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)

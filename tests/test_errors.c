@@ -17,7 +17,7 @@
 
 static void bad_params(void) {
   const double bad_e[] = {0, -0.5, 1.0000001, NAN, INFINITY, -INFINITY, 1e300};
-  const double bad_lambda[] = {1, 0.5, -2, NAN, INFINITY, 1 + 1e-17, 1e200};
+  const double bad_lambda[] = {1, 0.5, -2, NAN, INFINITY, 1 + 1e-17, 1 + 1e-12, 1.0000999, 1e200};
   const double bad_phi[] = {0, 0.5, -0.1, NAN, INFINITY, 0.6, -INFINITY};
   for (int i = 0; i < 7; i++) {
     sqw_params p;

@@ -260,6 +260,20 @@ static void edges(void) {
   CHECK(sqw_folds(m, NULL, 0, &n, &err) == SQW_ENOSOL, "no folds at e = 1");
   CHECK(sqw_shear_states(m, 0.1, NULL, 0, &n, NULL) == SQW_OK && n == 0, "no states at e = 1");
   sqw_model_free(m);
+  /* the thinnest accepted well: rates at both ends of the T range, the
+   * folds, and both states at a high shear rate (below it: SQW_EINVAL) */
+  const double es[] = {0.99, 0.999999};
+  for (int i = 0; i < 2; i++) {
+    m = test_model(es[i], SQW_LAMBDA_MIN, 0.01, SQW_NU12_PRINTED, SQW_METHOD_FAST);
+    sqw_rates r;
+    CHECK(sqw_rates_eval(m, SQW_T_MIN, &r, &err) == SQW_OK, "lambda_min T_min: %s", err.message);
+    CHECK(sqw_rates_eval(m, SQW_T_MAX, &r, &err) == SQW_OK, "lambda_min T_max: %s", err.message);
+    sqw_critical c;
+    CHECK(sqw_critical_point(m, &c, &err) == SQW_OK, "lambda_min critical e %g: %s", es[i], err.message);
+    CHECK(sqw_shear_states(m, 100, NULL, 0, &n, &err) == SQW_OK && n >= 2, "lambda_min states: %s",
+          err.message);
+    sqw_model_free(m);
+  }
 }
 
 void suite_folds(void) {
