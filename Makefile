@@ -1,7 +1,15 @@
 # libsqwell - plain Makefile (GNU make).  `make help` lists the targets.
 
-VERSION  := 0.1.0
-SOMAJOR  := 0
+# The version lives in include/sqwell.h only; read it at parse time.
+sqw_version_part = $(shell sed -n 's/^[[:blank:]]*.define SQW_VERSION_$(1)[[:blank:]]\{1,\}\([0-9]\{1,\}\).*/\1/p' include/sqwell.h)
+VERSION_MAJOR := $(call sqw_version_part,MAJOR)
+VERSION_MINOR := $(call sqw_version_part,MINOR)
+VERSION_PATCH := $(call sqw_version_part,PATCH)
+VERSION  := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
+SOMAJOR  := $(VERSION_MAJOR)
+ifneq ($(words $(VERSION_MAJOR) $(VERSION_MINOR) $(VERSION_PATCH)),3)
+$(error cannot read SQW_VERSION_MAJOR/MINOR/PATCH from include/sqwell.h)
+endif
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 LIBDIR   ?= $(PREFIX)/lib
@@ -9,11 +17,15 @@ INCDIR   ?= $(PREFIX)/include
 BINDIR   ?= $(PREFIX)/bin
 PCDIR    ?= $(LIBDIR)/pkgconfig
 MANDIR   ?= $(PREFIX)/share/man
+DOCDIR   ?= $(PREFIX)/share/doc/libsqwell
 
 CC       ?= cc
 OPT      ?= -O2 -g
 SAN      ?=
-WARN     := -Wall -Wextra -Werror
+# -Werror is for us (make check, the sanitizer runs, CI: they pass
+# WERROR=1), not for a packager whose newer compiler warns about more.
+WERROR   ?=
+WARN     := -Wall -Wextra $(if $(filter 1,$(WERROR)),-Werror)
 CFLAGS   ?=
 LDFLAGS  ?=
 # Recursive (=) so that pkg-config is asked only when a rule runs, after
@@ -40,7 +52,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures
+        check-asan check-tsan check-valgrind fuzz figures print-version
 
 all: lib cli
 
@@ -48,7 +60,8 @@ help:
 	@echo "make          build $(STATIC), $(SHARED) and $(CLI)"
 	@echo "make run      install missing packages, build, print the main job"
 	@echo "make check    install missing packages, build, run every test"
-	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
+	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall (docs/building.md)"
+	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot)"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
@@ -106,7 +119,7 @@ tests: $(TESTBIN) $(CLI)
 
 check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base"
-	@$(MAKE) --no-print-directory tests
+	@$(MAKE) --no-print-directory WERROR=1 tests
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)
 
@@ -120,18 +133,18 @@ figures:
 ASAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 check-asan:
 	@$(MAKE) --no-print-directory deps
-	@$(MAKE) --no-print-directory B=build/asan SAN="$(ASAN_FLAGS)" OPT="-O1 -g" tests >/dev/null
+	@$(MAKE) --no-print-directory WERROR=1 B=build/asan SAN="$(ASAN_FLAGS)" OPT="-O1 -g" tests >/dev/null
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tests/run.sh build/asan/tests/test_sqwell build/asan/sqwell
 
 check-tsan:
 	@$(MAKE) --no-print-directory deps
-	@$(MAKE) --no-print-directory B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
+	@$(MAKE) --no-print-directory WERROR=1 B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
-	@$(MAKE) --no-print-directory tests >/dev/null
+	@$(MAKE) --no-print-directory WERROR=1 tests >/dev/null
 	@SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
@@ -163,18 +176,38 @@ fuzz:
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt
 
-# sqwell.pc is written at install time: it records this PREFIX.
-install: lib cli
+# For tests/version.sh and packagers' scripts.
+print-version:
+	@echo VERSION=$(VERSION)
+	@echo SOMAJOR=$(SOMAJOR)
+
+# Installed with the library: the specification the header cites, the
+# other documents, and the licence.
+DOCS     := $(wildcard docs/*.md) LICENSE
+
+# The man page gets its version from the header (the source has none).
+MAN      := $(B)/sqwell.1
+$(MAN): sqwell.1 include/sqwell.h
+	@mkdir -p $(@D)
+	sed -e '/^\.TH /s/"libsqwell[^"]*"/"libsqwell $(VERSION)"/' sqwell.1 > $@
+
+# sqwell.pc is written at install time: it records this PREFIX, and the
+# default LIBDIR and INCDIR relative to it (${prefix}/lib), so that
+# `pkg-config --define-prefix` finds a tree that was moved.
+PC_LIBDIR = $(if $(filter $(PREFIX)/lib,$(LIBDIR)),$${prefix}/lib,$(LIBDIR))
+PC_INCDIR = $(if $(filter $(PREFIX)/include,$(INCDIR)),$${prefix}/include,$(INCDIR))
+install: lib cli $(MAN)
 	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR) \
-	  $(DESTDIR)$(MANDIR)/man1
-	install -m 644 sqwell.1 $(DESTDIR)$(MANDIR)/man1/sqwell.1
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DOCDIR)
+	install -m 644 $(MAN) $(DESTDIR)$(MANDIR)/man1/sqwell.1
+	install -m 644 $(DOCS) $(DESTDIR)$(DOCDIR)/
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libsqwell.so
 	install -m 755 $(CLI) $(DESTDIR)$(BINDIR)/sqwell
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCDIR@|$(INCDIR)|g' \
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(PC_LIBDIR)|g' -e 's|@INCDIR@|$(PC_INCDIR)|g' \
 	  -e 's|@VERSION@|$(VERSION)|g' pkgconfig/sqwell.pc.in \
 	  > $(DESTDIR)$(PCDIR)/sqwell.pc
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
@@ -183,7 +216,9 @@ uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
-	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1
+	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1 \
+	  $(addprefix $(DESTDIR)$(DOCDIR)/,$(notdir $(DOCS)))
+	rmdir $(DESTDIR)$(DOCDIR) 2>/dev/null || true
 
 clean:
 	rm -rf $(B)
