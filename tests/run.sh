@@ -26,6 +26,17 @@ if [ -z "$run" ]; then
   count "$out" tests/example.sh
 fi
 
+# every citation of the spec resolves in docs/; one version everywhere
+# (version.sh installs and moves a tree, so like the example not under a runner)
+sh scripts/cite-check.sh >"$out" 2>&1; sed 's/^/citation tests: /' "$out" | tail -n 1
+grep '^FAIL\|^WARN' "$out" || true
+count "$out" scripts/cite-check.sh
+if [ -z "$run" ]; then
+  sh tests/version.sh "$cli" >"$out" 2>&1; sed 's/^/version tests: /' "$out" | tail -n 1
+  grep '^FAIL' "$out" || true
+  count "$out" tests/version.sh
+fi
+
 # the figures of `make figures`, when given: each a valid, non-empty PNG
 if [ -n "${SQW_FIGURES:-}" ]; then
   fp=0 ff=0
