@@ -8,14 +8,15 @@
 # tree (../shared/PHYSICS.md) is listed as a WARN line.
 # Usage: scripts/cite-check.sh [FILE...]
 #   default FILEs: the tracked files of lib/ include/ cli/ tests/ bench/
-#   fuzz/ examples/ scripts/ docs/, README.md and sqwell.1
+#   fuzz/ examples/ scripts/ docs/, README.md and sqwell.1 (not this script,
+#   whose comments are examples)
 # Prints "N passed, M failed" (one count per cited section, plus one for the
 # parser's own sample).
 set -u
 cd "$(dirname "$0")/.." || exit 1
 if [ $# -eq 0 ]; then
   set -- $(git ls-files lib include cli tests bench fuzz examples scripts docs README.md sqwell.1 2>/dev/null |
-           grep -v '^fuzz/corpus/')
+           grep -v -e '^fuzz/corpus/' -e '^scripts/cite-check.sh$')
   [ $# -gt 0 ] || set -- $(find lib include cli tests docs README.md -type f 2>/dev/null)
 fi
 exec perl -e '
@@ -36,14 +37,14 @@ my $comma_end = qr{(?=[),;:]|\.(?!\d)|$|\s+and\b|[ \t]*\n)};
 sub cites {
   my ($text) = @_;
   my @out;
-  while ($text =~ m{\b(?:[\w./-]*/)?(physics|simulation)\.md$gap(?:sections?$gap|s\.\s*|\x{a7}\s*)($num(?:\s*,\s*(?:and$gap)?(?:s\.\s*)?$num$comma_end|$gap(?:and|to)$gap(?:s\.\s*)?$num\b)*)}gi) {
-    my ($doc, $list, $at) = (lc $1, $2, $-[0]);
+  while ($text =~ m{\b((?:[\w./-]*/)?(physics|simulation)\.md)$gap(?:sections?$gap|s\.\s*|\x{a7}\s*)($num(?:\s*,\s*(?:and$gap)?(?:s\.\s*)?$num$comma_end|$gap(?:and|to)$gap(?:s\.\s*)?$num\b)*)}gi) {
+    my ($name, $doc, $list, $at) = ($1, lc $2, $3, $-[0]);
     my @s;
     for my $it (split /\s*(?:,|\band\b|\bto\b|s\.)\s*/, $list) {
       next unless length $it;
       if ($it =~ /^(\d+)-(\d+)$/) { push @s, $1 .. $2 } else { push @s, $it }
     }
-    push @out, [$doc, \@s, $at];
+    push @out, [$doc, \@s, $at, $name];
   }
   return @out;
 }
@@ -63,12 +64,12 @@ for my $file (@ARGV) {
   local $/; my $text = <$fh>; close $fh;
   next if $text =~ /\0/;
   for my $c (cites($text)) {
-    my ($doc, $secs, $at) = @$c;
+    my ($doc, $secs, $at, $name) = @$c;
     my $line = 1 + (substr($text, 0, $at) =~ tr/\n//);
     for my $s (@$secs) {
-      if (!$have{$doc}) { $fail++; print "FAIL: $file:$line cites $doc.md section $s, but $docs{$doc} does not exist\n"; }
-      elsif (!$have{$doc}{$s}) { $fail++; print "FAIL: $file:$line cites $doc.md section $s, which $docs{$doc} does not have\n"; }
-      else { $pass++; print "ok   $file:$line $doc.md section $s -> $docs{$doc} \"## $s.\"\n"; }
+      if (!$have{$doc}) { $fail++; print "FAIL: $file:$line cites $name section $s, but $docs{$doc} does not exist\n"; }
+      elsif (!$have{$doc}{$s}) { $fail++; print "FAIL: $file:$line cites $name section $s, which $docs{$doc} does not have\n"; }
+      else { $pass++; print "ok   $file:$line $name section $s -> $docs{$doc} \"## $s.\"\n"; }
     }
   }
   while ($text =~ m{((?:\.\./|/)[\w./-]*shared/(?:PHYSICS|SIMULATION)\.md)}g) {
