@@ -37,10 +37,10 @@ my $comma_end = qr{(?=[),;:]|\.(?!\d)|$|\s+and\b|[ \t]*\n)};
 sub cites {
   my ($text) = @_;
   my @out;
-  while ($text =~ m{\b((?:[\w./-]*/)?(physics|simulation)\.md)$gap(?:sections?$gap|s\.\s*|\x{a7}\s*)($num(?:\s*,\s*(?:and$gap)?(?:s\.\s*)?$num$comma_end|$gap(?:and|to)$gap(?:s\.\s*)?$num\b)*)}gi) {
+  while ($text =~ m{\b((?:[\w./-]*/)?(physics|simulation)\.md)$gap(?:sections?$gap|s\.\s*|\xc2\xa7\s*)($num(?:\s*,\s*(?:and$gap)?(?:s\.\s*)?$num$comma_end|$gap(?:and)$gap(?:s\.\s*)?$num\b)*)}gi) {
     my ($name, $doc, $list, $at) = ($1, lc $2, $3, $-[0]);
     my @s;
-    for my $it (split /\s*(?:,|\band\b|\bto\b|s\.)\s*/, $list) {
+    for my $it (split /\s*(?:,|\band\b|s\.)\s*/, $list) {
       next unless length $it;
       if ($it =~ /^(\d+)-(\d+)$/) { push @s, $1 .. $2 } else { push @s, $it }
     }
