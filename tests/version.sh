@@ -21,7 +21,11 @@ part() { sed -n "s/^#define SQW_VERSION_$1[[:blank:]]\{1,\}\([0-9]\{1,\}\).*/\1/
 M=$(part MAJOR) m=$(part MINOR) p=$(part PATCH)
 v=$M.$m.$p
 case $v in [0-9]*.[0-9]*.[0-9]*) ok ;; *) bad "no SQW_VERSION_MAJOR/MINOR/PATCH in include/sqwell.h ('$v')" ;; esac
-same "SQW_VERSION_STRING" "$(sed -n 's/^#define SQW_VERSION_STRING[[:blank:]]*"\(.*\)".*/\1/p' include/sqwell.h)"
+# (as the compiler sees them: the string may be a literal or built from the
+# numbers by the preprocessor, as zstd's is)
+pp=$(printf '#include <sqwell.h>\nSQW_VERSION_STRING @ SQW_VERSION_NUMBER\n' | ${CC:-cc} -E -P -Iinclude - | tail -n 1)
+same "SQW_VERSION_STRING" "$(echo "${pp%@*}" | tr -d '" ')"
+[ "$(( ${pp#*@} ))" = "$((M * 10000 + m * 100 + p))" ] && ok || bad "SQW_VERSION_NUMBER is ${pp#*@} for $v"
 
 # the Makefile derives it, and nothing else types it
 same "make print-version" "$(make --no-print-directory -s print-version | sed -n 's/^VERSION=//p')"
