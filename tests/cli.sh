@@ -73,7 +73,7 @@ done
 "$S" rates --T 1 | grep -q '^nu ' && ok || bad "text table"
 "$S" --help | grep -q integrals && ok || bad "--help lists commands"
 "$S" rates --help | grep -q -- '--T' && ok || bad "rates --help"
-"$S" version | grep -q "0.2.0" && ok || bad "version"
+v=$(sed -n "s/^#define SQW_VERSION_STRING \"\(.*\)\"/\1/p" include/sqwell.h); "$S" version | grep -q "$v" && ok || bad "version"
 "$S" --e=0.9 --format=json rates --T=2 >/dev/null && ok || bad "--name=value form"
 "$S" rates --T 2 --lambda 2 >/dev/null && ok || bad "global option after the command"
 
