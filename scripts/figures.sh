@@ -55,6 +55,22 @@ for spec in "1.5 0.05" "1.5 1" "1.5 20" "1.05 1" "0.9 1" "0.5 1"; do
   csv evolve --gammadot "$g" --T0 "$2" --tmax 1e7 --points 400 | awk -F, 'NR>1{print $3 "," $4}' >"$D/evolve_$1_$2.csv"
 done
 
+# a flow curve that folds three times (e = 0.9999, lambda = 1.2): the pieces,
+# the folds (kind,T,gammadot in columns 9-11 of critical's CSV) and where a
+# slow ramp jumps: from a fold of the cold stable piece to the hot piece
+M="--e 0.9999 --lambda 1.2"
+csv $M critical | awk -F, 'NR>1{print $9 "," $10 "," $11}' >"$D/multi_folds.csv"
+mlb=$(csv $M critical | awk -F, 'NR==2{print $6}')
+csv $M flow --Tmin "$(awk -v t="$mlb" 'BEGIN{printf "%.17g", t * 1.02}')" --Tmax 1 --n 900 |
+  awk -F, 'NR>1 && $1=="true"' >"$D/multi_flow.csv"
+: >"$D/multi_jumps.csv"
+for k in 2 3; do
+  fold=$(sed -n "${k}p" "$D/multi_folds.csv")
+  g=$(echo "$fold" | cut -d, -f3); Tf=$(echo "$fold" | cut -d, -f2)
+  Thot=$(csv $M shear --gammadot "$g" | awk -F, 'NR==2{print $4}')
+  echo "$g,$Tf,$Thot" >>"$D/multi_jumps.csv"
+done
+
 # ---- figures ------------------------------------------------------------
 gp() { gnuplot -e "Tc=$Tc; gc=$gc; etac=$etac; C1=$C1; C2=$C2; Tlb=$Tlb; D='$D'; OUT='$OUT'" -; }
 
@@ -244,5 +260,25 @@ plot [1:*] D.'/evolve_1.5_0.05.csv' u 1:2 w l lw 2 lc rgb "#1f5fbf" t "{/Symbol 
      D.'/evolve_1.05_1.csv' u 1:2 w l lw 2 lc rgb "#27ae60" t "{/Symbol g} = 1.05 {/Symbol g}_c, T_0 = 1", \
      D.'/evolve_0.9_1.csv' u 1:2 w l lw 2 lc rgb "#e67e22" t "{/Symbol g} = 0.9 {/Symbol g}_c: runs cold", \
      D.'/evolve_0.5_1.csv' u 1:2 w l lw 2 lc rgb "#c0392b" t "{/Symbol g} = 0.5 {/Symbol g}_c: runs cold"
+EOF
+gp <<'EOF'
+set terminal pngcairo size 800,600 font "Sans,11"
+set datafile separator ","
+set output OUT.'/multi_fold.png'
+set logscale y
+set format y "10^{%L}"
+set xlabel "shear rate {/Symbol g}* (10^{-3})"
+set ylabel "temperature T*"
+set key bottom right
+set title "A flow curve that folds three times (e = 0.9999, {/Symbol l} = 1.2, {/Symbol f} = 0.01)"
+set style arrow 1 head filled size screen 0.015,20 lw 1.5 lc rgb "#555555"
+stats D.'/multi_folds.csv' u 3 nooutput
+gc3 = STATS_min
+set arrow 1 from first gc3*1e3, graph 0.93 to first gc3*1e3, graph 0.05 as 1 dt 2
+set label 1 "below {/Symbol g}_c: no uniform state" at first gc3*1e3, graph 0.96 center tc rgb "#555555"
+plot [1.724:1.736] D.'/multi_flow.csv' u (strcol(10) eq "true" ? $5*1e3 : 1/0):4 w p pt 7 ps 0.35 lc rgb "#1f5fbf" t "stable pieces (0, 2)", \
+     D.'/multi_flow.csv' u (strcol(10) eq "false" ? $5*1e3 : 1/0):4 w p pt 7 ps 0.35 lc rgb "#c0392b" t "unstable pieces (1, 3)", \
+     D.'/multi_jumps.csv' u ($1*1e3):2:(0):($3-$2) w vectors as 1 t "a slow ramp leaves the cold piece at its folds", \
+     D.'/multi_folds.csv' u ($3*1e3):2 w p pt 6 ps 1.5 lw 2 lc rgb "black" t "folds (sqwell critical)"
 EOF
 ls "$OUT"/*.png
