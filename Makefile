@@ -52,7 +52,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures print-version
+        check-asan check-tsan check-valgrind fuzz figures check-figures print-version
 
 all: lib cli
 
@@ -62,7 +62,7 @@ help:
 	@echo "make check    install missing packages, build, run every test"
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall (docs/building.md)"
 	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
-	@echo "make figures  PNG figures into build/figures/ (gnuplot)"
+	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
@@ -118,10 +118,15 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base"
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base"
 	@$(MAKE) --no-print-directory WERROR=1 tests
+	@sh tests/run.sh $(TESTBIN) $(CLI)
+
+# The figures as their own check (CI runs it after make check): each a
+# valid, non-empty PNG drawn from the CLI's numbers.
+check-figures:
 	@$(MAKE) --no-print-directory figures >/dev/null
-	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)
+	@sh tests/figures.sh $(B)/figures
 
 # The paper's kinetic-theory figures and two more, from the CLI's numbers.
 figures:

@@ -37,19 +37,5 @@ if [ -z "$run" ]; then
   count "$out" tests/version.sh
 fi
 
-# the figures of `make figures`, when given: each a valid, non-empty PNG
-if [ -n "${SQW_FIGURES:-}" ]; then
-  fp=0 ff=0
-  for f in temperature viscosity temperature_difference rates eigenvalues critical_condition \
-           stability_diagram transients; do
-    png=$SQW_FIGURES/$f.png
-    sig=$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')
-    size=$(wc -c <"$png" 2>/dev/null || echo 0)
-    if [ "$sig" = "89504e470d0a1a0a" ] && [ "$size" -gt 20000 ]; then fp=$((fp + 1)); else
-      ff=$((ff + 1)); echo "FAIL: figure $png missing, not a PNG or too small ($size bytes)"; fi
-  done
-  echo "figure tests: $fp passed, $ff failed"
-  total_p=$((total_p + fp)); total_f=$((total_f + ff))
-fi
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]
