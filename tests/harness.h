@@ -19,6 +19,9 @@ extern int h_pass, h_fail;
     }                                                             \
   } while (0)
 
+/* A call whose status must be SQW_OK before its outputs are read. */
+#define CHECK_OK(call) CHECK((call) == SQW_OK, "%s", #call)
+
 /* Relative difference, safe for b = 0. */
 static inline double rel_diff(double a, double b) {
   double s = fabs(b) > 0 ? fabs(b) : 1;

@@ -88,9 +88,19 @@ static void elastic_bagnold_has_no_solution(void) {
 }
 
 static void strings(void) {
-  CHECK(strcmp(sqw_version(), SQW_VERSION_STRING) == 0, "version");
-  CHECK(sqw_version_number() == SQW_VERSION_NUMBER, "version number");
-  for (int s = 0; s <= 6; s++) CHECK(sqw_strerror(s) && *sqw_strerror(s), "strerror %d", s);
+  /* the linked library's version, rebuilt here from the three numbers */
+  char want[32];
+  snprintf(want, sizeof want, "%d.%d.%d", SQW_VERSION_MAJOR, SQW_VERSION_MINOR, SQW_VERSION_PATCH);
+  CHECK(strcmp(sqw_version(), want) == 0, "version %s, want %s", sqw_version(), want);
+  CHECK(sqw_version_number() ==
+            SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH,
+        "version number %d", sqw_version_number());
+  /* every status has its own text; anything else a fixed "unknown" one */
+  for (int a = SQW_OK; a <= SQW_ERANGE; a++)
+    for (int b = a + 1; b <= SQW_ERANGE; b++)
+      CHECK(strcmp(sqw_strerror(a), sqw_strerror(b)) != 0, "strerror %d and %d differ", a, b);
+  CHECK(strcmp(sqw_strerror(-1), sqw_strerror(99)) == 0 && strstr(sqw_strerror(99), "unknown"),
+        "unknown status: %s", sqw_strerror(99));
   CHECK(strcmp(sqw_strerror(SQW_OK), "success") == 0, "strerror ok");
 }
 

@@ -56,8 +56,7 @@ static void extreme_e_and_phi(void) {
     if (es[i] == 1.0)
       CHECK(st == SQW_ENOSOL && strstr(err.message, "e = 1"), "e = 1: no critical point");
     else
-      CHECK(st == SQW_OK ? all_finite(&c.T_c, 8) : (st == SQW_ENOSOL || st == SQW_ENOCONV),
-            "critical at e=%g: status %d", es[i], st);
+      CHECK(st == SQW_OK && all_finite(&c.T_c, 8), "critical at e=%g: status %d", es[i], st);
     for (double T = 1e-4; T <= 1e6; T *= 10) {
       sqw_steady s;
       sqw_stability stab;

@@ -72,7 +72,7 @@ static void inner_zeta1_closed_form(void) {
     sqw_speed s;
     sqw_speed_init(&s, c, m->cl2 - c * c, m->p.lambda, m->cl2);
     double q;
-    sqw_inner(m, SQW_K_ZETA1, c, &q, NULL);
+    CHECK_OK(sqw_inner(m, SQW_K_ZETA1, c, &q, NULL));
     CHECK_REL(q, sqw_inner_zeta1_exact(&s), 1e-13, "zeta1 inner c=%g", c);
   }
   sqw_model_free(m);
@@ -83,14 +83,27 @@ static void inner_zeta1_closed_form(void) {
 static void inner_hard_sphere_limit(void) {
   sqw_model *m = model(1.5);
   double b0, b11a, b11b, b12a, b12b;
-  sqw_inner(m, SQW_K_NU0, 1e4, &b0, NULL);
+  CHECK_OK(sqw_inner(m, SQW_K_NU0, 1e4, &b0, NULL));
   CHECK_REL(b0, 1.0 / 3.0, 1e-7, "B0(c->inf) = 1/3");
-  sqw_inner(m, SQW_K_NU11, 1e3, &b11a, NULL);
-  sqw_inner(m, SQW_K_NU11, 1e4, &b11b, NULL);
-  CHECK_REL(1e8 * b11b, 1e6 * b11a, 1e-4, "c^2 B11 -> const");
-  sqw_inner(m, SQW_K_NU12, 1e3, &b12a, NULL);
-  sqw_inner(m, SQW_K_NU12, 1e4, &b12b, NULL);
-  CHECK_REL(1e8 * b12b, 1e6 * b12a, 1e-4, "c^2 B12 -> const");
+  CHECK(sqw_inner(m, SQW_K_NU11, 1e3, &b11a, NULL) == SQW_OK &&
+            sqw_inner(m, SQW_K_NU11, 1e4, &b11b, NULL) == SQW_OK, "B11 status");
+  /* measured drift between c = 1e3 and 1e4: 3.6e-6 (B11), 2.6e-6 (B12) */
+  CHECK_REL(1e8 * b11b, 1e6 * b11a, 1e-5, "c^2 B11 -> const");
+  CHECK(sqw_inner(m, SQW_K_NU12, 1e3, &b12a, NULL) == SQW_OK &&
+            sqw_inner(m, SQW_K_NU12, 1e4, &b12b, NULL) == SQW_OK, "B12 status");
+  CHECK_REL(1e8 * b12b, 1e6 * b12a, 1e-5, "c^2 B12 -> const");
+  /* and the approach goes like 1/c^2: successive differences of c^2 B at
+   * c, 2c, 4c shrink by 4 */
+  for (int k = SQW_K_NU11; k <= SQW_K_NU12; k++) {
+    double x[3];
+    for (int i = 0; i < 3; i++) {
+      double c = 100.0 * (1 << i);
+      CHECK(sqw_inner(m, (sqw_kernel)k, c, &x[i], NULL) == SQW_OK, "inner %d at %g", k, c);
+      x[i] *= c * c;
+    }
+    CHECK(fabs((x[1] - x[0]) / (x[2] - x[1]) - 4) < 0.05, "kernel %d: c^2 B - L ~ 1/c^2: ratio %g", k,
+          (x[1] - x[0]) / (x[2] - x[1]));
+  }
   sqw_model_free(m);
 }
 

@@ -96,7 +96,7 @@ static void derivatives_vs_finite_differences(void) {
     double T = Ts[j], h = 1e-3 * T;
     sqw_integrals I, s[4]; /* T-h, T+h, T-h/2, T+h/2 */
     const double off[4] = {-h, h, -h / 2, h / 2};
-    sqw_integrals_eval(m, T, &I, NULL);
+    CHECK_OK(sqw_integrals_eval(m, T, &I, NULL));
     for (int q = 0; q < 4; q++) sqw_integrals_eval(m, T + off[q], &s[q], NULL);
 #define FD(field, part) \
   fd_richardson(s[0].field.part, s[1].field.part, s[2].field.part, s[3].field.part, h)
@@ -120,8 +120,8 @@ static void hard_sphere_limits(void) {
   double T1 = 1e3, T2 = 1e4, lim[4] = {8.0 / 3, 16.0 / 5, 0, 0};
   int pw[4] = {3, 4, 4, 4};
   sqw_integrals a, b;
-  sqw_integrals_eval(m, T1, &a, NULL);
-  sqw_integrals_eval(m, T2, &b, NULL);
+  CHECK_OK(sqw_integrals_eval(m, T1, &a, NULL));
+  CHECK_OK(sqw_integrals_eval(m, T2, &b, NULL));
   const sqw_fn3 *fa[4] = {&a.zeta1, &a.nu0, &a.nu11, &a.nu12};
   const sqw_fn3 *fb[4] = {&b.zeta1, &b.nu0, &b.nu11, &b.nu12};
   for (int k = 0; k < 4; k++) {
@@ -136,8 +136,8 @@ static void hard_sphere_limits(void) {
 static void nu12_conventions(void) {
   sqw_model *p = model(1.5, SQW_NU12_PRINTED), *d = model(1.5, SQW_NU12_DERIVED);
   sqw_integrals a, b;
-  sqw_integrals_eval(p, 0.91, &a, NULL);
-  sqw_integrals_eval(d, 0.91, &b, NULL);
+  CHECK_OK(sqw_integrals_eval(p, 0.91, &a, NULL));
+  CHECK_OK(sqw_integrals_eval(d, 0.91, &b, NULL));
   CHECK_REL(a.nu12.value, 2 * b.nu12.value, 1e-15, "K12 printed = 2 derived");
   CHECK_REL(a.nu0.value, b.nu0.value, 0, "nu0 independent of K12");
   sqw_model_free(p);

@@ -15,8 +15,8 @@ static void rates_from_integrals(void) {
   double T = 0.91, d = 0.01, Pn = 6 * 0.01 / M_PI * sqrt(M_PI);
   sqw_integrals I;
   sqw_rates r;
-  sqw_integrals_eval(m, T, &I, NULL);
-  sqw_rates_eval(m, T, &r, NULL);
+  CHECK_OK(sqw_integrals_eval(m, T, &I, NULL));
+  CHECK_OK(sqw_rates_eval(m, T, &r, NULL));
   CHECK_REL(r.zeta.value, d * Pn * pow(T, -2.5) * I.zeta1.value, 1e-15, "zeta*");
   CHECK_REL(r.nu.value,
             Pn * pow(T, -3.5) * (I.nu0.value + d * (I.nu11.value + I.nu12.value)),
@@ -31,7 +31,7 @@ static void rate_derivatives_vs_finite_differences(void) {
     double T = Ts[j], h = 1e-3 * T;
     sqw_rates r, s[4];
     const double off[4] = {-h, h, -h / 2, h / 2};
-    sqw_rates_eval(m, T, &r, NULL);
+    CHECK_OK(sqw_rates_eval(m, T, &r, NULL));
     for (int q = 0; q < 4; q++) sqw_rates_eval(m, T + off[q], &s[q], NULL);
 #define FD(field, part) \
   fd_richardson(s[0].field.part, s[1].field.part, s[2].field.part, s[3].field.part, h)
@@ -51,7 +51,7 @@ static void hard_sphere_rates(void) {
   double prev_nu = 0, prev_z = 0;
   for (double T = 1e3; T <= 1e4; T *= 10) {
     sqw_rates r;
-    sqw_rates_eval(m, T, &r, NULL);
+    CHECK_OK(sqw_rates_eval(m, T, &r, NULL));
     double omega = 16.0 / 5 * nstar * sqrt(M_PI * T);
     double dev_nu = r.nu.value / omega - 1, dev_z = r.zeta.value / (omega * 5 * d / 6) - 1;
     CHECK(fabs(dev_nu) < 2.0 / T && fabs(dev_z) < 2.0 / T,
@@ -104,11 +104,11 @@ static void square_well_tends_to_bagnold(void) {
     double e = es[i], d = 1 - e, phi = 0.01, nstar = 6 * phi / M_PI, T = 1e4;
     sqw_model *m = model_e(e, 1.5, phi);
     sqw_rates r;
-    sqw_rates_eval(m, T, &r, NULL);
+    CHECK_OK(sqw_rates_eval(m, T, &r, NULL));
     double g, eta, dT;
     steady(r.nu.value, r.zeta.value, T, nstar, &g, &eta, &dT);
     sqw_bagnold b;
-    sqw_bagnold_eval(m, g, &b, NULL);
+    CHECK_OK(sqw_bagnold_eval(m, g, &b, NULL));
     /* O(delta) from the first-order theory plus O(1/T) from the well */
     CHECK(fabs(b.T / T - 1) < 1.5 * d + 5 / T, "T_B/T - 1 = %g at e=%g", b.T / T - 1, e);
     CHECK(fabs(b.eta / eta - 1) < 1.5 * d + 5 / T, "eta_B/eta - 1 = %g", b.eta / eta - 1);

@@ -21,7 +21,7 @@ static void steady_state_solves_moment_equations(void) {
     sqw_steady s;
     sqw_rates r;
     CHECK(sqw_steady_at_T(m, Ts[i], &s, NULL) == SQW_OK, "steady at T=%g", Ts[i]);
-    sqw_rates_eval(m, Ts[i], &r, NULL);
+    CHECK_OK(sqw_rates_eval(m, Ts[i], &r, NULL));
     double nu = r.nu.value, z = r.zeta.value, g = s.gammadot, T = s.T;
     double rT = -2.0 / 3 * g * s.Pxy - z * T;
     double rP = -2 * g * s.Pxy - nu * s.dP;
@@ -49,9 +49,9 @@ static void paper_critical_point(void) {
   CHECK(dg > 0.0003 && dg < 0.0007, "derived gammadot_c shift %g (~0.05%%)", dg);
   CHECK(c.T_lb < c.T_c && c.T_nu0 < c.T_lb, "T_nu0 < T_lb < T_c");
   sqw_rates r;
-  sqw_rates_eval(m, c.T_lb, &r, NULL);
+  CHECK_OK(sqw_rates_eval(m, c.T_lb, &r, NULL));
   CHECK_REL(r.nu.value, r.zeta.value, 1e-12, "nu = zeta at T_lb");
-  sqw_rates_eval(m, c.T_nu0, &r, NULL);
+  CHECK_OK(sqw_rates_eval(m, c.T_nu0, &r, NULL));
   CHECK(fabs(r.nu.value) < 1e-12 * r.zeta.value, "nu = 0 at T_nu0: %g", r.nu.value);
   sqw_model_free(m);
   sqw_model_free(d);
@@ -62,8 +62,8 @@ static void phi_scaling(void) {
   sqw_model *a = model(0.95, 2.0, 0.01, SQW_NU12_PRINTED);
   sqw_model *b = model(0.95, 2.0, 0.0003, SQW_NU12_PRINTED);
   sqw_critical ca, cb;
-  sqw_critical_point(a, &ca, NULL);
-  sqw_critical_point(b, &cb, NULL);
+  CHECK_OK(sqw_critical_point(a, &ca, NULL));
+  CHECK_OK(sqw_critical_point(b, &cb, NULL));
   CHECK_REL(cb.T_c, ca.T_c, 1e-10, "T_c independent of phi");
   CHECK_REL(cb.gammadot_c / 0.0003, ca.gammadot_c / 0.01, 1e-10, "gammadot_c ~ phi");
   CHECK_REL(cb.eta_c, ca.eta_c, 1e-10, "eta_c independent of phi");
@@ -77,14 +77,14 @@ static void phi_scaling(void) {
 static void expansion_coefficients(void) {
   sqw_model *m = paper();
   sqw_critical c;
-  sqw_critical_point(m, &c, NULL);
+  CHECK_OK(sqw_critical_point(m, &c, NULL));
   CHECK_REL(c.C1_paper, c.C1, 1e-9, "C1 closed form = G''/(4G)");
   CHECK_REL(c.C2_paper, c.C2, 1e-12, "C2 closed form = eta'/eta");
   double h = 1e-3 * c.T_c;
   sqw_steady sp, sm, s0;
-  sqw_steady_at_T(m, c.T_c + h, &sp, NULL);
-  sqw_steady_at_T(m, c.T_c - h, &sm, NULL);
-  sqw_steady_at_T(m, c.T_c, &s0, NULL);
+  CHECK_OK(sqw_steady_at_T(m, c.T_c + h, &sp, NULL));
+  CHECK_OK(sqw_steady_at_T(m, c.T_c - h, &sm, NULL));
+  CHECK_OK(sqw_steady_at_T(m, c.T_c, &s0, NULL));
   CHECK_REL(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
   CHECK_REL(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
   double C1 = (sp.gammadot + sm.gammadot - 2 * s0.gammadot) / (2 * h * h * s0.gammadot);
@@ -95,7 +95,7 @@ static void expansion_coefficients(void) {
   double g = c.gammadot_c * (1 + 1e-6);
   sqw_steady st[2];
   size_t n;
-  sqw_shear_states(m, g, st, 2, &n, NULL);
+  CHECK_OK(sqw_shear_states(m, g, st, 2, &n, NULL));
   double pred = c.sqrt_law * sqrt(g - c.gammadot_c);
   CHECK(n == 2, "two states near gammadot_c");
   CHECK_REL(st[0].eta - c.eta_c, pred, 1e-2, "upper: eta - eta_c = +law");
@@ -114,7 +114,7 @@ static double lead_eig(double T, void *p, int *status) {
 static void eigenvalue_crosses_zero_at_Tc(void) {
   sqw_model *m = paper();
   sqw_critical c;
-  sqw_critical_point(m, &c, NULL);
+  CHECK_OK(sqw_critical_point(m, &c, NULL));
   int st = 0;
   double a = 0.9 * c.T_c, b = 1.1 * c.T_c;
   double fa = lead_eig(a, m, &st), fb = lead_eig(b, m, &st), root = 0;
@@ -146,7 +146,7 @@ static void paper_matrix_zero_mode(void) {
    * modulus; the neglected s^2 term of the cubic bounds its relative
    * error by about A1 |s| / A2 */
   sqw_stability j;
-  sqw_stability_at_T(m, 3.0, SQW_MATRIX_FIXED_SHEAR, &j, NULL);
+  CHECK_OK(sqw_stability_at_T(m, 3.0, SQW_MATRIX_FIXED_SHEAR, &j, NULL));
   double s0 = j.eig[0].re;
   CHECK_REL(j.s_linear, s0, 2 * j.A1 * fabs(s0) / j.A2, "s_linear ~ leading eigenvalue");
   sqw_model_free(m);
@@ -157,7 +157,7 @@ static void paper_matrix_zero_mode(void) {
 static void branches_are_monotone(void) {
   sqw_model *m = paper();
   sqw_critical c;
-  sqw_critical_point(m, &c, NULL);
+  CHECK_OK(sqw_critical_point(m, &c, NULL));
   double prev = INFINITY;
   int ok = 1;
   for (int i = 1; i <= 40; i++) {
@@ -173,7 +173,7 @@ static void branches_are_monotone(void) {
   for (int i = 0; i <= 40; i++) {
     double T = c.T_c * pow(1e4 / c.T_c, i / 40.0);
     sqw_steady s;
-    sqw_steady_at_T(m, T, &s, NULL);
+    CHECK_OK(sqw_steady_at_T(m, T, &s, NULL));
     if (!(s.gammadot >= prev * (1 - 1e-15))) ok = 0;
     prev = s.gammadot;
   }
@@ -186,7 +186,7 @@ static void branches_are_monotone(void) {
 static void shear_states(void) {
   sqw_model *m = paper();
   sqw_critical c;
-  sqw_critical_point(m, &c, NULL);
+  CHECK_OK(sqw_critical_point(m, &c, NULL));
   sqw_steady s[2];
   size_t n = 99;
   CHECK(sqw_shear_states(m, 0.999 * c.gammadot_c, s, 2, &n, NULL) == SQW_OK && n == 0,
@@ -203,7 +203,7 @@ static void shear_states(void) {
     CHECK(s[0].stable && !s[1].stable, "upper stable, lower unstable");
   }
   /* T_c +- sqrt(1e-6/C1) at gammadot_c (1 + 1e-6) */
-  sqw_shear_states(m, c.gammadot_c * (1 + 1e-6), s, 2, &n, NULL);
+  CHECK_OK(sqw_shear_states(m, c.gammadot_c * (1 + 1e-6), s, 2, &n, NULL));
   double off = sqrt(1e-6 / c.C1);
   CHECK_REL(s[0].T - c.T_c, off, 2e-2, "upper offset");
   CHECK_REL(c.T_c - s[1].T, off, 2e-2, "lower offset");
@@ -222,8 +222,8 @@ static void upper_branch_tends_to_bagnold(void) {
   for (double T = 1e2; T <= 1e4; T *= 10) {
     sqw_steady s;
     sqw_bagnold b;
-    sqw_steady_at_T(m, T, &s, NULL);
-    sqw_bagnold_eval(m, s.gammadot, &b, NULL);
+    CHECK_OK(sqw_steady_at_T(m, T, &s, NULL));
+    CHECK_OK(sqw_bagnold_eval(m, s.gammadot, &b, NULL));
     double devT = s.T / b.T - LT, devE = s.eta / b.eta - Leta;
     CHECK(fabs(devT) < 5 / T && fabs(devE) < 5 / T, "T=%g devs %g %g", T, devT, devE);
     if (prevT != 0) {
@@ -232,6 +232,18 @@ static void upper_branch_tends_to_bagnold(void) {
     }
     prevT = devT;
     prevE = devE;
+  }
+  /* the limits themselves, at the top of the range: within 5/T */
+  const double Ts[] = {1e10, 1e11}; /* T_B(gammadot(1e12)) is above SQW_T_MAX */
+  for (int i = 0; i < 2; i++) {
+    sqw_steady s;
+    sqw_bagnold b;
+    CHECK(sqw_steady_at_T(m, Ts[i], &s, NULL) == SQW_OK &&
+              sqw_bagnold_eval(m, s.gammadot, &b, NULL) == SQW_OK,
+          "state and Bagnold at %g", Ts[i]);
+    CHECK(fabs(s.T / b.T - LT) < 5 / Ts[i] && fabs(s.eta / b.eta - Leta) < 5 / Ts[i],
+          "T = %g: T/T_B = %.15g (L %.15g), eta/eta_B = %.15g (L %.15g)", Ts[i], s.T / b.T, LT,
+          s.eta / b.eta, Leta);
   }
   CHECK(fabs(LT - 1) < d && fabs(Leta - 1) < d, "limits are 1 + O(delta)");
   sqw_model_free(m);
@@ -299,7 +311,7 @@ void suite_evolve(void) {
   sqw_model *m;
   sqw_model_new(&p, &m, NULL);
   sqw_critical c;
-  sqw_critical_point(m, &c, NULL);
+  CHECK_OK(sqw_critical_point(m, &c, NULL));
   sqw_evolve_point pts[64];
   size_t n;
   sqw_evolve_stop why;
@@ -313,7 +325,7 @@ void suite_evolve(void) {
       int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
       sqw_steady s[2];
       size_t ns;
-      sqw_shear_states(m, g, s, 2, &ns, NULL);
+      CHECK_OK(sqw_shear_states(m, g, s, 2, &ns, NULL));
       /* from a start on the lower branch's cold side it may fall below T_lb */
       if (st == SQW_OK && why == SQW_STOP_COLD && T0s[j] < s[1].T) continue;
       CHECK(st == SQW_OK && why == SQW_STOP_STEADY, "evolve g=%g T0=%g: st %d why %d", g, T0s[j], st, why);
