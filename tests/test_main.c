@@ -33,6 +33,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"evolve", suite_evolve},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
+    {"folds", suite_folds},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
 };
