@@ -229,8 +229,14 @@ static void against_oracle(void) {
   free(p), free(raw), free(lab), free(ref);
 }
 
+/* st is `want`, and err holds it with a message naming param (shared
+ * with test_cluster_theory.c). */
+int cluster_status_is(int st, int want, const sqw_error *err, const char *param) {
+  return st == want && err->status == want && strstr(err->message, param) != NULL;
+}
+
 static int is_einval(int st, const sqw_error *err, const char *param) {
-  return st == SQW_EINVAL && err->status == SQW_EINVAL && strstr(err->message, param);
+  return cluster_status_is(st, SQW_EINVAL, err, param);
 }
 
 static void bad_input(void) {

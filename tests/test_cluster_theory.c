@@ -237,65 +237,63 @@ static void scaling_bagnold(void) {
   sqw_model_free(m);
 }
 
-static int is_status(int st, int want, const sqw_error *err, const char *param) {
-  return st == want && err->status == want && strstr(err->message, param);
-}
+int cluster_status_is(int st, int want, const sqw_error *err, const char *param); /* test_cluster.c */
 
 static void bad_input(void) {
   sqw_error e = {0, ""};
   double ck[4] = {7, 7, 7, 7}, M2 = 7, tg = 7;
-  CHECK(is_status(sqw_smol_product_ck(0, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(NAN, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(1, -1, 3, ck, &e), SQW_EINVAL, &e, "t"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(1, 0.5, 0, ck, &e), SQW_EINVAL, &e, "kmax"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(1, 0.5, 3, NULL, &e), SQW_EINVAL, &e, "ck"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(1, 1.0000001, 3, ck, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_ck(1e300, 1e300, 3, ck, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(0, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(NAN, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(1, -1, 3, ck, &e), SQW_EINVAL, &e, "t"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(1, 0.5, 0, ck, &e), SQW_EINVAL, &e, "kmax"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(1, 0.5, 3, NULL, &e), SQW_EINVAL, &e, "ck"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(1, 1.0000001, 3, ck, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_ck(1e300, 1e300, 3, ck, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
   CHECK(ck[0] == 7 && ck[3] == 7, "ck written on failure");
   CHECK(sqw_smol_product_ck(1, 1, 3, ck, NULL) == SQW_OK, "t = t_g is allowed");
-  CHECK(is_status(sqw_smol_product_M2(1, 0.5, 0.1, &M2, &tg, &e), SQW_EINVAL, &e, "M2_0"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_M2(1, 1, 1, &M2, &tg, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_M2(1, 2, 0.6, &M2, &tg, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
-  CHECK(is_status(sqw_smol_product_M2(1, 1, INFINITY, &M2, &tg, &e), SQW_EINVAL, &e, "t"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_M2(1, 0.5, 0.1, &M2, &tg, &e), SQW_EINVAL, &e, "M2_0"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_M2(1, 1, 1, &M2, &tg, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_M2(1, 2, 0.6, &M2, &tg, &e), SQW_ERANGE, &e, "gel"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_smol_product_M2(1, 1, INFINITY, &M2, &tg, &e), SQW_EINVAL, &e, "t"), "%s", e.message);
   CHECK(M2 == 7 && tg == 7, "M2 written on failure");
 
   double t[4] = {0, 1, 2, 3}, m2[4] = {1, 1.1, 1.2, 1.3};
   sqw_m2_fit f = {.alpha1 = 7};
   sqw_m2_fit_opts o = {0, 0, 3, 0, 0};
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, NULL, &f, &e), SQW_EINVAL, &e, "opts"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, NULL, &f, &e), SQW_EINVAL, &e, "opts"), "%s", e.message);
   o.t_lo = 2.5;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
   o.t_lo = 4;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
   o.t_lo = 0, o.t_c = NAN;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_c"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_c"), "%s", e.message);
   o.t_c = 0, o.fix_alpha1 = 1, o.alpha1_value = INFINITY;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "alpha1_value"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "alpha1_value"), "%s", e.message);
   o.fix_alpha1 = 0;
   m2[2] = -1;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "M2[2]"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "M2[2]"), "%s", e.message);
   m2[2] = 1.2, t[3] = NAN;
-  CHECK(is_status(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t[3]"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t[3]"), "%s", e.message);
   double same[3] = {1, 1, 1};
   int st = sqw_fit_m2(same, m2, 3, &o, &f, &e);
-  CHECK(is_status(st, SQW_EINVAL, &e, "same time"), "%d %d %s", st, e.status, e.message);
+  CHECK(cluster_status_is(st, SQW_EINVAL, &e, "same time"), "%d %d %s", st, e.status, e.message);
   CHECK(f.alpha1 == 7, "fit written on failure");
 
   double n[6] = {0, 10, 0, 3, 0, 0};
   sqw_powerlaw_fit p = {.beta = 7};
-  CHECK(is_status(sqw_fit_powerlaw(n, 6, 1, 5, &p, &e), SQW_EINVAL, &e, "non-empty"), "%s", e.message);
-  CHECK(is_status(sqw_fit_powerlaw(n, 6, 0, 5, &p, &e), SQW_EINVAL, &e, "kmin"), "%s", e.message);
-  CHECK(is_status(sqw_fit_powerlaw(n, 6, 1, 6, &p, &e), SQW_EINVAL, &e, "kmax"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 1, 5, &p, &e), SQW_EINVAL, &e, "non-empty"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 0, 5, &p, &e), SQW_EINVAL, &e, "kmin"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 1, 6, &p, &e), SQW_EINVAL, &e, "kmax"), "%s", e.message);
   n[2] = NAN;
-  CHECK(is_status(sqw_fit_powerlaw(n, 6, 1, 5, &p, &e), SQW_EINVAL, &e, "counts[2]"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 1, 5, &p, &e), SQW_EINVAL, &e, "counts[2]"), "%s", e.message);
   CHECK(p.beta == 7, "power law written on failure");
 
   double ee = 7, gg = 7;
-  CHECK(is_status(sqw_cluster_scale(SQW_SCALING_PAPER, 0.5, 1, 1, &ee, &gg, &e), SQW_EINVAL, &e, "M2"), "%s", e.message);
-  CHECK(is_status(sqw_cluster_scale((sqw_cluster_scaling)2, 2, 1, 1, &ee, &gg, &e), SQW_EINVAL, &e, "form"), "%s", e.message);
-  CHECK(is_status(sqw_cluster_scale(SQW_SCALING_PAPER, 2, NAN, 1, &ee, &gg, &e), SQW_EINVAL, &e, "eta"), "%s", e.message);
-  CHECK(is_status(sqw_cluster_scale(SQW_SCALING_PAPER, 2, 1, 1, NULL, &gg, &e), SQW_EINVAL, &e, "eta_eff"), "%s", e.message);
-  CHECK(is_status(sqw_cluster_scale(SQW_SCALING_CLUSTER_GAS, 1e300, 1e300, 1, &ee, &gg, &e), SQW_ERANGE, &e, "overflow"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_cluster_scale(SQW_SCALING_PAPER, 0.5, 1, 1, &ee, &gg, &e), SQW_EINVAL, &e, "M2"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_cluster_scale((sqw_cluster_scaling)2, 2, 1, 1, &ee, &gg, &e), SQW_EINVAL, &e, "form"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_cluster_scale(SQW_SCALING_PAPER, 2, NAN, 1, &ee, &gg, &e), SQW_EINVAL, &e, "eta"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_cluster_scale(SQW_SCALING_PAPER, 2, 1, 1, NULL, &gg, &e), SQW_EINVAL, &e, "eta_eff"), "%s", e.message);
+  CHECK(cluster_status_is(sqw_cluster_scale(SQW_SCALING_CLUSTER_GAS, 1e300, 1e300, 1, &ee, &gg, &e), SQW_ERANGE, &e, "overflow"), "%s", e.message);
   CHECK(ee == 7 && gg == 7, "scaled values written on failure");
 }
 
