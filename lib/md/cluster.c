@@ -77,8 +77,8 @@ static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
   g->D = g->pery ? fmod(box->shift, g->L[0]) : 0;
   g->rc2 = cutoff * cutoff;
   /* the cell of a partner is found from coordinates within this reach
-   * (coordinates along d are below 2 L[d]: the margin covers their
-   * round-off, and stays far below a cell, so a window spans <= 4 cells) */
+   * (coordinates along d lie in (-L[d], 2 L[d]): the margin covers their
+   * round-off and stays far below a cell, so a window spans <= 4 cells) */
   for (int d = 0; d < 3; d++)
     g->reach[d] = cutoff + 1e-7 * cutoff + 8 * DBL_EPSILON * g->L[d];
 }
@@ -226,12 +226,12 @@ SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box
   grid g;
   grid_init(&g, box, cutoff, n);
   size_t ncell = g.nc[0] * g.nc[1] * g.nc[2];
-  if (n > SIZE_MAX / (8 * sizeof(double)) - ncell)
+  if (n > SIZE_MAX / 128) /* ncell <= 2n + 64: both blocks below 80n + 1100 bytes */
     return sqw_fail(err, SQW_ENOMEM, "n = %zu particles: workspace too large", n);
   /* cell, inv, parent, rank, label, size: 6n; start: ncell + 1; fill:
    * ncell.  The particles are sorted by cell (a stable counting sort) so
-   * that a cell's neighbours lie close in memory: at n = 1e5 this makes
-   * the search 2-3 times faster than a linked cell list. */
+   * that a cell's neighbours lie close in memory (at n = 1e5, 1.3-1.5
+   * times faster than a linked cell list, single calls). */
   size_t *ws = malloc((6 * n + 2 * ncell + 1) * sizeof *ws);
   double *q = malloc((6 * n + 1) * sizeof *q);
   if (!ws || !q) {
