@@ -9,8 +9,10 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# SQW_RUNNER (e.g. valgrind) wraps every call of the tool
-sq() { ${SQW_RUNNER:-} "$S" "$@"; }
+# SQW_RUNNER (e.g. valgrind) wraps every call of the tool; clusters does
+# not use the model, so --method plain spares the fast path's tables
+# (most of a call's time under valgrind); one call below keeps the default
+sq() { ${SQW_RUNNER:-} "$S" --method plain "$@"; }
 json() { sq --format json clusters "$@"; }
 
 # B's image above, at (x_B + shift, y_B + 20), is 0.4 from A; C and D are
@@ -34,7 +36,7 @@ json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0
 # the cutoff defaults to lambda: C and D (1.4 apart) split at lambda = 1.3
 sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
 json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
-sq clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output"
+${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output (default method)"
 [ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,k,n_k,c_k" ] \
   && [ "$(sq --format csv clusters --snapshot "$f" | wc -l)" -eq 3 ] && ok || bad "CSV header and one row per size"
 
