@@ -189,21 +189,23 @@ static void oracle_labels(const double *p, size_t n, const oracle_box *o,
 }
 
 static void against_oracle(void) {
-  const double shifts[] = {0, 7.3, -12.9, 1000.1, 20.0};
+  /* shifts in units of Lx; the last case is walls */
+  const double shifts[] = {0, 0.179, -0.41, 25.03, 0.5, 1 - 1e-13};
   const double density[] = {0.05, 0.25}; /* below and above percolation */
   size_t n = 2000;
   double *p = malloc(3 * n * sizeof *p), *raw = malloc(3 * n * sizeof *raw);
   size_t *lab = malloc(n * sizeof *lab), *ref = malloc(n * sizeof *ref);
   for (unsigned long seed = 1; seed <= 3; seed++)
     for (int di = 0; di < 2; di++)
-      for (int si = 0; si < 6; si++) {
+      for (int si = 0; si < 7; si++) {
         gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
         gsl_rng_set(r, seed * 100 + (unsigned long)(di * 10 + si));
         double V = (double)n / density[di], c = cbrt(V);
-        oracle_box o = {{1.2 * c, c, c / 1.2}, 0, si < 5};
-        o.D = si < 5 ? fmod(shifts[si], o.L[0]) : 0;
+        oracle_box o = {{1.2 * c, c, c / 1.2}, 0, si < 6};
+        double D = si < 6 ? shifts[si] * o.L[0] : 3.3;
+        o.D = si < 6 ? fmod(D, o.L[0]) : 0;
         if (o.D < 0) o.D += o.L[0];
-        sqw_cluster_box box = {{o.L[0], o.L[1], o.L[2]}, si < 5 ? shifts[si] : 3.3, o.pery};
+        sqw_cluster_box box = {{o.L[0], o.L[1], o.L[2]}, D, o.pery};
         for (size_t i = 0; i < n; i++) {
           for (int d = 0; d < 3; d++) p[3 * i + d] = (gsl_rng_uniform(r) - 0.5) * o.L[d];
           /* hand the library an arbitrary image of the same point */
@@ -227,8 +229,14 @@ static void against_oracle(void) {
   free(p), free(raw), free(lab), free(ref);
 }
 
+/* st is `want`, and err holds it with a message naming param (shared
+ * with test_cluster_theory.c). */
+int cluster_status_is(int st, int want, const sqw_error *err, const char *param) {
+  return st == want && err->status == want && strstr(err->message, param) != NULL;
+}
+
 static int is_einval(int st, const sqw_error *err, const char *param) {
-  return st == SQW_EINVAL && err->status == SQW_EINVAL && strstr(err->message, param);
+  return cluster_status_is(st, SQW_EINVAL, err, param);
 }
 
 static void bad_input(void) {
@@ -240,6 +248,7 @@ static void bad_input(void) {
       {{{20, -1, 20}, 0, 1}, 1.5, "box->L[1]"},
       {{{20, 20, NAN}, 0, 1}, 1.5, "box->L[2]"},
       {{{20, 20, INFINITY}, 0, 1}, 1.5, "box->L[2]"},
+      {{{20, 20, 1.1e100}, 0, 1}, 1.5, "box->L[2]"},
       {{{20, 20, 20}, NAN, 1}, 1.5, "box->shift"},
       {{{20, 20, 20}, INFINITY, 0}, 1.5, "box->shift"},
       {{{20, 20, 20}, 0, 2}, 1.5, "box->periodic_y"},
@@ -261,11 +270,14 @@ static void bad_input(void) {
   for (int i = 0; i < 6; i++) {
     double q[6] = {1, 1, 1, 2, 1, 1};
     q[i] = i % 2 ? NAN : -INFINITY;
-    char want[16];
+    char want[32];
     snprintf(want, sizeof want, "pos[%d]", i);
     CHECK(is_einval(sqw_clusters(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
           "non-finite pos[%d]: '%s'", i, err.message);
   }
+  double far[6] = {1, 0x1p50 * 20 * 1.01, 1, 2, 1, 1};
+  CHECK(is_einval(sqw_clusters(far, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos[1]"),
+        "y beyond 2^50 Ly: '%s'", err.message);
   CHECK(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, NULL) == SQW_EINVAL, "NULL err");
   CHECK(lab[0] == 77 && lab[1] == 77 && hist[0] == 77 && hist[2] == 77 && s.n == 77 &&
             s.M2 == 77, "outputs written on failure");
@@ -273,35 +285,57 @@ static void bad_input(void) {
   CHECK(sqw_clusters(p, 2, &cube20, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
         "NULL labels and size_hist");
   /* a huge box with a tiny cutoff: the grid stays bounded */
-  sqw_cluster_box huge = {{1e300, 1e300, 1e300}, 1e299, 1};
+  sqw_cluster_box huge = {{1e100, 1e100, 1e100}, 3e99, 1};
   CHECK(sqw_clusters(p, 2, &huge, 1e-300, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 2,
         "huge box");
+  /* far images, with walls any y: still the same point */
+  sqw_cluster_box walls = {{20, 20, 20}, 0, 0};
+  double w[6] = {1e300, 1e300, -1e300, 1e300 + 0, 1e300, -1e300};
+  CHECK(sqw_clusters(w, 2, &walls, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
+        "far coordinates with walls");
 }
 
-/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6, cutoff 1.5) take
- * about 40 ms of CPU here (make -j2 build, -O2); an O(n^2) search would
- * take seconds.  The bound of 1 s leaves room for sanitizers. */
-static void cost(void) {
-  size_t n = 100000;
-  double L = cbrt((double)n * M_PI / (6 * 0.01));
+/* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff
+ * 1.5, a Lees-Edwards shift), the best of `reps` runs after one untimed
+ * run (the first call pays the page faults of fresh memory); M2 through
+ * *M2. */
+static double cpu_time(size_t n, int reps, double *M2) {
+  double L = cbrt((double)n * M_PI / (6 * 0.01)), best = INFINITY;
   double *p = malloc(3 * n * sizeof *p);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 42);
   for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
   gsl_rng_free(r);
   sqw_cluster_box box = {{L, L, L}, 0.37 * L, 1};
-  struct timespec t0, t1;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
-  sqw_cluster_stats s;
-  int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
-  double cpu = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+  for (int k = -1; k < reps; k++) {
+    struct timespec t0, t1;
+    sqw_cluster_stats s;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
+    int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+    CHECK(st == SQW_OK, "status %d", st);
+    *M2 = s.M2;
+    if (k >= 0) best = fmin(best, (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+  }
+  free(p);
+  return best;
+}
+
+/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 17 ms of CPU
+ * here (-O2, shared machine; 60 ms for a first call into fresh memory),
+ * n = 12500 1.7 ms: 8 times the particles, about 10 times the time (O(n);
+ * O(n^2) would give 64).  The ratio, unlike the time, holds under
+ * sanitizers and valgrind. */
+static void cost(void) {
+  double M2s, M2b;
+  double small = cpu_time(12500, 3, &M2s), big = cpu_time(100000, 3, &M2b);
   /* random points: M2 - 1 = the mean number of others in one's cluster,
    * n* (4/3) pi rc^3 = 0.27 to first order in the density */
-  CHECK(st == SQW_OK && s.M2 > 1.2 && s.M2 < 1.5, "M2 %g", s.M2);
-  CHECK(cpu < 1.0, "n = 1e5 took %.3f s CPU", cpu);
-  if (getenv("SQW_VERBOSE")) fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, M2 %.4f\n", cpu, s.M2);
-  free(p);
+  CHECK(M2b > 1.2 && M2b < 1.5 && fabs(M2s - M2b) < 0.05, "M2 %g %g", M2s, M2b);
+  CHECK(big / small < 24, "8x the particles took %.1fx the CPU time", big / small);
+  if (getenv("SQW_VERBOSE"))
+    fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, n = 12500 in %.4f s (ratio %.1f), M2 %.4f\n",
+            big, small, big / small, M2b);
 }
 
 void suite_cluster(void) {

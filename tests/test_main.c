@@ -36,6 +36,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"md", suite_md},
     {"md_threads", suite_md_threads},
     {"md_stats", suite_md_stats},
+    {"folds", suite_folds},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
 };
