@@ -75,11 +75,16 @@ static void hard_sphere_eos(double phi, int cells, double t) {
   double m[NS], s[NS];
   t *= scale();
   if (steady(&p, 10, 10 + t, t / 64, m, s)) return;
+  /* T = sum V^2/(3N) with the total momentum zero: the pairs collide at
+   * the temperature sum V^2/(3(N-1)), so the collisional pressure over n T
+   * and the rate over sqrt(T) are N/(N-1) and sqrt(N/(N-1)) times the
+   * infinite-system values (resolved by make validate at N = 256) */
+  double N = 4.0 * cells * cells * cells, f = N / (N - 1);
   double n = 6 * phi / M_PI, g = g_cs(phi);
-  double Zt = Z_cs(phi), rate = 4 * n * sqrt(M_PI) * g;
+  double Zt = 1 + (Z_cs(phi) - 1) * f, rate = 4 * n * sqrt(M_PI) * g * sqrt(f);
   if (verbose())
     fprintf(stderr, "hs phi=%g N=%d: Z-1 = %.5f +- %.5f (CS %.5f), rate/sqrt(T) = %.5f +- %.5f "
-            "(Enskog %.5f)\n", phi, 4 * cells * cells * cells, m[S_Z] - 1, s[S_Z], Zt - 1,
+            "(Enskog %.5f; both x N/(N-1) or its root)\n", phi, 4 * cells * cells * cells, m[S_Z] - 1, s[S_Z], Zt - 1,
             m[S_RATE], s[S_RATE], rate);
   CHECK(fabs(m[S_T] - 1) < 1e-12, "elastic: T stays 1 (%.17g)", m[S_T]);
   /* Carnahan-Starling and Enskog are within 1e-3 of exact here, far
@@ -166,14 +171,19 @@ static void sheared_hs(void) {
   CHECK(fabs(rE - 1) < 0.02 + 3 * s[S_ETAK] * g2 / b.eta, "eta_k g^2 / eta_B = %.5f", rE);
 }
 
-/* Elastic square wells at equilibrium: Z - 1 = n B2(T) + O(n^2) with
- * B2 = (2 pi/3)[1 - (lambda^3 - 1)(exp(eps/T) - 1)], at the measured T
- * (it rises from T0 = 1 as bound pairs form through three-body events,
- * which takes ~500 t0 here).  n^2 B3 is ~0.4 % of n B2 at phi = 0.01: the
- * tolerance is 1 % of n B2 plus 4 error bars.  Measured at N = 500:
- * Z - 1 = -0.0896 +- 0.0008 against n B2(T = 1.151) = -0.0915 (-2 %). */
-static void square_well_B2(int cells, double t_discard, double t) {
-  const double phi = 0.01, lambda = 1.5;
+/* Elastic square wells at equilibrium: Z - 1 = n B2 + n^2 B3 + O(n^3) at
+ * the measured T (it rises from T0 = 1 as bound pairs form through
+ * three-body events, ~500 t0 here), with B2 = b0 [1 - (lambda^3 - 1) x]
+ * and Kihara's B3 for lambda <= 2,
+ * B3 = (b0^2/8)[5 - (l^6 - 18 l^4 + 32 l^3 - 15) x
+ *      - (2 l^6 - 36 l^4 + 32 l^3 + 18 l^2 - 16) x^2 - (6 l^6 - 18 l^4 + 18 l^2 - 6) x^3],
+ * b0 = 2 pi/3, x = exp(eps/T) - 1.  n^2 B3 is 0.4 % of n B2 at T = 1
+ * (SIMULATION.md's figure) but 1.6 % at the T = 1.15 the gas reaches, which
+ * a 10x longer run resolves (make validate).  Tolerance: 4 error bars plus
+ * 0.5 % of n B2 for n^3 B4.  Measured at N = 500: Z - 1 = -0.0896 +- 0.0008
+ * against n B2 + n^2 B3 = -0.0900 (n B2 alone -0.0915). */
+static void square_well(int cells, double t_discard, double t) {
+  const double phi = 0.01, l = 1.5;
   sqw_md_params p;
   sqw_md_params_default(&p);
   p.cells = cells, p.phi = phi, p.e = 1, p.gammadot = 0, p.T0 = 1;
@@ -181,22 +191,27 @@ static void square_well_B2(int cells, double t_discard, double t) {
   double m[NS], s[NS];
   t *= scale();
   if (steady(&p, t_discard, t_discard + t, t / 64, m, s)) return;
-  double n = 6 * phi / M_PI, T = m[S_T];
-  double nB2 = n * (2 * M_PI / 3) * (1 - (pow(lambda, 3) - 1) * (exp(1 / T) - 1));
+  double n = 6 * phi / M_PI, T = m[S_T], b0 = 2 * M_PI / 3, x = exp(1 / T) - 1;
+  double l2 = l * l, l3 = l2 * l, l4 = l2 * l2, l6 = l3 * l3;
+  double nB2 = n * b0 * (1 - (l3 - 1) * x);
+  double n2B3 = n * n * b0 * b0 / 8 *
+                (5 - (l6 - 18 * l4 + 32 * l3 - 15) * x -
+                 (2 * l6 - 36 * l4 + 32 * l3 + 18 * l2 - 16) * x * x -
+                 (6 * l6 - 18 * l4 + 18 * l2 - 6) * x * x * x);
+  double want = nB2 + n2B3;
   if (verbose())
-    fprintf(stderr, "square well phi=%g N=%d: T = %.4f, Z-1 = %.5f +- %.5f, n B2(T) = %.5f "
-            "(rel %.4f)\n", phi, 4 * cells * cells * cells, T, m[S_Z] - 1, s[S_Z], nB2,
-            (m[S_Z] - 1) / nB2 - 1);
-  CHECK(fabs(m[S_Z] - 1 - nB2) < 4 * s[S_Z] + 0.01 * fabs(nB2),
-        "square well: Z - 1 = %.5f +- %.5f, n B2 = %.5f", m[S_Z] - 1, s[S_Z], nB2);
+    fprintf(stderr, "square well phi=%g N=%d: T = %.4f, Z-1 = %.5f +- %.5f, n B2 + n^2 B3 = "
+            "%.5f (n B2 = %.5f; dev %.2f sigma)\n", phi, 4 * cells * cells * cells, T,
+            m[S_Z] - 1, s[S_Z], want, nB2, (m[S_Z] - 1 - want) / s[S_Z]);
+  CHECK(fabs(m[S_Z] - 1 - want) < 4 * s[S_Z] + 0.005 * fabs(nB2),
+        "square well: Z - 1 = %.5f +- %.5f, n B2 + n^2 B3 = %.5f", m[S_Z] - 1, s[S_Z], want);
 }
 
 void suite_md_stats(void) {
-  /* measured (SQW_MD_VERBOSE=1): Z - 1 = 0.5240 +- 0.0016 (CS 0.5213),
-   * 0.04081 +- 0.00015 (CS 0.04102); rates within 1.5 error bars */
+  /* measured values in docs/md.md */
   hard_sphere_eos(0.1, 4, 600);
-  hard_sphere_eos(0.01, 5, 3000);
+  hard_sphere_eos(0.01, 7, 1100);
   haff();
   sheared_hs();
-  square_well_B2(5, 1000, 4000);
+  square_well(5, 1000, 4000);
 }
