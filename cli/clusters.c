@@ -169,7 +169,7 @@ static int parse_particles(reader *r, snapshot *s, int ncol) {
     if (ncol && k != ncol) return bad(r, "the number of columns differs from Properties%s", "");
     ncol = k;
     static const char *const name[3] = {"x", "y", "z"};
-    for (int d = 0; d < 3; d++) {
+    for (size_t d = 0; d < 3; d++) {
       int rc = number(r, w[1 + d], name[d], &s->pos[3 * i + d]);
       if (rc) return rc;
     }

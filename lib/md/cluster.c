@@ -255,7 +255,7 @@ SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box
   for (size_t i = 0; i < n; i++) {
     size_t s = fill[cell[i]]++;
     inv[i] = s;
-    for (int d = 0; d < 3; d++) qs[3 * s + d] = q[3 * i + d];
+    for (size_t d = 0; d < 3; d++) qs[3 * s + d] = q[3 * i + d];
     parent[s] = s;
     rank[s] = 0;
   }
