@@ -53,7 +53,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures check-figures print-version bench-md validate
+        check-asan check-tsan check-valgrind fuzz figures check-figures print-version bench-md validate paper
 
 all: lib cli
 
@@ -67,6 +67,7 @@ help:
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
+	@echo "make paper    the paper's simulation section into build/paper/ (~20 min; QUICK=1: ~2 min, checked)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
@@ -115,6 +116,19 @@ bench-md:
 # Long MD validation: the statistical suite with 10x longer averages (its
 # measured values printed), then theory beside simulation
 # (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+# The paper's simulation section (issue 15): runs, fits and figures into
+# build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,
+# every file checked ("N passed, M failed"), for CI.
+PAPER_TOOLS := $(B)/bench/paper_fit $(B)/bench/paper_stress
+$(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+paper:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
+	@$(MAKE) --no-print-directory $(CLI) $(PAPER_TOOLS) >/dev/null
+	@QUICK=$(QUICK) sh scripts/paper.sh $(CLI) $(B)/bench
+
 validate:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory tests >/dev/null
