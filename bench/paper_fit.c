@@ -16,12 +16,14 @@
  *                               SHIFT); prints "x y z size" with size the number of
  *                               particles in the particle's cluster (cutoff CUTOFF env
  *                               or 1.5)
+ *   paper_fit blockmean         stdin one value a line; prints "mean err" (sqw_md_block_mean)
  * Exit 0 on success, 2 on bad input or a failed fit (the message on stderr). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "sqwell_cluster.h"
+#include "sqwell_md.h"
 
 static int fail(const char *what, const sqw_error *err) {
   fprintf(stderr, "paper_fit: %s%s%s\n", what, err ? ": " : "", err ? err->message : "");
@@ -123,12 +125,25 @@ static int do_labels(char **av) {
   return st ? fail("labels", st == SQW_ENOMEM ? NULL : &err) : 0;
 }
 
+static int do_blockmean(void) {
+  size_t n;
+  double *x = read_rows(1, &n), m, e;
+  sqw_error err;
+  if (!x) return fail("blockmean: stdin must hold one number a line", NULL);
+  int st = sqw_md_block_mean(x, n, &m, &e, &err);
+  free(x);
+  if (st) return fail("blockmean", &err);
+  printf("%.10g %.4g\n", m, e);
+  return 0;
+}
+
 int main(int argc, char **argv) {
   const char *cmd = argc > 1 ? argv[1] : "";
   if (!strcmp(cmd, "m2") && argc == 5) return do_m2(argv + 2);
   if (!strcmp(cmd, "powerlaw") && argc == 4) return do_powerlaw(argv + 2);
   if (!strcmp(cmd, "scale") && argc == 2) return do_scale();
   if (!strcmp(cmd, "labels") && argc == 4) return do_labels(argv + 2);
-  fprintf(stderr, "usage: paper_fit m2 TC TLO THI | powerlaw KMIN KMAX | scale | labels L SHIFT\n");
+  if (!strcmp(cmd, "blockmean") && argc == 2) return do_blockmean();
+  fprintf(stderr, "usage: paper_fit m2 TC TLO THI | powerlaw KMIN KMAX | scale | labels L SHIFT | blockmean\n");
   return 2;
 }

@@ -1,0 +1,215 @@
+#!/bin/sh
+# The paper's simulation section (issue 15, deliverable 2; docs/paper.md):
+# MD runs of the sheared cohesive gas, fits through the library
+# (bench/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,
+# sqw_clusters), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
+# every number plotted from the data files in build/paper/data/, and a
+# summary of the measured numbers in build/paper/summary.txt.
+# Independent runs go two at a time (PAPER_JOBS) on the 2-core machine.
+# QUICK=1: the same pipeline at a tiny scale (N = 256 and 500, short runs)
+# for CI; both end with a check of every file: "N passed, M failed".
+# Usage: scripts/paper.sh build/sqwell build/bench
+set -eu
+S=$1
+FIT=$2/paper_fit
+STRESS=$2/paper_stress
+QUICK=${QUICK:-}
+OUT=${PAPER_OUT:-build/paper}
+D=$OUT/data
+R=$OUT/runs
+rm -rf "$OUT"
+mkdir -p "$D" "$R"
+start=$(date +%s)
+
+# ---- scale ----------------------------------------------------------------
+# K: run length of a steady run at T* = 68 (gammadot* = 0.1); other rates run
+# K sqrt(68/T_B) (the same number of collisions per particle), the first third
+# discarded.  The clustering runs at gammadot* = 0.01 last TM with a snapshot
+# every TSNAP (c_k at CKT).
+if [ -n "$QUICK" ]; then
+  K=60 CELLS=4 CELLS_BIG=5 SEEDS="1 2" SEEDS_BIG=1 TM=60 TSNAP=20 CKT="20 40 60"
+  FLOW99="0.1 0.5" FLOW90="0.5" FLOW70="1" TEFF=60 GEFF="0.005 0.01" GPK="0.1"
+  TPK=60 GWALL="0.1" NSLAB=8 TPROF=60 KMAX=6
+else
+  K=1000 CELLS=7 CELLS_BIG=14 SEEDS="1 2 3 4" SEEDS_BIG="1 2" TM=300 TSNAP=30 CKT="150 180 210"
+  FLOW99="0.03 0.05 0.1 0.2 0.5 1" FLOW90="0.1 0.2 0.5 1" FLOW70="0.2 0.5 1" TEFF=400
+  GEFF="0.003 0.005 0.01 0.015" GPK="0.05 0.1 0.5" TPK=500 GWALL="0.03 0.05 0.1 0.2 0.5"
+  NSLAB=24 TPROF=2000 KMAX=10
+fi
+csv() { "$S" --format csv "$@"; }
+# sqwell md's CSV repeats the summary scalars on every row, then the series
+# columns; some names (T, eta, M2) occur in both.  col FILE NAME: the first
+# column NAME (the summary), scol FILE NAME: the last one (the series).
+col() { awk -F, -v n="$2" 'NR==1{for(i=NF;i>=1;i--) if($i==n) c=i; next} {print $c}' "$1"; }
+scol() { awk -F, -v n="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==n) c=i; next} {print $c}' "$1"; }
+# first FILE NAME: the summary value
+first() { col "$1" "$2" | head -n 1; }
+runlen() { # TB [FACTOR]: K sqrt(68/TB), at most 4 K
+  awk -v T="$1" -v k="$K" -v f="${2:-1}" 'BEGIN{t = f * k * sqrt(68 / T); if (t > 4 * f * k) t = 4 * f * k; printf "%d", t + 0.5}'
+}
+third() { awk -v t="$1" 'BEGIN{printf "%d", t / 3}'; }
+
+# ---- the jobs (one shell command a line, longest first) --------------------
+J=$OUT/jobs.txt
+: >"$J"
+# 2. clustering at gammadot* = 0.01: M2(t), snapshots for c_k and the pictures
+for s in $SEEDS_BIG; do
+  echo "$S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS_BIG --time $TM --sample 1 --seed $s --snapshot $R/snapB_s$s.xyz --snapshot-every $TSNAP >$R/m2_big_s$s.csv" >>"$J"
+done
+for s in $SEEDS; do
+  echo "$S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS --time $TM --sample 1 --seed $s --snapshot $R/snap_s$s.xyz --snapshot-every $TSNAP >$R/m2_s$s.csv" >>"$J"
+done
+# 1. steady flow curves (Lees-Edwards) and 5. flat walls, both rules
+for e in 0.99 0.9 0.7; do
+  case $e in 0.99) gs=$FLOW99 ;; 0.9) gs=$FLOW90 ;; *) gs=$FLOW70 ;; esac
+  for g in $gs; do
+    TB=$(csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $2}')
+    t=$(runlen "$TB")
+    smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
+    echo "$S --format csv --e $e md --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp >$R/flow_e${e}_g$g.csv" >>"$J"
+  done
+done
+for w in bounce-back printed; do
+  for g in $GWALL 0.01; do
+    TB=$(csv bagnold --gammadot "$g" | awk -F, 'NR==2{print $2}')
+    t=$(runlen "$TB" 0.5)
+    [ "$g" = 0.01 ] && t=$TM
+    smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
+    echo "$S --format csv md --boundary walls --wall $w --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp >$R/walls_${w}_g$g.csv" >>"$J"
+  done
+  echo "$STRESS 0.99 0.05 $CELLS $TPROF 10 1 $w $NSLAB $(third "$TPROF") >$R/profile_$w.dat" >>"$J"
+done
+# 3. effective flow curve and 4. stress shares below and above gammadot_c
+for g in $GEFF; do
+  echo "$STRESS 0.99 $g $CELLS $TEFF 10 1 lees-edwards >$R/stress_g$g.dat" >>"$J"
+done
+for g in $GPK; do
+  echo "$STRESS 0.99 $g $CELLS $TPK 10 1 lees-edwards >$R/stress_g$g.dat" >>"$J"
+done
+echo "paper: $(wc -l <"$J") runs, ${PAPER_JOBS:-2} at a time"
+tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
+runs_done=$(date +%s)
+
+# ---- theory and Bagnold ----------------------------------------------------
+csv critical >"$D/critical.csv"
+gc=$(first "$D/critical.csv" gammadot_c)
+Tlb=$(first "$D/critical.csv" T_lb)
+# columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable
+csv flow --Tmin "$(awk -v t="$Tlb" 'BEGIN{print t * 1.0005}')" --Tmax 20000 --n 400 |
+  awk -F, 'NR>1 && $1=="true"{print $2, $5, $4, $6, $9}' >"$D/theory_flow.dat"
+for e in 0.99 0.9 0.7; do
+  csv --e "$e" critical | awk -F, -v e="$e" 'NR==2{print e, $2}' >>"$D/gammadot_c.dat"
+  for g in $(awk 'BEGIN{for (i = 0; i <= 40; i++) print 0.001 * 10^(i * 3.0 / 40)}'); do
+    csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $1, $2, $3, $4}'
+  done >"$D/bagnold_e$e.dat"
+done
+etaB1=$(csv bagnold --gammadot 1 | awk -F, 'NR==2{print $3}') # eta_B = etaB1 * gammadot
+
+# ---- 1. flow curve -----------------------------------------------------------
+echo "# e gammadot T T_err eta eta_err dT dT_err Pk_ratio M2 time T_theory eta_theory dT_theory T_B eta_B dT_B" >"$D/flow_md.dat"
+for f in "$R"/flow_e*.csv; do
+  e=$(basename "$f" | sed 's/flow_e\([0-9.]*\)_g.*/\1/')
+  g=$(basename "$f" .csv | sed 's/.*_g//')
+  th=$(csv --e "$e" shear --gammadot "$g" | awk -F, 'NR>1 && $2=="upper"{print $4, $6, $9; exit}')
+  [ -n "$th" ] || th="nan nan nan"
+  bg=$(csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $2, $3, $4}')
+  echo "$e $g $(first "$f" T) $(first "$f" T_err) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" dT) $(first "$f" dT_err) $(first "$f" Pk_ratio) $(first "$f" M2) $(scol "$f" t | tail -n 1) $th $bg"
+done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
+
+# ---- 2. clustering at gammadot* = 0.01 ----------------------------------------
+# t_c as measured: the centre of the steepest rise of ln M2, the largest
+# ratio of the mean M2 over (t, t + 10] to that over (t - 10, t], searched
+# where the 15 t0 fit window still fits in the run.
+tc_of() { # FILE (t M2 rows)
+  awk -v tm="$TM" '{t[NR]=$1; m[NR]=$2} END{best=-1; for (i=11; i<=NR-10; i++) {
+    if (t[i] + 15 > tm) break; a=0; b=0; for (j=1;j<=10;j++) {a+=m[i-j+1]; b+=m[i+j]}
+    r=log(b/a); if (r > best) {best=r; tc=t[i]}} print tc}' "$1"
+}
+echo "# N seed tc_rule t_c alpha1 alpha1_err alpha2 alpha2_err K0 rms n_used" >"$D/m2_fit.dat"
+for f in "$R"/m2_s*.csv "$R"/m2_big_s*.csv; do
+  N=$(first "$f" N)
+  s=$(echo "$f" | sed 's/.*_s\([0-9]*\)\.csv/\1/')
+  scol "$f" t >"$D/t.tmp"
+  scol "$f" M2 | paste -d' ' "$D/t.tmp" - >"$D/m2_N${N}_s$s.dat"
+  rm -f "$D/t.tmp"
+  tc=$(tc_of "$D/m2_N${N}_s$s.dat")
+  for rule in measured paper; do
+    [ $rule = paper ] && tc=$(awk -v q="$QUICK" -v tm="$TM" 'BEGIN{print q ? tm / 2 : 180}')
+    fit=$("$FIT" m2 "$tc" "$tc" "$(awk -v t="$tc" 'BEGIN{print t + 15}')" <"$D/m2_N${N}_s$s.dat")
+    echo "$N $s $rule $tc $fit" >>"$D/m2_fit.dat"
+  done
+done
+# c_k at the chosen times, counts summed over seeds; fits over 1 <= k <= KMAX
+echo "# N t beta beta_err chi2_dof n_used n_skipped ln_amp" >"$D/ck_fit.dat"
+for t in $CKT; do
+  i=$(awk -v t="$t" -v s="$TSNAP" 'BEGIN{printf "%06d", t / s + 0.5}')
+  for kind in snap snapB; do
+    : >"$D/ck.tmp"
+    for x in "$R"/${kind}_s*.xyz.$i; do
+      csv clusters --snapshot "$x" | awk -F, 'NR>1{print $13, $14}' >>"$D/ck.tmp"
+    done
+    N=$(head -n 1 "$R"/${kind}_s1.xyz.$i | tr -d ' ')
+    awk -v N="$N" '{n[$1]+=$2; c++} END{for (k in n) print k, n[k]}' "$D/ck.tmp" | sort -g >"$D/ck_N${N}_t$t.dat"
+    ns=$(ls "$R"/${kind}_s*.xyz.$i | wc -l)
+    # c_k = n_k / (N * number of frames)
+    awk -v N="$N" -v ns="$ns" '{print $1, $2, $2 / (N * ns)}' "$D/ck_N${N}_t$t.dat" >"$D/ck.tmp"
+    mv "$D/ck.tmp" "$D/ck_N${N}_t$t.dat"
+    echo "$N $t $(awk '{print $1, $2}' "$D/ck_N${N}_t$t.dat" | "$FIT" powerlaw 1 "$KMAX")" >>"$D/ck_fit.dat"
+  done
+done
+# snapshots of the N = 4 CELLS^3 seed-1 run, clusters labelled by size
+for t in $CKT; do
+  i=$(awk -v t="$t" -v s="$TSNAP" 'BEGIN{printf "%06d", t / s + 0.5}')
+  x=$R/snap_s1.xyz.$i
+  L=$(sed -n 2p "$x" | sed 's/.*Lattice="\([^ ]*\) .*/\1/')
+  sh=$(sed -n 2p "$x" | sed 's/.* shift=\([^ ]*\).*/\1/')
+  awk 'NR>2{print $2, $3, $4}' "$x" | "$FIT" labels "$L" "$sh" >"$D/snap_t$t.dat"
+done
+
+# ---- 3. effective flow curve, 4. stress shares ---------------------------------
+cp "$R"/stress_g*.dat "$D"/
+for g in $GEFF; do
+  awk -v g="$g" '{print $1, $8, $3, g}' "$R/stress_g$g.dat" | "$FIT" scale >"$D/eff_g$g.dat"
+done
+# collapse onto Bagnold: eta_eff / eta_B(gammadot_eff) over the windows with
+# 1e-3 < gammadot_eff < gammadot_c and M2 >= 2 (clustered), per form
+for form in paper gas; do
+  cat "$D"/eff_g*.dat | awk -v f=$form -v gc="$gc" -v c="$etaB1" '{
+      e = f == "paper" ? $5 : $7; g = f == "paper" ? $6 : $8
+      if ($2 >= 2 && g > 1e-3 && g < gc) {r = e / (c * g); n++; s += r; ss += r * r}}
+    END{m = s / n; printf "%s %d %.4g %.3g %.3g\n", f, n, m, sqrt((ss / n - m * m) / (n - 1)), sqrt(ss / n - m * m)}'
+done >"$D/eff_collapse.dat"
+# Appendix C: means of the 10 t0 windows in 100 t0 blocks (the paper's dtau)
+# after the first third; error = standard error over blocks
+ee=0.99
+hs=$(awk -v e="$ee" 'BEGIN{p=0.01; g=(1-p/2)/(1-p)^3; print 1/(1+2*(1+e)*p*g)}')
+echo "# gammadot t_range Pk_P err Pkxy_Pxy err dPk_dP err M2_end hs_dilute" >"$D/pk_summary.dat"
+for g in $GEFF $GPK; do
+  awk -v g="$g" -v hs="$hs" '{t[NR]=$1; for (j=5;j<=7;j++) x[NR,j]=$j; m=$8} END{
+      t0 = t[NR] / 3; nb = 0
+      for (i = 1; i <= NR; i++) if (t[i] > t0) {b = int((t[i] - t0 - 1e-9) / 100); for (j=5;j<=7;j++) {s[b,j]+=x[i,j]}; c[b]++; if (b + 1 > nb) nb = b + 1}
+      printf "%s %d-%d", g, t0, t[NR]
+      for (j = 5; j <= 7; j++) {S=0; SS=0; n=0; for (b = 0; b < nb; b++) if (c[b]) {v = s[b,j]/c[b]; S+=v; SS+=v*v; n++}
+        mm = S/n; printf " %.4f %.4f", mm, (n > 1 ? sqrt((SS/n - mm*mm)/(n-1)) : 0)}
+      printf " %.4g %.4f\n", m, hs}' "$R/stress_g$g.dat" >>"$D/pk_summary.dat"
+done
+
+# ---- 5. walls ----------------------------------------------------------------
+echo "# rule gammadot gammadot_bulk eta eta_err T T_err" >"$D/walls.dat"
+for f in "$R"/walls_*.csv; do
+  w=$(basename "$f" | sed 's/walls_\(.*\)_g.*/\1/')
+  echo "$w $(basename "$f" .csv | sed 's/.*_g//') $(first "$f" gammadot_bulk) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" T) $(first "$f" T_err)"
+done | sort -k1,1 -k2,2g >>"$D/walls.dat"
+for w in bounce-back printed; do
+  sed -n '/^# profile/,$p' "$R/profile_$w.dat" | sed 1d >"$D/profile_$w.dat"
+done
+
+# ---- figures -------------------------------------------------------------------
+sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$QUICK"
+
+# ---- summary and check ----------------------------------------------------------
+sh scripts/paper/summary.sh "$D" >"$OUT/summary.txt"
+end=$(date +%s)
+echo "paper: runs $((runs_done - start)) s, total $((end - start)) s wall" | tee -a "$OUT/summary.txt"
+cat "$OUT/summary.txt"
+sh scripts/paper/check.sh "$OUT" "$CKT" "$GEFF $GPK"

@@ -1,0 +1,41 @@
+#!/bin/sh
+# Checks that make paper wrote every figure and data file, well formed:
+# PNG signature and a plausible size, numeric rows, no NaN in the measured
+# columns.  Last line "N passed, M failed"; exit 1 if any failed.
+# Usage: check.sh OUT_DIR "CK_TIMES" "STRESS_RATES"
+set -u
+OUT=$1 D=$1/data
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+png() {
+  f=$OUT/$1.png
+  if [ -f "$f" ] && [ "$(od -An -tx1 -N4 "$f" | tr -d ' ')" = 89504e47 ] && [ "$(wc -c <"$f")" -gt 8000 ]; then ok; else bad "$f missing, not a PNG or too small"; fi
+}
+# dat FILE MIN_ROWS COLS: at least MIN_ROWS data rows, columns COLS numeric and finite
+dat() {
+  f=$D/$1
+  [ -f "$f" ] || { bad "$f missing"; return; }
+  r=$(awk -v cols="$3" -v min="$2" 'BEGIN{n=split(cols, c, ",")}
+    /^#/ || NF == 0 {next} {rows++; for (i=1;i<=n;i++) {v=$(c[i]); if (v !~ /^[-+]?[0-9.]+([eE][-+]?[0-9]+)?$/) badv++}}
+    END{r = (rows >= min && !badv) ? "ok" : "rows=" rows+0 " bad=" badv+0; print r}' "$f")
+  if [ "$r" = ok ]; then ok; else bad "$f: $r"; fi
+}
+for p in flow_T flow_eta flow_dT m2 m2_fit ck snapshots effective pk_ratio walls_eta walls_profiles; do png "$p"; done
+dat flow_md.dat 4 1,2,3,4,5,6,7,8,9,10
+dat theory_flow.dat 100 2,3,4,5
+for e in 0.99 0.9 0.7; do dat "bagnold_e$e.dat" 40 1,2,3,4; done
+dat m2_fit.dat 4 1,2,4,5,6,7,8
+for f in "$D"/m2_N*_s*.dat; do dat "$(basename "$f")" 50 1,2; done
+dat ck_fit.dat 2 1,2,3,4,5
+for t in $2; do dat "snap_t$t.dat" 100 1,2,3,4; done
+for f in "$D"/eff_g*.dat; do dat "$(basename "$f")" 5 1,2,3,4,5,6,7,8; done
+dat eff_collapse.dat 2 2,3
+for g in $3; do dat "stress_g$g.dat" 5 1,2,5,8; done
+dat pk_summary.dat 2 3,4,5,6,7,8,10
+dat walls.dat 4 2,3,4,5,6
+dat profile_bounce-back.dat 8 1,2,3
+dat profile_printed.dat 8 1,2,3
+[ -s "$OUT/summary.txt" ] && ok || bad "$OUT/summary.txt empty"
+echo "paper check: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
