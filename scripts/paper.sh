@@ -17,7 +17,9 @@ QUICK=${QUICK:-}
 OUT=${PAPER_OUT:-build/paper}
 D=$OUT/data
 R=$OUT/runs
-rm -rf "$OUT"
+# PAPER_REUSE=1: keep the runs of the last call and redo only the analysis
+[ -n "${PAPER_REUSE:-}" ] || rm -rf "$OUT"
+rm -rf "$D"
 mkdir -p "$D" "$R"
 start=$(date +%s)
 
@@ -29,12 +31,12 @@ start=$(date +%s)
 if [ -n "$QUICK" ]; then
   K=60 CELLS=4 CELLS_BIG=5 SEEDS="1 2" SEEDS_BIG=1 TM=60 TSNAP=20 CKT="20 40 60"
   FLOW99="0.1 0.5" FLOW90="0.5" FLOW70="1" TEFF=60 GEFF="0.005 0.01" GPK="0.1"
-  TPK=60 GWALL="0.1" NSLAB=8 TPROF=60 KMAX=6
+  TPK=60 GWALL="0.1" NSLAB=8 TPROF=60 KMAX=6 PKB=20
 else
   K=1000 CELLS=7 CELLS_BIG=14 SEEDS="1 2 3 4" SEEDS_BIG="1 2" TM=300 TSNAP=30 CKT="150 180 210"
   FLOW99="0.03 0.05 0.1 0.2 0.5 1" FLOW90="0.1 0.2 0.5 1" FLOW70="0.2 0.5 1" TEFF=400
   GEFF="0.003 0.005 0.01 0.015" GPK="0.05 0.1 0.5" TPK=500 GWALL="0.03 0.05 0.1 0.2 0.5"
-  NSLAB=24 TPROF=2000 KMAX=10
+  NSLAB=24 TPROF=2000 KMAX=10 PKB=100
 fi
 csv() { "$S" --format csv "$@"; }
 # sqwell md's CSV repeats the summary scalars on every row, then the series
@@ -87,7 +89,7 @@ for g in $GPK; do
   echo "$STRESS 0.99 $g $CELLS $TPK 10 1 lees-edwards >$R/stress_g$g.dat" >>"$J"
 done
 echo "paper: $(wc -l <"$J") runs, ${PAPER_JOBS:-2} at a time"
-tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
+[ -n "${PAPER_REUSE:-}" ] || tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
 runs_done=$(date +%s)
 
 # ---- theory and Bagnold ----------------------------------------------------
@@ -179,18 +181,30 @@ for form in paper gas; do
       if ($2 >= 2 && g > 1e-3 && g < gc) {r = e / (c * g); n++; s += r; ss += r * r}}
     END{m = s / n; printf "%s %d %.4g %.3g %.3g\n", f, n, m, sqrt((ss / n - m * m) / (n - 1)), sqrt(ss / n - m * m)}'
 done >"$D/eff_collapse.dat"
-# Appendix C: means of the 10 t0 windows in 100 t0 blocks (the paper's dtau)
-# after the first third; error = standard error over blocks
-ee=0.99
-hs=$(awk -v e="$ee" 'BEGIN{p=0.01; g=(1-p/2)/(1-p)^3; print 1/(1+2*(1+e)*p*g)}')
+# Appendix C in blocks of PKB t0 (the paper's dtau = 100): per block the mean
+# of the 10 t0 windows' P^k/P and dP^k/dP, and P^k_xy/P_xy as the ratio of
+# the block means of eta_k and eta (columns 3, 4: the window ratio is noisy
+# where P_xy changes sign).  pk_blocks: t_mid Pk_P Pkxy_Pxy dPk_dP over the
+# whole run; pk_summary: mean and standard error over the blocks after the
+# first third, beside the dilute hard-sphere 1/(1 + 2(1+e) phi g(d)).
+blocks='{b = int(($1 - t0 - 1e-9) / B); if ($1 <= t0) next; c[b]++; if (b + 1 > nb) nb = b + 1
+  for (j = 3; j <= 7; j++) s[b,j] += $j; m = $8}
+  function val(b, j) {return j == 6 ? s[b,3] / s[b,4] : s[b,j] / c[b]}'
+for g in $GEFF $GPK; do
+  awk -v B="$PKB" -v t0=0 "$blocks"'
+    END{for (b = 0; b < nb; b++) if (c[b]) printf "%g %.6f %.6f %.6f\n", (b + 0.5) * B, val(b,5), val(b,6), val(b,7)}' \
+    "$R/stress_g$g.dat" >"$D/pk_blocks_g$g.dat"
+done
+hs=$(awk 'BEGIN{e = 0.99; p = 0.01; g = (1 - p/2) / (1 - p)^3; print 1 / (1 + 2 * (1 + e) * p * g)}')
 echo "# gammadot t_range Pk_P err Pkxy_Pxy err dPk_dP err M2_end hs_dilute" >"$D/pk_summary.dat"
 for g in $GEFF $GPK; do
-  awk -v g="$g" -v hs="$hs" '{t[NR]=$1; for (j=5;j<=7;j++) x[NR,j]=$j; m=$8} END{
-      t0 = t[NR] / 3; nb = 0
-      for (i = 1; i <= NR; i++) if (t[i] > t0) {b = int((t[i] - t0 - 1e-9) / 100); for (j=5;j<=7;j++) {s[b,j]+=x[i,j]}; c[b]++; if (b + 1 > nb) nb = b + 1}
-      printf "%s %d-%d", g, t0, t[NR]
-      for (j = 5; j <= 7; j++) {S=0; SS=0; n=0; for (b = 0; b < nb; b++) if (c[b]) {v = s[b,j]/c[b]; S+=v; SS+=v*v; n++}
-        mm = S/n; printf " %.4f %.4f", mm, (n > 1 ? sqrt((SS/n - mm*mm)/(n-1)) : 0)}
+  tend=$(tail -n 1 "$R/stress_g$g.dat" | awk '{print $1}')
+  t0=$(third "$tend")
+  awk -v B="$PKB" -v t0="$t0" -v g="$g" -v hs="$hs" -v te="$tend" "$blocks"'
+    END{printf "%s %d-%d", g, t0, te
+      for (j = 5; j <= 7; j++) {S = 0; SS = 0; n = 0
+        for (b = 0; b < nb; b++) if (c[b]) {v = val(b, j); S += v; SS += v * v; n++}
+        mm = S / n; printf " %.4f %.4f", mm, (n > 1 ? sqrt((SS / n - mm * mm) / (n - 1)) : 0)}
       printf " %.4g %.4f\n", m, hs}' "$R/stress_g$g.dat" >>"$D/pk_summary.dat"
 done
 
@@ -205,7 +219,7 @@ for w in bounce-back printed; do
 done
 
 # ---- figures -------------------------------------------------------------------
-sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$QUICK"
+sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$PKB"
 
 # ---- summary and check ----------------------------------------------------------
 sh scripts/paper/summary.sh "$D" >"$OUT/summary.txt"

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Figures of make paper (scripts/paper.sh), drawn from the data files only.
-# Usage: figures.sh DATA_DIR OUT_DIR gammadot_c eta_B(1) "CK_TIMES" QUICK
+# Usage: figures.sh DATA_DIR OUT_DIR gammadot_c eta_B(1) "CK_TIMES" PK_BLOCK
 set -eu
-D=$1 OUT=$2 gc=$3 cB=$4 CKT=$5
+D=$1 OUT=$2 gc=$3 cB=$4 CKT=$5 PKB=$6
 gp() { gnuplot -e "set terminal pngcairo size 800,600 font ',11'; set output '$OUT/$1'" -; }
 lst() { ls $1 2>/dev/null | tr '\n' ' '; }
 
@@ -12,7 +12,7 @@ for q in T eta dT; do
   gp "flow_$q.png" <<GP
 set logscale xy; set key top left; set grid
 set xlabel 'gammadot*'; set ylabel '$q*'
-set title sprintf('Steady states, Lees-Edwards, phi = 0.01, lambda = 1.5 (gammadot_c = %.4f at e = 0.99)', ); set format y '%g'; set format x '%g'
+set title sprintf('Steady states, Lees-Edwards, phi = 0.01, lambda = 1.5 (gammadot_c = %.4f at e = 0.99)', $gc); set format y '%g'; set format x '%g'
 f(b) = b
 plot '$D/theory_flow.dat' u 2:(strcol(1) eq 'upper' ? \$$tc : NaN) w l lw 2 lc rgb '#1f77b4' t 'theory e = 0.99, upper branch', \
      '$D/theory_flow.dat' u 2:(strcol(1) eq 'lower' ? \$$tc : NaN) w l dt 2 lc rgb '#1f77b4' t 'theory e = 0.99, lower branch (unstable)', \
@@ -90,10 +90,10 @@ done
 gp effective.png <<GP
 set multiplot layout 1,2 title 'eta_eff against gammadot_eff below gammadot_c (windows of 10 t0; eta = -P^k_xy/gammadot)'
 set logscale xy; set grid; set key top left font ',8'
-set xlabel 'gammadot_eff*'; set ylabel 'eta_eff*'
-set title "paper: eta M2^(-1/6), gammadot M2^(-5/6)"
+set xlabel 'gammadot_{eff}*'; set ylabel 'eta_{eff}*'
+set title "paper: eta M2^{-1/6}, gammadot M2^{-5/6}"
 plot $plot1 $cB * x w l lw 2 lc rgb 'black' t 'Bagnold'
-set title "cluster gas: eta M2^(+1/6), gammadot M2^(+5/6)"
+set title "cluster gas: eta M2^{+1/6}, gammadot M2^{+5/6}"
 plot $plot2 $cB * x w l lw 2 lc rgb 'black' t 'Bagnold'
 unset multiplot
 GP
@@ -103,18 +103,18 @@ hs=$(awk 'NR==2{print $NF}' "$D/pk_summary.dat")
 for j in 5 6 7; do
   case $j in 5) y='P^k/P (trace)' ;; 6) y='P^k_{xy}/P_{xy}' ;; *) y='dP^k/dP' ;; esac
   p=""
-  for f in $(lst "$D/stress_g*.dat"); do
-    g=$(basename "$f" .dat | sed 's/stress_g//')
-    p="$p '$f' u 1:$j w lp ps 0.5 t 'gammadot* = $g',"
+  for f in $(lst "$D/pk_blocks_g*.dat"); do
+    g=$(basename "$f" .dat | sed 's/pk_blocks_g//')
+    p="$p '$f' u 1:$((j - 3)) w lp pt 7 ps 0.6 t 'gammadot* = $g',"
   done
   eval "plot$j=\"\$p\""
 done
 gnuplot -e "set terminal pngcairo size 800,900 font ',10'; set output '$OUT/pk_ratio.png'" - <<GP
-set multiplot layout 3,1 title 'Kinetic share of the stress (windows of 10 t0), gammadot_c = $gc'
+set multiplot layout 3,1 title sprintf('Kinetic share of the stress (block means over %s t0), gammadot_c = %.4f', '$PKB', $gc)
 set grid; set key outside right font ',8'; set xlabel 't*'; set yrange [0.5:2]
 set ylabel 'P^k/P'
 plot $plot5 $hs w l dt 2 lc rgb 'black' t 'dilute HS 1/(1+2(1+e) phi g(d))'
-set ylabel 'P^k_xy/P_xy'
+set ylabel 'P^k_{xy}/P_{xy}'
 plot $plot6 $hs w l dt 2 lc rgb 'black' t 'dilute HS'
 set ylabel 'dP^k/dP'
 plot $plot7 $hs w l dt 2 lc rgb 'black' t 'dilute HS'

@@ -18,7 +18,7 @@ echo "== 2. c_k ~ k^-beta (counts summed over the seeds' frames; Poisson error; 
 awk '!/^#/{f=$5>1?sqrt($5):1; printf "N=%s t=%s beta=%.3f+-%.3f (x sqrt(chi2)=%.3f) chi2/dof=%.2f bins=%s\n", $1, $2, $3, $4, $4*f, $5, $6}' "$D/ck_fit.dat"
 echo "== 3. effective flow curve: eta_eff/eta_B(gammadot_eff) over windows with M2 >= 2, 1e-3 < gammadot_eff < gammadot_c"
 awk '{printf "form=%s windows=%d mean ratio=%.3g +- %.2g (sd %.2g)\n", $1, $2, $3, $4, $5}' "$D/eff_collapse.dat"
-echo "== 4. kinetic shares (100 t0 blocks after the first third; the dilute HS value of P^k/P in the last column)"
+echo "== 4. kinetic shares (blocks of dtau = 100 t0, QUICK 20, after the first third; mean +- standard error over blocks; the dilute HS value of P^k/P last)"
 grep -v '^#' "$D/pk_summary.dat" | awk '{printf "g=%s t=%s Pk/P=%.4f+-%.4f Pk_xy/P_xy=%.4f+-%.4f dPk/dP=%.4f+-%.4f M2_end=%s HS=%s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
 echo "== 5. walls (eta from the wall stress over the bulk rate) beside Lees-Edwards"
 awk 'NR==FNR{if (!/^#/ && $1==0.99) le[$2]=$5" +- "$6; next} !/^#/{printf "%-11s g=%-5s g_bulk=%.4g eta=%.4g+-%.2g T=%.4g  (LE eta at g: %s)\n", $1, $2, $3, $4, $5, $6, ($2 in le) ? le[$2] : "-"}' "$D/flow_md.dat" "$D/walls.dat"
