@@ -1,4 +1,4 @@
-/* SPDX-License-Identifier: MIT */
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* paper_fit: the library's cluster fits and scalings as a filter for
  * scripts/paper.sh (issue 15, deliverable 2), so that every fitted number
  * of `make paper` comes from include/sqwell_cluster.h, not from awk.

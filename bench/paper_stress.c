@@ -1,4 +1,4 @@
-/* SPDX-License-Identifier: MIT */
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* paper_stress: what `sqwell md` does not print, for scripts/paper.sh:
  * the kinetic share of the stress per window (Appendix C: P^k/P, P^k_xy/P_xy,
  * dP^k/dP) and, with walls, the density and v_x profiles (Appendix A).

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The paper's simulation section (issue 15, deliverable 2; docs/paper.md):
 # MD runs of the sheared cohesive gas, fits through the library
 # (bench/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Checks that make paper wrote every figure and data file, well formed:
 # PNG signature and a plausible size, numeric rows, no NaN in the measured
 # columns.  Last line "N passed, M failed"; exit 1 if any failed.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Figures of make paper (scripts/paper.sh), drawn from the data files only.
 # Usage: figures.sh DATA_DIR OUT_DIR gammadot_c eta_B(1) "CK_TIMES" PK_BLOCK
 set -eu

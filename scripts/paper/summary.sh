@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The measured numbers of make paper, as text (build/paper/summary.txt).
 # Usage: summary.sh DATA_DIR
 set -eu
