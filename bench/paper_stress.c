@@ -74,6 +74,7 @@ int main(int argc, char **argv) {
     if ((st = sqw_clusters(pos, f.n, &box, p.lambda, NULL, NULL, &cs, &err))) break;
     printf("%.6g %.8g %.8g %.8g %.8g %.8g %.8g %.8g\n", t, w.T, -Pkxy / p.gammadot, w.eta,
            w.Pk_ratio, Pkxy / Pxy, (w.Pk[0] - w.Pk[1]) / (w.P[0] - w.P[1]), cs.M2);
+    fflush(stdout); /* a run stopped by a CPU limit keeps its rows */
     if (nslab && t > discard) {
       if ((st = sqw_md_profile(md, nslab, rho, vx, &err))) break;
       for (int s = 0; s < nslab; s++) {

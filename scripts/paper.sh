@@ -30,12 +30,12 @@ start=$(date +%s)
 # discarded.  The clustering runs at gammadot* = 0.01 last TM with a snapshot
 # every TSNAP (c_k at CKT).
 if [ -n "$QUICK" ]; then
-  K=60 CELLS=4 CELLS_BIG=5 SEEDS="1 2" SEEDS_BIG=1 TM=60 TSNAP=20 CKT="20 40 60"
+  CPU_MAX=60 K=60 CELLS=4 CELLS_BIG=5 SEEDS="1 2" SEEDS_BIG=1 TM=60 TSNAP=20 CKT="20 40 60"
   FLOW99="0.1 0.5" FLOW90="0.5" FLOW70="1" TEFF=60 GEFF="0.005 0.01" GPK="0.1"
   TPK=60 GWALL="0.1" NSLAB=8 TPROF=60 KMAX=6 PKB=20
 else
-  K=1000 CELLS=7 CELLS_BIG=14 SEEDS="1 2 3 4" SEEDS_BIG="1 2" TM=300 TSNAP=30 CKT="150 180 210"
-  FLOW99="0.03 0.05 0.1 0.2 0.5 1" FLOW90="0.1 0.2 0.5 1" FLOW70="0.2 0.5 1" TEFF=400
+  CPU_MAX=300 K=1000 CELLS=7 CELLS_BIG=14 SEEDS="1 2 3 4" SEEDS_BIG="1 2" TM=300 TSNAP=30 CKT="150 180 210"
+  FLOW99="0.03 0.05 0.1 0.2 0.5 1" FLOW90="0.1 0.2 0.5 1" FLOW70="0.3 0.5 1" TEFF=400
   GEFF="0.003 0.005 0.01 0.015" GPK="0.05 0.1 0.5" TPK=500 GWALL="0.03 0.05 0.1 0.2 0.5"
   NSLAB=24 TPROF=2000 KMAX=10 PKB=100
 fi
@@ -53,14 +53,26 @@ runlen() { # TB [FACTOR]: K sqrt(68/TB), at most 4 K
 third() { awk -v t="$1" 'BEGIN{printf "%d", t / 3}'; }
 
 # ---- the jobs (one shell command a line, longest first) --------------------
+# job OUTFILE COMMAND...: at most CPU_MAX s of CPU (PAPER_CPU_MAX); the output
+# is renamed into place only on success, a failure is listed in runs/FAILED
 J=$OUT/jobs.txt
 : >"$J"
+CPU_MAX=${PAPER_CPU_MAX:-$CPU_MAX}
+job() {
+  o=$1
+  shift
+  echo "(ulimit -t $CPU_MAX; $* >$o.part) && mv $o.part $o || echo '$(basename "$o") (status '\$?')' >>$R/FAILED" >>"$J"
+}
+# e = 0.7 at gammadot* = 0.2 (1.3 gammadot_c of the theory): the steady run of
+# sqwell md did not end in 5 min of CPU (an earlier attempt); this series,
+# flushed per window, shows what happens within the CPU limit
+[ -n "$QUICK" ] || job "$R/probe_e0.7_g0.2.dat" "$STRESS 0.7 0.2 $CELLS $(runlen 8.5) 20 1 lees-edwards"
 # 2. clustering at gammadot* = 0.01: M2(t), snapshots for c_k and the pictures
 for s in $SEEDS_BIG; do
-  echo "$S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS_BIG --time $TM --sample 1 --seed $s --snapshot $R/snapB_s$s.xyz --snapshot-every $TSNAP >$R/m2_big_s$s.csv" >>"$J"
+  job "$R/m2_big_s$s.csv" $S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS_BIG --time $TM --sample 1 --seed $s --snapshot $R/snapB_s$s.xyz --snapshot-every $TSNAP
 done
 for s in $SEEDS; do
-  echo "$S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS --time $TM --sample 1 --seed $s --snapshot $R/snap_s$s.xyz --snapshot-every $TSNAP >$R/m2_s$s.csv" >>"$J"
+  job "$R/m2_s$s.csv" $S --format csv --e 0.99 md --gammadot 0.01 --cells $CELLS --time $TM --sample 1 --seed $s --snapshot $R/snap_s$s.xyz --snapshot-every $TSNAP
 done
 # 1. steady flow curves (Lees-Edwards) and 5. flat walls, both rules
 for e in 0.99 0.9 0.7; do
@@ -69,7 +81,7 @@ for e in 0.99 0.9 0.7; do
     TB=$(csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $2}')
     t=$(runlen "$TB")
     smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
-    echo "$S --format csv --e $e md --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp >$R/flow_e${e}_g$g.csv" >>"$J"
+    job "$R/flow_e${e}_g$g.csv" $S --format csv --e $e md --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp
   done
 done
 for w in bounce-back printed; do
@@ -78,16 +90,16 @@ for w in bounce-back printed; do
     t=$(runlen "$TB" 0.5)
     [ "$g" = 0.01 ] && t=$TM
     smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
-    echo "$S --format csv md --boundary walls --wall $w --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp >$R/walls_${w}_g$g.csv" >>"$J"
+    job "$R/walls_${w}_g$g.csv" $S --format csv md --boundary walls --wall $w --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp
   done
-  echo "$STRESS 0.99 0.05 $CELLS $TPROF 10 1 $w $NSLAB $(third "$TPROF") >$R/profile_$w.dat" >>"$J"
+  job "$R/profile_$w.dat" $STRESS 0.99 0.05 $CELLS $TPROF 10 1 $w $NSLAB $(third "$TPROF")
 done
 # 3. effective flow curve and 4. stress shares below and above gammadot_c
 for g in $GEFF; do
-  echo "$STRESS 0.99 $g $CELLS $TEFF 10 1 lees-edwards >$R/stress_g$g.dat" >>"$J"
+  job "$R/stress_g$g.dat" $STRESS 0.99 $g $CELLS $TEFF 10 1 lees-edwards
 done
 for g in $GPK; do
-  echo "$STRESS 0.99 $g $CELLS $TPK 10 1 lees-edwards >$R/stress_g$g.dat" >>"$J"
+  job "$R/stress_g$g.dat" $STRESS 0.99 $g $CELLS $TPK 10 1 lees-edwards
 done
 echo "paper: $(wc -l <"$J") runs, ${PAPER_JOBS:-2} at a time"
 [ -n "${PAPER_REUSE:-}" ] || tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
@@ -120,13 +132,15 @@ for f in "$R"/flow_e*.csv; do
 done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
 
 # ---- 2. clustering at gammadot* = 0.01 ----------------------------------------
-# t_c as measured: the centre of the steepest rise of ln M2, the largest
-# ratio of the mean M2 over (t, t + 10] to that over (t - 10, t], searched
-# where the 15 t0 fit window still fits in the run.
+# t_c as measured: the paper does not define it ("M2 rises steeply after
+# t* = 180"); here it is the first time the 5-sample running mean of M2
+# exceeds M2_TC = 5 (about 4 times the level of a homogeneous sheared gas,
+# 1.2-1.3, SIMULATION.md s.7), searched where the 15 t0 fit window still fits
+M2_TC=${M2_TC:-5}
 tc_of() { # FILE (t M2 rows)
-  awk -v tm="$TM" '{t[NR]=$1; m[NR]=$2} END{best=-1; for (i=11; i<=NR-10; i++) {
-    if (t[i] + 15 > tm) break; a=0; b=0; for (j=1;j<=10;j++) {a+=m[i-j+1]; b+=m[i+j]}
-    r=log(b/a); if (r > best) {best=r; tc=t[i]}} print tc}' "$1"
+  awk -v tm="$TM" -v th="$M2_TC" '{t[NR]=$1; m[NR]=$2} END{tc = "nan"
+    for (i = 5; i <= NR; i++) {if (t[i] + 15 > tm) break; a = 0; for (j = 0; j < 5; j++) a += m[i-j]
+      if (a / 5 > th) {tc = t[i]; break}} print tc}' "$1"
 }
 echo "# N seed tc_rule t_c alpha1 alpha1_err alpha2 alpha2_err K0 rms n_used" >"$D/m2_fit.dat"
 for f in "$R"/m2_s*.csv "$R"/m2_big_s*.csv; do
@@ -136,7 +150,8 @@ for f in "$R"/m2_s*.csv "$R"/m2_big_s*.csv; do
   scol "$f" M2 | paste -d' ' "$D/t.tmp" - >"$D/m2_N${N}_s$s.dat"
   rm -f "$D/t.tmp"
   tc=$(tc_of "$D/m2_N${N}_s$s.dat")
-  for rule in measured paper; do
+  [ "$tc" = nan ] && tc=$(awk -v tm="$TM" 'BEGIN{print tm - 15}') # never reached: the last window
+  for rule in M2=$M2_TC paper; do
     [ $rule = paper ] && tc=$(awk -v q="$QUICK" -v tm="$TM" 'BEGIN{print q ? tm / 2 : 180}')
     fit=$("$FIT" m2 "$tc" "$tc" "$(awk -v t="$tc" 'BEGIN{print t + 15}')" <"$D/m2_N${N}_s$s.dat")
     echo "$N $s $rule $tc $fit" >>"$D/m2_fit.dat"
@@ -182,6 +197,14 @@ for form in paper gas; do
       if ($2 >= 2 && g > 1e-3 && g < gc) {r = e / (c * g); n++; s += r; ss += r * r}}
     END{m = s / n; printf "%s %d %.4g %.3g %.3g\n", f, n, m, sqrt((ss / n - m * m) / (n - 1)), sqrt(ss / n - m * m)}'
 done >"$D/eff_collapse.dat"
+# the exponent a of eta/eta_B(gammadot) ~ M2^a over the same windows (OLS in
+# log-log, eta > 0): the paper's form collapses the data if a = -2/3, the
+# cluster gas if a = +2/3 (eta_eff/eta_B(gammadot_eff) = (eta/eta_B) M2^(+-2/3))
+cat "$D"/eff_g*.dat | awk -v gc="$gc" -v c="$etaB1" '$2 >= 2 && $3 > 0 && $6 > 1e-3 {
+    x = log($2); y = log($3 / (c * $4)); n++; sx += x; sy += y; sxx += x * x; sxy += x * y; syy += y * y}
+  END{b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a0 = (sy - b * sx) / n
+    rss = syy - a0 * sy - b * sxy; se = sqrt(rss / (n - 2) / (sxx - sx * sx / n))
+    printf "exponent %d %.4g %.3g\n", n, b, se}' >>"$D/eff_collapse.dat"
 # Appendix C in blocks of PKB t0 (the paper's dtau = 100): per block the mean
 # of the 10 t0 windows' P^k/P and dP^k/dP, and P^k_xy/P_xy as the ratio of
 # the block means of eta_k and eta (columns 3, 4: the window ratio is noisy
@@ -217,6 +240,11 @@ for f in "$R"/walls_*.csv; do
 done | sort -k1,1 -k2,2g >>"$D/walls.dat"
 for w in bounce-back printed; do
   sed -n '/^# profile/,$p' "$R/profile_$w.dat" | sed 1d >"$D/profile_$w.dat"
+done
+
+# e = 0.7 probe (complete, or what the CPU limit left)
+for f in "$R/probe_e0.7_g0.2.dat" "$R/probe_e0.7_g0.2.dat.part"; do
+  [ -s "$f" ] && cp "$f" "$D/probe_e0.7_g0.2.dat"
 done
 
 # ---- figures -------------------------------------------------------------------

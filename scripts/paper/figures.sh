@@ -41,7 +41,7 @@ plot ${plot%,}
 GP
 plot=""
 while read -r N s rule tc a1 a1e a2 a2e K0 rms n; do
-  [ "$rule" = measured ] && [ "$s" = 1 ] || continue
+  [ "$rule" != paper ] && [ "$s" = 1 ] || continue
   plot="$plot '$D/m2_N${N}_s1.dat' u (\$1 - $tc):(1/\$2) w p pt 7 ps 0.6 t 'N = $N: t_c = $tc', ($a1 - $a2 * x) w l lw 2 t sprintf('fit: alpha1 = %.3f, alpha2 = %.4f', $a1, $a2),"
 done <<EOT
 $(grep -v '^#' "$D/m2_fit.dat")
@@ -141,3 +141,14 @@ set ylabel 'mean v_x'
 plot '$D/profile_bounce-back.dat' u 1:3 w lp pt 7 t 'bounce-back', '$D/profile_printed.dat' u 1:3 w lp pt 5 t 'printed', 0.05 * x w l dt 2 lc rgb 'black' t 'imposed 0.05 y'
 unset multiplot
 GP
+
+# e = 0.7, gammadot* = 0.2: what the CPU-limited series shows (full run only)
+if [ -s "$D/probe_e0.7_g0.2.dat" ]; then
+  gp probe_e07.png <<GP
+set multiplot layout 2,1 title 'e = 0.7, gammadot* = 0.2 (1.3 gammadot_c of the theory), windows of 20 t0'
+set grid; set xlabel 't*'; set logscale y
+set ylabel 'T*'; plot '$D/probe_e0.7_g0.2.dat' u 1:2 w lp pt 7 ps 0.5 notitle
+set ylabel 'M2'; plot '$D/probe_e0.7_g0.2.dat' u 1:8 w lp pt 7 ps 0.5 notitle
+unset multiplot
+GP
+fi

@@ -4,6 +4,7 @@
 # Usage: summary.sh DATA_DIR
 set -eu
 D=$1
+[ -s "$D/../runs/FAILED" ] && { echo "== runs that did not finish (CPU limit or error):"; cat "$D/../runs/FAILED"; }
 echo "== 1. steady states (Lees-Edwards): MD +- block error, theory (upper branch), Bagnold; dev = MD/ref - 1"
 awk '!/^#/{printf "e=%s g=%-5s T=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  eta=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  dT=%.4g+-%.2g (Bagnold %.4g: %+.1f%%)  Pk/P=%.4f M2=%.3f t=%s\n",
   $1, $2, $3, $4, $12, 100*($3/$12-1), $15, 100*($3/$15-1), $5, $6, $13, 100*($5/$13-1), $16, 100*($5/$16-1), $7, $8, $17, 100*($7/$17-1), $9, $10, $11}' "$D/flow_md.dat"
@@ -18,7 +19,8 @@ grep -v '^#' "$D/m2_fit.dat" | sed 's/^/   /'
 echo "== 2. c_k ~ k^-beta (counts summed over the seeds' frames; Poisson error; x sqrt(chi2/dof) if > 1)"
 awk '!/^#/{f=$5>1?sqrt($5):1; printf "N=%s t=%s beta=%.3f+-%.3f (x sqrt(chi2)=%.3f) chi2/dof=%.2f bins=%s\n", $1, $2, $3, $4, $4*f, $5, $6}' "$D/ck_fit.dat"
 echo "== 3. effective flow curve: eta_eff/eta_B(gammadot_eff) over windows with M2 >= 2, 1e-3 < gammadot_eff < gammadot_c"
-awk '{printf "form=%s windows=%d mean ratio=%.3g +- %.2g (sd %.2g)\n", $1, $2, $3, $4, $5}' "$D/eff_collapse.dat"
+awk '$1 != "exponent" {printf "form=%s windows=%d mean ratio=%.3g +- %.2g (sd %.2g)\n", $1, $2, $3, $4, $5}
+  $1 == "exponent" {printf "eta/eta_B(gammadot) ~ M2^a: windows=%d a=%.3f +- %.3f (paper form collapses if a = -0.667, cluster gas if a = +0.667)\n", $2, $3, $4}' "$D/eff_collapse.dat"
 echo "== 4. kinetic shares (blocks of dtau = 100 t0, QUICK 20, after the first third; mean +- standard error over blocks; the dilute HS value of P^k/P last)"
 grep -v '^#' "$D/pk_summary.dat" | awk '{printf "g=%s t=%s Pk/P=%.4f+-%.4f Pk_xy/P_xy=%.4f+-%.4f dPk/dP=%.4f+-%.4f M2_end=%s HS=%s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
 echo "== 5. walls (eta from the wall stress over the bulk rate) beside Lees-Edwards"
