@@ -57,25 +57,26 @@ plot="" pt=6
 for t in $CKT; do
   for f in $(lst "$D/ck_N*_t$t.dat"); do
     N=$(basename "$f" | sed 's/ck_N\([0-9]*\)_t.*/\1/')
-    b=$(awk -v N="$N" -v t="$t" '$1 == N && $2 == t {print $3}' "$D/ck_fit.dat")
+    b=$(awk -v N="$N" -v t="$t" '$1 == N && $2 == t {printf "%.3f +- %.3f", $3, $4}' "$D/ck_fit.dat")
     plot="$plot '$f' u 1:3 w p pt $pt t 'N = $N, t* = $t: beta = $b',"
     pt=$((pt + 1))
   done
 done
 gp ck.png <<GP
 set logscale xy; set grid; set key bottom left
-set xlabel 'k'; set ylabel 'c_k = n_k / N'; set xrange [0.8:200]
-set title 'Cluster size distribution at gammadot* = 0.01 (fits over 1 <= k <= 10 in ck_fit.dat)'
-plot ${plot} 0.5 * x**(-2.67) w l dt 2 lc rgb 'black' t 'k^-2.67 (paper)', 0.5 * x**(-2.5) w l dt 3 lc rgb 'gray30' t 'k^-5/2 (Smoluchowski at gelation)'
+set xlabel 'k'; set ylabel 'c_k = n_k / N'; set xrange [0.8:200]; set format y '10^{%T}'
+set title 'Cluster size distribution at gammadot* = 0.01 (beta fitted over 1 <= k <= 10)'
+plot ${plot} 0.5 * x**(-2.67) w l dt 2 lc rgb 'black' t 'k^{-2.67} (paper)', 0.5 * x**(-2.5) w l dt 3 lc rgb 'gray30' t 'k^{-5/2} (Smoluchowski at gelation)'
 GP
 n=$(echo "$CKT" | wc -w)
+smax=$(cat "$D"/snap_t*.dat | awk '$4 > m {m = $4} END{print m}')
 panels=""
 for t in $CKT; do
   panels="$panels set title 't* = $t'; plot '$D/snap_t$t.dat' u 1:2:4 w p pt 7 ps 0.35 lc palette notitle;"
 done
-gnuplot -e "set terminal pngcairo size 800,330 font ',9'; set output '$OUT/snapshots.png'" - <<GP
+gnuplot -e "set terminal pngcairo size 800,360 font ',9'; set output '$OUT/snapshots.png'" - <<GP
 set multiplot layout 1,$n title 'x-y projection at gammadot* = 0.01, colour: size of the particle''s cluster'
-set size ratio -1; set logscale cb; set cbrange [1:*]; set palette rgb 33,13,10
+set size ratio -1; set logscale cb; set cbrange [1:$smax]; set palette rgb 33,13,10; set xtics 10; set ytics 10
 set xlabel 'x'; set ylabel 'y'; unset key
 $panels
 unset multiplot
@@ -89,8 +90,8 @@ for f in $(lst "$D/eff_g*.dat"); do
   plot2="$plot2 '$f' u 8:7 w lp pt 7 ps 0.6 t 'gammadot* = $g',"
 done
 gp effective.png <<GP
-set multiplot layout 1,2 title 'eta_eff against gammadot_eff below gammadot_c (windows of 10 t0; eta = -P^k_xy/gammadot)'
-set logscale xy; set grid; set key top left font ',8'
+set multiplot layout 1,2 title 'eta_{eff} against gammadot_{eff} below gammadot_c (windows of 10 t0; eta = -P^k_{xy}/gammadot)'
+set logscale xy; set grid; set key top left font ',8'; set format x '%g'; set format y '%g'
 set xlabel 'gammadot_{eff}*'; set ylabel 'eta_{eff}*'
 set title "paper: eta M2^{-1/6}, gammadot M2^{-5/6}"
 plot $plot1 $cB * x w l lw 2 lc rgb 'black' t 'Bagnold'
@@ -113,9 +114,9 @@ done
 gnuplot -e "set terminal pngcairo size 800,900 font ',10'; set output '$OUT/pk_ratio.png'" - <<GP
 set multiplot layout 3,1 title sprintf('Kinetic share of the stress (block means over %s t0), gammadot_c = %.4f', '$PKB', $gc)
 set grid; set key outside right font ',8'; set xlabel 't*'; set yrange [0.5:2]
-set ylabel 'P^k/P'
+set ylabel 'P^k/P'; set logscale y; set yrange [0.5:10]
 plot $plot5 $hs w l dt 2 lc rgb 'black' t 'dilute HS 1/(1+2(1+e) phi g(d))'
-set ylabel 'P^k_{xy}/P_{xy}'
+set ylabel 'P^k_{xy}/P_{xy}'; unset logscale y; set yrange [0.5:2]
 plot $plot6 $hs w l dt 2 lc rgb 'black' t 'dilute HS'
 set ylabel 'dP^k/dP'
 plot $plot7 $hs w l dt 2 lc rgb 'black' t 'dilute HS'

@@ -6,8 +6,8 @@ set -eu
 D=$1
 [ -s "$D/../runs/FAILED" ] && { echo "== runs that did not finish (CPU limit or error):"; cat "$D/../runs/FAILED"; }
 echo "== 1. steady states (Lees-Edwards): MD +- block error, theory (upper branch), Bagnold; dev = MD/ref - 1"
-awk '!/^#/{printf "e=%s g=%-5s T=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  eta=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  dT=%.4g+-%.2g (Bagnold %.4g: %+.1f%%)  Pk/P=%.4f M2=%.3f t=%s\n",
-  $1, $2, $3, $4, $12, 100*($3/$12-1), $15, 100*($3/$15-1), $5, $6, $13, 100*($5/$13-1), $16, 100*($5/$16-1), $7, $8, $17, 100*($7/$17-1), $9, $10, $11}' "$D/flow_md.dat"
+awk '!/^#/{printf "e=%s g=%-5s T=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  eta=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  dT=%.4g+-%.2g (theory %.4g: %+.1f%%, Bagnold %.4g: %+.1f%%)  Pk/P=%.4f M2=%.3f t=%s\n",
+  $1, $2, $3, $4, $12, 100*($3/$12-1), $15, 100*($3/$15-1), $5, $6, $13, 100*($5/$13-1), $16, 100*($5/$16-1), $7, $8, $14, 100*($7/$14-1), $17, 100*($7/$17-1), $9, $10, $11}' "$D/flow_md.dat"
 echo "== 2. M2 at gammadot = 0.01: 1/M2 = alpha1 - alpha2 (t - t_c) over 0 <= t - t_c <= 15; mean +- standard error over seeds (sd/sqrt(n))"
 awk '!/^#/{k=$1" "$3; n[k]++; for (j=4;j<=9;j++) if (j!=6 && j!=8) {s[k,j]+=$j; ss[k,j]+=$j*$j}}
   END{for (k in n) {printf "N=%s t_c rule=%s seeds=%d:", substr(k,1,index(k," ")-1), substr(k,index(k," ")+1), n[k]
