@@ -23,5 +23,8 @@ awk '$1 != "exponent" {printf "form=%s windows=%d mean ratio=%.3g +- %.2g (sd %.
   $1 == "exponent" {printf "eta/eta_B(gammadot) ~ M2^a: windows=%d a=%.3f +- %.3f (paper form collapses if a = -0.667, cluster gas if a = +0.667)\n", $2, $3, $4}' "$D/eff_collapse.dat"
 echo "== 4. kinetic shares (blocks of dtau = 100 t0, QUICK 20, after the first third; mean +- standard error over blocks; the dilute HS value of P^k/P last)"
 grep -v '^#' "$D/pk_summary.dat" | awk '{printf "g=%s t=%s Pk/P=%.4f+-%.4f Pk_xy/P_xy=%.4f+-%.4f dPk/dP=%.4f+-%.4f M2_end=%s HS=%s\n",$1,$2,$3,$4,$5,$6,$7,$8,$9,$10}'
-echo "== 5. walls (eta from the wall stress over the bulk rate) beside Lees-Edwards"
-awk 'NR==FNR{if (!/^#/ && $1==0.99) le[$2]=$5" +- "$6; next} !/^#/{printf "%-11s g=%-5s g_bulk=%.4g eta=%.4g+-%.2g T=%.4g  (LE eta at g: %s)\n", $1, $2, $3, $4, $5, $6, ($2 in le) ? le[$2] : "-"}' "$D/flow_md.dat" "$D/walls.dat"
+echo "== 5. walls (eta from the wall stress over the bulk rate) beside Lees-Edwards; LE at the bulk rate taken as eta_LE(g) g_bulk/g (eta ~ g near Bagnold)"
+awk 'NR==FNR{if (!/^#/ && $1==0.99) {le[$2]=$5; lee[$2]=$6}; next}
+  !/^#/{printf "%-11s g=%-5s g_bulk=%.4g eta=%.4g+-%.2g T=%.4g", $1, $2, $3, $4, $5, $6
+    if ($2 in le) {x = le[$2] * $3 / $2; printf "  LE eta(g)=%.4g+-%.2g, at g_bulk %.4g: walls/LE - 1 = %+.1f%% +- %.1f%%", le[$2], lee[$2], x, 100 * ($4 / x - 1), 100 * ($4 / x) * sqrt(($5 / $4)^2 + (lee[$2] / le[$2])^2)}
+    printf "\n"}' "$D/flow_md.dat" "$D/walls.dat"
