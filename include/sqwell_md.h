@@ -190,9 +190,10 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
 /* Mean of n correlated samples and its standard error by block averaging
  * (Flyvbjerg & Petersen 1989): neighbouring samples are averaged in pairs
  * repeatedly, and the error is the largest naive standard error over the
- * levels that keep at least 32 blocks (with n < 64 samples: the naive
+ * levels that keep at least 16 blocks (with n < 32 samples: the naive
  * error of the samples themselves, so give windows longer than the
- * correlation time).  Needs n >= 2; SQW_EINVAL, SQW_ENOMEM. */
+ * correlation time).  The maximum over noisy levels errs on the large
+ * side (by ~17 % for independent samples).  Needs n >= 2; SQW_EINVAL, SQW_ENOMEM. */
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err);
 

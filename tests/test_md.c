@@ -369,8 +369,8 @@ static void block_mean(void) {
   for (int i = 0; i < N; i++) x[i] = md_rng_normal(&r);
   for (int i = 0; i < N; i++) y[i] = x[i / 16]; /* 1024 independent values, each 16 times */
   sqw_md_block_mean(x, N, &m, &e, NULL);
-  /* the largest of the levels with >= 32 blocks: each estimate has
-   * relative noise 1/sqrt(2 (nb - 1)) <= 13 %; measured 1.02 and 1.06
+  /* the largest of the levels with >= 16 blocks: each estimate has
+   * relative noise 1/sqrt(2 (nb - 1)) <= 18 %; measured 1.17 and 1.20
    * times the true error */
   CHECK(e > 0.95 / sqrt(N) && e < 1.25 / sqrt(N), "iid: err %g, want ~%g", e, 1 / sqrt(N));
   sqw_md_block_mean(y, N, &m, &e, NULL);

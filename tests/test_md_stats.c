@@ -138,9 +138,9 @@ static void haff(void) {
 
 /* Sheared inelastic hard spheres: T g^2 against T_B and the kinetic
  * viscosity eta_k g^2 against eta_B (SIMULATION.md s.6; Grad + Enskog
- * scaling, expected within ~2 %).  Measured: T g^2/T_B = 0.998 +- 0.004,
- * eta_k g^2/eta_B = 0.999 +- 0.008, uncorrected T/T_B = 0.950 (-5 %),
- * dT g^2/dT_B = 1.05 +- 0.016. */
+ * scaling, expected within ~2 %).  Measured: T g^2/T_B = 0.998 +- 0.005,
+ * eta_k g^2/eta_B = 0.999 +- 0.010, uncorrected T/T_B = 0.950 (-5 %),
+ * dT g^2/dT_B = 1.05 +- 0.02. */
 static void sheared_hs(void) {
   const double e = 0.9, phi = 0.01, gd = 1;
   sqw_params tp;
@@ -180,7 +180,7 @@ static void sheared_hs(void) {
  * b0 = 2 pi/3, x = exp(eps/T) - 1.  n^2 B3 is 0.4 % of n B2 at T = 1
  * (SIMULATION.md's figure) but 1.6 % at the T = 1.15 the gas reaches, which
  * a 10x longer run resolves (make validate).  Tolerance: 4 error bars plus
- * 0.5 % of n B2 for n^3 B4.  Measured at N = 500: Z - 1 = -0.0896 +- 0.0008
+ * 0.5 % of n B2 for n^3 B4.  Measured at N = 500: Z - 1 = -0.0896 +- 0.0009
  * against n B2 + n^2 B3 = -0.0900 (n B2 alone -0.0915). */
 static void square_well(int cells, double t_discard, double t) {
   const double phi = 0.01, l = 1.5;

@@ -236,8 +236,8 @@ SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
     double e = sqrt(v / ((double)nb * (double)(nb - 1)));
     /* with fewer blocks the estimate is itself too noisy (relative
      * 1/sqrt(2 (nb - 1))) to take the maximum over levels */
-    if (e > best && (nb >= 32 || best == 0)) best = e;
-    if (nb < 64) break;
+    if (e > best && (nb >= 16 || best == 0)) best = e;
+    if (nb < 32) break;
     for (size_t i = 0; i < nb / 2; i++) b[i] = 0.5 * (b[2 * i] + b[2 * i + 1]);
   }
   free(b);
