@@ -1,9 +1,20 @@
 #!/bin/sh
 # Installs the Debian packages the build needs, only those that are missing.
 # Usage: scripts/deps.sh [extra-package ...]
+# Two group names stand for several packages: `python` (the Python
+# package python/sqwell and its pytest suite) and `python-figures` (its
+# example python/examples/paper_figures.py, which needs matplotlib).
 set -eu
+group() {
+  case $1 in
+  python) echo python3-cffi python3-numpy python3-pytest ;;
+  python-figures) echo python3-cffi python3-numpy python3-matplotlib ;;
+  *) echo "$1" ;;
+  esac
+}
 need=""
-for pkg in libgsl-dev pkg-config make gcc libc6-dev "$@"; do
+# shellcheck disable=SC2046
+for pkg in libgsl-dev pkg-config make gcc libc6-dev $(for a in "$@"; do group "$a"; done); do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
     need="$need $pkg"
   fi

@@ -1,0 +1,42 @@
+"""sqwell: Python bindings of libsqwell (kinetic theory of sheared dilute
+cohesive granular gases, Takada & Hayakawa), thin over the C library.
+
+    >>> import sqwell
+    >>> m = sqwell.Model()               # the paper's parameters
+    >>> m.critical_point().T_c
+    >>> m.flow_curve(numpy.geomspace(0.1, 10, 100))["gammadot"]
+
+Every number is the C library's: each method is one C call (flow_curve
+too, for the whole array).  The declarations are read from sqwell.h at
+import time and the library is dlopen'ed (cffi ABI mode, no compiler);
+see _lib.py for where both are looked for (SQWELL_LIBRARY, the build
+tree, an installed copy).
+
+Module contents: Model; the exceptions SqwellError, InvalidArgument
+(a ValueError), NoSolution, ConvergenceError, OutOfMemory (a
+MemoryError), RangeError (an OverflowError); one IntEnum per C enum
+(Status, Branch, Matrix, Method, Nu12Convention, EvolveStop, ...), one
+frozen dataclass per C struct (Steady, Rates, Fn3, Integrals, Bagnold,
+Critical, Stability, Params, ...) and Evolution; the numeric SQW_*
+constants of the header (SQW_T_MIN, SQW_T_MAX, ...); version(); and the
+raw binding as `ffi` and `lib` for what the wrappers do not cover.
+"""
+
+from . import _api
+from ._api import Evolution, constants, ffi, functions, header_path, lib, library_path, version
+from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory, RangeError,
+                      SqwellError)
+from ._model import Model
+
+__version__ = version()
+
+globals().update(constants)
+for _cls in list(_api.types.enums.values()) + list(_api.types.classes.values()):
+    globals()[_cls.__name__] = _cls
+del _cls
+
+__all__ = (["Model", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
+            "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants"]
+           + sorted(constants)
+           + sorted(c.__name__ for c in _api.types.enums.values())
+           + sorted(c.__name__ for c in _api.types.classes.values()))

@@ -1,0 +1,253 @@
+"""Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
+
+import numpy as np
+
+from . import _api as a
+from ._errors import InvalidArgument, from_status
+
+
+def _real(name, x):
+    """float(x) for a real scalar; TypeError for anything else (arrays
+    included: only flow_curve is vectorised, through one C call)."""
+    if isinstance(x, (str, bytes)) or np.ndim(x) != 0:
+        raise TypeError("%s must be a real number, not %s%s" % (
+            name, type(x).__name__,
+            " (for an array of temperatures use Model.flow_curve)" if np.ndim(x) else ""))
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        raise TypeError("%s must be a real number, not %s" % (name, type(x).__name__)) from None
+
+
+def _choice(name, value, cls):
+    """The member of IntEnum cls for value: a member, an int (checked by C)
+    or a member's name in any case, '-' for '_' ('fixed-shear')."""
+    if isinstance(value, cls) or (isinstance(value, int) and not isinstance(value, bool)):
+        return int(value)
+    if isinstance(value, str):
+        key = value.upper().replace("-", "_")
+        if key in cls.__members__:
+            return int(cls[key])
+    raise InvalidArgument("%s = %r is not one of %s" % (
+        name, value, ", ".join(m.lower().replace("_", "-") for m in cls.__members__)))
+
+
+class Model:
+    """An immutable libsqwell model (sqw_model) for the parameters given.
+
+    Model(e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
+    e the restitution coefficient, lambda_ the well range over the
+    diameter (`lambda` is a Python keyword), phi the packing fraction,
+    nu12 "printed" or "derived", method "fast" or "plain" (or the enums
+    Nu12Convention, Method).  The defaults are the paper's.
+
+    A context manager (`with Model() as m:` frees it at the end) and freed
+    by the garbage collector otherwise.  Like the C model it may be shared
+    by any number of threads (cffi releases the GIL during each call); only
+    close() must not run while another thread is using the model.
+
+    Scalar functions return frozen dataclasses with the C field names;
+    failures raise the SqwellError subclass of the C status, with the C
+    message.
+    """
+
+    def __init__(self, e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
+        p = a.ffi.new("sqw_params *")
+        a.lib.sqw_params_default(p)
+        p.e, p.phi = _real("e", e), _real("phi", phi)
+        setattr(p, "lambda", _real("lambda_", lambda_))  # a Python keyword
+        p.nu12 = _choice("nu12", nu12, a.types.enums["sqw_nu12_convention"])
+        p.method = _choice("method", method, a.types.enums["sqw_method"])
+        out = a.ffi.new("sqw_model **")
+        err = a.ffi.new("sqw_error *")
+        st = a.lib.sqw_model_new(p, out, err)
+        if st:
+            msg = a.message(st, err)
+            if msg.startswith("lambda "):  # the name the user gave
+                msg = "lambda_" + msg[len("lambda"):]
+            raise from_status(st, msg)
+        self._m = a.ffi.gc(out[0], a.lib.sqw_model_free)
+
+    # ---- lifetime -------------------------------------------------------
+
+    def close(self):
+        """Frees the C model now (idempotent); later calls raise InvalidArgument."""
+        m, self._m = self._m, None
+        if m is not None:
+            a.ffi.release(m)
+
+    @property
+    def closed(self):
+        return self._m is None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+    def _ptr(self):
+        if self._m is None:
+            raise InvalidArgument("model is closed")
+        return self._m
+
+    def _call(self, fn, args, out_type):
+        """fn(model, *args, out, err) -> the converted *out."""
+        m = self._ptr()
+        out = a.ffi.new(out_type + " *")
+        err = a.ffi.new("sqw_error *")
+        st = fn(m, *args, out, err)
+        if st:
+            raise from_status(st, a.message(st, err))
+        return a.types.convert(out[0], a.ffi.typeof(out_type))
+
+    def __repr__(self):
+        if self._m is None:
+            return "<sqwell.Model (closed)>"
+        p = self.params
+        return "sqwell.Model(e=%r, lambda_=%r, phi=%r, nu12=%r, method=%r)" % (
+            p.e, p.lambda_, p.phi, p.nu12.name.lower(), p.method.name.lower())
+
+    # ---- the C functions ------------------------------------------------
+
+    @property
+    def params(self):
+        """The parameters (Params; `lambda_` is the C field `lambda`)."""
+        return self._call(a.lib.sqw_model_params, (), "sqw_params")
+
+    def integrals(self, T):
+        """zeta1, nu0, nu11, nu12 at T, each an Fn3 (value, d1, d2)."""
+        return self._call(a.lib.sqw_integrals_eval, (_real("T", T),), "sqw_integrals")
+
+    def zeta1_quadrature(self, T):
+        """zeta1 at T by 2D quadrature (the oracle of the closed form): Fn3."""
+        return self._call(a.lib.sqw_zeta1_quadrature, (_real("T", T),), "sqw_fn3")
+
+    def rates(self, T):
+        """nu and zeta (1/t0) at T, each an Fn3 (value, d1, d2)."""
+        return self._call(a.lib.sqw_rates_eval, (_real("T", T),), "sqw_rates")
+
+    def bagnold(self, gammadot):
+        """The hard-sphere (Bagnold) reference at a shear rate: Bagnold."""
+        return self._call(a.lib.sqw_bagnold_eval, (_real("gammadot", gammadot),),
+                          "sqw_bagnold")
+
+    def steady(self, T):
+        """The steady state at temperature T (Steady); NoSolution where none."""
+        return self._call(a.lib.sqw_steady_at_T, (_real("T", T),), "sqw_steady")
+
+    def critical_point(self):
+        """The critical point (Critical); fields the header calls NaN-if-none
+        (T_lb, T_nu0) are None there."""
+        return self._call(a.lib.sqw_critical_point, (), "sqw_critical")
+
+    def stability(self, T, matrix="fixed-shear"):
+        """Linear stability at T (Stability: M a 3x3 array, eig a complex
+        array by decreasing real part); matrix "fixed-shear" or "paper"."""
+        which = _choice("matrix", matrix, a.types.enums["sqw_matrix"])
+        return self._call(a.lib.sqw_stability_at_T, (_real("T", T), which), "sqw_stability")
+
+    def _counted(self, fn, args, item):
+        """For the C functions (model, args, out, cap, n, err) that fail with
+        SQW_ERANGE when cap is too small: a tuple of every item."""
+        m = self._ptr()
+        n = a.ffi.new("size_t *")
+        err = a.ffi.new("sqw_error *")
+        cap = 8
+        while True:
+            out = a.ffi.new(item + "[]", cap)
+            st = fn(m, *args, out, cap, n, err)
+            if st == a.lib.SQW_ERANGE:  # more than cap: count, then fetch
+                st = fn(m, *args, a.ffi.NULL, 0, n, err)
+                if st == a.lib.SQW_OK and n[0] > cap:
+                    cap = n[0]
+                    continue
+            if st:
+                raise from_status(st, a.message(st, err))
+            t = a.ffi.typeof(item)
+            return tuple(a.types.convert(out[i], t) for i in range(n[0]))
+
+    def shear_states(self, gammadot):
+        """Every steady state at shear rate gammadot, hottest first: a tuple
+        of Steady (empty below the critical shear rate)."""
+        g = _real("gammadot", gammadot)
+        fn = a.lib.sqw_shear_states
+        if a.ffi.typeof(fn).args[3].cname == "size_t":  # the 0.2.0 form
+            return self._counted(fn, (g,), "sqw_steady")
+        m = self._ptr()  # 0.1.0: sqw_steady out[2], int *n
+        out = a.ffi.new("sqw_steady[2]")
+        n = a.ffi.new("int *")
+        err = a.ffi.new("sqw_error *")
+        st = fn(m, g, out, n, err)
+        if st:
+            raise from_status(st, a.message(st, err))
+        t = a.ffi.typeof("sqw_steady")
+        return tuple(a.types.convert(out[i], t) for i in range(n[0]))
+
+    def folds(self):
+        """The folds (extrema) of gammadot(T), hottest first: a tuple of Fold."""
+        if "sqw_folds" not in a.functions:
+            raise NotImplementedError("this libsqwell (%s) has no sqw_folds" % a.version())
+        return self._counted(a.lib.sqw_folds, (), "sqw_fold")
+
+    def flow_curve(self, T):
+        """The flow curve at the temperatures T (any shape, any order), in
+        one C call.  Returns a numpy structured array of T's shape with the
+        fields of Steady (same names; `stable` numpy bool) and `exists`
+        (bool): where exists is False there is no steady state at that T,
+        and every field but T is 0."""
+        m = self._ptr()
+        T = np.asarray(T)
+        if T.dtype.kind not in "biuf":
+            raise TypeError("T must be real numbers, not %s" % T.dtype)
+        flat = np.ascontiguousarray(T, dtype=np.float64).ravel()
+        n = flat.size
+        cbuf = np.empty(n, a.types.dtype("sqw_steady"))
+        status = np.empty(n, np.intc)
+        err = a.ffi.new("sqw_error *")
+        st = a.lib.sqw_flow_curve(m, a.ffi.from_buffer("double[]", flat), n,
+                                  a.ffi.from_buffer("sqw_steady[]", cbuf, require_writable=True),
+                                  a.ffi.from_buffer("int[]", status, require_writable=True), err)
+        if st:
+            msg = a.message(st, err)
+            if msg.startswith("T[i] "):  # name the element the user gave
+                bad = ~((flat >= a.constants["SQW_T_MIN"]) & (flat <= a.constants["SQW_T_MAX"]))
+                idx = np.unravel_index(int(np.argmax(bad)), T.shape) if T.shape else ()
+                msg = "T[%s]%s" % (", ".join(map(str, idx)), msg[4:])
+            raise from_status(st, msg)
+        res = np.zeros(n, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
+        ok = status == a.lib.SQW_OK
+        for f in cbuf.dtype.names:
+            res[f][ok] = cbuf[f][ok]
+        res["T"] = flat
+        res["exists"] = ok
+        return res.reshape(T.shape)
+
+    def evolve(self, gammadot, T0, tmax, dP0=0.0, Pxy0=0.0, steady_tol=0.0, points=200):
+        """Integrates the transient at fixed shear rate from (T0, dP0, Pxy0)
+        until a steady state, the cold limit or tmax.  Keeps at most
+        `points` points (>= 2).  Returns Evolution: `stop` (EvolveStop) and
+        numpy arrays with the fields of EvolvePoint (t, T, dP, Pxy)."""
+        m = self._ptr()
+        if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
+            raise TypeError("points must be an int, not %s" % type(points).__name__)
+        if points < 2:
+            raise InvalidArgument("points = %d is out of range: need points >= 2" % points)
+        o = a.ffi.new("sqw_evolve_opts *")
+        o.gammadot, o.T0, o.tmax = (_real("gammadot", gammadot), _real("T0", T0),
+                                    _real("tmax", tmax))
+        o.dP0, o.Pxy0 = _real("dP0", dP0), _real("Pxy0", Pxy0)
+        o.steady_tol = _real("steady_tol", steady_tol)
+        pts = np.empty(int(points), a.types.dtype("sqw_evolve_point"))
+        n = a.ffi.new("size_t *")
+        why = a.ffi.new("sqw_evolve_stop *")
+        err = a.ffi.new("sqw_error *")
+        st = a.lib.sqw_evolve(m, o, a.ffi.from_buffer("sqw_evolve_point[]", pts,
+                                                      require_writable=True),
+                              int(points), n, why, err)
+        if st:
+            raise from_status(st, a.message(st, err))
+        pts = pts[:n[0]]
+        cols = {f: np.ascontiguousarray(pts[f]) for f in pts.dtype.names}
+        return a.Evolution(stop=a.types.enums["sqw_evolve_stop"](why[0]), **cols)
