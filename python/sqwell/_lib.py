@@ -13,7 +13,7 @@ for, first match wins:
 
 The header is SQWELL_HEADER if set, else include/sqwell.h beside the
 library's directory (build/../include in the tree, PREFIX/include when
-installed), else /usr/local/include or /usr/include.  The header and the
+installed), else the tree's include/, /usr/local/include, /usr/include.  The header and the
 library must carry the same version.
 """
 
@@ -36,6 +36,8 @@ def _candidates():
     """(library, directory to look for ../include in or None), in order."""
     env = os.environ.get("SQWELL_LIBRARY")
     if env:
+        if not os.path.exists(env):
+            raise ImportError("sqwell: SQWELL_LIBRARY=%s: no such file" % env)
         return [(env, os.path.dirname(os.path.abspath(env)))], True
     found = []
     tree_lib = os.path.join(_TREE, "build", "libsqwell.so")
@@ -58,7 +60,7 @@ def _header(libdir):
     if env:
         return env
     dirs = [os.path.join(libdir, "..", "include")] if libdir else []
-    dirs += ["/usr/local/include", "/usr/include"]
+    dirs += [os.path.join(_TREE, "include"), "/usr/local/include", "/usr/include"]
     for d in dirs:
         path = os.path.normpath(os.path.join(d, "sqwell.h"))
         if os.path.exists(path):

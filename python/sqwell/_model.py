@@ -20,11 +20,12 @@ def _real(name, x):
 
 
 def _choice(name, value, cls):
-    """The member of IntEnum cls for value: a member, an int (checked by C)
-    or a member's name in any case, '-' for '_' ('fixed-shear')."""
-    if isinstance(value, cls) or (isinstance(value, int) and not isinstance(value, bool)):
-        return int(value)
-    if isinstance(value, str):
+    """The value of IntEnum cls given as a member, its int value or its
+    name in any case with '-' for '_' ('fixed-shear')."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        if value in cls._value2member_map_:
+            return int(value)
+    elif isinstance(value, str):
         key = value.upper().replace("-", "_")
         if key in cls.__members__:
             return int(cls[key])
@@ -203,7 +204,9 @@ class Model:
             raise TypeError("T must be real numbers, not %s" % T.dtype)
         flat = np.ascontiguousarray(T, dtype=np.float64).ravel()
         n = flat.size
-        cbuf = np.empty(n, a.types.dtype("sqw_steady"))
+        # zeroed: C writes out[i] only where a state exists, so the other
+        # rows stay 0 without a masked copy (calloc'ed pages cost nothing)
+        cbuf = np.zeros(n, a.types.dtype("sqw_steady"))
         status = np.empty(n, np.intc)
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_flow_curve(m, a.ffi.from_buffer("double[]", flat), n,
@@ -216,12 +219,11 @@ class Model:
                 idx = np.unravel_index(int(np.argmax(bad)), T.shape) if T.shape else ()
                 msg = "T[%s]%s" % (", ".join(map(str, idx)), msg[4:])
             raise from_status(st, msg)
-        res = np.zeros(n, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
-        ok = status == a.lib.SQW_OK
+        res = np.empty(n, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
         for f in cbuf.dtype.names:
-            res[f][ok] = cbuf[f][ok]
+            res[f] = cbuf[f]
         res["T"] = flat
-        res["exists"] = ok
+        np.equal(status, a.lib.SQW_OK, out=res["exists"])
         return res.reshape(T.shape)
 
     def evolve(self, gammadot, T0, tmax, dP0=0.0, Pxy0=0.0, steady_tol=0.0, points=200):

@@ -1,0 +1,115 @@
+"""Threads sharing one Model, no leak over 1e5 models, and the cost of the
+wrapper over one C call."""
+
+import gc
+import os
+import threading
+import time
+
+import numpy as np
+
+import sqwell
+
+PAGE = os.sysconf("SC_PAGE_SIZE")
+
+
+def rss():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * PAGE
+
+
+def test_threads_share_one_model(paper):
+    T = np.geomspace(0.01, 100, 4000)
+    g = 1.7 * paper.critical_point().gammadot_c
+    want_fc = paper.flow_curve(T)
+    want = (paper.critical_point(), paper.shear_states(g), paper.stability(0.8),
+            paper.evolve(g, 1.0, 50.0).T.tolist())
+    got, errors = [None] * 4, []
+
+    def work(k):
+        try:
+            for _ in range(3):
+                fc = paper.flow_curve(T[k::4])
+                res = (paper.critical_point(), paper.shear_states(g), paper.stability(0.8),
+                       paper.evolve(g, 1.0, 50.0).T.tolist())
+                assert fc.tobytes() == want_fc[k::4].tobytes()
+                assert res[:2] == want[:2] and res[3] == want[3]
+                assert (res[2].eig == want[2].eig).all() and (res[2].M == want[2].M).all()
+            got[k] = True
+        except Exception as exc:  # reported in the main thread
+            errors.append(exc)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert got == [True] * 4
+
+
+def test_no_leak_over_1e5_models():
+    # method="plain" makes creation cheap (~7 us): 1e5 models in ~1 s, half
+    # closed by `with`, half left to the garbage collector
+    n = 100_000
+    for _ in range(5_000):  # warm the allocator and the caches
+        sqwell.Model(method="plain")
+    gc.collect()
+    before = rss()
+    for _ in range(n // 2):
+        with sqwell.Model(method="plain"):
+            pass
+    for _ in range(n // 2):
+        sqwell.Model(method="plain")
+    gc.collect()
+    grown = rss() - before
+    # the control: the same models made and kept through the raw C API show
+    # what a leak of them would cost, so the bound above is known to bite
+    ffi, lib = sqwell.ffi, sqwell.lib
+    p = ffi.new("sqw_params *")
+    lib.sqw_params_default(p)
+    p.method = lib.SQW_METHOD_PLAIN
+    kept = ffi.new("sqw_model *[]", n)
+    base = rss()
+    for i in range(n):
+        assert lib.sqw_model_new(p, kept + i, ffi.NULL) == 0
+    leak = rss() - base
+    for i in range(n):
+        lib.sqw_model_free(kept[i])
+    assert leak > 4_000_000  # 1e5 kept models: several MB
+    assert grown < leak / 20, (grown, leak)
+
+
+def test_flow_curve_costs_one_c_call(paper):
+    # 1e5 points through Model.flow_curve against sqw_flow_curve itself,
+    # called as a C program would for a new curve (fresh output buffers);
+    # CPU time, best of 3 runs interleaved (the machine is shared).  The
+    # wrapper adds one copy into the result array (~10 ms here).
+    ffi, lib = sqwell.ffi, sqwell.lib
+    T = np.geomspace(0.01, 100, 100_000)
+    dt = sqwell._api.types.dtype("sqw_steady")
+    kept = {}
+
+    def c_call():
+        out, status = np.empty(T.size, dt), np.empty(T.size, np.intc)
+        assert lib.sqw_flow_curve(paper._m, ffi.from_buffer("double[]", T), T.size,
+                                  ffi.from_buffer("sqw_steady[]", out),
+                                  ffi.from_buffer("int[]", status), ffi.NULL) == 0
+        kept.update(out=out, status=status)
+
+    def py_call():
+        kept["fc"] = paper.flow_curve(T)
+
+    t_c, t_py = [], []
+    for _ in range(3):
+        for fn, times in ((c_call, t_c), (py_call, t_py)):
+            t0 = time.process_time()
+            fn()
+            times.append(time.process_time() - t0)
+    t_c, t_py = min(t_c), min(t_py)
+    ok = kept["status"] == 0
+    assert (kept["fc"]["gammadot"][ok] == kept["out"]["gammadot"][ok]).all()
+    assert (kept["fc"]["exists"] == ok).all()
+    print("\nflow curve, 1e5 points, CPU s: C %.3f, Python %.3f (ratio %.3f)"
+          % (t_c, t_py, t_py / t_c))
+    assert t_py <= 1.2 * t_c + 0.005
