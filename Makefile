@@ -40,7 +40,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures
+        check-asan check-tsan check-valgrind fuzz figures python-check
 
 all: lib cli
 
@@ -48,6 +48,7 @@ help:
 	@echo "make          build $(STATIC), $(SHARED) and $(CLI)"
 	@echo "make run      install missing packages, build, print the main job"
 	@echo "make check    install missing packages, build, run every test"
+	@echo "make python-check  the Python package's tests alone (python/, docs/python.md)"
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot)"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
@@ -104,11 +105,21 @@ run:
 
 tests: $(TESTBIN) $(CLI)
 
+# Debian's interpreter, whose packages scripts/deps.sh installs (the
+# group `python`); empty where there is none, and then run.sh skips them.
+PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || command -v python3)
+
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base"
-	@$(MAKE) --no-print-directory tests
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base $(if $(PYTHON),python)"
+	@$(MAKE) --no-print-directory tests $(if $(PYTHON),lib)
 	@$(MAKE) --no-print-directory figures >/dev/null
-	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)
+	@SQW_FIGURES=$(B)/figures SQW_PYTHON=$(PYTHON) sh tests/run.sh $(TESTBIN) $(CLI)
+
+# The Python package against the libsqwell.so and CLI of build/.
+python-check:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=python
+	@$(MAKE) --no-print-directory B=build lib cli >/dev/null
+	@sh python/tests/run.sh $(PYTHON)
 
 # The paper's kinetic-theory figures and two more, from the CLI's numbers.
 figures:

@@ -26,6 +26,13 @@ if [ -z "$run" ]; then
   count "$out" tests/example.sh
 fi
 
+# the Python package (python/tests/run.sh, pytest), when given an interpreter
+if [ -n "${SQW_PYTHON:-}" ] && [ -z "$run" ]; then
+  sh python/tests/run.sh "$SQW_PYTHON" >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
+  grep -E '^(FAIL|FAILED|ERROR)' "$out" || true
+  count "$out" python/tests/run.sh
+fi
+
 # the figures of `make figures`, when given: each a valid, non-empty PNG
 if [ -n "${SQW_FIGURES:-}" ]; then
   fp=0 ff=0

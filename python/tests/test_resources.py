@@ -83,7 +83,8 @@ def test_no_leak_over_1e5_models():
 def test_flow_curve_costs_one_c_call(paper):
     # 1e5 points through Model.flow_curve against sqw_flow_curve itself,
     # called as a C program would for a new curve (fresh output buffers);
-    # CPU time, best of 3 runs interleaved (the machine is shared).  The
+    # CPU time, best of 5 runs interleaved (the machine is shared: one C
+    # call varies by +-10% from run to run, min filters that).  The
     # wrapper adds one copy into the result array (~10 ms here).
     ffi, lib = sqwell.ffi, sqwell.lib
     T = np.geomspace(0.01, 100, 100_000)
@@ -101,7 +102,7 @@ def test_flow_curve_costs_one_c_call(paper):
         kept["fc"] = paper.flow_curve(T)
 
     t_c, t_py = [], []
-    for _ in range(3):
+    for _ in range(5):
         for fn, times in ((c_call, t_c), (py_call, t_py)):
             t0 = time.process_time()
             fn()
