@@ -121,10 +121,6 @@ class Model:
         """zeta1, nu0, nu11, nu12 at T, each an Fn3 (value, d1, d2)."""
         return self._call(a.lib.sqw_integrals_eval, (_real("T", T),), "sqw_integrals")
 
-    def zeta1_quadrature(self, T):
-        """zeta1 at T by 2D quadrature (the oracle of the closed form): Fn3."""
-        return self._call(a.lib.sqw_zeta1_quadrature, (_real("T", T),), "sqw_fn3")
-
     def rates(self, T):
         """nu and zeta (1/t0) at T, each an Fn3 (value, d1, d2)."""
         return self._call(a.lib.sqw_rates_eval, (_real("T", T),), "sqw_rates")
@@ -150,8 +146,10 @@ class Model:
         return self._call(a.lib.sqw_stability_at_T, (_real("T", T), which), "sqw_stability")
 
     def _counted(self, fn, args, item):
-        """For the C functions (model, args, out, cap, n, err) that fail with
-        SQW_ERANGE when cap is too small: a tuple of every item."""
+        """For the C functions (model, *args, out, cap, n, err) that fail
+        with SQW_ERANGE, writing nothing, when cap is below the count (and
+        count with out NULL, cap 0): a tuple of every item, converted.  One
+        C call when there are at most 8, else three."""
         m = self._ptr()
         n = a.ffi.new("size_t *")
         err = a.ffi.new("sqw_error *")
@@ -170,26 +168,15 @@ class Model:
             return tuple(a.types.convert(out[i], t) for i in range(n[0]))
 
     def shear_states(self, gammadot):
-        """Every steady state at shear rate gammadot, hottest first: a tuple
-        of Steady (empty below the critical shear rate)."""
-        g = _real("gammadot", gammadot)
-        fn = a.lib.sqw_shear_states
-        if a.ffi.typeof(fn).args[3].cname == "size_t":  # the 0.2.0 form
-            return self._counted(fn, (g,), "sqw_steady")
-        m = self._ptr()  # 0.1.0: sqw_steady out[2], int *n
-        out = a.ffi.new("sqw_steady[2]")
-        n = a.ffi.new("int *")
-        err = a.ffi.new("sqw_error *")
-        st = fn(m, g, out, n, err)
-        if st:
-            raise from_status(st, a.message(st, err))
-        t = a.ffi.typeof("sqw_steady")
-        return tuple(a.types.convert(out[i], t) for i in range(n[0]))
+        """Every steady state at shear rate gammadot, hottest first (at most
+        one per monotone piece of gammadot(T)): a tuple of Steady, empty
+        below the critical shear rate."""
+        return self._counted(a.lib.sqw_shear_states, (_real("gammadot", gammadot),),
+                             "sqw_steady")
 
     def folds(self):
-        """The folds (extrema) of gammadot(T), hottest first: a tuple of Fold."""
-        if "sqw_folds" not in a.functions:
-            raise NotImplementedError("this libsqwell (%s) has no sqw_folds" % a.version())
+        """The folds (extrema) of gammadot(T) on (T_lb, SQW_T_MAX], hottest
+        first, kinds alternating from a minimum: a tuple of Fold."""
         return self._counted(a.lib.sqw_folds, (), "sqw_fold")
 
     def flow_curve(self, T):

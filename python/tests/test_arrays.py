@@ -19,8 +19,7 @@ def test_flow_curve_shape_dtype_and_pointwise_equality(paper):
         p = fc[idx]
         if p["exists"]:
             s = paper.steady(T[idx])
-            assert tuple(p)[:-1] == (s.T, s.gammadot, s.eta, s.Pxy, s.dP, s.dT,
-                                     s.dgammadot_dT, s.branch, s.stable)
+            assert tuple(p)[:-1] == tuple(getattr(s, f) for f in s.__dataclass_fields__)
         else:
             with pytest.raises(sqwell.NoSolution):
                 paper.steady(T[idx])
@@ -99,15 +98,13 @@ def test_params_and_integrals_types(paper):
     assert p.nu12 is sqwell.Nu12Convention.PRINTED and p.method is sqwell.Method.FAST
     i = paper.integrals(1.0)
     assert isinstance(i.nu0, sqwell.Fn3) and isinstance(i.nu0.d2, float)
-    q = paper.zeta1_quadrature(1.0)
-    assert q.value == pytest.approx(i.zeta1.value, rel=1e-10)
 
 
 def test_critical_none_where_the_header_says_nan():
     # T_lb, T_nu0 are NaN in C where there is none: None here, null in the
-    # CLI's JSON, never a NaN (e -> 1 with a wide well has neither)
+    # CLI's JSON, never a NaN (e -> 1 has neither above SQW_T_MIN)
     nones = 0
-    for kw in (dict(), dict(e=0.9999, lambda_=1.00001), dict(e=0.999999, lambda_=100.0)):
+    for kw in (dict(), dict(e=1 - 1e-9), dict(e=1 - 1e-9, lambda_=100.0)):
         c = sqwell.Model(**kw).critical_point()
         j = run_cli(kw, "critical")
         for f in c.__dataclass_fields__:
@@ -117,3 +114,34 @@ def test_critical_none_where_the_header_says_nan():
                 assert v == j[f], f
             nones += v is None
     assert nones > 0
+
+
+def test_folds_and_every_state_of_a_folded_flow_curve():
+    # e -> 1: the flow curve folds three times (min, max, min, hottest first)
+    m = sqwell.Model(e=1 - 1e-9)
+    folds = m.folds()
+    c = m.critical_point()
+    assert [f.kind for f in folds] == [sqwell.FoldKind.MIN, sqwell.FoldKind.MAX, sqwell.FoldKind.MIN]
+    assert c.n_folds == 3 and all(np.diff([f.T for f in folds]) < 0)
+    # T_c is the lowest minimum; every fold is a state with a flat flow curve
+    lowest = min((f for f in folds if f.kind == sqwell.FoldKind.MIN), key=lambda f: f.gammadot)
+    assert (c.T_c, c.gammadot_c) == (lowest.T, lowest.gammadot)
+    for k, f in enumerate(folds):
+        s = m.steady(f.T)
+        assert s.gammadot == pytest.approx(f.gammadot, rel=1e-13) and s.eta == pytest.approx(f.eta, rel=1e-13)
+        T = f.T * np.array([1 - 1e-3, 1 + 1e-3])
+        g = m.flow_curve(T)["gammadot"]
+        assert ((g > f.gammadot) if f.kind == sqwell.FoldKind.MIN else (g < f.gammadot)).all()
+    # between the two upper fold rates a state on each of the three pieces
+    # above T = 1.1e-8 (the coldest piece stays below this rate down to
+    # SQW_T_MIN: its rate there is checked to be lower)
+    g_hi = sorted(f.gammadot for f in folds)
+    target = 0.5 * (g_hi[1] + g_hi[2])
+    states = m.shear_states(target)
+    assert [s.piece for s in states] == [0, 1, 2]
+    assert [s.branch for s in states] == [sqwell.Branch.UPPER, sqwell.Branch.LOWER,
+                                          sqwell.Branch.UPPER]
+    assert m.flow_curve(sqwell.SQW_T_MIN)["gammadot"] < target
+    for s in states:
+        assert s.gammadot == pytest.approx(target, rel=1e-12)
+    assert all(np.diff([s.T for s in states]) < 0)

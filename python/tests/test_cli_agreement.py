@@ -16,6 +16,7 @@ def same_steady(row, s):
     for k in ("T", "gammadot", "eta", "Pxy", "dP", "dT"):
         assert getattr(s, k) == row[k], k
     assert s.stable is row["stable"]
+    assert s.piece == row["piece"]
     if "branch" in row:
         assert s.branch == sqwell.Branch[row["branch"].upper()]
 
@@ -52,8 +53,13 @@ def test_steady(kw, models, T):
 def test_critical(kw, models):
     j = run_cli(kw, "critical")
     c = models(kw).critical_point()
-    for k in ("T_c", "gammadot_c", "eta_c", "C1", "C2", "T_lb", "T_nu0"):
+    for k in ("T_c", "gammadot_c", "eta_c", "C1", "C2", "T_lb", "T_nu0", "n_folds"):
         assert getattr(c, k) == j[k], k  # None where the CLI prints null
+    folds = models(kw).folds()
+    assert len(folds) == c.n_folds == len(j["folds"])
+    for f, row in zip(folds, j["folds"]):
+        assert (f.T, f.gammadot, f.eta) == (row["T"], row["gammadot"], row["eta"])
+        assert f.kind == sqwell.FoldKind[row["kind"][:3].upper()]
 
 
 # the plain path (~0.8 s a call) at one shear rate only

@@ -40,7 +40,7 @@ def test_enum_spellings():
 
 
 @pytest.mark.parametrize("T", [0.0, -1.0, nan, inf, 1e-9, 2e12])
-@pytest.mark.parametrize("fn", ["rates", "integrals", "zeta1_quadrature", "steady", "stability"])
+@pytest.mark.parametrize("fn", ["rates", "integrals", "steady", "stability"])
 def test_bad_temperature(paper, fn, T):
     with pytest.raises(sqwell.InvalidArgument) as ei:
         getattr(paper, fn)(T)
