@@ -128,3 +128,26 @@ def test_issue_command_prints_the_cli_critical_temperature():
     cli = subprocess.run([os.path.join(TREE, "build", "sqwell"), "--format", "json", "critical"],
                          capture_output=True, text=True, check=True)
     assert T_c == float(re.search(r'"T_c": ([^,]+),', cli.stdout).group(1))
+
+
+def test_an_installed_copy_outside_the_tree(tmp_path):
+    # `make install` into a scratch prefix, the package copied as pip would
+    # put it: SQWELL_LIBRARY finds the library and the header beside it
+    import shutil
+    prefix = tmp_path / "prefix"
+    subprocess.run(["make", "-s", "--no-print-directory", "install", "PREFIX=%s" % prefix],
+                   cwd=TREE, check=True, capture_output=True)
+    site = tmp_path / "site"
+    shutil.copytree(os.path.join(TREE, "python", "sqwell"), site / "sqwell",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    lib = str(prefix / "lib" / "libsqwell.so.0")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SQWELL_")}
+    env.update(PYTHONPATH=str(site), SQWELL_LIBRARY=lib, PYTHONDONTWRITEBYTECODE="1")
+    code = ("import sqwell; print(sqwell.library_path); print(sqwell.header_path); "
+            "print(repr(sqwell.Model().critical_point().T_c))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                       cwd=str(tmp_path), check=False)
+    assert r.returncode == 0, r.stderr
+    got_lib, got_header, T_c = r.stdout.split()
+    assert got_lib == lib and os.path.samefile(got_header, prefix / "include" / "sqwell.h")
+    assert float(T_c) == sqwell.Model().critical_point().T_c
