@@ -1,5 +1,7 @@
 """Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
 
+import re
+
 import numpy as np
 
 from . import _api as a
@@ -63,10 +65,8 @@ class Model:
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_model_new(p, out, err)
         if st:
-            msg = a.message(st, err)
-            if msg.startswith("lambda "):  # the name the user gave
-                msg = "lambda_" + msg[len("lambda"):]
-            raise from_status(st, msg)
+            # the name the user gave: lambda_ (lambda is a Python keyword)
+            raise from_status(st, re.sub(r"\blambda\b", "lambda_", a.message(st, err)))
         self._m = a.ffi.gc(out[0], a.lib.sqw_model_free)
 
     # ---- lifetime -------------------------------------------------------

@@ -25,6 +25,8 @@ def test_bad_parameters(kw, name):
     assert isinstance(ei.value, ValueError)
     assert ei.value.status == sqwell.Status.EINVAL == sqwell.lib.SQW_EINVAL
     assert ei.value.message.startswith(name + " = "), ei.value.message
+    if name == "lambda_":  # the range, too, in the caller's spelling
+        assert "lambda_ <= 100" in ei.value.message and " lambda " not in ei.value.message
 
 
 @pytest.mark.parametrize("kw", [dict(e="0.9"), dict(phi=[0.01]), dict(lambda_=1 + 2j),
