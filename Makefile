@@ -118,17 +118,14 @@ run:
 
 tests: $(TESTBIN) $(CLI)
 
-# Debian's interpreter, whose packages scripts/deps.sh installs (the
-# group `python`); empty where there is none, and then run.sh skips them.
-PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || command -v python3)
-
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base $(if $(PYTHON),python)"
-	@$(MAKE) --no-print-directory WERROR=1 tests $(if $(PYTHON),lib)
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base python"
+	@$(MAKE) --no-print-directory WERROR=1 tests lib
 	@$(MAKE) --no-print-directory figures >/dev/null
-	@SQW_FIGURES=$(B)/figures SQW_PYTHON=$(PYTHON) sh tests/run.sh $(TESTBIN) $(CLI)
+	@SQW_FIGURES=$(B)/figures SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
-# The Python package against the libsqwell.so and CLI of build/.
+# The Python package (python/, docs/python.md) against build/'s libsqwell.so
+# and CLI, with Debian's python3 (PYTHON=... for another interpreter).
 python-check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=python
 	@$(MAKE) --no-print-directory B=build lib cli >/dev/null

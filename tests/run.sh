@@ -37,9 +37,9 @@ if [ -z "$run" ]; then
   count "$out" tests/version.sh
 fi
 
-# the Python package (python/tests/run.sh, pytest), when given an interpreter
-if [ -n "${SQW_PYTHON:-}" ] && [ -z "$run" ]; then
-  sh python/tests/run.sh "$SQW_PYTHON" >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
+# the Python package (python/tests/run.sh, pytest; make check sets this)
+if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
+  sh python/tests/run.sh >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
   grep -E '^(FAIL|FAILED|ERROR)' "$out" || true
   count "$out" python/tests/run.sh
 fi
