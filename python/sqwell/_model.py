@@ -154,18 +154,21 @@ class Model:
         n = a.ffi.new("size_t *")
         err = a.ffi.new("sqw_error *")
         cap = 8
-        while True:
+        for _ in range(3):  # the count of one model never changes: 2 suffice
             out = a.ffi.new(item + "[]", cap)
             st = fn(m, *args, out, cap, n, err)
-            if st == a.lib.SQW_ERANGE:  # more than cap: count, then fetch
-                st = fn(m, *args, a.ffi.NULL, 0, n, err)
-                if st == a.lib.SQW_OK and n[0] > cap:
-                    cap = n[0]
-                    continue
+            if st != a.lib.SQW_ERANGE:
+                break
+            st = fn(m, *args, a.ffi.NULL, 0, n, err)  # more than cap: count
             if st:
-                raise from_status(st, a.message(st, err))
-            t = a.ffi.typeof(item)
-            return tuple(a.types.convert(out[i], t) for i in range(n[0]))
+                break
+            cap = max(n[0], cap + 1)
+        else:
+            raise from_status(a.lib.SQW_ERANGE, "more items than the count said, three times")
+        if st:
+            raise from_status(st, a.message(st, err))
+        t = a.ffi.typeof(item)
+        return tuple(a.types.convert(out[i], t) for i in range(n[0]))
 
     def shear_states(self, gammadot):
         """Every steady state at shear rate gammadot, hottest first (at most

@@ -154,3 +154,10 @@ def test_counted_refetches_when_the_buffer_is_too_small(paper):
 
     got = paper._counted(fake, (), "sqw_fn3")
     assert [f.value for f in got] == [float(i) for i in range(total)] and calls == [8, 0, 11]
+
+    def liar(m, out, cap, n, err):  # counts fewer than it then says: never garbage
+        n[0] = 1
+        return sqwell.lib.SQW_OK if out == sqwell.ffi.NULL else sqwell.lib.SQW_ERANGE
+
+    with pytest.raises(sqwell.RangeError):
+        paper._counted(liar, (), "sqw_fn3")
