@@ -6,10 +6,12 @@ header appears in its dataclass and numpy dtype at the next import.
   - every C enum becomes an IntEnum: `sqw_branch` -> Branch, with the
     members' common prefix dropped (SQW_BRANCH_UPPER -> Branch.UPPER);
   - every C struct becomes a frozen dataclass with the C field names:
-    `sqw_steady` -> Steady.  Conversions: an enum field holds its IntEnum,
-    a field named in BOOL_FIELDS a bool, sqw_complex a Python complex, an
-    array a numpy array (sqw_complex[3] -> complex128), and a double that
-    is NaN (the header's "NaN if none", e.g. T_lb) holds None;
+    `sqw_steady` -> Steady, compared by value (by identity where a field
+    is an array, e.g. Stability).  A field named like a Python keyword
+    gets a '_' (`lambda` -> `lambda_`); an enum field holds its IntEnum, a
+    field in BOOL_FIELDS a bool, sqw_complex a Python complex, an array a
+    numpy array (sqw_complex[3] -> complex128), and a double that is NaN
+    (the header's "NaN if none", e.g. T_lb) holds None;
   - dtype(name) is the numpy dtype with the C layout of a struct, so that
     a numpy array can be handed to C as a `name *` buffer (flow_curve).
 """
@@ -75,7 +77,9 @@ class Types:
 
     def _dataclass(self, name, ctype):
         fields = [(pyname(f), object) for f, _ in ctype.fields]
-        cls = dataclasses.make_dataclass(camel(name), fields, frozen=True)
+        # numpy fields make == ambiguous: such classes compare by identity
+        arrays = any(ft.type.kind == "array" for _, ft in ctype.fields)
+        cls = dataclasses.make_dataclass(camel(name), fields, frozen=True, eq=not arrays)
         cls.__doc__ = ("The C struct %s (sqwell.h, where each field is documented): %s."
                        % (name, ", ".join(f for f, _ in ctype.fields)))
         cls.__module__ = "sqwell"
