@@ -2,19 +2,19 @@
 
 import re
 
-import numpy as np
-
 from . import _api as a
 from ._errors import InvalidArgument, from_status
+from ._types import np  # numpy on first use: scalar methods need none
 
 
 def _real(name, x):
     """float(x) for a real scalar; TypeError for anything else (arrays
     included: only flow_curve is vectorised, through one C call)."""
-    if isinstance(x, (str, bytes)) or np.ndim(x) != 0:
+    array = isinstance(x, (list, tuple)) or getattr(x, "shape", ()) != ()
+    if isinstance(x, (str, bytes)) or array:
         raise TypeError("%s must be a real number, not %s%s" % (
             name, type(x).__name__,
-            " (for an array of temperatures use Model.flow_curve)" if np.ndim(x) else ""))
+            " (for an array of temperatures use Model.flow_curve)" if array else ""))
     try:
         return float(x)
     except (TypeError, ValueError):

@@ -21,7 +21,17 @@ import enum
 import keyword
 import math
 
-import numpy as np
+
+class _Numpy:
+    """numpy, imported at first use: the scalar functions (critical_point,
+    steady, ...) need none, so they work under an interpreter without it."""
+
+    def __getattr__(self, name):
+        import numpy
+        return getattr(numpy, name)
+
+
+np = _Numpy()
 
 # int fields that are truth values in the header's words
 BOOL_FIELDS = frozenset({"stable"})

@@ -151,3 +151,17 @@ def test_an_installed_copy_outside_the_tree(tmp_path):
     got_lib, got_header, T_c = r.stdout.split()
     assert got_lib == lib and os.path.samefile(got_header, prefix / "include" / "sqwell.h")
     assert float(T_c) == sqwell.Model().critical_point().T_c
+
+
+def test_scalar_functions_need_no_numpy():
+    # numpy is imported at first use: an interpreter without it (this
+    # machine's pyenv python3 comes first on PATH and has only cffi) still
+    # runs the one-liner; the array functions then raise ImportError
+    code = ("import sys; sys.modules['numpy'] = None; import sqwell; m = sqwell.Model(); "
+            "print(repr(m.critical_point().T_c)); print(m.steady(1.0).branch.name)\n"
+            "try:\n    m.flow_curve([1.0])\nexcept ImportError:\n    print('without-numpy')")
+    r = _import_in({}, code)
+    assert r.returncode == 0, r.stderr
+    T_c, branch, last = r.stdout.split()
+    assert float(T_c) == sqwell.Model().critical_point().T_c
+    assert (branch, last) == ("UPPER", "without-numpy")
