@@ -36,7 +36,8 @@ for _cls in list(_api.types.enums.values()) + list(_api.types.classes.values()):
 del _cls
 
 __all__ = (["Model", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
-            "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants"]
+            "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
+            "ffi", "lib", "library_path", "header_path", "functions"]
            + sorted(constants)
            + sorted(c.__name__ for c in _api.types.enums.values())
            + sorted(c.__name__ for c in _api.types.classes.values()))
