@@ -273,7 +273,7 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
 }
 
 static int cmd_evolve(cli_ctx *cx, doc *d) {
-  sqw_evolve_opts o = {NAN, NAN, 0, 0, NAN, 0};
+  sqw_evolve_opts o = {.gammadot = NAN, .T0 = NAN, .dP0 = 0, .Pxy0 = 0, .tmax = NAN, .steady_tol = 0};
   double npts = 200;
   int rc;
   if ((rc = opt_double(cx, "gammadot", &o.gammadot, NULL)) ||

@@ -23,6 +23,22 @@
  *    GSL's own ODE workspace allocation in sqw_evolve); it does not touch
  *    the caller's handler either (README.md, "GSL error handler").
  *  - A success status comes with finite numbers only.
+ *
+ * ABI policy (before 1.0 too)
+ *  - Structs that may grow end with `double reserved[SQW_RESERVED]`; a
+ *    new field takes the place of reserved entries of the same size, so
+ *    sizes and offsets never change within a major version (checked in CI
+ *    by abidiff against a stored baseline, and by tests/test_abi.c).
+ *  - Structs the library fills (results) have their reserved entries set
+ *    to zero.  Structs the caller fills (sqw_params, sqw_evolve_opts) must
+ *    have them zero: sqw_params_default() and a `= {...}` or `= {0}`
+ *    initialiser do that; anything else is SQW_EINVAL.  A future field is
+ *    then 0 for old callers, and 0 always means the present behaviour.
+ *  - Small mathematical structs are frozen and have no reserved space:
+ *    sqw_fn3, sqw_complex, sqw_rates, sqw_integrals, sqw_evolve_point,
+ *    sqw_error.  Enumerations only gain values.
+ *  - The soname's number is the major version; 0.x minor versions may
+ *    still change the API (listed in the README's change log).
  */
 #ifndef SQWELL_H
 #define SQWELL_H
@@ -54,6 +70,9 @@ extern "C" {
 SQW_API const char *sqw_version(void);
 /* SQW_VERSION_NUMBER of the library actually linked. */
 SQW_API int sqw_version_number(void);
+
+/* Reserved entries at the end of every struct that may grow. */
+#define SQW_RESERVED 4
 
 /* ------------------------------------------------------------------ */
 /* Status codes and errors                                             */
@@ -116,6 +135,7 @@ typedef struct sqw_params {
   double phi;                /* packing fraction, 0 < phi < 0.5          */
   sqw_nu12_convention nu12;  /* K12 convention                           */
   sqw_method method;         /* fast (default) or plain                  */
+  double reserved[SQW_RESERVED]; /* must be 0 (ABI policy above)         */
 } sqw_params;
 
 /* The paper's parameters: e = 0.99, lambda = 1.5, phi = 0.01, printed,
@@ -186,6 +206,7 @@ SQW_API int sqw_rates_eval(const sqw_model *m, double T, sqw_rates *out,
  * SQW_ENOSOL) and gammadot > 0 finite. */
 typedef struct sqw_bagnold {
   double gammadot, T, eta, dT;
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_bagnold;
 
 SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
@@ -223,6 +244,7 @@ typedef struct sqw_steady {
                           Jacobian has a negative real part             */
   int piece;           /* monotone piece of gammadot(T) holding T: 0 is
                           the hottest (Bagnold), counted down in T      */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_steady;
 
 /* The steady state at temperature T.  SQW_ENOSOL where none exists:
@@ -266,6 +288,7 @@ typedef enum sqw_fold_kind {
 typedef struct sqw_fold {
   double T, gammadot, eta;
   sqw_fold_kind kind;
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_fold;
 
 /* Every extremum of gammadot(T) on (T_lb, SQW_T_MAX], hottest first (so
@@ -298,6 +321,7 @@ typedef struct sqw_critical {
   double T_lb;       /* largest T with nu = zeta; NaN if none >= SQW_T_MIN */
   double T_nu0;      /* largest T < T_lb with nu = 0; NaN if none >= SQW_T_MIN */
   size_t n_folds;    /* number of folds (sqw_folds); 1 in the paper's case */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_critical;
 
 /* SQW_ENOSOL when there is no sheared steady state at all (e = 1), or when
@@ -328,6 +352,7 @@ typedef struct sqw_stability {
   double A1, A2, A3;    /* det(s - M) = s^3 + A1 s^2 + A2 s + A3        */
   double s_linear;      /* -A3/A2: the paper's approximation of the
                            eigenvalue of smallest modulus               */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_stability;
 
 /* Stability of the steady state at T.  SQW_ENOSOL where there is none. */
@@ -355,6 +380,7 @@ typedef struct sqw_evolve_opts {
                         (0, 0: an isotropic start)                       */
   double tmax;       /* time limit (units of t0), > 0                    */
   double steady_tol; /* 0 for the default 1e-11                          */
+  double reserved[SQW_RESERVED]; /* must be 0 (ABI policy above)         */
 } sqw_evolve_opts;
 
 typedef struct sqw_evolve_point {

@@ -38,7 +38,7 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
                     "(nothing balances the viscous heating); need e < 1");
   double g2 = gammadot * gammadot / (phi * phi);
   double ep = 1 + e, em = 3 - e;
-  sqw_bagnold b;
+  sqw_bagnold b = {0};
   b.gammadot = gammadot;
   b.T = 5 * M_PI * (2 + e) / (432 * (1 - e) * ep * ep * em * em) * g2;
   b.eta = 5 * (2 + e) / (72 * ep * ep * em * em * em) *

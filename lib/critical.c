@@ -45,7 +45,7 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals) {
       best = &L->folds[i];
   /* no minimum, or gammadot still lower at the bottom of the range */
   if (!best || !(best->gammadot < L->G_bottom)) return SQW_ENOSOL;
-  sqw_critical c;
+  sqw_critical c = {0};
   if ((st = expansion(m, best->T, &c, nevals))) return st;
   c.T_lb = L->T_lb;
   c.T_nu0 = L->T_nu0;

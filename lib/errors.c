@@ -61,6 +61,16 @@ int sqw_check_ptr(sqw_error *err, const char *name, const void *p) {
   return sqw_fail(err, SQW_EINVAL, "%s is NULL: need a valid pointer", name);
 }
 
+int sqw_check_reserved(sqw_error *err, const char *name, const double *r) {
+  for (int i = 0; i < SQW_RESERVED; i++)
+    if (r[i] != 0)
+      return sqw_fail(err, SQW_EINVAL,
+                      "%s.reserved[%d] = %.17g: need 0 (initialise the struct "
+                      "with its default or with = {0})",
+                      name, i, r[i]);
+  return SQW_OK;
+}
+
 int sqw_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n) {
   for (size_t i = 0; i < n; i++)

@@ -85,7 +85,8 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
   if ((st = sqw_check_range(err, "Pxy0", o->Pxy0, -pxy_max, 1, pxy_max, 1)) ||
       (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
-      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)))
+      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)) ||
+      (st = sqw_check_reserved(err, "opts", o->reserved)))
     return st;
   double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
   sqw_critical crit;

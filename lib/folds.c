@@ -22,6 +22,7 @@
 #include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "internal.h"
 
@@ -172,6 +173,7 @@ static int add_fold(const sqw_model *m, sqw_landscape *L, size_t *cap,
   }
   double gap = r.nu.value - r.zeta.value;
   sqw_fold *f = &L->folds[L->nfolds++];
+  memset(f, 0, sizeof *f);
   f->T = T;
   f->gammadot = gammadot_of(&r, gap);
   f->eta = m->nstar * T * gap / (r.nu.value * r.nu.value);

@@ -47,6 +47,8 @@ int sqw_fail(sqw_error *err, int status, const char *fmt, ...)
 int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed);
 int sqw_check_ptr(sqw_error *err, const char *name, const void *p);
+/* SQW_OK if the SQW_RESERVED entries r of struct `name` are all zero. */
+int sqw_check_reserved(sqw_error *err, const char *name, const double *r);
 /* SQW_ENOCONV unless every value is finite. */
 int sqw_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n);

@@ -5,6 +5,7 @@
  * a closed form with no error path and no allocation), each polished by
  * Newton steps on the cubic. */
 #include <math.h>
+#include <string.h>
 
 #include <gsl/gsl_complex.h>
 #include <gsl/gsl_complex_math.h>
@@ -43,6 +44,7 @@ void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
                         sqw_matrix which, sqw_stability *out) {
   double g = s->gammadot, T = s->T, dP = s->dP, Pxy = s->Pxy;
   double nu = r->nu.value, nuT = r->nu.d1, zeta = r->zeta.value, zetaT = r->zeta.d1;
+  memset(out, 0, sizeof *out);
   double (*M)[3] = out->M;
   /* fixed shear rate: linearisation of the moment equations of s.5 */
   M[0][0] = -(zeta + zetaT * T); M[0][1] = 0;      M[0][2] = -2.0 / 3.0 * g;

@@ -11,11 +11,13 @@ SQW_API void sqw_params_default(sqw_params *p) {
   p->phi = 0.01;
   p->nu12 = SQW_NU12_PRINTED;
   p->method = SQW_METHOD_FAST;
+  for (int i = 0; i < SQW_RESERVED; i++) p->reserved[i] = 0;
 }
 
 SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
+  if ((st = sqw_check_reserved(err, "params", p->reserved))) return st;
   if ((st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
   if ((st = sqw_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)))
     return st;

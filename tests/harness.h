@@ -62,6 +62,7 @@ void suite_geometry(void);
 void suite_integrals(void);
 void suite_rates(void);
 void suite_folds(void);
+void suite_abi(void);
 void suite_errors(void);
 void suite_rheology(void);
 void suite_fastpath(void);

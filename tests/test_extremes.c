@@ -116,7 +116,7 @@ static void range_edges(void) {
   sqw_evolve_point pts[4];
   size_t np;
   sqw_evolve_stop why;
-  sqw_evolve_opts o = {0.03, 1, 3.5, 0, 10, 0}; /* dP0 > 3 T0: Pyy < 0 */
+  sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .dP0 = 3.5, .Pxy0 = 0, .tmax = 10, .steady_tol = 0}; /* dP0 > 3 T0: Pyy < 0 */
   CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0 unrealizable");
   o.dP0 = 0;
   o.Pxy0 = 1.01; /* |Pxy| > sqrt(Pxx Pyy) = T */
@@ -168,7 +168,7 @@ static void gsl_handler_untouched(void) {
     sqw_shear_states(m, bad[i], s, 2, &n, &err);
     sqw_bagnold_eval(m, bad[i], &b, &err);
     sqw_flow_curve(m, &bad[i], 1, s, ps, &err);
-    sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};
+    sqw_evolve_opts o = {.gammadot = bad[i], .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10, .steady_tol = 0};
     sqw_evolve_point pts[4];
     size_t np;
     sqw_evolve_stop why;
@@ -177,7 +177,7 @@ static void gsl_handler_untouched(void) {
     o.T0 = 1;
     o.tmax = 1e7;
     sqw_evolve(m, &o, pts, 4, &np, &why, &err);
-    sqw_params q = {bad[i], bad[i], bad[i], SQW_NU12_PRINTED, SQW_METHOD_FAST};
+    sqw_params q = {.e = bad[i], .lambda = bad[i], .phi = bad[i], .nu12 = SQW_NU12_PRINTED, .method = SQW_METHOD_FAST};
     sqw_model *x = NULL;
     sqw_model_new(&q, &x, &err);
     sqw_model_free(x);

@@ -45,7 +45,7 @@ static void issue_table(void) {
   }
   free(s);
   /* the transient from T0 = 3e-3 ends on the third one */
-  sqw_evolve_opts o = {1.732e-3, 3e-3, 0, 0, 1e12, 0};
+  sqw_evolve_opts o = {.gammadot = 1.732e-3, .T0 = 3e-3, .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
   sqw_evolve_point pts[8];
   size_t np;
   sqw_evolve_stop why;
@@ -196,7 +196,7 @@ static void evolve_lands_on_listed_state(void) {
     size_t n;
     sqw_steady *s = states(m, gs[ig], &n);
     for (size_t j = 0; j < 5; j++) {
-      sqw_evolve_opts o = {gs[ig], T0s[j], 0, 0, 1e12, 0};
+      sqw_evolve_opts o = {.gammadot = gs[ig], .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
       sqw_evolve_point pts[8];
       size_t np;
       sqw_evolve_stop why;

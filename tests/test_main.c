@@ -34,6 +34,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"threads", suite_threads},
     {"extremes", suite_extremes},
     {"folds", suite_folds},
+    {"abi", suite_abi},
 };
 
 int main(int argc, char **argv) {

@@ -321,7 +321,7 @@ void suite_evolve(void) {
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
       double g = gs[i] * c.gammadot_c;
-      sqw_evolve_opts o = {g, T0s[j], 0, 0, 1e8, 0};
+      sqw_evolve_opts o = {.gammadot = g, .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
       int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
       sqw_steady s[2];
       size_t ns;
@@ -336,18 +336,18 @@ void suite_evolve(void) {
       for (size_t k = 1; k < n; k++) mono &= pts[k].t > pts[k - 1].t;
       CHECK(mono, "times increase");
     }
-  sqw_evolve_opts below = {0.8 * c.gammadot_c, 1.0, 0, 0, 1e8, 0};
+  sqw_evolve_opts below = {.gammadot = 0.8 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
   CHECK(sqw_evolve(m, &below, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_COLD &&
             pts[n - 1].T < c.T_lb,
         "below gammadot_c: T runs away (why %d, T %g)", why, pts[n - 1].T);
-  sqw_evolve_opts brief = {2 * c.gammadot_c, 1.0, 0, 0, 10.0, 0};
+  sqw_evolve_opts brief = {.gammadot = 2 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 10.0, .steady_tol = 0};
   CHECK(sqw_evolve(m, &brief, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_TIME &&
             pts[n - 1].t == 10.0,
         "time limit");
   /* bad inputs */
   const double bad[] = {0, -1, NAN, INFINITY};
   for (int i = 0; i < 4; i++) {
-    sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};
+    sqw_evolve_opts o = {.gammadot = bad[i], .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10, .steady_tol = 0};
     CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "gammadot");
     o.gammadot = 0.03;
     o.T0 = bad[i];
@@ -364,7 +364,7 @@ void suite_evolve(void) {
       CHECK(sqw_evolve(m, &o, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "Pxy0"), "Pxy0");
     }
   }
-  sqw_evolve_opts ok = {0.03, 1, 0, 0, 10, 0};
+  sqw_evolve_opts ok = {.gammadot = 0.03, .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10, .steady_tol = 0};
   CHECK(sqw_evolve(m, &ok, pts, 1, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "cap"), "cap");
   CHECK(sqw_evolve(m, NULL, pts, 64, &n, &why, &err) == SQW_EINVAL, "opts NULL");
   ok.T0 = 0.5 * c.T_lb;
