@@ -52,7 +52,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures check-figures print-version
+        check-asan check-tsan check-valgrind fuzz figures check-figures check-abi abi-baseline print-version
 
 all: lib cli
 
@@ -133,6 +133,21 @@ figures:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory cli >/dev/null
 	@sh scripts/figures.sh $(CLI)
+
+# ABI against the stored baseline abi/libsqwell.so.$(SOMAJOR).abi (libabigail):
+# removed symbols and changed types fail, added functions do not.  After a
+# deliberate change (a new major version, or 0.x), `make abi-baseline`.
+ABI_BASE := abi/libsqwell.so.$(SOMAJOR).abi
+check-abi:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=abigail-tools
+	@$(MAKE) --no-print-directory lib >/dev/null
+	@if abidiff --no-added-syms --headers-dir1 include --headers-dir2 include \
+	     $(ABI_BASE) $(SHARED) >$(B)/abidiff.txt; then echo "abi: no change against $(ABI_BASE)"; \
+	 else cat $(B)/abidiff.txt; echo "abi: CHANGED against $(ABI_BASE)"; exit 1; fi
+abi-baseline:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=abigail-tools
+	@$(MAKE) --no-print-directory lib >/dev/null
+	abidw --no-corpus-path --headers-dir include --out-file $(ABI_BASE) $(SHARED)
 
 # Sanitizer and valgrind runs of the whole suite, each in its own build dir.
 ASAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
