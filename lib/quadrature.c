@@ -4,15 +4,35 @@
  * which aborts under GSL's default handler.  The library must never let
  * that fire, so the adaptive loop is ours and a missed tolerance is a
  * status; the rule itself (gsl_integration_qk21) has no error path.
- * Intervals live on the C stack: no allocation, hence no ENOMEM. */
+ * The first intervals live on the C stack (most integrals need only a
+ * few); beyond those they move to the heap, so that a nest of these
+ * loops fits in a caller's small thread stack (SQW_ENOMEM if malloc
+ * fails). */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_integration.h>
 
 #include "internal.h"
 
 #define SQW_QUAD_LIMIT 512
+#define QUAD_ON_STACK 24
+
+/* Room for one more of n intervals of `size` bytes in *buf (capacity
+ * *cap, first the stack array `small`): SQW_OK, or SQW_ENOMEM. */
+static int grow(void **buf, int *cap, int n, size_t size, void *small,
+                int limit) {
+  if (n < *cap) return SQW_OK;
+  void *big = malloc((size_t)limit * size);
+  if (!big) return SQW_ENOMEM;
+  memcpy(big, *buf, (size_t)n * size);
+  if (*buf != small) free(*buf);
+  *buf = big;
+  *cap = limit;
+  return SQW_OK;
+}
 
 typedef struct interval {
   double a, b, value, err, resabs;
@@ -38,7 +58,8 @@ static void rule(const gsl_function *g, interval *iv) {
 
 int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
              double epsrel, double epsfloor, sqw_quad_result *r) {
-  interval iv[SQW_QUAD_LIMIT];
+  interval small[QUAD_ON_STACK], *iv = small;
+  int cap = QUAD_ON_STACK;
   counted cf = {f, ctx, 0};
   gsl_function g = {counted_eval, &cf};
   int n = 1, status = SQW_OK;
@@ -70,6 +91,10 @@ int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
       break;
     }
     interval left = {w->a, mid, 0, 0, 0}, right = {mid, w->b, 0, 0, 0};
+    void *buf = iv;
+    if ((status = grow(&buf, &cap, n, sizeof *iv, small, SQW_QUAD_LIMIT))) break;
+    iv = buf;
+    w = &iv[worst];
     rule(&g, &left);
     rule(&g, &right);
     value += left.value + right.value - w->value;
@@ -94,6 +119,7 @@ int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
     err += iv[i].err;
     resabs += iv[i].resabs;
   }
+  if (iv != small) free(iv);
   r->value = value;
   r->abserr = err;
   r->resabs = resabs;
@@ -161,7 +187,8 @@ static void vrule(sqw_vintegrand f, void *ctx, int n, vinterval *iv,
 
 int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
                  double epsrel, double epsfloor, double *out, long *nevals) {
-  vinterval iv[VLIMIT];
+  vinterval small[QUAD_ON_STACK / 2], *iv = small;
+  int cap = QUAD_ON_STACK / 2;
   long count = 0;
   int nint = 1, status = SQW_OK;
   double tot[SQW_QVEC_MAX];
@@ -193,6 +220,9 @@ int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
         double r = tol[q] > 0 ? iv[i].err[q] / tol[q] : iv[i].err[q];
         if (r > wv) { wv = r; worst = i; }
       }
+    void *buf = iv;
+    if ((status = grow(&buf, &cap, nint, sizeof *iv, small, VLIMIT))) break;
+    iv = buf;
     vinterval *w = &iv[worst];
     double mid = 0.5 * (w->a + w->b);
     if (!(mid > w->a && mid < w->b)) { status = SQW_ENOCONV; break; }
@@ -204,6 +234,7 @@ int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
     vrule(f, ctx, n, &right, &count);
     iv[nint++] = right;
   }
+  if (iv != small) free(iv);
   for (int q = 0; q < n; q++) out[q] = tot[q];
   if (nevals) *nevals += count;
   return status;

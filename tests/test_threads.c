@@ -2,6 +2,7 @@
  * critical points and shear states computed concurrently are bitwise
  * equal to the single-threaded ones.  `make check-tsan` runs this suite
  * under ThreadSanitizer. */
+#include <limits.h>
 #include <pthread.h>
 #include <string.h>
 
@@ -77,6 +78,54 @@ static void shared_model(sqw_method method) {
   sqw_model_free(m);
 }
 
+/* The deepest paths (table building, nested plain quadrature, the fold
+ * scan with its fast twin, a transient) in a thread with a 16 KB stack:
+ * an overflow would crash the test.  Sanitizers inflate every frame, so
+ * their builds get four times as much. */
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SMALL_STACK (64 * 1024)
+#else
+#define SMALL_STACK (16 * 1024)
+#endif
+
+static void *small_stack_work(void *p) {
+  int *ok = p;
+  sqw_params q;
+  sqw_params_default(&q);
+  sqw_model *f = NULL, *pl = NULL;
+  *ok = sqw_model_new(&q, &f, NULL) == SQW_OK;
+  q.method = SQW_METHOD_PLAIN;
+  q.lambda = 1.2;
+  *ok &= sqw_model_new(&q, &pl, NULL) == SQW_OK;
+  sqw_rates r;
+  sqw_critical c;
+  sqw_steady s[2];
+  size_t n;
+  *ok &= sqw_rates_eval(pl, 0.05, &r, NULL) == SQW_OK;
+  *ok &= sqw_critical_point(f, &c, NULL) == SQW_OK;
+  *ok &= sqw_shear_states(f, 7000, s, 2, &n, NULL) == SQW_OK && n == 2;
+  sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .tmax = 1e3};
+  sqw_evolve_point pts[8];
+  sqw_evolve_stop why;
+  *ok &= sqw_evolve(f, &o, pts, 8, &n, &why, NULL) == SQW_OK;
+  sqw_model_free(f);
+  sqw_model_free(pl);
+  return NULL;
+}
+
+static void small_stack(void) {
+  pthread_attr_t a;
+  pthread_t t;
+  int ok = 0;
+  size_t size = SMALL_STACK < PTHREAD_STACK_MIN ? PTHREAD_STACK_MIN : SMALL_STACK;
+  CHECK(pthread_attr_init(&a) == 0 && pthread_attr_setstacksize(&a, size) == 0, "stack attr");
+  CHECK(pthread_create(&t, &a, small_stack_work, &ok) == 0, "small-stack thread");
+  pthread_join(t, NULL);
+  pthread_attr_destroy(&a);
+  CHECK(ok, "every call succeeded on a %zu-byte stack", size);
+}
+
 void suite_threads(void) {
   shared_model(SQW_METHOD_FAST);
+  small_stack();
 }
