@@ -21,7 +21,7 @@ def version():
 
 def _evolution_class():
     fields = [("stop", object)] + [(_types.pyname(f), object)
-                                   for f, _ in ffi.typeof("sqw_evolve_point").fields]
+                                   for f, _ in _types.data_fields(ffi.typeof("sqw_evolve_point"))]
     cls = dataclasses.make_dataclass("Evolution", fields, frozen=True, eq=False)
     cls.__doc__ = ("The result of Model.evolve: `stop` (EvolveStop, why it stopped), then "
                    "one numpy float64 array per field of sqw_evolve_point: %s."

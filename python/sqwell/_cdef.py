@@ -8,7 +8,10 @@ a few preprocessor lines; cffi's parser accepts it once these are gone:
   - preprocessor lines (continuations joined first), except that the
     numeric `#define SQW_...` constants are collected for the module;
   - the regions under `#ifdef __cplusplus` (the extern "C" guards);
-  - the SQW_API export macro.
+  - the SQW_API export macro;
+
+and the integer constants are written in where the declarations use them
+(array sizes such as SQW_RESERVED: cffi takes only literals there).
 """
 
 import re
@@ -62,4 +65,8 @@ def parse(text):
             continue
         out.append(re.sub(r"\bSQW_API\b", "", line))
     cdef = "\n".join(l for l in out if l.strip())
+    # cffi takes only literals in array sizes: `double reserved[SQW_RESERVED]`
+    for name, value in constants.items():
+        if isinstance(value, int):
+            cdef = re.sub(r"\b%s\b" % name, str(value), cdef)
     return cdef, constants, functions

@@ -3,6 +3,7 @@
 import re
 
 from . import _api as a
+from . import _types
 from ._errors import InvalidArgument, from_status
 from ._types import np  # numpy on first use: scalar methods need none
 
@@ -210,7 +211,7 @@ class Model:
                 msg = "T[%s]%s" % (", ".join(map(str, idx)), msg[4:])
             raise from_status(st, msg)
         res = np.empty(n, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
-        for f in cbuf.dtype.names:
+        for f in res.dtype.names[:-1]:
             res[f] = cbuf[f]
         res["T"] = flat
         np.equal(status, a.lib.SQW_OK, out=res["exists"])
@@ -241,5 +242,6 @@ class Model:
         if st:
             raise from_status(st, a.message(st, err))
         pts = pts[:n[0]]
-        cols = {f: np.ascontiguousarray(pts[f]) for f in pts.dtype.names}
+        cols = {_types.pyname(f): np.ascontiguousarray(pts[f])
+                for f, _ in _types.data_fields(a.ffi.typeof("sqw_evolve_point"))}
         return a.Evolution(stop=a.types.enums["sqw_evolve_stop"](why[0]), **cols)

@@ -12,6 +12,8 @@ header appears in its dataclass and numpy dtype at the next import.
     field in BOOL_FIELDS a bool, sqw_complex a Python complex, an array a
     numpy array (sqw_complex[3] -> complex128), and a double that is NaN
     (the header's "NaN if none", e.g. T_lb) holds None;
+  - the reserved tail of a struct (sqwell.h, "ABI policy") is layout, not
+    data: it is in no dataclass nor result dtype;
   - dtype(name) is the numpy dtype with the C layout of a struct, so that
     a numpy array can be handed to C as a `name *` buffer (flow_curve).
 """
@@ -35,6 +37,13 @@ np = _Numpy()
 
 # int fields that are truth values in the header's words
 BOOL_FIELDS = frozenset({"stable"})
+# the ABI's room to grow (sqwell.h, "ABI policy"): layout, not data
+RESERVED = "reserved"
+
+
+def data_fields(ctype):
+    """The (name, CField) pairs of a struct, its reserved tail left out."""
+    return [(f, cf) for f, cf in ctype.fields if f != RESERVED]
 # C types with no Python class of their own
 _SKIP = frozenset({"sqw_error", "sqw_model", "sqw_complex"})
 
@@ -86,12 +95,12 @@ class Types:
         return ctype.cname.split()[-1]
 
     def _dataclass(self, name, ctype):
-        fields = [(pyname(f), object) for f, _ in ctype.fields]
+        fields = [(pyname(f), object) for f, _ in data_fields(ctype)]
         # numpy fields make == ambiguous: such classes compare by identity
-        arrays = any(ft.type.kind == "array" for _, ft in ctype.fields)
+        arrays = any(ft.type.kind == "array" for _, ft in data_fields(ctype))
         cls = dataclasses.make_dataclass(camel(name), fields, frozen=True, eq=not arrays)
         cls.__doc__ = ("The C struct %s (sqwell.h, where each field is documented): %s."
-                       % (name, ", ".join(f for f, _ in ctype.fields)))
+                       % (name, ", ".join(f for f, _ in data_fields(ctype))))
         cls.__module__ = "sqwell"
         return cls
 
@@ -106,7 +115,7 @@ class Types:
                 return complex(cdata.re, cdata.im)
             cls = self.classes[key]
             return cls(**{pyname(f): self.convert(getattr(cdata, f), ft.type, f)
-                          for f, ft in ctype.fields})
+                          for f, ft in data_fields(ctype)})
         if kind == "array":
             buf = self.ffi.buffer(cdata)
             item = ctype.item
@@ -156,10 +165,12 @@ class Types:
         return self.dtype_of(self.ffi.typeof(name))
 
     def result_dtype(self, name, extra=()):
-        """A packed dtype with the fields of struct `name` (BOOL_FIELDS as
-        numpy bool), then the (name, dtype) pairs in extra."""
+        """A packed dtype with the data fields of struct `name` (BOOL_FIELDS
+        as numpy bool, no reserved tail), then the (name, dtype) pairs in
+        extra."""
         c = self.dtype(name)
-        fields = [(f, np.bool_ if f in BOOL_FIELDS else c.fields[f][0]) for f in c.names]
+        fields = [(f, np.bool_ if f in BOOL_FIELDS else c.fields[f][0])
+                  for f, _ in data_fields(self.ffi.typeof(name))]
         return np.dtype(fields + list(extra))
 
 

@@ -57,7 +57,7 @@ extern "C" {
 #define SQW_API
 #endif
 typedef enum sqw_k { SQW_K_A = 0, SQW_K_B = 1 } sqw_k;
-typedef struct sqw_p { double x; int y[2]; } sqw_p;
+typedef struct sqw_p { double x; int y[2]; double reserved[SQW_A]; } sqw_p;
 SQW_API int sqw_f(const sqw_p *p,
                   size_t n);   /* spans lines */
 SQW_API double sqw_g(void);
@@ -72,7 +72,8 @@ SQW_API double sqw_g(void);
     ffi = cffi.FFI()
     ffi.cdef(cdef)
     assert ffi.typeof("sqw_k").elements == {0: "SQW_K_A", 1: "SQW_K_B"}
-    assert [f for f, _ in ffi.typeof("sqw_p").fields] == ["x", "y"]
+    assert [f for f, _ in ffi.typeof("sqw_p").fields] == ["x", "y", "reserved"]
+    assert ffi.typeof("sqw_p").fields[2][1].type.length == 3  # SQW_A written in
 
 
 def test_types_follow_the_header():
@@ -80,7 +81,7 @@ def test_types_follow_the_header():
     for cname, cls in [("sqw_steady", sqwell.Steady), ("sqw_critical", sqwell.Critical),
                        ("sqw_stability", sqwell.Stability), ("sqw_params", sqwell.Params)]:
         names = [f if f != "lambda" else "lambda_" for f, _ in ffi.typeof(cname).fields]
-        assert list(cls.__dataclass_fields__) == names
+        assert list(cls.__dataclass_fields__) + ["reserved"] == names  # the ABI tail is layout
         assert sqwell._api.types.dtype(cname).itemsize == ffi.sizeof(cname)
         dt = sqwell._api.types.dtype(cname)
         for f, cf in ffi.typeof(cname).fields:
