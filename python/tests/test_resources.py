@@ -3,6 +3,7 @@ wrapper over one C call."""
 
 import gc
 import os
+import sys
 import threading
 import time
 
@@ -46,6 +47,39 @@ def test_threads_share_one_model(paper):
         t.join()
     assert not errors, errors
     assert got == [True] * 4
+
+
+def test_c_calls_release_the_gil(paper):
+    # a Python thread keeps counting while one C call runs: it could not if
+    # the call held the GIL (nothing in C code gives it up).  The switch
+    # interval is long so that no forced switch lands between the reads
+    # (measured: 0 counts across a GIL-holding sum(range(3e7)), ~2.5e6 here).
+    T = np.geomspace(0.01, 100, 50_000)
+    out = np.empty(T.size, sqwell._api.types.dtype("sqw_steady"))
+    status = np.empty(T.size, np.intc)
+    args = (paper._m, sqwell.ffi.from_buffer("double[]", T), T.size,
+            sqwell.ffi.from_buffer("sqw_steady[]", out), sqwell.ffi.from_buffer("int[]", status),
+            sqwell.ffi.NULL)
+    count, stop = [0], threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            count[0] += 1
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(0.5)
+    try:
+        t = threading.Thread(target=spin)
+        t.start()
+        while count[0] == 0:
+            time.sleep(0.001)
+        before = count[0]
+        assert sqwell.lib.sqw_flow_curve(*args) == 0  # ~0.07 s of C
+        during = count[0] - before
+        stop.set()
+        t.join()
+    finally:
+        sys.setswitchinterval(old)
+    assert during > 1000, during
 
 
 def test_no_leak_over_1e5_models():
