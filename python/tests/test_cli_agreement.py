@@ -10,6 +10,9 @@ from conftest import PARAMS, param_id, run_cli
 
 FAST = [kw for kw in PARAMS if kw.get("method") != "plain"]
 PLAIN = [kw for kw in PARAMS if kw.get("method") == "plain"]
+# On the plain path the first steady state of a model (and of each CLI
+# process) finds the folds by 2D quadrature, ~1 s: there each function
+# that needs them is checked at one input only.
 
 
 def same_steady(row, s):
@@ -45,7 +48,8 @@ def test_bagnold(kw, models, g):
     assert (b.gammadot, b.T, b.eta, b.dT) == (j["gammadot"], j["T"], j["eta"], j["dT"])
 
 
-@pytest.mark.parametrize("T", [0.3, 0.95, 7.0])
+@pytest.mark.parametrize("kw,T", [(kw, T) for kw in FAST for T in (0.3, 0.95, 7.0)]
+                         + [(kw, 0.95) for kw in PLAIN], ids=param_id)
 def test_steady(kw, models, T):
     same_steady(run_cli(kw, "steady", "--T", repr(T)), models(kw).steady(T))
 
@@ -92,7 +96,8 @@ def test_flow_curve(kw, models):
         assert not fc["exists"].all() and fc["exists"].any()
 
 
-@pytest.mark.parametrize("matrix", ["fixed-shear", "paper"])
+@pytest.mark.parametrize("kw,matrix", [(kw, m) for kw in FAST for m in ("fixed-shear", "paper")]
+                         + [(kw, "paper") for kw in PLAIN], ids=param_id)
 def test_stability(kw, models, matrix):
     j = run_cli(kw, "stability", "--T", "0.6", "--matrix", matrix, "--s-linear", "yes")
     s = models(kw).stability(0.6, matrix=matrix)
