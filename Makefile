@@ -118,7 +118,7 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base"
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3"
 	@$(MAKE) --no-print-directory WERROR=1 tests
 	@sh tests/run.sh $(TESTBIN) $(CLI)
 

@@ -16,7 +16,7 @@ static int expansion(const sqw_model *m, double T_c, sqw_critical *c,
   double nu = r.nu.value, n1 = r.nu.d1, n2 = r.nu.d2;
   double z = r.zeta.value, z1 = r.zeta.d1, z2 = r.zeta.d2;
   double gap = nu - z, F = sqw_critical_F(&r), F1 = sqw_critical_F1(&r);
-  double G = 1.5 * nu * nu * z / gap;
+  double G = sqw_gammadot2(nu, z, gap);
   /* G' = 3/2 nu F/gap^2; its derivative, kept whole although F ~ 0 */
   double G2 = 1.5 * (n1 * F + nu * F1) / (gap * gap) -
               3 * nu * F * (n1 - z1) / (gap * gap * gap);

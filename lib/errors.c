@@ -79,3 +79,9 @@ int sqw_check_finite(sqw_error *err, const char *what, const double *v,
                       "%s: the computation gave a non-finite value", what);
   return SQW_OK;
 }
+
+int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T) {
+  int st;
+  if ((st = sqw_check_ptr(err, "model", m))) return st;
+  return sqw_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
+}

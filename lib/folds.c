@@ -137,7 +137,7 @@ static int grid_eval(const sqw_model *scan, double T, grid_pt *p,
 static double gammadot_of(const sqw_rates *r, double gap) {
   double nu = r->nu.value, zeta = r->zeta.value;
   if (!(zeta > 0) || !(gap > 0)) return NAN;
-  return sqrt(1.5 * nu * nu * zeta / gap);
+  return sqrt(sqw_gammadot2(nu, zeta, gap));
 }
 
 /* Drops adjacent fold pairs that are flat to rounding, then names the
@@ -265,31 +265,27 @@ static int analyse(const sqw_model *m, const sqw_model *scan,
   return SQW_OK;
 }
 
+/* The analysis, packed into one block (the model frees it with free()). */
 static sqw_landscape *landscape_new(const sqw_model *m, long *nevals) {
-  sqw_landscape *L = calloc(1, sizeof *L);
-  if (!L) return NULL;
+  sqw_landscape work = {0};
   const sqw_model *scan = m;
   sqw_model *twin = NULL;
   if (!m->fast) {
     sqw_params p = m->p;
     p.method = SQW_METHOD_FAST;
-    L->status = sqw_model_new(&p, &twin, NULL);
-    if (L->status == SQW_OK && twin->fast) scan = twin;
+    if (sqw_model_new(&p, &twin, NULL) == SQW_OK && twin->fast) scan = twin;
   }
-  L->status = analyse(m, scan, L, nevals);
+  work.status = analyse(m, scan, &work, nevals);
   sqw_model_free(twin);
-  if (L->status) {
-    free(L->folds);
-    L->folds = NULL;
-    L->nfolds = 0;
+  if (work.status) work.nfolds = 0;
+  sqw_landscape *L = malloc(sizeof *L + work.nfolds * sizeof(sqw_fold));
+  if (L) {
+    *L = work;
+    L->folds = (sqw_fold *)(L + 1);
+    if (work.nfolds) memcpy(L->folds, work.folds, work.nfolds * sizeof(sqw_fold));
   }
+  free(work.folds);
   return L;
-}
-
-void sqw_landscape_free(sqw_landscape *L) {
-  if (!L) return;
-  free(L->folds);
-  free(L);
 }
 
 /* Computed once per model on first use and kept: the model stays
@@ -302,10 +298,9 @@ int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
   if (!L) {
     sqw_landscape *fresh = landscape_new(m, nevals);
     if (!fresh) return SQW_ENOMEM;
-    if (fresh->status == SQW_ENOMEM) {
-      int st = fresh->status;
-      sqw_landscape_free(fresh);
-      return st;
+    if (fresh->status == SQW_ENOMEM) { /* not kept: may pass next time */
+      free(fresh);
+      return SQW_ENOMEM;
     }
     sqw_landscape *expected = NULL;
     if (atomic_compare_exchange_strong_explicit(&mm->land, &expected, fresh,
@@ -313,7 +308,7 @@ int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
                                                 memory_order_acquire))
       L = fresh;
     else {
-      sqw_landscape_free(fresh);
+      free(fresh);
       L = expected;
     }
   }

@@ -19,7 +19,8 @@ typedef struct sqw_landscape {
   double G_bottom;  /* gammadot at T_bottom: +inf at T_lb                  */
   double G_top;     /* gammadot(SQW_T_MAX)                                */
   size_t nfolds;
-  sqw_fold *folds;  /* hottest first; kinds alternate from a minimum      */
+  sqw_fold *folds;  /* hottest first, kinds alternating from a minimum;
+                       in the same allocation (one free() frees all)   */
 } sqw_landscape;
 
 /* The model: parameters plus constants derived from them.  Written once in
@@ -223,7 +224,6 @@ double sqw_critical_F1(const sqw_rates *r);
 /* The model's landscape (computed on first use); returns its status. */
 int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
                       long *nevals);
-void sqw_landscape_free(sqw_landscape *L);
 /* The piece holding T: the number of folds hotter than T. */
 size_t sqw_landscape_piece(const sqw_landscape *L, double T);
 /* nu - zeta at T_lb + s, integrated from T_lb (4-point Gauss-Legendre of
@@ -236,6 +236,12 @@ int sqw_near_lb(const sqw_landscape *L, double s);
  * difference. */
 int sqw_gap_at(const sqw_model *m, const sqw_landscape *L, double T,
                const sqw_rates *r, double *gap, long *nevals);
+
+/* gammadot^2 of the steady state, 3/2 nu^2 zeta/(nu - zeta), with the gap
+ * nu - zeta passed in (PHYSICS.md section 5). */
+static inline double sqw_gammadot2(double nu, double zeta, double gap) {
+  return 1.5 * nu * nu * zeta / gap;
+}
 
 /* jacobian.c: matrix and eigenvalues at a steady state s with rates r. */
 void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
@@ -263,7 +269,8 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
 double sqw_gammadot_max(const sqw_model *m);
 int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot);
 
-/* Checks m and T (finite, > 0); shared by every T entry point. */
+/* errors.c: checks m and T (in the accepted range); shared by every T
+ * entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);
 
 #endif

@@ -73,7 +73,7 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
 SQW_API void sqw_model_free(sqw_model *m) {
   if (!m) return;
   sqw_fast_free(m->fast);
-  sqw_landscape_free(atomic_load(&m->land));
+  free(atomic_load(&m->land)); /* one block (folds.c) */
   free(m);
 }
 
@@ -84,10 +84,4 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   *out = m->p;
   return SQW_OK;
-}
-
-int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T) {
-  int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  return sqw_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
 }

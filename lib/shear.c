@@ -47,7 +47,7 @@ static double piece_fn(double x, void *p, int *status) {
   }
   double nu = r.nu.value, zeta = r.zeta.value;
   if (!(gap > 0) || !(zeta > 0)) return 1e300; /* only at T_lb itself */
-  return sqrt(1.5 * nu * nu * zeta / gap) / c->target - 1;
+  return sqrt(sqw_gammadot2(nu, zeta, gap)) / c->target - 1;
 }
 
 static int state_at_x(const piece_ctx *c, double x, sqw_steady *out) {

@@ -10,7 +10,7 @@ int sqw_state_from_gap(const sqw_model *m, double T, const sqw_rates *r,
   double nu = r->nu.value, zeta = r->zeta.value;
   if (!(zeta > 0) || !(gap > 0)) return SQW_ENOSOL;
   memset(s, 0, sizeof *s); /* padding too: states compare bitwise */
-  double G = 1.5 * nu * nu * zeta / gap; /* gammadot^2 */
+  double G = sqw_gammadot2(nu, zeta, gap);
   s->T = T;
   s->gammadot = sqrt(G);
   s->Pxy = -(T / nu) * sqrt(1.5 * zeta * gap);

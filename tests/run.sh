@@ -37,5 +37,10 @@ if [ -z "$run" ]; then
   count "$out" tests/version.sh
 fi
 
+# the modules of lib/ form a ladder (no dependency cycle)
+python3 scripts/layers.py lib >"$out" 2>&1; sed 's/^/layering tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" scripts/layers.py
+
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]
