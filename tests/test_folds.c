@@ -86,6 +86,11 @@ static void issue_table(void) {
   free(s);
   sqw_model_free(m);
 
+  m = mk(0.999999, 1.05, SQW_NU12_PRINTED); /* exit 3 in 0.1.0 */
+  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK && c.T_c > 0 && c.T_c < 1e-4,
+        "critical e 0.999999 lambda 1.05: T_c %g", c.T_c);
+  sqw_model_free(m);
+
   m = mk(0.99999, 1.1, SQW_NU12_PRINTED);
   CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical e 0.99999 lambda 1.1");
   CHECK(fabs(c.T_c / 1.12e-4 - 1) < 0.01, "minimum near 1.12e-4: %g", c.T_c);
