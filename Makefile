@@ -120,7 +120,7 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python"
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python"
 	@$(MAKE) --no-print-directory WERROR=1 tests lib
 	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 

@@ -37,6 +37,11 @@ if [ -z "$run" ]; then
   count "$out" tests/version.sh
 fi
 
+# the modules of lib/ form a ladder (no dependency cycle)
+python3 scripts/layers.py lib >"$out" 2>&1; sed 's/^/layering tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" scripts/layers.py
+
 # the Python package (python/tests/run.sh, pytest; make check sets this)
 if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
   sh python/tests/run.sh >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
