@@ -41,7 +41,7 @@ B        ?= build
 LIB_SRC  := $(wildcard lib/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
-TEST_SRC := $(wildcard tests/test_*.c)
+TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c
 HDR      := include/sqwell.h lib/internal.h
 
 STATIC   := $(B)/libsqwell.a
@@ -89,7 +89,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-$(TESTBIN): $(TEST_SRC) tests/harness.h $(STATIC) $(HDR)
+$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 

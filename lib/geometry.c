@@ -2,7 +2,7 @@
  *
  * c is the relative speed in units of sqrt(2 eps/m), b the impact parameter
  * in units of d.  The functions here are the formulas as the spec writes
- * them; integrals.c uses rewritten, well-conditioned forms and is tested
+ * them; kernels.c uses rewritten, well-conditioned forms and is tested
  * against these. */
 #include <math.h>
 

@@ -120,7 +120,11 @@ typedef enum sqw_kernel {
   SQW_K_COUNT = 4
 } sqw_kernel;
 
-/* integrals.c ------------------------------------------------------- */
+/* kernels.c (inner b-integrals), outer.c (plain outer integrals), zeta1.c */
+
+/* The plain path's target for the inner integrals: inner errors enter the
+ * outer integrand (outer.c) as noise, so it is tighter than the outer one. */
+#define SQW_INNER_EPSREL 1e-13
 
 /* Inner b-integral B_k at speed s, relative tolerance epsrel. */
 int sqw_inner_at(const sqw_speed *s, sqw_kernel k, double epsrel,
@@ -132,10 +136,6 @@ int sqw_inner_nu_all(const sqw_speed *s, double epsrel, double out[3],
 /* Inner b-integral B_k(c) of kernel k (adaptive).  nevals accumulates. */
 int sqw_inner(const sqw_model *m, sqw_kernel k, double c, double *out,
               long *nevals);
-/* Inner b-integral of kernel k evaluated with the plain formulas of
- * geometry.c (no hard-sphere subtraction): an oracle for tests. */
-int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
-                     double *out);
 /* Closed form of the zeta1 b-integral, Int_0^bmax b (N^2 - b^2) db. */
 double sqw_inner_zeta1_exact(const sqw_speed *s);
 

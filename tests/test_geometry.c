@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "harness.h"
+#include "oracle.h"
 #include "internal.h"
 
 static sqw_model *model(double lambda) {

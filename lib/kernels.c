@@ -1,9 +1,8 @@
-/* integrals.c - the reduced collision integrals (PHYSICS.md section 3).
+/* kernels.c - the inner b-integrals B_k(c) of the reduced collision
+ * integrals (PHYSICS.md section 3), which do not depend on T.
  *
- * Each integral is  K Int_0^inf dc c^p w(c) B_k(c),  w = exp(-c^2/(2T)),
- * with an inner b-integral B_k(c) that does not depend on T.
- *
- * Inner integrals.  The b-ranges end in square-root singularities
+ * Each integral is  K Int_0^inf dc c^p w(c) B_k(c),  w = exp(-c^2/(2T)).
+ * The b-ranges end in square-root singularities
  * (asin(b/lambda) at b = lambda, asin(b/N) at b = N, and the
  * 1/sqrt(lambda - b) of chi1).  Writing b = bmax sin(theta) removes them
  * all.  The angles are rewritten so that nothing cancels:
@@ -15,24 +14,12 @@
  * theta) the hard-sphere parts of the nu11 and nu12 kernels integrate to
  * zero exactly; they are subtracted analytically, so B11 and B12, which
  * vanish like 1/c^2 as c -> inf, keep full relative accuracy at high T.
- *
- * Outer integrals.  B_k(c) has a (c - c_lambda)^(3/2)-type kink at
- * c_lambda; the c-range is split there and c = c_lambda -+ u^2 makes each
- * side smooth in u.  The Gaussian tail beyond c^2 = 140 T is below 1e-20
- * of the integral for every moment used here and is dropped.
- * T-derivatives: d/dT w = c^2/(2T^2) w, d2/dT2 w = (c^4/(4T^4) - c^2/T^3) w.
  */
 #include <math.h>
 
 #include "internal.h"
 
-/* Tolerances of the plain path.  Inner errors enter the outer integrand
- * as noise, so the inner target is tighter than the outer one. */
-#define INNER_EPSREL 1e-13
 #define INNER_EPSFLOOR 1e-15
-#define OUTER_EPSREL 2e-12
-#define OUTER_EPSFLOOR 1e-15
-#define TAIL_X 70.0 /* cmax^2 = 2 TAIL_X T */
 
 int sqw_kernel_cpow(sqw_kernel k) { return k == SQW_K_ZETA1 ? 5 : 7; }
 
@@ -234,230 +221,10 @@ int sqw_inner(const sqw_model *m, sqw_kernel k, double c, double *out,
               long *nevals) {
   sqw_speed s;
   sqw_speed_init(&s, c, m->cl2 - c * c, m->p.lambda, m->cl2);
-  return sqw_inner_at(&s, k, INNER_EPSREL, out, nevals);
+  return sqw_inner_at(&s, k, SQW_INNER_EPSREL, out, nevals);
 }
 
 double sqw_inner_zeta1_exact(const sqw_speed *s) {
   if (s->grazing) return 0.25 * s->N2 * s->N2;
   return 0.5 * s->N2 * s->lambda2 - 0.25 * s->lambda2 * s->lambda2;
-}
-
-/* ------------------------------------------------------------------ */
-/* Direct kernels (spec formulas, for tests)                           */
-/* ------------------------------------------------------------------ */
-
-typedef struct direct_ctx {
-  const sqw_speed *s;
-  sqw_kernel k;
-  double bmax;
-  int grazing_band;
-} direct_ctx;
-
-static double direct_integrand(double th, void *p) {
-  const direct_ctx *dc = p;
-  const sqw_speed *s = dc->s;
-  double scale = dc->grazing_band ? s->lambda : dc->bmax;
-  double b = scale * sin(th), jac = scale * cos(th);
-  if (dc->grazing_band) {
-    double ch = sqw_chi0_grazing(s, b);
-    return b * sin(ch) * sin(ch) * jac;
-  }
-  double chi = sqw_chi0_core(s, b), Nb2 = s->N2 - b * b;
-  switch (dc->k) {
-  case SQW_K_ZETA1: return b * Nb2 * jac;
-  case SQW_K_NU0: return b * sin(chi) * sin(chi) * jac;
-  case SQW_K_NU11: {
-    double ch = cos(chi / 2);
-    return b * Nb2 * (1 - 3 * ch * ch) * jac;
-  }
-  case SQW_K_NU12: return b * sqw_chi1(s, b) * sin(2 * chi) * jac;
-  default: return 0;
-  }
-}
-
-int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
-                     double *out) {
-  sqw_speed s;
-  sqw_speed_init(&s, c, m->cl2 - c * c, m->p.lambda, m->cl2);
-  direct_ctx dc = {&s, k, s.grazing ? s.N : s.lambda, 0};
-  sqw_quad_result r;
-  int st = sqw_quad(direct_integrand, &dc, 0, M_PI_2, 0, 1e-14, 1e-16, &r);
-  double total = r.value;
-  if (k == SQW_K_NU0 && s.grazing) {
-    dc.grazing_band = 1;
-    int st2 = sqw_quad(direct_integrand, &dc, asin(s.N / s.lambda), M_PI_2,
-                       0, 1e-14, 1e-16, &r);
-    total += r.value;
-    if (st == SQW_OK) st = st2;
-  }
-  *out = total;
-  return st;
-}
-
-/* ------------------------------------------------------------------ */
-/* Outer integrals                                                     */
-/* ------------------------------------------------------------------ */
-
-/* c^p d^j/dT^j w(c) for j = 0, 1, 2. */
-static double weight(double c, int p, int j, double T) {
-  double c2 = c * c, P[3];
-  sqw_dT_factors(c2, T, P);
-  return pow(c, p) * exp(-c2 / (2 * T)) * P[j];
-}
-
-typedef struct outer_ctx {
-  const sqw_model *m;
-  sqw_kernel k;
-  int p, j;
-  double T;
-  int side; /* 0: c = u, 1: c = cl - u^2, 2: c = cl + u^2 */
-  int status;
-  long nevals;
-} outer_ctx;
-
-static double outer_integrand(double u, void *p) {
-  outer_ctx *oc = p;
-  const sqw_model *m = oc->m;
-  double c, cl2mc2, jac = 1;
-  switch (oc->side) {
-  case 1:
-    c = m->cl - u * u;
-    cl2mc2 = u * u * (2 * m->cl - u * u);
-    jac = 2 * u;
-    break;
-  case 2:
-    c = m->cl + u * u;
-    cl2mc2 = -u * u * (2 * m->cl + u * u);
-    jac = 2 * u;
-    break;
-  default:
-    c = u;
-    cl2mc2 = m->cl2 - c * c;
-  }
-  if (!(c > 1e-100) || jac == 0) return 0; /* integrand ~ c^3 there */
-  double w = weight(c, oc->p, oc->j, oc->T);
-  if (w == 0) return 0;
-  sqw_speed s;
-  sqw_speed_init(&s, c, cl2mc2, m->p.lambda, m->cl2);
-  double B;
-  int st = sqw_inner_at(&s, oc->k, INNER_EPSREL, &B, &oc->nevals);
-  if (st != SQW_OK) {
-    oc->status = st;
-    return 0;
-  }
-  return w * B * jac;
-}
-
-/* One moment Int c^p d^j w/dT^j B_k dc over the split range. */
-static int outer_moment(const sqw_model *m, sqw_kernel k, int j, double T,
-                        double *out, long *nevals) {
-  outer_ctx oc = {m, k, sqw_kernel_cpow(k), j, T, 0, SQW_OK, 0};
-  double cmax = sqrt(2 * TAIL_X * T);
-  sqw_quad_result r;
-  double total = 0;
-  int st;
-  if (cmax <= m->cl) {
-    oc.side = 0;
-    st = sqw_quad(outer_integrand, &oc, 0, cmax, 0, OUTER_EPSREL,
-                  OUTER_EPSFLOOR, &r);
-    total = r.value;
-  } else {
-    /* Both sides together reach the tolerance: each gets half of it. */
-    oc.side = 1;
-    st = sqw_quad(outer_integrand, &oc, 0, sqrt(m->cl), 0, OUTER_EPSREL / 2,
-                  OUTER_EPSFLOOR, &r);
-    double below = r.value, below_abs = r.resabs;
-    if (st == SQW_OK) {
-      oc.side = 2;
-      st = sqw_quad(outer_integrand, &oc, 0, sqrt(cmax - m->cl),
-                    OUTER_EPSREL / 2 * fabs(below) + OUTER_EPSFLOOR * below_abs,
-                    OUTER_EPSREL / 2, OUTER_EPSFLOOR, &r);
-    }
-    total = below + r.value;
-  }
-  if (nevals) *nevals += oc.nevals + r.nevals;
-  if (st == SQW_OK) st = oc.status;
-  *out = total;
-  return st;
-}
-
-int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, int nderiv,
-                    sqw_fn3 *out, long *nevals) {
-  double v[3] = {NAN, NAN, NAN};
-  for (int j = 0; j <= nderiv && j < 3; j++) {
-    int st = outer_moment(m, k, j, T, &v[j], nevals);
-    if (st != SQW_OK) return st;
-  }
-  out->value = v[0];
-  out->d1 = v[1];
-  out->d2 = v[2];
-  return SQW_OK;
-}
-
-/* ------------------------------------------------------------------ */
-/* zeta1 in closed form                                                */
-/* ------------------------------------------------------------------ */
-
-/* Regularised incomplete gamma functions of integer order n >= 1,
- * P(n,x) + Q(n,x) = 1, each to full relative precision; ex = exp(-x). */
-static double gamma_Q(int n, double x, double ex) {
-  double term = 1, sum = 1;
-  for (int k = 1; k < n; k++) {
-    term *= x / k;
-    sum += term;
-  }
-  return ex * sum;
-}
-
-static double gamma_P(int n, double x, double ex) {
-  if (x >= n) return 1 - gamma_Q(n, x, ex);
-  /* P = e^-x x^n/n! (1 + x/(n+1) + x^2/((n+1)(n+2)) + ...), no cancellation */
-  double lead = ex;
-  for (int k = 1; k <= n; k++) lead *= x / k;
-  double term = 1, sum = 1;
-  for (int k = n + 1; k < n + 200 && term > 1e-18 * sum; k++) {
-    term *= x / k;
-    sum += term;
-  }
-  return lead * sum;
-}
-
-/* Int_0^cl and Int_cl^inf of c^j exp(-c^2/(2T)) dc, j odd.  With
- * n = (j+1)/2 and x = cl^2/(2T): (2T)^n/2 (n-1)! {P, Q}(n, x). */
-static void gauss_moment(int j, double T, double x, double ex, double *below,
-                         double *above) {
-  int n = (j + 1) / 2;
-  double scale = 0.5;
-  for (int k = 1; k <= n; k++) scale *= 2 * T;
-  for (int k = 2; k < n; k++) scale *= k;
-  *below = scale * gamma_P(n, x, ex);
-  *above = scale * gamma_Q(n, x, ex);
-}
-
-/* c^5 Z(c) = a5 c^5 + a3 c^3 + a1 c on each side of c_lambda, Z the
- * elementary b-integral:  below: lambda^2 N^2/2 - lambda^4/4,
- * above: N^4/4, N^2 = 1 + 2/c^2. */
-static double zeta1_moment(const sqw_model *m, int extra, double T, double x,
-                           double ex) {
-  double l2 = m->lambda2;
-  double lo_coef[3] = {0, l2, l2 * (2 - l2) / 4}; /* c^1, c^3, c^5 */
-  double hi_coef[3] = {1, 1, 0.25};
-  double total = 0;
-  for (int i = 0; i < 3; i++) {
-    double below, above;
-    gauss_moment(2 * i + 1 + extra, T, x, ex, &below, &above);
-    total += lo_coef[i] * below + hi_coef[i] * above;
-  }
-  return total;
-}
-
-void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out) {
-  double T2 = T * T, T3 = T2 * T, T4 = T2 * T2;
-  double x = m->cl2 / (2 * T), ex = exp(-x);
-  double M0 = zeta1_moment(m, 0, T, x, ex), M2 = zeta1_moment(m, 2, T, x, ex);
-  double M4 = zeta1_moment(m, 4, T, x, ex);
-  double K = 4.0 / 3.0;
-  out->value = K * M0;
-  out->d1 = K * M2 / (2 * T2);
-  out->d2 = K * (M4 / (4 * T4) - M2 / T3);
 }
