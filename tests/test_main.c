@@ -38,6 +38,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"md_stats", suite_md_stats},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
+    {"folds", suite_folds},
+    {"abi", suite_abi},
 };
 
 int main(int argc, char **argv) {
