@@ -1,5 +1,5 @@
-/* md_events.c - pair-event prediction and execution (SIMULATION.md s.2 and
- * s.4) and the main loop.  m = 1, so the reduced mass is 1/2 and the
+/* md_events.c - pair-event prediction and execution (SIMULATION.md
+ * sections 2 and 4) and the main loop.  m = 1, so the reduced mass is 1/2 and the
  * normal relative kinetic energy is vn^2/4: an energy change dE of the
  * pair changes vn^2 by 4 dE. */
 #include <math.h>
