@@ -55,7 +55,7 @@ typedef struct sqw_md_params {
                          (default 7: N = 1372, the paper's system)         */
   double phi;         /* packing fraction N (pi/6) / L^3 (default 0.01)    */
   double e;           /* core restitution, 0 < e <= 1 (default 0.99)       */
-  double lambda;      /* well range in d, lambda > 1 (default 1.5)         */
+  double lambda;      /* well range in d, 1 < lambda <= 2 (default 1.5)    */
   double eps;         /* well depth: 1 (the square well, default) or 0 (hard
                          spheres: no well, lambda ignored)                 */
   double gammadot;    /* shear rate, >= 0 (default 0.1)                    */
@@ -148,8 +148,8 @@ typedef struct sqw_md_energy {
   double dissipated; /* energy lost in core hits, sum (1-e^2) m vn^2 / 4   */
   double work;       /* gammadot (Int S_xy dt + sum dp_x r_y): the shear
                         work taken out; so K + U - (K0 + U0) =
-                        -work - dissipated exactly under Lees-Edwards      */
-  double wall_work;  /* change of K by wall hits (walls only)              */
+                        -work - dissipated + wall_work to round-off        */
+  double wall_work;  /* change of K by wall hits (walls only, else 0)      */
 } sqw_md_energy;
 
 SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,

@@ -136,21 +136,27 @@ static void audit(const sqw_md *md, const char *what) {
 }
 
 static void audits(void) {
-  const struct { sqw_md_boundary bc; double e, g, phi; int cells; } c[] = {
-      {SQW_MD_LEES_EDWARDS, 0.9, 0.3, 0.05, 4}, /* shifted-row pairs often */
-      {SQW_MD_WALLS, 0.9, 0.3, 0.05, 3},
-      {SQW_MD_PERIODIC, 1, 0, 0.15, 3},
+  const struct { sqw_md_boundary bc; double e, g, phi, lambda; int cells; } c[] = {
+      {SQW_MD_LEES_EDWARDS, 0.9, 0.3, 0.05, 1.5, 4}, /* shifted-row pairs often */
+      {SQW_MD_WALLS, 0.9, 0.3, 0.05, 1.5, 3},
+      {SQW_MD_PERIODIC, 1, 0, 0.15, 1.5, 3},
+      {SQW_MD_PERIODIC, 0.8, 0, 0.1, 2, 4}, /* wide wells: up to 64 partners */
   };
   for (size_t j = 0; j < sizeof c / sizeof c[0]; j++) {
     sqw_md_params p;
     sqw_md_params_default(&p);
     p.cells = c[j].cells, p.phi = c[j].phi, p.e = c[j].e, p.gammadot = c[j].g;
-    p.T0 = 2, p.boundary = c[j].bc;
+    p.T0 = 2, p.boundary = c[j].bc, p.lambda = c[j].lambda;
     sqw_md *md = make(&p);
     if (!md) continue;
     for (int s = 1; s <= 10; s++) {
       if (run(md, 3.0 * s)) break;
       audit(md, j == 0 ? "lees-edwards" : j == 1 ? "walls" : "periodic");
+    if (j == 3) {
+      size_t most = 0;
+      for (size_t i = 0; i < md->n; i++) most = md->ncap[i] > most ? md->ncap[i] : most;
+      CHECK(most > 5, "lambda = 2 at e = 0.8 forms bound clusters: most partners %zu", most);
+    }
     }
     sqw_md_free(md);
   }

@@ -34,20 +34,20 @@ void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
 
 /* The captured set: each particle lists its partners inside the well. */
 int md_is_captured(const sqw_md *md, int32_t i, int32_t k) {
-  const int32_t *c = md->cap + (size_t)i * MD_MAXCAP;
+  const int32_t *c = md->cap + (size_t)i * md->maxcap;
   for (int j = 0; j < md->ncap[i]; j++)
     if (c[j] == k) return 1;
   return 0;
 }
 
 static int cap_add1(sqw_md *md, int32_t i, int32_t k) {
-  if (md->ncap[i] >= MD_MAXCAP) return 0;
-  md->cap[(size_t)i * MD_MAXCAP + md->ncap[i]++] = k;
+  if (md->ncap[i] >= md->maxcap) return 0;
+  md->cap[(size_t)i * md->maxcap + md->ncap[i]++] = k;
   return 1;
 }
 
 static void cap_del1(sqw_md *md, int32_t i, int32_t k) {
-  int32_t *c = md->cap + (size_t)i * MD_MAXCAP;
+  int32_t *c = md->cap + (size_t)i * md->maxcap;
   for (int j = 0; j < md->ncap[i]; j++)
     if (c[j] == k) {
       c[j] = c[--md->ncap[i]];
@@ -59,7 +59,7 @@ int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err) {
   if (!cap_add1(md, i, k) || !cap_add1(md, k, i))
     return sqw_fail(err, SQW_ENOCONV,
                     "more than %d particles inside the well of particle %d "
-                    "(overlapping particles?)", MD_MAXCAP, (int)i);
+                    "(overlapping particles?)", md->maxcap, (int)i);
   md->inside++;
   return SQW_OK;
 }

@@ -155,7 +155,7 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
     q->v[0] += p->gammadot * q->r[1];
   }
   for (i = 0; i < n; i++) md_cell_file(md, (int32_t)i);
-  for (i = 0; i < n; i++)
+  for (i = 0; i < n && p->eps > 0; i++)
     if (md_for_neighbours(md, (int32_t)i, build_captured, err)) return SQW_ENOCONV;
   for (i = 0; i < n; i++) {
     int st = md_predict(md, (int32_t)i, err);
@@ -197,7 +197,8 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->head = alloc(md, nc * nc * nc, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
-  md->cap = alloc(md, n * MD_MAXCAP, sizeof *md->cap);
+  md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
+  md->cap = alloc(md, n * (size_t)md->maxcap, sizeof *md->cap);
   /* the heap's four children of slot s are 4s+1..4s+4: with &heap[1] on a
    * 64-byte boundary each group of children is exactly one cache line */
   md->heap_mem = alloc(md, n + 8, sizeof *md->heap);

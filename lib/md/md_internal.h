@@ -52,8 +52,10 @@ typedef struct md_slot {
   int32_t i;
 } md_slot;
 
-#define MD_MAXCAP 32 /* partners inside the well per particle (geometric
-                        bound for lambda <= 2 is below 32)              */
+/* Partners inside the well per particle: an FCC cluster puts 18 centres
+ * within 1.5 d of one and 54 within 2 d, so 32 for lambda <= 1.5 and 64
+ * above (more is reported as an error, never written). */
+static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : 64; }
 
 struct sqw_md {
   sqw_md_params p;
@@ -67,7 +69,8 @@ struct sqw_md {
   int32_t *head;           /* nc^3 cell heads                             */
   int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
   uint8_t *ncap;           /* captured partners per particle              */
-  int32_t *cap;            /* n x MD_MAXCAP                               */
+  int32_t *cap;            /* n x maxcap                                  */
+  int maxcap;
   md_slot *heap;           /* calendar: 4-ary min-heap of particles       */
   md_slot *heap_mem;       /* its allocation (heap is aligned inside)     */
   int32_t *hpos;           /* slot of each particle in the heap           */
