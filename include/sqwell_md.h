@@ -82,6 +82,9 @@ SQW_API void sqw_md_params_default(sqw_md_params *p);
  * the field. */
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err);
 
+/* An opaque simulation: particles, cells, calendar, running sums.  Not
+ * safe to use from two threads at once; distinct simulations are
+ * independent. */
 typedef struct sqw_md sqw_md;
 
 /* Creates a simulation at t = 0: FCC positions, Maxwellian peculiar
@@ -131,6 +134,7 @@ typedef struct sqw_md_info {
   size_t bytes;        /* heap memory held by the simulation             */
 } sqw_md_info;
 
+/* Fills out; SQW_EINVAL for a NULL argument. */
 SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out,
                             sqw_error *err);
 
@@ -152,6 +156,7 @@ typedef struct sqw_md_energy {
   double wall_work;  /* change of K by wall hits (walls only, else 0)      */
 } sqw_md_energy;
 
+/* Sums K and P over the particles now (O(N)); SQW_EINVAL for NULL. */
 SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
                               sqw_error *err);
 
@@ -176,6 +181,7 @@ typedef struct sqw_md_window {
   uint64_t events[SQW_MD_EV_KINDS]; /* in the window                      */
 } sqw_md_window;
 
+/* SQW_EINVAL for NULL or an empty window (no time since the reset). */
 SQW_API int sqw_md_get_window(const sqw_md *md, sqw_md_window *out,
                               sqw_error *err);
 /* Starts a new averaging window at the clock. */
