@@ -2,6 +2,7 @@
  * against an O(n^2) oracle, on bad input, and its cost. */
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -338,10 +339,52 @@ static void cost(void) {
             big, small, big / small, M2b);
 }
 
+/* Thread safety: four threads on their own configurations at once give
+ * what one thread gives (run under check-tsan's build by hand:
+ * build/tsan/tests/test_sqwell cluster). */
+typedef struct job { double *p; size_t n; sqw_cluster_box box; size_t *lab; int st; } job;
+
+static void *job_run(void *arg) {
+  job *j = arg;
+  sqw_cluster_stats s;
+  j->st = sqw_clusters(j->p, j->n, &j->box, 1.5, j->lab, NULL, &s, NULL);
+  return NULL;
+}
+
+static void threads(void) {
+  enum { NT = 4 };
+  size_t n = 3000;
+  job jobs[NT];
+  pthread_t th[NT];
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 99);
+  for (int k = 0; k < NT; k++) {
+    double L = cbrt((double)n / 0.15);
+    job j = {malloc(3 * n * sizeof(double)), n, {{L, L, L}, 0.3 * k * L, k < 3},
+             malloc(n * sizeof(size_t)), -1};
+    for (size_t i = 0; i < 3 * n; i++) j.p[i] = gsl_rng_uniform(r) * L;
+    jobs[k] = j;
+  }
+  gsl_rng_free(r);
+  for (int k = 0; k < NT; k++) pthread_create(&th[k], NULL, job_run, &jobs[k]);
+  for (int k = 0; k < NT; k++) pthread_join(th[k], NULL);
+  size_t *lab = malloc(n * sizeof *lab);
+  for (int k = 0; k < NT; k++) {
+    sqw_cluster_stats s;
+    int st = sqw_clusters(jobs[k].p, n, &jobs[k].box, 1.5, lab, NULL, &s, NULL);
+    CHECK(jobs[k].st == SQW_OK && st == SQW_OK && memcmp(lab, jobs[k].lab, n * sizeof *lab) == 0,
+          "thread %d differs from the sequential run", k);
+    free(jobs[k].p);
+    free(jobs[k].lab);
+  }
+  free(lab);
+}
+
 void suite_cluster(void) {
   known_configurations();
   lees_edwards_images();
   against_oracle();
   bad_input();
+  threads();
   cost();
 }
