@@ -45,7 +45,7 @@ static void issue_table(void) {
   }
   free(s);
   /* the transient from T0 = 3e-3 ends on the third one */
-  sqw_evolve_opts o = {1.732e-3, 3e-3, 0, 0, 1e12, 0};
+  sqw_evolve_opts o = {.gammadot = 1.732e-3, .T0 = 3e-3, .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
   sqw_evolve_point pts[8];
   size_t np;
   sqw_evolve_stop why;
@@ -84,6 +84,11 @@ static void issue_table(void) {
   s = states(m, 0.03, &n);
   CHECK(n >= 1 && s && s[0].piece == 0, "upper state at 0.03: %zu", n);
   free(s);
+  sqw_model_free(m);
+
+  m = mk(0.999999, 1.05, SQW_NU12_PRINTED); /* exit 3 in 0.1.0 */
+  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK && c.T_c > 0 && c.T_c < 1e-4,
+        "critical e 0.999999 lambda 1.05: T_c %g", c.T_c);
   sqw_model_free(m);
 
   m = mk(0.99999, 1.1, SQW_NU12_PRINTED);
@@ -196,7 +201,7 @@ static void evolve_lands_on_listed_state(void) {
     size_t n;
     sqw_steady *s = states(m, gs[ig], &n);
     for (size_t j = 0; j < 5; j++) {
-      sqw_evolve_opts o = {gs[ig], T0s[j], 0, 0, 1e12, 0};
+      sqw_evolve_opts o = {.gammadot = gs[ig], .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
       sqw_evolve_point pts[8];
       size_t np;
       sqw_evolve_stop why;

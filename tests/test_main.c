@@ -34,6 +34,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"threads", suite_threads},
     {"extremes", suite_extremes},
     {"folds", suite_folds},
+    {"abi", suite_abi},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
 };
