@@ -6,7 +6,11 @@
  * lambda d), with periodic, Lees-Edwards or wall boundaries; clusters are
  * the connected components.  The conventions of sqwell.h hold here too:
  * a status from every function that can fail, outputs written only on
- * success, `sqw_error *err` last (may be NULL), no global state.
+ * success, `sqw_error *err` last (may be NULL), no global state; and its
+ * ABI policy: the fit structs end with `double reserved[SQW_RESERVED]`,
+ * zero on output, required zero on input (a designated `= {.t_c = ...}`
+ * initialiser does it); sqw_cluster_box and sqw_cluster_stats are frozen,
+ * like sqwell.h's small structs (callers initialise them positionally).
  */
 #ifndef SQWELL_CLUSTER_H
 #define SQWELL_CLUSTER_H
@@ -106,6 +110,7 @@ typedef struct sqw_m2_fit_opts {
   double t_lo, t_hi;   /* window: the points with t_lo <= t <= t_hi           */
   int fix_alpha1;      /* 1: alpha1 held at alpha1_value, only alpha2 fitted  */
   double alpha1_value; /* e.g. 1 = 1/M2(0) for 1/M2 = 1 - K0 t, t_c = 0        */
+  double reserved[SQW_RESERVED]; /* must be 0 */
 } sqw_m2_fit_opts;
 
 typedef struct sqw_m2_fit {
@@ -116,6 +121,7 @@ typedef struct sqw_m2_fit {
                                     paper's K0 is alpha2/2); M2(t_c) = 1/alpha1  */
   double rms;                    /* root-mean-square residual of 1/M2           */
   size_t n_used;                 /* points in the window                         */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_m2_fit;
 
 /* Least squares of 1/M2 = alpha1 - alpha2 (t - t_c) over the points of the
@@ -136,6 +142,7 @@ typedef struct sqw_powerlaw_fit {
   double chi2_dof;         /* chi^2 per degree of freedom (Poisson weights)     */
   size_t n_used;           /* bins of [kmin, kmax] with counts > 0               */
   size_t n_skipped;        /* empty bins of [kmin, kmax], left out               */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_powerlaw_fit;
 
 /* Power law counts_k ~ k^(-beta) over kmin <= k <= kmax by weighted least

@@ -56,7 +56,8 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   int st;
   if ((st = sqw_check_ptr(err, "opts", opts)) || (st = sqw_check_ptr(err, "out", out)) ||
       (st = sqw_check_ptr(err, "t", t)) || (st = sqw_check_ptr(err, "M2", M2)) ||
-      (st = sqw_check_range(err, "opts->t_c", opts->t_c, -INFINITY, 0, INFINITY, 0)))
+      (st = sqw_check_range(err, "opts->t_c", opts->t_c, -INFINITY, 0, INFINITY, 0)) ||
+      (st = sqw_check_reserved(err, "opts", opts->reserved)))
     return st;
   if (isnan(opts->t_lo) || isnan(opts->t_hi) || !(opts->t_lo <= opts->t_hi))
     return sqw_fail(err, SQW_EINVAL, "opts->t_lo = %g, opts->t_hi = %g: need t_lo <= t_hi",
@@ -99,6 +100,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   out->K0 = -L.b;
   out->rms = sqrt(L.chi2 / (double)m);
   out->n_used = m;
+  for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
   return SQW_OK;
 }
 
@@ -140,5 +142,6 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   out->chi2_dof = L.chi2 / (double)(m - 2);
   out->n_used = m;
   out->n_skipped = kmax - kmin + 1 - m;
+  for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
   return SQW_OK;
 }

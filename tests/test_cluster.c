@@ -3,6 +3,7 @@
 #include <gsl/gsl_rng.h>
 #include <math.h>
 #include <pthread.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -380,7 +381,23 @@ static void threads(void) {
   free(lab);
 }
 
+/* The layouts of sqwell_cluster.h, pinned as tests/test_abi.c pins
+ * sqwell.h's (LP64): box and stats frozen, the fit structs with reserved
+ * space at the end. */
+static void abi_layout(void) {
+  const size_t D = 8, R = SQW_RESERVED * 8;
+  CHECK(sizeof(sqw_cluster_box) == 4 * D + 8, "box %zu", sizeof(sqw_cluster_box));
+  CHECK(sizeof(sqw_cluster_stats) == 4 * D, "stats %zu", sizeof(sqw_cluster_stats));
+  CHECK(sizeof(sqw_m2_fit_opts) == 5 * D + R && offsetof(sqw_m2_fit_opts, reserved) == 5 * D,
+        "m2 opts %zu", sizeof(sqw_m2_fit_opts));
+  CHECK(sizeof(sqw_m2_fit) == 8 * D + R && offsetof(sqw_m2_fit, reserved) == 8 * D,
+        "m2 fit %zu", sizeof(sqw_m2_fit));
+  CHECK(sizeof(sqw_powerlaw_fit) == 8 * D + R && offsetof(sqw_powerlaw_fit, reserved) == 8 * D,
+        "power-law fit %zu", sizeof(sqw_powerlaw_fit));
+}
+
 void suite_cluster(void) {
+  abi_layout();
   known_configurations();
   lees_edwards_images();
   against_oracle();

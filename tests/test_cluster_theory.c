@@ -145,9 +145,11 @@ static void fit_exact(void) {
   /* 1/M2 = alpha1 - alpha2 (t - t_c) at t = 170 ... 200, window [180, 195] */
   double t[61], M2[61];
   for (int i = 0; i < 61; i++) t[i] = 170 + 0.5 * i, M2[i] = 1 / (0.8 - 0.012 * (t[i] - 180));
-  sqw_m2_fit_opts o = {180, 180, 195, 0, 0};
+  sqw_m2_fit_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 195};
   sqw_m2_fit f;
+  memset(&f, 0xff, sizeof f);
   CHECK(sqw_fit_m2(t, M2, 61, &o, &f, NULL) == SQW_OK && f.n_used == 31, "fit %zu", f.n_used);
+  CHECK(f.reserved[0] == 0 && f.reserved[SQW_RESERVED - 1] == 0, "reserved zeroed");
   CHECK_REL(f.alpha1, 0.8, 1e-14, "alpha1");
   CHECK_REL(f.alpha2, 0.012, 1e-12, "alpha2");
   CHECK_REL(f.K0, f.alpha2, 0, "K0 = alpha2");
@@ -155,7 +157,7 @@ static void fit_exact(void) {
         f.alpha1_err, f.alpha2_err);
   /* K0 from 1/M2 = 1 - K0 t (fixed intercept) */
   for (int i = 0; i < 61; i++) t[i] = 0.1 * i, M2[i] = 1 / (1 - 0.137 * t[i]);
-  sqw_m2_fit_opts o1 = {0, 0, 6, 1, 1};
+  sqw_m2_fit_opts o1 = {.t_hi = 6, .fix_alpha1 = 1, .alpha1_value = 1};
   CHECK(sqw_fit_m2(t, M2, 61, &o1, &f, NULL) == SQW_OK && f.n_used == 61, "fixed");
   CHECK_REL(f.K0, 0.137, 1e-14, "K0");
   CHECK(f.alpha1 == 1 && f.alpha1_err == 0 && f.cov == 0, "fixed alpha1");
@@ -164,7 +166,9 @@ static void fit_exact(void) {
   for (int k = 1; k <= 10; k++) n[k] = 1e5 * pow(k, -2.67);
   n[4] = n[7] = 0;
   sqw_powerlaw_fit p;
+  memset(&p, 0xff, sizeof p);
   CHECK(sqw_fit_powerlaw(n, 11, 1, 10, &p, NULL) == SQW_OK, "power law");
+  CHECK(p.reserved[0] == 0 && p.reserved[SQW_RESERVED - 1] == 0, "reserved zeroed");
   CHECK_REL(p.beta, 2.67, 1e-14, "beta");
   CHECK_REL(p.ln_amp, log(1e5), 1e-14, "amplitude");
   CHECK(p.n_used == 8 && p.n_skipped == 2 && p.chi2_dof < 1e-20, "bins %zu %zu", p.n_used,
@@ -188,7 +192,7 @@ static void fit_noisy(void) {
       t[i] = 180 + 0.3 * i;
       M2[i] = 1 / (0.8 - 0.012 * (t[i] - 180) + gsl_ran_gaussian(r, 0.005));
     }
-    sqw_m2_fit_opts o = {180, 180, 200, 0, 0};
+    sqw_m2_fit_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 200};
     sqw_m2_fit f;
     CHECK(sqw_fit_m2(t, M2, 50, &o, &f, NULL) == SQW_OK, "noisy M2 fit");
     double pa = (f.alpha2 - 0.012) / f.alpha2_err;
@@ -259,7 +263,7 @@ static void bad_input(void) {
 
   double t[4] = {0, 1, 2, 3}, m2[4] = {1, 1.1, 1.2, 1.3};
   sqw_m2_fit f = {.alpha1 = 7};
-  sqw_m2_fit_opts o = {0, 0, 3, 0, 0};
+  sqw_m2_fit_opts o = {.t_hi = 3};
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, NULL, &f, &e), SQW_EINVAL, &e, "opts"), "%s", e.message);
   o.t_lo = 2.5;
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
@@ -270,6 +274,9 @@ static void bad_input(void) {
   o.t_c = 0, o.fix_alpha1 = 1, o.alpha1_value = INFINITY;
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "alpha1_value"), "%s", e.message);
   o.fix_alpha1 = 0;
+  o.reserved[1] = 1;
+  CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "opts.reserved[1]"), "%s", e.message);
+  o.reserved[1] = 0;
   m2[2] = -1;
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "M2[2]"), "%s", e.message);
   m2[2] = 1.2, t[3] = NAN;
