@@ -297,6 +297,45 @@ static void bad_input(void) {
         "far coordinates with walls");
 }
 
+/* Mean cluster size of an ideal gas (Poisson points, density rho, cutoff
+ * a, eta = rho (4/3) pi a^3): a particle x is in 0's cluster if |x| < a,
+ * or, to the next order, if some third point is within a of both, so
+ * M2 = 1 + eta + (17/32) eta^2 + O(eta^3), with 17/32 = 1 - (1/V^2)
+ * Int_{r<a} V_overlap(r) d^3r.  (M2 - 1 - eta)/eta^2 at eta = 0.2 and
+ * 0.3, 16 seeds of n = 5e4 each, extrapolated linearly to eta = 0,
+ * gives c2 = 0.479 +- 0.061 (measured: 0.568 +- 0.019 and 0.613 +-
+ * 0.010, so the eta^3 coefficient is about 0.25).  The band: 4 standard
+ * errors from the seed scatter. */
+static void ideal_gas_series(void) {
+  const size_t n = 50000;
+  const double rc = 1.5, V = 4.0 / 3 * M_PI * rc * rc * rc, etas[2] = {0.2, 0.3};
+  double mean[2], var[2];
+  double *p = malloc(3 * n * sizeof *p);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  for (int e = 0; e < 2; e++) {
+    double L = cbrt((double)n * V / etas[e]), s = 0, ss = 0;
+    const int seeds = 16;
+    for (int k = 0; k < seeds; k++) {
+      gsl_rng_set(r, 1000 + (unsigned long)k);
+      for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
+      sqw_cluster_box box = {{L, L, L}, 0.3 * L, 1};
+      sqw_cluster_stats st;
+      CHECK(sqw_clusters(p, n, &box, rc, NULL, NULL, &st, NULL) == SQW_OK, "ideal gas");
+      double c2 = (st.M2 - 1 - etas[e]) / (etas[e] * etas[e]);
+      s += c2, ss += c2 * c2;
+    }
+    mean[e] = s / seeds;
+    var[e] = (ss / seeds - mean[e] * mean[e]) / (seeds - 1); /* of the mean */
+  }
+  gsl_rng_free(r);
+  free(p);
+  double c2 = 3 * mean[0] - 2 * mean[1], err = sqrt(9 * var[0] + 4 * var[1]);
+  if (getenv("SQW_VERBOSE"))
+    fprintf(stderr, "ideal gas: c2_eff %.4f +- %.4f, %.4f +- %.4f; c2 = %.4f +- %.4f\n",
+            mean[0], sqrt(var[0]), mean[1], sqrt(var[1]), c2, err);
+  CHECK(fabs(c2 - 17.0 / 32) < 4 * err && err < 0.1, "c2 = %.3f +- %.3f, want 17/32", c2, err);
+}
+
 /* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff
  * 1.5, a Lees-Edwards shift), the best of `reps` runs after one untimed
  * run (the first call pays the page faults of fresh memory); M2 through
@@ -403,5 +442,6 @@ void suite_cluster(void) {
   against_oracle();
   bad_input();
   threads();
+  ideal_gas_series();
   cost();
 }
