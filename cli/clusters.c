@@ -254,14 +254,57 @@ static int boundary_of(const char *b, int *periodic_y, int *sheared) {
   return EXIT_OK;
 }
 
+/* --kmin/--kmax: both or neither, integers 1 <= kmin < kmax. */
+static int fit_range(cli_ctx *cx, size_t *kmin, size_t *kmax) {
+  double lo = 0, hi = 0;
+  int glo = 0, ghi = 0, rc;
+  if ((rc = opt_double(cx, "kmin", &lo, &glo)) || (rc = opt_double(cx, "kmax", &hi, &ghi)))
+    return rc;
+  *kmin = *kmax = 0;
+  if (!glo && !ghi) return EXIT_OK;
+  if (!(glo && ghi && lo >= 1 && lo == floor(lo) && hi == floor(hi) && lo < hi && hi <= 1e15)) {
+    fprintf(stderr, "sqwell: --kmin = %g, --kmax = %g: need both, integers with "
+                    "1 <= kmin < kmax\n", lo, hi);
+    return EXIT_USAGE;
+  }
+  *kmin = (size_t)lo, *kmax = (size_t)hi;
+  return EXIT_OK;
+}
+
+/* beta of c_k ~ k^(-beta) over [kmin, kmax] (sqw_fit_powerlaw). */
+static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t kmax) {
+  if (kmax > n) {
+    fprintf(stderr, "sqwell: --kmax = %zu: the snapshot has only N = %zu particles\n", kmax, n);
+    return EXIT_USAGE;
+  }
+  double *counts = malloc((kmax + 1) * sizeof *counts);
+  if (!counts) {
+    fprintf(stderr, "sqwell: out of memory\n");
+    return EXIT_NUM;
+  }
+  for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
+  sqw_powerlaw_fit f;
+  sqw_error err = {0, ""};
+  int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
+  free(counts);
+  if (st) return report(st, &err);
+  doc_num(d, "beta", f.beta);
+  doc_num(d, "beta_err", f.beta_err);
+  doc_num(d, "beta_chi2_dof", f.chi2_dof);
+  doc_num(d, "beta_bins", (double)f.n_used);
+  return EXIT_OK;
+}
+
 int cmd_clusters(cli_ctx *cx, doc *d) {
   const char *file = NULL, *bopt = NULL;
   double cutoff = cx->params.lambda, shift = 0;
+  size_t kmin, kmax;
   int shift_given = 0, rc;
   opt_string(cx, "snapshot", &file);
   opt_string(cx, "boundary", &bopt);
   if ((rc = opt_double(cx, "cutoff", &cutoff, NULL)) ||
-      (rc = opt_double(cx, "shift", &shift, &shift_given)))
+      (rc = opt_double(cx, "shift", &shift, &shift_given)) ||
+      (rc = fit_range(cx, &kmin, &kmax)))
     return rc;
   snapshot s = {0};
   char *text = NULL;
@@ -299,6 +342,7 @@ int cmd_clusters(cli_ctx *cx, doc *d) {
   doc_num(d, "n_clusters", (double)st.n_clusters);
   doc_num(d, "largest", (double)st.largest);
   doc_num(d, "M2", st.M2);
+  if (kmax && (rc = fit_beta(d, hist, s.n, kmin, kmax))) goto done;
   /* c_k = n_k / N for the sizes that occur */
   doc_list(d, "sizes");
   for (size_t k = 1; k <= s.n; k++) {

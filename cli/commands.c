@@ -417,7 +417,9 @@ const command commands[] = {
      {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
     {"clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
-     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]",
-     {"snapshot", "cutoff", "shift", "boundary", NULL}, {"snapshot", NULL}, FMT_TEXT, cmd_clusters},
+     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]"
+     " [--kmin A --kmax B: fit c_k ~ k^-beta]",
+     {"snapshot", "cutoff", "shift", "boundary", "kmin", "kmax", NULL}, {"snapshot", NULL},
+     FMT_TEXT, cmd_clusters},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -53,6 +53,20 @@ awk 'BEGIN { srand(7); n = 3000; L = 40; print n; printf "Lattice=\"%d 0 0 0 %d 
 sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, 'NR > 1 { n = $1; m2 = $12; s1 += $13 * $14; s2 += $13 * $13 * $14 }
   END { d = s2 / n - m2; if (d < 0) d = -d; exit !(s1 == n && d < 1e-12 * m2 && m2 > 1.3) }' && ok || bad "gas: M1 = 1 and M2 from the size rows"
 
+# the power-law fit: 16 monomers, 4 pairs, a chain of 4 on a grid 5 apart
+# (counts 16, 4, 0, 1 at k = 1..4: beta = 2 exactly, the empty bin skipped)
+awk 'BEGIN { print 28; print "Lattice=\"40 0 0 0 40 0 0 0 40\"";
+  for (i = 0; i < 16; i++) printf "A %d %d 0\n", 5 * (i % 8), 5 * int(i / 8);
+  for (i = 0; i < 4; i++) printf "A %d 15 0\nA %d 16 0\n", 5 * i, 5 * i;
+  for (i = 0; i < 4; i++) printf "A %d 25 0\n", i }' >"$tmp/pl.xyz"
+json --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 4 >"$tmp/pl.json"
+grep -q '"M2": 1.7142857142857' "$tmp/pl.json" && grep -q '"beta_bins": 3,' "$tmp/pl.json" &&
+  sed 's/.*"beta": \([^,]*\),.*/\1/' "$tmp/pl.json" | awk '{ d = $1 - 2; exit !(d < 1e-12 && d > -1e-12) }' \
+  && ok || bad "beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmin alone"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 29 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmax > N"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "non-empty bins" "$tmp/err" && ok || bad "too few bins"
+
 # malformed files: exit 2, FILE:LINE on stderr, nothing on stdout
 expect_bad() { # LINE WHAT CONTENT
   printf '%b' "$3" >"$tmp/bad.xyz"
