@@ -41,7 +41,7 @@ B        ?= build
 LIB_SRC  := $(wildcard lib/*.c) $(wildcard lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
-TEST_SRC := $(wildcard tests/test_*.c)
+TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c
 HDR      := include/sqwell.h lib/internal.h include/sqwell_cluster.h
 
 STATIC   := $(B)/libsqwell.a
@@ -52,7 +52,8 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures check-figures check-abi abi-baseline print-version
+        check-asan check-tsan check-valgrind fuzz figures check-figures check-abi abi-baseline print-version \
+        python-check
 
 all: lib cli
 
@@ -60,6 +61,7 @@ help:
 	@echo "make          build $(STATIC), $(SHARED) and $(CLI)"
 	@echo "make run      install missing packages, build, print the main job"
 	@echo "make check    install missing packages, build, run every test"
+	@echo "make python-check  the Python package's tests alone (python/, docs/python.md)"
 	@echo "make install  PREFIX=$(PREFIX) DESTDIR=...; make uninstall (docs/building.md)"
 	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
@@ -89,7 +91,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-$(TESTBIN): $(TEST_SRC) tests/harness.h $(STATIC) $(HDR)
+$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
@@ -118,15 +120,22 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3"
-	@$(MAKE) --no-print-directory WERROR=1 tests
-	@sh tests/run.sh $(TESTBIN) $(CLI)
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python"
+	@$(MAKE) --no-print-directory WERROR=1 tests lib
+	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
 # The figures as their own check (CI runs it after make check): each a
 # valid, non-empty PNG drawn from the CLI's numbers.
 check-figures:
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@sh tests/figures.sh $(B)/figures
+
+# The Python package (python/, docs/python.md) against build/'s libsqwell.so
+# and CLI, with Debian's python3 (PYTHON=... for another interpreter).
+python-check:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS=python
+	@$(MAKE) --no-print-directory B=build lib cli >/dev/null
+	@sh python/tests/run.sh $(PYTHON)
 
 # The paper's kinetic-theory figures and two more, from the CLI's numbers.
 figures:

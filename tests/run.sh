@@ -45,5 +45,12 @@ python3 scripts/layers.py lib >"$out" 2>&1; sed 's/^/layering tests: /' "$out" |
 grep '^FAIL' "$out" || true
 count "$out" scripts/layers.py
 
+# the Python package (python/tests/run.sh, pytest; make check sets this)
+if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
+  sh python/tests/run.sh >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
+  grep -E '^(FAIL|FAILED|ERROR)' "$out" || true
+  count "$out" python/tests/run.sh
+fi
+
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]
