@@ -2,6 +2,7 @@
  * extended XYZ layout of docs/clusters.md. */
 #include <ctype.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,9 +28,14 @@ typedef struct reader {
   long line;
 } reader;
 
-static int bad(const reader *r, const char *fmt, const char *a) {
+/* "sqwell: FILE:LINE: message" on stderr; returns EXIT_USAGE. */
+static int bad(const reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int bad(const reader *r, const char *fmt, ...) {
+  va_list ap;
   fprintf(stderr, "sqwell: %s:%ld: ", r->file, r->line);
-  fprintf(stderr, fmt, a);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
   fputc('\n', stderr);
   return EXIT_USAGE;
 }
@@ -64,11 +70,8 @@ static char *word(char **s) {
 }
 
 static int number(const reader *r, const char *w, const char *what, double *out) {
-  if (parse_double(w, out) || !isfinite(*out)) {
-    fprintf(stderr, "sqwell: %s:%ld: %s: '%s' is not a finite decimal number\n", r->file,
-            r->line, what, w);
-    return EXIT_USAGE;
-  }
+  if (parse_double(w, out) || !isfinite(*out))
+    return bad(r, "%s: '%s' is not a finite decimal number", what, w);
   return EXIT_OK;
 }
 
@@ -76,17 +79,17 @@ static int parse_lattice(const reader *r, char *v, snapshot *s) {
   double m[9];
   char *w;
   for (int i = 0; i < 9; i++) {
-    if (!(w = word(&v))) return bad(r, "Lattice needs 9 numbers%s", "");
+    if (!(w = word(&v))) return bad(r, "Lattice needs 9 numbers");
     int rc = number(r, w, "Lattice", &m[i]);
     if (rc) return rc;
   }
-  if (word(&v)) return bad(r, "Lattice needs 9 numbers%s", "");
+  if (word(&v)) return bad(r, "Lattice needs 9 numbers");
   for (int i = 0; i < 9; i++)
     if (i % 4 != 0 && m[i] != 0)
       return bad(r, "Lattice: the box must be orthorhombic (off-diagonal entries 0; "
-                    "the Lees-Edwards offset goes in shift=)%s", "");
+                    "the Lees-Edwards offset goes in shift=)");
   for (int d = 0; d < 3; d++) {
-    if (!(m[4 * d] > 0)) return bad(r, "Lattice: the diagonal entries must be > 0%s", "");
+    if (!(m[4 * d] > 0)) return bad(r, "Lattice: the diagonal entries must be > 0");
     s->L[d] = m[4 * d];
   }
   return EXIT_OK;
@@ -117,36 +120,36 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
     if (*p) *p++ = '\0';
     int rc = EXIT_OK;
     if (strcmp(key, "Lattice") == 0) {
-      if (have_lattice++) return bad(r, "Lattice given twice%s", "");
+      if (have_lattice++) return bad(r, "Lattice given twice");
       rc = parse_lattice(r, val, s);
     } else if (strcmp(key, "Properties") == 0) {
-      if (seen_props++) return bad(r, "Properties given twice%s", "");
+      if (seen_props++) return bad(r, "Properties given twice");
       if (strcmp(val, "species:S:1:pos:R:3") == 0) *ncol = 4;
       else if (strcmp(val, "species:S:1:pos:R:3:vel:R:3") == 0) *ncol = 7;
       else return bad(r, "Properties=%s: need species:S:1:pos:R:3[:vel:R:3]", val);
     } else if (strcmp(key, "shift") == 0) {
-      if (s->has_shift++) return bad(r, "shift given twice%s", "");
+      if (s->has_shift++) return bad(r, "shift given twice");
       rc = number(r, val, "shift", &s->shift);
     } else if (strcmp(key, "time") == 0) {
-      if (s->has_time++) return bad(r, "time given twice%s", "");
+      if (s->has_time++) return bad(r, "time given twice");
       rc = number(r, val, "time", &s->time);
     } else if (strcmp(key, "gammadot") == 0) {
-      if (s->has_gammadot++) return bad(r, "gammadot given twice%s", "");
+      if (s->has_gammadot++) return bad(r, "gammadot given twice");
       rc = number(r, val, "gammadot", &s->gammadot);
     } else if (strcmp(key, "boundary") == 0) {
-      if (s->boundary) return bad(r, "boundary given twice%s", "");
+      if (s->boundary) return bad(r, "boundary given twice");
       s->boundary = val;
     } /* other keys: ignored */
     if (rc) return rc;
   }
-  if (!have_lattice) return bad(r, "no Lattice=\"Lx 0 0 0 Ly 0 0 0 Lz\"%s", "");
+  if (!have_lattice) return bad(r, "no Lattice=\"Lx 0 0 0 Ly 0 0 0 Lz\"");
   return EXIT_OK;
 }
 
 /* Line 1: N, digits only; bounded by the file size (8 bytes a particle). */
 static int parse_count(reader *r, char *p, size_t bytes, size_t *n) {
   char *w = word(&p), *end;
-  if (!w || word(&p)) return bad(r, "line 1 must hold N alone%s", "");
+  if (!w || word(&p)) return bad(r, "line 1 must hold N alone");
   for (char *c = w; *c; c++)
     if (!isdigit((unsigned char)*c)) return bad(r, "N = '%s' is not a non-negative integer", w);
   unsigned long long v = strtoull(w, &end, 10);
@@ -160,13 +163,14 @@ static int parse_particles(reader *r, snapshot *s, int ncol) {
     char *p = next_line(r);
     if (!p) {
       r->line++;
-      return bad(r, "end of file: fewer particle lines than N%s", "");
+      return bad(r, "end of file: fewer particle lines than N");
     }
     char *w[8];
     int k = 0;
     while (k < 8 && (w[k] = word(&p))) k++;
-    if (k != 4 && k != 7) return bad(r, "need 4 columns (species x y z) or 7 (with vx vy vz)%s", "");
-    if (ncol && k != ncol) return bad(r, "the number of columns differs from Properties%s", "");
+    if (k != 4 && k != 7) return bad(r, "need 4 columns (species x y z) or 7 (with vx vy vz)");
+    if (ncol && k != ncol)
+      return bad(r, "%d columns, but %d from Properties or the first particle line", k, ncol);
     ncol = k;
     static const char *const name[3] = {"x", "y", "z"};
     for (size_t d = 0; d < 3; d++) {
@@ -226,13 +230,13 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   }
   if (strlen(r.text) != bytes) {
     r.line = 1;
-    return bad(&r, "the file holds a NUL byte: not a text file%s", "");
+    return bad(&r, "the file holds a NUL byte: not a text file");
   }
   char *p = next_line(&r);
   int ncol = 0, rc;
-  if (!p) return r.line = 1, bad(&r, "empty file%s", "");
+  if (!p) return r.line = 1, bad(&r, "empty file");
   if ((rc = parse_count(&r, p, bytes, &s->n))) return rc;
-  if (!(p = next_line(&r))) return r.line = 2, bad(&r, "no comment line with Lattice=%s", "");
+  if (!(p = next_line(&r))) return r.line = 2, bad(&r, "no comment line with Lattice=");
   if ((rc = parse_comment(&r, p, s, &ncol))) return rc;
   s->pos = malloc((3 * s->n + 1) * sizeof *s->pos);
   if (!s->pos) {
