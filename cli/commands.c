@@ -387,6 +387,7 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
 
 int cmd_md(cli_ctx *cx, doc *d); /* md.c */
 
+int cmd_clusters(cli_ctx *cx, doc *d); /* clusters.c */
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},
@@ -417,6 +418,11 @@ const command commands[] = {
      "--T T [--matrix fixed-shear|paper] [--s-linear yes|no]",
      {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
+    {"clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
+     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]"
+     " [--kmin A --kmax B: fit c_k ~ k^-beta]",
+     {"snapshot", "cutoff", "shift", "boundary", "kmin", "kmax", NULL}, {"snapshot", NULL},
+     FMT_TEXT, cmd_clusters},
     {"md", "event-driven MD: time series and steady T, eta, dT with error bars",
      "[--gammadot G --cells K --boundary lees-edwards|walls|periodic --wall bounce-back|printed "
      "--T0 T --time t --discard t --sample dt --seed S --eps 1|0 --snapshot FILE "

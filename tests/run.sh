@@ -19,6 +19,9 @@ count "$out" "$testbin"
 sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli.sh
+sh tests/cli_clusters.sh "$cli" >"$out"; sed 's/^/CLI cluster tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli_clusters.sh
 sh tests/cli_md.sh "$cli" >"$out"; sed 's/^/CLI md tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli_md.sh
