@@ -385,9 +385,9 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   return EXIT_SUMMARY_PRINTED;
 }
 
-int cmd_md(cli_ctx *cx, doc *d); /* md.c */
-
 int cmd_clusters(cli_ctx *cx, doc *d); /* clusters.c */
+int cmd_md(cli_ctx *cx, doc *d);       /* md.c */
+
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},

@@ -68,5 +68,14 @@ for f in "$tmp/s.xyz" "$tmp/s.xyz.000001" "$tmp/s.xyz.000002"; do
     sed -n 2p "$f" | grep -q 'Lattice="' && ok || bad "snapshot $f"
 done
 [ -e "$tmp/s.xyz.000003" ] && bad "a third periodic snapshot" || ok
+# `sqwell clusters` reads the snapshot back: the same M2 and number of
+# clusters as md's last row (same positions, Lees-Edwards shift D != 0)
+"$S" --format json md --cells 3 --time 7 --sample 7 --snapshot "$tmp/c.xyz" >"$tmp/m.json"
+"$S" --format json clusters --snapshot "$tmp/c.xyz" >"$tmp/k.json" || bad "clusters reads md's snapshot"
+last() { grep -o "\"$1\": [^,}]*" "$2" | tail -n 1 | sed 's/.*: //'; }
+[ "$(last M2 "$tmp/m.json")" = "$(last M2 "$tmp/k.json")" ] &&
+  [ "$(last clusters "$tmp/m.json")" = "$(last n_clusters "$tmp/k.json")" ] && ok ||
+  bad "M2/clusters of md ($(last M2 "$tmp/m.json")) and of its snapshot ($(last M2 "$tmp/k.json"))"
+grep -q '"shift": 0,' "$tmp/k.json" && bad "snapshot shift is 0" || ok
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
