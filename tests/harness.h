@@ -72,6 +72,8 @@ void suite_extremes(void);
 void suite_md(void);
 void suite_md_threads(void);
 void suite_md_stats(void);
+/* test_md.c: the SQW_MD_SCALE factor of the MD run lengths. */
+double md_test_scale(void);
 void suite_cluster(void);
 void suite_cluster_theory(void);
 

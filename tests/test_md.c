@@ -11,6 +11,15 @@
 #include "harness.h"
 #include "md/md_internal.h"
 
+/* SQW_MD_SCALE=K (0.05 ... 1000, default 1) lengthens or shortens the MD
+ * runs: make validate uses 10, make check-valgrind 0.1 (memcheck needs the
+ * code paths, not the statistics; tolerances follow the error bars). */
+double md_test_scale(void) {
+  const char *s = getenv("SQW_MD_SCALE");
+  double k = s ? atof(s) : 1;
+  return k >= 0.05 && k <= 1000 ? k : 1;
+}
+
 static sqw_md *make(const sqw_md_params *p) {
   sqw_md *md = NULL;
   sqw_error err = {0, ""};
@@ -46,8 +55,8 @@ static void conservation(void) {
   sqw_md_energy E0, E;
   sqw_md_get_energy(md, &E0, NULL);
   double worst = 0, pmax = 0;
-  uint64_t n = 0;
-  for (int s = 1; s <= 100 && n < 1000000; s++) {
+  uint64_t n = 0, want = (uint64_t)(1e6 * fmin(md_test_scale(), 1));
+  for (int s = 1; s <= 100 && n < want; s++) {
     if (run(md, 15.0 * s)) break;
     sqw_md_get_energy(md, &E, NULL);
     worst = fmax(worst, fabs((E.K + E.U) - (E0.K + E0.U)) / E0.K);
@@ -56,7 +65,7 @@ static void conservation(void) {
   }
   sqw_md_info f;
   sqw_md_get_info(md, &f, NULL);
-  CHECK(n >= 1000000, "only %llu events", (unsigned long long)n);
+  CHECK(n >= want, "only %llu events", (unsigned long long)n);
   CHECK(f.events[SQW_MD_EV_ENTRY] > 1000 && f.events[SQW_MD_EV_BOUNCE] > 1000,
         "the well was exercised: %llu entries, %llu bounces",
         (unsigned long long)f.events[SQW_MD_EV_ENTRY],
@@ -149,7 +158,8 @@ static void audits(void) {
     p.T0 = 2, p.boundary = c[j].bc, p.lambda = c[j].lambda;
     sqw_md *md = make(&p);
     if (!md) continue;
-    for (int s = 1; s <= 10; s++) {
+    int nchk = md_test_scale() < 1 ? 2 : 10;
+    for (int s = 1; s <= nchk; s++) {
       if (run(md, 3.0 * s)) break;
       audit(md, j == 0 ? "lees-edwards" : j == 1 ? "walls" : "periodic");
     if (j == 3) {

@@ -15,11 +15,7 @@
 
 static int verbose(void) { return getenv("SQW_MD_VERBOSE") != NULL; }
 
-static double scale(void) {
-  const char *s = getenv("SQW_MD_SCALE");
-  double k = s ? atof(s) : 1;
-  return k >= 0.05 && k <= 1000 ? k : 1;
-}
+static double scale(void) { return md_test_scale(); }
 
 /* Carnahan-Starling contact value and compressibility. */
 static double g_cs(double phi) { return (1 - phi / 2) / pow(1 - phi, 3); }
