@@ -135,6 +135,43 @@ SQW_API void sqw_model_free(sqw_model *m);
 SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
                              sqw_error *err);
 
+/* Shared collision tables -------------------------------------------- */
+
+/* The fast path's tables depend on lambda alone: e and phi enter the
+ * rates only as prefactors and the nu12 convention only as K12
+ * (PHYSICS.md section 4).  A map over (e, phi, convention) at one lambda
+ * therefore needs one set of tables, built once and shared by any number
+ * of models.
+ *
+ * A sqw_tables object is immutable once built and may be used from any
+ * number of threads without locking.  It is reference counted (atomic
+ * counts): sqw_tables_new gives the caller one reference, every model
+ * created with it holds its own, and the tables are freed when the last
+ * one is dropped.  The caller may therefore free its reference as soon as
+ * its models exist.  The accuracy is the library's one: the fast path
+ * agrees with the plain one to 1e-10 (sqw_method). */
+typedef struct sqw_tables sqw_tables;
+
+/* Builds the tables for lambda (a few ms).  SQW_EINVAL for a lambda that
+ * sqw_params_check would reject, SQW_ENOCONV where the tables cannot
+ * reach their tolerance (lambda within about 1e-3 of 1: use
+ * SQW_METHOD_PLAIN there, as sqw_model_new does by itself), SQW_ENOMEM.
+ * *out is NULL on failure. */
+SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err);
+/* Drops the caller's reference; NULL is a no-op. */
+SQW_API void sqw_tables_free(sqw_tables *t);
+/* The lambda the tables were built for. */
+SQW_API int sqw_tables_lambda(const sqw_tables *t, double *lambda,
+                              sqw_error *err);
+
+/* Like sqw_model_new, but with tables built beforehand instead of its
+ * own: costs microseconds.  p->lambda must equal the tables' lambda
+ * exactly (SQW_EINVAL naming lambda otherwise).  With SQW_METHOD_PLAIN
+ * the tables are not used and not referenced.  Results are identical to
+ * those of a model from sqw_model_new with the same parameters. */
+SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
+                                      sqw_model **out, sqw_error *err);
+
 /* ------------------------------------------------------------------ */
 /* Reduced collision integrals (PHYSICS.md section 3)                  */
 /* ------------------------------------------------------------------ */

@@ -1,5 +1,6 @@
-/* fastpath.c - the fast path: T-independent inner integrals tabulated once
- * per model, and the T-moments tabulated on top of them.
+/* fastpath.c - the numbers of the fast path for one lambda (owned and
+ * shared by tables.c): T-independent inner integrals tabulated once, and
+ * the T-moments tabulated on top of them.
  *
  * Level 1, the inner b-integrals as functions of c (PHYSICS.md s.3: T
  * enters only through w(c)).  Tabulated (chebyshev.c) are
@@ -12,15 +13,28 @@
  *   2: c in [c1, inf)        c = c1 / sqrt(x), x in (0, 1]  (B is a
  *                            series in 1/c^2 = x/c1^2)
  * From these, one temperature costs one smooth 1D integral of all nine
- * moments (3 kernels x value, d/dT, d2/dT2) at once: adaptive
- * Gauss-Legendre 16 against 8 points, pieces 0 and 1 in x (smooth across
- * the kink), piece 2 in c (where the Gaussian has its width sqrt(T)).
+ * moments (3 kernels x value, d/dT, d2/dT2) at once.  Two ways:
+ *  - adaptive Gauss-Legendre 16 against 8 points, pieces 0 and 1 in x
+ *    (smooth across the kink), piece 2 in c ("direct": the oracle, and
+ *    the fallback outside level 2);
+ *  - the trapezoidal rule on one fixed grid for every T (sampling level
+ *    2), in variables v that make each side of the kink an integrand
+ *    analytic in the strip |Im v| < pi/4 and decaying exponentially at
+ *    both ends, so that the rule converges like exp(-2 pi d/h):
+ *      c < c_lambda:  c = c_lambda (1 - exp(-e^v))
+ *      c > c_lambda:  c = c_lambda (1 + exp(v - e^-v))
+ *    At the small-c and large-c ends c ~ e^v, where the Gaussian
+ *    c^p exp(-c^2/2T) has the same shape at every T, only shifted; at
+ *    c_lambda the approach is doubly exponential.  The values of the
+ *    level-1 series at the nodes are computed once; a temperature then
+ *    costs one exponential per node that matters.
  *
- * Level 2, the moments as functions of log10 T on [1e-3, 1e4], one series
- * per decade or less, each moment scaled by the power of T it grows with.
- * A temperature in that range then costs a few Clenshaw sums; outside it
- * the level-1 integral is used.  Everything is built in sqw_model_new, so
- * the model stays immutable and needs no locking. */
+ * Level 2, the moments as functions of log10 T over the whole accepted
+ * range [SQW_T_MIN, SQW_T_MAX], one series per decade or less, each
+ * moment scaled by the power of T it grows with.  A temperature then
+ * costs a few Clenshaw sums, and only the derivative orders asked for.
+ * Everything is built before the tables are returned, so they stay
+ * immutable and need no locking. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,15 +48,17 @@
 #define M_TOL 1e-12
 #define M_MIN_NODES 16
 #define M_MAX_NODES 48
-#define LOG_TMIN (-3.0)
-#define LOG_TMAX 4.0
+#define LOG_TMIN (-8.0) /* log10 SQW_T_MIN */
+#define LOG_TMAX 12.0   /* log10 SQW_T_MAX */
 #define QUAD_EPSREL 1e-13
 #define QUAD_EPSFLOOR 1e-15
+#define GRID_H 0.1     /* trapezoid step in v: error ~ exp(-2 pi 0.6/h) */
+#define GRID_V_EDGE 3.9 /* e^v e^(-e^v) < 1e-18 beyond: the kink side */
 #define NK 3 /* kernels nu0, nu11, nu12 */
 #define NM 9 /* 3 derivative orders x 3 kernels, moment q = 3 j + k */
 
 struct sqw_fast {
-  double c1;
+  double lambda, cl, cl2, c1; /* c_lambda^2, c_lambda, end of piece 1 */
   sqw_chebtab B[3];   /* level 1, per piece, 3 functions */
   sqw_chebtab M;      /* level 2, 9 functions of log10 T */
   long build_evals;
@@ -63,28 +79,27 @@ static void powers(double T, double Tp[5]) {
 /* ------------------------------------------------------------------ */
 
 /* c and c_lambda^2 - c^2 at piece variable x. */
-static double piece_c(const sqw_model *m, double c1, int piece, double x,
+static double piece_c(const sqw_fast *f, int piece, double x,
                       double *cl2mc2) {
   double c;
   switch (piece) {
   case 0:
-    c = m->cl - x * x;
-    *cl2mc2 = x * x * (2 * m->cl - x * x);
+    c = f->cl - x * x;
+    *cl2mc2 = x * x * (2 * f->cl - x * x);
     break;
   case 1:
-    c = m->cl + x * x;
-    *cl2mc2 = -x * x * (2 * m->cl + x * x);
+    c = f->cl + x * x;
+    *cl2mc2 = -x * x * (2 * f->cl + x * x);
     break;
   default:
-    c = c1 / sqrt(x);
-    *cl2mc2 = m->cl2 - c * c;
+    c = f->c1 / sqrt(x);
+    *cl2mc2 = f->cl2 - c * c;
   }
   return c;
 }
 
 typedef struct b_sampler_ctx {
-  const sqw_model *m;
-  double c1;
+  const sqw_fast *f;
   int piece;
   long nevals;
 } b_sampler_ctx;
@@ -92,9 +107,9 @@ typedef struct b_sampler_ctx {
 /* f0, f11, f12 at piece variable x by the inner integrals. */
 static int b_sampler(double x, void *p, double *out) {
   b_sampler_ctx *bc = p;
-  double cl2mc2, c = piece_c(bc->m, bc->c1, bc->piece, x, &cl2mc2);
+  double cl2mc2, c = piece_c(bc->f, bc->piece, x, &cl2mc2);
   sqw_speed s;
-  sqw_speed_init(&s, c, cl2mc2, bc->m->p.lambda, bc->m->cl2);
+  sqw_speed_init(&s, c, cl2mc2, bc->f->lambda, bc->f->cl2);
   int st = sqw_inner_nu_all(&s, B_INNER_EPSREL, out, &bc->nevals);
   out[1] *= c * c;
   out[2] *= c * c;
@@ -106,7 +121,6 @@ static int b_sampler(double x, void *p, double *out) {
 /* ------------------------------------------------------------------ */
 
 typedef struct moment_ctx {
-  const sqw_model *m;
   const sqw_fast *f;
   int piece, nm, hint;
   double T;
@@ -124,7 +138,7 @@ static void moment_integrands(moment_ctx *mc, double v, double *out) {
     jac = 1;
   } else {
     x = v;
-    c = piece_c(mc->m, f->c1, mc->piece, x, &cl2mc2);
+    c = piece_c(f, mc->piece, x, &cl2mc2);
     jac = 2 * x;
   }
   double c2 = c * c, T = mc->T;
@@ -157,17 +171,17 @@ static int vquad(moment_ctx *mc, double a, double b, double *sum) {
 }
 
 /* The nm = 3 (nderiv + 1) moments at T, by the level-1 integral. */
-static int moments_direct(const sqw_model *m, const sqw_fast *f, double T,
-                          int nm, double *sum, long *nevals) {
-  moment_ctx mc = {m, f, 0, nm, -1, T, 0};
+static int moments_direct(const sqw_fast *f, double T, int nm, double *sum,
+                          long *nevals) {
+  moment_ctx mc = {f, 0, nm, -1, T, 0};
   for (int q = 0; q < NM; q++) sum[q] = 0;
   double cmax = sqrt(140 * T); /* the plain path's Gaussian tail cut */
-  double x0_lo = cmax < m->cl ? sqrt(m->cl - cmax) : 0;
-  int st = vquad(&mc, x0_lo, sqrt(m->cl), sum);
-  if (st == SQW_OK && cmax > m->cl) {
+  double x0_lo = cmax < f->cl ? sqrt(f->cl - cmax) : 0;
+  int st = vquad(&mc, x0_lo, sqrt(f->cl), sum);
+  if (st == SQW_OK && cmax > f->cl) {
     mc.piece = 1;
     mc.hint = -1;
-    st = vquad(&mc, 0, sqrt(fmin(cmax, f->c1) - m->cl), sum);
+    st = vquad(&mc, 0, sqrt(fmin(cmax, f->c1) - f->cl), sum);
   }
   if (st == SQW_OK && cmax > f->c1) {
     mc.piece = 2;
@@ -179,35 +193,122 @@ static int moments_direct(const sqw_model *m, const sqw_fast *f, double T,
 }
 
 /* ------------------------------------------------------------------ */
-/* Level 2 and the build                                               */
+/* One temperature from the fixed grid                                  */
 /* ------------------------------------------------------------------ */
 
-typedef struct m_sampler_ctx {
-  const sqw_model *m;
-  const sqw_fast *f;
-  long nevals;
-} m_sampler_ctx;
+/* Both sides of c_lambda in one list, increasing in c. */
+typedef struct grid {
+  int n;
+  double *c2;   /* c^2 at node i                                       */
+  double *base; /* NK per node: h dc/dv (c^7 f0, c^5 f11, c^5 f12)     */
+} grid;
 
-static int m_sampler(double logT, void *p, double *out) {
-  m_sampler_ctx *mc = p;
-  double T = pow(10, logT), Tp[5];
-  int st = moments_direct(mc->m, mc->f, T, NM, out, &mc->nevals);
-  powers(T, Tp);
-  for (int q = 0; q < NM; q++) out[q] /= Tp[moment_power(q)];
+/* Node at v on side 0 (c < c_lambda) or 1 (c > c_lambda). */
+static int grid_node(const sqw_fast *f, int side, double v, int *hint,
+                     double *c2, double base[NK]) {
+  double c, jac, x;
+  int piece;
+  if (side == 0) {
+    double E = exp(v);
+    c = -f->cl * expm1(-E);
+    jac = f->cl * E * exp(-E);
+    x = sqrt(f->cl) * exp(-0.5 * E); /* c_lambda - c = x^2, kept exact */
+    piece = 0;
+  } else {
+    double em = exp(-v), s = f->cl * exp(v - em); /* s = c - c_lambda */
+    c = f->cl + s;
+    jac = s * (1 + em);
+    if (s <= f->c1 - f->cl) {
+      piece = 1;
+      x = sqrt(s);
+    } else {
+      piece = 2;
+      x = (f->c1 / c) * (f->c1 / c);
+    }
+  }
+  double fk[NK];
+  int st = sqw_chebtab_eval(&f->B[piece], x, NK, fk, &hint[piece]);
+  double cc = c * c, c5 = cc * cc * c, hj = GRID_H * jac;
+  *c2 = cc;
+  base[0] = hj * c5 * cc * fk[0];
+  base[1] = hj * c5 * fk[1];
+  base[2] = hj * c5 * fk[2];
   return st;
 }
 
-int sqw_fast_build(sqw_model *m, long *nevals) {
+/* Nodes from where the smallest T's Gaussian starts to matter, c = 1e-3
+ * sqrt(T_MIN), to where the largest T's ends, c^2 = 140 T_MAX. */
+static int grid_build(const sqw_fast *f, grid *g) {
+  double vlo[2] = {log(1e-3 * sqrt(SQW_T_MIN) / f->cl) - 1, -GRID_V_EDGE};
+  double vhi[2] = {GRID_V_EDGE, log(sqrt(140 * SQW_T_MAX) / f->cl) + 1};
+  int n[2], hint[3] = {-1, -1, -1};
+  for (int side = 0; side < 2; side++) n[side] = (int)ceil((vhi[side] - vlo[side]) / GRID_H) + 1;
+  g->n = n[0] + n[1];
+  g->c2 = malloc((size_t)g->n * sizeof *g->c2);
+  g->base = malloc((size_t)g->n * NK * sizeof *g->base);
+  if (!g->c2 || !g->base) return SQW_ENOMEM;
+  int i = 0, st = SQW_OK;
+  for (int side = 0; side < 2; side++)
+    for (int k = 0; k < n[side] && st == SQW_OK; k++, i++)
+      st = grid_node(f, side, vlo[side] + k * GRID_H, hint, &g->c2[i], &g->base[NK * i]);
+  return st;
+}
+
+static void grid_free(grid *g) {
+  free(g->c2);
+  free(g->base);
+}
+
+/* All NM moments at T by the trapezoidal rule on the grid. */
+static void grid_moments(const grid *g, double T, double *out) {
+  double lo = 1e-6 * T, hi = 140 * T; /* the c^2 that matter at T */
+  int a = 0, b = g->n;
+  while (a < b) { /* first node with c^2 >= lo */
+    int mid = (a + b) / 2;
+    if (g->c2[mid] < lo) a = mid + 1; else b = mid;
+  }
+  for (int q = 0; q < NM; q++) out[q] = 0;
+  double iT = 1 / T, iT2 = iT * iT;
+  for (int i = a; i < g->n && g->c2[i] <= hi; i++) {
+    double c2 = g->c2[i], w = exp(-0.5 * c2 * iT);
+    double P1 = 0.5 * c2 * iT2, P2 = P1 * P1 - c2 * iT2 * iT;
+    const double *bs = g->base + NK * i;
+    for (int k = 0; k < NK; k++) {
+      double bw = bs[k] * w;
+      out[k] += bw;
+      out[3 + k] += bw * P1;
+      out[6 + k] += bw * P2;
+    }
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* Level 2 and the build                                               */
+/* ------------------------------------------------------------------ */
+
+static int m_sampler(double logT, void *p, double *out) {
+  const grid *g = p;
+  double T = pow(10, logT), Tp[5];
+  grid_moments(g, T, out);
+  powers(T, Tp);
+  for (int q = 0; q < NM; q++) out[q] /= Tp[moment_power(q)];
+  return SQW_OK;
+}
+
+int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
   sqw_fast *f = calloc(1, sizeof *f);
   if (!f) return SQW_ENOMEM;
-  f->c1 = 2 * m->cl + 1;
+  f->lambda = lambda;
+  f->cl2 = sqw_cl2(lambda);
+  f->cl = sqrt(f->cl2);
+  f->c1 = 2 * f->cl + 1;
   int st = SQW_OK;
-  b_sampler_ctx bc = {m, f->c1, 0, 0};
+  b_sampler_ctx bc = {f, 0, 0};
   /* Every piece is least smooth at x = 0 (c = c_lambda for pieces 0 and
    * 1, c = inf for piece 2, where B has logarithmic terms): the pieces
    * start out graded geometrically towards it, so that the fitter does
    * not spend its samples discovering that. */
-  double ends[3] = {sqrt(m->cl), sqrt(f->c1 - m->cl), 1.0};
+  double ends[3] = {sqrt(f->cl), sqrt(f->c1 - f->cl), 1.0};
   const int grading[3] = {6, 6, 11};
   for (int piece = 0; piece < 3 && st == SQW_OK; piece++) {
     double breaks[16];
@@ -218,21 +319,23 @@ int sqw_fast_build(sqw_model *m, long *nevals) {
     st = sqw_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
                            B_MIN_NODES, B_MAX_NODES);
   }
-  m_sampler_ctx mc = {m, f, 0};
+  grid g = {0, NULL, NULL};
+  if (st == SQW_OK) st = grid_build(f, &g);
   if (st == SQW_OK) {
-    double breaks[16];
+    double breaks[32];
     int nb = 0;
     for (double x = LOG_TMIN; x <= LOG_TMAX + 0.5; x += 1) breaks[nb++] = x;
-    st = sqw_chebtab_build(&f->M, NM, m_sampler, &mc, breaks, nb, M_TOL,
+    st = sqw_chebtab_build(&f->M, NM, m_sampler, &g, breaks, nb, M_TOL,
                            M_MIN_NODES, M_MAX_NODES);
   }
-  f->build_evals = bc.nevals + mc.nevals;
+  grid_free(&g);
+  f->build_evals = bc.nevals;
   if (nevals) *nevals += f->build_evals;
   if (st) {
     sqw_fast_free(f);
     return st;
   }
-  m->fast = f;
+  *out = f;
   return SQW_OK;
 }
 
@@ -274,7 +377,7 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
     powers(T, Tp);
     for (int q = 0; q < nm; q++) v[q] *= Tp[moment_power(q)];
     if (nevals) *nevals += 1;
-  } else if ((st = moments_direct(m, f, T, nm, v, nevals))) {
+  } else if ((st = moments_direct(f, T, nm, v, nevals))) {
     return st;
   }
   unpack_moments(v, nderiv, out);
@@ -284,7 +387,7 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
 int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
                           sqw_fn3 out[3], long *nevals) {
   double v[NM];
-  int st = moments_direct(m, m->fast, T, NK * (nderiv + 1), v, nevals);
+  int st = moments_direct(m->fast, T, NK * (nderiv + 1), v, nevals);
   if (st) return st;
   unpack_moments(v, nderiv, out);
   return SQW_OK;

@@ -4,7 +4,8 @@
 
 #include "sqwell.h"
 
-/* fastpath.c: Chebyshev tables of the inner integrals (opaque here). */
+/* fastpath.c: the numbers of the collision tables of one lambda (opaque
+ * here); tables.c: their shared, reference-counted owner (sqwell.h). */
 typedef struct sqw_fast sqw_fast;
 
 /* The model: parameters plus constants derived from them.  Written once in
@@ -18,8 +19,20 @@ struct sqw_model {
   double nstar;   /* n* = 6 phi/pi                              */
   double Pn;      /* n* sqrt(pi)                                */
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
-  sqw_fast *fast; /* NULL on the plain path                     */
+  const sqw_fast *fast; /* the tables' numbers; NULL: plain path  */
+  sqw_tables *tables;   /* the reference that keeps them alive     */
 };
+
+/* c_lambda^2 = 2/(lambda^2 - 1), with lambda^2 - 1 factored so that it
+ * keeps its digits as lambda -> 1; shared by models and tables. */
+static inline double sqw_cl2(double lambda) {
+  return 2.0 / ((lambda - 1) * (lambda + 1));
+}
+/* SQW_OK if lambda^2 - 1 and c_lambda^2 are positive and finite, else
+ * SQW_EINVAL naming lambda (model.c). */
+int sqw_check_lambda(sqw_error *err, double lambda);
+/* model.c: a model for p (checked) with no tables yet: the plain path. */
+int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err);
 
 /* errors.c */
 /* Fills err (if any) with status and a printf-style message; returns status. */
@@ -169,19 +182,30 @@ void sqw_chebtab_free(sqw_chebtab *t);
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
                      int *hint);
 
-/* fastpath.c: builds m->fast (SQW_OK, SQW_ENOMEM or SQW_ENOCONV);
+/* fastpath.c: the tables of one lambda.  Builds *out (SQW_OK, SQW_ENOMEM
+ * or SQW_ENOCONV where the tolerance cannot be reached, lambda -> 1);
  * nevals accumulates the inner integrand evaluations spent. */
-int sqw_fast_build(sqw_model *m, long *nevals);
+int sqw_fast_build(double lambda, sqw_fast **out, long *nevals);
 void sqw_fast_free(sqw_fast *f);
 int sqw_fast_segments(const sqw_fast *f);        /* level-1 segments */
 int sqw_fast_moment_segments(const sqw_fast *f); /* level-2 segments */
 long sqw_fast_build_evals(const sqw_fast *f);
 /* The nu0, nu11, nu12 outer moments (no prefactors) from the tables
- * (level 2 inside [1e-3, 1e4], else level 1), and by level 1 only. */
+ * (level 2 inside [SQW_T_MIN, SQW_T_MAX], else level 1), and by level 1
+ * only (adaptive quadrature of the level-1 series: the level-2 oracle). */
 int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals);
 int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
                           sqw_fn3 out[3], long *nevals);
+
+/* tables.c: the numbers inside shared tables. */
+const sqw_fast *sqw_tables_fast(const sqw_tables *t);
+
+/* tables_zeta1.c: the zeta1 closed form of integrals.c by another route
+ * (all incomplete gamma functions from one exponential and at most one
+ * series), derivatives up to nderiv only (higher ones NaN); the fast
+ * path's zeta1, checked against sqw_zeta1_closed. */
+void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out);
 
 /* rates.c: the reduced integrals and rates with derivatives up to nderiv
  * (0..2; higher ones NaN), for internal callers that checked T already.

@@ -33,43 +33,63 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   return SQW_OK;
 }
 
-SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
-                          sqw_error *err) {
-  int st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  *out = NULL;
-  if ((st = sqw_params_check(p, err))) return st;
-  double lm1 = (p->lambda - 1) * (p->lambda + 1); /* lambda^2 - 1, exact-ish */
-  if (!(lm1 > 0) || !isfinite(2.0 / lm1) || !isfinite(p->lambda * p->lambda))
+int sqw_check_lambda(sqw_error *err, double lambda) {
+  double lm1 = (lambda - 1) * (lambda + 1); /* lambda^2 - 1, exact-ish */
+  if (!(lm1 > 0) || !isfinite(sqw_cl2(lambda)) || !isfinite(lambda * lambda))
     return sqw_fail(err, SQW_EINVAL,
                     "lambda = %.17g is out of range: need 1 < lambda with "
                     "lambda^2 - 1 representable",
-                    p->lambda);
+                    lambda);
+  return SQW_OK;
+}
+
+int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
+  int st;
+  if ((st = sqw_params_check(p, err)) || (st = sqw_check_lambda(err, p->lambda)))
+    return st;
   sqw_model *m = malloc(sizeof *m);
   if (!m) return sqw_fail(err, SQW_ENOMEM, "model: out of memory");
   m->p = *p;
   m->delta = 1 - p->e;
   m->lambda2 = p->lambda * p->lambda;
-  m->cl2 = 2.0 / lm1;
+  m->cl2 = sqw_cl2(p->lambda);
   m->cl = sqrt(m->cl2);
   m->nstar = 6 * p->phi / M_PI;
   m->Pn = m->nstar * sqrt(M_PI);
   m->K12 = p->nu12 == SQW_NU12_PRINTED ? 2.0 / 5.0 : 1.0 / 5.0;
   m->fast = NULL;
-  /* Where the tables cannot reach their tolerance (lambda very close to
-   * 1) the model keeps the plain path: slower, never less accurate. */
-  if (p->method == SQW_METHOD_FAST && (st = sqw_fast_build(m, NULL)) &&
-      st != SQW_ENOCONV) {
-    free(m);
-    return sqw_fail(err, st, "model: %s", sqw_strerror(st));
-  }
+  m->tables = NULL;
   *out = m;
   return SQW_OK;
 }
 
+SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
+                          sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  *out = NULL;
+  if ((st = sqw_params_check(p, err)) || (st = sqw_check_lambda(err, p->lambda)))
+    return st;
+  sqw_tables *t = NULL;
+  sqw_error terr;
+  /* Where the tables cannot reach their tolerance (lambda very close to
+   * 1) the model keeps the plain path: slower, never less accurate. */
+  if (p->method == SQW_METHOD_FAST && (st = sqw_tables_new(p->lambda, &t, &terr)) &&
+      st != SQW_ENOCONV) {
+    if (err) *err = terr;
+    return st;
+  }
+  if (t) {
+    st = sqw_model_new_with_tables(p, t, out, err);
+    sqw_tables_free(t); /* the model holds its own reference */
+    return st;
+  }
+  return sqw_model_alloc(p, out, err);
+}
+
 SQW_API void sqw_model_free(sqw_model *m) {
   if (!m) return;
-  sqw_fast_free(m->fast);
+  sqw_tables_free(m->tables);
   free(m);
 }
 

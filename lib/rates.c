@@ -7,7 +7,8 @@
 int sqw_integrals_n(const sqw_model *m, double T, int nderiv,
                     sqw_integrals *out, long *nevals) {
   sqw_integrals r;
-  sqw_zeta1_closed(m, T, &r.zeta1);
+  if (m->fast) sqw_zeta1_fast(m, T, nderiv, &r.zeta1);
+  else sqw_zeta1_closed(m, T, &r.zeta1);
   sqw_fn3 *nu[3] = {&r.nu0, &r.nu11, &r.nu12};
   if (m->fast) {
     sqw_fn3 v[3];

@@ -1,0 +1,87 @@
+/* tables.c - shared collision tables: the owner of one lambda's fast-path
+ * numbers (fastpath.c), reference counted so that any number of models,
+ * in any number of threads, can share them.
+ *
+ * The numbers are written once, before the object is returned, and only
+ * read afterwards; the count is the only thing that changes, and it is
+ * atomic.  The last reference to go frees the numbers: acq_rel on the
+ * decrement orders every reader's last use before the free. */
+#include <stdatomic.h>
+#include <stdlib.h>
+
+#include "internal.h"
+
+struct sqw_tables {
+  atomic_long refs;
+  double lambda;
+  sqw_fast *fast;
+};
+
+SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  *out = NULL;
+  if ((st = sqw_check_range(err, "lambda", lambda, 1, 0, SQW_LAMBDA_MAX, 1)) ||
+      (st = sqw_check_lambda(err, lambda)))
+    return st;
+  sqw_tables *t = malloc(sizeof *t);
+  if (!t) return sqw_fail(err, SQW_ENOMEM, "tables: out of memory");
+  if ((st = sqw_fast_build(lambda, &t->fast, NULL))) {
+    free(t);
+    if (st == SQW_ENOCONV)
+      return sqw_fail(err, st,
+                      "tables for lambda = %.17g cannot reach their tolerance "
+                      "(lambda too close to 1): use SQW_METHOD_PLAIN",
+                      lambda);
+    return sqw_fail(err, st, "tables: %s", sqw_strerror(st));
+  }
+  atomic_init(&t->refs, 1);
+  t->lambda = lambda;
+  *out = t;
+  return SQW_OK;
+}
+
+/* A new reference for a model. */
+static sqw_tables *retain(sqw_tables *t) {
+  atomic_fetch_add_explicit(&t->refs, 1, memory_order_relaxed);
+  return t;
+}
+
+SQW_API void sqw_tables_free(sqw_tables *t) {
+  if (!t) return;
+  if (atomic_fetch_sub_explicit(&t->refs, 1, memory_order_acq_rel) != 1) return;
+  sqw_fast_free(t->fast);
+  free(t);
+}
+
+SQW_API int sqw_tables_lambda(const sqw_tables *t, double *lambda,
+                              sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "tables", t))) return st;
+  if ((st = sqw_check_ptr(err, "lambda", lambda))) return st;
+  *lambda = t->lambda;
+  return SQW_OK;
+}
+
+const sqw_fast *sqw_tables_fast(const sqw_tables *t) { return t->fast; }
+
+SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
+                                      sqw_model **out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  *out = NULL;
+  if ((st = sqw_check_ptr(err, "tables", t))) return st;
+  if ((st = sqw_params_check(p, err))) return st;
+  if (p->method == SQW_METHOD_FAST && p->lambda != t->lambda)
+    return sqw_fail(err, SQW_EINVAL,
+                    "lambda = %.17g does not match the tables' lambda = %.17g",
+                    p->lambda, t->lambda);
+  sqw_model *m;
+  if ((st = sqw_model_alloc(p, &m, err))) return st;
+  if (p->method == SQW_METHOD_FAST) {
+    m->tables = retain(t);
+    m->fast = t->fast;
+  }
+  *out = m;
+  return SQW_OK;
+}
