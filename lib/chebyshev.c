@@ -5,7 +5,9 @@
  * on the interval, the node count is tripled (the old nodes are reused:
  * first-kind nodes of order 3n contain those of order n) up to max_nodes,
  * and beyond that the interval is bisected.  Stored series are truncated
- * where their remaining tail is below tol/4 of the size. */
+ * where their remaining tail is below tol/4 of the size, and interleaved
+ * (coefficient j of every function together), so that one Clenshaw
+ * recurrence for all functions reads memory in order. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,7 +26,7 @@ typedef struct fitter {
 } fitter;
 
 static int push_segment(fitter *ft, double a, double b, int len,
-                        const double *coef) {
+                        const int *plen, const double *coef) {
   sqw_chebtab *t = ft->t;
   size_t need = (size_t)len * (size_t)t->nfunc;
   if (t->nseg == (int)ft->cap_segs) {
@@ -46,6 +48,7 @@ static int push_segment(fitter *ft, double a, double b, int len,
   s->a = a;
   s->b = b;
   s->len = len;
+  memcpy(s->plen, plen, (size_t)t->nfunc * sizeof *plen);
   s->offset = ft->used_coef;
   memcpy(t->coef + ft->used_coef, coef, need * sizeof *coef);
   ft->used_coef += need;
@@ -85,7 +88,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
     if (st) break;
     n = target;
     memcpy(vals, next, (size_t)nf * maxn * sizeof *vals);
-    int ok = 1, len = 3;
+    int ok = 1, len = 3, plen[SQW_CHEB_MAXF];
     for (int j = 0; j < n; j++)
       for (int i = 0; i < n; i++) ctab[j * n + i] = cos(M_PI * j * (i + 0.5) / n);
     for (int q = 0; q < nf; q++) {
@@ -102,14 +105,15 @@ static int fit(fitter *ft, double a, double b, int depth) {
       int L = n;
       while (L > 3 && drop + fabs(c[L - 1]) <= 0.25 * ft->tol * size) drop += fabs(c[--L]);
       if (L > len) len = L;
+      plen[q] = len; /* the first q + 1 functions need len coefficients */
     }
     if (st) break;
     if (ok) {
       double *packed = malloc((size_t)nf * len * sizeof *packed);
       if (!packed) { st = SQW_ENOMEM; break; }
-      for (int q = 0; q < nf; q++)
-        memcpy(packed + (size_t)q * len, coef + (size_t)q * maxn, (size_t)len * sizeof *packed);
-      st = push_segment(ft, a, b, len, packed);
+      for (int j = 0; j < len; j++) /* interleaved: row j holds T_j of every function */
+        for (int q = 0; q < nf; q++) packed[(size_t)j * nf + q] = coef[(size_t)q * maxn + j];
+      st = push_segment(ft, a, b, len, plen, packed);
       free(packed);
       accepted = 1;
       break;
@@ -135,8 +139,13 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
   if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQW_CHEB_MAXF) return SQW_EINVAL;
   fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0};
   int st = SQW_OK;
-  for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++)
+  t->nint = nbreaks - 1;
+  t->start = malloc((size_t)(nbreaks > 1 ? nbreaks : 1) * sizeof *t->start);
+  if (!t->start) st = SQW_ENOMEM;
+  for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++) {
+    t->start[i] = t->nseg;
     st = fit(&ft, breaks[i], breaks[i + 1], 0);
+  }
   if (st) sqw_chebtab_free(t);
   return st;
 }
@@ -144,9 +153,46 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
 void sqw_chebtab_free(sqw_chebtab *t) {
   free(t->segs);
   free(t->coef);
+  free(t->start);
   t->segs = NULL;
   t->coef = NULL;
+  t->start = NULL;
   t->nseg = 0;
+}
+
+/* Clenshaw for NOUT functions at once: independent recurrences, each
+ * (c_j - b2) + u2 b1 so that only one multiply-add is on the critical
+ * path.  NOUT is a constant in each instance so that the loops unroll and
+ * the recurrences stay in registers. */
+#define CLENSHAW(NOUT)                                                    \
+  do {                                                                    \
+    double b1[SQW_CHEB_MAXF] = {0}, b2[SQW_CHEB_MAXF] = {0};              \
+    for (int j = len - 1; j >= 1; j--) {                                  \
+      const double *cj = c + (size_t)j * nf;                              \
+      _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++) {          \
+        double b0 = (cj[q] - b2[q]) + u2 * b1[q];                         \
+        b2[q] = b1[q];                                                    \
+        b1[q] = b0;                                                       \
+      }                                                                   \
+    }                                                                     \
+    _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++)              \
+        out[q] = (c[q] - b2[q]) + u * b1[q];                              \
+  } while (0)
+
+static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
+                     double *out) {
+  const sqw_cheb_seg *s = &t->segs[k];
+  double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
+  const double *c = t->coef + s->offset;
+  int nf = t->nfunc, len = s->plen[nout - 1];
+  switch (nout) {
+  case 1: CLENSHAW(1); break;
+  case 2: CLENSHAW(2); break;
+  case 3: CLENSHAW(3); break;
+  case 6: CLENSHAW(6); break;
+  case 9: CLENSHAW(9); break;
+  default: CLENSHAW(nout);
+  }
 }
 
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
@@ -166,18 +212,16 @@ int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
     }
     if (hint) *hint = lo;
   }
-  const sqw_cheb_seg *s = &t->segs[lo];
-  double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
-  const double *c = t->coef + s->offset;
-  int len = s->len;
-  /* Clenshaw for all functions at once: independent recurrences */
-  double b1[SQW_CHEB_MAXF] = {0}, b2[SQW_CHEB_MAXF] = {0};
-  for (int j = len - 1; j >= 1; j--)
-    for (int q = 0; q < nout; q++) {
-      double b0 = c[(size_t)q * len + j] + u2 * b1[q] - b2[q];
-      b2[q] = b1[q];
-      b1[q] = b0;
-    }
-  for (int q = 0; q < nout; q++) out[q] = c[(size_t)q * len] + u * b1[q] - b2[q];
+  seg_eval(t, lo, x, nout, out);
+  return SQW_OK;
+}
+
+int sqw_chebtab_eval_in(const sqw_chebtab *t, int i, double x, int nout,
+                        double *out) {
+  if (i < 0 || i >= t->nint) return SQW_EINVAL;
+  int k = t->start[i], end = i + 1 < t->nint ? t->start[i + 1] : t->nseg;
+  if (!(x >= t->segs[k].a) || !(x <= t->segs[end - 1].b)) return SQW_EINVAL;
+  while (k + 1 < end && x > t->segs[k].b) k++; /* mostly one segment */
+  seg_eval(t, k, x, nout, out);
   return SQW_OK;
 }

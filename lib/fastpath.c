@@ -30,7 +30,8 @@
  *    costs one exponential per node that matters.
  *
  * Level 2, the moments as functions of log10 T over the whole accepted
- * range [SQW_T_MIN, SQW_T_MAX], one series per decade or less, each
+ * range [SQW_T_MIN, SQW_T_MAX], one series per half decade or less (short
+ * series: a temperature costs their length in multiply-adds), each
  * moment scaled by the power of T it grows with.  A temperature then
  * costs a few Clenshaw sums, and only the derivative orders asked for.
  * Everything is built before the tables are returned, so they stay
@@ -50,6 +51,7 @@
 #define M_MAX_NODES 48
 #define LOG_TMIN (-8.0) /* log10 SQW_T_MIN */
 #define LOG_TMAX 12.0   /* log10 SQW_T_MAX */
+#define LOG_STEP 0.5    /* initial level-2 intervals in log10 T */
 #define QUAD_EPSREL 1e-13
 #define QUAD_EPSFLOOR 1e-15
 #define GRID_H 0.1     /* trapezoid step in v: error ~ exp(-2 pi 0.6/h) */
@@ -323,9 +325,9 @@ int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
   grid g = {0, NULL, NULL};
   if (st == SQW_OK) st = grid_build(f, &g);
   if (st == SQW_OK) {
-    double breaks[32];
+    double breaks[64];
     int nb = 0;
-    for (double x = LOG_TMIN; x <= LOG_TMAX + 0.5; x += 1) breaks[nb++] = x;
+    for (int i = 0; LOG_TMIN + i * LOG_STEP <= LOG_TMAX; i++) breaks[nb++] = LOG_TMIN + i * LOG_STEP;
     st = sqw_chebtab_build(&f->M, NM, m_sampler, &g, breaks, nb, M_TOL,
                            M_MIN_NODES, M_MAX_NODES);
   }
@@ -371,9 +373,9 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
   int nm = NK * (nderiv + 1);
   double v[NM] = {0};
   double logT = log10(T);
-  int st;
-  if (logT >= LOG_TMIN && logT <= LOG_TMAX &&
-      sqw_chebtab_eval(&f->M, logT, nm, v, NULL) == SQW_OK) {
+  int st, i = logT >= LOG_TMIN && logT <= LOG_TMAX ? (int)((logT - LOG_TMIN) / LOG_STEP) : -1;
+  if (i == f->M.nint) i--; /* T = T_MAX ends the last interval */
+  if (i >= 0 && sqw_chebtab_eval_in(&f->M, i, logT, nm, v) == SQW_OK) {
     double Tp[5];
     powers(T, Tp);
     for (int q = 0; q < nm; q++) v[q] *= Tp[moment_power(q)];

@@ -159,15 +159,19 @@ double sqw_kernel_prefactor(const sqw_model *m, sqw_kernel k);
 /* chebyshev.c: piecewise Chebyshev tables of nfunc functions at once.
  * The sampler fills out[nfunc] at x and returns a status. */
 typedef int (*sqw_sampler)(double x, void *ctx, double *out);
+#define SQW_CHEB_MAXF 9
 typedef struct sqw_cheb_seg {
   double a, b;
   int len;       /* coefficients per function    */
-  size_t offset; /* into coef: nfunc x len       */
+  int plen[SQW_CHEB_MAXF]; /* enough for the first q + 1 functions */
+  size_t offset; /* into coef: len x nfunc       */
 } sqw_cheb_seg;
 typedef struct sqw_chebtab {
   int nfunc, nseg;
   sqw_cheb_seg *segs;
-  double *coef;
+  double *coef;  /* per segment: len rows of nfunc coefficients   */
+  int nint;      /* initial intervals [breaks[i], breaks[i+1]]     */
+  int *start;    /* first segment of each initial interval         */
 } sqw_chebtab;
 /* Fits each [breaks[i], breaks[i+1]] to tol (relative to each function's
  * size there), tripling the nodes from min_nodes up to max_nodes, then
@@ -178,9 +182,11 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
 void sqw_chebtab_free(sqw_chebtab *t);
 /* The first nout functions at x; SQW_EINVAL outside the table.  hint (may
  * be NULL) remembers the last segment, tried first next time. */
-#define SQW_CHEB_MAXF 9
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
                      int *hint);
+/* The same, for an x known to lie in initial interval i: no search. */
+int sqw_chebtab_eval_in(const sqw_chebtab *t, int i, double x, int nout,
+                        double *out);
 
 /* fastpath.c: the tables of one lambda.  Builds *out (SQW_OK, SQW_ENOMEM
  * or SQW_ENOCONV where the tolerance cannot be reached, lambda -> 1);

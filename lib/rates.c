@@ -66,9 +66,11 @@ SQW_API int sqw_zeta1_quadrature(const sqw_model *m, double T, sqw_fn3 *out,
   return SQW_OK;
 }
 
-/* f = T^a g: value and two T-derivatives by the product rule. */
-static sqw_fn3 times_power(double T, double a, double scale, sqw_fn3 g) {
-  double Ta = scale * pow(T, a);
+/* f = scale T^a g, Ta = T^a: value and two T-derivatives by the product
+ * rule. */
+static sqw_fn3 times_power(double T, double a, double Ta, double scale,
+                           sqw_fn3 g) {
+  Ta *= scale;
   sqw_fn3 f = {Ta * g.value, Ta * (g.d1 + a * g.value / T),
                Ta * (g.d2 + 2 * a * g.d1 / T + a * (a - 1) * g.value / (T * T))};
   return f;
@@ -83,8 +85,9 @@ int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
   sqw_fn3 nu_red = {I.nu0.value + d * (I.nu11.value + I.nu12.value),
                     I.nu0.d1 + d * (I.nu11.d1 + I.nu12.d1),
                     I.nu0.d2 + d * (I.nu11.d2 + I.nu12.d2)};
-  out->nu = times_power(T, -3.5, m->Pn, nu_red);
-  out->zeta = times_power(T, -2.5, m->Pn * d, I.zeta1);
+  double Tm25 = 1 / (T * T * sqrt(T)); /* T^(-5/2) without pow() */
+  out->nu = times_power(T, -3.5, Tm25 / T, m->Pn, nu_red);
+  out->zeta = times_power(T, -2.5, Tm25, m->Pn * d, I.zeta1);
   const double *v = &out->nu.value;
   for (int i = 0; i < 6; i++)
     if ((i % 3) <= nderiv && !isfinite(v[i])) return SQW_ERANGE;
