@@ -127,16 +127,16 @@ typedef struct moment_ctx {
   int piece, nm, hint;
   double T;
   long nevals;
+  int in_c; /* integration variable c (piece 0 below c_lambda/2, piece 2) */
 } moment_ctx;
 
 /* The nm moment integrands at integration variable v. */
 static void moment_integrands(moment_ctx *mc, double v, double *out) {
   const sqw_fast *f = mc->f;
   double cl2mc2, c, x, jac;
-  if (mc->piece == 2) {
+  if (mc->in_c) { /* x from c: c from x would lose digits as c -> 0 */
     c = v;
-    x = f->c1 / c;
-    x *= x;
+    x = mc->piece == 2 ? (f->c1 / c) * (f->c1 / c) : sqrt(f->cl - c);
     jac = 1;
   } else {
     x = v;
@@ -175,11 +175,16 @@ static int vquad(moment_ctx *mc, double a, double b, double *sum) {
 /* The nm = 3 (nderiv + 1) moments at T, by the level-1 integral. */
 static int moments_direct(const sqw_fast *f, double T, int nm, double *sum,
                           long *nevals) {
-  moment_ctx mc = {f, 0, nm, -1, T, 0};
+  moment_ctx mc = {f, 0, nm, -1, T, 0, 1};
   for (int q = 0; q < NM; q++) sum[q] = 0;
   double cmax = sqrt(140 * T); /* the plain path's Gaussian tail cut */
-  double x0_lo = cmax < f->cl ? sqrt(f->cl - cmax) : 0;
-  int st = vquad(&mc, x0_lo, sqrt(f->cl), sum);
+  double chalf = 0.5 * f->cl;   /* piece 0 in c below, in x above */
+  int st = vquad(&mc, 0, fmin(cmax, chalf), sum);
+  if (st == SQW_OK && cmax > chalf) {
+    mc.in_c = 0;
+    double x0_lo = cmax < f->cl ? sqrt(f->cl - cmax) : 0;
+    st = vquad(&mc, x0_lo, sqrt(f->cl - chalf), sum);
+  }
   if (st == SQW_OK && cmax > f->cl) {
     mc.piece = 1;
     mc.hint = -1;
@@ -188,6 +193,7 @@ static int moments_direct(const sqw_fast *f, double T, int nm, double *sum,
   if (st == SQW_OK && cmax > f->c1) {
     mc.piece = 2;
     mc.hint = -1;
+    mc.in_c = 1;
     st = vquad(&mc, f->c1, cmax, sum);
   }
   if (nevals) *nevals += mc.nevals;

@@ -64,5 +64,6 @@ void suite_fastpath(void);
 void suite_evolve(void);
 void suite_threads(void);
 void suite_extremes(void);
+void suite_tables(void);
 
 #endif

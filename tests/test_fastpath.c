@@ -1,6 +1,9 @@
 /* test_fastpath.c - the fast path (tables) against the plain adaptive 2D
  * path, its oracle: maximum relative deviation 1e-10 over lambda in
- * [1.05, 5], T in [1e-3, 1e4]. */
+ * [1.05, 5], T in [1e-3, 1e4] (measured: 3.3e-12); level 2 (the moments
+ * tabulated in T, sampled by the trapezoidal rule on a fixed grid)
+ * against level 1 (adaptive quadrature of the same inner-integral series)
+ * over the whole accepted range of T. */
 #include <math.h>
 
 #include "harness.h"
@@ -48,8 +51,8 @@ static void fast_vs_plain(void) {
   fprintf(stderr, "  fast vs plain: max deviation %.2e\n", worst);
 }
 
-/* Outside the level-2 table the level-1 integral serves, as accurately. */
-static void outside_the_table(void) {
+/* Far outside [1e-3, 1e4] the tables agree with the plain path as well. */
+static void outside_the_core_range(void) {
   sqw_model *f = model(1.5, SQW_METHOD_FAST), *p = model(1.5, SQW_METHOD_PLAIN);
   const double Ts[] = {2e-4, 6e-4, 2e4, 3e5};
   for (int i = 0; i < 4; i++) {
@@ -61,15 +64,45 @@ static void outside_the_table(void) {
     CHECK_REL(a.nu.d2, b.nu.d2, 1e-9, "nu'' T=%g", Ts[i]);
     CHECK_REL(a.zeta.value, b.zeta.value, 1e-14, "zeta T=%g", Ts[i]);
   }
-  /* level 1 against level 2 inside the table */
-  for (double T = 0.0013; T < 1e4; T *= 7.3) {
-    sqw_fn3 d[3], t[3];
-    sqw_outer_fast_direct(f, T, 2, d, NULL);
-    sqw_outer_fast(f, T, 2, t, NULL);
-    for (int k = 0; k < 3; k++) CHECK_REL(t[k].value, d[k].value, 1e-11, "level 2 vs 1, k=%d T=%g", k, T);
-  }
   sqw_model_free(f);
   sqw_model_free(p);
+}
+
+/* The deviation of f^(j) relative to the size of its family, max(|g|,
+ * T |g'|, T^2 |g''|): the scale on which g varies over a neighbourhood of
+ * width ~T.  This is the meaningful relative error of an integral whose
+ * integrand changes sign: next to nu12's zero crossing (lambda = 5, T ~
+ * 0.0236) the adaptive level-1 quadrature, whose error is set by
+ * epsfloor Int|integrand|, is 2.8e-13 of this size away from the plain
+ * path and level 2 1e-15, while |nu12| itself goes through 0. */
+static double family_deviation(const sqw_fn3 *f, const sqw_fn3 *g, double T, int j) {
+  double v[3] = {f->value, f->d1, f->d2}, w[3] = {g->value, g->d1, g->d2};
+  double size = fmax(fabs(w[0]), fmax(fabs(w[1] * T), fabs(w[2] * T * T)));
+  return fabs(v[j] - w[j]) / (size / pow(T, j));
+}
+
+/* Level 2 against level 1 from T_MIN to T_MAX, every moment and
+ * derivative order, to 1e-11 of the family's size. */
+static void level2_vs_level1(void) {
+  const double lambdas[] = {1.05, 1.5, 5.0};
+  double worst = 0;
+  for (int l = 0; l < 3; l++) {
+    sqw_model *f = model(lambdas[l], SQW_METHOD_FAST);
+    for (int i = 0; i <= 60; i++) {
+      double T = SQW_T_MIN * pow(SQW_T_MAX / SQW_T_MIN, (i + 0.43) / 61.0);
+      sqw_fn3 d[3], t[3];
+      CHECK(sqw_outer_fast_direct(f, T, 2, d, NULL) == SQW_OK, "level 1 status T=%g", T);
+      CHECK(sqw_outer_fast(f, T, 2, t, NULL) == SQW_OK, "level 2 status T=%g", T);
+      for (int k = 0; k < 3; k++)
+        for (int j = 0; j < 3; j++) {
+          double dev = family_deviation(&t[k], &d[k], T, j);
+          if (dev > worst) worst = dev;
+          CHECK(dev <= 1e-11, "level 2 vs 1: lambda=%g k=%d d^%d T=%g dev %.2e", lambdas[l], k, j, T, dev);
+        }
+    }
+    sqw_model_free(f);
+  }
+  fprintf(stderr, "  level 2 vs level 1: max deviation %.2e\n", worst);
 }
 
 static void critical_point_fast_vs_plain(void) {
@@ -87,6 +120,7 @@ static void critical_point_fast_vs_plain(void) {
 
 void suite_fastpath(void) {
   fast_vs_plain();
-  outside_the_table();
+  outside_the_core_range();
+  level2_vs_level1();
   critical_point_fast_vs_plain();
 }

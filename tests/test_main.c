@@ -33,6 +33,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"evolve", suite_evolve},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
+    {"tables", suite_tables},
 };
 
 int main(int argc, char **argv) {
