@@ -26,7 +26,7 @@ typedef struct fitter {
 } fitter;
 
 static int push_segment(fitter *ft, double a, double b, int len,
-                        const int *plen, const double *coef) {
+                        const double *coef) {
   sqw_chebtab *t = ft->t;
   size_t need = (size_t)len * (size_t)t->nfunc;
   if (t->nseg == (int)ft->cap_segs) {
@@ -48,7 +48,6 @@ static int push_segment(fitter *ft, double a, double b, int len,
   s->a = a;
   s->b = b;
   s->len = len;
-  memcpy(s->plen, plen, (size_t)t->nfunc * sizeof *plen);
   s->offset = ft->used_coef;
   memcpy(t->coef + ft->used_coef, coef, need * sizeof *coef);
   ft->used_coef += need;
@@ -88,7 +87,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
     if (st) break;
     n = target;
     memcpy(vals, next, (size_t)nf * maxn * sizeof *vals);
-    int ok = 1, len = 3, plen[SQW_CHEB_MAXF];
+    int ok = 1, len = 3;
     for (int j = 0; j < n; j++)
       for (int i = 0; i < n; i++) ctab[j * n + i] = cos(M_PI * j * (i + 0.5) / n);
     for (int q = 0; q < nf; q++) {
@@ -105,7 +104,6 @@ static int fit(fitter *ft, double a, double b, int depth) {
       int L = n;
       while (L > 3 && drop + fabs(c[L - 1]) <= 0.25 * ft->tol * size) drop += fabs(c[--L]);
       if (L > len) len = L;
-      plen[q] = len; /* the first q + 1 functions need len coefficients */
     }
     if (st) break;
     if (ok) {
@@ -113,7 +111,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
       if (!packed) { st = SQW_ENOMEM; break; }
       for (int j = 0; j < len; j++) /* interleaved: row j holds T_j of every function */
         for (int q = 0; q < nf; q++) packed[(size_t)j * nf + q] = coef[(size_t)q * maxn + j];
-      st = push_segment(ft, a, b, len, plen, packed);
+      st = push_segment(ft, a, b, len, packed);
       free(packed);
       accepted = 1;
       break;
@@ -184,7 +182,7 @@ static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
   const sqw_cheb_seg *s = &t->segs[k];
   double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
   const double *c = t->coef + s->offset;
-  int nf = t->nfunc, len = s->plen[nout - 1];
+  int nf = t->nfunc, len = s->len; /* all: a value must not depend on nout */
   switch (nout) {
   case 1: CLENSHAW(1); break;
   case 2: CLENSHAW(2); break;

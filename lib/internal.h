@@ -163,7 +163,6 @@ typedef int (*sqw_sampler)(double x, void *ctx, double *out);
 typedef struct sqw_cheb_seg {
   double a, b;
   int len;       /* coefficients per function    */
-  int plen[SQW_CHEB_MAXF]; /* enough for the first q + 1 functions */
   size_t offset; /* into coef: len x nfunc       */
 } sqw_cheb_seg;
 typedef struct sqw_chebtab {

@@ -6,7 +6,7 @@
  * zeta1 and its T-derivatives are sums of S_n P(n, x) and S_n Q(n, x),
  * x = c_lambda^2/(2T), n = 1 .. 3 + nderiv, S_n = (2T)^n (n-1)!/2.  With
  * t_k = x^k/k!:  Q(n, x) = e^-x (t_0 + ... + t_(n-1)), all terms positive;
- * P(n, x) = 1 - Q(n, x) where x >= n_max (P >= 1/2 there: no
+ * P(n, x) = 1 - Q(n, x) where x >= n_max = 5 (P >= 1/2 there: no
  * cancellation), else one series for P(n_max, x) and then
  * P(n, x) = P(n + 1, x) + e^-x t_n downwards, again sums of positive
  * terms.  One exponential and at most one series per temperature. */
@@ -17,7 +17,8 @@
 #define NMAX 5
 
 void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
-  int nmax = 3 + (nderiv < 0 ? 0 : nderiv > 2 ? 2 : nderiv);
+  /* every P, Q up to NMAX, so that a value does not depend on nderiv */
+  int nmax = NMAX, nd = nderiv < 0 ? 0 : nderiv > 2 ? 2 : nderiv;
   double x = m->cl2 / (2 * T), ex = exp(-x);
   double t[NMAX + 1], Q[NMAX + 1], P[NMAX + 1], S[NMAX + 1];
   t[0] = 1;
@@ -45,7 +46,7 @@ void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
   double l2 = m->lambda2;
   const double lo[3] = {0, l2, l2 * (2 - l2) / 4}, hi[3] = {1, 1, 0.25};
   double M[3] = {0, NAN, NAN}; /* extra power of c: 0, 2, 4 */
-  for (int e = 0; e <= nmax - 3; e++) {
+  for (int e = 0; e <= nd; e++) {
     M[e] = 0;
     for (int i = 0; i < 3; i++) {
       int n = i + 1 + e;
