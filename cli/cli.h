@@ -49,6 +49,9 @@ int report(int status, const sqw_error *err);
  * empty strings and trailing characters are rejected. */
 int parse_double(const char *s, double *out);
 
+/* map.c: the critical point over an (e, lambda) grid, shared tables. */
+int cmd_map(cli_ctx *cx, doc *d);
+
 extern const command commands[];
 extern const int ncommands;
 

@@ -353,6 +353,7 @@ const command commands[] = {
      FMT_CSV, cmd_flow},
     {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
+    {"map", "T_c, gammadot_c over an (e, lambda) grid, one table build per lambda", "--e-list E1,E2,... --lambda-list L1,L2,...", {"e-list", "lambda-list", NULL}, {"e-list", "lambda-list", NULL}, FMT_CSV, cmd_map},
     {"evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
      "--gammadot G --T0 T [--dP0 X --Pxy0 Y] --tmax t [--points N]",
      {"gammadot", "T0", "dP0", "Pxy0", "tmax", "points", NULL}, {"gammadot", "T0", "tmax", NULL},

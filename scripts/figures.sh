@@ -41,13 +41,10 @@ for T in $(awk -v lo="$Tlo" 'BEGIN{for (i = 0; i <= 120; i++) printf "%.17g\n", 
   csv stability --T "$T" --s-linear yes | awk -F, 'NR>1{r[NR-1]=$4; s=$3} END{print '"$T"' "," r[1] "," r[2] "," r[3] "," s}' >>"$D/eig_fixed.csv"
   csv stability --T "$T" --matrix paper --s-linear yes | awk -F, 'NR>1{r[NR-1]=$4; s=$3} END{print '"$T"' "," r[1] "," r[2] "," r[3] "," s}' >>"$D/eig_paper.csv"
 done
-# stability diagram: critical point against e for several lambda (lambda,e,T_c,gammadot_c)
-: >"$D/diagram.csv"
-for l in 1.2 1.5 2 3; do
-  for e in $(awk 'BEGIN{for (i = 0; i <= 24; i++) printf "%.10g\n", 1 - 10^(-0.5 - i * 3.0 / 24)}'); do
-    csv --e "$e" --lambda "$l" critical 2>/dev/null | awk -F, -v l="$l" -v e="$e" 'NR==2{print l "," e "," $1 "," $2}' >>"$D/diagram.csv" || true
-  done
-done
+# stability diagram: critical point against e for several lambda (lambda,e,T_c,gammadot_c),
+# one process and one table build per lambda (sqwell map); points without one are left out
+elist=$(awk 'BEGIN{for (i = 0; i <= 24; i++) printf "%s%.10g", (i ? "," : ""), 1 - 10^(-0.5 - i * 3.0 / 24)}')
+csv map --e-list "$elist" --lambda-list 1.2,1.5,2,3 | awk -F, 'NR > 1 && $3 == "ok" {print $1 "," $2 "," $4 "," $5}' >"$D/diagram.csv"
 # transients above and below gammadot_c (t,T per run)
 for spec in "1.5 0.05" "1.5 1" "1.5 20" "1.05 1" "0.9 1" "0.5 1"; do
   set -- $spec

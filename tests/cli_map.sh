@@ -1,0 +1,35 @@
+#!/bin/sh
+# `sqwell map` (shared tables per lambda) against `sqwell critical` (a
+# model with its own tables) point by point: the same digits.  Usage:
+# tests/cli_map.sh build/sqwell; the last line is "N passed, M failed".
+set -u
+S=$1
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$S" --phi 0.05 --nu12 derived map --e-list 0.9,0.99,1 --lambda-list 1.2,2 >"$tmp/map"; rc=$?
+[ "$rc" -eq 0 ] && ok || bad "map exited $rc"
+[ "$(head -n 1 "$tmp/map")" = "lambda,e,status,T_c,gammadot_c,eta_c,T_lb" ] && ok || bad "map header: $(head -n 1 "$tmp/map")"
+[ "$(wc -l <"$tmp/map")" -eq 7 ] && ok || bad "map: 6 rows"
+for l in 1.2 2; do
+  for e in 0.9 0.99; do
+    want=$("$S" --phi 0.05 --nu12 derived --e "$e" --lambda "$l" --format csv critical | awk -F, 'NR == 2 {print $1 "," $2 "," $3 "," $6}')
+    got=$(awk -F, -v l="$l" -v e="$e" '$1 == l + 0 && $2 == e + 0 && $3 == "ok" {print $4 "," $5 "," $6 "," $7}' "$tmp/map")
+    [ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "map e=$e lambda=$l: '$got' want critical's '$want'"
+  done
+  [ "$(awk -F, -v l="$l" '$1 == l + 0 && $2 == 1 {print $3 "," $4}' "$tmp/map")" = "no-solution,nan" ] && ok || bad "map e=1 lambda=$l: no solution"
+done
+"$S" --format json map --e-list 0.99 --lambda-list 1.5 | grep -q '^{"points": \[{"lambda": 1.5, "e": 0.98999999999999999, "status": "ok", "T_c": 0.9101[0-9]*, "gammadot_c": 0.0228[0-9]*, "eta_c": [0-9.e-]*, "T_lb": [0-9.e-]*}\]}$' \
+  && ok || bad "map JSON: $("$S" --format json map --e-list 0.99 --lambda-list 1.5)"
+# bad input: exit 2, the option named, nothing on stdout
+for args in "--e-list 0.9,1.5 --lambda-list 1.5" "--e-list 0.9 --lambda-list 1.5,0.8" \
+            "--e-list 0.9,x --lambda-list 1.5" "--e-list , --lambda-list 1.5" "--e-list 0.9"; do
+  # shellcheck disable=SC2086
+  "$S" map $args >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "-list" "$tmp/err" && ok || bad "map $args: exit $rc, $(cat "$tmp/err")"
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
