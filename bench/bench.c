@@ -5,12 +5,22 @@
  * tables are built in sqw_model_new); times are medians over repeats,
  * since these machines are shared and noisy; ratios are what to read.
  * Times are process CPU time, which another tenant's load disturbs less
- * than wall time. */
+ * than wall time; the whole-process row is the child's CPU time
+ * (getrusage).  Then: a stability diagram with shared tables against
+ * independent models, one temperature against the exp/pow it cannot
+ * avoid, and `sqwell flow --n 1000` as a whole process (argv[1], default
+ * build/sqwell). */
 #include <math.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <fcntl.h>
 
 #include "internal.h"
 
@@ -111,7 +121,64 @@ static int op_create(const sqw_model *m, double *res, int *nres, long *nevals) {
   return SQW_OK;
 }
 
-int main(void) {
+/* The 30 x 4 stability diagram: e log-spaced in 1 - e, the figure's
+ * lambdas; shared = one sqw_tables per lambda. */
+#define DIAG_NE 30
+#define DIAG_NL 4
+static double diagram(int shared, double *res) {
+  const double lambdas[DIAG_NL] = {1.2, 1.5, 2, 3};
+  double t0 = now();
+  for (int j = 0; j < DIAG_NL; j++) {
+    sqw_tables *t = NULL;
+    if (shared && sqw_tables_new(lambdas[j], &t, NULL)) exit(1);
+    for (int i = 0; i < DIAG_NE; i++) {
+      sqw_params p;
+      sqw_params_default(&p);
+      p.e = 1 - pow(10, -0.5 - i * 3.0 / (DIAG_NE - 1));
+      p.lambda = lambdas[j];
+      sqw_model *m = NULL;
+      sqw_critical c;
+      int st = shared ? sqw_model_new_with_tables(&p, t, &m, NULL) : sqw_model_new(&p, &m, NULL);
+      if (st == SQW_OK) st = sqw_critical_point(m, &c, NULL);
+      res[2 * (j * DIAG_NE + i)] = st ? NAN : c.T_c;
+      res[2 * (j * DIAG_NE + i) + 1] = st ? NAN : c.gammadot_c;
+      sqw_model_free(m);
+    }
+    sqw_tables_free(t);
+  }
+  return now() - t0;
+}
+
+/* CPU time (user + system) of one run of argv, output to /dev/null; -1
+ * if it cannot run or fails. */
+extern char **environ;
+static double child_cpu(char *const argv[]) {
+  struct rusage r0, r1;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  getrusage(RUSAGE_CHILDREN, &r0);
+  pid_t pid;
+  int status = 0, ok = posix_spawn(&pid, argv[0], &fa, NULL, argv, environ) == 0 &&
+                       waitpid(pid, &status, 0) == pid && WIFEXITED(status) &&
+                       WEXITSTATUS(status) == 0;
+  posix_spawn_file_actions_destroy(&fa);
+  getrusage(RUSAGE_CHILDREN, &r1);
+  if (!ok) return -1;
+  double u = (r1.ru_utime.tv_sec - r0.ru_utime.tv_sec) + 1e-6 * (r1.ru_utime.tv_usec - r0.ru_utime.tv_usec);
+  double k = (r1.ru_stime.tv_sec - r0.ru_stime.tv_sec) + 1e-6 * (r1.ru_stime.tv_usec - r0.ru_stime.tv_usec);
+  return u + k;
+}
+
+static double child_median(char *const argv[], int reps) {
+  double t[16];
+  for (int r = 0; r < reps; r++)
+    if ((t[r] = child_cpu(argv)) < 0) return -1;
+  return median(t, reps);
+}
+
+int main(int argc, char **argv) {
+  const char *cli = argc > 1 ? argv[1] : "build/sqwell";
   /* the flow-curve temperatures: 1000 log-spaced over [1.01 T_lb, 100] */
   sqw_model *fm = make(SQW_METHOD_FAST);
   sqw_critical crit;
@@ -197,9 +264,25 @@ int main(void) {
            1e3 * mf, mp / mf, np, nf, dev, target);
   }
 
+  /* the stability diagram: 120 models on 4 shared tables against 120
+   * models with their own */
+  {
+    static double ro[2 * DIAG_NE * DIAG_NL], rs[2 * DIAG_NE * DIAG_NL];
+    double to[3], ts[3];
+    for (int r = 0; r < 3; r++) {
+      to[r] = diagram(0, ro);
+      ts[r] = diagram(1, rs);
+    }
+    double mo = median(to, 3), ms = median(ts, 3), dev = 0;
+    for (int i = 0; i < 2 * DIAG_NE * DIAG_NL; i++)
+      if (!(ro[i] == rs[i]) && !(isnan(ro[i]) && isnan(rs[i]))) dev = fmax(dev, rel(rs[i], ro[i]));
+    printf("%-26s %10.3f ms %10.3f ms %9.1f %13s %11s %10.1e %s\n", "diagram 30x4: own/shared", 1e3 * mo,
+           1e3 * ms, mo / ms, "120 builds", "4 builds", dev, "(identical results: dev 0)");
+  }
+
   /* what one temperature costs on the fast path, and the exponentials */
   sqw_model *m = make(SQW_METHOD_FAST);
-  const int N = 200000;
+  const int N = 400000;
   double t0 = now(), sink = 0;
   for (int i = 0; i < N; i++) {
     sqw_rates r;
@@ -214,11 +297,35 @@ int main(void) {
   for (int i = 0; i < N; i++) sink += pow(flow_T[i % NFLOW], -3.5);
   double per_pow = (now() - t0) / N;
   sqw_model_free(m);
-  printf("\nfast path, one T (nu, zeta, first derivatives): %.0f ns; one exp(): %.0f ns, one pow(): %.0f ns\n",
-         1e9 * per_T, 1e9 * per_exp, 1e9 * per_pow);
+  double floor_T = per_exp + 3 * per_pow;
+  int T_met = per_T <= 3 * floor_T;
+  all_met &= T_met;
+  printf("\none T, fast (nu, zeta, first derivatives): %.0f ns; one exp(): %.0f ns, one pow(): %.0f ns%s\n",
+         1e9 * per_T, 1e9 * per_exp, 1e9 * per_pow, sink == 0 ? " " : "");
   printf("  unavoidable per T: exp(-c_lambda^2/2T) of the zeta1 closed form, pow(T, -7/2), pow(T, -5/2)\n"
-         "  and log10(T) for the table lookup: about %.0f ns, so the tables cost %.1fx that%s\n",
-         1e9 * (per_exp + 3 * per_pow), per_T / (per_exp + 3 * per_pow), sink == 0 ? " " : "");
+         "  and log10(T) for the table lookup: about %.0f ns; one T costs %.1fx that (<= 3x: %s)\n",
+         1e9 * floor_T, per_T / floor_T, T_met ? "met" : "MISSED");
+  int create_met = creation_median <= 3e-3;
+  all_met &= create_met;
+  printf("model creation (one lambda): %.2f ms (<= 3 ms: %s)\n", 1e3 * creation_median,
+         create_met ? "met" : "MISSED");
+
+  /* the whole process of a 1000-point flow curve, and of doing nothing */
+  char Tmin[32];
+  snprintf(Tmin, sizeof Tmin, "%.17g", flow_T[0]);
+  char *flow_argv[] = {(char *)cli, "flow", "--Tmin", Tmin, "--Tmax", "100", "--n", "1000", NULL};
+  char *version_argv[] = {(char *)cli, "version", NULL};
+  double tflow = child_median(flow_argv, 9), tver = child_median(version_argv, 9);
+  if (tflow < 0 || tver < 0) {
+    printf("whole process: %s did not run (make cli)\n", cli);
+    all_met = 0;
+  } else {
+    int met = tflow <= 10e-3;
+    all_met &= met;
+    printf("whole process, CPU: sqwell flow --Tmin %.4g --Tmax 100 --n 1000: %.2f ms (<= 10 ms: %s);"
+           " sqwell version: %.2f ms\n",
+           flow_T[0], 1e3 * tflow, met ? "met" : "MISSED", 1e3 * tver);
+  }
   printf("\n%s\n", all_met ? "all targets met" : "SOME TARGETS MISSED");
   return 0;
 }
