@@ -158,29 +158,41 @@ void sqw_chebtab_free(sqw_chebtab *t) {
   t->nseg = 0;
 }
 
-/* Clenshaw for NOUT functions at once: independent recurrences, each
- * (c_j - b2) + u2 b1 so that only one multiply-add is on the critical
+/* Clenshaw for NOUT functions at once, split into the even and the odd
+ * part of each series so that two independent recurrences of half the
+ * length replace one (the recurrence's latency is what a temperature
+ * waits for):  with w = 2u^2 - 1, T_2k(u) = T_k(w) and T_2k+1(u) =
+ * u V_k(w), where V_0 = 1, V_1 = 2w - 1 and V_k obeys the recurrence of
+ * T_k.  Each step is (c - b2) + 2w b1, one multiply-add on the critical
  * path.  NOUT is a constant in each instance so that the loops unroll and
  * the recurrences stay in registers. */
-#define CLENSHAW(NOUT)                                                    \
-  do {                                                                    \
-    double b1[SQW_CHEB_MAXF] = {0}, b2[SQW_CHEB_MAXF] = {0};              \
-    for (int j = len - 1; j >= 1; j--) {                                  \
-      const double *cj = c + (size_t)j * nf;                              \
-      _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++) {          \
-        double b0 = (cj[q] - b2[q]) + u2 * b1[q];                         \
-        b2[q] = b1[q];                                                    \
-        b1[q] = b0;                                                       \
-      }                                                                   \
-    }                                                                     \
-    _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++)              \
-        out[q] = (c[q] - b2[q]) + u * b1[q];                              \
+#define CLENSHAW(NOUT)                                                      \
+  do {                                                                      \
+    double e1[SQW_CHEB_MAXF] = {0}, e2[SQW_CHEB_MAXF] = {0};                \
+    double o1[SQW_CHEB_MAXF] = {0}, o2[SQW_CHEB_MAXF] = {0};                \
+    for (int k = (len - 1) / 2; k >= 1; k--) {                              \
+      const double *ce = c + (size_t)(2 * k) * nf;                          \
+      const double *co = 2 * k + 1 < len ? ce + nf : zero;                  \
+      _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++) {            \
+        double be = (ce[q] - e2[q]) + w2 * e1[q];                           \
+        double bo = (co[q] - o2[q]) + w2 * o1[q];                           \
+        e2[q] = e1[q];                                                      \
+        e1[q] = be;                                                         \
+        o2[q] = o1[q];                                                      \
+        o1[q] = bo;                                                         \
+      }                                                                     \
+    }                                                                       \
+    const double *c1 = len > 1 ? c + nf : zero;                             \
+    _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++)                \
+        out[q] = ((c[q] - e2[q]) + w * e1[q]) +                             \
+                 u * ((c1[q] - o2[q]) + (w2 - 1) * o1[q]);                  \
   } while (0)
 
 static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
                      double *out) {
+  static const double zero[SQW_CHEB_MAXF]; /* the coefficients past len */
   const sqw_cheb_seg *s = &t->segs[k];
-  double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
+  double u = (2 * x - s->a - s->b) / (s->b - s->a), w = 2 * u * u - 1, w2 = 2 * w;
   const double *c = t->coef + s->offset;
   int nf = t->nfunc, len = s->len; /* all: a value must not depend on nout */
   switch (nout) {

@@ -66,9 +66,11 @@ struct sqw_fast {
   long build_evals;
 };
 
-/* Power of T that moment q = 3 j + k grows with: nu0 ~ T^4 at high T,
- * nu11, nu12 ~ T^3; each T-derivative takes one power off. */
-static int moment_power(int q) { return (q % 3 == 0 ? 4 : 3) - q / 3; }
+/* Power of T that moment q = 3 j + k is scaled by: nu0 ~ T^4 at high T
+ * (nu11, nu12 ~ T^3, one power less, which their series absorb), each
+ * T-derivative one power less.  One power per derivative order for all
+ * three kernels, so that a model can add their series into one (nu*). */
+static int moment_power(int q) { return 4 - q / 3; }
 
 /* Tp[i] = T^i, i = 0..4, by multiplication. */
 static void powers(double T, double Tp[5]) {
@@ -373,14 +375,20 @@ static void unpack_moments(const double *v, int nderiv, sqw_fn3 out[3]) {
   }
 }
 
+/* The level-2 interval of log10 T, or -1 outside [T_MIN, T_MAX]. */
+static int interval_of(const sqw_chebtab *t, double logT) {
+  if (!(logT >= LOG_TMIN && logT <= LOG_TMAX)) return -1;
+  int i = (int)((logT - LOG_TMIN) / LOG_STEP);
+  return i < t->nint ? i : t->nint - 1; /* T = T_MAX ends the last one */
+}
+
 int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals) {
   const sqw_fast *f = m->fast;
   int nm = NK * (nderiv + 1);
   double v[NM] = {0};
   double logT = log10(T);
-  int st, i = logT >= LOG_TMIN && logT <= LOG_TMAX ? (int)((logT - LOG_TMIN) / LOG_STEP) : -1;
-  if (i == f->M.nint) i--; /* T = T_MAX ends the last interval */
+  int st, i = interval_of(&f->M, logT);
   if (i >= 0 && sqw_chebtab_eval_in(&f->M, i, logT, nm, v) == SQW_OK) {
     double Tp[5];
     powers(T, Tp);
@@ -399,5 +407,46 @@ int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
   int st = moments_direct(m->fast, T, NK * (nderiv + 1), v, nevals);
   if (st) return st;
   unpack_moments(v, nderiv, out);
+  return SQW_OK;
+}
+
+int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out) {
+  const sqw_chebtab *M = &f->M;
+  memset(out, 0, sizeof *out);
+  size_t ncoef = 0;
+  for (int k = 0; k < M->nseg; k++) ncoef += (size_t)M->segs[k].len * 2;
+  out->segs = malloc((size_t)M->nseg * sizeof *out->segs);
+  out->coef = malloc(ncoef * sizeof *out->coef);
+  out->start = malloc((size_t)M->nint * sizeof *out->start);
+  if (!out->segs || !out->coef || !out->start) {
+    sqw_chebtab_free(out);
+    return SQW_ENOMEM;
+  }
+  out->nfunc = 2;
+  out->nseg = M->nseg;
+  out->nint = M->nint;
+  memcpy(out->start, M->start, (size_t)M->nint * sizeof *out->start);
+  size_t at = 0;
+  for (int k = 0; k < M->nseg; k++) {
+    const sqw_cheb_seg *s = &M->segs[k];
+    const double *c = M->coef + s->offset;
+    out->segs[k] = *s;
+    out->segs[k].offset = at;
+    for (int j = 0; j < s->len; j++, at += 2)
+      for (int d = 0; d < 2; d++) /* value and d/dT: moments 3 d + kernel */
+        out->coef[at + d] = w[0] * c[(size_t)j * NM + 3 * d] + w[1] * c[(size_t)j * NM + 3 * d + 1] +
+                            w[2] * c[(size_t)j * NM + 3 * d + 2];
+  }
+  return SQW_OK;
+}
+
+int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out) {
+  double logT = log10(T), v[2];
+  int i = interval_of(nu, logT);
+  if (i < 0 || sqw_chebtab_eval_in(nu, i, logT, 2, v)) return SQW_EINVAL;
+  double T3 = T * T * T;
+  out->value = v[0] * T3 * T;
+  out->d1 = v[1] * T3;
+  out->d2 = NAN;
   return SQW_OK;
 }

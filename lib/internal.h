@@ -21,6 +21,7 @@ struct sqw_model {
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
   const sqw_fast *fast; /* the tables' numbers; NULL: plain path  */
   sqw_tables *tables;   /* the reference that keeps them alive     */
+  struct sqw_chebtab *nu; /* fast path: this model's series of nu*  */
 };
 
 /* c_lambda^2 = 2/(lambda^2 - 1), with lambda^2 - 1 factored so that it
@@ -165,13 +166,14 @@ typedef struct sqw_cheb_seg {
   int len;       /* coefficients per function    */
   size_t offset; /* into coef: len x nfunc       */
 } sqw_cheb_seg;
-typedef struct sqw_chebtab {
+typedef struct sqw_chebtab sqw_chebtab;
+struct sqw_chebtab {
   int nfunc, nseg;
   sqw_cheb_seg *segs;
   double *coef;  /* per segment: len rows of nfunc coefficients   */
   int nint;      /* initial intervals [breaks[i], breaks[i+1]]     */
   int *start;    /* first segment of each initial interval         */
-} sqw_chebtab;
+};
 /* Fits each [breaks[i], breaks[i+1]] to tol (relative to each function's
  * size there), tripling the nodes from min_nodes up to max_nodes, then
  * bisecting. */
@@ -202,6 +204,13 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals);
 int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
                           sqw_fn3 out[3], long *nevals);
+
+/* A model's own level-2 series of its reduced nu*, sum_k w[k] (moment
+ * k), value and d/dT, on the tables' segments (SQW_ENOMEM or SQW_OK), and
+ * its value at T: nu0 + delta (nu11 + nu12) with prefactors and d/dT (d2
+ * NaN); SQW_EINVAL outside [SQW_T_MIN, SQW_T_MAX]. */
+int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out);
+int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out);
 
 /* tables.c: the numbers inside shared tables. */
 const sqw_fast *sqw_tables_fast(const sqw_tables *t);

@@ -59,6 +59,7 @@ int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
   m->K12 = p->nu12 == SQW_NU12_PRINTED ? 2.0 / 5.0 : 1.0 / 5.0;
   m->fast = NULL;
   m->tables = NULL;
+  m->nu = NULL;
   *out = m;
   return SQW_OK;
 }
@@ -90,6 +91,8 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
 SQW_API void sqw_model_free(sqw_model *m) {
   if (!m) return;
   sqw_tables_free(m->tables);
+  if (m->nu) sqw_chebtab_free(m->nu);
+  free(m->nu);
   free(m);
 }
 

@@ -78,16 +78,25 @@ static sqw_fn3 times_power(double T, double a, double Ta, double scale,
 
 int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
                 long *nevals) {
-  sqw_integrals I;
-  int st = sqw_integrals_n(m, T, nderiv, &I, nevals);
-  if (st) return st;
   double d = m->delta;
-  sqw_fn3 nu_red = {I.nu0.value + d * (I.nu11.value + I.nu12.value),
-                    I.nu0.d1 + d * (I.nu11.d1 + I.nu12.d1),
-                    I.nu0.d2 + d * (I.nu11.d2 + I.nu12.d2)};
+  sqw_fn3 nu_red, zeta1;
+  /* The fast path's common case: the model's own series of nu* (its
+   * three kernels added) and zeta1 from one exponential. */
+  if (m->nu && nderiv <= 1 && sqw_fast_nu(m->nu, T, &nu_red) == SQW_OK) {
+    sqw_zeta1_fast(m, T, nderiv, &zeta1);
+    if (nevals) *nevals += 1;
+  } else {
+    sqw_integrals I;
+    int st = sqw_integrals_n(m, T, nderiv, &I, nevals);
+    if (st) return st;
+    nu_red.value = I.nu0.value + d * (I.nu11.value + I.nu12.value);
+    nu_red.d1 = I.nu0.d1 + d * (I.nu11.d1 + I.nu12.d1);
+    nu_red.d2 = I.nu0.d2 + d * (I.nu11.d2 + I.nu12.d2);
+    zeta1 = I.zeta1;
+  }
   double Tm25 = 1 / (T * T * sqrt(T)); /* T^(-5/2) without pow() */
   out->nu = times_power(T, -3.5, Tm25 / T, m->Pn, nu_red);
-  out->zeta = times_power(T, -2.5, Tm25, m->Pn * d, I.zeta1);
+  out->zeta = times_power(T, -2.5, Tm25, m->Pn * d, zeta1);
   const double *v = &out->nu.value;
   for (int i = 0; i < 6; i++)
     if ((i % 3) <= nderiv && !isfinite(v[i])) return SQW_ERANGE;

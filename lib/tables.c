@@ -79,6 +79,15 @@ SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
   sqw_model *m;
   if ((st = sqw_model_alloc(p, &m, err))) return st;
   if (p->method == SQW_METHOD_FAST) {
+    /* the three kernels' series added into one for nu*: what one T costs */
+    double w[3];
+    for (int k = 0; k < 3; k++)
+      w[k] = sqw_kernel_prefactor(m, (sqw_kernel)(SQW_K_NU0 + k)) * (k ? m->delta : 1);
+    m->nu = malloc(sizeof *m->nu);
+    if (!m->nu || (st = sqw_fast_nu_series(t->fast, w, m->nu))) {
+      sqw_model_free(m);
+      return sqw_fail(err, SQW_ENOMEM, "model: out of memory");
+    }
     m->tables = retain(t);
     m->fast = t->fast;
   }

@@ -16,6 +16,13 @@
 
 #define NMAX 5
 
+/* 1/k for the series: multiplications instead of divisions on the
+ * recurrence's path (constant expressions, folded by the compiler). */
+#define R(k) (1.0 / (k))
+#define R8(k) R(k), R(k + 1), R(k + 2), R(k + 3), R(k + 4), R(k + 5), R(k + 6), R(k + 7)
+static const double inv[64] = {0, R(1), R(2), R(3), R(4), R(5), R(6), R(7),
+                               R8(8), R8(16), R8(24), R8(32), R8(40), R8(48), R8(56)};
+
 void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
   /* every P, Q up to NMAX, so that a value does not depend on nderiv */
   int nmax = NMAX, nd = nderiv < 0 ? 0 : nderiv > 2 ? 2 : nderiv;
@@ -35,7 +42,7 @@ void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
     /* P(nmax) = e^-x t_nmax (1 + x/(nmax+1) + x^2/((nmax+1)(nmax+2)) + ...) */
     double term = 1, sum = 1;
     for (int k = nmax + 1; k < nmax + 200 && term > 1e-18 * sum; k++) {
-      term *= x / k;
+      term *= k < 64 ? x * inv[k] : x / k;
       sum += term;
     }
     P[nmax] = ex * t[nmax] * sum;

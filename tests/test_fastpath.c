@@ -105,6 +105,44 @@ static void level2_vs_level1(void) {
   fprintf(stderr, "  level 2 vs level 1: max deviation %.2e\n", worst);
 }
 
+/* A model's own nu* series (its kernels' series added, first derivatives:
+ * the hot path) against the kernels summed one by one (nderiv = 2), over
+ * the whole range, and against the plain path. */
+static void model_series(void) {
+  const double lambdas[] = {1.05, 1.5, 5.0}, es[] = {0.99, 0.5};
+  double worst = 0, worst_plain = 0;
+  for (int l = 0; l < 3; l++)
+    for (int ie = 0; ie < 2; ie++) {
+      sqw_model *f = test_model(es[ie], lambdas[l], 0.01, SQW_NU12_DERIVED, SQW_METHOD_FAST);
+      sqw_model *p = test_model(es[ie], lambdas[l], 0.01, SQW_NU12_DERIVED, SQW_METHOD_PLAIN);
+      for (int i = 0; i <= 50; i++) {
+        double T = SQW_T_MIN * pow(SQW_T_MAX / SQW_T_MIN, (i + 0.29) / 51.0);
+        sqw_rates a, b, c;
+        CHECK(sqw_rates_n(f, T, 1, &a, NULL) == SQW_OK && sqw_rates_n(f, T, 2, &b, NULL) == SQW_OK,
+              "status T=%g", T);
+        /* nu crosses zero at low T: relative to the family's size */
+        double size = fmax(fabs(b.nu.value), fabs(b.nu.d1 * T));
+        double d[3] = {fabs(a.nu.value - b.nu.value) / size, fabs(a.nu.d1 - b.nu.d1) * T / size,
+                       rel_diff(a.zeta.value, b.zeta.value)};
+        for (int k = 0; k < 3; k++) {
+          if (d[k] > worst) worst = d[k];
+          CHECK(d[k] <= 1e-14, "own series vs kernels lambda=%g e=%g T=%g k=%d: %.2e", lambdas[l], es[ie], T,
+                k, d[k]);
+        }
+        if (i % 5 == 0 && T >= 1e-3 && T <= 1e4) {
+          CHECK(sqw_rates_n(p, T, 1, &c, NULL) == SQW_OK, "plain status");
+          double dp = fmax(fabs(a.nu.value - c.nu.value), fabs(a.nu.d1 - c.nu.d1) * T) /
+                      fmax(fabs(c.nu.value), fabs(c.nu.d1 * T));
+          if (dp > worst_plain) worst_plain = dp;
+          CHECK(dp <= 1e-10, "own series vs plain lambda=%g T=%g: %.2e", lambdas[l], T, dp);
+        }
+      }
+      sqw_model_free(f);
+      sqw_model_free(p);
+    }
+  fprintf(stderr, "  model's nu* series: vs kernels %.2e, vs plain %.2e\n", worst, worst_plain);
+}
+
 static void critical_point_fast_vs_plain(void) {
   sqw_model *f = model(1.5, SQW_METHOD_FAST), *p = model(1.5, SQW_METHOD_PLAIN);
   sqw_critical a, b;
@@ -122,5 +160,6 @@ void suite_fastpath(void) {
   fast_vs_plain();
   outside_the_core_range();
   level2_vs_level1();
+  model_series();
   critical_point_fast_vs_plain();
 }
