@@ -1,10 +1,12 @@
 /* chebyshev.c - piecewise Chebyshev tables of several functions at once.
  *
- * Each initial interval is fitted on first-kind Chebyshev nodes; if the
- * tail of any function's series is above tol times that function's size
- * on the interval, the node count is tripled (the old nodes are reused:
- * first-kind nodes of order 3n contain those of order n) up to max_nodes,
- * and beyond that the interval is bisected.  Stored series are truncated
+ * Each initial interval is fitted on first-kind Chebyshev nodes, as many
+ * as the previous interval needed plus 6 (neighbours are alike:
+ * one set of samples mostly suffices); if the tail of any function's
+ * series is above tol times that function's size on the interval, the
+ * node count is tripled (the old nodes are reused: first-kind nodes of
+ * order 3n contain those of order n) up to max_nodes, and beyond that the
+ * interval is bisected.  Stored series are truncated
  * where their remaining tail is below tol/4 of the size, and interleaved
  * (coefficient j of every function together), so that one Clenshaw
  * recurrence for all functions reads memory in order. */
@@ -23,6 +25,7 @@ typedef struct fitter {
   double tol;
   int min_nodes, max_nodes;
   size_t cap_segs, cap_coef, used_coef;
+  int guess; /* first node count to try: the last accepted length + 4 */
 } fitter;
 
 static int push_segment(fitter *ft, double a, double b, int len,
@@ -73,7 +76,9 @@ static int fit(fitter *ft, double a, double b, int depth) {
   double *ctab = malloc((size_t)maxn * maxn * sizeof *ctab);
   int st = (vals && next && coef && y && ctab) ? SQW_OK : SQW_ENOMEM;
   int n = 0, accepted = 0;
-  for (int target = ft->min_nodes; st == SQW_OK && target <= maxn; target *= 3) {
+  int first = ft->guess > ft->min_nodes ? ft->guess : ft->min_nodes;
+  if (first > maxn) first = maxn;
+  for (int target = first; st == SQW_OK && target <= maxn; target *= 3) {
     /* samples of order `target`; reuse the previous order's (every third) */
     for (int i = 0; i < target && st == SQW_OK; i++) {
       if (n && i % 3 == 1) {
@@ -114,6 +119,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
       st = push_segment(ft, a, b, len, packed);
       free(packed);
       accepted = 1;
+      ft->guess = len + 6; /* neighbouring segments need similar lengths */
       break;
     }
   }
@@ -135,7 +141,7 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
   memset(t, 0, sizeof *t);
   t->nfunc = nfunc;
   if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQW_CHEB_MAXF) return SQW_EINVAL;
-  fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0};
+  fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0, 0};
   int st = SQW_OK;
   t->nint = nbreaks - 1;
   t->start = malloc((size_t)(nbreaks > 1 ? nbreaks : 1) * sizeof *t->start);

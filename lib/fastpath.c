@@ -44,8 +44,8 @@
 
 #define B_TOL 5e-13
 #define B_INNER_EPSREL 3e-14
-#define B_MIN_NODES 12 /* then 36 (tripling reuses the nodes), then bisect */
-#define B_MAX_NODES 36
+#define B_MIN_NODES 12 /* first try; later ones start from the neighbour */
+#define B_MAX_NODES 64
 #define M_TOL 1e-12
 #define M_MIN_NODES 16
 #define M_MAX_NODES 48
