@@ -11,13 +11,15 @@ SQW_API void sqw_params_default(sqw_params *p) {
   p->phi = 0.01;
   p->nu12 = SQW_NU12_PRINTED;
   p->method = SQW_METHOD_FAST;
+  for (int i = 0; i < SQW_RESERVED; i++) p->reserved[i] = 0;
 }
 
 SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
+  if ((st = sqw_check_reserved(err, "params", p->reserved))) return st;
   if ((st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
-  if ((st = sqw_check_range(err, "lambda", p->lambda, 1, 0, SQW_LAMBDA_MAX, 1)))
+  if ((st = sqw_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)))
     return st;
   if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.5, 0))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)
@@ -60,6 +62,7 @@ int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
   m->fast = NULL;
   m->tables = NULL;
   m->nu = NULL;
+  atomic_init(&m->land, NULL);
   *out = m;
   return SQW_OK;
 }
@@ -93,6 +96,7 @@ SQW_API void sqw_model_free(sqw_model *m) {
   sqw_tables_free(m->tables);
   if (m->nu) sqw_chebtab_free(m->nu);
   free(m->nu);
+  free(atomic_load(&m->land)); /* one block (folds.c) */
   free(m);
 }
 
@@ -103,10 +107,4 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   *out = m->p;
   return SQW_OK;
-}
-
-int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T) {
-  int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  return sqw_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
 }

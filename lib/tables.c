@@ -21,7 +21,7 @@ SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   *out = NULL;
-  if ((st = sqw_check_range(err, "lambda", lambda, 1, 0, SQW_LAMBDA_MAX, 1)) ||
+  if ((st = sqw_check_range(err, "lambda", lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)) ||
       (st = sqw_check_lambda(err, lambda)))
     return st;
   sqw_tables *t = malloc(sizeof *t);

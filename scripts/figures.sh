@@ -19,14 +19,14 @@ C2=$(awk -F, 'NR==2{print $5}' "$D/critical.csv")
 Tlb=$(awk -F, 'NR==2{print $6}' "$D/critical.csv")
 Tlo=$(awk -v t="$Tlb" 'BEGIN{printf "%.17g", t * 1.0005}')
 
-# flow curve, upper and lower branch (columns: exists,branch,T,gammadot,eta,Pxy,dP,dT,stable)
+# flow curve, upper and lower branch (columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable)
 csv flow --Tmin "$Tlo" --Tmax 3000 --n 600 | awk -F, 'NR>1 && $1=="true"' >"$D/flow.csv"
 # near the critical point, for the insets
 csv flow --Tmin "$(awk -v t="$Tc" 'BEGIN{print 0.7*t}')" --Tmax "$(awk -v t="$Tc" 'BEGIN{print 1.4*t}')" --n 200 |
   awk -F, 'NR>1 && $1=="true"' >"$D/flow_zoom.csv"
 # Bagnold references at the same shear rates (gammadot,T,eta,dT)
 : >"$D/bagnold.csv"
-for g in $(awk -F, 'NR % 12 == 1 {print $4}' "$D/flow.csv"); do
+for g in $(awk -F, 'NR % 12 == 1 {print $5}' "$D/flow.csv"); do
   csv bagnold --gammadot "$g" | tail -n 1 >>"$D/bagnold.csv"
 done
 # rates over T (T,nu,zeta,dnu_dT,dzeta_dT)
@@ -52,6 +52,22 @@ for spec in "1.5 0.05" "1.5 1" "1.5 20" "1.05 1" "0.9 1" "0.5 1"; do
   csv evolve --gammadot "$g" --T0 "$2" --tmax 1e7 --points 400 | awk -F, 'NR>1{print $3 "," $4}' >"$D/evolve_$1_$2.csv"
 done
 
+# a flow curve that folds three times (e = 0.9999, lambda = 1.2): the pieces,
+# the folds (kind,T,gammadot in columns 9-11 of critical's CSV) and where a
+# slow ramp jumps: from a fold of the cold stable piece to the hot piece
+M="--e 0.9999 --lambda 1.2"
+csv $M critical | awk -F, 'NR>1{print $9 "," $10 "," $11}' >"$D/multi_folds.csv"
+mlb=$(csv $M critical | awk -F, 'NR==2{print $6}')
+csv $M flow --Tmin "$(awk -v t="$mlb" 'BEGIN{printf "%.17g", t * 1.02}')" --Tmax 1 --n 900 |
+  awk -F, 'NR>1 && $1=="true"' >"$D/multi_flow.csv"
+: >"$D/multi_jumps.csv"
+for k in 2 3; do
+  fold=$(sed -n "${k}p" "$D/multi_folds.csv")
+  g=$(echo "$fold" | cut -d, -f3); Tf=$(echo "$fold" | cut -d, -f2)
+  Thot=$(csv $M shear --gammadot "$g" | awk -F, 'NR==2{print $4}')
+  echo "$g,$Tf,$Thot" >>"$D/multi_jumps.csv"
+done
+
 # ---- figures ------------------------------------------------------------
 gp() { gnuplot -e "Tc=$Tc; gc=$gc; etac=$etac; C1=$C1; C2=$C2; Tlb=$Tlb; D='$D'; OUT='$OUT'" -; }
 
@@ -69,8 +85,8 @@ set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set label 1 "no steady state" at graph 0.02, graph 0.6 tc rgb "#555555"
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):3 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):3 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):4 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):4 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:2 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold, hard spheres (Santos et al.)"
 unset object 1; unset label 1; unset title
 set origin 0.5, 0.12; set size 0.45, 0.42
@@ -79,8 +95,8 @@ set xlabel "{/Symbol g}*" offset 0,0.5 font ",9"; set ylabel "T*" offset 1.5,0 f
 set tics font ",8"; unset key
 set object 2 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set xtics 0.0002 format "%.4f"; set format y "%g"
-plot [gc*0.996:gc*1.013] [0.5:1.6] D.'/flow_zoom.csv' u (strcol(9) eq "true" ? $4 : 1/0):3 w l lw 2 lc rgb "#1f5fbf", \
-     D.'/flow_zoom.csv' u (strcol(9) eq "false" ? $4 : 1/0):3 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
+plot [gc*0.996:gc*1.013] [0.5:1.6] D.'/flow_zoom.csv' u (strcol(10) eq "true" ? $5 : 1/0):4 w l lw 2 lc rgb "#1f5fbf", \
+     D.'/flow_zoom.csv' u (strcol(10) eq "false" ? $5 : 1/0):4 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
      '+' u (gc):(Tc) every ::0::0 w p pt 7 ps 0.8 lc rgb "black"
 unset multiplot
 EOF
@@ -101,8 +117,8 @@ set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set samples 400
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):5 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):5 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):6 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):6 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:3 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold", \
      [gc:gc*1.05] etac + law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" t "{/Symbol h}_c {/Symbol \261} (C_2^2{/Symbol h}_c^2/C_1{/Symbol g}_c)^{1/2}({/Symbol g}-{/Symbol g}_c)^{1/2}", \
      [gc:gc*1.05] etac - law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" notitle
@@ -113,8 +129,8 @@ set xlabel "{/Symbol g}*" offset 0,0.5 font ",9"; set ylabel "{/Symbol h}*" offs
 set tics font ",8"; unset key
 set object 2 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 set xtics 0.0002 format "%.4f"; set format y "%g"
-plot [gc*0.996:gc*1.013] D.'/flow_zoom.csv' u (strcol(9) eq "true" ? $4 : 1/0):5 w l lw 2 lc rgb "#1f5fbf", \
-     D.'/flow_zoom.csv' u (strcol(9) eq "false" ? $4 : 1/0):5 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
+plot [gc*0.996:gc*1.013] D.'/flow_zoom.csv' u (strcol(10) eq "true" ? $5 : 1/0):6 w l lw 2 lc rgb "#1f5fbf", \
+     D.'/flow_zoom.csv' u (strcol(10) eq "false" ? $5 : 1/0):6 every 4 w p pt 2 ps 0.6 lc rgb "#c0392b", \
      [gc:gc*1.013] etac + law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60", \
      [gc:gc*1.013] etac - law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60"
 unset multiplot
@@ -132,8 +148,8 @@ set title "Temperature difference against shear rate (e = 0.99, {/Symbol l} = 1.
 set xtics (0.02, 0.05, 0.1, 0.2, 0.5)
 set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
-plot [0.015:0.6] D.'/flow.csv' u (strcol(9) eq "true" ? $4 : 1/0):8 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
-     D.'/flow.csv' u (strcol(9) eq "false" ? $4 : 1/0):8 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
+plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):9 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
+     D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):9 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:4 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold {/Symbol D}T_B"
 EOF
 
@@ -241,5 +257,25 @@ plot [1:*] D.'/evolve_1.5_0.05.csv' u 1:2 w l lw 2 lc rgb "#1f5fbf" t "{/Symbol 
      D.'/evolve_1.05_1.csv' u 1:2 w l lw 2 lc rgb "#27ae60" t "{/Symbol g} = 1.05 {/Symbol g}_c, T_0 = 1", \
      D.'/evolve_0.9_1.csv' u 1:2 w l lw 2 lc rgb "#e67e22" t "{/Symbol g} = 0.9 {/Symbol g}_c: runs cold", \
      D.'/evolve_0.5_1.csv' u 1:2 w l lw 2 lc rgb "#c0392b" t "{/Symbol g} = 0.5 {/Symbol g}_c: runs cold"
+EOF
+gp <<'EOF'
+set terminal pngcairo size 800,600 font "Sans,11"
+set datafile separator ","
+set output OUT.'/multi_fold.png'
+set logscale y
+set format y "10^{%L}"
+set xlabel "shear rate {/Symbol g}* (10^{-3})"
+set ylabel "temperature T*"
+set key bottom right
+set title "A flow curve that folds three times (e = 0.9999, {/Symbol l} = 1.2, {/Symbol f} = 0.01)"
+set style arrow 1 head filled size screen 0.015,20 lw 1.5 lc rgb "#555555"
+stats D.'/multi_folds.csv' u 3 nooutput
+gc3 = STATS_min
+set arrow 1 from first gc3*1e3, graph 0.93 to first gc3*1e3, graph 0.05 as 1 dt 2
+set label 1 "below {/Symbol g}_c: no uniform state" at first gc3*1e3, graph 0.96 center tc rgb "#555555"
+plot [1.724:1.736] D.'/multi_flow.csv' u (strcol(10) eq "true" ? $5*1e3 : 1/0):4 w p pt 7 ps 0.35 lc rgb "#1f5fbf" t "stable pieces (0, 2)", \
+     D.'/multi_flow.csv' u (strcol(10) eq "false" ? $5*1e3 : 1/0):4 w p pt 7 ps 0.35 lc rgb "#c0392b" t "unstable pieces (1, 3)", \
+     D.'/multi_jumps.csv' u ($1*1e3):2:(0):($3-$2) w vectors as 1 t "a slow ramp leaves the cold piece at its folds", \
+     D.'/multi_folds.csv' u ($3*1e3):2 w p pt 6 ps 1.5 lw 2 lc rgb "black" t "folds (sqwell critical)"
 EOF
 ls "$OUT"/*.png

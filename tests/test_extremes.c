@@ -56,8 +56,7 @@ static void extreme_e_and_phi(void) {
     if (es[i] == 1.0)
       CHECK(st == SQW_ENOSOL && strstr(err.message, "e = 1"), "e = 1: no critical point");
     else
-      CHECK(st == SQW_OK ? all_finite(&c.T_c, 8) : (st == SQW_ENOSOL || st == SQW_ENOCONV),
-            "critical at e=%g: status %d", es[i], st);
+      CHECK(st == SQW_OK && all_finite(&c.T_c, 8), "critical at e=%g: status %d", es[i], st);
     for (double T = 1e-4; T <= 1e6; T *= 10) {
       sqw_steady s;
       sqw_stability stab;
@@ -110,14 +109,14 @@ static void range_edges(void) {
         "Bagnold beyond gammadot_max: %s", err.message);
   CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, &err) == SQW_EINVAL, "Bagnold at DBL_MAX");
   sqw_steady s[2];
-  int n;
-  CHECK(sqw_shear_states(m, 1e200, s, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
-  CHECK(sqw_shear_states(m, 0.1 * gmax, s, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
+  size_t n;
+  CHECK(sqw_shear_states(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
+  CHECK(sqw_shear_states(m, 0.1 * gmax, s, 2, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
         "shear at 0.1 gammadot_max: %s", err.message);
   sqw_evolve_point pts[4];
   size_t np;
   sqw_evolve_stop why;
-  sqw_evolve_opts o = {0.03, 1, 3.5, 0, 10, 0}; /* dP0 > 3 T0: Pyy < 0 */
+  sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .dP0 = 3.5, .Pxy0 = 0, .tmax = 10, .steady_tol = 0}; /* dP0 > 3 T0: Pyy < 0 */
   CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0 unrealizable");
   o.dP0 = 0;
   o.Pxy0 = 1.01; /* |Pxy| > sqrt(Pxx Pyy) = T */
@@ -160,15 +159,16 @@ static void gsl_handler_untouched(void) {
     sqw_steady s[2];
     sqw_stability stab;
     sqw_bagnold b;
-    int n, ps[1];
+    size_t n;
+    int ps[1];
     sqw_rates_eval(m, bad[i], &r, &err);
     sqw_rates_eval(p, bad[i], &r, &err);
     sqw_steady_at_T(m, bad[i], s, &err);
     sqw_stability_at_T(m, bad[i], SQW_MATRIX_PAPER, &stab, &err);
-    sqw_shear_states(m, bad[i], s, &n, &err);
+    sqw_shear_states(m, bad[i], s, 2, &n, &err);
     sqw_bagnold_eval(m, bad[i], &b, &err);
     sqw_flow_curve(m, &bad[i], 1, s, ps, &err);
-    sqw_evolve_opts o = {bad[i], 1, 0, 0, 10, 0};
+    sqw_evolve_opts o = {.gammadot = bad[i], .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10, .steady_tol = 0};
     sqw_evolve_point pts[4];
     size_t np;
     sqw_evolve_stop why;
@@ -177,7 +177,7 @@ static void gsl_handler_untouched(void) {
     o.T0 = 1;
     o.tmax = 1e7;
     sqw_evolve(m, &o, pts, 4, &np, &why, &err);
-    sqw_params q = {bad[i], bad[i], bad[i], SQW_NU12_PRINTED, SQW_METHOD_FAST};
+    sqw_params q = {.e = bad[i], .lambda = bad[i], .phi = bad[i], .nu12 = SQW_NU12_PRINTED, .method = SQW_METHOD_FAST};
     sqw_model *x = NULL;
     sqw_model_new(&q, &x, &err);
     sqw_model_free(x);
