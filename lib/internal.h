@@ -48,7 +48,7 @@ static inline double sqw_cl2(double lambda) {
   return 2.0 / ((lambda - 1) * (lambda + 1));
 }
 /* SQW_OK if lambda^2 - 1 and c_lambda^2 are positive and finite, else
- * SQW_EINVAL naming lambda (model.c). */
+ * SQW_EINVAL naming lambda (tables.c). */
 int sqw_check_lambda(sqw_error *err, double lambda);
 /* model.c: a model for p (checked) with no tables yet: the plain path. */
 int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err);
@@ -232,8 +232,10 @@ int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
 int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out);
 int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out);
 
-/* tables.c: the numbers inside shared tables. */
+/* tables.c: the numbers inside shared tables, and a new reference to
+ * them (for a model; sqw_tables_free drops it). */
 const sqw_fast *sqw_tables_fast(const sqw_tables *t);
+sqw_tables *sqw_tables_retain(sqw_tables *t);
 
 /* tables_zeta1.c: the zeta1 closed form of integrals.c by another route
  * (all incomplete gamma functions from one exponential and at most one

@@ -35,16 +35,6 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   return SQW_OK;
 }
 
-int sqw_check_lambda(sqw_error *err, double lambda) {
-  double lm1 = (lambda - 1) * (lambda + 1); /* lambda^2 - 1, exact-ish */
-  if (!(lm1 > 0) || !isfinite(sqw_cl2(lambda)) || !isfinite(lambda * lambda))
-    return sqw_fail(err, SQW_EINVAL,
-                    "lambda = %.17g is out of range: need 1 < lambda with "
-                    "lambda^2 - 1 representable",
-                    lambda);
-  return SQW_OK;
-}
-
 int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
   int st;
   if ((st = sqw_params_check(p, err)) || (st = sqw_check_lambda(err, p->lambda)))
@@ -63,6 +53,38 @@ int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
   m->tables = NULL;
   m->nu = NULL;
   atomic_init(&m->land, NULL);
+  *out = m;
+  return SQW_OK;
+}
+
+SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
+                                      sqw_model **out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  *out = NULL;
+  if ((st = sqw_check_ptr(err, "tables", t))) return st;
+  if ((st = sqw_params_check(p, err))) return st;
+  double tl = 0;
+  sqw_tables_lambda(t, &tl, NULL);
+  if (p->method == SQW_METHOD_FAST && p->lambda != tl)
+    return sqw_fail(err, SQW_EINVAL,
+                    "lambda = %.17g does not match the tables' lambda = %.17g",
+                    p->lambda, tl);
+  sqw_model *m;
+  if ((st = sqw_model_alloc(p, &m, err))) return st;
+  if (p->method == SQW_METHOD_FAST) {
+    /* the three kernels' series added into one for nu*: what one T costs */
+    double w[3];
+    for (int k = 0; k < 3; k++)
+      w[k] = sqw_kernel_prefactor(m, (sqw_kernel)(SQW_K_NU0 + k)) * (k ? m->delta : 1);
+    m->nu = malloc(sizeof *m->nu);
+    if (!m->nu || (st = sqw_fast_nu_series(sqw_tables_fast(t), w, m->nu))) {
+      sqw_model_free(m);
+      return sqw_fail(err, SQW_ENOMEM, "model: out of memory");
+    }
+    m->tables = sqw_tables_retain(t);
+    m->fast = sqw_tables_fast(t);
+  }
   *out = m;
   return SQW_OK;
 }

@@ -6,6 +6,7 @@
  * read afterwards; the count is the only thing that changes, and it is
  * atomic.  The last reference to go frees the numbers: acq_rel on the
  * decrement orders every reader's last use before the free. */
+#include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 
@@ -41,8 +42,17 @@ SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
   return SQW_OK;
 }
 
-/* A new reference for a model. */
-static sqw_tables *retain(sqw_tables *t) {
+int sqw_check_lambda(sqw_error *err, double lambda) {
+  double lm1 = (lambda - 1) * (lambda + 1); /* lambda^2 - 1, exact-ish */
+  if (!(lm1 > 0) || !isfinite(sqw_cl2(lambda)) || !isfinite(lambda * lambda))
+    return sqw_fail(err, SQW_EINVAL,
+                    "lambda = %.17g is out of range: need 1 < lambda with "
+                    "lambda^2 - 1 representable",
+                    lambda);
+  return SQW_OK;
+}
+
+sqw_tables *sqw_tables_retain(sqw_tables *t) {
   atomic_fetch_add_explicit(&t->refs, 1, memory_order_relaxed);
   return t;
 }
@@ -64,33 +74,3 @@ SQW_API int sqw_tables_lambda(const sqw_tables *t, double *lambda,
 }
 
 const sqw_fast *sqw_tables_fast(const sqw_tables *t) { return t->fast; }
-
-SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
-                                      sqw_model **out, sqw_error *err) {
-  int st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  *out = NULL;
-  if ((st = sqw_check_ptr(err, "tables", t))) return st;
-  if ((st = sqw_params_check(p, err))) return st;
-  if (p->method == SQW_METHOD_FAST && p->lambda != t->lambda)
-    return sqw_fail(err, SQW_EINVAL,
-                    "lambda = %.17g does not match the tables' lambda = %.17g",
-                    p->lambda, t->lambda);
-  sqw_model *m;
-  if ((st = sqw_model_alloc(p, &m, err))) return st;
-  if (p->method == SQW_METHOD_FAST) {
-    /* the three kernels' series added into one for nu*: what one T costs */
-    double w[3];
-    for (int k = 0; k < 3; k++)
-      w[k] = sqw_kernel_prefactor(m, (sqw_kernel)(SQW_K_NU0 + k)) * (k ? m->delta : 1);
-    m->nu = malloc(sizeof *m->nu);
-    if (!m->nu || (st = sqw_fast_nu_series(t->fast, w, m->nu))) {
-      sqw_model_free(m);
-      return sqw_fail(err, SQW_ENOMEM, "model: out of memory");
-    }
-    m->tables = retain(t);
-    m->fast = t->fast;
-  }
-  *out = m;
-  return SQW_OK;
-}
