@@ -87,7 +87,8 @@ class Types:
             self.enums[self._key(t)] = _enum_class(t)
         for n in typedefs:
             t = ffi.typeof(n)
-            if t.kind == "struct" and n not in _SKIP:
+            # opaque structs (sqw_tables) have no fields: nothing to wrap
+            if t.kind == "struct" and n not in _SKIP and t.fields is not None:
                 self.classes[n] = self._dataclass(n, t)
 
     @staticmethod
