@@ -190,7 +190,7 @@ int main(int argc, char **argv) {
   const op ops[] = {
       {"rates + d1 + d2 at one T", 11, 0, op_rates},
       {"flow curve, 1000 T", 3, 300, op_flow},
-      {"critical point", 5, 10, op_critical},
+      {"critical point", 5, 0, op_critical}, /* plain scans with a fast twin (folds.c) */
       {"stability, 1000 T", 3, 0, op_stability},
       {"model creation", 11, 0, op_create},
   };
