@@ -237,7 +237,7 @@ int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out);
 const sqw_fast *sqw_tables_fast(const sqw_tables *t);
 sqw_tables *sqw_tables_retain(sqw_tables *t);
 
-/* tables_zeta1.c: the zeta1 closed form of integrals.c by another route
+/* tables_zeta1.c: the zeta1 closed form of zeta1.c by another route
  * (all incomplete gamma functions from one exponential and at most one
  * series), derivatives up to nderiv only (higher ones NaN); the fast
  * path's zeta1, checked against sqw_zeta1_closed. */

@@ -1,5 +1,5 @@
 /* tables_zeta1.c - the zeta1 closed form (PHYSICS.md s.3) for the fast
- * path: the same incomplete gamma functions as integrals.c's
+ * path: the same incomplete gamma functions as zeta1.c's
  * sqw_zeta1_closed, which stays the plain path's and this one's oracle,
  * computed together instead of one by one.
  *
@@ -49,7 +49,7 @@ void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
     for (int n = nmax - 1; n >= 1; n--) P[n] = P[n + 1] + ex * t[n];
   }
   /* c^5 Z(c) = a5 c^5 + a3 c^3 + a1 c below and above c_lambda (see
-   * integrals.c): coefficients of c^1, c^3, c^5 */
+   * zeta1.c): coefficients of c^1, c^3, c^5 */
   double l2 = m->lambda2;
   const double lo[3] = {0, l2, l2 * (2 - l2) / 4}, hi[3] = {1, 1, 0.25};
   double M[3] = {0, NAN, NAN}; /* extra power of c: 0, 2, 4 */

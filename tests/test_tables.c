@@ -3,7 +3,7 @@
  * the reference counts keep the tables alive exactly as long as needed
  * (ASan and valgrind see the rest); threads that create and free models
  * on shared tables agree with one thread; bad arguments are SQW_EINVAL
- * naming the parameter.  Also the fast path's zeta1 against integrals.c's
+ * naming the parameter.  Also the fast path's zeta1 against zeta1.c's
  * closed form. */
 #include <pthread.h>
 #include <string.h>
@@ -158,7 +158,7 @@ static void threads_share_tables(void) {
           "thread %d bitwise equal to one thread", i);
 }
 
-/* sqw_zeta1_fast against integrals.c's sqw_zeta1_closed over the whole
+/* sqw_zeta1_fast against zeta1.c's sqw_zeta1_closed over the whole
  * accepted T range: value and d1 to 4e-15 (a few ulp), d2, which crosses
  * zero, to 4e-15 of its family's size. */
 static void zeta1_fast_vs_closed(void) {
