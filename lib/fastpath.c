@@ -316,16 +316,17 @@ int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
   b_sampler_ctx bc = {f, 0, 0};
   /* Every piece is least smooth at x = 0 (c = c_lambda for pieces 0 and
    * 1, c = inf for piece 2, where B has logarithmic terms): the pieces
-   * start out graded geometrically towards it (by factors of 4: fewer
-   * samples than 2 for the same accuracy), so that the fitter does not
-   * spend its samples discovering that. */
+   * start out graded geometrically towards it (by factors of 8: fewer
+   * samples than 2 or 4 for the same accuracy, now that each interval
+   * gets the node count it needs), so that the fitter does not spend its
+   * samples discovering that. */
   double ends[3] = {sqrt(f->cl), sqrt(f->c1 - f->cl), 1.0};
-  const int grading[3] = {3, 3, 6};
+  const int grading[3] = {2, 2, 4};
   for (int piece = 0; piece < 3 && st == SQW_OK; piece++) {
     double breaks[16];
     int nb = 0;
     breaks[nb++] = 0;
-    for (int k = grading[piece]; k >= 0; k--) breaks[nb++] = ldexp(ends[piece], -2 * k);
+    for (int k = grading[piece]; k >= 0; k--) breaks[nb++] = ldexp(ends[piece], -3 * k);
     bc.piece = piece;
     st = sqw_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
                            B_MIN_NODES, B_MAX_NODES);
