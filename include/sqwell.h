@@ -175,10 +175,10 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
 typedef struct sqw_tables sqw_tables;
 
 /* Builds the tables for lambda (a few ms).  SQW_EINVAL for a lambda that
- * sqw_params_check would reject, SQW_ENOCONV where the tables cannot
- * reach their tolerance (lambda within about 2e-4 of 1, e.g. at
- * SQW_LAMBDA_MIN: use SQW_METHOD_PLAIN there, as sqw_model_new does by
- * itself), SQW_ENOMEM.  *out is NULL on failure. */
+ * sqw_params_check would reject, SQW_ENOMEM, SQW_ENOCONV where the tables
+ * cannot reach their tolerance (not met from SQW_LAMBDA_MIN to
+ * SQW_LAMBDA_MAX; were it, SQW_METHOD_PLAIN is the way, which
+ * sqw_model_new takes by itself).  *out is NULL on failure. */
 SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err);
 /* Drops the caller's reference; NULL is a no-op. */
 SQW_API void sqw_tables_free(sqw_tables *t);

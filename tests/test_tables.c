@@ -190,10 +190,34 @@ static void zeta1_fast_vs_closed(void) {
   fprintf(stderr, "  zeta1 fast vs closed: max deviation %.2e\n", worst);
 }
 
+/* The thinnest accepted well has tables too, as accurate as elsewhere
+ * (worst 5.5e-13 against plain over [1e-8, 1e12], measured). */
+static void thinnest_well(void) {
+  sqw_tables *t = NULL;
+  CHECK(sqw_tables_new(SQW_LAMBDA_MIN, &t, NULL) == SQW_OK, "tables at SQW_LAMBDA_MIN");
+  sqw_params p = params(0.99, SQW_LAMBDA_MIN, 0.01, SQW_NU12_PRINTED);
+  sqw_model *f = NULL, *q = NULL;
+  CHECK(sqw_model_new_with_tables(&p, t, &f, NULL) == SQW_OK, "fast model");
+  p.method = SQW_METHOD_PLAIN;
+  CHECK(sqw_model_new(&p, &q, NULL) == SQW_OK, "plain model");
+  const double Ts[] = {0.5, 7e6};
+  for (int i = 0; i < 2 && f && q; i++) {
+    sqw_rates a, b;
+    CHECK(sqw_rates_eval(f, Ts[i], &a, NULL) == SQW_OK && sqw_rates_eval(q, Ts[i], &b, NULL) == SQW_OK,
+          "status T=%g", Ts[i]);
+    CHECK_REL(a.nu.value, b.nu.value, 1e-10, "nu T=%g", Ts[i]);
+    CHECK_REL(a.nu.d1, b.nu.d1, 1e-10, "nu' T=%g", Ts[i]);
+  }
+  sqw_model_free(f);
+  sqw_model_free(q);
+  sqw_tables_free(t);
+}
+
 void suite_tables(void) {
   shared_equals_own();
   models_outlive_reference();
   bad_arguments();
   threads_share_tables();
   zeta1_fast_vs_closed();
+  thinnest_well();
 }
