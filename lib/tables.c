@@ -31,8 +31,8 @@ SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
     free(t);
     if (st == SQW_ENOCONV)
       return sqw_fail(err, st,
-                      "tables for lambda = %.17g cannot reach their tolerance "
-                      "(lambda too close to 1?): use SQW_METHOD_PLAIN",
+                      "tables for lambda = %.17g cannot reach their tolerance: "
+                      "use SQW_METHOD_PLAIN",
                       lambda);
     return sqw_fail(err, st, "tables: %s", sqw_strerror(st));
   }
