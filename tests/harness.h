@@ -69,6 +69,8 @@ void suite_fastpath(void);
 void suite_evolve(void);
 void suite_threads(void);
 void suite_extremes(void);
+void suite_cluster(void);
+void suite_cluster_theory(void);
 void suite_tables(void);
 
 #endif

@@ -35,6 +35,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"extremes", suite_extremes},
     {"folds", suite_folds},
     {"abi", suite_abi},
+    {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
     {"tables", suite_tables},
 };
 
