@@ -22,6 +22,9 @@ count "$out" tests/cli.sh
 sh tests/cli_clusters.sh "$cli" >"$out"; sed 's/^/CLI cluster tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli_clusters.sh
+sh tests/cli_map.sh "$cli" >"$out"; sed 's/^/CLI map tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli_map.sh
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
