@@ -1,11 +1,15 @@
 /* chebyshev.c - piecewise Chebyshev tables of several functions at once.
  *
- * Each initial interval is fitted on first-kind Chebyshev nodes; if the
- * tail of any function's series is above tol times that function's size
- * on the interval, the node count is tripled (the old nodes are reused:
- * first-kind nodes of order 3n contain those of order n) up to max_nodes,
- * and beyond that the interval is bisected.  Stored series are truncated
- * where their remaining tail is below tol/4 of the size. */
+ * Each initial interval is fitted on first-kind Chebyshev nodes, as many
+ * as the previous interval needed plus 6 (neighbours are alike:
+ * one set of samples mostly suffices); if the tail of any function's
+ * series is above tol times that function's size on the interval, the
+ * node count is tripled (the old nodes are reused: first-kind nodes of
+ * order 3n contain those of order n) up to max_nodes, and beyond that the
+ * interval is bisected.  Stored series are truncated
+ * where their remaining tail is below tol/4 of the size, and interleaved
+ * (coefficient j of every function together), so that one Clenshaw
+ * recurrence for all functions reads memory in order. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +25,7 @@ typedef struct fitter {
   double tol;
   int min_nodes, max_nodes;
   size_t cap_segs, cap_coef, used_coef;
+  int guess; /* first node count to try: the last accepted length + 4 */
 } fitter;
 
 static int push_segment(fitter *ft, double a, double b, int len,
@@ -71,7 +76,9 @@ static int fit(fitter *ft, double a, double b, int depth) {
   double *ctab = malloc((size_t)maxn * maxn * sizeof *ctab);
   int st = (vals && next && coef && y && ctab) ? SQW_OK : SQW_ENOMEM;
   int n = 0, accepted = 0;
-  for (int target = ft->min_nodes; st == SQW_OK && target <= maxn; target *= 3) {
+  int first = ft->guess > ft->min_nodes ? ft->guess : ft->min_nodes;
+  if (first > maxn) first = maxn;
+  for (int target = first; st == SQW_OK && target <= maxn; target *= 3) {
     /* samples of order `target`; reuse the previous order's (every third) */
     for (int i = 0; i < target && st == SQW_OK; i++) {
       if (n && i % 3 == 1) {
@@ -107,11 +114,12 @@ static int fit(fitter *ft, double a, double b, int depth) {
     if (ok) {
       double *packed = malloc((size_t)nf * len * sizeof *packed);
       if (!packed) { st = SQW_ENOMEM; break; }
-      for (int q = 0; q < nf; q++)
-        memcpy(packed + (size_t)q * len, coef + (size_t)q * maxn, (size_t)len * sizeof *packed);
+      for (int j = 0; j < len; j++) /* interleaved: row j holds T_j of every function */
+        for (int q = 0; q < nf; q++) packed[(size_t)j * nf + q] = coef[(size_t)q * maxn + j];
       st = push_segment(ft, a, b, len, packed);
       free(packed);
       accepted = 1;
+      ft->guess = len + 6; /* neighbouring segments need similar lengths */
       break;
     }
   }
@@ -133,10 +141,15 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
   memset(t, 0, sizeof *t);
   t->nfunc = nfunc;
   if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQW_CHEB_MAXF) return SQW_EINVAL;
-  fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0};
+  fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0, 0};
   int st = SQW_OK;
-  for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++)
+  t->nint = nbreaks - 1;
+  t->start = malloc((size_t)(nbreaks > 1 ? nbreaks : 1) * sizeof *t->start);
+  if (!t->start) st = SQW_ENOMEM;
+  for (int i = 0; i + 1 < nbreaks && st == SQW_OK; i++) {
+    t->start[i] = t->nseg;
     st = fit(&ft, breaks[i], breaks[i + 1], 0);
+  }
   if (st) sqw_chebtab_free(t);
   return st;
 }
@@ -144,9 +157,58 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
 void sqw_chebtab_free(sqw_chebtab *t) {
   free(t->segs);
   free(t->coef);
+  free(t->start);
   t->segs = NULL;
   t->coef = NULL;
+  t->start = NULL;
   t->nseg = 0;
+}
+
+/* Clenshaw for NOUT functions at once, split into the even and the odd
+ * part of each series so that two independent recurrences of half the
+ * length replace one (the recurrence's latency is what a temperature
+ * waits for):  with w = 2u^2 - 1, T_2k(u) = T_k(w) and T_2k+1(u) =
+ * u V_k(w), where V_0 = 1, V_1 = 2w - 1 and V_k obeys the recurrence of
+ * T_k.  Each step is (c - b2) + 2w b1, one multiply-add on the critical
+ * path.  NOUT is a constant in each instance so that the loops unroll and
+ * the recurrences stay in registers. */
+#define CLENSHAW(NOUT)                                                      \
+  do {                                                                      \
+    double e1[SQW_CHEB_MAXF] = {0}, e2[SQW_CHEB_MAXF] = {0};                \
+    double o1[SQW_CHEB_MAXF] = {0}, o2[SQW_CHEB_MAXF] = {0};                \
+    for (int k = (len - 1) / 2; k >= 1; k--) {                              \
+      const double *ce = c + (size_t)(2 * k) * nf;                          \
+      const double *co = 2 * k + 1 < len ? ce + nf : zero;                  \
+      _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++) {            \
+        double be = (ce[q] - e2[q]) + w2 * e1[q];                           \
+        double bo = (co[q] - o2[q]) + w2 * o1[q];                           \
+        e2[q] = e1[q];                                                      \
+        e1[q] = be;                                                         \
+        o2[q] = o1[q];                                                      \
+        o1[q] = bo;                                                         \
+      }                                                                     \
+    }                                                                       \
+    const double *c1 = len > 1 ? c + nf : zero;                             \
+    _Pragma("GCC unroll 9") for (int q = 0; q < (NOUT); q++)                \
+        out[q] = ((c[q] - e2[q]) + w * e1[q]) +                             \
+                 u * ((c1[q] - o2[q]) + (w2 - 1) * o1[q]);                  \
+  } while (0)
+
+static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
+                     double *out) {
+  static const double zero[SQW_CHEB_MAXF]; /* the coefficients past len */
+  const sqw_cheb_seg *s = &t->segs[k];
+  double u = (2 * x - s->a - s->b) / (s->b - s->a), w = 2 * u * u - 1, w2 = 2 * w;
+  const double *c = t->coef + s->offset;
+  int nf = t->nfunc, len = s->len; /* all: a value must not depend on nout */
+  switch (nout) {
+  case 1: CLENSHAW(1); break;
+  case 2: CLENSHAW(2); break;
+  case 3: CLENSHAW(3); break;
+  case 6: CLENSHAW(6); break;
+  case 9: CLENSHAW(9); break;
+  default: CLENSHAW(nout);
+  }
 }
 
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
@@ -166,18 +228,16 @@ int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
     }
     if (hint) *hint = lo;
   }
-  const sqw_cheb_seg *s = &t->segs[lo];
-  double u = (2 * x - s->a - s->b) / (s->b - s->a), u2 = 2 * u;
-  const double *c = t->coef + s->offset;
-  int len = s->len;
-  /* Clenshaw for all functions at once: independent recurrences */
-  double b1[SQW_CHEB_MAXF] = {0}, b2[SQW_CHEB_MAXF] = {0};
-  for (int j = len - 1; j >= 1; j--)
-    for (int q = 0; q < nout; q++) {
-      double b0 = c[(size_t)q * len + j] + u2 * b1[q] - b2[q];
-      b2[q] = b1[q];
-      b1[q] = b0;
-    }
-  for (int q = 0; q < nout; q++) out[q] = c[(size_t)q * len] + u * b1[q] - b2[q];
+  seg_eval(t, lo, x, nout, out);
+  return SQW_OK;
+}
+
+int sqw_chebtab_eval_in(const sqw_chebtab *t, int i, double x, int nout,
+                        double *out) {
+  if (i < 0 || i >= t->nint) return SQW_EINVAL;
+  int k = t->start[i], end = i + 1 < t->nint ? t->start[i + 1] : t->nseg;
+  if (!(x >= t->segs[k].a) || !(x <= t->segs[end - 1].b)) return SQW_EINVAL;
+  while (k + 1 < end && x > t->segs[k].b) k++; /* mostly one segment */
+  seg_eval(t, k, x, nout, out);
   return SQW_OK;
 }

@@ -76,5 +76,6 @@ void suite_md_stats(void);
 double md_test_scale(void);
 void suite_cluster(void);
 void suite_cluster_theory(void);
+void suite_tables(void);
 
 #endif
