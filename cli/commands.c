@@ -273,7 +273,7 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
 }
 
 static int cmd_evolve(cli_ctx *cx, doc *d) {
-  sqw_evolve_opts o = {NAN, NAN, 0, 0, NAN, 0};
+  sqw_evolve_opts o = {.gammadot = NAN, .T0 = NAN, .dP0 = 0, .Pxy0 = 0, .tmax = NAN, .steady_tol = 0};
   double npts = 200;
   int rc;
   if ((rc = opt_double(cx, "gammadot", &o.gammadot, NULL)) ||
@@ -385,9 +385,9 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   return EXIT_SUMMARY_PRINTED;
 }
 
-int cmd_md(cli_ctx *cx, doc *d); /* md.c */
-
 int cmd_clusters(cli_ctx *cx, doc *d); /* clusters.c */
+int cmd_md(cli_ctx *cx, doc *d);       /* md.c */
+
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},
@@ -410,6 +410,7 @@ const command commands[] = {
      FMT_CSV, cmd_flow},
     {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0, every fold",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
+    {"map", "T_c, gammadot_c over an (e, lambda) grid, one table build per lambda", "--e-list E1,E2,... --lambda-list L1,L2,...", {"e-list", "lambda-list", NULL}, {"e-list", "lambda-list", NULL}, FMT_CSV, cmd_map},
     {"evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
      "--gammadot G --T0 T [--dP0 X --Pxy0 Y] --tmax t [--points N]",
      {"gammadot", "T0", "dP0", "Pxy0", "tmax", "points", NULL}, {"gammadot", "T0", "tmax", NULL},
@@ -418,14 +419,16 @@ const command commands[] = {
      "--T T [--matrix fixed-shear|paper] [--s-linear yes|no]",
      {"T", "matrix", "s-linear", NULL}, {"T", NULL}, FMT_TEXT,
      cmd_stability},
+    {"clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
+     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]"
+     " [--kmin A --kmax B: fit c_k ~ k^-beta]",
+     {"snapshot", "cutoff", "shift", "boundary", "kmin", "kmax", NULL}, {"snapshot", NULL},
+     FMT_TEXT, cmd_clusters},
     {"md", "event-driven MD: time series and steady T, eta, dT with error bars",
      "[--gammadot G --cells K --boundary lees-edwards|walls|periodic --wall bounce-back|printed "
      "--T0 T --time t --discard t --sample dt --seed S --eps 1|0 --snapshot FILE "
      "--snapshot-every dt]",
      {"gammadot", "cells", "boundary", "wall", "T0", "time", "discard", "sample", "seed", "eps",
       "snapshot", "snapshot-every", NULL}, {NULL}, FMT_TEXT, cmd_md},
-    {"clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
-     "--snapshot FILE [--cutoff X (lambda)] [--shift D] [--boundary lees-edwards|walls|periodic]",
-     {"snapshot", "cutoff", "shift", "boundary", NULL}, {"snapshot", NULL}, FMT_TEXT, cmd_clusters},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

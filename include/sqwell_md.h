@@ -55,7 +55,7 @@ typedef struct sqw_md_params {
                          (default 7: N = 1372, the paper's system)         */
   double phi;         /* packing fraction N (pi/6) / L^3 (default 0.01)    */
   double e;           /* core restitution, 0 < e <= 1 (default 0.99)       */
-  double lambda;      /* well range in d, lambda > 1 (default 1.5)         */
+  double lambda;      /* well range in d, 1 < lambda <= 2 (default 1.5)    */
   double eps;         /* well depth: 1 (the square well, default) or 0 (hard
                          spheres: no well, lambda ignored)                 */
   double gammadot;    /* shear rate, >= 0 (default 0.1)                    */
@@ -82,6 +82,9 @@ SQW_API void sqw_md_params_default(sqw_md_params *p);
  * the field. */
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err);
 
+/* An opaque simulation: particles, cells, calendar, running sums.  Not
+ * safe to use from two threads at once; distinct simulations are
+ * independent. */
 typedef struct sqw_md sqw_md;
 
 /* Creates a simulation at t = 0: FCC positions, Maxwellian peculiar
@@ -131,6 +134,7 @@ typedef struct sqw_md_info {
   size_t bytes;        /* heap memory held by the simulation             */
 } sqw_md_info;
 
+/* Fills out; SQW_EINVAL for a NULL argument. */
 SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out,
                             sqw_error *err);
 
@@ -148,10 +152,11 @@ typedef struct sqw_md_energy {
   double dissipated; /* energy lost in core hits, sum (1-e^2) m vn^2 / 4   */
   double work;       /* gammadot (Int S_xy dt + sum dp_x r_y): the shear
                         work taken out; so K + U - (K0 + U0) =
-                        -work - dissipated exactly under Lees-Edwards      */
-  double wall_work;  /* change of K by wall hits (walls only)              */
+                        -work - dissipated + wall_work to round-off        */
+  double wall_work;  /* change of K by wall hits (walls only, else 0)      */
 } sqw_md_energy;
 
+/* Sums K and P over the particles now (O(N)); SQW_EINVAL for NULL. */
 SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
                               sqw_error *err);
 
@@ -176,6 +181,7 @@ typedef struct sqw_md_window {
   uint64_t events[SQW_MD_EV_KINDS]; /* in the window                      */
 } sqw_md_window;
 
+/* SQW_EINVAL for NULL or an empty window (no time since the reset). */
 SQW_API int sqw_md_get_window(const sqw_md *md, sqw_md_window *out,
                               sqw_error *err);
 /* Starts a new averaging window at the clock. */
@@ -190,9 +196,10 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
 /* Mean of n correlated samples and its standard error by block averaging
  * (Flyvbjerg & Petersen 1989): neighbouring samples are averaged in pairs
  * repeatedly, and the error is the largest naive standard error over the
- * levels that keep at least 32 blocks (with n < 64 samples: the naive
+ * levels that keep at least 16 blocks (with n < 32 samples: the naive
  * error of the samples themselves, so give windows longer than the
- * correlation time).  Needs n >= 2; SQW_EINVAL, SQW_ENOMEM. */
+ * correlation time).  The maximum over noisy levels errs on the large
+ * side (by ~17 % for independent samples).  Needs n >= 2; SQW_EINVAL, SQW_ENOMEM. */
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err);
 

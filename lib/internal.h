@@ -6,7 +6,8 @@
 
 #include "sqwell.h"
 
-/* fastpath.c: Chebyshev tables of the inner integrals (opaque here). */
+/* fastpath.c: the numbers of the collision tables of one lambda (opaque
+ * here); tables.c: their shared, reference-counted owner (sqwell.h). */
 typedef struct sqw_fast sqw_fast;
 
 /* folds.c: the shape of the flow curve, computed once per model on first
@@ -19,7 +20,8 @@ typedef struct sqw_landscape {
   double G_bottom;  /* gammadot at T_bottom: +inf at T_lb                  */
   double G_top;     /* gammadot(SQW_T_MAX)                                */
   size_t nfolds;
-  sqw_fold *folds;  /* hottest first; kinds alternate from a minimum      */
+  sqw_fold *folds;  /* hottest first, kinds alternating from a minimum;
+                       in the same allocation (one free() frees all)   */
 } sqw_landscape;
 
 /* The model: parameters plus constants derived from them.  Written once in
@@ -33,10 +35,23 @@ struct sqw_model {
   double nstar;   /* n* = 6 phi/pi                              */
   double Pn;      /* n* sqrt(pi)                                */
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
-  sqw_fast *fast; /* NULL on the plain path                     */
+  const sqw_fast *fast; /* the tables' numbers; NULL: plain path  */
+  sqw_tables *tables;   /* the reference that keeps them alive     */
+  struct sqw_chebtab *nu; /* fast path: this model's series of nu*  */
   /* A cache, not part of the value: set once by sqw_landscape_get. */
   _Atomic(sqw_landscape *) land;
 };
+
+/* c_lambda^2 = 2/(lambda^2 - 1), with lambda^2 - 1 factored so that it
+ * keeps its digits as lambda -> 1; shared by models and tables. */
+static inline double sqw_cl2(double lambda) {
+  return 2.0 / ((lambda - 1) * (lambda + 1));
+}
+/* SQW_OK if lambda^2 - 1 and c_lambda^2 are positive and finite, else
+ * SQW_EINVAL naming lambda (tables.c). */
+int sqw_check_lambda(sqw_error *err, double lambda);
+/* model.c: a model for p (checked) with no tables yet: the plain path. */
+int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err);
 
 /* errors.c */
 /* Fills err (if any) with status and a printf-style message; returns status. */
@@ -47,6 +62,8 @@ int sqw_fail(sqw_error *err, int status, const char *fmt, ...)
 int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed);
 int sqw_check_ptr(sqw_error *err, const char *name, const void *p);
+/* SQW_OK if the SQW_RESERVED entries r of struct `name` are all zero. */
+int sqw_check_reserved(sqw_error *err, const char *name, const double *r);
 /* SQW_ENOCONV unless every value is finite. */
 int sqw_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n);
@@ -117,7 +134,11 @@ typedef enum sqw_kernel {
   SQW_K_COUNT = 4
 } sqw_kernel;
 
-/* integrals.c ------------------------------------------------------- */
+/* kernels.c (inner b-integrals), outer.c (plain outer integrals), zeta1.c */
+
+/* The plain path's target for the inner integrals: inner errors enter the
+ * outer integrand (outer.c) as noise, so it is tighter than the outer one. */
+#define SQW_INNER_EPSREL 1e-13
 
 /* Inner b-integral B_k at speed s, relative tolerance epsrel. */
 int sqw_inner_at(const sqw_speed *s, sqw_kernel k, double epsrel,
@@ -129,10 +150,6 @@ int sqw_inner_nu_all(const sqw_speed *s, double epsrel, double out[3],
 /* Inner b-integral B_k(c) of kernel k (adaptive).  nevals accumulates. */
 int sqw_inner(const sqw_model *m, sqw_kernel k, double c, double *out,
               long *nevals);
-/* Inner b-integral of kernel k evaluated with the plain formulas of
- * geometry.c (no hard-sphere subtraction): an oracle for tests. */
-int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c,
-                     double *out);
 /* Closed form of the zeta1 b-integral, Int_0^bmax b (N^2 - b^2) db. */
 double sqw_inner_zeta1_exact(const sqw_speed *s);
 
@@ -163,16 +180,20 @@ double sqw_kernel_prefactor(const sqw_model *m, sqw_kernel k);
 /* chebyshev.c: piecewise Chebyshev tables of nfunc functions at once.
  * The sampler fills out[nfunc] at x and returns a status. */
 typedef int (*sqw_sampler)(double x, void *ctx, double *out);
+#define SQW_CHEB_MAXF 9
 typedef struct sqw_cheb_seg {
   double a, b;
   int len;       /* coefficients per function    */
-  size_t offset; /* into coef: nfunc x len       */
+  size_t offset; /* into coef: len x nfunc       */
 } sqw_cheb_seg;
-typedef struct sqw_chebtab {
+typedef struct sqw_chebtab sqw_chebtab;
+struct sqw_chebtab {
   int nfunc, nseg;
   sqw_cheb_seg *segs;
-  double *coef;
-} sqw_chebtab;
+  double *coef;  /* per segment: len rows of nfunc coefficients   */
+  int nint;      /* initial intervals [breaks[i], breaks[i+1]]     */
+  int *start;    /* first segment of each initial interval         */
+};
 /* Fits each [breaks[i], breaks[i+1]] to tol (relative to each function's
  * size there), tripling the nodes from min_nodes up to max_nodes, then
  * bisecting. */
@@ -182,23 +203,45 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
 void sqw_chebtab_free(sqw_chebtab *t);
 /* The first nout functions at x; SQW_EINVAL outside the table.  hint (may
  * be NULL) remembers the last segment, tried first next time. */
-#define SQW_CHEB_MAXF 9
 int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
                      int *hint);
+/* The same, for an x known to lie in initial interval i: no search. */
+int sqw_chebtab_eval_in(const sqw_chebtab *t, int i, double x, int nout,
+                        double *out);
 
-/* fastpath.c: builds m->fast (SQW_OK, SQW_ENOMEM or SQW_ENOCONV);
+/* fastpath.c: the tables of one lambda.  Builds *out (SQW_OK, SQW_ENOMEM
+ * or SQW_ENOCONV where the tolerance cannot be reached, lambda -> 1);
  * nevals accumulates the inner integrand evaluations spent. */
-int sqw_fast_build(sqw_model *m, long *nevals);
+int sqw_fast_build(double lambda, sqw_fast **out, long *nevals);
 void sqw_fast_free(sqw_fast *f);
 int sqw_fast_segments(const sqw_fast *f);        /* level-1 segments */
 int sqw_fast_moment_segments(const sqw_fast *f); /* level-2 segments */
 long sqw_fast_build_evals(const sqw_fast *f);
 /* The nu0, nu11, nu12 outer moments (no prefactors) from the tables
- * (level 2 inside [1e-3, 1e4], else level 1), and by level 1 only. */
+ * (level 2 inside [SQW_T_MIN, SQW_T_MAX], else level 1), and by level 1
+ * only (adaptive quadrature of the level-1 series: the level-2 oracle). */
 int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals);
 int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
                           sqw_fn3 out[3], long *nevals);
+
+/* A model's own level-2 series of its reduced nu*, sum_k w[k] (moment
+ * k), value and d/dT, on the tables' segments (SQW_ENOMEM or SQW_OK), and
+ * its value at T: nu0 + delta (nu11 + nu12) with prefactors and d/dT (d2
+ * NaN); SQW_EINVAL outside [SQW_T_MIN, SQW_T_MAX]. */
+int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out);
+int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out);
+
+/* tables.c: the numbers inside shared tables, and a new reference to
+ * them (for a model; sqw_tables_free drops it). */
+const sqw_fast *sqw_tables_fast(const sqw_tables *t);
+sqw_tables *sqw_tables_retain(sqw_tables *t);
+
+/* tables_zeta1.c: the zeta1 closed form of zeta1.c by another route
+ * (all incomplete gamma functions from one exponential and at most one
+ * series), derivatives up to nderiv only (higher ones NaN); the fast
+ * path's zeta1, checked against sqw_zeta1_closed. */
+void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out);
 
 /* rates.c: the reduced integrals and rates with derivatives up to nderiv
  * (0..2; higher ones NaN), for internal callers that checked T already.
@@ -221,7 +264,6 @@ double sqw_critical_F1(const sqw_rates *r);
 /* The model's landscape (computed on first use); returns its status. */
 int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
                       long *nevals);
-void sqw_landscape_free(sqw_landscape *L);
 /* The piece holding T: the number of folds hotter than T. */
 size_t sqw_landscape_piece(const sqw_landscape *L, double T);
 /* nu - zeta at T_lb + s, integrated from T_lb (4-point Gauss-Legendre of
@@ -234,6 +276,12 @@ int sqw_near_lb(const sqw_landscape *L, double s);
  * difference. */
 int sqw_gap_at(const sqw_model *m, const sqw_landscape *L, double T,
                const sqw_rates *r, double *gap, long *nevals);
+
+/* gammadot^2 of the steady state, 3/2 nu^2 zeta/(nu - zeta), with the gap
+ * nu - zeta passed in (PHYSICS.md section 5). */
+static inline double sqw_gammadot2(double nu, double zeta, double gap) {
+  return 1.5 * nu * nu * zeta / gap;
+}
 
 /* jacobian.c: matrix and eigenvalues at a steady state s with rates r. */
 void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
@@ -261,7 +309,8 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
 double sqw_gammadot_max(const sqw_model *m);
 int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot);
 
-/* Checks m and T (finite, > 0); shared by every T entry point. */
+/* errors.c: checks m and T (in the accepted range); shared by every T
+ * entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);
 
 #endif

@@ -62,6 +62,7 @@ void suite_geometry(void);
 void suite_integrals(void);
 void suite_rates(void);
 void suite_folds(void);
+void suite_abi(void);
 void suite_errors(void);
 void suite_rheology(void);
 void suite_fastpath(void);
@@ -71,7 +72,10 @@ void suite_extremes(void);
 void suite_md(void);
 void suite_md_threads(void);
 void suite_md_stats(void);
+/* test_md.c: the SQW_MD_SCALE factor of the MD run lengths. */
+double md_test_scale(void);
 void suite_cluster(void);
 void suite_cluster_theory(void);
+void suite_tables(void);
 
 #endif

@@ -19,12 +19,15 @@ count "$out" "$testbin"
 sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli.sh
-sh tests/cli_md.sh "$cli" >"$out"; sed 's/^/CLI md tests: /' "$out" | tail -n 1
-grep '^FAIL' "$out" || true
-count "$out" tests/cli_md.sh
 sh tests/cli_clusters.sh "$cli" >"$out"; sed 's/^/CLI cluster tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli_clusters.sh
+sh tests/cli_map.sh "$cli" >"$out"; sed 's/^/CLI map tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli_map.sh
+sh tests/cli_md.sh "$cli" >"$out"; sed 's/^/CLI md tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli_md.sh
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
@@ -41,6 +44,18 @@ if [ -z "$run" ]; then
   sh tests/version.sh "$cli" >"$out" 2>&1; sed 's/^/version tests: /' "$out" | tail -n 1
   grep '^FAIL' "$out" || true
   count "$out" tests/version.sh
+fi
+
+# the modules of lib/ form a ladder (no dependency cycle)
+python3 scripts/layers.py lib >"$out" 2>&1; sed 's/^/layering tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" scripts/layers.py
+
+# the Python package (python/tests/run.sh, pytest; make check sets this)
+if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
+  sh python/tests/run.sh >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
+  grep -E '^(FAIL|FAILED|ERROR)' "$out" || true
+  count "$out" python/tests/run.sh
 fi
 
 echo "$total_p passed, $total_f failed"

@@ -2,6 +2,8 @@
  * against an O(n^2) oracle, on bad input, and its cost. */
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <pthread.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -295,6 +297,45 @@ static void bad_input(void) {
         "far coordinates with walls");
 }
 
+/* Mean cluster size of an ideal gas (Poisson points, density rho, cutoff
+ * a, eta = rho (4/3) pi a^3): a particle x is in 0's cluster if |x| < a,
+ * or, to the next order, if some third point is within a of both, so
+ * M2 = 1 + eta + (17/32) eta^2 + O(eta^3), with 17/32 = 1 - (1/V^2)
+ * Int_{r<a} V_overlap(r) d^3r.  (M2 - 1 - eta)/eta^2 at eta = 0.2 and
+ * 0.3, 16 seeds of n = 5e4 each, extrapolated linearly to eta = 0,
+ * gives c2 = 0.479 +- 0.061 (measured: 0.568 +- 0.019 and 0.613 +-
+ * 0.010, so the eta^3 coefficient is about 0.25).  The band: 4 standard
+ * errors from the seed scatter. */
+static void ideal_gas_series(void) {
+  const size_t n = 50000;
+  const double rc = 1.5, V = 4.0 / 3 * M_PI * rc * rc * rc, etas[2] = {0.2, 0.3};
+  double mean[2], var[2];
+  double *p = malloc(3 * n * sizeof *p);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  for (int e = 0; e < 2; e++) {
+    double L = cbrt((double)n * V / etas[e]), s = 0, ss = 0;
+    const int seeds = 16;
+    for (int k = 0; k < seeds; k++) {
+      gsl_rng_set(r, 1000 + (unsigned long)k);
+      for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
+      sqw_cluster_box box = {{L, L, L}, 0.3 * L, 1};
+      sqw_cluster_stats st;
+      CHECK(sqw_clusters(p, n, &box, rc, NULL, NULL, &st, NULL) == SQW_OK, "ideal gas");
+      double c2 = (st.M2 - 1 - etas[e]) / (etas[e] * etas[e]);
+      s += c2, ss += c2 * c2;
+    }
+    mean[e] = s / seeds;
+    var[e] = (ss / seeds - mean[e] * mean[e]) / (seeds - 1); /* of the mean */
+  }
+  gsl_rng_free(r);
+  free(p);
+  double c2 = 3 * mean[0] - 2 * mean[1], err = sqrt(9 * var[0] + 4 * var[1]);
+  if (getenv("SQW_VERBOSE"))
+    fprintf(stderr, "ideal gas: c2_eff %.4f +- %.4f, %.4f +- %.4f; c2 = %.4f +- %.4f\n",
+            mean[0], sqrt(var[0]), mean[1], sqrt(var[1]), c2, err);
+  CHECK(fabs(c2 - 17.0 / 32) < 4 * err && err < 0.1, "c2 = %.3f +- %.3f, want 17/32", c2, err);
+}
+
 /* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff
  * 1.5, a Lees-Edwards shift), the best of `reps` runs after one untimed
  * run (the first call pays the page faults of fresh memory); M2 through
@@ -338,10 +379,69 @@ static void cost(void) {
             big, small, big / small, M2b);
 }
 
+/* Thread safety: four threads on their own configurations at once give
+ * what one thread gives (run under check-tsan's build by hand:
+ * build/tsan/tests/test_sqwell cluster). */
+typedef struct job { double *p; size_t n; sqw_cluster_box box; size_t *lab; int st; } job;
+
+static void *job_run(void *arg) {
+  job *j = arg;
+  sqw_cluster_stats s;
+  j->st = sqw_clusters(j->p, j->n, &j->box, 1.5, j->lab, NULL, &s, NULL);
+  return NULL;
+}
+
+static void threads(void) {
+  enum { NT = 4 };
+  size_t n = 3000;
+  job jobs[NT];
+  pthread_t th[NT];
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 99);
+  for (int k = 0; k < NT; k++) {
+    double L = cbrt((double)n / 0.15);
+    job j = {malloc(3 * n * sizeof(double)), n, {{L, L, L}, 0.3 * k * L, k < 3},
+             malloc(n * sizeof(size_t)), -1};
+    for (size_t i = 0; i < 3 * n; i++) j.p[i] = gsl_rng_uniform(r) * L;
+    jobs[k] = j;
+  }
+  gsl_rng_free(r);
+  for (int k = 0; k < NT; k++) pthread_create(&th[k], NULL, job_run, &jobs[k]);
+  for (int k = 0; k < NT; k++) pthread_join(th[k], NULL);
+  size_t *lab = malloc(n * sizeof *lab);
+  for (int k = 0; k < NT; k++) {
+    sqw_cluster_stats s;
+    int st = sqw_clusters(jobs[k].p, n, &jobs[k].box, 1.5, lab, NULL, &s, NULL);
+    CHECK(jobs[k].st == SQW_OK && st == SQW_OK && memcmp(lab, jobs[k].lab, n * sizeof *lab) == 0,
+          "thread %d differs from the sequential run", k);
+    free(jobs[k].p);
+    free(jobs[k].lab);
+  }
+  free(lab);
+}
+
+/* The layouts of sqwell_cluster.h, pinned as tests/test_abi.c pins
+ * sqwell.h's (LP64): box and stats frozen, the fit structs with reserved
+ * space at the end. */
+static void abi_layout(void) {
+  const size_t D = 8, R = SQW_RESERVED * 8;
+  CHECK(sizeof(sqw_cluster_box) == 4 * D + 8, "box %zu", sizeof(sqw_cluster_box));
+  CHECK(sizeof(sqw_cluster_stats) == 4 * D, "stats %zu", sizeof(sqw_cluster_stats));
+  CHECK(sizeof(sqw_m2_fit_opts) == 5 * D + R && offsetof(sqw_m2_fit_opts, reserved) == 5 * D,
+        "m2 opts %zu", sizeof(sqw_m2_fit_opts));
+  CHECK(sizeof(sqw_m2_fit) == 8 * D + R && offsetof(sqw_m2_fit, reserved) == 8 * D,
+        "m2 fit %zu", sizeof(sqw_m2_fit));
+  CHECK(sizeof(sqw_powerlaw_fit) == 8 * D + R && offsetof(sqw_powerlaw_fit, reserved) == 8 * D,
+        "power-law fit %zu", sizeof(sqw_powerlaw_fit));
+}
+
 void suite_cluster(void) {
+  abi_layout();
   known_configurations();
   lees_edwards_images();
   against_oracle();
   bad_input();
+  threads();
+  ideal_gas_series();
   cost();
 }

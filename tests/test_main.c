@@ -33,12 +33,14 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"evolve", suite_evolve},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
+    {"folds", suite_folds},
+    {"abi", suite_abi},
+    {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
+    {"tables", suite_tables},
     {"md", suite_md},
     {"md_threads", suite_md_threads},
     {"md_stats", suite_md_stats},
-    {"folds", suite_folds},
-    {"cluster", suite_cluster},
-    {"cluster_theory", suite_cluster_theory},
 };
 
 int main(int argc, char **argv) {

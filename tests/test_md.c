@@ -11,6 +11,15 @@
 #include "harness.h"
 #include "md/md_internal.h"
 
+/* SQW_MD_SCALE=K (0.05 ... 1000, default 1) lengthens or shortens the MD
+ * runs: make validate uses 10, make check-valgrind 0.1 (memcheck needs the
+ * code paths, not the statistics; tolerances follow the error bars). */
+double md_test_scale(void) {
+  const char *s = getenv("SQW_MD_SCALE");
+  double k = s ? atof(s) : 1;
+  return k >= 0.05 && k <= 1000 ? k : 1;
+}
+
 static sqw_md *make(const sqw_md_params *p) {
   sqw_md *md = NULL;
   sqw_error err = {0, ""};
@@ -46,8 +55,8 @@ static void conservation(void) {
   sqw_md_energy E0, E;
   sqw_md_get_energy(md, &E0, NULL);
   double worst = 0, pmax = 0;
-  uint64_t n = 0;
-  for (int s = 1; s <= 100 && n < 1000000; s++) {
+  uint64_t n = 0, want = (uint64_t)(1e6 * fmin(md_test_scale(), 1));
+  for (int s = 1; s <= 100 && n < want; s++) {
     if (run(md, 15.0 * s)) break;
     sqw_md_get_energy(md, &E, NULL);
     worst = fmax(worst, fabs((E.K + E.U) - (E0.K + E0.U)) / E0.K);
@@ -56,7 +65,7 @@ static void conservation(void) {
   }
   sqw_md_info f;
   sqw_md_get_info(md, &f, NULL);
-  CHECK(n >= 1000000, "only %llu events", (unsigned long long)n);
+  CHECK(n >= want, "only %llu events", (unsigned long long)n);
   CHECK(f.events[SQW_MD_EV_ENTRY] > 1000 && f.events[SQW_MD_EV_BOUNCE] > 1000,
         "the well was exercised: %llu entries, %llu bounces",
         (unsigned long long)f.events[SQW_MD_EV_ENTRY],
@@ -136,21 +145,28 @@ static void audit(const sqw_md *md, const char *what) {
 }
 
 static void audits(void) {
-  const struct { sqw_md_boundary bc; double e, g, phi; int cells; } c[] = {
-      {SQW_MD_LEES_EDWARDS, 0.9, 0.3, 0.05, 4}, /* shifted-row pairs often */
-      {SQW_MD_WALLS, 0.9, 0.3, 0.05, 3},
-      {SQW_MD_PERIODIC, 1, 0, 0.15, 3},
+  const struct { sqw_md_boundary bc; double e, g, phi, lambda; int cells; } c[] = {
+      {SQW_MD_LEES_EDWARDS, 0.9, 0.3, 0.05, 1.5, 4}, /* shifted-row pairs often */
+      {SQW_MD_WALLS, 0.9, 0.3, 0.05, 1.5, 3},
+      {SQW_MD_PERIODIC, 1, 0, 0.15, 1.5, 3},
+      {SQW_MD_PERIODIC, 0.8, 0, 0.1, 2, 4}, /* wide wells: up to 64 partners */
   };
   for (size_t j = 0; j < sizeof c / sizeof c[0]; j++) {
     sqw_md_params p;
     sqw_md_params_default(&p);
     p.cells = c[j].cells, p.phi = c[j].phi, p.e = c[j].e, p.gammadot = c[j].g;
-    p.T0 = 2, p.boundary = c[j].bc;
+    p.T0 = 2, p.boundary = c[j].bc, p.lambda = c[j].lambda;
     sqw_md *md = make(&p);
     if (!md) continue;
-    for (int s = 1; s <= 10; s++) {
+    int nchk = md_test_scale() < 1 ? 2 : 10;
+    for (int s = 1; s <= nchk; s++) {
       if (run(md, 3.0 * s)) break;
       audit(md, j == 0 ? "lees-edwards" : j == 1 ? "walls" : "periodic");
+    if (j == 3) {
+      size_t most = 0;
+      for (size_t i = 0; i < md->n; i++) most = md->ncap[i] > most ? md->ncap[i] : most;
+      CHECK(most > 5, "lambda = 2 at e = 0.8 forms bound clusters: most partners %zu", most);
+    }
     }
     sqw_md_free(md);
   }
@@ -369,8 +385,8 @@ static void block_mean(void) {
   for (int i = 0; i < N; i++) x[i] = md_rng_normal(&r);
   for (int i = 0; i < N; i++) y[i] = x[i / 16]; /* 1024 independent values, each 16 times */
   sqw_md_block_mean(x, N, &m, &e, NULL);
-  /* the largest of the levels with >= 32 blocks: each estimate has
-   * relative noise 1/sqrt(2 (nb - 1)) <= 13 %; measured 1.02 and 1.06
+  /* the largest of the levels with >= 16 blocks: each estimate has
+   * relative noise 1/sqrt(2 (nb - 1)) <= 18 %; measured 1.17 and 1.20
    * times the true error */
   CHECK(e > 0.95 / sqrt(N) && e < 1.25 / sqrt(N), "iid: err %g, want ~%g", e, 1 / sqrt(N));
   sqw_md_block_mean(y, N, &m, &e, NULL);
