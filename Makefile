@@ -69,7 +69,7 @@ help:
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
-	@echo "make paper    the paper's simulation section into build/paper/ (~20 min; QUICK=1: ~2 min, checked)"
+	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
