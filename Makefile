@@ -105,7 +105,7 @@ run:
 tests: $(TESTBIN) $(CLI)
 
 check:
-	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base"
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="gnuplot-nox groff-base time"
 	@$(MAKE) --no-print-directory tests
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@SQW_FIGURES=$(B)/figures sh tests/run.sh $(TESTBIN) $(CLI)

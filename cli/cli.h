@@ -11,7 +11,8 @@ enum {
   EXIT_NOSOL = 1, /* no solution exists                        */
   EXIT_USAGE = 2, /* usage error or invalid input              */
   EXIT_NUM = 3,   /* numerical failure (no convergence, range) */
-  EXIT_SUMMARY_PRINTED = 100 /* handler printed its own output: success */
+  EXIT_SUMMARY_PRINTED = 100, /* handler printed its own output: success */
+  EXIT_WRITE_FAILED = 101     /* stdout failed, already reported: exit 3  */
 };
 
 #define MAX_OPTS 8
@@ -46,8 +47,16 @@ int opt_string(cli_ctx *cx, const char *name, const char **out);
 int report(int status, const sqw_error *err);
 /* Parses a whole string as a decimal floating-point number ("nan" and
  * "inf" included, so that the range check can name them); hexadecimal,
- * empty strings and trailing characters are rejected. */
+ * empty strings and trailing characters are PARSE_NOT_NUMBER, a number
+ * that overflows or underflows a double PARSE_NOT_DOUBLE (read as inf or
+ * 0, it would be reported as a value the user did not give). */
+enum { PARSE_OK = 0, PARSE_NOT_NUMBER = -1, PARSE_NOT_DOUBLE = -2 };
 int parse_double(const char *s, double *out);
+/* Prints why option --name's value s was rejected; returns EXIT_USAGE. */
+int parse_error(const char *name, const char *s, int why);
+/* Writes the rows buffered in d to stdout and drops them (a long list
+ * streams); EXIT_OK, or the error printed and its exit code. */
+int emit_rows(cli_ctx *cx, doc *d);
 
 extern const command commands[];
 extern const int ncommands;

@@ -116,6 +116,31 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   return EXIT_OK;
 }
 
+/* An option's value as the user wrote it, for messages. */
+static const char *given(cli_ctx *cx, const char *name) {
+  const char *s = "";
+  opt_string(cx, name, &s);
+  return s;
+}
+
+/* Rows of the flow curve are computed and written FLOW_CHUNK at a time, so
+ * that memory does not grow with --n. */
+#define FLOW_CHUNK 1024
+
+static void flow_row(row *r, double T, const sqw_steady *s, int status) {
+  if (status == SQW_OK) {
+    row_bool(r, "exists", 1);
+    steady_row(r, s, 1);
+    return;
+  } /* no steady state at this T: the row says so */
+  row_bool(r, "exists", 0);
+  row_str(r, "branch", "none");
+  row_num(r, "T", T);
+  const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT"};
+  for (int k = 0; k < 5; k++) row_num(r, keys[k], NAN);
+  row_bool(r, "stable", 0);
+}
+
 static int cmd_flow(cli_ctx *cx, doc *d) {
   double Tmin = NAN, Tmax = NAN, nd = NAN;
   int rc;
@@ -123,55 +148,43 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
       (rc = opt_double(cx, "Tmax", &Tmax, NULL)) ||
       (rc = opt_double(cx, "n", &nd, NULL)))
     return rc;
+  /* the values as given: "%g" would print 1.00000000001e12 as 1e+12 */
   if (!(Tmin >= SQW_T_MIN && Tmin <= SQW_T_MAX)) {
-    fprintf(stderr, "sqwell: --Tmin = %g is out of range: need %g <= Tmin <= %g\n", Tmin,
-            SQW_T_MIN, SQW_T_MAX);
+    fprintf(stderr, "sqwell: --Tmin = %s is out of range: need %g <= Tmin <= %g\n",
+            given(cx, "Tmin"), SQW_T_MIN, SQW_T_MAX);
     return EXIT_USAGE;
   }
   if (!(Tmax > Tmin && Tmax <= SQW_T_MAX)) {
-    fprintf(stderr, "sqwell: --Tmax = %g is out of range: need Tmin = %g < Tmax <= %g\n", Tmax,
-            Tmin, SQW_T_MAX);
+    fprintf(stderr, "sqwell: --Tmax = %s is out of range: need Tmin = %s < Tmax <= %g\n",
+            given(cx, "Tmax"), given(cx, "Tmin"), SQW_T_MAX);
     return EXIT_USAGE;
   }
   if (!(nd >= 2 && nd <= 1e6 && nd == floor(nd))) {
-    fprintf(stderr, "sqwell: --n = %g is out of range: need an integer 2 <= n <= 1000000\n", nd);
+    fprintf(stderr, "sqwell: --n = %s is out of range: need an integer 2 <= n <= 1000000\n",
+            given(cx, "n"));
     return EXIT_USAGE;
   }
   size_t n = (size_t)nd;
-  double *T = malloc(n * sizeof *T);
-  sqw_steady *s = malloc(n * sizeof *s);
-  int *ps = malloc(n * sizeof *ps);
-  if (!T || !s || !ps) {
-    free(T); free(s); free(ps);
-    fprintf(stderr, "sqwell: out of memory for %zu points\n", n);
-    return EXIT_NUM;
-  }
-  for (size_t i = 0; i < n; i++)
-    T[i] = Tmin * pow(Tmax / Tmin, (double)i / (double)(n - 1));
-  T[n - 1] = Tmax;
-  sqw_error err = {0, ""};
-  int st = sqw_flow_curve(cx->model, T, n, s, ps, &err);
-  if (st) {
-    free(T); free(s); free(ps);
-    return report(st, &err);
-  }
+  double T[FLOW_CHUNK];
+  sqw_steady s[FLOW_CHUNK];
+  int ps[FLOW_CHUNK];
   doc_list(d, "points");
-  for (size_t i = 0; i < n; i++) {
-    row *r = doc_row(d);
-    if (!r) break;
-    if (ps[i] == SQW_OK) {
-      row_bool(r, "exists", 1);
-      steady_row(r, &s[i], 1);
-    } else { /* no steady state at this T: the row says so */
-      row_bool(r, "exists", 0);
-      row_str(r, "branch", "none");
-      row_num(r, "T", T[i]);
-      const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT"};
-      for (int k = 0; k < 5; k++) row_num(r, keys[k], NAN);
-      row_bool(r, "stable", 0);
+  for (size_t i0 = 0; i0 < n; i0 += FLOW_CHUNK) {
+    size_t m = n - i0 < FLOW_CHUNK ? n - i0 : FLOW_CHUNK;
+    for (size_t k = 0; k < m; k++) {
+      size_t i = i0 + k;
+      T[k] = i == n - 1 ? Tmax : Tmin * pow(Tmax / Tmin, (double)i / (double)(n - 1));
     }
+    sqw_error err = {0, ""};
+    int st = sqw_flow_curve(cx->model, T, m, s, ps, &err);
+    if (st) return report(st, &err); /* rows before i0 are already out */
+    for (size_t k = 0; k < m; k++) {
+      row *r = doc_row(d);
+      if (!r) break;
+      flow_row(r, T[k], &s[k], ps[k]);
+    }
+    if ((rc = emit_rows(cx, d))) return rc;
   }
-  free(T); free(s); free(ps);
   return EXIT_OK;
 }
 
@@ -240,7 +253,8 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
       (rc = opt_double(cx, "points", &npts, NULL)))
     return rc;
   if (!(npts >= 2 && npts <= 1e6 && npts == floor(npts))) {
-    fprintf(stderr, "sqwell: --points = %g is out of range: need an integer 2 <= points <= 1000000\n", npts);
+    fprintf(stderr, "sqwell: --points = %s is out of range: need an integer 2 <= points <= 1000000\n",
+            given(cx, "points"));
     return EXIT_USAGE;
   }
   size_t cap = (size_t)npts, n = 0;

@@ -90,89 +90,109 @@ static void value_str(const field *f, out_format fmt, char *buf, size_t n) {
   if (f->type == F_NULL && fmt == FMT_CSV) buf[0] = '\0';
 }
 
-static void render_json(const doc *d, FILE *fp) {
+/* Writes "key" or "value" items of n fields joined by sep. */
+static void put_fields(const field *f, int n, out_format fmt, int values,
+                       const char *sep, int *first, FILE *fp) {
   char buf[64];
-  fputc('{', fp);
-  for (int i = 0; i < d->nscalars; i++) {
-    value_str(&d->scalars[i], FMT_JSON, buf, sizeof buf);
-    fprintf(fp, "%s\"%s\": %s", i ? ", " : "", d->scalars[i].key, buf);
+  for (int i = 0; i < n; i++) {
+    if (values) value_str(&f[i], fmt, buf, sizeof buf);
+    fprintf(fp, "%s%s", *first ? "" : sep, values ? buf : f[i].key);
+    *first = 0;
   }
-  if (d->list_key) {
-    fprintf(fp, "%s\"%s\": [", d->nscalars ? ", " : "", d->list_key);
-    for (size_t r = 0; r < d->nrows; r++) {
-      fprintf(fp, "%s{", r ? ", " : "");
-      for (int i = 0; i < d->rows[r].n; i++) {
-        value_str(&d->rows[r].f[i], FMT_JSON, buf, sizeof buf);
-        fprintf(fp, "%s\"%s\": %s", i ? ", " : "", d->rows[r].f[i].key, buf);
-      }
-      fputc('}', fp);
-    }
-    fputc(']', fp);
-  }
-  fputs("}\n", fp);
 }
 
-static void render_csv(const doc *d, FILE *fp) {
+/* The head: everything before the first row.  Called once, when the first
+ * rows are written or at the end, so that CSV and text see a row's keys. */
+static void put_head(const doc *d, out_format fmt, FILE *fp) {
   char buf[64];
-  const row *first = d->nrows ? &d->rows[0] : NULL;
-  int sep = 0;
-  for (int i = 0; i < d->nscalars; i++)
-    fprintf(fp, "%s%s", sep++ ? "," : "", d->scalars[i].key);
-  if (first)
-    for (int i = 0; i < first->n; i++)
-      fprintf(fp, "%s%s", sep++ ? "," : "", first->f[i].key);
-  fputc('\n', fp);
-  size_t lines = d->list_key ? d->nrows : 1;
-  for (size_t r = 0; r < lines; r++) {
-    sep = 0;
+  int first = 1;
+  const row *r0 = d->nrows ? &d->rows[0] : NULL;
+  switch (fmt) {
+  case FMT_JSON:
+    fputc('{', fp);
     for (int i = 0; i < d->nscalars; i++) {
-      value_str(&d->scalars[i], FMT_CSV, buf, sizeof buf);
-      fprintf(fp, "%s%s", sep++ ? "," : "", buf);
+      value_str(&d->scalars[i], FMT_JSON, buf, sizeof buf);
+      fprintf(fp, "%s\"%s\": %s", i ? ", " : "", d->scalars[i].key, buf);
     }
-    if (d->list_key)
-      for (int i = 0; i < d->rows[r].n; i++) {
-        value_str(&d->rows[r].f[i], FMT_CSV, buf, sizeof buf);
-        fprintf(fp, "%s%s", sep++ ? "," : "", buf);
-      }
+    if (d->list_key) fprintf(fp, "%s\"%s\": [", d->nscalars ? ", " : "", d->list_key);
+    break;
+  case FMT_CSV: /* no header without a row to go under it */
+    if (d->list_key && !r0) break;
+    put_fields(d->scalars, d->nscalars, fmt, 0, ",", &first, fp);
+    if (r0) put_fields(r0->f, r0->n, fmt, 0, ",", &first, fp);
+    fputc('\n', fp);
+    break;
+  default: {
+    int w = 0;
+    for (int i = 0; i < d->nscalars; i++) {
+      int l = (int)strlen(d->scalars[i].key);
+      if (l > w) w = l;
+    }
+    for (int i = 0; i < d->nscalars; i++) {
+      value_str(&d->scalars[i], FMT_TEXT, buf, sizeof buf);
+      fprintf(fp, "%-*s  %s\n", w, d->scalars[i].key, buf);
+    }
+    if (!r0) break;
+    fprintf(fp, "%s:\n", d->list_key);
+    for (int i = 0; i < r0->n; i++) fprintf(fp, "%19s", r0->f[i].key);
     fputc('\n', fp);
   }
+  }
 }
 
-static void render_text(const doc *d, FILE *fp) {
+/* One row; `index` counts the rows of the whole document. */
+static void put_row(const doc *d, const row *r, size_t index, out_format fmt, FILE *fp) {
   char buf[64];
-  int w = 0;
-  for (int i = 0; i < d->nscalars; i++) {
-    int l = (int)strlen(d->scalars[i].key);
-    if (l > w) w = l;
-  }
-  for (int i = 0; i < d->nscalars; i++) {
-    value_str(&d->scalars[i], FMT_TEXT, buf, sizeof buf);
-    fprintf(fp, "%-*s  %s\n", w, d->scalars[i].key, buf);
-  }
-  if (!d->list_key) return;
-  if (!d->nrows) {
-    fprintf(fp, "%s: none\n", d->list_key);
-    return;
-  }
-  fprintf(fp, "%s:\n", d->list_key);
-  const row *first = &d->rows[0];
-  for (int i = 0; i < first->n; i++) fprintf(fp, "%19s", first->f[i].key);
-  fputc('\n', fp);
-  for (size_t r = 0; r < d->nrows; r++) {
-    for (int i = 0; i < d->rows[r].n; i++) {
-      value_str(&d->rows[r].f[i], FMT_TEXT, buf, sizeof buf);
+  int first = 1;
+  switch (fmt) {
+  case FMT_JSON:
+    fprintf(fp, "%s{", index ? ", " : "");
+    for (int i = 0; i < r->n; i++) {
+      value_str(&r->f[i], FMT_JSON, buf, sizeof buf);
+      fprintf(fp, "%s\"%s\": %s", i ? ", " : "", r->f[i].key, buf);
+    }
+    fputc('}', fp);
+    break;
+  case FMT_CSV:
+    put_fields(d->scalars, d->nscalars, fmt, 1, ",", &first, fp);
+    put_fields(r->f, r->n, fmt, 1, ",", &first, fp);
+    fputc('\n', fp);
+    break;
+  default:
+    for (int i = 0; i < r->n; i++) {
+      value_str(&r->f[i], FMT_TEXT, buf, sizeof buf);
       fprintf(fp, "%19s", buf);
     }
     fputc('\n', fp);
   }
 }
 
-int doc_render(const doc *d, out_format fmt, FILE *fp) {
-  if (d->oom) return -1;
+static int fp_status(const doc *d, FILE *fp) { return d->oom || ferror(fp) ? -1 : 0; }
+
+int doc_flush(doc *d, out_format fmt, FILE *fp) {
+  if (d->oom || !d->nrows) return fp_status(d, fp);
+  if (!d->started) put_head(d, fmt, fp);
+  d->started = 1;
+  for (size_t r = 0; r < d->nrows; r++) put_row(d, &d->rows[r], d->written + r, fmt, fp);
+  d->written += d->nrows;
+  d->nrows = 0;
+  return fp_status(d, fp);
+}
+
+int doc_render(doc *d, out_format fmt, FILE *fp) {
+  if (doc_flush(d, fmt, fp)) return -1;
+  if (!d->started) put_head(d, fmt, fp);
+  d->started = 1;
+  int first = 1;
   switch (fmt) {
-  case FMT_JSON: render_json(d, fp); break;
-  case FMT_CSV: render_csv(d, fp); break;
-  default: render_text(d, fp);
+  case FMT_JSON: fputs(d->list_key ? "]}\n" : "}\n", fp); break;
+  case FMT_CSV: /* a document without a list is one line of scalars */
+    if (d->list_key) break;
+    put_fields(d->scalars, d->nscalars, fmt, 1, ",", &first, fp);
+    fputc('\n', fp);
+    break;
+  default:
+    if (d->list_key && !d->written) fprintf(fp, "%s: none\n", d->list_key);
   }
-  return 0;
+  return fp_status(d, fp);
 }

@@ -2,8 +2,12 @@
  *
  * A document is a flat list of scalar fields and at most one list of rows
  * (each row itself flat).  JSON: one object, the list under its key;
- * CSV: a header and one line per row, scalars repeated as columns;
- * text: aligned "key value" lines and the list as a table. */
+ * CSV: a header and one line per row, scalars repeated as columns (a list
+ * with no rows is no table at all: nothing is written); text: aligned
+ * "key value" lines and the list as a table.
+ *
+ * A long list streams: doc_flush writes what is buffered and drops it, so
+ * memory stays that of one chunk of rows; doc_render writes the rest. */
 #ifndef SQW_CLI_OUTPUT_H
 #define SQW_CLI_OUTPUT_H
 
@@ -32,6 +36,8 @@ typedef struct doc {
   const char *list_key; /* NULL: no list */
   row *rows;
   size_t nrows, cap;
+  size_t written; /* rows already written by doc_flush  */
+  int started;    /* the head is written                */
   int oom;
 } doc;
 
@@ -48,7 +54,13 @@ row *doc_row(doc *d);
 void row_num(row *r, const char *key, double v);
 void row_str(row *r, const char *key, const char *s);
 void row_bool(row *r, const char *key, int b);
-/* Returns 0, or -1 if the document ran out of memory. */
-int doc_render(const doc *d, out_format fmt, FILE *fp);
+/* Writes the head (on the first call that has rows) and the buffered rows,
+ * then drops them.  Every scalar must be set before the first call.
+ * Returns 0, or -1 if the document ran out of memory or fp has an error
+ * (ferror: a failed write, which glibc does not retry). */
+int doc_flush(doc *d, out_format fmt, FILE *fp);
+/* Writes whatever doc_flush has not, and the end of the document; the same
+ * return values. */
+int doc_render(doc *d, out_format fmt, FILE *fp);
 
 #endif

@@ -48,15 +48,51 @@ static void print_command_help(const command *c) {
 }
 
 int parse_double(const char *s, double *out) {
-  if (!s || !*s || isspace((unsigned char)s[0])) return -1;
+  if (!s || !*s || isspace((unsigned char)s[0])) return PARSE_NOT_NUMBER;
   for (const char *p = s; *p; p++)
-    if (*p == 'x' || *p == 'X' || *p == 'p' || *p == 'P') return -1; /* hex */
+    if (*p == 'x' || *p == 'X' || *p == 'p' || *p == 'P') return PARSE_NOT_NUMBER; /* hex */
   char *end;
   errno = 0;
   double v = strtod(s, &end);
-  if (*end != '\0') return -1;
-  *out = v; /* overflow gives +-HUGE_VAL = inf: the range check names it */
-  return 0;
+  if (*end != '\0') return PARSE_NOT_NUMBER;
+  /* "1e-400" would be read as 0 and "1e400" as inf, and a message would
+   * then show a value the user did not give; "inf" itself is no overflow */
+  if (errno == ERANGE) return PARSE_NOT_DOUBLE;
+  *out = v;
+  return PARSE_OK;
+}
+
+int parse_error(const char *name, const char *s, int why) {
+  fprintf(stderr, why == PARSE_NOT_DOUBLE
+                      ? "sqwell: --%s = %s is out of range: need 0 or 2.2250738585072014e-308 <= "
+                        "|value| <= 1.7976931348623157e+308, a normal double\n"
+                      : "sqwell: --%s: '%s' is not a decimal number\n",
+          name, s);
+  return EXIT_USAGE;
+}
+
+static int write_failed(void) {
+  fprintf(stderr, "sqwell: cannot write the output\n");
+  return EXIT_WRITE_FAILED;
+}
+
+int emit_rows(cli_ctx *cx, doc *d) {
+  if (!doc_flush(d, cx->format, stdout)) return EXIT_OK;
+  if (!d->oom) return write_failed();
+  fprintf(stderr, "sqwell: out of memory\n");
+  return EXIT_NUM;
+}
+
+/* Every path ends here.  A failed write is exit 3 even when glibc dropped
+ * its buffer after the failure, so that the last fflush succeeds: hence
+ * ferror, not only fflush. */
+static int finish(int rc) {
+  if (rc == EXIT_WRITE_FAILED) return EXIT_NUM;
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    write_failed();
+    return EXIT_NUM;
+  }
+  return rc;
 }
 
 static int find(const char *const *list, const char *name) {
@@ -76,11 +112,8 @@ int opt_double(cli_ctx *cx, const char *name, double *out, int *given) {
   opt_string(cx, name, &s);
   if (given) *given = s != NULL;
   if (!s) return EXIT_OK;
-  if (parse_double(s, out)) {
-    fprintf(stderr, "sqwell: --%s: '%s' is not a decimal number\n", name, s);
-    return EXIT_USAGE;
-  }
-  return EXIT_OK;
+  int why = parse_double(s, out);
+  return why ? parse_error(name, s, why) : EXIT_OK;
 }
 
 int report(int status, const sqw_error *err) {
@@ -123,8 +156,8 @@ static int set_global(cli_ctx *cx, const char *name, const char *val) {
     return EXIT_OK;
   }
   double v;
-  if (parse_double(val, &v))
-    return usage_error("--%s: '%s' is not a decimal number", name, val);
+  int why = parse_double(val, &v);
+  if (why) return parse_error(name, val, why);
   if (strcmp(name, "e") == 0) cx->params.e = v;
   else if (strcmp(name, "lambda") == 0) cx->params.lambda = v;
   else cx->params.phi = v;
@@ -176,7 +209,7 @@ int main(int argc, char **argv) {
   if (want_help) {
     if (cmd) print_command_help(cmd);
     else print_global_help(stdout);
-    return EXIT_OK;
+    return finish(EXIT_OK);
   }
   if (!cmd) cmd = &commands[0]; /* the main job */
   cx.cmd = cmd;
@@ -209,14 +242,11 @@ int main(int argc, char **argv) {
   if (rc == EXIT_SUMMARY_PRINTED) {
     rc = EXIT_OK;
   } else if (rc == EXIT_OK && doc_render(&d, cx.format, stdout)) {
-    fprintf(stderr, "sqwell: out of memory\n");
-    rc = EXIT_NUM;
+    if (d.oom) fprintf(stderr, "sqwell: out of memory\n");
+    rc = d.oom ? EXIT_NUM : EXIT_WRITE_FAILED;
+    if (rc == EXIT_WRITE_FAILED) write_failed();
   }
   doc_free(&d);
   sqw_model_free(cx.model);
-  if (fflush(stdout) != 0) {
-    fprintf(stderr, "sqwell: cannot write the output\n");
-    return EXIT_NUM;
-  }
-  return rc;
+  return finish(rc);
 }

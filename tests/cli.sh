@@ -153,5 +153,95 @@ expect_fail 2 "s-linear" stability --T 1 --s-linear maybe
 expect_fail 2 "T0" evolve --gammadot 0.03 --tmax 10
 expect_fail 2 "method" --method fastest rates --T 1
 
+
+# Issue 10, rows 1, 1b, 2: a failed write is exit 3 with a message, on every
+# path that writes (glibc drops its buffer after a failed write, so the
+# final fflush alone succeeds; the help paths skipped the check).
+# expect_write_fail DESC REDIRECT ARGS...: REDIRECT is "full" or "closed"
+expect_write_fail() {
+  desc=$1 how=$2; shift 2
+  if [ "$how" = full ]; then "$S" "$@" >/dev/full 2>"$tmp/err"; rc=$?
+  else "$S" "$@" >&- 2>"$tmp/err"; rc=$?; fi
+  [ "$rc" -eq 3 ] && grep -q "cannot write" "$tmp/err" && ok \
+    || bad "$desc: sqwell $* >$how exited $rc: $(cat "$tmp/err")"
+}
+for n in 1237 1255 1630 2473; do
+  expect_write_fail "row 1" full --format json flow --Tmin 0.01 --Tmax 10 --n $n
+done
+for f in text csv json; do
+  for c in "rates --T 1" "shear --gammadot 0.03" "shear --gammadot 0.01" "flow --Tmin 0.1 --Tmax 1 --n 3" \
+           "evolve --gammadot 0.03 --T0 1 --tmax 10" version critical "stability --T 0.5"; do
+    # (CSV of no states writes nothing, so it cannot fail)
+    [ "$f $c" = "csv shear --gammadot 0.01" ] && continue
+    # shellcheck disable=SC2086
+    expect_write_fail "write paths" full --format $f $c
+    # shellcheck disable=SC2086
+    expect_write_fail "write paths" closed --format $f $c
+  done
+done
+expect_write_fail "main job" full
+expect_write_fail "main job" closed
+expect_write_fail "row 2" full --help
+expect_write_fail "row 2" closed --help
+expect_write_fail "row 2" full rates --help
+expect_write_fail "row 2" closed rates --help
+# row 1b: SIGPIPE ignored (inherited), the reader goes away after 10 bytes
+for n in 1237 2473 20000; do
+  sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --n $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
+  [ "$(cat "$tmp/rc")" = 3 ] && grep -q "cannot write" "$tmp/err" && ok || bad "row 1b: n = $n into head -c 10 exited $(cat "$tmp/rc")"
+done
+# errors still go to stderr and keep their code when stdout is closed
+"$S" rates --T 0 >&- 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "T = 0 is out of range" "$tmp/err" && ok || bad "usage error with stdout closed"
+
+# row 9: messages show the value as given (or %.17g), never a rounding
+# that contradicts the range
+expect_msg() { # CODE TEXT ARGS...: exit CODE, stderr contains TEXT, stdout empty
+  code=$1 text=$2; shift 2
+  "$S" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ "$rc" -eq "$code" ] && [ ! -s "$tmp/out" ] && grep -qF -- "$text" "$tmp/err" && ok \
+    || bad "sqwell $*: exit $rc, want $code and '$text' in: $(cat "$tmp/err")"
+}
+expect_msg 2 "--n = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --n 1000001
+expect_msg 2 "--n = 1000000.5 is out of range" flow --Tmin 1 --Tmax 2 --n 1000000.5
+expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --n 3
+expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --n 3
+expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --n 3
+expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1000001
+for o in T; do
+  expect_msg 2 "--$o = 1e-400 is out of range" rates --$o 1e-400
+  expect_msg 2 "--$o = 1e400 is out of range" rates --$o 1e400
+  expect_msg 2 "--$o = -1e-310 is out of range" steady --$o -1e-310
+done
+expect_msg 2 "--phi = 1e-400 is out of range" --phi 1e-400 rates --T 1
+expect_msg 2 "--e = 1e-330 is out of range" --e 1e-330 critical
+expect_msg 2 "--gammadot = 1e-400 is out of range" shear --gammadot 1e-400
+expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e-400
+expect_msg 2 "T = 1.0000000000000001e-09 is out of range" rates --T 1.0000000000000001e-9
+# the library's own messages: %.17g, which reads back as the same double
+expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
+
+# row 10: CSV is a table with data or nothing: no header without a row
+"$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
+  || bad "row 10: CSV of no states: '$(cat "$tmp/out")'"
+[ "$("$S" --format csv shear --gammadot 0.03 | wc -l)" -eq 3 ] && ok || bad "CSV of two states: header and 2 rows"
+"$S" --format csv version | awk -F, 'NR == 1 && $1 == "version" {h = 1} NR == 2 && $1 == "0.1.0" {v = 1} END {exit !(h && v && NR == 2)}' \
+  && ok || bad "CSV of scalars: header and one line"
+
+# row 11: flow streams its rows: peak memory does not grow with --n.
+# Before the fix 1e5 points took 70 MB more than 10 points.
+if [ -x /usr/bin/time ]; then
+  nbig=100000; [ -n "${SQW_RUNNER:-}" ] && nbig=20000 # 14 MB before the fix
+  rss() { /usr/bin/time -f %M "$S" flow --Tmin 0.01 --Tmax 10 --n "$1" 2>&1 >/dev/null | tail -n 1; }
+  r0=$(rss 10) r1=$(rss $nbig)
+  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --n $nbig peak RSS $r1 KB vs $r0 KB for 10 points"
+  # the chunks (1024 rows) join: one header, every T once, increasing, from Tmin to Tmax
+  "$S" flow --Tmin 0.01 --Tmax 10 --n 2049 >"$tmp/f1"
+  awk -F, 'NR == 1 {h = ($1 == "exists")} NR > 1 {if ($3 + 0 <= last || $1 == "exists") bad = 1; last = $3 + 0; n++}
+    NR == 2 {first = $3} END {exit !(h && !bad && n == 2049 && first == 0.01 && last == 10)}' "$tmp/f1" \
+    && ok || bad "row 11: 2049 rows across chunks"
+else
+  bad "row 11: /usr/bin/time is missing (make check installs it)"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
