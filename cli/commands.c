@@ -270,7 +270,7 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
     free(pts);
     return report(st, &err);
   }
-  static const char *reasons[] = {"steady", "cold", "time"};
+  static const char *reasons[] = {"steady", "cold", "time", "hot"};
   doc_num(d, "gammadot", o.gammadot);
   doc_str(d, "reason", reasons[why]);
   doc_list(d, "series");

@@ -38,7 +38,8 @@ static void print_global_help(FILE *fp) {
     fprintf(fp, "  %-12s %s\n", commands[i].name, commands[i].summary);
   fprintf(fp,
           "\nexit status: 0 success, 1 no solution exists, 2 usage error or\n"
-          "invalid input, 3 numerical failure.  Errors go to stderr.\n");
+          "invalid input, 3 numerical failure or output not written.  Errors go\n"
+          "to stderr.\n");
 }
 
 static void print_command_help(const command *c) {

@@ -297,11 +297,17 @@ SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
 typedef enum sqw_evolve_stop {
   SQW_STOP_STEADY = 0, /* reached a steady state: every rate of change
                           below steady_tol * nu * T                        */
-  SQW_STOP_COLD = 1,   /* T fell below T_lb (or the search floor 1e-4 if
-                          there is no T_lb): no uniform sheared state, the
-                          gas keeps cooling (clusters form)               */
-  SQW_STOP_TIME = 2    /* reached tmax                                  */
+  SQW_STOP_COLD = 1,   /* T fell below T_lb (or SQW_T_MIN if there is no
+                          T_lb): no uniform sheared state, the gas keeps
+                          cooling (clusters form)                         */
+  SQW_STOP_TIME = 2,   /* reached tmax                                  */
+  SQW_STOP_HOT = 3     /* T rose above SQW_T_MAX, out of the accepted
+                          range (e.g. e = 1: nothing balances the shear
+                          heating)                                       */
 } sqw_evolve_stop;
+
+/* Work bound of sqw_evolve: the accepted steps of one call. */
+#define SQW_EVOLVE_MAX_STEPS 100000
 
 typedef struct sqw_evolve_opts {
   double gammadot;   /* shear rate, > 0                                  */
@@ -321,7 +327,14 @@ typedef struct sqw_evolve_point {
  * (adaptive Runge-Kutta-Fehlberg 4(5), relative tolerance 1e-10).  Writes
  * at most cap points into pts (the start, the end and, when the run is
  * longer, every k-th accepted step with k doubling as the buffer fills),
- * their number into *n and the reason it stopped into *why.  cap >= 2. */
+ * their number into *n and the reason it stopped into *why.  cap >= 2.
+ * The end point is the last accepted state with T in [SQW_T_MIN,
+ * SQW_T_MAX].  The explicit stepper needs about (nu/gammadot)^2 steps per
+ * e-fold of T; runs to a steady state take a few thousand, but a hot,
+ * dense gas far from one (e = 1, where T grows without bound) would take
+ * millions: after SQW_EVOLVE_MAX_STEPS steps the call is SQW_ENOCONV, its
+ * message giving the state reached, from which a new call can go on.
+ * Nothing is written on failure. */
 SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err);

@@ -5,6 +5,8 @@
  * rule out beforehand are the three gsl_odeiv2_*_alloc, and only when
  * malloc itself fails (README.md, "GSL error handler"). */
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -21,13 +23,23 @@ typedef struct ode_ctx {
   int status; /* a failure of the rates, reported after the step */
 } ode_ctx;
 
+/* The rates at T, continued as constants beyond the verified range
+ * [SQW_T_MIN, SQW_T_MAX]: only trial stages of the step that leaves the
+ * range see them, and that step ends the run (hot or cold). */
+static int rates_at(ode_ctx *oc, double T, sqw_rates *r) {
+  return sqw_rates_n(oc->m, fmin(fmax(T, SQW_T_MIN), SQW_T_MAX), 0, r, NULL);
+}
+
+/* A trial state with T <= 0 (or a non-finite one) is the step's fault, not
+ * the system's: GSL_EDOM makes odeiv2 halve the step and try again, where
+ * GSL_EBADFUNC would end the run. */
 static int rhs(double t, const double y[], double dydt[], void *p) {
   (void)t;
   ode_ctx *oc = p;
   double T = y[0], dP = y[1], Pxy = y[2], g = oc->gammadot;
-  if (!(T > 0) || !isfinite(T)) return GSL_EBADFUNC;
+  if (!(T > 0) || !isfinite(T + dP + Pxy)) return GSL_EDOM;
   sqw_rates r;
-  int st = sqw_rates_n(oc->m, T, 0, &r, NULL);
+  int st = rates_at(oc, T, &r);
   if (st) {
     oc->status = st;
     return GSL_EBADFUNC;
@@ -35,7 +47,7 @@ static int rhs(double t, const double y[], double dydt[], void *p) {
   dydt[0] = -2.0 / 3.0 * g * Pxy - r.zeta.value * T;
   dydt[1] = -2 * g * Pxy - r.nu.value * dP;
   dydt[2] = -g * (T - dP / 3) - r.nu.value * Pxy;
-  return GSL_SUCCESS;
+  return isfinite(dydt[0] + dydt[1] + dydt[2]) ? GSL_SUCCESS : GSL_EDOM;
 }
 
 /* Largest rate of change relative to nu T; < 0 when it cannot be told. */
@@ -43,13 +55,13 @@ static double residual(ode_ctx *oc, const double y[]) {
   double f[3];
   if (rhs(0, y, f, oc) != GSL_SUCCESS) return -1;
   sqw_rates r;
-  if (sqw_rates_n(oc->m, y[0], 0, &r, NULL)) return -1;
+  if (rates_at(oc, y[0], &r)) return -1;
   double scale = fabs(r.nu.value) * y[0];
   return fmax(fabs(f[0]), fmax(fabs(f[1]), fabs(f[2]))) / scale;
 }
 
 /* Appends a point, halving the stored trajectory when the buffer is full
- * (keeping the first point); returns the new stride. */
+ * (keeping the first point) and doubling the stride. */
 static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
                    size_t *stride, size_t *since, double t, const double y[],
                    int force) {
@@ -65,17 +77,10 @@ static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
   pts[(*n)++] = p;
 }
 
-SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
-                       sqw_evolve_point *pts, size_t cap, size_t *n,
-                       sqw_evolve_stop *why, sqw_error *err) {
+/* Checks the options; on success *T_cold is where the run stops cold. */
+static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_cold,
+                      sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "opts", o))) return st;
-  if ((st = sqw_check_ptr(err, "pts", pts))) return st;
-  if ((st = sqw_check_ptr(err, "n", n))) return st;
-  if ((st = sqw_check_ptr(err, "why", why))) return st;
-  if (cap < 2)
-    return sqw_fail(err, SQW_EINVAL, "cap = %zu is out of range: need cap >= 2", cap);
   if ((st = sqw_check_gammadot(err, m, o->gammadot)) ||
       (st = sqw_check_range(err, "T0", o->T0, SQW_T_MIN, 1, SQW_T_MAX, 1)) ||
       /* a realizable start: Pxx = T + 2dP/3 >= 0, Pyy = Pzz = T - dP/3 >= 0 */
@@ -87,55 +92,89 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
       (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
       (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)))
     return st;
-  double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
   sqw_critical crit;
-  double T_cold = SQW_T_FLOOR;
+  *T_cold = SQW_T_MIN;
   st = sqw_critical_n(m, &crit, NULL);
-  if (st == SQW_OK && isfinite(crit.T_lb)) T_cold = crit.T_lb;
+  if (st == SQW_OK && isfinite(crit.T_lb)) *T_cold = crit.T_lb;
   else if (st != SQW_OK && st != SQW_ENOSOL)
     return sqw_fail(err, st, "critical point: %s", sqw_strerror(st));
-  if (!(o->T0 > T_cold))
+  if (!(o->T0 > *T_cold))
     return sqw_fail(err, SQW_EINVAL,
-                    "T0 = %.17g is out of range: need T0 > T_lb = %.17g", o->T0, T_cold);
+                    "T0 = %.17g is out of range: need T0 > T_lb = %.17g", o->T0, *T_cold);
+  return SQW_OK;
+}
 
+SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
+                       sqw_evolve_point *pts, size_t cap, size_t *n,
+                       sqw_evolve_stop *why, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_ptr(err, "opts", o))) return st;
+  if ((st = sqw_check_ptr(err, "pts", pts))) return st;
+  if ((st = sqw_check_ptr(err, "n", n))) return st;
+  if ((st = sqw_check_ptr(err, "why", why))) return st;
+  if (cap < 2)
+    return sqw_fail(err, SQW_EINVAL, "cap = %zu is out of range: need cap >= 2", cap);
+  double T_cold = SQW_T_MIN;
+  if ((st = check_opts(m, o, &T_cold, err))) return st;
+  double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
+
+  /* the series goes to a scratch buffer: pts is written only on success */
+  sqw_evolve_point *buf = malloc(cap * sizeof *buf);
   ode_ctx oc = {m, o->gammadot, SQW_OK};
   gsl_odeiv2_system sys = {rhs, NULL, 3, &oc};
-  gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, 3);
-  gsl_odeiv2_control *con = gsl_odeiv2_control_y_new(ODE_EPSABS, ODE_EPSREL);
-  gsl_odeiv2_evolve *ev = gsl_odeiv2_evolve_alloc(3);
-  if (!step || !con || !ev) {
-    gsl_odeiv2_evolve_free(ev);
+  gsl_odeiv2_step *step = buf ? gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, 3) : NULL;
+  gsl_odeiv2_control *con = step ? gsl_odeiv2_control_y_new(ODE_EPSABS, ODE_EPSREL) : NULL;
+  gsl_odeiv2_evolve *ev = con ? gsl_odeiv2_evolve_alloc(3) : NULL;
+  if (!ev) {
     gsl_odeiv2_control_free(con);
     gsl_odeiv2_step_free(step);
+    free(buf);
     return sqw_fail(err, SQW_ENOMEM, "evolve: out of memory");
   }
   double y[3] = {o->T0, o->dP0, o->Pxy0}, t = 0, h = 1e-3;
+  double y_in[3] = {y[0], y[1], y[2]}, t_in = 0; /* the last state inside the range */
   size_t count = 0, stride = 1, since = 0;
-  record(pts, cap, &count, &stride, &since, t, y, 1);
+  record(buf, cap, &count, &stride, &since, t, y, 1);
   sqw_evolve_stop reason = SQW_STOP_TIME;
-  st = SQW_OK;
-  for (long steps = 0;; steps++) {
+  long steps = 0;
+  for (;;) {
     int gs = gsl_odeiv2_evolve_apply(ev, con, step, &sys, &t, o->tmax, &h, y);
     if (gs != GSL_SUCCESS || !isfinite(y[0] + y[1] + y[2])) {
       st = oc.status ? oc.status : SQW_ENOCONV;
       break;
     }
+    if (y[0] > SQW_T_MAX) { reason = SQW_STOP_HOT; break; }
     if (y[0] < T_cold) { reason = SQW_STOP_COLD; break; }
+    memcpy(y_in, y, sizeof y);
+    t_in = t;
     double res = residual(&oc, y);
     if (res >= 0 && res < tol) { reason = SQW_STOP_STEADY; break; }
     if (t >= o->tmax) { reason = SQW_STOP_TIME; break; }
-    if (steps > 100000000L) { st = SQW_ENOCONV; break; }
-    record(pts, cap, &count, &stride, &since, t, y, 0);
+    if (++steps >= SQW_EVOLVE_MAX_STEPS) { st = SQW_ENOCONV; break; }
+    record(buf, cap, &count, &stride, &since, t, y, 0);
   }
   gsl_odeiv2_evolve_free(ev);
   gsl_odeiv2_control_free(con);
   gsl_odeiv2_step_free(step);
-  if (st)
-    return sqw_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0],
-                    sqw_strerror(st));
-  /* the end point, replacing the last sample if that is where it was */
-  if (count > 1 && pts[count - 1].t == t) count--;
-  record(pts, cap, &count, &stride, &since, t, y, 1);
+  if (st) {
+    free(buf);
+    if (steps >= SQW_EVOLVE_MAX_STEPS) /* the message says how to go on */
+      return sqw_fail(err, st, "evolve: %ld steps (the budget) reached only t = %.17g < tmax "
+                      "(T = %.17g, dP = %.17g, Pxy = %.17g: a new start)",
+                      steps, t, y[0], y[1], y[2]);
+    return sqw_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0], sqw_strerror(st));
+  }
+  /* the end point, the last state inside the accepted range of T (its rates
+   * are verified), replacing the last sample if that is where it was */
+  if (!(y[0] >= SQW_T_MIN && y[0] <= SQW_T_MAX)) {
+    memcpy(y, y_in, sizeof y);
+    t = t_in;
+  }
+  if (count > 1 && buf[count - 1].t == t) count--;
+  record(buf, cap, &count, &stride, &since, t, y, 1);
+  memcpy(pts, buf, count * sizeof *buf);
+  free(buf);
   *n = count;
   *why = reason;
   return SQW_OK;

@@ -56,6 +56,7 @@ sqw_model *test_model(double e, double lambda, double phi,
 
 /* Every suite is a void function registered in test_main.c. */
 void suite_geometry(void);
+void suite_transients(void);
 void suite_integrals(void);
 void suite_rates(void);
 void suite_errors(void);

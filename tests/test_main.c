@@ -31,6 +31,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"rheology", suite_rheology},
     {"fastpath", suite_fastpath},
     {"evolve", suite_evolve},
+    {"transients", suite_transients},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
 };
