@@ -24,6 +24,10 @@ if [ -z "$run" ]; then
   sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
   grep '^FAIL' "$out" || true
   count "$out" tests/example.sh
+  # the README's examples are what the binary prints
+  sh tests/readme.sh "$cli" >"$out" 2>&1; sed 's/^/README tests: /' "$out" | tail -n 1
+  grep -A4 '^FAIL' "$out" || true
+  count "$out" tests/readme.sh
 fi
 
 # the figures of `make figures`, when given: each a valid, non-empty PNG
