@@ -306,7 +306,8 @@ typedef enum sqw_evolve_stop {
                           heating)                                       */
 } sqw_evolve_stop;
 
-/* Work bound of sqw_evolve: the accepted steps of one call. */
+/* Work bound of sqw_evolve: the accepted steps of one call (and 2e7
+ * integrand evaluations, about 2 s of CPU). */
 #define SQW_EVOLVE_MAX_STEPS 100000
 
 typedef struct sqw_evolve_opts {
@@ -332,8 +333,9 @@ typedef struct sqw_evolve_point {
  * SQW_T_MAX].  The explicit stepper needs about (nu/gammadot)^2 steps per
  * e-fold of T; runs to a steady state take a few thousand, but a hot,
  * dense gas far from one (e = 1, where T grows without bound) would take
- * millions: after SQW_EVOLVE_MAX_STEPS steps the call is SQW_ENOCONV, its
- * message giving the state reached, from which a new call can go on.
+ * millions: past SQW_EVOLVE_MAX_STEPS steps or 2e7 integrand evaluations
+ * the call is SQW_ENOCONV, its message giving the state reached, from
+ * which a new call can go on.
  * Nothing is written on failure. */
 SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,

@@ -16,18 +16,23 @@
 #define ODE_EPSREL 1e-10
 #define ODE_EPSABS 1e-14
 #define DEFAULT_STEADY_TOL 1e-11
+/* The work bound besides SQW_EVOLVE_MAX_STEPS: integrand evaluations
+ * (about 0.1 us each), since outside the fast path's tables (T > 1e4,
+ * T < 1e-3) one step costs some 2000 of them instead of 8. */
+#define MAX_EVALS 20000000L
 
 typedef struct ode_ctx {
   const sqw_model *m;
   double gammadot;
-  int status; /* a failure of the rates, reported after the step */
+  int status;  /* a failure of the rates, reported after the step */
+  long nevals; /* integrand evaluations so far                   */
 } ode_ctx;
 
 /* The rates at T, continued as constants beyond the verified range
  * [SQW_T_MIN, SQW_T_MAX]: only trial stages of the step that leaves the
  * range see them, and that step ends the run (hot or cold). */
 static int rates_at(ode_ctx *oc, double T, sqw_rates *r) {
-  return sqw_rates_n(oc->m, fmin(fmax(T, SQW_T_MIN), SQW_T_MAX), 0, r, NULL);
+  return sqw_rates_n(oc->m, fmin(fmax(T, SQW_T_MIN), SQW_T_MAX), 0, r, &oc->nevals);
 }
 
 /* A trial state with T <= 0 (or a non-finite one) is the step's fault, not
@@ -121,7 +126,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
 
   /* the series goes to a scratch buffer: pts is written only on success */
   sqw_evolve_point *buf = malloc(cap * sizeof *buf);
-  ode_ctx oc = {m, o->gammadot, SQW_OK};
+  ode_ctx oc = {m, o->gammadot, SQW_OK, 0};
   gsl_odeiv2_system sys = {rhs, NULL, 3, &oc};
   gsl_odeiv2_step *step = buf ? gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, 3) : NULL;
   gsl_odeiv2_control *con = step ? gsl_odeiv2_control_y_new(ODE_EPSABS, ODE_EPSREL) : NULL;
@@ -151,7 +156,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
     double res = residual(&oc, y);
     if (res >= 0 && res < tol) { reason = SQW_STOP_STEADY; break; }
     if (t >= o->tmax) { reason = SQW_STOP_TIME; break; }
-    if (++steps >= SQW_EVOLVE_MAX_STEPS) { st = SQW_ENOCONV; break; }
+    if (++steps >= SQW_EVOLVE_MAX_STEPS || oc.nevals >= MAX_EVALS) { st = SQW_ENOCONV; break; }
     record(buf, cap, &count, &stride, &since, t, y, 0);
   }
   gsl_odeiv2_evolve_free(ev);
@@ -159,10 +164,10 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   gsl_odeiv2_step_free(step);
   if (st) {
     free(buf);
-    if (steps >= SQW_EVOLVE_MAX_STEPS) /* the message says how to go on */
-      return sqw_fail(err, st, "evolve: %ld steps (the budget) reached only t = %.17g < tmax "
-                      "(T = %.17g, dP = %.17g, Pxy = %.17g: a new start)",
-                      steps, t, y[0], y[1], y[2]);
+    if (steps >= SQW_EVOLVE_MAX_STEPS || oc.nevals >= MAX_EVALS) /* says how to go on */
+      return sqw_fail(err, st, "evolve: %ld steps, %ld evaluations (the budget) reached only "
+                      "t = %.17g < tmax (T = %.17g, dP = %.17g, Pxy = %.17g: a new start)",
+                      steps, oc.nevals, t, y[0], y[1], y[2]);
     return sqw_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0], sqw_strerror(st));
   }
   /* the end point, the last state inside the accepted range of T (its rates

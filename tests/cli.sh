@@ -251,9 +251,10 @@ expect_reason() { # REASON ARGS...
     || bad "sqwell $*: want reason $want: $(head -c 200 "$tmp/out") $(cat "$tmp/err")"
 }
 expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --tmax 1e-3
-expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 10
+expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 1
 expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
-expect_msg 3 "100000 steps (the budget) reached only t = " --e 0.999999 evolve --gammadot 5e-4 --T0 1 --tmax 1e15
+expect_msg 3 "100000 steps, " --e 0.999999 evolve --gammadot 5e-4 --T0 1 --tmax 1e15
+expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
