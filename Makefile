@@ -40,7 +40,7 @@ TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
-        check-asan check-tsan check-valgrind fuzz figures
+        check-asan check-tsan check-valgrind fuzz fuzz-merge figures
 
 all: lib cli
 
@@ -135,16 +135,20 @@ check-valgrind:
 	@SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
-# libFuzzer harnesses (clang): the CLI parser and the API with arbitrary
-# doubles; each runs FUZZ_SECONDS on its corpus in fuzz/corpus/, which
-# keeps what it finds (commit it).
+# libFuzzer harnesses (clang): the CLI (parser and commands, on a pool of
+# models) and the API with arbitrary doubles; each runs FUZZ_SECONDS on its
+# corpus in fuzz/corpus/, which keeps what it finds (commit it, after
+# `make fuzz-merge`).  The work per input is capped (fuzz/*.c, and a lower
+# evaluation budget of sqw_evolve) so that each harness runs thousands of
+# inputs a second; an input slower than FUZZ_TIMEOUT is a finding.
 FUZZ_SECONDS ?= 60
+FUZZ_TIMEOUT ?= 10
 FUZZ_CC      ?= clang
 FUZZ_FLAGS   := -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -fsanitize=fuzzer,address,undefined \
-                -fno-sanitize-recover=all -Iinclude -Ilib
+                -fno-sanitize-recover=all -Iinclude -Ilib -DSQW_EVOLVE_MAX_EVALS=20000
 $(B)/fuzz/fuzz_cli: fuzz/fuzz_cli.c $(LIB_SRC) $(CLI_SRC) $(HDR) $(wildcard cli/*.h)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -Dmain=sqwell_cli_main -o $@ fuzz/fuzz_cli.c $(CLI_SRC) $(LIB_SRC) $(GSL_LIBS) -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -o $@ fuzz/fuzz_cli.c $(filter-out cli/main.c,$(CLI_SRC)) $(LIB_SRC) $(GSL_LIBS) -lm
 $(B)/fuzz/fuzz_api: fuzz/fuzz_api.c $(LIB_SRC) $(HDR)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ fuzz/fuzz_api.c $(LIB_SRC) $(GSL_LIBS) -lm
@@ -154,11 +158,22 @@ fuzz:
 	@$(MAKE) --no-print-directory $(B)/fuzz/fuzz_cli $(B)/fuzz/fuzz_api >/dev/null
 	@for h in cli api; do \
 	  echo "fuzz: $$h for $(FUZZ_SECONDS) s"; \
-	  if ! ./$(B)/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=30 -rss_limit_mb=2048 \
-	       -close_fd_mask=1 -print_final_stats=1 -artifact_prefix=$(B)/fuzz/ fuzz/corpus/$$h >$(B)/fuzz/$$h.log 2>&1; then \
+	  if ! ./$(B)/fuzz/fuzz_$$h -max_total_time=$(FUZZ_SECONDS) -timeout=$(FUZZ_TIMEOUT) -rss_limit_mb=2048 \
+	       -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$(B)/fuzz/ fuzz/corpus/$$h >$(B)/fuzz/$$h.log 2>&1; then \
 	    tail -n 60 $(B)/fuzz/$$h.log; echo "fuzz: $$h FAILED"; exit 1; fi; \
-	  grep -E "stat::number_of_executed_units|stat::peak_rss" $(B)/fuzz/$$h.log | sed "s/^/fuzz: $$h /"; \
-	done; echo "fuzz: no crash, no non-finite success"
+	  grep -E "stat::(number_of_executed_units|average_exec_per_sec|slowest_unit_time_sec|peak_rss_mb)" \
+	    $(B)/fuzz/$$h.log | sed "s/^/fuzz: $$h /"; \
+	done; echo "fuzz: no crash, no slow input, no non-finite success"
+
+# Minimises each corpus in place (what the last runs added, merged).
+fuzz-merge:
+	@$(MAKE) --no-print-directory $(B)/fuzz/fuzz_cli $(B)/fuzz/fuzz_api >/dev/null
+	@for h in cli api; do \
+	  rm -rf $(B)/fuzz/min_$$h && mkdir -p $(B)/fuzz/min_$$h && \
+	  ./$(B)/fuzz/fuzz_$$h -merge=1 -timeout=$(FUZZ_TIMEOUT) -close_fd_mask=3 $(B)/fuzz/min_$$h fuzz/corpus/$$h \
+	    >$(B)/fuzz/merge_$$h.log 2>&1 && rm -f fuzz/corpus/$$h/* && cp $(B)/fuzz/min_$$h/* fuzz/corpus/$$h/ && \
+	  echo "fuzz-merge: $$h: $$(ls fuzz/corpus/$$h | wc -l) inputs" || { tail $(B)/fuzz/merge_$$h.log; exit 1; }; \
+	done
 
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt

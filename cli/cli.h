@@ -58,6 +58,15 @@ int parse_error(const char *name, const char *s, int why);
  * streams); EXIT_OK, or the error printed and its exit code. */
 int emit_rows(cli_ctx *cx, doc *d);
 
+/* Where the tool gets its model: sqw_model_new/sqw_model_free in main.c;
+ * the fuzz harness reuses models, whose tables are most of a run's cost. */
+typedef struct cli_models {
+  int (*create)(const sqw_params *p, sqw_model **out, sqw_error *err);
+  void (*release)(sqw_model *m);
+} cli_models;
+/* The whole tool: parses argv, runs the command, returns the exit status. */
+int sqwell_main(int argc, char **argv, const cli_models *models);
+
 extern const command commands[];
 extern const int ncommands;
 

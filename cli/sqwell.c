@@ -165,7 +165,7 @@ static int set_global(cli_ctx *cx, const char *name, const char *val) {
   return EXIT_OK;
 }
 
-int main(int argc, char **argv) {
+int sqwell_main(int argc, char **argv, const cli_models *models) {
   cli_ctx cx;
   memset(&cx, 0, sizeof cx);
   sqw_params_default(&cx.params);
@@ -235,7 +235,7 @@ int main(int argc, char **argv) {
       return usage_error("command %s needs --%s", cmd->name, cmd->required[i]);
 
   sqw_error err = {0, ""};
-  int st = sqw_model_new(&cx.params, &cx.model, &err);
+  int st = models->create(&cx.params, &cx.model, &err);
   if (st) return report(st, &err);
   doc d;
   doc_init(&d);
@@ -248,6 +248,6 @@ int main(int argc, char **argv) {
     if (rc == EXIT_WRITE_FAILED) write_failed();
   }
   doc_free(&d);
-  sqw_model_free(cx.model);
+  models->release(cx.model);
   return finish(rc);
 }

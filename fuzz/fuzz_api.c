@@ -2,7 +2,12 @@
  * doubles (raw bit patterns: NaN, Inf, denormals, huge values included).
  *
  * The oracle: no crash, no sanitizer report, and a success status only
- * with finite results.  The first byte picks the entry point. */
+ * with finite results.  The first byte picks the entry point.
+ *
+ * Building a fast-path model (its tables) costs some 300 ms under the
+ * sanitizers, so arbitrary parameters only go through the checks and a
+ * plain-path model (no tables); the computations at extreme parameters use
+ * a fixed pool of models at the edges of the accepted ranges, built once. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -11,6 +16,13 @@
 #include "sqwell.h"
 
 static sqw_model *shared; /* the paper's parameters, fast path */
+/* e, lambda, phi at the edges: elastic, strongly inelastic, narrow and
+ * wide wells, the densest and the most dilute gas */
+static const double pool_params[][3] = {
+    {1, 1.5, 0.01}, {0.01, 1.5, 0.01}, {0.99, 1.001, 0.01}, {0.99, 10, 0.01},
+    {0.99, 1.5, 0.4999}, {0.99, 1.5, 1e-8}, {0.5, 1.05, 0.3}};
+#define NPOOL (sizeof pool_params / sizeof pool_params[0])
+static sqw_model *pool[NPOOL];
 
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
   (void)argc;
@@ -18,6 +30,12 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
   sqw_params p;
   sqw_params_default(&p);
   if (sqw_model_new(&p, &shared, NULL)) abort();
+  for (size_t i = 0; i < NPOOL; i++) {
+    p.e = pool_params[i][0];
+    p.lambda = pool_params[i][1];
+    p.phi = pool_params[i][2];
+    if (sqw_model_new(&p, &pool[i], NULL)) abort();
+  }
   return 0;
 }
 
@@ -25,6 +43,11 @@ static void finite_or_die(const double *v, size_t n) {
   for (size_t i = 0; i < n; i++)
     if (!isfinite(v[i])) abort();
 }
+
+/* One first byte in 25 (150..159): the costly region of cases 4 and 7, where T > 1e4 is
+ * outside the fast path's tables and each T costs ~300 integrand
+ * evaluations instead of one.  The other inputs are mapped below it. */
+static int rare(const uint8_t *data) { return data[0] / 10 == 15; }
 
 /* Maps an arbitrary double into [lo, hi] when it is finite (to reach
  * valid-but-extreme inputs), keeps it as it is otherwise. */
@@ -43,11 +66,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   sqw_error err;
   int st;
   switch (data[0] % 10) {
-  case 0: { /* any parameters, straight into the checks */
+  case 0: { /* any parameters, straight into the checks; a model only on
+               the plain path (the method byte still reaches the check) */
     sqw_params p = {d[0], d[1], d[2], (sqw_nu12_convention)(data[0] / 10 % 3),
                     (sqw_method)(data[0] / 30 % 3)};
     sqw_model *m = NULL;
-    st = sqw_model_new(&p, &m, &err);
+    st = sqw_params_check(&p, &err);
+    if (p.method == SQW_METHOD_FAST) p.method = SQW_METHOD_PLAIN;
+    if (st == SQW_OK) st = sqw_model_new(&p, &m, &err);
     if (st == SQW_OK) {
       sqw_bagnold b;
       if (sqw_bagnold_eval(m, d[3], &b, &err) == SQW_OK) finite_or_die(&b.T, 3);
@@ -76,6 +102,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   case 4: {
     sqw_steady s[2];
     int n;
+    if (!rare(data) && d[0] > 1) d[0] = squash(d[0], 0, 1); /* a cold upper state */
     if (sqw_shear_states(shared, d[0], s, &n, &err) == SQW_OK)
       for (int i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
@@ -93,27 +120,33 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (ps[i] == SQW_OK) finite_or_die(&s[i].T, 7);
     break;
   }
-  case 7: { /* transients, with a bounded time */
-    sqw_evolve_opts o = {d[0], d[1], d[2], d[3], fmin(fabs(d[4]), 1e3), 0};
+  case 7: { /* transients, with a bounded time, also at e = 1 (runs hot) */
+    sqw_evolve_opts o = {d[0], d[1], d[2], d[3], fmin(fabs(d[4]), 10), 0};
     if (isnan(d[4])) o.tmax = d[4];
+    if (!rare(data) && o.T0 > 1e4) o.T0 = squash(o.T0, 0.02, 1e4);
+    if (!rare(data) && o.gammadot > 0.3) o.gammadot = squash(o.gammadot, 0, 0.3);
     sqw_evolve_point pts[16];
     size_t n;
     sqw_evolve_stop why;
-    if (sqw_evolve(shared, &o, pts, 16, &n, &why, &err) == SQW_OK)
+    if (sqw_evolve(data[0] / 10 % 2 ? pool[0] : shared, &o, pts, 16, &n, &why, &err) == SQW_OK) {
+      if (n < 2 || n > 16 || why > SQW_STOP_HOT) abort();
       for (size_t i = 0; i < n; i++) finite_or_die(&pts[i].t, 4);
+      if (!(pts[n - 1].T >= SQW_T_MIN && pts[n - 1].T <= SQW_T_MAX)) abort();
+    }
     break;
   }
-  case 8: { /* valid but extreme parameters, fast path: critical point */
-    sqw_params p = {squash(d[0], 0.01, 1), squash(d[1], 1.001, 10), squash(d[2], 1e-8, 0.4999),
-                    SQW_NU12_PRINTED, SQW_METHOD_FAST};
-    sqw_model *m = NULL;
-    if (sqw_model_new(&p, &m, &err) == SQW_OK) {
-      sqw_critical c;
-      if (sqw_critical_point(m, &c, &err) == SQW_OK) finite_or_die(&c.T_c, 8);
-      sqw_rates r;
-      if (sqw_rates_eval(m, squash(d[3], 1e-4, 1e6), &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
-    }
-    sqw_model_free(m);
+  case 8: { /* extreme parameters (the pool): critical point, rates, shear */
+    sqw_model *m = pool[data[0] / 10 % NPOOL];
+    sqw_critical c;
+    if (sqw_critical_point(m, &c, &err) == SQW_OK) finite_or_die(&c.T_c, 8);
+    sqw_rates r;
+    if (sqw_rates_eval(m, d[3], &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
+    if (sqw_rates_eval(m, squash(d[4], 1e-8, 1e12), &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
+    sqw_steady s[2];
+    int n;
+    if (!rare(data) && d[5] > 1) d[5] = squash(d[5], 0, 1);
+    if (sqw_shear_states(m, d[5], s, &n, &err) == SQW_OK)
+      for (int i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
   default: {

@@ -1,17 +1,79 @@
 /* fuzz_cli.c - libFuzzer harness of the sqwell command line.
  *
  * The input is split at NUL and newline bytes into at most 15 arguments
- * and handed to the tool's main() (compiled as sqwell_cli_main).  Any
- * crash, sanitizer report or leak is a finding; so is an exit status
- * outside 0..3.  Runs that would only take long (flow/evolve with large
- * --n, --points or --tmax) are skipped: their parsing is the same. */
+ * and handed to the tool (sqwell_main).  Any crash, sanitizer report or
+ * leak is a finding; so is an exit status outside 0..3, and so is a slow
+ * input (libFuzzer's -timeout).
+ *
+ * The work per input is capped so that the harness runs thousands of
+ * inputs a second: models come from a fixed pool built once (building the
+ * fast path's tables is most of a run's cost); other parameters are still
+ * parsed and checked (sqw_params_check), then refused as "not in the
+ * pool", exit 1.  --n, --points and --tmax above small caps are refused the
+ * same way, after the parsing. */
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-int sqwell_cli_main(int argc, char **argv);
+#include "cli.h"
+
+#define CAP_N 64
+#define CAP_POINTS 64
+#define CAP_TMAX 10.0
+
+/* e, lambda, phi of the pool: the paper's, the elastic limit, strong
+ * dissipation, a narrow and a wide well, a dense gas */
+static const double pool_params[][3] = {
+    {0.99, 1.5, 0.01}, {1, 1.5, 0.01}, {0.5, 1.5, 0.01},
+    {0.99, 1.05, 0.01}, {0.99, 5, 0.01}, {0.99, 1.5, 0.49}};
+#define NPOOL (sizeof pool_params / sizeof pool_params[0])
+static sqw_model *pool[NPOOL][2]; /* [i][nu12], built on first use */
+static int over_cap;              /* this input asks for more work than the caps */
+
+static int pool_create(const sqw_params *p, sqw_model **out, sqw_error *err) {
+  int st = sqw_params_check(p, err);
+  if (st) return st;
+  if (!over_cap && p->method == SQW_METHOD_FAST)
+    for (size_t i = 0; i < NPOOL; i++) {
+      if (p->e != pool_params[i][0] || p->lambda != pool_params[i][1] ||
+          p->phi != pool_params[i][2])
+        continue;
+      sqw_model **slot = &pool[i][p->nu12 == SQW_NU12_DERIVED];
+      if (!*slot && (st = sqw_model_new(p, slot, err))) return st;
+      *out = *slot;
+      return SQW_OK;
+    }
+  if (err) snprintf(err->message, sizeof err->message, "fuzz: not in the model pool");
+  return SQW_ENOSOL;
+}
+static void pool_release(sqw_model *m) { (void)m; /* kept for the next input */ }
+
+static const cli_models pooled = {pool_create, pool_release};
+
+/* The value of option `name` in argv ("--name v" or "--name=v"), or NULL. */
+static const char *value_of(int argc, char **argv, const char *name) {
+  size_t l = strlen(name);
+  for (int i = 1; i < argc; i++)
+    if (strncmp(argv[i], name, l) == 0) {
+      if (argv[i][l] == '=') return argv[i] + l + 1;
+      if (argv[i][l] == '\0' && i + 1 < argc) return argv[i + 1];
+    }
+  return NULL;
+}
+
+static int above(int argc, char **argv, const char *name, double cap) {
+  const char *v = value_of(argc, argv, name);
+  double x;
+  return v && parse_double(v, &x) == PARSE_OK && !(x <= cap);
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  static int ready;
+  if (!ready) { /* the tool's output goes nowhere, but its writes succeed */
+    if (!freopen("/dev/null", "w", stdout)) abort();
+    ready = 1;
+  }
   if (size > 512) return 0;
   char buf[520];
   memcpy(buf, data, size);
@@ -25,15 +87,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     *p++ = '\0';
   }
   argv[argc] = NULL;
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    if (strncmp(a, "--n", 3) == 0 || strncmp(a, "--points", 8) == 0 ||
-        strncmp(a, "--tmax", 6) == 0) {
-      const char *v = strchr(a, '=') ? strchr(a, '=') + 1 : (i + 1 < argc ? argv[i + 1] : "");
-      if (strtod(v, NULL) > 1000 || strtod(v, NULL) != strtod(v, NULL)) return 0;
-    }
-  }
-  int rc = sqwell_cli_main(argc, argv);
+  over_cap = above(argc, argv, "--n", CAP_N) || above(argc, argv, "--points", CAP_POINTS) ||
+             above(argc, argv, "--tmax", CAP_TMAX);
+  clearerr(stdout);
+  int rc = sqwell_main(argc, argv, &pooled);
   if (rc < 0 || rc > 3) abort();
   return 0;
 }

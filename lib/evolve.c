@@ -18,8 +18,12 @@
 #define DEFAULT_STEADY_TOL 1e-11
 /* The work bound besides SQW_EVOLVE_MAX_STEPS: integrand evaluations
  * (about 0.1 us each), since outside the fast path's tables (T > 1e4,
- * T < 1e-3) one step costs some 2000 of them instead of 8. */
-#define MAX_EVALS 20000000L
+ * T < 1e-3) one step costs some 2000 of them instead of 8.  The fuzz
+ * build lowers it, to keep each input fast. */
+#ifndef SQW_EVOLVE_MAX_EVALS
+#define SQW_EVOLVE_MAX_EVALS 20000000L
+#endif
+#define MAX_EVALS SQW_EVOLVE_MAX_EVALS
 
 typedef struct ode_ctx {
   const sqw_model *m;
