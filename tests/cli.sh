@@ -254,7 +254,9 @@ expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --tmax 1e-3
 expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 1
 expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
 expect_msg 3 "100000 steps, " --e 0.999999 evolve --gammadot 5e-4 --T0 1 --tmax 1e15
-expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
+# (2e7 evaluations: 1.6 s, but 65 s under valgrind, where the budget is left
+# to the case above and to the C suite "transients")
+[ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
