@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sqwell.h"
+#include "internal.h" /* sqw_zeta1_quadrature, the oracle of the closed form */
 
 static sqw_model *shared; /* the paper's parameters, fast path */
 /* e, lambda, phi at the edges: elastic, strongly inelastic, narrow and
@@ -100,11 +100,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     break;
   }
   case 4: {
-    sqw_steady s[2];
-    int n;
+    sqw_steady s[16];
+    size_t n;
     if (!rare(data) && d[0] > 1) d[0] = squash(d[0], 0, 1); /* a cold upper state */
-    if (sqw_shear_states(shared, d[0], s, &n, &err) == SQW_OK)
-      for (int i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
+    if (sqw_shear_states(shared, d[0], s, 16, &n, &err) == SQW_OK)
+      for (size_t i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
   case 5: {
@@ -142,11 +142,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     sqw_rates r;
     if (sqw_rates_eval(m, d[3], &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
     if (sqw_rates_eval(m, squash(d[4], 1e-8, 1e12), &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
-    sqw_steady s[2];
-    int n;
+    sqw_steady s[16];
+    size_t n;
     if (!rare(data) && d[5] > 1) d[5] = squash(d[5], 0, 1);
-    if (sqw_shear_states(m, d[5], s, &n, &err) == SQW_OK)
-      for (int i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
+    if (sqw_shear_states(m, d[5], s, 16, &n, &err) == SQW_OK)
+      for (size_t i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
   default: {

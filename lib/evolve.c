@@ -16,8 +16,8 @@
 #define ODE_EPSREL 1e-10
 #define ODE_EPSABS 1e-14
 #define DEFAULT_STEADY_TOL 1e-11
-/* The work bound besides SQW_EVOLVE_MAX_STEPS: integrand evaluations
- * (about 0.1 us each), since outside the fast path's tables (T > 1e4,
+/* The work bound (sqwell.h): integrand evaluations, about 0.1 us each,
+ * rather than steps, since outside the fast path's tables (T > 1e4,
  * T < 1e-3) one step costs some 2000 of them instead of 8.  The fuzz
  * build lowers it, to keep each input fast. */
 #ifndef SQW_EVOLVE_MAX_EVALS
@@ -99,7 +99,8 @@ static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_co
   double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
   if ((st = sqw_check_range(err, "Pxy0", o->Pxy0, -pxy_max, 1, pxy_max, 1)) ||
       (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
-      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)))
+      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)) ||
+      (st = sqw_check_reserved(err, "opts", o->reserved)))
     return st;
   sqw_critical crit;
   *T_cold = SQW_T_MIN;
@@ -146,7 +147,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   size_t count = 0, stride = 1, since = 0;
   record(buf, cap, &count, &stride, &since, t, y, 1);
   sqw_evolve_stop reason = SQW_STOP_TIME;
-  long steps = 0;
+  long steps = 0; /* accepted, for the message */
   for (;;) {
     int gs = gsl_odeiv2_evolve_apply(ev, con, step, &sys, &t, o->tmax, &h, y);
     if (gs != GSL_SUCCESS || !isfinite(y[0] + y[1] + y[2])) {
@@ -160,7 +161,8 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
     double res = residual(&oc, y);
     if (res >= 0 && res < tol) { reason = SQW_STOP_STEADY; break; }
     if (t >= o->tmax) { reason = SQW_STOP_TIME; break; }
-    if (++steps >= SQW_EVOLVE_MAX_STEPS || oc.nevals >= MAX_EVALS) { st = SQW_ENOCONV; break; }
+    steps++;
+    if (oc.nevals >= MAX_EVALS) { st = SQW_ENOCONV; break; }
     record(buf, cap, &count, &stride, &since, t, y, 0);
   }
   gsl_odeiv2_evolve_free(ev);
@@ -168,7 +170,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   gsl_odeiv2_step_free(step);
   if (st) {
     free(buf);
-    if (steps >= SQW_EVOLVE_MAX_STEPS || oc.nevals >= MAX_EVALS) /* says how to go on */
+    if (oc.nevals >= MAX_EVALS) /* the message says how to go on */
       return sqw_fail(err, st, "evolve: %ld steps, %ld evaluations (the budget) reached only "
                       "t = %.17g < tmax (T = %.17g, dP = %.17g, Pxy = %.17g: a new start)",
                       steps, oc.nevals, t, y[0], y[1], y[2]);

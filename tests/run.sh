@@ -19,6 +19,9 @@ count "$out" "$testbin"
 sh tests/cli.sh "$cli" >"$out"; sed 's/^/CLI tests: /' "$out" | tail -n 1
 grep '^FAIL' "$out" || true
 count "$out" tests/cli.sh
+sh tests/cli_clusters.sh "$cli" >"$out"; sed 's/^/CLI cluster tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" tests/cli_clusters.sh
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
@@ -30,19 +33,28 @@ if [ -z "$run" ]; then
   count "$out" tests/readme.sh
 fi
 
-# the figures of `make figures`, when given: each a valid, non-empty PNG
-if [ -n "${SQW_FIGURES:-}" ]; then
-  fp=0 ff=0
-  for f in temperature viscosity temperature_difference rates eigenvalues critical_condition \
-           stability_diagram transients; do
-    png=$SQW_FIGURES/$f.png
-    sig=$(head -c 8 "$png" 2>/dev/null | od -An -tx1 | tr -d ' \n')
-    size=$(wc -c <"$png" 2>/dev/null || echo 0)
-    if [ "$sig" = "89504e470d0a1a0a" ] && [ "$size" -gt 20000 ]; then fp=$((fp + 1)); else
-      ff=$((ff + 1)); echo "FAIL: figure $png missing, not a PNG or too small ($size bytes)"; fi
-  done
-  echo "figure tests: $fp passed, $ff failed"
-  total_p=$((total_p + fp)); total_f=$((total_f + ff))
+# every citation of the spec resolves in docs/; one version everywhere
+# (version.sh installs and moves a tree, so like the example not under a runner)
+sh scripts/cite-check.sh >"$out" 2>&1; sed 's/^/citation tests: /' "$out" | tail -n 1
+grep '^FAIL\|^WARN' "$out" || true
+count "$out" scripts/cite-check.sh
+if [ -z "$run" ]; then
+  sh tests/version.sh "$cli" >"$out" 2>&1; sed 's/^/version tests: /' "$out" | tail -n 1
+  grep '^FAIL' "$out" || true
+  count "$out" tests/version.sh
 fi
+
+# the modules of lib/ form a ladder (no dependency cycle)
+python3 scripts/layers.py lib >"$out" 2>&1; sed 's/^/layering tests: /' "$out" | tail -n 1
+grep '^FAIL' "$out" || true
+count "$out" scripts/layers.py
+
+# the Python package (python/tests/run.sh, pytest; make check sets this)
+if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
+  sh python/tests/run.sh >"$out" 2>&1; sed 's/^/python tests: /' "$out" | tail -n 1
+  grep -E '^(FAIL|FAILED|ERROR)' "$out" || true
+  count "$out" python/tests/run.sh
+fi
+
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]

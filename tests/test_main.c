@@ -34,6 +34,10 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"transients", suite_transients},
     {"threads", suite_threads},
     {"extremes", suite_extremes},
+    {"folds", suite_folds},
+    {"abi", suite_abi},
+    {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
 };
 
 int main(int argc, char **argv) {

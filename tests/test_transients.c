@@ -8,7 +8,7 @@
 
 static int run(const sqw_model *m, double g, double T0, double tmax, sqw_evolve_point *pts,
                size_t cap, size_t *n, sqw_evolve_stop *why, sqw_error *err) {
-  sqw_evolve_opts o = {g, T0, 0, 0, tmax, 0};
+  sqw_evolve_opts o = {.gammadot = g, .T0 = T0, .tmax = tmax};
   return sqw_evolve(m, &o, pts, cap, n, why, err);
 }
 
@@ -30,8 +30,8 @@ static void hard_starts(void) {
           "hard start %d: st %d why %d: %s", i, st, why, err.message);
     /* the same run in two calls, the second from the first one's end */
     st = run(c[i].m, c[i].g, c[i].T0, c[i].tmax / 2, half, 64, &nh, &why, &err);
-    sqw_evolve_opts o = {c[i].g, half[nh - 1].T, half[nh - 1].dP, half[nh - 1].Pxy,
-                         c[i].tmax / 2, 0};
+    sqw_evolve_opts o = {.gammadot = c[i].g, .T0 = half[nh - 1].T, .dP0 = half[nh - 1].dP,
+                         .Pxy0 = half[nh - 1].Pxy, .tmax = c[i].tmax / 2};
     st |= sqw_evolve(c[i].m, &o, half, 64, &nh, &why, &err);
     CHECK(st == SQW_OK, "hard start %d in halves: %s", i, err.message);
     CHECK_REL(half[nh - 1].T, pts[n - 1].T, 1e-7, "hard start %d: halves agree (T)", i);
@@ -53,11 +53,10 @@ static void hard_starts(void) {
 }
 
 /* Row 7: T leaving the accepted range is a stop ("hot"); a run that would
- * take more than SQW_EVOLVE_MAX_STEPS is a status.  Row 6: on failure
- * nothing is written. */
+ * take more than the work bound is a status.  Row 6: on failure nothing
+ * is written. */
 static void runs_end_or_report(void) {
   sqw_model *el = test_model(1.0, 1.5, 0.01, SQW_NU12_PRINTED, SQW_METHOD_FAST);
-  sqw_model *nearly = test_model(0.999999, 1.5, 0.01, SQW_NU12_PRINTED, SQW_METHOD_FAST);
   sqw_evolve_point pts[16];
   size_t n;
   sqw_evolve_stop why;
@@ -70,19 +69,19 @@ static void runs_end_or_report(void) {
   int mono = 1;
   for (size_t k = 1; k < n; k++) mono &= pts[k].t > pts[k - 1].t && pts[k].T > pts[k - 1].T;
   CHECK(mono, "hot: t and T increase");
-  /* a slow approach (tiny gammadot near e = 1): the budget ends it with a
-   * status; pts, n and why keep what the caller put there */
+  /* e = 1 at a small shear rate: T climbs past 1e4, where a step costs
+   * ~2000 evaluations, too slowly to leave the range within the budget;
+   * the run ends with a status, and pts, n and why keep what they held */
   for (size_t k = 0; k < 16; k++) pts[k] = (sqw_evolve_point){-1, -1, -1, -1};
   n = 12345;
   why = (sqw_evolve_stop)77;
-  st = run(nearly, 5e-4, 1, 1e15, pts, 16, &n, &why, &err);
+  st = run(el, 1, 1, 1e15, pts, 16, &n, &why, &err);
   CHECK(st == SQW_ENOCONV && strstr(err.message, "budget") && strstr(err.message, "T = "),
         "budget: st %d: %s", st, err.message);
   int untouched = n == 12345 && why == (sqw_evolve_stop)77;
   for (size_t k = 0; k < 16; k++) untouched &= pts[k].t == -1 && pts[k].T == -1;
   CHECK(untouched, "a failed run writes nothing");
   sqw_model_free(el);
-  sqw_model_free(nearly);
 }
 
 void suite_transients(void) {
