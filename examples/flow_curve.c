@@ -42,5 +42,11 @@ int main(void) {
       printf("%.17g,%.17g,%.17g,%s,%d\n", s[i].T, s[i].gammadot, s[i].eta,
              s[i].branch == SQW_BRANCH_UPPER ? "upper" : "lower", s[i].stable);
   sqw_model_free(m);
+  /* a failed write (a full disk) is a failure: ferror, since the C library
+   * may drop its buffer after the failure and let fflush succeed */
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "flow_curve: cannot write the output\n");
+    return 1;
+  }
   return 0;
 }

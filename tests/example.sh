@@ -19,6 +19,7 @@ LD_LIBRARY_PATH="$prefix/lib" ldd "$tmp/flow_curve" | grep -q "$prefix/lib/libsq
 "$tmp/flow_curve_static" >"$tmp/static.out" 2>&1 && ok || bad "static example runs"
 ldd "$tmp/flow_curve_static" 2>&1 | grep -q "not a dynamic executable" && ok || bad "static example is static"
 cmp -s "$tmp/shared.out" "$tmp/static.out" && ok || bad "shared and static outputs agree"
+"$tmp/flow_curve_static" >/dev/full 2>/dev/null && bad "static example: a failed write exits 0" || ok
 Tc_cli=$(build/sqwell --format csv critical | awk -F, 'NR==2{print $1}')
 Tc_ex=$(sed -n 's/^# T_c = \([^ ]*\) .*/\1/p' "$tmp/shared.out")
 [ -n "$Tc_ex" ] && [ "$Tc_ex" = "$Tc_cli" ] && ok || bad "example T_c $Tc_ex equals the CLI's $Tc_cli"
