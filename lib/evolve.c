@@ -16,12 +16,13 @@
 #define ODE_EPSREL 1e-10
 #define ODE_EPSABS 1e-14
 #define DEFAULT_STEADY_TOL 1e-11
-/* The work bound (sqwell.h): integrand evaluations, about 0.1 us each,
- * rather than steps, since outside the fast path's tables (T > 1e4,
- * T < 1e-3) one step costs some 2000 of them instead of 8.  The fuzz
- * build lowers it, to keep each input fast. */
+/* The work bound (sqwell.h): integrand evaluations rather than steps,
+ * since outside the fast path's tables (T > 1e4, T < 1e-3) one step costs
+ * some 2000 of them (0.1 us each) instead of 9 (table look-ups, 0.3 us
+ * each).  The heaviest run to a steady state in the tests takes 2.6e6.
+ * The fuzz build lowers it, to keep each input fast. */
 #ifndef SQW_EVOLVE_MAX_EVALS
-#define SQW_EVOLVE_MAX_EVALS 20000000L
+#define SQW_EVOLVE_MAX_EVALS 10000000L
 #endif
 #define MAX_EVALS SQW_EVOLVE_MAX_EVALS
 
