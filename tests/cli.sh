@@ -252,7 +252,7 @@ expect_reason() { # REASON ARGS...
     || bad "sqwell $*: want reason $want: $(head -c 200 "$tmp/out") $(cat "$tmp/err")"
 }
 expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --tmax 1e-3
-expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 1
+expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 0.01
 expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
 # the issue's case: once 24 s for tmax 1e3 and endless for 1e15; now 1e7
 # evaluations, 0.8 s (30 s under valgrind, which leaves it to the C suite
