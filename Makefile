@@ -38,11 +38,12 @@ LDFLAGS += $(SAN)
 LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
 
 B        ?= build
-LIB_SRC  := $(wildcard lib/*.c) $(wildcard lib/md/*.c)
+LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
 TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c
-HDR      := include/sqwell.h lib/internal.h include/sqwell_cluster.h
+HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
+            lib/md/md_internal.h
 
 STATIC   := $(B)/libsqwell.a
 SHARED   := $(B)/libsqwell.so.$(VERSION)
@@ -53,7 +54,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check
+        print-version python-check bench-md validate
 
 all: lib cli
 
@@ -66,6 +67,8 @@ help:
 	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
+	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
+	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
@@ -99,6 +102,26 @@ BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+BENCH_MD := $(B)/bench/bench_md
+$(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+# The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
+bench-md:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory $(BENCH_MD) >/dev/null
+	@./$(BENCH_MD)
+
+# Long MD validation: the statistical suite with 10x longer averages (its
+# measured values printed), then theory beside simulation
+# (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+validate:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory tests >/dev/null
+	@SQW_MD_SCALE=10 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_stats
+	@sh scripts/md_theory.sh $(CLI)
 
 bench:
 	@$(MAKE) --no-print-directory deps
@@ -170,11 +193,12 @@ check-tsan:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory WERROR=1 B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
 	@$(MAKE) --no-print-directory WERROR=1 tests >/dev/null
-	@SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
+	@SQW_MD_SCALE=0.1 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
 # libFuzzer harnesses (clang): the CLI (parser and commands, on a pool of
@@ -247,6 +271,7 @@ install: lib cli $(MAN)
 	install -m 644 $(DOCS) $(DESTDIR)$(DOCDIR)/
 	install -m 644 include/sqwell.h $(DESTDIR)$(INCDIR)/sqwell.h
 	install -m 644 include/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h
+	install -m 644 include/sqwell_md.h $(DESTDIR)$(INCDIR)/sqwell_md.h
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsqwell.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION)
 	ln -sf libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
@@ -258,7 +283,7 @@ install: lib cli $(MAN)
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
+	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_md.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME) \
 	  $(DESTDIR)$(LIBDIR)/libsqwell.so $(DESTDIR)$(BINDIR)/sqwell \
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1 \

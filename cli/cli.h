@@ -15,7 +15,7 @@ enum {
   EXIT_WRITE_FAILED = 101     /* stdout failed, already reported: exit 3  */
 };
 
-#define MAX_OPTS 8
+#define MAX_OPTS 16
 
 /* A subcommand: its own options (besides the global ones) and handler. */
 typedef struct cli_ctx cli_ctx;
@@ -66,6 +66,9 @@ typedef struct cli_models {
 } cli_models;
 /* The whole tool: parses argv, runs the command, returns the exit status. */
 int sqwell_main(int argc, char **argv, const cli_models *models);
+
+/* map.c: the critical point over an (e, lambda) grid, shared tables. */
+int cmd_map(cli_ctx *cx, doc *d);
 
 extern const command commands[];
 extern const int ncommands;

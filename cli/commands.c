@@ -400,6 +400,8 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
 }
 
 int cmd_clusters(cli_ctx *cx, doc *d); /* clusters.c */
+int cmd_md(cli_ctx *cx, doc *d);       /* md.c */
+
 const command commands[] = {
     {"summary", "the main job: critical point and flow curve for the parameters",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_summary},
@@ -422,6 +424,7 @@ const command commands[] = {
      FMT_CSV, cmd_flow},
     {"critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0, every fold",
      "", {NULL}, {NULL}, FMT_TEXT, cmd_critical},
+    {"map", "T_c, gammadot_c over an (e, lambda) grid, one table build per lambda", "--e-list E1,E2,... --lambda-list L1,L2,...", {"e-list", "lambda-list", NULL}, {"e-list", "lambda-list", NULL}, FMT_CSV, cmd_map},
     {"evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
      "--gammadot G --T0 T [--dP0 X --Pxy0 Y] --tmax t [--points N]",
      {"gammadot", "T0", "dP0", "Pxy0", "tmax", "points", NULL}, {"gammadot", "T0", "tmax", NULL},
@@ -435,5 +438,11 @@ const command commands[] = {
      " [--kmin A --kmax B: fit c_k ~ k^-beta]",
      {"snapshot", "cutoff", "shift", "boundary", "kmin", "kmax", NULL}, {"snapshot", NULL},
      FMT_TEXT, cmd_clusters},
+    {"md", "event-driven MD: time series and steady T, eta, dT with error bars",
+     "[--gammadot G --cells K --boundary lees-edwards|walls|periodic --wall bounce-back|printed "
+     "--T0 T --time t --discard t --sample dt --seed S --eps 1|0 --snapshot FILE "
+     "--snapshot-every dt]",
+     {"gammadot", "cells", "boundary", "wall", "T0", "time", "discard", "sample", "seed", "eps",
+      "snapshot", "snapshot-every", NULL}, {NULL}, FMT_TEXT, cmd_md},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -38,6 +38,10 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"abi", suite_abi},
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
+    {"tables", suite_tables},
+    {"md", suite_md},
+    {"md_threads", suite_md_threads},
+    {"md_stats", suite_md_stats},
 };
 
 int main(int argc, char **argv) {
