@@ -10,7 +10,8 @@
  * fast path's tables is most of a run's cost); other parameters are still
  * parsed and checked (sqw_params_check), then refused as "not in the
  * pool", exit 1.  --n, --points and --tmax above small caps are refused the
- * same way, after the parsing. */
+ * same way, after the parsing, and so are md runs without small --cells
+ * and --time, md snapshots (files) and maps of more than one lambda. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,8 @@
 #define CAP_N 64
 #define CAP_POINTS 64
 #define CAP_TMAX 10.0
+#define CAP_CELLS 3.0 /* md: N = 4 cells^3 */
+#define CAP_MD_TIME 10.0
 
 /* e, lambda, phi of the pool: the paper's, the elastic limit, strong
  * dissipation, a narrow and a wide well, a dense gas */
@@ -68,6 +71,23 @@ static int above(int argc, char **argv, const char *name, double cap) {
   return v && parse_double(v, &x) == PARSE_OK && !(x <= cap);
 }
 
+static int has_word(int argc, char **argv, const char *w) {
+  for (int i = 1; i < argc; i++)
+    if (strcmp(argv[i], w) == 0) return 1;
+  return 0;
+}
+
+/* md and map: the work grows with N, the run time and the lambdas */
+static int md_map_over_cap(int argc, char **argv) {
+  if (value_of(argc, argv, "--snapshot") || value_of(argc, argv, "--snapshot-every")) return 1;
+  if (has_word(argc, argv, "md") &&
+      (!value_of(argc, argv, "--cells") || above(argc, argv, "--cells", CAP_CELLS) ||
+       !value_of(argc, argv, "--time") || above(argc, argv, "--time", CAP_MD_TIME)))
+    return 1;
+  const char *l = value_of(argc, argv, "--lambda-list");
+  return has_word(argc, argv, "map") && (!l || strchr(l, ','));
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   static int ready;
   if (!ready) { /* the tool's output goes nowhere, but its writes succeed */
@@ -88,7 +108,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   argv[argc] = NULL;
   over_cap = above(argc, argv, "--n", CAP_N) || above(argc, argv, "--points", CAP_POINTS) ||
-             above(argc, argv, "--tmax", CAP_TMAX);
+             above(argc, argv, "--tmax", CAP_TMAX) || md_map_over_cap(argc, argv);
   clearerr(stdout);
   int rc = sqwell_main(argc, argv, &pooled);
   if (rc < 0 || rc > 3) abort();
