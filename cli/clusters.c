@@ -267,7 +267,7 @@ static int fit_range(cli_ctx *cx, size_t *kmin, size_t *kmax) {
   *kmin = *kmax = 0;
   if (!glo && !ghi) return EXIT_OK;
   if (!(glo && ghi && lo >= 1 && lo == floor(lo) && hi == floor(hi) && lo < hi && hi <= 1e15)) {
-    fprintf(stderr, "sqwell: --kmin = %g, --kmax = %g: need both, integers with "
+    fprintf(stderr, "sqwell: --kmin = %.17g, --kmax = %.17g: need both, integers with "
                     "1 <= kmin < kmax\n", lo, hi);
     return EXIT_USAGE;
   }

@@ -217,6 +217,7 @@ expect_msg 2 "--e = 1e-330 is out of range" --e 1e-330 critical
 expect_msg 2 "--gammadot = 1e-400 is out of range" shear --gammadot 1e-400
 expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e-400
 expect_msg 2 "T = 1.0000000000000001e-09 is out of range" rates --T 1.0000000000000001e-9
+expect_msg 2 "--kmin = 1.0000000001, --kmax = 3:" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
 # the library's own messages: %.17g, which reads back as the same double
 expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
 
