@@ -407,8 +407,12 @@ typedef enum sqw_evolve_stop {
   SQW_STOP_COLD = 1,   /* T fell below T_lb (or SQW_T_MIN if there is no
                           T_lb): no uniform sheared state, the gas keeps
                           cooling (clusters form)                         */
-  SQW_STOP_TIME = 2    /* reached tmax                                  */
+  SQW_STOP_TIME = 2,   /* reached tmax                                  */
+  SQW_STOP_HOT = 3     /* T rose above SQW_T_MAX, out of the accepted
+                          range (e.g. e = 1: nothing balances the shear
+                          heating)                                       */
 } sqw_evolve_stop;
+
 
 typedef struct sqw_evolve_opts {
   double gammadot;   /* shear rate, > 0                                  */
@@ -429,7 +433,16 @@ typedef struct sqw_evolve_point {
  * (adaptive Runge-Kutta-Fehlberg 4(5), relative tolerance 1e-10).  Writes
  * at most cap points into pts (the start, the end and, when the run is
  * longer, every k-th accepted step with k doubling as the buffer fills),
- * their number into *n and the reason it stopped into *why.  cap >= 2. */
+ * their number into *n and the reason it stopped into *why.  cap >= 2.
+ * The end point is the last accepted state with T in [SQW_T_MIN,
+ * SQW_T_MAX].  The work is bounded: 1e7 evaluations of the integrands
+ * (1 to 5 s of CPU; a step costs 9 with T in the fast path's tables,
+ * [1e-3, 1e4], some 2000 outside), after which the call is SQW_ENOCONV,
+ * its message giving the state reached, from which a new call can go on.
+ * Runs to a steady state take 1e3 to 3e5 steps; the explicit stepper
+ * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas
+ * far from one (e = 1, where T grows without bound) reaches the bound.
+ * Nothing is written on failure. */
 SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err);
