@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libsqwell - plain Makefile (GNU make).  `make help` lists the targets.
 
 # The version lives in include/sqwell.h only; read it at parse time.

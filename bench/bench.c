@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench.c - plain adaptive 2D path against the fast (tabulated) path on
  * the same work, in one run: `make bench`.  Not a test: it reports.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench_md.c - speed of the event-driven engine on the paper's system
  * (e = 0.99, lambda = 1.5, phi = 0.01, Lees-Edwards, gammadot* = 0.1,
  * started at the Bagnold temperature T* = 68, next to the steady T* ~ 66):

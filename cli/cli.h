@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cli.h - shared pieces of the sqwell command-line tool. */
 #ifndef SQW_CLI_H
 #define SQW_CLI_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* clusters.c - `sqwell clusters`: cluster statistics of a snapshot in the
  * extended XYZ layout of docs/clusters.md. */
 #include <ctype.h>

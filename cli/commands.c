@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* commands.c - the subcommands of sqwell. */
 #include <math.h>
 #include <stdio.h>
@@ -369,7 +370,7 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
                ? "reproduced"
                : "compare with --nu12 printed");
     printf("                    T_LB = 0.0144, nu = 0 at 0.00451, T_CL = 0.04: not reproducible\n"
-           "                    from its printed equations (PHYSICS.md s.9); ours are above.\n");
+           "                    from its printed equations (docs/physics.md s.9); ours are above.\n");
   }
   /* a short flow curve: both branches around T_c, and the Bagnold regime */
   double lo = isfinite(c.T_lb) ? c.T_lb : SQW_T_MIN;

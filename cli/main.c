@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* main.c - the sqwell tool's entry point (sqwell.c does the work, so that
  * the fuzz harness can run it with its own models). */
 #include "cli.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* map.c - `sqwell map`: the critical point over an (e, lambda) grid in one
  * process, one set of collision tables per lambda shared by every e
  * (sqw_tables): a 30 x 4 stability diagram costs 4 table builds. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md.c - `sqwell md`: the event-driven simulation (include/sqwell_md.h),
  * a time series of window averages and the steady summary with
  * block-average error bars; optional extended XYZ snapshots in the layout
@@ -119,7 +120,7 @@ static int write_snapshot(const sqw_md *md, const char *path, const char *bc) {
   return EXIT_OK;
 }
 
-/* M2 and the number of clusters (lambda criterion, SIMULATION.md s.5). */
+/* M2 and the number of clusters (lambda criterion, docs/simulation.md s.5). */
 static int clusters(const sqw_md *md, const sqw_md_params *p, double *pos,
                     sqw_cluster_stats *cs, sqw_error *err) {
   sqw_md_info f;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* output.c - rendering of CLI result documents (see output.h). */
 #include "output.h"
 

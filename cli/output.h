@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* output.h - one result document, rendered as text, CSV or JSON.
  *
  * A document is a flat list of scalar fields and at most one list of rows

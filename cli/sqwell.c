@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sqwell.c - command-line front end: option parsing and dispatch.
  *
  *   sqwell [global options] [COMMAND [options]]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A downstream build: everything about libsqwell comes from pkg-config
 # (-lm is for the example's own pow()).
 #   make            flow_curve, against the shared library

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* flow_curve.c - a downstream program: links libsqwell through pkg-config
  * only, and prints the critical point and the flow curve of the paper's
  * parameters as CSV.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_api.c - libFuzzer harness of the API entry points with arbitrary
  * doubles (raw bit patterns: NaN, Inf, denormals, huge values included).
  *

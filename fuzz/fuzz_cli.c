@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fuzz_cli.c - libFuzzer harness of the sqwell command line.
  *
  * The input is split at NUL and newline bytes into at most 15 arguments

@@ -1,12 +1,15 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * sqwell.h - kinetic theory of sheared, dilute, cohesive granular gases
  *
  * Inelastic hard spheres (restitution coefficient e) with a square-well
  * attraction of depth eps and range lambda*d, after Takada & Hayakawa,
  * "Rheology of dilute cohesive granular gases".  The specification is
- * PHYSICS.md; section numbers below refer to it.
+ * docs/physics.md in the source tree (installed as
+ * share/doc/libsqwell/physics.md under the prefix); section numbers below
+ * refer to it.
  *
- * Units (PHYSICS.md section 1): m = d = eps = 1.  T is T/eps, times are in
+ * Units (docs/physics.md section 1): m = d = eps = 1.  T is T/eps, times are in
  * t0 = sqrt(m d^2/eps), shear rates gammadot* = gammadot t0, viscosity
  * eta* = eta d^2/sqrt(m eps), stresses P* = P/(n eps).
  *
@@ -114,7 +117,7 @@ typedef struct sqw_error {
 /* Parameters and model                                                */
 /* ------------------------------------------------------------------ */
 
-/* Prefactor K12 of the nu12 integral (PHYSICS.md section 3). */
+/* Prefactor K12 of the nu12 integral (docs/physics.md section 3). */
 typedef enum sqw_nu12_convention {
   SQW_NU12_PRINTED = 0,  /* K12 = 2/5, as printed in the paper (default) */
   SQW_NU12_DERIVED = 1   /* K12 = 1/5, first order in delta of Eq. (nu)  */
@@ -161,7 +164,7 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
 
 /* The fast path's tables depend on lambda alone: e and phi enter the
  * rates only as prefactors and the nu12 convention only as K12
- * (PHYSICS.md section 4).  A map over (e, phi, convention) at one lambda
+ * (docs/physics.md section 4).  A map over (e, phi, convention) at one lambda
  * therefore needs one set of tables, built once and shared by any number
  * of models.
  *
@@ -195,7 +198,7 @@ SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
                                       sqw_model **out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Reduced collision integrals (PHYSICS.md section 3)                  */
+/* Reduced collision integrals (docs/physics.md section 3)                  */
 /* ------------------------------------------------------------------ */
 
 /* A function of T and its first two T-derivatives. */
@@ -218,7 +221,7 @@ SQW_API int sqw_integrals_eval(const sqw_model *m, double T,
 
 
 /* ------------------------------------------------------------------ */
-/* Rates (PHYSICS.md section 4)                                        */
+/* Rates (docs/physics.md section 4)                                        */
 /* ------------------------------------------------------------------ */
 
 /* nu*(T) and zeta*(T) in units of 1/t0, with first and second T-derivatives:
@@ -234,7 +237,7 @@ SQW_API int sqw_rates_eval(const sqw_model *m, double T, sqw_rates *out,
                            sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Hard-sphere (Bagnold) reference (PHYSICS.md section 8)              */
+/* Hard-sphere (Bagnold) reference (docs/physics.md section 8)              */
 /* ------------------------------------------------------------------ */
 
 /* Santos et al. (2004) exact Grad results for inelastic hard spheres at
@@ -251,13 +254,13 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
 
 
 /* ------------------------------------------------------------------ */
-/* Steady states of simple shear (PHYSICS.md section 5)                */
+/* Steady states of simple shear (docs/physics.md section 5)                */
 /* ------------------------------------------------------------------ */
 
 /* The flow curve gammadot(T) is defined on (T_lb, SQW_T_MAX] (T_lb the
  * largest T with nu = zeta, or SQW_T_MIN when nu > zeta down to it).  It
  * rises to infinity at T_lb and with T (Bagnold), and in between it may
- * fold several times (PHYSICS.md section 5).  Its folds (extrema) split it
+ * fold several times (docs/physics.md section 5).  Its folds (extrema) split it
  * into monotone pieces, numbered from the hottest: piece 0 is the Bagnold
  * piece, piece k lies between fold k-1 and fold k (sqw_folds).  A piece
  * where gammadot rises with T is stable in the paper's case; where it
@@ -314,7 +317,7 @@ SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
                            sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Folds of the flow curve (PHYSICS.md sections 5-6)                   */
+/* Folds of the flow curve (docs/physics.md sections 5-6)                   */
 /* ------------------------------------------------------------------ */
 
 typedef enum sqw_fold_kind {
@@ -341,7 +344,7 @@ SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
                       size_t *n, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Critical point (PHYSICS.md section 6)                               */
+/* Critical point (docs/physics.md section 6)                               */
 /* ------------------------------------------------------------------ */
 
 typedef struct sqw_critical {
@@ -368,7 +371,7 @@ SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
                                sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Linear stability (PHYSICS.md section 7)                             */
+/* Linear stability (docs/physics.md section 7)                             */
 /* ------------------------------------------------------------------ */
 
 typedef enum sqw_matrix {
@@ -397,7 +400,7 @@ SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
                                sqw_stability *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Transients at a fixed shear rate (PHYSICS.md section 5)             */
+/* Transients at a fixed shear rate (docs/physics.md section 5)             */
 /* ------------------------------------------------------------------ */
 
 /* Why sqw_evolve stopped. */

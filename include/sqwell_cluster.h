@@ -1,7 +1,8 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
  * sqwell_cluster.h - cluster analysis of particle configurations
  *
- * Clusters in the sense of SIMULATION.md section 5: two particles belong
+ * Clusters in the sense of docs/simulation.md section 5: two particles belong
  * to one cluster when their centres are closer than a cutoff (the paper:
  * lambda d), with periodic, Lees-Edwards or wall boundaries; clusters are
  * the connected components.  The conventions of sqwell.h hold here too:
@@ -11,6 +12,9 @@
  * zero on output, required zero on input (a designated `= {.t_c = ...}`
  * initialiser does it); sqw_cluster_box and sqw_cluster_stats are frozen,
  * like sqwell.h's small structs (callers initialise them positionally).
+ *
+ * The docs cited here (docs/physics.md, docs/simulation.md) are installed
+ * in share/doc/libsqwell under the prefix.
  */
 #ifndef SQWELL_CLUSTER_H
 #define SQWELL_CLUSTER_H
@@ -44,7 +48,7 @@ typedef struct sqw_cluster_stats {
 } sqw_cluster_stats;
 
 /* Clusters = connected components of "|r_i - r_j| < cutoff" (minimum image; across y the
- * Lees-Edwards rule of SIMULATION.md s.3: if dy > Ly/2 then dy -= Ly, dx -= shift; if
+ * Lees-Edwards rule of docs/simulation.md s.3: if dy > Ly/2 then dy -= Ly, dx -= shift; if
  * dy < -Ly/2 then dy += Ly, dx += shift; then wrap x and z). pos: 3n doubles x,y,z interleaved,
  * any coordinates (wrapped into the box internally). labels (n entries, may be NULL): cluster
  * index 0..n_clusters-1, numbered in order of each cluster's lowest particle index. size_hist
@@ -71,7 +75,7 @@ SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box
                          sqw_cluster_stats *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Smoluchowski coagulation with the product kernel (PHYSICS.md s.10)  */
+/* Smoluchowski coagulation with the product kernel (docs/physics.md s.10)  */
 /* ------------------------------------------------------------------ */
 
 /* The equation as the paper prints it,
@@ -159,7 +163,7 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                              size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
-/* Effective cluster scaling (PHYSICS.md s.10, SIMULATION.md s.7)      */
+/* Effective cluster scaling (docs/physics.md s.10, docs/simulation.md s.7)      */
 /* ------------------------------------------------------------------ */
 
 /* A cluster of M2 particles as one sphere of mass M2 m, diameter

@@ -1,8 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sqwell_md.h - event-driven molecular dynamics of the sheared cohesive
- * gas (SIMULATION.md): N = 4 k^3 equal spheres (m = d = 1) with a square
+ * gas (docs/simulation.md): N = 4 k^3 equal spheres (m = d = 1) with a square
  * well of depth eps and range lambda, inelastic cores (restitution e),
  * elastic well edges, under Lees-Edwards shear, flat moving walls or plain
- * periodic boundaries.  Units of PHYSICS.md: m = d = eps = 1, t0.
+ * periodic boundaries.  Units of docs/physics.md: m = d = eps = 1, t0.
+ * The docs cited here (docs/physics.md, docs/simulation.md) are installed
+ * in share/doc/libsqwell under the prefix.
  *
  * Conventions shared by every call here (as in sqwell.h): functions
  * return an sqw_status; the last argument `sqw_error *err` may be NULL;
@@ -31,7 +34,7 @@
 extern "C" {
 #endif
 
-/* Boundary conditions (SIMULATION.md section 3). */
+/* Boundary conditions (docs/simulation.md section 3). */
 typedef enum sqw_md_boundary {
   SQW_MD_LEES_EDWARDS = 0, /* sheared periodic images (the paper's choice) */
   SQW_MD_PERIODIC = 1,     /* plain periodic; needs gammadot = 0            */

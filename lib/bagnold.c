@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bagnold.c - hard-sphere Grad results of Santos et al. (2004)
- * (PHYSICS.md section 8), the high-shear reference of the flow curve. */
+ * (docs/physics.md section 8), the high-shear reference of the flow curve. */
 #include <math.h>
 
 #include "internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* chebyshev.c - piecewise Chebyshev tables of several functions at once.
  *
  * Each initial interval is fitted on first-kind Chebyshev nodes, as many

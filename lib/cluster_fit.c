@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cluster_fit.c - straight-line fits to cluster statistics: 1/M2 against
- * time (PHYSICS.md section 10) and ln c_k against ln k. */
+ * time (docs/physics.md section 10) and ln c_k against ln k. */
 #include <math.h>
 #include <stdlib.h>
 

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cluster_scaling.c - eta and gammadot of a gas of clusters in effective
- * form (PHYSICS.md section 10, SIMULATION.md section 7). */
+ * form (docs/physics.md section 10, docs/simulation.md section 7). */
 #include <math.h>
 
 #include "internal.h"

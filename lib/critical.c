@@ -1,4 +1,5 @@
-/* critical.c - the critical point and the list of folds (PHYSICS.md
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* critical.c - the critical point and the list of folds (docs/physics.md
  * section 6).  Both come from the landscape of folds.c: T_c is the minimum
  * fold with the smallest shear rate (the GLOBAL minimum of gammadot(T));
  * here only the expansion around it is added. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* errors.c - version, status codes and argument checks. */
 #include <math.h>
 #include <stdarg.h>

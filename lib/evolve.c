@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* evolve.c - transients of the three moment equations at a fixed shear
- * rate (PHYSICS.md section 5), with GSL's odeiv2.
+ * rate (docs/physics.md section 5), with GSL's odeiv2.
  *
  * The only GSL calls here that can reach gsl_error() on a path we do not
  * rule out beforehand are the three gsl_odeiv2_*_alloc, and only when

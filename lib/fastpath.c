@@ -1,8 +1,9 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fastpath.c - the numbers of the fast path for one lambda (owned and
  * shared by tables.c): T-independent inner integrals tabulated once, and
  * the T-moments tabulated on top of them.
  *
- * Level 1, the inner b-integrals as functions of c (PHYSICS.md s.3: T
+ * Level 1, the inner b-integrals as functions of c (docs/physics.md s.3: T
  * enters only through w(c)).  Tabulated (chebyshev.c) are
  *   f0 = B0(c),  f11 = c^2 B11(c),  f12 = c^2 B12(c),
  * bounded at both ends (B11, B12 grow like N^2 ~ 2/c^2 as c -> 0 and vanish

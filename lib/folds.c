@@ -1,4 +1,5 @@
-/* folds.c - the shape of the flow curve gammadot(T) (PHYSICS.md sections
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* folds.c - the shape of the flow curve gammadot(T) (docs/physics.md sections
  * 5-6): the lower bound T_lb, every fold (extremum) on (T_lb, SQW_T_MAX],
  * and T_nu0.
  *

@@ -1,4 +1,5 @@
-/* geometry.c - two-body geometry of the square well (PHYSICS.md section 2).
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* geometry.c - two-body geometry of the square well (docs/physics.md section 2).
  *
  * c is the relative speed in units of sqrt(2 eps/m), b the impact parameter
  * in units of d.  The functions here are the formulas as the spec writes

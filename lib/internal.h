@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* internal.h - shared declarations of libsqwell; not installed. */
 #ifndef SQW_INTERNAL_H
 #define SQW_INTERNAL_H
@@ -97,7 +98,7 @@ typedef double (*sqw_scalar_fn)(double x, void *ctx, int *status);
 int sqw_brent(sqw_scalar_fn f, void *ctx, double a, double b, double fa,
               double fb, double xtol_rel, double *root);
 
-/* geometry.c (PHYSICS.md section 2) ---------------------------------- */
+/* geometry.c (docs/physics.md section 2) ---------------------------------- */
 
 /* Everything about one relative speed c that the b-kernels need. */
 typedef struct sqw_speed {
@@ -116,7 +117,7 @@ void sqw_speed_init(sqw_speed *s, double c, double cl2_minus_c2,
                     double lambda, double cl2);
 
 /* Elastic deflection angles and the first-order correction, straight from
- * PHYSICS.md (no rewriting): the oracle of the well-conditioned forms. */
+ * docs/physics.md (no rewriting): the oracle of the well-conditioned forms. */
 double sqw_chi0_core(const sqw_speed *s, double b);
 double sqw_chi0_grazing(const sqw_speed *s, double b);
 double sqw_chi1(const sqw_speed *s, double b);
@@ -278,7 +279,7 @@ int sqw_gap_at(const sqw_model *m, const sqw_landscape *L, double T,
                const sqw_rates *r, double *gap, long *nevals);
 
 /* gammadot^2 of the steady state, 3/2 nu^2 zeta/(nu - zeta), with the gap
- * nu - zeta passed in (PHYSICS.md section 5). */
+ * nu - zeta passed in (docs/physics.md section 5). */
 static inline double sqw_gammadot2(double nu, double zeta, double gap) {
   return 1.5 * nu * nu * zeta / gap;
 }

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* jacobian.c - the 3x3 matrices of linear stability at a steady state and
- * their eigenvalues (PHYSICS.md section 7).
+ * their eigenvalues (docs/physics.md section 7).
  *
  * Eigenvalues from the characteristic cubic (gsl_poly_complex_solve_cubic,
  * a closed form with no error path and no allocation), each polished by

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* kernels.c - the inner b-integrals B_k(c) of the reduced collision
- * integrals (PHYSICS.md section 3), which do not depend on T.
+ * integrals (docs/physics.md section 3), which do not depend on T.
  *
  * Each integral is  K Int_0^inf dc c^p w(c) B_k(c),  w = exp(-c^2/(2T)).
  * The b-ranges end in square-root singularities

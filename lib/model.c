@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* model.c - parameters and the immutable model object. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* outer.c - the plain path's outer c-integrals of the reduced collision
- * integrals (PHYSICS.md section 3): Int_0^inf c^p w(c) B_k(c) dc and two
+ * integrals (docs/physics.md section 3): Int_0^inf c^p w(c) B_k(c) dc and two
  * T-derivatives, with B_k from kernels.c at every node.
  *
  * B_k(c) has a (c - c_lambda)^(3/2)-type kink at c_lambda; the c-range is

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* quadrature.c - adaptive Gauss-Kronrod bisection on GSL's 21-point rule.
  *
  * gsl_integration_qag/qags report a missed tolerance through gsl_error(),

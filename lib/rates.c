@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* rates.c - reduced integrals and the rates nu*(T), zeta*(T)
- * (PHYSICS.md sections 3 and 4). */
+ * (docs/physics.md sections 3 and 4). */
 #include <math.h>
 
 #include "internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* roots.c - bracketed root finding (Brent-Dekker).
  *
  * Ours rather than gsl_root_fsolver_brent: GSL's solver reports a

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* shear.c - every steady state at a shear rate, and the flow curve at
- * given temperatures (PHYSICS.md section 5).
+ * given temperatures (docs/physics.md section 5).
  *
  * gammadot(T) is monotone on each piece between two folds (folds.c), so a
  * shear rate has at most one state per piece, bracketed by the piece's

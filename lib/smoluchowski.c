@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* smoluchowski.c - exact pre-gel solution of Smoluchowski's equation with
- * the product kernel (PHYSICS.md section 10). */
+ * the product kernel (docs/physics.md section 10). */
 #include <gsl/gsl_sf_gamma.h>
 #include <math.h>
 #include <stdint.h>

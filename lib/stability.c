@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* stability.c - linear stability of the uniform shear state at T
- * (PHYSICS.md section 7); the matrices are in jacobian.c. */
+ * (docs/physics.md section 7); the matrices are in jacobian.c. */
 #include <math.h>
 
 #include "internal.h"

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* steady.c - the steady state of simple shear at a temperature
- * (PHYSICS.md section 5). */
+ * (docs/physics.md section 5). */
 #include <math.h>
 #include <string.h>
 

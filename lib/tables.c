@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tables.c - shared collision tables: the owner of one lambda's fast-path
  * numbers (fastpath.c), reference counted so that any number of models,
  * in any number of threads, can share them.

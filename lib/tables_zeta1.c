@@ -1,4 +1,5 @@
-/* tables_zeta1.c - the zeta1 closed form (PHYSICS.md s.3) for the fast
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* tables_zeta1.c - the zeta1 closed form (docs/physics.md s.3) for the fast
  * path: the same incomplete gamma functions as zeta1.c's
  * sqw_zeta1_closed, which stays the plain path's and this one's oracle,
  * computed together instead of one by one.

@@ -1,4 +1,5 @@
-/* zeta1.c - the cooling integral zeta1(T) in closed form (PHYSICS.md
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* zeta1.c - the cooling integral zeta1(T) in closed form (docs/physics.md
  * section 3): its b-integral is elementary, and the c-integral a sum of
  * incomplete gamma functions of integer order on either side of c_lambda.
  * The quadrature of its definition (outer.c) is the test oracle. */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The version for pyproject.toml, read at build time from include/sqwell.h,
 the one place it is typed (tests/version.sh).  Not installed: at run time
 sqwell.__version__ is the version of the library actually loaded."""

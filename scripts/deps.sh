@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian packages the build needs, only those that are missing.
 # Usage: scripts/deps.sh [extra-package ...]
 # Two group names stand for several packages: `python` (the Python

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Writes the figures into build/figures/ (PNG, gnuplot pngcairo, 800 px
 # wide).  Every number plotted comes from the sqwell CLI: the data files
 # are in build/figures/data/.  Usage: scripts/figures.sh build/sqwell

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Checks that the modules of lib/ form a ladder: which file calls a
 function defined in which other file, and no cycle among them.  Prints
 the graph and "N passed, M failed" (one check per file, plus the cycle

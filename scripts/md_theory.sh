@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Theory beside simulation (issue 11, item 5): steady MD states of the
 # paper's system (e = 0.99, lambda = 1.5, phi = 0.01, N = 1372,
 # Lees-Edwards) at gammadot* = 0.03 ... 0.5 next to the library's upper

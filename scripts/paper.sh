@@ -135,7 +135,7 @@ done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
 # t_c as measured: the paper does not define it ("M2 rises steeply after
 # t* = 180"); here it is the first time the 5-sample running mean of M2
 # exceeds M2_TC = 5 (about 4 times the level of a homogeneous sheared gas,
-# 1.2-1.3, SIMULATION.md s.7), searched where the 15 t0 fit window still fits
+# 1.2-1.3, docs/simulation.md s.7), searched where the 15 t0 fit window still fits
 M2_TC=${M2_TC:-5}
 tc_of() { # FILE (t M2 rows)
   awk -v tm="$TM" -v th="$M2_TC" '{t[NR]=$1; m[NR]=$2} END{tc = "nan"

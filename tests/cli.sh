@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests: keys, formats, exit codes, error messages, values against the
 # reference file.  Usage: tests/cli.sh build/sqwell
 set -u

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sqwell clusters`: values on known snapshots, formats,
 # options against the file's keys, and malformed files (exit 2, the line
 # named).  Usage: tests/cli_clusters.sh build/sqwell

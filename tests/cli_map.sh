@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `sqwell map` (shared tables per lambda) against `sqwell critical` (a
 # model with its own tables) point by point: the same digits.  Usage:
 # tests/cli_map.sh build/sqwell; the last line is "N passed, M failed".

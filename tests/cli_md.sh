@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sqwell md`: exit codes and the parameter named for bad
 # input, the summary's keys, determinism, snapshots.  Small and short runs
 # (N = 108): the physics is tested in the C suites.  Usage: tests/cli_md.sh CLI

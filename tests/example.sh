@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the library into a temporary prefix, builds examples/ against it
 # through pkg-config only (shared and static), runs both and checks their
 # output against the CLI.  Prints "N passed, M failed".

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Checks the figures of `make figures`: each a PNG 800 pixels wide and 600
 # or 800 high (read from its IHDR chunk) and of more than 20 kB (an empty
 # plot is smaller), and each data file behind them non-empty.  The last line is

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* harness.h - a minimal test harness: counts checks, reports failures. */
 #ifndef SQW_HARNESS_H
 #define SQW_HARNESS_H

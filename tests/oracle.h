@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* oracle.h - test-only oracles built on the library's internals. */
 #ifndef SQW_TEST_ORACLE_H
 #define SQW_TEST_ORACLE_H

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* oracle_inner.c - the inner b-integrals straight from the spec's
- * formulas (PHYSICS.md sections 2-3, geometry.c's plain chi0, chi1), no
+ * formulas (docs/physics.md sections 2-3, geometry.c's plain chi0, chi1), no
  * rewriting and no hard-sphere subtraction: the tests' oracle of
  * kernels.c.  Not part of the library. */
 #include <math.h>

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The examples in README.md are what the binary prints.  Checked blocks are
 # marked in their fence's info string:
 #   ```console check            "$ sqwell ARGS" lines, each followed by its

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the C test binary and the CLI tests; the last line sums them as
 # "N passed, M failed".  Usage: tests/run.sh TESTBIN CLI
 set -u

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_abi.c - the ABI policy of sqwell.h: struct sizes and offsets
  * pinned (LP64: 8-byte double and size_t, 4-byte int and enum, doubles
  * aligned to 8), reserved entries zeroed on output and required to be zero

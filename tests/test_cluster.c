@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_cluster.c - sqw_clusters on configurations with known clusters,
  * against an O(n^2) oracle, on bad input, and its cost. */
 #include <gsl/gsl_rng.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_cluster_theory.c - Smoluchowski's exact solution against a direct
  * integration of the truncated equations, the gelation tail against
  * Stirling, the fits on exact and noisy synthetic data, and the cluster

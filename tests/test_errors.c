@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_errors.c - bad input gets SQW_EINVAL and a message naming the
  * parameter; never an abort (GSL's default handler stays installed). */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_extremes.c - valid but extreme inputs, and GSL's error handler.
  *
  * Every result is within the stated accuracy (sampled against the plain

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_fastpath.c - the fast path (tables) against the plain adaptive 2D
  * path, its oracle: maximum relative deviation 1e-10 over lambda in
  * [1.05, 5], T in [1e-3, 1e4] (measured: 3.3e-12); level 2 (the moments

@@ -1,4 +1,5 @@
-/* test_folds.c - flow curves that fold more than once (PHYSICS.md
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_folds.c - flow curves that fold more than once (docs/physics.md
  * sections 5-7): the cases of issue 9 with their independently found
  * values, a scan over (e, lambda, convention) against a dense sampling of
  * gammadot(T) computed here from nu and zeta, the saddle-node at every
@@ -118,7 +119,7 @@ static void issue_table(void) {
   sqw_model_free(m);
 }
 
-/* gammadot(T) from nu and zeta, written out here from PHYSICS.md s.5 */
+/* gammadot(T) from nu and zeta, written out here from docs/physics.md s.5 */
 static double gdot(const sqw_model *m, double T) {
   sqw_rates r;
   if (sqw_rates_eval(m, T, &r, NULL) != SQW_OK) return NAN;

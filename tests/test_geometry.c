@@ -1,4 +1,5 @@
-/* test_geometry.c - deflection angles (PHYSICS.md section 2) and the
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_geometry.c - deflection angles (docs/physics.md section 2) and the
  * well-conditioned inner integrals against the spec's plain formulas. */
 #include <math.h>
 

@@ -1,4 +1,5 @@
-/* test_integrals.c - reduced integrals (PHYSICS.md section 3) against an
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_integrals.c - reduced integrals (docs/physics.md section 3) against an
  * independent reference, the closed form, finite differences and the
  * exact hard-sphere limits. */
 #include <math.h>

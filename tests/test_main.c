@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_main.c - runs every suite; the last line is "N passed, M failed".
  * GSL's default error handler (abort) stays installed throughout: a
  * library path that let gsl_error fire would kill this process. */

@@ -1,4 +1,5 @@
-/* test_md.c - exact properties of the event-driven engine (SIMULATION.md
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_md.c - exact properties of the event-driven engine (docs/simulation.md
  * section 6, first part): conservation to round-off, the sheared energy
  * balance to round-off, the Lees-Edwards crossing rule against a closed
  * form, a brute-force audit of the captured set and of overlaps (a missed
@@ -79,7 +80,7 @@ static void conservation(void) {
   sqw_md_free(md);
 }
 
-/* The exact balance under Lees-Edwards (SIMULATION.md s.5):
+/* The exact balance under Lees-Edwards (docs/simulation.md s.5):
  * Delta(K_pec - eps N_inside) = -gammadot (Int S_xy dt + sum dp_x r_y)
  * - dissipation, with K summed directly from the particles. */
 static void energy_balance(sqw_md_boundary bc) {

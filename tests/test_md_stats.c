@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_md_stats.c - the engine against standard statistical results
- * (SIMULATION.md section 6): hard-sphere pressure (Carnahan-Starling) and
+ * (docs/simulation.md section 6): hard-sphere pressure (Carnahan-Starling) and
  * core-hit frequency (Enskog), Haff's law of homogeneous cooling, sheared
  * inelastic hard spheres against Bagnold/Grad with the g(d) correction.
  * Fixed seeds; each tolerance is a few measured block-average error bars
@@ -62,7 +63,7 @@ static int steady(const sqw_md_params *p, double t_discard, double t_total,
 
 /* Elastic hard spheres at equilibrium: Z = P/(nT) against Carnahan-Starling
  * and the core-hit frequency per particle against Enskog,
- * 4 n sqrt(pi T) g(d) (SIMULATION.md s.6). */
+ * 4 n sqrt(pi T) g(d) (docs/simulation.md s.6). */
 static void hard_sphere_eos(double phi, int cells, double t) {
   sqw_md_params p;
   sqw_md_params_default(&p);
@@ -133,7 +134,7 @@ static void haff(void) {
 }
 
 /* Sheared inelastic hard spheres: T g^2 against T_B and the kinetic
- * viscosity eta_k g^2 against eta_B (SIMULATION.md s.6; Grad + Enskog
+ * viscosity eta_k g^2 against eta_B (docs/simulation.md s.6; Grad + Enskog
  * scaling, expected within ~2 %).  Measured: T g^2/T_B = 0.998 +- 0.005,
  * eta_k g^2/eta_B = 0.999 +- 0.010, uncorrected T/T_B = 0.950 (-5 %),
  * dT g^2/dT_B = 1.05 +- 0.02. */
@@ -162,7 +163,7 @@ static void sheared_hs(void) {
             "%.4f +- %.4f, T/T_B = %.4f, dT g^2/dT_B = %.4f +- %.4f\n", e, phi, rT,
             s[S_T] * g2 / b.T, rE, s[S_ETAK] * g2 / b.eta, m[S_T] / b.T,
             m[S_DT] * g2 / b.dT, s[S_DT] * g2 / b.dT);
-  /* the theory's accuracy (2 %, SIMULATION.md s.6) plus 3 error bars */
+  /* the theory's accuracy (2 %, docs/simulation.md s.6) plus 3 error bars */
   CHECK(fabs(rT - 1) < 0.02 + 3 * s[S_T] * g2 / b.T, "T g^2 / T_B = %.5f", rT);
   CHECK(fabs(rE - 1) < 0.02 + 3 * s[S_ETAK] * g2 / b.eta, "eta_k g^2 / eta_B = %.5f", rE);
 }
@@ -174,7 +175,7 @@ static void sheared_hs(void) {
  * B3 = (b0^2/8)[5 - (l^6 - 18 l^4 + 32 l^3 - 15) x
  *      - (2 l^6 - 36 l^4 + 32 l^3 + 18 l^2 - 16) x^2 - (6 l^6 - 18 l^4 + 18 l^2 - 6) x^3],
  * b0 = 2 pi/3, x = exp(eps/T) - 1.  n^2 B3 is 0.4 % of n B2 at T = 1
- * (SIMULATION.md's figure) but 1.6 % at the T = 1.15 the gas reaches, which
+ * (docs/simulation.md's figure) but 1.6 % at the T = 1.15 the gas reaches, which
  * a 10x longer run resolves (make validate).  Tolerance: 4 error bars plus
  * 0.5 % of n B2 for n^3 B4.  Measured at N = 500: Z - 1 = -0.0896 +- 0.0009
  * against n B2 + n^2 B3 = -0.0900 (n B2 alone -0.0915). */

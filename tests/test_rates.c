@@ -1,4 +1,5 @@
-/* test_rates.c - nu*(T), zeta*(T) (PHYSICS.md section 4) and the Bagnold
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_rates.c - nu*(T), zeta*(T) (docs/physics.md section 4) and the Bagnold
  * reference (section 8). */
 #include <math.h>
 
@@ -66,7 +67,7 @@ static void hard_sphere_rates(void) {
   sqw_model_free(m);
 }
 
-/* Steady state of PHYSICS.md section 5 from given nu, zeta at T. */
+/* Steady state of docs/physics.md section 5 from given nu, zeta at T. */
 static void steady(double nu, double zeta, double T, double nstar, double *g,
                    double *eta, double *dT) {
   *g = sqrt(1.5 * nu * nu * zeta / (nu - zeta));

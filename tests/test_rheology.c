@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_rheology.c - steady states, critical point and stability
- * (PHYSICS.md sections 5-7, 9). */
+ * (docs/physics.md sections 5-7, 9). */
 #include <math.h>
 #include <string.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_tables.c - shared collision tables (sqw_tables): models that share
  * one lambda's tables give bitwise the results of models with their own;
  * the reference counts keep the tables alive exactly as long as needed

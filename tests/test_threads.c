@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_threads.c - one model shared by several threads: flow curves,
  * critical points and shear states computed concurrently are bitwise
  * equal to the single-threaded ones.  `make check-tsan` runs this suite

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* cluster.c - clusters of a configuration: cell list + union-find
- * (SIMULATION.md section 5), with Lees-Edwards images (section 3). */
+ * (docs/simulation.md section 5), with Lees-Edwards images (section 3). */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -95,7 +96,7 @@ static double wrap(double u, double L, double *k) {
 }
 
 /* Particle i's coordinates in the grid's frame (a Lees-Edwards crossing of
- * y moves x by the shift, SIMULATION.md section 3). */
+ * y moves x by the shift, docs/simulation.md section 3). */
 static void place(const grid *g, const double *p, double *q) {
   double k = 0, x = p[0];
   if (g->pery) {
@@ -116,7 +117,7 @@ static size_t cell_of(const grid *g, int d, double u) {
   return (size_t)f;
 }
 
-/* The pair rule of SIMULATION.md section 3 on grid coordinates. */
+/* The pair rule of docs/simulation.md section 3 on grid coordinates. */
 static int touching(const grid *g, const double *a, const double *b) {
   double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   if (g->pery) {

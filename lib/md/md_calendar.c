@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_calendar.c - the event calendar: an indexed 4-ary min-heap holding
  * every particle once, keyed by the time of its next event.  The keys are
  * stored in the heap itself (not looked up in ev[]) and the four children

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_cells.c - the cell list, its crossing events and the neighbour
  * search, valid under Lees-Edwards at O(1) cost per event.
  *

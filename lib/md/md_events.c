@@ -1,4 +1,5 @@
-/* md_events.c - pair-event prediction and execution (SIMULATION.md
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* md_events.c - pair-event prediction and execution (docs/simulation.md
  * sections 2 and 4) and the main loop.  m = 1, so the reduced mass is 1/2 and the
  * normal relative kinetic energy is vn^2/4: an energy change dE of the
  * pair changes vn^2 by 4 dE. */
@@ -19,7 +20,7 @@ void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
   }
   if (md->le) {
     /* the image of b across y = +-L/2 is shifted by +-D and moves with
-     * +-gammadot L (SIMULATION.md s.3) */
+     * +-gammadot L (docs/simulation.md s.3) */
     if (r[1] > md->half) {
       r[1] -= L, r[0] -= md->D, v[0] -= md->gL;
     } else if (r[1] < -md->half) {

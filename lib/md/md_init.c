@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_init.c - parameters, the FCC start and the simulation's lifetime. */
 #include <math.h>
 #include <stdlib.h>
@@ -109,7 +110,7 @@ static void *alloc(sqw_md *md, size_t n, size_t size) {
   return calloc(n ? n : 1, size);
 }
 
-/* Captured pairs from the distances, once (SIMULATION.md s.4). */
+/* Captured pairs from the distances, once (docs/simulation.md s.4). */
 static int build_captured(sqw_md *md, int32_t i, int32_t k, void *ctx) {
   sqw_error *err = ctx;
   if (k < i) return 0;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_internal.h - the event-driven engine's private state (not installed). */
 #ifndef SQW_MD_INTERNAL_H
 #define SQW_MD_INTERNAL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_observables.c - the exact time integrals of the kinetic stress, the
  * windows of averages, the state readout and block averaging.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_rng.c - xoshiro256** 1.0 seeded by splitmix64 (Blackman & Vigna,
  * https://prng.di.unimi.it): fast, 256-bit state, and the same stream on
  * every platform, so a seed fixes the trajectory bitwise. */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The paper's two kinetic-theory figures from Python: temperature and
 viscosity against shear rate (e = 0.99, lambda = 1.5, phi = 0.01), each
 branch of the flow curve with the hard-sphere (Bagnold) reference.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """sqwell: Python bindings of libsqwell (kinetic theory of sheared dilute
 cohesive granular gases, Takada & Hayakawa), thin over the C library.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The one binding of the process: ffi, lib and the types made from them."""
 
 import dataclasses

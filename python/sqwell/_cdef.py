@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Turns include/sqwell.h into a cffi cdef at import time.
 
 The declarations are never copied by hand: a change to the header reaches

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Exceptions: one class per sqw_status, each carrying the C status and message."""
 
 

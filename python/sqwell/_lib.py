@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Finds libsqwell.so and its header and binds them with cffi (ABI mode).
 
 No compiler is needed: the library is dlopen'ed and the declarations come

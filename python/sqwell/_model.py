@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
 
 import re

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Python types made from the C types that cffi parsed out of sqwell.h.
 
 Nothing here lists a field by hand: a field added to a struct in the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Shared fixtures: the package from this tree and the CLI beside it.
 
 The CLI (build/sqwell, or SQWELL_CLI) is the independent route to the same

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the Python package's pytest suite and ends with the project's
 # "N passed, M failed" line (tests/run.sh adds it to its total).
 # Usage: python/tests/run.sh [PYTHON]   (default: Debian's /usr/bin/python3,

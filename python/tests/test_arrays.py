@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Arrays in and out: shapes, dtypes, and the numbers against second routes."""
 
 import numpy as np

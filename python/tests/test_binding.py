@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The binding itself: the cdef made from the header, the lookup, the types."""
 
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Every wrapped function against the CLI's JSON for the same input, bitwise."""
 
 import math

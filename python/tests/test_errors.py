@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Every class of bad input raises, with the C status and a message that
 names the parameter as the Python caller spelled it; never a NaN."""
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Threads sharing one Model, no leak over 1e5 models, and the cost of the
 wrapper over one C call."""
 

@@ -1,8 +1,9 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* refgen.c - independent reference values of the reduced integrals.
  *
  * A second method, sharing no code with the library: composite
  * Gauss-Legendre quadrature in long double (64-bit mantissa), the spec's
- * formulas of PHYSICS.md sections 2-3 exactly as written (no rewriting,
+ * formulas of docs/physics.md sections 2-3 exactly as written (no rewriting,
  * no hard-sphere subtraction), the b-range mapped by b = bmax sin(theta)
  * and geometrically graded panels towards every endpoint kink (theta =
  * pi/2 in b, c = c_lambda in c).  Every value is computed twice, with 32
@@ -164,7 +165,7 @@ int main(void) {
   gl_rule g1, g2;
   gl_init(&g1, 32);
   gl_init(&g2, 40);
-  printf("# libsqwell reference values of the reduced integrals (PHYSICS.md s.3)\n"
+  printf("# libsqwell reference values of the reduced integrals (docs/physics.md s.3)\n"
          "# generator: tests/refgen/refgen.c (make reference), independent of lib/:\n"
          "#   long double composite Gauss-Legendre, spec formulas as written,\n"
          "#   b = bmax sin(theta), panels graded towards theta = pi/2 and c = c_lambda.\n"
