@@ -34,10 +34,16 @@ if [ -z "$run" ]; then
   sh tests/example.sh >"$out" 2>&1; sed 's/^/example tests: /' "$out" | tail -n 1
   grep '^FAIL' "$out" || true
   count "$out" tests/example.sh
-  # the README's examples are what the binary prints
-  sh tests/readme.sh "$cli" >"$out" 2>&1; sed 's/^/README tests: /' "$out" | tail -n 1
-  grep -A4 '^FAIL' "$out" || true
-  count "$out" tests/readme.sh
+  # the examples of README.md and docs/ are what the binary prints
+  for md in README.md $(grep -l '^```[a-z]* check' docs/*.md); do
+    sh tests/readme.sh "$cli" "$md" >"$out" 2>&1; sed "s|^|examples in $md: |" "$out" | tail -n 1
+    grep -A4 '^FAIL' "$out" || true
+    count "$out" tests/readme.sh
+  done
+  # and the README's C example compiles warning-free, runs and finds T_c
+  sh tests/readme_c.sh >"$out" 2>&1; sed 's/^/README C example: /' "$out" | tail -n 1
+  grep '^FAIL' "$out" || true
+  count "$out" tests/readme_c.sh
 fi
 
 # every citation of the spec resolves in docs/; one version everywhere
