@@ -41,7 +41,7 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
   double ep = 1 + e, em = 3 - e;
   sqw_bagnold b = {0};
   b.gammadot = gammadot;
-  b.T = 5 * M_PI * (2 + e) / (432 * (1 - e) * ep * ep * em * em) * g2;
+  b.T = bagnold_T_coef(m) * gammadot * gammadot;
   b.eta = 5 * (2 + e) / (72 * ep * ep * em * em * em) *
           sqrt(5 * (2 + e) / (3 * (1 - e))) * gammadot / phi;
   b.dT = 25 * M_PI * (2 + e) / (432 * ep * ep * em * em * em) * g2;

@@ -89,12 +89,8 @@ static double piece_c(const sqw_fast *f, int piece, double x,
   double c;
   switch (piece) {
   case 0:
-    c = f->cl - x * x;
-    *cl2mc2 = x * x * (2 * f->cl - x * x);
-    break;
   case 1:
-    c = f->cl + x * x;
-    *cl2mc2 = -x * x * (2 * f->cl + x * x);
+    c = sqw_c_near_cl(f->cl, piece == 0 ? -1 : 1, x, cl2mc2);
     break;
   default:
     c = f->c1 / sqrt(x);
@@ -180,7 +176,7 @@ static int moments_direct(const sqw_fast *f, double T, int nm, double *sum,
                           long *nevals) {
   moment_ctx mc = {f, 0, nm, -1, T, 0, 1};
   for (int q = 0; q < NM; q++) sum[q] = 0;
-  double cmax = sqrt(140 * T); /* the plain path's Gaussian tail cut */
+  double cmax = sqrt(SQW_TAIL_C2 * T); /* the plain path's tail cut */
   double chalf = 0.5 * f->cl;   /* piece 0 in c below, in x above */
   int st = vquad(&mc, 0, fmin(cmax, chalf), sum);
   if (st == SQW_OK && cmax > chalf) {
@@ -251,7 +247,7 @@ static int grid_node(const sqw_fast *f, int side, double v, int *hint,
  * sqrt(T_MIN), to where the largest T's ends, c^2 = 140 T_MAX. */
 static int grid_build(const sqw_fast *f, grid *g) {
   double vlo[2] = {log(1e-3 * sqrt(SQW_T_MIN) / f->cl) - 1, -GRID_V_EDGE};
-  double vhi[2] = {GRID_V_EDGE, log(sqrt(140 * SQW_T_MAX) / f->cl) + 1};
+  double vhi[2] = {GRID_V_EDGE, log(sqrt(SQW_TAIL_C2 * SQW_T_MAX) / f->cl) + 1};
   int n[2], hint[3] = {-1, -1, -1};
   for (int side = 0; side < 2; side++) n[side] = (int)ceil((vhi[side] - vlo[side]) / GRID_H) + 1;
   g->n = n[0] + n[1];
@@ -272,7 +268,7 @@ static void grid_free(grid *g) {
 
 /* All NM moments at T by the trapezoidal rule on the grid. */
 static void grid_moments(const grid *g, double T, double *out) {
-  double lo = 1e-6 * T, hi = 140 * T; /* the c^2 that matter at T */
+  double lo = 1e-6 * T, hi = SQW_TAIL_C2 * T; /* the c^2 that matter at T */
   int a = 0, b = g->n;
   while (a < b) { /* first node with c^2 >= lo */
     int mid = (a + b) / 2;

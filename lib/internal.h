@@ -137,6 +137,20 @@ typedef enum sqw_kernel {
 
 /* kernels.c (inner b-integrals), outer.c (plain outer integrals), zeta1.c */
 
+/* c = c_lambda -+ u^2 (side -1: below c_lambda, +1: above), the map that
+ * makes the outer integrands smooth at the kink; *cl2mc2 gets
+ * c_lambda^2 - c^2 without cancellation.  Shared by outer.c and the fast
+ * path's tables. */
+static inline double sqw_c_near_cl(double cl, int side, double u,
+                                   double *cl2mc2) {
+  double u2 = u * u;
+  *cl2mc2 = side < 0 ? u2 * (2 * cl - u2) : -u2 * (2 * cl + u2);
+  return side < 0 ? cl - u2 : cl + u2;
+}
+/* The outer integrals stop at c^2 = SQW_TAIL_C2 T: the Gaussian tail
+ * beyond is below 1e-20 of every moment used (outer.c, fastpath.c). */
+#define SQW_TAIL_C2 140.0
+
 /* The plain path's target for the inner integrals: inner errors enter the
  * outer integrand (outer.c) as noise, so it is tighter than the outer one. */
 #define SQW_INNER_EPSREL 1e-13

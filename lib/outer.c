@@ -15,7 +15,6 @@
 
 #define OUTER_EPSREL 2e-12
 #define OUTER_EPSFLOOR 1e-15
-#define TAIL_X 70.0 /* cmax^2 = 2 TAIL_X T */
 
 /* ------------------------------------------------------------------ */
 
@@ -42,13 +41,8 @@ static double outer_integrand(double u, void *p) {
   double c, cl2mc2, jac = 1;
   switch (oc->side) {
   case 1:
-    c = m->cl - u * u;
-    cl2mc2 = u * u * (2 * m->cl - u * u);
-    jac = 2 * u;
-    break;
   case 2:
-    c = m->cl + u * u;
-    cl2mc2 = -u * u * (2 * m->cl + u * u);
+    c = sqw_c_near_cl(m->cl, oc->side == 1 ? -1 : 1, u, &cl2mc2);
     jac = 2 * u;
     break;
   default:
@@ -73,7 +67,7 @@ static double outer_integrand(double u, void *p) {
 static int outer_moment(const sqw_model *m, sqw_kernel k, int j, double T,
                         double *out, long *nevals) {
   outer_ctx oc = {m, k, sqw_kernel_cpow(k), j, T, 0, SQW_OK, 0};
-  double cmax = sqrt(2 * TAIL_X * T);
+  double cmax = sqrt(SQW_TAIL_C2 * T);
   sqw_quad_result r;
   double total = 0;
   int st;
