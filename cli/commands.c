@@ -442,8 +442,8 @@ const command commands[] = {
     {"md", "event-driven MD: time series and steady T, eta, dT with error bars",
      "[--gammadot G --cells K --boundary lees-edwards|walls|periodic --wall bounce-back|printed "
      "--T0 T --time t --discard t --sample dt --seed S --eps 1|0 --snapshot FILE "
-     "--snapshot-every dt]",
+     "--snapshot-every dt --ck FILE]",
      {"gammadot", "cells", "boundary", "wall", "T0", "time", "discard", "sample", "seed", "eps",
-      "snapshot", "snapshot-every", NULL}, {NULL}, FMT_TEXT, cmd_md},
+      "snapshot", "snapshot-every", "ck", NULL}, {NULL}, FMT_TEXT, cmd_md},
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -32,6 +32,7 @@ static int bad(const char *name, double v, const char *need) {
 typedef struct md_run {
   double time, discard, sample, snap_every;
   const char *snapshot;
+  const char *ck; /* --ck FILE: c_k at every sample time */
 } md_run;
 
 static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
@@ -41,6 +42,7 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   opt_string(cx, "boundary", &bc);
   opt_string(cx, "wall", &wall);
   opt_string(cx, "snapshot", &run->snapshot);
+  opt_string(cx, "ck", &run->ck);
   if (strcmp(bc, "lees-edwards") == 0) p->boundary = SQW_MD_LEES_EDWARDS;
   else if (strcmp(bc, "walls") == 0) p->boundary = SQW_MD_WALLS;
   else if (strcmp(bc, "periodic") == 0) p->boundary = SQW_MD_PERIODIC, g = 0;
@@ -122,12 +124,20 @@ static int write_snapshot(const sqw_md *md, const char *path, const char *bc) {
 
 /* M2 and the number of clusters (lambda criterion, docs/simulation.md s.5). */
 static int clusters(const sqw_md *md, const sqw_md_params *p, double *pos,
-                    sqw_cluster_stats *cs, sqw_error *err) {
+                    size_t *hist, sqw_cluster_stats *cs, sqw_error *err) {
   sqw_md_info f;
   sqw_md_get_info(md, &f, NULL);
   sqw_md_get_state(md, pos, NULL, NULL);
   sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p->boundary != SQW_MD_WALLS};
-  return sqw_clusters(pos, f.n, &box, p->lambda, NULL, NULL, cs, err);
+  return sqw_clusters(pos, f.n, &box, p->lambda, NULL, hist, cs, err);
+}
+
+/* The size distribution at time t as rows "t,k,n_k,c_k" (c_k = n_k/N),
+ * sizes with n_k > 0 only. */
+static void write_ck(FILE *fp, double t, const size_t *hist, size_t n) {
+  for (size_t k = 1; k <= n; k++)
+    if (hist[k])
+      fprintf(fp, "%.17g,%zu,%zu,%.17g\n", t, k, hist[k], (double)hist[k] / (double)n);
 }
 
 /* Walls: the bulk shear rate, the least-squares slope of the mean v_x
@@ -165,7 +175,15 @@ int cmd_md(cli_ctx *cx, doc *d) {
   double *pos = malloc(3 * info.n * sizeof *pos);
   double *series = malloc(NQ * nsamp * sizeof *series);
   char *snapname = run.snapshot ? malloc(strlen(run.snapshot) + 16) : NULL;
-  if (!pos || !series || (run.snapshot && !snapname)) {
+  size_t *hist = run.ck ? malloc((info.n + 1) * sizeof *hist) : NULL;
+  FILE *ckfp = NULL;
+  if (run.ck && !(ckfp = fopen(run.ck, "w"))) {
+    fprintf(stderr, "sqwell: --ck: cannot write '%s'\n", run.ck);
+    rc = EXIT_NUM;
+    goto done;
+  }
+  if (ckfp) fputs("t,k,n_k,c_k\n", ckfp);
+  if (!pos || !series || (run.snapshot && !snapname) || (run.ck && !hist)) {
     rc = report(SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
     goto done;
   }
@@ -192,10 +210,11 @@ int cmd_md(cli_ctx *cx, doc *d) {
     sqw_md_get_window(md, &w, NULL);
     sqw_md_window_reset(md);
     sqw_md_get_info(md, &info, NULL);
-    if ((st = clusters(md, &p, pos, &cs, &err))) {
+    if ((st = clusters(md, &p, pos, hist, &cs, &err))) {
       rc = report(st, &err);
       goto done;
     }
+    if (ckfp) write_ck(ckfp, t, hist, info.n);
     double nd = (double)info.n / (info.L * info.L * info.L);
     uint64_t nev = 0;
     for (int j = 0; j < SQW_MD_EV_STALE; j++) nev += w.events[j];
@@ -245,6 +264,11 @@ int cmd_md(cli_ctx *cx, doc *d) {
     doc_num(d, qerr[j], e);
   }
 done:
+  if (ckfp && (ferror(ckfp) | fclose(ckfp)) && rc == EXIT_OK) {
+    fprintf(stderr, "sqwell: --ck: error writing '%s'\n", run.ck);
+    rc = EXIT_NUM;
+  }
+  free(hist);
   free(pos);
   free(series);
   free(snapname);
