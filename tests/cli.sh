@@ -229,12 +229,17 @@ expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000
   && ok || bad "CSV of scalars: header and one line"
 
 # row 11: flow streams its rows: peak memory does not grow with --n.
-# Before the fix 1e5 points took 70 MB more than 10 points.
+# Before the fix 1e5 points took 70 MB more than 10 points.  Under ASan
+# the quarantine keeps freed blocks (RSS grows with all allocations), so
+# it is switched off for this measure; valgrind's freed-block list does
+# the same and cannot be, so there memory is left to the other two runs.
+if [ -x /usr/bin/time ] && [ -z "${SQW_RUNNER:-}" ]; then
+  rss() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:quarantine_size_mb=0" /usr/bin/time -f %M \
+            "$S" flow --Tmin 0.01 --Tmax 10 --n "$1" 2>&1 >/dev/null | tail -n 1; }
+  r0=$(rss 10) r1=$(rss 100000)
+  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --n 100000 peak RSS $r1 KB vs $r0 KB for 10 points"
+fi
 if [ -x /usr/bin/time ]; then
-  nbig=100000; [ -n "${SQW_RUNNER:-}" ] && nbig=20000 # 14 MB before the fix
-  rss() { /usr/bin/time -f %M "$S" flow --Tmin 0.01 --Tmax 10 --n "$1" 2>&1 >/dev/null | tail -n 1; }
-  r0=$(rss 10) r1=$(rss $nbig)
-  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --n $nbig peak RSS $r1 KB vs $r0 KB for 10 points"
   # the chunks (1024 rows) join: one header, every T once, increasing, from Tmin to Tmax
   "$S" flow --Tmin 0.01 --Tmax 10 --n 2049 >"$tmp/f1"
   awk -F, 'NR == 1 {h = ($1 == "exists"); for (i = 1; i <= NF; i++) if ($i == "T") c = i}
