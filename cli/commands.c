@@ -341,7 +341,7 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
   if (st) return report(st, &err);
   const sqw_params *p = &cx->params;
   printf("libsqwell %s: sheared dilute cohesive granular gas (square well)\n", sqw_version());
-  printf("e = %g, lambda = %g, phi = %g, nu12 %s (reduced units m = d = eps = 1)\n\n",
+  printf("e = %.15g, lambda = %.15g, phi = %.15g, nu12 %s (reduced units m = d = eps = 1)\n\n",
          p->e, p->lambda, p->phi, p->nu12 == SQW_NU12_PRINTED ? "printed" : "derived");
   printf("critical point      T_c        = %.10f\n", c.T_c);
   printf("                    gammadot_c = %.10f\n", c.gammadot_c);
