@@ -70,7 +70,9 @@ for k in 2 3; do
 done
 
 # ---- figures ------------------------------------------------------------
-gp() { gnuplot -e "Tc=$Tc; gc=$gc; etac=$etac; C1=$C1; C2=$C2; Tlb=$Tlb; D='$D'; OUT='$OUT'" -; }
+# steady MD states beside the theory (issue 11), recorded by scripts/md_theory.sh
+MD=data/md_theory_vs_md.csv
+gp() { gnuplot -e "Tc=$Tc; gc=$gc; etac=$etac; C1=$C1; C2=$C2; Tlb=$Tlb; D='$D'; OUT='$OUT'; MD='$MD'" -; }
 
 gp <<'EOF'
 set terminal pngcairo size 800,600 font "Sans,11"
@@ -88,7 +90,8 @@ set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs
 set label 1 "no steady state" at graph 0.02, graph 0.6 tc rgb "#555555"
 plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):4 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
      D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):4 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
-     D.'/bagnold.csv' u 1:2 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold, hard spheres (Santos et al.)"
+     D.'/bagnold.csv' u 1:2 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold, hard spheres (Santos et al.)", \
+     MD u 1:2:3 w yerrorbars pt 7 ps 1 lw 1.5 lc rgb "black" t "event-driven MD, N = 1372 (data/md\\_theory\\_vs\\_md.csv)"
 unset object 1; unset label 1; unset title
 set origin 0.5, 0.12; set size 0.45, 0.42
 unset logscale
@@ -121,6 +124,7 @@ set samples 400
 plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):6 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
      D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):6 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
      D.'/bagnold.csv' u 1:3 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold", \
+     MD u 1:4:5 w yerrorbars pt 7 ps 1 lw 1.5 lc rgb "black" t "event-driven MD, N = 1372", \
      [gc:gc*1.05] etac + law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" t "{/Symbol h}_c {/Symbol \261} (C_2^2{/Symbol h}_c^2/C_1{/Symbol g}_c)^{1/2}({/Symbol g}-{/Symbol g}_c)^{1/2}", \
      [gc:gc*1.05] etac - law*sqrt(x - gc) w l dt 3 lw 2 lc rgb "#27ae60" notitle
 unset object 1; unset title
@@ -151,7 +155,8 @@ set format y "10^{%L}"
 set object 1 rect from graph 0, graph 0 to first gc, graph 1 fc rgb "#dddddd" fs solid 0.6 noborder behind
 plot [0.015:0.6] D.'/flow.csv' u (strcol(10) eq "true" ? $5 : 1/0):9 w l lw 2 lc rgb "#1f5fbf" t "upper branch (stable)", \
      D.'/flow.csv' u (strcol(10) eq "false" ? $5 : 1/0):9 every 6 w p pt 2 ps 0.8 lc rgb "#c0392b" t "lower branch (unstable)", \
-     D.'/bagnold.csv' u 1:4 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold {/Symbol D}T_B"
+     D.'/bagnold.csv' u 1:4 w l dt 2 lw 1.5 lc rgb "black" t "Bagnold {/Symbol D}T_B", \
+     MD u 1:6:7 w yerrorbars pt 7 ps 1 lw 1.5 lc rgb "black" t "event-driven MD, N = 1372"
 EOF
 
 gp <<'EOF'
