@@ -13,7 +13,8 @@ import time and the library is dlopen'ed (cffi ABI mode, no compiler);
 see _lib.py for where both are looked for (SQWELL_LIBRARY, the build
 tree, an installed copy).
 
-Module contents: Model; the exceptions SqwellError, InvalidArgument
+Module contents: Model; Simulation (the event-driven MD of
+sqwell_md.h) and its Clusters; the exceptions SqwellError, InvalidArgument
 (a ValueError), NoSolution, ConvergenceError, OutOfMemory (a
 MemoryError), RangeError (an OverflowError); one IntEnum per C enum
 (Status, Branch, Matrix, Method, Nu12Convention, EvolveStop, ...), one
@@ -28,6 +29,7 @@ from ._api import Evolution, constants, ffi, functions, header_path, lib, librar
 from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory, RangeError,
                       SqwellError)
 from ._model import Model
+from ._simulation import Clusters, Simulation
 
 __version__ = version()
 
@@ -36,7 +38,7 @@ for _cls in list(_api.types.enums.values()) + list(_api.types.classes.values()):
     globals()[_cls.__name__] = _cls
 del _cls
 
-__all__ = (["Model", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
+__all__ = (["Model", "Simulation", "Clusters", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
             "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
             "ffi", "lib", "library_path", "header_path", "functions"]
            + sorted(constants)

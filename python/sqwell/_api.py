@@ -5,7 +5,8 @@ import dataclasses
 
 from . import _lib, _types
 
-ffi, lib, constants, functions, library_path, header_path = _lib.load()
+# functions: those of sqwell.h; md_functions: sqwell_md.h and sqwell_cluster.h
+ffi, lib, constants, functions, md_functions, library_path, header_path = _lib.load()
 types = _types.Types(ffi)
 
 

@@ -66,8 +66,13 @@ def parse(text):
             continue
         out.append(re.sub(r"\bSQW_API\b", "", line))
     cdef = "\n".join(l for l in out if l.strip())
-    # cffi takes only literals in array sizes: `double reserved[SQW_RESERVED]`
+    return substitute(cdef, constants), constants, functions
+
+
+def substitute(cdef, constants):
+    """cdef with the integer constants written in: cffi takes only
+    literals in array sizes (`double reserved[SQW_RESERVED]`)."""
     for name, value in constants.items():
         if isinstance(value, int):
             cdef = re.sub(r"\b%s\b" % name, str(value), cdef)
-    return cdef, constants, functions
+    return cdef

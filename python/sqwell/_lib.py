@@ -16,6 +16,11 @@ The header is SQWELL_HEADER if set, else include/sqwell.h beside the
 library's directory (build/../include in the tree, PREFIX/include when
 installed), else the tree's include/, /usr/local/include, /usr/include.  The header and the
 library must carry the same version.
+
+The headers of the simulation engine (sqwell_md.h) and of the cluster
+analysis (sqwell_cluster.h) are read from the directory of sqwell.h when
+they are there; without them the package still imports, and only
+sqwell.Simulation is unavailable.
 """
 
 import ctypes.util
@@ -31,6 +36,27 @@ _TREE = os.path.normpath(os.path.join(_PKG, "..", ".."))
 _PREFIXES = (sys.prefix, "/usr/local", "/usr")
 _LIBDIRS = ("lib", "lib64", "lib/x86_64-linux-gnu")
 _NAMES = ("libsqwell.so.0", "libsqwell.so")
+# beside sqwell.h, in this order (each includes sqwell.h, whose #include is dropped)
+EXTRA_HEADERS = ("sqwell_md.h", "sqwell_cluster.h")
+
+
+def _parse_all(header):
+    """(cdef, constants, functions of sqwell.h, functions of the extra
+    headers) for sqwell.h and the EXTRA_HEADERS found beside it."""
+    with open(header, encoding="utf-8") as f:
+        cdef, constants, functions = _cdef.parse(f.read())
+    parts, extra = [cdef], []
+    for name in EXTRA_HEADERS:
+        path = os.path.join(os.path.dirname(header), name)
+        if not os.path.exists(path):
+            continue
+        with open(path, encoding="utf-8") as f:
+            c, k, fns = _cdef.parse(f.read())
+        constants.update(k)
+        # sizes that these headers take from sqwell.h (SQW_RESERVED)
+        parts.append(_cdef.substitute(c, constants))
+        extra += fns
+    return "\n".join(parts), constants, functions, extra
 
 
 def _candidates():
@@ -71,7 +97,8 @@ def _header(libdir):
 
 
 def load():
-    """Returns (ffi, lib, constants, functions, library path, header path)."""
+    """Returns (ffi, lib, constants, functions of sqwell.h, functions of
+    the extra headers, library path, header path)."""
     candidates, from_env = _candidates()
     if not candidates:
         raise ImportError("sqwell: libsqwell.so not found: build it (make) or set "
@@ -79,8 +106,7 @@ def load():
     errors = []
     for path, libdir in candidates:
         header = _header(libdir)
-        with open(header, encoding="utf-8") as f:
-            cdef, constants, functions = _cdef.parse(f.read())
+        cdef, constants, functions, extra = _parse_all(header)
         ffi = cffi.FFI()
         ffi.cdef(cdef)
         try:
@@ -96,5 +122,5 @@ def load():
         if have != want:
             raise ImportError("sqwell: %s is version %d but %s declares %d"
                               % (path, have, header, want))
-        return ffi, lib, constants, functions, path, header
+        return ffi, lib, constants, functions, extra, path, header
     raise ImportError("sqwell: no libsqwell.so could be loaded: " + "; ".join(errors))

@@ -46,7 +46,7 @@ def data_fields(ctype):
     """The (name, CField) pairs of a struct, its reserved tail left out."""
     return [(f, cf) for f, cf in ctype.fields if f != RESERVED]
 # C types with no Python class of their own
-_SKIP = frozenset({"sqw_error", "sqw_model", "sqw_complex"})
+_SKIP = frozenset({"sqw_error", "sqw_model", "sqw_complex", "sqw_md"})
 
 
 def camel(cname):
@@ -151,7 +151,7 @@ class Types:
             dt = np.dtype((self.dtype_of(ctype.item), (ctype.length,)))
         elif ctype.kind == "enum" or ctype.cname in ("int", "long", "short", "signed char"):
             dt = np.dtype("i%d" % size)
-        elif ctype.cname in ("size_t", "unsigned int", "unsigned long"):
+        elif ctype.cname in ("size_t", "unsigned int", "unsigned long", "uint64_t", "uint32_t"):
             dt = np.dtype("u%d" % size)
         elif ctype.cname in ("double", "float"):
             dt = np.dtype("f%d" % size)

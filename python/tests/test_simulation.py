@@ -1,0 +1,172 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""sqwell.Simulation over sqw_md: the CLI's series bitwise, determinism,
+the exact energy balance, bad input, threads.  Small systems (N = 108):
+the whole file runs in a few seconds."""
+
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import sqwell
+from sqwell._simulation import SERIES_FIELDS
+from conftest import run_cli
+
+
+def test_every_md_function_is_bound():
+    assert "sqw_md_new" in sqwell._api.md_functions and "sqw_clusters" in sqwell._api.md_functions
+    for name in sqwell._api.md_functions:
+        assert callable(getattr(sqwell.lib, name)), name
+
+
+def _cli_series(glob, md):
+    d = run_cli(glob, "md", "--cells", 3, "--time", 10, "--sample", 1, *md)
+    return {f: np.array([np.nan if r[f] is None else r[f] for r in d["series"]])
+            for f in SERIES_FIELDS}
+
+
+@pytest.mark.parametrize("glob,kw,md", [
+    ({}, dict(seed=5), ["--seed", 5]),
+    (dict(e=0.9, lambda_=1.7, phi=0.02), dict(gammadot=0.2, boundary="walls", seed=7),
+     ["--gammadot", 0.2, "--boundary", "walls", "--seed", 7]),
+])
+def test_series_equals_the_cli_bitwise(glob, kw, md):
+    # the same C calls in the same order on the same doubles, and the
+    # CLI's JSON prints 17 digits (round-trips): equal, not close
+    with sqwell.Simulation(cells=3, **glob, **kw) as s:
+        r = s.series(10, 1)
+    c = _cli_series(glob, md)
+    assert len(r) == len(c["t"]) == 10
+    for f in SERIES_FIELDS:
+        assert np.array_equal(r[f], c[f], equal_nan=True), f
+    assert np.all(r["M2"] >= 1) and np.all(r["events"] > 0)
+
+
+def test_same_seed_same_bits_other_seed_differs():
+    def run(seed):
+        with sqwell.Simulation(cells=3, seed=seed) as s:
+            s.run(3)
+            return s.positions, s.velocities, s.info.events
+    a, b, c = run(11), run(11), run(12)
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y)
+    assert not np.array_equal(a[0], c[0])
+
+
+def test_state_shapes_and_copies():
+    s = sqwell.Simulation(cells=3, seed=2)
+    pos, vel = s.positions, s.velocities
+    assert pos.shape == vel.shape == (108, 3) and pos.dtype == np.float64
+    L = s.info.L
+    assert np.all((pos[:, 0] >= 0) & (pos[:, 0] < L) & (pos[:, 1] >= -L / 2) & (pos[:, 1] < L / 2))
+    pos[:] = 0  # a copy: the simulation is untouched
+    assert not np.array_equal(s.positions, pos)
+    # T0 = Bagnold by default: exactly T0 at t = 0 (peculiar velocities)
+    V = vel.copy()
+    V[:, 0] -= s.info.gammadot * s.positions[:, 1]
+    assert math.isclose(np.sum(V * V) / (3 * 108), s.info.T0, rel_tol=1e-13)
+
+
+def test_energy_conserved_elastic_unsheared():
+    # e = 1, gammadot = 0, periodic: no dissipation, no work; K + U is
+    # conserved exactly up to round-off (measured ~1e-15 relative)
+    with sqwell.Simulation(cells=3, e=1.0, gammadot=0.0, boundary="periodic", T0=1.0,
+                           seed=3) as s:
+        e0 = s.energy
+        s.advance_events(20000)
+        e1 = s.energy
+        assert s.info.events[sqwell.MdEventKind.ENTRY] > 100  # wells were crossed
+    E0, E1 = e0.K + e0.U, e1.K + e1.U
+    assert e1.dissipated == 0 and e1.work == 0
+    assert abs(E1 - E0) <= 1e-12 * e0.K
+    assert np.all(np.abs(e1.P) < 1e-10)
+
+
+def test_energy_balance_sheared():
+    # dissipative and sheared: K + U - (K0 + U0) = -work - dissipated
+    with sqwell.Simulation(cells=3, seed=4) as s:
+        e0 = s.energy
+        s.run(5)
+        e1 = s.energy
+    lhs = (e1.K + e1.U) - (e0.K + e0.U)
+    rhs = -e1.work - e1.dissipated + e1.wall_work
+    assert e1.dissipated > 0 and abs(lhs - rhs) <= 1e-10 * e0.K
+
+
+def test_run_is_relative_and_run_until_absolute():
+    s = sqwell.Simulation(cells=3)
+    assert s.run(1.5) == 1.5 and s.run(1.0) == 2.5
+    assert s.run_until(3.0) == 3.0
+    with pytest.raises(sqwell.InvalidArgument):
+        s.run_until(1.0)  # before the clock
+    t = s.advance_events(10)
+    assert 3.0 < t and s.info.t == t
+
+
+def test_window_and_reset():
+    s = sqwell.Simulation(cells=3)
+    with pytest.raises(sqwell.InvalidArgument):
+        s.window()  # empty at t = 0
+    s.run(2)
+    w = s.window()
+    assert (w.t0, w.t1) == (0.0, 2.0) and w.T > 0
+    s.reset_window()
+    s.run(1)
+    assert (s.window().t0, s.window().t1) == (2.0, 3.0)
+
+
+def test_clusters_against_a_direct_count():
+    s = sqwell.Simulation(cells=3, seed=9)
+    s.run(2)
+    c = s.clusters()
+    assert c.n == 108 and int(np.sum(c.size_hist * np.arange(109))) == 108
+    assert c.n_clusters == int(np.sum(c.size_hist))
+    assert c.M2 == np.sum(c.size_hist * np.arange(109) ** 2) / 108
+    # the C's count of pairs inside the well: each pair closer than lambda
+    # joins, so at most that many merges
+    assert 108 - c.n_clusters <= s.info.inside
+
+
+@pytest.mark.parametrize("kw,name", [
+    (dict(e=1.5), "e"), (dict(phi=-1), "phi"), (dict(lambda_=3.0), "lambda_"),
+    (dict(gammadot=-1), "gammadot"), (dict(cells=0), "cells"),
+    (dict(boundary="sideways"), "boundary"), (dict(wall="soft"), "wall"),
+    (dict(T0=-1.0), "T0"), (dict(gammadot=0.1, boundary="periodic"), "gammadot"),
+    (dict(seed=-1), "seed"), (dict(eps=0.5), "eps"),
+])
+def test_invalid_arguments_name_the_parameter(kw, name):
+    with pytest.raises(sqwell.InvalidArgument) as ex:
+        sqwell.Simulation(**dict(dict(cells=3), **kw))
+    assert name in str(ex.value) and ex.value.status == 1
+
+
+def test_bad_calls_raise():
+    s = sqwell.Simulation(cells=3)
+    with pytest.raises(TypeError):
+        sqwell.Simulation(cells=3.5)
+    for bad in [lambda: s.run(-1), lambda: s.run(math.nan), lambda: s.series(0.0, 1),
+                lambda: s.series(5, 0), lambda: s.advance_events(-1),
+                lambda: s.clusters(cutoff=1e9)]:
+        with pytest.raises(sqwell.InvalidArgument):
+            bad()
+    s.close()
+    s.close()
+    with pytest.raises(sqwell.InvalidArgument):
+        s.info
+
+
+def test_two_threads_do_not_interfere():
+    def run(seed):
+        with sqwell.Simulation(cells=3, seed=seed) as s:
+            s.run(4)
+            return s.positions
+    want = {seed: run(seed) for seed in (21, 22)}
+    got = {}
+    threads = [threading.Thread(target=lambda k=k: got.__setitem__(k, run(k))) for k in want]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for k in want:
+        assert np.array_equal(got[k], want[k])
