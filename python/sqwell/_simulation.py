@@ -151,8 +151,9 @@ class Simulation:
         return self.info.t
 
     def advance_events(self, n):
-        """Executes exactly n events (stale predictions not counted as
-        events by the C engine's rule); returns the clock, the last event's time."""
+        """Executes n calendar events (the C engine counts invalidated
+        predictions, info.events[MdEventKind.STALE], among them); returns
+        the clock, the time of the last one."""
         n = _int("n", n)
         if n < 0:
             raise InvalidArgument("n = %d is out of range: need n >= 0" % n)

@@ -77,6 +77,7 @@ def test_energy_conserved_elastic_unsheared():
         s.advance_events(20000)
         e1 = s.energy
         assert s.info.events[sqwell.MdEventKind.ENTRY] > 100  # wells were crossed
+        assert int(s.info.events.sum()) == 20000  # stale predictions count
     E0, E1 = e0.K + e0.U, e1.K + e1.U
     assert e1.dissipated == 0 and e1.work == 0
     assert abs(E1 - E0) <= 1e-12 * e0.K
@@ -102,6 +103,9 @@ def test_run_is_relative_and_run_until_absolute():
         s.run_until(1.0)  # before the clock
     t = s.advance_events(10)
     assert 3.0 < t and s.info.t == t
+    with pytest.raises(sqwell.RangeError):
+        s.run(1.0, max_events=5)  # the budget runs out before the time
+    assert s.info.t < t + 1.0
 
 
 def test_window_and_reset():
