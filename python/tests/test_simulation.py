@@ -174,3 +174,57 @@ def test_two_threads_do_not_interfere():
         t.join()
     for k in want:
         assert np.array_equal(got[k], want[k])
+
+
+def _rss():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096
+
+
+def test_garbage_collector_frees_the_c_simulation():
+    kw = dict(cells=2, T0=1.0)
+    per = sqwell.Simulation(**kw).info.bytes  # heap held by one simulation
+    for _ in range(200):
+        sqwell.Simulation(**kw)
+    r0 = _rss()
+    for _ in range(5000):
+        sqwell.Simulation(**kw)
+    freed = _rss() - r0
+    kept = [sqwell.Simulation(**kw) for _ in range(5000)]  # the control: a leak's size
+    held = _rss() - r0 - freed
+    assert held > 0.5 * 5000 * per and freed < 0.1 * held, (freed, held)
+    del kept
+
+
+def _components(pos, L, shift, cutoff):
+    """Cluster sizes by brute force: all pairs under the Lees-Edwards
+    minimum image (docs/simulation.md s.3), then union-find."""
+    n = len(pos)
+    d = pos[None, :, :] - pos[:, None, :]
+    up, down = d[..., 1] > L / 2, d[..., 1] < -L / 2
+    d[..., 1] -= L * up - L * down
+    d[..., 0] -= shift * up - shift * down
+    d[..., 0] -= L * np.round(d[..., 0] / L)
+    d[..., 2] -= L * np.round(d[..., 2] / L)
+    near = np.sum(d * d, axis=-1) < cutoff * cutoff
+    parent = list(range(n))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    for i, j in zip(*np.nonzero(np.triu(near, 1))):
+        parent[root(i)] = root(j)
+    return np.bincount(np.bincount([root(i) for i in range(n)]), minlength=n + 1)
+
+
+@pytest.mark.parametrize("seed", [9, 11])  # 11: a pair joined only across the sheared images
+def test_clusters_equal_a_brute_force_count(seed):
+    s = sqwell.Simulation(cells=3, seed=seed, e=0.9)
+    s.run(17)  # D = gammadot L t mod L = 0.7 L (t = 20 would give 0)
+    f, c = s.info, s.clusters()
+    hist = _components(s.positions, f.L, f.shift, 1.5)
+    hist[0] = 0
+    assert f.shift != 0 and c.n_clusters < 108  # the images and some clusters are exercised
+    assert np.array_equal(c.size_hist, hist)
