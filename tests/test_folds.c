@@ -248,6 +248,18 @@ static void list_contract(void) {
     if (fabs(at[i].T / f[1].T - 1) < 1e-3) near++;
   CHECK(near == 1, "the maximum fold's state once (%d of %zu)", near, k);
   free(at);
+  /* a flow curve that fails writes nothing (issue 10 row 5): here the
+   * second temperature is invalid, found only after the first is valid */
+  {
+    double Tbad[2] = {1, NAN};
+    sqw_steady o[2], og[2];
+    int so[2] = {77, 77};
+    memset(o, 0x5a, sizeof o);
+    memcpy(og, o, sizeof o);
+    CHECK(sqw_flow_curve(m, Tbad, 2, o, so, &err) == SQW_EINVAL && strstr(err.message, "T[i]"),
+          "flow with a NaN: %s", err.message);
+    CHECK(memcmp(o, og, sizeof o) == 0 && so[0] == 77 && so[1] == 77, "flow wrote nothing");
+  }
   /* the flow curve labels pieces and zeroes the points without a state */
   double T[3] = {f[0].T * 2, f[1].T * 0.9, 1e-8};
   sqw_steady fc[3];
