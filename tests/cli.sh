@@ -2,31 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests: keys, formats, exit codes, error messages, values against the
 # reference file.  Usage: tests/cli.sh build/sqwell
-set -u
-# SQW_RUNNER (e.g. valgrind) wraps every call of the tool
-if [ -n "${SQW_RUNNER:-}" ]; then
-  wrapped=$(mktemp)
-  printf '#!/bin/sh\nexec %s %s "$@"\n' "$SQW_RUNNER" "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" >"$wrapped"
-  chmod +x "$wrapped"
-  S=$wrapped
-else
-  S=$1
-fi
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp" ${wrapped:-}' EXIT
-
-# expect_fail CODE PARAM ARGS...: exit CODE, PARAM named on stderr, stdout empty
-expect_fail() {
-  code=$1 param=$2; shift 2
-  "$S" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
-  if [ "$rc" -ne "$code" ]; then bad "sqwell $* exited $rc, want $code"; return; fi
-  if [ -s "$tmp/out" ]; then bad "sqwell $* wrote to stdout"; return; fi
-  if ! grep -q -- "$param" "$tmp/err"; then bad "sqwell $*: stderr does not name $param: $(cat "$tmp/err")"; return; fi
-  ok
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 # json_keys CMD...: the keys of the flat JSON object, in order
 json_keys() { "$S" --format json "$@" | tr -d '{}' | tr ',' '\n' | sed 's/^ *"\([^"]*\)".*/\1/' | tr '\n' ' '; }
@@ -266,5 +242,4 @@ expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
 # "transients")
 [ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary

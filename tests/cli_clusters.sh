@@ -3,13 +3,8 @@
 # CLI tests of `sqwell clusters`: values on known snapshots, formats,
 # options against the file's keys, and malformed files (exit 2, the line
 # named).  Usage: tests/cli_clusters.sh build/sqwell
-set -u
-S=$1
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/cli_lib.sh"
+S=$SQW_BIN # the runner is applied per call below (sq)
 # SQW_RUNNER (e.g. valgrind) wraps every call of the tool; clusters does
 # not use the model, so --method plain spares the fast path's tables
 # (most of a call's time under valgrind); one call below keeps the default
@@ -113,5 +108,4 @@ sq clusters --snapshot "$tmp/none.xyz" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && 
 sq clusters --snapshot /dev/null >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "regular file" "$tmp/err" && ok || bad "a device is refused"
 sq clusters >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "snapshot" "$tmp/err" && ok || bad "no --snapshot"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary

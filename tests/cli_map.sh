@@ -3,13 +3,8 @@
 # `sqwell map` (shared tables per lambda) against `sqwell critical` (a
 # model with its own tables) point by point: the same digits.  Usage:
 # tests/cli_map.sh build/sqwell; the last line is "N passed, M failed".
-set -u
-S=$1
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/cli_lib.sh"
+S=$SQW_BIN # not under the runner: each map builds tables for every lambda
 
 "$S" --phi 0.05 --nu12 derived map --e-list 0.9,0.99,1 --lambda-list 1.2,2 >"$tmp/map"; rc=$?
 [ "$rc" -eq 0 ] && ok || bad "map exited $rc"
@@ -32,5 +27,4 @@ for args in "--e-list 0.9,1.5 --lambda-list 1.5" "--e-list 0.9 --lambda-list 1.5
   "$S" map $args >"$tmp/out" 2>"$tmp/err"; rc=$?
   [ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "-list" "$tmp/err" && ok || bad "map $args: exit $rc, $(cat "$tmp/err")"
 done
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary

@@ -3,29 +3,7 @@
 # CLI tests of `sqwell md`: exit codes and the parameter named for bad
 # input, the summary's keys, determinism, snapshots.  Small and short runs
 # (N = 108): the physics is tested in the C suites.  Usage: tests/cli_md.sh CLI
-set -u
-if [ -n "${SQW_RUNNER:-}" ]; then
-  wrapped=$(mktemp)
-  printf '#!/bin/sh\nexec %s %s "$@"\n' "$SQW_RUNNER" "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" >"$wrapped"
-  chmod +x "$wrapped"
-  S=$wrapped
-else
-  S=$1
-fi
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp" ${wrapped:-}' EXIT
-
-expect_fail() { # CODE PARAM ARGS...
-  code=$1 param=$2; shift 2
-  "$S" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
-  if [ "$rc" -ne "$code" ]; then bad "sqwell $* exited $rc, want $code"; return; fi
-  if [ -s "$tmp/out" ]; then bad "sqwell $* wrote to stdout"; return; fi
-  if ! grep -q -- "$param" "$tmp/err"; then bad "sqwell $*: stderr does not name $param: $(cat "$tmp/err")"; return; fi
-  ok
-}
+. "$(dirname "$0")/cli_lib.sh"
 small="--cells 3 --time 10 --sample 1"
 expect_fail 2 cells md --cells 0
 expect_fail 2 cells md --cells 2.5
@@ -92,5 +70,4 @@ awk -F, -v tc="$(col t)" -v mc="$(col M2)" 'FNR == 1 { next } NR == FNR { m2[$1 
 "$S" md $small --ck /dev/full >/dev/null 2>"$tmp/err"; [ $? -eq 3 ] && grep -q -- "--ck" "$tmp/err" && ok ||
   bad "--ck /dev/full: exit 3 naming --ck"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary
