@@ -439,8 +439,8 @@ typedef struct sqw_evolve_point {
  * their number into *n and the reason it stopped into *why.  cap >= 2.
  * The end point is the last accepted state with T in [SQW_T_MIN,
  * SQW_T_MAX].  The work is bounded: 1e7 evaluations of the integrands
- * (1 to 5 s of CPU; a step costs 9 with T in the fast path's tables,
- * [1e-3, 1e4], some 2000 outside), after which the call is SQW_ENOCONV,
+ * (1 to 5 s of CPU; a step costs 9 on the fast path, some 2000 on the
+ * plain one), after which the call is SQW_ENOCONV,
  * its message giving the state reached, from which a new call can go on.
  * Runs to a steady state take 1e3 to 3e5 steps; the explicit stepper
  * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas
