@@ -6,6 +6,7 @@ import re
 from . import _api as a
 from . import _types
 from ._errors import InvalidArgument, from_status
+from ._handle import CHandle
 from ._types import np  # numpy on first use: scalar methods need none
 
 
@@ -37,7 +38,7 @@ def _choice(name, value, cls):
         name, value, ", ".join(m.lower().replace("_", "-") for m in cls.__members__)))
 
 
-class Model:
+class Model(CHandle):
     """An immutable libsqwell model (sqw_model) for the parameters given.
 
     Model(e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
@@ -55,6 +56,7 @@ class Model:
     failures raise the SqwellError subclass of the C status, with the C
     message.
     """
+    _what = "model"
 
     def __init__(self, e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
         p = a.ffi.new("sqw_params *")
@@ -69,31 +71,8 @@ class Model:
         if st:
             # the name the user gave: lambda_ (lambda is a Python keyword)
             raise from_status(st, re.sub(r"\blambda\b", "lambda_", a.message(st, err)))
-        self._m = a.ffi.gc(out[0], a.lib.sqw_model_free)
+        self._h = a.ffi.gc(out[0], a.lib.sqw_model_free)
 
-    # ---- lifetime -------------------------------------------------------
-
-    def close(self):
-        """Frees the C model now (idempotent); later calls raise InvalidArgument."""
-        m, self._m = self._m, None
-        if m is not None:
-            a.ffi.release(m)
-
-    @property
-    def closed(self):
-        return self._m is None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-    def _ptr(self):
-        if self._m is None:
-            raise InvalidArgument("model is closed")
-        return self._m
 
     def _call(self, fn, args, out_type):
         """fn(model, *args, out, err) -> the converted *out."""
@@ -106,7 +85,7 @@ class Model:
         return a.types.convert(out[0], a.ffi.typeof(out_type))
 
     def __repr__(self):
-        if self._m is None:
+        if self._h is None:
             return "<sqwell.Model (closed)>"
         p = self.params
         return "sqwell.Model(e=%r, lambda_=%r, phi=%r, nu12=%r, method=%r)" % (

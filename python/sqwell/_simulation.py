@@ -11,6 +11,7 @@ import threading
 
 from . import _api as a
 from ._errors import InvalidArgument, from_status
+from ._handle import CHandle
 from ._model import _choice, _real
 from ._types import np
 
@@ -46,7 +47,7 @@ def _int(name, x):
     return int(x)
 
 
-class Simulation:
+class Simulation(CHandle):
     """An event-driven MD simulation (sqw_md) at t = 0.
 
     Simulation(e=0.99, lambda_=1.5, phi=0.01, gammadot=0.1, cells=7,
@@ -60,6 +61,7 @@ class Simulation:
     simulations may run in distinct threads at once (cffi releases the
     GIL); calls on one simulation are serialised by a lock.
     """
+    _what = "simulation"
 
     def __init__(self, e=0.99, lambda_=1.5, phi=0.01, gammadot=0.1, cells=7,
                  boundary="lees-edwards", T0=None, seed=1, eps=1, wall="bounce-back",
@@ -87,35 +89,12 @@ class Simulation:
         st = a.lib.sqw_md_new(p, out, err)
         if st:
             raise from_status(st, re.sub(r"\blambda\b", "lambda_", a.message(st, err)))
-        self._md = a.ffi.gc(out[0], a.lib.sqw_md_free)
+        self._h = a.ffi.gc(out[0], a.lib.sqw_md_free)
         self._lambda = getattr(p, "lambda")
         self._walls = p.boundary == a.lib.SQW_MD_WALLS
         self._lock = threading.Lock()
         self._n = self.info.n
 
-    # ---- lifetime -------------------------------------------------------
-
-    def close(self):
-        """Frees the C simulation now (idempotent); later calls raise InvalidArgument."""
-        md, self._md = self._md, None
-        if md is not None:
-            a.ffi.release(md)
-
-    @property
-    def closed(self):
-        return self._md is None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-    def _ptr(self):
-        if self._md is None:
-            raise InvalidArgument("simulation is closed")
-        return self._md
 
     def _check(self, st, err):
         if st:
@@ -253,7 +232,7 @@ class Simulation:
         return out
 
     def __repr__(self):
-        if self._md is None:
+        if self._h is None:
             return "<sqwell.Simulation (closed)>"
         f = self.info
         return "<sqwell.Simulation n=%d L=%.6g t=%.6g>" % (f.n, f.L, f.t)
