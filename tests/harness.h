@@ -53,6 +53,9 @@ static inline double fd_richardson(double fm, double fp, double fm2,
 
 #include "sqwell.h"
 
+/* The paper's defaults but for the given fields (test_main.c). */
+sqw_params test_params(double e, double lambda, double phi,
+                       sqw_nu12_convention nu12);
 /* A model with the paper's defaults but for the given fields; checks that
  * creation succeeds (test_main.c). */
 sqw_model *test_model(double e, double lambda, double phi,

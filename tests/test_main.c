@@ -9,14 +9,20 @@
 
 int h_pass, h_fail;
 
-sqw_model *test_model(double e, double lambda, double phi,
-                      sqw_nu12_convention nu12, sqw_method method) {
+sqw_params test_params(double e, double lambda, double phi,
+                       sqw_nu12_convention nu12) {
   sqw_params p;
   sqw_params_default(&p);
   p.e = e;
   p.lambda = lambda;
   p.phi = phi;
   p.nu12 = nu12;
+  return p;
+}
+
+sqw_model *test_model(double e, double lambda, double phi,
+                      sqw_nu12_convention nu12, sqw_method method) {
+  sqw_params p = test_params(e, lambda, phi, nu12);
   p.method = method;
   sqw_model *m = NULL;
   int st = sqw_model_new(&p, &m, NULL);

@@ -12,15 +12,6 @@
 #include "harness.h"
 #include "internal.h"
 
-static sqw_params params(double e, double lambda, double phi, sqw_nu12_convention nu12) {
-  sqw_params p;
-  sqw_params_default(&p);
-  p.e = e;
-  p.lambda = lambda;
-  p.phi = phi;
-  p.nu12 = nu12;
-  return p;
-}
 
 /* Rates at a few temperatures and the critical point: what a map uses. */
 typedef struct outcome {
@@ -47,7 +38,7 @@ static void shared_equals_own(void) {
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++)
       for (int k = 0; k < 2; k++) {
-        sqw_params p = params(es[i], 1.5, phis[j], (sqw_nu12_convention)k);
+        sqw_params p = test_params(es[i], 1.5, phis[j], (sqw_nu12_convention)k);
         sqw_model *a = NULL, *b = NULL;
         CHECK(sqw_model_new_with_tables(&p, t, &a, NULL) == SQW_OK, "shared model");
         CHECK(sqw_model_new(&p, &b, NULL) == SQW_OK, "own model");
@@ -66,7 +57,7 @@ static void shared_equals_own(void) {
 static void models_outlive_reference(void) {
   sqw_tables *t = NULL;
   CHECK(sqw_tables_new(2.0, &t, NULL) == SQW_OK, "tables");
-  sqw_params p1 = params(0.9, 2.0, 0.01, SQW_NU12_PRINTED), p2 = params(0.7, 2.0, 0.1, SQW_NU12_DERIVED);
+  sqw_params p1 = test_params(0.9, 2.0, 0.01, SQW_NU12_PRINTED), p2 = test_params(0.7, 2.0, 0.1, SQW_NU12_DERIVED);
   sqw_model *a = NULL, *b = NULL;
   CHECK(sqw_model_new_with_tables(&p1, t, &a, NULL) == SQW_OK, "model a");
   CHECK(sqw_model_new_with_tables(&p2, t, &b, NULL) == SQW_OK, "model b");
@@ -88,7 +79,7 @@ static void bad_arguments(void) {
   CHECK(sqw_tables_new(1000, &t, &err) == SQW_EINVAL, "lambda above SQW_LAMBDA_MAX");
   CHECK(sqw_tables_new(1.5, NULL, &err) == SQW_EINVAL && strstr(err.message, "out"), "out NULL");
   CHECK(sqw_tables_new(1.5, &t, NULL) == SQW_OK, "tables");
-  sqw_params p = params(0.9, 1.5000001, 0.01, SQW_NU12_PRINTED);
+  sqw_params p = test_params(0.9, 1.5000001, 0.01, SQW_NU12_PRINTED);
   sqw_model *m = NULL;
   CHECK(sqw_model_new_with_tables(&p, t, &m, &err) == SQW_EINVAL && !m &&
             strstr(err.message, "lambda = 1.5000001"),
@@ -122,7 +113,7 @@ typedef struct job {
 
 static void *thread_main(void *p) {
   job *j = p;
-  sqw_params q = params(0.99 - 0.01 * j->seed, 1.5, 0.01, SQW_NU12_PRINTED);
+  sqw_params q = test_params(0.99 - 0.01 * j->seed, 1.5, 0.01, SQW_NU12_PRINTED);
   for (int rep = 0; rep < 3; rep++) {
     sqw_model *m = NULL;
     if (sqw_model_new_with_tables(&q, j->t, &m, NULL)) {
@@ -142,7 +133,7 @@ static void threads_share_tables(void) {
   /* one model per thread, made before the threads hold theirs */
   sqw_model *keep[NTHREADS];
   for (int i = 0; i < NTHREADS; i++) {
-    sqw_params q = params(0.99 - 0.01 * i, 1.5, 0.01, SQW_NU12_PRINTED);
+    sqw_params q = test_params(0.99 - 0.01 * i, 1.5, 0.01, SQW_NU12_PRINTED);
     CHECK(sqw_model_new_with_tables(&q, t, &keep[i], NULL) == SQW_OK, "model %d", i);
     evaluate(keep[i], &solo[i].o);
     jobs[i].t = t;
@@ -166,7 +157,7 @@ static void zeta1_fast_vs_closed(void) {
   const double lambdas[] = {1.001, 1.05, 1.5, 5, 100};
   double worst = 0;
   for (int l = 0; l < 5; l++) {
-    sqw_params p = params(0.9, lambdas[l], 0.01, SQW_NU12_PRINTED);
+    sqw_params p = test_params(0.9, lambdas[l], 0.01, SQW_NU12_PRINTED);
     p.method = SQW_METHOD_PLAIN; /* the model only carries lambda here */
     sqw_model *m = NULL;
     CHECK(sqw_model_new(&p, &m, NULL) == SQW_OK, "model");
@@ -196,7 +187,7 @@ static void zeta1_fast_vs_closed(void) {
 static void thinnest_well(void) {
   sqw_tables *t = NULL;
   CHECK(sqw_tables_new(SQW_LAMBDA_MIN, &t, NULL) == SQW_OK, "tables at SQW_LAMBDA_MIN");
-  sqw_params p = params(0.99, SQW_LAMBDA_MIN, 0.01, SQW_NU12_PRINTED);
+  sqw_params p = test_params(0.99, SQW_LAMBDA_MIN, 0.01, SQW_NU12_PRINTED);
   sqw_model *f = NULL, *q = NULL;
   CHECK(sqw_model_new_with_tables(&p, t, &f, NULL) == SQW_OK, "fast model");
   p.method = SQW_METHOD_PLAIN;
