@@ -74,7 +74,7 @@ static int fit(fitter *ft, double a, double b, int depth) {
   double *next = malloc((size_t)nf * maxn * sizeof *next);
   double *coef = malloc((size_t)nf * maxn * sizeof *coef);
   double *y = malloc((size_t)nf * sizeof *y);
-  double *ctab = malloc((size_t)maxn * maxn * sizeof *ctab);
+  double *ctab = malloc(((size_t)maxn * maxn + 4 * (size_t)maxn) * sizeof *ctab);
   int st = (vals && next && coef && y && ctab) ? SQW_OK : SQW_ENOMEM;
   int n = 0, accepted = 0;
   int first = ft->guess > ft->min_nodes ? ft->guess : ft->min_nodes;
@@ -94,8 +94,11 @@ static int fit(fitter *ft, double a, double b, int depth) {
     n = target;
     memcpy(vals, next, (size_t)nf * maxn * sizeof *vals);
     int ok = 1, len = 3;
+    /* cos(pi j (2i+1) / 2n) takes only the 4n values cos(pi k / 2n):
+     * 4n cosines instead of n^2 (they were a tenth of a table build) */
+    for (int k = 0; k < 4 * n; k++) ctab[(size_t)n * n + k] = cos(M_PI * k / (2.0 * n));
     for (int j = 0; j < n; j++)
-      for (int i = 0; i < n; i++) ctab[j * n + i] = cos(M_PI * j * (i + 0.5) / n);
+      for (int i = 0; i < n; i++) ctab[j * n + i] = ctab[(size_t)n * n + (j * (2 * i + 1)) % (4 * n)];
     for (int q = 0; q < nf; q++) {
       double *c = coef + (size_t)q * maxn, size = 0;
       for (int i = 0; i < n; i++) {

@@ -164,7 +164,7 @@ static void moment_vec(double v, void *p, double *out) {
 static int vquad(moment_ctx *mc, double a, double b, double *sum) {
   double part[NM];
   long n = 0;
-  int st = sqw_quad_vec(moment_vec, mc, mc->nm, a, b, QUAD_EPSREL,
+  int st = sqw_quad_vec(moment_vec, mc, mc->nm, a, b, 1, 0, QUAD_EPSREL,
                         QUAD_EPSFLOOR, part, &n);
   mc->nevals += n;
   for (int q = 0; q < mc->nm; q++) sum[q] += part[q];

@@ -83,13 +83,16 @@ int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
              double epsrel, double epsfloor, sqw_quad_result *r);
 
 /* Several integrands at the same nodes: adaptive Gauss-Legendre (16
- * points, error from 8), bisecting the interval worst for any component
- * until every component meets max(epsrel |I|, epsfloor Int|f|).  For
- * smooth (analytic) integrands; out[n] is written even on failure. */
+ * points, error from 8) on `panels` equal panels to start with (where the
+ * caller knows one is too few, the first split is known), bisecting the
+ * panel worst for any component until every component meets
+ * max(epsabs, epsrel |I|, epsfloor Int|f|).  For smooth (analytic)
+ * integrands; out[n] is written even on failure. */
 #define SQW_QVEC_MAX 9
 typedef void (*sqw_vintegrand)(double x, void *ctx, double *out);
 int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
-                 double epsrel, double epsfloor, double *out, long *nevals);
+                 int panels, double epsabs, double epsrel, double epsfloor,
+                 double *out, long *nevals);
 
 /* roots.c: Brent-Dekker on a bracket [a, b] with f(a) f(b) <= 0 given.
  * f writes a non-OK status through its last argument to stop the search.

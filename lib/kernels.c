@@ -46,9 +46,16 @@ typedef struct inner_ctx {
   enum part part;
 } inner_ctx;
 
-/* eps for b = lambda sin(theta): y = sin(theta), sqrt(1 - y^2) = cos. */
-static double eps_lambda_sub(const sqw_speed *s, double sn, double cs) {
-  return asin(sn * s->N2m1 / (s->N * (sqrt(s->N2m1 + cs * cs) + cs)));
+/* sin and cos of eps = asin(x) >= 0 for b = lambda sin(theta), from the
+ * rewriting above: x = (b/lambda)(N^2-1) / (N [sqrt(N^2-y^2) + sqrt(1-y^2)])
+ * with y = sin(theta).  Algebraic, like everything below: the inner
+ * integrals are most of a table build, and a trigonometric call costs
+ * several times a square root. */
+static void eps_lambda(const sqw_speed *s, double sn, double cs, double *se,
+                       double *ce) {
+  double x = sn * s->N2m1 / (s->N * (sqrt(s->N2m1 + cs * cs) + cs));
+  *se = x;
+  *ce = sqrt((1 - x) * (1 + x));
 }
 
 #define KBIT(k) (1u << (k))
@@ -56,7 +63,20 @@ static double eps_lambda_sub(const sqw_speed *s, double sn, double cs) {
 /* c < c_lambda: every b < lambda hits the core; b = lambda sin(theta).
  * Writes out[k] for each kernel k in mask; they share the angles.  Takes
  * sin and cos of theta (not theta) so that a caller can keep cos(theta)
- * accurate near theta = pi/2. */
+ * accurate near theta = pi/2.
+ *
+ * Here psi = alpha + eps = theta + delta with delta = asin(b/N) - asin(b/(N lambda))
+ * ... in terms of y = sin(theta): delta = asin(lambda y/N) - asin(y/N), so
+ *   sin(delta) = y (lambda^2 - 1) / (lambda q + r),
+ *   q = sqrt(N^2 - y^2),  r = sqrt(N^2 - b^2),
+ * which vanishes with lambda^2 - 1 and has no cancellation.  As for c >
+ * c_lambda, the hard-sphere-like parts are taken out: in nu11
+ * (1 - 3 sin^2 psi) = (1 - 3 y^2) - 3 sin(delta) sin(2 theta + delta), the
+ * first part integrating to -lambda^2 kappa / 4 in closed form
+ * (core_below_closed); in nu12, chi1 jac = -lambda y cos^2 + D and
+ * -sin(4 psi) = -sin(4 theta) + ds, and y^2 cos^2 sin(4 theta) integrates
+ * to zero.  Without this, B11 and B12 of a thin well (lambda -> 1, c up to
+ * c_lambda ~ 1/sqrt(lambda - 1)) lose log10(c^2) digits. */
 static void core_below(const sqw_speed *s, unsigned mask, double sn,
                        double cs, double out[SQW_K_COUNT]) {
   double l = s->lambda;
@@ -64,23 +84,34 @@ static void core_below(const sqw_speed *s, unsigned mask, double sn,
   double Nb2 = s->kappa + s->lambda2 * cs * cs; /* N^2 - b^2 */
   if (mask & KBIT(SQW_K_ZETA1)) out[SQW_K_ZETA1] = b * Nb2 * jac;
   if (!(mask & ~KBIT(SQW_K_ZETA1))) return;
-  double alpha = atan2(b, sqrt(Nb2));
-  double psi = alpha + eps_lambda_sub(s, sn, cs);
-  if (mask & KBIT(SQW_K_NU0)) {
-    double s2 = sin(2 * psi);
-    out[SQW_K_NU0] = b * s2 * s2 * jac;
-  }
-  if (mask & KBIT(SQW_K_NU11)) {
-    double sp = sin(psi);
-    out[SQW_K_NU11] = b * Nb2 * (1 - 3 * sp * sp) * jac;
-  }
+  double lm1 = (l - 1) * (l + 1); /* lambda^2 - 1 with its digits */
+  double r = sqrt(Nb2), q = sqrt(s->N2m1 + cs * cs);
+  double sd = sn * lm1 / (l * q + r), cd = sqrt((1 - sd) * (1 + sd)); /* delta */
+  double sp = sn * cd + cs * sd, cp = cs * cd - sn * sd;              /* psi   */
+  double s2 = 2 * sp * cp;                                            /* sin 2 psi */
+  double s2t = 2 * sn * cs, c2t = (cs - sn) * (cs + sn);              /* 2 theta   */
+  if (mask & KBIT(SQW_K_NU0)) out[SQW_K_NU0] = b * s2 * s2 * jac;
+  if (mask & KBIT(SQW_K_NU11))
+    out[SQW_K_NU11] = -3 * b * Nb2 * sd * (s2t * cd + c2t * sd) * jac;
   if (mask & KBIT(SQW_K_NU12)) {
-    /* chi1 * jac; its 1/sqrt(lambda^2 - b^2) term is cancelled by jac. */
-    double chi1_jac =
-        -(b * Nb2 + jac * b * sqrt(Nb2) / s->N2 -
-          cs * b * Nb2 / (s->N2 * sqrt(s->N2m1 + cs * cs)));
-    out[SQW_K_NU12] = b * chi1_jac * -sin(4 * psi);
+    /* chi1 jac = -(T1 + T2 + T3) (docs/physics.md s.3, times jac):
+     * T1 = lambda y (kappa + lambda^2 cos^2), T2 + T3 = lambda y cos r
+     * (lambda^2 - 1) / (q (lambda q + r)); all terms positive.  D = chi1
+     * jac + lambda y cos^2, the part that does not integrate to zero. */
+    double D = -(l * sn * s->kappa + l * sn * cs * cs * lm1 +
+                 l * sn * cs * r * lm1 / (q * (l * q + r)));
+    double s2d = 2 * sd * cd, c2d = 1 - 2 * sd * sd;      /* 2 delta */
+    double s4t = 2 * s2t * c2t, c4t = (c2t - s2t) * (c2t + s2t);
+    double ds = -2 * (c4t * c2d - s4t * s2d) * s2d;        /* -2 cos(4t+2d) sin 2d */
+    double s4 = 2 * s2 * (1 - 2 * sp * sp);                /* sin 4 psi */
+    out[SQW_K_NU12] = b * (D * -s4 - l * sn * cs * cs * ds);
   }
+}
+
+/* The closed-form part of B_k below c_lambda that core_below leaves out:
+ * lambda^2 Int_0^(pi/2) y cos (kappa + lambda^2 cos^2)(1 - 3 y^2) dtheta. */
+static double core_below_closed(const sqw_speed *s, sqw_kernel k) {
+  return k == SQW_K_NU11 && !s->grazing ? -0.25 * s->lambda2 * s->kappa : 0;
 }
 
 /* c > c_lambda: core hits for b < N; b = N sin(theta), alpha = theta. */
@@ -117,7 +148,9 @@ static void core_above(const sqw_speed *s, unsigned mask, double sn,
 
 /* c > c_lambda, N < b < lambda: the well only; b = lambda sin(theta). */
 static double grazing(const sqw_speed *s, double sn, double cs) {
-  double s2 = sin(2 * eps_lambda_sub(s, sn, cs));
+  double se, ce;
+  eps_lambda(s, sn, cs, &se, &ce);
+  double s2 = 2 * se * ce; /* sin(2 eps) */
   return s->lambda2 * sn * cs * s2 * s2;
 }
 
@@ -137,7 +170,7 @@ int sqw_inner_at(const sqw_speed *s, sqw_kernel k, double epsrel,
   sqw_quad_result r;
   int st = sqw_quad(inner_integrand, &ic, 0, M_PI_2, 0, epsrel,
                     INNER_EPSFLOOR, &r);
-  double total = r.value;
+  double total = r.value + core_below_closed(s, k);
   if (nevals) *nevals += r.nevals;
   if (st == SQW_OK && k == SQW_K_NU0 && s->grazing) {
     double thN = atan2(s->N, sqrt(-s->kappa)); /* asin(N/lambda) */
@@ -166,14 +199,17 @@ static void inner_nu_all(double v, void *p, double *out) {
   const nu_all_ctx *nc = p;
   const sqw_speed *s = nc->s;
   double sn, cs, jac = 1;
-  if (nc->a > 0) { /* v = t, phi = a sinh t */
-    double phi = nc->a * sinh(v);
+  if (nc->a > 0) { /* v = t, phi = a sinh t; sinh and cosh from one expm1 */
+    double E = expm1(v), r = 1 / (E + 1);
+    double phi = nc->a * 0.5 * E * (E + 2) * r;
     sn = cos(phi);
     cs = sin(phi);
-    jac = nc->a * cosh(v);
-  } else {
-    sn = sin(v);
-    cs = cos(v);
+    jac = nc->a * (1 + 0.5 * E * E * r);
+  } else { /* v = tan(theta/2): sin and cos are rational in v */
+    double d = 1 / (1 + v * v);
+    sn = 2 * v * d;
+    cs = (1 - v) * (1 + v) * d;
+    jac = 2 * d;
   }
   if (nc->graze) {
     out[0] = jac * grazing(s, sn, cs);
@@ -188,6 +224,12 @@ static void inner_nu_all(double v, void *p, double *out) {
 }
 
 #define PHI_SPLIT 0.5 /* the sinh map covers phi in [0, PHI_SPLIT] */
+/* Panels each part starts with: one panel of 24 nodes meets 3e-14 almost
+ * never, and knowing it saves the failed first try (measured over
+ * lambda = 1.05, 1.5, 5: 3, 2, 1 need the fewest evaluations). */
+#define P_CORE 3
+#define P_SINH 2
+#define P_GRAZE 1
 
 int sqw_inner_nu_all(const sqw_speed *s, double epsrel, double out[3],
                      long *nevals) {
@@ -196,23 +238,26 @@ int sqw_inner_nu_all(const sqw_speed *s, double epsrel, double out[3],
   int st;
   if (a < 0.1) {
     double part[3];
-    st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, M_PI_2 - PHI_SPLIT, epsrel,
+    st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, tan(0.5 * (M_PI_2 - PHI_SPLIT)), P_CORE, 0, epsrel,
                       INNER_EPSFLOOR, out, nevals);
     nc.a = fmax(a, 1e-300);
     if (st == SQW_OK)
-      st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, asinh(PHI_SPLIT / nc.a),
+      st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, asinh(PHI_SPLIT / nc.a), P_SINH, 0,
                         epsrel, INNER_EPSFLOOR, part, nevals);
     for (int k = 0; k < 3; k++) out[k] += part[k];
   } else {
-    st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, M_PI_2, epsrel, INNER_EPSFLOOR,
-                      out, nevals);
+    st = sqw_quad_vec(inner_nu_all, &nc, 3, 0, 1, P_CORE, 0, epsrel, INNER_EPSFLOOR, out, nevals);
   }
+  out[1] += core_below_closed(s, SQW_K_NU11);
   if (st == SQW_OK && s->grazing) {
-    /* N < b < lambda: phi from 0 to pi/2 - asin(N/lambda), same map */
+    /* N < b < lambda: phi from 0 to pi/2 - asin(N/lambda), by the same
+     * map, whose width here is that of sqrt(N^2 - 1 + cos^2 theta) in
+     * eps: sqrt(N^2 - 1), which goes to 0 as c -> inf.  Its share of B0
+     * vanishes like 1/c^4 there: it needs epsrel of B0, not of itself. */
     double g, phiN = atan2(sqrt(-s->kappa), s->N);
-    nu_all_ctx gc = {s, fmax(a, 1e-300), 1};
-    st = sqw_quad_vec(inner_nu_all, &gc, 1, 0, asinh(phiN / gc.a), epsrel,
-                      INNER_EPSFLOOR, &g, nevals);
+    nu_all_ctx gc = {s, sqrt(s->N2m1), 1};
+    st = sqw_quad_vec(inner_nu_all, &gc, 1, 0, asinh(phiN / gc.a), P_GRAZE, epsrel * fabs(out[0]),
+                      epsrel, INNER_EPSFLOOR, &g, nevals);
     out[0] += g;
   }
   return st;

@@ -187,15 +187,18 @@ static void vrule(sqw_vintegrand f, void *ctx, int n, vinterval *iv,
 }
 
 int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
-                 double epsrel, double epsfloor, double *out, long *nevals) {
+                 int panels, double epsabs, double epsrel, double epsfloor,
+                 double *out, long *nevals) {
   vinterval small[QUAD_ON_STACK / 2], *iv = small;
   int cap = QUAD_ON_STACK / 2;
   long count = 0;
-  int nint = 1, status = SQW_OK;
+  int nint = panels < 1 ? 1 : panels > cap ? cap : panels, status = SQW_OK;
   double tot[SQW_QVEC_MAX];
-  iv[0].a = a;
-  iv[0].b = b;
-  vrule(f, ctx, n, &iv[0], &count);
+  for (int i = 0; i < nint; i++) {
+    iv[i].a = i ? iv[i - 1].b : a;
+    iv[i].b = i == nint - 1 ? b : a + (b - a) * (i + 1) / nint;
+    vrule(f, ctx, n, &iv[i], &count);
+  }
   for (;;) {
     double err[SQW_QVEC_MAX] = {0}, ab[SQW_QVEC_MAX] = {0}, tol[SQW_QVEC_MAX];
     for (int q = 0; q < n; q++) tot[q] = 0;
@@ -207,7 +210,7 @@ int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
       }
     int done = 1;
     for (int q = 0; q < n; q++) {
-      tol[q] = fmax(epsrel * fabs(tot[q]), epsfloor * ab[q]);
+      tol[q] = fmax(epsabs, fmax(epsrel * fabs(tot[q]), epsfloor * ab[q]));
       if (!(err[q] <= tol[q])) done = 0;
       if (!isfinite(tot[q])) status = SQW_ENOCONV;
     }
