@@ -45,7 +45,7 @@
 
 #define B_TOL 5e-13
 #define B_INNER_EPSREL 3e-14
-#define B_MIN_NODES 12 /* first try; later ones start from the neighbour */
+#define B_MIN_NODES 16 /* first try; later ones start from the neighbour */
 #define B_MAX_NODES 64
 #define M_TOL 1e-12
 #define M_MIN_NODES 16
@@ -316,14 +316,21 @@ int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
    * start out graded geometrically towards it (by factors of 8: fewer
    * samples than 2 or 4 for the same accuracy, now that each interval
    * gets the node count it needs), so that the fitter does not spend its
-   * samples discovering that. */
+   * samples discovering that.  These choices and B_MIN_NODES were
+   * measured: samples per build summed over lambda = 1.0001 ... 100
+   * went from 5551 to 4935 (368 to 262 at lambda = 1.5). */
   double ends[3] = {sqrt(f->cl), sqrt(f->c1 - f->cl), 1.0};
   const int grading[3] = {2, 2, 4};
   for (int piece = 0; piece < 3 && st == SQW_OK; piece++) {
     double breaks[16];
     int nb = 0;
     breaks[nb++] = 0;
-    for (int k = grading[piece]; k >= 0; k--) breaks[nb++] = ldexp(ends[piece], -3 * k);
+    for (int k = grading[piece]; k >= 0; k--) {
+      /* the last, widest interval of pieces 0 and 1 nearly always needed
+       * one bisection, its first samples wasted: split it from the start */
+      if (k == 0 && piece < 2) breaks[nb++] = 0.4 * ends[piece];
+      breaks[nb++] = ldexp(ends[piece], -3 * k);
+    }
     bc.piece = piece;
     st = sqw_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
                            B_MIN_NODES, B_MAX_NODES);
