@@ -55,7 +55,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper
+        print-version python-check bench-md validate paper bench-fmt
 
 all: lib cli
 
@@ -68,6 +68,7 @@ help:
 	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
+	@echo "make bench-fmt the CLI's %g formatter against snprintf (seconds)"
 	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
@@ -104,6 +105,15 @@ BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+# cli/fmt.c's sqw_fmt_g against snprintf("%.*g"), ns per call (issue 14).
+BENCH_FMT := $(B)/bench/bench_fmt
+$(BENCH_FMT): bench/bench_fmt.c cli/fmt.c cli/fmt.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ bench/bench_fmt.c cli/fmt.c $(LDFLAGS) -lm
+bench-fmt:
+	@$(MAKE) --no-print-directory $(BENCH_FMT) >/dev/null
+	@./$(BENCH_FMT)
 
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
