@@ -42,7 +42,7 @@ B        ?= build
 LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
-TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c
+TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c cli/fmt.c
 HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
             lib/md/md_internal.h
 
@@ -97,7 +97,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h $(STATIC) $(HDR)
+$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 

@@ -82,5 +82,6 @@ double md_test_scale(void);
 void suite_cluster(void);
 void suite_cluster_theory(void);
 void suite_tables(void);
+void suite_fmt(void); /* cli/fmt.c */
 
 #endif

@@ -46,6 +46,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"cluster", suite_cluster},
     {"cluster_theory", suite_cluster_theory},
     {"tables", suite_tables},
+    {"fmt", suite_fmt},
     {"md", suite_md},
     {"md_threads", suite_md_threads},
     {"md_stats", suite_md_stats},
