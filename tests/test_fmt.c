@@ -8,8 +8,9 @@
  * "typical" values and random bit patterns (SQW_FMT_RANDOM of them,
  * default 1e6; the long run is SQW_FMT_RANDOM=100000000).  Every 17-digit
  * string must strtod back to x.  Each time the fast path declines, the
- * exact decimal expansion (glibc prints it) must show x within 2^-60 of
- * a rounding tie: the fallback is there for near-ties only.  With
+ * exact decimal expansion (glibc prints it) must show x within 1e-18 of
+ * a unit in the last digit of a rounding tie: the fallback is there for
+ * near-ties only.  With
  * SQW_VERBOSE the counts per set are printed. */
 #include <float.h>
 #include <stdint.h>
