@@ -42,7 +42,7 @@ B        ?= build
 LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
-TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c
+TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c cli/fmt.c
 HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
             lib/md/md_internal.h
 
@@ -55,7 +55,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper
+        print-version python-check bench-md validate paper bench-fmt
 
 all: lib cli
 
@@ -68,6 +68,7 @@ help:
 	@echo "WERROR=1      add -Werror (make check and the sanitizer runs do)"
 	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
+	@echo "make bench-fmt the CLI's %g formatter against snprintf (seconds)"
 	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
@@ -96,7 +97,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h $(STATIC) $(HDR)
+$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
@@ -104,6 +105,15 @@ BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+# cli/fmt.c's sqw_fmt_g against snprintf("%.*g"), ns per call (issue 14).
+BENCH_FMT := $(B)/bench/bench_fmt
+$(BENCH_FMT): bench/bench_fmt.c cli/fmt.c cli/fmt.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ bench/bench_fmt.c cli/fmt.c $(LDFLAGS) -lm
+bench-fmt:
+	@$(MAKE) --no-print-directory $(BENCH_FMT) >/dev/null
+	@./$(BENCH_FMT)
 
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
