@@ -157,8 +157,40 @@ static void critical_point_fast_vs_plain(void) {
   sqw_model_free(p);
 }
 
+/* The thinnest and the widest accepted wells, over most of the T range:
+ * the same 1e-10 (measured: 4.0e-13 at SQW_LAMBDA_MIN, 3.6e-12 at
+ * SQW_LAMBDA_MAX; before the inner integrals took out their hard-sphere
+ * parts below c_lambda, 5.7e-10 at SQW_LAMBDA_MIN). */
+static void extreme_wells(void) {
+  const double lambdas[] = {SQW_LAMBDA_MIN, SQW_LAMBDA_MAX};
+  double worst = 0;
+  for (int i = 0; i < 2; i++) {
+    sqw_model *f = model(lambdas[i], SQW_METHOD_FAST);
+    sqw_model *p = model(lambdas[i], SQW_METHOD_PLAIN);
+    for (int t = 0; t <= 16 && f && p; t++) {
+      double T = 1e-6 * pow(1e16, (t + 0.37) / 17.37);
+      sqw_integrals a, b;
+      CHECK(sqw_integrals_eval(f, T, &a, NULL) == SQW_OK && sqw_integrals_eval(p, T, &b, NULL) == SQW_OK,
+            "status lambda=%g T=%g", lambdas[i], T);
+      const sqw_fn3 *fa[4] = {&a.zeta1, &a.nu0, &a.nu11, &a.nu12};
+      const sqw_fn3 *fb[4] = {&b.zeta1, &b.nu0, &b.nu11, &b.nu12};
+      for (int k = 0; k < 4; k++)
+        for (int j = 0; j < 2; j++) {
+          double d = deviation(fa[k], fb[k], T, j);
+          if (d > worst) worst = d;
+          CHECK(d <= 1e-10, "extreme well: integral %d d^%d lambda=%.17g T=%g dev %.2e", k, j,
+                lambdas[i], T, d);
+        }
+    }
+    sqw_model_free(f);
+    sqw_model_free(p);
+  }
+  fprintf(stderr, "  extreme wells, fast vs plain: max deviation %.2e\n", worst);
+}
+
 void suite_fastpath(void) {
   fast_vs_plain();
+  extreme_wells();
   outside_the_core_range();
   level2_vs_level1();
   model_series();
