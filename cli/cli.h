@@ -3,6 +3,7 @@
 #ifndef SQW_CLI_H
 #define SQW_CLI_H
 
+#include "options.h"
 #include "output.h"
 #include "sqwell.h"
 
@@ -16,51 +17,55 @@ enum {
   EXIT_WRITE_FAILED = 101     /* stdout failed, already reported: exit 3  */
 };
 
-#define MAX_OPTS 16
+/* What a command needs of the library before it runs: nothing (version,
+ * clusters, md and map, which makes its own), a model without tables (the
+ * plain path, microseconds: bagnold needs only e and phi) or the full
+ * model (the fast path's tables take 5-8 ms to build). */
+typedef enum { MODEL_NONE, MODEL_LIGHT, MODEL_FULL } model_need;
 
-/* A subcommand: its own options (besides the global ones) and handler. */
 typedef struct cli_ctx cli_ctx;
+/* A subcommand: its options (besides the global ones), what it needs and
+ * its handler.  check (may be NULL) tests what the table cannot (one
+ * option against another) before any model exists. */
 typedef struct command {
   const char *name;
   const char *summary;
-  const char *usage;               /* options line for --help          */
-  const char *opts[MAX_OPTS];      /* names without "--", NULL-ended    */
-  const char *required[MAX_OPTS];  /* subset that must be given         */
+  const opt_spec *opts;
+  int nopts;
+  size_t args_size; /* of the struct the opts fill */
   out_format default_format;
+  model_need model;
+  int (*check)(cli_ctx *cx);
   int (*run)(cli_ctx *cx, doc *d);
 } command;
+#define CMD_OPTS(table, type) \
+  .opts = (table), .nopts = (int)(sizeof(table) / sizeof((table)[0])), .args_size = sizeof(type)
 
 struct cli_ctx {
   sqw_params params;
   const command *cmd;
-  const char *opt_val[MAX_OPTS];   /* value of cmd->opts[i] or NULL     */
-  sqw_model *model;
+  const void *args;        /* the command's argument struct, filled from opts */
+  const opt_given *given;  /* given[i]: cmd->opts[i] as typed (name NULL: not) */
+  sqw_model *model;        /* NULL unless cmd->model asks for one        */
   out_format format;
 };
 
-/* Reads numeric option `name` of the command; returns EXIT_OK or prints
- * the error and returns EXIT_USAGE.  `*out` keeps its value when the
- * option was not given and `given` (if not NULL) says whether it was. */
-int opt_double(cli_ctx *cx, const char *name, double *out, int *given);
-int opt_string(cli_ctx *cx, const char *name, const char **out);
 /* Prints "sqwell: MESSAGE" for a failed library call and maps the status
  * to an exit code. */
 int report(int status, const sqw_error *err);
-/* Parses a whole string as a decimal floating-point number ("nan" and
- * "inf" included, so that the range check can name them); hexadecimal,
- * empty strings and trailing characters are PARSE_NOT_NUMBER, a number
- * that overflows or underflows a double PARSE_NOT_DOUBLE (read as inf or
- * 0, it would be reported as a value the user did not give). */
-enum { PARSE_OK = 0, PARSE_NOT_NUMBER = -1, PARSE_NOT_DOUBLE = -2 };
-int parse_double(const char *s, double *out);
-/* Prints why option --name's value s was rejected; returns EXIT_USAGE. */
-int parse_error(const char *name, const char *s, int why);
+/* The value of cmd->opts[i] as typed, "" if it was not given (messages). */
+const char *opt_text(const cli_ctx *cx, int i);
+/* A shear rate the library will accept for the parameters (0 < gammadot,
+ * its Bagnold temperature <= SQW_T_MAX), checked on a model without
+ * tables; EXIT_OK or the library's message and its exit code. */
+int check_gammadot(const cli_ctx *cx, double gammadot);
 /* Writes the rows buffered in d to stdout and drops them (a long list
  * streams); EXIT_OK, or the error printed and its exit code. */
 int emit_rows(cli_ctx *cx, doc *d);
 
-/* Where the tool gets its model: sqw_model_new/sqw_model_free in main.c;
- * the fuzz harness reuses models, whose tables are most of a run's cost. */
+/* Where the tool gets its full model: sqw_model_new/sqw_model_free in
+ * main.c; the fuzz harness reuses models, whose tables are most of a
+ * run's cost. */
 typedef struct cli_models {
   int (*create)(const sqw_params *p, sqw_model **out, sqw_error *err);
   void (*release)(sqw_model *m);
@@ -68,10 +73,14 @@ typedef struct cli_models {
 /* The whole tool: parses argv, runs the command, returns the exit status. */
 int sqwell_main(int argc, char **argv, const cli_models *models);
 
-/* map.c: the critical point over an (e, lambda) grid, shared tables. */
-int cmd_map(cli_ctx *cx, doc *d);
+/* "upper"/"lower", "minimum"/"maximum" (commands.c) */
+const char *branch_name(sqw_branch b);
+const char *fold_kind_name(sqw_fold_kind k);
 
-extern const command commands[];
+extern const command *const commands[];
 extern const int ncommands;
+
+/* The commands defined outside commands.c (each file one command). */
+extern const command cmd_map_def, cmd_md_def, cmd_clusters_def, cmd_summary_def;
 
 #endif

@@ -247,7 +247,33 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   return parse_particles(&r, s, ncol);
 }
 
-/* --boundary, else the file's boundary=, else lees-edwards. */
+static const char *const bc_words[] = {"lees-edwards", "periodic", "walls", NULL};
+
+typedef struct clusters_args {
+  const char *snapshot;
+  double cutoff, shift;
+  int boundary;
+  long long kmin, kmax;
+} clusters_args;
+enum { CL_SNAPSHOT, CL_CUTOFF, CL_SHIFT, CL_BOUNDARY, CL_KMIN, CL_KMAX };
+/* NAN / -1 / 0 without a default: the cutoff is lambda, the shift and the
+ * boundary the file's, no fit */
+static const opt_spec clusters_opts[] = {
+    [CL_SNAPSHOT] = {.name = "snapshot", OPT_STR(clusters_args, snapshot), .required = 1, .meta = "FILE",
+     .help = "extended XYZ snapshot (docs/clusters.md)"},
+    [CL_CUTOFF] = {.name = "cutoff", OPT_NUM(clusters_args, cutoff), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
+     .meta = "X", .help = "bond length, < half the box (default lambda)"},
+    [CL_SHIFT] = {.name = "shift", OPT_NUM(clusters_args, shift), OPT_ANY, .meta = "D",
+     .help = "Lees-Edwards offset (default the file's shift=, else 0)"},
+    [CL_BOUNDARY] = {.name = "boundary", OPT_ENUM(clusters_args, boundary, bc_words),
+     .help = "default the file's boundary=, else lees-edwards"},
+    [CL_KMIN] = {.name = "kmin", OPT_INT(clusters_args, kmin), .lo = 1, .hi = 1e15, .meta = "A",
+     .help = "fit c_k ~ k^-beta over kmin <= k <= kmax (with --kmax)"},
+    [CL_KMAX] = {.name = "kmax", OPT_INT(clusters_args, kmax), .lo = 1, .hi = 1e15, .meta = "B",
+     .help = "the fit's largest size, > kmin (with --kmin)"},
+};
+
+/* the file's boundary= */
 static int boundary_of(const char *b, int *periodic_y, int *sheared) {
   if (strcmp(b, "lees-edwards") == 0) *periodic_y = 1, *sheared = 1;
   else if (strcmp(b, "periodic") == 0) *periodic_y = 1, *sheared = 0;
@@ -259,21 +285,14 @@ static int boundary_of(const char *b, int *periodic_y, int *sheared) {
   return EXIT_OK;
 }
 
-/* --kmin/--kmax: both or neither, integers 1 <= kmin < kmax. */
-static int fit_range(cli_ctx *cx, size_t *kmin, size_t *kmax) {
-  double lo = 0, hi = 0;
-  int glo = 0, ghi = 0, rc;
-  if ((rc = opt_double(cx, "kmin", &lo, &glo)) || (rc = opt_double(cx, "kmax", &hi, &ghi)))
-    return rc;
-  *kmin = *kmax = 0;
-  if (!glo && !ghi) return EXIT_OK;
-  if (!(glo && ghi && lo >= 1 && lo == floor(lo) && hi == floor(hi) && lo < hi && hi <= 1e15)) {
-    fprintf(stderr, "sqwell: --kmin = %.17g, --kmax = %.17g: need both, integers with "
-                    "1 <= kmin < kmax\n", lo, hi);
-    return EXIT_USAGE;
-  }
-  *kmin = (size_t)lo, *kmax = (size_t)hi;
-  return EXIT_OK;
+/* --kmin/--kmax: both or neither, kmin < kmax. */
+static int check_clusters(cli_ctx *cx) {
+  const clusters_args *a = cx->args;
+  if (!a->kmin && !a->kmax) return EXIT_OK;
+  if (a->kmin && a->kmax && a->kmin < a->kmax) return EXIT_OK;
+  fprintf(stderr, "sqwell: --kmin = %s, --kmax = %s: need both, integers with 1 <= kmin < kmax\n",
+          a->kmin ? opt_text(cx, CL_KMIN) : "(none)", a->kmax ? opt_text(cx, CL_KMAX) : "(none)");
+  return EXIT_USAGE;
 }
 
 /* beta of c_k ~ k^(-beta) over [kmin, kmax] (sqw_fit_powerlaw). */
@@ -300,27 +319,22 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   return EXIT_OK;
 }
 
-int cmd_clusters(cli_ctx *cx, doc *d) {
-  const char *file = NULL, *bopt = NULL;
-  double cutoff = cx->params.lambda, shift = 0;
-  size_t kmin, kmax;
-  int shift_given = 0, rc;
-  opt_string(cx, "snapshot", &file);
-  opt_string(cx, "boundary", &bopt);
-  if ((rc = opt_double(cx, "cutoff", &cutoff, NULL)) ||
-      (rc = opt_double(cx, "shift", &shift, &shift_given)) ||
-      (rc = fit_range(cx, &kmin, &kmax)))
-    return rc;
+static int cmd_clusters(cli_ctx *cx, doc *d) {
+  const clusters_args *a = cx->args;
+  const char *file = a->snapshot;
+  double cutoff = isnan(a->cutoff) ? cx->params.lambda : a->cutoff;
+  size_t kmin = (size_t)a->kmin, kmax = (size_t)a->kmax;
+  int rc;
   snapshot s = {0};
   char *text = NULL;
   rc = read_snapshot(file, &s, &text);
   size_t *hist = NULL;
   if (rc) goto done;
   static const char *const names[3] = {"lees-edwards", "periodic", "walls"};
-  const char *b = bopt ? bopt : s.boundary ? s.boundary : names[0];
+  const char *b = a->boundary >= 0 ? bc_words[a->boundary] : s.boundary ? s.boundary : names[0];
   int periodic_y, sheared;
   if ((rc = boundary_of(b, &periodic_y, &sheared))) goto done;
-  if (!shift_given) shift = s.has_shift ? s.shift : 0;
+  double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
   sqw_cluster_box box = {{s.L[0], s.L[1], s.L[2]}, sheared ? shift : 0, periodic_y};
   hist = malloc((s.n + 1) * sizeof *hist);
   if (!hist) {
@@ -335,6 +349,7 @@ int cmd_clusters(cli_ctx *cx, doc *d) {
     rc = report(status, &err);
     goto done;
   }
+  doc_str(d, "snapshot", file);
   doc_num(d, "n", (double)st.n);
   doc_num(d, "Lx", s.L[0]);
   doc_num(d, "Ly", s.L[1]);
@@ -364,3 +379,7 @@ done:
   free(text);
   return rc;
 }
+
+const command cmd_clusters_def = {
+    "clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
+    CMD_OPTS(clusters_opts, clusters_args), FMT_TEXT, MODEL_NONE, check_clusters, cmd_clusters};

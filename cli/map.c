@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* map.c - `sqwell map`: the critical point over an (e, lambda) grid in one
  * process, one set of collision tables per lambda shared by every e
- * (sqw_tables): a 30 x 4 stability diagram costs 4 table builds. */
+ * (sqw_tables): a 30 x 4 stability diagram costs 4 table builds.  It makes
+ * its own models, so the tool gives it none. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,46 +10,32 @@
 
 #include "cli.h"
 
-#define MAP_MAX_LIST 10000
+typedef struct map_args {
+  num_list e, lambda;
+} map_args;
+static const opt_spec map_opts[] = {
+    {.name = "e-list", OPT_LIST(map_args, e), .lo = 0, .lo_open = 1, .hi = 1, .required = 1,
+     .meta = "E1,E2,...", .help = "restitution coefficients"},
+    {.name = "lambda-list", OPT_LIST(map_args, lambda), .lo = SQW_LAMBDA_MIN, .hi = SQW_LAMBDA_MAX,
+     .required = 1, .meta = "L1,L2,...", .help = "well ranges"},
+};
 
-/* Parses "a,b,c" into a new array; EXIT_OK or prints why not and returns
- * EXIT_USAGE. */
-static int parse_list(const char *name, const char *s, double **out, int *n) {
-  *out = NULL;
-  *n = 0;
-  int cap = 1;
-  for (const char *p = s; *p; p++) cap += *p == ',';
-  if (cap > MAP_MAX_LIST) {
-    fprintf(stderr, "sqwell: --%s: more than %d values\n", name, MAP_MAX_LIST);
-    return EXIT_USAGE;
-  }
-  double *v = malloc((size_t)cap * sizeof *v);
-  char *buf = malloc(strlen(s) + 1);
-  if (!v || !buf) {
-    free(v);
-    free(buf);
-    fprintf(stderr, "sqwell: out of memory\n");
-    return EXIT_NUM;
-  }
-  strcpy(buf, s);
-  int k = 0;
-  char *item = buf;
-  for (;;) {
-    char *comma = strchr(item, ',');
-    if (comma) *comma = '\0';
-    if (parse_double(item, &v[k])) {
-      fprintf(stderr, "sqwell: --%s: '%s' is not a decimal number\n", name, item);
-      free(v);
-      free(buf);
+/* Every grid point's parameters are checked before any is computed: bad
+ * input prints nothing but the reason. */
+static int check_map(cli_ctx *cx) {
+  const map_args *a = cx->args;
+  sqw_params p = cx->params, q;
+  sqw_error err = {0, ""};
+  sqw_params_default(&q);
+  for (size_t i = 0; i < a->e.n + a->lambda.n; i++) {
+    int is_e = i < a->e.n;
+    p.e = is_e ? a->e.v[i] : q.e;
+    p.lambda = is_e ? q.lambda : a->lambda.v[i - a->e.n];
+    if (sqw_params_check(&p, &err)) {
+      fprintf(stderr, "sqwell: --%s: %s\n", is_e ? "e-list" : "lambda-list", err.message);
       return EXIT_USAGE;
     }
-    k++;
-    if (!comma) break;
-    item = comma + 1;
   }
-  free(buf);
-  *out = v;
-  *n = k;
   return EXIT_OK;
 }
 
@@ -68,47 +55,31 @@ static void map_point(row *r, const sqw_params *p, sqw_tables *t) {
   row_num(r, "T_lb", st == SQW_OK ? c.T_lb : NAN);
 }
 
-int cmd_map(cli_ctx *cx, doc *d) {
-  const char *es = NULL, *ls = NULL;
-  opt_string(cx, "e-list", &es);
-  opt_string(cx, "lambda-list", &ls);
-  double *e = NULL, *lambda = NULL;
-  int ne = 0, nl = 0, rc;
-  if ((rc = parse_list("e-list", es, &e, &ne)) || (rc = parse_list("lambda-list", ls, &lambda, &nl))) {
-    free(e);
-    return rc;
-  }
-  /* every value is checked before any point is computed: bad input
-   * prints nothing but the reason */
-  sqw_params p = cx->params, q = cx->params;
+static int cmd_map(cli_ctx *cx, doc *d) {
+  const map_args *a = cx->args;
+  sqw_params p = cx->params;
   sqw_error err = {0, ""};
-  sqw_params_default(&q);
-  for (int i = 0; i < ne + nl && rc == EXIT_OK; i++) {
-    p.e = i < ne ? e[i] : q.e;
-    p.lambda = i < ne ? q.lambda : lambda[i - ne];
-    if (sqw_params_check(&p, &err)) {
-      fprintf(stderr, "sqwell: --%s: %s\n", i < ne ? "e-list" : "lambda-list", err.message);
-      rc = EXIT_USAGE;
-    }
-  }
+  int rc = EXIT_OK;
   doc_list(d, "points");
-  for (int j = 0; j < nl && rc == EXIT_OK; j++) {
+  for (size_t j = 0; j < a->lambda.n && rc == EXIT_OK; j++) {
     sqw_tables *t = NULL;
-    int st = p.method == SQW_METHOD_FAST ? sqw_tables_new(lambda[j], &t, &err) : SQW_OK;
+    int st = p.method == SQW_METHOD_FAST ? sqw_tables_new(a->lambda.v[j], &t, &err) : SQW_OK;
     if (st && st != SQW_ENOCONV) { /* ENOCONV: each model takes the plain path */
       rc = report(st, &err);
       break;
     }
-    p.lambda = lambda[j];
-    for (int i = 0; i < ne; i++) {
+    p.lambda = a->lambda.v[j];
+    for (size_t i = 0; i < a->e.n; i++) {
       row *r = doc_row(d);
       if (!r) break; /* the document reports it */
-      p.e = e[i];
+      p.e = a->e.v[i];
       map_point(r, &p, t);
     }
     sqw_tables_free(t);
   }
-  free(e);
-  free(lambda);
   return rc;
 }
+
+const command cmd_map_def = {
+    "map", "T_c, gammadot_c over an (e, lambda) grid, one table build per lambda",
+    CMD_OPTS(map_opts, map_args), FMT_CSV, MODEL_NONE, check_map, cmd_map};

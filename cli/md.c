@@ -13,84 +13,109 @@
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
-int cmd_md(cli_ctx *cx, doc *d);
-
 /* Events allowed per sample interval: far above any physical run (the
  * paper's system does ~2e5 events per t0), so only a runaway stops here. */
 #define MD_EVENTS_PER_SAMPLE 4000000000ULL
+
+static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
+static const char *const wall_words[] = {"bounce-back", "printed", NULL};
+
+typedef struct md_args {
+  double gammadot, T0, time, discard, sample, eps, snap_every;
+  long long cells, seed;
+  int boundary, wall;
+  const char *snapshot, *ck;
+} md_args;
+/* NAN / 0 without a default: gammadot 0.1 (0 periodic), T0 the Bagnold
+ * one, discard half the time, cells the library's */
+static const opt_spec md_opts[] = {
+    {.name = "gammadot", OPT_NUM(md_args, gammadot), .lo = 0, .hi = HUGE_VAL, .meta = "G",
+     .help = "shear rate (default 0.1; periodic: 0)"},
+    {.name = "cells", OPT_INT(md_args, cells), .lo = 1, .hi = 812, .meta = "K",
+     .help = "fcc cells per side, N = 4 K^3 (default 7: 1372)"},
+    {.name = "boundary", OPT_ENUM(md_args, boundary, bc_words), .def = "lees-edwards",
+     .help = "Lees-Edwards shear, moving walls, or periodic at rest"},
+    {.name = "wall", OPT_ENUM(md_args, wall, wall_words), .def = "bounce-back",
+     .help = "the walls' collision rule"},
+    {.name = "T0", OPT_NUM(md_args, T0), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .meta = "T",
+     .help = "start temperature (default the Bagnold one)"},
+    {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .def = "400",
+     .meta = "t", .help = "length of the run"},
+    {.name = "discard", OPT_NUM(md_args, discard), .lo = 0, .hi = HUGE_VAL, .meta = "t",
+     .help = "transient left out of the means, < time (default time/2)"},
+    {.name = "sample", OPT_NUM(md_args, sample), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
+     .def = "5", .meta = "dt", .help = "sample interval, <= time"},
+    {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0, .hi_open = 1,
+     .def = "1", .meta = "S", .help = "random seed"},
+    {.name = "eps", OPT_NUM(md_args, eps), .lo = 0, .hi = 1, .def = "1", .meta = "1|0",
+     .help = "well depth: 1 the square well, 0 hard spheres"},
+    {.name = "snapshot", OPT_STR(md_args, snapshot), .meta = "FILE",
+     .help = "extended XYZ frame of the end (docs/clusters.md)"},
+    {.name = "snapshot-every", OPT_NUM(md_args, snap_every), .lo = 0, .lo_open = 1,
+     .hi = HUGE_VAL, .meta = "dt", .help = "also a frame FILE.000001, ... every dt"},
+    {.name = "ck", OPT_STR(md_args, ck), .meta = "FILE",
+     .help = "c_k at every sample time, CSV t,k,n_k,c_k"},
+};
 
 static const char *bc_name(sqw_md_boundary b) {
   return b == SQW_MD_WALLS ? "walls" : b == SQW_MD_PERIODIC ? "periodic" : "lees-edwards";
 }
 
-static int bad(const char *name, double v, const char *need) {
-  fprintf(stderr, "sqwell: --%s = %.17g is out of range: need %s\n", name, v, need);
-  return EXIT_USAGE;
-}
-
-/* Reads the options into p and the run controls. */
+/* The run controls besides the library's parameters. */
 typedef struct md_run {
   double time, discard, sample, snap_every;
   const char *snapshot;
   const char *ck; /* --ck FILE: c_k at every sample time */
 } md_run;
 
+/* The options into p and the run controls, checked (the library checks
+ * p); called by the check before the run, and by the run. */
 static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
-  int rc, given;
-  double cells = p->cells, seed = 1, g = 0.1, eps = 1;
-  const char *bc = "lees-edwards", *wall = "bounce-back";
-  opt_string(cx, "boundary", &bc);
-  opt_string(cx, "wall", &wall);
-  opt_string(cx, "snapshot", &run->snapshot);
-  opt_string(cx, "ck", &run->ck);
-  if (strcmp(bc, "lees-edwards") == 0) p->boundary = SQW_MD_LEES_EDWARDS;
-  else if (strcmp(bc, "walls") == 0) p->boundary = SQW_MD_WALLS;
-  else if (strcmp(bc, "periodic") == 0) p->boundary = SQW_MD_PERIODIC, g = 0;
-  else {
-    fprintf(stderr, "sqwell: --boundary: '%s' is not one of lees-edwards, walls, periodic\n", bc);
-    return EXIT_USAGE;
-  }
-  if (strcmp(wall, "bounce-back") == 0) p->wall = SQW_MD_WALL_BOUNCE_BACK;
-  else if (strcmp(wall, "printed") == 0) p->wall = SQW_MD_WALL_PRINTED;
-  else {
-    fprintf(stderr, "sqwell: --wall: '%s' is not one of bounce-back, printed\n", wall);
-    return EXIT_USAGE;
-  }
-  run->time = 400;
-  run->sample = 5;
-  run->snap_every = 0;
-  if ((rc = opt_double(cx, "gammadot", &g, NULL)) || (rc = opt_double(cx, "cells", &cells, NULL)) ||
-      (rc = opt_double(cx, "T0", &p->T0, NULL)) || (rc = opt_double(cx, "time", &run->time, NULL)) ||
-      (rc = opt_double(cx, "sample", &run->sample, NULL)) ||
-      (rc = opt_double(cx, "seed", &seed, NULL)) || (rc = opt_double(cx, "eps", &eps, NULL)) ||
-      (rc = opt_double(cx, "snapshot-every", &run->snap_every, &given)))
-    return rc;
-  if (!(cells >= 1 && cells <= 812 && cells == floor(cells)))
-    return bad("cells", cells, "an integer 1 <= cells <= 812 (N = 4 cells^3)");
-  if (!(seed >= 0 && seed < 9007199254740992.0 && seed == floor(seed)))
-    return bad("seed", seed, "an integer 0 <= seed < 2^53");
-  if (!(g >= 0 && isfinite(g))) return bad("gammadot", g, "gammadot >= 0");
-  if (!(run->time > 0 && isfinite(run->time))) return bad("time", run->time, "time > 0");
-  run->discard = run->time / 2;
-  if ((rc = opt_double(cx, "discard", &run->discard, NULL))) return rc;
-  if (!(run->discard >= 0 && run->discard < run->time))
-    return bad("discard", run->discard, "0 <= discard < time");
-  if (!(run->sample > 0 && run->sample <= run->time))
-    return bad("sample", run->sample, "0 < sample <= time");
-  if (given && !(run->snap_every > 0 && isfinite(run->snap_every)))
-    return bad("snapshot-every", run->snap_every, "snapshot-every > 0");
-  if (given && !run->snapshot) {
-    fprintf(stderr, "sqwell: --snapshot-every needs --snapshot FILE\n");
-    return EXIT_USAGE;
-  }
-  p->cells = (int)cells;
-  p->seed = (uint64_t)seed;
-  p->gammadot = g;
-  p->eps = eps;
+  const md_args *a = cx->args;
+  static const sqw_md_boundary bcs[] = {SQW_MD_LEES_EDWARDS, SQW_MD_WALLS, SQW_MD_PERIODIC};
+  static const sqw_md_wall walls[] = {SQW_MD_WALL_BOUNCE_BACK, SQW_MD_WALL_PRINTED};
+  sqw_md_params_default(p);
+  p->boundary = bcs[a->boundary];
+  p->wall = walls[a->wall];
+  p->gammadot = !isnan(a->gammadot) ? a->gammadot : p->boundary == SQW_MD_PERIODIC ? 0 : 0.1;
+  if (a->cells) p->cells = (int)a->cells;
+  p->seed = (uint64_t)a->seed;
+  p->eps = a->eps;
+  p->T0 = a->T0;
   p->e = cx->params.e;
   p->lambda = cx->params.lambda;
   p->phi = cx->params.phi;
+  run->time = a->time;
+  run->sample = a->sample;
+  run->snap_every = isnan(a->snap_every) ? 0 : a->snap_every;
+  run->discard = isnan(a->discard) ? a->time / 2 : a->discard;
+  run->snapshot = a->snapshot;
+  run->ck = a->ck;
+  if (!(run->discard < run->time)) {
+    fprintf(stderr, "sqwell: --discard = %.17g is out of range: need 0 <= discard < time = %.17g\n",
+            run->discard, run->time);
+    return EXIT_USAGE;
+  }
+  if (!(run->sample <= run->time)) {
+    fprintf(stderr, "sqwell: --sample = %.17g is out of range: need 0 < sample <= time = %.17g\n",
+            run->sample, run->time);
+    return EXIT_USAGE;
+  }
+  if (run->snap_every > 0 && !run->snapshot) {
+    fprintf(stderr, "sqwell: --snapshot-every needs --snapshot FILE\n");
+    return EXIT_USAGE;
+  }
   return EXIT_OK;
+}
+
+static int check_md(cli_ctx *cx) {
+  sqw_md_params p;
+  md_run run;
+  int rc = read_options(cx, &p, &run);
+  if (rc) return rc;
+  sqw_error err = {0, ""};
+  int st = sqw_md_params_check(&p, &err);
+  return st ? report(st, &err) : EXIT_OK;
 }
 
 /* One extended XYZ frame (docs/clusters.md). */
@@ -159,9 +184,8 @@ static const char *qname[NQ] = {"T", "eta", "dT", "Pxy", "Pk_ratio", "p", "M2", 
 static const char *qerr[NQ] = {"T_err", "eta_err", "dT_err", "Pxy_err", "Pk_ratio_err",
                                "p_err", "M2_err", "inside_err"};
 
-int cmd_md(cli_ctx *cx, doc *d) {
+static int cmd_md(cli_ctx *cx, doc *d) {
   sqw_md_params p;
-  sqw_md_params_default(&p);
   md_run run = {0};
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
@@ -246,6 +270,8 @@ int cmd_md(cli_ctx *cx, doc *d) {
   doc_num(d, "N", (double)info.n);
   doc_num(d, "L", info.L);
   doc_str(d, "boundary", bc_name(p.boundary));
+  if (run.snapshot) doc_str(d, "snapshot", run.snapshot); else doc_null(d, "snapshot");
+  if (run.ck) doc_str(d, "ck", run.ck); else doc_null(d, "ck");
   doc_num(d, "gammadot", p.gammadot);
   doc_num(d, "T0", info.T0);
   doc_num(d, "steady_samples", (double)nsteady);
@@ -275,3 +301,7 @@ done:
   sqw_md_free(md);
   return rc;
 }
+
+const command cmd_md_def = {
+    "md", "event-driven MD: time series and steady T, eta, dT with error bars",
+    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_NONE, check_md, cmd_md};

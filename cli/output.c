@@ -9,13 +9,17 @@
 void doc_init(doc *d) { memset(d, 0, sizeof *d); }
 
 void doc_free(doc *d) {
-  free(d->rows);
+  for (int i = 0; i < d->nlists; i++) free(d->lists[i].rows);
   doc_init(d);
 }
 
-static field *add(field *arr, int *n, int cap, const char *key,
-                  field_type t) {
-  if (*n >= cap) return NULL;
+/* A new field, or NULL with *overflow set to its key (first one kept). */
+static field *add(field *arr, int *n, int cap, const char *key, field_type t,
+                  const char **overflow) {
+  if (*n >= cap) {
+    if (!*overflow) *overflow = key;
+    return NULL;
+  }
   field *f = &arr[(*n)++];
   memset(f, 0, sizeof *f);
   f->key = key;
@@ -23,57 +27,80 @@ static field *add(field *arr, int *n, int cap, const char *key,
   return f;
 }
 
-#define NSCAL ((int)(sizeof((doc *)0)->scalars / sizeof(field)))
-#define NROWF ((int)(sizeof((row *)0)->f / sizeof(field)))
+static field *scalar(doc *d, const char *key, field_type t) {
+  return add(d->scalars, &d->nscalars, DOC_FIELDS, key, t, &d->overflow);
+}
 
 void doc_num(doc *d, const char *key, double v) {
-  field *f = add(d->scalars, &d->nscalars, NSCAL, key, F_NUM);
+  field *f = scalar(d, key, F_NUM);
   if (f) f->num = v;
 }
 void doc_str(doc *d, const char *key, const char *s) {
-  field *f = add(d->scalars, &d->nscalars, NSCAL, key, F_STR);
+  field *f = scalar(d, key, F_STR);
   if (f) f->str = s;
 }
 void doc_bool(doc *d, const char *key, int b) {
-  field *f = add(d->scalars, &d->nscalars, NSCAL, key, F_BOOL);
+  field *f = scalar(d, key, F_BOOL);
   if (f) f->flag = b;
 }
-void doc_null(doc *d, const char *key) {
-  add(d->scalars, &d->nscalars, NSCAL, key, F_NULL);
+void doc_null(doc *d, const char *key) { scalar(d, key, F_NULL); }
+
+void doc_fields(doc *d, const row *r) {
+  if (r->overflow && !d->overflow) d->overflow = r->overflow;
+  for (int i = 0; i < r->n; i++) {
+    field *f = scalar(d, r->f[i].key, r->f[i].type);
+    if (f) *f = r->f[i];
+  }
 }
 
-void doc_list(doc *d, const char *key) { d->list_key = key; }
+void doc_list(doc *d, const char *key) {
+  if (d->nlists == DOC_LISTS) {
+    if (!d->overflow) d->overflow = key;
+    return;
+  }
+  d->lists[d->nlists++] = (out_list){key, NULL, 0, 0};
+}
 
 row *doc_row(doc *d) {
-  if (d->nrows == d->cap) {
-    size_t cap = d->cap ? 2 * d->cap : 64;
-    row *r = realloc(d->rows, cap * sizeof *r);
+  if (!d->nlists) {
+    if (!d->overflow) d->overflow = "(a row outside any list)";
+    return NULL;
+  }
+  out_list *l = &d->lists[d->nlists - 1];
+  if (l->nrows == l->cap) {
+    size_t cap = l->cap ? 2 * l->cap : 64;
+    row *r = realloc(l->rows, cap * sizeof *r);
     if (!r) {
       d->oom = 1;
       return NULL;
     }
-    d->rows = r;
-    d->cap = cap;
+    l->rows = r;
+    l->cap = cap;
   }
-  row *r = &d->rows[d->nrows++];
+  row *r = &l->rows[l->nrows++];
   r->n = 0;
+  r->overflow = NULL;
   return r;
 }
 
+static field *cell(row *r, const char *key, field_type t) {
+  return add(r->f, &r->n, ROW_FIELDS, key, t, &r->overflow);
+}
 void row_num(row *r, const char *key, double v) {
-  field *f = add(r->f, &r->n, NROWF, key, F_NUM);
+  field *f = cell(r, key, F_NUM);
   if (f) f->num = v;
 }
 void row_str(row *r, const char *key, const char *s) {
-  field *f = add(r->f, &r->n, NROWF, key, F_STR);
+  field *f = cell(r, key, F_STR);
   if (f) f->str = s;
 }
 void row_bool(row *r, const char *key, int b) {
-  field *f = add(r->f, &r->n, NROWF, key, F_BOOL);
+  field *f = cell(r, key, F_BOOL);
   if (f) f->flag = b;
 }
 
-/* Value of a field as it is printed; digits: 17 for CSV/JSON. */
+/* Value of a non-string field as it is printed; digits: 17 for CSV/JSON.
+ * The one place numbers become text. */
 static void value_str(const field *f, out_format fmt, char *buf, size_t n) {
   switch (f->type) {
   case F_NUM:
@@ -82,47 +109,135 @@ static void value_str(const field *f, out_format fmt, char *buf, size_t n) {
     else
       snprintf(buf, n, fmt == FMT_TEXT ? "%.12g" : "%.17g", f->num);
     break;
-  case F_STR:
-    snprintf(buf, n, fmt == FMT_JSON ? "\"%s\"" : "%s", f->str ? f->str : "");
-    break;
   case F_BOOL: snprintf(buf, n, "%s", f->flag ? "true" : "false"); break;
-  default: snprintf(buf, n, "%s", fmt == FMT_TEXT ? "-" : "null");
+  default: snprintf(buf, n, "%s", fmt == FMT_TEXT ? "-" : fmt == FMT_CSV ? "" : "null");
   }
-  if (f->type == F_NULL && fmt == FMT_CSV) buf[0] = '\0';
 }
 
-/* Writes "key" or "value" items of n fields joined by sep. */
-static void put_fields(const field *f, int n, out_format fmt, int values,
-                       const char *sep, int *first, FILE *fp) {
+/* Length of the valid UTF-8 sequence at s (1 to 4), or 0 if it is not one. */
+static int utf8_len(const unsigned char *s) {
+  int n = s[0] < 0x80 ? 1 : s[0] >= 0xc2 && s[0] <= 0xdf ? 2 : s[0] >= 0xe0 && s[0] <= 0xef ? 3
+        : s[0] >= 0xf0 && s[0] <= 0xf4 ? 4 : 0;
+  for (int i = 1; i < n; i++)
+    if ((s[i] & 0xc0) != 0x80) return 0;
+  /* overlong forms, surrogates and code points above U+10FFFF */
+  if (n == 3 && ((s[0] == 0xe0 && s[1] < 0xa0) || (s[0] == 0xed && s[1] >= 0xa0))) return 0;
+  if (n == 4 && ((s[0] == 0xf0 && s[1] < 0x90) || (s[0] == 0xf4 && s[1] >= 0x90))) return 0;
+  return n;
+}
+
+/* A JSON string (RFC 8259): quotes, backslash and control characters
+ * escaped; a byte that is not valid UTF-8 (a file name can hold any) is
+ * U+FFFD, so that the document stays valid JSON. */
+static void put_json_str(const char *s, FILE *fp) {
+  fputc('"', fp);
+  for (const unsigned char *p = (const unsigned char *)s; *p;) {
+    unsigned char c = *p;
+    int n = utf8_len(p);
+    if (c == '"' || c == '\\') fprintf(fp, "\\%c", c);
+    else if (c == '\n') fputs("\\n", fp);
+    else if (c == '\t') fputs("\\t", fp);
+    else if (c == '\r') fputs("\\r", fp);
+    else if (c < 0x20) fprintf(fp, "\\u%04x", c);
+    else if (n == 0) fputs("\\ufffd", fp);
+    else fwrite(p, 1, (size_t)n, fp);
+    p += n ? n : 1;
+  }
+  fputc('"', fp);
+}
+
+/* A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a
+ * comma, a quote or a line break. */
+static void put_csv_str(const char *s, FILE *fp) {
+  if (!strpbrk(s, ",\"\r\n")) {
+    fputs(s, fp);
+    return;
+  }
+  fputc('"', fp);
+  for (const char *p = s; *p; p++) {
+    if (*p == '"') fputc('"', fp);
+    fputc(*p, fp);
+  }
+  fputc('"', fp);
+}
+
+/* A field's value; width > 0 right-aligns text in that many columns. */
+static void put_value(const field *f, out_format fmt, int width, FILE *fp) {
   char buf[64];
-  for (int i = 0; i < n; i++) {
-    if (values) value_str(&f[i], fmt, buf, sizeof buf);
-    fprintf(fp, "%s%s", *first ? "" : sep, values ? buf : f[i].key);
-    *first = 0;
+  const char *s = buf;
+  if (f->type == F_STR) {
+    s = f->str ? f->str : "";
+    if (fmt == FMT_JSON) return put_json_str(s, fp);
+    if (fmt == FMT_CSV) return put_csv_str(s, fp);
+  } else {
+    value_str(f, fmt, buf, sizeof buf);
+  }
+  fprintf(fp, "%*s", width, s);
+}
+
+/* "key": value, for JSON objects */
+static void put_json_field(const field *f, int first, FILE *fp) {
+  if (!first) fputs(", ", fp);
+  put_json_str(f->key, fp);
+  fputs(": ", fp);
+  put_value(f, FMT_JSON, 0, fp);
+}
+
+/* The CSV columns of the rows: the first row's keys for one list, the
+ * union of every row's keys in order of appearance for several; n gets
+ * their number (at most DOC_LISTS * ROW_FIELDS distinct ones are kept). */
+#define CSV_COLS (DOC_LISTS * ROW_FIELDS)
+static int csv_columns(const doc *d, const char **cols) {
+  int n = 0;
+  for (int l = 0; l < d->nlists; l++)
+    for (size_t i = 0; i < d->lists[l].nrows; i++) {
+      const row *r = &d->lists[l].rows[i];
+      for (int k = 0; k < r->n; k++) {
+        int j = 0;
+        while (j < n && strcmp(cols[j], r->f[k].key) != 0) j++;
+        if (j == n && n < CSV_COLS) cols[n++] = r->f[k].key;
+      }
+      if (d->nlists == 1) return n;
+    }
+  return n;
+}
+
+static const row *first_row(const doc *d) {
+  for (int l = 0; l < d->nlists; l++)
+    if (d->lists[l].nrows) return &d->lists[l].rows[0];
+  return NULL;
+}
+
+static void put_csv_scalars(const doc *d, int values, FILE *fp) {
+  for (int i = 0; i < d->nscalars; i++) {
+    if (i) fputc(',', fp);
+    if (values) put_value(&d->scalars[i], FMT_CSV, 0, fp);
+    else put_csv_str(d->scalars[i].key, fp);
   }
 }
 
 /* The head: everything before the first row.  Called once, when the first
  * rows are written or at the end, so that CSV and text see a row's keys. */
 static void put_head(const doc *d, out_format fmt, FILE *fp) {
-  char buf[64];
-  int first = 1;
-  const row *r0 = d->nrows ? &d->rows[0] : NULL;
+  const row *r0 = first_row(d);
   switch (fmt) {
   case FMT_JSON:
     fputc('{', fp);
-    for (int i = 0; i < d->nscalars; i++) {
-      value_str(&d->scalars[i], FMT_JSON, buf, sizeof buf);
-      fprintf(fp, "%s\"%s\": %s", i ? ", " : "", d->scalars[i].key, buf);
-    }
-    if (d->list_key) fprintf(fp, "%s\"%s\": [", d->nscalars ? ", " : "", d->list_key);
+    for (int i = 0; i < d->nscalars; i++) put_json_field(&d->scalars[i], i == 0, fp);
     break;
-  case FMT_CSV: /* no header without a row to go under it */
-    if (d->list_key && !r0) break;
-    put_fields(d->scalars, d->nscalars, fmt, 0, ",", &first, fp);
-    if (r0) put_fields(r0->f, r0->n, fmt, 0, ",", &first, fp);
+  case FMT_CSV: { /* no header without a row to go under it */
+    if (d->nlists && !r0) break;
+    const char *cols[CSV_COLS];
+    int n = csv_columns(d, cols);
+    put_csv_scalars(d, 0, fp);
+    if (d->nlists > 1) fprintf(fp, "%slist", d->nscalars ? "," : "");
+    for (int i = 0; i < n; i++) {
+      if (i || d->nscalars || d->nlists > 1) fputc(',', fp);
+      put_csv_str(cols[i], fp);
+    }
     fputc('\n', fp);
     break;
+  }
   default: {
     int w = 0;
     for (int i = 0; i < d->nscalars; i++) {
@@ -130,70 +245,114 @@ static void put_head(const doc *d, out_format fmt, FILE *fp) {
       if (l > w) w = l;
     }
     for (int i = 0; i < d->nscalars; i++) {
-      value_str(&d->scalars[i], FMT_TEXT, buf, sizeof buf);
-      fprintf(fp, "%-*s  %s\n", w, d->scalars[i].key, buf);
+      fprintf(fp, "%-*s  ", w, d->scalars[i].key);
+      put_value(&d->scalars[i], FMT_TEXT, 0, fp);
+      fputc('\n', fp);
     }
-    if (!r0) break;
-    fprintf(fp, "%s:\n", d->list_key);
-    for (int i = 0; i < r0->n; i++) fprintf(fp, "%19s", r0->f[i].key);
-    fputc('\n', fp);
   }
   }
 }
 
-/* One row; `index` counts the rows of the whole document. */
-static void put_row(const doc *d, const row *r, size_t index, out_format fmt, FILE *fp) {
-  char buf[64];
-  int first = 1;
+/* The start of list l (JSON: its key; text: its title and column keys). */
+static void put_list_head(const doc *d, int l, out_format fmt, FILE *fp) {
+  const out_list *L = &d->lists[l];
+  if (fmt == FMT_JSON) {
+    if (d->nscalars || l) fputs(", ", fp);
+    put_json_str(L->key, fp);
+    fputs(": [", fp);
+  } else if (fmt == FMT_TEXT && L->nrows) {
+    fprintf(fp, "%s:\n", L->key);
+    for (int i = 0; i < L->rows[0].n; i++) fprintf(fp, "%19s", L->rows[0].f[i].key);
+    fputc('\n', fp);
+  }
+}
+
+static void put_list_end(const doc *d, int l, out_format fmt, FILE *fp) {
+  if (fmt == FMT_JSON) fputc(']', fp);
+  else if (fmt == FMT_TEXT && !d->lists[l].nrows && !(l == 0 && d->written))
+    fprintf(fp, "%s: none\n", d->lists[l].key);
+}
+
+/* One row of list l; `index` counts the rows of that list. */
+static void put_row(const doc *d, int l, const row *r, size_t index, out_format fmt, FILE *fp) {
   switch (fmt) {
   case FMT_JSON:
     fprintf(fp, "%s{", index ? ", " : "");
-    for (int i = 0; i < r->n; i++) {
-      value_str(&r->f[i], FMT_JSON, buf, sizeof buf);
-      fprintf(fp, "%s\"%s\": %s", i ? ", " : "", r->f[i].key, buf);
-    }
+    for (int i = 0; i < r->n; i++) put_json_field(&r->f[i], i == 0, fp);
     fputc('}', fp);
     break;
   case FMT_CSV:
-    put_fields(d->scalars, d->nscalars, fmt, 1, ",", &first, fp);
-    put_fields(r->f, r->n, fmt, 1, ",", &first, fp);
+    put_csv_scalars(d, 1, fp);
+    if (d->nlists > 1) {
+      const char *cols[CSV_COLS];
+      int n = csv_columns(d, cols);
+      if (d->nscalars) fputc(',', fp);
+      put_csv_str(d->lists[l].key, fp);
+      for (int c = 0; c < n; c++) {
+        fputc(',', fp);
+        for (int i = 0; i < r->n; i++)
+          if (strcmp(r->f[i].key, cols[c]) == 0) put_value(&r->f[i], FMT_CSV, 0, fp);
+      }
+    } else {
+      for (int i = 0; i < r->n; i++) {
+        if (i || d->nscalars) fputc(',', fp);
+        put_value(&r->f[i], FMT_CSV, 0, fp);
+      }
+    }
     fputc('\n', fp);
     break;
   default:
-    for (int i = 0; i < r->n; i++) {
-      value_str(&r->f[i], FMT_TEXT, buf, sizeof buf);
-      fprintf(fp, "%19s", buf);
-    }
+    for (int i = 0; i < r->n; i++) put_value(&r->f[i], FMT_TEXT, 19, fp);
     fputc('\n', fp);
   }
 }
 
-static int fp_status(const doc *d, FILE *fp) { return d->oom || ferror(fp) ? -1 : 0; }
+/* -1 (nothing written) if a field did not fit anywhere in the document */
+static int check_overflow(doc *d) {
+  for (int l = 0; l < d->nlists && !d->overflow; l++)
+    for (size_t i = 0; i < d->lists[l].nrows && !d->overflow; i++)
+      d->overflow = d->lists[l].rows[i].overflow;
+  return d->overflow ? -1 : 0;
+}
+
+static int fp_status(const doc *d, FILE *fp) {
+  return d->oom || d->overflow || ferror(fp) ? -1 : 0;
+}
 
 int doc_flush(doc *d, out_format fmt, FILE *fp) {
-  if (d->oom || !d->nrows) return fp_status(d, fp);
-  if (!d->started) put_head(d, fmt, fp);
+  if (check_overflow(d)) return -1;
+  if (d->oom || d->nlists != 1 || !d->lists[0].nrows) return fp_status(d, fp);
+  out_list *L = &d->lists[0];
+  if (!d->started) {
+    put_head(d, fmt, fp);
+    put_list_head(d, 0, fmt, fp);
+  }
   d->started = 1;
-  for (size_t r = 0; r < d->nrows; r++) put_row(d, &d->rows[r], d->written + r, fmt, fp);
-  d->written += d->nrows;
-  d->nrows = 0;
+  for (size_t r = 0; r < L->nrows; r++) put_row(d, 0, &L->rows[r], d->written + r, fmt, fp);
+  d->written += L->nrows;
+  L->nrows = 0;
   return fp_status(d, fp);
 }
 
 int doc_render(doc *d, out_format fmt, FILE *fp) {
   if (doc_flush(d, fmt, fp)) return -1;
-  if (!d->started) put_head(d, fmt, fp);
+  if (d->started) { /* one list, streamed: its rest is written */
+    put_list_end(d, 0, fmt, fp);
+  } else {
+    put_head(d, fmt, fp);
+    for (int l = 0; l < d->nlists; l++) {
+      put_list_head(d, l, fmt, fp);
+      for (size_t r = 0; r < d->lists[l].nrows; r++)
+        put_row(d, l, &d->lists[l].rows[r], r, fmt, fp);
+      put_list_end(d, l, fmt, fp);
+    }
+  }
   d->started = 1;
-  int first = 1;
-  switch (fmt) {
-  case FMT_JSON: fputs(d->list_key ? "]}\n" : "}\n", fp); break;
-  case FMT_CSV: /* a document without a list is one line of scalars */
-    if (d->list_key) break;
-    put_fields(d->scalars, d->nscalars, fmt, 1, ",", &first, fp);
+  if (fmt == FMT_JSON) fputs("}\n", fp);
+  /* a document without a list is one line of scalars */
+  if (fmt == FMT_CSV && !d->nlists) {
+    put_csv_scalars(d, 1, fp);
     fputc('\n', fp);
-    break;
-  default:
-    if (d->list_key && !d->written) fprintf(fp, "%s: none\n", d->list_key);
   }
   return fp_status(d, fp);
 }

@@ -1,14 +1,19 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* output.h - one result document, rendered as text, CSV or JSON.
  *
- * A document is a flat list of scalar fields and at most one list of rows
- * (each row itself flat).  JSON: one object, the list under its key;
- * CSV: a header and one line per row, scalars repeated as columns (a list
- * with no rows is no table at all: nothing is written); text: aligned
- * "key value" lines and the list as a table.
+ * A document is a flat list of scalar fields and lists of rows (each row
+ * itself flat).  JSON: one object, each list under its key; CSV: a header
+ * and one line per row, scalars repeated as columns (a document whose
+ * lists have no rows is no table at all: nothing is written; with more
+ * than one list, a column "list" names the row's list and the columns are
+ * the union of the lists' keys, empty where a row has no such field);
+ * text: aligned "key value" lines and each list as a table.
  *
- * A long list streams: doc_flush writes what is buffered and drops it, so
- * memory stays that of one chunk of rows; doc_render writes the rest. */
+ * A long single list streams: doc_flush writes what is buffered and drops
+ * it, so memory stays that of one chunk of rows; doc_render writes the
+ * rest.  A field that does not fit (DOC_FIELDS scalars, ROW_FIELDS per row,
+ * DOC_LISTS lists) is never dropped silently: the document refuses to
+ * render and names it in d->overflow (the tool exits 3). */
 #ifndef SQW_CLI_OUTPUT_H
 #define SQW_CLI_OUTPUT_H
 
@@ -26,20 +31,31 @@ typedef struct field {
   int flag;
 } field;
 
+#define DOC_FIELDS 40
+#define ROW_FIELDS 16
+#define DOC_LISTS 4
+
 typedef struct row {
-  field f[16];
+  field f[ROW_FIELDS];
   int n;
+  const char *overflow; /* the first key that did not fit, or NULL */
 } row;
 
-typedef struct doc {
-  field scalars[24];
-  int nscalars;
-  const char *list_key; /* NULL: no list */
+typedef struct out_list {
+  const char *key;
   row *rows;
   size_t nrows, cap;
-  size_t written; /* rows already written by doc_flush  */
-  int started;    /* the head is written                */
+} out_list;
+
+typedef struct doc {
+  field scalars[DOC_FIELDS];
+  int nscalars;
+  out_list lists[DOC_LISTS];
+  int nlists;
+  size_t written;       /* rows already written by doc_flush  */
+  int started;          /* the head is written                */
   int oom;
+  const char *overflow; /* a key that did not fit, or NULL    */
 } doc;
 
 void doc_init(doc *d);
@@ -48,17 +64,21 @@ void doc_num(doc *d, const char *key, double v);
 void doc_str(doc *d, const char *key, const char *s);
 void doc_bool(doc *d, const char *key, int b);
 void doc_null(doc *d, const char *key);
-/* Starts the list (once per document) and returns a new empty row, or NULL
- * when out of memory. */
+/* Appends the fields of r as scalars (the same bounded path as doc_num). */
+void doc_fields(doc *d, const row *r);
+/* Starts a new list; the rows of doc_row go to the last one started. */
 void doc_list(doc *d, const char *key);
+/* A new empty row of the current list, or NULL when out of memory (or no
+ * list was started: an overflow). */
 row *doc_row(doc *d);
 void row_num(row *r, const char *key, double v);
 void row_str(row *r, const char *key, const char *s);
 void row_bool(row *r, const char *key, int b);
 /* Writes the head (on the first call that has rows) and the buffered rows,
- * then drops them.  Every scalar must be set before the first call.
- * Returns 0, or -1 if the document ran out of memory or fp has an error
- * (ferror: a failed write, which glibc does not retry). */
+ * then drops them; a document with more than one list is kept whole for
+ * doc_render.  Every scalar must be set before the first call.
+ * Returns 0, or -1 if the document ran out of memory, overflowed, or fp
+ * has an error (ferror: a failed write, which glibc does not retry). */
 int doc_flush(doc *d, out_format fmt, FILE *fp);
 /* Writes whatever doc_flush has not, and the end of the document; the same
  * return values. */

@@ -4,17 +4,44 @@
  *   sqwell [global options] [COMMAND [options]]
  *
  * Options take a value as "--name value" or "--name=value", may stand
- * before or after the command, and may be given once each. */
-#include <ctype.h>
-#include <errno.h>
+ * before or after the command, and may be given once each.  Everything
+ * is checked (options.c, then the parameters, then the command's own
+ * check) before a model exists, and a model is made only for a command
+ * that needs one. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 
-static const char *global_opts[] = {"e", "lambda", "phi", "nu12", "format",
-                                    "method", NULL};
+/* The global options: the model's parameters and the output format. */
+typedef struct global_args {
+  double e, lambda, phi;
+  int nu12, method, format;
+} global_args;
+
+static const char *const nu12_words[] = {"printed", "derived", NULL};
+static const char *const method_words[] = {"fast", "plain", NULL};
+static const char *const format_words[] = {"text", "csv", "json", NULL};
+
+/* e, lambda and phi have no default here: unset keeps sqw_params_default's,
+ * which the help quotes */
+static const opt_spec global_opts[] = {
+    {.name = "e", OPT_NUM(global_args, e), OPT_ANY, .meta = "E",
+     .help = "restitution coefficient, 0 < E <= 1 (0.99)"},
+    {.name = "lambda", OPT_NUM(global_args, lambda), OPT_ANY, .meta = "L",
+     .help = "well range / diameter, 1.0001 <= L <= 100 (1.5)"},
+    {.name = "phi", OPT_NUM(global_args, phi), OPT_ANY, .meta = "PHI",
+     .help = "packing fraction, 0 < PHI < 0.5 (0.01)"},
+    {.name = "nu12", OPT_ENUM(global_args, nu12, nu12_words), .def = "printed",
+     .help = "prefactor of nu12: 2/5 as printed, or 1/5 as derived"},
+    {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",
+     .help = "tabulated fast path, or adaptive 2D quadrature at every T (the oracle)"},
+    {.name = "format", OPT_ENUM(global_args, format, format_words),
+     .help = "output format (text; csv for flow and map)"},
+};
+enum { NGLOBAL = (int)(sizeof global_opts / sizeof global_opts[0]) };
 
 static void print_global_help(FILE *fp) {
   fprintf(fp,
@@ -24,19 +51,12 @@ static void print_global_help(FILE *fp) {
           "(square-well inelastic spheres, Takada & Hayakawa).  With no\n"
           "command it prints the main job for the given parameters.\n"
           "\n"
-          "global options:\n"
-          "  --e E              restitution coefficient, 0 < E <= 1 (0.99)\n"
-          "  --lambda L         well range / diameter, L > 1 (1.5)\n"
-          "  --phi PHI          packing fraction, 0 < PHI < 0.5 (0.01)\n"
-          "  --nu12 printed|derived  prefactor of nu12: 2/5 or 1/5 (printed)\n"
-          "  --format text|csv|json  output format (text; csv for flow)\n"
-          "  --method fast|plain     tabulated fast path (default) or adaptive 2D\n"
-          "                     quadrature at every T (the oracle; ~10 ms per T)\n"
-          "  -h, --help         this help; sqwell COMMAND --help for one command\n"
-          "\n"
-          "commands:\n");
+          "global options:\n");
+  opt_help(global_opts, NGLOBAL, fp);
+  fprintf(fp, "  %-22s %s\n\ncommands:\n", "-h, --help",
+          "this help; sqwell COMMAND --help for one command");
   for (int i = 0; i < ncommands; i++)
-    fprintf(fp, "  %-12s %s\n", commands[i].name, commands[i].summary);
+    fprintf(fp, "  %-12s %s\n", commands[i]->name, commands[i]->summary);
   fprintf(fp,
           "\nexit status: 0 success, 1 no solution exists, 2 usage error or\n"
           "invalid input, 3 numerical failure or output not written.  Errors go\n"
@@ -44,33 +64,13 @@ static void print_global_help(FILE *fp) {
 }
 
 static void print_command_help(const command *c) {
-  printf("usage: sqwell [global options] %s %s\n\n%s\n", c->name, c->usage,
-         c->summary);
+  printf("usage: sqwell [global options] %s%s\n\n%s\n", c->name,
+         c->nopts ? " [options]" : "", c->summary);
+  if (c->nopts) {
+    printf("\noptions:\n");
+    opt_help(c->opts, c->nopts, stdout);
+  }
   printf("\nSee sqwell --help for the global options.\n");
-}
-
-int parse_double(const char *s, double *out) {
-  if (!s || !*s || isspace((unsigned char)s[0])) return PARSE_NOT_NUMBER;
-  for (const char *p = s; *p; p++)
-    if (*p == 'x' || *p == 'X' || *p == 'p' || *p == 'P') return PARSE_NOT_NUMBER; /* hex */
-  char *end;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (*end != '\0') return PARSE_NOT_NUMBER;
-  /* "1e-400" would be read as 0 and "1e400" as inf, and a message would
-   * then show a value the user did not give; "inf" itself is no overflow */
-  if (errno == ERANGE) return PARSE_NOT_DOUBLE;
-  *out = v;
-  return PARSE_OK;
-}
-
-int parse_error(const char *name, const char *s, int why) {
-  fprintf(stderr, why == PARSE_NOT_DOUBLE
-                      ? "sqwell: --%s = %s is out of range: need 0 or 2.2250738585072014e-308 <= "
-                        "|value| <= 1.7976931348623157e+308, a normal double\n"
-                      : "sqwell: --%s: '%s' is not a decimal number\n",
-          name, s);
-  return EXIT_USAGE;
 }
 
 static int write_failed(void) {
@@ -78,11 +78,23 @@ static int write_failed(void) {
   return EXIT_WRITE_FAILED;
 }
 
+/* Why a document did not render: memory, a field past its capacity (a
+ * bug: a test of the command shows it), or the write. */
+static int render_failed(const doc *d) {
+  if (d->overflow) {
+    fprintf(stderr, "sqwell: internal error: output field '%s' exceeds the document's "
+                    "capacity (output.h)\n", d->overflow);
+    return EXIT_NUM;
+  }
+  if (d->oom) {
+    fprintf(stderr, "sqwell: out of memory\n");
+    return EXIT_NUM;
+  }
+  return write_failed();
+}
+
 int emit_rows(cli_ctx *cx, doc *d) {
-  if (!doc_flush(d, cx->format, stdout)) return EXIT_OK;
-  if (!d->oom) return write_failed();
-  fprintf(stderr, "sqwell: out of memory\n");
-  return EXIT_NUM;
+  return doc_flush(d, cx->format, stdout) ? render_failed(d) : EXIT_OK;
 }
 
 /* Every path ends here.  A failed write is exit 3 even when glibc dropped
@@ -97,25 +109,8 @@ static int finish(int rc) {
   return rc;
 }
 
-static int find(const char *const *list, const char *name) {
-  for (int i = 0; list[i]; i++)
-    if (strcmp(list[i], name) == 0) return i;
-  return -1;
-}
-
-int opt_string(cli_ctx *cx, const char *name, const char **out) {
-  int i = find(cx->cmd->opts, name);
-  if (i >= 0 && cx->opt_val[i]) *out = cx->opt_val[i];
-  return EXIT_OK;
-}
-
-int opt_double(cli_ctx *cx, const char *name, double *out, int *given) {
-  const char *s = NULL;
-  opt_string(cx, name, &s);
-  if (given) *given = s != NULL;
-  if (!s) return EXIT_OK;
-  int why = parse_double(s, out);
-  return why ? parse_error(name, s, why) : EXIT_OK;
+const char *opt_text(const cli_ctx *cx, int i) {
+  return cx->given[i].name ? cx->given[i].value : "";
 }
 
 int report(int status, const sqw_error *err) {
@@ -129,6 +124,25 @@ int report(int status, const sqw_error *err) {
   }
 }
 
+/* A model without tables: what bagnold and the checks of a shear rate
+ * need (sqw_model_new of the plain path allocates and checks, no more). */
+static int light_model(const sqw_params *p, sqw_model **m, sqw_error *err) {
+  sqw_params q = *p;
+  q.method = SQW_METHOD_PLAIN;
+  return sqw_model_new(&q, m, err);
+}
+
+int check_gammadot(const cli_ctx *cx, double gammadot) {
+  sqw_model *m = NULL;
+  sqw_bagnold b;
+  sqw_error err = {0, ""};
+  int st = light_model(&cx->params, &m, &err);
+  /* the range check comes first; ENOSOL (e = 1) is for the command */
+  if (st == SQW_OK && (st = sqw_bagnold_eval(m, gammadot, &b, &err)) != SQW_EINVAL) st = SQW_OK;
+  sqw_model_free(m);
+  return st ? report(st, &err) : EXIT_OK;
+}
+
 static int usage_error(const char *fmt, const char *a, const char *b) {
   fprintf(stderr, "sqwell: ");
   fprintf(stderr, fmt, a, b);
@@ -136,119 +150,146 @@ static int usage_error(const char *fmt, const char *a, const char *b) {
   return EXIT_USAGE;
 }
 
-/* Applies a global option's value to the context. */
-static int set_global(cli_ctx *cx, const char *name, const char *val) {
-  if (strcmp(name, "format") == 0) {
-    if (strcmp(val, "text") == 0) cx->format = FMT_TEXT;
-    else if (strcmp(val, "csv") == 0) cx->format = FMT_CSV;
-    else if (strcmp(val, "json") == 0) cx->format = FMT_JSON;
-    else return usage_error("--format: '%s' is not one of text, csv, json%s", val, "");
-    return EXIT_OK;
-  }
-  if (strcmp(name, "method") == 0) {
-    if (strcmp(val, "fast") == 0) cx->params.method = SQW_METHOD_FAST;
-    else if (strcmp(val, "plain") == 0) cx->params.method = SQW_METHOD_PLAIN;
-    else return usage_error("--method: '%s' is not one of fast, plain%s", val, "");
-    return EXIT_OK;
-  }
-  if (strcmp(name, "nu12") == 0) {
-    if (strcmp(val, "printed") == 0) cx->params.nu12 = SQW_NU12_PRINTED;
-    else if (strcmp(val, "derived") == 0) cx->params.nu12 = SQW_NU12_DERIVED;
-    else return usage_error("--nu12: '%s' is not one of printed, derived%s", val, "");
-    return EXIT_OK;
-  }
-  double v;
-  int why = parse_double(val, &v);
-  if (why) return parse_error(name, val, why);
-  if (strcmp(name, "e") == 0) cx->params.e = v;
-  else if (strcmp(name, "lambda") == 0) cx->params.lambda = v;
-  else cx->params.phi = v;
-  return EXIT_OK;
-}
+#define MAX_ARGS 64
+#define MAX_NAME 64
 
-int sqwell_main(int argc, char **argv, const cli_models *models) {
-  cli_ctx cx;
-  memset(&cx, 0, sizeof cx);
-  sqw_params_default(&cx.params);
-  const char *gval[8] = {0};
-  const char *pending[64][2];
-  int npending = 0, want_help = 0;
-  const command *cmd = NULL;
+/* The options of one command line, split into "--name" and value. */
+typedef struct cmdline {
+  opt_given opt[MAX_ARGS];
+  char names[MAX_ARGS][MAX_NAME]; /* the names of "--name=value" */
+  int n, help;
+  const command *cmd;
+} cmdline;
 
-  /* Pass 1: find the command and split "--name[=value]" pairs. */
+static int split(int argc, char **argv, cmdline *cl) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-      want_help = 1;
+      cl->help = 1;
       continue;
     }
     if (strncmp(a, "--", 2) == 0 && a[2]) {
       const char *name = a + 2, *eq = strchr(name, '='), *val;
-      static char namebuf[64][64];
-      if (npending == 64) return usage_error("too many options%s%s", "", "");
+      if (cl->n == MAX_ARGS) return usage_error("too many options%s%s", "", "");
       if (eq) {
         size_t n = (size_t)(eq - name);
-        if (n >= sizeof namebuf[0]) return usage_error("unknown option '%s'%s", a, "");
-        memcpy(namebuf[npending], name, n);
-        namebuf[npending][n] = '\0';
-        name = namebuf[npending];
+        if (n >= MAX_NAME) return usage_error("unknown option '%s'%s", a, "");
+        memcpy(cl->names[cl->n], name, n);
+        cl->names[cl->n][n] = '\0';
+        name = cl->names[cl->n];
         val = eq + 1;
       } else {
-        if (i + 1 >= argc)
-          return usage_error("option --%s needs a value%s", name, "");
+        if (i + 1 >= argc) return usage_error("option --%s needs a value%s", name, "");
         val = argv[++i];
       }
-      pending[npending][0] = name;
-      pending[npending][1] = val;
-      npending++;
+      cl->opt[cl->n++] = (opt_given){name, val};
       continue;
     }
-    if (cmd) return usage_error("unexpected argument '%s' after command %s", a, cmd->name);
+    if (cl->cmd) return usage_error("unexpected argument '%s' after command %s", a, cl->cmd->name);
     for (int c = 0; c < ncommands; c++)
-      if (strcmp(a, commands[c].name) == 0) cmd = &commands[c];
-    if (!cmd) return usage_error("unknown command '%s'%s", a, "");
+      if (strcmp(a, commands[c]->name) == 0) cl->cmd = commands[c];
+    if (!cl->cmd) return usage_error("unknown command '%s'%s", a, "");
   }
-  if (want_help) {
-    if (cmd) print_command_help(cmd);
-    else print_global_help(stdout);
-    return finish(EXIT_OK);
-  }
-  if (!cmd) cmd = &commands[0]; /* the main job */
-  cx.cmd = cmd;
-  cx.format = cmd->default_format;
+  return EXIT_OK;
+}
 
-  /* Pass 2: assign every option to the global set or the command's. */
-  for (int i = 0; i < npending; i++) {
-    const char *name = pending[i][0], *val = pending[i][1];
-    int g = find(global_opts, name), o = find(cmd->opts, name);
+/* Assigns every option to the global table or the command's, by name or
+ * deprecated alias (one line on stderr), each at most once. */
+static int assign(const cmdline *cl, opt_given *gg, opt_given *cg) {
+  const command *cmd = cl->cmd;
+  for (int i = 0; i < cl->n; i++) {
+    const char *name = cl->opt[i].name;
+    int alias = 0, g = opt_find(global_opts, NGLOBAL, name, &alias), o = -1;
+    if (g < 0) o = opt_find(cmd->opts, cmd->nopts, name, &alias);
     if (g < 0 && o < 0)
       return usage_error("unknown option --%s for command %s", name, cmd->name);
-    const char **slot = g >= 0 ? &gval[g] : &cx.opt_val[o];
-    if (*slot) return usage_error("option --%s given twice%s", name, "");
-    *slot = val;
-    if (g >= 0) {
-      int st = set_global(&cx, name, val);
-      if (st) return st;
-    }
+    opt_given *slot = g >= 0 ? &gg[g] : &cg[o];
+    if (slot->name) return usage_error("option --%s given twice%s", name, "");
+    if (alias)
+      fprintf(stderr, "sqwell: --%s is deprecated: use --%s\n", name,
+              g >= 0 ? global_opts[g].name : cmd->opts[o].name);
+    *slot = cl->opt[i];
   }
-  for (int i = 0; cmd->required[i]; i++)
-    if (!cx.opt_val[find(cmd->opts, cmd->required[i])])
-      return usage_error("command %s needs --%s", cmd->name, cmd->required[i]);
+  for (int i = 0; i < cmd->nopts; i++)
+    if (cmd->opts[i].required && !cg[i].name)
+      return usage_error("command %s needs --%s", cmd->name, cmd->opts[i].name);
+  return EXIT_OK;
+}
 
+/* The global options into cx: parameters (checked) and format. */
+static int set_globals(cli_ctx *cx, const opt_given *gg) {
+  global_args g;
+  int rc = opt_parse(global_opts, NGLOBAL, gg, &g);
+  if (rc) return rc;
+  sqw_params *p = &cx->params;
+  if (!isnan(g.e)) p->e = g.e; /* NAN: not given (a given NAN is refused) */
+  if (!isnan(g.lambda)) p->lambda = g.lambda;
+  if (!isnan(g.phi)) p->phi = g.phi;
+  p->nu12 = g.nu12 == 1 ? SQW_NU12_DERIVED : SQW_NU12_PRINTED;
+  p->method = g.method == 1 ? SQW_METHOD_PLAIN : SQW_METHOD_FAST;
+  static const out_format formats[] = {FMT_TEXT, FMT_CSV, FMT_JSON};
+  cx->format = g.format >= 0 ? formats[g.format] : cx->cmd->default_format;
   sqw_error err = {0, ""};
-  int st = models->create(&cx.params, &cx.model, &err);
+  int st = sqw_params_check(p, &err);
+  return st ? report(st, &err) : EXIT_OK;
+}
+
+/* Runs the command with its parsed arguments; the model as it needs. */
+static int run(cli_ctx *cx, const cli_models *models) {
+  const command *cmd = cx->cmd;
+  int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
+  if (rc) return rc;
+  sqw_error err = {0, ""};
+  int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
+           : cmd->model == MODEL_LIGHT ? light_model(&cx->params, &cx->model, &err)
+                                       : SQW_OK;
   if (st) return report(st, &err);
   doc d;
   doc_init(&d);
-  int rc = cmd->run(&cx, &d);
-  if (rc == EXIT_SUMMARY_PRINTED) {
-    rc = EXIT_OK;
-  } else if (rc == EXIT_OK && doc_render(&d, cx.format, stdout)) {
-    if (d.oom) fprintf(stderr, "sqwell: out of memory\n");
-    rc = d.oom ? EXIT_NUM : EXIT_WRITE_FAILED;
-    if (rc == EXIT_WRITE_FAILED) write_failed();
-  }
+  rc = cmd->run(cx, &d);
+  if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
+  else if (rc == EXIT_OK && doc_render(&d, cx->format, stdout)) rc = render_failed(&d);
   doc_free(&d);
-  models->release(cx.model);
+  if (cmd->model == MODEL_FULL) models->release(cx->model);
+  else sqw_model_free(cx->model);
+  return rc;
+}
+
+int sqwell_main(int argc, char **argv, const cli_models *models) {
+  cmdline cl;
+  memset(&cl, 0, sizeof cl);
+  int rc = split(argc, argv, &cl);
+  if (rc) return rc;
+  if (cl.help) {
+    if (cl.cmd) print_command_help(cl.cmd);
+    else print_global_help(stdout);
+    return finish(EXIT_OK);
+  }
+  if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
+  const command *cmd = cl.cmd;
+  opt_given gg[NGLOBAL], *cg = calloc((size_t)cmd->nopts + 1, sizeof *cg);
+  void *args = calloc(1, cmd->args_size + 1);
+  memset(gg, 0, sizeof gg);
+  if (!cg || !args) {
+    free(cg);
+    free(args);
+    fprintf(stderr, "sqwell: out of memory\n");
+    return EXIT_NUM;
+  }
+  cli_ctx cx;
+  memset(&cx, 0, sizeof cx);
+  sqw_params_default(&cx.params);
+  cx.cmd = cmd;
+  cx.args = args;
+  cx.given = cg;
+  int parsed = 0;
+  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
+      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
+    parsed = 1;
+    rc = run(&cx, models);
+  }
+  if (parsed) opt_free(cmd->opts, cmd->nopts, args);
+  free(args);
+  free(cg);
   return finish(rc);
 }

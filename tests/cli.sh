@@ -21,17 +21,17 @@ check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds folds T gammadot eta "
 "$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
 [ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
-"$S" flow --Tmin 0.01 --Tmax 10 --n 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
+"$S" flow --Tmin 0.01 --Tmax 10 --points 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
   && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow: CSV by default, header and 5 rows"
-"$S" --format json flow --Tmin 0.5 --Tmax 2 --n 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
+"$S" --format json flow --Tmin 0.5 --Tmax 2 --points 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
 "$S" --format json stability --T 0.5 | grep -q '^{"T": 0.5, "matrix": "fixed-shear", "eigenvalues": \[{"re": [0-9.e-]*, "im": 0}, {"re": -' && ok || bad "stability JSON"
 "$S" --format json stability --T 0.5 --matrix paper --s-linear yes | grep -q '"matrix": "paper", "s_linear": ' && ok || bad "stability paper s_linear"
-"$S" --format json evolve --gammadot 0.03 --T0 1 --tmax 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
-"$S" --format json evolve --gammadot 0.01 --T0 1 --tmax 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
-"$S" --format json evolve --gammadot 0.05 --T0 1 --tmax 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --time 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
+"$S" --format json evolve --gammadot 0.01 --T0 1 --time 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
+"$S" --format json evolve --gammadot 0.05 --T0 1 --time 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
 # shear and evolve agree on the final state
 Tshear=$("$S" --format csv shear --gammadot 0.03 | awk -F, 'NR == 2 {print $4}')
-Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --tmax 1e7 | tail -n 1 | awk -F, '{print $4}')
+Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --time 1e7 | tail -n 1 | awk -F, '{print $4}')
 awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit !(r < 1e-6) }' && ok || bad "evolve ends on the shear state ($Tev vs $Tshear)"
 "$S" | grep -q "reproduced" && ok || bad "main job says the paper's critical point is reproduced"
 "$S" --method plain critical --format csv | tail -n 1 | awk -F, '{ exit !($1 > 0.9100 && $1 < 0.9102) }' && ok || bad "plain path critical"
@@ -98,14 +98,14 @@ for v in nan inf 0 -1 "" x; do
   expect_fail 2 "T" steady --T "$v"
   expect_fail 2 "T" stability --T "$v"
   expect_fail 2 "gammadot" shear --gammadot "$v"
-  expect_fail 2 "gammadot" evolve --gammadot "$v" --T0 1 --tmax 10
-  expect_fail 2 "T0" evolve --gammadot 0.03 --T0 "$v" --tmax 10
-  expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax "$v"
-  expect_fail 2 "Tmin" flow --Tmin "$v" --Tmax 10 --n 3
+  expect_fail 2 "gammadot" evolve --gammadot "$v" --T0 1 --time 10
+  expect_fail 2 "T0" evolve --gammadot 0.03 --T0 "$v" --time 10
+  expect_fail 2 "time" evolve --gammadot 0.03 --T0 1 --time "$v"
+  expect_fail 2 "Tmin" flow --Tmin "$v" --Tmax 10 --points 3
 done
 for v in nan inf "" x; do
-  expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 "$v"
-  expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 "$v"
+  expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 "$v"
+  expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --time 10 --Pxy0 "$v"
 done
 # absurdly large or small values are outside the accepted ranges
 expect_fail 2 "need 1e-08 <= T <= 1000000000000" rates --T 1e300
@@ -116,18 +116,18 @@ expect_fail 2 "lambda" --lambda 1e300 rates --T 1
 expect_fail 2 "lambda" --lambda 101 rates --T 1
 expect_fail 2 "phi" --phi 1e-300 rates --T 1
 expect_fail 2 "e" --e 1e300 rates --T 1
-expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e300
-expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 -1e300
-expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax 1e300
-expect_fail 2 "T0" evolve --gammadot 0.03 --T0 1e300 --tmax 10
-expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 1e300 --n 3
-expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1e300
-expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --n 3
-for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "n" flow --Tmin 0.1 --Tmax 1 --n "$v"; done
-expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1
+expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e300
+expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --time 10 --Pxy0 -1e300
+expect_fail 2 "time" evolve --gammadot 0.03 --T0 1 --time 1e300
+expect_fail 2 "T0" evolve --gammadot 0.03 --T0 1e300 --time 10
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 1e300 --points 3
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --time 10 --points 1e300
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --points 3
+for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "points" flow --Tmin 0.1 --Tmax 1 --points "$v"; done
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --time 10 --points 1
 expect_fail 2 "matrix" stability --T 1 --matrix jacobian
 expect_fail 2 "s-linear" stability --T 1 --s-linear maybe
-expect_fail 2 "T0" evolve --gammadot 0.03 --tmax 10
+expect_fail 2 "T0" evolve --gammadot 0.03 --time 10
 expect_fail 2 "method" --method fastest rates --T 1
 
 
@@ -143,11 +143,11 @@ expect_write_fail() {
     || bad "$desc: sqwell $* >$how exited $rc: $(cat "$tmp/err")"
 }
 for n in 1237 1255 1630 2473; do
-  expect_write_fail "row 1" full --format json flow --Tmin 0.01 --Tmax 10 --n $n
+  expect_write_fail "row 1" full --format json flow --Tmin 0.01 --Tmax 10 --points $n
 done
 for f in text csv json; do
-  for c in "rates --T 1" "shear --gammadot 0.03" "shear --gammadot 0.01" "flow --Tmin 0.1 --Tmax 1 --n 3" \
-           "evolve --gammadot 0.03 --T0 1 --tmax 10" version critical "stability --T 0.5"; do
+  for c in "rates --T 1" "shear --gammadot 0.03" "shear --gammadot 0.01" "flow --Tmin 0.1 --Tmax 1 --points 3" \
+           "evolve --gammadot 0.03 --T0 1 --time 10" version critical "stability --T 0.5"; do
     # (CSV of no states writes nothing, so it cannot fail)
     [ "$f $c" = "csv shear --gammadot 0.01" ] && continue
     # shellcheck disable=SC2086
@@ -164,7 +164,7 @@ expect_write_fail "row 2" full rates --help
 expect_write_fail "row 2" closed rates --help
 # row 1b: SIGPIPE ignored (inherited), the reader goes away after 10 bytes
 for n in 1237 2473 20000; do
-  sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --n $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
+  sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --points $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
   [ "$(cat "$tmp/rc")" = 3 ] && grep -q "cannot write" "$tmp/err" && ok || bad "row 1b: n = $n into head -c 10 exited $(cat "$tmp/rc")"
 done
 # errors still go to stderr and keep their code when stdout is closed
@@ -178,12 +178,12 @@ expect_msg() { # CODE TEXT ARGS...: exit CODE, stderr contains TEXT, stdout empt
   [ "$rc" -eq "$code" ] && [ ! -s "$tmp/out" ] && grep -qF -- "$text" "$tmp/err" && ok \
     || bad "sqwell $*: exit $rc, want $code and '$text' in: $(cat "$tmp/err")"
 }
-expect_msg 2 "--n = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --n 1000001
-expect_msg 2 "--n = 1000000.5 is out of range" flow --Tmin 1 --Tmax 2 --n 1000000.5
-expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --n 3
-expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --n 3
-expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --n 3
-expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1000001
+expect_msg 2 "--points = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --points 1000001
+expect_msg 2 "--points = 1000000.5 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --points 1000000.5
+expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --points 3
+expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --points 3
+expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --points 3
+expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --points 1000001
 for o in T; do
   expect_msg 2 "--$o = 1e-400 is out of range" rates --$o 1e-400
   expect_msg 2 "--$o = 1e400 is out of range" rates --$o 1e400
@@ -192,11 +192,15 @@ done
 expect_msg 2 "--phi = 1e-400 is out of range" --phi 1e-400 rates --T 1
 expect_msg 2 "--e = 1e-330 is out of range" --e 1e-330 critical
 expect_msg 2 "--gammadot = 1e-400 is out of range" shear --gammadot 1e-400
-expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e-400
-expect_msg 2 "T = 1.0000000000000001e-09 is out of range" rates --T 1.0000000000000001e-9
-expect_msg 2 "--kmin = 1.0000000001, --kmax = 3:" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
+expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e-400
+expect_msg 2 "--T = 1.0000000000000001e-9 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e-9
+expect_msg 2 "--kmin = 1.0000000001 is out of range: need an integer 1 <= kmin" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
+expect_msg 2 "--kmin = 3, --kmax = 2: need both" clusters --snapshot /nonexistent --kmin 3 --kmax 2
+expect_msg 2 "--kmin = (none), --kmax = 2: need both" clusters --snapshot /nonexistent --kmax 2
+# the ranges the table knows are checked before any model, the value as typed
+expect_msg 2 "--T = 1.0000000000000001e12 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
 # the library's own messages: %.17g, which reads back as the same double
-expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
+expect_msg 2 "gammadot = 1.0000000000000001e+300 is out of range: need 0 < gammadot <= " shear --gammadot 1e300
 
 # row 10: CSV is a table with data or nothing: no header without a row
 "$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
@@ -212,13 +216,13 @@ expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000
 # the same and cannot be, so there memory is left to the other two runs.
 if [ -x /usr/bin/time ] && [ -z "${SQW_RUNNER:-}" ]; then
   rss() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:quarantine_size_mb=0" /usr/bin/time -f %M \
-            "$S" flow --Tmin 0.01 --Tmax 10 --n "$1" 2>&1 >/dev/null | tail -n 1; }
+            "$S" flow --Tmin 0.01 --Tmax 10 --points "$1" 2>&1 >/dev/null | tail -n 1; }
   r0=$(rss 10) r1=$(rss 100000)
-  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --n 100000 peak RSS $r1 KB vs $r0 KB for 10 points"
+  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --points 100000 peak RSS $r1 KB vs $r0 KB for 10 points"
 fi
 if [ -x /usr/bin/time ]; then
   # the chunks (1024 rows) join: one header, every T once, increasing, from Tmin to Tmax
-  "$S" flow --Tmin 0.01 --Tmax 10 --n 2049 >"$tmp/f1"
+  "$S" flow --Tmin 0.01 --Tmax 10 --points 2049 >"$tmp/f1"
   awk -F, 'NR == 1 {h = ($1 == "exists"); for (i = 1; i <= NF; i++) if ($i == "T") c = i}
     NR > 1 {if ($c + 0 <= last || $1 == "exists") bad = 1; last = $c + 0; n++}
     NR == 2 {first = $c} END {exit !(h && c && !bad && n == 2049 && first == 0.01 && last == 10)}' "$tmp/f1" \
@@ -234,12 +238,12 @@ expect_reason() { # REASON ARGS...
   "$S" --format json "$@" >"$tmp/out" 2>"$tmp/err" && grep -q "\"reason\": \"$want\"" "$tmp/out" && ok \
     || bad "sqwell $*: want reason $want: $(head -c 200 "$tmp/out") $(cat "$tmp/err")"
 }
-expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --tmax 1e-3
-expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 0.01
-expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
+expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --time 1e-3
+expect_reason time evolve --gammadot 1 --T0 9.9e11 --time 0.01
+expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --time 1e15
 # the issue's case: once 24 s for tmax 1e3 and endless for 1e15; now 1e7
 # evaluations, 0.8 s (30 s under valgrind, which leaves it to the C suite
 # "transients")
-[ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
+[ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --time 1e15
 
 summary

@@ -23,7 +23,7 @@ A 2.4 1 1
 A -8 -8 -8
 EOF
 f=$tmp/le.xyz
-want='{"n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift": 7, "cutoff": 1.5, "time": 12.5, "gammadot": 0.01, "n_clusters": 3, "largest": 2, "M2": 1.8, "sizes": [{"k": 1, "n_k": 1, "c_k": 0.20000000000000001}, {"k": 2, "n_k": 2, "c_k": 0.40000000000000002}]}'
+want='{"snapshot": "'"$f"'", "n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift": 7, "cutoff": 1.5, "time": 12.5, "gammadot": 0.01, "n_clusters": 3, "largest": 2, "M2": 1.8, "sizes": [{"k": 1, "n_k": 1, "c_k": 0.20000000000000001}, {"k": 2, "n_k": 2, "c_k": 0.40000000000000002}]}'
 [ "$(json --snapshot "$f")" = "$want" ] && ok || bad "LE snapshot JSON: $(json --snapshot "$f")"
 json --snapshot "$f" --boundary periodic | grep -q '"boundary": "periodic", "shift": 0, .*"n_clusters": 4, "largest": 2, "M2": 1.399999' && ok || bad "periodic: B apart from A"
 json --snapshot "$f" --shift 0 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift overrides shift="
@@ -33,7 +33,7 @@ json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0
 sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
 json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
 ${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output (default method)"
-[ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,k,n_k,c_k" ] \
+[ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "snapshot,n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,k,n_k,c_k" ] \
   && [ "$(sq --format csv clusters --snapshot "$f" | wc -l)" -eq 3 ] && ok || bad "CSV header and one row per size"
 
 # velocities, boundary= in the file, no time/gammadot, CRLF line ends
@@ -46,7 +46,7 @@ json --snapshot "$tmp/empty.xyz" | grep -q '"n": 0, .*"n_clusters": 0, "largest"
 # a random gas: M1 = sum k n_k / N = 1 and M2 = sum k^2 n_k / N from the rows
 awk 'BEGIN { srand(7); n = 3000; L = 40; print n; printf "Lattice=\"%d 0 0 0 %d 0 0 0 %d\" shift=13.7\n", L, L, L;
   for (i = 0; i < n; i++) printf "A %.6f %.6f %.6f\n", L * rand(), L * (rand() - 0.5), L * rand() }' >"$tmp/gas.xyz"
-sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, 'NR > 1 { n = $1; m2 = $12; s1 += $13 * $14; s2 += $13 * $13 * $14 }
+sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, 'NR > 1 { n = $2; m2 = $13; s1 += $14 * $15; s2 += $14 * $14 * $15 }
   END { d = s2 / n - m2; if (d < 0) d = -d; exit !(s1 == n && d < 1e-12 * m2 && m2 > 1.3) }' && ok || bad "gas: M1 = 1 and M2 from the size rows"
 
 # the power-law fit: 16 monomers, 4 pairs, a chain of 4 on a grid 5 apart
