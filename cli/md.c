@@ -19,11 +19,12 @@
 
 static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
 static const char *const wall_words[] = {"bounce-back", "printed", NULL};
+static const char *const eps_words[] = {"0", "1", NULL};
 
 typedef struct md_args {
-  double gammadot, T0, time, discard, sample, eps, snap_every;
+  double gammadot, T0, time, discard, sample, snap_every;
   long long cells, seed;
-  int boundary, wall;
+  int boundary, wall, eps; /* eps: the index of its word, which is its value */
   const char *snapshot, *ck;
 } md_args;
 /* NAN / 0 without a default: gammadot 0.1 (0 periodic), T0 the Bagnold
@@ -47,7 +48,7 @@ static const opt_spec md_opts[] = {
      .def = "5", .meta = "dt", .help = "sample interval, <= time"},
     {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0, .hi_open = 1,
      .def = "1", .meta = "S", .help = "random seed"},
-    {.name = "eps", OPT_NUM(md_args, eps), .lo = 0, .hi = 1, .def = "1", .meta = "1|0",
+    {.name = "eps", OPT_ENUM(md_args, eps, eps_words), .def = "1", .meta = "1|0",
      .help = "well depth: 1 the square well, 0 hard spheres"},
     {.name = "snapshot", OPT_STR(md_args, snapshot), .meta = "FILE",
      .help = "extended XYZ frame of the end (docs/clusters.md)"},

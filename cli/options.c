@@ -200,7 +200,9 @@ void opt_help(const opt_spec *specs, int n, FILE *fp) {
       snprintf(words + strlen(words), sizeof words - strlen(words), "%s%s", w ? "|" : "",
                s->words[w]);
     snprintf(lhs, sizeof lhs, "--%s %s", s->name, s->meta ? s->meta : words);
-    if (s->type == OT_NUM || s->type == OT_INT || s->type == OT_LIST) {
+    /* "a finite number" says nothing in a help line */
+    if ((s->type == OT_NUM || s->type == OT_INT || s->type == OT_LIST) &&
+        (isfinite(s->lo) || isfinite(s->hi))) {
       describe_range(s, range, sizeof range);
       if (s->type == OT_LIST) strcat(range, " each");
     }

@@ -246,4 +246,183 @@ expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --time 1e15
 # "transients")
 [ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --time 1e15
 
+
+# Issue 12 item 7: deprecated spellings still work, say so once on stderr,
+# and give the same output as the new ones
+"$S" flow --Tmin 0.5 --Tmax 2 --points 4 >"$tmp/new" 2>"$tmp/new.err"
+"$S" flow --Tmin 0.5 --Tmax 2 --n 4 >"$tmp/old" 2>"$tmp/old.err"
+cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.err")" = "sqwell: --n is deprecated: use --points" ] \
+  && ok || bad "flow --n alias: $(cat "$tmp/old.err")"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --time 100 >"$tmp/new" 2>"$tmp/new.err"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --tmax=100 >"$tmp/old" 2>"$tmp/old.err"
+cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.err")" = "sqwell: --tmax is deprecated: use --time" ] \
+  && ok || bad "evolve --tmax alias: $(cat "$tmp/old.err")"
+expect_fail 2 "twice" flow --Tmin 0.5 --Tmax 2 --points 4 --n 4
+expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
+expect_msg 2 "--n = 1 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --n 1
+expect_fail 2 "needs --points" flow --Tmin 1 --Tmax 2
+# an alias belongs to its command: md has --time of its own, no --tmax
+expect_fail 2 "unknown option --tmax" md --cells 3 --tmax 10
+# every value is checked before anything runs, even an option the run
+# would not reach: the enum word after a valid T
+expect_fail 2 "s-linear" stability --T 0.01 --s-linear maybe
+
+# --help comes from the option tables: every option of every command, its
+# range and default
+for c in integrals rates bagnold steady shear flow critical evolve stability map clusters md version; do
+  "$S" $c --help >"$tmp/help" 2>&1 && grep -q "^usage: sqwell \[global options\] $c" "$tmp/help" && ok || bad "$c --help: $(head -n 2 "$tmp/help")"
+done
+"$S" flow --help | grep -q -- '--points N .*an integer 2 <= points <= 1000000 (required) \[--n: deprecated alias\]' && ok || bad "flow --help: points"
+"$S" evolve --help | grep -q -- '--time t .*0 < time <= 1000000000000000 (required) \[--tmax: deprecated alias\]' && ok || bad "evolve --help: time"
+"$S" stability --help | grep -q -- '--matrix fixed-shear|paper .*(default fixed-shear)' && ok || bad "stability --help: matrix"
+for o in gammadot cells boundary wall T0 time discard sample seed eps snapshot snapshot-every ck; do
+  "$S" md --help | grep -q -- "^  --$o " && ok || bad "md --help lacks --$o"
+done
+"$S" --help | grep -q -- '--format text|csv|json' && ok || bad "global --help: format"
+
+# The main job in every format: the same numbers as its text
+"$S" --format json >"$tmp/sum.json" && ok || bad "summary json"
+"$S" --format csv >"$tmp/sum.csv" && ok || bad "summary csv"
+[ "$(wc -l <"$tmp/sum.csv")" -eq 12 ] && ok || bad "summary csv: header, 1 fold, 10 flow rows: $(wc -l <"$tmp/sum.csv") lines"
+
+# JSON of every command parses (python3 json), and every field equals the
+# CSV of the same command and the text (12 digits, another path); strings
+# with quotes, backslashes, line breaks, control characters, a comma and
+# bytes that are not UTF-8 (a snapshot file name) round-trip
+cat >"$tmp/rt.py" <<'PY'
+import csv, io, json, math, os, subprocess, sys
+S, tmp = sys.argv[1], sys.argv[2]
+fails = []
+def run(args):
+    r = subprocess.run([S] + args, capture_output=True)
+    if r.returncode != 0:
+        raise RuntimeError("sqwell %s: exit %d: %s" % (args, r.returncode, r.stderr))
+    return r.stdout.decode("utf-8")
+def same(j, c, t, where):
+    # j from JSON; c the CSV cell; t the text value (or None)
+    if isinstance(j, bool):
+        ok = c == ("true" if j else "false")
+    elif j is None:
+        ok = c in ("", "nan")
+    elif isinstance(j, (int, float)):
+        ok = float(c) == j and "%.17g" % j == "%.17g" % float(c)
+        if ok and t is not None:
+            ok = t not in ("-", "nan") and abs(float(t) - j) <= 1e-11 * abs(j)
+    else:
+        ok = c == j and (t is None or t == j)
+    if not ok:
+        fails.append("%s: json %r, csv %r, text %r" % (where, j, c, t))
+def text_scalars(out):
+    vals = {}
+    for line in out.splitlines():
+        if line.endswith(":") or line.startswith(" "):
+            break
+        k, _, v = line.partition("  ")
+        vals[k] = v.strip()
+    return vals
+def check(args, text=True):
+    where = repr(" ".join(args))
+    try:
+        j = json.loads(run(["--format", "json"] + args))
+        rows = list(csv.reader(io.StringIO(run(["--format", "csv"] + args), newline="")))
+        txt = text_scalars(run(["--format", "text"] + args)) if text else {}
+    except Exception as e:  # noqa: BLE001 - the test reports any failure
+        fails.append("%s: %s" % (where, e))
+        return None
+    lists = [k for k, v in j.items() if isinstance(v, list)]
+    scal = [k for k in j if k not in lists]
+    head = rows[0] if rows else []
+    n = 0
+    if not lists:
+        if len(rows) != 2 or head != scal:
+            fails.append("%s: CSV %r against JSON keys %r" % (where, head, scal))
+            return j
+        for k, c in zip(head, rows[1]):
+            same(j[k], c, txt.get(k), where + " " + k)
+            n += 1
+    else:
+        want_rows = [(l, r) for l in lists for r in j[l]]
+        if len(rows) != (len(want_rows) + 1 if want_rows else 0):
+            fails.append("%s: %d CSV lines for %d rows" % (where, len(rows), len(want_rows)))
+            return j
+        # positions, not names: md's rows have keys (T, M2) of its scalars
+        ns = len(scal) + (len(lists) > 1)
+        if head[:len(scal)] != scal or (len(lists) > 1 and head[len(scal)] != "list"):
+            fails.append("%s: CSV header %r against JSON keys %r" % (where, head, scal))
+            return j
+        for (l, r), line in zip(want_rows, rows[1:]):
+            for i, k in enumerate(scal):
+                same(j[k], line[i], txt.get(k), where + " " + k)
+            if len(lists) > 1 and line[len(scal)] != l:
+                fails.append("%s: list column %r, want %r" % (where, line[len(scal)], l))
+            cells = dict(zip(head[ns:], line[ns:]))
+            if len(lists) == 1 and head[ns:] != list(r):
+                fails.append("%s: CSV row keys %r, JSON %r" % (where, head[ns:], list(r)))
+            for k, v in r.items():
+                same(v, cells.get(k), None, "%s %s.%s" % (where, l, k))
+                n += 1
+            extra = [k for k in head[ns:] if k not in r and cells[k] != ""]
+            if extra:
+                fails.append("%s: CSV cells %r not in the JSON row" % (where, extra))
+    if n == 0:
+        fails.append("%s: no field compared" % where)
+    return j
+
+# inputs that need 17 digits: the output gives back the very double
+def x17(v):
+    return repr(math.nextafter(v, 2 * v))
+def echo(j, want, where):
+    for k, v in want.items():
+        got = j.get(k) if j is not None else None
+        if got != float(v):
+            fails.append("%s: %s = %r, want the input %s" % (where, k, got, v))
+T, g, e, lam = x17(0.91), x17(0.03), x17(0.98), x17(1.5)
+j = check(["--e", e, "--lambda", lam, "--phi", x17(0.01)], text=False)  # its text: own layout
+echo(j, {"e": e, "lambda": lam, "phi": x17(0.01)}, "summary")
+check(["version"])
+echo(check(["--lambda", lam, "integrals", "--T", T]), {"T": T, "lambda": lam}, "integrals")
+echo(check(["--nu12", "derived", "rates", "--T", T]), {"T": T}, "rates")
+echo(check(["bagnold", "--gammadot", g]), {"gammadot": g}, "bagnold")
+echo(check(["steady", "--T", T]), {"T": T}, "steady")
+echo(check(["shear", "--gammadot", g]), {"gammadot": g}, "shear")
+j = check(["flow", "--Tmin", x17(0.01), "--Tmax", x17(10), "--points", "7"])
+if j:
+    echo(j["points"][0], {"T": x17(0.01)}, "flow")
+    echo(j["points"][-1], {"T": x17(10)}, "flow")
+check(["critical"])
+check(["--lambda", "2.2", "critical"])
+j = check(["--phi", "0.05", "map", "--e-list", e + ",1", "--lambda-list", lam])
+if j:
+    echo(j["points"][0], {"e": e, "lambda": lam}, "map")
+echo(check(["evolve", "--gammadot", g, "--T0", "1", "--time", "100", "--points", "5"]),
+     {"gammadot": g}, "evolve")
+echo(check(["stability", "--T", T, "--matrix", "paper", "--s-linear", "yes"]), {"T": T}, "stability")
+name = 'q"uote\\back\nline\ttab\x01ctl,comma \u00e9.xyz'
+path = os.path.join(tmp, name)
+j = check(["md", "--cells", "3", "--time", "4", "--sample", "1", "--snapshot", path], text=False)
+if j is not None and j.get("snapshot") != path:
+    fails.append("md: snapshot %r, want %r" % (j.get("snapshot"), path))
+j = check(["clusters", "--snapshot", path, "--cutoff", x17(1.2)], text=False)
+echo(j, {"cutoff": x17(1.2)}, "clusters")
+if j is not None and j.get("snapshot") != path:
+    fails.append("clusters: snapshot %r, want %r" % (j.get("snapshot"), path))
+# a byte that is not UTF-8 is U+FFFD: the JSON stays valid
+bad = os.path.join(tmp.encode(), b"x\xffy.xyz")
+with open(path, "rb") as f, open(bad, "wb") as g:
+    g.write(f.read())
+r = subprocess.run([S, "--format", "json", "clusters", "--snapshot", bad], capture_output=True)
+try:
+    got = json.loads(r.stdout.decode("utf-8"))["snapshot"]
+    if got != os.path.join(tmp, "x\ufffdy.xyz"):
+        fails.append("non-UTF-8 name: %r" % got)
+except Exception as e:  # noqa: BLE001
+    fails.append("non-UTF-8 name: %s %r" % (e, r.stdout[:200]))
+for f in fails:
+    print("FAIL: " + f.replace("\n", "\\n"))
+print("done %d" % len(fails))
+PY
+python3 "$tmp/rt.py" "$S" "$tmp" >"$tmp/rt.out" 2>&1
+grep '^FAIL' "$tmp/rt.out" | while read -r l; do echo "$l"; done
+grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL' "$tmp/rt.out" | tail -n 5)"
+
 summary
