@@ -65,10 +65,14 @@ int emit_rows(cli_ctx *cx, doc *d);
 
 /* Where the tool gets its full model: sqw_model_new/sqw_model_free in
  * main.c; the fuzz harness reuses models, whose tables are most of a
- * run's cost. */
+ * run's cost, and caps the work of one input. */
 typedef struct cli_models {
   int (*create)(const sqw_params *p, sqw_model **out, sqw_error *err);
   void (*release)(sqw_model *m);
+  /* NULL, or asked once everything is checked, before any work: a status
+   * other than SQW_OK stops the command with it (the fuzz harness's caps
+   * on work, for commands that make no model through create) */
+  int (*admit)(const char *command, sqw_error *err);
 } cli_models;
 /* The whole tool: parses argv, runs the command, returns the exit status. */
 int sqwell_main(int argc, char **argv, const cli_models *models);

@@ -240,6 +240,7 @@ static int run(cli_ctx *cx, const cli_models *models) {
   int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
   if (rc) return rc;
   sqw_error err = {0, ""};
+  if (models->admit && (rc = models->admit(cmd->name, &err))) return report(rc, &err);
   int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
            : cmd->model == MODEL_LIGHT ? light_model(&cx->params, &cx->model, &err)
                                        : SQW_OK;

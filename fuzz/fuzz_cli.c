@@ -10,9 +10,12 @@
  * inputs a second: models come from a fixed pool built once (building the
  * fast path's tables is most of a run's cost); other parameters are still
  * parsed and checked (sqw_params_check), then refused as "not in the
- * pool", exit 1.  --n, --points and --tmax above small caps are refused the
- * same way, after the parsing, and so are md runs without small --cells
- * and --time, md snapshots (files) and maps of more than one lambda. */
+ * pool", exit 1.  --points and --time (and their deprecated spellings
+ * --n and --tmax) above small caps are refused the same way, after the
+ * parsing, and so are md runs without small --cells and --time, md
+ * snapshots (files) and maps of more than one lambda.  Commands that need
+ * no model (version, clusters) or one without tables (bagnold) run on
+ * whatever the tool makes, which costs microseconds. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,7 +25,7 @@
 
 #define CAP_N 64
 #define CAP_POINTS 64
-#define CAP_TMAX 10.0
+#define CAP_TIME 10.0
 #define CAP_CELLS 3.0 /* md: N = 4 cells^3 */
 #define CAP_MD_TIME 10.0
 
@@ -53,7 +56,15 @@ static int pool_create(const sqw_params *p, sqw_model **out, sqw_error *err) {
 }
 static void pool_release(sqw_model *m) { (void)m; /* kept for the next input */ }
 
-static const cli_models pooled = {pool_create, pool_release};
+/* the caps, for every command (md, map and clusters make no pooled model) */
+static int pool_admit(const char *command, sqw_error *err) {
+  (void)command;
+  if (!over_cap) return SQW_OK;
+  if (err) snprintf(err->message, sizeof err->message, "fuzz: over the work caps");
+  return SQW_ENOSOL;
+}
+
+static const cli_models pooled = {pool_create, pool_release, pool_admit};
 
 /* The value of option `name` in argv ("--name v" or "--name=v"), or NULL. */
 static const char *value_of(int argc, char **argv, const char *name) {
@@ -109,7 +120,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   argv[argc] = NULL;
   over_cap = above(argc, argv, "--n", CAP_N) || above(argc, argv, "--points", CAP_POINTS) ||
-             above(argc, argv, "--tmax", CAP_TMAX) || md_map_over_cap(argc, argv);
+             above(argc, argv, "--tmax", CAP_TIME) || above(argc, argv, "--time", CAP_TIME) ||
+             md_map_over_cap(argc, argv);
   clearerr(stdout);
   int rc = sqwell_main(argc, argv, &pooled);
   if (rc < 0 || rc > 3) abort();
