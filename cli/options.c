@@ -194,7 +194,7 @@ int opt_find(const opt_spec *specs, int n, const char *name, int *alias) {
 void opt_help(const opt_spec *specs, int n, FILE *fp) {
   for (int i = 0; i < n; i++) {
     const opt_spec *s = &specs[i];
-    char lhs[64], range[160] = "";
+    char lhs[224], range[160] = "";
     char words[96] = "";
     for (int w = 0; s->type == OT_ENUM && s->words[w]; w++)
       snprintf(words + strlen(words), sizeof words - strlen(words), "%s%s", w ? "|" : "",
