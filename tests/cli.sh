@@ -21,17 +21,17 @@ check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds folds T gammadot eta "
 "$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
 [ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
-"$S" flow --Tmin 0.01 --Tmax 10 --n 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
+"$S" flow --Tmin 0.01 --Tmax 10 --points 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
   && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow: CSV by default, header and 5 rows"
-"$S" --format json flow --Tmin 0.5 --Tmax 2 --n 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
+"$S" --format json flow --Tmin 0.5 --Tmax 2 --points 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
 "$S" --format json stability --T 0.5 | grep -q '^{"T": 0.5, "matrix": "fixed-shear", "eigenvalues": \[{"re": [0-9.e-]*, "im": 0}, {"re": -' && ok || bad "stability JSON"
 "$S" --format json stability --T 0.5 --matrix paper --s-linear yes | grep -q '"matrix": "paper", "s_linear": ' && ok || bad "stability paper s_linear"
-"$S" --format json evolve --gammadot 0.03 --T0 1 --tmax 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
-"$S" --format json evolve --gammadot 0.01 --T0 1 --tmax 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
-"$S" --format json evolve --gammadot 0.05 --T0 1 --tmax 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --time 1e7 --points 10 | grep -q '^{"gammadot": 0.029999999999999999, "reason": "steady", "series": \[{"t": 0, "T": 1, "dP": 0, "Pxy": 0}, ' && ok || bad "evolve JSON"
+"$S" --format json evolve --gammadot 0.01 --T0 1 --time 1e7 | grep -q '"reason": "cold"' && ok || bad "evolve below gammadot_c: cold"
+"$S" --format json evolve --gammadot 0.05 --T0 1 --time 5 | grep -q '"reason": "time"' && ok || bad "evolve time limit"
 # shear and evolve agree on the final state
 Tshear=$("$S" --format csv shear --gammadot 0.03 | awk -F, 'NR == 2 {print $4}')
-Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --tmax 1e7 | tail -n 1 | awk -F, '{print $4}')
+Tev=$("$S" --format csv evolve --gammadot 0.03 --T0 1 --time 1e7 | tail -n 1 | awk -F, '{print $4}')
 awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit !(r < 1e-6) }' && ok || bad "evolve ends on the shear state ($Tev vs $Tshear)"
 "$S" | grep -q "reproduced" && ok || bad "main job says the paper's critical point is reproduced"
 "$S" --method plain critical --format csv | tail -n 1 | awk -F, '{ exit !($1 > 0.9100 && $1 < 0.9102) }' && ok || bad "plain path critical"
@@ -98,14 +98,14 @@ for v in nan inf 0 -1 "" x; do
   expect_fail 2 "T" steady --T "$v"
   expect_fail 2 "T" stability --T "$v"
   expect_fail 2 "gammadot" shear --gammadot "$v"
-  expect_fail 2 "gammadot" evolve --gammadot "$v" --T0 1 --tmax 10
-  expect_fail 2 "T0" evolve --gammadot 0.03 --T0 "$v" --tmax 10
-  expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax "$v"
-  expect_fail 2 "Tmin" flow --Tmin "$v" --Tmax 10 --n 3
+  expect_fail 2 "gammadot" evolve --gammadot "$v" --T0 1 --time 10
+  expect_fail 2 "T0" evolve --gammadot 0.03 --T0 "$v" --time 10
+  expect_fail 2 "time" evolve --gammadot 0.03 --T0 1 --time "$v"
+  expect_fail 2 "Tmin" flow --Tmin "$v" --Tmax 10 --points 3
 done
 for v in nan inf "" x; do
-  expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 "$v"
-  expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 "$v"
+  expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 "$v"
+  expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --time 10 --Pxy0 "$v"
 done
 # absurdly large or small values are outside the accepted ranges
 expect_fail 2 "need 1e-08 <= T <= 1000000000000" rates --T 1e300
@@ -116,18 +116,18 @@ expect_fail 2 "lambda" --lambda 1e300 rates --T 1
 expect_fail 2 "lambda" --lambda 101 rates --T 1
 expect_fail 2 "phi" --phi 1e-300 rates --T 1
 expect_fail 2 "e" --e 1e300 rates --T 1
-expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e300
-expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --tmax 10 --Pxy0 -1e300
-expect_fail 2 "tmax" evolve --gammadot 0.03 --T0 1 --tmax 1e300
-expect_fail 2 "T0" evolve --gammadot 0.03 --T0 1e300 --tmax 10
-expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 1e300 --n 3
-expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1e300
-expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --n 3
-for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "n" flow --Tmin 0.1 --Tmax 1 --n "$v"; done
-expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1
+expect_fail 2 "dP0" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e300
+expect_fail 2 "Pxy0" evolve --gammadot 0.03 --T0 1 --time 10 --Pxy0 -1e300
+expect_fail 2 "time" evolve --gammadot 0.03 --T0 1 --time 1e300
+expect_fail 2 "T0" evolve --gammadot 0.03 --T0 1e300 --time 10
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 1e300 --points 3
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --time 10 --points 1e300
+expect_fail 2 "Tmax" flow --Tmin 1 --Tmax 0.5 --points 3
+for v in 1 0 -3 2.5 nan 1e7 x; do expect_fail 2 "points" flow --Tmin 0.1 --Tmax 1 --points "$v"; done
+expect_fail 2 "points" evolve --gammadot 0.03 --T0 1 --time 10 --points 1
 expect_fail 2 "matrix" stability --T 1 --matrix jacobian
 expect_fail 2 "s-linear" stability --T 1 --s-linear maybe
-expect_fail 2 "T0" evolve --gammadot 0.03 --tmax 10
+expect_fail 2 "T0" evolve --gammadot 0.03 --time 10
 expect_fail 2 "method" --method fastest rates --T 1
 
 
@@ -143,11 +143,11 @@ expect_write_fail() {
     || bad "$desc: sqwell $* >$how exited $rc: $(cat "$tmp/err")"
 }
 for n in 1237 1255 1630 2473; do
-  expect_write_fail "row 1" full --format json flow --Tmin 0.01 --Tmax 10 --n $n
+  expect_write_fail "row 1" full --format json flow --Tmin 0.01 --Tmax 10 --points $n
 done
 for f in text csv json; do
-  for c in "rates --T 1" "shear --gammadot 0.03" "shear --gammadot 0.01" "flow --Tmin 0.1 --Tmax 1 --n 3" \
-           "evolve --gammadot 0.03 --T0 1 --tmax 10" version critical "stability --T 0.5"; do
+  for c in "rates --T 1" "shear --gammadot 0.03" "shear --gammadot 0.01" "flow --Tmin 0.1 --Tmax 1 --points 3" \
+           "evolve --gammadot 0.03 --T0 1 --time 10" version critical "stability --T 0.5"; do
     # (CSV of no states writes nothing, so it cannot fail)
     [ "$f $c" = "csv shear --gammadot 0.01" ] && continue
     # shellcheck disable=SC2086
@@ -164,7 +164,7 @@ expect_write_fail "row 2" full rates --help
 expect_write_fail "row 2" closed rates --help
 # row 1b: SIGPIPE ignored (inherited), the reader goes away after 10 bytes
 for n in 1237 2473 20000; do
-  sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --n $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
+  sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --points $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
   [ "$(cat "$tmp/rc")" = 3 ] && grep -q "cannot write" "$tmp/err" && ok || bad "row 1b: n = $n into head -c 10 exited $(cat "$tmp/rc")"
 done
 # errors still go to stderr and keep their code when stdout is closed
@@ -178,12 +178,12 @@ expect_msg() { # CODE TEXT ARGS...: exit CODE, stderr contains TEXT, stdout empt
   [ "$rc" -eq "$code" ] && [ ! -s "$tmp/out" ] && grep -qF -- "$text" "$tmp/err" && ok \
     || bad "sqwell $*: exit $rc, want $code and '$text' in: $(cat "$tmp/err")"
 }
-expect_msg 2 "--n = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --n 1000001
-expect_msg 2 "--n = 1000000.5 is out of range" flow --Tmin 1 --Tmax 2 --n 1000000.5
-expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --n 3
-expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --n 3
-expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --n 3
-expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --points 1000001
+expect_msg 2 "--points = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --points 1000001
+expect_msg 2 "--points = 1000000.5 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --points 1000000.5
+expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --points 3
+expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --points 3
+expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --points 3
+expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --points 1000001
 for o in T; do
   expect_msg 2 "--$o = 1e-400 is out of range" rates --$o 1e-400
   expect_msg 2 "--$o = 1e400 is out of range" rates --$o 1e400
@@ -192,11 +192,15 @@ done
 expect_msg 2 "--phi = 1e-400 is out of range" --phi 1e-400 rates --T 1
 expect_msg 2 "--e = 1e-330 is out of range" --e 1e-330 critical
 expect_msg 2 "--gammadot = 1e-400 is out of range" shear --gammadot 1e-400
-expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --tmax 10 --dP0 1e-400
-expect_msg 2 "T = 1.0000000000000001e-09 is out of range" rates --T 1.0000000000000001e-9
-expect_msg 2 "--kmin = 1.0000000001, --kmax = 3:" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
+expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e-400
+expect_msg 2 "--T = 1.0000000000000001e-9 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e-9
+expect_msg 2 "--kmin = 1.0000000001 is out of range: need an integer 1 <= kmin" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
+expect_msg 2 "--kmin = 3, --kmax = 2: need both" clusters --snapshot /nonexistent --kmin 3 --kmax 2
+expect_msg 2 "--kmin = (none), --kmax = 2: need both" clusters --snapshot /nonexistent --kmax 2
+# the ranges the table knows are checked before any model, the value as typed
+expect_msg 2 "--T = 1.0000000000000001e12 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
 # the library's own messages: %.17g, which reads back as the same double
-expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
+expect_msg 2 "gammadot = 1.0000000000000001e+300 is out of range: need 0 < gammadot <= " shear --gammadot 1e300
 
 # row 10: CSV is a table with data or nothing: no header without a row
 "$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
@@ -212,13 +216,13 @@ expect_msg 2 "T = 1000000000000.0001 is out of range: need 1e-08 <= T <= 1000000
 # the same and cannot be, so there memory is left to the other two runs.
 if [ -x /usr/bin/time ] && [ -z "${SQW_RUNNER:-}" ]; then
   rss() { ASAN_OPTIONS="${ASAN_OPTIONS:-}:quarantine_size_mb=0" /usr/bin/time -f %M \
-            "$S" flow --Tmin 0.01 --Tmax 10 --n "$1" 2>&1 >/dev/null | tail -n 1; }
+            "$S" flow --Tmin 0.01 --Tmax 10 --points "$1" 2>&1 >/dev/null | tail -n 1; }
   r0=$(rss 10) r1=$(rss 100000)
-  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --n 100000 peak RSS $r1 KB vs $r0 KB for 10 points"
+  [ $((r1 - r0)) -lt 6000 ] && ok || bad "row 11: flow --points 100000 peak RSS $r1 KB vs $r0 KB for 10 points"
 fi
 if [ -x /usr/bin/time ]; then
   # the chunks (1024 rows) join: one header, every T once, increasing, from Tmin to Tmax
-  "$S" flow --Tmin 0.01 --Tmax 10 --n 2049 >"$tmp/f1"
+  "$S" flow --Tmin 0.01 --Tmax 10 --points 2049 >"$tmp/f1"
   awk -F, 'NR == 1 {h = ($1 == "exists"); for (i = 1; i <= NF; i++) if ($i == "T") c = i}
     NR > 1 {if ($c + 0 <= last || $1 == "exists") bad = 1; last = $c + 0; n++}
     NR == 2 {first = $c} END {exit !(h && c && !bad && n == 2049 && first == 0.01 && last == 10)}' "$tmp/f1" \
@@ -234,12 +238,191 @@ expect_reason() { # REASON ARGS...
   "$S" --format json "$@" >"$tmp/out" 2>"$tmp/err" && grep -q "\"reason\": \"$want\"" "$tmp/out" && ok \
     || bad "sqwell $*: want reason $want: $(head -c 200 "$tmp/out") $(cat "$tmp/err")"
 }
-expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --tmax 1e-3
-expect_reason time evolve --gammadot 1 --T0 9.9e11 --tmax 0.01
-expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --tmax 1e15
+expect_reason time --phi 0.49 evolve --gammadot 1 --T0 1e9 --time 1e-3
+expect_reason time evolve --gammadot 1 --T0 9.9e11 --time 0.01
+expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --time 1e15
 # the issue's case: once 24 s for tmax 1e3 and endless for 1e15; now 1e7
 # evaluations, 0.8 s (30 s under valgrind, which leaves it to the C suite
 # "transients")
-[ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --tmax 1e15
+[ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --time 1e15
+
+
+# Issue 12 item 7: deprecated spellings still work, say so once on stderr,
+# and give the same output as the new ones
+"$S" flow --Tmin 0.5 --Tmax 2 --points 4 >"$tmp/new" 2>"$tmp/new.err"
+"$S" flow --Tmin 0.5 --Tmax 2 --n 4 >"$tmp/old" 2>"$tmp/old.err"
+cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.err")" = "sqwell: --n is deprecated: use --points" ] \
+  && ok || bad "flow --n alias: $(cat "$tmp/old.err")"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --time 100 >"$tmp/new" 2>"$tmp/new.err"
+"$S" --format json evolve --gammadot 0.03 --T0 1 --tmax=100 >"$tmp/old" 2>"$tmp/old.err"
+cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.err")" = "sqwell: --tmax is deprecated: use --time" ] \
+  && ok || bad "evolve --tmax alias: $(cat "$tmp/old.err")"
+expect_fail 2 "twice" flow --Tmin 0.5 --Tmax 2 --points 4 --n 4
+expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
+expect_msg 2 "--n = 1 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --n 1
+expect_fail 2 "needs --points" flow --Tmin 1 --Tmax 2
+# an alias belongs to its command: md has --time of its own, no --tmax
+expect_fail 2 "unknown option --tmax" md --cells 3 --tmax 10
+# every value is checked before anything runs, even an option the run
+# would not reach: the enum word after a valid T
+expect_fail 2 "s-linear" stability --T 0.01 --s-linear maybe
+
+# --help comes from the option tables: every option of every command, its
+# range and default
+for c in integrals rates bagnold steady shear flow critical evolve stability map clusters md version; do
+  "$S" $c --help >"$tmp/help" 2>&1 && grep -q "^usage: sqwell \[global options\] $c" "$tmp/help" && ok || bad "$c --help: $(head -n 2 "$tmp/help")"
+done
+"$S" flow --help | grep -q -- '--points N .*an integer 2 <= points <= 1000000 (required) \[--n: deprecated alias\]' && ok || bad "flow --help: points"
+"$S" evolve --help | grep -q -- '--time t .*0 < time <= 1000000000000000 (required) \[--tmax: deprecated alias\]' && ok || bad "evolve --help: time"
+"$S" stability --help | grep -q -- '--matrix fixed-shear|paper .*(default fixed-shear)' && ok || bad "stability --help: matrix"
+for o in gammadot cells boundary wall T0 time discard sample seed eps snapshot snapshot-every ck; do
+  "$S" md --help | grep -q -- "^  --$o " && ok || bad "md --help lacks --$o"
+done
+"$S" --help | grep -q -- '--format text|csv|json' && ok || bad "global --help: format"
+
+# The main job in every format: the same numbers as its text
+"$S" --format json >"$tmp/sum.json" && ok || bad "summary json"
+"$S" --format csv >"$tmp/sum.csv" && ok || bad "summary csv"
+[ "$(wc -l <"$tmp/sum.csv")" -eq 12 ] && ok || bad "summary csv: header, 1 fold, 10 flow rows: $(wc -l <"$tmp/sum.csv") lines"
+
+# JSON of every command parses (python3 json), and every field equals the
+# CSV of the same command and the text (12 digits, another path); strings
+# with quotes, backslashes, line breaks, control characters, a comma and
+# bytes that are not UTF-8 (a snapshot file name) round-trip
+cat >"$tmp/rt.py" <<'PY'
+import csv, io, json, math, os, subprocess, sys
+S, tmp = sys.argv[1], sys.argv[2]
+fails = []
+def run(args):
+    r = subprocess.run([S] + args, capture_output=True)
+    if r.returncode != 0:
+        raise RuntimeError("sqwell %s: exit %d: %s" % (args, r.returncode, r.stderr))
+    return r.stdout.decode("utf-8")
+def same(j, c, t, where):
+    # j from JSON; c the CSV cell; t the text value (or None)
+    if isinstance(j, bool):
+        ok = c == ("true" if j else "false")
+    elif j is None:
+        ok = c in ("", "nan")
+    elif isinstance(j, (int, float)):
+        ok = float(c) == j and "%.17g" % j == "%.17g" % float(c)
+        if ok and t is not None:
+            ok = t not in ("-", "nan") and abs(float(t) - j) <= 1e-11 * abs(j)
+    else:
+        ok = c == j and (t is None or t == j)
+    if not ok:
+        fails.append("%s: json %r, csv %r, text %r" % (where, j, c, t))
+def text_scalars(out):
+    vals = {}
+    for line in out.splitlines():
+        if line.endswith(":") or line.startswith(" "):
+            break
+        k, _, v = line.partition("  ")
+        vals[k] = v.strip()
+    return vals
+def check(args, text=True):
+    where = repr(" ".join(args))
+    try:
+        j = json.loads(run(["--format", "json"] + args))
+        rows = list(csv.reader(io.StringIO(run(["--format", "csv"] + args), newline="")))
+        txt = text_scalars(run(["--format", "text"] + args)) if text else {}
+    except Exception as e:  # noqa: BLE001 - the test reports any failure
+        fails.append("%s: %s" % (where, e))
+        return None
+    lists = [k for k, v in j.items() if isinstance(v, list)]
+    scal = [k for k in j if k not in lists]
+    head = rows[0] if rows else []
+    n = 0
+    if not lists:
+        if len(rows) != 2 or head != scal:
+            fails.append("%s: CSV %r against JSON keys %r" % (where, head, scal))
+            return j
+        for k, c in zip(head, rows[1]):
+            same(j[k], c, txt.get(k), where + " " + k)
+            n += 1
+    else:
+        want_rows = [(l, r) for l in lists for r in j[l]]
+        if len(rows) != (len(want_rows) + 1 if want_rows else 0):
+            fails.append("%s: %d CSV lines for %d rows" % (where, len(rows), len(want_rows)))
+            return j
+        # positions, not names: md's rows have keys (T, M2) of its scalars
+        ns = len(scal) + (len(lists) > 1)
+        if head[:len(scal)] != scal or (len(lists) > 1 and head[len(scal)] != "list"):
+            fails.append("%s: CSV header %r against JSON keys %r" % (where, head, scal))
+            return j
+        for (l, r), line in zip(want_rows, rows[1:]):
+            for i, k in enumerate(scal):
+                same(j[k], line[i], txt.get(k), where + " " + k)
+            if len(lists) > 1 and line[len(scal)] != l:
+                fails.append("%s: list column %r, want %r" % (where, line[len(scal)], l))
+            cells = dict(zip(head[ns:], line[ns:]))
+            if len(lists) == 1 and head[ns:] != list(r):
+                fails.append("%s: CSV row keys %r, JSON %r" % (where, head[ns:], list(r)))
+            for k, v in r.items():
+                same(v, cells.get(k), None, "%s %s.%s" % (where, l, k))
+                n += 1
+            extra = [k for k in head[ns:] if k not in r and cells[k] != ""]
+            if extra:
+                fails.append("%s: CSV cells %r not in the JSON row" % (where, extra))
+    if n == 0:
+        fails.append("%s: no field compared" % where)
+    return j
+
+# inputs that need 17 digits: the output gives back the very double
+def x17(v):
+    return repr(math.nextafter(v, 2 * v))
+def echo(j, want, where):
+    for k, v in want.items():
+        got = j.get(k) if j is not None else None
+        if got != float(v):
+            fails.append("%s: %s = %r, want the input %s" % (where, k, got, v))
+T, g, e, lam = x17(0.91), x17(0.03), x17(0.98), x17(1.5)
+j = check(["--e", e, "--lambda", lam, "--phi", x17(0.01)], text=False)  # its text: own layout
+echo(j, {"e": e, "lambda": lam, "phi": x17(0.01)}, "summary")
+check(["version"])
+echo(check(["--lambda", lam, "integrals", "--T", T]), {"T": T, "lambda": lam}, "integrals")
+echo(check(["--nu12", "derived", "rates", "--T", T]), {"T": T}, "rates")
+echo(check(["bagnold", "--gammadot", g]), {"gammadot": g}, "bagnold")
+echo(check(["steady", "--T", T]), {"T": T}, "steady")
+echo(check(["shear", "--gammadot", g]), {"gammadot": g}, "shear")
+j = check(["flow", "--Tmin", x17(0.01), "--Tmax", x17(10), "--points", "7"])
+if j:
+    echo(j["points"][0], {"T": x17(0.01)}, "flow")
+    echo(j["points"][-1], {"T": x17(10)}, "flow")
+check(["critical"])
+check(["--lambda", "2.2", "critical"])
+j = check(["--phi", "0.05", "map", "--e-list", e + ",1", "--lambda-list", lam])
+if j:
+    echo(j["points"][0], {"e": e, "lambda": lam}, "map")
+echo(check(["evolve", "--gammadot", g, "--T0", "1", "--time", "100", "--points", "5"]),
+     {"gammadot": g}, "evolve")
+echo(check(["stability", "--T", T, "--matrix", "paper", "--s-linear", "yes"]), {"T": T}, "stability")
+name = 'q"uote\\back\nline\ttab\x01ctl,comma \u00e9.xyz'
+path = os.path.join(tmp, name)
+j = check(["md", "--cells", "3", "--time", "4", "--sample", "1", "--snapshot", path], text=False)
+if j is not None and j.get("snapshot") != path:
+    fails.append("md: snapshot %r, want %r" % (j.get("snapshot"), path))
+j = check(["clusters", "--snapshot", path, "--cutoff", x17(1.2)], text=False)
+echo(j, {"cutoff": x17(1.2)}, "clusters")
+if j is not None and j.get("snapshot") != path:
+    fails.append("clusters: snapshot %r, want %r" % (j.get("snapshot"), path))
+# a byte that is not UTF-8 is U+FFFD: the JSON stays valid
+bad = os.path.join(tmp.encode(), b"x\xffy.xyz")
+with open(path, "rb") as f, open(bad, "wb") as g:
+    g.write(f.read())
+r = subprocess.run([S, "--format", "json", "clusters", "--snapshot", bad], capture_output=True)
+try:
+    got = json.loads(r.stdout.decode("utf-8"))["snapshot"]
+    if got != os.path.join(tmp, "x\ufffdy.xyz"):
+        fails.append("non-UTF-8 name: %r" % got)
+except Exception as e:  # noqa: BLE001
+    fails.append("non-UTF-8 name: %s %r" % (e, r.stdout[:200]))
+for f in fails:
+    print("FAIL: " + f.replace("\n", "\\n"))
+print("done %d" % len(fails))
+PY
+python3 "$tmp/rt.py" "$S" "$tmp" >"$tmp/rt.out" 2>&1
+grep '^FAIL' "$tmp/rt.out" | while read -r l; do echo "$l"; done
+grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL' "$tmp/rt.out" | tail -n 5)"
 
 summary
