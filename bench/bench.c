@@ -9,7 +9,7 @@
  * than wall time; the whole-process row is the child's CPU time
  * (getrusage).  Then: a stability diagram with shared tables against
  * independent models, one temperature against the exp/pow it cannot
- * avoid, and `sqwell flow --n 1000` as a whole process (argv[1], default
+ * avoid, and `sqwell flow --points 1000` as a whole process (argv[1], default
  * build/sqwell). */
 #include <math.h>
 #include <spawn.h>
@@ -314,7 +314,7 @@ int main(int argc, char **argv) {
   /* the whole process of a 1000-point flow curve, and of doing nothing */
   char Tmin[32];
   snprintf(Tmin, sizeof Tmin, "%.17g", flow_T[0]);
-  char *flow_argv[] = {(char *)cli, "flow", "--Tmin", Tmin, "--Tmax", "100", "--n", "1000", NULL};
+  char *flow_argv[] = {(char *)cli, "flow", "--Tmin", Tmin, "--Tmax", "100", "--points", "1000", NULL};
   char *version_argv[] = {(char *)cli, "version", NULL};
   double tflow = child_median(flow_argv, 9), tver = child_median(version_argv, 9);
   if (tflow < 0 || tver < 0) {
@@ -323,7 +323,7 @@ int main(int argc, char **argv) {
   } else {
     int met = tflow <= 10e-3;
     all_met &= met;
-    printf("whole process, CPU: sqwell flow --Tmin %.4g --Tmax 100 --n 1000: %.2f ms (<= 10 ms: %s);"
+    printf("whole process, CPU: sqwell flow --Tmin %.4g --Tmax 100 --points 1000: %.2f ms (<= 10 ms: %s);"
            " sqwell version: %.2f ms\n",
            flow_T[0], 1e3 * tflow, met ? "met" : "MISSED", 1e3 * tver);
   }

@@ -18,7 +18,7 @@
 
 #include "fmt.h"
 
-#define NVAL 9000 /* the doubles of `sqwell flow --n 1000` */
+#define NVAL 9000 /* the doubles of `sqwell flow --points 1000` */
 #define REPS 15
 
 static uint64_t rng = 0x9e3779b97f4a7c15u;

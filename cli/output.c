@@ -2,6 +2,8 @@
 /* output.c - rendering of CLI result documents (see output.h). */
 #include "output.h"
 
+#include "fmt.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,8 +108,8 @@ static void value_str(const field *f, out_format fmt, char *buf, size_t n) {
   case F_NUM:
     if (!isfinite(f->num))
       snprintf(buf, n, "%s", fmt == FMT_JSON ? "null" : "nan");
-    else
-      snprintf(buf, n, fmt == FMT_TEXT ? "%.12g" : "%.17g", f->num);
+    else /* the bytes of %.12g / %.17g, several times faster (fmt.h) */
+      sqw_fmt_g(buf, f->num, fmt == FMT_TEXT ? 12 : 17);
     break;
   case F_BOOL: snprintf(buf, n, "%s", f->flag ? "true" : "false"); break;
   default: snprintf(buf, n, "%s", fmt == FMT_TEXT ? "-" : fmt == FMT_CSV ? "" : "null");
@@ -172,7 +174,9 @@ static void put_value(const field *f, out_format fmt, int width, FILE *fp) {
   } else {
     value_str(f, fmt, buf, sizeof buf);
   }
-  fprintf(fp, "%*s", width, s);
+  /* "%*s" by hand: a flow curve writes thousands of values */
+  for (int pad = width - (int)strlen(s); pad > 0; pad--) fputc(' ', fp);
+  fputs(s, fp);
 }
 
 /* "key": value, for JSON objects */

@@ -9,36 +9,49 @@
 #include <string.h>
 
 #include <gsl/gsl_complex.h>
-#include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_poly.h>
 
 #include "internal.h"
 
-/* s^3 + a s^2 + b s + c and its derivative, at complex z (Horner). */
-static gsl_complex cubic(gsl_complex z, double a, double b, double c) {
-  return gsl_complex_add_real(
-      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul(gsl_complex_add_real(z, a), z), b), z), c);
+/* Complex arithmetic by hand: GSL's are calls into the shared library,
+ * and a 1000-point flow curve polishes 3000 roots (a tenth of the run). */
+static sqw_complex cmul(sqw_complex x, sqw_complex y) {
+  sqw_complex r = {x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
+  return r;
 }
+static double cabs2(sqw_complex x) { return x.re * x.re + x.im * x.im; }
 
-static gsl_complex cubic_slope(gsl_complex z, double a, double b) {
-  return gsl_complex_add_real(
-      gsl_complex_mul(gsl_complex_add_real(gsl_complex_mul_real(z, 3), 2 * a), z), b);
+/* s^3 + a s^2 + b s + c (Horner) and its derivative 3 s^2 + 2 a s + b. */
+static sqw_complex cubic(sqw_complex z, double a, double b, double c) {
+  sqw_complex p = {z.re + a, z.im};
+  p = cmul(p, z);
+  p.re += b;
+  p = cmul(p, z);
+  p.re += c;
+  return p;
+}
+static sqw_complex cubic_slope(sqw_complex z, double a, double b) {
+  sqw_complex p = {3 * z.re + 2 * a, 3 * z.im};
+  p = cmul(p, z);
+  p.re += b;
+  return p;
 }
 
 /* Newton polish of a root of s^3 + a s^2 + b s + c, kept while it helps. */
-static sqw_complex polish(sqw_complex z0, double a, double b, double c) {
-  gsl_complex z = gsl_complex_rect(z0.re, z0.im), p = cubic(z, a, b, c);
+static sqw_complex polish(sqw_complex z, double a, double b, double c) {
+  sqw_complex p = cubic(z, a, b, c);
   for (int it = 0; it < 3; it++) {
-    gsl_complex dp = cubic_slope(z, a, b);
-    if (gsl_complex_abs(dp) == 0) break;
-    gsl_complex zn = gsl_complex_sub(z, gsl_complex_div(p, dp));
-    gsl_complex pn = cubic(zn, a, b, c);
-    if (!(gsl_complex_abs(pn) < gsl_complex_abs(p))) break;
+    sqw_complex dp = cubic_slope(z, a, b);
+    double d2 = cabs2(dp);
+    if (d2 == 0 || !isfinite(d2)) break;
+    /* p / dp = p conj(dp) / |dp|^2 */
+    sqw_complex q = {(p.re * dp.re + p.im * dp.im) / d2, (p.im * dp.re - p.re * dp.im) / d2};
+    sqw_complex zn = {z.re - q.re, z.im - q.im}, pn = cubic(zn, a, b, c);
+    if (!(cabs2(pn) < cabs2(p))) break;
     z = zn;
     p = pn;
   }
-  sqw_complex r = {GSL_REAL(z), GSL_IMAG(z)};
-  return r;
+  return z;
 }
 
 void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,

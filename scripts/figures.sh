@@ -21,9 +21,9 @@ Tlb=$(awk -F, 'NR==2{print $6}' "$D/critical.csv")
 Tlo=$(awk -v t="$Tlb" 'BEGIN{printf "%.17g", t * 1.0005}')
 
 # flow curve, upper and lower branch (columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable)
-csv flow --Tmin "$Tlo" --Tmax 3000 --n 600 | awk -F, 'NR>1 && $1=="true"' >"$D/flow.csv"
+csv flow --Tmin "$Tlo" --Tmax 3000 --points 600 | awk -F, 'NR>1 && $1=="true"' >"$D/flow.csv"
 # near the critical point, for the insets
-csv flow --Tmin "$(awk -v t="$Tc" 'BEGIN{print 0.7*t}')" --Tmax "$(awk -v t="$Tc" 'BEGIN{print 1.4*t}')" --n 200 |
+csv flow --Tmin "$(awk -v t="$Tc" 'BEGIN{print 0.7*t}')" --Tmax "$(awk -v t="$Tc" 'BEGIN{print 1.4*t}')" --points 200 |
   awk -F, 'NR>1 && $1=="true"' >"$D/flow_zoom.csv"
 # Bagnold references at the same shear rates (gammadot,T,eta,dT)
 : >"$D/bagnold.csv"
@@ -50,7 +50,7 @@ csv map --e-list "$elist" --lambda-list 1.2,1.5,2,3 | awk -F, 'NR > 1 && $3 == "
 for spec in "1.5 0.05" "1.5 1" "1.5 20" "1.05 1" "0.9 1" "0.5 1"; do
   set -- $spec
   g=$(awk -v f="$1" -v g="$gc" 'BEGIN{printf "%.17g", f * g}')
-  csv evolve --gammadot "$g" --T0 "$2" --tmax 1e7 --points 400 | awk -F, 'NR>1{print $3 "," $4}' >"$D/evolve_$1_$2.csv"
+  csv evolve --gammadot "$g" --T0 "$2" --time 1e7 --points 400 | awk -F, 'NR>1{print $3 "," $4}' >"$D/evolve_$1_$2.csv"
 done
 
 # a flow curve that folds three times (e = 0.9999, lambda = 1.2): the pieces,
@@ -59,7 +59,7 @@ done
 M="--e 0.9999 --lambda 1.2"
 csv $M critical | awk -F, 'NR>1{print $9 "," $10 "," $11}' >"$D/multi_folds.csv"
 mlb=$(csv $M critical | awk -F, 'NR==2{print $6}')
-csv $M flow --Tmin "$(awk -v t="$mlb" 'BEGIN{printf "%.17g", t * 1.02}')" --Tmax 1 --n 900 |
+csv $M flow --Tmin "$(awk -v t="$mlb" 'BEGIN{printf "%.17g", t * 1.02}')" --Tmax 1 --points 900 |
   awk -F, 'NR>1 && $1=="true"' >"$D/multi_flow.csv"
 : >"$D/multi_jumps.csv"
 for k in 2 3; do

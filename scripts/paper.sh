@@ -110,7 +110,7 @@ csv critical >"$D/critical.csv"
 gc=$(first "$D/critical.csv" gammadot_c)
 Tlb=$(first "$D/critical.csv" T_lb)
 # columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable
-csv flow --Tmin "$(awk -v t="$Tlb" 'BEGIN{print t * 1.0005}')" --Tmax 20000 --n 400 |
+csv flow --Tmin "$(awk -v t="$Tlb" 'BEGIN{print t * 1.0005}')" --Tmax 20000 --points 400 |
   awk -F, 'NR>1 && $1=="true"{print $2, $5, $4, $6, $9}' >"$D/theory_flow.dat"
 for e in 0.99 0.9 0.7; do
   csv --e "$e" critical | awk -F, -v e="$e" 'NR==2{print e, $2}' >>"$D/gammadot_c.dat"

@@ -83,7 +83,7 @@ def test_shear_states(kw, models, factor):
 def test_flow_curve(kw, models):
     # the CLI's temperatures, made the way cli/commands.c makes them
     Tmin, Tmax, n = 0.01, 50.0, 41
-    j = run_cli(kw, "flow", "--Tmin", Tmin, "--Tmax", Tmax, "--n", n)["points"]
+    j = run_cli(kw, "flow", "--Tmin", Tmin, "--Tmax", Tmax, "--points", n)["points"]
     T = np.array([row["T"] for row in j])
     fc = models(kw).flow_curve(T)
     assert fc.shape == (n,)
@@ -116,7 +116,7 @@ def test_stability(kw, models, matrix):
 def test_evolve(kw, models, start, factor, tmax):
     m = models(kw)
     g = factor * m.critical_point().gammadot_c
-    args = ["--gammadot", repr(g), "--tmax", repr(tmax), "--points", "50"]
+    args = ["--gammadot", repr(g), "--time", repr(tmax), "--points", "50"]
     for k, v in start.items():
         args += ["--" + k, repr(v)]
     j = run_cli(kw, "evolve", *args)
