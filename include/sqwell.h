@@ -40,8 +40,11 @@
  *  - Small mathematical structs are frozen and have no reserved space:
  *    sqw_fn3, sqw_complex, sqw_rates, sqw_integrals, sqw_evolve_point,
  *    sqw_error.  Enumerations only gain values.
- *  - The soname's number is the major version; 0.x minor versions may
- *    still change the API (listed in the README's change log).
+ *  - The soname carries the major version (libsqwell.so.1) from 1.0 on.
+ *    Before 1.0 a minor version may still change the API and ABI (listed
+ *    in the README's change log), so the soname carries 0.MINOR
+ *    (libsqwell.so.0.2): the loader refuses a mismatch rather than let a
+ *    program read a struct of another layout.
  */
 #ifndef SQWELL_H
 #define SQWELL_H

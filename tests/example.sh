@@ -15,8 +15,10 @@ export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 cp examples/flow_curve.c examples/Makefile "$tmp/"
 if make --no-print-directory -C "$tmp" flow_curve flow_curve_static >"$tmp/build.log" 2>&1; then ok; else cat "$tmp/build.log"; bad "example build"; fi
 LD_LIBRARY_PATH="$prefix/lib" "$tmp/flow_curve" >"$tmp/shared.out" 2>&1 && ok || bad "shared example runs"
-# the shared one really uses the installed libsqwell.so.0
-LD_LIBRARY_PATH="$prefix/lib" ldd "$tmp/flow_curve" | grep -q "$prefix/lib/libsqwell.so.0" && ok || bad "links the installed libsqwell.so.0"
+# the shared one really uses the installed library, by its soname
+sov=$(make --no-print-directory -s print-version | sed -n 's/^SOMAJOR=//p')
+LD_LIBRARY_PATH="$prefix/lib" ldd "$tmp/flow_curve" | grep -q "$prefix/lib/libsqwell.so.$sov " && ok ||
+  bad "links the installed libsqwell.so.$sov"
 "$tmp/flow_curve_static" >"$tmp/static.out" 2>&1 && ok || bad "static example runs"
 ldd "$tmp/flow_curve_static" 2>&1 | grep -q "not a dynamic executable" && ok || bad "static example is static"
 cmp -s "$tmp/shared.out" "$tmp/static.out" && ok || bad "shared and static outputs agree"

@@ -30,7 +30,9 @@ same "SQW_VERSION_STRING" "$(echo "${pp%@*}" | tr -d '" ')"
 # the Makefile derives it, and nothing else types it
 same "make print-version" "$(make --no-print-directory -s print-version | sed -n 's/^VERSION=//p')"
 somajor=$(make --no-print-directory -s print-version | sed -n 's/^SOMAJOR=//p')
-[ "$somajor" = "$M" ] && ok || bad "SOMAJOR $somajor is not SQW_VERSION_MAJOR $M"
+# the soname's version: MAJOR, or 0.MINOR before 1.0 (0.x minors may break the ABI)
+if [ "$M" = 0 ]; then sov=0.$m; else sov=$M; fi
+[ "$somajor" = "$sov" ] && ok || bad "SOMAJOR $somajor, expected $sov for $v"
 if grep -nE '[0-9]+\.[0-9]+\.[0-9]+' Makefile pkgconfig/sqwell.pc.in >"$tmp/typed" ||
    grep -nE '^\.TH .*[0-9]+\.[0-9]+\.[0-9]+"' sqwell.1 >>"$tmp/typed"; then
   bad "a version typed outside the header: $(cat "$tmp/typed")"; else ok; fi
@@ -46,7 +48,7 @@ if make --no-print-directory install PREFIX="$prefix" >"$tmp/install.log" 2>&1; 
   cat "$tmp/install.log"; bad "make install"; fi
 [ -f "$prefix/lib/libsqwell.so.$v" ] && ok || bad "no $prefix/lib/libsqwell.so.$v"
 so=$(readelf -d "$prefix/lib/libsqwell.so.$v" 2>/dev/null | sed -n 's/.*Library soname: \[\(.*\)\].*/\1/p')
-[ "$so" = "libsqwell.so.$M" ] && ok || bad "soname '$so', expected libsqwell.so.$M"
+[ "$so" = "libsqwell.so.$sov" ] && ok || bad "soname '$so', expected libsqwell.so.$sov"
 same "sqwell.pc" "$(PKG_CONFIG_PATH=$prefix/lib/pkgconfig pkg-config --modversion sqwell 2>&1)"
 same "the man page" "$(sed -n 's/^\.TH .*"libsqwell \([^"]*\)".*/\1/p' "$prefix/share/man/man1/sqwell.1")"
 [ -f "$prefix/share/doc/libsqwell/physics.md" ] && [ -f "$prefix/share/doc/libsqwell/LICENSE" ] && ok ||

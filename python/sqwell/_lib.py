@@ -8,7 +8,7 @@ for, first match wins:
   1. SQWELL_LIBRARY, the path of the shared library (an error if it does
      not load: a set variable is never silently ignored);
   2. the build tree this package sits in: ../../build/libsqwell.so;
-  3. an installed copy (`make install`): PREFIX/lib/libsqwell.so.0 for
+  3. an installed copy (`make install`): PREFIX/lib/libsqwell.so.0.MINOR for
      PREFIX in sys.prefix, /usr/local, /usr, then whatever
      ctypes.util.find_library("sqwell") names (the dynamic loader's path).
 
@@ -24,6 +24,7 @@ sqwell.Simulation is unavailable.
 """
 
 import ctypes.util
+import glob
 import os
 import sys
 
@@ -35,7 +36,9 @@ _PKG = os.path.dirname(os.path.abspath(__file__))
 _TREE = os.path.normpath(os.path.join(_PKG, "..", ".."))
 _PREFIXES = (sys.prefix, "/usr/local", "/usr")
 _LIBDIRS = ("lib", "lib64", "lib/x86_64-linux-gnu")
-_NAMES = ("libsqwell.so.0", "libsqwell.so")
+# the soname (libsqwell.so.0.MINOR before 1.0) is matched by pattern, so that
+# no version is typed here; the header check below refuses a mismatch
+_NAMES = ("libsqwell.so.[0-9]*", "libsqwell.so")
 # beside sqwell.h, in this order (each includes sqwell.h, whose #include is dropped)
 EXTRA_HEADERS = ("sqwell_md.h", "sqwell_cluster.h")
 
@@ -73,8 +76,7 @@ def _candidates():
     for prefix in _PREFIXES:
         for libdir in _LIBDIRS:
             for name in _NAMES:
-                path = os.path.join(prefix, libdir, name)
-                if os.path.exists(path):
+                for path in sorted(glob.glob(os.path.join(prefix, libdir, name)), reverse=True):
                     found.append((path, os.path.join(prefix, "lib")))
     name = ctypes.util.find_library("sqwell")
     if name:

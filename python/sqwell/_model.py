@@ -190,12 +190,7 @@ class Model(CHandle):
                 idx = np.unravel_index(int(np.argmax(bad)), T.shape) if T.shape else ()
                 msg = "T[%s]%s" % (", ".join(map(str, idx)), msg[4:])
             raise from_status(st, msg)
-        res = np.empty(n, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
-        for f in res.dtype.names[:-1]:
-            res[f] = cbuf[f]
-        res["T"] = flat
-        np.equal(status, a.lib.SQW_OK, out=res["exists"])
-        return res.reshape(T.shape)
+        return _flow_result(cbuf, flat, status).reshape(T.shape)
 
     def evolve(self, gammadot, T0, tmax, dP0=0.0, Pxy0=0.0, steady_tol=0.0, points=200):
         """Integrates the transient at fixed shear rate from (T0, dP0, Pxy0)
@@ -225,3 +220,15 @@ class Model(CHandle):
         cols = {_types.pyname(f): np.ascontiguousarray(pts[f])
                 for f, _ in _types.data_fields(a.ffi.typeof("sqw_evolve_point"))}
         return a.Evolution(stop=a.types.enums["sqw_evolve_stop"](why[0]), **cols)
+
+
+def _flow_result(cbuf, flat, status):
+    """The flow curve's result array from C's sqw_steady rows: the public
+    fields, T, and `exists`.  All the wrapper adds to the C call (a copy);
+    the resource test times it to bound the wrapper's cost."""
+    res = np.empty(flat.size, a.types.result_dtype("sqw_steady", [("exists", np.bool_)]))
+    for f in res.dtype.names[:-1]:
+        res[f] = cbuf[f]
+    res["T"] = flat
+    np.equal(status, a.lib.SQW_OK, out=res["exists"])
+    return res

@@ -107,7 +107,7 @@ def _import_in(env_extra, code="import sqwell; print(sqwell.library_path)"):
 
 
 def test_sqwell_library_wins_and_a_bad_one_is_an_error(tmp_path):
-    lib = os.path.join(TREE, "build", "libsqwell.so.0")
+    lib = os.path.realpath(os.path.join(TREE, "build", "libsqwell.so"))
     r = _import_in({"SQWELL_LIBRARY": lib})
     assert r.returncode == 0 and r.stdout.strip() == lib, r.stderr
     r = _import_in({"SQWELL_LIBRARY": str(tmp_path / "nothing.so")})
@@ -142,7 +142,7 @@ def test_an_installed_copy_outside_the_tree(tmp_path):
     site = tmp_path / "site"
     shutil.copytree(os.path.join(TREE, "python", "sqwell"), site / "sqwell",
                     ignore=shutil.ignore_patterns("__pycache__"))
-    lib = str(prefix / "lib" / "libsqwell.so.0")
+    lib = str((prefix / "lib" / "libsqwell.so").resolve())
     env = {k: v for k, v in os.environ.items() if not k.startswith("SQWELL_")}
     env.update(PYTHONPATH=str(site), SQWELL_LIBRARY=lib, PYTHONDONTWRITEBYTECODE="1")
     code = ("import sqwell; print(sqwell.library_path); print(sqwell.header_path); "

@@ -11,6 +11,7 @@ import time
 import numpy as np
 
 import sqwell
+from sqwell import _model
 
 PAGE = os.sysconf("SC_PAGE_SIZE")
 
@@ -136,16 +137,24 @@ def test_flow_curve_costs_one_c_call(paper):
     def py_call():
         kept["fc"] = paper.flow_curve(T)
 
-    t_c, t_py = [], []
+    def copy_only():  # the wrapper's own work: the result array from C's rows
+        _model._flow_result(kept["out"], T, kept["status"])
+
+    t_c, t_py, t_copy = [], [], []
     for _ in range(5):
-        for fn, times in ((c_call, t_c), (py_call, t_py)):
+        for fn, times in ((c_call, t_c), (py_call, t_py), (copy_only, t_copy)):
             t0 = time.process_time()
             fn()
             times.append(time.process_time() - t0)
-    t_c, t_py = min(t_c), min(t_py)
+    t_c, t_py, t_copy = min(t_c), min(t_py), min(t_copy)
     ok = kept["status"] == 0
     assert (kept["fc"]["gammadot"][ok] == kept["out"]["gammadot"][ok]).all()
     assert (kept["fc"]["exists"] == ok).all()
-    print("\nflow curve, 1e5 points, CPU s: C %.3f, Python %.3f (ratio %.3f)"
-          % (t_c, t_py, t_py / t_c))
-    assert t_py <= 1.2 * t_c + 0.005
+    print("\nflow curve, 1e5 points, CPU s: C %.3f, Python %.3f, its copy %.3f"
+          % (t_c, t_py, t_copy))
+    # One C call plus the copy, both timed in the same run (the C call got
+    # twice as fast in 0.2, and a bound relative to it alone then measured
+    # the copy).  What is left must be below 0.1 us a point: any Python step
+    # per point (one cffi field read or numpy setitem costs ~0.2 us here)
+    # would add 20 ms at 1e5 points.
+    assert t_py - t_c - t_copy <= 1e-7 * T.size + 0.005

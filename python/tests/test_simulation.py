@@ -3,6 +3,7 @@
 the exact energy balance, bad input, threads.  Small systems (N = 108):
 the whole file runs in a few seconds."""
 
+import ctypes
 import math
 import threading
 
@@ -181,17 +182,37 @@ def _rss():
         return int(f.read().split()[1]) * 4096
 
 
+class _Mallinfo2(ctypes.Structure):
+    _fields_ = [(n, ctypes.c_size_t) for n in ("arena", "ordblks", "smblks", "hblks", "hblkhd",
+                                               "usmblks", "fsmblks", "uordblks", "fordblks",
+                                               "keepcost")]
+
+
+def _heap_in_use():
+    """Bytes malloc has handed out and not had back (glibc's mallinfo2),
+    else the resident set size.  RSS alone misleads once earlier tests have
+    left free heap behind: kept objects then fill it and the RSS does not
+    grow."""
+    try:
+        f = ctypes.CDLL(None).mallinfo2
+    except (AttributeError, OSError):
+        return _rss()
+    f.restype = _Mallinfo2
+    m = f()
+    return m.uordblks + m.hblkhd
+
+
 def test_garbage_collector_frees_the_c_simulation():
     kw = dict(cells=2, T0=1.0)
     per = sqwell.Simulation(**kw).info.bytes  # heap held by one simulation
     for _ in range(200):
         sqwell.Simulation(**kw)
-    r0 = _rss()
+    r0 = _heap_in_use()
     for _ in range(5000):
         sqwell.Simulation(**kw)
-    freed = _rss() - r0
+    freed = _heap_in_use() - r0
     kept = [sqwell.Simulation(**kw) for _ in range(5000)]  # the control: a leak's size
-    held = _rss() - r0 - freed
+    held = _heap_in_use() - r0 - freed
     assert held > 0.5 * 5000 * per and freed < 0.1 * held, (freed, held)
     del kept
 
