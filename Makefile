@@ -8,7 +8,7 @@ VERSION_MINOR := $(call sqw_version_part,MINOR)
 VERSION_PATCH := $(call sqw_version_part,PATCH)
 VERSION  := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
 # The soname's version: the major version from 1.0 on; before 1.0 every
-# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.2),
+# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.3),
 # and a program linked against 0.1 is refused by 0.2's loader instead of
 # misreading its structs.
 SOMAJOR  := $(if $(filter 0,$(VERSION_MAJOR)),0.$(VERSION_MINOR),$(VERSION_MAJOR))

@@ -349,7 +349,6 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
     rc = report(status, &err);
     goto done;
   }
-  doc_str(d, "snapshot", file);
   doc_num(d, "n", (double)st.n);
   doc_num(d, "Lx", s.L[0]);
   doc_num(d, "Ly", s.L[1]);
@@ -363,6 +362,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   doc_num(d, "largest", (double)st.largest);
   doc_num(d, "M2", st.M2);
   if (kmax && (rc = fit_beta(d, hist, s.n, kmin, kmax))) goto done;
+  doc_str(d, "snapshot", file); /* last: 0.2.0's columns keep their places */
   /* c_k = n_k / N for the sizes that occur */
   doc_list(d, "sizes");
   for (size_t k = 1; k <= s.n; k++) {

@@ -271,8 +271,6 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   doc_num(d, "N", (double)info.n);
   doc_num(d, "L", info.L);
   doc_str(d, "boundary", bc_name(p.boundary));
-  if (run.snapshot) doc_str(d, "snapshot", run.snapshot); else doc_null(d, "snapshot");
-  if (run.ck) doc_str(d, "ck", run.ck); else doc_null(d, "ck");
   doc_num(d, "gammadot", p.gammadot);
   doc_num(d, "T0", info.T0);
   doc_num(d, "steady_samples", (double)nsteady);
@@ -290,6 +288,9 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     doc_num(d, qname[j], m);
     doc_num(d, qerr[j], e);
   }
+  /* the file names last: the other columns keep their 0.2.0 places */
+  if (run.snapshot) doc_str(d, "snapshot", run.snapshot); else doc_null(d, "snapshot");
+  if (run.ck) doc_str(d, "ck", run.ck); else doc_null(d, "ck");
 done:
   if (ckfp && (ferror(ckfp) | fclose(ckfp)) && rc == EXIT_OK) {
     fprintf(stderr, "sqwell: --ck: error writing '%s'\n", run.ck);

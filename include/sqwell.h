@@ -42,8 +42,9 @@
  *    sqw_error.  Enumerations only gain values.
  *  - The soname carries the major version (libsqwell.so.1) from 1.0 on.
  *    Before 1.0 a minor version may still change the API and ABI (listed
- *    in the README's change log), so the soname carries 0.MINOR
- *    (libsqwell.so.0.2): the loader refuses a mismatch rather than let a
+ *    in docs/changes.md, installed beside docs/physics.md), so the soname
+ *    carries 0.MINOR
+ *    (libsqwell.so.0.3): the loader refuses a mismatch rather than let a
  *    program read a struct of another layout.
  */
 #ifndef SQWELL_H
@@ -60,11 +61,11 @@ extern "C" {
 /* ------------------------------------------------------------------ */
 
 #define SQW_VERSION_MAJOR 0
-#define SQW_VERSION_MINOR 2
+#define SQW_VERSION_MINOR 3
 #define SQW_VERSION_PATCH 0
 #define SQW_VERSION_NUMBER \
   (SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH)
-#define SQW_VERSION_STRING "0.2.0"
+#define SQW_VERSION_STRING "0.3.0"
 
 #if defined(SQW_BUILDING_LIBRARY) && defined(__GNUC__)
 #define SQW_API __attribute__((visibility("default")))
@@ -72,7 +73,7 @@ extern "C" {
 #define SQW_API
 #endif
 
-/* The version of the library actually linked, e.g. "0.2.0". */
+/* The version of the library actually linked, e.g. "0.3.0". */
 SQW_API const char *sqw_version(void);
 /* SQW_VERSION_NUMBER of the library actually linked. */
 SQW_API int sqw_version_number(void);

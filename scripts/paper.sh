@@ -164,7 +164,8 @@ for t in $CKT; do
   for kind in snap snapB; do
     : >"$D/ck.tmp"
     for x in "$R"/${kind}_s*.xyz.$i; do
-      csv clusters --snapshot "$x" | awk -F, 'NR>1{print $13, $14}' >>"$D/ck.tmp"
+      csv clusters --snapshot "$x" |
+        awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i=="k")a=i; if($i=="n_k")b=i}; next} {print $a, $b}' >>"$D/ck.tmp"
     done
     N=$(head -n 1 "$R"/${kind}_s1.xyz.$i | tr -d ' ')
     awk -v N="$N" '{n[$1]+=$2; c++} END{for (k in n) print k, n[k]}' "$D/ck.tmp" | sort -g >"$D/ck_N${N}_t$t.dat"

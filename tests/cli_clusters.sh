@@ -23,7 +23,7 @@ A 2.4 1 1
 A -8 -8 -8
 EOF
 f=$tmp/le.xyz
-want='{"snapshot": "'"$f"'", "n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift": 7, "cutoff": 1.5, "time": 12.5, "gammadot": 0.01, "n_clusters": 3, "largest": 2, "M2": 1.8, "sizes": [{"k": 1, "n_k": 1, "c_k": 0.20000000000000001}, {"k": 2, "n_k": 2, "c_k": 0.40000000000000002}]}'
+want='{"n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift": 7, "cutoff": 1.5, "time": 12.5, "gammadot": 0.01, "n_clusters": 3, "largest": 2, "M2": 1.8, "snapshot": "'"$f"'", "sizes": [{"k": 1, "n_k": 1, "c_k": 0.20000000000000001}, {"k": 2, "n_k": 2, "c_k": 0.40000000000000002}]}'
 [ "$(json --snapshot "$f")" = "$want" ] && ok || bad "LE snapshot JSON: $(json --snapshot "$f")"
 json --snapshot "$f" --boundary periodic | grep -q '"boundary": "periodic", "shift": 0, .*"n_clusters": 4, "largest": 2, "M2": 1.399999' && ok || bad "periodic: B apart from A"
 json --snapshot "$f" --shift 0 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift overrides shift="
@@ -33,7 +33,7 @@ json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0
 sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
 json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
 ${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output (default method)"
-[ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "snapshot,n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,k,n_k,c_k" ] \
+[ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,snapshot,k,n_k,c_k" ] \
   && [ "$(sq --format csv clusters --snapshot "$f" | wc -l)" -eq 3 ] && ok || bad "CSV header and one row per size"
 
 # velocities, boundary= in the file, no time/gammadot, CRLF line ends
@@ -41,12 +41,14 @@ printf '3\r\nLattice="10 0 0 0 10 0 0 0 10" boundary=walls\r\nA 1 4.8 1 0.1 0 0\
 json --snapshot "$tmp/walls.xyz" | grep -q '"boundary": "walls", .*"time": null, "gammadot": null, "n_clusters": 3,' && ok || bad "boundary=walls from the file"
 json --snapshot "$tmp/walls.xyz" --boundary periodic | grep -q '"n_clusters": 2,' && ok || bad "--boundary overrides boundary="
 printf '0\nLattice="10 0 0 0 10 0 0 0 10"\n' >"$tmp/empty.xyz"
-json --snapshot "$tmp/empty.xyz" | grep -q '"n": 0, .*"n_clusters": 0, "largest": 0, "M2": 0, "sizes": \[\]' && ok || bad "N = 0"
+json --snapshot "$tmp/empty.xyz" | grep -q '"n": 0, .*"n_clusters": 0, "largest": 0, "M2": 0, "snapshot": "[^"]*", "sizes": \[\]' && ok || bad "N = 0"
 
 # a random gas: M1 = sum k n_k / N = 1 and M2 = sum k^2 n_k / N from the rows
 awk 'BEGIN { srand(7); n = 3000; L = 40; print n; printf "Lattice=\"%d 0 0 0 %d 0 0 0 %d\" shift=13.7\n", L, L, L;
   for (i = 0; i < n; i++) printf "A %.6f %.6f %.6f\n", L * rand(), L * (rand() - 0.5), L * rand() }' >"$tmp/gas.xyz"
-sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, 'NR > 1 { n = $2; m2 = $13; s1 += $14 * $15; s2 += $14 * $14 * $15 }
+sq --format csv clusters --snapshot "$tmp/gas.xyz" --cutoff 1.5 | awk -F, '
+  NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { n = $c["n"]; m2 = $c["M2"]; k = $c["k"]; nk = $c["n_k"]; s1 += k * nk; s2 += k * k * nk }
   END { d = s2 / n - m2; if (d < 0) d = -d; exit !(s1 == n && d < 1e-12 * m2 && m2 > 1.3) }' && ok || bad "gas: M1 = 1 and M2 from the size rows"
 
 # the power-law fit: 16 monomers, 4 pairs, a chain of 4 on a grid 5 apart
