@@ -15,9 +15,13 @@ count() { # $1: file with a "N passed, M failed" last line
 }
 # block LABEL CMD...: runs one test script, shows its summary line and its
 # failures (with a little context), and adds its counts to the total
+now() { date +%s.%N 2>/dev/null || date +%s; }
 block() {
   label=$1; shift
-  "$@" >"$out" 2>&1; sed "s|^|$label: |" "$out" | tail -n 1
+  t0=$(now)
+  "$@" >"$out" 2>&1
+  # the summary line, and the wall time the block took
+  echo "$label: $(tail -n 1 "$out")  ($(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f s", b - a}'))"
   grep -E -A4 '^(FAIL|FAILED|ERROR|WARN)' "$out" || true
   count "$out" "$*"
 }

@@ -4,6 +4,7 @@
  * library path that let gsl_error fire would kill this process. */
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "harness.h"
 
@@ -56,9 +57,13 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < sizeof suites / sizeof suites[0]; i++) {
     if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
     int p0 = h_pass, f0 = h_fail;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
     suites[i].run();
-    fprintf(stderr, "suite %-12s %4d passed, %d failed\n", suites[i].name,
-            h_pass - p0, h_fail - f0);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    /* the time too: make check should stay about a minute (docs/reliability.md) */
+    fprintf(stderr, "suite %-12s %4d passed, %d failed  (%.1f s)\n", suites[i].name,
+            h_pass - p0, h_fail - f0, (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
   }
   printf("%d passed, %d failed\n", h_pass, h_fail);
   return h_fail ? 1 : 0;
