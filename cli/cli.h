@@ -46,14 +46,19 @@ struct cli_ctx {
   const command *cmd;
   const void *args;        /* the command's argument struct, filled from opts */
   const opt_given *given;  /* given[i]: cmd->opts[i] as typed (name NULL: not) */
+  const opt_given *global_given; /* the same for the global options      */
   sqw_model *model;        /* NULL unless cmd->model asks for one        */
   out_format format;
 };
 
 /* Prints "sqwell: MESSAGE" for a failed library call and maps the status
- * to an exit code. */
-int report(int status, const sqw_error *err);
-/* The value of cmd->opts[i] as typed, "" if it was not given (messages). */
+ * to an exit code.  The library writes "name = %.17g..." of a value; when
+ * name is an option the user gave (cx not NULL) and the number is the one
+ * typed, the message says "--name = VALUE AS TYPED...": 0.9 is shown as
+ * 0.9, not 0.90000000000000002, and with the option's spelling. */
+int report(const cli_ctx *cx, int status, const sqw_error *err);
+/* The value of cmd->opts[i] as typed, else its default's text, else ""
+ * (for messages). */
 const char *opt_text(const cli_ctx *cx, int i);
 /* A shear rate the library will accept for the parameters (0 < gammadot,
  * its Bagnold temperature <= SQW_T_MAX), checked on a model without

@@ -311,7 +311,7 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   sqw_error err = {0, ""};
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
   free(counts);
-  if (st) return report(st, &err);
+  if (st) return report(NULL, st, &err);
   doc_num(d, "beta", f.beta);
   doc_num(d, "beta_err", f.beta_err);
   doc_num(d, "beta_chi2_dof", f.chi2_dof);
@@ -346,7 +346,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   sqw_error err = {0, ""};
   int status = sqw_clusters(s.pos, s.n, &box, cutoff, NULL, hist, &st, &err);
   if (status) {
-    rc = report(status, &err);
+    rc = report(cx, status, &err);
     goto done;
   }
   doc_str(d, "snapshot", file);

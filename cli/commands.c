@@ -32,7 +32,7 @@ static int cmd_integrals(cli_ctx *cx, doc *d) {
   sqw_integrals I;
   sqw_error err = {0, ""};
   int st = sqw_integrals_eval(cx->model, a->T, &I, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "lambda", cx->params.lambda);
   doc_num(d, "T", a->T);
   doc_num(d, "zeta1", I.zeta1.value);
@@ -51,7 +51,7 @@ static int cmd_rates(cli_ctx *cx, doc *d) {
   sqw_rates r;
   sqw_error err = {0, ""};
   int st = sqw_rates_eval(cx->model, a->T, &r, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "T", a->T);
   doc_num(d, "nu", r.nu.value);
   doc_num(d, "zeta", r.zeta.value);
@@ -76,7 +76,7 @@ static int cmd_bagnold(cli_ctx *cx, doc *d) {
   sqw_bagnold b;
   sqw_error err = {0, ""};
   int st = sqw_bagnold_eval(cx->model, a->gammadot, &b, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "gammadot", b.gammadot);
   doc_num(d, "T", b.T);
   doc_num(d, "eta", b.eta);
@@ -106,7 +106,7 @@ static int cmd_steady(cli_ctx *cx, doc *d) {
   sqw_steady s;
   sqw_error err = {0, ""};
   int st = sqw_steady_at_T(cx->model, a->T, &s, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   row r = {.n = 0};
   steady_row(&r, &s, 0);
   doc_fields(d, &r); /* bounded as every field is */
@@ -118,7 +118,7 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   size_t n;
   sqw_error err = {0, ""};
   int st = sqw_shear_states(cx->model, g, NULL, 0, &n, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   sqw_steady *s = malloc((n ? n : 1) * sizeof *s);
   if (!s) {
     fprintf(stderr, "sqwell: out of memory for %zu states\n", n);
@@ -126,7 +126,7 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   }
   if ((st = sqw_shear_states(cx->model, g, s, n, &n, &err))) {
     free(s);
-    return report(st, &err);
+    return report(cx, st, &err);
   }
   doc_num(d, "gammadot", g);
   doc_list(d, "states");
@@ -198,7 +198,7 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
     }
     sqw_error err = {0, ""};
     int st = sqw_flow_curve(cx->model, T, m, s, ps, &err);
-    if (st) return report(st, &err); /* rows before i0 are already out */
+    if (st) return report(cx, st, &err); /* rows before i0 are already out */
     for (size_t k = 0; k < m; k++) {
       row *r = doc_row(d);
       if (!r) break;
@@ -218,7 +218,7 @@ static int folds_list(cli_ctx *cx, doc *d) {
   size_t n;
   sqw_error err = {0, ""};
   int st = sqw_folds(cx->model, NULL, 0, &n, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   sqw_fold *f = malloc((n ? n : 1) * sizeof *f);
   if (!f) {
     fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
@@ -226,7 +226,7 @@ static int folds_list(cli_ctx *cx, doc *d) {
   }
   if ((st = sqw_folds(cx->model, f, n, &n, &err))) {
     free(f);
-    return report(st, &err);
+    return report(cx, st, &err);
   }
   doc_list(d, "folds");
   for (size_t i = 0; i < n; i++) {
@@ -245,7 +245,7 @@ static int cmd_critical(cli_ctx *cx, doc *d) {
   sqw_critical c;
   sqw_error err = {0, ""};
   int st = sqw_critical_point(cx->model, &c, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "T_c", c.T_c);
   doc_num(d, "gammadot_c", c.gammadot_c);
   doc_num(d, "eta_c", c.eta_c);
@@ -278,7 +278,7 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
   sqw_stability s;
   sqw_error err = {0, ""};
   int st = sqw_stability_at_T(cx->model, a->T, kinds[a->matrix], &s, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "T", a->T);
   doc_str(d, "matrix", matrix_words[a->matrix]);
   if (a->s_linear) doc_num(d, "s_linear", s.s_linear);
@@ -332,7 +332,7 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
   int st = sqw_evolve(cx->model, &o, pts, cap, &n, &why, &err);
   if (st) {
     free(pts);
-    return report(st, &err);
+    return report(cx, st, &err);
   }
   static const char *reasons[] = {"steady", "cold", "time", "hot"};
   doc_num(d, "gammadot", o.gammadot);

@@ -65,7 +65,7 @@ static int cmd_map(cli_ctx *cx, doc *d) {
     sqw_tables *t = NULL;
     int st = p.method == SQW_METHOD_FAST ? sqw_tables_new(a->lambda.v[j], &t, &err) : SQW_OK;
     if (st && st != SQW_ENOCONV) { /* ENOCONV: each model takes the plain path */
-      rc = report(st, &err);
+      rc = report(cx, st, &err);
       break;
     }
     p.lambda = a->lambda.v[j];

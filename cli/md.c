@@ -27,6 +27,8 @@ typedef struct md_args {
   int boundary, wall, eps; /* eps: the index of its word, which is its value */
   const char *snapshot, *ck;
 } md_args;
+/* the options that messages quote (their place in md_opts) */
+enum { MD_TIME = 5, MD_DISCARD, MD_SAMPLE };
 /* NAN / 0 without a default: gammadot 0.1 (0 periodic), T0 the Bagnold
  * one, discard half the time, cells the library's */
 static const opt_spec md_opts[] = {
@@ -40,13 +42,13 @@ static const opt_spec md_opts[] = {
      .help = "the walls' collision rule"},
     {.name = "T0", OPT_NUM(md_args, T0), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .meta = "T",
      .help = "start temperature (default the Bagnold one)"},
-    {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .def = "400",
+    [MD_TIME] = {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .def = "400",
      .meta = "t", .help = "length of the run"},
-    {.name = "discard", OPT_NUM(md_args, discard), .lo = 0, .hi = HUGE_VAL, .meta = "t",
+    [MD_DISCARD] = {.name = "discard", OPT_NUM(md_args, discard), .lo = 0, .hi = HUGE_VAL, .meta = "t",
      .help = "transient left out of the means, < time (default time/2)"},
-    {.name = "sample", OPT_NUM(md_args, sample), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
+    [MD_SAMPLE] = {.name = "sample", OPT_NUM(md_args, sample), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
      .def = "5", .meta = "dt", .help = "sample interval, <= time"},
-    {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0, .hi_open = 1,
+    [MD_SAMPLE + 1] = {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0, .hi_open = 1,
      .def = "1", .meta = "S", .help = "random seed"},
     {.name = "eps", OPT_ENUM(md_args, eps, eps_words), .def = "1", .meta = "1|0",
      .help = "well depth: 1 the square well, 0 hard spheres"},
@@ -92,14 +94,16 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   run->discard = isnan(a->discard) ? a->time / 2 : a->discard;
   run->snapshot = a->snapshot;
   run->ck = a->ck;
+  /* the values as typed: %.17g would show 0.1 as 0.10000000000000001
+   * (discard has no default, so it fails only when given) */
   if (!(run->discard < run->time)) {
-    fprintf(stderr, "sqwell: --discard = %.17g is out of range: need 0 <= discard < time = %.17g\n",
-            run->discard, run->time);
+    fprintf(stderr, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
+            opt_text(cx, MD_DISCARD), opt_text(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (!(run->sample <= run->time)) {
-    fprintf(stderr, "sqwell: --sample = %.17g is out of range: need 0 < sample <= time = %.17g\n",
-            run->sample, run->time);
+    fprintf(stderr, "sqwell: --sample = %s is out of range: need 0 < sample <= time = %s\n",
+            opt_text(cx, MD_SAMPLE), opt_text(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (run->snap_every > 0 && !run->snapshot) {
@@ -116,7 +120,7 @@ static int check_md(cli_ctx *cx) {
   if (rc) return rc;
   sqw_error err = {0, ""};
   int st = sqw_md_params_check(&p, &err);
-  return st ? report(st, &err) : EXIT_OK;
+  return st ? report(cx, st, &err) : EXIT_OK;
 }
 
 /* One extended XYZ frame (docs/clusters.md). */
@@ -193,7 +197,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   sqw_error err = {0, ""};
   sqw_md *md = NULL;
   int st = sqw_md_new(&p, &md, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   sqw_md_info info;
   sqw_md_get_info(md, &info, NULL);
   size_t nsamp = (size_t)ceil(run.time / run.sample - 1e-9);
@@ -209,7 +213,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   }
   if (ckfp) fputs("t,k,n_k,c_k\n", ckfp);
   if (!pos || !series || (run.snapshot && !snapname) || (run.ck && !hist)) {
-    rc = report(SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
+    rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
     goto done;
   }
   int tty = isatty(2);
@@ -227,7 +231,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
       next_snap += run.snap_every;
     }
     if (st || (st = sqw_md_advance(md, t, MD_EVENTS_PER_SAMPLE, &err))) {
-      rc = report(st, &err);
+      rc = report(cx, st, &err);
       goto done;
     }
     sqw_md_window w;
@@ -236,7 +240,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     sqw_md_window_reset(md);
     sqw_md_get_info(md, &info, NULL);
     if ((st = clusters(md, &p, pos, hist, &cs, &err))) {
-      rc = report(st, &err);
+      rc = report(cx, st, &err);
       goto done;
     }
     if (ckfp) write_ck(ckfp, t, hist, info.n);

@@ -110,12 +110,42 @@ static int finish(int rc) {
 }
 
 const char *opt_text(const cli_ctx *cx, int i) {
-  return cx->given[i].name ? cx->given[i].value : "";
+  if (cx->given[i].name) return cx->given[i].value;
+  return cx->cmd->opts[i].def ? cx->cmd->opts[i].def : "";
 }
 
-int report(int status, const sqw_error *err) {
-  fprintf(stderr, "sqwell: %s\n", err->message[0] ? err->message
-                                                  : sqw_strerror(status));
+/* The option given whose table name is the n bytes at name (a global one
+ * or the command's), or NULL. */
+static const opt_given *given_as(const cli_ctx *cx, const char *name, size_t n) {
+  for (int i = 0; i < NGLOBAL; i++)
+    if (cx->global_given && cx->global_given[i].name && strlen(global_opts[i].name) == n &&
+        strncmp(global_opts[i].name, name, n) == 0)
+      return &cx->global_given[i];
+  for (int i = 0; cx->cmd && i < cx->cmd->nopts; i++)
+    if (cx->given && cx->given[i].name && strlen(cx->cmd->opts[i].name) == n &&
+        strncmp(cx->cmd->opts[i].name, name, n) == 0)
+      return &cx->given[i];
+  return NULL;
+}
+
+/* Prints the library's "name = NUMBER REST" as "--name = TYPED REST" when
+ * name is an option given and NUMBER is the value typed; 0 if it is not
+ * such a message. */
+static int print_as_typed(const cli_ctx *cx, const char *msg) {
+  const char *eq = strstr(msg, " = ");
+  const opt_given *g = cx && eq ? given_as(cx, msg, (size_t)(eq - msg)) : NULL;
+  double typed, said;
+  if (!g || parse_double(g->value, &typed) != PARSE_OK) return 0;
+  char *rest;
+  said = strtod(eq + 3, &rest);
+  if (rest == eq + 3 || said != typed) return 0; /* about another value */
+  fprintf(stderr, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
+  return 1;
+}
+
+int report(const cli_ctx *cx, int status, const sqw_error *err) {
+  const char *msg = err->message[0] ? err->message : sqw_strerror(status);
+  if (!print_as_typed(cx, msg)) fprintf(stderr, "sqwell: %s\n", msg);
   switch (status) {
   case SQW_OK: return EXIT_OK;
   case SQW_EINVAL: return EXIT_USAGE;
@@ -140,7 +170,7 @@ int check_gammadot(const cli_ctx *cx, double gammadot) {
   /* the range check comes first; ENOSOL (e = 1) is for the command */
   if (st == SQW_OK && (st = sqw_bagnold_eval(m, gammadot, &b, &err)) != SQW_EINVAL) st = SQW_OK;
   sqw_model_free(m);
-  return st ? report(st, &err) : EXIT_OK;
+  return st ? report(cx, st, &err) : EXIT_OK;
 }
 
 static int usage_error(const char *fmt, const char *a, const char *b) {
@@ -231,7 +261,7 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
   cx->format = g.format >= 0 ? formats[g.format] : cx->cmd->default_format;
   sqw_error err = {0, ""};
   int st = sqw_params_check(p, &err);
-  return st ? report(st, &err) : EXIT_OK;
+  return st ? report(cx, st, &err) : EXIT_OK;
 }
 
 /* Runs the command with its parsed arguments; the model as it needs. */
@@ -240,11 +270,11 @@ static int run(cli_ctx *cx, const cli_models *models) {
   int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
   if (rc) return rc;
   sqw_error err = {0, ""};
-  if (models->admit && (rc = models->admit(cmd->name, &err))) return report(rc, &err);
+  if (models->admit && (rc = models->admit(cmd->name, &err))) return report(cx, rc, &err);
   int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
            : cmd->model == MODEL_LIGHT ? light_model(&cx->params, &cx->model, &err)
                                        : SQW_OK;
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   doc d;
   doc_init(&d);
   rc = cmd->run(cx, &d);
@@ -283,6 +313,7 @@ int sqwell_main(int argc, char **argv, const cli_models *models) {
   cx.cmd = cmd;
   cx.args = args;
   cx.given = cg;
+  cx.global_given = gg;
   int parsed = 0;
   if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
       !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {

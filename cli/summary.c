@@ -25,16 +25,16 @@ typedef struct summary {
 static int compute(const cli_ctx *cx, summary *S) {
   sqw_error err = {0, ""};
   int st = sqw_critical_point(cx->model, &S->c, &err);
-  if (st) return report(st, &err);
+  if (st) return report(cx, st, &err);
   const sqw_critical *c = &S->c;
   const sqw_params *p = &cx->params;
   size_t n = 0;
-  if ((st = sqw_folds(cx->model, NULL, 0, &n, &err))) return report(st, &err);
+  if ((st = sqw_folds(cx->model, NULL, 0, &n, &err))) return report(cx, st, &err);
   if (!(S->folds = malloc((n ? n : 1) * sizeof *S->folds))) {
     fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
     return EXIT_NUM;
   }
-  if ((st = sqw_folds(cx->model, S->folds, n, &S->nf, &err))) return report(st, &err);
+  if ((st = sqw_folds(cx->model, S->folds, n, &S->nf, &err))) return report(cx, st, &err);
   S->paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
   S->reproduced = p->nu12 == SQW_NU12_PRINTED && fabs(c->T_c - 0.910) < 5e-4 &&
                   fabs(c->gammadot_c - 0.0228) < 5e-5;
@@ -43,7 +43,7 @@ static int compute(const cli_ctx *cx, summary *S) {
   double Ts[NFLOW] = {lo * 1.05,    lo * 1.5,   lo * 3,      0.3 * c->T_c,  0.7 * c->T_c,
                       c->T_c,       1.5 * c->T_c, 3 * c->T_c, 10 * c->T_c, 100 * c->T_c};
   for (int i = 0; i < NFLOW; i++) S->Ts[i] = Ts[i];
-  if ((st = sqw_flow_curve(cx->model, S->Ts, NFLOW, S->s, S->ps, &err))) return report(st, &err);
+  if ((st = sqw_flow_curve(cx->model, S->Ts, NFLOW, S->s, S->ps, &err))) return report(cx, st, &err);
   for (int i = 0; i < NFLOW; i++) {
     sqw_bagnold b;
     S->ratio[i] = S->ps[i] == SQW_OK &&

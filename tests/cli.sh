@@ -199,8 +199,8 @@ expect_msg 2 "--kmin = 3, --kmax = 2: need both" clusters --snapshot /nonexisten
 expect_msg 2 "--kmin = (none), --kmax = 2: need both" clusters --snapshot /nonexistent --kmax 2
 # the ranges the table knows are checked before any model, the value as typed
 expect_msg 2 "--T = 1.0000000000000001e12 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
-# the library's own messages: %.17g, which reads back as the same double
-expect_msg 2 "gammadot = 1.0000000000000001e+300 is out of range: need 0 < gammadot <= " shear --gammadot 1e300
+# a range only the library knows: its bound, the value as typed
+expect_msg 2 "--gammadot = 1e300 is out of range: need 0 < gammadot <= 12130.968487313245" shear --gammadot 1e300
 
 # row 10: CSV is a table with data or nothing: no header without a row
 "$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
@@ -424,5 +424,26 @@ PY
 python3 "$tmp/rt.py" "$S" "$tmp" >"$tmp/rt.out" 2>&1
 grep '^FAIL' "$tmp/rt.out" | while read -r l; do echo "$l"; done
 grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL' "$tmp/rt.out" | tail -n 5)"
+
+# Review of issue 12 item 7: every message about a value the user typed names
+# the option with its dashes and shows the value as typed, also where the
+# library checks it (it prints "name = %.17g", which is not what was typed)
+expect_msg 2 "sqwell: --e = 1e30 is out of range: need 0 < e <= 1" --e 1e30 version
+expect_msg 2 "sqwell: --e = -0 is out of range: need 0 < e <= 1" --e -0 rates --T 1
+expect_msg 2 "sqwell: --lambda = 9999999999999999999999 is out of range: need 1.0001 <= lambda <= 100" \
+  rates --T 1 --lambda 9999999999999999999999
+expect_msg 2 "sqwell: --phi = 1e-13 is out of range: need 9.9999999999999998e-13 <= phi < 0.5" --phi=1e-13 critical
+expect_msg 2 "sqwell: --gammadot = 1e30 is out of range: need 0 < gammadot <= " bagnold --gammadot 1e30
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " shear --gammadot 2e4
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " evolve --gammadot 2e4 --T0 1 --time 1
+expect_msg 2 "sqwell: --dP0 = 5 is out of range: need -1.5 <= dP0 <= 3" evolve --gammadot 0.1 --T0 1 --time 1 --dP0 5
+expect_msg 2 "sqwell: --Pxy0 = 0.9 is out of range: need -0.88191710368819687 <= Pxy0 <= 0.88191710368819687" \
+  evolve --gammadot 0.1 --T0 1 --time 1 --dP0 2 --Pxy0 0.9
+expect_msg 2 "sqwell: --T0 = 0.00001 is out of range: need T0 > T_lb = " evolve --gammadot 0.1 --T0 0.00001 --time 1
+expect_msg 1 "sqwell: --T = 0.0010: no steady state at or below T_lb = " steady --T 0.0010
+expect_msg 2 "sqwell: --cells = 1: the box" md --cells 1
+expect_msg 2 "sqwell: --discard = 0.1 is out of range: need 0 <= discard < time = 0.1" md --discard 0.1 --time 0.1
+expect_msg 2 "sqwell: --sample = 0.3 is out of range: need 0 < sample <= time = 0.2" md --sample 0.3 --time 0.2
+expect_msg 2 "sqwell: --lambda = 4.0 is out of range: need 1 < lambda <= 2" --lambda 4.0 md
 
 summary
