@@ -206,6 +206,31 @@ static int csv_columns(const doc *d, const char **cols) {
   return n;
 }
 
+/* The key of the list whose rows first have field key, or NULL. */
+static const char *list_with(const doc *d, const char *key) {
+  for (int l = 0; l < d->nlists; l++)
+    for (size_t i = 0; i < d->lists[l].nrows; i++)
+      for (int k = 0; k < d->lists[l].rows[i].n; k++)
+        if (strcmp(d->lists[l].rows[i].f[k].key, key) == 0) return d->lists[l].key;
+  return NULL;
+}
+
+/* A CSV column's header: the row key, or LIST.KEY when a scalar has that
+ * key too (md's mean T beside its series' T, shear's given gammadot beside
+ * each state's), so that a reader keyed by name keeps both. */
+static void put_csv_column(const doc *d, const char *key, FILE *fp) {
+  for (int i = 0; i < d->nscalars; i++)
+    if (strcmp(d->scalars[i].key, key) == 0) {
+      const char *list = list_with(d, key);
+      if (list) {
+        put_csv_str(list, fp);
+        fputc('.', fp);
+      }
+      break;
+    }
+  put_csv_str(key, fp);
+}
+
 static const row *first_row(const doc *d) {
   for (int l = 0; l < d->nlists; l++)
     if (d->lists[l].nrows) return &d->lists[l].rows[0];
@@ -237,7 +262,7 @@ static void put_head(const doc *d, out_format fmt, FILE *fp) {
     if (d->nlists > 1) fprintf(fp, "%slist", d->nscalars ? "," : "");
     for (int i = 0; i < n; i++) {
       if (i || d->nscalars || d->nlists > 1) fputc(',', fp);
-      put_csv_str(cols[i], fp);
+      put_csv_column(d, cols[i], fp);
     }
     fputc('\n', fp);
     break;

@@ -299,8 +299,10 @@ def run(args):
         raise RuntimeError("sqwell %s: exit %d: %s" % (args, r.returncode, r.stderr))
     return r.stdout.decode("utf-8")
 def same(j, c, t, where):
-    # j from JSON; c the CSV cell; t the text value (or None)
-    if isinstance(j, bool):
+    # j from JSON; c the CSV cell (None: no such column); t the text value (or None)
+    if c is None:
+        ok = False
+    elif isinstance(j, bool):
         ok = c == ("true" if j else "false")
     elif j is None:
         ok = c in ("", "nan")
@@ -345,7 +347,12 @@ def check(args, text=True):
         if len(rows) != (len(want_rows) + 1 if want_rows else 0):
             fails.append("%s: %d CSV lines for %d rows" % (where, len(rows), len(want_rows)))
             return j
-        # positions, not names: md's rows have keys (T, M2) of its scalars
+        # a row key that is a scalar's too (md's T, M2; shear's gammadot)
+        # is headed LIST.KEY: a CSV reader keyed by name keeps both
+        if len(set(head)) != len(head):
+            fails.append("%s: CSV header repeats a name: %r" % (where, head))
+        def col(l, k):
+            return l + "." + k if k in scal else k
         ns = len(scal) + (len(lists) > 1)
         if head[:len(scal)] != scal or (len(lists) > 1 and head[len(scal)] != "list"):
             fails.append("%s: CSV header %r against JSON keys %r" % (where, head, scal))
@@ -356,12 +363,12 @@ def check(args, text=True):
             if len(lists) > 1 and line[len(scal)] != l:
                 fails.append("%s: list column %r, want %r" % (where, line[len(scal)], l))
             cells = dict(zip(head[ns:], line[ns:]))
-            if len(lists) == 1 and head[ns:] != list(r):
+            if len(lists) == 1 and head[ns:] != [col(l, k) for k in r]:
                 fails.append("%s: CSV row keys %r, JSON %r" % (where, head[ns:], list(r)))
             for k, v in r.items():
-                same(v, cells.get(k), None, "%s %s.%s" % (where, l, k))
+                same(v, cells.get(col(l, k)), None, "%s %s.%s" % (where, l, k))
                 n += 1
-            extra = [k for k in head[ns:] if k not in r and cells[k] != ""]
+            extra = [k for k in head[ns:] if k not in [col(l, c) for c in r] and cells[k] != ""]
             if extra:
                 fails.append("%s: CSV cells %r not in the JSON row" % (where, extra))
     if n == 0:

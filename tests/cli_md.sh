@@ -61,10 +61,10 @@ grep -q '"shift": 0,' "$tmp/k.json" && bad "snapshot shift is 0" || ok
 "$S" --format csv md $small --ck "$tmp/ck.csv" >"$tmp/ck_series.csv" || bad "md --ck"
 awk -F, 'NR > 1 { m1[$1] += $2 * $4 } END { n = 0; for (t in m1) { n++; d = m1[t] - 1; if (d < 0) d = -d; if (d > 1e-12) exit 1 } exit !(n == 10) }' \
   "$tmp/ck.csv" && ok || bad "--ck: M1 != 1 or not 10 sample times"
-# (the CSV repeats the summary's scalars on every row: the series' t and M2
-# are the last columns of those names)
-col() { head -n 1 "$tmp/ck_series.csv" | tr , '\n' | grep -n "^$1\$" | tail -n 1 | cut -d: -f1; }
-awk -F, -v tc="$(col t)" -v mc="$(col M2)" 'FNR == 1 { next } NR == FNR { m2[$1 + 0] += $2 * $2 * $4; next }
+# (the CSV repeats the summary's scalars on every row: the series' M2,
+# whose name the summary's mean has too, is the column series.M2)
+col() { head -n 1 "$tmp/ck_series.csv" | tr , '\n' | grep -n "^$1\$" | cut -d: -f1; }
+awk -F, -v tc="$(col t)" -v mc="$(col series.M2)" 'FNR == 1 { next } NR == FNR { m2[$1 + 0] += $2 * $2 * $4; next }
   { d = m2[$tc + 0] - $mc; if (d < 0) d = -d; if (!(d <= 1e-12 * $mc)) bad = 1; n++ } END { exit bad || n != 10 }' \
   "$tmp/ck.csv" "$tmp/ck_series.csv" && ok || bad "--ck: sum k^2 c_k differs from the series' M2"
 "$S" md $small --ck /dev/full >/dev/null 2>"$tmp/err"; [ $? -eq 3 ] && grep -q -- "--ck" "$tmp/err" && ok ||
