@@ -33,7 +33,7 @@ static const opt_spec global_opts[] = {
     {.name = "lambda", OPT_NUM(global_args, lambda), OPT_ANY, .meta = "L",
      .help = "well range / diameter, 1.0001 <= L <= 100 (1.5)"},
     {.name = "phi", OPT_NUM(global_args, phi), OPT_ANY, .meta = "PHI",
-     .help = "packing fraction, 0 < PHI < 0.5 (0.01)"},
+     .help = "packing fraction, 1e-12 <= PHI < 0.5 (0.01)"},
     {.name = "nu12", OPT_ENUM(global_args, nu12, nu12_words), .def = "printed",
      .help = "prefactor of nu12: 2/5 as printed, or 1/5 as derived"},
     {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",

@@ -453,4 +453,18 @@ expect_msg 2 "sqwell: --discard = 0.1 is out of range: need 0 <= discard < time 
 expect_msg 2 "sqwell: --sample = 0.3 is out of range: need 0 < sample <= time = 0.2" md --sample 0.3 --time 0.2
 expect_msg 2 "sqwell: --lambda = 4.0 is out of range: need 1 < lambda <= 2" --lambda 4.0 md
 
+# a font escape written through an interpreting printf is a form feed: the
+# page showed "mdRP--gammadot" (groff -ww does not warn of it)
+! grep -q "$(printf '\f')" sqwell.1 && ok || bad "man page holds a form feed (a broken \\fR)"
+# every option of every command (its --help, from the tables) is in the man
+# page and in docs/cli.md, whose "Options of every command" blocks are the
+# --help text itself (tests/readme.sh checks them against the binary)
+for c in "" version integrals rates bagnold steady shear flow critical map evolve stability clusters md; do
+  # shellcheck disable=SC2086
+  for o in $("$S" $c --help | sed -n 's/^  --\([A-Za-z0-9-]*\).*/\1/p'); do
+    grep -q -- "\\\\-\\\\-$o\\([^a-zA-Z0-9-]\\|\$\\)" sqwell.1 && ok || bad "man page lacks ${c:-global} --$o"
+    grep -q -- "^  --$o " docs/cli.md && ok || bad "docs/cli.md lacks ${c:-global} --$o"
+  done
+done
+
 summary
