@@ -199,8 +199,8 @@ expect_msg 2 "--kmin = 3, --kmax = 2: need both" clusters --snapshot /nonexisten
 expect_msg 2 "--kmin = (none), --kmax = 2: need both" clusters --snapshot /nonexistent --kmax 2
 # the ranges the table knows are checked before any model, the value as typed
 expect_msg 2 "--T = 1.0000000000000001e12 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
-# the library's own messages: %.17g, which reads back as the same double
-expect_msg 2 "gammadot = 1.0000000000000001e+300 is out of range: need 0 < gammadot <= " shear --gammadot 1e300
+# a range only the library knows: its bound, the value as typed
+expect_msg 2 "--gammadot = 1e300 is out of range: need 0 < gammadot <= 12130.968487313245" shear --gammadot 1e300
 
 # row 10: CSV is a table with data or nothing: no header without a row
 "$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
@@ -299,8 +299,10 @@ def run(args):
         raise RuntimeError("sqwell %s: exit %d: %s" % (args, r.returncode, r.stderr))
     return r.stdout.decode("utf-8")
 def same(j, c, t, where):
-    # j from JSON; c the CSV cell; t the text value (or None)
-    if isinstance(j, bool):
+    # j from JSON; c the CSV cell (None: no such column); t the text value (or None)
+    if c is None:
+        ok = False
+    elif isinstance(j, bool):
         ok = c == ("true" if j else "false")
     elif j is None:
         ok = c in ("", "nan")
@@ -345,7 +347,12 @@ def check(args, text=True):
         if len(rows) != (len(want_rows) + 1 if want_rows else 0):
             fails.append("%s: %d CSV lines for %d rows" % (where, len(rows), len(want_rows)))
             return j
-        # positions, not names: md's rows have keys (T, M2) of its scalars
+        # a row key that is a scalar's too (md's T, M2; shear's gammadot)
+        # is headed LIST.KEY: a CSV reader keyed by name keeps both
+        if len(set(head)) != len(head):
+            fails.append("%s: CSV header repeats a name: %r" % (where, head))
+        def col(l, k):
+            return l + "." + k if k in scal else k
         ns = len(scal) + (len(lists) > 1)
         if head[:len(scal)] != scal or (len(lists) > 1 and head[len(scal)] != "list"):
             fails.append("%s: CSV header %r against JSON keys %r" % (where, head, scal))
@@ -356,12 +363,12 @@ def check(args, text=True):
             if len(lists) > 1 and line[len(scal)] != l:
                 fails.append("%s: list column %r, want %r" % (where, line[len(scal)], l))
             cells = dict(zip(head[ns:], line[ns:]))
-            if len(lists) == 1 and head[ns:] != list(r):
+            if len(lists) == 1 and head[ns:] != [col(l, k) for k in r]:
                 fails.append("%s: CSV row keys %r, JSON %r" % (where, head[ns:], list(r)))
             for k, v in r.items():
-                same(v, cells.get(k), None, "%s %s.%s" % (where, l, k))
+                same(v, cells.get(col(l, k)), None, "%s %s.%s" % (where, l, k))
                 n += 1
-            extra = [k for k in head[ns:] if k not in r and cells[k] != ""]
+            extra = [k for k in head[ns:] if k not in [col(l, c) for c in r] and cells[k] != ""]
             if extra:
                 fails.append("%s: CSV cells %r not in the JSON row" % (where, extra))
     if n == 0:
@@ -424,5 +431,40 @@ PY
 python3 "$tmp/rt.py" "$S" "$tmp" >"$tmp/rt.out" 2>&1
 grep '^FAIL' "$tmp/rt.out" | while read -r l; do echo "$l"; done
 grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL' "$tmp/rt.out" | tail -n 5)"
+
+# Review of issue 12 item 7: every message about a value the user typed names
+# the option with its dashes and shows the value as typed, also where the
+# library checks it (it prints "name = %.17g", which is not what was typed)
+expect_msg 2 "sqwell: --e = 1e30 is out of range: need 0 < e <= 1" --e 1e30 version
+expect_msg 2 "sqwell: --e = -0 is out of range: need 0 < e <= 1" --e -0 rates --T 1
+expect_msg 2 "sqwell: --lambda = 9999999999999999999999 is out of range: need 1.0001 <= lambda <= 100" \
+  rates --T 1 --lambda 9999999999999999999999
+expect_msg 2 "sqwell: --phi = 1e-13 is out of range: need 9.9999999999999998e-13 <= phi < 0.5" --phi=1e-13 critical
+expect_msg 2 "sqwell: --gammadot = 1e30 is out of range: need 0 < gammadot <= " bagnold --gammadot 1e30
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " shear --gammadot 2e4
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " evolve --gammadot 2e4 --T0 1 --time 1
+expect_msg 2 "sqwell: --dP0 = 5 is out of range: need -1.5 <= dP0 <= 3" evolve --gammadot 0.1 --T0 1 --time 1 --dP0 5
+expect_msg 2 "sqwell: --Pxy0 = 0.9 is out of range: need -0.88191710368819687 <= Pxy0 <= 0.88191710368819687" \
+  evolve --gammadot 0.1 --T0 1 --time 1 --dP0 2 --Pxy0 0.9
+expect_msg 2 "sqwell: --T0 = 0.00001 is out of range: need T0 > T_lb = " evolve --gammadot 0.1 --T0 0.00001 --time 1
+expect_msg 1 "sqwell: --T = 0.0010: no steady state at or below T_lb = " steady --T 0.0010
+expect_msg 2 "sqwell: --cells = 1: the box" md --cells 1
+expect_msg 2 "sqwell: --discard = 0.1 is out of range: need 0 <= discard < time = 0.1" md --discard 0.1 --time 0.1
+expect_msg 2 "sqwell: --sample = 0.3 is out of range: need 0 < sample <= time = 0.2" md --sample 0.3 --time 0.2
+expect_msg 2 "sqwell: --lambda = 4.0 is out of range: need 1 < lambda <= 2" --lambda 4.0 md
+
+# a font escape written through an interpreting printf is a form feed: the
+# page showed "mdRP--gammadot" (groff -ww does not warn of it)
+! grep -q "$(printf '\f')" sqwell.1 && ok || bad "man page holds a form feed (a broken \\fR)"
+# every option of every command (its --help, from the tables) is in the man
+# page and in docs/cli.md, whose "Options of every command" blocks are the
+# --help text itself (tests/readme.sh checks them against the binary)
+for c in "" version integrals rates bagnold steady shear flow critical map evolve stability clusters md; do
+  # shellcheck disable=SC2086
+  for o in $("$S" $c --help | sed -n 's/^  --\([A-Za-z0-9-]*\).*/\1/p'); do
+    grep -q -- "\\\\-\\\\-$o\\([^a-zA-Z0-9-]\\|\$\\)" sqwell.1 && ok || bad "man page lacks ${c:-global} --$o"
+    grep -q -- "^  --$o " docs/cli.md && ok || bad "docs/cli.md lacks ${c:-global} --$o"
+  done
+done
 
 summary
