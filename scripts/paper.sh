@@ -41,8 +41,9 @@ else
 fi
 csv() { "$S" --format csv "$@"; }
 # sqwell md's CSV repeats the summary scalars on every row, then the series
-# columns; some names (T, eta, M2) occur in both.  col FILE NAME: the first
-# column NAME (the summary), scol FILE NAME: the last one (the series).
+# columns; a series column named like a scalar (T, eta, M2) is headed
+# series.NAME.  col FILE NAME: the first column NAME (the summary),
+# scol FILE NAME: the last one (the series).
 col() { awk -F, -v n="$2" 'NR==1{for(i=NF;i>=1;i--) if($i==n) c=i; next} {print $c}' "$1"; }
 scol() { awk -F, -v n="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==n) c=i; next} {print $c}' "$1"; }
 # first FILE NAME: the summary value
@@ -147,7 +148,7 @@ for f in "$R"/m2_s*.csv "$R"/m2_big_s*.csv; do
   N=$(first "$f" N)
   s=$(echo "$f" | sed 's/.*_s\([0-9]*\)\.csv/\1/')
   scol "$f" t >"$D/t.tmp"
-  scol "$f" M2 | paste -d' ' "$D/t.tmp" - >"$D/m2_N${N}_s$s.dat"
+  scol "$f" series.M2 | paste -d' ' "$D/t.tmp" - >"$D/m2_N${N}_s$s.dat"
   rm -f "$D/t.tmp"
   tc=$(tc_of "$D/m2_N${N}_s$s.dat")
   [ "$tc" = nan ] && tc=$(awk -v tm="$TM" 'BEGIN{print tm - 15}') # never reached: the last window
