@@ -22,12 +22,19 @@ dat() {
     END{r = (rows >= min && !badv) ? "ok" : "rows=" rows+0 " bad=" badv+0; print r}' "$f")
   if [ "$r" = ok ]; then ok; else bad "$f: $r"; fi
 }
+# varies FILE COL: the column is not a constant (a series read from the wrong
+# CSV column, e.g. the summary's M2 instead of the series', would be one)
+varies() {
+  f=$D/$1
+  awk -v c="$2" '/^#/ || NF == 0 {next} {v=$c+0; if (n++ == 0 || v < lo) lo=v; if (n == 1 || v > hi) hi=v}
+    END{exit !(n > 1 && hi - lo > 1e-6 * (hi > -lo ? hi : -lo))}' "$f" && ok || bad "$f: column $2 is constant"
+}
 for p in flow_T flow_eta flow_dT m2 m2_fit ck snapshots effective pk_ratio walls_eta walls_profiles; do png "$p"; done
 dat flow_md.dat 4 1,2,3,4,5,6,7,8,9,10
 dat theory_flow.dat 100 2,3,4,5
 for e in 0.99 0.9 0.7; do dat "bagnold_e$e.dat" 40 1,2,3,4; done
 dat m2_fit.dat 4 1,2,4,5,6,7,8
-for f in "$D"/m2_N*_s*.dat; do dat "$(basename "$f")" 50 1,2; done
+for f in "$D"/m2_N*_s*.dat; do dat "$(basename "$f")" 50 1,2; varies "$(basename "$f")" 2; done
 dat ck_fit.dat 2 1,2,3,4,5
 for t in $2; do dat "snap_t$t.dat" 100 1,2,3,4; done
 for f in "$D"/eff_g*.dat; do dat "$(basename "$f")" 5 1,2,3,4,5,6,7,8; done
