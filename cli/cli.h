@@ -85,6 +85,9 @@ int sqwell_main(int argc, char **argv, const cli_models *models);
 /* "upper"/"lower", "minimum"/"maximum" (commands.c) */
 const char *branch_name(sqw_branch b);
 const char *fold_kind_name(sqw_fold_kind k);
+/* The critical point's scalars and its folds (list "folds"), as `critical`
+ * and the main job write them. */
+void critical_doc(doc *d, const sqw_critical *c, const sqw_fold *f, size_t nf);
 
 extern const command *const commands[];
 extern const int ncommands;

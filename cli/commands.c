@@ -214,10 +214,34 @@ const char *fold_kind_name(sqw_fold_kind k) {
 }
 
 /* Every fold of the flow curve as a list "folds" (hottest first). */
-static int folds_list(cli_ctx *cx, doc *d) {
-  size_t n;
+void critical_doc(doc *d, const sqw_critical *c, const sqw_fold *f, size_t nf) {
+  doc_num(d, "T_c", c->T_c);
+  doc_num(d, "gammadot_c", c->gammadot_c);
+  doc_num(d, "eta_c", c->eta_c);
+  doc_num(d, "C1", c->C1);
+  doc_num(d, "C2", c->C2);
+  if (isfinite(c->T_lb)) doc_num(d, "T_lb", c->T_lb); else doc_null(d, "T_lb");
+  if (isfinite(c->T_nu0)) doc_num(d, "T_nu0", c->T_nu0); else doc_null(d, "T_nu0");
+  doc_num(d, "n_folds", (double)c->n_folds);
+  doc_num(d, "sqrt_law", c->sqrt_law); /* last: the 0.2.0 columns keep their places */
+  doc_list(d, "folds");
+  for (size_t i = 0; i < nf; i++) {
+    row *r = doc_row(d);
+    if (!r) break;
+    row_str(r, "kind", fold_kind_name(f[i].kind));
+    row_num(r, "T", f[i].T);
+    row_num(r, "gammadot", f[i].gammadot);
+    row_num(r, "eta", f[i].eta);
+    row_bool(r, "global_minimum", f[i].T == c->T_c);
+  }
+}
+
+static int cmd_critical(cli_ctx *cx, doc *d) {
+  sqw_critical c;
   sqw_error err = {0, ""};
-  int st = sqw_folds(cx->model, NULL, 0, &n, &err);
+  size_t n;
+  int st = sqw_critical_point(cx->model, &c, &err);
+  if (!st) st = sqw_folds(cx->model, NULL, 0, &n, &err);
   if (st) return report(cx, st, &err);
   sqw_fold *f = malloc((n ? n : 1) * sizeof *f);
   if (!f) {
@@ -228,33 +252,9 @@ static int folds_list(cli_ctx *cx, doc *d) {
     free(f);
     return report(cx, st, &err);
   }
-  doc_list(d, "folds");
-  for (size_t i = 0; i < n; i++) {
-    row *r = doc_row(d);
-    if (!r) break;
-    row_str(r, "kind", fold_kind_name(f[i].kind));
-    row_num(r, "T", f[i].T);
-    row_num(r, "gammadot", f[i].gammadot);
-    row_num(r, "eta", f[i].eta);
-  }
+  critical_doc(d, &c, f, n);
   free(f);
   return EXIT_OK;
-}
-
-static int cmd_critical(cli_ctx *cx, doc *d) {
-  sqw_critical c;
-  sqw_error err = {0, ""};
-  int st = sqw_critical_point(cx->model, &c, &err);
-  if (st) return report(cx, st, &err);
-  doc_num(d, "T_c", c.T_c);
-  doc_num(d, "gammadot_c", c.gammadot_c);
-  doc_num(d, "eta_c", c.eta_c);
-  doc_num(d, "C1", c.C1);
-  doc_num(d, "C2", c.C2);
-  if (isfinite(c.T_lb)) doc_num(d, "T_lb", c.T_lb); else doc_null(d, "T_lb");
-  if (isfinite(c.T_nu0)) doc_num(d, "T_nu0", c.T_nu0); else doc_null(d, "T_nu0");
-  doc_num(d, "n_folds", (double)c.n_folds);
-  return folds_list(cx, d);
 }
 
 typedef struct stability_args {

@@ -114,27 +114,9 @@ static void fill_doc(const cli_ctx *cx, const summary *S, doc *d) {
   doc_num(d, "phi", p->phi);
   doc_str(d, "nu12", p->nu12 == SQW_NU12_PRINTED ? "printed" : "derived");
   doc_str(d, "method", p->method == SQW_METHOD_PLAIN ? "plain" : "fast");
-  doc_num(d, "T_c", c->T_c);
-  doc_num(d, "gammadot_c", c->gammadot_c);
-  doc_num(d, "eta_c", c->eta_c);
-  doc_num(d, "C1", c->C1);
-  doc_num(d, "C2", c->C2);
-  doc_num(d, "sqrt_law", c->sqrt_law);
-  if (isfinite(c->T_lb)) doc_num(d, "T_lb", c->T_lb); else doc_null(d, "T_lb");
-  if (isfinite(c->T_nu0)) doc_num(d, "T_nu0", c->T_nu0); else doc_null(d, "T_nu0");
-  doc_num(d, "n_folds", (double)c->n_folds);
   /* the paper's check only means something at its parameters */
   if (S->paper) doc_bool(d, "paper_reproduced", S->reproduced); else doc_null(d, "paper_reproduced");
-  doc_list(d, "folds");
-  for (size_t i = 0; i < S->nf; i++) {
-    row *r = doc_row(d);
-    if (!r) return;
-    row_str(r, "kind", fold_kind_name(S->folds[i].kind));
-    row_num(r, "T", S->folds[i].T);
-    row_num(r, "gammadot", S->folds[i].gammadot);
-    row_num(r, "eta", S->folds[i].eta);
-    row_bool(r, "global_minimum", S->folds[i].T == c->T_c);
-  }
+  critical_doc(d, c, S->folds, S->nf);
   doc_list(d, "flow");
   for (int i = 0; i < NFLOW; i++) {
     row *r = doc_row(d);

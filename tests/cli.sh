@@ -17,7 +17,7 @@ check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
 check_keys "gammadot T eta dT " bagnold --gammadot 0.05
 
 check_keys "piece T gammadot eta Pxy dP dT stable " steady --T 0.91
-check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds folds T gammadot eta " critical
+check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds sqrt_law folds T gammadot eta global_minimum " critical
 "$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
 [ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
