@@ -313,14 +313,25 @@ static const opt_spec evolve_opts[] = {
      .meta = "N", .help = "at most this many points of the series"},
 };
 
+/* The start and the limits before any model: sqw_evolve_opts_check. */
+static sqw_evolve_opts evolve_opts_of(const evolve_args *a) {
+  sqw_evolve_opts o = {.gammadot = a->gammadot, .T0 = a->T0, .dP0 = a->dP0, .Pxy0 = a->Pxy0,
+                       .tmax = a->time, .steady_tol = 0};
+  return o;
+}
+
 static int check_evolve(cli_ctx *cx) {
-  return check_gammadot(cx, ((const evolve_args *)cx->args)->gammadot);
+  const evolve_args *a = cx->args;
+  sqw_evolve_opts o = evolve_opts_of(a);
+  sqw_error err = {0, ""};
+  int st = sqw_evolve_opts_check(&o, &err);
+  if (st) return report(cx, st, &err);
+  return check_gammadot(cx, a->gammadot);
 }
 
 static int cmd_evolve(cli_ctx *cx, doc *d) {
   const evolve_args *a = cx->args;
-  sqw_evolve_opts o = {.gammadot = a->gammadot, .T0 = a->T0, .dP0 = a->dP0, .Pxy0 = a->Pxy0,
-                       .tmax = a->time, .steady_tol = 0};
+  sqw_evolve_opts o = evolve_opts_of(a);
   size_t cap = (size_t)a->points, n = 0;
   sqw_evolve_point *pts = malloc(cap * sizeof *pts);
   if (!pts) {

@@ -450,6 +450,15 @@ typedef struct sqw_evolve_point {
  * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas
  * far from one (e = 1, where T grows without bound) reaches the bound.
  * Nothing is written on failure. */
+/* The checks of sqw_evolve that need no model: gammadot > 0 and finite,
+ * T0 in [SQW_T_MIN, SQW_T_MAX], a realizable start (-3 T0/2 <= dP0 <=
+ * 3 T0, Pxy0^2 <= Pxx Pyy), 0 < tmax <= SQW_TMAX_MAX, 0 <= steady_tol < 1,
+ * reserved entries 0.  SQW_OK, or SQW_EINVAL with a message naming the
+ * field, the same as sqw_evolve's.  For refusing options before a model
+ * is built; sqw_evolve itself also needs gammadot within the model's
+ * range and T0 > T_lb. */
+SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
+
 SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err);

@@ -88,11 +88,10 @@ static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
   pts[(*n)++] = p;
 }
 
-/* Checks the options; on success *T_cold is where the run stops cold. */
-static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_cold,
-                      sqw_error *err) {
+SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *o, sqw_error *err) {
   int st;
-  if ((st = sqw_check_gammadot(err, m, o->gammadot)) ||
+  if ((st = sqw_check_ptr(err, "opts", o)) ||
+      (st = sqw_check_range(err, "gammadot", o->gammadot, 0, 0, INFINITY, 0)) ||
       (st = sqw_check_range(err, "T0", o->T0, SQW_T_MIN, 1, SQW_T_MAX, 1)) ||
       /* a realizable start: Pxx = T + 2dP/3 >= 0, Pyy = Pzz = T - dP/3 >= 0 */
       (st = sqw_check_range(err, "dP0", o->dP0, -1.5 * o->T0, 1, 3 * o->T0, 1)))
@@ -103,6 +102,15 @@ static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_co
       (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
       (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)) ||
       (st = sqw_check_reserved(err, "opts", o->reserved)))
+    return st;
+  return SQW_OK;
+}
+
+/* Checks the options; on success *T_cold is where the run stops cold. */
+static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_cold,
+                      sqw_error *err) {
+  int st;
+  if ((st = sqw_evolve_opts_check(o, err)) || (st = sqw_check_gammadot(err, m, o->gammadot)))
     return st;
   sqw_critical crit;
   *T_cold = SQW_T_MIN;

@@ -306,6 +306,44 @@ void suite_rheology(void) {
 
 /* Transients: above gammadot_c the gas settles on the upper branch (the
  * state sqw_shear_states finds), below it T runs away towards zero. */
+/* sqw_evolve_opts_check gives sqw_evolve's verdict, and its message, on
+ * every option that needs no model; what needs one (T0 > T_lb, gammadot
+ * within the model's range) it lets through for sqw_evolve to refuse. */
+static void evolve_opts_check_agrees(const sqw_model *m, double T_lb) {
+  const sqw_evolve_opts base = {.gammadot = 0.03, .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10};
+  sqw_evolve_opts cases[16];
+  int nc = 0;
+  const double bad[] = {0, -1, NAN, INFINITY};
+  for (int i = 0; i < 4; i++) {
+    cases[nc] = base; cases[nc++].gammadot = bad[i];
+    cases[nc] = base; cases[nc++].T0 = bad[i];
+    cases[nc] = base; cases[nc++].tmax = bad[i];
+  }
+  cases[nc] = base; cases[nc++].dP0 = 3.0000001;    /* Pyy < 0 */
+  cases[nc] = base; cases[nc++].dP0 = -1.5000001;   /* Pxx < 0 */
+  cases[nc] = base; cases[nc++].Pxy0 = 1.0000001;   /* Pxy^2 > Pxx Pyy = 1 */
+  cases[nc] = base; cases[nc++].steady_tol = 1;
+  sqw_evolve_point pts[8];
+  size_t n;
+  sqw_evolve_stop why;
+  for (int i = 0; i < nc; i++) {
+    sqw_error e1 = {0, ""}, e2 = {0, ""};
+    int s1 = sqw_evolve_opts_check(&cases[i], &e1), s2 = sqw_evolve(m, &cases[i], pts, 8, &n, &why, &e2);
+    CHECK(s1 == SQW_EINVAL && s2 == SQW_EINVAL && strcmp(e1.message, e2.message) == 0,
+          "opts check case %d: %d '%s' against sqw_evolve's %d '%s'", i, s1, e1.message, s2, e2.message);
+  }
+  sqw_evolve_opts cold = base, fast = base, edge = base;
+  cold.T0 = 0.5 * T_lb;
+  fast.gammadot = 1e300;
+  edge.dP0 = 3, edge.Pxy0 = 0; /* Pyy = 0 exactly: realizable */
+  CHECK(sqw_evolve_opts_check(&cold, NULL) == SQW_OK && sqw_evolve(m, &cold, pts, 8, &n, &why, NULL) == SQW_EINVAL,
+        "T0 below T_lb: only sqw_evolve knows");
+  CHECK(sqw_evolve_opts_check(&fast, NULL) == SQW_OK && sqw_evolve(m, &fast, pts, 8, &n, &why, NULL) == SQW_EINVAL,
+        "gammadot above the model's range: only sqw_evolve knows");
+  CHECK(sqw_evolve_opts_check(&edge, NULL) == SQW_OK, "dP0 = 3 T0 is a realizable start");
+  CHECK(sqw_evolve_opts_check(NULL, NULL) == SQW_EINVAL, "opts NULL");
+}
+
 void suite_evolve(void) {
   sqw_params p;
   sqw_params_default(&p);
@@ -370,5 +408,6 @@ void suite_evolve(void) {
   CHECK(sqw_evolve(m, NULL, pts, 64, &n, &why, &err) == SQW_EINVAL, "opts NULL");
   ok.T0 = 0.5 * c.T_lb;
   CHECK(sqw_evolve(m, &ok, pts, 64, &n, &why, &err) == SQW_EINVAL && strstr(err.message, "T_lb"), "T0 below T_lb");
+  evolve_opts_check_agrees(m, c.T_lb);
   sqw_model_free(m);
 }
