@@ -43,29 +43,20 @@ static int cmp_dbl(const void *a, const void *b) {
 
 static volatile size_t sink;
 
-/* median ns per call over REPS passes of the whole set */
-static double time_fast(const double *v, int prec) {
-  double t[REPS];
-  char buf[SQW_FMT_BUF];
-  for (int r = 0; r < REPS; r++) {
-    size_t acc = 0;
-    double t0 = cpu_now();
-    for (int i = 0; i < NVAL; i++) acc += sqw_fmt_g(buf, v[i], prec);
-    t[r] = (cpu_now() - t0) / NVAL * 1e9;
-    sink += acc;
-  }
-  qsort(t, REPS, sizeof t[0], cmp_dbl);
-  return t[REPS / 2];
+/* The two formatters, called the same way. */
+static size_t fmt_fast(char *buf, double x, int prec) { return sqw_fmt_g(buf, x, prec); }
+static size_t fmt_snprintf(char *buf, double x, int prec) {
+  return (size_t)snprintf(buf, SQW_FMT_BUF, "%.*g", prec, x);
 }
 
-static double time_snprintf(const double *v, int prec) {
+/* median ns per call of f over REPS passes of the whole set */
+static double time_fmt(size_t (*f)(char *, double, int), const double *v, int prec) {
   double t[REPS];
   char buf[SQW_FMT_BUF];
   for (int r = 0; r < REPS; r++) {
     size_t acc = 0;
     double t0 = cpu_now();
-    for (int i = 0; i < NVAL; i++)
-      acc += (size_t)snprintf(buf, sizeof buf, "%.*g", prec, v[i]);
+    for (int i = 0; i < NVAL; i++) acc += f(buf, v[i], prec);
     t[r] = (cpu_now() - t0) / NVAL * 1e9;
     sink += acc;
   }
@@ -107,7 +98,7 @@ int main(void) {
           if (bad++ < 10) printf("DIFF %a prec %d: %s, snprintf %s\n", sets[k].v[i], prec, a, b);
         }
       }
-      double tf = time_fast(sets[k].v, prec), ts = time_snprintf(sets[k].v, prec);
+      double tf = time_fmt(fmt_fast, sets[k].v, prec), ts = time_fmt(fmt_snprintf, sets[k].v, prec);
       printf("%-8s %4d %10.1f %12.1f %6.1fx\n", sets[k].name, prec, tf, ts, ts / tf);
     }
   }

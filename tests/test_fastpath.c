@@ -23,33 +23,51 @@ static double deviation(const sqw_fn3 *f, const sqw_fn3 *g, double T, int j) {
   return fabs(v[j] - w[j]) / fmax(fabs(w[j]), 1e-6 * size / scale);
 }
 
-static void fast_vs_plain(void) {
-  const double lambdas[] = {1.05, 1.2, 1.5, 2.0, 3.0, 5.0};
+/* Fast against plain for each lambda at nT temperatures spread
+ * log-uniformly over [Tlo, Tlo * span], off the tables' nodes; every
+ * integral and the derivative orders below nj, to 1e-10.  Returns the
+ * worst deviation. */
+static double fast_vs_plain_over(const char *what, const double *lambdas, int nl, double Tlo,
+                                 double span, int nT, int nj) {
   double worst = 0;
-  for (int i = 0; i < 6; i++) {
+  for (int i = 0; i < nl; i++) {
     sqw_model *f = model(lambdas[i], SQW_METHOD_FAST);
     sqw_model *p = model(lambdas[i], SQW_METHOD_PLAIN);
-    CHECK(f->fast != NULL, "fast tables built for lambda=%g", lambdas[i]);
-    /* 37 temperatures, deliberately off the tables' nodes */
-    for (int t = 0; t <= 36; t++) {
-      double T = 1e-3 * pow(1e7, (t + 0.37) / 37.37);
+    CHECK(f && p && f->fast != NULL, "%s: fast tables built for lambda=%.17g", what, lambdas[i]);
+    for (int t = 0; t < nT && f && p; t++) {
+      double T = Tlo * pow(span, (t + 0.37) / (nT + 0.37));
       sqw_integrals a, b;
-      CHECK(sqw_integrals_eval(f, T, &a, NULL) == SQW_OK, "fast status");
-      CHECK(sqw_integrals_eval(p, T, &b, NULL) == SQW_OK, "plain status");
+      CHECK(sqw_integrals_eval(f, T, &a, NULL) == SQW_OK, "%s: fast status T=%g", what, T);
+      CHECK(sqw_integrals_eval(p, T, &b, NULL) == SQW_OK, "%s: plain status T=%g", what, T);
       const sqw_fn3 *fa[4] = {&a.zeta1, &a.nu0, &a.nu11, &a.nu12};
       const sqw_fn3 *fb[4] = {&b.zeta1, &b.nu0, &b.nu11, &b.nu12};
       for (int k = 0; k < 4; k++)
-        for (int j = 0; j < 3; j++) {
+        for (int j = 0; j < nj; j++) {
           double d = deviation(fa[k], fb[k], T, j);
           if (d > worst) worst = d;
-          CHECK(d <= 1e-10, "fast vs plain: integral %d d^%d lambda=%g T=%g dev %.2e", k, j,
+          CHECK(d <= 1e-10, "%s: integral %d d^%d lambda=%.17g T=%g dev %.2e", what, k, j,
                 lambdas[i], T, d);
         }
     }
     sqw_model_free(f);
     sqw_model_free(p);
   }
-  fprintf(stderr, "  fast vs plain: max deviation %.2e\n", worst);
+  fprintf(stderr, "  %s: max deviation %.2e\n", what, worst);
+  return worst;
+}
+
+static void fast_vs_plain(void) {
+  const double lambdas[] = {1.05, 1.2, 1.5, 2.0, 3.0, 5.0};
+  fast_vs_plain_over("fast vs plain", lambdas, 6, 1e-3, 1e7, 37, 3);
+}
+
+/* The thinnest and the widest accepted wells, over most of the T range,
+ * values and first derivatives (measured: 4.0e-13 at SQW_LAMBDA_MIN,
+ * 3.6e-12 at SQW_LAMBDA_MAX; before the inner integrals took out their
+ * hard-sphere parts below c_lambda, 5.7e-10 at SQW_LAMBDA_MIN). */
+static void extreme_wells(void) {
+  const double lambdas[] = {SQW_LAMBDA_MIN, SQW_LAMBDA_MAX};
+  fast_vs_plain_over("extreme wells, fast vs plain", lambdas, 2, 1e-6, 1e16, 17, 2);
 }
 
 /* Far outside [1e-3, 1e4] the tables agree with the plain path as well. */
@@ -155,37 +173,6 @@ static void critical_point_fast_vs_plain(void) {
   CHECK_REL(a.T_nu0, b.T_nu0, 1e-10, "T_nu0");
   sqw_model_free(f);
   sqw_model_free(p);
-}
-
-/* The thinnest and the widest accepted wells, over most of the T range:
- * the same 1e-10 (measured: 4.0e-13 at SQW_LAMBDA_MIN, 3.6e-12 at
- * SQW_LAMBDA_MAX; before the inner integrals took out their hard-sphere
- * parts below c_lambda, 5.7e-10 at SQW_LAMBDA_MIN). */
-static void extreme_wells(void) {
-  const double lambdas[] = {SQW_LAMBDA_MIN, SQW_LAMBDA_MAX};
-  double worst = 0;
-  for (int i = 0; i < 2; i++) {
-    sqw_model *f = model(lambdas[i], SQW_METHOD_FAST);
-    sqw_model *p = model(lambdas[i], SQW_METHOD_PLAIN);
-    for (int t = 0; t <= 16 && f && p; t++) {
-      double T = 1e-6 * pow(1e16, (t + 0.37) / 17.37);
-      sqw_integrals a, b;
-      CHECK(sqw_integrals_eval(f, T, &a, NULL) == SQW_OK && sqw_integrals_eval(p, T, &b, NULL) == SQW_OK,
-            "status lambda=%g T=%g", lambdas[i], T);
-      const sqw_fn3 *fa[4] = {&a.zeta1, &a.nu0, &a.nu11, &a.nu12};
-      const sqw_fn3 *fb[4] = {&b.zeta1, &b.nu0, &b.nu11, &b.nu12};
-      for (int k = 0; k < 4; k++)
-        for (int j = 0; j < 2; j++) {
-          double d = deviation(fa[k], fb[k], T, j);
-          if (d > worst) worst = d;
-          CHECK(d <= 1e-10, "extreme well: integral %d d^%d lambda=%.17g T=%g dev %.2e", k, j,
-                lambdas[i], T, d);
-        }
-    }
-    sqw_model_free(f);
-    sqw_model_free(p);
-  }
-  fprintf(stderr, "  extreme wells, fast vs plain: max deviation %.2e\n", worst);
 }
 
 void suite_fastpath(void) {
