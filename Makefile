@@ -227,7 +227,7 @@ check-tsan:
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
 	@$(MAKE) --no-print-directory WERROR=1 tests >/dev/null
-	@SQW_MD_SCALE=0.1 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
+	@SQW_MD_SCALE=0.1 SQW_TEST_SCALE=0.05 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
 # libFuzzer harnesses (clang): the CLI (parser and commands, on a pool of

@@ -58,6 +58,12 @@ sqw_params test_params(double e, double lambda, double phi,
                        sqw_nu12_convention nu12);
 /* A model with the paper's defaults but for the given fields; checks that
  * creation succeeds (test_main.c). */
+/* SQW_TEST_SCALE=K (0.01 ... 1, default 1) thins the sampled points of the
+ * long accuracy sweeps (random doubles of the fmt suite, temperatures of
+ * fast against plain): make check-valgrind uses 0.05, since memcheck needs
+ * the code paths, not the coverage, and runs ~50 times slower.  n scaled,
+ * at least `least`. */
+long test_scaled(long n, long least);
 sqw_model *test_model(double e, double lambda, double phi,
                       sqw_nu12_convention nu12, sqw_method method);
 

@@ -34,7 +34,8 @@ static double fast_vs_plain_over(const char *what, const double *lambdas, int nl
     sqw_model *f = model(lambdas[i], SQW_METHOD_FAST);
     sqw_model *p = model(lambdas[i], SQW_METHOD_PLAIN);
     CHECK(f && p && f->fast != NULL, "%s: fast tables built for lambda=%.17g", what, lambdas[i]);
-    for (int t = 0; t < nT && f && p; t++) {
+    int step = (int)(nT / test_scaled(nT, 4)); /* every step-th T (valgrind: thinned) */
+    for (int t = 0; t < nT && f && p; t += step) {
       double T = Tlo * pow(span, (t + 0.37) / (nT + 0.37));
       sqw_integrals a, b;
       CHECK(sqw_integrals_eval(f, T, &a, NULL) == SQW_OK, "%s: fast status T=%g", what, T);

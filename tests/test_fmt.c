@@ -295,7 +295,7 @@ static void ties(void) {
 }
 
 static void random_values(void) {
-  long n = 1000000;
+  long n = test_scaled(1000000, 20000);
   const char *env = getenv("SQW_FMT_RANDOM");
   if (env) n = atol(env);
   fmt_stats bits = {"bits", 0, 0, 0, 0, 0}, typical = {"typical", 0, 0, 0, 0, 0};

@@ -3,12 +3,21 @@
  * GSL's default error handler (abort) stays installed throughout: a
  * library path that let gsl_error fire would kill this process. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "harness.h"
 
 int h_pass, h_fail;
+
+long test_scaled(long n, long least) {
+  const char *s = getenv("SQW_TEST_SCALE");
+  double k = s ? atof(s) : 1;
+  if (!(k >= 0.01 && k <= 1)) k = 1;
+  long m = (long)(k * (double)n);
+  return m > least ? m : least < n ? least : n;
+}
 
 sqw_params test_params(double e, double lambda, double phi,
                        sqw_nu12_convention nu12) {
