@@ -136,10 +136,19 @@ static void scan(void) {
   const double es[] = {0.99, 0.999, 0.9999, 0.99999, 0.999999};
   const double ls[] = {1.05, 1.1, 1.2, 1.5, 2, 3};
   int multi = 0;
+  /* one table build per lambda, shared by its 10 models (bitwise the same
+   * numbers as own tables, suite tables): a sixth of the builds */
+  sqw_tables *tab[6] = {0};
+  for (size_t il = 0; il < 6; il++)
+    CHECK(sqw_tables_new(ls[il], &tab[il], NULL) == SQW_OK, "tables lambda %g", ls[il]);
   for (int conv = 0; conv < 2; conv++)
     for (size_t ie = 0; ie < 5; ie++)
       for (size_t il = 0; il < 6; il++) {
-        sqw_model *m = mk(es[ie], ls[il], (sqw_nu12_convention)conv);
+        sqw_params p = test_params(es[ie], ls[il], 0.01, (sqw_nu12_convention)conv);
+        sqw_model *m = NULL;
+        CHECK(tab[il] && sqw_model_new_with_tables(&p, tab[il], &m, NULL) == SQW_OK,
+              "model e %g lambda %g conv %d", es[ie], ls[il], conv);
+        if (!m) continue;
         sqw_fold f[32];
         size_t nf = 0;
         sqw_critical c;
@@ -189,6 +198,7 @@ static void scan(void) {
         }
         sqw_model_free(m);
       }
+  for (size_t il = 0; il < 6; il++) sqw_tables_free(tab[il]);
   /* the map in README.md: 8 of the 60 fold three times */
   CHECK(multi > 0, "the scan meets multi-fold flow curves (%d)", multi);
 }
@@ -198,10 +208,15 @@ static void evolve_lands_on_listed_state(void) {
   sqw_model *m = mk(0.9999, 1.2, SQW_NU12_PRINTED);
   const double T0s[] = {1.2e-3, 1.8e-3, 3e-3, 1e-2, 1};
   const double gs[] = {1.7315e-3, 1.732e-3, 1.74e-3};
+  /* 15 runs of up to 1e6 steps, 93% of the suite: valgrind (SQW_TEST_SCALE)
+   * keeps `keep` of them, spread over the shear rates and starts (7 k mod 15
+   * runs through 0..14 once) */
+  size_t keep = (size_t)test_scaled(15, 3);
   for (size_t ig = 0; ig < 3; ig++) {
     size_t n;
     sqw_steady *s = states(m, gs[ig], &n);
     for (size_t j = 0; j < 5; j++) {
+      if ((7 * (5 * ig + j)) % 15 >= keep) continue;
       sqw_evolve_opts o = {.gammadot = gs[ig], .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
       sqw_evolve_point pts[8];
       size_t np;
