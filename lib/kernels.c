@@ -11,10 +11,13 @@
  *   eps = asin(b/lambda) - asin(b/(N lambda))
  *       = asin( (b/lambda)(N^2-1) / (N [sqrt(N^2-y^2) + sqrt(1-y^2)]) ),
  *   chi0_grazing = -2 eps,
- * with N^2 - 1 = 2/c^2 exact.  For c > c_lambda (b = N sin theta, alpha =
- * theta) the hard-sphere parts of the nu11 and nu12 kernels integrate to
- * zero exactly; they are subtracted analytically, so B11 and B12, which
- * vanish like 1/c^2 as c -> inf, keep full relative accuracy at high T.
+ * with N^2 - 1 = 2/c^2 exact.  On both sides of c_lambda the parts of the
+ * nu11 and nu12 kernels that integrate in closed form (to zero, or to
+ * -lambda^2 kappa/4 for nu11 below c_lambda) are subtracted analytically,
+ * so B11 and B12, which vanish like 1/c^2 as c -> inf, keep full relative
+ * accuracy at high T and for thin wells (lambda -> 1, c_lambda large).
+ * Everything is algebraic (square roots and divisions): the inner
+ * integrals are most of a table build.
  */
 #include <math.h>
 
@@ -65,8 +68,8 @@ static void eps_lambda(const sqw_speed *s, double sn, double cs, double *se,
  * sin and cos of theta (not theta) so that a caller can keep cos(theta)
  * accurate near theta = pi/2.
  *
- * Here psi = alpha + eps = theta + delta with delta = asin(b/N) - asin(b/(N lambda))
- * ... in terms of y = sin(theta): delta = asin(lambda y/N) - asin(y/N), so
+ * Here psi = alpha + eps = theta + delta, delta = asin(b/N) - asin(b/(N lambda))
+ * = asin(lambda y/N) - asin(y/N) with y = sin(theta), so that
  *   sin(delta) = y (lambda^2 - 1) / (lambda q + r),
  *   q = sqrt(N^2 - y^2),  r = sqrt(N^2 - b^2),
  * which vanishes with lambda^2 - 1 and has no cancellation.  As for c >
