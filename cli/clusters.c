@@ -247,7 +247,7 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   return parse_particles(&r, s, ncol);
 }
 
-static const char *const bc_words[] = {"lees-edwards", "periodic", "walls", NULL};
+static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
 
 typedef struct clusters_args {
   const char *snapshot;
