@@ -63,6 +63,24 @@ static void eps_lambda(const sqw_speed *s, double sn, double cs, double *se,
 
 #define KBIT(k) (1u << (k))
 
+/* psi = theta + x, x >= 0 small, from sin and cos of theta and of x: what
+ * both core kernels need, each piece free of cancellation as x -> 0.
+ *   s2p = sin(2 psi),
+ *   d11 = sin(x) sin(2 theta + x) = sin^2 psi - sin^2 theta,
+ *   s4t = sin(4 theta),  ds = sin(4 theta) - sin(4 psi) = -2 cos(4 theta + 2x) sin 2x. */
+typedef struct psi_shift {
+  double s2p, d11, s4t, ds;
+} psi_shift;
+
+static psi_shift shifted(double sn, double cs, double sx, double cx) {
+  double s2t = 2 * sn * cs, c2t = (cs - sn) * (cs + sn); /* 2 theta */
+  double s2x = 2 * sx * cx, c2x = 1 - 2 * sx * sx;       /* 2 x     */
+  double s4t = 2 * s2t * c2t, c4t = (c2t - s2t) * (c2t + s2t);
+  psi_shift p = {s2t * c2x + c2t * s2x, (s2t * cx + c2t * sx) * sx, s4t,
+                 -2 * (c4t * c2x - s4t * s2x) * s2x};
+  return p;
+}
+
 /* c < c_lambda: every b < lambda hits the core; b = lambda sin(theta).
  * Writes out[k] for each kernel k in mask; they share the angles.  Takes
  * sin and cos of theta (not theta) so that a caller can keep cos(theta)
@@ -89,13 +107,10 @@ static void core_below(const sqw_speed *s, unsigned mask, double sn,
   if (!(mask & ~KBIT(SQW_K_ZETA1))) return;
   double lm1 = (l - 1) * (l + 1); /* lambda^2 - 1 with its digits */
   double r = sqrt(Nb2), q = sqrt(s->N2m1 + cs * cs);
-  double sd = sn * lm1 / (l * q + r), cd = sqrt((1 - sd) * (1 + sd)); /* delta */
-  double sp = sn * cd + cs * sd, cp = cs * cd - sn * sd;              /* psi   */
-  double s2 = 2 * sp * cp;                                            /* sin 2 psi */
-  double s2t = 2 * sn * cs, c2t = (cs - sn) * (cs + sn);              /* 2 theta   */
-  if (mask & KBIT(SQW_K_NU0)) out[SQW_K_NU0] = b * s2 * s2 * jac;
-  if (mask & KBIT(SQW_K_NU11))
-    out[SQW_K_NU11] = -3 * b * Nb2 * sd * (s2t * cd + c2t * sd) * jac;
+  double sd = sn * lm1 / (l * q + r);                  /* sin(delta) */
+  psi_shift ps = shifted(sn, cs, sd, sqrt((1 - sd) * (1 + sd)));
+  if (mask & KBIT(SQW_K_NU0)) out[SQW_K_NU0] = b * ps.s2p * ps.s2p * jac;
+  if (mask & KBIT(SQW_K_NU11)) out[SQW_K_NU11] = -3 * b * Nb2 * ps.d11 * jac;
   if (mask & KBIT(SQW_K_NU12)) {
     /* chi1 jac = -(T1 + T2 + T3) (docs/physics.md s.3, times jac):
      * T1 = lambda y (kappa + lambda^2 cos^2), T2 + T3 = lambda y cos r
@@ -103,11 +118,7 @@ static void core_below(const sqw_speed *s, unsigned mask, double sn,
      * jac + lambda y cos^2, the part that does not integrate to zero. */
     double D = -(l * sn * s->kappa + l * sn * cs * cs * lm1 +
                  l * sn * cs * r * lm1 / (q * (l * q + r)));
-    double s2d = 2 * sd * cd, c2d = 1 - 2 * sd * sd;      /* 2 delta */
-    double s4t = 2 * s2t * c2t, c4t = (c2t - s2t) * (c2t + s2t);
-    double ds = -2 * (c4t * c2d - s4t * s2d) * s2d;        /* -2 cos(4t+2d) sin 2d */
-    double s4 = 2 * s2 * (1 - 2 * sp * sp);                /* sin 4 psi */
-    out[SQW_K_NU12] = b * (D * -s4 - l * sn * cs * cs * ds);
+    out[SQW_K_NU12] = b * (D * (-ps.s4t + ps.ds) - l * sn * cs * cs * ps.ds);
   }
 }
 
@@ -126,26 +137,19 @@ static void core_above(const sqw_speed *s, unsigned mask, double sn,
   double r1 = sqrt(-s->kappa + N2 * cs * cs); /* sqrt(lambda^2 - b^2)  */
   double r0 = sqrt(s->lambda2 - sn * sn);     /* sqrt(lambda^2 - sin^2) */
   double se = sn * s->N2m1 / (N * r0 + r1);   /* sin(eps)               */
-  double ce = sqrt(1 - se * se);
-  double s2t = 2 * sn * cs, c2t = (cs - sn) * (cs + sn); /* 2 theta */
-  double s2e = 2 * se * ce, c2e = 1 - 2 * se * se;       /* 2 eps   */
-  if (mask & KBIT(SQW_K_NU0)) {
-    double s2 = s2t * c2e + c2t * s2e; /* sin(2 (theta + eps)) */
-    out[SQW_K_NU0] = N2 * sn * cs * s2 * s2;
-  }
+  psi_shift ps = shifted(sn, cs, se, sqrt(1 - se * se)); /* psi = theta + eps */
+  if (mask & KBIT(SQW_K_NU0)) out[SQW_K_NU0] = N2 * sn * cs * ps.s2p * ps.s2p;
   if (mask & KBIT(SQW_K_NU11))
-    /* (1 - 3 sin^2 psi) = (1 - 3 sin^2 theta) - 3 sin(2 theta + eps) sin eps;
-     * the first part integrates to zero against sin cos^3. */
-    out[SQW_K_NU11] = -3 * N2 * N2 * sn * cs * cs * cs * (s2t * ce + c2t * se) * se;
+    /* (1 - 3 sin^2 psi) = (1 - 3 sin^2 theta) - 3 d11; the first part
+     * integrates to zero against sin cos^3. */
+    out[SQW_K_NU11] = -3 * N2 * N2 * sn * cs * cs * cs * ps.d11;
   if (mask & KBIT(SQW_K_NU12)) {
     /* chi1 = -sin cos - sin cos^2 D, D = N^3/r1 - 1/r0 (-> 0 as N -> 1);
      * -sin(4 psi) = -sin(4 theta) + ds; the product sin cos * sin(4 theta)
      * integrates to zero against N^2 sin cos. */
     double Nm1 = s->N2m1 / (N + 1);
     double D = Nm1 * (N2 + N + 1) / r1 + s->N2m1 * sn * sn / ((r0 + r1) * r0 * r1);
-    double s4t = 2 * s2t * c2t, c4t = (c2t - s2t) * (c2t + s2t);
-    double ds = -2 * (c4t * c2e - s4t * s2e) * s2e; /* -2 cos(4t+2e) sin 2e */
-    out[SQW_K_NU12] = N2 * sn * cs * (-sn * cs * ds - sn * cs * cs * D * (-s4t + ds));
+    out[SQW_K_NU12] = N2 * sn * cs * (-sn * cs * ps.ds - sn * cs * cs * D * (-ps.s4t + ps.ds));
   }
 }
 
