@@ -43,9 +43,8 @@
  *  - The soname carries the major version (libsqwell.so.1) from 1.0 on.
  *    Before 1.0 a minor version may still change the API and ABI (listed
  *    in docs/changes.md, installed beside docs/physics.md), so the soname
- *    carries 0.MINOR
- *    (libsqwell.so.0.3): the loader refuses a mismatch rather than let a
- *    program read a struct of another layout.
+ *    carries 0.MINOR (libsqwell.so.0.3): the loader refuses a mismatch
+ *    rather than let a program read a struct of another layout.
  */
 #ifndef SQWELL_H
 #define SQWELL_H
@@ -435,6 +434,15 @@ typedef struct sqw_evolve_point {
   double t, T, dP, Pxy;
 } sqw_evolve_point;
 
+/* The checks of sqw_evolve that need no model: gammadot > 0 and finite,
+ * T0 in [SQW_T_MIN, SQW_T_MAX], a realizable start (-3 T0/2 <= dP0 <=
+ * 3 T0, Pxy0^2 <= Pxx Pyy), 0 < tmax <= SQW_TMAX_MAX, 0 <= steady_tol < 1,
+ * reserved entries 0.  SQW_OK, or SQW_EINVAL with a message naming the
+ * field, the same as sqw_evolve's.  For refusing options before a model
+ * is built; sqw_evolve itself also needs gammadot within the model's
+ * range and T0 > T_lb. */
+SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
+
 /* Integrates dT/dt = -(2/3) gammadot Pxy - zeta T, ddP/dt = -2 gammadot
  * Pxy - nu dP, dPxy/dt = -gammadot (T - dP/3) - nu Pxy with GSL's odeiv2
  * (adaptive Runge-Kutta-Fehlberg 4(5), relative tolerance 1e-10).  Writes
@@ -450,15 +458,6 @@ typedef struct sqw_evolve_point {
  * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas
  * far from one (e = 1, where T grows without bound) reaches the bound.
  * Nothing is written on failure. */
-/* The checks of sqw_evolve that need no model: gammadot > 0 and finite,
- * T0 in [SQW_T_MIN, SQW_T_MAX], a realizable start (-3 T0/2 <= dP0 <=
- * 3 T0, Pxy0^2 <= Pxx Pyy), 0 < tmax <= SQW_TMAX_MAX, 0 <= steady_tol < 1,
- * reserved entries 0.  SQW_OK, or SQW_EINVAL with a message naming the
- * field, the same as sqw_evolve's.  For refusing options before a model
- * is built; sqw_evolve itself also needs gammadot within the model's
- * range and T0 > T_lb. */
-SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
-
 SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err);

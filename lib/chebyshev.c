@@ -16,9 +16,6 @@
 #include <string.h>
 
 #include "internal.h"
-#ifdef FITLOG
-#include <stdio.h>
-#endif
 
 #define CHEB_DEPTH 12
 
@@ -118,9 +115,6 @@ static int fit(fitter *ft, double a, double b, int depth) {
       if (L > len) len = L;
     }
     if (st) break;
-#ifdef FITLOG
-    fprintf(stderr, "fit [%g,%g] n=%d ok=%d len=%d\n", a, b, n, ok, len);
-#endif
     if (ok) {
       double *packed = malloc((size_t)nf * len * sizeof *packed);
       if (!packed) { st = SQW_ENOMEM; break; }
