@@ -40,13 +40,13 @@ GSL_LIBS   = $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas 
 
 ALL_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 $(WARN) $(OPT) $(SAN) -Iinclude $(GSL_CFLAGS) $(CFLAGS)
 LDFLAGS += $(SAN)
-LIB_CFLAGS = $(ALL_CFLAGS) -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
+LIB_CFLAGS = $(ALL_CFLAGS) -Ilib -fPIC -fvisibility=hidden -DSQW_BUILDING_LIBRARY
 
 B        ?= build
-LIB_SRC  := $(wildcard lib/*.c lib/md/*.c)
+LIB_SRC  := $(wildcard lib/*/*.c)
 LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
-TEST_SRC := $(wildcard tests/test_*.c) tests/oracle_inner.c cli/fmt.c
+TEST_SRC := $(wildcard tests/*/test_*.c) tests/theory/oracle_inner.c cli/fmt.c
 HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
             lib/md/md_internal.h
 
@@ -101,9 +101,9 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-$(TESTBIN): $(TEST_SRC) tests/harness.h tests/oracle.h cli/fmt.h $(STATIC) $(HDR)
+$(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Ilib -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -Ilib -Itests -Itests/theory -pthread -o $@ $(TEST_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
 BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)

@@ -30,9 +30,9 @@ run=${SQW_RUNNER:-}
 $run "$testbin" >"$out"; sed 's/^/C tests: /' "$out"
 count "$out" "$testbin"
 block "CLI tests" sh tests/cli.sh "$cli"
-block "CLI cluster tests" sh tests/cli_clusters.sh "$cli"
+block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
-block "CLI md tests" sh tests/cli_md.sh "$cli"
+block "CLI md tests" sh tests/md/cli_md.sh "$cli"
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   block "example tests" sh tests/example.sh

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_events.c - pair-event prediction and execution (docs/simulation.md
- * sections 2 and 4) and the main loop.  m = 1, so the reduced mass is 1/2 and the
+ * sections 2 and 4); the loop that calls them is md_run.c.  m = 1, so the reduced mass is 1/2 and the
  * normal relative kinetic energy is vn^2/4: an energy change dE of the
  * pair changes vn^2 by 4 dE. */
 #include <math.h>
@@ -141,14 +141,6 @@ int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
   return SQW_OK;
 }
 
-/* Brings particle i's stored position to the clock. */
-static inline void to_now(sqw_md *md, int32_t i) {
-  md_part *p = &md->part[i];
-  double dt = md->now - p->t;
-  for (int d = 0; d < 3; d++) p->r[d] += p->v[d] * dt;
-  p->t = md->now;
-}
-
 /* Core-hit counter of one particle: too many hits in collapse_time means
  * inelastic collapse, which would spin forever. */
 static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
@@ -162,10 +154,10 @@ static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
   return SQW_OK;
 }
 
-static int pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
+int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
                       sqw_error *err) {
-  to_now(md, i);
-  to_now(md, k);
+  md_to_now(md, i);
+  md_to_now(md, k);
   double r[3], v[3];
   md_pair_sep(md, i, k, r, v);
   double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -220,8 +212,8 @@ static int pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   return md_predict(md, k, err);
 }
 
-static int wall_event(sqw_md *md, int32_t i, sqw_error *err) {
-  to_now(md, i);
+int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
+  md_to_now(md, i);
   md_part *p = &md->part[i];
   int top = p->v[1] > 0;
   double Uw = top ? md->U : -md->U, vx0 = p->v[0];
@@ -241,47 +233,4 @@ static int wall_event(sqw_md *md, int32_t i, sqw_error *err) {
   md->events[SQW_MD_EV_WALL]++;
   p->coll++;
   return md_predict(md, i, err);
-}
-
-int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
-  int st = SQW_OK;
-  for (uint64_t done = 0; done < max_events; done++) {
-    int32_t i = md->heap[0].i;
-    md_event e = md->ev[i];
-    if (!(e.t <= t_end)) {
-      md_obs_flight(md, t_end);
-      md->now = t_end;
-      md->D = md_shift(md, t_end);
-      return SQW_OK;
-    }
-    md_obs_flight(md, e.t);
-    md->now = e.t;
-    md->D = md_shift(md, e.t);
-    if (e.kind < MD_CELL) {
-      if (md->part[e.partner].coll != e.pcoll) {
-        md->events[SQW_MD_EV_STALE]++;
-        st = md_predict(md, i, err);
-      } else {
-        st = pair_event(md, i, e.partner, e.kind, err);
-      }
-    } else if (e.kind == MD_WALL) {
-      st = wall_event(md, i, err);
-    } else {
-      to_now(md, i);
-      md_do_crossing(md, i, e.partner, e.kind == MD_IMAGE);
-      md->events[SQW_MD_EV_CELL]++;
-      st = md_predict(md, i, err);
-    }
-    if (st) return st;
-  }
-  if (isinf(t_end)) return SQW_OK;
-  if (!(md->heap[0].t <= t_end)) { /* the budget ended just there */
-    md_obs_flight(md, t_end);
-    md->now = t_end;
-    md->D = md_shift(md, t_end);
-    return SQW_OK;
-  }
-  return sqw_fail(err, SQW_ERANGE,
-                  "event budget of %llu events ran out at t = %.17g before "
-                  "t_end = %.17g", (unsigned long long)max_events, md->now, t_end);
 }

@@ -5,7 +5,7 @@
 
 #include <math.h>
 
-#include "../internal.h"
+#include "internal.h"
 #include "sqwell_md.h"
 
 /* md_rng.c: xoshiro256** seeded by splitmix64 (Blackman & Vigna). */
@@ -100,6 +100,15 @@ static inline double md_shift(const sqw_md *md, double t) {
   return D < 0 ? D + md->L : D;
 }
 
+/* Brings particle i's stored position to the clock (inline: every event
+ * does it). */
+static inline void md_to_now(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  double dt = md->now - p->t;
+  for (int d = 0; d < 3; d++) p->r[d] += p->v[d] * dt;
+  p->t = md->now;
+}
+
 /* md_cells.c */
 int md_cell_index(const sqw_md *md, const int32_t c[3]);
 void md_cell_insert(sqw_md *md, int32_t i);
@@ -117,7 +126,7 @@ void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
 typedef int (*md_visit)(sqw_md *md, int32_t i, int32_t k, void *ctx);
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx);
 
-/* md_calendar.c: binary min-heap of the particles keyed by ev[i].t. */
+/* md_calendar.c: 4-ary min-heap of the particles keyed by ev[i].t. */
 void md_heap_build(sqw_md *md);
 void md_heap_update(sqw_md *md, int32_t i); /* after ev[i].t changed */
 
@@ -130,7 +139,13 @@ int md_is_captured(const sqw_md *md, int32_t i, int32_t k);
 int md_predict(sqw_md *md, int32_t i, sqw_error *err);
 /* Adds the pair (i, k) to the captured set. */
 int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
-/* The main loop of sqw_md_advance (arguments checked). */
+/* Executes the pair event of (i, k) of the given kind at the clock, and
+ * predicts both again. */
+int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind, sqw_error *err);
+/* Executes i's wall hit at the clock and predicts it again. */
+int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
+
+/* md_run.c: the main loop of sqw_md_advance (arguments checked). */
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);
 
 /* md_observables.c */

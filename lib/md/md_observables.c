@@ -58,20 +58,6 @@ void md_obs_recompute_S(sqw_md *md) {
   for (size_t i = 0; i < md->n; i++) md_obs_S(md, (int32_t)i, +1);
 }
 
-SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
-                           sqw_error *err) {
-  int st;
-  if ((st = sqw_check_ptr(err, "md", md))) return st;
-  if (isnan(t_end) || t_end < md->now)
-    return sqw_fail(err, SQW_EINVAL,
-                    "t_end = %.17g is out of range: need t_end >= the clock "
-                    "t = %.17g", t_end, md->now);
-  st = md_advance(md, t_end, max_events, err);
-  /* the running sums drift by round-off over many events: restart them */
-  md_obs_recompute_S(md);
-  return st;
-}
-
 SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sqwell md`: exit codes and the parameter named for bad
 # input, the summary's keys, determinism, snapshots.  Small and short runs
-# (N = 108): the physics is tested in the C suites.  Usage: tests/cli_md.sh CLI
-. "$(dirname "$0")/cli_lib.sh"
+# (N = 108): the physics is tested in the C suites.  Usage: tests/md/cli_md.sh CLI
+. "$(dirname "$0")/../cli_lib.sh"
 small="--cells 3 --time 10 --sample 1"
 expect_fail 2 cells md --cells 0
 expect_fail 2 cells md --cells 2.5

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sqwell clusters`: values on known snapshots, formats,
 # options against the file's keys, and malformed files (exit 2, the line
-# named).  Usage: tests/cli_clusters.sh build/sqwell
-. "$(dirname "$0")/cli_lib.sh"
+# named).  Usage: tests/clusters/cli_clusters.sh build/sqwell
+. "$(dirname "$0")/../cli_lib.sh"
 S=$SQW_BIN # the runner is applied per call below (sq)
 # SQW_RUNNER (e.g. valgrind) wraps every call of the tool; clusters does
 # not use the model, so --method plain spares the fast path's tables

@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../cli/fmt.h"
+#include "../../cli/fmt.h"
 #include "harness.h"
 
 typedef struct {

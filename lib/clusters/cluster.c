@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "../internal.h"
+#include "internal.h"
 #include "sqwell_cluster.h"
 
 /* The cell grid.  Periodic coordinates are stored wrapped into [0, L);

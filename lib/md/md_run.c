@@ -1,0 +1,65 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* md_run.c - the event loop: take the earliest event from the calendar,
+ * bring the observables' integrals to its time, execute it (md_events.c,
+ * md_cells.c) and predict again.  It sits above events, cells, calendar and
+ * observables, and nothing below calls it back. */
+#include <math.h>
+
+#include "md_internal.h"
+
+int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
+  int st = SQW_OK;
+  for (uint64_t done = 0; done < max_events; done++) {
+    int32_t i = md->heap[0].i;
+    md_event e = md->ev[i];
+    if (!(e.t <= t_end)) {
+      md_obs_flight(md, t_end);
+      md->now = t_end;
+      md->D = md_shift(md, t_end);
+      return SQW_OK;
+    }
+    md_obs_flight(md, e.t);
+    md->now = e.t;
+    md->D = md_shift(md, e.t);
+    if (e.kind < MD_CELL) {
+      if (md->part[e.partner].coll != e.pcoll) {
+        md->events[SQW_MD_EV_STALE]++;
+        st = md_predict(md, i, err);
+      } else {
+        st = md_pair_event(md, i, e.partner, e.kind, err);
+      }
+    } else if (e.kind == MD_WALL) {
+      st = md_wall_event(md, i, err);
+    } else {
+      md_to_now(md, i);
+      md_do_crossing(md, i, e.partner, e.kind == MD_IMAGE);
+      md->events[SQW_MD_EV_CELL]++;
+      st = md_predict(md, i, err);
+    }
+    if (st) return st;
+  }
+  if (isinf(t_end)) return SQW_OK;
+  if (!(md->heap[0].t <= t_end)) { /* the budget ended just there */
+    md_obs_flight(md, t_end);
+    md->now = t_end;
+    md->D = md_shift(md, t_end);
+    return SQW_OK;
+  }
+  return sqw_fail(err, SQW_ERANGE,
+                  "event budget of %llu events ran out at t = %.17g before "
+                  "t_end = %.17g", (unsigned long long)max_events, md->now, t_end);
+}
+
+SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
+                           sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "md", md))) return st;
+  if (isnan(t_end) || t_end < md->now)
+    return sqw_fail(err, SQW_EINVAL,
+                    "t_end = %.17g is out of range: need t_end >= the clock "
+                    "t = %.17g", t_end, md->now);
+  st = md_advance(md, t_end, max_events, err);
+  /* the running sums drift by round-off over many events: restart them */
+  md_obs_recompute_S(md);
+  return st;
+}
