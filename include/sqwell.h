@@ -470,54 +470,68 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
  * series a caller has.  x[0..n-1] are equally spaced samples of a
  * stationary (after the discard) process.  Units of time: one sample.
  *
- * The standard error of the mean comes from Flyvbjerg-Petersen blocking,
- * taken down to a few blocks, each level with its own uncertainty
- * err/sqrt(2 (nb - 1)); the level is chosen by a plateau test (the
- * smallest level from which on the estimate no longer grows beyond its
- * own uncertainty; Lee et al., PRE 83, 066706 (2011)).  Where no level
- * qualifies, `converged` is 0 and `err` is the largest estimate seen,
- * which is then a lower bound, never a number to quote as final.  The
- * integrated autocorrelation time with Sokal's automatic window (c = 5)
- * is the second view: tau_int = 1/2 + sum_{t>=1} rho(t), so that
- * var(mean) = 2 tau_int var(x) / n. */
+ * Two views of the error of the mean.  Flyvbjerg-Petersen blocking, taken
+ * down to 2 blocks, each level j (blocks of 2^j samples, nb of them) with
+ * its own uncertainty err_j / sqrt(2 (nb - 1)); the plateau is the first
+ * level with nb >= 16 that is long enough by the criterion of Lee et al.
+ * (PRE 83, 066706 (2011): B^3 > 2 n (err_j / err_0)^4) and that no later
+ * level exceeds by more than twice its uncertainty.  And the integrated
+ * autocorrelation time with Sokal's automatic window (c = 5): tau = 1/2 +
+ * sum_{t=1}^{W} rho(t), the smallest W >= 5 tau(W), so that var(mean) =
+ * 2 tau var(x) / n.
+ *
+ * converged = 1 exactly when a plateau was found and the window holds at
+ * least 100 tau samples by both views of tau (Sokal's, and 1/2 (err_j /
+ * err_0)^2 at the plateau).  Then err is the larger of err_j and
+ * sqrt(2 tau) err_naive, and is a 68 % error bar (tested on AR(1) series,
+ * docs/statistics.md).  converged = 0: err is the largest estimate of any
+ * level, a LOWER BOUND, never a number to quote as final; run longer
+ * (n_needed).  A constant series: err = 0, tau = 1/2, n_eff = n,
+ * converged = 1. */
 typedef struct sqw_series_stats {
   size_t n;          /* samples used (after the discard)                  */
   size_t discard;    /* samples left out at the start (as asked, or
                         detected by sqw_series_discard)                   */
   double mean;       /* mean of the samples used                          */
-  double err;        /* standard error of the mean (blocking)             */
+  double err;        /* standard error of the mean (see above)            */
   double err_err;    /* the uncertainty of err itself                     */
   double err_naive;  /* sqrt(var / n): the error if samples were iid      */
-  double tau;        /* integrated autocorrelation time in samples (Sokal) */
+  double tau;        /* integrated autocorrelation time in samples (Sokal;
+                        at least 0.05, for anticorrelated series)         */
   double tau_err;    /* its uncertainty, sqrt(2 (2 W + 1) / n) tau        */
   double n_eff;      /* effective independent samples n / (2 tau)         */
-  int converged;     /* 1: a plateau was found and the window holds enough
-                        samples (n >= 20 tau... see docs/statistics.md)  */
-  int level;         /* blocking level used (block length 2^level)       */
-  double n_needed;   /* when not converged: samples that would do, from
-                        tau (a guide for the run length); else 0         */
+  int converged;     /* 1: a plateau, and n >= 100 tau (see above)        */
+  int level;         /* blocking level of err (block length 2^level)      */
+  double n_needed;   /* when not converged: samples that would do, 100
+                        times the larger view of tau (at least 2 n); else 0 */
   double reserved[SQW_RESERVED]; /* 0 */
 } sqw_series_stats;
 
 /* Mean, error, tau and the plateau verdict of x[discard..n-1].
  * discard: samples to leave out at the start, or SQW_SERIES_DETECT to
  * detect them (sqw_series_discard).  Needs at least 2 samples after the
- * discard; x must be finite (SQW_EINVAL naming x[i] otherwise);
- * SQW_ENOMEM.  Memory O(n), time O(n log n). */
+ * discard (n >= 4 to detect); every x[0..n-1] must be finite (SQW_EINVAL
+ * naming x[i] otherwise, the discarded part included); SQW_ENOMEM.
+ * Memory O(n), time O(n log n) (with detection 41 times that at most). */
 #define SQW_SERIES_DETECT ((size_t)-1)
 SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
                                   sqw_series_stats *out, sqw_error *err);
 
 /* The start of the stationary part of x: the discard that maximises the
- * number of effectively independent samples left (Chodera, JCTC 12, 1799
- * (2016)), searched over a grid of candidate starts, never more than n/2.
- * Needs n >= 4 and finite x. */
+ * number of effectively independent samples left, (n - t0) / (2 tau(t0))
+ * (Chodera, JCTC 12, 1799 (2016)), over the candidate starts t0 =
+ * floor(k floor(n/2) / 40), k = 0..40 (never more than n/2; the smallest
+ * on ties).  Needs
+ * n >= 4 and finite x. */
 SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
                                sqw_error *err);
 
 /* The blocking curve: for level j = 0..*nlevels-1 (blocks of 2^j samples,
- * at least 2 blocks), the naive error of the block means err_j and its
- * uncertainty err_j / sqrt(2 (nb_j - 1)).  Writes at most cap levels. */
+ * nb_j = floor(n / 2^j) >= 2 of them), the naive error of the block means
+ * err_j = sqrt(s_j^2 / nb_j) (s_j^2 their unbiased variance) and its
+ * uncertainty err_j / sqrt(2 (nb_j - 1)).  There are floor(log2 n)
+ * levels (at most 64); writes min(cap, that) and sets *nlevels to it.
+ * err_level and err_level_err may be NULL when cap = 0.  Needs n >= 2. */
 SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
                                 double *err_level_err, size_t cap,
                                 size_t *nlevels, sqw_error *err);

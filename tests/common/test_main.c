@@ -40,6 +40,8 @@ sqw_model *test_model(double e, double lambda, double phi,
   return m;
 }
 
+void suite_series(void); /* test_series.c */
+
 static const struct { const char *name; void (*run)(void); } suites[] = {
     {"geometry", suite_geometry},
     {"integrals", suite_integrals},
@@ -60,6 +62,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"md", suite_md},
     {"md_threads", suite_md_threads},
     {"md_stats", suite_md_stats},
+    {"series", suite_series},
 };
 
 int main(int argc, char **argv) {

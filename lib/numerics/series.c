@@ -1,0 +1,295 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* series.c - mean and honest error of a correlated time series
+ * (docs/statistics.md): Flyvbjerg-Petersen blocking with a plateau test,
+ * the integrated autocorrelation time with Sokal's automatic window, and
+ * the equilibration detector of Chodera (maximum effective samples). */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_fft_halfcomplex.h>
+#include <gsl/gsl_fft_real.h>
+
+#include "internal.h"
+
+/* Sokal's window constant: the smallest W with W >= SOKAL_C tau(W). */
+#define SOKAL_C 5.0
+/* converged needs the window to hold at least CONV_NTAU tau samples, by
+ * both views of tau (Sokal's, and the one the plateau level implies),
+ * and the plateau level at least PLATEAU_NB_MIN blocks. */
+#define CONV_NTAU 100.0
+#define PLATEAU_NB_MIN 16
+/* Candidate starts of sqw_series_discard over [0, n/2]. */
+#define DISCARD_GRID 40
+/* Enough for any size_t n: nb = n / 2^j >= 2. */
+#define MAX_LEVELS 64
+
+static int check_series(const double *x, size_t n, size_t least,
+                        sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "x", x))) return st;
+  if (n < least)
+    return sqw_fail(err, SQW_EINVAL, "n = %zu is out of range: need n >= %zu",
+                    n, least);
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i]))
+      return sqw_fail(err, SQW_EINVAL, "x[%zu] = %g is not finite: need finite samples",
+                      i, x[i]);
+  return SQW_OK;
+}
+
+/* Two-pass mean; the deviations then carry no cancellation error. */
+static double mean_of(const double *x, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; i++) m += x[i];
+  m /= (double)n;
+  double c = 0;
+  for (size_t i = 0; i < n; i++) c += x[i] - m;
+  return m + c / (double)n;
+}
+
+/* Blocking of y[0..n-1] (destroyed: reused as the block means).  For level
+ * j (blocks of 2^j, nb_j = floor(n / 2^j) >= 2): e[j] = sqrt(s2_j / nb_j),
+ * s2_j the unbiased variance of the block means, and ee[j] = e[j] /
+ * sqrt(2 (nb_j - 1)).  Returns the number of levels. */
+static size_t blocking(double *y, size_t n, double *e, double *ee) {
+  size_t L = 0;
+  for (size_t nb = n; nb >= 2 && L < MAX_LEVELS; nb /= 2, L++) {
+    double m = mean_of(y, nb), v = 0;
+    for (size_t i = 0; i < nb; i++) v += (y[i] - m) * (y[i] - m);
+    e[L] = sqrt(v / ((double)(nb - 1) * (double)nb));
+    ee[L] = e[L] / sqrt(2.0 * (double)(nb - 1));
+    for (size_t i = 0; i < nb / 2; i++) y[i] = 0.5 * (y[2 * i] + y[2 * i + 1]);
+  }
+  return L;
+}
+
+/* The plateau: the first level j with at least PLATEAU_NB_MIN blocks that
+ *  (a) is long enough by the criterion of Lee et al. (PRE 83, 066706):
+ *      B^3 > 2 n (e_j / e_0)^4, B = 2^j, i.e. B grows like (n tau^2)^(1/3),
+ *      which balances the bias of short blocks against the noise of few;
+ *  (b) carried forward, is consistent with every later level: e_l - e_j
+ *      <= 2 ee_l (a curve still rising beyond that has no plateau yet).
+ * Returns the level or -1. */
+static int plateau(const double *e, const double *ee, size_t L, size_t n) {
+  if (!(e[0] > 0)) return 0;
+  for (size_t j = 0; j < L; j++) {
+    if ((n >> j) < PLATEAU_NB_MIN) break;
+    double B = ldexp(1.0, (int)j), r = e[j] / e[0];
+    if (!(B * B * B > 2.0 * (double)n * r * r * r * r)) continue;
+    int ok = 1;
+    for (size_t l = j + 1; l < L && ok; l++)
+      if (e[l] - e[j] > 2.0 * ee[l]) ok = 0;
+    if (ok) return (int)j;
+  }
+  return -1;
+}
+
+/* Sokal's window over the autocovariances c[0..]: tau(W) = 1/2 +
+ * sum_{t=1}^{W} c[t]/c[0], the smallest W < wmax with W >= SOKAL_C tau(W).
+ * Returns W, or 0 when none below wmax. */
+static size_t sokal_window(const double *c, size_t wmax, double *tau) {
+  double t = 0.5;
+  for (size_t w = 1; w < wmax; w++) {
+    t += c[w] / c[0];
+    if ((double)w >= SOKAL_C * t) {
+      *tau = t;
+      return w;
+    }
+  }
+  *tau = t;
+  return 0;
+}
+
+/* Integrated autocorrelation time of y[0..n-1] (mean already removed).
+ * The autocovariances directly for the first DIRECT_LAGS lags (a short
+ * tau is done there, O(n DIRECT_LAGS)); past them by FFT, zero-padded to
+ * nfft = a power of two >= 2n (no wrap-around), O(n log n).  buf holds
+ * nfft doubles.  With no window below n - 1, W = n - 1.  A series with
+ * zero variance: tau = 1/2, W = 0. */
+#define DIRECT_LAGS 64
+static void autocorr_time(const double *y, size_t n, double *buf, size_t nfft,
+                          double *tau, size_t *W) {
+  /* direct, one lag at a time, until the window closes */
+  size_t nd = n < DIRECT_LAGS ? n : DIRECT_LAGS;
+  double c0 = 0, t = 0.5;
+  for (size_t i = 0; i < n; i++) c0 += y[i] * y[i];
+  if (!(c0 > 0)) {
+    *tau = 0.5, *W = 0;
+    return;
+  }
+  for (size_t w = 1; w < nd; w++) {
+    double c = 0;
+    for (size_t i = 0; i + w < n; i++) c += y[i] * y[i + w];
+    t += c / c0;
+    if ((double)w >= SOKAL_C * t) {
+      *tau = t, *W = w;
+      return;
+    }
+  }
+  *tau = t;
+  if (nd < n) {
+    memcpy(buf, y, n * sizeof *buf);
+    memset(buf + n, 0, (nfft - n) * sizeof *buf);
+    gsl_fft_real_radix2_transform(buf, 1, nfft);
+    /* half-complex: buf[0] and buf[nfft/2] real, buf[k], buf[nfft-k] re, im */
+    buf[0] = buf[0] * buf[0];
+    for (size_t k = 1; k < nfft / 2; k++) {
+      double re = buf[k], im = buf[nfft - k];
+      buf[k] = re * re + im * im;
+      buf[nfft - k] = 0;
+    }
+    buf[nfft / 2] = buf[nfft / 2] * buf[nfft / 2];
+    gsl_fft_halfcomplex_radix2_inverse(buf, 1, nfft);
+    if ((*W = sokal_window(buf, n, tau)) > 0) return;
+  }
+  *W = n - 1;
+}
+
+static size_t pow2_at_least(size_t m) {
+  size_t p = 1;
+  while (p < m) p <<= 1;
+  return p;
+}
+
+/* Workspace for n samples: the blocking copy (n) and the FFT (nfft). */
+static double *work_alloc(size_t n, size_t *nfft, sqw_error *err) {
+  double *w = NULL;
+  if (n <= SIZE_MAX / (4 * sizeof(double)) - 1) {
+    *nfft = pow2_at_least(2 * n);
+    w = malloc((n + *nfft) * sizeof *w);
+  }
+  if (!w) sqw_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
+  return w;
+}
+
+/* Everything of sqw_series_stats for y[0..n-1], n >= 2; ws from
+ * work_alloc(n). */
+static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
+                     sqw_series_stats *s) {
+  double *y = ws, *buf = ws + n;
+  double m = mean_of(x, n), v = 0;
+  for (size_t i = 0; i < n; i++) y[i] = x[i] - m, v += y[i] * y[i];
+  v /= (double)(n - 1);
+  double tau;
+  size_t W;
+  autocorr_time(y, n, buf, nfft, &tau, &W);
+  double e[MAX_LEVELS], ee[MAX_LEVELS];
+  size_t L = blocking(y, n, e, ee);
+  int j = plateau(e, ee, L, n);
+  memset(s, 0, sizeof *s);
+  s->n = n;
+  s->mean = m;
+  s->err_naive = sqrt(v / (double)n);
+  /* Sokal's estimate is >= 1/2 - (small) for any series; below a floor
+   * the variance of the mean would be negative. */
+  if (tau < 0.05) tau = 0.05;
+  s->tau = tau;
+  s->tau_err = sqrt(2.0 * (2.0 * (double)W + 1) / (double)n) * tau;
+  s->n_eff = (double)n / (2 * tau);
+  if (!(v > 0)) { /* constant: exact */
+    s->err = 0, s->err_err = 0, s->tau = 0.5, s->tau_err = 0;
+    s->n_eff = (double)n, s->converged = 1, s->level = 0, s->n_needed = 0;
+    return;
+  }
+  size_t lm = 0; /* the top of the blocking curve */
+  for (size_t l = 0; l < L; l++)
+    if (e[l] >= e[lm]) lm = l;
+  if (j >= 0) {
+    double tau_b = 0.5 * (e[j] / e[0]) * (e[j] / e[0]);
+    s->converged = (double)n >= CONV_NTAU * tau && (double)n >= CONV_NTAU * tau_b;
+  }
+  if (s->converged) {
+    /* The larger of the two views: the plateau level, and tau's
+     * sqrt(2 tau var / n) (the two are correlated; the larger is closer
+     * to honest where the window is short). */
+    s->err = e[j], s->err_err = ee[j], s->level = j;
+    double e_tau = sqrt(2 * tau) * s->err_naive;
+    if (e_tau > s->err) s->err = e_tau, s->err_err = 0.5 * e_tau * s->tau_err / tau;
+  } else {
+    /* a lower bound: the largest level seen; and a guide to the length
+     * that would do, from the larger of the two views of tau */
+    s->err = e[lm], s->err_err = ee[lm], s->level = (int)lm;
+    double tb = 0.5 * (e[lm] / e[0]) * (e[lm] / e[0]);
+    s->n_needed = ceil(CONV_NTAU * (tau > tb ? tau : tb));
+    if (s->n_needed <= (double)n) s->n_needed = 2.0 * (double)n;
+  }
+}
+
+SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
+                                double *err_level_err, size_t cap,
+                                size_t *nlevels, sqw_error *err) {
+  int st;
+  if ((st = check_series(x, n, 2, err)) || (st = sqw_check_ptr(err, "nlevels", nlevels)))
+    return st;
+  if (cap > 0 && ((st = sqw_check_ptr(err, "err_level", err_level)) ||
+                  (st = sqw_check_ptr(err, "err_level_err", err_level_err))))
+    return st;
+  double *y = malloc(n * sizeof *y);
+  if (!y) return sqw_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
+  double m = mean_of(x, n);
+  for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
+  double e[MAX_LEVELS], ee[MAX_LEVELS];
+  size_t L = blocking(y, n, e, ee);
+  free(y);
+  size_t k = L < cap ? L : cap;
+  for (size_t l = 0; l < k; l++) err_level[l] = e[l], err_level_err[l] = ee[l];
+  *nlevels = k;
+  return SQW_OK;
+}
+
+/* Candidate starts t0 = k (n/2) / DISCARD_GRID; the one with the largest
+ * (n - t0) / (2 tau(t0)) wins, the first on ties (the least discard). */
+static size_t discard_of(const double *x, size_t n, double *ws) {
+  size_t best = 0, half = n / 2, G = half < DISCARD_GRID ? half : DISCARD_GRID;
+  double best_neff = -1;
+  for (size_t k = 0; k <= G; k++) {
+    size_t t0 = G ? (size_t)((double)k * (double)half / (double)G) : 0, m = n - t0;
+    double *y = ws;
+    double mu = mean_of(x + t0, m), v = 0;
+    for (size_t i = 0; i < m; i++) y[i] = x[t0 + i] - mu, v += y[i] * y[i];
+    double tau;
+    size_t W;
+    autocorr_time(y, m, ws + n, pow2_at_least(2 * m), &tau, &W);
+    if (tau < 0.05) tau = 0.05;
+    double neff = v > 0 ? (double)m / (2 * tau) : (double)m;
+    if (neff > best_neff) best_neff = neff, best = t0;
+  }
+  return best;
+}
+
+SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
+                               sqw_error *err) {
+  int st;
+  if ((st = check_series(x, n, 4, err)) || (st = sqw_check_ptr(err, "discard", discard)))
+    return st;
+  size_t nfft;
+  double *ws = work_alloc(n, &nfft, err);
+  if (!ws) return SQW_ENOMEM;
+  *discard = discard_of(x, n, ws);
+  free(ws);
+  return SQW_OK;
+}
+
+SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
+                                  sqw_series_stats *out, sqw_error *err) {
+  int st;
+  if ((st = check_series(x, n, discard == SQW_SERIES_DETECT ? 4 : 2, err)) ||
+      (st = sqw_check_ptr(err, "out", out)))
+    return st;
+  if (discard != SQW_SERIES_DETECT && discard > n - 2)
+    return sqw_fail(err, SQW_EINVAL,
+                    "discard = %zu is out of range: need discard <= n - 2 = %zu "
+                    "(or SQW_SERIES_DETECT)", discard, n - 2);
+  size_t nfft;
+  double *ws = work_alloc(n, &nfft, err);
+  if (!ws) return SQW_ENOMEM;
+  size_t d = discard == SQW_SERIES_DETECT ? discard_of(x, n, ws) : discard;
+  sqw_series_stats s;
+  stats_of(x + d, n - d, ws, nfft, &s);
+  free(ws);
+  s.discard = d;
+  *out = s;
+  return SQW_OK;
+}

@@ -1,0 +1,340 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_series.c - the error estimator of sqw_series_stats_eval against
+ * AR(1) series, whose integrated autocorrelation time tau = (1+a)/(2(1-a))
+ * and variance of the mean are known in closed form; the equilibration
+ * detector against series with a known exponential transient.
+ * SQW_VERBOSE=1 prints the coverage table (docs/statistics.md);
+ * SQW_TEST_SCALE=K multiplies the number of series (0.01 ... 100). */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+
+/* xoshiro256** seeded by splitmix64: fixed, portable, no rand(). */
+typedef struct rng { uint64_t s[4]; } rng;
+static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static void rng_seed(rng *r, uint64_t seed) {
+  for (int i = 0; i < 4; i++) {
+    uint64_t z = (seed += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    r->s[i] = z ^ (z >> 31);
+  }
+}
+static uint64_t rng_next(rng *r) {
+  uint64_t *s = r->s, out = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+  s[2] ^= s[0], s[3] ^= s[1], s[1] ^= s[2], s[0] ^= s[3], s[2] ^= t;
+  s[3] = rotl(s[3], 45);
+  return out;
+}
+static double rng_u01(rng *r) { return ((double)(rng_next(r) >> 11) + 0.5) * 0x1.0p-53; }
+static double rng_gauss(rng *r) { /* Box-Muller, one of the pair */
+  double u = rng_u01(r), v = rng_u01(r);
+  return sqrt(-2 * log(u)) * cos(6.283185307179586 * v);
+}
+
+/* x_t = a x_{t-1} + sqrt(1 - a^2) xi_t from the stationary x_0: var x = 1. */
+static double ar1_a(double tau) { return (2 * tau - 1) / (2 * tau + 1); }
+static void ar1(rng *r, double a, double *x, size_t n) {
+  double c = sqrt(1 - a * a);
+  x[0] = rng_gauss(r);
+  for (size_t i = 1; i < n; i++) x[i] = a * x[i - 1] + c * rng_gauss(r);
+}
+/* Exact variance of the mean of m consecutive samples. */
+static double ar1_var_mean(double a, double m) {
+  return ((1 + a) / (1 - a) - 2 * a * (1 - pow(a, m)) / (m * (1 - a) * (1 - a))) / m;
+}
+
+static int verbose(void) {
+  const char *v = getenv("SQW_VERBOSE");
+  return v && atoi(v) > 0;
+}
+/* The number of series: n0 times SQW_TEST_SCALE (0.01 ... 100), >= 20. */
+static long nseries(long n0) {
+  const char *s = getenv("SQW_TEST_SCALE");
+  double k = s ? atof(s) : 1;
+  if (!(k >= 0.01 && k <= 100)) k = 1;
+  long m = (long)(k * (double)n0);
+  return m > 20 ? m : 20;
+}
+/* Binomial band of 4 standard deviations around p over m trials: at
+ * m = 1000 and p = 0.6827 it is 0.624 ... 0.742. */
+static int in_band(double f, double p, long m) {
+  return fabs(f - p) <= 4 * sqrt(p * (1 - p) / (double)m);
+}
+
+#define P68 0.682689492137086 /* erf(1/sqrt 2) */
+#define NS 2048               /* samples per series */
+
+/* The old rule of the MD block mean: the largest error of the levels with
+ * at least 16 blocks. */
+static double old_rule(const double *x, size_t n) {
+  double e[64], ee[64], best = 0;
+  size_t L = 0;
+  if (sqw_series_blocking(x, n, e, ee, 64, &L, NULL)) return NAN;
+  for (size_t l = 0; l < L && (n >> l) >= 16; l++)
+    if (e[l] > best) best = e[l];
+  return best;
+}
+
+/* Coverage and the plateau verdict over AR(1) series, tau = 0.5 ... n/5. */
+static void ar1_coverage(void) {
+  const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 16.0, NS / 5.0};
+  const long m = nseries(1000);
+  double *x = malloc(NS * sizeof *x);
+  CHECK(x != NULL, "memory");
+  if (!x) return;
+  rng r;
+  rng_seed(&r, 20111);
+  if (verbose())
+    fprintf(stderr, "  n = %d, %ld series per row; coverage of mean +- err\n"
+                    "  %8s %6s %9s %9s %9s %9s %9s\n", NS, m, "tau", "conv",
+            "cov|conv", "cov(all)", "cov(old)", "tau_hat", "tau cov");
+  for (size_t q = 0; q < sizeof taus / sizeof taus[0]; q++) {
+    double tau = taus[q], a = ar1_a(tau), sd = sqrt(ar1_var_mean(a, NS));
+    long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0;
+    double tsum = 0;
+    for (long s = 0; s < m; s++) {
+      ar1(&r, a, x, NS);
+      sqw_series_stats st;
+      if (sqw_series_stats_eval(x, NS, 0, &st, NULL) != SQW_OK) { bad++; continue; }
+      if (!(isfinite(st.mean) && isfinite(st.err) && isfinite(st.err_err) &&
+            isfinite(st.tau) && isfinite(st.tau_err) && isfinite(st.n_eff) &&
+            isfinite(st.n_needed) && st.err > 0 && st.n == NS && st.discard == 0))
+        bad++;
+      if (st.converged ? st.n_needed != 0 : !(st.n_needed > NS)) bad++;
+      int in = fabs(st.mean) <= st.err;
+      cov_all += in;
+      if (st.converged) conv++, cov += in;
+      cov_old += fabs(st.mean) <= old_rule(x, NS);
+      tsum += st.tau;
+      tcov += fabs(st.tau - tau) <= st.tau_err;
+    }
+    double fc = conv ? (double)cov / (double)conv : 0, fold = (double)cov_old / (double)m;
+    double ft = (double)tcov / (double)m, tmean = tsum / (double)m;
+    if (verbose())
+      fprintf(stderr, "  %8.2f %6ld %9.3f %9.3f %9.3f %9.2f %9.3f   (sd of mean %.4f)\n",
+              tau, conv, fc, (double)cov_all / (double)m, fold, tmean, ft, sd);
+    CHECK(bad == 0, "tau %g: %ld series with a failed status or a non-finite or "
+          "inconsistent field", tau, bad);
+    /* where a plateau is claimed on enough series to measure, the 68 %
+     * interval covers the true mean (0) 68 % of the time */
+    if (conv >= m / 5)
+      CHECK(in_band(fc, P68, conv), "tau %g: coverage %.3f of %ld converged series", tau,
+            fc, conv);
+    if (tau <= 5) CHECK(conv >= m * 95 / 100, "tau %g: only %ld of %ld converged", tau, conv, m);
+    if (tau > NS / 20.0) {
+      CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
+      /* the old rule's error bar fails the same coverage test: the test
+       * has teeth */
+      CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
+            fold);
+    }
+    /* tau within its stated error, where the window can hold it (Sokal's
+     * sqrt(2 (2W+1)/n) tau is an upper estimate: 0.72 ... 0.80 measured) */
+    if (tau <= NS / 100.0) {
+      CHECK(ft >= P68 - 4 * sqrt(P68 * (1 - P68) / (double)m) && ft <= 0.9,
+            "tau %g: |tau_hat - tau| <= tau_err in %.3f of series", tau, ft);
+      CHECK(fabs(tmean - tau) <= 0.1 * tau, "tau %g: mean tau_hat %g", tau, tmean);
+    }
+  }
+  /* pooled over tau log-uniform in [0.5, n/5]: the claim a user meets,
+   * borderline series (n near CONV_NTAU tau) included */
+  long conv = 0, cov = 0;
+  for (long s = 0; s < m; s++) {
+    double tau = 0.5 * exp(rng_u01(&r) * log(NS / 5.0 / 0.5));
+    ar1(&r, ar1_a(tau), x, NS);
+    sqw_series_stats st;
+    if (sqw_series_stats_eval(x, NS, 0, &st, NULL) == SQW_OK && st.converged)
+      conv++, cov += fabs(st.mean) <= st.err;
+  }
+  double fc = conv ? (double)cov / (double)conv : 0;
+  if (verbose())
+    fprintf(stderr, "  tau log-uniform in [0.5, n/5]: %ld converged, coverage %.3f\n", conv, fc);
+  CHECK(conv >= m / 4 && in_band(fc, P68, conv), "pooled: coverage %.3f of %ld converged", fc,
+        conv);
+  free(x);
+}
+
+/* One long AR(1) series: the blocking curve against the exact expectation
+ * E[err_j^2] = (V(B) - V(nb B)) / (nb - 1), V(m) the variance of the mean
+ * of m samples, B = 2^j; and its top against the exact error of the mean. */
+static void blocking_curve(void) {
+  const size_t n = (size_t)1 << 20;
+  const double tau = 10, a = ar1_a(tau);
+  double *x = malloc(n * sizeof *x);
+  CHECK(x != NULL, "memory");
+  if (!x) return;
+  rng r;
+  rng_seed(&r, 7);
+  ar1(&r, a, x, n);
+  double e[64], ee[64];
+  size_t L = 0;
+  CHECK_OK(sqw_series_blocking(x, n, e, ee, 64, &L, NULL));
+  CHECK(L == 20, "levels %zu: blocks of 2^0 ... 2^19 leave >= 2 blocks", L);
+  double worst = 0;
+  for (size_t j = 0; j < L; j++) {
+    double B = ldexp(1, (int)j), nb = (double)(n >> j);
+    double want = sqrt((ar1_var_mean(a, B) - ar1_var_mean(a, nb * B)) / (nb - 1));
+    double z = (e[j] - want) / ee[j];
+    if (fabs(z) > fabs(worst)) worst = z;
+    if (verbose())
+      fprintf(stderr, "  level %2zu  B %7.0f  err %.5f +- %.5f  exact %.5f  (%+.2f sigma)\n",
+              j, B, e[j], ee[j], want, z);
+    CHECK(fabs(z) <= 3.5, "level %zu: err %g, exact %g, %.2f sigma", j, e[j], want, z);
+    CHECK_REL(ee[j], e[j] / sqrt(2 * (nb - 1)), 1e-12, "err_err of level %zu", j);
+  }
+  sqw_series_stats st;
+  CHECK_OK(sqw_series_stats_eval(x, n, 0, &st, NULL));
+  double exact = sqrt(ar1_var_mean(a, (double)n));
+  CHECK(st.converged == 1, "2^20 samples at tau 10 converge");
+  CHECK(fabs(st.err - exact) <= 3 * st.err_err, "err %g +- %g, exact %g", st.err, st.err_err,
+        exact);
+  CHECK(fabs(st.tau - tau) <= 3 * st.tau_err, "tau %g +- %g, exact %g", st.tau, st.tau_err, tau);
+  CHECK_REL(st.err_naive, e[0], 1e-12, "level 0 is the naive error");
+  CHECK_REL(st.n_eff, (double)n / (2 * st.tau), 1e-14, "n_eff");
+  /* fewer levels asked: that many written */
+  CHECK_OK(sqw_series_blocking(x, n, e, ee, 3, &L, NULL));
+  CHECK(L == 3, "cap 3: %zu levels", L);
+  free(x);
+}
+
+/* x_t = A exp(-t / T) + AR(1), var 1: Chodera's rule must drop the
+ * transient while it is above twice the noise of one sample (t < T
+ * ln(A/2)) but not much more than up to where it falls below the error
+ * of the mean sd (T ln(A / sd), plus n/10); the mean of the rest is then
+ * covered by its error bar; on a stationary series the discard is small. */
+static void discard_detection(void) {
+  const size_t n = 4096;
+  const double tau = 2, a = ar1_a(tau), A = 5, T = 100;
+  const long m = nseries(100);
+  double *x = malloc(n * sizeof *x);
+  CHECK(x != NULL, "memory");
+  if (!x) return;
+  rng r;
+  rng_seed(&r, 2016);
+  const double sd = sqrt(ar1_var_mean(a, (double)n / 2));
+  const double lo = T * log(A / 2), hi = T * log(A / sd) + n / 10.0;
+  size_t dmin = n, dmax = 0;
+  long below = 0, above = 0, cov = 0, conv = 0, stat_big = 0;
+  double dsum = 0, ssum = 0;
+  size_t dmax_stat = 0;
+  for (long s = 0; s < m; s++) {
+    ar1(&r, a, x, n);
+    for (size_t i = 0; i < n; i++) x[i] += A * exp(-(double)i / T);
+    size_t d = 0;
+    CHECK_OK(sqw_series_discard(x, n, &d, NULL));
+    below += (double)d < lo, above += (double)d > hi;
+    dsum += (double)d;
+    if (d < dmin) dmin = d;
+    if (d > dmax) dmax = d;
+    sqw_series_stats st;
+    CHECK_OK(sqw_series_stats_eval(x, n, SQW_SERIES_DETECT, &st, NULL));
+    CHECK(st.discard == d && st.n == n - d, "stats with detection: discard %zu, n %zu",
+          st.discard, st.n);
+    /* the tail's true mean, averaged over the samples used */
+    double bias = A * T * (exp(-(double)d / T) - exp(-(double)n / T)) / (double)(n - d);
+    if (st.converged) conv++, cov += fabs(st.mean - bias) <= st.err;
+    /* stationary: the same noise without the transient */
+    for (size_t i = 0; i < n; i++) x[i] -= A * exp(-(double)i / T);
+    CHECK_OK(sqw_series_discard(x, n, &d, NULL));
+    ssum += (double)d;
+    if (d > dmax_stat) dmax_stat = d;
+    stat_big += d > n / 8;
+  }
+  double fc = conv ? (double)cov / (double)conv : 0;
+  if (verbose())
+    fprintf(stderr, "  transient A %g T %g: mean discard %.0f (band %.0f ... %.0f), %ld below, "
+            "%ld above, range %zu ... %zu; coverage after it %.3f of %ld\n  stationary: mean discard %.0f, "
+            "max %zu, %ld above n/8\n", A, T, dsum / (double)m, lo, hi, below, above, dmin, dmax, fc,
+            conv, ssum / (double)m, dmax_stat, stat_big);
+  CHECK(below == 0, "%ld of %ld discards below T ln(A/2) = %g", below, m, lo);
+  CHECK(above <= m / 50, "%ld of %ld discards above %g", above, m, hi);
+  CHECK(conv >= m * 9 / 10 && in_band(fc, P68, conv), "coverage after the discard %.3f of %ld",
+        fc, conv);
+  CHECK(ssum / (double)m <= n / 40.0 && stat_big <= m / 20,
+        "stationary: mean discard %g, %ld of %ld above n/8", ssum / (double)m, stat_big, m);
+  free(x);
+}
+
+/* Exact cases and bad input. */
+static void edges(void) {
+  double c[100];
+  for (int i = 0; i < 100; i++) c[i] = 3.25;
+  sqw_series_stats st;
+  CHECK_OK(sqw_series_stats_eval(c, 100, 0, &st, NULL));
+  CHECK(st.mean == 3.25 && st.err == 0 && st.err_err == 0 && st.err_naive == 0 &&
+            st.tau == 0.5 && st.tau_err == 0 && st.n_eff == 100 && st.converged == 1 &&
+            st.n_needed == 0,
+        "constant: mean %g err %g tau %g n_eff %g converged %d", st.mean, st.err, st.tau,
+        st.n_eff, st.converged);
+  size_t d = 99;
+  CHECK(sqw_series_discard(c, 100, &d, NULL) == SQW_OK && d == 0, "constant: discard %zu", d);
+  /* two samples: the smallest series; a mean and a finite error */
+  double two[2] = {1, 2};
+  CHECK(sqw_series_stats_eval(two, 2, 0, &st, NULL) == SQW_OK && st.mean == 1.5 &&
+            fabs(st.err - 0.5) < 1e-15 && st.converged == 0 && st.n_needed > 2,
+        "two samples: mean %g err %g converged %d", st.mean, st.err, st.converged);
+  /* alternating: tau < 1/2, still finite and positive */
+  double alt[64];
+  for (int i = 0; i < 64; i++) alt[i] = i % 2 ? 1 : -1;
+  CHECK(sqw_series_stats_eval(alt, 64, 0, &st, NULL) == SQW_OK && st.tau > 0 &&
+            st.tau < 0.5 && isfinite(st.n_eff) && isfinite(st.err),
+        "alternating: tau %g", st.tau);
+  double x[16];
+  for (int i = 0; i < 16; i++) x[i] = i;
+  const double bad[] = {NAN, INFINITY, -INFINITY};
+  for (int b = 0; b < 3; b++) {
+    x[5] = bad[b];
+    sqw_error e = {0, ""};
+    CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+          "stats non-finite: %s", e.message);
+    CHECK(sqw_series_discard(x, 16, &d, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+          "discard non-finite: %s", e.message);
+    size_t L;
+    double el[8], eel[8];
+    CHECK(sqw_series_blocking(x, 16, el, eel, 8, &L, &e) == SQW_EINVAL &&
+              strstr(e.message, "x[5]"),
+          "blocking non-finite: %s", e.message);
+    /* a non-finite sample in the discarded part is still an error */
+    CHECK(sqw_series_stats_eval(x, 16, 8, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+          "stats non-finite before the discard: %s", e.message);
+  }
+  x[5] = 5;
+  sqw_error e = {0, ""};
+  CHECK(sqw_series_stats_eval(x, 1, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "n = 1"),
+        "n = 1: %s", e.message);
+  CHECK(sqw_series_stats_eval(x, 16, 15, &st, &e) == SQW_EINVAL &&
+            strstr(e.message, "discard = 15"),
+        "discard 15 of 16: %s", e.message);
+  CHECK(sqw_series_stats_eval(x, 3, SQW_SERIES_DETECT, &st, &e) == SQW_EINVAL &&
+            strstr(e.message, "n = 3"),
+        "detect on 3: %s", e.message);
+  CHECK(sqw_series_discard(x, 3, &d, &e) == SQW_EINVAL && strstr(e.message, "n = 3"),
+        "discard on 3: %s", e.message);
+  CHECK(sqw_series_stats_eval(NULL, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x"),
+        "NULL x: %s", e.message);
+  CHECK(sqw_series_stats_eval(x, 16, 0, NULL, &e) == SQW_EINVAL && strstr(e.message, "out"),
+        "NULL out: %s", e.message);
+  CHECK(sqw_series_discard(x, 16, NULL, &e) == SQW_EINVAL && strstr(e.message, "discard"),
+        "NULL discard: %s", e.message);
+  size_t L = 7;
+  CHECK(sqw_series_blocking(x, 16, NULL, NULL, 0, &L, NULL) == SQW_OK && L == 0,
+        "cap 0: %zu levels", L);
+  CHECK(sqw_series_blocking(x, 16, NULL, NULL, 4, &L, &e) == SQW_EINVAL &&
+            strstr(e.message, "err_level"),
+        "NULL err_level: %s", e.message);
+  /* the discard given is honoured: the mean of the rest */
+  CHECK(sqw_series_stats_eval(x, 16, 8, &st, NULL) == SQW_OK && st.mean == 11.5 &&
+            st.n == 8 && st.discard == 8,
+        "discard 8: mean %g n %zu", st.mean, st.n);
+}
+
+void suite_series(void) {
+  edges();
+  ar1_coverage();
+  blocking_curve();
+  discard_detection();
+}
