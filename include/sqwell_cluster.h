@@ -143,22 +143,39 @@ typedef struct sqw_powerlaw_fit {
   double beta, beta_err;   /* counts_k = exp(ln_amp) k^(-beta)                  */
   double ln_amp, ln_amp_err;
   double cov;              /* covariance of ln_amp and beta                     */
-  double chi2_dof;         /* chi^2 per degree of freedom (Poisson weights)     */
-  size_t n_used;           /* bins of [kmin, kmax] with counts > 0               */
-  size_t n_skipped;        /* empty bins of [kmin, kmax], left out               */
+  double chi2_dof;         /* chi^2 (least squares) or deviance (ML) per dof     */
+  size_t n_used;           /* bins of [kmin, kmax] in the fit                    */
+  size_t n_skipped;        /* empty bins of [kmin, kmax] left out (ML: none)     */
   double reserved[SQW_RESERVED]; /* 0 */
 } sqw_powerlaw_fit;
 
-/* Power law counts_k ~ k^(-beta) over kmin <= k <= kmax by weighted least
- * squares of ln counts_k against ln k.  counts[k] (len entries, k = 0 ..
- * len-1; counts[0] unused) are numbers of clusters of size k, summed over
- * the snapshots (not averaged: the weights assume Poisson counts,
- * var(ln n_k) = 1/n_k, so w_k = n_k).  Empty bins are skipped and
- * counted in n_skipped.  beta_err is the Poisson error; when chi2_dof is
- * well above 1 the counts scatter more than Poisson (correlated
- * snapshots) and sqrt(chi2_dof) beta_err is the honest error.  Bins with
- * a handful of counts bias ln n_k (by about -1/(2 n_k)).  Needs counts
- * finite and >= 0, 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
+/* Power law counts_k ~ k^(-beta) over kmin <= k <= kmax by Poisson
+ * maximum likelihood: the counts n_k (clusters of size k, summed over the
+ * snapshots; counts[0] unused, len entries) are Poisson with mean A
+ * k^(-beta), empty bins included (they say the tail is thin).  The
+ * maximum over A and beta: A = N / sum k^(-beta) (N = sum n_k), and beta
+ * where the model's mean of ln k equals the data's.  beta_err, ln_amp_err
+ * and cov (of ln_amp and beta) from the observed Fisher information:
+ * var(beta) = 1 / (N var_beta(ln k)).  chi2_dof is the Poisson deviance
+ * per degree of freedom (bins - 2), about 1 for Poisson counts that are
+ * not small; well above 1, the counts scatter more than Poisson
+ * (correlated snapshots) and sqrt(chi2_dof) beta_err is the honest error.
+ * n_used = kmax - kmin + 1 (every bin), n_skipped = 0.  Unbiased to
+ * well below its error at n_1 = 300 (docs/clusters.md).  Needs counts
+ * finite and >= 0, 1 <= kmin, kmin + 2 <= kmax < len, and at least 2
+ * non-empty bins; SQW_ENOCONV if the counts leave no finite maximum. */
+SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
+                                size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
+
+/* The older estimator, kept for comparison with published log-log fits:
+ * weighted least squares of ln counts_k against ln k, w_k = n_k (var(ln
+ * n_k) = 1/n_k for Poisson counts), empty bins skipped (counted in
+ * n_skipped).  Biased where bins hold a handful of counts: ln n_k is
+ * biased by about -1/(2 n_k) and the empty bins, dropped, are the thin
+ * end of the tail; at beta = 2.67, k = 1..10, n_1 = 300 the bias is -0.085
+ * (about one of its own errors).  Prefer sqw_fit_powerlaw_ml.  beta_err
+ * is the Poisson error; chi2_dof as above.  Needs counts finite and >= 0,
+ * 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                              size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
 

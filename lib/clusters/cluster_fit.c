@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* cluster_fit.c - straight-line fits to cluster statistics: 1/M2 against
- * time (docs/physics.md section 10) and ln c_k against ln k. */
+/* cluster_fit.c - fits to cluster statistics: 1/M2 against time
+ * (docs/physics.md section 10), and the power law c_k ~ k^-beta (the
+ * Poisson maximum likelihood, and the older least squares of ln c_k
+ * against ln k). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -143,6 +145,115 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   out->chi2_dof = L.chi2 / (double)(m - 2);
   out->n_used = m;
   out->n_skipped = kmax - kmin + 1 - m;
+  for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
+  return SQW_OK;
+}
+
+/* Poisson maximum likelihood of n_k ~ A k^-beta ---------------------- */
+
+/* The moments of ln k under the weights k^-beta, k = kmin..kmax:
+ * m1 = <ln k>, var = <ln^2 k> - m1^2; S0 = sum k^-beta.  Weights taken
+ * relative to the largest one (k = kmin for beta >= 0, kmax otherwise),
+ * so that no beta overflows. */
+typedef struct lnk_moments { double S0, ln_S0, m1, var; } lnk_moments;
+
+static lnk_moments lnk_moments_at(double beta, size_t kmin, size_t kmax) {
+  double lref = log((double)(beta >= 0 ? kmin : kmax)), s0 = 0, s1 = 0, s2 = 0;
+  for (size_t k = kmin; k <= kmax; k++) {
+    double l = log((double)k), w = exp(-beta * (l - lref)), d = l - lref;
+    s0 += w, s1 += w * d, s2 += w * d * d;
+  }
+  lnk_moments m;
+  double d1 = s1 / s0;
+  m.m1 = lref + d1;
+  m.var = s2 / s0 - d1 * d1;
+  if (m.var < 0) m.var = 0;
+  m.ln_S0 = log(s0) - beta * lref;
+  m.S0 = exp(m.ln_S0);
+  return m;
+}
+
+/* The beta where <ln k>(beta) = lbar: <ln k> falls from ln kmax (beta ->
+ * -inf) to ln kmin (+inf), with slope -var(ln k).  Newton inside a
+ * bracket that it keeps (bisection when a step leaves it), to an absolute
+ * 1e-13.  SQW_ENOCONV when lbar is not strictly inside. */
+static int ml_beta(double lbar, size_t kmin, size_t kmax, double *beta) {
+  double lo = -1, hi = 4;
+  for (int i = 0; i < 60 && lnk_moments_at(lo, kmin, kmax).m1 < lbar; i++) hi = lo, lo = 2 * lo - 1;
+  for (int i = 0; i < 60 && lnk_moments_at(hi, kmin, kmax).m1 > lbar; i++) lo = hi, hi = 2 * hi + 1;
+  if (!(lnk_moments_at(lo, kmin, kmax).m1 >= lbar && lnk_moments_at(hi, kmin, kmax).m1 <= lbar))
+    return SQW_ENOCONV;
+  double b = 0.5 * (lo + hi);
+  for (int it = 0; it < 200; it++) {
+    lnk_moments m = lnk_moments_at(b, kmin, kmax);
+    double f = m.m1 - lbar;
+    if (f > 0) lo = b; else hi = b;
+    double nb = m.var > 0 ? b + f / m.var : 0.5 * (lo + hi);
+    if (!(nb > lo && nb < hi)) nb = 0.5 * (lo + hi);
+    if (fabs(nb - b) <= 1e-13 || hi - lo <= 1e-13) {
+      *beta = nb;
+      return SQW_OK;
+    }
+    b = nb;
+  }
+  return SQW_ENOCONV;
+}
+
+SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
+                                size_t kmax, sqw_powerlaw_fit *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "counts", counts)) || (st = sqw_check_ptr(err, "out", out)))
+    return st;
+  if (!(kmin >= 1 && kmin + 2 <= kmax && kmax < len))
+    return sqw_fail(err, SQW_EINVAL,
+                    "kmin = %zu, kmax = %zu, len = %zu: need 1 <= kmin, kmin + 2 <= kmax < len",
+                    kmin, kmax, len);
+  double N = 0, sum_nl = 0;
+  size_t nonempty = 0;
+  for (size_t k = kmin; k <= kmax; k++) {
+    if (!isfinite(counts[k]) || counts[k] < 0)
+      return sqw_fail(err, SQW_EINVAL, "counts[%zu] = %g: need a finite count >= 0", k,
+                      counts[k]);
+    if (counts[k] > 0) nonempty++, N += counts[k], sum_nl += counts[k] * log((double)k);
+  }
+  if (nonempty < 2 || !isfinite(N))
+    return sqw_fail(err, SQW_EINVAL,
+                    "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 2 "
+                    "(and a finite total)", nonempty, kmin, kmax);
+  double beta;
+  if (ml_beta(sum_nl / N, kmin, kmax, &beta))
+    return sqw_fail(err, SQW_ENOCONV,
+                    "counts: the likelihood has no maximum in beta (the counts of [%zu, %zu] "
+                    "sit at one end)", kmin, kmax);
+  lnk_moments m = lnk_moments_at(beta, kmin, kmax);
+  if (!(m.var > 0))
+    return sqw_fail(err, SQW_ENOCONV, "counts: the fitted beta = %g leaves no information", beta);
+  /* A = N / S0; the information of (ln A, beta) is N [[1, -m1], [-m1,
+   * <ln^2 k>]] (observed = expected for this exponential family); its
+   * inverse has var(beta) = 1/(N var), var(ln A) = <ln^2 k>/(N var),
+   * cov(ln A, beta) = m1/(N var). */
+  double ln_amp = log(N) - m.ln_S0, nv = N * m.var;
+  /* Poisson deviance G^2 = 2 sum [n ln(n/mu) - (n - mu)], ~ chi^2 with
+   * (bins - 2) degrees of freedom for counts that are not small */
+  double dev = 0;
+  for (size_t k = kmin; k <= kmax; k++) {
+    double mu = exp(ln_amp - beta * log((double)k)), n = counts[k];
+    /* n ln(n/mu) - (n - mu) with ln(n/mu) = log1p((n - mu)/mu): no
+     * cancellation where the fit is close */
+    dev += 2 * (n > 0 ? n * log1p((n - mu) / mu) - (n - mu) : mu);
+  }
+  size_t bins = kmax - kmin + 1;
+  double res[6] = {beta, sqrt(1 / nv), ln_amp, sqrt((m.var + m.m1 * m.m1) / nv), m.m1 / nv,
+                   dev / (double)(bins - 2)};
+  if ((st = sqw_check_finite(err, "sqw_fit_powerlaw_ml", res, 6))) return st;
+  out->beta = res[0];
+  out->beta_err = res[1];
+  out->ln_amp = res[2];
+  out->ln_amp_err = res[3];
+  out->cov = res[4];
+  out->chi2_dof = res[5] > 0 ? res[5] : 0;
+  out->n_used = bins;
+  out->n_skipped = 0;
   for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
   return SQW_OK;
 }

@@ -305,12 +305,15 @@ static void bad_input(void) {
   CHECK(ee == 7 && gg == 7, "scaled values written on failure");
 }
 
+void cluster_powerlaw_ml_tests(void); /* test_powerlaw_ml.c */
+
 void suite_cluster_theory(void) {
   exact_against_ode();
   gelation_tail();
   factor_two();
   fit_exact();
   fit_noisy();
+  cluster_powerlaw_ml_tests();
   scaling_bagnold();
   bad_input();
 }
