@@ -507,11 +507,16 @@ typedef struct sqw_series_stats {
   double reserved[SQW_RESERVED]; /* 0 */
 } sqw_series_stats;
 
+/* |x| <= SQW_SERIES_X_MAX for every sample of the three functions: sums
+ * of squares of any number of them stay finite.  Rescale larger data. */
+#define SQW_SERIES_X_MAX 1e140
+
 /* Mean, error, tau and the plateau verdict of x[discard..n-1].
  * discard: samples to leave out at the start, or SQW_SERIES_DETECT to
  * detect them (sqw_series_discard).  Needs at least 2 samples after the
- * discard (n >= 4 to detect); every x[0..n-1] must be finite (SQW_EINVAL
- * naming x[i] otherwise, the discarded part included); SQW_ENOMEM.
+ * discard (n >= 4 to detect); every x[0..n-1] must be finite with |x| <=
+ * SQW_SERIES_X_MAX (SQW_EINVAL naming x[i] otherwise, the discarded part
+ * included); SQW_ENOMEM.
  * Memory O(n), time O(n log n) (with detection 41 times that at most). */
 #define SQW_SERIES_DETECT ((size_t)-1)
 SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
@@ -521,8 +526,7 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
  * number of effectively independent samples left, (n - t0) / (2 tau(t0))
  * (Chodera, JCTC 12, 1799 (2016)), over the candidate starts t0 =
  * floor(k floor(n/2) / 40), k = 0..40 (never more than n/2; the smallest
- * on ties).  Needs
- * n >= 4 and finite x. */
+ * on ties).  Needs n >= 4 and x as for sqw_series_stats_eval. */
 SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
                                sqw_error *err);
 
@@ -531,7 +535,8 @@ SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
  * err_j = sqrt(s_j^2 / nb_j) (s_j^2 their unbiased variance) and its
  * uncertainty err_j / sqrt(2 (nb_j - 1)).  There are floor(log2 n)
  * levels (at most 64); writes min(cap, that) and sets *nlevels to it.
- * err_level and err_level_err may be NULL when cap = 0.  Needs n >= 2. */
+ * err_level and err_level_err may be NULL when cap = 0.  Needs n >= 2 and
+ * x as for sqw_series_stats_eval. */
 SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
                                 double *err_level_err, size_t cap,
                                 size_t *nlevels, sqw_error *err);

@@ -32,10 +32,15 @@ static int check_series(const double *x, size_t n, size_t least,
   if (n < least)
     return sqw_fail(err, SQW_EINVAL, "n = %zu is out of range: need n >= %zu",
                     n, least);
-  for (size_t i = 0; i < n; i++)
+  for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]))
       return sqw_fail(err, SQW_EINVAL, "x[%zu] = %g is not finite: need finite samples",
                       i, x[i]);
+    if (fabs(x[i]) > SQW_SERIES_X_MAX)
+      return sqw_fail(err, SQW_EINVAL,
+                      "x[%zu] = %g is out of range: need |x| <= %g (rescale the series)", i,
+                      x[i], SQW_SERIES_X_MAX);
+  }
   return SQW_OK;
 }
 
@@ -86,49 +91,36 @@ static int plateau(const double *e, const double *ee, size_t L, size_t n) {
   return -1;
 }
 
-/* Sokal's window over the autocovariances c[0..]: tau(W) = 1/2 +
- * sum_{t=1}^{W} c[t]/c[0], the smallest W < wmax with W >= SOKAL_C tau(W).
- * Returns W, or 0 when none below wmax. */
-static size_t sokal_window(const double *c, size_t wmax, double *tau) {
-  double t = 0.5;
-  for (size_t w = 1; w < wmax; w++) {
-    t += c[w] / c[0];
-    if ((double)w >= SOKAL_C * t) {
-      *tau = t;
-      return w;
-    }
-  }
-  *tau = t;
-  return 0;
+/* One lag of Sokal's window: tau(w) = tau(w-1) + c_w / c_0; the window
+ * closes at the smallest w with w >= SOKAL_C tau(w). */
+static int window_closes(double *tau, double cw, double c0, size_t w) {
+  *tau += cw / c0;
+  return (double)w >= SOKAL_C * *tau;
 }
 
-/* Integrated autocorrelation time of y[0..n-1] (mean already removed).
- * The autocovariances directly for the first DIRECT_LAGS lags (a short
- * tau is done there, O(n DIRECT_LAGS)); past them by FFT, zero-padded to
- * nfft = a power of two >= 2n (no wrap-around), O(n log n).  buf holds
- * nfft doubles.  With no window below n - 1, W = n - 1.  A series with
- * zero variance: tau = 1/2, W = 0. */
+/* Integrated autocorrelation time of y[0..n-1] (mean already removed):
+ * tau = 1/2 + sum_{t=1}^{W} c_t / c_0 with Sokal's window W.  The
+ * autocovariances c_t directly, one lag at a time, for the first
+ * DIRECT_LAGS lags (a short tau ends there, O(n W)); past them all at once
+ * by FFT, zero-padded to nfft = a power of two >= 2n (no wrap-around), O(n
+ * log n).  buf holds nfft doubles.  With no window below n - 1, W = n - 1.
+ * A series with zero variance: tau = 1/2, W = 0. */
 #define DIRECT_LAGS 64
 static void autocorr_time(const double *y, size_t n, double *buf, size_t nfft,
                           double *tau, size_t *W) {
-  /* direct, one lag at a time, until the window closes */
-  size_t nd = n < DIRECT_LAGS ? n : DIRECT_LAGS;
-  double c0 = 0, t = 0.5;
+  size_t nd = n < DIRECT_LAGS ? n : DIRECT_LAGS, w;
+  double c0 = 0;
   for (size_t i = 0; i < n; i++) c0 += y[i] * y[i];
-  if (!(c0 > 0)) {
-    *tau = 0.5, *W = 0;
-    return;
-  }
-  for (size_t w = 1; w < nd; w++) {
+  *tau = 0.5, *W = 0;
+  if (!(c0 > 0)) return;
+  for (w = 1; w < nd; w++) {
     double c = 0;
     for (size_t i = 0; i + w < n; i++) c += y[i] * y[i + w];
-    t += c / c0;
-    if ((double)w >= SOKAL_C * t) {
-      *tau = t, *W = w;
+    if (window_closes(tau, c, c0, w)) {
+      *W = w;
       return;
     }
   }
-  *tau = t;
   if (nd < n) {
     memcpy(buf, y, n * sizeof *buf);
     memset(buf + n, 0, (nfft - n) * sizeof *buf);
@@ -142,7 +134,12 @@ static void autocorr_time(const double *y, size_t n, double *buf, size_t nfft,
     }
     buf[nfft / 2] = buf[nfft / 2] * buf[nfft / 2];
     gsl_fft_halfcomplex_radix2_inverse(buf, 1, nfft);
-    if ((*W = sokal_window(buf, n, tau)) > 0) return;
+    /* the same c_0 as the lags before (the FFT's differs by rounding) */
+    for (; w < n; w++)
+      if (window_closes(tau, buf[w] * (c0 / buf[0]), c0, w)) {
+        *W = w;
+        return;
+      }
   }
   *W = n - 1;
 }
@@ -182,8 +179,8 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   s->n = n;
   s->mean = m;
   s->err_naive = sqrt(v / (double)n);
-  /* Sokal's estimate is >= 1/2 - (small) for any series; below a floor
-   * the variance of the mean would be negative. */
+  /* An anticorrelated series has tau < 1/2, and a noisy window sum can
+   * reach 0 or below: the floor keeps n_eff and var(mean) positive. */
   if (tau < 0.05) tau = 0.05;
   s->tau = tau;
   s->tau_err = sqrt(2.0 * (2.0 * (double)W + 1) / (double)n) * tau;

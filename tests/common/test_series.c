@@ -302,7 +302,18 @@ static void edges(void) {
     CHECK(sqw_series_stats_eval(x, 16, 8, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "stats non-finite before the discard: %s", e.message);
   }
-  x[5] = 5;
+  x[5] = -1e141;
+  {
+    sqw_error e = {0, ""};
+    CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+          "too large: %s", e.message);
+  }
+  /* the largest accepted magnitude: finite numbers */
+  for (int i = 0; i < 16; i++) x[i] = (i % 3 ? 1 : -1) * SQW_SERIES_X_MAX;
+  CHECK(sqw_series_stats_eval(x, 16, 0, &st, NULL) == SQW_OK && isfinite(st.err) &&
+            isfinite(st.err_naive) && isfinite(st.mean) && isfinite(st.tau) && st.err > 0,
+        "|x| = SQW_SERIES_X_MAX: err %g", st.err);
+  for (int i = 0; i < 16; i++) x[i] = i;
   sqw_error e = {0, ""};
   CHECK(sqw_series_stats_eval(x, 1, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "n = 1"),
         "n = 1: %s", e.message);
