@@ -88,11 +88,15 @@ static void ml_poisson(void) {
               "%+.4f (%+.3f sd)\n", n1s[q], sets, bias, bias / sd, sd, serr / m, mp, vp,
               sdev / m, old_bias, old_bias / sd);
     CHECK(bad == 0, "n_1 %g: %ld fits failed", n1s[q], bad);
-    /* bands: ~4 standard deviations of the sampling at 4000 sets (bias/sd:
-     * 0.016; pull variance: 0.022), floored at the brief's 0.1 sd */
-    CHECK(fabs(bias) < 0.1 * sd, "n_1 %g: ML bias %g = %.3f sd", n1s[q], bias, bias / sd);
-    CHECK(fabs(vp - 1) < 0.1, "n_1 %g: pull variance %.3f", n1s[q], vp);
-    CHECK(fabs(serr / m / sd - 1) < 0.05, "n_1 %g: mean beta_err %g, spread %g", n1s[q],
+    /* bands: 0.1 sd for the bias, 0.1 for the pull variance, 5 % for the
+     * error against the spread; at 4000 sets these are 6, 4.5 and 4.5
+     * standard deviations of the sampling; a thinned run (SQW_TEST_SCALE)
+     * widens them to 4 of its own standard deviations */
+    double tb = fmax(0.1, 4 / sqrt(m)), tv = fmax(0.1, 4 * sqrt(2 / m)),
+           te = fmax(0.05, 4 / sqrt(2 * m));
+    CHECK(fabs(bias) < tb * sd, "n_1 %g: ML bias %g = %.3f sd", n1s[q], bias, bias / sd);
+    CHECK(fabs(vp - 1) < tv, "n_1 %g: pull variance %.3f", n1s[q], vp);
+    CHECK(fabs(serr / m / sd - 1) < te, "n_1 %g: mean beta_err %g, spread %g", n1s[q],
           serr / m, sd);
     /* the least squares of ln n_k, empty bins dropped, is biased low by
      * about one of its own errors at n_1 = 300 (the reason for the ML fit) */

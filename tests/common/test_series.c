@@ -59,10 +59,11 @@ static long nseries(long n0) {
   long m = (long)(k * (double)n0);
   return m > 20 ? m : 20;
 }
-/* Binomial band of 4 standard deviations around p over m trials: at
- * m = 1000 and p = 0.6827 it is 0.624 ... 0.742. */
+/* The coverage band: p +- 0.06 (0.623 ... 0.743 for p = 0.683: an error
+ * bar off by up to ~10 % passes), widened to 4 binomial standard
+ * deviations of m trials where those are wider (m < 1000). */
 static int in_band(double f, double p, long m) {
-  return fabs(f - p) <= 4 * sqrt(p * (1 - p) / (double)m);
+  return fabs(f - p) <= fmax(0.06, 4 * sqrt(p * (1 - p) / (double)m));
 }
 
 #define P68 0.682689492137086 /* erf(1/sqrt 2) */
@@ -95,7 +96,7 @@ static void ar1_coverage(void) {
   for (size_t q = 0; q < sizeof taus / sizeof taus[0]; q++) {
     double tau = taus[q], a = ar1_a(tau), sd = sqrt(ar1_var_mean(a, NS));
     long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0;
-    double tsum = 0;
+    double tsum = 0, tss = 0;
     for (long s = 0; s < m; s++) {
       ar1(&r, a, x, NS);
       sqw_series_stats st;
@@ -109,7 +110,7 @@ static void ar1_coverage(void) {
       cov_all += in;
       if (st.converged) conv++, cov += in;
       cov_old += fabs(st.mean) <= old_rule(x, NS);
-      tsum += st.tau;
+      tsum += st.tau, tss += st.tau * st.tau;
       tcov += fabs(st.tau - tau) <= st.tau_err;
     }
     double fc = conv ? (double)cov / (double)conv : 0, fold = (double)cov_old / (double)m;
@@ -128,16 +129,23 @@ static void ar1_coverage(void) {
     if (tau > NS / 20.0) {
       CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
       /* the old rule's error bar fails the same coverage test: the test
-       * has teeth */
-      CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
-            fold);
+       * has teeth (at n/16 it needs the 1000 series to show it: 0.46
+       * measured, inside the wide band of a thinned run) */
+      if (tau > NS / 10.0 || m >= 400)
+        CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
+              fold);
     }
     /* tau within its stated error, where the window can hold it (Sokal's
      * sqrt(2 (2W+1)/n) tau is an upper estimate: 0.72 ... 0.80 measured) */
     if (tau <= NS / 100.0) {
-      CHECK(ft >= P68 - 4 * sqrt(P68 * (1 - P68) / (double)m) && ft <= 0.9,
+      CHECK(ft >= P68 - 4 * sqrt(P68 * (1 - P68) / (double)m) &&
+                ft <= 0.8 + 4 * sqrt(0.8 * 0.2 / (double)m),
             "tau %g: |tau_hat - tau| <= tau_err in %.3f of series", tau, ft);
-      CHECK(fabs(tmean - tau) <= 0.1 * tau, "tau %g: mean tau_hat %g", tau, tmean);
+      /* Sokal's window cuts the tail of rho: biased low by a few % (-2.3 %
+       * at n/200); 4 standard errors of the mean on top */
+      double tsd = sqrt(fmax(tss / (double)m - tmean * tmean, 0));
+      CHECK(fabs(tmean - tau) <= 0.05 * tau + 4 * tsd / sqrt((double)m),
+            "tau %g: mean tau_hat %g (sd %g)", tau, tmean, tsd);
     }
   }
   /* pooled over tau log-uniform in [0.5, n/5]: the claim a user meets,
@@ -254,7 +262,7 @@ static void discard_detection(void) {
   CHECK(above <= m / 50, "%ld of %ld discards above %g", above, m, hi);
   CHECK(conv >= m * 9 / 10 && in_band(fc, P68, conv), "coverage after the discard %.3f of %ld",
         fc, conv);
-  CHECK(ssum / (double)m <= n / 40.0 && stat_big <= m / 20,
+  CHECK(ssum / (double)m <= n / 40.0 && stat_big <= (m + 19) / 20,
         "stationary: mean discard %g, %ld of %ld above n/8", ssum / (double)m, stat_big, m);
   free(x);
 }
