@@ -69,6 +69,11 @@ static int in_band(double f, double p, long m) {
 #define P68 0.682689492137086 /* erf(1/sqrt 2) */
 #define NS 2048               /* samples per series */
 
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
 /* The old rule of the MD block mean: the largest error of the levels with
  * at least 16 blocks. */
 static double old_rule(const double *x, size_t n) {
@@ -84,9 +89,12 @@ static double old_rule(const double *x, size_t n) {
 static void ar1_coverage(void) {
   const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 16.0, NS / 5.0};
   const long m = nseries(1000);
-  double *x = malloc(NS * sizeof *x);
-  CHECK(x != NULL, "memory");
-  if (!x) return;
+  double *x = malloc(NS * sizeof *x), *need = malloc((size_t)m * sizeof *need);
+  CHECK(x != NULL && need != NULL, "memory");
+  if (!x || !need) {
+    free(x), free(need);
+    return;
+  }
   rng r;
   rng_seed(&r, 20111);
   if (verbose())
@@ -95,7 +103,7 @@ static void ar1_coverage(void) {
             "cov|conv", "cov(all)", "cov(old)", "tau_hat", "tau cov");
   for (size_t q = 0; q < sizeof taus / sizeof taus[0]; q++) {
     double tau = taus[q], a = ar1_a(tau), sd = sqrt(ar1_var_mean(a, NS));
-    long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0;
+    long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0, nneed = 0;
     double tsum = 0, tss = 0;
     for (long s = 0; s < m; s++) {
       ar1(&r, a, x, NS);
@@ -109,6 +117,7 @@ static void ar1_coverage(void) {
       int in = fabs(st.mean) <= st.err;
       cov_all += in;
       if (st.converged) conv++, cov += in;
+      else need[nneed++] = st.n_needed / (100 * tau);
       cov_old += fabs(st.mean) <= old_rule(x, NS);
       tsum += st.tau, tss += st.tau * st.tau;
       tcov += fabs(st.tau - tau) <= st.tau_err;
@@ -128,6 +137,13 @@ static void ar1_coverage(void) {
     if (tau <= 5) CHECK(conv >= m * 95 / 100, "tau %g: only %ld of %ld converged", tau, conv, m);
     if (tau > NS / 20.0) {
       CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
+      /* n_needed, a guide: its median within a factor 4 of the 100 tau
+       * that convergence asks (0.85 and 0.50 measured at n/16 and n/5:
+       * tau_hat is biased low in a short window) */
+      qsort(need, (size_t)nneed, sizeof *need, cmp_double);
+      double med = nneed ? need[nneed / 2] : 0;
+      if (verbose()) fprintf(stderr, "  %8.2f median n_needed / (100 tau) %.2f\n", tau, med);
+      CHECK(med > 0.25 && med < 4, "tau %g: median n_needed / (100 tau) = %g", tau, med);
       /* the old rule's error bar fails the same coverage test: the test
        * has teeth (at n/16 it needs the 1000 series to show it: 0.46
        * measured, inside the wide band of a thinned run) */
@@ -164,6 +180,7 @@ static void ar1_coverage(void) {
   CHECK(conv >= m / 4 && in_band(fc, P68, conv), "pooled: coverage %.3f of %ld converged", fc,
         conv);
   free(x);
+  free(need);
 }
 
 /* One long AR(1) series: the blocking curve against the exact expectation
