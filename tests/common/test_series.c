@@ -87,7 +87,7 @@ static double old_rule(const double *x, size_t n) {
 
 /* Coverage and the plateau verdict over AR(1) series, tau = 0.5 ... n/5. */
 static void ar1_coverage(void) {
-  const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 16.0, NS / 5.0};
+  const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 100.0, NS / 16.0, NS / 5.0};
   const long m = nseries(1000);
   double *x = malloc(NS * sizeof *x), *need = malloc((size_t)m * sizeof *need);
   CHECK(x != NULL && need != NULL, "memory");
@@ -134,6 +134,12 @@ static void ar1_coverage(void) {
     if (conv >= m / 5)
       CHECK(in_band(fc, P68, conv), "tau %g: coverage %.3f of %ld converged series", tau,
             fc, conv);
+    /* at the threshold (n = 100 tau) the few that pass had a low tau_hat
+     * and under-cover: the documented limit (docs/statistics.md), held
+     * to its measured size */
+    else if (conv > 0)
+      CHECK(fc > 0.35, "tau %g: coverage %.3f of the %ld converged at the threshold", tau, fc,
+            conv);
     if (tau <= 5) CHECK(conv >= m * 95 / 100, "tau %g: only %ld of %ld converged", tau, conv, m);
     if (tau > NS / 20.0) {
       CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
@@ -187,7 +193,9 @@ static void ar1_coverage(void) {
  * E[err_j^2] = (V(B) - V(nb B)) / (nb - 1), V(m) the variance of the mean
  * of m samples, B = 2^j; and its top against the exact error of the mean. */
 static void blocking_curve(void) {
-  const size_t n = (size_t)1 << 20;
+  /* a thinned run (valgrind) needs the code paths, not the million */
+  const unsigned lg = nseries(1000) < 1000 ? 16 : 20;
+  const size_t n = (size_t)1 << lg;
   const double tau = 10, a = ar1_a(tau);
   double *x = malloc(n * sizeof *x);
   CHECK(x != NULL, "memory");
@@ -198,7 +206,7 @@ static void blocking_curve(void) {
   double e[64], ee[64];
   size_t L = 0;
   CHECK_OK(sqw_series_blocking(x, n, e, ee, 64, &L, NULL));
-  CHECK(L == 20, "levels %zu: blocks of 2^0 ... 2^19 leave >= 2 blocks", L);
+  CHECK(L == lg, "levels %zu: blocks of 2^0 ... 2^%u leave >= 2 blocks", L, lg - 1);
   double worst = 0;
   for (size_t j = 0; j < L; j++) {
     double B = ldexp(1, (int)j), nb = (double)(n >> j);
@@ -214,7 +222,7 @@ static void blocking_curve(void) {
   sqw_series_stats st;
   CHECK_OK(sqw_series_stats_eval(x, n, 0, &st, NULL));
   double exact = sqrt(ar1_var_mean(a, (double)n));
-  CHECK(st.converged == 1, "2^20 samples at tau 10 converge");
+  CHECK(st.converged == 1, "2^%u samples at tau 10 converge", lg);
   CHECK(fabs(st.err - exact) <= 3 * st.err_err, "err %g +- %g, exact %g", st.err, st.err_err,
         exact);
   CHECK(fabs(st.tau - tau) <= 3 * st.tau_err, "tau %g +- %g, exact %g", st.tau, st.tau_err, tau);
