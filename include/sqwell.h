@@ -484,7 +484,8 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
  * least 100 tau samples by both views of tau (Sokal's, and 1/2 (err_j /
  * err_0)^2 at the plateau).  Then err is the larger of err_j and
  * sqrt(2 tau) err_naive, and is a 68 % error bar (tested on AR(1) series,
- * docs/statistics.md).  converged = 0: err is the largest estimate of any
+ * docs/statistics.md; a slow mode of small amplitude, whose own time is
+ * far above tau, needs n well beyond 100 of that time: it is not seen).  converged = 0: err is the largest estimate of any
  * level, a LOWER BOUND, never a number to quote as final; run longer
  * (n_needed).  A constant series: err = 0, tau = 1/2, n_eff = n,
  * converged = 1. */
@@ -501,7 +502,8 @@ typedef struct sqw_series_stats {
   double tau_err;    /* its uncertainty, sqrt(2 (2 W + 1) / n) tau        */
   double n_eff;      /* effective independent samples n / (2 tau)         */
   int converged;     /* 1: a plateau, and n >= 100 tau (see above)        */
-  int level;         /* blocking level of err (block length 2^level)      */
+  int level;         /* blocking level: the plateau's (converged) or that
+                        of the largest estimate (not); blocks of 2^level  */
   double n_needed;   /* when not converged: samples that would do, 100
                         times the larger view of tau (at least 2 n); else 0 */
   double reserved[SQW_RESERVED]; /* 0 */

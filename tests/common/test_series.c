@@ -189,6 +189,46 @@ static void ar1_coverage(void) {
   free(need);
 }
 
+/* Two time scales: a fast AR(1) (tau 2, var 1) plus 0.2 times a slow one
+ * (tau 100, var 1), n = 16384 = 164 slow times.  tau_int = (2 + 0.04 100)
+ * / 1.04 = 5.77, so n = 2840 tau_int and the verdict is "converged"; but
+ * the slow mode, which carries 2/3 of var(mean), is resolved only by the
+ * last levels, and Sokal's window closes on the fast mode.  The error bar
+ * is then too small: the documented limit (docs/statistics.md), held to
+ * its measured size. */
+static void two_timescales(void) {
+  const size_t n = 16384;
+  const double af = ar1_a(2), as = ar1_a(100), b = 0.2;
+  const long m = nseries(300);
+  double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+  CHECK(x != NULL && y != NULL, "memory");
+  if (!x || !y) {
+    free(x), free(y);
+    return;
+  }
+  rng r;
+  rng_seed(&r, 300);
+  long conv = 0, cov = 0;
+  double tsum = 0;
+  for (long s = 0; s < m; s++) {
+    ar1(&r, af, x, n);
+    ar1(&r, as, y, n);
+    for (size_t i = 0; i < n; i++) x[i] += b * y[i];
+    sqw_series_stats st;
+    CHECK_OK(sqw_series_stats_eval(x, n, 0, &st, NULL));
+    tsum += st.tau;
+    if (st.converged) conv++, cov += fabs(st.mean) <= st.err;
+  }
+  double fc = conv ? (double)cov / (double)conv : 0;
+  if (verbose())
+    fprintf(stderr, "  two time scales (tau 2 + 0.2 x tau 100, n = %zu): tau_int %.2f, mean "
+            "tau_hat %.2f, %ld of %ld converged, coverage %.3f\n", n, (2 + b * b * 100) / (1 + b * b),
+            tsum / (double)m, conv, m, fc);
+  CHECK(conv > 0 && fc > 0.45, "two time scales: coverage %.3f of %ld", fc, conv);
+  free(x);
+  free(y);
+}
+
 /* One long AR(1) series: the blocking curve against the exact expectation
  * E[err_j^2] = (V(B) - V(nb B)) / (nb - 1), V(m) the variance of the mean
  * of m samples, B = 2^j; and its top against the exact error of the mean. */
@@ -380,5 +420,6 @@ void suite_series(void) {
   edges();
   ar1_coverage();
   blocking_curve();
+  two_timescales();
   discard_detection();
 }
