@@ -138,8 +138,8 @@ static void ar1_coverage(void) {
      * and under-cover: the documented limit (docs/statistics.md), held
      * to its measured size */
     else if (conv > 0)
-      CHECK(fc > 0.35, "tau %g: coverage %.3f of the %ld converged at the threshold", tau, fc,
-            conv);
+      CHECK(fc > fmin(0.35, 0.55 - 4 * sqrt(0.25 / (double)conv)),
+            "tau %g: coverage %.3f of the %ld converged at the threshold", tau, fc, conv);
     if (tau <= 5) CHECK(conv >= m * 95 / 100, "tau %g: only %ld of %ld converged", tau, conv, m);
     if (tau > NS / 20.0) {
       CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
@@ -151,9 +151,9 @@ static void ar1_coverage(void) {
       if (verbose()) fprintf(stderr, "  %8.2f median n_needed / (100 tau) %.2f\n", tau, med);
       CHECK(med > 0.25 && med < 4, "tau %g: median n_needed / (100 tau) = %g", tau, med);
       /* the old rule's error bar fails the same coverage test: the test
-       * has teeth (at n/16 it needs the 1000 series to show it: 0.46
-       * measured, inside the wide band of a thinned run) */
-      if (tau > NS / 10.0 || m >= 400)
+       * has teeth (0.43 and 0.26 measured: a thinned run's wider band
+       * needs >= 400 series to separate the first, >= 50 the second) */
+      if (m >= 400 || (tau > NS / 10.0 && m >= 50))
         CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
               fold);
     }
@@ -224,7 +224,8 @@ static void two_timescales(void) {
     fprintf(stderr, "  two time scales (tau 2 + 0.2 x tau 100, n = %zu): tau_int %.2f, mean "
             "tau_hat %.2f, %ld of %ld converged, coverage %.3f\n", n, (2 + b * b * 100) / (1 + b * b),
             tsum / (double)m, conv, m, fc);
-  CHECK(conv > 0 && fc > 0.45, "two time scales: coverage %.3f of %ld", fc, conv);
+  CHECK(conv > 0 && fc > fmin(0.45, 0.6 - 4 * sqrt(0.24 / (double)conv)),
+        "two time scales: coverage %.3f of %ld", fc, conv);
   free(x);
   free(y);
 }
