@@ -52,7 +52,7 @@ static double *read_rows(int cols, size_t *n_out) {
 }
 
 static int do_m2(char **av) {
-  sqw_m2_fit_opts o = {atof(av[0]), atof(av[1]), atof(av[2]), 0, 0};
+  sqw_m2_fit_opts o = {.t_c = atof(av[0]), .t_lo = atof(av[1]), .t_hi = atof(av[2])};
   size_t n;
   double *r = read_rows(2, &n);
   if (!r) return fail("m2: stdin must hold rows 't M2'", NULL);

@@ -138,53 +138,77 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   return EXIT_OK;
 }
 
-/* flow: counts are --points everywhere (--n was flow's own spelling) */
+/* flow: counts are --points everywhere (--n was flow's own spelling).
+ * Without --Tmin the curve starts just above T_lb, where it begins (below
+ * T_lb there is no steady state); --Tmax 1000 reaches the Bagnold regime. */
 typedef struct flow_args {
   double Tmin, Tmax;
   long long points;
 } flow_args;
 enum { FLOW_TMIN, FLOW_TMAX, FLOW_POINTS };
+#define FLOW_TMIN_OVER_TLB 1.01
 static const opt_spec flow_opts[] = {
-    [FLOW_TMIN] = {.name = "Tmin", OPT_NUM(flow_args, Tmin), T_RANGE, .required = 1, .meta = "A",
-                   .help = "lowest temperature"},
-    [FLOW_TMAX] = {.name = "Tmax", OPT_NUM(flow_args, Tmax), T_RANGE, .required = 1, .meta = "B",
+    [FLOW_TMIN] = {.name = "Tmin", OPT_NUM(flow_args, Tmin), T_RANGE, .meta = "A",
+                   .help = "lowest temperature, by default 1.01 T_lb (the curve starts at T_lb)"},
+    [FLOW_TMAX] = {.name = "Tmax", OPT_NUM(flow_args, Tmax), T_RANGE, .def = "1000", .meta = "B",
                    .help = "highest temperature, > Tmin"},
     [FLOW_POINTS] = {.name = "points", OPT_INT(flow_args, points), .lo = 2, .hi = 1e6,
-                     .required = 1, .meta = "N", .help = "number of log-spaced temperatures",
+                     .def = "50", .meta = "N", .help = "number of log-spaced temperatures",
                      .alias = "n"},
 };
 
+/* Tmin < Tmax, with Tmin as given or as its default (tmin_text NULL) */
+static int flow_range_error(cli_ctx *cx, double Tmin, const char *tmin_text) {
+  const char *tmax = cx->given[FLOW_TMAX].name ? opt_text(cx, FLOW_TMAX) : "1000 (the default)";
+  /* the values as given: "%g" would print 1.00000000001e12 as 1e+12 */
+  if (tmin_text)
+    fprintf(stderr, "sqwell: --Tmax = %s is out of range: need Tmin = %s < Tmax <= %g\n", tmax,
+            tmin_text, SQW_T_MAX);
+  else
+    fprintf(stderr,
+            "sqwell: --Tmax = %s is out of range: need Tmin = %g T_lb = %.10g (the default) "
+            "< Tmax <= %g\n",
+            tmax, FLOW_TMIN_OVER_TLB, Tmin, SQW_T_MAX);
+  return EXIT_USAGE;
+}
+
 static int check_flow(cli_ctx *cx) {
   const flow_args *a = cx->args;
-  if (a->Tmax > a->Tmin) return EXIT_OK;
-  /* the values as given: "%g" would print 1.00000000001e12 as 1e+12 */
-  fprintf(stderr, "sqwell: --%s = %s is out of range: need Tmin = %s < Tmax <= %g\n",
-          cx->given[FLOW_TMAX].name, opt_text(cx, FLOW_TMAX), opt_text(cx, FLOW_TMIN), SQW_T_MAX);
-  return EXIT_USAGE;
+  if (isnan(a->Tmin) || a->Tmax > a->Tmin) return EXIT_OK; /* the default: after the model */
+  return flow_range_error(cx, a->Tmin, opt_text(cx, FLOW_TMIN));
 }
 
 /* Rows of the flow curve are computed and written FLOW_CHUNK at a time, so
  * that memory does not grow with --points. */
 #define FLOW_CHUNK 1024
 
+/* A temperature without a steady state (below T_lb) keeps its row, with
+ * exists false and no values. */
 static void flow_row(row *r, double T, const sqw_steady *s, int status) {
   if (status == SQW_OK) {
     row_bool(r, "exists", 1);
     steady_row(r, s, 1);
     return;
-  } /* no steady state at this T: the row says so */
+  }
   row_bool(r, "exists", 0);
-  row_str(r, "branch", "none");
-  row_num(r, "piece", NAN);
+  row_null(r, "branch");
+  row_null(r, "piece");
   row_num(r, "T", T);
-  const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT"};
-  for (int k = 0; k < 5; k++) row_num(r, keys[k], NAN);
-  row_bool(r, "stable", 0);
+  const char *keys[] = {"gammadot", "eta", "Pxy", "dP", "dT", "stable"};
+  for (int k = 0; k < 6; k++) row_null(r, keys[k]);
 }
 
 static int cmd_flow(cli_ctx *cx, doc *d) {
   const flow_args *a = cx->args;
   double Tmin = a->Tmin, Tmax = a->Tmax;
+  if (isnan(Tmin)) {
+    sqw_critical c;
+    sqw_error err = {0, ""};
+    int st = sqw_critical_point(cx->model, &c, &err);
+    if (st) return report(cx, st, &err);
+    Tmin = isfinite(c.T_lb) ? FLOW_TMIN_OVER_TLB * c.T_lb : SQW_T_MIN;
+    if (!(Tmax > Tmin)) return flow_range_error(cx, Tmin, NULL);
+  }
   size_t n = (size_t)a->points;
   double T[FLOW_CHUNK];
   sqw_steady s[FLOW_CHUNK];
@@ -386,7 +410,7 @@ static const command shear_def = {
     CMD_OPTS(G_opts, G_args), FMT_TEXT, MODEL_FULL, check_G, cmd_shear};
 static const command flow_def = {
     "flow", "flow curve at N log-spaced temperatures in [Tmin, Tmax]",
-    CMD_OPTS(flow_opts, flow_args), FMT_CSV, MODEL_FULL, check_flow, cmd_flow};
+    CMD_OPTS(flow_opts, flow_args), FMT_TEXT, MODEL_FULL, check_flow, cmd_flow};
 static const command critical_def = {
     "critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0, every fold",
     CMD_NO_OPTS, FMT_TEXT, MODEL_FULL, NULL, cmd_critical};

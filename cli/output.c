@@ -100,6 +100,7 @@ void row_bool(row *r, const char *key, int b) {
   field *f = cell(r, key, F_BOOL);
   if (f) f->flag = b;
 }
+void row_null(row *r, const char *key) { (void)cell(r, key, F_NULL); }
 
 /* Value of a non-string field as it is printed; digits: 17 for CSV/JSON.
  * The one place numbers become text. */

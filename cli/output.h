@@ -74,6 +74,8 @@ row *doc_row(doc *d);
 void row_num(row *r, const char *key, double v);
 void row_str(row *r, const char *key, const char *s);
 void row_bool(row *r, const char *key, int b);
+/* A field with no value: "-" in text, empty in CSV, null in JSON. */
+void row_null(row *r, const char *key);
 /* Writes the head (on the first call that has rows) and the buffered rows,
  * then drops them; a document with more than one list is kept whole for
  * doc_render.  Every scalar must be set before the first call.

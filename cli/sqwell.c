@@ -39,7 +39,7 @@ static const opt_spec global_opts[] = {
     {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",
      .help = "tabulated fast path, or adaptive 2D quadrature at every T (the oracle)"},
     {.name = "format", OPT_ENUM(global_args, format, format_words),
-     .help = "output format (text; csv for flow and map)"},
+     .help = "output format (text; csv for map)"},
 };
 enum { NGLOBAL = (int)(sizeof global_opts / sizeof global_opts[0]) };
 

@@ -19,8 +19,14 @@ typedef struct summary {
   double Ts[NFLOW], ratio[NFLOW]; /* T/T_Bagnold */
   sqw_steady s[NFLOW];
   int ps[NFLOW];
+  int nflow; /* temperatures above T_lb, in increasing order */
   int paper, reproduced; /* the paper's parameters; its T_c, gammadot_c to 3 digits */
 } summary;
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
 
 static int compute(const cli_ctx *cx, summary *S) {
   sqw_error err = {0, ""};
@@ -38,13 +44,18 @@ static int compute(const cli_ctx *cx, summary *S) {
   S->paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
   S->reproduced = p->nu12 == SQW_NU12_PRINTED && fabs(c->T_c - 0.910) < 5e-4 &&
                   fabs(c->gammadot_c - 0.0228) < 5e-5;
-  /* a short flow curve: both branches around T_c, and the Bagnold regime */
+  /* a short flow curve: both branches around T_c, and the Bagnold regime;
+   * in T order and above T_lb, whatever T_c / T_lb is (0.3 T_c may lie
+   * below 1.05 T_lb) */
   double lo = isfinite(c->T_lb) ? c->T_lb : SQW_T_MIN;
   double Ts[NFLOW] = {lo * 1.05,    lo * 1.5,   lo * 3,      0.3 * c->T_c,  0.7 * c->T_c,
                       c->T_c,       1.5 * c->T_c, 3 * c->T_c, 10 * c->T_c, 100 * c->T_c};
-  for (int i = 0; i < NFLOW; i++) S->Ts[i] = Ts[i];
-  if ((st = sqw_flow_curve(cx->model, S->Ts, NFLOW, S->s, S->ps, &err))) return report(cx, st, &err);
-  for (int i = 0; i < NFLOW; i++) {
+  qsort(Ts, NFLOW, sizeof Ts[0], cmp_double);
+  S->nflow = 0;
+  for (int i = 0; i < NFLOW; i++)
+    if (Ts[i] > lo && (S->nflow == 0 || Ts[i] > S->Ts[S->nflow - 1])) S->Ts[S->nflow++] = Ts[i];
+  if ((st = sqw_flow_curve(cx->model, S->Ts, (size_t)S->nflow, S->s, S->ps, &err))) return report(cx, st, &err);
+  for (int i = 0; i < S->nflow; i++) {
     sqw_bagnold b;
     S->ratio[i] = S->ps[i] == SQW_OK &&
                           sqw_bagnold_eval(cx->model, S->s[i].gammadot, &b, NULL) == SQW_OK
@@ -93,7 +104,7 @@ static void print_text(const cli_ctx *cx, const summary *S) {
   printf("\nflow curve (unstable: fixed-shear Jacobian has an eigenvalue with Re > 0)\n");
   printf("%14s %14s %14s %14s %7s %5s %9s %14s\n", "T", "gammadot", "eta", "dT", "branch",
          "piece", "stable", "T/T_Bagnold");
-  for (int i = 0; i < NFLOW; i++) {
+  for (int i = 0; i < S->nflow; i++) {
     if (S->ps[i] != SQW_OK) {
       printf("%14.6g %14s\n", S->Ts[i], "no steady state");
       continue;
@@ -118,7 +129,7 @@ static void fill_doc(const cli_ctx *cx, const summary *S, doc *d) {
   if (S->paper) doc_bool(d, "paper_reproduced", S->reproduced); else doc_null(d, "paper_reproduced");
   critical_doc(d, c, S->folds, S->nf);
   doc_list(d, "flow");
-  for (int i = 0; i < NFLOW; i++) {
+  for (int i = 0; i < S->nflow; i++) {
     row *r = doc_row(d);
     if (!r) return;
     int ok = S->ps[i] == SQW_OK;

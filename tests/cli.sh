@@ -21,8 +21,26 @@ check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds sqrt_law folds T gamma
 "$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
 [ "$("$S" --format json shear --gammadot 0.01)" = '{"gammadot": 0.01, "states": []}' ] && ok || bad "shear below gammadot_c: empty list"
-"$S" flow --Tmin 0.01 --Tmax 10 --points 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
-  && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow: CSV by default, header and 5 rows"
+"$S" --format csv flow --Tmin 0.01 --Tmax 10 --points 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable" ] \
+  && [ "$(wc -l <"$tmp/flow")" -eq 6 ] && ok || bad "flow CSV: header and 5 rows"
+# text by default, like every command: a "points:" table of --points rows
+"$S" flow --Tmin 0.01 --Tmax 10 --points 5 >"$tmp/flow" && [ "$(head -n 1 "$tmp/flow")" = "points:" ] \
+  && [ "$(wc -l <"$tmp/flow")" -eq 7 ] && ok || bad "flow: text by default: $(head -n 2 "$tmp/flow")"
+# below T_lb (0.0191) a row says exists false and has no values: empty in
+# CSV, null in JSON, never "none" or nan
+"$S" --format csv flow --Tmin 0.005 --Tmax 0.03 --points 4 | awk -F, 'NR > 1 && $1 == "false" {if ($0 !~ /^false,,,[0-9.e-]+,,,,,,$/) b++; n++} END {exit !(n == 3 && !b)}' \
+  && ok || bad "flow below T_lb, CSV: $("$S" --format csv flow --Tmin 0.005 --Tmax 0.03 --points 4)"
+"$S" --format json flow --Tmin 0.005 --Tmax 0.03 --points 2 | grep -q '^{"points": \[{"exists": false, "branch": null, "piece": null, "T": 0.0050000000000000001, "gammadot": null, "eta": null, "Pxy": null, "dP": null, "dT": null, "stable": null}, {"exists": true, "branch": "lower"' \
+  && ok || bad "flow below T_lb, JSON"
+# the defaults: 50 temperatures from 1.01 T_lb (T_lb from critical) to 1000,
+# every one with a steady state; at other parameters too
+for m in "" "--e 0.95 --lambda 1.2"; do
+  Tlb=$("$S" --format csv $m critical | awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "T_lb") c = i} NR == 2 {print $c}')
+  "$S" --format csv $m flow | awk -F, -v lb="$Tlb" 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "T") c = i}
+    NR > 1 {n++; if ($1 != "true") b++; if (NR == 2) f = $c; l = $c}
+    END {r = f / (1.01 * lb) - 1; exit !(n == 50 && !b && r < 1e-14 && r > -1e-14 && l == 1000)}' \
+    && ok || bad "flow defaults $m: $("$S" --format csv $m flow | sed -n 2p)"
+done
 "$S" --format json flow --Tmin 0.5 --Tmax 2 --points 3 | grep -q '^{"points": \[{"exists": true, "branch": "lower", "piece": 1, "T": 0.5,' && ok || bad "flow JSON"
 "$S" --format json stability --T 0.5 | grep -q '^{"T": 0.5, "matrix": "fixed-shear", "eigenvalues": \[{"re": [0-9.e-]*, "im": 0}, {"re": -' && ok || bad "stability JSON"
 "$S" --format json stability --T 0.5 --matrix paper --s-linear yes | grep -q '"matrix": "paper", "s_linear": ' && ok || bad "stability paper s_linear"
@@ -179,6 +197,7 @@ expect_msg() { # CODE TEXT ARGS...: exit CODE, stderr contains TEXT, stdout empt
     || bad "sqwell $*: exit $rc, want $code and '$text' in: $(cat "$tmp/err")"
 }
 expect_msg 2 "--points = 1000001 is out of range" flow --Tmin 1 --Tmax 2 --points 1000001
+expect_msg 2 "need Tmin = 1.01 T_lb = 0.01932251964 (the default) < Tmax" flow --Tmax 0.01
 expect_msg 2 "--points = 1000000.5 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --points 1000000.5
 expect_msg 2 "--Tmax = 1.00000000001e12 is out of range" flow --Tmin 1 --Tmax 1.00000000001e12 --points 3
 expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.30000000000000004 --Tmax 0.3 --points 3
@@ -222,7 +241,7 @@ if [ -x /usr/bin/time ] && [ -z "${SQW_RUNNER:-}" ]; then
 fi
 if [ -x /usr/bin/time ]; then
   # the chunks (1024 rows) join: one header, every T once, increasing, from Tmin to Tmax
-  "$S" flow --Tmin 0.01 --Tmax 10 --points 2049 >"$tmp/f1"
+  "$S" --format csv flow --Tmin 0.01 --Tmax 10 --points 2049 >"$tmp/f1"
   awk -F, 'NR == 1 {h = ($1 == "exists"); for (i = 1; i <= NF; i++) if ($i == "T") c = i}
     NR > 1 {if ($c + 0 <= last || $1 == "exists") bad = 1; last = $c + 0; n++}
     NR == 2 {first = $c} END {exit !(h && c && !bad && n == 2049 && first == 0.01 && last == 10)}' "$tmp/f1" \
@@ -260,7 +279,6 @@ cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.er
 expect_fail 2 "twice" flow --Tmin 0.5 --Tmax 2 --points 4 --n 4
 expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
 expect_msg 2 "--n = 1 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --n 1
-expect_fail 2 "needs --points" flow --Tmin 1 --Tmax 2
 # an alias belongs to its command: md has --time of its own, no --tmax
 expect_fail 2 "unknown option --tmax" md --cells 3 --tmax 10
 # every value is checked before anything runs, even an option the run
@@ -272,7 +290,7 @@ expect_fail 2 "s-linear" stability --T 0.01 --s-linear maybe
 for c in integrals rates bagnold steady shear flow critical evolve stability map clusters md version; do
   "$S" $c --help >"$tmp/help" 2>&1 && grep -q "^usage: sqwell \[global options\] $c" "$tmp/help" && ok || bad "$c --help: $(head -n 2 "$tmp/help")"
 done
-"$S" flow --help | grep -q -- '--points N .*an integer 2 <= points <= 1000000 (required) \[--n: deprecated alias\]' && ok || bad "flow --help: points"
+"$S" flow --help | grep -q -- '--points N .*an integer 2 <= points <= 1000000 (default 50) \[--n: deprecated alias\]' && ok || bad "flow --help: points"
 "$S" evolve --help | grep -q -- '--time t .*0 < time <= 1000000000000000 (required) \[--tmax: deprecated alias\]' && ok || bad "evolve --help: time"
 "$S" stability --help | grep -q -- '--matrix fixed-shear|paper .*(default fixed-shear)' && ok || bad "stability --help: matrix"
 for o in gammadot cells boundary wall T0 time discard sample seed eps snapshot snapshot-every ck; do

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The examples in README.md are what the binary prints.  Checked blocks are
 # marked in their fence's info string:
-#   ```console check            "$ sqwell ARGS" lines, each followed by its
+#   ```console check            "$ sqwell ARGS" (or "$ build/sqwell ARGS") lines, each followed by its
 #                               output; "..." in an output line stands for
 #                               any text
 #   ```text check-excerpt ARGS  consecutive lines of the output of
@@ -64,7 +64,7 @@ for kind in "$tmp"/*.kind; do
     continue
   fi
   # console: cut at the "$ " lines
-  awk -v b="$b" '/^\$ / { n++; sub(/^\$ sqwell ?/, ""); print > (b "." n ".cmd"); printf "" > (b "." n ".want"); next }
+  awk -v b="$b" '/^\$ / { n++; sub(/^\$ (build\/)?sqwell ?/, ""); print > (b "." n ".cmd"); printf "" > (b "." n ".want"); next }
     n { print > (b "." n ".want") }' "$b.body"
   for cmd in "$b".*.cmd; do
     [ -e "$cmd" ] || { bad "README block $(basename "$b"): no \"\$ sqwell\" line"; break; }
