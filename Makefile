@@ -177,7 +177,7 @@ check:
 	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
 # The figures as their own check (CI runs it after make check): each a
-# valid, non-empty PNG drawn from the CLI's numbers.
+# valid PNG, and each data file holds the rows and series its figure draws.
 check-figures:
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@sh tests/figures.sh $(B)/figures
@@ -189,11 +189,14 @@ python-check:
 	@$(MAKE) --no-print-directory B=build lib cli >/dev/null
 	@sh python/tests/run.sh $(PYTHON)
 
-# The paper's kinetic-theory figures and two more, from the CLI's numbers.
+# The paper's kinetic-theory figures and two more, from the CLI's numbers;
+# at other parameters: make figures E=0.95 LAMBDA=1.2 [PHI=0.01]
+# (into build/figures/e0.95_lambda1.2_phi0.01/, docs/figures.md).
+FIGURE_ARGS = $(if $(E),--e $(E)) $(if $(LAMBDA),--lambda $(LAMBDA)) $(if $(PHI),--phi $(PHI))
 figures:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory cli >/dev/null
-	@sh scripts/figures.sh $(CLI)
+	@sh scripts/figures.sh $(CLI) $(FIGURE_ARGS)
 
 # ABI against the stored baseline abi/libsqwell.so.$(SOMAJOR).abi (libabigail):
 # removed symbols and changed types fail, added functions do not.  After a

@@ -1,33 +1,60 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The paper's two kinetic-theory figures from Python: temperature and
-viscosity against shear rate (e = 0.99, lambda = 1.5, phi = 0.01), each
-branch of the flow curve with the hard-sphere (Bagnold) reference.
+viscosity against shear rate, each branch of the flow curve with the
+hard-sphere (Bagnold) reference, at the paper's parameters or at yours.
 
-    PYTHONPATH=python python3 python/examples/paper_figures.py [OUTDIR]
+    PYTHONPATH=python /usr/bin/python3 python/examples/paper_figures.py [--e E] [--lambda L] [--phi PHI] [OUTDIR]
 
-Needs python3-matplotlib (make deps EXTRA_DEPS=python-figures); writes
-OUTDIR/temperature.png and OUTDIR/viscosity.png (default build/figures/python)."""
-import os, sys
-import matplotlib; matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
+Needs numpy and matplotlib for this interpreter: Debian's /usr/bin/python3
+with python3-numpy and python3-matplotlib (make deps EXTRA_DEPS=python-figures).
+Writes OUTDIR/temperature.png and OUTDIR/viscosity.png (default
+build/figures/python, or build/figures/python/e<E>_lambda<L>_phi<PHI> away
+from the paper's e = 0.99, lambda = 1.5, phi = 0.01)."""
+import argparse, os, sys
+
+try:
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ModuleNotFoundError as exc:
+    sys.exit("%s: %s for %s; Debian's /usr/bin/python3 has it with python3-numpy and "
+             "python3-matplotlib (make deps EXTRA_DEPS=python-figures):\n"
+             "    PYTHONPATH=python /usr/bin/python3 %s" % (sys.argv[0], exc, sys.executable, " ".join(sys.argv)))
 import sqwell
 
-out = sys.argv[1] if len(sys.argv) > 1 else "build/figures/python"
+ap = argparse.ArgumentParser(description="temperature and viscosity against shear rate")
+ap.add_argument("--e", type=float, default=0.99, help="restitution coefficient (0.99)")
+ap.add_argument("--lambda", dest="lambda_", type=float, default=1.5, help="well range / diameter (1.5)")
+ap.add_argument("--phi", type=float, default=0.01, help="packing fraction (0.01)")
+ap.add_argument("outdir", nargs="?", help="output folder")
+a = ap.parse_args()
+paper = (a.e, a.lambda_, a.phi) == (0.99, 1.5, 0.01)
+out = a.outdir or ("build/figures/python" if paper else
+                   "build/figures/python/e%g_lambda%g_phi%g" % (a.e, a.lambda_, a.phi))
 os.makedirs(out, exist_ok=True)
-m = sqwell.Model(e=0.99, lambda_=1.5, phi=0.01)
+m = sqwell.Model(e=a.e, lambda_=a.lambda_, phi=a.phi)              # bad values: sqwell.Error
 c = m.critical_point()
-fc = m.flow_curve(np.geomspace(c.T_lb * 1.0005, 3000, 600))   # one C call
+fc = m.flow_curve(np.geomspace(c.T_lb * 1.0005, 3000, 600))         # one C call
 fc = fc[fc["exists"]]
-rates = np.geomspace(0.015, 0.6, 40)
-bagnold = [m.bagnold(g) for g in rates]                          # hard spheres
-for name, field, label in [("temperature", "T", "T* = T/ε"), ("viscosity", "eta", "η*")]:
-    fig, ax = plt.subplots(figsize=(7, 5))
-    for stable, style in [(True, "-"), (False, "--")]:
+rates = np.geomspace(0.66 * c.gammadot_c, 25 * c.gammadot_c, 40)
+bagnold = [m.bagnold(g) for g in rates]                               # hard spheres
+params = "e = %g, λ = %g, φ = %g" % (a.e, a.lambda_, a.phi)
+for name, field, label in [("temperature", "T", "temperature $T^* = T/\\varepsilon$"),
+                           ("viscosity", "eta", "viscosity $\\eta^* = \\eta d^2/(m\\varepsilon)^{1/2}$")]:
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    for stable, style, color in [(True, "-", "#1f5fbf"), (False, "--", "#c0392b")]:
         s = fc[fc["stable"] == stable]
-        ax.loglog(s["gammadot"], s[field], style, label="stable" if stable else "unstable")
+        ax.loglog(s["gammadot"], s[field], style, color=color,
+                  label="upper branch (stable)" if stable else "lower branch (unstable)")
     ax.loglog(rates, [getattr(b, field) for b in bagnold], "k:", label="Bagnold (hard spheres)")
-    ax.axvline(c.gammadot_c, color="grey", lw=0.8, label="γ̇*_c = %.4f" % c.gammadot_c)
-    ax.set(xlim=(0.015, 0.6), xlabel="shear rate γ̇*", ylabel=label, title=name)
-    ax.legend()
+    ax.axvspan(rates[0], c.gammadot_c, color="0.9", zorder=0)
+    ax.axvline(c.gammadot_c, color="grey", lw=0.8, label="$\\dot\\gamma^*_c$ = %.4f" % c.gammadot_c)
+    ax.set(xlim=(rates[0], rates[-1]), xlabel="shear rate $\\dot\\gamma^* = \\dot\\gamma (md^2/\\varepsilon)^{1/2}$",
+           ylabel=label, title="%s against shear rate (%s)" % (name.capitalize(), params))
+    if field == "eta":
+        ax.set_ylim(bottom=1e-3)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
+    fig.tight_layout()
     fig.savefig(os.path.join(out, name + ".png"), dpi=120)
+    print(os.path.join(out, name + ".png"))
