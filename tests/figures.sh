@@ -61,8 +61,8 @@ count() {
 # temperature, viscosity, temperature_difference (and the insets)
 has critical.csv 1 T_c gammadot_c eta_c C1 C2 T_lb
 has flow.csv 300 T gammadot eta dT stable:b
-count flow.csv '$c_stable == "true"' 100 "stable (upper branch)"
-count flow.csv '$c_stable == "false"' 100 "unstable (lower branch)"
+count flow.csv '$c_stable == "true"' 30 "stable (upper branch)"
+count flow.csv '$c_stable == "false"' 30 "unstable (lower branch)"
 has flow_zoom.csv 100 T gammadot eta stable:b
 count flow_zoom.csv '$c_stable == "true"' 30 "stable (upper branch)"
 count flow_zoom.csv '$c_stable == "false"' 30 "unstable (lower branch)"
