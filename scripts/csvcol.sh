@@ -8,6 +8,9 @@
 #                      the document is headed LIST.NAME (docs/cli.md), so
 #                      NAME matches LIST.NAME when no column is NAME itself
 # val FILE|- NAME      the first row's NAME
+# dcol FILE NAME       the column number of NAME in a whitespace-separated
+#                      data file headed by a line "# name name ...", for
+#                      gnuplot's "using" (make paper's data files)
 cols() {
   _f=$1
   shift
@@ -28,4 +31,8 @@ cols() {
 val() {
   _v=$(cols "$1" "$2" | sed -n 2p) && [ -n "$_v" ] || { echo "csvcol: no value of \"$2\" in $1" >&2; exit 3; }
   echo "$_v"
+}
+dcol() {
+  awk -v n="$2" -v file="$1" 'NR == 1 && $1 == "#" {for (i = 2; i <= NF; i++) if ($i == n) {print i - 1; found = 1; exit}}
+    {exit} END {if (!found) {printf "csvcol: no column \"%s\" in %s\n", n, file > "/dev/stderr"; exit 3}}' "$1" || exit 3
 }

@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The paper's simulation section (issue 15, deliverable 2; docs/paper.md):
+# The paper's simulation section (docs/paper.md):
 # MD runs of the sheared cohesive gas, fits through the library
 # (bench/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,
 # sqw_clusters), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
@@ -8,7 +8,10 @@
 # summary of the measured numbers in build/paper/summary.txt.
 # Independent runs go two at a time (PAPER_JOBS) on the 2-core machine.
 # QUICK=1: the same pipeline at a tiny scale (N = 256 and 500, short runs)
-# for CI; both end with a check of every file: "N passed, M failed".
+# for CI, every figure and the summary marked "QUICK: not a result"; both
+# end with a check of every file: "N passed, M failed".  CLI output is read
+# by column name (scripts/csvcol.sh); each data file written here has a
+# "# name name ..." header line that the figures read by name (dcol).
 # Usage: scripts/paper.sh build/sqwell build/bench
 set -eu
 S=$1
@@ -40,14 +43,13 @@ else
   NSLAB=24 TPROF=2000 KMAX=10 PKB=100
 fi
 csv() { "$S" --format csv "$@"; }
+. "$(dirname "$0")/csvcol.sh"
 # sqwell md's CSV repeats the summary scalars on every row, then the series
 # columns; a series column named like a scalar (T, eta, M2) is headed
-# series.NAME.  col FILE NAME: the first column NAME (the summary),
-# scol FILE NAME: the last one (the series).
-col() { awk -F, -v n="$2" 'NR==1{for(i=NF;i>=1;i--) if($i==n) c=i; next} {print $c}' "$1"; }
-scol() { awk -F, -v n="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==n) c=i; next} {print $c}' "$1"; }
-# first FILE NAME: the summary value
-first() { col "$1" "$2" | head -n 1; }
+# series.NAME.  scol FILE NAME: the column NAME (series.NAME for the
+# series), without its header; first FILE NAME: the summary value.
+scol() { cols "$1" "$2" | sed 1d; }
+first() { val "$1" "$2"; }
 runlen() { # TB [FACTOR]: K sqrt(68/TB), at most 4 K
   awk -v T="$1" -v k="$K" -v f="${2:-1}" 'BEGIN{t = f * k * sqrt(68 / T); if (t > 4 * f * k) t = 4 * f * k; printf "%d", t + 0.5}'
 }
@@ -79,7 +81,7 @@ done
 for e in 0.99 0.9 0.7; do
   case $e in 0.99) gs=$FLOW99 ;; 0.9) gs=$FLOW90 ;; *) gs=$FLOW70 ;; esac
   for g in $gs; do
-    TB=$(csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $2}')
+    TB=$(csv --e "$e" bagnold --gammadot "$g" | val - T)
     t=$(runlen "$TB")
     smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
     job "$R/flow_e${e}_g$g.csv" $S --format csv --e $e md --gammadot $g --cells $CELLS --time $t --discard $(third "$t") --sample $smp
@@ -87,7 +89,7 @@ for e in 0.99 0.9 0.7; do
 done
 for w in bounce-back printed; do
   for g in $GWALL 0.01; do
-    TB=$(csv bagnold --gammadot "$g" | awk -F, 'NR==2{print $2}')
+    TB=$(csv bagnold --gammadot "$g" | val - T)
     t=$(runlen "$TB" 0.5)
     [ "$g" = 0.01 ] && t=$TM
     smp=$(awk -v t="$t" 'BEGIN{printf "%.6g", t / 300}')
@@ -110,25 +112,34 @@ runs_done=$(date +%s)
 csv critical >"$D/critical.csv"
 gc=$(first "$D/critical.csv" gammadot_c)
 Tlb=$(first "$D/critical.csv" T_lb)
-# columns: exists,branch,piece,T,gammadot,eta,Pxy,dP,dT,stable
-csv flow --Tmin "$(awk -v t="$Tlb" 'BEGIN{print t * 1.0005}')" --Tmax 20000 --points 400 |
-  awk -F, 'NR>1 && $1=="true"{print $2, $5, $4, $6, $9}' >"$D/theory_flow.dat"
+# the theory's flow curve at each e, both branches (branch gammadot T eta dT)
 for e in 0.99 0.9 0.7; do
-  csv --e "$e" critical | awk -F, -v e="$e" 'NR==2{print e, $2}' >>"$D/gammadot_c.dat"
-  for g in $(awk 'BEGIN{for (i = 0; i <= 40; i++) print 0.001 * 10^(i * 3.0 / 40)}'); do
-    csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $1, $2, $3, $4}'
-  done >"$D/bagnold_e$e.dat"
+  lb=$(csv --e "$e" critical | val - T_lb)
+  { echo "# branch gammadot T eta dT"
+    csv --e "$e" flow --Tmin "$(awk -v t="$lb" 'BEGIN{print t * 1.0005}')" --Tmax 20000 --points 400 |
+      cols - exists branch gammadot T eta dT | awk -F, 'NR > 1 && $1 == "true" {print $2, $3, $4, $5, $6}'
+  } >"$D/theory_flow_e$e.dat"
 done
-etaB1=$(csv bagnold --gammadot 1 | awk -F, 'NR==2{print $3}') # eta_B = etaB1 * gammadot
+echo "# e gammadot_c" >"$D/gammadot_c.dat"
+for e in 0.99 0.9 0.7; do
+  echo "$e $(csv --e "$e" critical | val - gammadot_c)" >>"$D/gammadot_c.dat"
+  { echo "# gammadot T eta dT"
+    for g in $(awk 'BEGIN{for (i = 0; i <= 40; i++) print 0.001 * 10^(i * 3.0 / 40)}'); do
+      csv --e "$e" bagnold --gammadot "$g" | cols - gammadot T eta dT | sed -n 2p | tr , ' '
+    done
+  } >"$D/bagnold_e$e.dat"
+done
+etaB1=$(csv bagnold --gammadot 1 | val - eta) # eta_B = etaB1 * gammadot
 
 # ---- 1. flow curve -----------------------------------------------------------
 echo "# e gammadot T T_err eta eta_err dT dT_err Pk_ratio M2 time T_theory eta_theory dT_theory T_B eta_B dT_B" >"$D/flow_md.dat"
 for f in "$R"/flow_e*.csv; do
   e=$(basename "$f" | sed 's/flow_e\([0-9.]*\)_g.*/\1/')
   g=$(basename "$f" .csv | sed 's/.*_g//')
-  th=$(csv --e "$e" shear --gammadot "$g" | awk -F, 'NR>1 && $2=="upper"{print $4, $6, $9; exit}')
+  # (no state below gammadot_c: an empty document, "nan nan nan")
+  th=$(csv --e "$e" shear --gammadot "$g" | { cols - branch T eta dT 2>/dev/null || :; } | awk -F, '$1 == "upper" {print $2, $3, $4; exit}')
   [ -n "$th" ] || th="nan nan nan"
-  bg=$(csv --e "$e" bagnold --gammadot "$g" | awk -F, 'NR==2{print $2, $3, $4}')
+  bg=$(csv --e "$e" bagnold --gammadot "$g" | cols - T eta dT | sed -n 2p | tr , ' ')
   echo "$e $g $(first "$f" T) $(first "$f" T_err) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" dT) $(first "$f" dT_err) $(first "$f" Pk_ratio) $(first "$f" M2) $(scol "$f" t | tail -n 1) $th $bg"
 done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
 
@@ -139,22 +150,20 @@ done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
 # 1.2-1.3, docs/simulation.md s.7), searched where the 15 t0 fit window still fits
 M2_TC=${M2_TC:-5}
 tc_of() { # FILE (t M2 rows)
-  awk -v tm="$TM" -v th="$M2_TC" '{t[NR]=$1; m[NR]=$2} END{tc = "nan"
-    for (i = 5; i <= NR; i++) {if (t[i] + 15 > tm) break; a = 0; for (j = 0; j < 5; j++) a += m[i-j]
+  awk -v tm="$TM" -v th="$M2_TC" '/^#/ {next} {t[++n]=$1; m[n]=$2} END{tc = "nan"
+    for (i = 5; i <= n; i++) {if (t[i] + 15 > tm) break; a = 0; for (j = 0; j < 5; j++) a += m[i-j]
       if (a / 5 > th) {tc = t[i]; break}} print tc}' "$1"
 }
 echo "# N seed tc_rule t_c alpha1 alpha1_err alpha2 alpha2_err K0 rms n_used" >"$D/m2_fit.dat"
 for f in "$R"/m2_s*.csv "$R"/m2_big_s*.csv; do
   N=$(first "$f" N)
   s=$(echo "$f" | sed 's/.*_s\([0-9]*\)\.csv/\1/')
-  scol "$f" t >"$D/t.tmp"
-  scol "$f" series.M2 | paste -d' ' "$D/t.tmp" - >"$D/m2_N${N}_s$s.dat"
-  rm -f "$D/t.tmp"
+  { echo "# t M2"; cols "$f" t series.M2 | sed 1d | tr , ' '; } >"$D/m2_N${N}_s$s.dat"
   tc=$(tc_of "$D/m2_N${N}_s$s.dat")
   [ "$tc" = nan ] && tc=$(awk -v tm="$TM" 'BEGIN{print tm - 15}') # never reached: the last window
   for rule in M2=$M2_TC paper; do
     [ $rule = paper ] && tc=$(awk -v q="$QUICK" -v tm="$TM" 'BEGIN{print q ? tm / 2 : 180}')
-    fit=$("$FIT" m2 "$tc" "$tc" "$(awk -v t="$tc" 'BEGIN{print t + 15}')" <"$D/m2_N${N}_s$s.dat")
+    fit=$(sed 1d "$D/m2_N${N}_s$s.dat" | "$FIT" m2 "$tc" "$tc" "$(awk -v t="$tc" 'BEGIN{print t + 15}')")
     echo "$N $s $rule $tc $fit" >>"$D/m2_fit.dat"
   done
 done
@@ -165,16 +174,15 @@ for t in $CKT; do
   for kind in snap snapB; do
     : >"$D/ck.tmp"
     for x in "$R"/${kind}_s*.xyz.$i; do
-      csv clusters --snapshot "$x" |
-        awk -F, 'NR==1{for(i=1;i<=NF;i++){if($i=="k")a=i; if($i=="n_k")b=i}; next} {print $a, $b}' >>"$D/ck.tmp"
+      csv clusters --snapshot "$x" | cols - k n_k | sed 1d | tr , ' ' >>"$D/ck.tmp"
     done
     N=$(head -n 1 "$R"/${kind}_s1.xyz.$i | tr -d ' ')
     awk -v N="$N" '{n[$1]+=$2; c++} END{for (k in n) print k, n[k]}' "$D/ck.tmp" | sort -g >"$D/ck_N${N}_t$t.dat"
     ns=$(ls "$R"/${kind}_s*.xyz.$i | wc -l)
     # c_k = n_k / (N * number of frames)
-    awk -v N="$N" -v ns="$ns" '{print $1, $2, $2 / (N * ns)}' "$D/ck_N${N}_t$t.dat" >"$D/ck.tmp"
+    awk -v N="$N" -v ns="$ns" 'BEGIN{print "# k n_k c_k"} {print $1, $2, $2 / (N * ns)}' "$D/ck_N${N}_t$t.dat" >"$D/ck.tmp"
     mv "$D/ck.tmp" "$D/ck_N${N}_t$t.dat"
-    echo "$N $t $(awk '{print $1, $2}' "$D/ck_N${N}_t$t.dat" | "$FIT" powerlaw 1 "$KMAX")" >>"$D/ck_fit.dat"
+    echo "$N $t $(awk '!/^#/ {print $1, $2}' "$D/ck_N${N}_t$t.dat" | "$FIT" powerlaw 1 "$KMAX")" >>"$D/ck_fit.dat"
   done
 done
 # snapshots of the N = 4 CELLS^3 seed-1 run, clusters labelled by size
@@ -183,18 +191,22 @@ for t in $CKT; do
   x=$R/snap_s1.xyz.$i
   L=$(sed -n 2p "$x" | sed 's/.*Lattice="\([^ ]*\) .*/\1/')
   sh=$(sed -n 2p "$x" | sed 's/.* shift=\([^ ]*\).*/\1/')
-  awk 'NR>2{print $2, $3, $4}' "$x" | "$FIT" labels "$L" "$sh" >"$D/snap_t$t.dat"
+  { echo "# x y z size"; awk 'NR>2{print $2, $3, $4}' "$x" | "$FIT" labels "$L" "$sh"; } >"$D/snap_t$t.dat"
 done
 
 # ---- 3. effective flow curve, 4. stress shares ---------------------------------
-cp "$R"/stress_g*.dat "$D"/
+# paper_stress's windows: t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2 (bench/paper_stress.c)
+for f in "$R"/stress_g*.dat; do
+  { echo "# t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2"; cat "$f"; } >"$D/$(basename "$f")"
+done
 for g in $GEFF; do
-  awk -v g="$g" '{print $1, $8, $3, g}' "$R/stress_g$g.dat" | "$FIT" scale >"$D/eff_g$g.dat"
+  { echo "# t M2 eta_k gammadot eta_eff_paper gammadot_eff_paper eta_eff_gas gammadot_eff_gas"
+    awk -v g="$g" '{print $1, $8, $3, g}' "$R/stress_g$g.dat" | "$FIT" scale; } >"$D/eff_g$g.dat"
 done
 # collapse onto Bagnold: eta_eff / eta_B(gammadot_eff) over the windows with
 # 1e-3 < gammadot_eff < gammadot_c and M2 >= 2 (clustered), per form
 for form in paper gas; do
-  cat "$D"/eff_g*.dat | awk -v f=$form -v gc="$gc" -v c="$etaB1" '{
+  cat "$D"/eff_g*.dat | grep -v '^#' | awk -v f=$form -v gc="$gc" -v c="$etaB1" '{
       e = f == "paper" ? $5 : $7; g = f == "paper" ? $6 : $8
       if ($2 >= 2 && g > 1e-3 && g < gc) {r = e / (c * g); n++; s += r; ss += r * r}}
     END{m = s / n; printf "%s %d %.4g %.3g %.3g\n", f, n, m, sqrt((ss / n - m * m) / (n - 1)), sqrt(ss / n - m * m)}'
@@ -202,7 +214,7 @@ done >"$D/eff_collapse.dat"
 # the exponent a of eta/eta_B(gammadot) ~ M2^a over the same windows (OLS in
 # log-log, eta > 0): the paper's form collapses the data if a = -2/3, the
 # cluster gas if a = +2/3 (eta_eff/eta_B(gammadot_eff) = (eta/eta_B) M2^(+-2/3))
-cat "$D"/eff_g*.dat | awk -v gc="$gc" -v c="$etaB1" '$2 >= 2 && $3 > 0 && $6 > 1e-3 {
+cat "$D"/eff_g*.dat | grep -v '^#' | awk -v gc="$gc" -v c="$etaB1" '$2 >= 2 && $3 > 0 && $6 > 1e-3 {
     x = log($2); y = log($3 / (c * $4)); n++; sx += x; sy += y; sxx += x * x; sxy += x * y; syy += y * y}
   END{b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a0 = (sy - b * sx) / n
     rss = syy - a0 * sy - b * sxy; se = sqrt(rss / (n - 2) / (sxx - sx * sx / n))
@@ -218,7 +230,7 @@ blocks='{b = int(($1 - t0 - 1e-9) / B); if ($1 <= t0) next; c[b]++; if (b + 1 > 
   function val(b, j) {return j == 6 ? s[b,3] / s[b,4] : s[b,j] / c[b]}'
 for g in $GEFF $GPK; do
   awk -v B="$PKB" -v t0=0 "$blocks"'
-    END{for (b = 0; b < nb; b++) if (c[b]) printf "%g %.6f %.6f %.6f\n", (b + 0.5) * B, val(b,5), val(b,6), val(b,7)}' \
+    END{print "# t Pk_P Pkxy_Pxy dPk_dP"; for (b = 0; b < nb; b++) if (c[b]) printf "%g %.6f %.6f %.6f\n", (b + 0.5) * B, val(b,5), val(b,6), val(b,7)}' \
     "$R/stress_g$g.dat" >"$D/pk_blocks_g$g.dat"
 done
 hs=$(awk 'BEGIN{e = 0.99; p = 0.01; g = (1 - p/2) / (1 - p)^3; print 1 / (1 + 2 * (1 + e) * p * g)}')
@@ -241,19 +253,22 @@ for f in "$R"/walls_*.csv; do
   echo "$w $(basename "$f" .csv | sed 's/.*_g//') $(first "$f" gammadot_bulk) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" T) $(first "$f" T_err)"
 done | sort -k1,1 -k2,2g >>"$D/walls.dat"
 for w in bounce-back printed; do
-  sed -n '/^# profile/,$p' "$R/profile_$w.dat" | sed 1d >"$D/profile_$w.dat"
+  { echo "# y n vx"; sed -n '/^# profile/,$p' "$R/profile_$w.dat" | sed 1d; } >"$D/profile_$w.dat"
 done
 
 # e = 0.7 probe (complete, or what the CPU limit left)
 for f in "$R/probe_e0.7_g0.2.dat" "$R/probe_e0.7_g0.2.dat.part"; do
-  [ -s "$f" ] && cp "$f" "$D/probe_e0.7_g0.2.dat"
+  [ -s "$f" ] && { echo "# t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2"; cat "$f"; } >"$D/probe_e0.7_g0.2.dat"
 done
 
 # ---- figures -------------------------------------------------------------------
-sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$PKB"
+# the box of the wall runs (walls at y = +-L/2) for the profiles
+Lw=$(first "$(ls "$R"/walls_*.csv | head -n 1)" L)
+sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$PKB" "$NSLAB" "$Lw" "$QUICK"
 
 # ---- summary and check ----------------------------------------------------------
-sh scripts/paper/summary.sh "$D" >"$OUT/summary.txt"
+{ [ -z "$QUICK" ] || echo "QUICK: not a result (make paper QUICK=1: N = 256 and 500, runs of 60 t0; the pipeline's check, not its numbers)"
+  sh scripts/paper/summary.sh "$D"; } >"$OUT/summary.txt"
 end=$(date +%s)
 echo "paper: runs $((runs_done - start)) s, total $((end - start)) s wall" | tee -a "$OUT/summary.txt"
 cat "$OUT/summary.txt"

@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Checks that make paper wrote every figure and data file, well formed:
 # PNG signature and a plausible size, numeric rows, no NaN in the measured
-# columns.  Last line "N passed, M failed"; exit 1 if any failed.
+# columns, and the series each figure draws (every e of the flow curves,
+# both branches of the theory, every seed's M2, both wall rules).  Last
+# line "N passed, M failed"; exit 1 if any failed.
 # Usage: check.sh OUT_DIR "CK_TIMES" "STRESS_RATES"
 set -u
 OUT=$1 D=$1/data
@@ -31,8 +33,20 @@ varies() {
 }
 for p in flow_T flow_eta flow_dT m2 m2_fit ck snapshots effective pk_ratio walls_eta walls_profiles; do png "$p"; done
 dat flow_md.dat 4 1,2,3,4,5,6,7,8,9,10
-dat theory_flow.dat 100 2,3,4,5
-for e in 0.99 0.9 0.7; do dat "bagnold_e$e.dat" 40 1,2,3,4; done
+# rows FILE AWK_CONDITION MIN WHAT: at least MIN data rows satisfy it
+rows() {
+  n=$(awk "/^#/ || NF == 0 {next} ($2) {k++} END {print k + 0}" "$D/$1" 2>/dev/null)
+  [ "${n:-0}" -ge "$3" ] && ok || bad "$D/$1: ${n:-0} rows with $4, want at least $3"
+}
+for e in 0.99 0.9 0.7; do
+  dat "theory_flow_e$e.dat" 100 2,3,4,5
+  rows "theory_flow_e$e.dat" '$1 == "upper"' 50 "the upper branch"
+  rows "theory_flow_e$e.dat" '$1 == "lower"' 20 "the lower branch"
+  dat "bagnold_e$e.dat" 40 1,2,3,4
+  rows flow_md.dat "\$1 == $e" 1 "MD at e = $e"
+done
+rows flow_md.dat '$4 > 0 && $6 > 0 && $8 > 0' 4 "error bars > 0"
+for w in bounce-back printed; do rows walls.dat "\$1 == \"$w\"" 2 "the $w rule"; done
 dat m2_fit.dat 4 1,2,4,5,6,7,8
 for f in "$D"/m2_N*_s*.dat; do dat "$(basename "$f")" 50 1,2; varies "$(basename "$f")" 2; done
 dat ck_fit.dat 2 1,2,3,4,5
