@@ -1,11 +1,12 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Theory beside simulation (issue 11, item 5): steady MD states of the
+# Theory beside simulation: steady MD states of the
 # paper's system (e = 0.99, lambda = 1.5, phi = 0.01, N = 1372,
 # Lees-Edwards) at gammadot* = 0.03 ... 0.5 next to the library's upper
 # branch (`sqwell shear`, first state) and Bagnold.  Writes
 # build/md/theory_vs_md.csv (one row per shear rate) and keeps each run's
-# JSON in build/md/.  The run length is ~1500 t0 at T* = 68 and scales as
+# JSON in build/md/ (data/md_theory_vs_md.csv is a stored run of it, which
+# make figures reads by column name).  The run length is ~1500 t0 at T* = 68 and scales as
 # T^(-1/2) (the same number of collisions per particle); the first third
 # is discarded.  MD_TIME_SCALE=x multiplies it; MD_SEEDS="1 2 3" runs
 # one row per seed (default 1: near gammadot_c the block-average error of

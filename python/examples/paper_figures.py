@@ -17,6 +17,7 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FormatStrFormatter, LogLocator
 except ModuleNotFoundError as exc:
     sys.exit("%s: %s for %s; Debian's /usr/bin/python3 has it with python3-numpy and "
              "python3-matplotlib (make deps EXTRA_DEPS=python-figures):\n"
@@ -33,8 +34,11 @@ paper = (a.e, a.lambda_, a.phi) == (0.99, 1.5, 0.01)
 out = a.outdir or ("build/figures/python" if paper else
                    "build/figures/python/e%g_lambda%g_phi%g" % (a.e, a.lambda_, a.phi))
 os.makedirs(out, exist_ok=True)
-m = sqwell.Model(e=a.e, lambda_=a.lambda_, phi=a.phi)              # bad values: sqwell.Error
-c = m.critical_point()
+try:
+    m = sqwell.Model(e=a.e, lambda_=a.lambda_, phi=a.phi)
+    c = m.critical_point()
+except sqwell.SqwellError as exc:                                    # a bad parameter, by name
+    sys.exit("%s: %s" % (sys.argv[0], exc))
 fc = m.flow_curve(np.geomspace(c.T_lb * 1.0005, 3000, 600))         # one C call
 fc = fc[fc["exists"]]
 rates = np.geomspace(0.66 * c.gammadot_c, 25 * c.gammadot_c, 40)
@@ -52,8 +56,11 @@ for name, field, label in [("temperature", "T", "temperature $T^* = T/\\varepsil
     ax.axvline(c.gammadot_c, color="grey", lw=0.8, label="$\\dot\\gamma^*_c$ = %.4f" % c.gammadot_c)
     ax.set(xlim=(rates[0], rates[-1]), xlabel="shear rate $\\dot\\gamma^* = \\dot\\gamma (md^2/\\varepsilon)^{1/2}$",
            ylabel=label, title="%s against shear rate (%s)" % (name.capitalize(), params))
-    if field == "eta":
-        ax.set_ylim(bottom=1e-3)
+    ax.xaxis.set_major_locator(LogLocator(subs=(1, 2, 5)))          # 1-2-5 on every decade
+    ax.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+    ax.xaxis.set_minor_formatter(FormatStrFormatter(""))
+    # the lowest decade labelled (eta's lower branch falls without bound: from 1e-3)
+    ax.set_ylim(bottom=1e-3 if field == "eta" else 10 ** np.floor(np.log10(fc[field].min())))
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, frameon=False)
     fig.tight_layout()
     fig.savefig(os.path.join(out, name + ".png"), dpi=120)
