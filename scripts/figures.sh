@@ -179,7 +179,12 @@ if (PAPER) {
   set xtics (0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10); set mxtics 10; set ytics autofreq; set mytics 2
   set xlabel xl; set ylabel "MD/theory - 1 (%)"
   set title "MD against theory (upper branch)" font ",12"
-  set autoscale y; set offsets 0, 0, 1, 1
+  # three to five labelled ticks whatever the spread
+  stats D.'/md.csv' u (100*(column(q."_md")/column(q."_theory") - 1)) nooutput
+  lo = STATS_min; hi = STATS_max
+  stats D.'/md.csv' u (100*column(q."_err")/column(q."_theory")) nooutput
+  r = hi - lo + 2 * STATS_max; st = 10**floor(log10(r)); st = r/st > 5 ? 2*st : r/st < 2 ? st/2 : st
+  set ytics st; set autoscale y; set offsets 0, 0, 1, 1
   plot [glo:ghi] D.'/md.csv' u "gammadot":(100*(column(q."_md")/column(q."_theory") - 1)):(100*column(q."_err")/column(q."_theory")) w yerrorbars pt 7 ps 1.1 lw 1.5 lc rgb "black", \
        0 w l lc rgb "#1f5fbf" lw 1.5
   set offsets 0, 0, 0, 0
