@@ -73,11 +73,12 @@ set xlabel 't* = t ({/Symbol e}/md^2)^{1/2}'; set ylabel 'mean cluster size M_2 
 set title Q.'Mean cluster size at $G* = 0.01 (below ${G}_c)'
 plot ${plot%,}
 GP
-plot=""
+plot="" k=0
 while read -r N s rule tc a1 a1e a2 a2e K0 rms n; do
   [ "$rule" != paper ] && [ "$s" = 1 ] || continue
   m=$D/m2_N${N}_s1.dat
-  plot="$plot '$m' u (\$$(dcol "$m" t) - $tc):(1/\$$(dcol "$m" M2)) w p pt 7 ps 0.7 t 'N = $N: t_c = $tc', ($a1 - $a2 * x) w l lw 2.5 t sprintf('fit N = $N: {/Symbol a}_1 = %.3f, {/Symbol a}_2 = %.4f', $a1, $a2),"
+  k=$((k + 1)); case $k in 1) lc='#1f5fbf' ;; 2) lc='#c0392b' ;; *) lc='#27ae60' ;; esac
+  plot="$plot '$m' u (\$$(dcol "$m" t) - $tc):(1/\$$(dcol "$m" M2)) w p pt 7 ps 0.7 lc rgb '$lc' t 'N = $N: t_c = $tc', ($a1 - $a2 * x) w l lw 2.5 lc rgb '$lc' t sprintf('fit: {/Symbol a}_1 = %.3f, {/Symbol a}_2 = %.4f', $a1, $a2),"
 done <<EOT
 $(grep -v '^#' "$D/m2_fit.dat")
 EOT
@@ -195,7 +196,7 @@ set key outside right top vertical font ',11'; set xlabel 'y/d'
 L = $LW
 set arrow 1 from -L/2, graph 0 to -L/2, graph 1 nohead lw 3 lc rgb '#555555'
 set arrow 2 from L/2, graph 0 to L/2, graph 1 nohead lw 3 lc rgb '#555555'
-set label 1 'wall' at -L/2, graph 1.04 center font ',11'; set label 2 'wall' at L/2, graph 1.04 center font ',11'
+set label 1 'wall' at -L/2 + 0.6, graph 0.08 left font ',11'; set label 2 'wall' at L/2 - 0.6, graph 0.08 right font ',11'
 set xrange [-L/2 - 1:L/2 + 1]
 set ylabel 'number density n d^3'
 plot '$pb' u $py:$pn w lp pt 7 t 'bounce-back', '$pp' u $py:$pn w lp pt 5 t 'printed rule', 0.01 * 6 / pi w l dt 2 lc rgb 'black' t 'mean 6{/Symbol f}/{/Symbol p}'
