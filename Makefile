@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt
+        print-version python-check bench-md validate paper bench-fmt python install-python
 
 all: lib cli
 
@@ -173,7 +173,7 @@ tests: $(TESTBIN) $(CLI)
 
 check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python time"
-	@$(MAKE) --no-print-directory WERROR=1 tests lib
+	@$(MAKE) --no-print-directory WERROR=1 tests lib python
 	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
 # The figures as their own check (CI runs it after make check): each a
@@ -182,11 +182,23 @@ check-figures:
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@sh tests/figures.sh $(B)/figures
 
-# The Python package (python/, docs/python.md) against build/'s libsqwell.so
-# and CLI, with Debian's python3 (PYTHON=... for another interpreter).
+# The Python package (python/, docs/python.md).  Its declarations are
+# generated here, at build time, by the C preprocessor over the installed
+# headers and checked against the compiler's struct layout
+# (python/gen_decls.py); the package reads them, never a header.
+# PYTHON: Debian's /usr/bin/python3 (python3-cffi, python3-numpy) if there.
+PYTHON   ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
+PYDECLS  := $(B)/python/sqwell/_decls.py
+PY_SRC   := $(wildcard python/sqwell/*.py)
+python: $(PYDECLS)
+$(PYDECLS): python/gen_decls.py include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h
+	@mkdir -p $(@D)
+	$(PYTHON) python/gen_decls.py --cc "$(CC)" --include include --out $@
+
+# The pytest suite against build/'s libsqwell.so, declarations and CLI.
 python-check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=python
-	@$(MAKE) --no-print-directory B=build lib cli >/dev/null
+	@$(MAKE) --no-print-directory B=build lib cli python >/dev/null
 	@sh python/tests/run.sh $(PYTHON)
 
 # The paper's kinetic-theory figures and two more, from the CLI's numbers.
@@ -293,6 +305,21 @@ $(MAN): sqwell.1 include/sqwell.h
 # `pkg-config --define-prefix` finds a tree that was moved.
 PC_LIBDIR = $(if $(filter $(PREFIX)/lib,$(LIBDIR)),$${prefix}/lib,$(LIBDIR))
 PC_INCDIR = $(if $(filter $(PREFIX)/include,$(INCDIR)),$${prefix}/include,$(INCDIR))
+# The Python package goes to PYTHONDIR (Debian: PREFIX/lib/python3.X/dist-packages,
+# on /usr/bin/python3's path for PREFIX=/usr/local) with its declarations and
+# the path of the library installed here; skipped with a note when PYTHON
+# has no cffi (make deps EXTRA_DEPS=python installs it).
+PYTHONDIR ?= $(shell $(PYTHON) -c 'import sys, sysconfig; p = sysconfig.get_path("purelib", "posix_prefix", vars={"base": "$(PREFIX)"}); print(p.replace("site-packages", "dist-packages") if any(x.endswith("dist-packages") for x in sys.path) else p)' 2>/dev/null)
+install-python:
+	@if $(PYTHON) -c "import cffi" 2>/dev/null && [ -n "$(PYTHONDIR)" ]; then \
+	  $(MAKE) --no-print-directory python >/dev/null && \
+	  install -d $(DESTDIR)$(PYTHONDIR)/sqwell && \
+	  install -m 644 $(PY_SRC) $(DESTDIR)$(PYTHONDIR)/sqwell/ && \
+	  { cat $(PYDECLS); echo; echo "LIBRARY = '$(LIBDIR)/$(SONAME)'"; } > $(DESTDIR)$(PYTHONDIR)/sqwell/_decls.py && \
+	  chmod 644 $(DESTDIR)$(PYTHONDIR)/sqwell/_decls.py && \
+	  echo "install: the Python package sqwell in $(PYTHONDIR)"; \
+	else echo "install: no Python package ($(PYTHON) has no cffi: make deps EXTRA_DEPS=python)"; fi
+
 install: lib cli $(MAN)
 	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR) \
 	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DOCDIR)
@@ -310,6 +337,7 @@ install: lib cli $(MAN)
 	  -e 's|@VERSION@|$(VERSION)|g' pkgconfig/sqwell.pc.in \
 	  > $(DESTDIR)$(PCDIR)/sqwell.pc
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
+	@$(MAKE) --no-print-directory install-python
 
 uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_md.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
@@ -318,6 +346,7 @@ uninstall:
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1 \
 	  $(addprefix $(DESTDIR)$(DOCDIR)/,$(notdir $(DOCS)))
 	rmdir $(DESTDIR)$(DOCDIR) 2>/dev/null || true
+	$(if $(PYTHONDIR),rm -rf $(DESTDIR)$(PYTHONDIR)/sqwell)
 
 clean:
 	rm -rf $(B)

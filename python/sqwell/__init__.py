@@ -8,10 +8,11 @@ cohesive granular gases, Takada & Hayakawa), thin over the C library.
     >>> m.flow_curve(numpy.geomspace(0.1, 10, 100))["gammadot"]
 
 Every number is the C library's: each method is one C call (flow_curve
-too, for the whole array).  The declarations are read from sqwell.h at
-import time and the library is dlopen'ed (cffi ABI mode, no compiler);
-see _lib.py for where both are looked for (SQWELL_LIBRARY, the build
-tree, an installed copy).
+too, for the whole array).  The declarations were generated at build
+time by the C preprocessor and checked against the compiler's struct
+layout (python/gen_decls.py); the library is dlopen'ed (cffi ABI mode, no
+header and no compiler at run time); see _lib.py for where both are
+looked for (SQWELL_LIBRARY, the build tree, an installed copy).
 
 Module contents: Model; Simulation (the event-driven MD of
 sqwell_md.h) and its Clusters; the exceptions SqwellError, InvalidArgument
@@ -25,7 +26,7 @@ raw binding as `ffi` and `lib` for what the wrappers do not cover.
 """
 
 from . import _api
-from ._api import Evolution, constants, ffi, functions, header_path, lib, library_path, version
+from ._api import Evolution, constants, decls_path, ffi, functions, lib, library_path, version
 from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory, RangeError,
                       SqwellError)
 from ._model import Model
@@ -40,7 +41,7 @@ del _cls
 
 __all__ = (["Model", "Simulation", "Clusters", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
             "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
-            "ffi", "lib", "library_path", "header_path", "functions"]
+            "ffi", "lib", "library_path", "decls_path", "functions"]
            + sorted(constants)
            + sorted(c.__name__ for c in _api.types.enums.values())
            + sorted(c.__name__ for c in _api.types.classes.values()))

@@ -5,9 +5,12 @@ import dataclasses
 
 from . import _lib, _types
 
+ffi, lib, decls, library_path, decls_path = _lib.load()
+constants = dict(decls.CONSTANTS)
 # functions: those of sqwell.h; md_functions: sqwell_md.h and sqwell_cluster.h
-ffi, lib, constants, functions, md_functions, library_path, header_path = _lib.load()
-types = _types.Types(ffi)
+functions = list(decls.FUNCTIONS["sqwell.h"])
+md_functions = [f for h, fns in decls.FUNCTIONS.items() if h != "sqwell.h" for f in fns]
+types = _types.Types(ffi, decls.TRUTH_FIELDS)
 
 
 def message(status, err):

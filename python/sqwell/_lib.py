@@ -1,116 +1,131 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Finds libsqwell.so and its header and binds them with cffi (ABI mode).
+"""Finds libsqwell.so and the declarations built for it, binds them (cffi).
 
-No compiler is needed: the library is dlopen'ed and the declarations come
-from sqwell.h, parsed at import time (_cdef.py).  Where the two are looked
-for, first match wins:
+The declarations are the module _decls.py that python/gen_decls.py writes
+at build time from the C preprocessor's reading of the headers, checked
+against the compiler's struct layout (`make` writes
+build/python/sqwell/_decls.py; `make install` installs it inside the
+package).  No header, no compiler is read or run here.  First match wins:
+
+  1. SQWELL_DECLS, the path of a _decls.py;
+  2. the package's own sqwell/_decls.py (an installed or staged copy);
+  3. the build tree this package sits in: ../../build/python/sqwell/_decls.py.
+
+The library, first match wins:
 
   1. SQWELL_LIBRARY, the path of the shared library (an error if it does
      not load: a set variable is never silently ignored);
-  2. the build tree this package sits in: ../../build/libsqwell.so;
-  3. an installed copy (`make install`): PREFIX/lib/libsqwell.so.0.MINOR for
-     PREFIX in sys.prefix, /usr/local, /usr, then whatever
-     ctypes.util.find_library("sqwell") names (the dynamic loader's path).
+  2. the library `make install` recorded in the installed _decls.py;
+  3. the build tree this package sits in: ../../build/libsqwell.so;
+  4. an installed copy: PREFIX/lib/libsqwell.so.0.MINOR for PREFIX in
+     sys.prefix, /usr/local, /usr, then ctypes.util.find_library("sqwell").
 
-The header is SQWELL_HEADER if set, else include/sqwell.h beside the
-library's directory (build/../include in the tree, PREFIX/include when
-installed), else the tree's include/, /usr/local/include, /usr/include.  The header and the
-library must carry the same version.
-
-The headers of the simulation engine (sqwell_md.h) and of the cluster
-analysis (sqwell_cluster.h) are read from the directory of sqwell.h when
-they are there; without them the package still imports, and only
-sqwell.Simulation is unavailable.
+The library's sqw_version_number() must equal the declarations' version,
+and cffi's layout of every struct must equal the compiler's (LAYOUT).
 """
 
 import ctypes.util
 import glob
+import importlib.util
 import os
 import sys
-
-import cffi
-
-from . import _cdef
 
 _PKG = os.path.dirname(os.path.abspath(__file__))
 _TREE = os.path.normpath(os.path.join(_PKG, "..", ".."))
 _PREFIXES = (sys.prefix, "/usr/local", "/usr")
 _LIBDIRS = ("lib", "lib64", "lib/x86_64-linux-gnu")
 # the soname (libsqwell.so.0.MINOR before 1.0) is matched by pattern, so that
-# no version is typed here; the header check below refuses a mismatch
+# no version is typed here; the version check below refuses a mismatch
 _NAMES = ("libsqwell.so.[0-9]*", "libsqwell.so")
-# beside sqwell.h, in this order (each includes sqwell.h, whose #include is dropped)
-EXTRA_HEADERS = ("sqwell_md.h", "sqwell_cluster.h")
+TREE_DECLS = os.path.join(_TREE, "build", "python", "sqwell", "_decls.py")
 
 
-def _parse_all(header):
-    """(cdef, constants, functions of sqwell.h, functions of the extra
-    headers) for sqwell.h and the EXTRA_HEADERS found beside it."""
-    with open(header, encoding="utf-8") as f:
-        cdef, constants, functions = _cdef.parse(f.read())
-    parts, extra = [cdef], []
-    for name in EXTRA_HEADERS:
-        path = os.path.join(os.path.dirname(header), name)
-        if not os.path.exists(path):
-            continue
-        with open(path, encoding="utf-8") as f:
-            c, k, fns = _cdef.parse(f.read())
-        constants.update(k)
-        # sizes that these headers take from sqwell.h (SQW_RESERVED)
-        parts.append(_cdef.substitute(c, constants))
-        extra += fns
-    return "\n".join(parts), constants, functions, extra
+def missing(module, package):
+    """The ImportError for a missing dependency, naming this interpreter
+    and one that has it (Debian's, with its package)."""
+    return ImportError(
+        "sqwell needs %s, which this interpreter (%s) cannot import. Debian's "
+        "/usr/bin/python3 has it once the package %s is installed (apt-get install %s; "
+        "make deps EXTRA_DEPS=python does it): run sqwell with /usr/bin/python3, or "
+        "install %s for %s" % (module, sys.executable, package, package, module, sys.executable))
 
 
-def _candidates():
-    """(library, directory to look for ../include in or None), in order."""
+try:
+    import cffi
+except ImportError as exc:
+    raise missing("cffi", "python3-cffi") from exc
+
+
+def _load_decls():
+    """(the _decls module, its path)."""
+    env = os.environ.get("SQWELL_DECLS")
+    if env:
+        if not os.path.exists(env):
+            raise ImportError("sqwell: SQWELL_DECLS=%s: no such file" % env)
+        path = env
+    elif os.path.exists(os.path.join(_PKG, "_decls.py")):
+        path = os.path.join(_PKG, "_decls.py")
+    elif os.path.exists(TREE_DECLS):
+        path = TREE_DECLS
+    else:
+        raise ImportError("sqwell: the declarations _decls.py are not built: run make "
+                          "(it writes %s) or make install" % TREE_DECLS)
+    spec = importlib.util.spec_from_file_location("sqwell._decls", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod, path
+
+
+def layout_of(ffi):
+    """cffi's layout of every struct: {name: {"size", "offsets"}}, as
+    gen_decls.py records the compiler's."""
+    out = {}
+    for name in ffi.list_types()[0]:
+        t = ffi.typeof(name)
+        if t.kind == "struct" and t.fields is not None:
+            out[name] = {"size": ffi.sizeof(t),
+                         "offsets": {f: cf.offset for f, cf in t.fields}}
+    return out
+
+
+def _candidates(decls):
+    """The library paths to try, in order, and whether SQWELL_LIBRARY set them."""
     env = os.environ.get("SQWELL_LIBRARY")
     if env:
         if not os.path.exists(env):
             raise ImportError("sqwell: SQWELL_LIBRARY=%s: no such file" % env)
-        return [(env, os.path.dirname(os.path.abspath(env)))], True
+        return [env], True
     found = []
+    recorded = getattr(decls, "LIBRARY", None)
+    if recorded and os.path.exists(recorded):
+        found.append(recorded)
     tree_lib = os.path.join(_TREE, "build", "libsqwell.so")
     if os.path.exists(tree_lib):
-        found.append((tree_lib, os.path.dirname(tree_lib)))
+        found.append(tree_lib)
     for prefix in _PREFIXES:
         for libdir in _LIBDIRS:
             for name in _NAMES:
-                for path in sorted(glob.glob(os.path.join(prefix, libdir, name)), reverse=True):
-                    found.append((path, os.path.join(prefix, "lib")))
+                found += sorted(glob.glob(os.path.join(prefix, libdir, name)), reverse=True)
     name = ctypes.util.find_library("sqwell")
     if name:
-        found.append((name, None))
+        found.append(name)
     return found, False
 
 
-def _header(libdir):
-    env = os.environ.get("SQWELL_HEADER")
-    if env:
-        return env
-    dirs = [os.path.join(libdir, "..", "include")] if libdir else []
-    dirs += [os.path.join(_TREE, "include"), "/usr/local/include", "/usr/include"]
-    for d in dirs:
-        path = os.path.normpath(os.path.join(d, "sqwell.h"))
-        if os.path.exists(path):
-            return path
-    raise ImportError("sqwell: sqwell.h not found (looked in %s); set SQWELL_HEADER"
-                      % ", ".join(dirs))
-
-
 def load():
-    """Returns (ffi, lib, constants, functions of sqwell.h, functions of
-    the extra headers, library path, header path)."""
-    candidates, from_env = _candidates()
+    """Returns (ffi, lib, decls module, library path, declarations path)."""
+    decls, decls_path = _load_decls()
+    ffi = cffi.FFI()
+    ffi.cdef(decls.CDEF)
+    if layout_of(ffi) != decls.LAYOUT:
+        raise ImportError("sqwell: cffi lays out the structs of %s unlike the compiler "
+                          "did when it was built: rebuild it (make)" % decls_path)
+    candidates, from_env = _candidates(decls)
     if not candidates:
         raise ImportError("sqwell: libsqwell.so not found: build it (make) or set "
                           "SQWELL_LIBRARY to its path")
     errors = []
-    for path, libdir in candidates:
-        header = _header(libdir)
-        cdef, constants, functions, extra = _parse_all(header)
-        ffi = cffi.FFI()
-        ffi.cdef(cdef)
+    for path in candidates:
         try:
             lib = ffi.dlopen(path)
         except OSError as exc:
@@ -118,11 +133,10 @@ def load():
                 raise ImportError("sqwell: SQWELL_LIBRARY=%s: %s" % (path, exc)) from exc
             errors.append("%s: %s" % (path, exc))
             continue
-        want = (constants["SQW_VERSION_MAJOR"] * 10000 + constants["SQW_VERSION_MINOR"] * 100
-                + constants["SQW_VERSION_PATCH"])
+        want = decls.CONSTANTS["SQW_VERSION_NUMBER"]
         have = lib.sqw_version_number()
         if have != want:
-            raise ImportError("sqwell: %s is version %d but %s declares %d"
-                              % (path, have, header, want))
-        return ffi, lib, constants, functions, extra, path, header
+            raise ImportError("sqwell: %s is version %d but the declarations %s are for %d"
+                              % (path, have, decls_path, want))
+        return ffi, lib, decls, path, decls_path
     raise ImportError("sqwell: no libsqwell.so could be loaded: " + "; ".join(errors))

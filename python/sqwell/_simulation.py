@@ -67,7 +67,7 @@ class Simulation(CHandle):
                  boundary="lees-edwards", T0=None, seed=1, eps=1, wall="bounce-back",
                  cell_width=1, collapse_hits=1e4, collapse_time=1):
         if "sqw_md_new" not in a.md_functions:
-            raise ImportError("sqwell: sqwell_md.h was not found beside %s" % a.header_path)
+            raise ImportError("sqwell: the declarations %s have no sqwell_md.h" % a.decls_path)
         p = a.ffi.new("sqw_md_params *")
         a.lib.sqw_md_params_default(p)
         p.cells = _int("cells", cells)

@@ -2,7 +2,7 @@
 """Python types made from the C types that cffi parsed out of sqwell.h.
 
 Nothing here lists a field by hand: a field added to a struct in the
-header appears in its dataclass and numpy dtype at the next import.
+header appears in its dataclass and numpy dtype at the next build.
 
   - every C enum becomes an IntEnum: `sqw_branch` -> Branch, with the
     members' common prefix dropped (SQW_BRANCH_UPPER -> Branch.UPPER);
@@ -10,7 +10,8 @@ header appears in its dataclass and numpy dtype at the next import.
     `sqw_steady` -> Steady, compared by value (by identity where a field
     is an array, e.g. Stability).  A field named like a Python keyword
     gets a '_' (`lambda` -> `lambda_`); an enum field holds its IntEnum, a
-    field in BOOL_FIELDS a bool, sqw_complex a Python complex, an array a
+    field typed _Bool, or int and documented as a truth value ("1 if ...",
+gen_decls.py's TRUTH_FIELDS), a bool, sqw_complex a Python complex, an array a
     numpy array (sqw_complex[3] -> complex128), and a double that is NaN
     (the header's "NaN if none", e.g. T_lb) holds None;
   - the reserved tail of a struct (sqwell.h, "ABI policy") is layout, not
@@ -30,14 +31,16 @@ class _Numpy:
     steady, ...) need none, so they work under an interpreter without it."""
 
     def __getattr__(self, name):
-        import numpy
+        try:
+            import numpy
+        except ImportError as exc:
+            from ._lib import missing
+            raise missing("numpy", "python3-numpy") from exc
         return getattr(numpy, name)
 
 
 np = _Numpy()
 
-# int fields that are truth values in the header's words
-BOOL_FIELDS = frozenset({"stable"})
 # the ABI's room to grow (sqwell.h, "ABI policy"): layout, not data
 RESERVED = "reserved"
 
@@ -76,8 +79,9 @@ def _enum_class(ctype):
 class Types:
     """Holds the enums, dataclasses and dtypes of one parsed header."""
 
-    def __init__(self, ffi):
+    def __init__(self, ffi, truth_fields=()):
         self.ffi = ffi
+        self.truth = frozenset(truth_fields)
         self.enums = {}     # 'sqw_branch' -> Branch
         self.classes = {}   # 'sqw_steady' -> Steady
         self._dtypes = {}
@@ -128,7 +132,7 @@ class Types:
             return np.frombuffer(buf, self.dtype_of(item)).reshape(_shape(ctype)).copy()
         if kind == "enum":
             return self.enums[self._key(ctype)](cdata)
-        if field in BOOL_FIELDS:
+        if field in self.truth or kind == "primitive" and ctype.cname == "_Bool":
             return bool(cdata)
         if isinstance(cdata, float) and math.isnan(cdata):
             return None
@@ -155,6 +159,8 @@ class Types:
             dt = np.dtype("u%d" % size)
         elif ctype.cname in ("double", "float"):
             dt = np.dtype("f%d" % size)
+        elif ctype.cname == "_Bool":
+            dt = np.dtype("u%d" % size)
         elif ctype.cname == "char":
             dt = np.dtype("S1")
         else:
@@ -167,12 +173,13 @@ class Types:
         return self.dtype_of(self.ffi.typeof(name))
 
     def result_dtype(self, name, extra=()):
-        """A packed dtype with the data fields of struct `name` (BOOL_FIELDS
-        as numpy bool, no reserved tail), then the (name, dtype) pairs in
+        """A packed dtype with the data fields of struct `name` (truth
+        values as numpy bool, no reserved tail), then the (name, dtype) pairs in
         extra."""
         c = self.dtype(name)
-        fields = [(f, np.bool_ if f in BOOL_FIELDS else c.fields[f][0])
-                  for f, _ in data_fields(self.ffi.typeof(name))]
+        fields = [(f, np.bool_ if f in self.truth or ft.type.cname == "_Bool"
+                   else c.fields[f][0])
+                  for f, ft in data_fields(self.ffi.typeof(name))]
         return np.dtype(fields + list(extra))
 
 

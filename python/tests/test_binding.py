@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The binding itself: the cdef made from the header, the lookup, the types."""
+"""The binding itself: the declarations generated at build time, checked
+against the compiler, the lookup, the types."""
 
 import os
 import re
@@ -10,71 +11,183 @@ import cffi
 import pytest
 
 import sqwell
-from sqwell import _cdef
+from sqwell import _lib
 from conftest import TREE
 
-HEADER = os.path.join(TREE, "include", "sqwell.h")
+INCLUDE = os.path.join(TREE, "include")
+sys.path.insert(0, os.path.join(TREE, "python"))
+import gen_decls  # noqa: E402
 
 
 def test_loaded_from_this_tree():
-    assert os.path.samefile(sqwell.header_path, HEADER)
+    assert os.path.samefile(sqwell.decls_path, _lib.TREE_DECLS)
     assert os.path.samefile(os.path.dirname(sqwell.library_path), os.path.join(TREE, "build"))
 
 
 def test_every_api_function_is_bound():
-    text = open(HEADER).read()
-    declared = re.findall(r"^SQW_API\b[^(]*?\b(sqw_\w+)\s*\(", text, flags=re.M)
-    assert declared and declared == sqwell.functions
-    for name in declared:
+    # the names the preprocessor saw declared, each present in the library
+    for header in gen_decls.HEADERS:
+        text = open(os.path.join(INCLUDE, header)).read()
+        declared = re.findall(r"^SQW_API\b[^(]*?\b(sqw_\w+)\s*\(", text, flags=re.M)
+        assert declared and declared == sqwell._api.decls.FUNCTIONS[header], header
+    for name in sqwell.functions + sqwell._api.md_functions:
         assert callable(getattr(sqwell.lib, name)), name
 
 
-def test_cdef_parses_alone():
-    cdef, constants, functions = _cdef.parse(open(HEADER).read())
-    ffi = cffi.FFI()
-    ffi.cdef(cdef)  # raises on anything the stripping left behind
-    assert "SQW_API" not in cdef and "extern" not in cdef and "#" not in cdef
-    assert constants["SQW_T_MIN"] == 1e-8 and constants["SQW_T_MAX"] == 1e12
+def _probe(ffi, include, tmp_path):
+    """The compiler's layout and constants for ffi's structs under include."""
+    macros = gen_decls.macro_candidates(
+        gen_decls.preprocess("cc", include, _stubs(tmp_path), gen_decls.HEADERS, macros=True))
+    src = gen_decls.probe_program(ffi, gen_decls.HEADERS, macros)
+    return gen_decls.parse_probe(gen_decls.compile_and_run("cc", include, src, str(tmp_path)))
+
+
+def _stubs(tmp_path):
+    d = tmp_path / "stubs"
+    d.mkdir(exist_ok=True)
+    for name, text in gen_decls.STUBS.items():
+        (d / name).write_text(text)
+    return str(d)
+
+
+def test_binding_layout_is_the_compilers(tmp_path):
+    # the drift check: the loaded binding's struct sizes and offsets (as
+    # cffi lays them out) and constants against what cc reports for the
+    # headers of this tree now; a header changed without a rebuild fails
+    layout, constants = _probe(sqwell.ffi, INCLUDE, tmp_path)
+    assert _lib.layout_of(sqwell.ffi) == layout
+    assert len(layout) >= 20 and "sqw_md_params" in layout
+    assert sqwell.constants == constants
     assert sqwell.SQW_T_MIN == 1e-8 and isinstance(sqwell.SQW_VERSION_MAJOR, int)
+    assert sqwell.SQW_SERIES_DETECT == 2 ** 64 - 1  # ((size_t)-1), the compiler's value
 
 
-def test_parser_on_a_header_of_every_shape():
-    text = r'''
-/* a comment with a ; and SQW_API f( in it */
-#ifndef X_H
-#define X_H
-#include <stddef.h>
-#define SQW_A 3            /* int */
-#define SQW_B -2.5e-3      // float
-#define SQW_C \
-  (SQW_A * 2)
-#define SQW_S "text"
-#ifdef __cplusplus
-extern "C" {
-#endif
-#if defined(SQW_BUILDING_LIBRARY) && defined(__GNUC__)
-#define SQW_API __attribute__((visibility("default")))
+def _copy_headers(tmp_path, edit=None):
+    inc = tmp_path / "include"
+    inc.mkdir()
+    for h in gen_decls.HEADERS:
+        text = open(os.path.join(INCLUDE, h)).read()
+        if edit and h in edit:
+            text = edit[h](text)
+        (inc / h).write_text(text)
+    return str(inc)
+
+
+def test_drift_is_seen(tmp_path):
+    # a field inserted in the header: the compiler's offsets then differ
+    # from the binding's, which is what the test above would report
+    inc = _copy_headers(tmp_path, {"sqwell.h": lambda t: t.replace(
+        "typedef struct sqw_steady {\n", "typedef struct sqw_steady {\n  double added;\n", 1)})
+    layout, _ = _probe(sqwell.ffi, inc, tmp_path)
+    assert layout["sqw_steady"] != _lib.layout_of(sqwell.ffi)["sqw_steady"]
+
+
+HOSTILE = r'''
+#define SQW_HOSTILE_N (2*128)
+#if defined(__GNUC__)
+#define SQW_DEPRECATED(msg) __attribute__((deprecated(msg)))
 #else
-#define SQW_API
+#define SQW_DEPRECATED(msg)
 #endif
-typedef enum sqw_k { SQW_K_A = 0, SQW_K_B = 1 } sqw_k;
-typedef struct sqw_p { double x; int y[2]; double reserved[SQW_A]; } sqw_p;
-SQW_API int sqw_f(const sqw_p *p,
-                  size_t n);   /* spans lines */
-SQW_API double sqw_g(void);
-#ifdef __cplusplus
-}
-#endif
-#endif
+typedef struct sqw_hostile {
+  double a[(2*128)];     /* an expression as array size */
+  double b[SQW_HOSTILE_N];
+  _Bool flag;
+} sqw_hostile;
+SQW_API SQW_DEPRECATED("use sqw_version") int sqw_old_version(void);
+static inline double sqw_sq(double x) { if (x) { return x * x; } return 0; }
+_Static_assert(sizeof(double) == 8, "doubles");
+SQW_API int sqw_hostile_fill(sqw_hostile *h,
+                             unsigned long n) __attribute__((nonnull));
 '''
-    cdef, constants, functions = _cdef.parse(text)
-    assert constants == {"SQW_A": 3, "SQW_B": -2.5e-3}
-    assert functions == ["sqw_f", "sqw_g"]
+
+
+def test_generator_takes_what_broke_the_regex_parser(tmp_path):
+    # a deprecation attribute, a static inline helper, an array size (2*128),
+    # a _Static_assert: each made the import-time regex parser fail
+    inc = _copy_headers(tmp_path, {"sqwell.h": lambda t: t.replace(
+        "#ifdef __cplusplus\n}\n#endif", HOSTILE + "#ifdef __cplusplus\n}\n#endif")})
+    cdef, per_header, constants, layout, truth = gen_decls.generate("cc", inc)
     ffi = cffi.FFI()
     ffi.cdef(cdef)
-    assert ffi.typeof("sqw_k").elements == {0: "SQW_K_A", 1: "SQW_K_B"}
-    assert [f for f, _ in ffi.typeof("sqw_p").fields] == ["x", "y", "reserved"]
-    assert ffi.typeof("sqw_p").fields[2][1].type.length == 3  # SQW_A written in
+    assert ffi.typeof("sqw_hostile").fields[0][1].type.length == 256
+    assert layout["sqw_hostile"]["size"] == ffi.sizeof("sqw_hostile") == 2 * 256 * 8 + 8
+    assert "sqw_sq" not in cdef and "deprecated" not in cdef and "static" not in cdef
+    assert per_header["sqwell.h"][-2:] == ["sqw_old_version", "sqw_hostile_fill"]
+    assert constants["SQW_HOSTILE_N"] == 256
+    assert "stable" in truth and "converged" in truth
+
+
+def _import_in(env_extra, code="import sqwell; print(sqwell.library_path)", path=None):
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SQWELL_")}
+    env.update(PYTHONPATH=path or os.path.join(TREE, "python"), PYTHONDONTWRITEBYTECODE="1",
+               **env_extra)
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=env, cwd="/", check=False)
+
+
+def test_sqwell_library_wins_and_a_bad_one_is_an_error(tmp_path):
+    lib = os.path.realpath(os.path.join(TREE, "build", "libsqwell.so"))
+    r = _import_in({"SQWELL_LIBRARY": lib})
+    assert r.returncode == 0 and r.stdout.strip() == lib, r.stderr
+    r = _import_in({"SQWELL_LIBRARY": str(tmp_path / "nothing.so")})
+    assert r.returncode != 0 and "SQWELL_LIBRARY" in r.stderr
+
+
+def _decls_with(tmp_path, old, new):
+    text = open(_lib.TREE_DECLS).read()
+    assert old in text
+    path = tmp_path / "_decls.py"
+    path.write_text(text.replace(old, new, 1))
+    return str(path)
+
+
+def test_declarations_version_must_match_the_library(tmp_path):
+    n = sqwell.constants["SQW_VERSION_NUMBER"]
+    path = _decls_with(tmp_path, "'SQW_VERSION_NUMBER': %d" % n, "'SQW_VERSION_NUMBER': 990000")
+    r = _import_in({"SQWELL_DECLS": path})
+    assert r.returncode != 0 and "ImportError" in r.stderr and "version" in r.stderr
+
+
+def test_a_layout_unlike_the_compilers_is_refused(tmp_path):
+    size = sqwell.ffi.sizeof("sqw_steady")
+    path = _decls_with(tmp_path, "'sqw_steady': {'size': %d" % size,
+                       "'sqw_steady': {'size': %d" % (size + 8))
+    r = _import_in({"SQWELL_DECLS": path})
+    assert r.returncode != 0 and "lays out" in r.stderr
+
+
+def test_issue_command_prints_the_cli_critical_temperature():
+    r = _import_in({}, "import sqwell; print(sqwell.Model().critical_point())")
+    assert r.returncode == 0, r.stderr
+    T_c = float(re.search(r"T_c=([^,]+),", r.stdout).group(1))
+    cli = subprocess.run([os.path.join(TREE, "build", "sqwell"), "--format", "json", "critical"],
+                         capture_output=True, text=True, check=True)
+    assert T_c == float(re.search(r'"T_c": ([^,]+),', cli.stdout).group(1))
+
+
+def test_make_install_installs_a_package_that_needs_no_header(tmp_path):
+    # `make install` into a scratch prefix; then its headers are removed:
+    # the installed package still imports, finds the installed library
+    # (recorded at install time) and gives the tree's numbers
+    import shutil
+    prefix = tmp_path / "prefix"
+    r = subprocess.run(["make", "-s", "--no-print-directory", "install", "PREFIX=%s" % prefix],
+                       cwd=TREE, capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stdout + r.stderr
+    site = [os.path.dirname(p) for p in
+            subprocess.run(["find", str(prefix), "-name", "_decls.py", "-path", "*/sqwell/*"],
+                           capture_output=True, text=True, check=True).stdout.split()]
+    assert len(site) == 1, r.stdout
+    shutil.rmtree(prefix / "include")
+    code = ("import sqwell; print(sqwell.library_path); print(sqwell.decls_path); "
+            "print(repr(sqwell.Model().critical_point().T_c))")
+    r = _import_in({}, code, path=os.path.dirname(site[0]))
+    assert r.returncode == 0, r.stderr
+    got_lib, got_decls, T_c = r.stdout.split()
+    assert os.path.samefile(got_lib, prefix / "lib" / os.path.basename(got_lib))
+    assert got_decls.startswith(str(prefix))
+    assert float(T_c) == sqwell.Model().critical_point().T_c
 
 
 def test_types_follow_the_header():
@@ -100,70 +213,23 @@ def test_dataclasses_are_frozen(paper):
     assert isinstance(s.branch, sqwell.Branch) and isinstance(s.stable, bool)
 
 
-def _import_in(env_extra, code="import sqwell; print(sqwell.library_path)"):
-    env = dict(os.environ, PYTHONPATH=os.path.join(TREE, "python"), **env_extra)
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          env=env, cwd="/", check=False)
-
-
-def test_sqwell_library_wins_and_a_bad_one_is_an_error(tmp_path):
-    lib = os.path.realpath(os.path.join(TREE, "build", "libsqwell.so"))
-    r = _import_in({"SQWELL_LIBRARY": lib})
-    assert r.returncode == 0 and r.stdout.strip() == lib, r.stderr
-    r = _import_in({"SQWELL_LIBRARY": str(tmp_path / "nothing.so")})
-    assert r.returncode != 0 and "SQWELL_LIBRARY" in r.stderr
-
-
-def test_header_version_must_match_the_library(tmp_path):
-    text = open(HEADER).read()
-    bumped = re.sub(r"#define SQW_VERSION_MAJOR \d+", "#define SQW_VERSION_MAJOR 99", text)
-    (tmp_path / "sqwell.h").write_text(bumped)
-    r = _import_in({"SQWELL_HEADER": str(tmp_path / "sqwell.h")})
-    assert r.returncode != 0 and "ImportError" in r.stderr and "version" in r.stderr
-
-
-def test_issue_command_prints_the_cli_critical_temperature():
-    # the "Done when" line of issue 13, run as a user would
-    r = _import_in({}, "import sqwell; print(sqwell.Model().critical_point())")
-    assert r.returncode == 0, r.stderr
-    T_c = float(re.search(r"T_c=([^,]+),", r.stdout).group(1))
-    cli = subprocess.run([os.path.join(TREE, "build", "sqwell"), "--format", "json", "critical"],
-                         capture_output=True, text=True, check=True)
-    assert T_c == float(re.search(r'"T_c": ([^,]+),', cli.stdout).group(1))
-
-
-def test_an_installed_copy_outside_the_tree(tmp_path):
-    # `make install` into a scratch prefix, the package copied as pip would
-    # put it: SQWELL_LIBRARY finds the library and the header beside it
-    import shutil
-    prefix = tmp_path / "prefix"
-    subprocess.run(["make", "-s", "--no-print-directory", "install", "PREFIX=%s" % prefix],
-                   cwd=TREE, check=True, capture_output=True)
-    site = tmp_path / "site"
-    shutil.copytree(os.path.join(TREE, "python", "sqwell"), site / "sqwell",
-                    ignore=shutil.ignore_patterns("__pycache__"))
-    lib = str((prefix / "lib" / "libsqwell.so").resolve())
-    env = {k: v for k, v in os.environ.items() if not k.startswith("SQWELL_")}
-    env.update(PYTHONPATH=str(site), SQWELL_LIBRARY=lib, PYTHONDONTWRITEBYTECODE="1")
-    code = ("import sqwell; print(sqwell.library_path); print(sqwell.header_path); "
-            "print(repr(sqwell.Model().critical_point().T_c))")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
-                       cwd=str(tmp_path), check=False)
-    assert r.returncode == 0, r.stderr
-    got_lib, got_header, T_c = r.stdout.split()
-    assert got_lib == lib and os.path.samefile(got_header, prefix / "include" / "sqwell.h")
-    assert float(T_c) == sqwell.Model().critical_point().T_c
-
-
 def test_scalar_functions_need_no_numpy():
-    # numpy is imported at first use: an interpreter without it (this
-    # machine's pyenv python3 comes first on PATH and has only cffi) still
-    # runs the issue's one-liner; the array functions then raise ImportError
+    # numpy is imported at first use: an interpreter without it still runs
+    # the scalar functions; the array functions then raise an ImportError
+    # that names this interpreter and Debian's, with its package
     code = ("import sys; sys.modules['numpy'] = None; import sqwell; m = sqwell.Model(); "
             "print(repr(m.critical_point().T_c)); print(m.steady(1.0).branch.name)\n"
-            "try:\n    m.flow_curve([1.0])\nexcept ImportError:\n    print('without-numpy')")
+            "try:\n    m.flow_curve([1.0])\nexcept ImportError as e:\n    print(repr(str(e)))")
     r = _import_in({}, code)
     assert r.returncode == 0, r.stderr
-    T_c, branch, last = r.stdout.split()
-    assert float(T_c) == sqwell.Model().critical_point().T_c
-    assert (branch, last) == ("UPPER", "without-numpy")
+    T_c, branch, msg = r.stdout.split("\n")[:3]
+    assert float(T_c) == sqwell.Model().critical_point().T_c and branch == "UPPER"
+    assert sys.executable in msg and "/usr/bin/python3" in msg and "python3-numpy" in msg
+
+
+def test_without_cffi_the_import_error_says_where_it_is():
+    r = _import_in({}, "import sys; sys.modules['cffi'] = None; import sqwell")
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert last.startswith("ImportError") and sys.executable in last
+    assert "/usr/bin/python3" in last and "python3-cffi" in last
