@@ -1,56 +1,39 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
 
-import re
-
 from . import _api as a
-from . import _types
+from . import _args, _types
 from ._errors import InvalidArgument, from_status
 from ._handle import CHandle
 from ._types import np  # numpy on first use: scalar methods need none
 
-
-def _real(name, x):
-    """float(x) for a real scalar; TypeError for anything else (arrays
-    included: only flow_curve is vectorised, through one C call)."""
-    array = isinstance(x, (list, tuple)) or getattr(x, "shape", ()) != ()
-    if isinstance(x, (str, bytes)) or array:
-        raise TypeError("%s must be a real number, not %s%s" % (
-            name, type(x).__name__,
-            " (for an array of temperatures use Model.flow_curve)" if array else ""))
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        raise TypeError("%s must be a real number, not %s" % (name, type(x).__name__)) from None
+_real = _args.real
+_choice = _args.choice
 
 
-def _choice(name, value, cls):
-    """The value of IntEnum cls given as a member, its int value or its
-    name in any case with '-' for '_' ('fixed-shear')."""
-    if isinstance(value, int) and not isinstance(value, bool):
-        if value in cls._value2member_map_:
-            return int(value)
-    elif isinstance(value, str):
-        key = value.upper().replace("-", "_")
-        if key in cls.__members__:
-            return int(cls[key])
-    raise InvalidArgument("%s = %r is not one of %s" % (
-        name, value, ", ".join(m.lower().replace("_", "-") for m in cls.__members__)))
+def _scalar(name, x):
+    """A real scalar argument of a Model method (only flow_curve takes arrays)."""
+    return _args.real(name, x, " (for an array of temperatures use Model.flow_curve)"
+                      if _args._is_array(x) else "")
 
 
 class Model(CHandle):
     """An immutable libsqwell model (sqw_model) for the parameters given.
 
-    Model(e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
-    e the restitution coefficient, lambda_ the well range over the
-    diameter (`lambda` is a Python keyword), phi the packing fraction,
-    nu12 "printed" or "derived", method "fast" or "plain" (or the enums
-    Nu12Convention, Method).  The defaults are the paper's.
+    Model(e=None, lambda_=None, phi=None, nu12=None, method=None): e the
+    restitution coefficient, lambda_ the well range over the diameter
+    (`lambda` is a Python keyword), phi the packing fraction, nu12
+    "printed" or "derived", method "fast" or "plain" (or the enums
+    Nu12Convention, Method).  None (each default) is the library's
+    default, sqw_params_default: the paper's parameters.
 
     A context manager (`with Model() as m:` frees it at the end) and freed
     by the garbage collector otherwise.  Like the C model it may be shared
-    by any number of threads (cffi releases the GIL during each call); only
-    close() must not run while another thread is using the model.
+    by any number of threads (cffi releases the GIL during each call);
+    close() from one thread while another is in a call frees the model
+    when that call returns (later calls raise InvalidArgument).
+    copy.copy, copy.deepcopy and pickle make a new, independent Model of
+    the same parameters.
 
     Scalar functions return frozen dataclasses with the C field names;
     failures raise the SqwellError subclass of the C status, with the C
@@ -58,34 +41,43 @@ class Model(CHandle):
     """
     _what = "model"
 
-    def __init__(self, e=0.99, lambda_=1.5, phi=0.01, nu12="printed", method="fast"):
+    def __init__(self, e=None, lambda_=None, phi=None, nu12=None, method=None):
         p = a.ffi.new("sqw_params *")
         a.lib.sqw_params_default(p)
-        p.e, p.phi = _real("e", e), _real("phi", phi)
-        setattr(p, "lambda", _real("lambda_", lambda_))  # a Python keyword
-        p.nu12 = _choice("nu12", nu12, a.types.enums["sqw_nu12_convention"])
-        p.method = _choice("method", method, a.types.enums["sqw_method"])
+        _args.fill(p, "e", e, _real)
+        _args.fill(p, "lambda_", lambda_, _real)
+        _args.fill(p, "phi", phi, _real)
+        _args.fill(p, "nu12", nu12, _choice, a.types.enums["sqw_nu12_convention"])
+        _args.fill(p, "method", method, _choice, a.types.enums["sqw_method"])
         out = a.ffi.new("sqw_model **")
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_model_new(p, out, err)
         if st:
-            # the name the user gave: lambda_ (lambda is a Python keyword)
-            raise from_status(st, re.sub(r"\blambda\b", "lambda_", a.message(st, err)))
-        self._h = a.ffi.gc(out[0], a.lib.sqw_model_free)
+            raise from_status(st, _args.as_user(a.message(st, err)))
+        self._own(out[0], a.lib.sqw_model_free)
 
+    def _args(self):
+        p = self.params
+        return (p.e, p.lambda_, p.phi, int(p.nu12), int(p.method))
+
+    def __copy__(self):
+        return Model(*self._args())
+
+    def __reduce__(self):
+        return (Model, self._args())
 
     def _call(self, fn, args, out_type):
         """fn(model, *args, out, err) -> the converted *out."""
-        m = self._ptr()
         out = a.ffi.new(out_type + " *")
         err = a.ffi.new("sqw_error *")
-        st = fn(m, *args, out, err)
+        with self._use() as m:
+            st = fn(m, *args, out, err)
         if st:
             raise from_status(st, a.message(st, err))
         return a.types.convert(out[0], a.ffi.typeof(out_type))
 
     def __repr__(self):
-        if self._h is None:
+        if self.closed:
             return "<sqwell.Model (closed)>"
         p = self.params
         return "sqwell.Model(e=%r, lambda_=%r, phi=%r, nu12=%r, method=%r)" % (
@@ -100,20 +92,20 @@ class Model(CHandle):
 
     def integrals(self, T):
         """zeta1, nu0, nu11, nu12 at T, each an Fn3 (value, d1, d2)."""
-        return self._call(a.lib.sqw_integrals_eval, (_real("T", T),), "sqw_integrals")
+        return self._call(a.lib.sqw_integrals_eval, (_scalar("T", T),), "sqw_integrals")
 
     def rates(self, T):
         """nu and zeta (1/t0) at T, each an Fn3 (value, d1, d2)."""
-        return self._call(a.lib.sqw_rates_eval, (_real("T", T),), "sqw_rates")
+        return self._call(a.lib.sqw_rates_eval, (_scalar("T", T),), "sqw_rates")
 
     def bagnold(self, gammadot):
         """The hard-sphere (Bagnold) reference at a shear rate: Bagnold."""
-        return self._call(a.lib.sqw_bagnold_eval, (_real("gammadot", gammadot),),
+        return self._call(a.lib.sqw_bagnold_eval, (_scalar("gammadot", gammadot),),
                           "sqw_bagnold")
 
     def steady(self, T):
         """The steady state at temperature T (Steady); NoSolution where none."""
-        return self._call(a.lib.sqw_steady_at_T, (_real("T", T),), "sqw_steady")
+        return self._call(a.lib.sqw_steady_at_T, (_scalar("T", T),), "sqw_steady")
 
     def critical_point(self):
         """The critical point (Critical); fields the header calls NaN-if-none
@@ -124,28 +116,29 @@ class Model(CHandle):
         """Linear stability at T (Stability: M a 3x3 array, eig a complex
         array by decreasing real part); matrix "fixed-shear" or "paper"."""
         which = _choice("matrix", matrix, a.types.enums["sqw_matrix"])
-        return self._call(a.lib.sqw_stability_at_T, (_real("T", T), which), "sqw_stability")
+        return self._call(a.lib.sqw_stability_at_T, (_scalar("T", T), which), "sqw_stability")
 
     def _counted(self, fn, args, item):
         """For the C functions (model, *args, out, cap, n, err) that fail
         with SQW_ERANGE, writing nothing, when cap is below the count (and
         count with out NULL, cap 0): a tuple of every item, converted.  One
         C call when there are at most 8, else three."""
-        m = self._ptr()
         n = a.ffi.new("size_t *")
         err = a.ffi.new("sqw_error *")
         cap = 8
-        for _ in range(3):  # the count of one model never changes: 2 suffice
-            out = a.ffi.new(item + "[]", cap)
-            st = fn(m, *args, out, cap, n, err)
-            if st != a.lib.SQW_ERANGE:
-                break
-            st = fn(m, *args, a.ffi.NULL, 0, n, err)  # more than cap: count
-            if st:
-                break
-            cap = max(n[0], cap + 1)
-        else:
-            raise from_status(a.lib.SQW_ERANGE, "more items than the count said, three times")
+        with self._use() as m:
+            for _ in range(3):  # the count of one model never changes: 2 suffice
+                out = a.ffi.new(item + "[]", cap)
+                st = fn(m, *args, out, cap, n, err)
+                if st != a.lib.SQW_ERANGE:
+                    break
+                st = fn(m, *args, a.ffi.NULL, 0, n, err)  # more than cap: count
+                if st:
+                    break
+                cap = max(n[0], cap + 1)
+            else:
+                raise from_status(a.lib.SQW_ERANGE,
+                                  "more items than the count said, three times")
         if st:
             raise from_status(st, a.message(st, err))
         t = a.ffi.typeof(item)
@@ -155,7 +148,7 @@ class Model(CHandle):
         """Every steady state at shear rate gammadot, hottest first (at most
         one per monotone piece of gammadot(T)): a tuple of Steady, empty
         below the critical shear rate."""
-        return self._counted(a.lib.sqw_shear_states, (_real("gammadot", gammadot),),
+        return self._counted(a.lib.sqw_shear_states, (_scalar("gammadot", gammadot),),
                              "sqw_steady")
 
     def folds(self):
@@ -169,9 +162,11 @@ class Model(CHandle):
         fields of Steady (same names; `stable` numpy bool) and `exists`
         (bool): where exists is False there is no steady state at that T,
         and every field but T is 0."""
-        m = self._ptr()
-        T = np.asarray(T)
-        if T.dtype.kind not in "biuf":
+        try:
+            T = np.asarray(T)
+        except (ValueError, TypeError, OverflowError):
+            raise TypeError("T must be real numbers (an array of any shape)") from None
+        if T.dtype.kind not in "iuf":
             raise TypeError("T must be real numbers, not %s" % T.dtype)
         flat = np.ascontiguousarray(T, dtype=np.float64).ravel()
         n = flat.size
@@ -180,9 +175,11 @@ class Model(CHandle):
         cbuf = np.zeros(n, a.types.dtype("sqw_steady"))
         status = np.empty(n, np.intc)
         err = a.ffi.new("sqw_error *")
-        st = a.lib.sqw_flow_curve(m, a.ffi.from_buffer("double[]", flat), n,
-                                  a.ffi.from_buffer("sqw_steady[]", cbuf, require_writable=True),
-                                  a.ffi.from_buffer("int[]", status, require_writable=True), err)
+        with self._use() as m:
+            st = a.lib.sqw_flow_curve(
+                m, a.ffi.from_buffer("double[]", flat), n,
+                a.ffi.from_buffer("sqw_steady[]", cbuf, require_writable=True),
+                a.ffi.from_buffer("int[]", status, require_writable=True), err)
         if st:
             msg = a.message(st, err)
             if msg.startswith("T[i] "):  # name the element the user gave
@@ -192,28 +189,32 @@ class Model(CHandle):
             raise from_status(st, msg)
         return _flow_result(cbuf, flat, status).reshape(T.shape)
 
-    def evolve(self, gammadot, T0, tmax, dP0=0.0, Pxy0=0.0, steady_tol=0.0, points=200):
+    def evolve(self, gammadot, T0, tmax, dP0=None, Pxy0=None, steady_tol=None, points=200):
         """Integrates the transient at fixed shear rate from (T0, dP0, Pxy0)
-        until a steady state, the cold limit or tmax.  Keeps at most
-        `points` points (>= 2).  Returns Evolution: `stop` (EvolveStop) and
-        numpy arrays with the fields of EvolvePoint (t, T, dP, Pxy)."""
-        m = self._ptr()
-        if isinstance(points, bool) or not isinstance(points, (int, np.integer)):
-            raise TypeError("points must be an int, not %s" % type(points).__name__)
-        if points < 2:
-            raise InvalidArgument("points = %d is out of range: need points >= 2" % points)
-        o = a.ffi.new("sqw_evolve_opts *")
-        o.gammadot, o.T0, o.tmax = (_real("gammadot", gammadot), _real("T0", T0),
-                                    _real("tmax", tmax))
-        o.dP0, o.Pxy0 = _real("dP0", dP0), _real("Pxy0", Pxy0)
-        o.steady_tol = _real("steady_tol", steady_tol)
-        pts = np.empty(int(points), a.types.dtype("sqw_evolve_point"))
+        until a steady state, the cold limit or tmax.  dP0, Pxy0 and
+        steady_tol None: the library's defaults (sqw_evolve_opts: an
+        isotropic start, its steady tolerance).  Keeps at most `points`
+        points (>= 2; a buffer size, not a C default).  Returns Evolution:
+        `stop` (EvolveStop) and numpy arrays with the fields of
+        EvolvePoint (t, T, dP, Pxy)."""
+        points = _args.integer("points", points, 2, 10 ** 7, "the points kept")
+        o = a.ffi.new("sqw_evolve_opts *")  # zeroed: 0 is each default
+        o.gammadot, o.T0, o.tmax = (_scalar("gammadot", gammadot), _scalar("T0", T0),
+                                    _scalar("tmax", tmax))
+        _args.fill(o, "dP0", dP0, _real)
+        _args.fill(o, "Pxy0", Pxy0, _real)
+        _args.fill(o, "steady_tol", steady_tol, _real)
+        err = a.ffi.new("sqw_error *")
+        st = a.lib.sqw_evolve_opts_check(o, err)
+        if st:
+            raise from_status(st, a.message(st, err))
+        pts = np.empty(points, a.types.dtype("sqw_evolve_point"))
         n = a.ffi.new("size_t *")
         why = a.ffi.new("sqw_evolve_stop *")
-        err = a.ffi.new("sqw_error *")
-        st = a.lib.sqw_evolve(m, o, a.ffi.from_buffer("sqw_evolve_point[]", pts,
-                                                      require_writable=True),
-                              int(points), n, why, err)
+        with self._use() as m:
+            st = a.lib.sqw_evolve(m, o, a.ffi.from_buffer("sqw_evolve_point[]", pts,
+                                                          require_writable=True),
+                                  points, n, why, err)
         if st:
             raise from_status(st, a.message(st, err))
         pts = pts[:n[0]]

@@ -4,20 +4,23 @@
 Every number is the C library's; the only loop in Python is series(), one
 C advance per sample, as `sqwell md --sample dt` does (cli/md.c)."""
 
+import contextlib
 import dataclasses
 import math
-import re
 import threading
 
 from . import _api as a
-from ._errors import InvalidArgument, from_status
+from . import _args
+from ._errors import InvalidArgument, RangeError, from_status
 from ._handle import CHandle
-from ._model import _choice, _real
 from ._types import np
 
-# events allowed per C advance: far above any physical run (the CLI's
-# MD_EVENTS_PER_SAMPLE), so only a runaway stops there
-EVENTS_PER_RUN = 4000000000
+# events per C call of a run: about 0.1 s at the engine's 1 to 1.5 million
+# events a second (docs/md.md), so that Ctrl-C and close() are seen within
+# that (docs/python.md, "Interrupting a run")
+CHUNK_EVENTS = 100000
+# a run's default budget: none (a runaway is stopped by Ctrl-C)
+NO_BUDGET = 2 ** 64 - 1
 
 # the columns of series(), those of `sqwell md` "series" rows
 SERIES_FIELDS = ("t", "T", "Pxy", "dP", "eta", "Pk_ratio", "M2", "clusters", "inside",
@@ -41,103 +44,145 @@ def _nan(x):
     return math.nan if x is None else x
 
 
-def _int(name, x):
-    if isinstance(x, bool) or not isinstance(x, (int, np.integer)):
-        raise TypeError("%s must be an integer, not %s" % (name, type(x).__name__))
-    return int(x)
-
-
 class Simulation(CHandle):
     """An event-driven MD simulation (sqw_md) at t = 0.
 
-    Simulation(e=0.99, lambda_=1.5, phi=0.01, gammadot=0.1, cells=7,
-    boundary="lees-edwards", T0=None, seed=1, eps=1, wall="bounce-back",
-    cell_width=1, collapse_hits=1e4, collapse_time=1): the fields of
-    sqw_md_params (sqwell_md.h documents each; `lambda_` is `lambda`),
-    N = 4 cells^3 particles; boundary "lees-edwards", "walls" or
-    "periodic"; T0=None is the Bagnold temperature of gammadot.
+    Simulation(e=None, lambda_=None, phi=None, gammadot=None, cells=None,
+    boundary=None, T0=None, seed=None, eps=None, wall=None,
+    cell_width=None, collapse_hits=None, collapse_time=None): the fields
+    of sqw_md_params (sqwell_md.h documents each, with its default;
+    `lambda_` is `lambda`), N = 4 cells^3 particles; boundary
+    "lees-edwards", "walls" or "periodic"; None (each default) is the
+    library's default (sqw_md_params_default; T0: the Bagnold temperature
+    of gammadot).
 
     A context manager and freed by the garbage collector.  Distinct
     simulations may run in distinct threads at once (cffi releases the
-    GIL); calls on one simulation are serialised by a lock.
+    GIL); calls on one simulation are serialised by its lock.  A run goes
+    in chunks of at most CHUNK_EVENTS events: between two, Ctrl-C raises
+    KeyboardInterrupt and leaves the simulation at that chunk's end (a
+    consistent state: info.t says where, and run_until goes on from
+    there), and a close() from another thread stops the run with
+    InvalidArgument (close() itself never waits).  copy and pickle raise
+    TypeError: the engine has no copy of its state.
     """
     _what = "simulation"
 
-    def __init__(self, e=0.99, lambda_=1.5, phi=0.01, gammadot=0.1, cells=7,
-                 boundary="lees-edwards", T0=None, seed=1, eps=1, wall="bounce-back",
-                 cell_width=1, collapse_hits=1e4, collapse_time=1):
+    def __init__(self, e=None, lambda_=None, phi=None, gammadot=None, cells=None,
+                 boundary=None, T0=None, seed=None, eps=None, wall=None,
+                 cell_width=None, collapse_hits=None, collapse_time=None):
         if "sqw_md_new" not in a.md_functions:
             raise ImportError("sqwell: the declarations %s have no sqwell_md.h" % a.decls_path)
         p = a.ffi.new("sqw_md_params *")
         a.lib.sqw_md_params_default(p)
-        p.cells = _int("cells", cells)
-        p.e, p.phi, p.eps = _real("e", e), _real("phi", phi), _real("eps", eps)
-        setattr(p, "lambda", _real("lambda_", lambda_))
-        p.gammadot = _real("gammadot", gammadot)
-        p.T0 = math.nan if T0 is None else _real("T0", T0)
-        p.boundary = _choice("boundary", boundary, a.types.enums["sqw_md_boundary"])
-        p.wall = _choice("wall", wall, a.types.enums["sqw_md_wall"])
-        seed = _int("seed", seed)
-        if not 0 <= seed < 2 ** 64:
-            raise InvalidArgument("seed = %d is out of range: need 0 <= seed < 2^64" % seed)
-        p.seed = seed
-        p.cell_width = _real("cell_width", cell_width)
-        p.collapse_hits = _real("collapse_hits", collapse_hits)
-        p.collapse_time = _real("collapse_time", collapse_time)
+        _args.fill(p, "cells", cells, _args.c_int)
+        for name, value in (("e", e), ("lambda_", lambda_), ("phi", phi), ("eps", eps),
+                            ("gammadot", gammadot), ("T0", T0), ("cell_width", cell_width),
+                            ("collapse_hits", collapse_hits), ("collapse_time", collapse_time)):
+            _args.fill(p, name, value, _args.real)
+        _args.fill(p, "boundary", boundary, _args.choice, a.types.enums["sqw_md_boundary"])
+        _args.fill(p, "wall", wall, _args.choice, a.types.enums["sqw_md_wall"])
+        _args.fill(p, "seed", seed, _args.c_size)
         out = a.ffi.new("sqw_md **")
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_md_new(p, out, err)
         if st:
-            raise from_status(st, re.sub(r"\blambda\b", "lambda_", a.message(st, err)))
-        self._h = a.ffi.gc(out[0], a.lib.sqw_md_free)
+            raise from_status(st, _args.as_user(a.message(st, err)))
+        self._lock = threading.RLock()
+        self._own(out[0], a.lib.sqw_md_free)
         self._lambda = getattr(p, "lambda")
         self._walls = p.boundary == a.lib.SQW_MD_WALLS
-        self._lock = threading.Lock()
         self._n = self.info.n
-
 
     def _check(self, st, err):
         if st:
             raise from_status(st, a.message(st, err))
 
+    @contextlib.contextmanager
+    def _call(self):
+        """The pointer, this simulation's lock held: one call at a time."""
+        self._check_open()
+        with self._lock, self._use() as md:
+            yield md
+
     def _get(self, fn, ctype):
         """fn(md, out, err) -> the dataclass of *out."""
         out = a.ffi.new(ctype + " *")
         err = a.ffi.new("sqw_error *")
-        with self._lock:
-            self._check(fn(self._ptr(), out, err), err)
+        with self._call() as md:
+            self._check(fn(md, out, err), err)
         return a.types.convert(out[0], a.ffi.typeof(ctype))
 
     # ---- running --------------------------------------------------------
 
     def _advance(self, t_end, max_events):
+        """sqw_md_advance(t_end, max_events) in chunks of CHUNK_EVENTS
+        (signals and close() are seen between two).  The dynamics is that
+        of one call, bit for bit; the running sums are recomputed after
+        each chunk (sqw_md_advance does), so window averages may differ
+        from one call's in the last digits."""
         err = a.ffi.new("sqw_error *")
-        with self._lock:
-            self._check(a.lib.sqw_md_advance(self._ptr(), t_end, max_events, err), err)
+        left = max_events
+        with self._call() as md:
+            while True:
+                budget = min(CHUNK_EVENTS, left)
+                st = a.lib.sqw_md_advance(md, t_end, budget, err)
+                if st == a.lib.SQW_OK and (not math.isinf(t_end) or budget == left):
+                    return
+                if st not in (a.lib.SQW_OK, a.lib.SQW_ERANGE):
+                    self._check(st, err)
+                left -= budget  # the chunk ran its whole budget
+                if left == 0:
+                    t = self._clock(md)
+                    raise RangeError("max_events = %d ran out at t = %.17g before t_end = %.17g"
+                                     % (max_events, t, t_end), a.lib.SQW_ERANGE)
+                if self._closed:
+                    raise InvalidArgument("simulation was closed during the run, at t = %.17g"
+                                          % self._clock(md))
 
-    def run(self, time, max_events=EVENTS_PER_RUN):
+    @staticmethod
+    def _clock(md):
+        f = a.ffi.new("sqw_md_info *")
+        a.lib.sqw_md_get_info(md, f, a.ffi.NULL)
+        return f.t
+
+    def _budget(self, max_events):
+        return NO_BUDGET if max_events is None else _args.c_size("max_events", max_events)
+
+    def run(self, time, max_events=None):
         """Runs for `time` (RELATIVE: from the clock t to t + time exactly)
-        and returns the new clock.  RangeError if max_events ran out first;
-        ConvergenceError on inelastic collapse (the state is then unusable)."""
-        time = _real("time", time)
+        and returns the new clock.  max_events: a budget of events (None:
+        none), RangeError where it runs out first; ConvergenceError on
+        inelastic collapse (the state is then unusable)."""
+        time = _args.real("time", time)
         if not (time >= 0 and math.isfinite(time)):
             raise InvalidArgument("time = %r is out of range: need 0 <= time < inf" % time)
-        return self.run_until(self.info.t + time, max_events)
+        max_events = self._budget(max_events)
+        with self._lock:
+            return self._run_until(self.info.t + time, max_events)
 
-    def run_until(self, t_end, max_events=EVENTS_PER_RUN):
+    def run_until(self, t_end, max_events=None):
         """Runs to the ABSOLUTE time t_end (>= the clock); returns the clock."""
-        self._advance(_real("t_end", t_end), _int("max_events", max_events))
-        return self.info.t
+        t_end = _args.real("t_end", t_end)
+        if not (t_end < math.inf):
+            raise InvalidArgument("t_end = %r is out of range: need the clock <= t_end < inf"
+                                  % t_end)
+        return self._run_until(t_end, self._budget(max_events))
+
+    def _run_until(self, t_end, max_events):
+        with self._lock:
+            self._advance(t_end, max_events)
+            return self.info.t
 
     def advance_events(self, n):
         """Executes n calendar events (the C engine counts invalidated
         predictions, info.events[MdEventKind.STALE], among them); returns
         the clock, the time of the last one."""
-        n = _int("n", n)
-        if n < 0:
-            raise InvalidArgument("n = %d is out of range: need n >= 0" % n)
-        self._advance(math.inf, n)
-        return self.info.t
+        n = _args.c_size("n", n)
+        with self._lock:
+            if n:
+                self._advance(math.inf, n)
+            return self.info.t
 
     # ---- state ----------------------------------------------------------
 
@@ -146,8 +191,8 @@ class Simulation(CHandle):
         ptr = a.ffi.from_buffer("double[]", buf)
         err = a.ffi.new("sqw_error *")
         args = (ptr, a.ffi.NULL) if which == "pos" else (a.ffi.NULL, ptr)
-        with self._lock:
-            self._check(a.lib.sqw_md_get_state(self._ptr(), *args, err), err)
+        with self._call() as md:
+            self._check(a.lib.sqw_md_get_state(md, *args, err), err)
         return buf
 
     @property
@@ -178,15 +223,16 @@ class Simulation(CHandle):
 
     def reset_window(self):
         """Starts a new averaging window at the clock."""
-        with self._lock:
-            a.lib.sqw_md_window_reset(self._ptr())
+        with self._call() as md:
+            a.lib.sqw_md_window_reset(md)
 
     def clusters(self, cutoff=None):
         """Clusters of the current positions (sqw_clusters, pairs closer
         than cutoff, default lambda as `sqwell md`), the box from info."""
-        cutoff = self._lambda if cutoff is None else _real("cutoff", cutoff)
-        f = self.info
-        pos = self.positions
+        cutoff = self._lambda if cutoff is None else _args.real("cutoff", cutoff)
+        with self._lock:
+            f = self.info
+            pos = self.positions
         box = a.ffi.new("sqw_cluster_box *", {"L": [f.L] * 3, "shift": f.shift,
                                               "periodic_y": 0 if self._walls else 1})
         hist = np.zeros(self._n + 1, np.uint64)
@@ -206,7 +252,11 @@ class Simulation(CHandle):
         holds that window's averages and the clusters at its end.  Returns
         a numpy structured array with the fields SERIES_FIELDS (Pxy per
         particle density, as the CLI prints it; eta NaN at gammadot = 0)."""
-        t_end, dt = _real("t_end", t_end), _real("dt", dt)
+        t_end, dt = _args.real("t_end", t_end), _args.real("dt", dt)
+        with self._lock:
+            return self._series(t_end, dt)
+
+    def _series(self, t_end, dt):
         t0 = self.info.t
         if not (math.isfinite(t_end) and t_end > t0):
             raise InvalidArgument("t_end = %r is out of range: need t < t_end < inf (t = %r)"
@@ -218,7 +268,7 @@ class Simulation(CHandle):
         self.reset_window()
         for k in range(1, nsamp + 1):
             t = t_end if k == nsamp else t0 + k * dt
-            self._advance(t, EVENTS_PER_RUN)
+            self._advance(t, NO_BUDGET)
             w = self.window()
             self.reset_window()
             c = self.clusters()
@@ -232,7 +282,7 @@ class Simulation(CHandle):
         return out
 
     def __repr__(self):
-        if self._h is None:
+        if self.closed:
             return "<sqwell.Simulation (closed)>"
         f = self.info
         return "<sqwell.Simulation n=%d L=%.6g t=%.6g>" % (f.n, f.L, f.t)

@@ -31,10 +31,31 @@ def test_bad_parameters(kw, name):
 
 
 @pytest.mark.parametrize("kw", [dict(e="0.9"), dict(phi=[0.01]), dict(lambda_=1 + 2j),
-                                dict(e=None), dict(nu12=None), dict(method=1.0)])
+                                dict(e=True), dict(nu12=1.0), dict(method=1.0)])
 def test_wrong_types(kw):
-    with pytest.raises((TypeError, sqwell.InvalidArgument)):
+    with pytest.raises(TypeError) as ei:
         sqwell.Model(**kw)
+    assert str(ei.value).startswith(next(iter(kw)) + " must be"), ei.value
+
+
+def test_none_is_the_librarys_default():
+    # the defaults live in C (sqw_params_default): None keeps them
+    p = sqwell.ffi.new("sqw_params *")
+    sqwell.lib.sqw_params_default(p)
+    got = sqwell.Model(e=None, lambda_=None, phi=None, nu12=None, method=None).params
+    assert (got.e, got.lambda_, got.phi, int(got.nu12), int(got.method)) == (
+        p.e, getattr(p, "lambda"), p.phi, p.nu12, p.method)
+    assert sqwell.Model(e=None, phi=0.02).params.phi == 0.02
+
+
+@pytest.mark.parametrize("kw,name,words", [
+    (dict(lambda_=10 ** 400), "lambda_", "C double"),
+    (dict(e=-10 ** 309), "e", "C double"),
+])
+def test_a_value_no_c_double_holds(kw, name, words):
+    with pytest.raises(sqwell.InvalidArgument) as ei:
+        sqwell.Model(**kw)
+    assert ei.value.message.startswith(name + " = ") and words in ei.value.message
 
 
 def test_enum_spellings():

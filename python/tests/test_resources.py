@@ -59,7 +59,7 @@ def test_c_calls_release_the_gil(paper):
     T = np.geomspace(0.01, 100, 50_000)
     out = np.empty(T.size, sqwell._api.types.dtype("sqw_steady"))
     status = np.empty(T.size, np.intc)
-    args = (paper._ptr(), sqwell.ffi.from_buffer("double[]", T), T.size,
+    args = (paper._h, sqwell.ffi.from_buffer("double[]", T), T.size,
             sqwell.ffi.from_buffer("sqw_steady[]", out), sqwell.ffi.from_buffer("int[]", status),
             sqwell.ffi.NULL)
     count, stop = [0], threading.Event()
@@ -129,7 +129,7 @@ def test_flow_curve_costs_one_c_call(paper):
 
     def c_call():
         out, status = np.empty(T.size, dt), np.empty(T.size, np.intc)
-        assert lib.sqw_flow_curve(paper._ptr(), ffi.from_buffer("double[]", T), T.size,
+        assert lib.sqw_flow_curve(paper._h, ffi.from_buffer("double[]", T), T.size,
                                   ffi.from_buffer("sqw_steady[]", out),
                                   ffi.from_buffer("int[]", status), ffi.NULL) == 0
         kept.update(out=out, status=status)

@@ -1,0 +1,323 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The promises a hostile user tests: no path to a freed pointer (copies,
+pickles, close() from another thread), a run that Ctrl-C stops within a
+chunk, every argument named with its range, and a fuzz of the argument
+conversion that sees only InvalidArgument or TypeError."""
+
+import copy
+import decimal
+import fractions
+import math
+import pickle
+import random
+import re
+import signal
+import threading
+import time
+import _thread
+
+import numpy as np
+import pytest
+
+import sqwell
+from sqwell import _simulation
+
+# ---- copies, pickles ------------------------------------------------------
+
+
+def test_a_copied_model_is_independent():
+    m = sqwell.Model(e=0.95, lambda_=1.7, nu12="derived")
+    want = m.critical_point()
+    for c in (copy.copy(m), copy.deepcopy(m), pickle.loads(pickle.dumps(m))):
+        assert c is not m and c._h != m._h
+        assert c.params == m.params
+        assert c.critical_point() == want
+    c = copy.copy(m)
+    m.close()
+    assert c.critical_point() == want  # the old code: signal 11 here
+    with pytest.raises(sqwell.InvalidArgument, match="model is closed"):
+        m.critical_point()
+    with pytest.raises(sqwell.InvalidArgument):
+        copy.copy(m)  # a closed model has no parameters to copy
+
+
+def test_a_simulation_is_not_copied():
+    s = sqwell.Simulation(cells=2, T0=1.0)
+    for f in (copy.copy, copy.deepcopy, pickle.dumps):
+        with pytest.raises(TypeError, match="Simulation cannot be"):
+            f(s)
+    s.close()
+    assert s.closed
+
+
+# ---- close() from another thread -----------------------------------------
+
+
+def test_close_during_a_run_is_seen_at_the_next_chunk():
+    s = sqwell.Simulation()  # N = 1372: run(200) takes seconds
+    got = {}
+
+    def runner():
+        try:
+            s.run(200)
+            got["result"] = "finished"
+        except sqwell.InvalidArgument as exc:
+            got["result"] = str(exc)
+        got["end"] = time.monotonic()
+    t = threading.Thread(target=runner)
+    t.start()
+    time.sleep(0.3)
+    t0 = time.monotonic()
+    s.close()
+    close_took = time.monotonic() - t0
+    t.join(10)
+    assert not t.is_alive()
+    assert close_took < 0.05  # close() never waits
+    assert got["result"].startswith("simulation was closed during the run, at t = ")
+    assert got["end"] - t0 < 1.0, got["end"] - t0  # one chunk, about 0.1 s
+    assert s._h is None  # freed by the run when it let go of it
+    with pytest.raises(sqwell.InvalidArgument, match="simulation is closed"):
+        s.info
+
+
+def test_close_while_threads_use_a_model():
+    m = sqwell.Model()
+    T = np.geomspace(0.05, 20, 20000)
+    outcome, stop = [], threading.Event()
+
+    def worker():
+        while not stop.is_set():
+            try:
+                fc = m.flow_curve(T)
+                assert fc["exists"].any()
+            except sqwell.InvalidArgument as exc:
+                outcome.append(str(exc))
+                return
+    threads = [threading.Thread(target=worker) for _ in range(3)]
+    for t in threads:
+        t.start()
+    time.sleep(0.2)
+    m.close()
+    stop.set()
+    for t in threads:
+        t.join(10)
+    assert all(o == "model is closed" for o in outcome)
+    assert m._h is None and m._users == 0
+
+
+def test_calls_on_one_simulation_are_serialised():
+    # two threads on one simulation: each call whole, none interleaved
+    s = sqwell.Simulation(cells=3, seed=4)
+    ref = sqwell.Simulation(cells=3, seed=4)
+    errors = []
+
+    def reader():
+        for _ in range(200):
+            f = s.info
+            if not (f.t >= 0 and f.n == 108):
+                errors.append(f)
+    t = threading.Thread(target=reader)
+    t.start()
+    s.run(20)
+    t.join()
+    ref.run(20)
+    assert not errors
+    assert np.array_equal(s.positions, ref.positions)
+
+
+# ---- Ctrl-C ---------------------------------------------------------------
+
+
+def _interrupted_run(send):
+    s = sqwell.Simulation()
+    events0 = sum(s.info.events)
+    sent = {}
+
+    def killer():
+        time.sleep(0.4)
+        sent["t"] = time.monotonic()
+        send()
+    k = threading.Thread(target=killer)
+    k.start()
+    try:
+        # a budget far above 0.4 s of events: the test ends even if Ctrl-C
+        # were ignored (RangeError then)
+        s.run(8000, max_events=40 * _simulation.CHUNK_EVENTS)
+        caught = None
+    except KeyboardInterrupt:
+        caught = time.monotonic()
+    k.join()
+    return s, events0, sent["t"], caught
+
+
+@pytest.mark.parametrize("how", ["pthread_kill", "interrupt_main"])
+def test_ctrl_c_stops_a_run_within_a_chunk(how):
+    main = threading.main_thread().ident
+    send = {"pthread_kill": lambda: signal.pthread_kill(main, signal.SIGINT),
+            "interrupt_main": _thread.interrupt_main}[how]
+    s, events0, sent, caught = _interrupted_run(send)
+    assert caught is not None, "no KeyboardInterrupt"
+    latency = caught - sent
+    assert latency < 0.6, latency  # one chunk is about 0.1 s
+    # the state is that of a chunk boundary: a whole number of chunks ran
+    f = s.info
+    assert 0 < f.t < 8000
+    assert (sum(f.events) - events0) % _simulation.CHUNK_EVENTS == 0
+    # and consistent: the run goes on, and energy still balances
+    e0 = sqwell.Simulation().energy
+    t = s.run(1.0)
+    assert t == f.t + 1.0
+    e = s.energy
+    lhs = e.K + e.U - (e0.K + e0.U)
+    rhs = -e.work - e.dissipated + e.wall_work
+    assert abs(lhs - rhs) < 1e-9 * (abs(e.work) + abs(e.dissipated) + e.K)
+
+
+def test_chunks_give_the_dynamics_of_one_call():
+    # the same trajectory, bit for bit, whatever the chunk size
+    a = sqwell.Simulation(cells=3, seed=8)
+    b = sqwell.Simulation(cells=3, seed=8)
+    a.run(30)
+    saved = _simulation.CHUNK_EVENTS
+    _simulation.CHUNK_EVENTS = 777
+    try:
+        b.run(30)
+    finally:
+        _simulation.CHUNK_EVENTS = saved
+    assert np.array_equal(a.positions, b.positions)
+    assert np.array_equal(a.velocities, b.velocities)
+    assert list(a.info.events) == list(b.info.events)
+    wa, wb = a.window(), b.window()
+    assert wa.T == pytest.approx(wb.T, rel=1e-12)
+
+
+def test_budget_is_counted_across_chunks():
+    s = sqwell.Simulation(cells=3, seed=2)
+    n0 = sum(s.info.events)
+    saved = _simulation.CHUNK_EVENTS
+    _simulation.CHUNK_EVENTS = 1000
+    try:
+        s.advance_events(2500)
+        assert sum(s.info.events) - n0 == 2500
+        with pytest.raises(sqwell.RangeError, match=r"^max_events = 3500 ran out at t = "):
+            s.run(1e6, max_events=3500)
+        assert sum(s.info.events) - n0 == 6000
+    finally:
+        _simulation.CHUNK_EVENTS = saved
+
+
+# ---- argument conversion ---------------------------------------------------
+
+
+@pytest.mark.parametrize("kw,msg", [
+    (dict(cells=2 ** 31 + 3), "cells = 2147483651 is out of range: need -2147483648 <= cells"),
+    (dict(seed=2 ** 64), "seed = 18446744073709551616 is out of range: need 0 <= seed <= "),
+    (dict(lambda_=10 ** 400), "lambda_ = 1000"),
+    (dict(lambda_=2.5), "lambda_ = 2.5"),
+])
+def test_simulation_arguments_are_named_with_their_range(kw, msg):
+    with pytest.raises(sqwell.InvalidArgument) as ei:
+        sqwell.Simulation(**kw)
+    assert ei.value.message.startswith(msg), ei.value.message
+    assert "lambda " not in ei.value.message
+
+
+def test_simulation_defaults_are_the_librarys():
+    p = sqwell.ffi.new("sqw_md_params *")
+    sqwell.lib.sqw_md_params_default(p)
+    f = sqwell.Simulation(cells=2).info
+    assert f.n == 4 * 2 ** 3 and f.gammadot == p.gammadot
+    a, b = sqwell.Simulation(cells=2, seed=None), sqwell.Simulation(cells=2, seed=p.seed)
+    assert np.array_equal(a.velocities, b.velocities)
+
+
+# the fuzz: each parameter in turn gets a value of a random type; the call
+# may succeed or raise the exceptions listed for it (valid input of a call
+# that can legitimately fail), else InvalidArgument or TypeError naming it
+_VALUES = [0, 1, -1, 2, 3, 7, 2 ** 31 + 3, -2 ** 31 - 1, 2 ** 63, 2 ** 64, -2 ** 64, 10 ** 400,
+           0.5, 0.99, 1.5, -0.0, math.nan, math.inf, -math.inf, 1e308, 5e-324, 1e-300,
+           True, False, np.float64(0.9), np.float32(1.2), np.int64(3), np.int8(-1),
+           np.uint64(2 ** 64 - 1), np.bool_(True), np.float64("nan"), np.array(2.0),
+           "0.9", "", b"1", "fast", "walls", 1 + 2j, [1.0], (1, 2), np.array([1.0, 2.0]),
+           object(), fractions.Fraction(1, 3), decimal.Decimal("0.95"), {"e": 1}]
+
+
+def _model_targets(m):
+    return [
+        ("e", lambda v: sqwell.Model(e=v), ()),
+        ("lambda_", lambda v: sqwell.Model(lambda_=v), ()),
+        ("phi", lambda v: sqwell.Model(phi=v), ()),
+        ("nu12", lambda v: sqwell.Model(nu12=v), ()),
+        ("method", lambda v: sqwell.Model(method=v), ()),
+        ("T", lambda v: m.steady(v), (sqwell.NoSolution,)),
+        ("T", lambda v: m.rates(v), ()),
+        ("gammadot", lambda v: m.bagnold(v), ()),
+        ("gammadot", lambda v: m.shear_states(v), ()),
+        ("matrix", lambda v: m.stability(1.0, matrix=v), ()),
+        ("tmax", lambda v: m.evolve(0.03, 1.0, v, points=8), (sqwell.ConvergenceError,)),
+        ("points", lambda v: m.evolve(0.03, 1.0, 1.0, points=v), ()),
+        ("steady_tol", lambda v: m.evolve(0.03, 1.0, 1.0, steady_tol=v, points=8), ()),
+    ]
+
+
+def _sim_targets(s):
+    kw = dict(cells=2, T0=1.0, gammadot=0.1)
+
+    def make(name):
+        # periodic boundaries need gammadot = 0: the boundary's fuzz has it
+        base = dict(kw, gammadot=0.0) if name == "boundary" else kw
+        return lambda v: sqwell.Simulation(**dict(base, **{name: v}))
+    names = ["e", "lambda_", "phi", "gammadot", "cells", "boundary", "T0", "seed", "eps",
+             "wall", "cell_width", "collapse_hits", "collapse_time"]
+    out = [(n, make(n), ()) for n in names]
+    out += [("time", lambda v: s.run(v, max_events=500), (sqwell.RangeError,)),
+            ("max_events", lambda v: s.run(0.01, max_events=v), (sqwell.RangeError,)),
+            ("t_end", lambda v: s.run_until(v, max_events=500), (sqwell.RangeError,)),
+            ("cutoff", lambda v: s.clusters(cutoff=v), ())]
+    return out
+
+
+def _named(name, exc):
+    """The message names the parameter: first, or among the parameters of
+    a constraint between several ("cells = 2: ... (cell_width x ...)")."""
+    msg = str(exc)
+    return re.search(r"(^|\W)%s(\W|$)" % re.escape(name), msg) is not None
+
+
+def test_fuzz_argument_conversion():
+    rng = random.Random(20261218)
+    m = sqwell.Model()
+    s = sqwell.Simulation(cells=2, T0=1.0)
+    targets = _model_targets(m) + _sim_targets(s)
+    start, calls, seen = time.monotonic(), 0, set()
+    for _ in range(4000):
+        name, call, allowed = rng.choice(targets)
+        v = rng.choice(_VALUES)
+        if name == "phi" and call.__qualname__.startswith("_sim_targets") and isinstance(v, float) and 0 < v < 1e-200:
+            continue  # the C defect of test_a_tiny_phi_is_refused_by_name
+        calls += 1
+        try:
+            call(v)
+            seen.add("ok")
+        except allowed:
+            seen.add("allowed")
+        except sqwell.InvalidArgument as exc:
+            assert _named(name, exc), (name, v, str(exc))
+            seen.add("InvalidArgument")
+        except TypeError as exc:
+            assert not isinstance(exc, sqwell.SqwellError)
+            assert _named(name, exc), (name, v, str(exc))
+            seen.add("TypeError")
+        # anything else (OverflowError, ValueError, a crash) fails the test
+        if time.monotonic() - start > 60:
+            pytest.fail("the fuzz is too slow: %d calls in 60 s" % calls)
+    assert {"ok", "InvalidArgument", "TypeError"} <= seen
+
+
+@pytest.mark.xfail(strict=True, raises=sqwell.OutOfMemory,
+                   reason="lib/md: sqw_md_params_check does not bound the cell count: "
+                          "L / (lambda cell_width) overflows the int of md_init.c")
+@pytest.mark.parametrize("phi", [1e-300, 5e-324])
+def test_a_tiny_phi_is_refused_by_name(phi):
+    with pytest.raises(sqwell.InvalidArgument, match=r"^(phi|cells)\b"):
+        sqwell.Simulation(cells=2, T0=1.0, phi=phi)
