@@ -190,10 +190,16 @@ check-figures:
 PYTHON   ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
 PYDECLS  := $(B)/python/sqwell/_decls.py
 PY_SRC   := $(wildcard python/sqwell/*.py)
-python: $(PYDECLS)
+# build/python/ is also the package staged for pip (`pip install build/python`).
+PY_STAGE := $(patsubst python/%,$(B)/python/%,$(PY_SRC) python/pyproject.toml python/README.md \
+              python/_sqwell_version.py)
+python: $(PYDECLS) $(PY_STAGE)
 $(PYDECLS): python/gen_decls.py include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h
 	@mkdir -p $(@D)
 	$(PYTHON) python/gen_decls.py --cc "$(CC)" --include include --out $@
+$(B)/python/%: python/%
+	@mkdir -p $(@D)
+	cp $< $@
 
 # The pytest suite against build/'s libsqwell.so, declarations and CLI.
 python-check:

@@ -15,7 +15,8 @@ header and no compiler at run time); see _lib.py for where both are
 looked for (SQWELL_LIBRARY, the build tree, an installed copy).
 
 Module contents: Model; Simulation (the event-driven MD of
-sqwell_md.h) and its Clusters; the exceptions SqwellError, InvalidArgument
+sqwell_md.h) and its Clusters; series_stats, series_discard and blocking
+(the error analysis of a correlated series); the exceptions SqwellError, InvalidArgument
 (a ValueError), NoSolution, ConvergenceError, OutOfMemory (a
 MemoryError), RangeError (an OverflowError); one IntEnum per C enum
 (Status, Branch, Matrix, Method, Nu12Convention, EvolveStop, ...), one
@@ -31,6 +32,7 @@ from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory
                       SqwellError)
 from ._model import Model
 from ._simulation import Clusters, Simulation
+from ._stats import blocking, series_discard, series_stats
 
 __version__ = version()
 
@@ -39,7 +41,8 @@ for _cls in list(_api.types.enums.values()) + list(_api.types.classes.values()):
     globals()[_cls.__name__] = _cls
 del _cls
 
-__all__ = (["Model", "Simulation", "Clusters", "Evolution", "SqwellError", "InvalidArgument", "NoSolution",
+__all__ = (["Model", "Simulation", "Clusters", "Evolution", "series_stats", "series_discard",
+            "blocking", "SqwellError", "InvalidArgument", "NoSolution",
             "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
             "ffi", "lib", "library_path", "decls_path", "functions"]
            + sorted(constants)

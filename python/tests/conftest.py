@@ -71,3 +71,18 @@ def models():
 @pytest.fixture(scope="session")
 def paper():
     return sqwell.Model()
+
+
+def c_program(source, tmp_path, name="prog"):
+    """An executable compiled from C source against this tree's headers and
+    build/libsqwell.so: the C side of a bitwise comparison."""
+    src = tmp_path / (name + ".c")
+    src.write_text(source)
+    exe = tmp_path / name
+    build = os.path.join(TREE, "build")
+    r = subprocess.run(["cc", "-std=c11", "-D_XOPEN_SOURCE=700", "-I", os.path.join(TREE, "include"),
+                        "-o", str(exe), str(src), "-L", build, "-lsqwell",
+                        "-Wl,-rpath," + build, "-lm", "-pthread"],
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    return str(exe)
