@@ -5,11 +5,12 @@
 
 The C preprocessor reads the headers, not a regex: `cc -E -P` over one
 translation unit that includes the public headers gives plain declarations
-(macros expanded, conditionals decided, comments gone).  The system headers
-are replaced by stubs (-nostdinc: size_t, uint64_t and bool are cffi's
-own), so only libsqwell's text remains, and a small filter drops what is
-not a declaration cffi takes: attributes (`__attribute__((deprecated))`),
-function definitions (`static inline`), static data, _Static_assert.
+(macros expanded, conditionals decided, comments gone).  Only the text that
+the line markers place in the headers' own directory is kept: whatever the
+system headers declare (size_t, uint64_t, bool, ...) cffi knows itself.
+A small filter then drops what is not a declaration cffi takes:
+attributes (`__attribute__((deprecated))`), function definitions (`static
+inline`), static data, _Static_assert.
 
 The compiler then checks the result: a generated C program, compiled
 against the same headers, prints sizeof and offsetof of every struct and
@@ -34,14 +35,6 @@ import cffi
 
 # the public headers, each after those it includes
 HEADERS = ("sqwell.h", "sqwell_md.h", "sqwell_cluster.h")
-# system headers the public ones include: cffi knows their types
-STUBS = {
-    "stddef.h": "",
-    "stdint.h": "",
-    "stdbool.h": "#define bool _Bool\n#define true 1\n#define false 0\n",
-}
-
-
 def run(cmd, **kw):
     r = subprocess.run(cmd, capture_output=True, text=True, **kw)
     if r.returncode:
@@ -49,12 +42,23 @@ def run(cmd, **kw):
     return r.stdout
 
 
-def preprocess(cc, include, stubdir, headers, macros=False):
+def preprocess(cc, include, headers, macros=False):
+    """The preprocessed text of the headers (their own lines only), or
+    with macros the -dM list of every macro defined."""
     src = "".join('#include "%s"\n' % h for h in headers)
-    cmd = shlex.split(cc) + ["-std=c11", "-E", "-P", "-nostdinc", "-I", stubdir, "-I", include]
+    cmd = shlex.split(cc) + ["-std=c11", "-E", "-I", include]
     if macros:
-        cmd.append("-dM")
-    return run(cmd + ["-x", "c", "-"], input=src)
+        return run(cmd + ["-dM", "-x", "c", "-"], input=src)
+    text = run(cmd + ["-x", "c", "-"], input=src)
+    inc = os.path.realpath(include)
+    keep, mine = [], False
+    for line in text.split("\n"):
+        m = re.match(r'#\s*(?:line\s+)?\d+\s+"([^"]*)"', line)
+        if m:  # a line marker: which file the next lines come from
+            mine = os.path.dirname(os.path.realpath(m.group(1))) == inc
+        elif mine:
+            keep.append(line)
+    return "\n".join(keep)
 
 
 def _strip_parens_after(text, word):
@@ -229,20 +233,15 @@ def truth_fields(include):
 
 def generate(cc, include):
     with tempfile.TemporaryDirectory() as tmp:
-        stubs = os.path.join(tmp, "stubs")
-        os.mkdir(stubs)
-        for name, text in STUBS.items():
-            with open(os.path.join(stubs, name), "w") as f:
-                f.write(text)
-        cdef = filter_decls(preprocess(cc, include, stubs, HEADERS))
+        cdef = filter_decls(preprocess(cc, include, HEADERS))
         per_header, seen = {}, set()
         for k in range(len(HEADERS)):
-            fns = functions_of(filter_decls(preprocess(cc, include, stubs, HEADERS[:k + 1])))
+            fns = functions_of(filter_decls(preprocess(cc, include, HEADERS[:k + 1])))
             per_header[HEADERS[k]] = [f for f in fns if f not in seen]
             seen.update(fns)
         ffi = cffi.FFI()
         ffi.cdef(cdef)
-        macros = macro_candidates(preprocess(cc, include, stubs, HEADERS, macros=True))
+        macros = macro_candidates(preprocess(cc, include, HEADERS, macros=True))
         layout, constants = parse_probe(
             compile_and_run(cc, include, probe_program(ffi, HEADERS, macros), tmp))
     mine = layout_of(ffi)

@@ -37,17 +37,9 @@ def test_every_api_function_is_bound():
 def _probe(ffi, include, tmp_path):
     """The compiler's layout and constants for ffi's structs under include."""
     macros = gen_decls.macro_candidates(
-        gen_decls.preprocess("cc", include, _stubs(tmp_path), gen_decls.HEADERS, macros=True))
+        gen_decls.preprocess("cc", include, gen_decls.HEADERS, macros=True))
     src = gen_decls.probe_program(ffi, gen_decls.HEADERS, macros)
     return gen_decls.parse_probe(gen_decls.compile_and_run("cc", include, src, str(tmp_path)))
-
-
-def _stubs(tmp_path):
-    d = tmp_path / "stubs"
-    d.mkdir(exist_ok=True)
-    for name, text in gen_decls.STUBS.items():
-        (d / name).write_text(text)
-    return str(d)
 
 
 def test_binding_layout_is_the_compilers(tmp_path):
@@ -83,6 +75,9 @@ def test_drift_is_seen(tmp_path):
 
 
 HOSTILE = r'''
+#include <math.h>       /* system headers: their text stays out of the cdef */
+#include <stdbool.h>
+#include <stdint.h>
 #define SQW_HOSTILE_N (2*128)
 #if defined(__GNUC__)
 #define SQW_DEPRECATED(msg) __attribute__((deprecated(msg)))
@@ -92,7 +87,8 @@ HOSTILE = r'''
 typedef struct sqw_hostile {
   double a[(2*128)];     /* an expression as array size */
   double b[SQW_HOSTILE_N];
-  _Bool flag;
+  bool flag;
+  uint32_t count;        /* a system typedef: cffi's own */
 } sqw_hostile;
 SQW_API SQW_DEPRECATED("use sqw_version") int sqw_old_version(void);
 static inline double sqw_sq(double x) { if (x) { return x * x; } return 0; }
@@ -104,7 +100,8 @@ SQW_API int sqw_hostile_fill(sqw_hostile *h,
 
 def test_generator_takes_what_broke_the_regex_parser(tmp_path):
     # a deprecation attribute, a static inline helper, an array size (2*128),
-    # a _Static_assert: each made the import-time regex parser fail
+    # a _Static_assert, system headers: each made the import-time regex
+    # parser fail
     inc = _copy_headers(tmp_path, {"sqwell.h": lambda t: t.replace(
         "#ifdef __cplusplus\n}\n#endif", HOSTILE + "#ifdef __cplusplus\n}\n#endif")})
     cdef, per_header, constants, layout, truth = gen_decls.generate("cc", inc)
@@ -112,6 +109,8 @@ def test_generator_takes_what_broke_the_regex_parser(tmp_path):
     ffi.cdef(cdef)
     assert ffi.typeof("sqw_hostile").fields[0][1].type.length == 256
     assert layout["sqw_hostile"]["size"] == ffi.sizeof("sqw_hostile") == 2 * 256 * 8 + 8
+    assert ffi.typeof("sqw_hostile").fields[2][1].type.cname == "_Bool"
+    assert not re.search(r"\bsqrt\s*\(|\bsize_t;|\bint32_t;", cdef)  # nothing of the system headers
     assert "sqw_sq" not in cdef and "deprecated" not in cdef and "static" not in cdef
     assert per_header["sqwell.h"][-2:] == ["sqw_old_version", "sqw_hostile_fill"]
     assert constants["SQW_HOSTILE_N"] == 256
