@@ -10,7 +10,7 @@ import math
 import threading
 
 from . import _api as a
-from . import _args
+from . import _args, _md
 from ._errors import InvalidArgument, RangeError, from_status
 from ._handle import CHandle
 from ._types import np
@@ -73,16 +73,10 @@ class Simulation(CHandle):
                  cell_width=None, collapse_hits=None, collapse_time=None):
         if "sqw_md_new" not in a.md_functions:
             raise ImportError("sqwell: the declarations %s have no sqwell_md.h" % a.decls_path)
-        p = a.ffi.new("sqw_md_params *")
-        a.lib.sqw_md_params_default(p)
-        _args.fill(p, "cells", cells, _args.c_int)
-        for name, value in (("e", e), ("lambda_", lambda_), ("phi", phi), ("eps", eps),
-                            ("gammadot", gammadot), ("T0", T0), ("cell_width", cell_width),
-                            ("collapse_hits", collapse_hits), ("collapse_time", collapse_time)):
-            _args.fill(p, name, value, _args.real)
-        _args.fill(p, "boundary", boundary, _args.choice, a.types.enums["sqw_md_boundary"])
-        _args.fill(p, "wall", wall, _args.choice, a.types.enums["sqw_md_wall"])
-        _args.fill(p, "seed", seed, _args.c_size)
+        p = _md.md_params(e=e, lambda_=lambda_, phi=phi, gammadot=gammadot, cells=cells,
+                          boundary=boundary, T0=T0, seed=seed, eps=eps, wall=wall,
+                          cell_width=cell_width, collapse_hits=collapse_hits,
+                          collapse_time=collapse_time)
         out = a.ffi.new("sqw_md **")
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_md_new(p, out, err)
@@ -90,6 +84,7 @@ class Simulation(CHandle):
             raise from_status(st, _args.as_user(a.message(st, err)))
         self._lock = threading.RLock()
         self._own(out[0], a.lib.sqw_md_free)
+        self._p = p  # the parameters md was made from (the sampling calls need them)
         self._lambda = getattr(p, "lambda")
         self._walls = p.boundary == a.lib.SQW_MD_WALLS
         self._n = self.info.n
