@@ -112,10 +112,11 @@ class Model(CHandle):
         (T_lb, T_nu0) are None there."""
         return self._call(a.lib.sqw_critical_point, (), "sqw_critical")
 
-    def stability(self, T, matrix="fixed-shear"):
+    def stability(self, T, matrix=None):
         """Linear stability at T (Stability: M a 3x3 array, eig a complex
         array by decreasing real part); matrix "fixed-shear" or "paper"."""
-        which = _choice("matrix", matrix, a.types.enums["sqw_matrix"])
+        # None: the enum's 0, the header's default (ABI policy: 0 is the present behaviour)
+        which = 0 if matrix is None else _choice("matrix", matrix, a.types.enums["sqw_matrix"])
         return self._call(a.lib.sqw_stability_at_T, (_scalar("T", T), which), "sqw_stability")
 
     def _counted(self, fn, args, item):
