@@ -90,7 +90,7 @@ $(STATIC): $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(SHARED): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm
+	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm -pthread
 
 $(B)/$(SONAME): $(SHARED)
 	ln -sf libsqwell.so.$(VERSION) $@
@@ -99,7 +99,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 
 # The CLI links the static library, so build/sqwell runs from the tree.
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
@@ -108,7 +108,7 @@ $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC
 BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # cli/fmt.c's sqw_fmt_g against snprintf("%.*g"), ns per call (issue 14).
 BENCH_FMT := $(B)/bench/bench_fmt
@@ -122,7 +122,7 @@ bench-fmt:
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
 bench-md:
@@ -139,7 +139,7 @@ bench-md:
 PAPER_TOOLS := $(B)/bench/paper_fit $(B)/bench/paper_stress
 $(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 paper:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox

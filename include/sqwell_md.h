@@ -206,6 +206,190 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Sampling: one measurement protocol (docs/md.md "Sampling API")      */
+/* ------------------------------------------------------------------ */
+
+/* One sample: the window from the previous sample (or the reset) to the
+ * clock, normalised per particle where the theory is (docs/physics.md
+ * starred units: m = d = eps = 1).  Tensor components are per particle:
+ * X/n with n = N/L^3, as the theory's Pxy*, p*; the viscosities are
+ * -P_xy/gammadot with P_xy in eps/d^3, the theory's eta*.  Quantities that
+ * do not exist in a run are NAN: the viscosities at gammadot = 0, M2 and
+ * n_clusters when clusters are not asked for.  Indexable by
+ * sqw_md_field through sqw_md_sample_get. */
+typedef struct sqw_md_sample {
+  double t;          /* clock at the end of the window                    */
+  double dt;         /* window length                                     */
+  double gammadot;   /* the imposed shear rate (not a field)              */
+  double T;          /* kinetic temperature sum m V^2 / (3N)              */
+  double eta;        /* -P_xy / gammadot = eta_k + eta_c; with walls the
+                        x-momentum flux into the walls over the imposed
+                        gammadot (sqw_md_summary corrects it to the bulk
+                        rate)                                             */
+  double eta_k;      /* -P^k_xy / gammadot (kinetic part)                 */
+  double eta_c;      /* -P^c_xy / gammadot (collisional part)             */
+  double dT;         /* (P_xx - P_yy) / n                                 */
+  double Pxy;        /* P_xy / n = Pk_xy + Pc_xy (walls: the virial sum)  */
+  double Pk_xy;      /* P^k_xy / n                                        */
+  double Pc_xy;      /* P^c_xy / n                                        */
+  double p;          /* trace(P) / (3 n) = p_k + p_c                      */
+  double p_k;        /* trace(P^k) / (3 n) = T up to N vs the box         */
+  double p_c;        /* trace(P^c) / (3 n)                                */
+  double Pk_ratio;   /* trace(P^k) / trace(P)                             */
+  double inside;     /* time-averaged pairs inside the well, per particle */
+  double core_rate;  /* core hits per particle per unit time              */
+  double M2;         /* sum k^2 c_k of the clusters at the clock          */
+  double n_clusters; /* number of clusters at the clock                   */
+  double events;     /* events of the dynamics in the window (cell
+                        crossings included, stale predictions not)        */
+  double gammadot_bulk; /* walls: slope of the instantaneous mean v_x
+                        profile over the central 8 of 12 slabs; otherwise
+                        the imposed gammadot                              */
+  double reserved[SQW_RESERVED]; /* 0                                      */
+} sqw_md_sample;
+
+/* The fields of sqw_md_sample in order, for loops over all of them. */
+typedef enum sqw_md_field {
+  SQW_MD_F_T = 0, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_ETA_C, SQW_MD_F_DT,
+  SQW_MD_F_PXY, SQW_MD_F_PK_XY, SQW_MD_F_PC_XY, SQW_MD_F_P, SQW_MD_F_P_K,
+  SQW_MD_F_P_C, SQW_MD_F_PK_RATIO, SQW_MD_F_INSIDE, SQW_MD_F_CORE_RATE,
+  SQW_MD_F_M2, SQW_MD_F_N_CLUSTERS, SQW_MD_F_EVENTS, SQW_MD_F_GAMMADOT_BULK,
+  SQW_MD_NFIELDS /* 18; the arrays below hold 32 */
+} sqw_md_field;
+
+/* The field's value in s, NAN for a field outside 0..SQW_MD_NFIELDS-1. */
+SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field);
+/* Its name as in the sample record ("T", "eta_k", ...), NULL outside. */
+SQW_API const char *sqw_md_field_name(int field);
+
+/* Clusters of the simulation's state now (sqw_clusters): box, Lees-Edwards
+ * shift and boundary from md, bonds shorter than cutoff (cutoff <= 0: p's
+ * lambda, the paper's criterion).  p must be the parameters md was made
+ * from.  hist (n + 1 entries) may be NULL. */
+struct sqw_cluster_stats; /* include/sqwell_cluster.h */
+SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cutoff,
+                            size_t *hist, struct sqw_cluster_stats *cs, sqw_error *err);
+
+/* The sampling step: advances md to t_end, reads the window since the
+ * last reset, resets it, and (clusters != 0) takes the clusters of the
+ * state at t_end (lambda criterion; their sizes into hist if not NULL).
+ * p must be the parameters md was made from.  Errors of sqw_md_advance
+ * pass through; SQW_EINVAL for t_end not after the clock.  *out is
+ * written on success only. */
+SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
+                               int clusters, size_t *hist, sqw_md_sample *out,
+                               sqw_error *err);
+
+/* Summary of a series of samples. */
+typedef struct sqw_md_summary_opts {
+  size_t discard;    /* samples to leave out, or SQW_SERIES_DETECT (default):
+                        sqw_series_discard on the slowest field, T, and the
+                        same discard for every field                      */
+  double reserved[SQW_RESERVED]; /* must be 0                              */
+} sqw_md_summary_opts;
+
+SQW_API void sqw_md_summary_opts_default(sqw_md_summary_opts *o);
+
+typedef struct sqw_md_summary {
+  size_t n;          /* samples given                                     */
+  size_t discard;    /* samples left out (detected or as asked)           */
+  double dt;         /* mean window length (the unit of tau, n_needed)    */
+  int walls;         /* 1: eta, eta_k, eta_c are over the bulk rate       */
+  sqw_series_stats f[32]; /* per field (sqw_md_field); mean err tau
+                        converged n_needed.  A field that does not exist
+                        (NAN in the samples) has mean = err = tau = NAN and
+                        n = 0; a constant field has err = 0, converged 1.
+                        With walls, eta's three fields are
+                        mean(-P_xy)/mean(gammadot_bulk), their err from
+                        the linearised ratio series (the rate's error and
+                        its covariance included)                          */
+  double reserved[SQW_RESERVED]; /* 0                                      */
+} sqw_md_summary;
+
+/* Applies sqw_series_stats_eval to every field of s[0..n-1] with one
+ * discard (opts NULL: the defaults).  Needs n - discard >= 2 and, for the
+ * detection, n >= 4: SQW_EINVAL otherwise (the message gives the numbers);
+ * SQW_ENOMEM. */
+SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summary_opts *opts,
+                             sqw_md_summary *out, sqw_error *err);
+
+/* A whole run: sqw_md_new, samples every `sample` up to `time`, the
+ * summary.  The samples are kept (the estimator needs them) up to
+ * SQW_MD_MAX_SAMPLES = 2^20 samples (240 bytes each, 250 MB); more
+ * is SQW_EINVAL before anything runs (stream longer runs with
+ * sqw_md_sample_next and keep what is needed). */
+#define SQW_MD_MAX_SAMPLES 1048576
+typedef struct sqw_md_run_opts {
+  double time;       /* run length, > 0 (default 5000)                    */
+  double sample;     /* sample interval, 0 < sample <= time (default 1)   */
+  double discard;    /* time left out of the summary; NAN (default):
+                        detected from T (sqw_md_summary_opts)             */
+  int clusters;      /* 1 (default): M2 and n_clusters at every sample    */
+  double reserved[SQW_RESERVED]; /* must be 0                              */
+} sqw_md_run_opts;
+
+SQW_API void sqw_md_run_opts_default(sqw_md_run_opts *o);
+/* Checks o against itself and the cap, and that the summary will have
+ * at least 2 samples after the discard (with the detection: at least 4
+ * samples): SQW_EINVAL naming the field and its value. */
+SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err);
+/* The number of samples of o (ceil(time/sample)); 0 if o is invalid. */
+SQW_API size_t sqw_md_run_samples(const sqw_md_run_opts *o);
+
+/* Called after every sample with the simulation at the sample time (to
+ * write frames or the clusters' sizes) and the sample; k counts from 0.
+ * A nonzero return stops the run with that status (use an sqw_status). */
+typedef int (*sqw_md_sample_fn)(void *ctx, const sqw_md *md, const sqw_md_sample *s,
+                                size_t k);
+
+typedef struct sqw_md_result {
+  sqw_md_info info;       /* of the simulation at the end                */
+  sqw_md_summary summary; /* of the samples                              */
+  double reserved[SQW_RESERVED]; /* 0                                      */
+} sqw_md_result;
+
+/* One run (on_sample may be NULL).  Errors: those of sqw_md_params_check,
+ * sqw_md_run_opts_check, sqw_md_advance, sqw_md_summarize, or the
+ * callback's status.  *out is written on success only. */
+SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
+                       void *ctx, sqw_md_result *out, sqw_error *err);
+
+/* A seed ensemble: the ensemble mean and its error from the scatter of
+ * the seeds' means, and the seeds' calibration. */
+typedef struct sqw_md_ensemble_stat {
+  double mean;       /* mean of the seeds' means                          */
+  double sd;         /* their sample standard deviation                   */
+  double err;        /* Student-t error: t_{m-1}(0.8413) sd / sqrt(m), the
+                        half-width of the 68.27 % interval                */
+  double chi2_dof;   /* sum (mean_i - mean)^2 / err_i^2 / (m - 1): near 1
+                        when the seeds' own errors are honest (NAN when an
+                        err_i is 0 or NAN)                                */
+  double chi2_dof_99;/* the 99 % point of chi2_dof for m - 1 dof          */
+  int converged;     /* seeds whose own error was converged               */
+  double reserved[SQW_RESERVED]; /* 0                                      */
+} sqw_md_ensemble_stat;
+
+typedef struct sqw_md_ensemble {
+  size_t m;                    /* seeds                                  */
+  sqw_md_ensemble_stat f[32];  /* per field (sqw_md_field)               */
+  double reserved[SQW_RESERVED]; /* 0                                      */
+} sqw_md_ensemble;
+
+/* The ensemble statistics of m >= 2 results (each field over the seeds
+ * where it exists). */
+SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemble *out,
+                                 sqw_error *err);
+
+/* Runs p with the seeds seeds[0..m-1] (p->seed ignored), m >= 2, on
+ * `jobs` threads (1..256; pthreads), each seed's result into results[i]
+ * (bitwise the same whatever jobs), then sqw_md_ensemble_eval.  The first
+ * failing seed's status and message (by seed order) is returned. */
+SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o,
+                                const uint64_t *seeds, size_t m, int jobs,
+                                sqw_md_result *results, sqw_md_ensemble *out,
+                                sqw_error *err);
+
 #ifdef __cplusplus
 }
 #endif

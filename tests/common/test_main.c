@@ -41,6 +41,7 @@ sqw_model *test_model(double e, double lambda, double phi,
 }
 
 void suite_series(void); /* test_series.c */
+void suite_md_sample(void), suite_md_ensemble(void); /* tests/md/test_sample.c */
 
 static const struct { const char *name; void (*run)(void); } suites[] = {
     {"geometry", suite_geometry},
@@ -63,6 +64,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"md_threads", suite_md_threads},
     {"md_stats", suite_md_stats},
     {"series", suite_series},
+    {"md_sample", suite_md_sample},
+    {"md_ensemble", suite_md_ensemble},
 };
 
 int main(int argc, char **argv) {

@@ -1,0 +1,121 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* md_ensemble.c - seed ensembles (include/sqwell_md.h): independent runs
+ * of one set of parameters with different seeds on a pool of threads, and
+ * the ensemble mean with its Student-t error and the calibration of the
+ * seeds' own errors (chi2/dof).  Each seed runs in its own simulation and
+ * writes only its own result, so the results do not depend on the number
+ * of threads; the statistics are taken afterwards, in seed order. */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_cdf.h>
+
+#include "internal.h"
+#include "sqwell_md.h"
+
+/* Student-t factor of the 68.27 % two-sided interval (one sigma). */
+#define ONE_SIGMA 0.8413447460685429
+
+SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemble *out,
+                                 sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "results", r)) || (st = sqw_check_ptr(err, "out", out))) return st;
+  if (m < 2) return sqw_fail(err, SQW_EINVAL, "m = %zu seeds: need at least 2", m);
+  sqw_md_ensemble e;
+  memset(&e, 0, sizeof e);
+  e.m = m;
+  for (int f = 0; f < SQW_MD_NFIELDS; f++) {
+    sqw_md_ensemble_stat *q = &e.f[f];
+    double sum = 0, k = 0;
+    for (size_t i = 0; i < m; i++) {
+      const sqw_series_stats *s = &r[i].summary.f[f];
+      if (s->n == 0 || !isfinite(s->mean)) continue;
+      sum += s->mean, k += 1;
+      q->converged += s->converged;
+    }
+    if (k < 2) {
+      q->mean = k == 1 ? sum : NAN;
+      q->sd = q->err = q->chi2_dof = q->chi2_dof_99 = NAN;
+      continue;
+    }
+    q->mean = sum / k;
+    double ss = 0, chi2 = 0;
+    for (size_t i = 0; i < m; i++) {
+      const sqw_series_stats *s = &r[i].summary.f[f];
+      if (s->n == 0 || !isfinite(s->mean)) continue;
+      double d = s->mean - q->mean;
+      ss += d * d;
+      chi2 += s->err > 0 ? d * d / (s->err * s->err) : NAN;
+    }
+    q->sd = sqrt(ss / (k - 1));
+    q->err = gsl_cdf_tdist_Pinv(ONE_SIGMA, k - 1) * q->sd / sqrt(k);
+    q->chi2_dof = chi2 / (k - 1);
+    q->chi2_dof_99 = gsl_cdf_chisq_Pinv(0.99, k - 1) / (k - 1);
+  }
+  *out = e;
+  return SQW_OK;
+}
+
+typedef struct pool {
+  const sqw_md_params *p;
+  const sqw_md_run_opts *o;
+  const uint64_t *seeds;
+  size_t m, next;
+  sqw_md_result *res;
+  int *status;
+  sqw_error *errs;
+  pthread_mutex_t lock;
+} pool;
+
+static void *worker(void *arg) {
+  pool *P = arg;
+  for (;;) {
+    pthread_mutex_lock(&P->lock);
+    size_t i = P->next++;
+    pthread_mutex_unlock(&P->lock);
+    if (i >= P->m) return NULL;
+    sqw_md_params q = *P->p;
+    q.seed = P->seeds[i];
+    P->status[i] = sqw_md_run(&q, P->o, NULL, NULL, &P->res[i], &P->errs[i]);
+  }
+}
+
+SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o,
+                                const uint64_t *seeds, size_t m, int jobs,
+                                sqw_md_result *results, sqw_md_ensemble *out,
+                                sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "params", p)) || (st = sqw_check_ptr(err, "seeds", seeds)) ||
+      (st = sqw_check_ptr(err, "results", results)) || (st = sqw_check_ptr(err, "out", out)) ||
+      (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
+    return st;
+  if (m < 2 || m > 100000)
+    return sqw_fail(err, SQW_EINVAL, "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
+  if (jobs < 1 || jobs > 256)
+    return sqw_fail(err, SQW_EINVAL, "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
+  if ((size_t)jobs > m) jobs = (int)m;
+  pool P = {p, o, seeds, m, 0, results, calloc(m, sizeof(int)), calloc(m, sizeof(sqw_error)),
+            PTHREAD_MUTEX_INITIALIZER};
+  pthread_t *th = calloc((size_t)jobs, sizeof *th);
+  if (!P.status || !P.errs || !th) {
+    free(P.status), free(P.errs), free(th);
+    return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu seeds", m);
+  }
+  int started = 0;
+  for (; started < jobs - 1; started++)
+    if (pthread_create(&th[started], NULL, worker, &P)) break;
+  worker(&P); /* this thread works too; with jobs = 1 it does it all */
+  for (int j = 0; j < started; j++) pthread_join(th[j], NULL);
+  pthread_mutex_destroy(&P.lock);
+  st = SQW_OK;
+  for (size_t i = 0; i < m && !st; i++)
+    if (P.status[i]) {
+      st = sqw_fail(err, P.status[i], "seed %llu: %s", (unsigned long long)seeds[i],
+                    P.errs[i].message);
+    }
+  if (!st) st = sqw_md_ensemble_eval(results, m, out, err);
+  free(P.status), free(P.errs), free(th);
+  return st;
+}

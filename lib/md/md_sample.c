@@ -1,0 +1,318 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* md_sample.c - the measurement protocol of the simulation
+ * (include/sqwell_md.h "Sampling"): one sampling step (advance, read the
+ * window, reset, clusters, one normalised record), the summary of a series
+ * of records through the series estimator (sqw_series_stats_eval, one
+ * discard detected on T), and the run driver.  Only the public md API is
+ * used here, so the engine can change underneath. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+#include "sqwell_cluster.h"
+#include "sqwell_md.h"
+
+_Static_assert(SQW_MD_NFIELDS <= 32, "sqw_md_summary.f holds 32 fields");
+
+/* Events per sampling step: far above any physical run (the paper's
+ * system does ~2e5 events per t0 at most), so only a runaway stops here. */
+#define EVENTS_PER_SAMPLE 4000000000ULL
+/* Walls: slabs of the v_x profile and the ones left out next to each
+ * wall (they slip; Appendix A takes the rate from the bulk). */
+#define NSLAB 12
+#define NSLAB_WALL 2
+
+static const char *const field_names[SQW_MD_NFIELDS] = {
+    "T", "eta", "eta_k", "eta_c", "dT", "Pxy", "Pk_xy", "Pc_xy", "p", "p_k", "p_c",
+    "Pk_ratio", "inside", "core_rate", "M2", "n_clusters", "events", "gammadot_bulk"};
+
+SQW_API const char *sqw_md_field_name(int field) {
+  return field >= 0 && field < SQW_MD_NFIELDS ? field_names[field] : NULL;
+}
+
+SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field) {
+  if (!s) return NAN;
+  switch (field) {
+    case SQW_MD_F_T: return s->T;
+    case SQW_MD_F_ETA: return s->eta;
+    case SQW_MD_F_ETA_K: return s->eta_k;
+    case SQW_MD_F_ETA_C: return s->eta_c;
+    case SQW_MD_F_DT: return s->dT;
+    case SQW_MD_F_PXY: return s->Pxy;
+    case SQW_MD_F_PK_XY: return s->Pk_xy;
+    case SQW_MD_F_PC_XY: return s->Pc_xy;
+    case SQW_MD_F_P: return s->p;
+    case SQW_MD_F_P_K: return s->p_k;
+    case SQW_MD_F_P_C: return s->p_c;
+    case SQW_MD_F_PK_RATIO: return s->Pk_ratio;
+    case SQW_MD_F_INSIDE: return s->inside;
+    case SQW_MD_F_CORE_RATE: return s->core_rate;
+    case SQW_MD_F_M2: return s->M2;
+    case SQW_MD_F_N_CLUSTERS: return s->n_clusters;
+    case SQW_MD_F_EVENTS: return s->events;
+    case SQW_MD_F_GAMMADOT_BULK: return s->gammadot_bulk;
+    default: return NAN;
+  }
+}
+
+SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cutoff,
+                            size_t *hist, sqw_cluster_stats *cs, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "p", p)) ||
+      (st = sqw_check_ptr(err, "cs", cs)))
+    return st;
+  sqw_md_info f;
+  if ((st = sqw_md_get_info(md, &f, err))) return st;
+  double *pos = malloc(3 * f.n * sizeof *pos);
+  if (!pos) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu positions", f.n);
+  st = sqw_md_get_state(md, pos, NULL, err);
+  sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p->boundary != SQW_MD_WALLS};
+  if (!st) st = sqw_clusters(pos, f.n, &box, cutoff > 0 ? cutoff : p->lambda, NULL, hist, cs, err);
+  free(pos);
+  return st;
+}
+
+/* Walls: least-squares slope of the mean v_x profile over the central
+ * slabs. */
+static int bulk_rate(const sqw_md *md, double L, double *rate, sqw_error *err) {
+  double vx[NSLAB];
+  int st = sqw_md_profile(md, NSLAB, NULL, vx, err);
+  if (st) return st;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
+  for (int s = NSLAB_WALL; s < NSLAB - NSLAB_WALL; s++) {
+    if (!isfinite(vx[s])) continue; /* an empty slab */
+    double y = (s + 0.5) * L / NSLAB - L / 2;
+    sx += y, sy += vx[s], sxx += y * y, sxy += y * vx[s], n += 1;
+  }
+  double den = n * sxx - sx * sx;
+  if (!(n >= 2 && den > 0))
+    return sqw_fail(err, SQW_ENOCONV, "walls: fewer than 2 occupied bulk slabs for the shear rate");
+  *rate = (n * sxy - sx * sy) / den;
+  return SQW_OK;
+}
+
+SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end, int clusters,
+                               size_t *hist, sqw_md_sample *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "p", p)) ||
+      (st = sqw_check_ptr(err, "out", out)))
+    return st;
+  sqw_md_info f;
+  if ((st = sqw_md_get_info(md, &f, err))) return st;
+  if (!(t_end > f.t))
+    return sqw_fail(err, SQW_EINVAL, "t_end = %.17g is out of range: need t_end > t = %.17g",
+                    t_end, f.t);
+  if ((st = sqw_md_advance(md, t_end, EVENTS_PER_SAMPLE, err))) return st;
+  sqw_md_window w;
+  if ((st = sqw_md_get_window(md, &w, err))) return st;
+  sqw_md_window_reset(md);
+  sqw_md_get_info(md, &f, NULL);
+  sqw_md_sample s;
+  memset(&s, 0, sizeof s);
+  double nd = (double)f.n / (f.L * f.L * f.L), g = f.gammadot;
+  s.t = w.t1;
+  s.dt = w.t1 - w.t0;
+  s.gammadot = g;
+  s.T = w.T;
+  /* xx yy zz xy xz yz (sqw_md_window) */
+  s.Pk_xy = w.Pk[3] / nd;
+  s.Pc_xy = w.Pc[3] / nd;
+  /* the totals from the window's own P (so eta is the window's eta to the
+   * bit); the parts add up to them to round-off */
+  s.Pxy = w.P[3] / nd;
+  s.eta_k = g > 0 ? -w.Pk[3] / g : NAN;
+  s.eta_c = g > 0 ? -w.Pc[3] / g : NAN;
+  s.eta = g > 0 ? w.eta : NAN;
+  s.dT = w.dT;
+  s.p_k = (w.Pk[0] + w.Pk[1] + w.Pk[2]) / (3 * nd);
+  s.p_c = (w.Pc[0] + w.Pc[1] + w.Pc[2]) / (3 * nd);
+  s.p = w.p / nd;
+  s.Pk_ratio = w.Pk_ratio;
+  s.inside = w.inside;
+  s.core_rate = w.core_rate;
+  uint64_t nev = 0;
+  for (int k = 0; k < SQW_MD_EV_STALE; k++) nev += w.events[k];
+  s.events = (double)nev;
+  s.gammadot_bulk = g;
+  if (p->boundary == SQW_MD_WALLS && (st = bulk_rate(md, f.L, &s.gammadot_bulk, err))) return st;
+  s.M2 = s.n_clusters = NAN;
+  if (clusters) {
+    sqw_cluster_stats cs;
+    if ((st = sqw_md_clusters(md, p, 0, hist, &cs, err))) return st;
+    s.M2 = cs.M2;
+    s.n_clusters = (double)cs.n_clusters;
+  }
+  *out = s;
+  return SQW_OK;
+}
+
+SQW_API void sqw_md_summary_opts_default(sqw_md_summary_opts *o) {
+  if (!o) return;
+  memset(o, 0, sizeof *o);
+  o->discard = SQW_SERIES_DETECT;
+}
+
+/* The statistics of one column; a field that does not exist (NAN in any
+ * sample) gets NAN and n = 0, a constant one err 0 and converged. */
+static int column_stats(const double *x, size_t n, size_t discard, sqw_series_stats *o,
+                        sqw_error *err) {
+  memset(o, 0, sizeof *o);
+  o->discard = discard;
+  int exists = 1, constant = 1;
+  for (size_t i = 0; i < n; i++) {
+    if (!isfinite(x[i])) exists = 0;
+    if (i >= discard && x[i] != x[discard]) constant = 0;
+  }
+  if (!exists) {
+    o->mean = o->err = o->err_err = o->err_naive = o->tau = o->tau_err = o->n_eff = NAN;
+    return SQW_OK;
+  }
+  if (constant) {
+    o->n = n - discard;
+    o->mean = x[discard];
+    o->tau = 0.5;
+    o->n_eff = (double)o->n;
+    o->converged = 1;
+    return SQW_OK;
+  }
+  return sqw_series_stats_eval(x, n, discard, o, err);
+}
+
+SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summary_opts *opts,
+                             sqw_md_summary *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "s", s)) || (st = sqw_check_ptr(err, "out", out))) return st;
+  sqw_md_summary_opts o;
+  sqw_md_summary_opts_default(&o);
+  if (opts) {
+    if ((st = sqw_check_reserved(err, "sqw_md_summary_opts", opts->reserved))) return st;
+    o = *opts;
+  }
+  int detect = o.discard == SQW_SERIES_DETECT;
+  if (detect ? n < 4 : (n < 2 || o.discard > n - 2))
+    return sqw_fail(err, SQW_EINVAL,
+                    detect ? "%zu samples: need at least 4 to detect the discard"
+                           : "%zu samples with discard = %zu: need at least 2 after the discard",
+                    n, o.discard);
+  double *x = malloc(n * sizeof *x);
+  if (!x) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+  sqw_md_summary r;
+  memset(&r, 0, sizeof r);
+  r.n = n;
+  for (size_t i = 0; i < n; i++) x[i] = s[i].T;
+  size_t discard = o.discard;
+  if (detect && (st = sqw_series_discard(x, n, &discard, err))) goto done;
+  r.discard = discard;
+  double dtsum = 0;
+  for (size_t i = discard; i < n; i++) dtsum += s[i].dt;
+  r.dt = dtsum / (double)(n - discard);
+  for (int f = 0; f < SQW_MD_NFIELDS && !st; f++) {
+    for (size_t i = 0; i < n; i++) x[i] = sqw_md_sample_get(&s[i], f);
+    st = column_stats(x, n, discard, &r.f[f], err);
+  }
+  if (st) goto done;
+  /* Walls: eta over the bulk rate, R = A / B with A = mean(eta gammadot)
+   * and B = mean(gammadot_bulk); the error of R from the linearised
+   * series (a_i - R b_i) / B, which carries B's error, its covariance with
+   * A and their autocorrelation. */
+  const sqw_series_stats *gb = &r.f[SQW_MD_F_GAMMADOT_BULK];
+  r.walls = gb->n > 0 && gb->err > 0;
+  for (int f = SQW_MD_F_ETA; r.walls && f <= SQW_MD_F_ETA_C && !st; f++) {
+    if (!isfinite(r.f[f].mean)) continue;
+    double B = gb->mean, R = 0;
+    for (size_t i = discard; i < n; i++) R += sqw_md_sample_get(&s[i], f) * s[i].gammadot;
+    R /= (double)(n - discard) * B;
+    for (size_t i = 0; i < n; i++)
+      x[i] = (sqw_md_sample_get(&s[i], f) * s[i].gammadot - R * s[i].gammadot_bulk) / B;
+    sqw_series_stats z;
+    if ((st = sqw_series_stats_eval(x, n, discard, &z, err))) break;
+    z.mean = R;
+    r.f[f] = z;
+  }
+done:
+  free(x);
+  if (!st) *out = r;
+  return st;
+}
+
+SQW_API void sqw_md_run_opts_default(sqw_md_run_opts *o) {
+  if (!o) return;
+  memset(o, 0, sizeof *o);
+  o->time = 5000;
+  o->sample = 1;
+  o->discard = NAN;
+  o->clusters = 1;
+}
+
+/* Samples of a run and the ones the discard time leaves out; the k-th
+ * sample (from 1) ends at k sample, the last at time. */
+static size_t run_samples(double time, double sample) {
+  return (size_t)ceil(time / sample - 1e-9);
+}
+static size_t discard_samples(double discard, double sample) {
+  return discard > 0 ? (size_t)ceil(discard / sample - 1e-9) : 0;
+}
+
+SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "opts", o)) ||
+      (st = sqw_check_reserved(err, "sqw_md_run_opts", o->reserved)) ||
+      (st = sqw_check_range(err, "time", o->time, 0, 0, INFINITY, 0)) ||
+      (st = sqw_check_range(err, "sample", o->sample, 0, 0, o->time, 1)))
+    return st;
+  if (!isnan(o->discard) && (st = sqw_check_range(err, "discard", o->discard, 0, 1, o->time, 0)))
+    return st;
+  if (o->clusters != 0 && o->clusters != 1)
+    return sqw_fail(err, SQW_EINVAL, "clusters = %d: need 0 or 1", o->clusters);
+  double ns = ceil(o->time / o->sample - 1e-9);
+  if (!(ns <= SQW_MD_MAX_SAMPLES))
+    return sqw_fail(err, SQW_EINVAL,
+                    "time / sample = %.6g samples is out of range: at most %d are kept "
+                    "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
+  size_t n = run_samples(o->time, o->sample);
+  if (isnan(o->discard) ? n < 4 : n < discard_samples(o->discard, o->sample) + 2)
+    return sqw_fail(err, SQW_EINVAL,
+                    isnan(o->discard)
+                        ? "time = %.6g with sample = %.6g gives %zu samples: need at least 4"
+                        : "time = %.6g with sample = %.6g gives %zu samples: need at least 2 "
+                          "after the discard",
+                    o->time, o->sample, n);
+  return SQW_OK;
+}
+
+SQW_API size_t sqw_md_run_samples(const sqw_md_run_opts *o) {
+  return sqw_md_run_opts_check(o, NULL) ? 0 : run_samples(o->time, o->sample);
+}
+
+SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
+                       void *ctx, sqw_md_result *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "out", out)) || (st = sqw_check_ptr(err, "params", p)) ||
+      (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
+    return st;
+  size_t n = run_samples(o->time, o->sample);
+  sqw_md_sample *s = malloc(n * sizeof *s);
+  if (!s) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+  sqw_md *md = NULL;
+  sqw_md_result r;
+  memset(&r, 0, sizeof r);
+  if ((st = sqw_md_new(p, &md, err))) goto done;
+  for (size_t k = 0; k < n && !st; k++) {
+    double t = k + 1 == n ? o->time : (double)(k + 1) * o->sample;
+    if ((st = sqw_md_sample_next(md, p, t, o->clusters, NULL, &s[k], err))) break;
+    if (on_sample && (st = on_sample(ctx, md, &s[k], k)))
+      st = sqw_fail(err, st, "stopped by the sample callback at t = %.17g", t);
+  }
+  if (st) goto done;
+  sqw_md_summary_opts so;
+  sqw_md_summary_opts_default(&so);
+  if (!isnan(o->discard)) so.discard = discard_samples(o->discard, o->sample);
+  if ((st = sqw_md_summarize(s, n, &so, &r.summary, err))) goto done;
+  sqw_md_get_info(md, &r.info, NULL);
+  *out = r;
+done:
+  sqw_md_free(md);
+  free(s);
+  return st;
+}

@@ -1,0 +1,397 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_sample.c - the sampling API (include/sqwell_md.h "Sampling"):
+ * suite md_sample: the sample record against the window's raw numbers and
+ *   the clusters of the state, exact sums (eta = eta_k + eta_c, p = p_k +
+ *   p_c), the equation of state of elastic hard spheres at rest through
+ *   sqw_md_run, the summary on synthetic series of known truth (the same
+ *   estimator as sqw_series_stats_eval, the walls' ratio error), the
+ *   Student-t error of an ensemble (tables, and its coverage on synthetic
+ *   seeds), the checks of the run options;
+ * suite md_ensemble: sqw_md_ensemble_run bitwise the same for 1 and 3
+ *   threads (also under ThreadSanitizer: make check-tsan), and a small
+ *   calibration: 4 seeds whose chi2/dof of T and eta stays below the 99 %
+ *   point.  SQW_MD_VERBOSE=1 prints the measured values. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+#include "sqwell_cluster.h"
+#include "sqwell_md.h"
+
+static int verbose(void) { return getenv("SQW_MD_VERBOSE") != NULL; }
+
+/* A generator of the test's own (splitmix64 and Box-Muller), so that the
+ * synthetic series do not come from the code under test. */
+static uint64_t sm_state = 12345;
+static double unif(void) {
+  uint64_t z = (sm_state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return ((double)(z >> 11) + 0.5) / 9007199254740992.0;
+}
+static double gauss(void) { return sqrt(-2 * log(unif())) * cos(2 * M_PI * unif()); }
+
+static void small_params(sqw_md_params *p, sqw_md_boundary b) {
+  sqw_md_params_default(p);
+  p->cells = 3, p->phi = 0.05, p->T0 = 3, p->seed = 7, p->boundary = b;
+  p->gammadot = b == SQW_MD_PERIODIC ? 0 : 0.2;
+}
+
+/* The record against the window of an identical simulation (same seed:
+ * bitwise the same dynamics) and the clusters of its state. */
+static void record_vs_window(sqw_md_boundary b) {
+  sqw_md_params p;
+  small_params(&p, b);
+  sqw_md *a = NULL, *c = NULL;
+  CHECK_OK(sqw_md_new(&p, &a, NULL));
+  CHECK_OK(sqw_md_new(&p, &c, NULL));
+  if (!a || !c) return;
+  sqw_md_sample s;
+  sqw_md_window w;
+  sqw_md_info f;
+  size_t hist[109] = {0};
+  CHECK_OK(sqw_md_sample_next(a, &p, 5, 1, hist, &s, NULL));
+  CHECK_OK(sqw_md_advance(c, 5, UINT64_MAX, NULL));
+  CHECK_OK(sqw_md_get_window(c, &w, NULL));
+  CHECK_OK(sqw_md_get_info(c, &f, NULL));
+  double nd = (double)f.n / (f.L * f.L * f.L), g = p.gammadot;
+  CHECK(s.t == 5 && s.dt == 5 && s.gammadot == g, "t %g dt %g", s.t, s.dt);
+  CHECK(s.T == w.T, "T %.17g window %.17g", s.T, w.T);
+  CHECK_REL(s.Pk_xy, w.Pk[3] / nd, 1e-15, "Pk_xy");
+  CHECK_REL(s.Pc_xy, w.Pc[3] / nd, 1e-15, "Pc_xy");
+  CHECK(s.Pxy == w.P[3] / nd && s.p == w.p / nd, "Pxy, p: the window's, per particle");
+  /* the parts add up to round-off (the window sums them before dividing) */
+  CHECK(fabs(s.Pxy - s.Pk_xy - s.Pc_xy) <= 1e-14 * (fabs(s.Pk_xy) + fabs(s.Pc_xy)), "Pxy = Pk_xy + Pc_xy");
+  CHECK(fabs(s.p - s.p_k - s.p_c) <= 1e-14 * s.p, "p = p_k + p_c");
+  CHECK_REL(s.p_k, s.T, 1e-14, "p_k = n T / n");
+  CHECK(s.dT == w.dT && s.Pk_ratio == w.Pk_ratio && s.inside == w.inside &&
+        s.core_rate == w.core_rate, "dT, Pk_ratio, inside, core_rate from the window");
+  double nev = 0;
+  for (int k = 0; k < SQW_MD_EV_STALE; k++) nev += (double)w.events[k];
+  CHECK(s.events == nev && nev > 0, "events %g window %g", s.events, nev);
+  if (g > 0) {
+    CHECK(b == SQW_MD_WALLS || fabs(s.eta - s.eta_k - s.eta_c) <= 1e-14 * s.eta,
+          "eta = eta_k + eta_c: %.17g %.17g", s.eta, s.eta_k + s.eta_c);
+    CHECK(s.eta == w.eta, "eta is the window's");
+    /* walls: eta is the wall flux, the parts the bulk virial; they agree
+     * only on average */
+    CHECK_REL(s.eta_k, -w.Pk[3] / g, 1e-15, "eta_k");
+    CHECK(s.eta_k > 0 && s.eta_c > 0, "both viscosities positive: %g %g", s.eta_k, s.eta_c);
+  } else {
+    CHECK(isnan(s.eta) && isnan(s.eta_k) && isnan(s.eta_c), "no viscosity at rest");
+  }
+  /* walls: the bulk rate is a fit to the profile; elsewhere the imposed one */
+  if (b == SQW_MD_WALLS) CHECK(isfinite(s.gammadot_bulk) && s.gammadot_bulk != g, "bulk rate %g", s.gammadot_bulk);
+  else CHECK(s.gammadot_bulk == g, "gammadot_bulk %g", s.gammadot_bulk);
+  /* clusters of the same state by hand */
+  double pos[3 * 108];
+  sqw_md_get_state(c, pos, NULL, NULL);
+  sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, b != SQW_MD_WALLS};
+  sqw_cluster_stats cs;
+  size_t h2[109] = {0};
+  CHECK_OK(sqw_clusters(pos, f.n, &box, p.lambda, NULL, h2, &cs, NULL));
+  CHECK(s.M2 == cs.M2 && s.n_clusters == (double)cs.n_clusters, "M2 %g %g", s.M2, cs.M2);
+  CHECK(memcmp(hist, h2, sizeof hist) == 0, "the size histogram");
+  /* the window was reset: the next sample covers (5, 6] only */
+  CHECK_OK(sqw_md_sample_next(a, &p, 6, 0, NULL, &s, NULL));
+  CHECK(s.dt == 1 && isnan(s.M2) && isnan(s.n_clusters), "second window dt %g, no clusters", s.dt);
+  CHECK(sqw_md_sample_next(a, &p, 6, 0, NULL, &s, NULL) == SQW_EINVAL, "t_end not after the clock");
+  /* fields by index */
+  for (int k = 0; k < SQW_MD_NFIELDS; k++) CHECK(sqw_md_field_name(k) != NULL, "field %d named", k);
+  CHECK(sqw_md_field_name(SQW_MD_NFIELDS) == NULL && isnan(sqw_md_sample_get(&s, -1)), "outside");
+  CHECK(sqw_md_sample_get(&s, SQW_MD_F_T) == s.T && sqw_md_sample_get(&s, SQW_MD_F_EVENTS) == s.events &&
+        !strcmp(sqw_md_field_name(SQW_MD_F_ETA_C), "eta_c"), "sqw_md_sample_get");
+  sqw_md_free(a);
+  sqw_md_free(c);
+}
+
+/* Elastic hard spheres at rest through sqw_md_run: p / (n T) against
+ * Carnahan-Starling x N/(N-1) (see test_md_stats.c), within 4 of the
+ * summary's own errors; T stays 1. */
+static void eos_run(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.1, p.e = 1, p.eps = 0, p.gammadot = 0, p.T0 = 1, p.seed = 3;
+  p.boundary = SQW_MD_PERIODIC;
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 2000 * md_test_scale(), o.sample = o.time / 500, o.discard = 0, o.clusters = 0;
+  sqw_md_result r;
+  sqw_error e = {0, ""};
+  int st = sqw_md_run(&p, &o, NULL, NULL, &r, &e);
+  CHECK(st == SQW_OK, "run: %s", e.message);
+  if (st) return;
+  const sqw_md_summary *s = &r.summary;
+  double phi = p.phi, N = 256, f = N / (N - 1);
+  double Zcs = (1 + phi + phi * phi - phi * phi * phi) / pow(1 - phi, 3);
+  double Zm1 = s->f[SQW_MD_F_P_C].mean / s->f[SQW_MD_F_T].mean, Zerr = s->f[SQW_MD_F_P_C].err;
+  if (verbose())
+    fprintf(stderr, "eos via sqw_md_run: Z-1 = %.5f +- %.5f (CS x N/(N-1) %.5f), tau %.2g samples\n",
+            Zm1, Zerr, (Zcs - 1) * f, s->f[SQW_MD_F_P_C].tau);
+  CHECK(fabs(s->f[SQW_MD_F_T].mean - 1) < 1e-12 && !(s->f[SQW_MD_F_T].err > 1e-12), "T stays 1");
+  CHECK(s->discard == 0 && s->n == 500, "discard %zu n %zu", s->discard, s->n);
+  CHECK(s->f[SQW_MD_F_P_C].converged, "p_c converged");
+  CHECK(fabs(Zm1 - (Zcs - 1) * f) < 4 * Zerr, "Z-1 %.5f +- %.5f, CS %.5f", Zm1, Zerr, (Zcs - 1) * f);
+  CHECK(isnan(s->f[SQW_MD_F_ETA].mean) && s->f[SQW_MD_F_ETA].n == 0 && isnan(s->f[SQW_MD_F_M2].mean),
+        "eta and M2 do not exist here");
+}
+
+/* The summary on synthetic series of known truth: T an AR(1) process
+ * after an exponential transient, eta = 2 T + noise.  Every field goes
+ * through sqw_series_stats_eval with the one discard detected on T. */
+static void summary_synthetic(void) {
+  enum { N = 20000 };
+  static sqw_md_sample s[N];
+  static double col[N];
+  const double a = 0.9, mu = 5, sig = 0.1; /* stationary sd sig/sqrt(1-a^2) */
+  double x = mu, sd_inf = sig / sqrt(1 - a * a);
+  sm_state = 99;
+  for (int i = 0; i < N; i++) {
+    x = mu + a * (x - mu) + sig * gauss();
+    memset(&s[i], 0, sizeof s[i]);
+    s[i].t = i + 1, s[i].dt = 1, s[i].gammadot = 0.1;
+    s[i].T = x + 3 * exp(-i / 200.0); /* the transient: 3 sd_inf... */
+    s[i].eta = 2 * s[i].T + 0.01 * gauss();
+    s[i].eta_k = s[i].eta_c = s[i].dT = s[i].Pxy = NAN;
+    s[i].p = 1;           /* a constant */
+    s[i].gammadot_bulk = 0.1;
+    s[i].M2 = s[i].n_clusters = NAN;
+  }
+  sqw_md_summary r;
+  sqw_error e = {0, ""};
+  CHECK(sqw_md_summarize(s, N, NULL, &r, &e) == SQW_OK, "summarize: %s", e.message);
+  /* the transient 3 exp(-i/200) is below the noise's error after ~2000 */
+  CHECK(r.discard >= 600 && r.discard <= N / 2, "discard %zu", r.discard);
+  CHECK(r.dt == 1 && r.n == N && !r.walls, "dt %g n %zu", r.dt, r.n);
+  for (int i = 0; i < N; i++) col[i] = s[i].T;
+  sqw_series_stats ref;
+  CHECK_OK(sqw_series_stats_eval(col, N, r.discard, &ref, NULL));
+  CHECK(memcmp(&ref, &r.f[SQW_MD_F_T], sizeof ref) == 0, "T through the same estimator");
+  /* the truth: var(mean) = sd^2 (1+a)/(1-a) / n for AR(1) */
+  double n = (double)(N - r.discard), err_true = sd_inf * sqrt((1 + a) / (1 - a) / n);
+  const sqw_series_stats *T = &r.f[SQW_MD_F_T];
+  if (verbose())
+    fprintf(stderr, "AR(1): mean %.5f +- %.5f (true err %.5f), tau %.2f (true %.2f), discard %zu\n",
+            T->mean, T->err, err_true, T->tau, 0.5 * (1 + a) / (1 - a), r.discard);
+  CHECK(fabs(T->mean - mu) < 4 * err_true, "mean %.5f, truth %g +- %.5f", T->mean, mu, err_true);
+  CHECK(fabs(T->err / err_true - 1) < 0.25, "err %.5f, truth %.5f", T->err, err_true);
+  CHECK(T->converged, "a series of %g tau is converged", n / 9.5);
+  CHECK(fabs(r.f[SQW_MD_F_ETA].mean - 2 * T->mean) < 4 * 0.01 / sqrt(n) + 1e-12, "eta follows T");
+  CHECK(r.f[SQW_MD_F_ETA].discard == r.discard, "one discard for all");
+  CHECK(r.f[SQW_MD_F_P].mean == 1 && r.f[SQW_MD_F_P].err == 0 && r.f[SQW_MD_F_P].converged, "constant");
+  CHECK(isnan(r.f[SQW_MD_F_DT].mean) && r.f[SQW_MD_F_DT].n == 0, "absent field");
+  /* an explicit discard overrides */
+  sqw_md_summary_opts so;
+  sqw_md_summary_opts_default(&so);
+  so.discard = 5000;
+  CHECK_OK(sqw_md_summarize(s, N, &so, &r, NULL));
+  CHECK(r.discard == 5000 && r.f[SQW_MD_F_T].n == N - 5000, "discard as asked");
+  so.discard = N - 1;
+  CHECK(sqw_md_summarize(s, N, &so, &r, NULL) == SQW_EINVAL, "1 sample left");
+  CHECK(sqw_md_summarize(s, 3, NULL, &r, NULL) == SQW_EINVAL, "3 samples cannot detect");
+  so.discard = 0, so.reserved[1] = 1;
+  CHECK(sqw_md_summarize(s, N, &so, &r, NULL) == SQW_EINVAL, "reserved");
+}
+
+/* Walls: eta over the bulk rate, R = mean(a) / mean(b), with iid a and b
+ * correlated at rho: its error against the delta method,
+ * var R = (var a - 2 R cov + R^2 var b) / (n B^2). */
+static void walls_ratio(void) {
+  enum { N = 8192 };
+  static sqw_md_sample s[N];
+  const double g0 = 0.1, B = 0.08, sb = 0.01, A = 0.5, sa = 0.05, rho = -0.8;
+  sm_state = 7;
+  double ma = 0, mb = 0;
+  for (int i = 0; i < N; i++) {
+    double z1 = gauss(), z2 = gauss();
+    double ai = A + sa * z1, bi = B + sb * (rho * z1 + sqrt(1 - rho * rho) * z2);
+    memset(&s[i], 0, sizeof s[i]);
+    s[i].t = i + 1, s[i].dt = 1, s[i].gammadot = g0, s[i].T = 1 + 0.01 * gauss();
+    s[i].eta = ai / g0, s[i].eta_k = s[i].eta_c = ai / g0;
+    s[i].gammadot_bulk = bi;
+    s[i].M2 = s[i].n_clusters = NAN;
+    ma += ai, mb += bi;
+  }
+  ma /= N, mb /= N;
+  sqw_md_summary_opts so;
+  sqw_md_summary_opts_default(&so);
+  so.discard = 0;
+  sqw_md_summary r;
+  CHECK_OK(sqw_md_summarize(s, N, &so, &r, NULL));
+  double R = A / B, var = (sa * sa - 2 * R * rho * sa * sb + R * R * sb * sb) / (N * B * B);
+  const sqw_series_stats *q = &r.f[SQW_MD_F_ETA];
+  if (verbose()) fprintf(stderr, "walls ratio: %.5f +- %.5f (delta method %.5f)\n", q->mean, q->err, sqrt(var));
+  CHECK(r.walls, "walls detected from the varying bulk rate");
+  CHECK_REL(q->mean, ma / mb, 1e-13, "R = mean(a)/mean(b)");
+  CHECK(fabs(q->err / sqrt(var) - 1) < 0.15, "err %.5g, delta method %.5g", q->err, sqrt(var));
+  /* without the rate's error it would be sa/(B sqrt N), half of it;
+   * without the covariance 0.75 of it */
+  CHECK(q->err > 1.5 * sa / (B * sqrt(N)), "the rate's error is included");
+  CHECK(q->err > 1.15 * sqrt((sa * sa + R * R * sb * sb) / (N * B * B)), "the covariance is included");
+}
+
+/* Student-t: the factors against tables, chi2/dof by hand, then the
+ * coverage of the 68.27 % interval on synthetic seeds. */
+static void student_t(void) {
+  sqw_md_result r[4];
+  memset(r, 0, sizeof r);
+  const double m[4] = {1.0, 1.2, 0.9, 1.1}, er[4] = {0.1, 0.1, 0.2, 0.05};
+  for (int i = 0; i < 4; i++) {
+    for (int f = 0; f < SQW_MD_NFIELDS; f++) r[i].summary.f[f].mean = NAN;
+    r[i].summary.f[SQW_MD_F_T] = (sqw_series_stats){.n = 100, .mean = m[i], .err = er[i], .converged = 1};
+  }
+  sqw_md_ensemble E;
+  CHECK_OK(sqw_md_ensemble_eval(r, 4, &E, NULL));
+  const sqw_md_ensemble_stat *q = &E.f[SQW_MD_F_T];
+  double mean = 1.05, ss = 0.05 * 0.05 + 0.15 * 0.15 + 0.15 * 0.15 + 0.05 * 0.05;
+  double sd = sqrt(ss / 3), chi2 = (0.0025 / 0.01 + 0.0225 / 0.01 + 0.0225 / 0.04 + 0.0025 / 0.0025) / 3;
+  /* chi2 0.99 at 3 dof: 11.3449 (tables); the t factor t3 solves the
+   * closed-form CDF of Student's t at 3 dof,
+   * 1/2 + (x/(sqrt3 (1 + x^2/3)) + atan(x/sqrt3))/pi = 0.8413447 */
+  double t3 = q->err / (sd / 2), r3 = sqrt(3.0);
+  CHECK(fabs(0.5 + (t3 / (r3 * (1 + t3 * t3 / 3)) + atan(t3 / r3)) / M_PI - 0.8413447460685429) < 1e-9,
+        "Student-t factor at 3 dof: %.10g", t3);
+  CHECK_REL(q->mean, mean, 1e-15, "mean");
+  CHECK_REL(q->sd, sd, 1e-14, "sd");
+  CHECK_REL(q->chi2_dof, chi2, 1e-13, "chi2/dof");
+  CHECK_REL(q->chi2_dof_99, 11.3449 / 3, 2e-5, "99 %% point");
+  CHECK(q->converged == 4 && E.m == 4 && isnan(E.f[SQW_MD_F_ETA].mean), "counts, absent field");
+  CHECK_OK(sqw_md_ensemble_eval(r, 2, &E, NULL));
+  /* t at 1 dof (Cauchy): tan(pi (0.8413447 - 1/2)) */
+  CHECK_REL(E.f[SQW_MD_F_T].err, tan(M_PI * (0.8413447460685429 - 0.5)) * fabs(m[1] - m[0]) / 2,
+            1e-12, "1 dof");
+  CHECK(sqw_md_ensemble_eval(r, 1, &E, NULL) == SQW_EINVAL, "one seed");
+  /* coverage: 4 gaussian seeds, 20000 ensembles, |mean - mu| <= err in
+   * 68.27 % of them (binomial sd 0.33 %) */
+  sm_state = 4;
+  int hit = 0, trials = 20000;
+  for (int k = 0; k < trials; k++) {
+    for (int i = 0; i < 4; i++) r[i].summary.f[SQW_MD_F_T].mean = 3 + 0.5 * gauss();
+    sqw_md_ensemble_eval(r, 4, &E, NULL);
+    hit += fabs(E.f[SQW_MD_F_T].mean - 3) <= E.f[SQW_MD_F_T].err;
+  }
+  double cov = (double)hit / trials;
+  if (verbose()) fprintf(stderr, "Student-t coverage at m = 4: %.4f (0.6827)\n", cov);
+  CHECK(fabs(cov - 0.6827) < 0.012, "coverage %.4f", cov);
+}
+
+static void run_opts(void) {
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  sqw_error e;
+  CHECK(sqw_md_run_opts_check(&o, NULL) == SQW_OK && sqw_md_run_samples(&o) == 5000, "defaults");
+  o.time = 10, o.sample = 5;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL && strstr(e.message, "need at least 4"),
+        "2 samples: %s", e.message);
+  o.discard = 4.9;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL, "1 sample after the discard");
+  o.discard = 0;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_OK, "2 samples, no discard");
+  o.time = 2305843009213693952.0, o.sample = 1;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL && strstr(e.message, "SQW_MD_MAX_SAMPLES"),
+        "the cap: %s", e.message);
+  CHECK(sqw_md_run_samples(&o) == 0, "no samples for bad options");
+  o.time = INFINITY;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL && strstr(e.message, "time"), "infinite time");
+  o.time = 10, o.sample = 20;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL && strstr(e.message, "sample"), "sample > time");
+  o.sample = 1, o.discard = 10;
+  CHECK(sqw_md_run_opts_check(&o, &e) == SQW_EINVAL && strstr(e.message, "discard"), "discard = time");
+  sqw_md_params p;
+  small_params(&p, SQW_MD_LEES_EDWARDS);
+  sqw_md_result r;
+  o.discard = NAN, o.time = 10, o.sample = 1;
+  p.cells = 0;
+  CHECK(sqw_md_run(&p, &o, NULL, NULL, &r, &e) == SQW_EINVAL && strstr(e.message, "cells"), "bad params");
+}
+
+/* A callback's status stops the run. */
+static int stop_at_3(void *ctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
+  (void)md, (void)s;
+  *(size_t *)ctx = k;
+  return k == 3 ? SQW_ERANGE : SQW_OK;
+}
+static void callback_stops(void) {
+  sqw_md_params p;
+  small_params(&p, SQW_MD_LEES_EDWARDS);
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 10, o.clusters = 0;
+  size_t last = 0;
+  sqw_md_result r;
+  CHECK(sqw_md_run(&p, &o, stop_at_3, &last, &r, NULL) == SQW_ERANGE && last == 3, "stopped at %zu", last);
+}
+
+void suite_md_sample(void) {
+  record_vs_window(SQW_MD_LEES_EDWARDS);
+  record_vs_window(SQW_MD_WALLS);
+  record_vs_window(SQW_MD_PERIODIC);
+  eos_run();
+  summary_synthetic();
+  walls_ratio();
+  student_t();
+  run_opts();
+  callback_stops();
+}
+
+/* ---- suite md_ensemble ---- */
+
+static void ensemble_threads(void) {
+  sqw_md_params p;
+  small_params(&p, SQW_MD_LEES_EDWARDS);
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 40, o.sample = 1;
+  uint64_t seeds[5] = {11, 12, 13, 14, 15};
+  static sqw_md_result r1[5], r3[5];
+  sqw_md_ensemble e1, e3;
+  sqw_error e = {0, ""};
+  CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 1, r1, &e1, &e) == SQW_OK, "J=1: %s", e.message);
+  CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 3, r3, &e3, &e) == SQW_OK, "J=3: %s", e.message);
+  CHECK(memcmp(r1, r3, sizeof r1) == 0 && memcmp(&e1, &e3, sizeof e1) == 0,
+        "bitwise the same for 1 and 3 threads");
+  /* a seed of the ensemble is the single run of that seed */
+  sqw_md_result one;
+  p.seed = 13;
+  CHECK_OK(sqw_md_run(&p, &o, NULL, NULL, &one, NULL));
+  CHECK(memcmp(&one, &r1[2], sizeof one) == 0, "seed 13 alone");
+  CHECK(r1[0].summary.f[SQW_MD_F_T].mean != r1[1].summary.f[SQW_MD_F_T].mean, "seeds differ");
+  CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 0, r1, &e1, NULL) == SQW_EINVAL, "jobs 0");
+  CHECK(sqw_md_ensemble_run(&p, &o, seeds, 1, 1, r1, &e1, NULL) == SQW_EINVAL, "one seed");
+  /* a failing seed's status comes back: e = 0.05 at phi = 0.3 collapses */
+  p.e = 0.05, p.phi = 0.3, p.eps = 0, p.gammadot = 0, p.T0 = 1, p.boundary = SQW_MD_PERIODIC;
+  int st = sqw_md_ensemble_run(&p, &o, seeds, 2, 2, r1, &e1, &e);
+  CHECK(st == SQW_ENOCONV && strstr(e.message, "seed 11"), "a failing ensemble: %d %s", st, e.message);
+}
+
+/* The errors are honest: 4 seeds at e = 0.9, gammadot = 0.3 (T relaxes in
+ * ~1/zeta, 5-7 t0), N = 500, chi2/dof of T and eta below the 99 % point
+ * (3.78). */
+static void calibration(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 5, p.e = 0.9, p.gammadot = 0.3;
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 800 * md_test_scale(), o.sample = 0.5, o.clusters = 0;
+  uint64_t seeds[4] = {21, 22, 23, 24};
+  sqw_md_result r[4];
+  sqw_md_ensemble E;
+  sqw_error e = {0, ""};
+  CHECK(sqw_md_ensemble_run(&p, &o, seeds, 4, 2, r, &E, &e) == SQW_OK, "%s", e.message);
+  static const int f[2] = {SQW_MD_F_T, SQW_MD_F_ETA};
+  for (int k = 0; k < 2; k++) {
+    const sqw_md_ensemble_stat *q = &E.f[f[k]];
+    if (verbose())
+      fprintf(stderr, "calibration %s: %.5g +- %.3g, chi2/dof %.3g (99 %%: %.3g), %d converged\n",
+              sqw_md_field_name(f[k]), q->mean, q->err, q->chi2_dof, q->chi2_dof_99, q->converged);
+    CHECK(q->chi2_dof < q->chi2_dof_99, "%s: chi2/dof %.3g", sqw_md_field_name(f[k]), q->chi2_dof);
+    CHECK(isfinite(q->err) && q->err > 0, "%s: ensemble error %g", sqw_md_field_name(f[k]), q->err);
+  }
+}
+
+void suite_md_ensemble(void) {
+  ensemble_threads();
+  calibration();
+}
