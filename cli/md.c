@@ -1,36 +1,40 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* md.c - `sqwell md`: the event-driven simulation (include/sqwell_md.h),
- * a time series of window averages and the steady summary with
- * block-average error bars; optional extended XYZ snapshots in the layout
- * of docs/clusters.md. */
+/* md.c - `sqwell md`: a caller of the library's sampling API
+ * (include/sqwell_md.h "Sampling"): one run (sqw_md_run, the series
+ * streamed through its callback) or a seed ensemble (sqw_md_ensemble_run);
+ * every field's mean, error, autocorrelation time and plateau verdict; the
+ * theory's steady states and Bagnold beside them; every input and the
+ * version in the output.  Files (--snapshot, frames, --ck) are written
+ * under a temporary name and renamed when complete. */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
-/* Events allowed per sample interval: far above any physical run (the
- * paper's system does ~2e5 events per t0), so only a runaway stops here. */
-#define MD_EVENTS_PER_SAMPLE 4000000000ULL
-
 static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
 static const char *const wall_words[] = {"bounce-back", "printed", NULL};
 static const char *const eps_words[] = {"0", "1", NULL};
 
+/* The samples the CLI keeps: the library's run keeps a record per sample
+ * and the document buffers a series row per sample (a document with
+ * several lists renders at the end), about 900 bytes per sample in all. */
+#define MD_CLI_MAX_SAMPLES 262144
+
 typedef struct md_args {
   double gammadot, T0, time, discard, sample, snap_every;
-  long long cells, seed;
+  long long cells, seed, seeds, jobs;
   int boundary, wall, eps; /* eps: the index of its word, which is its value */
   const char *snapshot, *ck;
 } md_args;
 /* the options that messages quote (their place in md_opts) */
-enum { MD_TIME = 5, MD_DISCARD, MD_SAMPLE };
-/* NAN / 0 without a default: gammadot 0.1 (0 periodic), T0 the Bagnold
- * one, discard half the time, cells the library's */
+enum { MD_TIME = 5, MD_DISCARD, MD_SAMPLE, MD_SEED, MD_SEEDS, MD_JOBS };
 static const opt_spec md_opts[] = {
     {.name = "gammadot", OPT_NUM(md_args, gammadot), .lo = 0, .hi = HUGE_VAL, .meta = "G",
      .help = "shear rate (default 0.1; periodic: 0)"},
@@ -42,14 +46,18 @@ static const opt_spec md_opts[] = {
      .help = "the walls' collision rule"},
     {.name = "T0", OPT_NUM(md_args, T0), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .meta = "T",
      .help = "start temperature (default the Bagnold one)"},
-    [MD_TIME] = {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .def = "400",
-     .meta = "t", .help = "length of the run"},
+    [MD_TIME] = {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
+                 .def = "5000", .meta = "t", .help = "length of the run"},
     [MD_DISCARD] = {.name = "discard", OPT_NUM(md_args, discard), .lo = 0, .hi = HUGE_VAL, .meta = "t",
-     .help = "transient left out of the means, < time (default time/2)"},
+                    .help = "transient left out of the means, < time (default: detected from T)"},
     [MD_SAMPLE] = {.name = "sample", OPT_NUM(md_args, sample), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
-     .def = "5", .meta = "dt", .help = "sample interval, <= time"},
-    [MD_SAMPLE + 1] = {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0, .hi_open = 1,
-     .def = "1", .meta = "S", .help = "random seed"},
+                   .def = "1", .meta = "dt", .help = "sample interval, <= time"},
+    [MD_SEED] = {.name = "seed", OPT_INT(md_args, seed), .lo = 0, .hi = 9007199254740992.0,
+                 .hi_open = 1, .def = "1", .meta = "S", .help = "random seed (the first of --seeds)"},
+    [MD_SEEDS] = {.name = "seeds", OPT_INT(md_args, seeds), .lo = 1, .hi = 4096, .def = "1",
+                  .meta = "M", .help = "M runs with seeds S, S+1, ...: the ensemble mean"},
+    [MD_JOBS] = {.name = "jobs", OPT_INT(md_args, jobs), .lo = 1, .hi = 256, .def = "1", .meta = "J",
+                 .help = "threads for --seeds (the results do not depend on J)"},
     {.name = "eps", OPT_ENUM(md_args, eps, eps_words), .def = "1", .meta = "1|0",
      .help = "well depth: 1 the square well, 0 hard spheres"},
     {.name = "snapshot", OPT_STR(md_args, snapshot), .meta = "FILE",
@@ -66,13 +74,21 @@ static const char *bc_name(sqw_md_boundary b) {
 
 /* The run controls besides the library's parameters. */
 typedef struct md_run {
-  double time, discard, sample, snap_every;
-  const char *snapshot;
-  const char *ck; /* --ck FILE: c_k at every sample time */
+  sqw_md_run_opts o;
+  double snap_every;
+  const char *snapshot, *ck;
+  size_t seeds;
+  int jobs;
 } md_run;
 
-/* The options into p and the run controls, checked (the library checks
- * p); called by the check before the run, and by the run. */
+/* "--name = VALUE" as typed, or "--name = VALUE (the default)". */
+static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
+  snprintf(buf, n, "--%s = %s%s", md_opts[i].name, opt_text(cx, i),
+           cx->given[i].name ? "" : " (the default)");
+}
+
+/* The options into p and the run controls, every value checked before
+ * anything is computed (the library checks p). */
 static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   const md_args *a = cx->args;
   static const sqw_md_boundary bcs[] = {SQW_MD_LEES_EDWARDS, SQW_MD_WALLS, SQW_MD_PERIODIC};
@@ -88,26 +104,51 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   p->e = cx->params.e;
   p->lambda = cx->params.lambda;
   p->phi = cx->params.phi;
-  run->time = a->time;
-  run->sample = a->sample;
+  sqw_md_run_opts_default(&run->o);
+  run->o.time = a->time;
+  run->o.sample = a->sample;
+  run->o.discard = a->discard;
   run->snap_every = isnan(a->snap_every) ? 0 : a->snap_every;
-  run->discard = isnan(a->discard) ? a->time / 2 : a->discard;
   run->snapshot = a->snapshot;
   run->ck = a->ck;
-  /* the values as typed: %.17g would show 0.1 as 0.10000000000000001
-   * (discard has no default, so it fails only when given) */
-  if (!(run->discard < run->time)) {
+  run->seeds = (size_t)a->seeds;
+  run->jobs = (int)a->jobs;
+  char qt[128], qs[128];
+  opt_quote(cx, MD_TIME, qt, sizeof qt);
+  opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
+  if (!isnan(a->discard) && !(a->discard < a->time)) {
     fprintf(stderr, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
             opt_text(cx, MD_DISCARD), opt_text(cx, MD_TIME));
     return EXIT_USAGE;
   }
-  if (!(run->sample <= run->time)) {
-    fprintf(stderr, "sqwell: --sample = %s is out of range: need 0 < sample <= time = %s\n",
-            opt_text(cx, MD_SAMPLE), opt_text(cx, MD_TIME));
+  if (!(a->sample <= a->time)) {
+    fprintf(stderr, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
+            opt_text(cx, MD_TIME));
+    return EXIT_USAGE;
+  }
+  double ns = ceil(a->time / a->sample - 1e-9);
+  if (!(ns <= MD_CLI_MAX_SAMPLES)) {
+    fprintf(stderr, "sqwell: %s with %s is %.6g samples: at most %d (give a larger --sample)\n",
+            qt, qs, ns, MD_CLI_MAX_SAMPLES);
+    return EXIT_USAGE;
+  }
+  sqw_error err = {0, ""};
+  if (sqw_md_run_opts_check(&run->o, &err)) {
+    fprintf(stderr, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs,
+            err.message);
     return EXIT_USAGE;
   }
   if (run->snap_every > 0 && !run->snapshot) {
     fprintf(stderr, "sqwell: --snapshot-every needs --snapshot FILE\n");
+    return EXIT_USAGE;
+  }
+  if (run->seeds > 1 && (run->snapshot || run->ck)) {
+    fprintf(stderr, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
+            opt_text(cx, MD_SEEDS));
+    return EXIT_USAGE;
+  }
+  if (run->snapshot && run->ck && strcmp(run->snapshot, run->ck) == 0) {
+    fprintf(stderr, "sqwell: --ck and --snapshot name the same file '%s'\n", run->ck);
     return EXIT_USAGE;
   }
   return EXIT_OK;
@@ -123,17 +164,73 @@ static int check_md(cli_ctx *cx) {
   return st ? report(cx, st, &err) : EXIT_OK;
 }
 
-/* One extended XYZ frame (docs/clusters.md). */
-static int write_snapshot(const sqw_md *md, const char *path, const char *bc) {
+/* ---- files written under a temporary name, renamed when complete ---- */
+
+/* The temporary names in use, removed by a SIGINT or SIGTERM (unlink is
+ * async-signal-safe). */
+#define MD_TMP_FILES 3
+static char *volatile tmp_names[MD_TMP_FILES];
+
+static void on_signal(int sig) {
+  for (int i = 0; i < MD_TMP_FILES; i++)
+    if (tmp_names[i]) unlink(tmp_names[i]);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+typedef struct out_file {
+  const char *path, *what; /* the name asked for, the option */
+  char *tmp;               /* the name written (path itself if not regular) */
+  FILE *fp;
+  int slot, direct;        /* direct: a device or pipe, written in place  */
+} out_file;
+
+/* Opens path's temporary sibling "path.tmp-PID" for writing; a path that
+ * exists and is not a regular file (/dev/null, a pipe) is written in
+ * place, never replaced. */
+static int out_open(out_file *f, const char *path, const char *what, int slot) {
+  memset(f, 0, sizeof *f);
+  f->path = path, f->what = what, f->slot = slot;
+  struct stat sb;
+  f->direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
+  size_t n = strlen(path) + 32;
+  if (!(f->tmp = malloc(n))) return EXIT_NUM;
+  snprintf(f->tmp, n, f->direct ? "%s" : "%s.tmp-%ld", path, (long)getpid());
+  if (!(f->fp = fopen(f->tmp, "w"))) {
+    fprintf(stderr, "sqwell: %s: cannot write '%s'\n", what, path);
+    free(f->tmp);
+    f->tmp = NULL;
+    return EXIT_USAGE;
+  }
+  if (!f->direct) tmp_names[slot] = f->tmp;
+  return EXIT_OK;
+}
+
+/* Closes f; renames it to its name if keep and everything was written,
+ * removes it otherwise. */
+static int out_close(out_file *f, int keep) {
+  if (!f->tmp) return EXIT_OK;
+  int bad = f->fp ? (ferror(f->fp) | (fclose(f->fp) != 0)) : 0;
+  int rc = EXIT_OK;
+  if (keep && bad) fprintf(stderr, "sqwell: %s: error writing '%s'\n", f->what, f->path), rc = EXIT_NUM;
+  if (keep && !bad && !f->direct && rename(f->tmp, f->path) != 0) {
+    fprintf(stderr, "sqwell: %s: cannot rename to '%s'\n", f->what, f->path);
+    rc = EXIT_NUM;
+  }
+  if ((!keep || rc) && !f->direct) unlink(f->tmp);
+  tmp_names[f->slot] = NULL;
+  free(f->tmp);
+  f->tmp = NULL;
+  f->fp = NULL;
+  return rc;
+}
+
+/* One extended XYZ frame (docs/clusters.md) into fp. */
+static int write_xyz(const sqw_md *md, FILE *fp, const char *bc) {
   sqw_md_info f;
   sqw_md_get_info(md, &f, NULL);
   double *x = malloc(6 * f.n * sizeof *x);
-  FILE *fp = x ? fopen(path, "w") : NULL;
-  if (!fp) {
-    free(x);
-    fprintf(stderr, "sqwell: --snapshot: cannot write '%s'\n", path);
-    return EXIT_USAGE;
-  }
+  if (!x) return EXIT_NUM;
   sqw_md_get_state(md, x, x + 3 * f.n, NULL);
   fprintf(fp, "%zu\nLattice=\"%.17g 0 0 0 %.17g 0 0 0 %.17g\" "
           "Properties=species:S:1:pos:R:3:vel:R:3 time=%.17g shift=%.17g "
@@ -142,172 +239,316 @@ static int write_snapshot(const sqw_md *md, const char *path, const char *bc) {
     const double *r = x + 3 * i, *v = x + 3 * (f.n + i);
     fprintf(fp, "A %.17g %.17g %.17g %.17g %.17g %.17g\n", r[0], r[1], r[2], v[0], v[1], v[2]);
   }
-  int bad_write = ferror(fp);
-  bad_write |= fclose(fp) != 0;
   free(x);
-  if (bad_write) {
-    fprintf(stderr, "sqwell: --snapshot: error writing '%s'\n", path);
-    return EXIT_NUM;
-  }
   return EXIT_OK;
 }
 
-/* M2 and the number of clusters (lambda criterion, docs/simulation.md s.5). */
-static int clusters(const sqw_md *md, const sqw_md_params *p, double *pos,
-                    size_t *hist, sqw_cluster_stats *cs, sqw_error *err) {
-  sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
-  sqw_md_get_state(md, pos, NULL, NULL);
-  sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p->boundary != SQW_MD_WALLS};
-  return sqw_clusters(pos, f.n, &box, p->lambda, NULL, hist, cs, err);
+/* A whole frame file at path (temporary name, then renamed). */
+static int write_frame(const sqw_md *md, const char *path, const char *bc) {
+  out_file f;
+  int rc = out_open(&f, path, "--snapshot", 1);
+  if (rc) return rc;
+  rc = write_xyz(md, f.fp, bc);
+  int rc2 = out_close(&f, rc == EXIT_OK);
+  return rc ? rc : rc2;
 }
 
-/* The size distribution at time t as rows "t,k,n_k,c_k" (c_k = n_k/N),
- * sizes with n_k > 0 only. */
-static void write_ck(FILE *fp, double t, const size_t *hist, size_t n) {
-  for (size_t k = 1; k <= n; k++)
-    if (hist[k])
-      fprintf(fp, "%.17g,%zu,%zu,%.17g\n", t, k, hist[k], (double)hist[k] / (double)n);
-}
+/* ---- the run ---- */
 
-/* Walls: the bulk shear rate, the least-squares slope of the mean v_x
- * profile over the central NSLAB - 4 slabs (two slabs next to each wall
- * slip and are left out; Appendix A takes the rate from the bulk). */
-#define NSLAB 12
-static double bulk_rate(const double *vx_sum, double L) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
-  for (int s = 2; s < NSLAB - 2; s++) {
-    double y = (s + 0.5) * L / NSLAB - L / 2, v = vx_sum[s];
-    sx += y, sy += v, sxx += y * y, sxy += y * v, n += 1;
+typedef struct md_ctx {
+  cli_ctx *cx;
+  doc *d;
+  const sqw_md_params *p;
+  const md_run *run;
+  size_t *hist;
+  out_file ck, *snap; /* snap: the final frame, written at the last sample */
+  size_t nsamp;
+  double next_snap;
+  size_t nsnap;
+  int tty, rc; /* rc: a CLI failure inside the callback */
+} md_ctx;
+
+/* The sampling callback: a series row, the c_k rows, frames. */
+static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
+  md_ctx *c = vctx;
+  row *r = doc_row(c->d);
+  if (!r) return SQW_ENOMEM;
+  row_num(r, "t", s->t);
+  row_num(r, "T", s->T);
+  row_num(r, "Pxy", s->Pxy);
+  row_num(r, "dP", s->dT); /* the 0.3 series name */
+  if (isfinite(s->eta)) row_num(r, "eta", s->eta);
+  if (isfinite(s->eta_k)) row_num(r, "eta_k", s->eta_k);
+  row_num(r, "p", s->p);
+  row_num(r, "Pk_ratio", s->Pk_ratio);
+  row_num(r, "M2", s->M2);
+  row_num(r, "clusters", s->n_clusters);
+  row_num(r, "inside", s->inside);
+  row_num(r, "events", s->events);
+  if (c->p->boundary == SQW_MD_WALLS) row_num(r, "gammadot_bulk", s->gammadot_bulk);
+  if (c->ck.fp) {
+    sqw_cluster_stats cs;
+    sqw_error err = {0, ""};
+    int st = sqw_md_clusters(md, c->p, 0, c->hist, &cs, &err);
+    if (st) return st;
+    for (size_t j = 1; j <= cs.n; j++)
+      if (c->hist[j])
+        fprintf(c->ck.fp, "%.17g,%zu,%zu,%.17g\n", s->t, j, c->hist[j],
+                (double)c->hist[j] / (double)cs.n);
   }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  /* a frame at the first sample time at or after each multiple of dt */
+  if (c->run->snap_every > 0 && s->t >= c->next_snap - 1e-9 * c->run->o.time) {
+    char *name = malloc(strlen(c->run->snapshot) + 16);
+    if (!name) return SQW_ENOMEM;
+    snprintf(name, strlen(c->run->snapshot) + 16, "%s.%06zu", c->run->snapshot, ++c->nsnap);
+    c->rc = write_frame(md, name, bc_name(c->p->boundary));
+    free(name);
+    if (c->rc) return SQW_EINVAL;
+    while (c->next_snap <= s->t + 1e-9 * c->run->o.time) c->next_snap += c->run->snap_every;
+  }
+  if (c->snap && c->snap->fp && k + 1 == c->nsamp) write_xyz(md, c->snap->fp, bc_name(c->p->boundary));
+  if (c->tty)
+    fprintf(stderr, "\rsqwell md: t = %.6g of %.6g, T = %.6g, M2 = %.4g   ", s->t,
+            c->run->o.time, s->T, s->M2);
+  return SQW_OK;
 }
 
-/* The steady-window series, the quantities of the summary. */
-enum { Q_T, Q_ETA, Q_DT, Q_PXY, Q_PKR, Q_P, Q_M2, Q_INSIDE, NQ };
-static const char *qname[NQ] = {"T", "eta", "dT", "Pxy", "Pk_ratio", "p", "M2", "inside"};
-static const char *qerr[NQ] = {"T_err", "eta_err", "dT_err", "Pxy_err", "Pk_ratio_err",
-                               "p_err", "M2_err", "inside_err"};
+/* The inputs, so that a run can be repeated from its own output. */
+static void provenance(doc *d, const sqw_md_params *p, const md_run *run, double T0) {
+  doc_str(d, "version", sqw_version());
+  doc_num(d, "e", p->e);
+  doc_num(d, "lambda", p->lambda);
+  doc_num(d, "phi", p->phi);
+  doc_num(d, "eps", p->eps);
+  doc_num(d, "gammadot", p->gammadot);
+  doc_num(d, "cells", p->cells);
+  doc_str(d, "boundary", bc_name(p->boundary));
+  doc_str(d, "wall", p->wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
+  doc_num(d, "T0", T0);
+  doc_num(d, "seed", (double)p->seed);
+  doc_num(d, "seeds", (double)run->seeds);
+  doc_num(d, "time", run->o.time);
+  doc_num(d, "sample", run->o.sample);
+}
+
+/* Where the summary's headline fields go (the 0.3 names). */
+static const int headline[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_DT, SQW_MD_F_PK_RATIO, SQW_MD_F_M2};
+static const char *const headline_err[] = {"T_err", "eta_err", "dT_err", "Pk_ratio_err", "M2_err"};
+
+/* The quantities whose verdict is warned about. */
+static const int warned[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_P, SQW_MD_F_DT};
+
+static int is_warned(int f) {
+  for (size_t i = 0; i < sizeof warned / sizeof *warned; i++)
+    if (warned[i] == f) return 1;
+  return 0;
+}
+
+/* Theory beside the simulation: the steady states at gammadot and
+ * Bagnold, each with the deviation of the simulation's T, eta and eta_k
+ * in units of the honest error (only where that error can be trusted). */
+static void theory_rows(cli_ctx *cx, doc *d, const sqw_md_params *p, const double mean[],
+                        const double err[], const int judged[]) {
+  if (!cx->model || !(p->gammadot > 0) || p->eps != 1 || p->boundary == SQW_MD_PERIODIC) return;
+  sqw_steady st[8];
+  size_t ns = 0;
+  sqw_bagnold b;
+  int have_b = sqw_bagnold_eval(cx->model, p->gammadot, &b, NULL) == SQW_OK;
+  if (sqw_shear_states(cx->model, p->gammadot, st, 8, &ns, NULL) != SQW_OK) ns = 0;
+  doc_list(d, "theory");
+  static const int q[3] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K};
+  static const char *dev[3] = {"T_dev", "eta_dev", "eta_k_dev"};
+  for (size_t i = 0; i < ns + (size_t)have_b; i++) {
+    double th[3];
+    row *r = doc_row(d);
+    if (!r) return;
+    if (i < ns) {
+      row_str(r, "state", st[i].stable ? "steady, stable" : "steady, unstable");
+      row_num(r, "piece", st[i].piece);
+      th[0] = st[i].T, th[1] = st[i].eta, th[2] = st[i].eta;
+      row_num(r, "dT_theory", st[i].dT);
+    } else {
+      row_str(r, "state", "bagnold");
+      th[0] = b.T, th[1] = b.eta, th[2] = b.eta;
+      row_num(r, "dT_theory", b.dT);
+    }
+    row_num(r, "T_theory", th[0]);
+    row_num(r, "eta_theory", th[1]);
+    for (int k = 0; k < 3; k++) {
+      if (!isfinite(mean[q[k]])) continue;
+      row_num(r, dev[k] + 0, mean[q[k]] / th[k] - 1);
+      /* sigmas only where the error is honest; absent otherwise */
+      if (judged[q[k]] && err[q[k]] > 0) {
+        char *key = k == 0 ? "T_sigmas" : k == 1 ? "eta_sigmas" : "eta_k_sigmas";
+        row_num(r, key, (mean[q[k]] - th[k]) / err[q[k]]);
+      }
+    }
+  }
+}
+
+/* The summary: provenance, headline scalars (the 0.3 names), a row per
+ * field, the seeds, the theory; warnings for what is not converged. */
+static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run *run,
+                       const sqw_md_result *res, size_t m, const sqw_md_ensemble *ens) {
+  const sqw_md_summary *s0 = &res[0].summary;
+  double mean[SQW_MD_NFIELDS], err[SQW_MD_NFIELDS];
+  int judged[SQW_MD_NFIELDS];
+  for (int f = 0; f < SQW_MD_NFIELDS; f++) {
+    if (ens) {
+      mean[f] = ens->f[f].mean, err[f] = ens->f[f].err;
+      judged[f] = isfinite(err[f]);
+    } else {
+      mean[f] = s0->f[f].mean, err[f] = s0->f[f].err;
+      judged[f] = s0->f[f].converged && s0->f[f].n > 0;
+    }
+  }
+  /* the discard as time: the first seed's for the ensemble's rows */
+  double discard_t = 0;
+  for (size_t i = 0; i < s0->discard; i++) discard_t += run->o.sample;
+  if (discard_t > run->o.time) discard_t = run->o.time;
+  provenance(d, p, run, res[0].info.T0);
+  if (isnan(run->o.discard)) doc_null(d, "discard"); else doc_num(d, "discard", run->o.discard);
+  doc_num(d, "discard_used", discard_t);
+  doc_bool(d, "discard_detected", isnan(run->o.discard));
+  doc_num(d, "N", (double)res[0].info.n);
+  doc_num(d, "L", res[0].info.L);
+  doc_num(d, "steady_samples", (double)(s0->n - s0->discard));
+  if (p->boundary == SQW_MD_WALLS) doc_num(d, "gammadot_bulk", mean[SQW_MD_F_GAMMADOT_BULK]);
+  else doc_null(d, "gammadot_bulk");
+  for (size_t i = 0; i < sizeof headline / sizeof *headline; i++) {
+    int f = headline[i];
+    const char *name = sqw_md_field_name(f), *key = headline_err[i];
+    if (isfinite(mean[f])) doc_num(d, name, mean[f]); else doc_null(d, name);
+    if (judged[f] && isfinite(err[f])) doc_num(d, key, err[f]); else doc_null(d, key);
+  }
+  if (run->snapshot) doc_str(d, "snapshot", run->snapshot); else doc_null(d, "snapshot");
+  if (run->ck) doc_str(d, "ck", run->ck); else doc_null(d, "ck");
+  doc_list(d, "summary");
+  int rc = EXIT_OK;
+  for (int f = 0; f < SQW_MD_NFIELDS; f++) {
+    const sqw_series_stats *q = &s0->f[f];
+    if (!isfinite(mean[f])) continue; /* does not exist in this run */
+    row *r = doc_row(d);
+    if (!r) break;
+    row_str(r, "field", sqw_md_field_name(f));
+    row_num(r, "value", mean[f]);
+    if (judged[f]) row_num(r, "err", err[f]);
+    else if (isfinite(q->err)) row_num(r, "err_lower_bound", q->err);
+    if (ens) {
+      row_num(r, "sd", ens->f[f].sd);
+      if (isfinite(ens->f[f].chi2_dof)) row_num(r, "chi2_dof", ens->f[f].chi2_dof);
+      row_num(r, "chi2_dof_99", ens->f[f].chi2_dof_99);
+      row_num(r, "seeds_converged", ens->f[f].converged);
+      row_bool(r, "converged", 1);
+    } else {
+      row_num(r, "tau", q->tau * s0->dt);
+      row_bool(r, "converged", q->converged);
+    }
+  }
+  /* warnings: one run whose error found no plateau; an ensemble whose
+   * seeds scatter beyond their own errors */
+  for (int f = 0; f < SQW_MD_NFIELDS; f++) {
+    if (!is_warned(f) || !isfinite(mean[f])) continue;
+    if (!ens && !s0->f[f].converged) {
+      double need = discard_t + s0->f[f].n_needed * s0->dt;
+      fprintf(stderr, "sqwell md: warning: %s: no plateau of its error (tau = %.3g t0); "
+              "run >= %.2g t0 or use --seeds 8\n", sqw_md_field_name(f), s0->f[f].tau * s0->dt,
+              need > run->o.time ? need : 2 * run->o.time);
+    }
+    if (ens && ens->f[f].chi2_dof > ens->f[f].chi2_dof_99)
+      fprintf(stderr, "sqwell md: warning: %s: the seeds scatter beyond their own errors "
+              "(chi2/dof = %.3g > %.3g, the 99 %% point); the ensemble error stands\n",
+              sqw_md_field_name(f), ens->f[f].chi2_dof, ens->f[f].chi2_dof_99);
+  }
+  if (ens) {
+    doc_list(d, "seeds");
+    for (size_t i = 0; i < m; i++) {
+      row *r = doc_row(d);
+      if (!r) break;
+      const sqw_md_summary *s = &res[i].summary;
+      row_num(r, "seed", (double)(p->seed + i));
+      static const int cols[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_P};
+      static const char *errs[] = {"T_err", "eta_err", "eta_k_err", "p_err"};
+      for (size_t k = 0; k < sizeof cols / sizeof *cols; k++) {
+        const sqw_series_stats *q = &s->f[cols[k]];
+        if (!isfinite(q->mean)) continue;
+        row_num(r, sqw_md_field_name(cols[k]), q->mean);
+        row_num(r, errs[k], q->err);
+      }
+      row_bool(r, "converged", s->f[SQW_MD_F_T].converged);
+      row_num(r, "discard_used", (double)s->discard * run->o.sample);
+    }
+  }
+  theory_rows(cx, d, p, mean, err, judged);
+  return rc;
+}
 
 static int cmd_md(cli_ctx *cx, doc *d) {
   sqw_md_params p;
-  md_run run = {0};
+  md_run run;
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
   sqw_error err = {0, ""};
-  sqw_md *md = NULL;
-  int st = sqw_md_new(&p, &md, &err);
-  if (st) return report(cx, st, &err);
-  sqw_md_info info;
-  sqw_md_get_info(md, &info, NULL);
-  size_t nsamp = (size_t)ceil(run.time / run.sample - 1e-9);
-  double *pos = malloc(3 * info.n * sizeof *pos);
-  double *series = malloc(NQ * nsamp * sizeof *series);
-  char *snapname = run.snapshot ? malloc(strlen(run.snapshot) + 16) : NULL;
-  size_t *hist = run.ck ? malloc((info.n + 1) * sizeof *hist) : NULL;
-  FILE *ckfp = NULL;
-  if (run.ck && !(ckfp = fopen(run.ck, "w"))) {
-    fprintf(stderr, "sqwell: --ck: cannot write '%s'\n", run.ck);
-    rc = EXIT_NUM;
-    goto done;
+  md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = isatty(2)};
+  c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
+  out_file snap = {0};
+  void (*old_int)(int) = signal(SIGINT, on_signal);
+  void (*old_term)(int) = signal(SIGTERM, on_signal);
+  sqw_md_result *res = NULL;
+  uint64_t *seeds = NULL;
+  sqw_md_ensemble ens;
+  /* every output file can be created before anything is simulated */
+  if (run.snapshot && (rc = out_open(&snap, run.snapshot, "--snapshot", 0))) goto done;
+  if (run.ck) {
+    if ((rc = out_open(&c.ck, run.ck, "--ck", 2))) goto done;
+    fputs("t,k,n_k,c_k\n", c.ck.fp);
+    if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
+      rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
+      goto done;
+    }
   }
-  if (ckfp) fputs("t,k,n_k,c_k\n", ckfp);
-  if (!pos || !series || (run.snapshot && !snapname) || (run.ck && !hist)) {
+  c.snap = &snap;
+  c.nsamp = sqw_md_run_samples(&run.o);
+  int st;
+  size_t m = run.seeds;
+  if (!(res = calloc(m, sizeof *res)) || !(seeds = calloc(m, sizeof *seeds))) {
     rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
     goto done;
   }
-  int tty = isatty(2);
-  double vx_sum[NSLAB] = {0}, vx[NSLAB];
-  size_t nsteady = 0, nsnap = 0;
-  double next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
-  doc_list(d, "series");
-  for (size_t k = 1; k <= nsamp; k++) {
-    double t = k == nsamp ? run.time : k * run.sample, t0 = info.t;
-    /* stop at every snapshot time inside this interval */
-    while (next_snap <= t) {
-      if ((st = sqw_md_advance(md, next_snap, MD_EVENTS_PER_SAMPLE, &err))) break;
-      snprintf(snapname, strlen(run.snapshot) + 16, "%s.%06zu", run.snapshot, ++nsnap);
-      if ((rc = write_snapshot(md, snapname, bc_name(p.boundary)))) goto done;
-      next_snap += run.snap_every;
-    }
-    if (st || (st = sqw_md_advance(md, t, MD_EVENTS_PER_SAMPLE, &err))) {
-      rc = report(cx, st, &err);
+  for (size_t i = 0; i < m; i++) seeds[i] = p.seed + i;
+  if (m == 1) {
+    doc_list(d, "series");
+    st = sqw_md_run(&p, &run.o, on_sample, &c, &res[0], &err);
+    if (c.tty) fputc('\n', stderr);
+    if (st && c.rc) {
+      rc = c.rc;
       goto done;
     }
-    sqw_md_window w;
-    sqw_cluster_stats cs;
-    sqw_md_get_window(md, &w, NULL);
-    sqw_md_window_reset(md);
-    sqw_md_get_info(md, &info, NULL);
-    if ((st = clusters(md, &p, pos, hist, &cs, &err))) {
-      rc = report(cx, st, &err);
-      goto done;
-    }
-    if (ckfp) write_ck(ckfp, t, hist, info.n);
-    double nd = (double)info.n / (info.L * info.L * info.L);
-    uint64_t nev = 0;
-    for (int j = 0; j < SQW_MD_EV_STALE; j++) nev += w.events[j];
-    row *r = doc_row(d);
-    if (!r) break;
-    row_num(r, "t", t);
-    row_num(r, "T", w.T);
-    row_num(r, "Pxy", w.P[3] / nd);
-    row_num(r, "dP", w.dT);
-    row_num(r, "eta", w.eta);
-    row_num(r, "Pk_ratio", w.Pk_ratio);
-    row_num(r, "M2", cs.M2);
-    row_num(r, "clusters", (double)cs.n_clusters);
-    row_num(r, "inside", w.inside);
-    row_num(r, "events", (double)nev);
-    if (t0 >= run.discard - 1e-9 * run.time) {
-      double q[NQ] = {w.T, w.eta, w.dT, w.P[3] / nd, w.Pk_ratio, w.p / nd, cs.M2, w.inside};
-      for (int j = 0; j < NQ; j++) series[j * nsamp + nsteady] = q[j];
-      nsteady++;
-      sqw_md_profile(md, NSLAB, NULL, vx, NULL);
-      for (int s = 0; s < NSLAB; s++) vx_sum[s] += isfinite(vx[s]) ? vx[s] : 0;
-    }
-    if (tty)
-      fprintf(stderr, "\rsqwell md: t = %.6g of %.6g, T = %.6g, eta = %.6g, M2 = %.4g   ",
-              t, run.time, w.T, w.eta, cs.M2);
+  } else {
+    st = sqw_md_ensemble_run(&p, &run.o, seeds, m, run.jobs, res, &ens, &err);
   }
-  if (tty) fputc('\n', stderr);
-  if (run.snapshot && (rc = write_snapshot(md, run.snapshot, bc_name(p.boundary)))) goto done;
-  doc_num(d, "N", (double)info.n);
-  doc_num(d, "L", info.L);
-  doc_str(d, "boundary", bc_name(p.boundary));
-  doc_num(d, "gammadot", p.gammadot);
-  doc_num(d, "T0", info.T0);
-  doc_num(d, "steady_samples", (double)nsteady);
-  /* walls: eta from the wall stress over the measured bulk shear rate */
-  double gb = NAN;
-  if (p.boundary == SQW_MD_WALLS && nsteady > 0) {
-    for (int s = 0; s < NSLAB; s++) vx_sum[s] /= (double)nsteady;
-    gb = bulk_rate(vx_sum, info.L);
+  if (st) {
+    rc = report(cx, st, &err);
+    goto done;
   }
-  doc_num(d, "gammadot_bulk", gb);
-  for (int j = 0; j < NQ; j++) {
-    double m = NAN, e = NAN;
-    if (nsteady >= 2) sqw_md_block_mean(series + j * nsamp, nsteady, &m, &e, NULL);
-    if (j == Q_ETA && isfinite(gb)) m *= p.gammadot / gb, e *= p.gammadot / gb;
-    doc_num(d, qname[j], m);
-    doc_num(d, qerr[j], e);
-  }
-  /* the file names last: the other columns keep their 0.2.0 places */
-  if (run.snapshot) doc_str(d, "snapshot", run.snapshot); else doc_null(d, "snapshot");
-  if (run.ck) doc_str(d, "ck", run.ck); else doc_null(d, "ck");
+  rc = summary_doc(cx, d, &p, &run, res, m, m > 1 ? &ens : NULL);
 done:
-  if (ckfp && (ferror(ckfp) | fclose(ckfp)) && rc == EXIT_OK) {
-    fprintf(stderr, "sqwell: --ck: error writing '%s'\n", run.ck);
-    rc = EXIT_NUM;
+  if (snap.tmp) {
+    int r2 = out_close(&snap, rc == EXIT_OK);
+    if (!rc) rc = r2;
   }
-  free(hist);
-  free(pos);
-  free(series);
-  free(snapname);
-  sqw_md_free(md);
+  if (c.ck.tmp) {
+    int r2 = out_close(&c.ck, rc == EXIT_OK);
+    if (!rc) rc = r2;
+  }
+  signal(SIGINT, old_int);
+  signal(SIGTERM, old_term);
+  free(c.hist);
+  free(res);
+  free(seeds);
   return rc;
 }
 
 const command cmd_md_def = {
-    "md", "event-driven MD: time series and steady T, eta, dT with error bars",
-    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_NONE, check_md, cmd_md};
+    "md", "event-driven MD: time series, steady means with honest errors, theory beside",
+    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_LIGHT, check_md, cmd_md};

@@ -1,10 +1,14 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sqwell md`: exit codes and the parameter named for bad
-# input, the summary's keys, determinism, snapshots.  Small and short runs
-# (N = 108): the physics is tested in the C suites.  Usage: tests/md/cli_md.sh CLI
+# input (every value checked before anything runs), the summary's keys and
+# verdicts, provenance (a run repeated from its own JSON), seed ensembles,
+# files written whole or not at all, the c_k file against the series and
+# against `sqwell clusters`.  Small and short runs (N = 108): the physics
+# is tested in the C suites.  Usage: tests/md/cli_md.sh CLI
 . "$(dirname "$0")/../cli_lib.sh"
 small="--cells 3 --time 10 --sample 1"
+PY=${PYTHON:-python3}
 expect_fail 2 cells md --cells 0
 expect_fail 2 cells md --cells 2.5
 expect_fail 2 phi --phi 0.3 md --boundary walls --cells 3
@@ -21,53 +25,182 @@ expect_fail 2 eps md $small --eps 0.5
 expect_fail 2 wall md $small --boundary walls --wall sticky
 expect_fail 2 snapshot md $small --snapshot-every 1
 expect_fail 2 snapshot md $small --snapshot "$tmp/no/such/dir/x.xyz"
+expect_fail 2 seeds md $small --seeds 0
+expect_fail 2 jobs md $small --seeds 2 --jobs 0
+expect_fail 2 seeds md $small --seeds 2 --snapshot "$tmp/e.xyz"
 
-# the summary's keys (JSON), and the series with one row per sample
+# memory and time bounded for every accepted input: the sample count is
+# checked before anything is allocated or simulated (these overflowed the
+# heap, crashed, or ran 0 samples and exited 0)
+expect_fail 2 "time = 2305843009213693952" md --time 2305843009213693952 --sample 1 --discard 0
+expect_fail 2 "time = 288230376151711744" md --time 288230376151711744
+expect_fail 2 "time = 1e20" md --time 1e20 --sample 1 --snapshot "$tmp/big.xyz"
+[ -e "$tmp/big.xyz" ] && bad "--time 1e20 left a snapshot" || ok
+# too short for a steady mean: an error naming what was typed and what is
+# a default (never NaN means with exit 0)
+expect_fail 2 "time = 3 with --sample = 1 (the default)" md --cells 3 --time 3
+expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
+"$S" md --cells 3 --time 1 --sample 0.5 >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q -- "--sample = 0.5 with\|--sample = 0.5\b" "$tmp/err" && ! grep -q "(the default)" "$tmp/err" && ok ||
+  bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
+# the same file for two outputs
+expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
+# a bad path is refused before simulating: a long run would not end soon
+start=$(date +%s)
+expect_fail 2 snapshot md --cells 3 --time 100000 --snapshot /nonexistent/x.xyz
+[ $(($(date +%s) - start)) -lt 20 ] && ok || bad "--snapshot /nonexistent took $(($(date +%s) - start)) s"
+
+# the summary (JSON): every input and the version, the headline means,
+# one row per field with err, tau and the plateau verdict; no NaN anywhere
 "$S" --format json md $small >"$tmp/a.json" 2>"$tmp/err" || bad "md json run: $(cat "$tmp/err")"
-for k in N L boundary gammadot T0 T T_err eta eta_err dT dT_err Pxy Pxy_err Pk_ratio M2 M2_err series; do
-  grep -q "\"$k\":" "$tmp/a.json" && ok || bad "md json has no key $k"
-done
-n=$(grep -o '"t":' "$tmp/a.json" | wc -l)
-[ "$n" -eq 10 ] && ok || bad "md series has $n rows, want 10"
-[ -s "$tmp/err" ] && bad "md wrote to stderr when it is not a terminal" || ok
+"$PY" - "$tmp/a.json" <<'EOF' && ok || bad "md json: keys, verdicts"
+import json, sys
+text = open(sys.argv[1]).read()
+assert "nan" not in text.lower(), "a NaN in the output"
+j = json.loads(text)
+for k in ("version e lambda phi eps gammadot cells boundary wall T0 seed seeds time sample discard "
+          "discard_used discard_detected N L steady_samples T T_err eta eta_err dT dT_err Pk_ratio "
+          "M2 M2_err snapshot ck series summary theory").split():
+    assert k in j, "no key " + k
+assert j["version"] and j["e"] == 0.99 and j["cells"] == 3 and j["time"] == 10 and j["discard"] is None
+assert len(j["series"]) == 10, len(j["series"])
+rows = {r["field"]: r for r in j["summary"]}
+for f in ("T", "eta", "eta_k", "eta_c", "p", "p_k", "p_c", "dT", "Pk_ratio", "M2", "inside"):
+    r = rows[f]
+    assert isinstance(r["converged"], bool), f
+    # an error is quoted only with a plateau; otherwise a lower bound
+    assert ("err" in r) == r["converged"] and ("err_lower_bound" in r) != r["converged"], r
+# the parts add up (to round-off: each row is a mean of sums)
+assert abs(rows["eta"]["value"] - rows["eta_k"]["value"] - rows["eta_c"]["value"]) < 1e-12 * rows["eta"]["value"]
+assert abs(rows["p"]["value"] - rows["p_k"]["value"] - rows["p_c"]["value"]) < 1e-12 * rows["p"]["value"]
+# the headline scalar error is null unless converged
+assert (j["T_err"] is None) == (not rows["T"]["converged"])
+# the theory beside: sigmas only where the error is converged
+for t in j["theory"]:
+    assert "T_theory" in t and "eta_theory" in t
+    assert ("T_sigmas" in t) == rows["T"]["converged"]
+EOF
+# 10 t0 is far too short for T's plateau: a warning naming the run length
+grep -q "warning: T: no plateau of its error.*run >= .* t0 or use --seeds 8" "$tmp/err" && ok ||
+  bad "md --time 10: no warning: $(cat "$tmp/err")"
+grep -q "sqwell md: t = " "$tmp/err" && bad "md printed progress when stderr is not a terminal" || ok
 # same seed: the same bytes; another seed: different
-"$S" --format json md $small >"$tmp/b.json"
+"$S" --format json md $small >"$tmp/b.json" 2>/dev/null
 cmp -s "$tmp/a.json" "$tmp/b.json" && ok || bad "md is not deterministic"
-"$S" --format json md $small --seed 2 >"$tmp/c.json"
+"$S" --format json md $small --seed 2 >"$tmp/c.json" 2>/dev/null
 cmp -s "$tmp/a.json" "$tmp/c.json" && bad "md ignores --seed" || ok
-# csv: a header and 10 rows
-"$S" --format csv md $small --boundary walls >"$tmp/w.csv" || bad "md walls csv"
-[ "$(wc -l <"$tmp/w.csv")" -eq 11 ] && ok || bad "md csv has $(wc -l <"$tmp/w.csv") lines"
-# hard spheres, periodic, elastic: runs
-"$S" --e 1 md $small --boundary periodic --eps 0 --T0 1 >/dev/null && ok || bad "md hard spheres"
+
+# provenance: the run repeated from its own JSON (every input read back
+# from the output, nothing from this script) gives the same bytes
+"$S" --e 0.95 --lambda 1.7 --phi 0.02 --format json md --cells 3 --time 12 --sample 2 --seed 5 \
+  --gammadot 0.3 --discard 2 >"$tmp/p.json" 2>/dev/null || bad "md provenance run"
+args=$("$PY" - "$tmp/p.json" <<'EOF'
+import json, sys
+j = json.load(open(sys.argv[1]))
+g = lambda k: repr(j[k]) if isinstance(j[k], float) else str(j[k])
+a = ["--e", g("e"), "--lambda", g("lambda"), "--phi", g("phi"), "--format", "json", "md",
+     "--gammadot", g("gammadot"), "--cells", g("cells"), "--boundary", j["boundary"], "--wall", j["wall"],
+     "--T0", g("T0"), "--time", g("time"), "--sample", g("sample"), "--seed", g("seed"),
+     "--seeds", g("seeds"), "--eps", g("eps")]
+if j["discard"] is not None:
+    a += ["--discard", g("discard")]
+print(" ".join(a))
+EOF
+)
+# shellcheck disable=SC2086
+"$S" $args >"$tmp/p2.json" 2>/dev/null
+cmp -s "$tmp/p.json" "$tmp/p2.json" && ok || bad "md run repeated from its JSON differs (sqwell $args)"
+grep -q '"discard": 2,' "$tmp/p.json" && grep -q '"discard_detected": false' "$tmp/p.json" && ok ||
+  bad "an explicit --discard is reported as given"
+
+# gammadot 0: no viscosity exists; it is null/absent, never NaN with a 0 error
+"$S" --format json md $small --boundary periodic --T0 1 >"$tmp/z.json" 2>/dev/null || bad "periodic run"
+"$PY" - "$tmp/z.json" <<'EOF' && ok || bad "periodic at rest: eta must be null"
+import json, sys
+text = open(sys.argv[1]).read()
+assert "nan" not in text.lower()
+j = json.loads(text)
+assert j["eta"] is None and j["eta_err"] is None and j["gammadot"] == 0
+assert not any(r["field"].startswith("eta") for r in j["summary"])
+assert "theory" not in j and all("eta" not in r for r in j["series"])
+EOF
+"$S" md $small --boundary periodic --T0 1 2>/dev/null | grep -i "eta.*nan" && bad "text output prints eta nan" || ok
+
+# ensembles: per-seed rows, the mean of the seeds, bitwise the same for any --jobs
+"$S" --format json md $small --seeds 3 --jobs 2 >"$tmp/e2.json" 2>/dev/null || bad "ensemble run"
+"$S" --format json md $small --seeds 3 --jobs 1 >"$tmp/e1.json" 2>/dev/null
+cmp -s "$tmp/e1.json" "$tmp/e2.json" && ok || bad "the ensemble depends on --jobs"
+"$S" --format json md $small --seed 2 >"$tmp/s2.json" 2>/dev/null
+"$PY" - "$tmp/e2.json" "$tmp/s2.json" <<'EOF' && ok || bad "ensemble: seeds, mean, Student-t"
+import json, sys, statistics
+j, one = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+s = j["seeds"]
+assert [r["seed"] for r in s] == [1, 2, 3] and j["seeds"] and "series" not in j
+assert s[1]["T"] == one["T"], "seed 2 of the ensemble is the run with --seed 2"
+T = [r["T"] for r in s]
+assert abs(j["T"] - sum(T) / 3) < 1e-12 * j["T"]
+row = [r for r in j["summary"] if r["field"] == "T"][0]
+# Student-t at 2 dof, one sigma: t = 1.3213 (tables)
+assert abs(row["err"] / (statistics.stdev(T) / 3 ** 0.5) - 1.32128) < 1e-4, row
+assert "chi2_dof" in row and abs(row["chi2_dof_99"] - 9.21034 / 2) < 1e-4
+EOF
+
+# csv and text render
+"$S" --format csv md $small --boundary walls >"$tmp/w.csv" 2>/dev/null || bad "md walls csv"
+head -n 1 "$tmp/w.csv" | grep -q "gammadot_bulk" && ok || bad "walls csv has no gammadot_bulk"
+"$S" --e 1 md $small --boundary periodic --eps 0 --T0 1 >/dev/null 2>&1 && ok || bad "md hard spheres"
+
 # snapshots: the final frame and one per --snapshot-every, N + 2 lines each
-"$S" md $small --snapshot "$tmp/s.xyz" --snapshot-every 4 >/dev/null || bad "md snapshot run"
+"$S" md $small --snapshot "$tmp/s.xyz" --snapshot-every 4 >/dev/null 2>&1 || bad "md snapshot run"
 for f in "$tmp/s.xyz" "$tmp/s.xyz.000001" "$tmp/s.xyz.000002"; do
   [ "$(wc -l <"$f" 2>/dev/null)" = 110 ] && head -n 1 "$f" | grep -qx 108 &&
     sed -n 2p "$f" | grep -q 'Lattice="' && ok || bad "snapshot $f"
 done
 [ -e "$tmp/s.xyz.000003" ] && bad "a third periodic snapshot" || ok
-# `sqwell clusters` reads the snapshot back: the same M2 and number of
-# clusters as md's last row (same positions, Lees-Edwards shift D != 0)
-"$S" --format json md --cells 3 --time 7 --sample 7 --snapshot "$tmp/c.xyz" >"$tmp/m.json"
-"$S" --format json clusters --snapshot "$tmp/c.xyz" >"$tmp/k.json" || bad "clusters reads md's snapshot"
-last() { grep -o "\"$1\": [^,}]*" "$2" | tail -n 1 | sed 's/.*: //'; }
-[ "$(last M2 "$tmp/m.json")" = "$(last M2 "$tmp/k.json")" ] &&
-  [ "$(last clusters "$tmp/m.json")" = "$(last n_clusters "$tmp/k.json")" ] && ok ||
-  bad "M2/clusters of md ($(last M2 "$tmp/m.json")) and of its snapshot ($(last M2 "$tmp/k.json"))"
-grep -q '"shift": 0,' "$tmp/k.json" && bad "snapshot shift is 0" || ok
-# --ck: c_k at every sample time; sum k c_k = 1 at each, and sum k^2 c_k
-# is the series' M2 at the same time
-"$S" --format csv md $small --ck "$tmp/ck.csv" >"$tmp/ck_series.csv" || bad "md --ck"
-awk -F, 'NR > 1 { m1[$1] += $2 * $4 } END { n = 0; for (t in m1) { n++; d = m1[t] - 1; if (d < 0) d = -d; if (d > 1e-12) exit 1 } exit !(n == 10) }' \
-  "$tmp/ck.csv" && ok || bad "--ck: M1 != 1 or not 10 sample times"
-# (the CSV repeats the summary's scalars on every row: the series' M2,
-# whose name the summary's mean has too, is the column series.M2)
-col() { head -n 1 "$tmp/ck_series.csv" | tr , '\n' | grep -n "^$1\$" | cut -d: -f1; }
-awk -F, -v tc="$(col t)" -v mc="$(col series.M2)" 'FNR == 1 { next } NR == FNR { m2[$1 + 0] += $2 * $2 * $4; next }
-  { d = m2[$tc + 0] - $mc; if (d < 0) d = -d; if (!(d <= 1e-12 * $mc)) bad = 1; n++ } END { exit bad || n != 10 }' \
-  "$tmp/ck.csv" "$tmp/ck_series.csv" && ok || bad "--ck: sum k^2 c_k differs from the series' M2"
+ls "$tmp" | grep -q "tmp-" && bad "a temporary file left: $(ls "$tmp")" || ok
+# a device is written in place, not replaced by a rename
+"$S" md $small --snapshot /dev/null >/dev/null 2>&1 && [ -c /dev/null ] && ok || bad "--snapshot /dev/null"
+
+# interrupted or failed: no file that looks complete
+"$S" md --cells 3 --time 100000 --snapshot "$tmp/k.xyz" --ck "$tmp/k.csv" >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -TERM "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+[ -e "$tmp/k.xyz" ] || [ -e "$tmp/k.csv" ] || ls "$tmp" | grep -q "^k\." && bad "SIGTERM left $(ls "$tmp" | grep '^k')" || ok
+# inelastic collapse (exit 3): e = 0.05 at phi = 0.3
+"$S" --e 0.05 --phi 0.3 md --cells 3 --eps 0 --boundary periodic --T0 1 --time 100 \
+  --snapshot "$tmp/x.xyz" --ck "$tmp/x.csv" >/dev/null 2>"$tmp/err"
+rc=$?
+[ $rc -eq 3 ] && grep -q collapse "$tmp/err" && ! ls "$tmp" | grep -q "^x\." && ok ||
+  bad "collapse: exit $rc, files $(ls "$tmp" | grep '^x' | tr '\n' ' '): $(cat "$tmp/err")"
+
+# `sqwell clusters` reads the final snapshot back: the same M2 and number of
+# clusters as md's last series row and the same c_k as md's last --ck rows
+# (same positions, Lees-Edwards shift D != 0; an independent reader)
+"$S" --format json md --cells 3 --time 7 --sample 1 --snapshot "$tmp/c.xyz" --ck "$tmp/ck.csv" >"$tmp/m.json" 2>/dev/null
+"$S" --format json clusters --snapshot "$tmp/c.xyz" >"$tmp/k.json" 2>/dev/null || bad "clusters reads md's snapshot"
+"$PY" - "$tmp/m.json" "$tmp/k.json" "$tmp/ck.csv" <<'EOF' && ok || bad "md's snapshot, c_k and series disagree with sqwell clusters"
+import csv, json, sys
+m, k = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+rows = list(csv.DictReader(open(sys.argv[3])))
+last = m["series"][-1]
+assert last["t"] == 7 and last["M2"] == k["M2"] and last["clusters"] == k["n_clusters"], (last, k["M2"])
+assert k["shift"] != 0
+# the c_k at every sample time: sum k^2 c_k is the series' M2, sum n_k its clusters
+times = sorted({float(r["t"]) for r in rows})
+assert times == [r["t"] for r in m["series"]], times
+for s in m["series"]:
+    rs = [r for r in rows if float(r["t"]) == s["t"]]
+    m2 = sum(int(r["k"]) ** 2 * float(r["c_k"]) for r in rs)
+    assert abs(m2 - s["M2"]) <= 1e-12 * s["M2"] and sum(int(r["n_k"]) for r in rs) == s["clusters"]
+# the last c_k against the clusters command's
+ck = {int(r["k"]): float(r["c_k"]) for r in rows if float(r["t"]) == 7}
+theirs = {int(r["k"]): r["c_k"] for r in k["sizes"] if r["c_k"] > 0}
+assert ck.keys() == theirs.keys() and all(abs(ck[q] - theirs[q]) < 1e-15 for q in ck), (ck, theirs)
+EOF
 "$S" md $small --ck /dev/full >/dev/null 2>"$tmp/err"; [ $? -eq 3 ] && grep -q -- "--ck" "$tmp/err" && ok ||
   bad "--ck /dev/full: exit 3 naming --ck"
+[ -c /dev/full ] && ok || bad "/dev/full was replaced"
 
 summary
