@@ -1,7 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* paper_stress: what `sqwell md` does not print, for scripts/paper.sh:
- * the kinetic share of the stress per window (Appendix C: P^k/P, P^k_xy/P_xy,
- * dP^k/dP) and, with walls, the density and v_x profiles (Appendix A).
+ * the kinetic shares of the stress per window (Appendix C: P^k/P,
+ * P^k_xy/P_xy, dP^k/dP, as ratios of one window's means, where md gives
+ * eta_k, p_k and the totals as run means) and, with walls, the time-averaged
+ * density and v_x profiles (Appendix A).  Each row is one sqw_md_sample
+ * (include/sqwell_md.h), the step md itself takes.
  *
  *   paper_stress E GAMMADOT CELLS TIME WINDOW SEED BOUNDARY [NSLAB DISCARD]
  *     BOUNDARY: lees-edwards | bounce-back | printed (the last two: flat walls)
@@ -18,7 +21,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
 int main(int argc, char **argv) {
@@ -56,30 +58,20 @@ int main(int argc, char **argv) {
   double *vn = calloc((size_t)nslab + 1, sizeof *vn);
   sqw_md_info f;
   sqw_md_get_info(md, &f, NULL);
-  double *pos = malloc(3 * f.n * sizeof *pos);
   size_t nprof = 0;
-  if (!rho || !vx || !rs || !vs || !vn || !pos) st = SQW_ENOMEM, snprintf(err.message, sizeof err.message, "out of memory");
+  if (!rho || !vx || !rs || !vs || !vn) st = SQW_ENOMEM, snprintf(err.message, sizeof err.message, "out of memory");
   for (double t = win; !st && t <= tend + 1e-9 * tend; t += win) {
-    if ((st = sqw_md_advance(md, t, UINT64_MAX, &err))) break;
-    sqw_md_window w;
-    sqw_md_get_window(md, &w, NULL);
-    sqw_md_window_reset(md);
-    /* P[] order xx yy zz xy xz yz (sqwell_md.h); the trace ratio is the
-     * library's Pk_ratio */
-    double Pkxy = w.Pk[3], Pxy = w.P[3];
-    sqw_cluster_stats cs;
-    sqw_md_get_info(md, &f, NULL);
-    sqw_md_get_state(md, pos, NULL, NULL);
-    sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p.boundary != SQW_MD_WALLS};
-    if ((st = sqw_clusters(pos, f.n, &box, p.lambda, NULL, NULL, &cs, &err))) break;
-    printf("%.6g %.8g %.8g %.8g %.8g %.8g %.8g %.8g\n", t, w.T, -Pkxy / p.gammadot, w.eta,
-           w.Pk_ratio, Pkxy / Pxy, (w.Pk[0] - w.Pk[1]) / (w.P[0] - w.P[1]), cs.M2);
+    /* the library's sampling step: window, reset, clusters (lambda) */
+    sqw_md_sample s;
+    if ((st = sqw_md_sample_next(md, &p, t, 1, NULL, &s, &err))) break;
+    printf("%.6g %.8g %.8g %.8g %.8g %.8g %.8g %.8g\n", t, s.T, s.eta_k, s.eta, s.Pk_ratio,
+           s.Pk_xy / s.Pxy, s.dT_k / s.dT, s.M2);
     fflush(stdout); /* a run stopped by a CPU limit keeps its rows */
     if (nslab && t > discard) {
       if ((st = sqw_md_profile(md, nslab, rho, vx, &err))) break;
-      for (int s = 0; s < nslab; s++) {
-        rs[s] += rho[s];
-        if (isfinite(vx[s])) vs[s] += vx[s], vn[s] += 1;
+      for (int k = 0; k < nslab; k++) {
+        rs[k] += rho[k];
+        if (isfinite(vx[k])) vs[k] += vx[k], vn[k] += 1;
       }
       nprof++;
     }
@@ -91,7 +83,7 @@ int main(int argc, char **argv) {
              nprof ? rs[s] / (double)nprof : NAN, vn[s] > 0 ? vs[s] / vn[s] : NAN);
   }
   if (st) fprintf(stderr, "paper_stress: %s\n", err.message);
-  free(rho), free(vx), free(rs), free(vs), free(vn), free(pos);
+  free(rho), free(vx), free(rs), free(vs), free(vn);
   sqw_md_free(md);
   return st ? 3 : 0;
 }

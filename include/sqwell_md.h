@@ -230,6 +230,7 @@ typedef struct sqw_md_sample {
   double eta_k;      /* -P^k_xy / gammadot (kinetic part)                 */
   double eta_c;      /* -P^c_xy / gammadot (collisional part)             */
   double dT;         /* (P_xx - P_yy) / n                                 */
+  double dT_k;       /* (P^k_xx - P^k_yy) / n, its kinetic part           */
   double Pxy;        /* P_xy / n = Pk_xy + Pc_xy (walls: the virial sum)  */
   double Pk_xy;      /* P^k_xy / n                                        */
   double Pc_xy;      /* P^c_xy / n                                        */
@@ -252,10 +253,10 @@ typedef struct sqw_md_sample {
 /* The fields of sqw_md_sample in order, for loops over all of them. */
 typedef enum sqw_md_field {
   SQW_MD_F_T = 0, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_ETA_C, SQW_MD_F_DT,
-  SQW_MD_F_PXY, SQW_MD_F_PK_XY, SQW_MD_F_PC_XY, SQW_MD_F_P, SQW_MD_F_P_K,
+  SQW_MD_F_DT_K, SQW_MD_F_PXY, SQW_MD_F_PK_XY, SQW_MD_F_PC_XY, SQW_MD_F_P, SQW_MD_F_P_K,
   SQW_MD_F_P_C, SQW_MD_F_PK_RATIO, SQW_MD_F_INSIDE, SQW_MD_F_CORE_RATE,
   SQW_MD_F_M2, SQW_MD_F_N_CLUSTERS, SQW_MD_F_EVENTS, SQW_MD_F_GAMMADOT_BULK,
-  SQW_MD_NFIELDS /* 18; the arrays below hold 32 */
+  SQW_MD_NFIELDS /* 19; the arrays below hold 32 */
 } sqw_md_field;
 
 /* The field's value in s, NAN for a field outside 0..SQW_MD_NFIELDS-1. */

@@ -24,7 +24,7 @@ _Static_assert(SQW_MD_NFIELDS <= 32, "sqw_md_summary.f holds 32 fields");
 #define NSLAB_WALL 2
 
 static const char *const field_names[SQW_MD_NFIELDS] = {
-    "T", "eta", "eta_k", "eta_c", "dT", "Pxy", "Pk_xy", "Pc_xy", "p", "p_k", "p_c",
+    "T", "eta", "eta_k", "eta_c", "dT", "dT_k", "Pxy", "Pk_xy", "Pc_xy", "p", "p_k", "p_c",
     "Pk_ratio", "inside", "core_rate", "M2", "n_clusters", "events", "gammadot_bulk"};
 
 SQW_API const char *sqw_md_field_name(int field) {
@@ -39,6 +39,7 @@ SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field) {
     case SQW_MD_F_ETA_K: return s->eta_k;
     case SQW_MD_F_ETA_C: return s->eta_c;
     case SQW_MD_F_DT: return s->dT;
+    case SQW_MD_F_DT_K: return s->dT_k;
     case SQW_MD_F_PXY: return s->Pxy;
     case SQW_MD_F_PK_XY: return s->Pk_xy;
     case SQW_MD_F_PC_XY: return s->Pc_xy;
@@ -125,6 +126,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
   s.eta_c = g > 0 ? -w.Pc[3] / g : NAN;
   s.eta = g > 0 ? w.eta : NAN;
   s.dT = w.dT;
+  s.dT_k = (w.Pk[0] - w.Pk[1]) / nd;
   s.p_k = (w.Pk[0] + w.Pk[1] + w.Pk[2]) / (3 * nd);
   s.p_c = (w.Pc[0] + w.Pc[1] + w.Pc[2]) / (3 * nd);
   s.p = w.p / nd;

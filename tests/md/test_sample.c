@@ -65,6 +65,7 @@ static void record_vs_window(sqw_md_boundary b) {
   CHECK(fabs(s.Pxy - s.Pk_xy - s.Pc_xy) <= 1e-14 * (fabs(s.Pk_xy) + fabs(s.Pc_xy)), "Pxy = Pk_xy + Pc_xy");
   CHECK(fabs(s.p - s.p_k - s.p_c) <= 1e-14 * s.p, "p = p_k + p_c");
   CHECK_REL(s.p_k, s.T, 1e-14, "p_k = n T / n");
+  CHECK_REL(s.dT_k, (w.Pk[0] - w.Pk[1]) / nd, 1e-15, "dT_k");
   CHECK(s.dT == w.dT && s.Pk_ratio == w.Pk_ratio && s.inside == w.inside &&
         s.core_rate == w.core_rate, "dT, Pk_ratio, inside, core_rate from the window");
   double nev = 0;
@@ -153,7 +154,7 @@ static void summary_synthetic(void) {
     s[i].t = i + 1, s[i].dt = 1, s[i].gammadot = 0.1;
     s[i].T = x + 3 * exp(-i / 200.0); /* the transient: 3 sd_inf... */
     s[i].eta = 2 * s[i].T + 0.01 * gauss();
-    s[i].eta_k = s[i].eta_c = s[i].dT = s[i].Pxy = NAN;
+    s[i].eta_k = s[i].eta_c = s[i].dT = s[i].dT_k = s[i].Pxy = NAN;
     s[i].p = 1;           /* a constant */
     s[i].gammadot_bulk = 0.1;
     s[i].M2 = s[i].n_clusters = NAN;
