@@ -131,8 +131,10 @@ bench-md:
 	@./$(BENCH_MD)
 
 # Long MD validation: the statistical suite with 10x longer averages (its
-# measured values printed), then theory beside simulation
-# (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+# measured values printed), the ensemble suite 4x longer, the calibration
+# of md's error bars (8 seeds at gammadot* = 0.1, tests/md/validate_md.sh),
+# then theory beside simulation (build/md/theory_vs_md.csv).  About 35 min
+# of CPU; results in docs/md.md.
 # The paper's simulation section (issue 15): runs, fits and figures into
 # build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,
 # every file checked ("N passed, M failed"), for CI.
@@ -150,6 +152,8 @@ validate:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory tests >/dev/null
 	@SQW_MD_SCALE=10 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_stats
+	@SQW_MD_SCALE=4 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_calib
+	@sh tests/md/validate_md.sh $(CLI)
 	@sh scripts/md_theory.sh $(CLI)
 
 bench:
@@ -223,6 +227,7 @@ check-tsan:
 	@$(MAKE) --no-print-directory WERROR=1 B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_ensemble
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind

@@ -41,7 +41,7 @@ sqw_model *test_model(double e, double lambda, double phi,
 }
 
 void suite_series(void); /* test_series.c */
-void suite_md_sample(void), suite_md_ensemble(void); /* tests/md/test_sample.c */
+void suite_md_sample(void), suite_md_ensemble(void), suite_md_calib(void); /* test_sample.c */
 
 static const struct { const char *name; void (*run)(void); } suites[] = {
     {"geometry", suite_geometry},
@@ -66,6 +66,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"series", suite_series},
     {"md_sample", suite_md_sample},
     {"md_ensemble", suite_md_ensemble},
+    {"md_calib", suite_md_calib},
 };
 
 int main(int argc, char **argv) {

@@ -8,9 +8,10 @@
  *   Student-t error of an ensemble (tables, and its coverage on synthetic
  *   seeds), the checks of the run options;
  * suite md_ensemble: sqw_md_ensemble_run bitwise the same for 1 and 3
- *   threads (also under ThreadSanitizer: make check-tsan), and a small
- *   calibration: 4 seeds whose chi2/dof of T and eta stays below the 99 %
- *   point.  SQW_MD_VERBOSE=1 prints the measured values. */
+ *   threads (also under ThreadSanitizer: make check-tsan);
+ * suite md_calib: a small calibration, 4 seeds whose chi2/dof of T and eta
+ *   stays below the 99 % point (make validate: 4x longer).
+ * SQW_MD_VERBOSE=1 prints the measured values. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -387,12 +388,15 @@ static void calibration(void) {
     if (verbose())
       fprintf(stderr, "calibration %s: %.5g +- %.3g, chi2/dof %.3g (99 %%: %.3g), %d converged\n",
               sqw_md_field_name(f[k]), q->mean, q->err, q->chi2_dof, q->chi2_dof_99, q->converged);
-    CHECK(q->chi2_dof < q->chi2_dof_99, "%s: chi2/dof %.3g", sqw_md_field_name(f[k]), q->chi2_dof);
-    CHECK(isfinite(q->err) && q->err > 0, "%s: ensemble error %g", sqw_md_field_name(f[k]), q->err);
+    /* check-valgrind thins the runs (SQW_MD_SCALE = 0.1): 80 t0 is too
+     * short for honest per-seed errors, so there only the machinery */
+    if (md_test_scale() >= 1)
+      CHECK(q->chi2_dof < q->chi2_dof_99, "%s: chi2/dof %.3g", sqw_md_field_name(f[k]), q->chi2_dof);
+    CHECK(isfinite(q->err) && q->err > 0 && isfinite(q->chi2_dof), "%s: ensemble error %g",
+          sqw_md_field_name(f[k]), q->err);
   }
 }
 
-void suite_md_ensemble(void) {
-  ensemble_threads();
-  calibration();
-}
+void suite_md_ensemble(void) { ensemble_threads(); }
+
+void suite_md_calib(void) { calibration(); }
