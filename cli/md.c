@@ -461,7 +461,7 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
               sqw_md_field_name(f), ens->f[f].chi2_dof, ens->f[f].chi2_dof_99);
   }
   if (ens) {
-    doc_list(d, "seeds");
+    doc_list(d, "seed_runs");
     for (size_t i = 0; i < m; i++) {
       row *r = doc_row(d);
       if (!r) break;

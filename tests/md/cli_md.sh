@@ -57,7 +57,11 @@ expect_fail 2 snapshot md --cells 3 --time 100000 --snapshot /nonexistent/x.xyz
 import json, sys
 text = open(sys.argv[1]).read()
 assert "nan" not in text.lower(), "a NaN in the output"
-j = json.loads(text)
+def nodup(pairs):
+    keys = [k for k, _ in pairs]
+    assert len(keys) == len(set(keys)), "a key twice: %r" % keys
+    return dict(pairs)
+j = json.loads(text, object_pairs_hook=nodup)
 for k in ("version e lambda phi eps gammadot cells boundary wall T0 seed seeds time sample discard "
           "discard_used discard_detected N L steady_samples T T_err eta eta_err dT dT_err Pk_ratio "
           "M2 M2_err snapshot ck series summary theory").split():
@@ -133,9 +137,14 @@ cmp -s "$tmp/e1.json" "$tmp/e2.json" && ok || bad "the ensemble depends on --job
 "$S" --format json md $small --seed 2 >"$tmp/s2.json" 2>/dev/null
 "$PY" - "$tmp/e2.json" "$tmp/s2.json" <<'EOF' && ok || bad "ensemble: seeds, mean, Student-t"
 import json, sys, statistics
-j, one = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
-s = j["seeds"]
-assert [r["seed"] for r in s] == [1, 2, 3] and j["seeds"] and "series" not in j
+def nodup(pairs):
+    keys = [k for k, _ in pairs]
+    assert len(keys) == len(set(keys)), "a key twice: %r" % keys
+    return dict(pairs)
+j = json.load(open(sys.argv[1]), object_pairs_hook=nodup)
+one = json.load(open(sys.argv[2]), object_pairs_hook=nodup)
+s = j["seed_runs"]
+assert [r["seed"] for r in s] == [1, 2, 3] and j["seeds"] == 3 and "series" not in j
 assert s[1]["T"] == one["T"], "seed 2 of the ensemble is the run with --seed 2"
 T = [r["T"] for r in s]
 assert abs(j["T"] - sum(T) / 3) < 1e-12 * j["T"]
