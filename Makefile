@@ -90,7 +90,7 @@ $(STATIC): $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(SHARED): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm
+	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm -pthread
 
 $(B)/$(SONAME): $(SHARED)
 	ln -sf libsqwell.so.$(VERSION) $@
@@ -99,7 +99,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 
 # The CLI links the static library, so build/sqwell runs from the tree.
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
@@ -108,7 +108,7 @@ $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC
 BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # cli/fmt.c's sqw_fmt_g against snprintf("%.*g"), ns per call (issue 14).
 BENCH_FMT := $(B)/bench/bench_fmt
@@ -122,7 +122,7 @@ bench-fmt:
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
 bench-md:
@@ -131,15 +131,17 @@ bench-md:
 	@./$(BENCH_MD)
 
 # Long MD validation: the statistical suite with 10x longer averages (its
-# measured values printed), then theory beside simulation
-# (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+# measured values printed), the ensemble suite 4x longer, the calibration
+# of md's error bars (8 seeds at gammadot* = 0.1, tests/md/validate_md.sh),
+# then theory beside simulation (build/md/theory_vs_md.csv).  About 35 min
+# of CPU; results in docs/md.md.
 # The paper's simulation section (issue 15): runs, fits and figures into
 # build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,
 # every file checked ("N passed, M failed"), for CI.
 PAPER_TOOLS := $(B)/bench/paper_fit $(B)/bench/paper_stress
 $(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 paper:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
@@ -150,6 +152,8 @@ validate:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory tests >/dev/null
 	@SQW_MD_SCALE=10 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_stats
+	@SQW_MD_SCALE=4 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_calib
+	@sh tests/md/validate_md.sh $(CLI)
 	@sh scripts/md_theory.sh $(CLI)
 
 bench:
@@ -241,6 +245,7 @@ check-tsan:
 	@$(MAKE) --no-print-directory WERROR=1 B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_ensemble
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
