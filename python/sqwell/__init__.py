@@ -16,7 +16,8 @@ looked for (SQWELL_LIBRARY, the build tree, an installed copy).
 
 Module contents: Model; Simulation (the event-driven MD of
 sqwell_md.h) and its Clusters; series_stats, series_discard and blocking
-(the error analysis of a correlated series); the exceptions SqwellError, InvalidArgument
+(the error analysis of a correlated series); md_run and ensemble (the
+library's run driver and seed ensemble) with MdRun and Ensemble; the exceptions SqwellError, InvalidArgument
 (a ValueError), NoSolution, ConvergenceError, OutOfMemory (a
 MemoryError), RangeError (an OverflowError); one IntEnum per C enum
 (Status, Branch, Matrix, Method, Nu12Convention, EvolveStop, ...), one
@@ -33,6 +34,7 @@ from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory
 from ._model import Model
 from ._simulation import Clusters, Simulation
 from ._stats import blocking, series_discard, series_stats
+from ._md import Ensemble, MdRun, ensemble, md_run
 
 __version__ = version()
 
@@ -42,7 +44,7 @@ for _cls in list(_api.types.enums.values()) + list(_api.types.classes.values()):
 del _cls
 
 __all__ = (["Model", "Simulation", "Clusters", "Evolution", "series_stats", "series_discard",
-            "blocking", "SqwellError", "InvalidArgument", "NoSolution",
+            "blocking", "md_run", "MdRun", "ensemble", "Ensemble", "SqwellError", "InvalidArgument", "NoSolution",
             "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
             "ffi", "lib", "library_path", "decls_path", "functions"]
            + sorted(constants)

@@ -117,7 +117,15 @@ class _Stop:
         self.stop = stop
         self.raised = None
         self.stopped = False  # this run ended by the stop, not by the library
-        self.cb = a.ffi.callback("sqw_md_sample_fn", self._on_sample, error=a.lib.SQW_EINVAL)
+        self.cb = a.ffi.callback("sqw_md_sample_fn", self._on_sample, error=a.lib.SQW_EINVAL,
+                                 onerror=self._on_error)
+
+    def _on_error(self, exc_type, exc, tb):
+        """An exception cffi caught outside _on_sample's try (Ctrl-C on its
+        first instruction): stop the run and raise it afterwards."""
+        self.raised = exc
+        self.stopped = True
+        self.stop.set()
 
     def _on_sample(self, ctx, md, s, k):
         try:

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Simulation: the Pythonic face of sqw_md (sqwell_md.h) and sqw_clusters.
 
-Every number is the C library's; the only loop in Python is series(), one
-C advance per sample, as `sqwell md --sample dt` does (cli/md.c)."""
+Every number is the C library's; the loops in Python are the chunks of a
+run (CHUNK_EVENTS) and series(), one sqw_md_sample_next per sample as
+sqw_md_run and `sqwell md --sample dt` do."""
 
 import contextlib
 import dataclasses
@@ -22,11 +23,6 @@ CHUNK_EVENTS = 100000
 # a run's default budget: none (a runaway is stopped by Ctrl-C)
 NO_BUDGET = 2 ** 64 - 1
 
-# the columns of series(), those of `sqwell md` "series" rows
-SERIES_FIELDS = ("t", "T", "Pxy", "dP", "eta", "Pk_ratio", "M2", "clusters", "inside",
-                 "events")
-
-
 @dataclasses.dataclass(frozen=True, eq=False)
 class Clusters:
     """The result of Simulation.clusters(): the C sqw_cluster_stats fields
@@ -39,9 +35,10 @@ class Clusters:
     size_hist: object
 
 
-def _nan(x):
-    """The dataclasses hold None for a C NaN; numpy columns hold NaN."""
-    return math.nan if x is None else x
+def _flag(name, x):
+    if not isinstance(x, (bool, np.bool_)):
+        raise TypeError("%s must be True or False, not %s" % (name, type(x).__name__))
+    return int(bool(x))
 
 
 class Simulation(CHandle):
@@ -85,8 +82,6 @@ class Simulation(CHandle):
         self._lock = threading.RLock()
         self._own(out[0], a.lib.sqw_md_free)
         self._p = p  # the parameters md was made from (the sampling calls need them)
-        self._lambda = getattr(p, "lambda")
-        self._walls = p.boundary == a.lib.SQW_MD_WALLS
         self._n = self.info.n
 
     def _check(self, st, err):
@@ -222,59 +217,94 @@ class Simulation(CHandle):
             a.lib.sqw_md_window_reset(md)
 
     def clusters(self, cutoff=None):
-        """Clusters of the current positions (sqw_clusters, pairs closer
-        than cutoff, default lambda as `sqwell md`), the box from info."""
-        cutoff = self._lambda if cutoff is None else _args.real("cutoff", cutoff)
-        with self._lock:
-            f = self.info
-            pos = self.positions
-        box = a.ffi.new("sqw_cluster_box *", {"L": [f.L] * 3, "shift": f.shift,
-                                              "periodic_y": 0 if self._walls else 1})
+        """Clusters of the state now (sqw_md_clusters: the simulation's
+        box, shift and boundary; pairs closer than cutoff, None: the
+        library's default, lambda, the paper's criterion)."""
+        if cutoff is None:
+            c = 0.0  # sqw_md_clusters: cutoff <= 0 is its default
+        else:
+            c = _args.real("cutoff", cutoff)
+            if not c > 0:
+                raise InvalidArgument("cutoff = %r is out of range: need cutoff > 0 "
+                                      "(None: lambda)" % c)
         hist = np.zeros(self._n + 1, np.uint64)
         if a.ffi.sizeof("size_t") != 8:
             raise RuntimeError("sqwell: size_t is not 64 bits")
         out = a.ffi.new("sqw_cluster_stats *")
         err = a.ffi.new("sqw_error *")
-        self._check(a.lib.sqw_clusters(a.ffi.from_buffer("double[]", pos), self._n, box,
-                                       cutoff, a.ffi.NULL,
-                                       a.ffi.from_buffer("size_t[]", hist), out, err), err)
+        with self._call() as md:
+            self._check(a.lib.sqw_md_clusters(md, self._p, c, a.ffi.from_buffer("size_t[]", hist),
+                                              out, err), err)
         return Clusters(out.n, out.n_clusters, out.largest, out.M2, hist)
 
-    def series(self, t_end, dt):
-        """Samples to the ABSOLUTE time t_end every dt, as `sqwell md
-        --time t_end --sample dt` from a fresh simulation: the window is
-        reset now, each sample ends at t + k dt (the last at t_end), and
-        holds that window's averages and the clusters at its end.  Returns
-        a numpy structured array with the fields SERIES_FIELDS (Pxy per
-        particle density, as the CLI prints it; eta NaN at gammadot = 0)."""
-        t_end, dt = _args.real("t_end", t_end), _args.real("dt", dt)
+    def sample(self, t_end, clusters=True):
+        """One sample (sqw_md_sample_next): runs to the ABSOLUTE time
+        t_end (> the clock), reads the window since the last reset (or
+        sample), resets it, and with clusters takes M2 and n_clusters of
+        the state at t_end.  Returns MdSample (sqw_md_sample's fields;
+        those that do not exist in this run are None)."""
+        t_end = _args.real("t_end", t_end)
+        clusters = _flag("clusters", clusters)
+        out = a.ffi.new("sqw_md_sample *")
         with self._lock:
-            return self._series(t_end, dt)
+            t = self.info.t
+            if not (t < t_end < math.inf):
+                raise InvalidArgument("t_end = %r is out of range: need t < t_end < inf (t = %r)"
+                                      % (t_end, t))
+            self._sample_into(t_end, clusters, out)
+        return a.types.convert(out[0], a.ffi.typeof("sqw_md_sample"))
 
-    def _series(self, t_end, dt):
-        t0 = self.info.t
-        if not (math.isfinite(t_end) and t_end > t0):
-            raise InvalidArgument("t_end = %r is out of range: need t < t_end < inf (t = %r)"
-                                  % (t_end, t0))
-        if not (dt > 0 and dt <= t_end - t0):
-            raise InvalidArgument("dt = %r is out of range: need 0 < dt <= t_end - t" % dt)
-        nsamp = int(math.ceil((t_end - t0) / dt - 1e-9))
-        out = np.zeros(nsamp, [(f, np.float64) for f in SERIES_FIELDS])
-        self.reset_window()
-        for k in range(1, nsamp + 1):
-            t = t_end if k == nsamp else t0 + k * dt
-            self._advance(t, NO_BUDGET)
-            w = self.window()
+    def _sample_into(self, t_end, clusters, out):
+        """sqw_md_sample_next into out (an sqw_md_sample *), the advance
+        before it in chunks when the sample is expected to hold more than
+        CHUNK_EVENTS events (from the event rate so far)."""
+        t = self.info.t
+        rate = self._rate()
+        if rate is not None and rate * (t_end - t) > CHUNK_EVENTS and t_end > t:
+            # all but the last instant in chunks: Ctrl-C and close() are seen
+            self._advance(max(t, math.nextafter(t_end, -math.inf)), NO_BUDGET)
+        err = a.ffi.new("sqw_error *")
+        with self._call() as md:
+            self._check(a.lib.sqw_md_sample_next(md, self._p, t_end, clusters, a.ffi.NULL,
+                                                 out, err), err)
+
+    def _rate(self):
+        """Events per unit time so far, None before any time has passed."""
+        f = self.info
+        return sum(int(x) for x in f.events) / f.t if f.t > 0 else None
+
+    def series(self, t_end, dt, clusters=True):
+        """Samples to the ABSOLUTE time t_end every dt, as `sqwell md
+        --time t_end --sample dt` (and sqw_md_run) from a fresh
+        simulation: the window is reset now, sample k ends at t + k dt
+        (the last at t_end), each one sqw_md_sample_next.  Returns a numpy
+        structured array with the fields of sqw_md_sample (NaN where a
+        quantity does not exist: the viscosities at gammadot = 0, M2 and
+        n_clusters without clusters).  Ctrl-C is seen between samples,
+        and within a sample between chunks once the event rate is known
+        (after the first time step of a fresh simulation)."""
+        t_end, dt = _args.real("t_end", t_end), _args.real("dt", dt)
+        clusters = _flag("clusters", clusters)
+        with self._lock:
+            t0 = self.info.t
+            if not (math.isfinite(t_end) and t_end > t0):
+                raise InvalidArgument("t_end = %r is out of range: need t < t_end < inf (t = %r)"
+                                      % (t_end, t0))
+            if not (dt > 0 and dt <= t_end - t0):
+                raise InvalidArgument("dt = %r is out of range: need 0 < dt <= t_end - t" % dt)
+            ratio = (t_end - t0) / dt
+            nsamp = int(math.ceil(ratio - 1e-9)) if ratio < 2 ** 62 else 2 ** 62
+            if nsamp > a.constants["SQW_MD_MAX_SAMPLES"]:
+                raise InvalidArgument("dt = %r is out of range: (t_end - t) / dt = %d samples, "
+                                      "need at most SQW_MD_MAX_SAMPLES = %d"
+                                      % (dt, nsamp, a.constants["SQW_MD_MAX_SAMPLES"]))
+            cbuf = np.zeros(nsamp, a.types.dtype("sqw_md_sample"))
+            rows = a.ffi.from_buffer("sqw_md_sample[]", cbuf, require_writable=True)
             self.reset_window()
-            c = self.clusters()
-            f = self.info
-            nd = f.n / (f.L * f.L * f.L)
-            row = out[k - 1]
-            row["t"], row["T"], row["Pxy"], row["dP"] = t, _nan(w.T), w.P[3] / nd, _nan(w.dT)
-            row["eta"], row["Pk_ratio"] = _nan(w.eta), _nan(w.Pk_ratio)
-            row["M2"], row["clusters"], row["inside"] = _nan(c.M2), c.n_clusters, _nan(w.inside)
-            row["events"] = int(w.events[:a.lib.SQW_MD_EV_STALE].sum())
-        return out
+            for k in range(1, nsamp + 1):
+                t = t_end if k == nsamp else t0 + k * dt
+                self._sample_into(t, clusters, rows + (k - 1))
+        return _md.samples_array(cbuf)
 
     def __repr__(self):
         if self.closed:

@@ -273,8 +273,31 @@ def _sim_targets(s):
     out += [("time", lambda v: s.run(v, max_events=500), (sqwell.RangeError,)),
             ("max_events", lambda v: s.run(0.01, max_events=v), (sqwell.RangeError,)),
             ("t_end", lambda v: s.run_until(v, max_events=500), (sqwell.RangeError,)),
-            ("cutoff", lambda v: s.clusters(cutoff=v), ())]
+            ("cutoff", lambda v: s.clusters(cutoff=v), ()),
+            ("t_end", lambda v: s.sample(v), (sqwell.RangeError,)),
+            ("clusters", lambda v: s.sample(s.info.t + 0.01, clusters=v), ()),
+            ("dt", lambda v: s.series(s.info.t + 0.05, v), ()),
+            ("time", lambda v: sqwell.md_run(time=v, sample=v, cells=2, T0=1.0), ()),
+            ("sample", lambda v: sqwell.md_run(time=0.1, sample=v, cells=2, T0=1.0), ()),
+            ("discard", lambda v: sqwell.md_run(time=0.1, sample=0.01, discard=v, cells=2,
+                                                T0=1.0), ()),
+            ("seeds", lambda v: sqwell.ensemble(seeds=v, time=0.05, sample=0.01, cells=2,
+                                                T0=1.0), ()),
+            ("jobs", lambda v: sqwell.ensemble(seeds=2, jobs=v, time=0.05, sample=0.01, cells=2,
+                                               T0=1.0), ())]
     return out
+
+
+# parameters whose valid large values mean a long run (a time, a count)
+_LONG = {"t_end", "time", "sample", "dt", "seeds", "discard"}
+
+
+def _long(v):
+    try:
+        return (not isinstance(v, (str, bytes, bool, complex, np.bool_))
+                and np.ndim(v) == 0 and 1 < float(v) < math.inf)
+    except (TypeError, ValueError, OverflowError):
+        return isinstance(v, int) and v > 0  # an int beyond a double
 
 
 def _named(name, exc):
@@ -295,6 +318,8 @@ def test_fuzz_argument_conversion():
         v = rng.choice(_VALUES)
         if name == "phi" and call.__qualname__.startswith("_sim_targets") and isinstance(v, float) and 0 < v < 1e-200:
             continue  # the C defect of test_a_tiny_phi_is_refused_by_name
+        if name in _LONG and _long(v):
+            continue  # valid, and as long as asked: the fuzz is about conversion
         calls += 1
         try:
             call(v)

@@ -11,7 +11,10 @@ import numpy as np
 import pytest
 
 import sqwell
-from sqwell._simulation import SERIES_FIELDS
+# the CLI's series columns and the sample fields they print (dP: the 0.3 name of dT)
+CLI_COLUMNS = {"t": "t", "T": "T", "Pxy": "Pxy", "dP": "dT", "eta": "eta", "eta_k": "eta_k",
+               "p": "p", "Pk_ratio": "Pk_ratio", "M2": "M2", "clusters": "n_clusters",
+               "inside": "inside", "events": "events"}
 from conftest import run_cli
 
 
@@ -23,8 +26,9 @@ def test_every_md_function_is_bound():
 
 def _cli_series(glob, md):
     d = run_cli(glob, "md", "--cells", 3, "--time", 10, "--sample", 1, *md)
+    assert set(CLI_COLUMNS) <= set(d["series"][0])
     return {f: np.array([np.nan if r[f] is None else r[f] for r in d["series"]])
-            for f in SERIES_FIELDS}
+            for f in d["series"][0]}
 
 
 @pytest.mark.parametrize("glob,kw,md", [
@@ -39,9 +43,10 @@ def test_series_equals_the_cli_bitwise(glob, kw, md):
         r = s.series(10, 1)
     c = _cli_series(glob, md)
     assert len(r) == len(c["t"]) == 10
-    for f in SERIES_FIELDS:
-        assert np.array_equal(r[f], c[f], equal_nan=True), f
+    for f in c:  # every column the CLI prints (walls: gammadot_bulk too)
+        assert np.array_equal(r[CLI_COLUMNS.get(f, f)], c[f], equal_nan=True), f
     assert np.all(r["M2"] >= 1) and np.all(r["events"] > 0)
+    assert r.dtype.names == tuple(sqwell.MdSample.__dataclass_fields__)
 
 
 def test_same_seed_same_bits_other_seed_differs():
