@@ -218,16 +218,20 @@ def layout_of(ffi):
 
 
 _BOOL_DOC = re.compile(r"\b(?:int|_Bool|bool)\s+(\w+)\s*;\s*/\*\s*(?:1 if\b|1:|nonzero\b|true\b)")
+_STRUCT = re.compile(r"\bstruct\s+(\w+)\s*\{(.*?)\n\}", re.S)
 
 
 def truth_fields(include):
-    """Fields the header types as int but documents as truth values
-    ("int stable; /* 1 if ..."), besides those typed bool: read from the
-    header text, at build time, by the documentation's convention."""
+    """The "struct.field" names the header types as int but documents as
+    truth values ("int stable; /* 1 if ..."): read from the header text, at
+    build time, by the documentation's convention.  Per struct: a field of
+    the same name elsewhere may be a count."""
     names = set()
     for h in HEADERS:
         with open(os.path.join(include, h), encoding="utf-8") as f:
-            names.update(_BOOL_DOC.findall(f.read()))
+            text = f.read()
+        for struct, body in _STRUCT.findall(text):
+            names.update("%s.%s" % (struct, fld) for fld in _BOOL_DOC.findall(body))
     return sorted(names)
 
 

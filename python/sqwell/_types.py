@@ -113,14 +113,15 @@ class Types:
     # ---- cdata -> Python ------------------------------------------------
 
     def convert(self, cdata, ctype, field=None):
-        """The Python value of cdata (a struct, array or scalar)."""
+        """The Python value of cdata (a struct, array or scalar); field:
+        "struct.field" where cdata is a field of a struct."""
         kind = ctype.kind
         if kind == "struct":
             key = self._key(ctype)
             if key == "sqw_complex":
                 return complex(cdata.re, cdata.im)
             cls = self.classes[key]
-            return cls(**{pyname(f): self.convert(getattr(cdata, f), ft.type, f)
+            return cls(**{pyname(f): self.convert(getattr(cdata, f), ft.type, key + "." + f)
                           for f, ft in data_fields(ctype)})
         if kind == "array":
             buf = self.ffi.buffer(cdata)
@@ -177,7 +178,8 @@ class Types:
         values as numpy bool, no reserved tail), then the (name, dtype) pairs in
         extra."""
         c = self.dtype(name)
-        fields = [(f, np.bool_ if f in self.truth or ft.type.cname == "_Bool"
+        key = self._key(self.ffi.typeof(name))
+        fields = [(f, np.bool_ if key + "." + f in self.truth or ft.type.cname == "_Bool"
                    else c.fields[f][0])
                   for f, ft in data_fields(self.ffi.typeof(name))]
         return np.dtype(fields + list(extra))

@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import cffi
+import numpy as np
 import pytest
 
 import sqwell
@@ -114,7 +115,9 @@ def test_generator_takes_what_broke_the_regex_parser(tmp_path):
     assert "sqw_sq" not in cdef and "deprecated" not in cdef and "static" not in cdef
     assert per_header["sqwell.h"][-2:] == ["sqw_old_version", "sqw_hostile_fill"]
     assert constants["SQW_HOSTILE_N"] == 256
-    assert "stable" in truth and "converged" in truth
+    assert "sqw_steady.stable" in truth and "sqw_series_stats.converged" in truth
+    # a count of the same name is not a truth value
+    assert "sqw_md_ensemble_stat.converged" not in truth
 
 
 def _import_in(env_extra, code="import sqwell; print(sqwell.library_path)", path=None):
@@ -203,6 +206,17 @@ def test_types_follow_the_header():
     assert sqwell.Status.ENOSOL == sqwell.lib.SQW_ENOSOL
     assert sqwell.Matrix.FIXED_SHEAR == sqwell.lib.SQW_MATRIX_FIXED_SHEAR
     assert [int(s) for s in sqwell.EvolveStop] == sorted(ffi.typeof("sqw_evolve_stop").elements)
+
+
+def test_truth_values_are_per_struct():
+    # converged is a bool in SeriesStats and a count of seeds in MdEnsembleStat
+    t = sqwell._api.types
+    e = sqwell.ffi.new("sqw_md_ensemble_stat *", {"converged": 3})
+    assert t.convert(e[0], sqwell.ffi.typeof("sqw_md_ensemble_stat")).converged == 3
+    s = sqwell.ffi.new("sqw_series_stats *", {"converged": 1})
+    assert t.convert(s[0], sqwell.ffi.typeof("sqw_series_stats")).converged is True
+    assert t.result_dtype("sqw_series_stats")["converged"] == np.bool_
+    assert t.result_dtype("sqw_md_ensemble_stat")["converged"].kind == "i"
 
 
 def test_dataclasses_are_frozen(paper):
