@@ -59,14 +59,20 @@ static long nseries(long n0) {
   long m = (long)(k * (double)n0);
   return m > 20 ? m : 20;
 }
-/* Binomial band of 4 standard deviations around p over m trials: at
- * m = 1000 and p = 0.6827 it is 0.624 ... 0.742. */
+/* The coverage band: p +- 0.06 (0.623 ... 0.743 for p = 0.683: an error
+ * bar off by up to ~10 % passes), widened to 4 binomial standard
+ * deviations of m trials where those are wider (m < 1000). */
 static int in_band(double f, double p, long m) {
-  return fabs(f - p) <= 4 * sqrt(p * (1 - p) / (double)m);
+  return fabs(f - p) <= fmax(0.06, 4 * sqrt(p * (1 - p) / (double)m));
 }
 
 #define P68 0.682689492137086 /* erf(1/sqrt 2) */
 #define NS 2048               /* samples per series */
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
 
 /* The old rule of the MD block mean: the largest error of the levels with
  * at least 16 blocks. */
@@ -81,11 +87,14 @@ static double old_rule(const double *x, size_t n) {
 
 /* Coverage and the plateau verdict over AR(1) series, tau = 0.5 ... n/5. */
 static void ar1_coverage(void) {
-  const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 16.0, NS / 5.0};
+  const double taus[] = {0.5, 2, 5, NS / 200.0, NS / 100.0, NS / 16.0, NS / 5.0};
   const long m = nseries(1000);
-  double *x = malloc(NS * sizeof *x);
-  CHECK(x != NULL, "memory");
-  if (!x) return;
+  double *x = malloc(NS * sizeof *x), *need = malloc((size_t)m * sizeof *need);
+  CHECK(x != NULL && need != NULL, "memory");
+  if (!x || !need) {
+    free(x), free(need);
+    return;
+  }
   rng r;
   rng_seed(&r, 20111);
   if (verbose())
@@ -94,8 +103,8 @@ static void ar1_coverage(void) {
             "cov|conv", "cov(all)", "cov(old)", "tau_hat", "tau cov");
   for (size_t q = 0; q < sizeof taus / sizeof taus[0]; q++) {
     double tau = taus[q], a = ar1_a(tau), sd = sqrt(ar1_var_mean(a, NS));
-    long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0;
-    double tsum = 0;
+    long conv = 0, cov = 0, cov_all = 0, cov_old = 0, tcov = 0, bad = 0, nneed = 0;
+    double tsum = 0, tss = 0;
     for (long s = 0; s < m; s++) {
       ar1(&r, a, x, NS);
       sqw_series_stats st;
@@ -108,8 +117,9 @@ static void ar1_coverage(void) {
       int in = fabs(st.mean) <= st.err;
       cov_all += in;
       if (st.converged) conv++, cov += in;
+      else need[nneed++] = st.n_needed / (100 * tau);
       cov_old += fabs(st.mean) <= old_rule(x, NS);
-      tsum += st.tau;
+      tsum += st.tau, tss += st.tau * st.tau;
       tcov += fabs(st.tau - tau) <= st.tau_err;
     }
     double fc = conv ? (double)cov / (double)conv : 0, fold = (double)cov_old / (double)m;
@@ -124,20 +134,40 @@ static void ar1_coverage(void) {
     if (conv >= m / 5)
       CHECK(in_band(fc, P68, conv), "tau %g: coverage %.3f of %ld converged series", tau,
             fc, conv);
+    /* at the threshold (n = 100 tau) the few that pass had a low tau_hat
+     * and under-cover: the documented limit (docs/statistics.md), held
+     * to its measured size */
+    else if (conv > 0)
+      CHECK(fc > fmin(0.35, 0.55 - 4 * sqrt(0.25 / (double)conv)),
+            "tau %g: coverage %.3f of the %ld converged at the threshold", tau, fc, conv);
     if (tau <= 5) CHECK(conv >= m * 95 / 100, "tau %g: only %ld of %ld converged", tau, conv, m);
     if (tau > NS / 20.0) {
       CHECK(conv == 0, "tau %g > n/20: %ld series claim convergence", tau, conv);
+      /* n_needed, a guide: its median within a factor 4 of the 100 tau
+       * that convergence asks (0.85 and 0.50 measured at n/16 and n/5:
+       * tau_hat is biased low in a short window) */
+      qsort(need, (size_t)nneed, sizeof *need, cmp_double);
+      double med = nneed ? need[nneed / 2] : 0;
+      if (verbose()) fprintf(stderr, "  %8.2f median n_needed / (100 tau) %.2f\n", tau, med);
+      CHECK(med > 0.25 && med < 4, "tau %g: median n_needed / (100 tau) = %g", tau, med);
       /* the old rule's error bar fails the same coverage test: the test
-       * has teeth */
-      CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
-            fold);
+       * has teeth (0.43 and 0.26 measured: a thinned run's wider band
+       * needs >= 400 series to separate the first, >= 50 the second) */
+      if (m >= 400 || (tau > NS / 10.0 && m >= 50))
+        CHECK(!in_band(fold, P68, m) && fold < P68, "tau %g: old rule coverage %.3f", tau,
+              fold);
     }
     /* tau within its stated error, where the window can hold it (Sokal's
      * sqrt(2 (2W+1)/n) tau is an upper estimate: 0.72 ... 0.80 measured) */
     if (tau <= NS / 100.0) {
-      CHECK(ft >= P68 - 4 * sqrt(P68 * (1 - P68) / (double)m) && ft <= 0.9,
+      CHECK(ft >= P68 - 4 * sqrt(P68 * (1 - P68) / (double)m) &&
+                ft <= 0.8 + 4 * sqrt(0.8 * 0.2 / (double)m),
             "tau %g: |tau_hat - tau| <= tau_err in %.3f of series", tau, ft);
-      CHECK(fabs(tmean - tau) <= 0.1 * tau, "tau %g: mean tau_hat %g", tau, tmean);
+      /* Sokal's window cuts the tail of rho: biased low by a few % (-2.3 %
+       * at n/200); 4 standard errors of the mean on top */
+      double tsd = sqrt(fmax(tss / (double)m - tmean * tmean, 0));
+      CHECK(fabs(tmean - tau) <= 0.05 * tau + 4 * tsd / sqrt((double)m),
+            "tau %g: mean tau_hat %g (sd %g)", tau, tmean, tsd);
     }
   }
   /* pooled over tau log-uniform in [0.5, n/5]: the claim a user meets,
@@ -156,13 +186,57 @@ static void ar1_coverage(void) {
   CHECK(conv >= m / 4 && in_band(fc, P68, conv), "pooled: coverage %.3f of %ld converged", fc,
         conv);
   free(x);
+  free(need);
+}
+
+/* Two time scales: a fast AR(1) (tau 2, var 1) plus 0.2 times a slow one
+ * (tau 100, var 1), n = 16384 = 164 slow times.  tau_int = (2 + 0.04 100)
+ * / 1.04 = 5.77, so n = 2840 tau_int and the verdict is "converged"; but
+ * the slow mode, which carries 2/3 of var(mean), is resolved only by the
+ * last levels, and Sokal's window closes on the fast mode.  The error bar
+ * is then too small: the documented limit (docs/statistics.md), held to
+ * its measured size. */
+static void two_timescales(void) {
+  const size_t n = 16384;
+  const double af = ar1_a(2), as = ar1_a(100), b = 0.2;
+  const long m = nseries(300);
+  double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+  CHECK(x != NULL && y != NULL, "memory");
+  if (!x || !y) {
+    free(x), free(y);
+    return;
+  }
+  rng r;
+  rng_seed(&r, 300);
+  long conv = 0, cov = 0;
+  double tsum = 0;
+  for (long s = 0; s < m; s++) {
+    ar1(&r, af, x, n);
+    ar1(&r, as, y, n);
+    for (size_t i = 0; i < n; i++) x[i] += b * y[i];
+    sqw_series_stats st;
+    CHECK_OK(sqw_series_stats_eval(x, n, 0, &st, NULL));
+    tsum += st.tau;
+    if (st.converged) conv++, cov += fabs(st.mean) <= st.err;
+  }
+  double fc = conv ? (double)cov / (double)conv : 0;
+  if (verbose())
+    fprintf(stderr, "  two time scales (tau 2 + 0.2 x tau 100, n = %zu): tau_int %.2f, mean "
+            "tau_hat %.2f, %ld of %ld converged, coverage %.3f\n", n, (2 + b * b * 100) / (1 + b * b),
+            tsum / (double)m, conv, m, fc);
+  CHECK(conv > 0 && fc > fmin(0.45, 0.6 - 4 * sqrt(0.24 / (double)conv)),
+        "two time scales: coverage %.3f of %ld", fc, conv);
+  free(x);
+  free(y);
 }
 
 /* One long AR(1) series: the blocking curve against the exact expectation
  * E[err_j^2] = (V(B) - V(nb B)) / (nb - 1), V(m) the variance of the mean
  * of m samples, B = 2^j; and its top against the exact error of the mean. */
 static void blocking_curve(void) {
-  const size_t n = (size_t)1 << 20;
+  /* a thinned run (valgrind) needs the code paths, not the million */
+  const unsigned lg = nseries(1000) < 1000 ? 16 : 20;
+  const size_t n = (size_t)1 << lg;
   const double tau = 10, a = ar1_a(tau);
   double *x = malloc(n * sizeof *x);
   CHECK(x != NULL, "memory");
@@ -173,7 +247,7 @@ static void blocking_curve(void) {
   double e[64], ee[64];
   size_t L = 0;
   CHECK_OK(sqw_series_blocking(x, n, e, ee, 64, &L, NULL));
-  CHECK(L == 20, "levels %zu: blocks of 2^0 ... 2^19 leave >= 2 blocks", L);
+  CHECK(L == lg, "levels %zu: blocks of 2^0 ... 2^%u leave >= 2 blocks", L, lg - 1);
   double worst = 0;
   for (size_t j = 0; j < L; j++) {
     double B = ldexp(1, (int)j), nb = (double)(n >> j);
@@ -189,7 +263,7 @@ static void blocking_curve(void) {
   sqw_series_stats st;
   CHECK_OK(sqw_series_stats_eval(x, n, 0, &st, NULL));
   double exact = sqrt(ar1_var_mean(a, (double)n));
-  CHECK(st.converged == 1, "2^20 samples at tau 10 converge");
+  CHECK(st.converged == 1, "2^%u samples at tau 10 converge", lg);
   CHECK(fabs(st.err - exact) <= 3 * st.err_err, "err %g +- %g, exact %g", st.err, st.err_err,
         exact);
   CHECK(fabs(st.tau - tau) <= 3 * st.tau_err, "tau %g +- %g, exact %g", st.tau, st.tau_err, tau);
@@ -254,7 +328,7 @@ static void discard_detection(void) {
   CHECK(above <= m / 50, "%ld of %ld discards above %g", above, m, hi);
   CHECK(conv >= m * 9 / 10 && in_band(fc, P68, conv), "coverage after the discard %.3f of %ld",
         fc, conv);
-  CHECK(ssum / (double)m <= n / 40.0 && stat_big <= m / 20,
+  CHECK(ssum / (double)m <= n / 40.0 && stat_big <= (m + 19) / 20,
         "stationary: mean discard %g, %ld of %ld above n/8", ssum / (double)m, stat_big, m);
   free(x);
 }
@@ -302,7 +376,18 @@ static void edges(void) {
     CHECK(sqw_series_stats_eval(x, 16, 8, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "stats non-finite before the discard: %s", e.message);
   }
-  x[5] = 5;
+  x[5] = -1e141;
+  {
+    sqw_error e = {0, ""};
+    CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+          "too large: %s", e.message);
+  }
+  /* the largest accepted magnitude: finite numbers */
+  for (int i = 0; i < 16; i++) x[i] = (i % 3 ? 1 : -1) * SQW_SERIES_X_MAX;
+  CHECK(sqw_series_stats_eval(x, 16, 0, &st, NULL) == SQW_OK && isfinite(st.err) &&
+            isfinite(st.err_naive) && isfinite(st.mean) && isfinite(st.tau) && st.err > 0,
+        "|x| = SQW_SERIES_X_MAX: err %g", st.err);
+  for (int i = 0; i < 16; i++) x[i] = i;
   sqw_error e = {0, ""};
   CHECK(sqw_series_stats_eval(x, 1, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "n = 1"),
         "n = 1: %s", e.message);
@@ -336,5 +421,6 @@ void suite_series(void) {
   edges();
   ar1_coverage();
   blocking_curve();
+  two_timescales();
   discard_detection();
 }
