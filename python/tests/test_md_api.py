@@ -138,3 +138,23 @@ def test_bad_arguments_are_named(call, name):
     with pytest.raises((sqwell.InvalidArgument, TypeError)) as ei:
         call()
     assert str(ei.value).startswith(name + " "), str(ei.value)
+
+
+def test_a_long_sample_goes_in_chunks_with_the_same_trajectory(monkeypatch):
+    # once the event rate is known, a sample expected to exceed CHUNK_EVENTS
+    # is advanced in chunks (interruptible) before sqw_md_sample_next ends it
+    from sqwell import _simulation
+    monkeypatch.setattr(_simulation, "CHUNK_EVENTS", 500)
+    a, b = sqwell.Simulation(cells=3, seed=6), sqwell.Simulation(cells=3, seed=6)
+    a.run(1)
+    b.run(1)
+    calls = []
+    real = a._advance
+    monkeypatch.setattr(a, "_advance", lambda *x: (calls.append(x), real(*x)))
+    x = a.sample(11.0)
+    out, err = sqwell.ffi.new("sqw_md_sample *"), sqwell.ffi.new("sqw_error *")
+    assert sqwell.lib.sqw_md_sample_next(b._h, b._p, 11.0, 1, sqwell.ffi.NULL, out, err) == 0
+    assert len(calls) == 1 and x.events > 10 * 500  # chunked: many chunks of 500
+    assert np.array_equal(a.positions, b.positions) and x.events == out.events
+    # measured: T 6e-16, Pxy 8e-15 relative (the window's integral split at the chunks)
+    assert x.T == pytest.approx(out.T, rel=5e-15) and x.Pxy == pytest.approx(out.Pxy, rel=5e-14)
