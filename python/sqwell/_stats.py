@@ -2,6 +2,8 @@
 """Statistics of a correlated time series (sqwell.h, docs/statistics.md):
 each function is one C call on a float64 copy of the series."""
 
+import re
+
 from . import _api as a
 from . import _args
 from ._errors import from_status
@@ -30,7 +32,10 @@ def _ptr(arr):
 
 def _raise(st, err):
     if st:
-        raise from_status(st, a.message(st, err))
+        msg = a.message(st, err)
+        if msg.startswith("n = "):  # C's n is the length of the x the user gave
+            msg = re.sub(r"\bn\b", "len(x)", msg)
+        raise from_status(st, msg)
 
 
 def series_stats(x, discard=None):

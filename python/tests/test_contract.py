@@ -257,6 +257,12 @@ def _model_targets(m):
         ("tmax", lambda v: m.evolve(0.03, 1.0, v, points=8), (sqwell.ConvergenceError,)),
         ("points", lambda v: m.evolve(0.03, 1.0, 1.0, points=v), ()),
         ("steady_tol", lambda v: m.evolve(0.03, 1.0, 1.0, steady_tol=v, points=8), ()),
+        # the series functions: x a scalar, a list with v in it, numpy arrays
+        ("x", lambda v: sqwell.series_stats(v), ()),
+        ("x", lambda v: sqwell.series_stats([1.0, 2.0, v, 4.0, 5.0], discard=0), ()),
+        ("x", lambda v: sqwell.blocking(np.full(8, v) if np.ndim(v) == 0 else v), ()),
+        ("x", lambda v: sqwell.series_discard(np.array([v] * 6, dtype=object)), ()),
+        ("discard", lambda v: sqwell.series_stats(np.arange(10.0), discard=v), ()),
     ]
 
 
@@ -289,7 +295,7 @@ def _sim_targets(s):
 
 
 # parameters whose valid large values mean a long run (a time, a count)
-_LONG = {"t_end", "time", "sample", "dt", "seeds", "discard"}
+_LONG = {"t_end", "time", "sample", "dt"}
 
 
 def _long(v):
@@ -304,6 +310,8 @@ def _named(name, exc):
     """The message names the parameter: first, or among the parameters of
     a constraint between several ("cells = 2: ... (cell_width x ...)")."""
     msg = str(exc)
+    if name == "x" and re.match(r"len\(x\)", msg):
+        return True
     return re.search(r"(^|\W)%s(\W|$)" % re.escape(name), msg) is not None
 
 
@@ -313,7 +321,7 @@ def test_fuzz_argument_conversion():
     s = sqwell.Simulation(cells=2, T0=1.0)
     targets = _model_targets(m) + _sim_targets(s)
     start, calls, seen = time.monotonic(), 0, set()
-    for _ in range(4000):
+    for _ in range(10000):
         name, call, allowed = rng.choice(targets)
         v = rng.choice(_VALUES)
         if name == "phi" and call.__qualname__.startswith("_sim_targets") and isinstance(v, float) and 0 < v < 1e-200:

@@ -115,6 +115,10 @@ def test_bad_series_are_named():
     for bad in (["a"], np.ones((2, 2)), 3.0, [1 + 1j]):
         with pytest.raises(TypeError, match="^x must be"):
             sqwell.series_stats(bad)
+    for f in (sqwell.series_stats, sqwell.series_discard):
+        with pytest.raises(sqwell.InvalidArgument,
+                           match=r"^len\(x\) = 3 is out of range: need len\(x\) >= 4"):
+            f([1.0, 2.0, 3.0])
     with pytest.raises(sqwell.InvalidArgument, match="^discard"):
         sqwell.series_stats(np.ones(10), discard=-1)
     with pytest.raises(TypeError, match="^discard"):
