@@ -451,8 +451,10 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
     if (!is_warned(f) || !isfinite(mean[f])) continue;
     if (!ens && !s0->f[f].converged) {
       double need = discard_t + s0->f[f].n_needed * s0->dt;
-      fprintf(stderr, "sqwell md: warning: %s: no plateau of its error (tau = %.3g t0); "
-              "run >= %.2g t0 or use --seeds 8\n", sqw_md_field_name(f), s0->f[f].tau * s0->dt,
+      fprintf(stderr, "sqwell md: warning: %s: %s (tau = %.3g t0); run >= %.2g t0 or use --seeds 8\n",
+              sqw_md_field_name(f), f != SQW_MD_F_T && !s0->f[SQW_MD_F_T].converged
+              ? "no error to trust while T's has no plateau" : "no plateau of its error",
+              s0->f[f].tau * s0->dt,
               need > run->o.time ? need : 2 * run->o.time);
     }
     if (ens && ens->f[f].chi2_dof > ens->f[f].chi2_dof_99)

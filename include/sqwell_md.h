@@ -298,7 +298,10 @@ typedef struct sqw_md_summary {
   double dt;         /* mean window length (the unit of tau, n_needed)    */
   int walls;         /* 1: eta, eta_k, eta_c are over the bulk rate       */
   sqw_series_stats f[32]; /* per field (sqw_md_field); mean err tau
-                        converged n_needed.  A field that does not exist
+                        converged n_needed.  No field is converged while
+                        T is not (T is the slowest mode, 1/zeta, and the
+                        other fields follow it; their n_needed is then at
+                        least T's); a constant field stays converged.  A field that does not exist
                         (NAN in the samples) has mean = err = tau = NAN and
                         n = 0; a constant field has err = 0, converged 1.
                         With walls, eta's three fields are

@@ -232,6 +232,19 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
     z.mean = R;
     r.f[f] = z;
   }
+  /* T is the slowest mode (1/zeta) and every field of the gas follows it:
+   * a field's own autocorrelation can show a plateau while T's slow
+   * fluctuations still move its mean (eta at gammadot* = 0.05: converged
+   * one-run errors, chi2/dof 4.9 over 8 seeds).  So no field is more
+   * converged than T. */
+  const sqw_series_stats *T = &r.f[SQW_MD_F_T];
+  for (int f = 0; f < SQW_MD_NFIELDS && !st && !T->converged; f++) {
+    sqw_series_stats *q = &r.f[f];
+    if (q->n == 0 || !q->converged || f == SQW_MD_F_GAMMADOT_BULK) continue;
+    if (q->err == 0 && f != SQW_MD_F_T) continue; /* a constant field */
+    q->converged = 0;
+    if (q->n_needed < T->n_needed) q->n_needed = T->n_needed;
+  }
 done:
   free(x);
   if (!st) *out = r;

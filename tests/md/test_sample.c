@@ -194,6 +194,22 @@ static void summary_synthetic(void) {
   CHECK(sqw_md_summarize(s, 3, NULL, &r, NULL) == SQW_EINVAL, "3 samples cannot detect");
   so.discard = 0, so.reserved[1] = 1;
   CHECK(sqw_md_summarize(s, N, &so, &r, NULL) == SQW_EINVAL, "reserved");
+  /* T slow (a = 0.995, tau ~ 200 over 2000 samples: no verdict), eta iid:
+   * eta's own error would be converged, but no field is more converged
+   * than T; the constant p stays converged */
+  x = mu;
+  for (int i = 0; i < 2000; i++) {
+    x = mu + 0.995 * (x - mu) + sig * gauss();
+    s[i].T = x, s[i].eta = 1 + 0.01 * gauss();
+  }
+  so.discard = 0, so.reserved[1] = 0;
+  CHECK_OK(sqw_md_summarize(s, 2000, &so, &r, NULL));
+  for (int i = 0; i < 2000; i++) col[i] = s[i].eta;
+  CHECK_OK(sqw_series_stats_eval(col, 2000, 0, &ref, NULL));
+  CHECK(!r.f[SQW_MD_F_T].converged && ref.converged && !r.f[SQW_MD_F_ETA].converged &&
+        r.f[SQW_MD_F_ETA].n_needed >= r.f[SQW_MD_F_T].n_needed && r.f[SQW_MD_F_P].converged,
+        "no field more converged than T (T %d, eta alone %d, eta %d)", r.f[SQW_MD_F_T].converged,
+        ref.converged, r.f[SQW_MD_F_ETA].converged);
 }
 
 /* Walls: eta over the bulk rate, R = mean(a) / mean(b), with iid a and b
