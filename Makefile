@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt
+        print-version python-check bench-md validate paper bench-fmt python install-python
 
 all: lib cli
 
@@ -90,7 +90,7 @@ $(STATIC): $(LIB_OBJ)
 	ar rcs $@ $^
 
 $(SHARED): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm
+	$(CC) -shared -Wl,-soname,$(SONAME) $(LDFLAGS) -o $@ $^ $(GSL_LIBS) -lm -pthread
 
 $(B)/$(SONAME): $(SHARED)
 	ln -sf libsqwell.so.$(VERSION) $@
@@ -99,7 +99,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 
 # The CLI links the static library, so build/sqwell runs from the tree.
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
@@ -108,7 +108,7 @@ $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC
 BENCH    := $(B)/bench/bench
 $(BENCH): bench/bench.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -Ilib -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # cli/fmt.c's sqw_fmt_g against snprintf("%.*g"), ns per call (issue 14).
 BENCH_FMT := $(B)/bench/bench_fmt
@@ -122,7 +122,7 @@ bench-fmt:
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 # The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
 bench-md:
@@ -131,15 +131,17 @@ bench-md:
 	@./$(BENCH_MD)
 
 # Long MD validation: the statistical suite with 10x longer averages (its
-# measured values printed), then theory beside simulation
-# (build/md/theory_vs_md.csv).  About 20 min of CPU; results in docs/md.md.
+# measured values printed), the ensemble suite 4x longer, the calibration
+# of md's error bars (8 seeds at gammadot* = 0.1, tests/md/validate_md.sh),
+# then theory beside simulation (build/md/theory_vs_md.csv).  About 35 min
+# of CPU; results in docs/md.md.
 # The paper's simulation section (issue 15): runs, fits and figures into
 # build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,
 # every file checked ("N passed, M failed"), for CI.
 PAPER_TOOLS := $(B)/bench/paper_fit $(B)/bench/paper_stress
 $(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
 paper:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
@@ -150,6 +152,8 @@ validate:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory tests >/dev/null
 	@SQW_MD_SCALE=10 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_stats
+	@SQW_MD_SCALE=4 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_calib
+	@sh tests/md/validate_md.sh $(CLI)
 	@sh scripts/md_theory.sh $(CLI)
 
 bench:
@@ -173,7 +177,7 @@ tests: $(TESTBIN) $(CLI)
 
 check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python time"
-	@$(MAKE) --no-print-directory WERROR=1 tests lib
+	@$(MAKE) --no-print-directory WERROR=1 tests lib python
 	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
 # The figures as their own check (CI runs it after make check): each a
@@ -182,11 +186,29 @@ check-figures:
 	@$(MAKE) --no-print-directory figures >/dev/null
 	@sh tests/figures.sh $(B)/figures
 
-# The Python package (python/, docs/python.md) against build/'s libsqwell.so
-# and CLI, with Debian's python3 (PYTHON=... for another interpreter).
+# The Python package (python/, docs/python.md).  Its declarations are
+# generated here, at build time, by the C preprocessor over the installed
+# headers and checked against the compiler's struct layout
+# (python/gen_decls.py); the package reads them, never a header.
+# PYTHON: Debian's /usr/bin/python3 (python3-cffi, python3-numpy) if there.
+PYTHON   ?= $(if $(wildcard /usr/bin/python3),/usr/bin/python3,python3)
+PYDECLS  := $(B)/python/sqwell/_decls.py
+PY_SRC   := $(wildcard python/sqwell/*.py)
+# build/python/ is also the package staged for pip (`pip install build/python`).
+PY_STAGE := $(patsubst python/%,$(B)/python/%,$(PY_SRC) python/pyproject.toml python/README.md \
+              python/_sqwell_version.py)
+python: $(PYDECLS) $(PY_STAGE)
+$(PYDECLS): python/gen_decls.py include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h
+	@mkdir -p $(@D)
+	$(PYTHON) python/gen_decls.py --cc "$(CC)" --include include --out $@
+$(B)/python/%: python/%
+	@mkdir -p $(@D)
+	cp $< $@
+
+# The pytest suite against build/'s libsqwell.so, declarations and CLI.
 python-check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=python
-	@$(MAKE) --no-print-directory B=build lib cli >/dev/null
+	@$(MAKE) --no-print-directory B=build lib cli python >/dev/null
 	@sh python/tests/run.sh $(PYTHON)
 
 # The paper's kinetic-theory figures and two more, from the CLI's numbers;
@@ -226,6 +248,7 @@ check-tsan:
 	@$(MAKE) --no-print-directory WERROR=1 B=build/tsan SAN="-fsanitize=thread" OPT="-O1 -g" tests >/dev/null
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell threads
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
+	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_ensemble
 
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
@@ -296,6 +319,21 @@ $(MAN): sqwell.1 include/sqwell.h
 # `pkg-config --define-prefix` finds a tree that was moved.
 PC_LIBDIR = $(if $(filter $(PREFIX)/lib,$(LIBDIR)),$${prefix}/lib,$(LIBDIR))
 PC_INCDIR = $(if $(filter $(PREFIX)/include,$(INCDIR)),$${prefix}/include,$(INCDIR))
+# The Python package goes to PYTHONDIR (Debian: PREFIX/lib/python3.X/dist-packages,
+# on /usr/bin/python3's path for PREFIX=/usr/local) with its declarations and
+# the path of the library installed here; skipped with a note when PYTHON
+# has no cffi (make deps EXTRA_DEPS=python installs it).
+PYTHONDIR ?= $(shell $(PYTHON) -c 'import sys, sysconfig; p = sysconfig.get_path("purelib", "posix_prefix", vars={"base": "$(PREFIX)"}); print(p.replace("site-packages", "dist-packages") if any(x.endswith("dist-packages") for x in sys.path) else p)' 2>/dev/null)
+install-python:
+	@if $(PYTHON) -c "import cffi" 2>/dev/null && [ -n "$(PYTHONDIR)" ]; then \
+	  $(MAKE) --no-print-directory python >/dev/null && \
+	  install -d $(DESTDIR)$(PYTHONDIR)/sqwell && \
+	  install -m 644 $(PY_SRC) $(DESTDIR)$(PYTHONDIR)/sqwell/ && \
+	  { cat $(PYDECLS); echo; echo "LIBRARY = '$(LIBDIR)/$(SONAME)'"; } > $(DESTDIR)$(PYTHONDIR)/sqwell/_decls.py && \
+	  chmod 644 $(DESTDIR)$(PYTHONDIR)/sqwell/_decls.py && \
+	  echo "install: the Python package sqwell in $(PYTHONDIR)"; \
+	else echo "install: no Python package ($(PYTHON) has no cffi: make deps EXTRA_DEPS=python)"; fi
+
 install: lib cli $(MAN)
 	install -d $(DESTDIR)$(INCDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(BINDIR) $(DESTDIR)$(PCDIR) \
 	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DOCDIR)
@@ -313,6 +351,7 @@ install: lib cli $(MAN)
 	  -e 's|@VERSION@|$(VERSION)|g' pkgconfig/sqwell.pc.in \
 	  > $(DESTDIR)$(PCDIR)/sqwell.pc
 	chmod 644 $(DESTDIR)$(PCDIR)/sqwell.pc
+	@$(MAKE) --no-print-directory install-python
 
 uninstall:
 	rm -f $(DESTDIR)$(INCDIR)/sqwell.h $(DESTDIR)$(INCDIR)/sqwell_cluster.h $(DESTDIR)$(INCDIR)/sqwell_md.h $(DESTDIR)$(LIBDIR)/libsqwell.a \
@@ -321,6 +360,7 @@ uninstall:
 	  $(DESTDIR)$(PCDIR)/sqwell.pc $(DESTDIR)$(MANDIR)/man1/sqwell.1 \
 	  $(addprefix $(DESTDIR)$(DOCDIR)/,$(notdir $(DOCS)))
 	rmdir $(DESTDIR)$(DOCDIR) 2>/dev/null || true
+	$(if $(PYTHONDIR),rm -rf $(DESTDIR)$(PYTHONDIR)/sqwell)
 
 clean:
 	rm -rf $(B)
