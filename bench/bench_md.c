@@ -32,7 +32,7 @@ static int measure(int cells, double cell_width, double warm, double span, resul
   p.cells = cells;
   p.cell_width = cell_width;
   sqw_md *md = NULL;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   if (sqw_md_new(&p, &md, &err) || sqw_md_advance(md, warm, UINT64_MAX, &err)) {
     fprintf(stderr, "bench_md: %s\n", err.message);
     sqw_md_free(md);

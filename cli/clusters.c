@@ -308,7 +308,7 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   }
   for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
   sqw_powerlaw_fit f;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
   free(counts);
   if (st) return report(NULL, st, &err);
@@ -343,7 +343,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
     goto done;
   }
   sqw_cluster_stats st;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int status = sqw_clusters(s.pos, s.n, &box, cutoff, NULL, hist, &st, &err);
   if (status) {
     rc = report(cx, status, &err);

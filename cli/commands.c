@@ -30,7 +30,7 @@ static const opt_spec T_opts[] = {
 static int cmd_integrals(cli_ctx *cx, doc *d) {
   const T_args *a = cx->args;
   sqw_integrals I;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_integrals_eval(cx->model, a->T, &I, &err);
   if (st) return report(cx, st, &err);
   doc_num(d, "lambda", cx->params.lambda);
@@ -49,7 +49,7 @@ static int cmd_integrals(cli_ctx *cx, doc *d) {
 static int cmd_rates(cli_ctx *cx, doc *d) {
   const T_args *a = cx->args;
   sqw_rates r;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_rates_eval(cx->model, a->T, &r, &err);
   if (st) return report(cx, st, &err);
   doc_num(d, "T", a->T);
@@ -74,7 +74,7 @@ static int check_G(cli_ctx *cx) { return check_gammadot(cx, ((const G_args *)cx-
 static int cmd_bagnold(cli_ctx *cx, doc *d) {
   const G_args *a = cx->args;
   sqw_bagnold b;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_bagnold_eval(cx->model, a->gammadot, &b, &err);
   if (st) return report(cx, st, &err);
   doc_num(d, "gammadot", b.gammadot);
@@ -104,7 +104,7 @@ static void steady_row(row *r, const sqw_steady *s, int with_branch) {
 static int cmd_steady(cli_ctx *cx, doc *d) {
   const T_args *a = cx->args;
   sqw_steady s;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_steady_at_T(cx->model, a->T, &s, &err);
   if (st) return report(cx, st, &err);
   row r = {.n = 0};
@@ -116,7 +116,7 @@ static int cmd_steady(cli_ctx *cx, doc *d) {
 static int cmd_shear(cli_ctx *cx, doc *d) {
   double g = ((const G_args *)cx->args)->gammadot;
   size_t n;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_shear_states(cx->model, g, NULL, 0, &n, &err);
   if (st) return report(cx, st, &err);
   sqw_steady *s = malloc((n ? n : 1) * sizeof *s);
@@ -196,7 +196,7 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
       size_t i = i0 + k;
       T[k] = i == n - 1 ? Tmax : Tmin * pow(Tmax / Tmin, (double)i / (double)(n - 1));
     }
-    sqw_error err = {0, ""};
+    sqw_error err = {0};
     int st = sqw_flow_curve(cx->model, T, m, s, ps, &err);
     if (st) return report(cx, st, &err); /* rows before i0 are already out */
     for (size_t k = 0; k < m; k++) {
@@ -238,7 +238,7 @@ void critical_doc(doc *d, const sqw_critical *c, const sqw_fold *f, size_t nf) {
 
 static int cmd_critical(cli_ctx *cx, doc *d) {
   sqw_critical c;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   size_t n;
   int st = sqw_critical_point(cx->model, &c, &err);
   if (!st) st = sqw_folds(cx->model, NULL, 0, &n, &err);
@@ -276,7 +276,7 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
   const stability_args *a = cx->args;
   static const sqw_matrix kinds[] = {SQW_MATRIX_FIXED_SHEAR, SQW_MATRIX_PAPER};
   sqw_stability s;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_stability_at_T(cx->model, a->T, kinds[a->matrix], &s, &err);
   if (st) return report(cx, st, &err);
   doc_num(d, "T", a->T);
@@ -323,7 +323,7 @@ static sqw_evolve_opts evolve_opts_of(const evolve_args *a) {
 static int check_evolve(cli_ctx *cx) {
   const evolve_args *a = cx->args;
   sqw_evolve_opts o = evolve_opts_of(a);
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_evolve_opts_check(&o, &err);
   if (st) return report(cx, st, &err);
   return check_gammadot(cx, a->gammadot);
@@ -339,7 +339,7 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
     return EXIT_NUM;
   }
   sqw_evolve_stop why;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_evolve(cx->model, &o, pts, cap, &n, &why, &err);
   if (st) {
     free(pts);

@@ -25,7 +25,7 @@ static const opt_spec map_opts[] = {
 static int check_map(cli_ctx *cx) {
   const map_args *a = cx->args;
   sqw_params p = cx->params, q;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   sqw_params_default(&q);
   for (size_t i = 0; i < a->e.n + a->lambda.n; i++) {
     int is_e = i < a->e.n;
@@ -58,7 +58,7 @@ static void map_point(row *r, const sqw_params *p, sqw_tables *t) {
 static int cmd_map(cli_ctx *cx, doc *d) {
   const map_args *a = cx->args;
   sqw_params p = cx->params;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int rc = EXIT_OK;
   doc_list(d, "points");
   for (size_t j = 0; j < a->lambda.n && rc == EXIT_OK; j++) {

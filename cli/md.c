@@ -118,7 +118,7 @@ static int check_md(cli_ctx *cx) {
   md_run run;
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_md_params_check(&p, &err);
   return st ? report(cx, st, &err) : EXIT_OK;
 }
@@ -194,7 +194,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   md_run run = {0};
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   sqw_md *md = NULL;
   int st = sqw_md_new(&p, &md, &err);
   if (st) return report(cx, st, &err);
@@ -213,7 +213,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   }
   if (ckfp) fputs("t,k,n_k,c_k\n", ckfp);
   if (!pos || !series || (run.snapshot && !snapname) || (run.ck && !hist)) {
-    rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
+    rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
     goto done;
   }
   int tty = isatty(2);

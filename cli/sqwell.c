@@ -165,7 +165,7 @@ static int light_model(const sqw_params *p, sqw_model **m, sqw_error *err) {
 int check_gammadot(const cli_ctx *cx, double gammadot) {
   sqw_model *m = NULL;
   sqw_bagnold b;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = light_model(&cx->params, &m, &err);
   /* the range check comes first; ENOSOL (e = 1) is for the command */
   if (st == SQW_OK && (st = sqw_bagnold_eval(m, gammadot, &b, &err)) != SQW_EINVAL) st = SQW_OK;
@@ -259,7 +259,7 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
   p->method = g.method == 1 ? SQW_METHOD_PLAIN : SQW_METHOD_FAST;
   static const out_format formats[] = {FMT_TEXT, FMT_CSV, FMT_JSON};
   cx->format = g.format >= 0 ? formats[g.format] : cx->cmd->default_format;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_params_check(p, &err);
   return st ? report(cx, st, &err) : EXIT_OK;
 }
@@ -269,7 +269,7 @@ static int run(cli_ctx *cx, const cli_models *models) {
   const command *cmd = cx->cmd;
   int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
   if (rc) return rc;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   if (models->admit && (rc = models->admit(cmd->name, &err))) return report(cx, rc, &err);
   int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
            : cmd->model == MODEL_LIGHT ? light_model(&cx->params, &cx->model, &err)

@@ -23,7 +23,7 @@ typedef struct summary {
 } summary;
 
 static int compute(const cli_ctx *cx, summary *S) {
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_critical_point(cx->model, &S->c, &err);
   if (st) return report(cx, st, &err);
   const sqw_critical *c = &S->c;

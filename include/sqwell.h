@@ -38,8 +38,8 @@
  *    initialiser do that; anything else is SQW_EINVAL.  A future field is
  *    then 0 for old callers, and 0 always means the present behaviour.
  *  - Small mathematical structs are frozen and have no reserved space:
- *    sqw_fn3, sqw_complex, sqw_rates, sqw_integrals, sqw_evolve_point,
- *    sqw_error.  Enumerations only gain values.
+ *    sqw_fn3, sqw_complex, sqw_rates, sqw_integrals, sqw_evolve_point.
+ *    Enumerations only gain values.
  *  - The soname carries the major version (libsqwell.so.1) from 1.0 on.
  *    Before 1.0 a minor version may still change the API and ABI (listed
  *    in docs/changes.md, installed beside docs/physics.md), so the soname
@@ -108,12 +108,25 @@ enum sqw_status {
 /* A short, static, English description of a status code. */
 SQW_API const char *sqw_strerror(int status);
 
-/* Filled by a failing call when the caller passes one.  `message` names
- * the parameter and the accepted range, e.g.
- * "lambda = 0.9 is out of range: need lambda > 1". */
+/* Filled by a failing call when the caller passes one.  `message` is for
+ * people: it names the parameter and the accepted range, e.g.
+ * "lambda = 0.9 is out of range: need lambda > 1".  Programs read the
+ * fields instead (never parse the message: its wording may change):
+ * `param` is the parameter or field as this API spells it ("lambda",
+ * "T", "p.cells", "x"), `index` its index when it is an array element,
+ * `value` the offending value, and lo/hi the accepted interval.
+ * Initialise with `= {0}` (or leave it to the call: every failing call
+ * writes every field). */
 typedef struct sqw_error {
   int status;
   char message[256];
+  char param[32];   /* "" when the failure names no parameter (ENOCONV)  */
+  long long index;  /* element of an array argument, or -1               */
+  double value;     /* the offending value; NAN when it is not a number
+                       (a NULL pointer, a count, a missing solution)     */
+  double lo, hi;    /* accepted interval; NAN when not an interval       */
+  int lo_closed, hi_closed; /* 1: the end belongs to it                 */
+  double reserved[SQW_RESERVED]; /* 0 */
 } sqw_error;
 
 /* ------------------------------------------------------------------ */

@@ -55,9 +55,16 @@ int sqw_check_lambda(sqw_error *err, double lambda);
 int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err);
 
 /* errors.c */
-/* Fills err (if any) with status and a printf-style message; returns status. */
+/* Fills err (if any) with status and a printf-style message; returns
+ * status.  The failure names no parameter (param "", value NAN). */
 int sqw_fail(sqw_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* The same for a failure about parameter `param` (element `index`, -1 for
+ * none) of value `value` (NAN: not a number); the accepted interval, if
+ * any, is set with sqw_fail_range. */
+int sqw_fail_param(sqw_error *err, int status, const char *param,
+                   long long index, double value, const char *fmt, ...)
+    __attribute__((format(printf, 6, 7)));
 /* SQW_OK if x is finite and lo < x (strict) / x < hi, else SQW_EINVAL with
  * a message naming `name`.  Pass +-INFINITY for an open side. */
 int sqw_check_range(sqw_error *err, const char *name, double x, double lo,

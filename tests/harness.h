@@ -75,6 +75,7 @@ void suite_rates(void);
 void suite_folds(void);
 void suite_abi(void);
 void suite_errors(void);
+void suite_error_fields(void);
 void suite_rheology(void);
 void suite_fastpath(void);
 void suite_evolve(void);

@@ -21,12 +21,42 @@ SQW_API const char *sqw_strerror(int status) {
   }
 }
 
+/* Every field, so that a caller's err never holds a stale part of an
+ * earlier failure. */
+static void fill(sqw_error *err, int status, const char *param,
+                 long long index, double value, const char *fmt, va_list ap) {
+  err->status = status;
+  vsnprintf(err->message, sizeof err->message, fmt, ap);
+  /* fields as the C API spells them in its docs: opts->t_lo is opts.t_lo */
+  size_t k = 0;
+  for (const char *c = param; *c && k + 1 < sizeof err->param; c++) {
+    if (c[0] == '-' && c[1] == '>') err->param[k++] = '.', c++;
+    else err->param[k++] = *c;
+  }
+  err->param[k] = 0;
+  err->index = index;
+  err->value = value;
+  err->lo = err->hi = NAN;
+  err->lo_closed = err->hi_closed = 0;
+  for (int i = 0; i < SQW_RESERVED; i++) err->reserved[i] = 0;
+}
+
 int sqw_fail(sqw_error *err, int status, const char *fmt, ...) {
   if (err) {
     va_list ap;
-    err->status = status;
     va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    fill(err, status, "", -1, NAN, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+int sqw_fail_param(sqw_error *err, int status, const char *param,
+                   long long index, double value, const char *fmt, ...) {
+  if (err) {
+    va_list ap;
+    va_start(ap, fmt);
+    fill(err, status, param, index, value, fmt, ap);
     va_end(ap);
   }
   return status;
@@ -53,22 +83,31 @@ int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
   if (ok) return SQW_OK;
   char range[160];
   describe_range(range, sizeof range, name, lo, lo_closed, hi, hi_closed);
-  return sqw_fail(err, SQW_EINVAL, "%s = %.17g is out of range: %s", name, x,
-                  range);
+  sqw_fail_param(err, SQW_EINVAL, name, -1, x, "%s = %.17g is out of range: %s",
+                 name, x, range);
+  if (err) {
+    err->lo = lo, err->hi = hi;
+    err->lo_closed = lo_closed, err->hi_closed = hi_closed;
+  }
+  return SQW_EINVAL;
 }
 
 int sqw_check_ptr(sqw_error *err, const char *name, const void *p) {
   if (p) return SQW_OK;
-  return sqw_fail(err, SQW_EINVAL, "%s is NULL: need a valid pointer", name);
+  return sqw_fail_param(err, SQW_EINVAL, name, -1, NAN,
+                        "%s is NULL: need a valid pointer", name);
 }
 
 int sqw_check_reserved(sqw_error *err, const char *name, const double *r) {
   for (int i = 0; i < SQW_RESERVED; i++)
-    if (r[i] != 0)
-      return sqw_fail(err, SQW_EINVAL,
-                      "%s.reserved[%d] = %.17g: need 0 (initialise the struct "
-                      "with its default or with = {0})",
-                      name, i, r[i]);
+    if (r[i] != 0) {
+      char field[32];
+      snprintf(field, sizeof field, "%s.reserved", name);
+      return sqw_fail_param(err, SQW_EINVAL, field, i, r[i],
+                            "%s.reserved[%d] = %.17g: need 0 (initialise the "
+                            "struct with its default or with = {0})",
+                            name, i, r[i]);
+    }
   return SQW_OK;
 }
 

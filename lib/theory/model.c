@@ -24,12 +24,12 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
     return st;
   if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.5, 0))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "nu12", -1, (double)p->nu12,
                     "nu12 = %d is not a convention: need SQW_NU12_PRINTED (0) "
                     "or SQW_NU12_DERIVED (1)",
                     (int)p->nu12);
   if (p->method != SQW_METHOD_FAST && p->method != SQW_METHOD_PLAIN)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "method", -1, (double)p->method,
                     "method = %d is not a method: need SQW_METHOD_FAST (0) "
                     "or SQW_METHOD_PLAIN (1)",
                     (int)p->method);
@@ -68,7 +68,7 @@ SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
   double tl = 0;
   sqw_tables_lambda(t, &tl, NULL);
   if (p->method == SQW_METHOD_FAST && p->lambda != tl)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "lambda", -1, (double)(p->lambda),
                     "lambda = %.17g does not match the tables' lambda = %.17g",
                     p->lambda, tl);
   sqw_model *m;

@@ -24,7 +24,7 @@ static sqw_cluster_stats run(const double *pos, size_t n,
   size_t *hist = malloc((n + 1) * sizeof *hist);
   size_t *lab = labels ? labels : malloc((n + 1) * sizeof *lab);
   sqw_cluster_stats s = {0, 0, 0, NAN};
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_clusters(pos, n, box, cutoff, lab, hist, &s, &err);
   CHECK(st == SQW_OK, "sqw_clusters: status %d '%s'", st, err.message);
   size_t m1 = 0, nclu = 0, largest = 0, next = 0;
@@ -262,11 +262,11 @@ static void bad_input(void) {
       {{{20, 2.9, 20}, 0, 0}, 1.5, "cutoff"},
   };
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-    sqw_error err = {0, ""};
+    sqw_error err = {0};
     int st = sqw_clusters(p, 2, &cases[c].box, cases[c].rc, lab, hist, &s, &err);
     CHECK(is_einval(st, &err, cases[c].param), "case %zu: %d '%s'", c, st, err.message);
   }
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   CHECK(is_einval(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos"), "pos");
   CHECK(is_einval(sqw_clusters(p, 2, NULL, 1.5, lab, hist, &s, &err), &err, "box"), "box");
   CHECK(is_einval(sqw_clusters(p, 2, &cube20, 1.5, lab, hist, NULL, &err), &err, "out"), "out");

@@ -245,7 +245,7 @@ static void scaling_bagnold(void) {
 int cluster_status_is(int st, int want, const sqw_error *err, const char *param); /* test_cluster.c */
 
 static void bad_input(void) {
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   double ck[4] = {7, 7, 7, 7}, M2 = 7, tg = 7;
   CHECK(cluster_status_is(sqw_smol_product_ck(0, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);
   CHECK(cluster_status_is(sqw_smol_product_ck(NAN, 1, 3, ck, &e), SQW_EINVAL, &e, "K0"), "%s", e.message);

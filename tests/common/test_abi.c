@@ -15,7 +15,12 @@
 
 static void layout(void) {
   CHECK(sizeof(double) == D && sizeof(int) == I && sizeof(size_t) == 8, "LP64");
-  CHECK(sizeof(sqw_error) == I + 256, "sqw_error");
+  /* status, message[256], param[32], index, value, lo, hi, two ints, reserved */
+  CHECK(sizeof(sqw_error) == I + 256 + 32 + 4 /* pad */ + 8 + 3 * D + 2 * I + R, "sqw_error");
+  CHECK(offsetof(sqw_error, param) == I + 256 && offsetof(sqw_error, index) == 296 &&
+            offsetof(sqw_error, value) == 304 && offsetof(sqw_error, lo_closed) == 328 &&
+            offsetof(sqw_error, reserved) == 336,
+        "sqw_error offsets");
   CHECK(sizeof(sqw_params) == 3 * D + 2 * I + R, "sqw_params %zu", sizeof(sqw_params));
   CHECK(offsetof(sqw_params, reserved) == 3 * D + 2 * I, "params reserved offset");
   CHECK(sizeof(sqw_fn3) == 3 * D && sizeof(sqw_complex) == 2 * D, "fn3, complex");
@@ -45,7 +50,7 @@ static void reserved_entries(void) {
   memset(&p, 0x7f, sizeof p);
   sqw_params_default(&p);
   CHECK(reserved_zero(p.reserved), "sqw_params_default zeroes reserved");
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   sqw_model *m = NULL;
   p.reserved[2] = 1;
   CHECK(sqw_model_new(&p, &m, &err) == SQW_EINVAL && m == NULL &&

@@ -9,7 +9,7 @@
 
 #define CHECK_EINVAL(call, param)                                            \
   do {                                                                       \
-    sqw_error err_ = {0, ""};                                                \
+    sqw_error err_ = {0};                                                \
     int st_ = (call);                                                        \
     CHECK(st_ == SQW_EINVAL && err_.status == SQW_EINVAL &&                  \
               strstr(err_.message, param) != NULL,                           \
@@ -79,7 +79,7 @@ static void elastic_bagnold_has_no_solution(void) {
   sqw_model *m;
   CHECK(sqw_model_new(&p, &m, NULL) == SQW_OK, "e = 1 is a valid model");
   sqw_bagnold b;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   CHECK(sqw_bagnold_eval(m, 0.1, &b, &err) == SQW_ENOSOL && strstr(err.message, "e = 1"),
         "Bagnold at e = 1: %s", err.message);
   sqw_rates r;

@@ -45,6 +45,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"integrals", suite_integrals},
     {"rates", suite_rates},
     {"errors", suite_errors},
+    {"error_fields", suite_error_fields},
     {"rheology", suite_rheology},
     {"fastpath", suite_fastpath},
     {"evolve", suite_evolve},

@@ -23,14 +23,14 @@ double md_test_scale(void) {
 
 static sqw_md *make(const sqw_md_params *p) {
   sqw_md *md = NULL;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_md_new(p, &md, &err);
   CHECK(st == SQW_OK, "sqw_md_new: %d %s", st, err.message);
   return md;
 }
 
 static int run(sqw_md *md, double t) {
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_md_advance(md, t, UINT64_MAX, &err);
   CHECK(st == SQW_OK, "advance to %g: %d %s", t, st, err.message);
   return st;
@@ -275,7 +275,7 @@ static void cell_size(void) {
 static void errors(void) {
   sqw_md_params p, q;
   sqw_md_params_default(&p);
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   sqw_md *md = NULL;
   q = p, q.cells = 0;
   CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "cells"),

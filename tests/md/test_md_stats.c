@@ -31,7 +31,7 @@ enum { S_T, S_Z, S_RATE, S_ETA, S_ETAK, S_DT, NS };
 static int steady(const sqw_md_params *p, double t_discard, double t_total,
                   double dt, double mean[NS], double err[NS]) {
   sqw_md *md = NULL;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   int st = sqw_md_new(p, &md, &e);
   CHECK(st == SQW_OK, "new: %s", e.message);
   if (st) return st;

@@ -16,7 +16,7 @@ static sqw_model *mk(double e, double lambda, sqw_nu12_convention c) {
 
 /* All states at g into a fresh array; *n the count. */
 static sqw_steady *states(const sqw_model *m, double g, size_t *n) {
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_shear_states(m, g, NULL, 0, n, &err);
   CHECK(st == SQW_OK, "count states at %g: %s", g, err.message);
   if (st) return NULL;
@@ -238,7 +238,7 @@ static void evolve_lands_on_listed_state(void) {
 /* Count mode, a cap too small (nothing written), bad arguments. */
 static void list_contract(void) {
   sqw_model *m = mk(0.9999, 1.2, SQW_NU12_PRINTED);
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   size_t n = 99;
   sqw_steady s[4], guard;
   memset(s, 0x5a, sizeof s);
@@ -289,7 +289,7 @@ static void list_contract(void) {
 static void edges(void) {
   sqw_model *m = mk(1, 1.5, SQW_NU12_PRINTED);
   size_t n = 7;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   CHECK(sqw_folds(m, NULL, 0, &n, &err) == SQW_ENOSOL, "no folds at e = 1");
   CHECK(sqw_shear_states(m, 0.1, NULL, 0, &n, NULL) == SQW_OK && n == 0, "no states at e = 1");
   sqw_model_free(m);

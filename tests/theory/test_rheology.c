@@ -327,7 +327,7 @@ static void evolve_opts_check_agrees(const sqw_model *m, double T_lb) {
   size_t n;
   sqw_evolve_stop why;
   for (int i = 0; i < nc; i++) {
-    sqw_error e1 = {0, ""}, e2 = {0, ""};
+    sqw_error e1 = {0}, e2 = {0};
     int s1 = sqw_evolve_opts_check(&cases[i], &e1), s2 = sqw_evolve(m, &cases[i], pts, 8, &n, &why, &e2);
     CHECK(s1 == SQW_EINVAL && s2 == SQW_EINVAL && strcmp(e1.message, e2.message) == 0,
           "opts check case %d: %d '%s' against sqw_evolve's %d '%s'", i, s1, e1.message, s2, e2.message);

@@ -22,7 +22,7 @@ static void hard_starts(void) {
   sqw_evolve_point pts[64], half[64];
   size_t n, nh;
   sqw_evolve_stop why;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   const struct { sqw_model *m; double g, T0, tmax; } c[] = {
       {dense, 1, 1e9, 1e-3}, {m, 1, 9.9e11, 1e-3}, {m, 1e3, 1e12, 1e-3}};
   for (int i = 0; i < 3; i++) {
@@ -61,7 +61,7 @@ static void runs_end_or_report(void) {
   sqw_evolve_point pts[16];
   size_t n;
   sqw_evolve_stop why;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   /* e = 1: nothing cools the gas, T grows until it leaves the range */
   int st = run(el, 1e4, 1, 1e15, pts, 16, &n, &why, &err);
   CHECK(st == SQW_OK && why == SQW_STOP_HOT, "e = 1 runs hot: st %d why %d %s", st, why, err.message);
