@@ -49,6 +49,8 @@ struct cli_ctx {
   const opt_given *global_given; /* the same for the global options      */
   sqw_model *model;        /* NULL unless cmd->model asks for one        */
   out_format format;
+  FILE *out;               /* where the document goes; NULL: stdout      */
+  FILE *errf;              /* where messages go; NULL: stderr            */
 };
 
 /* Prints "sqwell: MESSAGE" for a failed library call and maps the status

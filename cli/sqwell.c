@@ -128,24 +128,34 @@ static const opt_given *given_as(const cli_ctx *cx, const char *name, size_t n) 
   return NULL;
 }
 
-/* Prints the library's "name = NUMBER REST" as "--name = TYPED REST" when
- * name is an option given and NUMBER is the value typed; 0 if it is not
- * such a message. */
-static int print_as_typed(const cli_ctx *cx, const char *msg) {
-  const char *eq = strstr(msg, " = ");
-  const opt_given *g = cx && eq ? given_as(cx, msg, (size_t)(eq - msg)) : NULL;
-  double typed, said;
-  if (!g || parse_double(g->value, &typed) != PARSE_OK) return 0;
-  char *rest;
-  said = strtod(eq + 3, &rest);
-  if (rest == eq + 3 || said != typed) return 0; /* about another value */
-  fprintf(stderr, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
+/* Prints the library's message about parameter err->param as the user
+ * typed it: "--name = TYPED REST" when the parameter is an option given
+ * and err->value is the value typed (0.9, not 0.90000000000000002, and
+ * with the option's spelling); 0 if not.  It reads the error's fields,
+ * never the message's words: REST is the message after its "param =
+ * number" head, which the library writes first whenever it names one. */
+static int print_as_typed(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
+  size_t n = strlen(err->param);
+  const opt_given *g = cx && n && err->index < 0 ? given_as(cx, err->param, n) : NULL;
+  double typed;
+  if (!g || parse_double(g->value, &typed) != PARSE_OK || !(typed == err->value ||
+      (isnan(typed) && isnan(err->value))))
+    return 0;
+  const char *msg = err->message, *rest = NULL;
+  if (strncmp(msg, err->param, n) == 0 && strncmp(msg + n, " = ", 3) == 0) {
+    char *end;
+    strtod(msg + n + 3, &end);
+    if (end != msg + n + 3) rest = end;
+  }
+  if (!rest) return 0;
+  fprintf(fp, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
   return 1;
 }
 
 int report(const cli_ctx *cx, int status, const sqw_error *err) {
   const char *msg = err->message[0] ? err->message : sqw_strerror(status);
-  if (!print_as_typed(cx, msg)) fprintf(stderr, "sqwell: %s\n", msg);
+  FILE *fp = cx && cx->errf ? cx->errf : stderr;
+  if (!print_as_typed(cx, err, fp)) fprintf(fp, "sqwell: %s\n", msg);
   switch (status) {
   case SQW_OK: return EXIT_OK;
   case SQW_EINVAL: return EXIT_USAGE;

@@ -35,7 +35,7 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
                             INFINITY, 0)))
     return st;
   if (box->periodic_y != 0 && box->periodic_y != 1)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "box->periodic_y", -1, (double)(box->periodic_y),
                     "box->periodic_y = %d: need 1 (periodic or Lees-Edwards) "
                     "or 0 (walls)", box->periodic_y);
   double Lmin = fmin(box->L[0], fmin(box->L[1], box->L[2]));
@@ -43,12 +43,12 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
     return st;
   for (size_t i = 0; i < 3 * n; i++) {
     if (!isfinite(pos[i]))
-      return sqw_fail(err, SQW_EINVAL,
+      return sqw_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
                       "pos[%zu] = %g (%c of particle %zu) is not finite", i,
                       pos[i], "xyz"[i % 3], i / 3);
     /* the Lees-Edwards image needs the number of periods in y exactly */
     if (i % 3 == 1 && box->periodic_y && fabs(pos[i]) > 0x1p50 * box->L[1])
-      return sqw_fail(err, SQW_EINVAL,
+      return sqw_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
                       "pos[%zu] = %g (y of particle %zu): need |y| <= 2^50 Ly "
                       "with Lees-Edwards images", i, pos[i], i / 3);
   }
@@ -228,7 +228,7 @@ SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box
   grid_init(&g, box, cutoff, n);
   size_t ncell = g.nc[0] * g.nc[1] * g.nc[2];
   if (n > SIZE_MAX / 128) /* ncell <= 2n + 64: both blocks below 80n + 1100 bytes */
-    return sqw_fail(err, SQW_ENOMEM, "n = %zu particles: workspace too large", n);
+    return sqw_fail_param(err, SQW_ENOMEM, "n", -1, (double)(n), "n = %zu particles: workspace too large", n);
   /* cell, inv, parent, rank, label, size: 6n; start: ncell + 1; fill:
    * ncell.  The particles are sorted by cell (a stable counting sort) so
    * that a cell's neighbours lie close in memory (at n = 1e5, 1.3-1.5

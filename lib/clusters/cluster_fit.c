@@ -61,10 +61,10 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
       (st = sqw_check_reserved(err, "opts", opts->reserved)))
     return st;
   if (isnan(opts->t_lo) || isnan(opts->t_hi) || !(opts->t_lo <= opts->t_hi))
-    return sqw_fail(err, SQW_EINVAL, "opts->t_lo = %g, opts->t_hi = %g: need t_lo <= t_hi",
+    return sqw_fail_param(err, SQW_EINVAL, "opts->t_lo", -1, (double)(opts->t_lo), "opts->t_lo = %g, opts->t_hi = %g: need t_lo <= t_hi",
                     opts->t_lo, opts->t_hi);
   if (opts->fix_alpha1 != 0 && opts->fix_alpha1 != 1)
-    return sqw_fail(err, SQW_EINVAL, "opts->fix_alpha1 = %d: need 0 or 1", opts->fix_alpha1);
+    return sqw_fail_param(err, SQW_EINVAL, "opts->fix_alpha1", -1, (double)(opts->fix_alpha1), "opts->fix_alpha1 = %d: need 0 or 1", opts->fix_alpha1);
   if (opts->fix_alpha1 &&
       (st = sqw_check_range(err, "opts->alpha1_value", opts->alpha1_value, -INFINITY, 0,
                             INFINITY, 0)))
@@ -72,10 +72,10 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   size_t m = 0, p = opts->fix_alpha1 ? 1 : 2;
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(t[i]))
-      return sqw_fail(err, SQW_EINVAL, "t[%zu] = %g is not finite", i, t[i]);
+      return sqw_fail_param(err, SQW_EINVAL, "t", (long long)(i), (double)(t[i]), "t[%zu] = %g is not finite", i, t[i]);
     if (t[i] < opts->t_lo || t[i] > opts->t_hi) continue;
     if (!isfinite(M2[i]) || !(M2[i] > 0))
-      return sqw_fail(err, SQW_EINVAL, "M2[%zu] = %g: need a finite M2 > 0", i, M2[i]);
+      return sqw_fail_param(err, SQW_EINVAL, "M2", (long long)(i), (double)(M2[i]), "M2[%zu] = %g: need a finite M2 > 0", i, M2[i]);
     m++;
   }
   if (m < p + 1)
@@ -111,13 +111,13 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   if ((st = sqw_check_ptr(err, "counts", counts)) || (st = sqw_check_ptr(err, "out", out)))
     return st;
   if (!(kmin >= 1 && kmin < kmax && kmax < len))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "kmin", -1, (double)(kmin),
                     "kmin = %zu, kmax = %zu, len = %zu: need 1 <= kmin < kmax < len",
                     kmin, kmax, len);
   size_t m = 0;
   for (size_t k = kmin; k <= kmax; k++) {
     if (!isfinite(counts[k]) || counts[k] < 0)
-      return sqw_fail(err, SQW_EINVAL, "counts[%zu] = %g: need a finite count >= 0", k,
+      return sqw_fail_param(err, SQW_EINVAL, "counts", (long long)(k), (double)(counts[k]), "counts[%zu] = %g: need a finite count >= 0", k,
                       counts[k]);
     if (counts[k] > 0) m++;
   }

@@ -21,12 +21,12 @@ SQW_API int sqw_cluster_scale(sqw_cluster_scaling form, double M2, double eta,
   if (form == SQW_SCALING_PAPER) s = -1;
   else if (form == SQW_SCALING_CLUSTER_GAS) s = 1;
   else
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "form", -1, (double)((int)form),
                     "form = %d: need SQW_SCALING_PAPER (0) or "
                     "SQW_SCALING_CLUSTER_GAS (1)", (int)form);
   double e = eta * pow(M2, s / 6), g = gammadot * pow(M2, 5 * s / 6);
   if (!isfinite(e) || !isfinite(g))
-    return sqw_fail(err, SQW_ERANGE, "M2 = %.17g: the scaled values overflow", M2);
+    return sqw_fail_param(err, SQW_ERANGE, "M2", -1, (double)(M2), "M2 = %.17g: the scaled values overflow", M2);
   *eta_eff = e;
   *gammadot_eff = g;
   return SQW_OK;

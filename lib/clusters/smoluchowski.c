@@ -16,7 +16,7 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
       (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
     return st;
   if (kmax < 1 || kmax == SIZE_MAX)
-    return sqw_fail(err, SQW_EINVAL, "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
+    return sqw_fail_param(err, SQW_EINVAL, "kmax", -1, (double)(kmax), "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
   double x = K0 * t;
   if (!(x <= 1))
     return sqw_fail(err, SQW_ERANGE,
@@ -45,7 +45,7 @@ SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
     return st;
   double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
   if (!(d > 0) || !isfinite(M2_0 / d))
-    return sqw_fail(err, SQW_ERANGE,
+    return sqw_fail_param(err, SQW_ERANGE, "t", -1, (double)(t),
                     "t = %.17g is at or past the gel time t_g = 1/(K0 M2_0) = "
                     "%.17g: M2 is infinite there", t, tg);
   *M2 = M2_0 / d;

@@ -34,7 +34,7 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   if ((st = sqw_check_ptr(err, "params", p))) return st;
   /* 4 k^3 <= 2^31 - 1 particles: int32 indices */
   if (p->cells < 1 || p->cells > 812)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d is out of range: need 1 <= cells <= 812 "
                     "(N = 4 cells^3)", p->cells);
   if ((st = sqw_check_range(err, "phi", p->phi, 0, 0, 0.74, 0)) ||
@@ -46,19 +46,19 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
       (st = sqw_check_range(err, "collapse_time", p->collapse_time, 0, 0, INFINITY, 0)))
     return st;
   if (!(p->eps == 0 || p->eps == 1))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "eps", -1, (double)(p->eps),
                     "eps = %.17g is out of range: need eps = 1 (square well) "
                     "or 0 (hard spheres)", p->eps);
   if (!isnan(p->T0) && (st = sqw_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
     return st;
   if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
       p->boundary != SQW_MD_WALLS)
-    return sqw_fail(err, SQW_EINVAL, "boundary = %d is not a boundary kind",
+    return sqw_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary), "boundary = %d is not a boundary kind",
                     (int)p->boundary);
   if (p->wall != SQW_MD_WALL_BOUNCE_BACK && p->wall != SQW_MD_WALL_PRINTED)
-    return sqw_fail(err, SQW_EINVAL, "wall = %d is not a wall rule", (int)p->wall);
+    return sqw_fail_param(err, SQW_EINVAL, "wall", -1, (double)((int)p->wall), "wall = %d is not a wall rule", (int)p->wall);
   if (p->boundary == SQW_MD_PERIODIC && p->gammadot != 0)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
                     "gammadot = %.17g with periodic boundaries: need gammadot = 0 "
                     "(shear needs lees-edwards or walls)", p->gammadot);
   /* the FCC start: nearest neighbours a/sqrt(2) apart must not overlap,
@@ -67,14 +67,14 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   double amin = p->boundary == SQW_MD_WALLS ? 2 : M_SQRT2;
   if (!(a > amin * (1 + 1e-9))) {
     double phimax = 4 * (M_PI / 6) / (amin * amin * amin);
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "phi", -1, (double)(p->phi),
                     "phi = %.17g is too high for the FCC start%s: need phi < %.6g",
                     p->phi, p->boundary == SQW_MD_WALLS ? " between walls" : "",
                     phimax);
   }
   double range = p->eps > 0 ? p->lambda : 1;
   if (!(L >= 4 * range * p->cell_width))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d: the box (L = %.6g) is narrower than 4 cells of "
                     "width %.6g (cell_width x interaction range); use more cells "
                     "or a smaller phi", p->cells, L, range * p->cell_width);

@@ -181,7 +181,7 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
   int st;
   if ((st = sqw_check_ptr(err, "md", md))) return st;
   if (nslab < 1)
-    return sqw_fail(err, SQW_EINVAL, "nslab = %d is out of range: need nslab >= 1",
+    return sqw_fail_param(err, SQW_EINVAL, "nslab", -1, (double)(nslab), "nslab = %d is out of range: need nslab >= 1",
                     nslab);
   double *cnt = calloc((size_t)nslab * 2, sizeof *cnt);
   if (!cnt) return sqw_fail(err, SQW_ENOMEM, "out of memory for %d slabs", nslab);
@@ -209,7 +209,7 @@ SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
       (st = sqw_check_ptr(err, "err_out", err_out)))
     return st;
   if (n < 2)
-    return sqw_fail(err, SQW_EINVAL, "n = %zu is out of range: need n >= 2", n);
+    return sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= 2", n);
   double *b = malloc(n * sizeof *b);
   if (!b) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   memcpy(b, x, n * sizeof *b);

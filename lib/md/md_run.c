@@ -55,7 +55,7 @@ SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
   int st;
   if ((st = sqw_check_ptr(err, "md", md))) return st;
   if (isnan(t_end) || t_end < md->now)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end),
                     "t_end = %.17g is out of range: need t_end >= the clock "
                     "t = %.17g", t_end, md->now);
   st = md_advance(md, t_end, max_events, err);

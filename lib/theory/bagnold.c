@@ -19,7 +19,7 @@ double sqw_gammadot_max(const sqw_model *m) {
 int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot) {
   double gmax = sqw_gammadot_max(m);
   if (isfinite(gammadot) && gammadot > gmax)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(gammadot),
                     "gammadot = %.17g is out of range: need 0 < gammadot <= "
                     "%.17g (its Bagnold temperature would exceed T = %g)",
                     gammadot, gmax, SQW_T_MAX);

@@ -97,7 +97,7 @@ SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
       *n = L->nfolds;
       return SQW_OK;
     }
-    return sqw_fail(err, SQW_ERANGE,
+    return sqw_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
                     "cap = %zu is too small: the flow curve has %zu folds",
                     cap, L->nfolds);
   }

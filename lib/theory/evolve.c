@@ -119,7 +119,7 @@ static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_co
   else if (st != SQW_OK && st != SQW_ENOSOL)
     return sqw_fail(err, st, "critical point: %s", sqw_strerror(st));
   if (!(o->T0 > *T_cold))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "T0", -1, (double)(o->T0),
                     "T0 = %.17g is out of range: need T0 > T_lb = %.17g", o->T0, *T_cold);
   return SQW_OK;
 }
@@ -134,7 +134,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   if ((st = sqw_check_ptr(err, "n", n))) return st;
   if ((st = sqw_check_ptr(err, "why", why))) return st;
   if (cap < 2)
-    return sqw_fail(err, SQW_EINVAL, "cap = %zu is out of range: need cap >= 2", cap);
+    return sqw_fail_param(err, SQW_EINVAL, "cap", -1, (double)(cap), "cap = %zu is out of range: need cap >= 2", cap);
   double T_cold = SQW_T_MIN;
   if ((st = check_opts(m, o, &T_cold, err))) return st;
   double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;

@@ -162,7 +162,7 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
     return sqw_fail(err, st, "steady states at gammadot = %.17g: %s",
                     gammadot, sqw_strerror(st));
   if (count > cap && !(cap == 0 && !out))
-    return sqw_fail(err, SQW_ERANGE,
+    return sqw_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
                     "cap = %zu is too small: gammadot = %.17g has %zu steady "
                     "states",
                     cap, gammadot, count);

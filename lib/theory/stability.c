@@ -11,7 +11,7 @@ SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
   if ((st = sqw_check_model_T(err, m, T))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if (which != SQW_MATRIX_FIXED_SHEAR && which != SQW_MATRIX_PAPER)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "matrix", -1, (double)((int)which),
                     "matrix = %d is not a stability matrix: need "
                     "SQW_MATRIX_FIXED_SHEAR (0) or SQW_MATRIX_PAPER (1)",
                     (int)which);

@@ -56,17 +56,17 @@ int sqw_nosol_at_T(sqw_error *err, const sqw_model *m, double T) {
   const sqw_landscape *L;
   if (sqw_landscape_get(m, &L, NULL) == SQW_OK && isfinite(L->T_lb) &&
       !(T > L->T_lb))
-    return sqw_fail(err, SQW_ENOSOL,
+    return sqw_fail_param(err, SQW_ENOSOL, "T", -1, (double)(T),
                     "T = %.17g: no steady state at or below T_lb = %.17g "
                     "(the largest T with nu = zeta)",
                     T, L->T_lb);
   sqw_rates r;
   if (sqw_rates_n(m, T, 0, &r, NULL) == SQW_OK)
-    return sqw_fail(err, SQW_ENOSOL,
+    return sqw_fail_param(err, SQW_ENOSOL, "T", -1, (double)(T),
                     "T = %.17g: no steady state (need nu > zeta > 0: nu = "
                     "%.17g, zeta = %.17g)",
                     T, r.nu.value, r.zeta.value);
-  return sqw_fail(err, SQW_ENOSOL, "T = %.17g: no steady state", T);
+  return sqw_fail_param(err, SQW_ENOSOL, "T", -1, (double)(T), "T = %.17g: no steady state", T);
 }
 
 SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,

@@ -46,7 +46,7 @@ SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
 int sqw_check_lambda(sqw_error *err, double lambda) {
   double lm1 = (lambda - 1) * (lambda + 1); /* lambda^2 - 1, exact-ish */
   if (!(lm1 > 0) || !isfinite(sqw_cl2(lambda)) || !isfinite(lambda * lambda))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "lambda", -1, (double)(lambda),
                     "lambda = %.17g is out of range: need 1 < lambda with "
                     "lambda^2 - 1 representable",
                     lambda);
