@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt
+        print-version python-check bench-md validate paper bench-fmt mpi check-mpi
 
 all: lib cli
 
@@ -77,6 +77,7 @@ help:
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
+	@echo "make mpi      build/sqwell-mpi, sweeps over MPI (installs Open MPI); make check-mpi tests it"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)
@@ -99,7 +100,7 @@ $(B)/libsqwell.so: $(B)/$(SONAME)
 
 # The CLI links the static library, so build/sqwell runs from the tree.
 $(CLI): $(CLI_SRC) $(wildcard cli/*.h) $(STATIC) include/sqwell.h
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) -pthread -o $@ $(CLI_SRC) $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
 $(TESTBIN): $(TEST_SRC) tests/harness.h tests/theory/oracle.h cli/fmt.h $(STATIC) $(HDR)
 	@mkdir -p $(@D)
@@ -163,6 +164,19 @@ $(REFGEN): tests/refgen/refgen.c
 
 deps:
 	@sh scripts/deps.sh $(EXTRA_DEPS)
+
+# sqwell-mpi: the tool under MPI, for sweeps across machines (docs/sweep.md).
+# Optional: nothing else needs MPI; `make mpi` installs Open MPI if missing.
+MPI_CLI  := $(B)/sqwell-mpi
+mpi:
+	@$(MAKE) --no-print-directory deps EXTRA_DEPS="openmpi-bin libopenmpi-dev"
+	@$(MAKE) --no-print-directory $(MPI_CLI)
+$(MPI_CLI): cli/mpi/main_mpi.c $(filter-out cli/main.c,$(CLI_SRC)) $(wildcard cli/*.h) $(STATIC)
+	mpicc $(ALL_CFLAGS) -pthread -o $@ cli/mpi/main_mpi.c $(filter-out cli/main.c,$(CLI_SRC)) \
+	  $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+# the sweep tests again, with mpirun -n 2 and -n 3 (oversubscribed on 2 cores)
+check-mpi: mpi $(CLI)
+	@OMPI_MCA_rmaps_base_oversubscribe=1 sh tests/cli_sweep.sh $(CLI) $(MPI_CLI)
 
 run:
 	@$(MAKE) --no-print-directory deps
@@ -243,7 +257,7 @@ FUZZ_FLAGS   := -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -fsanitize=fuzzer,address,un
                 -fno-sanitize-recover=all -Iinclude -Ilib -DSQW_EVOLVE_MAX_EVALS=20000
 $(B)/fuzz/fuzz_cli: fuzz/fuzz_cli.c $(LIB_SRC) $(CLI_SRC) $(HDR) $(wildcard cli/*.h)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -Icli -o $@ fuzz/fuzz_cli.c $(filter-out cli/main.c,$(CLI_SRC)) $(LIB_SRC) $(GSL_LIBS) -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -pthread -Icli -o $@ fuzz/fuzz_cli.c $(filter-out cli/main.c,$(CLI_SRC)) $(LIB_SRC) $(GSL_LIBS) -lm
 $(B)/fuzz/fuzz_api: fuzz/fuzz_api.c $(LIB_SRC) $(HDR)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ fuzz/fuzz_api.c $(LIB_SRC) $(GSL_LIBS) -lm

@@ -49,6 +49,7 @@ struct cli_ctx {
   const opt_given *global_given; /* the same for the global options      */
   sqw_model *model;        /* NULL unless cmd->model asks for one        */
   out_format format;
+  const struct cli_models *models; /* how models are made (sweep runs tasks) */
   FILE *out;               /* where the document goes; NULL: stdout      */
   FILE *errf;              /* where messages go; NULL: stderr            */
 };
@@ -80,9 +81,40 @@ typedef struct cli_models {
    * other than SQW_OK stops the command with it (the fuzz harness's caps
    * on work, for commands that make no model through create) */
   int (*admit)(const char *command, sqw_error *err);
+  /* NULL, or the message passing of an MPI run (sqwell-mpi): sweep then
+   * hands tasks out across ranks instead of threads */
+  const struct cli_transport *transport;
 } cli_models;
+
+/* Point-to-point messages between the ranks of a distributed sweep
+ * (cli/mpi_main.c implements them with MPI).  Rank 0 hands out tasks. */
+typedef struct cli_transport {
+  int rank, size;
+  /* sends n bytes with a tag to rank dst; 0 or -1 */
+  int (*send)(int dst, int tag, const char *buf, size_t n);
+  /* receives the next message from any rank (src < 0) or from src:
+   * malloc'd *buf of *n bytes (NUL-terminated), its tag and source */
+  int (*recv)(int src, int *from, int *tag, char **buf, size_t *n);
+  /* every rank calls it with its own ok; 1 if every rank's was 1, so
+   * that no rank waits for one that gave up */
+  int (*all_ok)(int ok);
+} cli_transport;
 /* The whole tool: parses argv, runs the command, returns the exit status. */
 int sqwell_main(int argc, char **argv, const cli_models *models);
+
+/* A consumer of a command's document (sweep): called with the document
+ * of a successful run, before the arguments its strings may point into
+ * are freed. */
+typedef struct cli_take {
+  void (*fn)(const doc *d, void *ctx);
+  void *ctx;
+} cli_take;
+/* Runs one command line (argv[0] is ignored) in-process, as sqwell_main
+ * but without help and without the final flush: the document goes to
+ * `take` (or is rendered to out, NULL: stdout), messages to errf (NULL:
+ * stderr); check_only stops after the checks.  Returns the exit code. */
+int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
+                 const cli_take *take, int check_only);
 
 /* "upper"/"lower", "minimum"/"maximum" (commands.c) */
 const char *branch_name(sqw_branch b);
@@ -95,6 +127,6 @@ extern const command *const commands[];
 extern const int ncommands;
 
 /* The commands defined outside commands.c (each file one command). */
-extern const command cmd_map_def, cmd_md_def, cmd_clusters_def, cmd_summary_def;
+extern const command cmd_map_def, cmd_md_def, cmd_clusters_def, cmd_summary_def, cmd_sweep_def;
 
 #endif

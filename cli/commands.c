@@ -401,6 +401,6 @@ static const command stability_def = {
 const command *const commands[] = {
     &cmd_summary_def, &version_def, &integrals_def, &rates_def, &bagnold_def, &steady_def,
     &shear_def, &flow_def, &critical_def, &cmd_map_def, &evolve_def, &stability_def,
-    &cmd_clusters_def, &cmd_md_def,
+    &cmd_clusters_def, &cmd_md_def, &cmd_sweep_def,
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

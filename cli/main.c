@@ -4,6 +4,6 @@
 #include "cli.h"
 
 int main(int argc, char **argv) {
-  static const cli_models library = {sqw_model_new, sqw_model_free, NULL};
+  static const cli_models library = {.create = sqw_model_new, .release = sqw_model_free};
   return sqwell_main(argc, argv, &library);
 }

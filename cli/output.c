@@ -385,3 +385,6 @@ int doc_render(doc *d, out_format fmt, FILE *fp) {
   }
   return fp_status(d, fp);
 }
+
+void out_json_str(const char *s, FILE *fp) { put_json_str(s, fp); }
+void out_csv_str(const char *s, FILE *fp) { put_csv_str(s, fp); }

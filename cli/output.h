@@ -83,5 +83,10 @@ int doc_flush(doc *d, out_format fmt, FILE *fp);
 /* Writes whatever doc_flush has not, and the end of the document; the same
  * return values. */
 int doc_render(doc *d, out_format fmt, FILE *fp);
+/* A string as a JSON string (RFC 8259, invalid UTF-8 as U+FFFD) and as a
+ * CSV cell (RFC 4180), the document's own escaping, for writers of other
+ * shapes (sweep). */
+void out_json_str(const char *s, FILE *fp);
+void out_csv_str(const char *s, FILE *fp);
 
 #endif

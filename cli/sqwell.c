@@ -94,7 +94,7 @@ static int render_failed(const doc *d) {
 }
 
 int emit_rows(cli_ctx *cx, doc *d) {
-  return doc_flush(d, cx->format, stdout) ? render_failed(d) : EXIT_OK;
+  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(d) : EXIT_OK;
 }
 
 /* Every path ends here.  A failed write is exit 3 even when glibc dropped
@@ -274,11 +274,14 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
   return st ? report(cx, st, &err) : EXIT_OK;
 }
 
-/* Runs the command with its parsed arguments; the model as it needs. */
-static int run(cli_ctx *cx, const cli_models *models) {
+/* Runs the command with its parsed arguments; the model as it needs.  With
+ * `take` the document is handed to it (while the arguments it may point
+ * into are alive) instead of being rendered; with check_only nothing runs
+ * past the command's checks. */
+static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int check_only) {
   const command *cmd = cx->cmd;
   int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
-  if (rc) return rc;
+  if (rc || check_only) return rc;
   sqw_error err = {0};
   if (models->admit && (rc = models->admit(cmd->name, &err))) return report(cx, rc, &err);
   int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
@@ -289,11 +292,58 @@ static int run(cli_ctx *cx, const cli_models *models) {
   doc_init(&d);
   rc = cmd->run(cx, &d);
   if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
-  else if (rc == EXIT_OK && doc_render(&d, cx->format, stdout)) rc = render_failed(&d);
+  else if (rc == EXIT_OK && take) take->fn(&d, take->ctx);
+  else if (rc == EXIT_OK && doc_render(&d, cx->format, cx->out ? cx->out : stdout))
+    rc = render_failed(&d);
   doc_free(&d);
   if (cmd->model == MODEL_FULL) models->release(cx->model);
   else sqw_model_free(cx->model);
   return rc;
+}
+
+/* One command line, parsed, checked and run (help handled by the caller). */
+static int run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
+                    const cli_take *take, int check_only) {
+  cmdline cl;
+  memset(&cl, 0, sizeof cl);
+  int rc = split(argc, argv, &cl);
+  if (rc) return rc;
+  if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
+  const command *cmd = cl.cmd;
+  opt_given gg[NGLOBAL], *cg = calloc((size_t)cmd->nopts + 1, sizeof *cg);
+  void *args = calloc(1, cmd->args_size + 1);
+  memset(gg, 0, sizeof gg);
+  if (!cg || !args) {
+    free(cg);
+    free(args);
+    fprintf(errf ? errf : stderr, "sqwell: out of memory\n");
+    return EXIT_NUM;
+  }
+  cli_ctx cx;
+  memset(&cx, 0, sizeof cx);
+  sqw_params_default(&cx.params);
+  cx.cmd = cmd;
+  cx.args = args;
+  cx.given = cg;
+  cx.global_given = gg;
+  cx.models = models;
+  cx.out = out;
+  cx.errf = errf;
+  int parsed = 0;
+  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
+      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
+    parsed = 1;
+    rc = run(&cx, models, take, check_only);
+  }
+  if (parsed) opt_free(cmd->opts, cmd->nopts, args);
+  free(args);
+  free(cg);
+  return rc;
+}
+
+int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
+                 const cli_take *take, int check_only) {
+  return run_line(argc, argv, models, out, errf, take, check_only);
 }
 
 int sqwell_main(int argc, char **argv, const cli_models *models) {
@@ -306,32 +356,5 @@ int sqwell_main(int argc, char **argv, const cli_models *models) {
     else print_global_help(stdout);
     return finish(EXIT_OK);
   }
-  if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
-  const command *cmd = cl.cmd;
-  opt_given gg[NGLOBAL], *cg = calloc((size_t)cmd->nopts + 1, sizeof *cg);
-  void *args = calloc(1, cmd->args_size + 1);
-  memset(gg, 0, sizeof gg);
-  if (!cg || !args) {
-    free(cg);
-    free(args);
-    fprintf(stderr, "sqwell: out of memory\n");
-    return EXIT_NUM;
-  }
-  cli_ctx cx;
-  memset(&cx, 0, sizeof cx);
-  sqw_params_default(&cx.params);
-  cx.cmd = cmd;
-  cx.args = args;
-  cx.given = cg;
-  cx.global_given = gg;
-  int parsed = 0;
-  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
-      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
-    parsed = 1;
-    rc = run(&cx, models);
-  }
-  if (parsed) opt_free(cmd->opts, cmd->nopts, args);
-  free(args);
-  free(cg);
-  return finish(rc);
+  return finish(run_line(argc, argv, models, NULL, NULL, NULL, 0));
 }

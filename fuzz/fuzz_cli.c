@@ -64,7 +64,7 @@ static int pool_admit(const char *command, sqw_error *err) {
   return SQW_ENOSOL;
 }
 
-static const cli_models pooled = {pool_create, pool_release, pool_admit};
+static const cli_models pooled = {.create = pool_create, .release = pool_release, .admit = pool_admit};
 
 /* The value of option `name` in argv ("--name v" or "--name=v"), or NULL. */
 static const char *value_of(int argc, char **argv, const char *name) {

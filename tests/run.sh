@@ -33,6 +33,7 @@ block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
 block "CLI md tests" sh tests/md/cli_md.sh "$cli"
+block "CLI sweep tests" sh tests/cli_sweep.sh "$cli"
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   block "example tests" sh tests/example.sh

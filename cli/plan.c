@@ -1,0 +1,172 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* plan.c - the plan of a sweep (docs/sweep.md): a small text file of
+ * "key = value" lines, where a comma-separated value is an axis of the
+ * grid and "a..b" an integer range; every combination is one task, one
+ * command line of sqwell.  Read whole and checked before anything runs. */
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plan.h"
+
+#define PLAN_MAX_BYTES (1 << 20) /* a plan is a few lines: 1 MB is a typo */
+#define PLAN_MAX_VALUES 100000   /* values of one axis                    */
+
+static int fail(const char *path, int line, const char *fmt, const char *a) {
+  fprintf(stderr, "sqwell: %s:%d: ", path, line);
+  fprintf(stderr, fmt, a);
+  fputc('\n', stderr);
+  return -1;
+}
+
+static char *trim(char *s) {
+  while (isspace((unsigned char)*s)) s++;
+  char *e = s + strlen(s);
+  while (e > s && isspace((unsigned char)e[-1])) *--e = 0;
+  return s;
+}
+
+static int add_value(plan_axis *a, const char *v) {
+  if (a->n == PLAN_MAX_VALUES) return -1;
+  char **nv = realloc(a->vals, (a->n + 1) * sizeof *nv);
+  if (!nv) return -1;
+  a->vals = nv;
+  if (!(a->vals[a->n] = strdup(v))) return -1;
+  a->n++;
+  return 0;
+}
+
+/* "a..b" with integers a <= b: every integer between; 1 if s is one, 0
+ * if not a range, -1 on error (too many, out of memory) */
+static int add_range(plan_axis *a, const char *s) {
+  const char *dots = strstr(s, "..");
+  if (!dots) return 0;
+  char *end;
+  errno = 0;
+  long long lo = strtoll(s, &end, 10);
+  if (end != dots || errno) return 0;
+  long long hi = strtoll(dots + 2, &end, 10);
+  if (*end || errno || end == dots + 2 || hi < lo || hi - lo >= PLAN_MAX_VALUES) return -1;
+  char buf[32];
+  for (long long k = lo; k <= hi; k++) {
+    snprintf(buf, sizeof buf, "%lld", k);
+    if (add_value(a, buf)) return -1;
+  }
+  return 1;
+}
+
+void plan_free(plan *p) {
+  for (size_t i = 0; i < p->nax; i++) {
+    for (size_t j = 0; j < p->ax[i].n; j++) free(p->ax[i].vals[j]);
+    free(p->ax[i].vals);
+    free(p->ax[i].key);
+  }
+  free(p->ax);
+  free(p->command);
+  memset(p, 0, sizeof *p);
+}
+
+int plan_read(const char *path, plan *p) {
+  memset(p, 0, sizeof *p);
+  FILE *fp = fopen(path, "r");
+  if (!fp) return fail(path, 0, "cannot read the plan%s", "");
+  char *text = malloc(PLAN_MAX_BYTES + 1);
+  size_t n = text ? fread(text, 1, PLAN_MAX_BYTES + 1, fp) : 0;
+  int bad = ferror(fp);
+  fclose(fp);
+  if (!text) return fail(path, 0, "out of memory%s", "");
+  if (bad || n > PLAN_MAX_BYTES) {
+    free(text);
+    return fail(path, 0, bad ? "cannot read the plan%s" : "larger than 1 MB: not a plan%s", "");
+  }
+  text[n] = 0;
+  if (memchr(text, 0, n)) {
+    free(text);
+    return fail(path, 0, "a NUL byte: not a text file%s", "");
+  }
+  int rc = 0, line = 0;
+  for (char *s = text, *next; s && *s && rc == 0; s = next) {
+    line++;
+    next = strchr(s, '\n');
+    if (next) *next++ = 0;
+    char *hash = strchr(s, '#');
+    if (hash) *hash = 0;
+    char *l = trim(s);
+    if (!*l) continue;
+    char *eq = strchr(l, '=');
+    if (!eq) {
+      rc = fail(path, line, "need 'key = value', got '%.40s'", l);
+      break;
+    }
+    *eq = 0;
+    char *key = trim(l), *val = trim(eq + 1);
+    for (char *c = key; *c; c++)
+      if (!(isalnum((unsigned char)*c) || *c == '-' || *c == '_')) {
+        rc = fail(path, line, "'%.40s' is not an option name", key);
+        break;
+      }
+    if (rc) break;
+    if (!*key || !*val) {
+      rc = fail(path, line, "need 'key = value'%s", "");
+      break;
+    }
+    if (strcmp(key, "command") == 0) {
+      if (p->command) {
+        rc = fail(path, line, "command given twice%s", "");
+        break;
+      }
+      if (!(p->command = strdup(val))) rc = fail(path, line, "out of memory%s", "");
+      continue;
+    }
+    for (size_t i = 0; i < p->nax; i++)
+      if (strcmp(p->ax[i].key, key) == 0) rc = fail(path, line, "%.40s given twice", key);
+    if (rc) break;
+    plan_axis *ax = realloc(p->ax, (p->nax + 1) * sizeof *ax);
+    if (!ax) {
+      rc = fail(path, line, "out of memory%s", "");
+      break;
+    }
+    p->ax = ax;
+    plan_axis *a = &p->ax[p->nax++];
+    memset(a, 0, sizeof *a);
+    if (!(a->key = strdup(key))) {
+      rc = fail(path, line, "out of memory%s", "");
+      break;
+    }
+    for (char *v = val, *comma; v && rc == 0; v = comma) {
+      comma = strchr(v, ',');
+      if (comma) *comma++ = 0;
+      char *one = trim(v);
+      if (!*one) {
+        rc = fail(path, line, "an empty value in the list of %.40s", key);
+        break;
+      }
+      int r = add_range(a, one);
+      if (r < 0 || (r == 0 && add_value(a, one)))
+        rc = fail(path, line, "%.40s: a range a..b needs integers a <= b and at most "
+                              "100000 values", key);
+    }
+  }
+  free(text);
+  if (rc == 0 && !p->command) rc = fail(path, 0, "no 'command = ...' line%s", "");
+  size_t tasks = 1;
+  for (size_t i = 0; rc == 0 && i < p->nax; i++) {
+    if (tasks > PLAN_MAX_TASKS / p->ax[i].n) rc = fail(path, line, "more than 1000000 tasks%s", "");
+    tasks *= p->ax[i].n;
+  }
+  if (rc) {
+    plan_free(p);
+    return -1;
+  }
+  p->ntasks = tasks;
+  return 0;
+}
+
+void plan_task(const plan *p, size_t task, const char **vals) {
+  for (size_t i = p->nax; i-- > 0;) {
+    vals[i] = p->ax[i].vals[task % p->ax[i].n];
+    task /= p->ax[i].n;
+  }
+}

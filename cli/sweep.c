@@ -1,0 +1,626 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* sweep.c - `sqwell sweep --plan FILE`: every task of a plan (plan.c), one
+ * sqwell command line each, run in-process on --jobs threads or across the
+ * ranks of an MPI job (sqwell-mpi), handed out one at a time since tasks
+ * differ in cost by 10x or more.  One row per task (its inputs, status and
+ * the command's scalar outputs) and, per parameter point, the mean over
+ * its seeds with a Student-t error and the seeds' chi2/dof against their
+ * own errors (docs/sweep.md).  With --output, every finished row is
+ * appended to OUTPUT.journal at once, so a killed sweep re-run with the
+ * same plan and output goes on from what is done. */
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <gsl/gsl_cdf.h>
+
+#include "cli.h"
+#include "jrow.h"
+#include "plan.h"
+
+typedef struct sweep_args {
+  const char *plan, *output;
+  long long jobs;
+  double progress;
+} sweep_args;
+
+static const opt_spec sweep_opts[] = {
+    {.name = "plan", OPT_STR(sweep_args, plan), .required = 1, .meta = "FILE",
+     .help = "the plan: 'command = md' and 'key = v1, v2, ...' lines (docs/sweep.md)"},
+    {.name = "jobs", OPT_INT(sweep_args, jobs), .lo = 1, .hi = 1024, .def = "1", .meta = "J",
+     .help = "tasks run at once on threads (sqwell-mpi: one per rank)"},
+    {.name = "output", OPT_STR(sweep_args, output), .meta = "FILE",
+     .help = "write the result here (else stdout) and journal to FILE.journal: "
+             "a re-run resumes"},
+    {.name = "progress", OPT_NUM(sweep_args, progress), .lo = 0, .hi = 86400, .def = "0",
+     .meta = "S", .help = "a progress line on stderr at most every S seconds (0: none)"},
+};
+
+/* Message tags of the distributed sweep. */
+enum { TAG_READY = 1, TAG_TASK, TAG_RESULT, TAG_STOP };
+
+typedef struct sweep {
+  const plan *p;
+  const char *plan_path;
+  const cli_models *models;
+  jrow *rows;          /* per task; n == 0: not done                        */
+  size_t done, failed, reused, next;
+  FILE *journal;
+  pthread_mutex_t lock;
+  double t0, progress, last;
+  int oom;
+} sweep;
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The task's identity in a journal: the command and every axis value. */
+static char *task_key(const plan *p, size_t task) {
+  const char *v[p->nax ? p->nax : 1];
+  plan_task(p, task, v);
+  char *buf = NULL;
+  size_t n = 0;
+  FILE *fp = open_memstream(&buf, &n);
+  if (!fp) return NULL;
+  fprintf(fp, "%s", p->command);
+  for (size_t i = 0; i < p->nax; i++) fprintf(fp, " --%s %s", p->ax[i].key, v[i]);
+  if (fclose(fp)) {
+    free(buf);
+    return NULL;
+  }
+  return buf;
+}
+
+/* argv of a task: "sqwell --key value ... COMMAND" (into args[2 nax + 2]). */
+static int task_argv(const plan *p, size_t task, char **args, char *names) {
+  const char *v[p->nax ? p->nax : 1];
+  plan_task(p, task, v);
+  int k = 0;
+  args[k++] = "sqwell";
+  for (size_t i = 0; i < p->nax; i++) {
+    char *name = names + i * 72;
+    snprintf(name, 72, "--%s", p->ax[i].key);
+    args[k++] = name;
+    args[k++] = (char *)v[i];
+  }
+  args[k++] = p->command;
+  args[k] = NULL;
+  return k;
+}
+
+/* The command's scalars into the row (keys already there, the plan's
+ * values as typed, win). */
+typedef struct take_ctx { jrow *r; int oom; } take_ctx;
+static void take_scalars(const doc *d, void *vctx) {
+  take_ctx *t = vctx;
+  for (int i = 0; i < d->nscalars; i++) {
+    const field *f = &d->scalars[i];
+    int rc = 0;
+    switch (f->type) {
+    case F_NUM: rc = jrow_add_num(t->r, f->key, f->num); break;
+    case F_STR: rc = jrow_add_str(t->r, f->key, f->str ? f->str : ""); break;
+    case F_BOOL: rc = jrow_add(t->r, f->key, f->flag ? "true" : "false"); break;
+    default: rc = jrow_add(t->r, f->key, "null");
+    }
+    if (rc) t->oom = 1;
+  }
+}
+
+/* A message's last line, without "sqwell: " and the newline. */
+static void last_message(char *buf, size_t n, char *out, size_t cap) {
+  while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r')) buf[--n] = 0;
+  char *s = strrchr(buf, '\n');
+  s = s ? s + 1 : buf;
+  if (strncmp(s, "sqwell: ", 8) == 0) s += 8;
+  snprintf(out, cap, "%s", s);
+}
+
+/* Runs task i and renders its row as one JSON line (malloc'd), the form in
+ * which it is journalled and sent; every driver reads it back from there,
+ * so rows are the same bytes whichever way they travelled. */
+static char *run_task(const sweep *s, size_t i, FILE *devnull) {
+  const plan *p = s->p;
+  char *args[2 * p->nax + 3], names[72 * (p->nax ? p->nax : 1)];
+  int argc = task_argv(p, i, args, names);
+  const char *v[p->nax ? p->nax : 1];
+  plan_task(p, i, v);
+  jrow r = {0};
+  char *key = task_key(p, i);
+  int bad = !key || jrow_add_num(&r, "task", (double)i) || jrow_add_str(&r, "key", key);
+  free(key);
+  char *ebuf = NULL;
+  size_t en = 0;
+  FILE *errf = open_memstream(&ebuf, &en);
+  jrow res = {0};
+  take_ctx t = {&res, 0};
+  cli_take take = {take_scalars, &t};
+  int rc = errf ? cli_run_line(argc, args, s->models, devnull, errf, &take, 0) : EXIT_NUM;
+  if (errf) fclose(errf);
+  char msg[512] = "";
+  if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
+  free(ebuf);
+  bad |= jrow_add_str(&r, "status", rc == EXIT_OK && !t.oom ? "ok" : "failed") ||
+         jrow_add_num(&r, "exit", rc) || jrow_add_str(&r, "message", rc ? msg : "");
+  for (size_t a = 0; a < p->nax && !bad; a++)
+    bad = jrow_is_number(v[a]) ? jrow_add(&r, p->ax[a].key, v[a])
+                               : jrow_add_str(&r, p->ax[a].key, v[a]);
+  for (size_t k = 0; k < res.n && !bad; k++) bad = jrow_add(&r, res.key[k], res.val[k]);
+  jrow_free(&res);
+  char *line = NULL;
+  size_t ln = 0;
+  FILE *fp = bad ? NULL : open_memstream(&line, &ln);
+  if (fp) {
+    jrow_write_json(&r, fp);
+    if (fclose(fp)) free(line), line = NULL;
+  }
+  jrow_free(&r);
+  return line;
+}
+
+static void fmt_time(char *buf, size_t n, double s) {
+  long t = (long)(s + 0.5);
+  if (t >= 3600) snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else snprintf(buf, n, "%ld:%02ld", t / 60, t % 60);
+}
+
+/* Under the lock: the progress line, rate-limited (the last always). */
+static void progress(sweep *s) {
+  double t = now_s();
+  if (!(s->progress > 0) || (t - s->last < s->progress && s->done < s->p->ntasks)) return;
+  s->last = t;
+  double el = t - s->t0, run = (double)(s->done - s->reused);
+  char a[32], b[32] = "?";
+  fmt_time(a, sizeof a, el);
+  if (run > 0) fmt_time(b, sizeof b, el / run * (double)(s->p->ntasks - s->done));
+  fprintf(stderr, "sqwell sweep: %zu/%zu tasks done (%zu failed), elapsed %s, ETA %s\n",
+          s->done, s->p->ntasks, s->failed, a, b);
+  fflush(stderr);
+}
+
+/* Files a finished row (a JSON line): journal, store, count.  Under the lock. */
+static void file_row(sweep *s, size_t i, const char *line) {
+  jrow r;
+  if (!line || jrow_parse(line, &r)) {
+    s->oom = 1;
+    return;
+  }
+  if (s->journal) { /* the row is on disk before it counts as done */
+    fputs(line, s->journal);
+    fputc('\n', s->journal);
+    if (fflush(s->journal) || fsync(fileno(s->journal))) s->oom = 1;
+  }
+  s->rows[i] = r;
+  s->done++;
+  const char *st = jrow_get(&r, "status");
+  if (!st || strcmp(st, "\"ok\"")) s->failed++;
+  progress(s);
+}
+
+/* The next task not done, or ntasks. Under the lock. */
+static size_t next_task(sweep *s) {
+  while (s->next < s->p->ntasks && s->rows[s->next].n) s->next++;
+  return s->next < s->p->ntasks ? s->next++ : s->p->ntasks;
+}
+
+static void *worker(void *vs) {
+  sweep *s = vs;
+  FILE *devnull = fopen("/dev/null", "w");
+  for (;;) {
+    pthread_mutex_lock(&s->lock);
+    size_t i = s->oom ? s->p->ntasks : next_task(s);
+    pthread_mutex_unlock(&s->lock);
+    if (i == s->p->ntasks) break;
+    char *line = run_task(s, i, devnull);
+    pthread_mutex_lock(&s->lock);
+    file_row(s, i, line);
+    pthread_mutex_unlock(&s->lock);
+    free(line);
+  }
+  if (devnull) fclose(devnull);
+  return NULL;
+}
+
+static int run_threads(sweep *s, int jobs) {
+  pthread_t th[1024];
+  int started = 0;
+  for (; started < jobs; started++)
+    if (pthread_create(&th[started], NULL, worker, s)) break;
+  if (started == 0) worker(s);
+  for (int k = 0; k < started; k++) pthread_join(th[k], NULL);
+  return s->oom ? -1 : 0;
+}
+
+/* Rank 0 hands out task numbers and files the rows the others send. */
+static int run_master(sweep *s, const cli_transport *t) {
+  int active = t->size - 1;
+  while (active > 0) {
+    int from, tag;
+    char *buf;
+    size_t n;
+    if (t->recv(-1, &from, &tag, &buf, &n)) return -1;
+    if (tag == TAG_RESULT) {
+      size_t i;
+      char *sp = strchr(buf, ' ');
+      if (sp && sscanf(buf, "%zu", &i) == 1 && i < s->p->ntasks) file_row(s, i, sp + 1);
+      else s->oom = 1;
+    }
+    free(buf);
+    size_t i = s->oom ? s->p->ntasks : next_task(s);
+    char msg[32];
+    snprintf(msg, sizeof msg, "%zu", i);
+    if (i == s->p->ntasks) {
+      if (t->send(from, TAG_STOP, "", 0)) return -1;
+      active--;
+    } else if (t->send(from, TAG_TASK, msg, strlen(msg))) {
+      return -1;
+    }
+  }
+  return s->oom ? -1 : 0;
+}
+
+static int run_worker(sweep *s, const cli_transport *t) {
+  FILE *devnull = fopen("/dev/null", "w");
+  int rc = t->send(0, TAG_READY, "", 0);
+  while (rc == 0) {
+    int from, tag;
+    char *buf;
+    size_t n, i;
+    if ((rc = t->recv(0, &from, &tag, &buf, &n))) break;
+    int stop = tag != TAG_TASK || sscanf(buf, "%zu", &i) != 1 || i >= s->p->ntasks;
+    free(buf);
+    if (stop) break;
+    char *line = run_task(s, i, devnull);
+    char *msg = NULL;
+    size_t mn = 0;
+    FILE *fp = open_memstream(&msg, &mn);
+    if (fp) fprintf(fp, "%zu %s", i, line ? line : "");
+    if (!fp || fclose(fp)) rc = -1;
+    else rc = t->send(0, TAG_RESULT, msg, strlen(msg));
+    free(msg);
+    free(line);
+  }
+  if (devnull) fclose(devnull);
+  return rc;
+}
+
+/* Rows of an earlier run of the same plan from the journal: lines whose
+ * task number and key match, with status ok (failed ones run again). */
+static void resume(sweep *s, const char *path) {
+  FILE *fp = fopen(path, "r");
+  if (!fp) return;
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t len;
+  while ((len = getline(&line, &cap, fp)) > 0) {
+    jrow r;
+    if (line[len - 1] != '\n' || jrow_parse(line, &r)) continue; /* cut by a kill */
+    const char *ti = jrow_get(&r, "task"), *st = jrow_get(&r, "status");
+    char *end;
+    double x = ti ? strtod(ti, &end) : -1;
+    size_t i = x >= 0 && x < (double)s->p->ntasks ? (size_t)x : s->p->ntasks;
+    char *key = i < s->p->ntasks ? task_key(s->p, i) : NULL;
+    const char *k = jrow_get(&r, "key");
+    char *want = NULL;
+    size_t wn = 0;
+    FILE *m = key ? open_memstream(&want, &wn) : NULL;
+    if (m) out_json_str(key, m), fclose(m);
+    if (want && k && strcmp(k, want) == 0 && st && strcmp(st, "\"ok\"") == 0 &&
+        !s->rows[i].n) {
+      s->rows[i] = r;
+      s->done++, s->reused++;
+    } else {
+      jrow_free(&r);
+    }
+    free(key);
+    free(want);
+  }
+  free(line);
+  fclose(fp);
+}
+
+/* ---- the result: tasks and ensemble means ------------------------------ */
+
+static int is_seed_axis(const char *key) { return strcmp(key, "seed") == 0; }
+
+/* Tasks i and j are at the same parameter point: every axis but the seed. */
+static int same_point(const sweep *s, size_t i, size_t j) {
+  const char *a[s->p->nax ? s->p->nax : 1], *b[s->p->nax ? s->p->nax : 1];
+  plan_task(s->p, i, a);
+  plan_task(s->p, j, b);
+  for (size_t k = 0; k < s->p->nax; k++)
+    if (!is_seed_axis(s->p->ax[k].key) && strcmp(a[k], b[k])) return 0;
+  return 1;
+}
+
+static int ok_row(const jrow *r) {
+  const char *st = jrow_get(r, "status");
+  return st && strcmp(st, "\"ok\"") == 0;
+}
+
+static int num(const jrow *r, const char *key, double *x) {
+  const char *t = jrow_get(r, key);
+  if (!t || !jrow_is_number(t)) return 0;
+  *x = strtod(t, NULL);
+  return 1;
+}
+
+/* The point of task `first` over the tasks of its point: each output X
+ * with an X_err gets the mean, X_err = t(68 %, M-1) s / sqrt(M) from the
+ * seeds' scatter, and X_chi2 = sum (x - mean)^2 / err^2 / (M - 1) (the
+ * seeds against their own errors; near 1 when those are honest). */
+static int point_row(const sweep *s, size_t first, const char *skip, jrow *out) {
+  const plan *p = s->p;
+  const char *v[p->nax ? p->nax : 1];
+  plan_task(p, first, v);
+  int bad = 0;
+  for (size_t a = 0; a < p->nax && !bad; a++)
+    if (!is_seed_axis(p->ax[a].key))
+      bad = jrow_is_number(v[a]) ? jrow_add(out, p->ax[a].key, v[a])
+                                 : jrow_add_str(out, p->ax[a].key, v[a]);
+  size_t m = 0, nf = 0;
+  const jrow *proto = NULL;
+  for (size_t i = first; i < p->ntasks; i++)
+    if (same_point(s, first, i)) {
+      if (ok_row(&s->rows[i])) m++, proto = proto ? proto : &s->rows[i];
+      else nf++;
+    }
+  bad = bad || jrow_add_num(out, "seeds", (double)m) || jrow_add_num(out, "failed", (double)nf);
+  for (size_t k = 0; proto && k < proto->n && !bad; k++) {
+    const char *key = proto->key[k];
+    char ekey[160];
+    if (strstr(skip, key) || strlen(key) > 140) continue;
+    snprintf(ekey, sizeof ekey, "%s_err", key);
+    double x, e;
+    if (!num(proto, key, &x) || !num(proto, ekey, &e)) continue;
+    double sum = 0, sum2 = 0, chi = 0;
+    size_t n = 0, nchi = 0;
+    for (size_t i = first; i < p->ntasks; i++) {
+      if (!same_point(s, first, i) || !ok_row(&s->rows[i])) continue;
+      if (!num(&s->rows[i], key, &x)) continue;
+      sum += x, sum2 += x * x, n++;
+    }
+    double mean = n ? sum / (double)n : NAN, err = NAN, chi2 = NAN;
+    if (n >= 2) {
+      double var = (sum2 - (double)n * mean * mean) / (double)(n - 1);
+      err = gsl_cdf_tdist_Pinv(0.841344746068543, (double)(n - 1)) * sqrt(var > 0 ? var : 0) /
+            sqrt((double)n);
+      for (size_t i = first; i < p->ntasks; i++) {
+        if (!same_point(s, first, i) || !ok_row(&s->rows[i])) continue;
+        if (num(&s->rows[i], key, &x) && num(&s->rows[i], ekey, &e) && e > 0)
+          chi += (x - mean) * (x - mean) / (e * e), nchi++;
+      }
+      chi2 = nchi == n ? chi / (double)(n - 1) : NAN;
+    } else if (n == 1) {
+      num(proto, ekey, &err);
+    }
+    char ckey[160];
+    snprintf(ckey, sizeof ckey, "%s_chi2", key);
+    bad = jrow_add_num(out, key, mean) || jrow_add_num(out, ekey, err) ||
+          jrow_add_num(out, ckey, chi2);
+  }
+  return bad ? -1 : 0;
+}
+
+/* Writes the whole result: JSON (tasks and points) or CSV/text (one table
+ * with a "list" column, as every sqwell document with two lists). */
+static int write_result(const sweep *s, out_format fmt, FILE *fp) {
+  const plan *p = s->p;
+  size_t np = 0;
+  jrow *pts = calloc(p->ntasks, sizeof *pts);
+  if (!pts) return -1;
+  /* the keys a point must not average: the row's bookkeeping */
+  const char *skip = " task key status exit message seed ";
+  for (size_t i = 0; i < p->ntasks; i++) {
+    int seen = 0;
+    for (size_t j = 0; j < i && !seen; j++) seen = same_point(s, i, j);
+    if (!seen && point_row(s, i, skip, &pts[np++])) {
+      for (size_t k = 0; k < np; k++) jrow_free(&pts[k]);
+      free(pts);
+      return -1;
+    }
+  }
+  if (fmt == FMT_JSON) {
+    fprintf(fp, "{\"plan\": ");
+    out_json_str(s->plan_path, fp);
+    fprintf(fp, ", \"command\": ");
+    out_json_str(p->command, fp);
+    fprintf(fp, ", \"version\": \"%s\", \"tasks_total\": %zu, \"failed\": %zu,\n\"tasks\": [\n",
+            sqw_version(), p->ntasks, s->failed);
+    for (size_t i = 0; i < p->ntasks; i++) {
+      jrow_write_json(&s->rows[i], fp);
+      fputs(i + 1 < p->ntasks ? ",\n" : "\n", fp);
+    }
+    fputs("],\n\"points\": [\n", fp);
+    for (size_t i = 0; i < np; i++) {
+      jrow_write_json(&pts[i], fp);
+      fputs(i + 1 < np ? ",\n" : "\n", fp);
+    }
+    fputs("]}\n", fp);
+  } else {
+    /* the columns: every key of the tasks, then of the points, in order */
+    jrow cols = {0};
+    int bad = jrow_add(&cols, "list", "");
+    for (size_t i = 0; i < p->ntasks; i++)
+      for (size_t k = 0; k < s->rows[i].n; k++) bad |= jrow_add(&cols, s->rows[i].key[k], "");
+    for (size_t i = 0; i < np; i++)
+      for (size_t k = 0; k < pts[i].n; k++) bad |= jrow_add(&cols, pts[i].key[k], "");
+    const char *sep = fmt == FMT_CSV ? "," : " ";
+    for (size_t c = 0; c < cols.n; c++) fprintf(fp, "%s%s", c ? sep : "", cols.key[c]);
+    fputc('\n', fp);
+    for (int l = 0; l < 2; l++) {
+      const jrow *rs = l ? pts : s->rows;
+      size_t n = l ? np : p->ntasks;
+      for (size_t i = 0; i < n; i++) {
+        fputs(l ? "points" : "tasks", fp);
+        for (size_t c = 1; c < cols.n; c++) {
+          fputs(sep, fp);
+          const char *t = jrow_get(&rs[i], cols.key[c]);
+          if (fmt == FMT_TEXT && (!t || strcmp(t, "null") == 0)) fputs("-", fp);
+          else jrow_write_cell(t, fp);
+        }
+        fputc('\n', fp);
+      }
+    }
+    jrow_free(&cols);
+    if (bad) {
+      for (size_t k = 0; k < np; k++) jrow_free(&pts[k]);
+      free(pts);
+      return -1;
+    }
+  }
+  for (size_t k = 0; k < np; k++) jrow_free(&pts[k]);
+  free(pts);
+  return ferror(fp) ? -1 : 0;
+}
+
+/* Every task's checks before anything runs: a bad value in the plan is
+ * named with its task, and nothing is computed. */
+static int check_tasks(const sweep *s) {
+  const plan *p = s->p;
+  if (strcmp(p->command, "sweep") == 0 || strcmp(p->command, commands[0]->name) == 0) {
+    fprintf(stderr, "sqwell: %s: command = %s cannot be swept: give a command that "
+                    "computes (md, shear, steady, bagnold, ...)\n", s->plan_path, p->command);
+    return EXIT_USAGE;
+  }
+  for (size_t i = 0; i < p->ntasks; i++) {
+    char *args[2 * p->nax + 3], names[72 * (p->nax ? p->nax : 1)];
+    int argc = task_argv(p, i, args, names);
+    char *ebuf = NULL;
+    size_t en = 0;
+    FILE *errf = open_memstream(&ebuf, &en);
+    if (!errf) return EXIT_NUM;
+    int rc = cli_run_line(argc, args, s->models, NULL, errf, NULL, 1);
+    fclose(errf);
+    if (rc) {
+      char *key = task_key(p, i), msg[512] = "";
+      last_message(ebuf, strlen(ebuf), msg, sizeof msg);
+      /* option errors are printed as they are parsed (above this line) */
+      fprintf(stderr, "sqwell: %s: task %zu (%s): %s\n", s->plan_path, i, key ? key : "",
+              msg[0] ? msg : "refused (the option named above)");
+      free(key);
+      free(ebuf);
+      return rc;
+    }
+    free(ebuf);
+  }
+  return EXIT_OK;
+}
+
+static int check_sweep(cli_ctx *cx) {
+  (void)cx;
+  return EXIT_OK;
+}
+
+static int cmd_sweep(cli_ctx *cx, doc *d) {
+  (void)d;
+  const sweep_args *a = cx->args;
+  const cli_transport *t = cx->models->transport;
+  plan p;
+  if (plan_read(a->plan, &p)) {
+    if (t && t->size > 1) t->all_ok(0); /* every rank says once whether it goes on */
+    return EXIT_USAGE;
+  }
+  sweep s;
+  memset(&s, 0, sizeof s);
+  s.p = &p;
+  s.plan_path = a->plan;
+  s.models = cx->models;
+  s.progress = a->progress;
+  s.t0 = s.last = now_s();
+  int rc = check_tasks(&s), started = 0;
+  char *jpath = NULL, *tmp = NULL;
+  if (rc) goto out;
+  if (!(s.rows = calloc(p.ntasks, sizeof *s.rows)) || pthread_mutex_init(&s.lock, NULL)) {
+    rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
+    goto out;
+  }
+  int master = !t || t->rank == 0;
+  if (a->output && master) {
+    size_t n = strlen(a->output) + 40;
+    jpath = malloc(n), tmp = malloc(n);
+    if (!jpath || !tmp) {
+      rc = EXIT_NUM;
+      goto out;
+    }
+    snprintf(jpath, n, "%s.journal", a->output);
+    snprintf(tmp, n, "%s.tmp.%ld", a->output, (long)getpid());
+    resume(&s, jpath);
+    if (s.reused)
+      fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s\n", s.reused,
+              p.ntasks, jpath);
+    if (!(s.journal = fopen(jpath, "a"))) {
+      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
+      rc = EXIT_USAGE;
+      goto out;
+    }
+  }
+  started = 1;
+  if (t && t->size > 1 && !t->all_ok(1)) { /* another rank gave up */
+    rc = EXIT_NUM;
+    goto out;
+  }
+  int st = !t || t->size == 1 ? run_threads(&s, (int)a->jobs)
+           : master          ? run_master(&s, t)
+                             : run_worker(&s, t);
+  if (st) {
+    fprintf(stderr, "sqwell: sweep: %s\n", s.oom ? "out of memory or a failed journal write"
+                                                  : "the ranks lost contact");
+    rc = EXIT_NUM;
+    goto out;
+  }
+  if (!master) { /* the others' rows went to rank 0 */
+    rc = EXIT_SUMMARY_PRINTED;
+    goto out;
+  }
+  FILE *fp = a->output ? fopen(tmp, "w") : (cx->out ? cx->out : stdout);
+  if (!fp) {
+    fprintf(stderr, "sqwell: --output: cannot write '%s'\n", tmp);
+    rc = EXIT_USAGE;
+    goto out;
+  }
+  int bad = write_result(&s, cx->format, fp);
+  if (a->output) {
+    bad |= fflush(fp) != 0 || fsync(fileno(fp)) != 0;
+    bad |= fclose(fp) != 0;
+    if (bad || rename(tmp, a->output)) {
+      unlink(tmp);
+      fprintf(stderr, "sqwell: --output: error writing '%s'\n", a->output);
+      rc = EXIT_NUM;
+      goto out;
+    }
+    fclose(s.journal), s.journal = NULL;
+    unlink(jpath); /* the output holds every row now */
+  } else if (bad) {
+    rc = EXIT_WRITE_FAILED;
+    goto out;
+  }
+  rc = s.failed ? EXIT_NUM : EXIT_OK;
+  if (s.failed)
+    fprintf(stderr, "sqwell sweep: %zu of %zu tasks failed (their rows say why)\n", s.failed,
+            p.ntasks);
+  if (rc == EXIT_OK) rc = EXIT_SUMMARY_PRINTED;
+out:
+  if (t && t->size > 1 && !started) t->all_ok(0);
+  if (s.journal) fclose(s.journal);
+  if (s.rows) {
+    for (size_t i = 0; i < p.ntasks; i++) jrow_free(&s.rows[i]);
+    free(s.rows);
+    pthread_mutex_destroy(&s.lock);
+  }
+  free(jpath);
+  free(tmp);
+  plan_free(&p);
+  return rc;
+}
+
+const command cmd_sweep_def = {
+    "sweep", "every task of a plan (a grid of options x seeds) on threads or MPI ranks",
+    CMD_OPTS(sweep_opts, sweep_args), FMT_JSON, MODEL_NONE, check_sweep, cmd_sweep};

@@ -1,0 +1,130 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# CLI tests of `sqwell sweep` (docs/sweep.md): rows equal to the commands
+# run alone, the same bytes whatever --jobs, kill -9 and resume, a failing
+# task reported in its row, plans refused before anything runs, and the
+# ensemble means against an independent computation (awk).  Usage:
+# tests/cli_sweep.sh CLI [MPIRUN_BINARY]: with the second argument (the
+# sqwell-mpi binary) the same plans also run under mpirun -n 2 and -n 3.
+. "$(dirname "$0")/cli_lib.sh"
+MPI_BIN=${2:-}
+case $S in /*) ;; *) S=$PWD/$S ;; esac
+case $MPI_BIN in /* | "") ;; *) MPI_BIN=$PWD/$MPI_BIN ;; esac
+cd "$tmp" || exit 1
+# a field of a JSON row: num FILE TASK KEY (the task's line)
+field() { grep "\"task\": $2," "$1" | grep -o "\"$3\": [^,}]*" | head -n 1 | sed 's/^[^:]*: //'; }
+# the first value of KEY in a document: first FILE KEY
+first() { grep -o "\"$2\": [^,}]*" "$1" | head -n 1 | sed 's/^[^:]*: //'; }
+
+cat >theory.plan <<'P'
+# Bagnold at two e and two rates
+command = bagnold
+e = 0.99, 0.9
+gammadot = 0.1, 1
+P
+"$S" sweep --plan theory.plan >theory.json 2>err; rc=$?
+[ "$rc" -eq 0 ] && ok || bad "theory sweep exit $rc: $(cat err)"
+# task 3 is e = 0.9, gammadot = 1 (the last axis varies fastest)
+"$S" --e 0.9 bagnold --gammadot 1 --format json >alone.json
+want=$(first alone.json T)
+got=$(field theory.json 3 T)
+[ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "task 3 T '$got', sqwell bagnold alone says '$want'"
+[ "$(grep -c '"status": "ok"' theory.json)" -eq 4 ] && ok || bad "theory: 4 ok rows"
+
+cat >md.plan <<'P'
+command = md
+cells = 3
+time = 30
+sample = 2
+discard = 10
+gammadot = 0.5, 1
+seed = 1..3
+P
+"$S" sweep --plan md.plan --jobs 1 --output j1.json 2>err1; rc1=$?
+"$S" sweep --plan md.plan --jobs 2 --output j2.json 2>err2; rc2=$?
+[ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && ok || bad "md sweeps exit $rc1 $rc2: $(cat err1 err2)"
+cmp -s j1.json j2.json && ok || bad "--jobs 1 and --jobs 2 differ"
+[ ! -e j1.json.journal ] && ! ls j1.json.tmp.* >/dev/null 2>&1 && ok || bad "journal or temporary left after success"
+[ "$(grep -c '"status": "ok"' j1.json)" -eq 6 ] && ok || bad "md: 6 ok rows"
+# a row is what md alone prints (task 4: gammadot 1, seed 2)
+"$S" md --cells 3 --time 30 --sample 2 --discard 10 --gammadot 1 --seed 2 --format json >alone.json
+want=$(first alone.json T)
+got=$(field j1.json 4 T)
+[ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "md task 4 T '$got', md alone '$want'"
+# the point of gammadot 1: mean, t-error and chi2 of its 3 seeds, by awk
+# (Student's t at 68.27 % for 2 degrees of freedom: (2p-1)/sqrt(2p(1-p)))
+for k in 3 4 5; do echo "$(field j1.json $k T) $(field j1.json $k T_err)"; done >seeds
+line=$(grep '"points"' -A 3 j1.json | grep '"gammadot": 1,')
+echo "$line" >point
+pm=$(first point T) pe=$(first point T_err) pc=$(first point T_chi2)
+awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
+  { x[NR] = $1; e[NR] = $2; s += $1 }
+  END { m = s / NR; for (i = 1; i <= NR; i++) { v += (x[i] - m)^2; c += (x[i] - m)^2 / e[i]^2 }
+        v /= NR - 1; p = 0.841344746068543; t = (2*p - 1) / sqrt(2*p*(1 - p))
+        err = t * sqrt(v / NR); chi = c / (NR - 1)
+        bad = (m - pm)^2 > (1e-12 * m)^2 || (err - pe)^2 > (1e-9 * err)^2 || (chi - pc)^2 > (1e-9 * chi)^2
+        if (bad) { printf "mean %.17g/%s err %.17g/%s chi2 %.17g/%s\n", m, pm, err, pe, chi, pc; exit 1 } }' seeds \
+  && ok || bad "ensemble point of gammadot 1 against awk"
+
+# kill -9 in the middle, then the same command again: the same bytes
+"$S" sweep --plan md.plan --output k.json 2>/dev/null &
+pid=$!
+i=0
+while [ "$i" -lt 200 ] && [ "$(cat k.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.05; i=$((i + 1)); done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+n=$(wc -l <k.json.journal 2>/dev/null || echo 0)
+[ ! -e k.json ] && [ "$n" -ge 2 ] && [ "$n" -lt 6 ] && ok || bad "killed sweep: output exists or journal has $n lines"
+"$S" sweep --plan md.plan --output k.json 2>kerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" kerr && ok || bad "resume exit $rc: $(cat kerr)"
+cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one"
+# a journal line cut mid-row (kill during the write) is not a done task
+printf '{"task": 0, "key": "md --cells 3' >cut.json.journal
+"$S" sweep --plan md.plan --output cut.json 2>cerr && cmp -s cut.json j1.json && ok ||
+  bad "a cut journal line: $(cat cerr)"
+
+# a task that fails when it runs is a row, the others go on, exit 3
+cat >fail.plan <<'P'
+command = steady
+T = 0.001, 1
+P
+"$S" sweep --plan fail.plan >f.json 2>ferr; rc=$?
+[ "$rc" -eq 3 ] && grep -q '"failed": 1' f.json && [ "$(grep -c '"status": "ok"' f.json)" -eq 1 ] && ok ||
+  bad "failing task: exit $rc: $(cat ferr)"
+grep '"task": 0,' f.json | grep -q 'no steady state' && ok || bad "the failed row says why"
+
+# plans refused before anything runs, naming the line or the task
+printf 'e = 0.9\n' >p1; expect_fail 2 "no 'command" sweep --plan p1
+printf 'command = md\nbogus line\n' >p2; expect_fail 2 "p2:2" sweep --plan p2
+printf 'command = md\ne = 0.9\ne = 0.8\n' >p3; expect_fail 2 "e given twice" sweep --plan p3
+printf 'command = md\ngammadot = 0.1, -1\n' >p4; expect_fail 2 "task 1 (md --gammadot -1)" sweep --plan p4
+grep -q -- "--gammadot = -1 is out of range" "$tmp/err" && ok || bad "p4: the option's message"
+printf 'command = md\nfoo = 1\n' >p5; expect_fail 2 "unknown option --foo" sweep --plan p5
+printf 'command = sweep\n' >p6; expect_fail 2 "cannot be swept" sweep --plan p6
+printf 'command = md\nseed = 5..1\n' >p7; expect_fail 2 "a..b" sweep --plan p7
+printf 'command = md\ncells = 3\nseed = 1..1000\ngammadot = 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 2\ne = 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.99\nlambda = 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2\n' >p8
+expect_fail 2 "more than 1000000 tasks" sweep --plan p8
+expect_fail 2 "plan" sweep --plan /nonexistent/plan
+expect_fail 2 "jobs" sweep --plan md.plan --jobs 0
+# CSV: one table, a list column, tasks then points
+"$S" --format csv sweep --plan theory.plan >t.csv
+[ "$(head -n 1 t.csv | cut -d, -f1)" = list ] && [ "$(grep -c '^tasks,' t.csv)" -eq 4 ] &&
+  [ "$(grep -c '^points,' t.csv)" -eq 4 ] && ok || bad "CSV layout: $(head -n 2 t.csv)"
+
+if [ -n "$MPI_BIN" ]; then
+  for np in 2 3; do
+    mpirun --allow-run-as-root --oversubscribe -n "$np" "$MPI_BIN" sweep --plan md.plan --output m$np.json 2>merr; rc=$?
+    [ "$rc" -eq 0 ] && cmp -s m$np.json j1.json && ok || bad "mpirun -n $np: exit $rc or rows differ: $(cat merr)"
+  done
+  mpirun --allow-run-as-root --oversubscribe -n 2 "$MPI_BIN" sweep --plan fail.plan --output mf.json 2>/dev/null; rc=$?
+  [ "$rc" -eq 3 ] && grep -q '"failed": 1' mf.json && ok || bad "mpirun failing task: exit $rc"
+  # killed under MPI, resumed by the threaded driver: the same bytes
+  mpirun --allow-run-as-root --oversubscribe -n 3 "$MPI_BIN" sweep --plan md.plan --output mk.json 2>/dev/null &
+  pid=$!
+  i=0
+  while [ "$i" -lt 200 ] && [ "$(cat mk.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.05; i=$((i + 1)); done
+  kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+  pkill -9 -f "sweep --plan md.plan --output mk.json" 2>/dev/null
+  "$S" sweep --plan md.plan --output mk.json 2>/dev/null && cmp -s mk.json j1.json && ok ||
+    bad "MPI kill and threaded resume differ"
+fi
+summary
