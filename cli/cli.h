@@ -106,7 +106,7 @@ int sqwell_main(int argc, char **argv, const cli_models *models);
  * of a successful run, before the arguments its strings may point into
  * are freed. */
 typedef struct cli_take {
-  void (*fn)(const doc *d, void *ctx);
+  void (*fn)(doc *d, out_format fmt, void *ctx);
   void *ctx;
 } cli_take;
 /* Runs one command line (argv[0] is ignored) in-process, as sqwell_main

@@ -58,6 +58,8 @@ static int add_range(plan_axis *a, const char *s) {
 }
 
 void plan_free(plan *p) {
+  for (size_t i = 0; i < p->nlines; i++) free(p->lines[i].text), free(p->lines[i].out);
+  free(p->lines);
   for (size_t i = 0; i < p->nax; i++) {
     for (size_t j = 0; j < p->ax[i].n; j++) free(p->ax[i].vals[j]);
     free(p->ax[i].vals);
@@ -102,6 +104,22 @@ int plan_read(const char *path, plan *p) {
     }
     *eq = 0;
     char *key = trim(l), *val = trim(eq + 1);
+    if (strncmp(key, "task", 4) == 0 && (key[4] == 0 || isspace((unsigned char)key[4]))) {
+      char *out = trim(key + 4);
+      plan_line *nl = realloc(p->lines, (p->nlines + 1) * sizeof *nl);
+      if (!nl) {
+        rc = fail(path, line, "out of memory%s", "");
+        break;
+      }
+      p->lines = nl;
+      plan_line *t = &p->lines[p->nlines++];
+      t->text = strdup(val);
+      t->out = *out ? strdup(out) : NULL;
+      if (!t->text || (*out && !t->out)) rc = fail(path, line, "out of memory%s", "");
+      else if (!*val) rc = fail(path, line, "a task needs a command line%s", "");
+      else if (p->nlines > PLAN_MAX_TASKS) rc = fail(path, line, "more than 1000000 tasks%s", "");
+      continue;
+    }
     for (char *c = key; *c; c++)
       if (!(isalnum((unsigned char)*c) || *c == '-' || *c == '_')) {
         rc = fail(path, line, "'%.40s' is not an option name", key);
@@ -150,7 +168,10 @@ int plan_read(const char *path, plan *p) {
     }
   }
   free(text);
-  if (rc == 0 && !p->command) rc = fail(path, 0, "no 'command = ...' line%s", "");
+  if (rc == 0 && p->nlines && (p->command || p->nax))
+    rc = fail(path, 0, "a plan is either 'task = ...' lines or a command and its grid, "
+                       "not both%s", "");
+  if (rc == 0 && !p->nlines && !p->command) rc = fail(path, 0, "no 'command = ...' line%s", "");
   size_t tasks = 1;
   for (size_t i = 0; rc == 0 && i < p->nax; i++) {
     if (tasks > PLAN_MAX_TASKS / p->ax[i].n) rc = fail(path, line, "more than 1000000 tasks%s", "");
@@ -160,13 +181,73 @@ int plan_read(const char *path, plan *p) {
     plan_free(p);
     return -1;
   }
-  p->ntasks = tasks;
+  p->ntasks = p->nlines ? p->nlines : tasks;
   return 0;
 }
 
-void plan_task(const plan *p, size_t task, const char **vals) {
-  for (size_t i = p->nax; i-- > 0;) {
-    vals[i] = p->ax[i].vals[task % p->ax[i].n];
-    task /= p->ax[i].n;
+void plan_argv_free(char **argv) {
+  if (!argv) return;
+  for (char **a = argv + 1; *a; a++) free(*a);
+  free(argv);
+}
+
+int plan_argv(const plan *p, size_t task, char ***argv, int *argc, const char **out) {
+  size_t cap = 2 * p->nax + 3;
+  if (p->nlines) {
+    cap = 2;
+    for (const char *c = p->lines[task].text; *c; c++) cap += isspace((unsigned char)*c) != 0;
+    cap += 1;
   }
+  char **a = calloc(cap, sizeof *a);
+  if (!a) return -1;
+  int k = 0;
+  a[k++] = "sqwell";
+  *out = NULL;
+  if (p->nlines) {
+    *out = p->lines[task].out;
+    const char *c = p->lines[task].text;
+    for (;;) { /* words split at white space: a file name holds none */
+      while (isspace((unsigned char)*c)) c++;
+      if (!*c) break;
+      const char *w = c;
+      while (*c && !isspace((unsigned char)*c)) c++;
+      if (!(a[k++] = strndup(w, (size_t)(c - w)))) goto oom;
+    }
+  } else {
+    size_t t = task;
+    const char *vals[p->nax ? p->nax : 1];
+    for (size_t i = p->nax; i-- > 0;) {
+      vals[i] = p->ax[i].vals[t % p->ax[i].n];
+      t /= p->ax[i].n;
+    }
+    if (!(a[k++] = strdup(p->command))) goto oom;
+    for (size_t i = 0; i < p->nax; i++) {
+      size_t n = strlen(p->ax[i].key) + 3;
+      if (!(a[k] = malloc(n))) goto oom;
+      snprintf(a[k++], n, "--%s", p->ax[i].key);
+      if (!(a[k++] = strdup(vals[i]))) goto oom;
+    }
+  }
+  a[k] = NULL;
+  *argv = a, *argc = k;
+  return 0;
+oom:
+  plan_argv_free(a);
+  return -1;
+}
+
+char *plan_key(const plan *p, size_t task) {
+  char **a;
+  int n;
+  const char *out;
+  if (plan_argv(p, task, &a, &n, &out)) return NULL;
+  size_t len = 1;
+  for (int i = 1; i < n; i++) len += strlen(a[i]) + 1;
+  char *key = malloc(len);
+  if (key) {
+    key[0] = 0;
+    for (int i = 1; i < n; i++) strcat(strcat(key, i > 1 ? " " : ""), a[i]);
+  }
+  plan_argv_free(a);
+  return key;
 }

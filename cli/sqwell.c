@@ -292,7 +292,7 @@ static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int 
   doc_init(&d);
   rc = cmd->run(cx, &d);
   if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
-  else if (rc == EXIT_OK && take) take->fn(&d, take->ctx);
+  else if (rc == EXIT_OK && take) take->fn(&d, cx->format, take->ctx);
   else if (rc == EXIT_OK && doc_render(&d, cx->format, cx->out ? cx->out : stdout))
     rc = render_failed(&d);
   doc_free(&d);

@@ -62,44 +62,39 @@ static double now_s(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The task's identity in a journal: the command and every axis value. */
-static char *task_key(const plan *p, size_t task) {
-  const char *v[p->nax ? p->nax : 1];
-  plan_task(p, task, v);
-  char *buf = NULL;
-  size_t n = 0;
-  FILE *fp = open_memstream(&buf, &n);
-  if (!fp) return NULL;
-  fprintf(fp, "%s", p->command);
-  for (size_t i = 0; i < p->nax; i++) fprintf(fp, " --%s %s", p->ax[i].key, v[i]);
-  if (fclose(fp)) {
-    free(buf);
-    return NULL;
+/* The task's parameters into its row, as typed: the command word and
+ * every option, the seed left out when skip_seed (a point's row). */
+static int add_params(jrow *r, char **argv, int argc, int skip_seed) {
+  int bad = 0;
+  for (int k = 1; k < argc && !bad; k++) {
+    const char *w = argv[k];
+    if (strncmp(w, "--", 2) != 0) {
+      bad = jrow_add_str(r, "command", w);
+      continue;
+    }
+    char name[72];
+    const char *eq = strchr(w + 2, '='), *val;
+    size_t n = eq ? (size_t)(eq - w - 2) : strlen(w + 2);
+    if (n >= sizeof name) continue; /* refused by the checks before */
+    memcpy(name, w + 2, n);
+    name[n] = 0;
+    if (eq) val = eq + 1;
+    else if (k + 1 < argc) val = argv[++k];
+    else continue;
+    if (skip_seed && strcmp(name, "seed") == 0) continue;
+    bad = jrow_is_number(val) ? jrow_add(r, name, val) : jrow_add_str(r, name, val);
   }
-  return buf;
-}
-
-/* argv of a task: "sqwell --key value ... COMMAND" (into args[2 nax + 2]). */
-static int task_argv(const plan *p, size_t task, char **args, char *names) {
-  const char *v[p->nax ? p->nax : 1];
-  plan_task(p, task, v);
-  int k = 0;
-  args[k++] = "sqwell";
-  for (size_t i = 0; i < p->nax; i++) {
-    char *name = names + i * 72;
-    snprintf(name, 72, "--%s", p->ax[i].key);
-    args[k++] = name;
-    args[k++] = (char *)v[i];
-  }
-  args[k++] = p->command;
-  args[k] = NULL;
-  return k;
+  return bad;
 }
 
 /* The command's scalars into the row (keys already there, the plan's
  * values as typed, win). */
-typedef struct take_ctx { jrow *r; int oom; } take_ctx;
-static void take_scalars(const doc *d, void *vctx) {
+typedef struct take_ctx {
+  jrow *r;
+  const char *out; /* the task's file for its whole document, or NULL */
+  int oom, failed;
+} take_ctx;
+static void take_scalars(doc *d, out_format fmt, void *vctx) {
   take_ctx *t = vctx;
   for (int i = 0; i < d->nscalars; i++) {
     const field *f = &d->scalars[i];
@@ -112,6 +107,19 @@ static void take_scalars(const doc *d, void *vctx) {
     }
     if (rc) t->oom = 1;
   }
+  if (!t->out) return;
+  /* the whole document, in the task's --format, under a temporary name
+   * renamed on success (a killed sweep leaves no file that looks whole) */
+  size_t n = strlen(t->out) + 8;
+  char *part = malloc(n);
+  FILE *fp = part ? (snprintf(part, n, "%s.part", t->out), fopen(part, "w")) : NULL;
+  int bad = !fp || doc_render(d, fmt, fp) != 0;
+  if (fp) bad |= fclose(fp) != 0;
+  if (bad || rename(part, t->out)) {
+    if (part) unlink(part);
+    t->failed = 1;
+  }
+  free(part);
 }
 
 /* A message's last line, without "sqwell: " and the newline. */
@@ -127,33 +135,32 @@ static void last_message(char *buf, size_t n, char *out, size_t cap) {
  * which it is journalled and sent; every driver reads it back from there,
  * so rows are the same bytes whichever way they travelled. */
 static char *run_task(const sweep *s, size_t i, FILE *devnull) {
-  const plan *p = s->p;
-  char *args[2 * p->nax + 3], names[72 * (p->nax ? p->nax : 1)];
-  int argc = task_argv(p, i, args, names);
-  const char *v[p->nax ? p->nax : 1];
-  plan_task(p, i, v);
+  char **argv;
+  int argc;
+  const char *out;
+  if (plan_argv(s->p, i, &argv, &argc, &out)) return NULL;
   jrow r = {0};
-  char *key = task_key(p, i);
+  char *key = plan_key(s->p, i);
   int bad = !key || jrow_add_num(&r, "task", (double)i) || jrow_add_str(&r, "key", key);
   free(key);
   char *ebuf = NULL;
   size_t en = 0;
   FILE *errf = open_memstream(&ebuf, &en);
   jrow res = {0};
-  take_ctx t = {&res, 0};
+  take_ctx t = {.r = &res, .out = out};
   cli_take take = {take_scalars, &t};
-  int rc = errf ? cli_run_line(argc, args, s->models, devnull, errf, &take, 0) : EXIT_NUM;
+  int rc = errf ? cli_run_line(argc, argv, s->models, devnull, errf, &take, 0) : EXIT_NUM;
   if (errf) fclose(errf);
   char msg[512] = "";
   if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
+  if (rc == EXIT_OK && t.failed) snprintf(msg, sizeof msg, "cannot write '%s'", out), rc = EXIT_NUM;
   free(ebuf);
   bad |= jrow_add_str(&r, "status", rc == EXIT_OK && !t.oom ? "ok" : "failed") ||
-         jrow_add_num(&r, "exit", rc) || jrow_add_str(&r, "message", rc ? msg : "");
-  for (size_t a = 0; a < p->nax && !bad; a++)
-    bad = jrow_is_number(v[a]) ? jrow_add(&r, p->ax[a].key, v[a])
-                               : jrow_add_str(&r, p->ax[a].key, v[a]);
+         jrow_add_num(&r, "exit", rc) || jrow_add_str(&r, "message", rc ? msg : "") ||
+         add_params(&r, argv, argc, 0) || (out && jrow_add_str(&r, "output", out));
   for (size_t k = 0; k < res.n && !bad; k++) bad = jrow_add(&r, res.key[k], res.val[k]);
   jrow_free(&res);
+  plan_argv_free(argv);
   char *line = NULL;
   size_t ln = 0;
   FILE *fp = bad ? NULL : open_memstream(&line, &ln);
@@ -306,7 +313,7 @@ static void resume(sweep *s, const char *path) {
     char *end;
     double x = ti ? strtod(ti, &end) : -1;
     size_t i = x >= 0 && x < (double)s->p->ntasks ? (size_t)x : s->p->ntasks;
-    char *key = i < s->p->ntasks ? task_key(s->p, i) : NULL;
+    char *key = i < s->p->ntasks ? plan_key(s->p, i) : NULL;
     const char *k = jrow_get(&r, "key");
     char *want = NULL;
     size_t wn = 0;
@@ -328,18 +335,6 @@ static void resume(sweep *s, const char *path) {
 
 /* ---- the result: tasks and ensemble means ------------------------------ */
 
-static int is_seed_axis(const char *key) { return strcmp(key, "seed") == 0; }
-
-/* Tasks i and j are at the same parameter point: every axis but the seed. */
-static int same_point(const sweep *s, size_t i, size_t j) {
-  const char *a[s->p->nax ? s->p->nax : 1], *b[s->p->nax ? s->p->nax : 1];
-  plan_task(s->p, i, a);
-  plan_task(s->p, j, b);
-  for (size_t k = 0; k < s->p->nax; k++)
-    if (!is_seed_axis(s->p->ax[k].key) && strcmp(a[k], b[k])) return 0;
-  return 1;
-}
-
 static int ok_row(const jrow *r) {
   const char *st = jrow_get(r, "status");
   return st && strcmp(st, "\"ok\"") == 0;
@@ -352,61 +347,124 @@ static int num(const jrow *r, const char *key, double *x) {
   return 1;
 }
 
-/* The point of task `first` over the tasks of its point: each output X
- * with an X_err gets the mean, X_err = t(68 %, M-1) s / sqrt(M) from the
- * seeds' scatter, and X_chi2 = sum (x - mean)^2 / err^2 / (M - 1) (the
- * seeds against their own errors; near 1 when those are honest). */
-static int point_row(const sweep *s, size_t first, const char *skip, jrow *out) {
-  const plan *p = s->p;
-  const char *v[p->nax ? p->nax : 1];
-  plan_task(p, first, v);
-  int bad = 0;
-  for (size_t a = 0; a < p->nax && !bad; a++)
-    if (!is_seed_axis(p->ax[a].key))
-      bad = jrow_is_number(v[a]) ? jrow_add(out, p->ax[a].key, v[a])
-                                 : jrow_add_str(out, p->ax[a].key, v[a]);
-  size_t m = 0, nf = 0;
+/* A task's parameter point: its command line without the seed. */
+static char *point_key(const plan *p, size_t i) {
+  char **argv;
+  int argc;
+  const char *out;
+  if (plan_argv(p, i, &argv, &argc, &out)) return NULL;
+  jrow r = {0};
+  char *buf = NULL;
+  size_t n = 0;
+  FILE *fp = add_params(&r, argv, argc, 1) ? NULL : open_memstream(&buf, &n);
+  if (fp) jrow_write_json(&r, fp), fclose(fp);
+  jrow_free(&r);
+  plan_argv_free(argv);
+  return buf;
+}
+
+typedef struct pk { const char *key; size_t i; } pk;
+static int pk_cmp(const void *a, const void *b) {
+  const pk *x = a, *y = b;
+  int c = strcmp(x->key, y->key);
+  return c ? c : x->i < y->i ? -1 : x->i > y->i;
+}
+
+/* One point over tasks idx[0..m-1] (in task order): its parameters, the
+ * count of seeds, and each output X with an X_err: the mean, X_err =
+ * t(68 %, M-1) s / sqrt(M) from the seeds' scatter, and X_chi2 =
+ * sum (x - mean)^2 / err^2 / (M - 1), the seeds against their own error
+ * bars (near 1 when those are honest). */
+static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
+  char **argv;
+  int argc;
+  const char *o;
+  if (plan_argv(s->p, idx[0], &argv, &argc, &o)) return -1;
+  int bad = add_params(out, argv, argc, 1);
+  plan_argv_free(argv);
+  size_t ok = 0;
   const jrow *proto = NULL;
-  for (size_t i = first; i < p->ntasks; i++)
-    if (same_point(s, first, i)) {
-      if (ok_row(&s->rows[i])) m++, proto = proto ? proto : &s->rows[i];
-      else nf++;
-    }
-  bad = bad || jrow_add_num(out, "seeds", (double)m) || jrow_add_num(out, "failed", (double)nf);
+  for (size_t j = 0; j < m; j++)
+    if (ok_row(&s->rows[idx[j]])) ok++, proto = proto ? proto : &s->rows[idx[j]];
+  bad = bad || jrow_add_num(out, "seeds", (double)ok) ||
+        jrow_add_num(out, "failed", (double)(m - ok));
+  static const char *const own[] = {"task", "key", "status", "exit", "message", "seed", NULL};
   for (size_t k = 0; proto && k < proto->n && !bad; k++) {
     const char *key = proto->key[k];
-    char ekey[160];
-    if (strstr(skip, key) || strlen(key) > 140) continue;
+    int skip = strlen(key) > 140;
+    for (int q = 0; own[q]; q++) skip |= strcmp(key, own[q]) == 0;
+    char ekey[160], ckey[160];
     snprintf(ekey, sizeof ekey, "%s_err", key);
+    snprintf(ckey, sizeof ckey, "%s_chi2", key);
     double x, e;
-    if (!num(proto, key, &x) || !num(proto, ekey, &e)) continue;
+    if (skip || !num(proto, key, &x) || !num(proto, ekey, &e)) continue;
     double sum = 0, sum2 = 0, chi = 0;
     size_t n = 0, nchi = 0;
-    for (size_t i = first; i < p->ntasks; i++) {
-      if (!same_point(s, first, i) || !ok_row(&s->rows[i])) continue;
-      if (!num(&s->rows[i], key, &x)) continue;
-      sum += x, sum2 += x * x, n++;
-    }
+    for (size_t j = 0; j < m; j++)
+      if (ok_row(&s->rows[idx[j]]) && num(&s->rows[idx[j]], key, &x)) sum += x, sum2 += x * x, n++;
     double mean = n ? sum / (double)n : NAN, err = NAN, chi2 = NAN;
     if (n >= 2) {
       double var = (sum2 - (double)n * mean * mean) / (double)(n - 1);
       err = gsl_cdf_tdist_Pinv(0.841344746068543, (double)(n - 1)) * sqrt(var > 0 ? var : 0) /
             sqrt((double)n);
-      for (size_t i = first; i < p->ntasks; i++) {
-        if (!same_point(s, first, i) || !ok_row(&s->rows[i])) continue;
-        if (num(&s->rows[i], key, &x) && num(&s->rows[i], ekey, &e) && e > 0)
+      for (size_t j = 0; j < m; j++) {
+        const jrow *r = &s->rows[idx[j]];
+        if (ok_row(r) && num(r, key, &x) && num(r, ekey, &e) && e > 0)
           chi += (x - mean) * (x - mean) / (e * e), nchi++;
       }
       chi2 = nchi == n ? chi / (double)(n - 1) : NAN;
     } else if (n == 1) {
       num(proto, ekey, &err);
     }
-    char ckey[160];
-    snprintf(ckey, sizeof ckey, "%s_chi2", key);
     bad = jrow_add_num(out, key, mean) || jrow_add_num(out, ekey, err) ||
           jrow_add_num(out, ckey, chi2);
   }
   return bad ? -1 : 0;
+}
+
+typedef struct run { size_t task, start; } run; /* a point's first task, its place */
+static int run_cmp(const void *a, const void *b) {
+  const run *x = a, *y = b;
+  return x->task < y->task ? -1 : x->task > y->task;
+}
+
+/* The points in the order of their first task. */
+static jrow *points(const sweep *s, size_t *np) {
+  size_t n = s->p->ntasks;
+  pk *keys = calloc(n, sizeof *keys);
+  size_t *idx = calloc(n, sizeof *idx), *first = calloc(n, sizeof *first);
+  jrow *pts = calloc(n, sizeof *pts);
+  int bad = !keys || !idx || !first || !pts;
+  for (size_t i = 0; i < n && !bad; i++) bad = !(keys[i].key = point_key(s->p, i)), keys[i].i = i;
+  size_t g = 0;
+  if (!bad) {
+    qsort(keys, n, sizeof *keys, pk_cmp);
+    /* groups are runs of equal keys, each starting with its smallest task
+     * number (the tie-break of pk_cmp); order the runs by it */
+    for (size_t a = 0, b; a < n; a = b) {
+      for (b = a; b < n && strcmp(keys[a].key, keys[b].key) == 0; b++) idx[b] = keys[b].i;
+      first[g++] = a;
+    }
+    run *order = calloc(g, sizeof *order);
+    if (!order) bad = 1;
+    for (size_t k = 0; k < g && !bad; k++) order[k] = (run){idx[first[k]], first[k]};
+    if (!bad) qsort(order, g, sizeof *order, run_cmp);
+    for (size_t k = 0; k < g && !bad; k++) {
+      size_t a = order[k].start, b = a;
+      while (b < n && strcmp(keys[a].key, keys[b].key) == 0) b++;
+      bad = point_row(s, idx + a, b - a, &pts[k]);
+    }
+    free(order);
+  }
+  for (size_t i = 0; keys && i < n; i++) free((char *)keys[i].key);
+  free(keys), free(idx), free(first);
+  if (bad) {
+    for (size_t k = 0; pts && k < n; k++) jrow_free(&pts[k]);
+    free(pts);
+    return NULL;
+  }
+  *np = g;
+  return pts;
 }
 
 /* Writes the whole result: JSON (tasks and points) or CSV/text (one table
@@ -414,24 +472,13 @@ static int point_row(const sweep *s, size_t first, const char *skip, jrow *out) 
 static int write_result(const sweep *s, out_format fmt, FILE *fp) {
   const plan *p = s->p;
   size_t np = 0;
-  jrow *pts = calloc(p->ntasks, sizeof *pts);
+  jrow *pts = points(s, &np);
   if (!pts) return -1;
-  /* the keys a point must not average: the row's bookkeeping */
-  const char *skip = " task key status exit message seed ";
-  for (size_t i = 0; i < p->ntasks; i++) {
-    int seen = 0;
-    for (size_t j = 0; j < i && !seen; j++) seen = same_point(s, i, j);
-    if (!seen && point_row(s, i, skip, &pts[np++])) {
-      for (size_t k = 0; k < np; k++) jrow_free(&pts[k]);
-      free(pts);
-      return -1;
-    }
-  }
   if (fmt == FMT_JSON) {
     fprintf(fp, "{\"plan\": ");
     out_json_str(s->plan_path, fp);
     fprintf(fp, ", \"command\": ");
-    out_json_str(p->command, fp);
+    out_json_str(p->command ? p->command : "", fp);
     fprintf(fp, ", \"version\": \"%s\", \"tasks_total\": %zu, \"failed\": %zu,\n\"tasks\": [\n",
             sqw_version(), p->ntasks, s->failed);
     for (size_t i = 0; i < p->ntasks; i++) {
@@ -485,26 +532,30 @@ static int write_result(const sweep *s, out_format fmt, FILE *fp) {
  * named with its task, and nothing is computed. */
 static int check_tasks(const sweep *s) {
   const plan *p = s->p;
-  if (strcmp(p->command, "sweep") == 0 || strcmp(p->command, commands[0]->name) == 0) {
-    fprintf(stderr, "sqwell: %s: command = %s cannot be swept: give a command that "
-                    "computes (md, shear, steady, bagnold, ...)\n", s->plan_path, p->command);
-    return EXIT_USAGE;
-  }
   for (size_t i = 0; i < p->ntasks; i++) {
-    char *args[2 * p->nax + 3], names[72 * (p->nax ? p->nax : 1)];
-    int argc = task_argv(p, i, args, names);
+    char **argv;
+    int argc;
+    const char *out;
+    if (plan_argv(p, i, &argv, &argc, &out)) return EXIT_NUM;
+    int refused = 0;
+    for (int k = 1; k < argc; k++)
+      if (strncmp(argv[k], "--", 2) != 0) /* the command word */
+        refused |= strcmp(argv[k], "sweep") == 0 || strcmp(argv[k], commands[0]->name) == 0;
     char *ebuf = NULL;
     size_t en = 0;
-    FILE *errf = open_memstream(&ebuf, &en);
-    if (!errf) return EXIT_NUM;
-    int rc = cli_run_line(argc, args, s->models, NULL, errf, NULL, 1);
-    fclose(errf);
+    FILE *errf = refused ? NULL : open_memstream(&ebuf, &en);
+    int rc = refused ? EXIT_USAGE : !errf ? EXIT_NUM
+             : cli_run_line(argc, argv, s->models, NULL, errf, NULL, 1);
+    if (errf) fclose(errf);
+    plan_argv_free(argv);
     if (rc) {
-      char *key = task_key(p, i), msg[512] = "";
-      last_message(ebuf, strlen(ebuf), msg, sizeof msg);
+      char *key = plan_key(p, i), msg[512] = "";
+      if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
       /* option errors are printed as they are parsed (above this line) */
       fprintf(stderr, "sqwell: %s: task %zu (%s): %s\n", s->plan_path, i, key ? key : "",
-              msg[0] ? msg : "refused (the option named above)");
+              refused ? "this command cannot be swept: give one that computes (md, shear, "
+                        "steady, bagnold, ...)"
+              : msg[0] ? msg : "refused (the option named above)");
       free(key);
       free(ebuf);
       return rc;

@@ -110,6 +110,24 @@ expect_fail 2 "jobs" sweep --plan md.plan --jobs 0
 [ "$(head -n 1 t.csv | cut -d, -f1)" = list ] && [ "$(grep -c '^tasks,' t.csv)" -eq 4 ] &&
   [ "$(grep -c '^points,' t.csv)" -eq 4 ] && ok || bad "CSV layout: $(head -n 2 t.csv)"
 
+# explicit tasks: any command lines, a task's whole document into its file
+cat >list.plan <<'P'
+task md_s1.csv = --format csv md --cells 3 --time 20 --sample 2 --seed 1
+task md_s2.csv = --format csv md --cells 3 --time 20 --sample 2 --seed 2
+task = --e 0.9 bagnold --gammadot 1
+P
+"$S" sweep --plan list.plan --jobs 2 >list.json 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && ok || bad "task list: exit $rc: $(cat lerr)"
+"$S" --format csv md --cells 3 --time 20 --sample 2 --seed 2 >alone.csv
+cmp -s md_s2.csv alone.csv && [ ! -e md_s2.csv.part ] && ok || bad "a task's file is not what md alone prints"
+grep '"task": 1,' list.json | grep -q '"output": "md_s2.csv"' && ok || bad "the row names its output"
+"$S" --e 0.9 bagnold --gammadot 1 --format json >b.json
+[ "$(field list.json 2 T)" = "$(first b.json T)" ] && ok || bad "the bagnold task's T"
+# the two md tasks differ only in the seed: one point of 2 seeds
+grep -A 3 '"points"' list.json | grep '"command": "md"' | grep -q '"seeds": 2' && ok || bad "seed point of a task list"
+printf 'command = md\ntask = bagnold\n' >p9; expect_fail 2 "not both" sweep --plan p9
+printf 'task = summary\n' >p10; expect_fail 2 "cannot be swept" sweep --plan p10
+
 if [ -n "$MPI_BIN" ]; then
   for np in 2 3; do
     mpirun --allow-run-as-root --oversubscribe -n "$np" "$MPI_BIN" sweep --plan md.plan --output m$np.json 2>merr; rc=$?
