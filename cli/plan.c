@@ -117,7 +117,7 @@ int plan_read(const char *path, plan *p) {
       t->out = *out ? strdup(out) : NULL;
       if (!t->text || (*out && !t->out)) rc = fail(path, line, "out of memory%s", "");
       else if (!*val) rc = fail(path, line, "a task needs a command line%s", "");
-      else if (p->nlines > PLAN_MAX_TASKS) rc = fail(path, line, "more than 1000000 tasks%s", "");
+      else if (p->nlines > PLAN_MAX_TASKS) rc = fail(path, line, "more than 100000 tasks%s", "");
       continue;
     }
     for (char *c = key; *c; c++)
@@ -174,7 +174,7 @@ int plan_read(const char *path, plan *p) {
   if (rc == 0 && !p->nlines && !p->command) rc = fail(path, 0, "no 'command = ...' line%s", "");
   size_t tasks = 1;
   for (size_t i = 0; rc == 0 && i < p->nax; i++) {
-    if (tasks > PLAN_MAX_TASKS / p->ax[i].n) rc = fail(path, line, "more than 1000000 tasks%s", "");
+    if (tasks > PLAN_MAX_TASKS / p->ax[i].n) rc = fail(path, line, "more than 100000 tasks%s", "");
     tasks *= p->ax[i].n;
   }
   if (rc) {

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#define PLAN_MAX_TASKS 1000000
+#define PLAN_MAX_TASKS 100000
 
 typedef struct plan_axis {
   char *key;   /* an option name, global or the command's, without "--" */

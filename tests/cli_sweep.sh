@@ -102,7 +102,7 @@ printf 'command = md\nfoo = 1\n' >p5; expect_fail 2 "unknown option --foo" sweep
 printf 'command = sweep\n' >p6; expect_fail 2 "cannot be swept" sweep --plan p6
 printf 'command = md\nseed = 5..1\n' >p7; expect_fail 2 "a..b" sweep --plan p7
 printf 'command = md\ncells = 3\nseed = 1..1000\ngammadot = 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 2\ne = 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.99\nlambda = 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2\n' >p8
-expect_fail 2 "more than 1000000 tasks" sweep --plan p8
+expect_fail 2 "more than 100000 tasks" sweep --plan p8
 expect_fail 2 "plan" sweep --plan /nonexistent/plan
 expect_fail 2 "jobs" sweep --plan md.plan --jobs 0
 # CSV: one table, a list column, tasks then points
