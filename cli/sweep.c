@@ -397,7 +397,9 @@ static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
     snprintf(ekey, sizeof ekey, "%s_err", key);
     snprintf(ckey, sizeof ckey, "%s_chi2", key);
     double x, e;
-    if (skip || !num(proto, key, &x) || !num(proto, ekey, &e)) continue;
+    /* an output with an error bar, even when this run's is null (md: no
+     * plateau): the seeds' scatter still gives the point's error */
+    if (skip || !num(proto, key, &x) || !jrow_get(proto, ekey)) continue;
     double sum = 0, sum2 = 0, chi = 0;
     size_t n = 0, nchi = 0;
     for (size_t j = 0; j < m; j++)
@@ -413,8 +415,8 @@ static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
           chi += (x - mean) * (x - mean) / (e * e), nchi++;
       }
       chi2 = nchi == n ? chi / (double)(n - 1) : NAN;
-    } else if (n == 1) {
-      num(proto, ekey, &err);
+    } else if (n == 1 && !num(proto, ekey, &err)) {
+      err = NAN;
     }
     bad = jrow_add_num(out, key, mean) || jrow_add_num(out, ekey, err) ||
           jrow_add_num(out, ckey, chi2);

@@ -59,10 +59,13 @@ echo "$line" >point
 pm=$(first point T) pe=$(first point T_err) pc=$(first point T_chi2)
 awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
   { x[NR] = $1; e[NR] = $2; s += $1 }
-  END { m = s / NR; for (i = 1; i <= NR; i++) { v += (x[i] - m)^2; c += (x[i] - m)^2 / e[i]^2 }
+  END { m = s / NR; nul = 0
+        for (i = 1; i <= NR; i++) { v += (x[i] - m)^2; if (e[i] == "null") nul = 1; else c += (x[i] - m)^2 / e[i]^2 }
         v /= NR - 1; p = 0.841344746068543; t = (2*p - 1) / sqrt(2*p*(1 - p))
         err = t * sqrt(v / NR); chi = c / (NR - 1)
-        bad = (m - pm)^2 > (1e-12 * m)^2 || (err - pe)^2 > (1e-9 * err)^2 || (chi - pc)^2 > (1e-9 * chi)^2
+        # a run without an error bar (no plateau) leaves chi2 undefined
+        bad = (m - pm)^2 > (1e-12 * m)^2 || (err - pe)^2 > (1e-9 * err)^2 ||
+              (nul ? pc != "null" : (chi - pc)^2 > (1e-9 * chi)^2)
         if (bad) { printf "mean %.17g/%s err %.17g/%s chi2 %.17g/%s\n", m, pm, err, pe, chi, pc; exit 1 } }' seeds \
   && ok || bad "ensemble point of gammadot 1 against awk"
 
