@@ -132,7 +132,7 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
             qt, qs, ns, MD_CLI_MAX_SAMPLES);
     return EXIT_USAGE;
   }
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   if (sqw_md_run_opts_check(&run->o, &err)) {
     fprintf(stderr, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs,
             err.message);
@@ -159,7 +159,7 @@ static int check_md(cli_ctx *cx) {
   md_run run;
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_md_params_check(&p, &err);
   return st ? report(cx, st, &err) : EXIT_OK;
 }
@@ -288,7 +288,7 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
   if (c->p->boundary == SQW_MD_WALLS) row_num(r, "gammadot_bulk", s->gammadot_bulk);
   if (c->ck.fp) {
     sqw_cluster_stats cs;
-    sqw_error err = {0, ""};
+    sqw_error err = {0};
     int st = sqw_md_clusters(md, c->p, 0, c->hist, &cs, &err);
     if (st) return st;
     for (size_t j = 1; j <= cs.n; j++)
@@ -490,7 +490,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   md_run run;
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = isatty(2)};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
@@ -505,7 +505,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     if ((rc = out_open(&c.ck, run.ck, "--ck", 2))) goto done;
     fputs("t,k,n_k,c_k\n", c.ck.fp);
     if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
-      rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
+      rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
       goto done;
     }
   }
@@ -514,7 +514,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   int st;
   size_t m = run.seeds;
   if (!(res = calloc(m, sizeof *res)) || !(seeds = calloc(m, sizeof *seeds))) {
-    rc = report(cx, SQW_ENOMEM, &(sqw_error){SQW_ENOMEM, "out of memory"});
+    rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
     goto done;
   }
   for (size_t i = 0; i < m; i++) seeds[i] = p.seed + i;

@@ -94,7 +94,7 @@ static int render_failed(const doc *d) {
 }
 
 int emit_rows(cli_ctx *cx, doc *d) {
-  return doc_flush(d, cx->format, stdout) ? render_failed(d) : EXIT_OK;
+  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(d) : EXIT_OK;
 }
 
 /* Every path ends here.  A failed write is exit 3 even when glibc dropped
@@ -128,24 +128,34 @@ static const opt_given *given_as(const cli_ctx *cx, const char *name, size_t n) 
   return NULL;
 }
 
-/* Prints the library's "name = NUMBER REST" as "--name = TYPED REST" when
- * name is an option given and NUMBER is the value typed; 0 if it is not
- * such a message. */
-static int print_as_typed(const cli_ctx *cx, const char *msg) {
-  const char *eq = strstr(msg, " = ");
-  const opt_given *g = cx && eq ? given_as(cx, msg, (size_t)(eq - msg)) : NULL;
-  double typed, said;
-  if (!g || parse_double(g->value, &typed) != PARSE_OK) return 0;
-  char *rest;
-  said = strtod(eq + 3, &rest);
-  if (rest == eq + 3 || said != typed) return 0; /* about another value */
-  fprintf(stderr, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
+/* Prints the library's message about parameter err->param as the user
+ * typed it: "--name = TYPED REST" when the parameter is an option given
+ * and err->value is the value typed (0.9, not 0.90000000000000002, and
+ * with the option's spelling); 0 if not.  It reads the error's fields,
+ * never the message's words: REST is the message after its "param =
+ * number" head, which the library writes first whenever it names one. */
+static int print_as_typed(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
+  size_t n = strlen(err->param);
+  const opt_given *g = cx && n && err->index < 0 ? given_as(cx, err->param, n) : NULL;
+  double typed;
+  if (!g || parse_double(g->value, &typed) != PARSE_OK || !(typed == err->value ||
+      (isnan(typed) && isnan(err->value))))
+    return 0;
+  const char *msg = err->message, *rest = NULL;
+  if (strncmp(msg, err->param, n) == 0 && strncmp(msg + n, " = ", 3) == 0) {
+    char *end;
+    strtod(msg + n + 3, &end);
+    if (end != msg + n + 3) rest = end;
+  }
+  if (!rest) return 0;
+  fprintf(fp, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
   return 1;
 }
 
 int report(const cli_ctx *cx, int status, const sqw_error *err) {
   const char *msg = err->message[0] ? err->message : sqw_strerror(status);
-  if (!print_as_typed(cx, msg)) fprintf(stderr, "sqwell: %s\n", msg);
+  FILE *fp = cx && cx->errf ? cx->errf : stderr;
+  if (!print_as_typed(cx, err, fp)) fprintf(fp, "sqwell: %s\n", msg);
   switch (status) {
   case SQW_OK: return EXIT_OK;
   case SQW_EINVAL: return EXIT_USAGE;
@@ -165,7 +175,7 @@ static int light_model(const sqw_params *p, sqw_model **m, sqw_error *err) {
 int check_gammadot(const cli_ctx *cx, double gammadot) {
   sqw_model *m = NULL;
   sqw_bagnold b;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = light_model(&cx->params, &m, &err);
   /* the range check comes first; ENOSOL (e = 1) is for the command */
   if (st == SQW_OK && (st = sqw_bagnold_eval(m, gammadot, &b, &err)) != SQW_EINVAL) st = SQW_OK;
@@ -259,17 +269,20 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
   p->method = g.method == 1 ? SQW_METHOD_PLAIN : SQW_METHOD_FAST;
   static const out_format formats[] = {FMT_TEXT, FMT_CSV, FMT_JSON};
   cx->format = g.format >= 0 ? formats[g.format] : cx->cmd->default_format;
-  sqw_error err = {0, ""};
+  sqw_error err = {0};
   int st = sqw_params_check(p, &err);
   return st ? report(cx, st, &err) : EXIT_OK;
 }
 
-/* Runs the command with its parsed arguments; the model as it needs. */
-static int run(cli_ctx *cx, const cli_models *models) {
+/* Runs the command with its parsed arguments; the model as it needs.  With
+ * `take` the document is handed to it (while the arguments it may point
+ * into are alive) instead of being rendered; with check_only nothing runs
+ * past the command's checks. */
+static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int check_only) {
   const command *cmd = cx->cmd;
   int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
-  if (rc) return rc;
-  sqw_error err = {0, ""};
+  if (rc || check_only) return rc;
+  sqw_error err = {0};
   if (models->admit && (rc = models->admit(cmd->name, &err))) return report(cx, rc, &err);
   int st = cmd->model == MODEL_FULL    ? models->create(&cx->params, &cx->model, &err)
            : cmd->model == MODEL_LIGHT ? light_model(&cx->params, &cx->model, &err)
@@ -279,11 +292,58 @@ static int run(cli_ctx *cx, const cli_models *models) {
   doc_init(&d);
   rc = cmd->run(cx, &d);
   if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
-  else if (rc == EXIT_OK && doc_render(&d, cx->format, stdout)) rc = render_failed(&d);
+  else if (rc == EXIT_OK && take) take->fn(&d, cx->format, take->ctx);
+  else if (rc == EXIT_OK && doc_render(&d, cx->format, cx->out ? cx->out : stdout))
+    rc = render_failed(&d);
   doc_free(&d);
   if (cmd->model == MODEL_FULL) models->release(cx->model);
   else sqw_model_free(cx->model);
   return rc;
+}
+
+/* One command line, parsed, checked and run (help handled by the caller). */
+static int run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
+                    const cli_take *take, int check_only) {
+  cmdline cl;
+  memset(&cl, 0, sizeof cl);
+  int rc = split(argc, argv, &cl);
+  if (rc) return rc;
+  if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
+  const command *cmd = cl.cmd;
+  opt_given gg[NGLOBAL], *cg = calloc((size_t)cmd->nopts + 1, sizeof *cg);
+  void *args = calloc(1, cmd->args_size + 1);
+  memset(gg, 0, sizeof gg);
+  if (!cg || !args) {
+    free(cg);
+    free(args);
+    fprintf(errf ? errf : stderr, "sqwell: out of memory\n");
+    return EXIT_NUM;
+  }
+  cli_ctx cx;
+  memset(&cx, 0, sizeof cx);
+  sqw_params_default(&cx.params);
+  cx.cmd = cmd;
+  cx.args = args;
+  cx.given = cg;
+  cx.global_given = gg;
+  cx.models = models;
+  cx.out = out;
+  cx.errf = errf;
+  int parsed = 0;
+  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
+      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
+    parsed = 1;
+    rc = run(&cx, models, take, check_only);
+  }
+  if (parsed) opt_free(cmd->opts, cmd->nopts, args);
+  free(args);
+  free(cg);
+  return rc;
+}
+
+int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
+                 const cli_take *take, int check_only) {
+  return run_line(argc, argv, models, out, errf, take, check_only);
 }
 
 int sqwell_main(int argc, char **argv, const cli_models *models) {
@@ -296,32 +356,5 @@ int sqwell_main(int argc, char **argv, const cli_models *models) {
     else print_global_help(stdout);
     return finish(EXIT_OK);
   }
-  if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
-  const command *cmd = cl.cmd;
-  opt_given gg[NGLOBAL], *cg = calloc((size_t)cmd->nopts + 1, sizeof *cg);
-  void *args = calloc(1, cmd->args_size + 1);
-  memset(gg, 0, sizeof gg);
-  if (!cg || !args) {
-    free(cg);
-    free(args);
-    fprintf(stderr, "sqwell: out of memory\n");
-    return EXIT_NUM;
-  }
-  cli_ctx cx;
-  memset(&cx, 0, sizeof cx);
-  sqw_params_default(&cx.params);
-  cx.cmd = cmd;
-  cx.args = args;
-  cx.given = cg;
-  cx.global_given = gg;
-  int parsed = 0;
-  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
-      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
-    parsed = 1;
-    rc = run(&cx, models);
-  }
-  if (parsed) opt_free(cmd->opts, cmd->nopts, args);
-  free(args);
-  free(cg);
-  return finish(rc);
+  return finish(run_line(argc, argv, models, NULL, NULL, NULL, 0));
 }

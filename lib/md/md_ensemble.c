@@ -22,7 +22,7 @@ SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemb
                                  sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "results", r)) || (st = sqw_check_ptr(err, "out", out))) return st;
-  if (m < 2) return sqw_fail(err, SQW_EINVAL, "m = %zu seeds: need at least 2", m);
+  if (m < 2) return sqw_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds: need at least 2", m);
   sqw_md_ensemble e;
   memset(&e, 0, sizeof e);
   e.m = m;
@@ -92,9 +92,9 @@ SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o
       (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
     return st;
   if (m < 2 || m > 100000)
-    return sqw_fail(err, SQW_EINVAL, "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
+    return sqw_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
   if (jobs < 1 || jobs > 256)
-    return sqw_fail(err, SQW_EINVAL, "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
+    return sqw_fail_param(err, SQW_EINVAL, "jobs", -1, (double)(jobs), "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
   if ((size_t)jobs > m) jobs = (int)m;
   pool P = {p, o, seeds, m, 0, results, calloc(m, sizeof(int)), calloc(m, sizeof(sqw_error)),
             PTHREAD_MUTEX_INITIALIZER};

@@ -102,7 +102,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
   sqw_md_info f;
   if ((st = sqw_md_get_info(md, &f, err))) return st;
   if (!(t_end > f.t))
-    return sqw_fail(err, SQW_EINVAL, "t_end = %.17g is out of range: need t_end > t = %.17g",
+    return sqw_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end), "t_end = %.17g is out of range: need t_end > t = %.17g",
                     t_end, f.t);
   if ((st = sqw_md_advance(md, t_end, EVENTS_PER_SAMPLE, err))) return st;
   sqw_md_window w;
@@ -279,7 +279,7 @@ SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
   if (!isnan(o->discard) && (st = sqw_check_range(err, "discard", o->discard, 0, 1, o->time, 0)))
     return st;
   if (o->clusters != 0 && o->clusters != 1)
-    return sqw_fail(err, SQW_EINVAL, "clusters = %d: need 0 or 1", o->clusters);
+    return sqw_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);
   double ns = ceil(o->time / o->sample - 1e-9);
   if (!(ns <= SQW_MD_MAX_SAMPLES))
     return sqw_fail(err, SQW_EINVAL,
@@ -287,7 +287,7 @@ SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
                     "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
   size_t n = run_samples(o->time, o->sample);
   if (isnan(o->discard) ? n < 4 : n < discard_samples(o->discard, o->sample) + 2)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "time", -1, (double)(o->time),
                     isnan(o->discard)
                         ? "time = %.6g with sample = %.6g gives %zu samples: need at least 4"
                         : "time = %.6g with sample = %.6g gives %zu samples: need at least 2 "

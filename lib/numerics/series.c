@@ -30,14 +30,14 @@ static int check_series(const double *x, size_t n, size_t least,
   int st;
   if ((st = sqw_check_ptr(err, "x", x))) return st;
   if (n < least)
-    return sqw_fail(err, SQW_EINVAL, "n = %zu is out of range: need n >= %zu",
+    return sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= %zu",
                     n, least);
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]))
-      return sqw_fail(err, SQW_EINVAL, "x[%zu] = %g is not finite: need finite samples",
+      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]), "x[%zu] = %g is not finite: need finite samples",
                       i, x[i]);
     if (fabs(x[i]) > SQW_SERIES_X_MAX)
-      return sqw_fail(err, SQW_EINVAL,
+      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
                       "x[%zu] = %g is out of range: need |x| <= %g (rescale the series)", i,
                       x[i], SQW_SERIES_X_MAX);
   }
@@ -276,7 +276,7 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
       (st = sqw_check_ptr(err, "out", out)))
     return st;
   if (discard != SQW_SERIES_DETECT && discard > n - 2)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqw_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
                     "discard = %zu is out of range: need discard <= n - 2 = %zu "
                     "(or SQW_SERIES_DETECT)", discard, n - 2);
   size_t nfft;

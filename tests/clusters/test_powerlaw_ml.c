@@ -157,7 +157,7 @@ static void ml_borel(void) {
 static void ml_bad_input(void) {
   double n[8] = {0, 5, 3, 0, 1, 0, 0, 0};
   sqw_powerlaw_fit p = {.beta = 7};
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   CHECK(sqw_fit_powerlaw_ml(n, 8, 1, 2, &p, &e) == SQW_EINVAL && strstr(e.message, "kmax"),
         "two bins: %s", e.message);
   CHECK(sqw_fit_powerlaw_ml(n, 8, 0, 5, &p, &e) == SQW_EINVAL && strstr(e.message, "kmin"),

@@ -362,7 +362,7 @@ static void edges(void) {
   const double bad[] = {NAN, INFINITY, -INFINITY};
   for (int b = 0; b < 3; b++) {
     x[5] = bad[b];
-    sqw_error e = {0, ""};
+    sqw_error e = {0};
     CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "stats non-finite: %s", e.message);
     CHECK(sqw_series_discard(x, 16, &d, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
@@ -378,7 +378,7 @@ static void edges(void) {
   }
   x[5] = -1e141;
   {
-    sqw_error e = {0, ""};
+    sqw_error e = {0};
     CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "too large: %s", e.message);
   }
@@ -388,7 +388,7 @@ static void edges(void) {
             isfinite(st.err_naive) && isfinite(st.mean) && isfinite(st.tau) && st.err > 0,
         "|x| = SQW_SERIES_X_MAX: err %g", st.err);
   for (int i = 0; i < 16; i++) x[i] = i;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   CHECK(sqw_series_stats_eval(x, 1, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "n = 1"),
         "n = 1: %s", e.message);
   CHECK(sqw_series_stats_eval(x, 16, 15, &st, &e) == SQW_EINVAL &&

@@ -120,7 +120,7 @@ static void eos_run(void) {
   sqw_md_run_opts_default(&o);
   o.time = 2000 * md_test_scale(), o.sample = o.time / 500, o.discard = 0, o.clusters = 0;
   sqw_md_result r;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   int st = sqw_md_run(&p, &o, NULL, NULL, &r, &e);
   CHECK(st == SQW_OK, "run: %s", e.message);
   if (st) return;
@@ -161,7 +161,7 @@ static void summary_synthetic(void) {
     s[i].M2 = s[i].n_clusters = NAN;
   }
   sqw_md_summary r;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   CHECK(sqw_md_summarize(s, N, NULL, &r, &e) == SQW_OK, "summarize: %s", e.message);
   /* the transient 3 exp(-i/200) is below the noise's error after ~2000 */
   CHECK(r.discard >= 600 && r.discard <= N / 2, "discard %zu", r.discard);
@@ -364,7 +364,7 @@ static void ensemble_threads(void) {
   uint64_t seeds[5] = {11, 12, 13, 14, 15};
   static sqw_md_result r1[5], r3[5];
   sqw_md_ensemble e1, e3;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 1, r1, &e1, &e) == SQW_OK, "J=1: %s", e.message);
   CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 3, r3, &e3, &e) == SQW_OK, "J=3: %s", e.message);
   CHECK(memcmp(r1, r3, sizeof r1) == 0 && memcmp(&e1, &e3, sizeof e1) == 0,
@@ -396,7 +396,7 @@ static void calibration(void) {
   uint64_t seeds[4] = {21, 22, 23, 24};
   sqw_md_result r[4];
   sqw_md_ensemble E;
-  sqw_error e = {0, ""};
+  sqw_error e = {0};
   CHECK(sqw_md_ensemble_run(&p, &o, seeds, 4, 2, r, &E, &e) == SQW_OK, "%s", e.message);
   static const int f[2] = {SQW_MD_F_T, SQW_MD_F_ETA};
   for (int k = 0; k < 2; k++) {
