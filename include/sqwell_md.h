@@ -64,17 +64,26 @@ typedef struct sqw_md_params {
   double gammadot;    /* shear rate, >= 0 (default 0.1)                    */
   double T0;          /* initial temperature; NAN (default): the Bagnold
                          temperature of gammadot (sqw_bagnold_eval, needs
-                         e < 1 and gammadot > 0)                           */
+                         e < 1 and gammadot > 0).  Must be normal (>=
+                         DBL_MIN) with N (3 T0 + (gammadot L)^2) <= 1e-6
+                         DBL_MAX, so velocities and energies stay finite:
+                         SQW_EINVAL naming T0 (given) or SQW_ERANGE naming
+                         gammadot (its Bagnold T0 under- or overflows)     */
   sqw_md_boundary boundary; /* default SQW_MD_LEES_EDWARDS                 */
   sqw_md_wall wall;   /* default SQW_MD_WALL_BOUNCE_BACK                   */
   uint64_t seed;      /* seed of xoshiro256** (via splitmix64), default 1  */
   double cell_width;  /* minimum cell width in units of the interaction
                          range (lambda, or 1 for hard spheres), >= 1;
                          default 1 (measured fastest, docs/md.md)          */
-  double collapse_hits; /* inelastic-collapse guard: more core hits than
-                           this by one particle within collapse_time stops
-                           the run with SQW_ENOCONV (default 1e4)          */
-  double collapse_time; /* default 1 t0                                    */
+  double collapse_hits; /* inelastic-collapse guard (only at e < 1: an
+                           elastic gas cannot collapse): more core hits
+                           than this by one particle within collapse_time
+                           stops the run with SQW_ENOCONV (default 1e4)    */
+  double collapse_time; /* in mean core-hit times 1/omega_E at the
+                           temperature of the moment (Enskog, omega_E =
+                           4 sqrt(pi) n chi_CS sqrt(T)), so the guard
+                           follows the gas's own collision rate at any
+                           T and phi; default 1                           */
 } sqw_md_params;
 
 /* The defaults documented field by field above. */

@@ -102,7 +102,8 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
       kind = MD_CORE;
     } else if (v2 > 0) {
       double s = sqrt(fmax(b * b - v2 * (r2 - md->lam2), 0));
-      dt = b < 0 ? (s - b) / v2 : (md->lam2 - r2) / (b + s);
+      /* b <= 0: inward or tangent, the larger root (never 0/0 at b = 0) */
+      dt = b <= 0 ? (s - b) / v2 : (md->lam2 - r2) / (b + s);
       kind = MD_EXIT;
     }
   } else if (b < 0) {
@@ -141,19 +142,32 @@ int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
   return SQW_OK;
 }
 
-/* Core-hit counter of one particle: too many hits in collapse_time means
- * inelastic collapse, which would spin forever. */
+/* Inelastic collapse guard: infinitely many core hits in a finite time.
+ * Hits of one particle are counted in windows of collapse_time mean
+ * core-hit times 1/omega_E at the temperature of the moment (Enskog,
+ * omega_E = 4 sqrt(pi) n chi sqrt(T)), so a hot or dense gas is judged by
+ * its own collision rate, not by the clock.  An elastic gas cannot
+ * collapse: the guard is off at e = 1. */
 static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
   md_part *p = &md->part[i];
-  if (md->now - p->hit_t0 > md->p.collapse_time) p->hit_t0 = md->now, p->hits = 0;
+  double T = (md->S[0] + md->S[1] + md->S[2]) / (3 * (double)md->n);
+  double window = md->p.collapse_time / (md->omega1 * sqrt(T > 0 ? T : 0));
+  if (!(md->now - p->hit_t0 <= window)) p->hit_t0 = md->now, p->hits = 0;
   if (++p->hits > md->p.collapse_hits)
     return sqw_fail(err, SQW_ENOCONV,
                     "inelastic collapse: particle %d had more than %g core "
-                    "hits within %g t0 (t = %.17g)", (int)i,
+                    "hits within %g mean collision times (t = %.17g)", (int)i,
                     md->p.collapse_hits, md->p.collapse_time, md->now);
   return SQW_OK;
 }
 
+/* Prediction and execution decide "approaching" on the same number,
+ * b = r.v from md_pair_sep at the clock: a core hit or entry acts iff
+ * b < 0 and an exit iff b > 0, exactly the signs under which predict_pair
+ * returned that kind.  An event whose sign test fails (a graze after
+ * round-off) changes nothing, counts as stale and is predicted again from
+ * the same b, which then predicts something else: never the same dt = 0
+ * entry again and again. */
 int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
                       sqw_error *err) {
   md_to_now(md, i);
@@ -161,37 +175,39 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   double r[3], v[3];
   md_pair_sep(md, i, k, r, v);
   double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  double n[3] = {r[0] / rn, r[1] / rn, r[2] / rn};
-  double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+  double b = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
+  double n[3] = {r[0] / rn, r[1] / rn, r[2] / rn}, vn = b / rn;
   double dvn = 0, eps = md->p.eps, e = md->p.e;
-  int st = SQW_OK, ev = kind;
+  int st = SQW_OK, ev = SQW_MD_EV_STALE;
   switch (kind) {
   case MD_CORE:
-    if (vn < 0) {
+    if (b < 0) {
       dvn = -(1 + e) * vn;
       md->diss += (1 - e * e) * vn * vn / 4;
+      ev = SQW_MD_EV_CORE;
+      if (e < 1 && ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err))))
+        return st;
     }
-    if ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err)))
-      return st;
     break;
   case MD_ENTRY:
-    if (vn < 0) { /* vn' = -sqrt(vn^2 + 4 eps); vn' - vn = 4 eps/(vn' + vn) */
+    if (b < 0) { /* vn' = -sqrt(vn^2 + 4 eps); vn' - vn = 4 eps/(vn' + vn) */
       dvn = 4 * eps / (-sqrt(vn * vn + 4 * eps) + vn);
+      ev = SQW_MD_EV_ENTRY;
       if ((st = md_capture(md, i, k, err))) return st;
     }
     break;
   default: /* exit */
-    if (vn > 0 && vn * vn > 4 * eps) { /* escape: vn' = +sqrt(vn^2 - 4 eps) */
+    if (b > 0 && vn * vn > 4 * eps) { /* escape: vn' = +sqrt(vn^2 - 4 eps) */
       dvn = -4 * eps / (sqrt(vn * vn - 4 * eps) + vn);
       release(md, i, k);
       ev = SQW_MD_EV_ESCAPE;
-    } else {
-      if (vn > 0) dvn = -2 * vn; /* bounce off the edge */
+    } else if (b > 0) {
+      dvn = -2 * vn; /* bounce off the edge */
       ev = SQW_MD_EV_BOUNCE;
     }
   }
   md->events[ev]++;
-  if (dvn != 0) {
+  if (ev != SQW_MD_EV_STALE) {
     md_obs_S(md, i, -1);
     md_obs_S(md, k, -1);
     double dp[3];
@@ -205,9 +221,10 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
     md->W[3] += dp[0] * r[1], md->W[4] += dp[0] * r[2], md->W[5] += dp[1] * r[2];
     md_obs_S(md, i, +1);
     md_obs_S(md, k, +1);
+    /* velocities changed: predictions made with the old ones are stale */
+    md->part[i].coll++;
+    md->part[k].coll++;
   }
-  md->part[i].coll++;
-  md->part[k].coll++;
   if ((st = md_predict(md, i, err))) return st;
   return md_predict(md, k, err);
 }

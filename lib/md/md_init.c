@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_init.c - parameters, the FCC start and the simulation's lifetime. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +30,36 @@ static double box_side(const sqw_md_params *p) {
   return cbrt(n * (M_PI / 6) / p->phi);
 }
 
+/* Headroom for the sums of squares built from the velocities (K, S_ab,
+ * the stress integrals): each |V|^2 <= 3 N T0 after the rescaling. */
+#define MD_HEADROOM 1e-6
+
+/* T0 (given, or resolved from gammadot when `resolved`) must be a normal
+ * positive number whose velocities and energies, and those of the imposed
+ * flow gammadot L, stay finite: N (3 T0 + (gammadot L)^2) <= 1e-6 DBL_MAX.
+ * A given T0 that fails is SQW_EINVAL naming T0; a resolved one SQW_ERANGE
+ * naming gammadot (the Bagnold T0 ~ gammadot^2 under- or overflows). */
+static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
+                           sqw_error *err) {
+  double n = 4.0 * p->cells * p->cells * p->cells, gL = p->gammadot * box_side(p);
+  double kin = n * 3 * T0, flow = n * gL * gL, top = MD_HEADROOM * DBL_MAX;
+  if (!(flow <= top))
+    return sqw_fail(err, SQW_EINVAL,
+                    "gammadot = %.17g is out of range: the flow velocity gammadot L "
+                    "= %.6g overflows the energy sums of %.0f particles; need "
+                    "N (gammadot L)^2 <= %.3g", p->gammadot, gL, n, top);
+  if (T0 >= DBL_MIN && kin <= top) return SQW_OK;
+  if (resolved)
+    return sqw_fail(err, SQW_ERANGE,
+                    "gammadot = %.17g: its Bagnold temperature T0 = %.17g is not "
+                    "usable (need %.3g <= T0 <= %.3g for %.0f particles); give T0",
+                    p->gammadot, T0, DBL_MIN, top / (3 * n), n);
+  return sqw_fail(err, SQW_EINVAL,
+                  "T0 = %.17g is out of range: velocities and energies must stay "
+                  "finite, need %.3g <= T0 <= %.3g for %.0f particles", T0, DBL_MIN,
+                  top / (3 * n), n);
+}
+
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
@@ -51,6 +82,8 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
                     "or 0 (hard spheres)", p->eps);
   if (!isnan(p->T0) && (st = sqw_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
     return st;
+  if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
+  if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */
   if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
       p->boundary != SQW_MD_WALLS)
     return sqw_fail(err, SQW_EINVAL, "boundary = %d is not a boundary kind",
@@ -101,8 +134,9 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
   sqw_bagnold b;
   st = sqw_bagnold_eval(m, p->gammadot, &b, err);
   sqw_model_free(m);
-  if (!st) *T0 = b.T;
-  return st;
+  if (st) return st;
+  *T0 = b.T;
+  return md_scales_check(p, b.T, 1, err);
 }
 
 static void *alloc(sqw_md *md, size_t n, size_t size) {
@@ -192,6 +226,8 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->walls = p->boundary == SQW_MD_WALLS;
   md->gL = md->le ? p->gammadot * md->L : 0;
   md->U = md->walls ? p->gammadot * md->half : 0;
+  md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
+               (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;
   md->part = alloc(md, n, sizeof *md->part);
   md->ev = alloc(md, n, sizeof *md->ev);

@@ -89,6 +89,8 @@ struct sqw_md {
   double w_t0, w_intS[6], w_W[6], w_wall_px[2], w_int_inside;
   uint64_t w_events[SQW_MD_EV_KINDS];
   double K0U0;             /* K + U at creation                           */
+  double omega1;           /* Enskog core-hit rate per particle over
+                              sqrt(T): 4 sqrt(pi) n chi_CS(phi)          */
   size_t bytes;
   int heap_ready;          /* md_predict also reschedules              */
 };

@@ -5,6 +5,7 @@
  * form, a brute-force audit of the captured set and of overlaps (a missed
  * event shows up there), determinism, independence of the cell size,
  * threads, and every failure as a status. */
+#include <float.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,9 +30,14 @@ static sqw_md *make(const sqw_md_params *p) {
   return md;
 }
 
+/* Every advance in this file has a finite event budget, so a broken engine
+ * fails (SQW_ERANGE) instead of hanging: 2e7 events per call is >= 20 times
+ * what any call here needs (the longest, 15 t0 at phi = 0.1, ~1e5). */
+#define MD_TEST_BUDGET 20000000u
+
 static int run(sqw_md *md, double t) {
   sqw_error err = {0, ""};
-  int st = sqw_md_advance(md, t, UINT64_MAX, &err);
+  int st = sqw_md_advance(md, t, MD_TEST_BUDGET, &err);
   CHECK(st == SQW_OK, "advance to %g: %d %s", t, st, err.message);
   return st;
 }
@@ -345,7 +351,7 @@ static void *tmain(void *v) {
   tjob *j = v;
   sqw_md *md = NULL;
   j->st = sqw_md_new(&j->p, &md, NULL);
-  if (!j->st) j->st = sqw_md_advance(md, 20, UINT64_MAX, NULL);
+  if (!j->st) j->st = sqw_md_advance(md, 20, MD_TEST_BUDGET, NULL);
   if (!j->st) sqw_md_get_state(md, j->x, j->x + 3 * 108, NULL);
   sqw_md_free(md);
   return NULL;
@@ -395,6 +401,164 @@ static void block_mean(void) {
         1 / sqrt(N / 16));
 }
 
+/* T0 and gammadot whose velocities or energies over- or underflow are
+ * refused with the parameter named; every success has finite numbers. */
+static void scales(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3;
+  sqw_error err = {0, ""};
+  sqw_md *md = NULL;
+  const struct { double T0, g; const char *name; int code; } c[] = {
+      {1e308, 0.1, "T0", SQW_EINVAL},     /* K = 1.5 N T0 overflows      */
+      {1e-320, 0.1, "T0", SQW_EINVAL},    /* subnormal: sqrt(T0) loses bits */
+      {NAN, 1e-300, "gammadot", SQW_ERANGE}, /* Bagnold T0 ~ gammadot^2 = 0 */
+      {NAN, 1e200, "gammadot", SQW_EINVAL},  /* the flow gammadot L overflows */
+      {1, 1e160, "gammadot", SQW_EINVAL},
+  };
+  for (size_t j = 0; j < sizeof c / sizeof c[0]; j++) {
+    sqw_md_params q = p;
+    q.T0 = c[j].T0, q.gammadot = c[j].g;
+    err.message[0] = 0;
+    int st = sqw_md_new(&q, &md, &err);
+    CHECK(st == c[j].code && strstr(err.message, c[j].name) && md == NULL,
+          "T0 %g gammadot %g: status %d (want %d), %s", c[j].T0, c[j].g, st, c[j].code,
+          err.message);
+  }
+  /* the edges that are accepted give finite energies */
+  const double ok[][2] = {{1e290, 0.1}, {1e-300, 0.1}, {NAN, 1e-100}};
+  for (size_t j = 0; j < sizeof ok / sizeof ok[0]; j++) {
+    sqw_md_params q = p;
+    q.T0 = ok[j][0], q.gammadot = ok[j][1];
+    int st = sqw_md_new(&q, &md, &err);
+    CHECK(st == SQW_OK, "T0 %g gammadot %g: %s", ok[j][0], ok[j][1], err.message);
+    if (st) continue;
+    sqw_md_energy E;
+    CHECK(sqw_md_get_energy(md, &E, NULL) == SQW_OK && isfinite(E.K) && E.K > 0,
+          "T0 %g: K = %g", ok[j][0], E.K);
+    sqw_md_info f;
+    sqw_md_get_info(md, &f, NULL);
+    CHECK(f.T0 >= DBL_MIN && isfinite(f.T0), "resolved T0 %g", f.T0);
+    sqw_md_free(md);
+    md = NULL;
+  }
+}
+
+/* An elastic gas cannot collapse: dense and hot (core hits per
+ * particle per t0, measured 1.13e4: more than collapse_hits = 1e4 per t0) it runs. */
+static void no_false_collapse(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3, p.phi = 0.49, p.e = 1, p.eps = 0, p.gammadot = 0, p.T0 = 1e5;
+  p.boundary = SQW_MD_PERIODIC;
+  double t = 1.2 * md_test_scale() < 0.3 ? 0.3 : 1.2;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  sqw_error err = {0, ""};
+  int st = sqw_md_advance(md, t, MD_TEST_BUDGET, &err);
+  sqw_md_info f;
+  sqw_md_get_info(md, &f, NULL);
+  double per = 2.0 * (double)f.events[SQW_MD_EV_CORE] / (double)f.n / t;
+  CHECK(st == SQW_OK, "elastic dense gas: %d %s", st, err.message);
+  CHECK(t < 1 || per > 1.05e4, "core hits per particle per t0: %g (more than the old\n        per-t0 guard allowed)", per);
+  sqw_md_free(md);
+}
+
+/* A graze: |r| just below 1 and b = r.v just below 0 while the same v.n
+ * computed from n = r/|r| is >= 0.  The predicted core hit (dt = 0, the
+ * root clamped) must execute, not be skipped and predicted again forever;
+ * a finite budget makes the old loop fail as SQW_ERANGE. */
+static int graze_case(sqw_md *md, md_rng *g) {
+  double L = md->L, c[3] = {L / 2, 0, L / 2};
+  for (int tries = 0; tries < 200000; tries++) {
+    double u[3], w[3], s = 0, uw = 0;
+    for (int d = 0; d < 3; d++) u[d] = md_rng_normal(g), s += u[d] * u[d];
+    for (int d = 0; d < 3; d++) u[d] *= (1 - 1e-13) / sqrt(s);
+    for (int d = 0; d < 3; d++) w[d] = md_rng_normal(g), uw += u[d] * w[d];
+    for (int d = 0; d < 3; d++) w[d] -= uw / (1 - 2e-13) * u[d]; /* about tangent */
+    for (int j = 0; j < 2; j++) {
+      md_part *q = &md->part[j];
+      md_cell_remove(md, j);
+      if (q->icell >= 0) md_image_remove(md, j);
+      for (int d = 0; d < 3; d++)
+        q->r[d] = c[d] - (j ? u[d] : 0), q->v[d] = (j ? -0.5 : 0.5) * w[d];
+      q->t = md->now;
+      q->coll++; /* the others' predictions with j are void */
+      md_cell_file(md, j);
+    }
+    double r[3], v[3], rn2 = 0, b = 0, vn = 0;
+    md_pair_sep(md, 0, 1, r, v);
+    for (int d = 0; d < 3; d++) rn2 += r[d] * r[d], b += r[d] * v[d];
+    for (int d = 0; d < 3; d++) vn += v[d] * (r[d] / sqrt(rn2));
+    if (rn2 < 1 && b < 0 && vn >= 0) return 1;
+  }
+  return 0;
+}
+
+static void graze(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 1, p.phi = 1e-3, p.e = 1, p.eps = 0, p.gammadot = 0, p.T0 = 1;
+  p.boundary = SQW_MD_PERIODIC;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  md_rng g;
+  md_rng_seed(&g, 99);
+  int found = graze_case(md, &g);
+  CHECK(found, "no graze with b < 0 <= v.n found");
+  if (found) {
+    sqw_error err = {0, ""};
+    CHECK(md_predict(md, 0, &err) == SQW_OK && md_predict(md, 1, &err) == SQW_OK,
+          "predict: %s", err.message);
+    int st = sqw_md_advance(md, md->now + 1e-6, 1000, &err);
+    CHECK(st == SQW_OK, "graze: %d %s", st, err.message);
+    sqw_md_info f;
+    sqw_md_get_info(md, &f, NULL);
+    CHECK(f.events[SQW_MD_EV_CORE] >= 1, "the grazing hit was executed");
+  }
+  sqw_md_free(md);
+}
+
+/* A well exit that finds the pair moving inward (b <= 0) changes nothing
+ * and is counted as stale, not as a bounce. */
+static void exit_noop(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 1, p.phi = 1e-3, p.e = 1, p.gammadot = 0, p.T0 = 1;
+  p.boundary = SQW_MD_PERIODIC;
+  sqw_md *md = make(&p);
+  if (!md) return;
+  double L = md->L;
+  for (int j = 0; j < 2; j++) {
+    md_part *q = &md->part[j];
+    md_cell_remove(md, j);
+    if (q->icell >= 0) md_image_remove(md, j);
+    q->r[0] = L / 2 + 1.2 * j, q->r[1] = 0, q->r[2] = L / 2;
+    q->v[0] = j ? -0.5 : 0.5, q->v[1] = 0.1, q->v[2] = 0; /* approaching */
+    q->t = md->now;
+    q->coll++;
+    md_cell_file(md, j);
+  }
+  sqw_error err = {0, ""};
+  CHECK(md_capture(md, 0, 1, &err) == SQW_OK, "capture: %s", err.message);
+  sqw_md_info a, b;
+  sqw_md_get_info(md, &a, NULL);
+  double v0[2][3];
+  memcpy(v0[0], md->part[0].v, sizeof v0[0]);
+  memcpy(v0[1], md->part[1].v, sizeof v0[1]);
+  CHECK(md_pair_event(md, 0, 1, MD_EXIT, &err) == SQW_OK, "exit: %s", err.message);
+  sqw_md_get_info(md, &b, NULL);
+  CHECK(b.events[SQW_MD_EV_BOUNCE] == a.events[SQW_MD_EV_BOUNCE] &&
+            b.events[SQW_MD_EV_ESCAPE] == a.events[SQW_MD_EV_ESCAPE],
+        "an inward exit counted as a bounce or an escape");
+  CHECK(b.events[SQW_MD_EV_STALE] == a.events[SQW_MD_EV_STALE] + 1, "counted as stale");
+  CHECK(memcmp(v0[0], md->part[0].v, sizeof v0[0]) == 0 &&
+            memcmp(v0[1], md->part[1].v, sizeof v0[1]) == 0,
+        "an inward exit changed the velocities");
+  CHECK(md->inside == 1, "still captured: %zu", md->inside);
+  sqw_md_free(md);
+}
+
 void suite_md(void) {
   block_mean();
   conservation();
@@ -405,4 +569,8 @@ void suite_md(void) {
   determinism();
   cell_size();
   errors();
+  scales();
+  no_false_collapse();
+  graze();
+  exit_noop();
 }
