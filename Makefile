@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt
+        print-version python-check bench-md validate paper bench-fmt bench-peer
 
 all: lib cli
 
@@ -73,7 +73,8 @@ help:
 	@echo "make figures  PNG figures into build/figures/ (gnuplot); make check-figures checks them"
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make bench-fmt the CLI's %g formatter against snprintf (seconds)"
-	@echo "make bench-md MD engine speed at N = 1372, 10976, 87808 (a few minutes)"
+	@echo "make bench-md MD engine speed, paper's system, N = 1372 ... 7e5 (LARGE=1: 1e6)"
+	@echo "make bench-peer MD engine against Smallenburg's EDMD codes (about 10 min)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
@@ -124,11 +125,25 @@ $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
 
-# The MD engine's speed at N = 1372, 10976, 87808 (a few minutes of CPU).
+# The MD engine's speed on the paper's system at N = 1372, 10976, 87808 and
+# 702464 (LARGE=1: 1000188 too); a few minutes of CPU.
 bench-md:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory $(BENCH_MD) >/dev/null
-	@./$(BENCH_MD)
+	@LARGE=$(LARGE) ./$(BENCH_MD)
+
+# The engine against F. Smallenburg's EDMD codes (built in a scratch folder
+# from PEER, default /work/shared/peers/smallenburg-edmd), interleaved,
+# REPS=3 repetitions; about 10 min of CPU (SCALE=0.3 for a short run).
+BENCH_PEER := $(B)/bench/bench_peer
+$(BENCH_PEER): bench/bench_peer.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm
+
+bench-peer:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory $(BENCH_PEER) >/dev/null
+	@sh bench/bench_peer.sh $(BENCH_PEER)
 
 # Long MD validation: the statistical suite with 10x longer averages (its
 # measured values printed), then theory beside simulation

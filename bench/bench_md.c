@@ -4,12 +4,15 @@
  * started at the Bagnold temperature T* = 68, next to the steady T* ~ 66):
  * simulated t0 per CPU second, pair events and all events (cell crossings
  * included) per CPU second, CPU cost per particle and t0, memory per
- * particle; then the cell width (the main tuning knob) at N = 1372.
- * `make bench-md`.  Process CPU time: the machine is shared.  Not a test. */
+ * particle (the engine's count) and the peak RSS of the process, at
+ * N = 1372, 10976, 87808, 702464 (and 1000188 with LARGE=1); then the cell
+ * width (the main tuning knob) at N = 1372.  `make bench-md [LARGE=1]`.
+ * Process CPU time: the machine is shared.  Not a test. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "sqwell_md.h"
@@ -18,6 +21,14 @@ static double cpu(void) {
   struct timespec t;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/* Peak resident set of the process so far, MB (sizes run in increasing
+ * order, so after each size it is that size's peak). */
+static double peak_rss_mb(void) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return (double)ru.ru_maxrss / 1024;
 }
 
 typedef struct result {
@@ -70,27 +81,34 @@ static int measure(int cells, double cell_width, double warm, double span, resul
 
 int main(int argc, char **argv) {
   int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
-  const int cells[3] = {7, 14, 28};
-  const double span[3] = {quick ? 20 : 100, quick ? 2 : 10, quick ? 0.3 : 1.5};
-  result r[3];
+  const char *large = getenv("LARGE");
+  int nsize = large && atoi(large) > 0 ? 5 : 4;
+  const int cells[5] = {7, 14, 28, 56, 63};
+  const double warm[5] = {2, 2, 1, 0.3, 0.3};
+  const double span[5] = {quick ? 20 : 100, quick ? 2 : 10, quick ? 0.3 : 1.5, quick ? 0.05 : 0.2,
+                          quick ? 0.05 : 0.15};
+  result r[5];
   printf("MD engine, e = 0.99, lambda = 1.5, phi = 0.01, Lees-Edwards, gammadot = 0.1, one thread\n");
-  printf("%8s %8s %10s %12s %12s %16s %10s %8s\n", "N", "t0 span", "t0/s", "pair ev/s",
-         "all ev/s", "ns/(particle t0)", "B/particle", "T");
-  for (int i = 0; i < 3; i++) {
-    if (measure(cells[i], 1, 2, span[i], &r[i])) return 1;
-    printf("%8zu %8g %10.4g %12.4g %12.4g %16.4g %10.4g %8.4g\n", r[i].n, span[i], r[i].t0_per_s,
-           r[i].pair_per_s, r[i].all_per_s, r[i].ns_per_particle_t0,
-           (double)r[i].bytes / (double)r[i].n, r[i].T);
+  printf("%8s %8s %10s %12s %12s %16s %10s %10s %8s\n", "N", "t0 span", "t0/s", "pair ev/s",
+         "all ev/s", "ns/(particle t0)", "B/particle", "peak RSS MB", "T");
+  for (int i = 0; i < nsize; i++) {
+    if (measure(cells[i], 1, warm[i], span[i], &r[i])) return 1;
+    printf("%8zu %8g %10.4g %12.4g %12.4g %16.4g %10.4g %10.1f %8.4g\n", r[i].n, span[i],
+           r[i].t0_per_s, r[i].pair_per_s, r[i].all_per_s, r[i].ns_per_particle_t0,
+           (double)r[i].bytes / (double)r[i].n, peak_rss_mb(), r[i].T);
+    fflush(stdout);
   }
-  printf("cost per particle-time, N = %zu over N = %zu: %.3f (target <= 1.2)\n", r[2].n, r[0].n,
-         r[2].ns_per_particle_t0 / r[0].ns_per_particle_t0);
-  printf("targets at N = 1372: >= 60 t0/s (%s), >= 2.5e5 pair events/s (%s)\n",
-         r[0].t0_per_s >= 60 ? "met" : "NOT met", r[0].pair_per_s >= 2.5e5 ? "met" : "NOT met");
+  for (int i = 2; i < nsize; i++)
+    printf("pair events/s, N = %zu over N = %zu: %.3f (target >= 0.8)\n", r[i].n, r[0].n,
+           r[i].pair_per_s / r[0].pair_per_s);
+  if (nsize == 5)
+    printf("bytes per particle at N = %zu: %.1f (target <= 300)\n", r[4].n,
+           (double)r[4].bytes / (double)r[4].n);
   printf("\ncell width (x lambda) at N = 1372:\n%10s %10s %12s\n", "width", "t0/s", "all ev/s");
   const double widths[] = {1, 1.25, 1.5, 2, 3};
   for (size_t k = 0; k < sizeof widths / sizeof widths[0]; k++) {
     result q;
-    if (measure(7, widths[k], 2, quick ? 20 : 60, &q)) return 1;
+    if (measure(7, widths[k], 2, quick ? 10 : 30, &q)) return 1;
     printf("%10g %10.4g %12.4g\n", widths[k], q.t0_per_s, q.all_per_s);
   }
   return 0;

@@ -14,14 +14,17 @@
  * nc): the bottom particle scans the image list, the top one scans row 0
  * around its icell, so whichever index changes, the particle whose index
  * changed finds the other.  Needs nc >= 4 (no cell is its own neighbour
- * twice, and the minimum image of a neighbour is unique). */
+ * twice, and the minimum image of a neighbour is unique).
+ * Memory is O(N) at any phi: at most 32 cells per particle (one
+ * occupancy bit each) and, when the cells outnumber 4 N, their lists
+ * hashed onto 4 N heads (md_bucket in md_internal.h). */
 #include <math.h>
 
 #include "md_internal.h"
 
 static inline int wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
 
-int md_cell_index(const sqw_md *md, const int32_t c[3]) {
+int md_cell_index(const sqw_md *md, const int16_t c[3]) {
   return (c[1] * md->nc + c[2]) * md->nc + c[0];
 }
 
@@ -44,13 +47,17 @@ int md_cell_index(const sqw_md *md, const int32_t c[3]) {
 void md_cell_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
   int32_t c = p->cell = md_cell_index(md, p->ci);
-  LINK(&md->head[c], next, prev);
+  LINK(&md->head[md_bucket(md, c)], next, prev);
   md->occ[c >> 6] |= 1ULL << (c & 63);
 }
 void md_cell_remove(sqw_md *md, int32_t i) {
-  int32_t c = md->part[i].cell;
-  UNLINK(&md->head[c], next, prev);
-  if (md->head[c] < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
+  int32_t c = md->part[i].cell, *h = &md->head[md_bucket(md, c)];
+  UNLINK(h, next, prev);
+  /* the cell is empty when its bucket holds no other particle of it */
+  int32_t k = *h;
+  if (md->nbucket != md->ncells)
+    while (k >= 0 && md->part[k].cell != c) k = md->part[k].next;
+  if (k < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }
 void md_image_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
@@ -63,8 +70,8 @@ void md_image_remove(sqw_md *md, int32_t i) {
 }
 
 static int cell_of(const sqw_md *md, double x) {
-  int c = (int)floor(x * md->inv_w);
-  return c < 0 ? 0 : c >= md->nc ? md->nc - 1 : c;
+  double f = floor(x * md->inv_w); /* compared as a double: no int overflow */
+  return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
 }
 
 /* x reduced into [0, L). */
@@ -193,8 +200,8 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
       if (y >= 0) {
         int32_t c = (y * nc + z) * nc + x;
         if (!((md->occ[c >> 6] >> (c & 63)) & 1)) continue;
-        for (int32_t k = md->head[c]; k >= 0; k = md->part[k].next)
-          if (k != i && f(md, i, k, ctx)) return 1;
+        for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
+          if (k != i && md->part[k].cell == c && f(md, i, k, ctx)) return 1;
       } else {
         for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)
           if (f(md, i, k, ctx)) return 1;

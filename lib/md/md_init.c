@@ -219,7 +219,16 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->range = p->eps > 0 ? p->lambda : 1;
   md->range2 = md->range * md->range;
   md->lam2 = p->lambda * p->lambda;
-  md->nc = (int)floor(md->L / (md->range * p->cell_width));
+  /* cells of at least range x cell_width, at most MD_CELLS_PER_PARTICLE per
+   * particle (and nc <= MD_NC_MAX), at least 4 per side (checked) */
+  double ncw = floor(md->L / (md->range * p->cell_width));
+  double ncap = floor(cbrt((double)MD_CELLS_PER_PARTICLE * (double)md->n));
+  ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
+  md->nc = (int)ncw;
+  md->ncells = md->nc * md->nc * md->nc;
+  md->nbucket = md->ncells;
+  if ((double)md->ncells > (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
+    md->nbucket = (int32_t)(MD_BUCKETS_PER_PARTICLE * md->n);
   md->w = md->L / md->nc;
   md->inv_w = 1 / md->w;
   md->le = p->boundary == SQW_MD_LEES_EDWARDS;
@@ -231,7 +240,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   size_t n = md->n, nc = (size_t)md->nc;
   md->part = alloc(md, n, sizeof *md->part);
   md->ev = alloc(md, n, sizeof *md->ev);
-  md->head = alloc(md, nc * nc * nc, sizeof *md->head);
+  md->head = alloc(md, (size_t)md->nbucket, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
   md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
@@ -250,7 +259,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
-  for (size_t c = 0; c < nc * nc * nc; c++) md->head[c] = -1;
+  for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);

@@ -30,13 +30,13 @@ typedef struct md_part {
   double r[3], v[3], t;
   uint32_t coll;
   int32_t cell;       /* index of the cell the particle is filed in      */
-  int32_t next, prev; /* doubly linked list of that cell                 */
+  int32_t next, prev; /* doubly linked list of that cell's bucket        */
   int32_t icell;      /* top row under Lees-Edwards: x-index of the image
                          shifted by -D(t), filed in the image list; -1   */
   int32_t inext, iprev;
-  int32_t ci[3];      /* cell coordinates                                */
+  int16_t ci[3];      /* cell coordinates (nc <= MD_NC_MAX)              */
+  uint32_t hits;      /* collapse guard: core hits since hit_t0          */
   double hit_t0;      /* collapse guard: start of the counting interval  */
-  uint32_t hits;
 } md_part;
 
 /* A particle's next event. */
@@ -63,11 +63,14 @@ struct sqw_md {
   size_t n;
   double L, half, range, range2, lam2, w, inv_w, gL, U;
   int nc;                  /* cells per side                              */
+  int32_t ncells;          /* nc^3                                        */
+  int32_t nbucket;         /* list heads: ncells, or 4 N hashed buckets
+                              when the cells outnumber that (low phi)     */
   int le, walls;
   double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
   md_part *part;
   md_event *ev;
-  int32_t *head;           /* nc^3 cell heads                             */
+  int32_t *head;           /* nbucket list heads (md_bucket)              */
   int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
   uint8_t *ncap;           /* captured partners per particle              */
   int32_t *cap;            /* n x maxcap                                  */
@@ -111,8 +114,26 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
   p->t = md->now;
 }
 
+/* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
+ * particle (a bit each in the occupancy map; wider cells below phi ~ 0.005
+ * at lambda = 1.5, where nothing collides anyway) and at most
+ * MD_BUCKETS_PER_PARTICLE list heads per particle; nc <= MD_NC_MAX keeps
+ * nc^3 in int32 and the coordinates in int16. */
+#define MD_CELLS_PER_PARTICLE 32
+#define MD_BUCKETS_PER_PARTICLE 4
+#define MD_NC_MAX 1290
+
+/* The list head of cell c: the cell itself when there are few enough
+ * cells, else a multiplicative hash onto nbucket heads (a bucket's list
+ * may then hold particles of other cells: visitors compare part[k].cell). */
+static inline int32_t md_bucket(const sqw_md *md, int32_t c) {
+  if (md->nbucket == md->ncells) return c;
+  uint32_t h = (uint32_t)c * 2654435761u;
+  return (int32_t)(((uint64_t)h * (uint32_t)md->nbucket) >> 32);
+}
+
 /* md_cells.c */
-int md_cell_index(const sqw_md *md, const int32_t c[3]);
+int md_cell_index(const sqw_md *md, const int16_t c[3]);
 void md_cell_insert(sqw_md *md, int32_t i);
 void md_cell_remove(sqw_md *md, int32_t i);
 void md_image_insert(sqw_md *md, int32_t i);

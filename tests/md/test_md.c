@@ -559,6 +559,35 @@ static void exit_noop(void) {
   sqw_md_free(md);
 }
 
+/* Memory is O(N) at every phi the API accepts: 4 particles at phi = 1e-9
+ * (L ~ 1.3e3 lambda: 2e9 cells of width lambda) and at 1e-12 take a few kB,
+ * and bytes per particle at fixed N do not grow as phi falls. */
+static void memory(void) {
+  const double phis[] = {1e-12, 1e-9, 1e-3, 0.01, 0.1};
+  for (int big = 0; big < 2; big++) {
+    double most = 0;
+    for (size_t j = 0; j < sizeof phis / sizeof phis[0]; j++) {
+      sqw_md_params p;
+      sqw_md_params_default(&p);
+      p.cells = big ? 10 : 1, p.phi = phis[j], p.T0 = 1, p.gammadot = 0;
+      p.boundary = SQW_MD_PERIODIC;
+      if (!big && phis[j] > 1e-3) continue; /* 4 particles: too few cells */
+      sqw_md *md = make(&p);
+      if (!md) continue;
+      sqw_md_info f;
+      sqw_md_get_info(md, &f, NULL);
+      CHECK(sqw_md_advance(md, 1, 1000000, NULL) == SQW_OK, "phi %g runs", phis[j]);
+      double per = (double)f.bytes / (double)f.n;
+      most = fmax(most, per);
+      if (!big) CHECK(f.bytes < 100000, "4 particles at phi %g: %zu bytes", phis[j], f.bytes);
+      sqw_md_free(md);
+    }
+    /* measured 298 B (N = 4000, lambda = 1.5: 128 of them the captured
+     * lists); the sizeof of the simulation adds 1 kB to N = 4 */
+    if (big) CHECK(most <= 300, "N = 4000: %g bytes per particle at worst", most);
+  }
+}
+
 void suite_md(void) {
   block_mean();
   conservation();
@@ -573,4 +602,5 @@ void suite_md(void) {
   no_false_collapse();
   graze();
   exit_noop();
+  memory();
 }
