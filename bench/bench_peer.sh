@@ -5,7 +5,7 @@
 # spheres at rest (T = 1, periodic, FCC start): collisions per CPU second.
 # Each peer variant is copied to a scratch folder outside the repository,
 # its parameters (N, packfrac, maxtime, writeinterval, FCC start) set by
-# sed, and built with its own Makefile.  Every run is timed from T1 to T2
+# sed (no thermostat), and built with its own Makefile.  Every run is timed from T1 to T2
 # (sqwell: one timed sqw_md_advance call; the peer: the difference of a run
 # to T1 and a run to T2, so both starts are excluded).  The codes run
 # interleaved, REPS times (default 3); the medians and the median of the
@@ -27,13 +27,18 @@ build() {
   cp "$peer/$1"/* "$d"/
   chmod -R u+w "$d"
   src=$(ls "$d"/md*.c)
-  sed -i -e "s/^double maxtime = [^;]*;/double maxtime = $4;/" \
+  # the peer stops before an event at exactly maxtime: run a hair past T so
+  # that its write at T (the "Collisions" read) happens; no thermostat
+  # (Single has one by default): both codes are microcanonical like sqwell
+  tmax=$(awk -v t="$4" 'BEGIN { printf "%.9g", t * (1 + 1e-7) }')
+  sed -i -e "s/^double maxtime = [^;]*;/double maxtime = $tmax;/" \
+         -e "s/^const int usethermostat = [^;]*;/const int usethermostat = 0;/" \
          -e "s/^double writeinterval = [^;]*;/double writeinterval = $4;/" \
          -e "s/^int initialconfig = [^;]*;/int initialconfig = 1;/" \
          -e "s/^double packfrac = [^;]*;/double packfrac = $3;/" \
          -e "s/^int N = [^;]*;/int N = $2;/" "$src"
-  for v in "maxtime = $4;" "initialconfig = 1;" "packfrac = $3;" "N = $2;"; do
-    grep -q "$v" "$src" || { echo "bench_peer: could not set $v in $src" >&2; exit 2; }
+  for want in "maxtime = $tmax;" "writeinterval = $4;" "initialconfig = 1;" "packfrac = $3;" "N = $2;"; do
+    grep -q "$want" "$src" || { echo "bench_peer: could not set $want in $src" >&2; exit 2; }
   done
   (cd "$d" && make -s >/dev/null 2>&1) || { echo "bench_peer: peer build failed in $d" >&2; exit 2; }
   echo "$d"

@@ -42,14 +42,14 @@ static void sift_down(sqw_md *md, int32_t slot, md_slot s) {
 
 void md_heap_build(sqw_md *md) {
   for (int32_t i = 0; i < (int32_t)md->n; i++)
-    put(md, i, (md_slot){md->ev[i].t, i});
+    put(md, i, (md_slot){md_ev_time(&md->ev[i]), i});
   for (int32_t s = ((int32_t)md->n - 2) / ARITY; s >= 0; s--)
     sift_down(md, s, md->heap[s]);
 }
 
 void md_heap_update(sqw_md *md, int32_t i) {
   int32_t slot = md->hpos[i];
-  md_slot s = {md->ev[i].t, i};
+  md_slot s = {md_ev_time(&md->ev[i]), i};
   if (slot > 0 && md->heap[(slot - 1) / ARITY].t > s.t)
     sift_up(md, slot, s);
   else

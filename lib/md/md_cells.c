@@ -107,12 +107,10 @@ static double near_cell(const sqw_md *md, double x, int c) {
   return x - md->L * rint((x - (c + 0.5) * md->w) / md->L);
 }
 
-void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
-  const md_part *p = &md->part[i];
-  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0};
-  best->t = INFINITY;
-  best->kind = MD_NONE;
-  best->partner = 0;
+void md_next_crossing(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0}, best = INFINITY;
+  int xkind = MD_NONE * 8;
   for (int d = 0; d < 3; d++) {
     double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
     int kind = MD_CELL;
@@ -125,10 +123,9 @@ void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
     } else {
       dt = leave_time(x, v, p->ci[d] * md->w + off[d], md->w);
     }
-    if (dt < best->t) {
-      best->t = dt;
-      best->kind = kind;
-      best->partner = 2 * d + (v > 0);
+    if (dt < best) {
+      best = dt;
+      xkind = kind * 8 + 2 * d + (v > 0);
     }
   }
   if (p->icell >= 0) {
@@ -136,16 +133,16 @@ void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
     double v = p->v[0] - md->gL;
     double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->D, p->icell);
     double dt = leave_time(xm, v, p->icell * md->w, md->w);
-    if (dt < best->t) {
-      best->t = dt;
-      best->kind = MD_IMAGE;
-      best->partner = v > 0;
+    if (dt < best) {
+      best = dt;
+      xkind = MD_IMAGE * 8 + (v > 0);
     }
   }
-  best->t += md->now;
+  md->ev[i].tx = md->now + best;
+  p->xkind = (uint8_t)xkind;
 }
 
-void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
+int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
   md_part *p = &md->part[i];
   int nc = md->nc, d = what >> 1, step = (what & 1) ? 1 : -1;
   int icell = p->icell, new_icell = -1;
@@ -153,7 +150,7 @@ void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
     md_image_remove(md, i);
     p->icell = wrap(icell + step, nc);
     md_image_insert(md, i);
-    return;
+    return 0;
   }
   md_cell_remove(md, i);
   if (icell >= 0) md_image_remove(md, i);
@@ -186,6 +183,18 @@ void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
     p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->D));
     md_image_insert(md, i);
   }
+  /* under Lees-Edwards the rows next to y = +-L/2 see shifted images: a
+   * layer there is not a plain 3 x 3 block, so only rows 2 .. nc-3 (whose
+   * old and new neighbourhoods are plain cells) take the layer scan */
+  return !md->le || (p->ci[1] >= 2 && p->ci[1] <= nc - 3);
+}
+
+/* Visits every particle filed in cell c (a bucket may hold others). */
+static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
+  if (!((md->occ[c >> 6] >> (c & 63)) & 1)) return 0;
+  for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
+    if (k != i && md->part[k].cell == c && f(md, i, k, ctx)) return 1;
+  return 0;
 }
 
 /* Visits every particle filed in x-cells cx-1..cx+1, z-cells cz-1..cz+1 of
@@ -198,16 +207,41 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
     for (int dx = -1; dx <= 1; dx++) {
       int x = wrap(cx + dx, nc);
       if (y >= 0) {
-        int32_t c = (y * nc + z) * nc + x;
-        if (!((md->occ[c >> 6] >> (c & 63)) & 1)) continue;
-        for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
-          if (k != i && md->part[k].cell == c && f(md, i, k, ctx)) return 1;
+        if (visit_cell(md, i, (y * nc + z) * nc + x, f, ctx)) return 1;
       } else {
         for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)
           if (f(md, i, k, ctx)) return 1;
       }
     }
   }
+  return 0;
+}
+
+int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
+  const md_part *p = &md->part[i];
+  int nc = md->nc, n[3], c[3][3];
+  /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
+  for (int a = 0; a < 3; a++) {
+    if (a == d) {
+      n[a] = 1, c[a][0] = p->ci[a] + step;
+      if (!(a == 1 && md->walls)) c[a][0] = wrap(c[a][0], nc);
+      continue;
+    }
+    n[a] = 0;
+    for (int o = -1; o <= 1; o++) {
+      int x = p->ci[a] + o;
+      /* no cells beyond a wall; under Lees-Edwards rows 1 .. nc-2 only */
+      if (a == 1 && md->walls && (x < 0 || x >= nc)) continue;
+      c[a][n[a]++] = wrap(x, nc);
+    }
+  }
+  if (d == 1 && md->walls && (c[1][0] < 0 || c[1][0] >= nc)) return 0;
+  for (int y = 0; y < n[1]; y++)
+    for (int z = 0; z < n[2]; z++) {
+      int32_t base = (c[1][y] * nc + c[2][z]) * nc;
+      for (int x = 0; x < n[0]; x++)
+        if (visit_cell(md, i, base + c[0][x], f, ctx)) return 1;
+    }
   return 0;
 }
 

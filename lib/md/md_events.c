@@ -76,7 +76,10 @@ static void release(sqw_md *md, int32_t i, int32_t k) {
  * cancellation), clamped to 0 when round-off already put the pair past
  * the surface; a well exit always the larger root.  INFINITY: none. */
 typedef struct pair_ctx {
-  md_event best;
+  double t;        /* the earliest pair event so far, its partner, kind */
+  int32_t partner;
+  uint32_t pcoll;
+  int kind;
   int overlap;
   int32_t who;
   double r2;
@@ -115,31 +118,55 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
   }
   if (dt < 0) dt = 0;
   double t = md->now + dt;
-  if (t < cx->best.t || isnan(dt)) {
-    cx->best.t = isnan(dt) ? NAN : t;
-    cx->best.kind = kind;
-    cx->best.partner = k;
-    cx->best.pcoll = md->part[k].coll;
+  if (t < cx->t || isnan(dt)) {
+    cx->t = isnan(dt) ? NAN : t;
+    cx->kind = kind;
+    cx->partner = k;
+    cx->pcoll = md->part[k].coll;
     if (isnan(dt)) return 1;
   }
   return 0;
 }
 
-int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
-  pair_ctx cx = {.overlap = 0};
-  md_next_crossing(md, i, &cx.best);
-  md_for_neighbours(md, i, predict_pair, &cx);
-  if (cx.overlap)
+/* Stores the search's result in ev[i] (the crossing is there already)
+ * and reschedules i. */
+static int finish(sqw_md *md, int32_t i, const pair_ctx *cx, sqw_error *err) {
+  if (cx->overlap)
     return sqw_fail(err, SQW_ENOCONV,
                     "particles %d and %d overlap at t = %.17g (|r| = %.17g)",
-                    (int)i, (int)cx.who, md->now, sqrt(cx.r2));
-  if (isnan(cx.best.t))
+                    (int)i, (int)cx->who, md->now, sqrt(cx->r2));
+  md_event *e = &md->ev[i];
+  if (isnan(cx->t) || isnan(e->tx))
     return sqw_fail(err, SQW_ENOCONV,
                     "non-finite event time for particle %d at t = %.17g",
                     (int)i, md->now);
-  md->ev[i] = cx.best;
+  e->tp = cx->t;
+  e->partner = cx->partner;
+  e->pcoll = cx->pcoll;
+  md->part[i].pkind = (uint8_t)cx->kind;
   if (md->heap_ready) md_heap_update(md, i);
   return SQW_OK;
+}
+
+int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
+  pair_ctx cx = {.t = INFINITY, .partner = -1, .kind = MD_NONE};
+  md_next_crossing(md, i);
+  md_for_neighbours(md, i, predict_pair, &cx);
+  return finish(md, i, &cx, err);
+}
+
+/* Exact because every pair of the old neighbourhood was searched by one
+ * side since its last velocity change, and the side that searched keeps
+ * the earliest it found (tp), or finds it stale and searches everything
+ * when that time comes: no pair event is ever later than the calendar. */
+int md_predict_layer(sqw_md *md, int32_t i, int d, int step, sqw_error *err) {
+  const md_event *e = &md->ev[i];
+  if (e->partner >= 0 && md->part[e->partner].coll != e->pcoll) return md_predict(md, i, err);
+  pair_ctx cx = {.t = e->tp, .partner = e->partner, .pcoll = e->pcoll,
+                 .kind = md->part[i].pkind};
+  md_next_crossing(md, i);
+  md_for_layer(md, i, d, step, predict_pair, &cx);
+  return finish(md, i, &cx, err);
 }
 
 /* Inelastic collapse guard: infinitely many core hits in a finite time.

@@ -35,17 +35,26 @@ typedef struct md_part {
                          shifted by -D(t), filed in the image list; -1   */
   int32_t inext, iprev;
   int16_t ci[3];      /* cell coordinates (nc <= MD_NC_MAX)              */
+  uint8_t pkind;      /* kind of the pair event ev.tp                    */
+  uint8_t xkind;      /* kind of ev.tx (MD_CELL, MD_IMAGE, MD_WALL,
+                         MD_NONE) x 8 + its direction 2 dim + (dir > 0)  */
   uint32_t hits;      /* collapse guard: core hits since hit_t0          */
   double hit_t0;      /* collapse guard: start of the counting interval  */
 } md_part;
 
-/* A particle's next event. */
+/* A particle's next events: its earliest known pair event (tp, with
+ * partner and the partner's coll then; tp = INFINITY and partner = -1:
+ * none) and its next crossing of a cell or image wall, or wall hit (tx;
+ * kind and direction in md_part.xkind).  The calendar holds min(tp, tx).
+ * Keeping tp across crossings lets a crossing scan only the layer of cells
+ * it enters (md_predict_layer). */
 typedef struct md_event {
-  double t;
-  int32_t kind, partner; /* partner: other particle, or the dimension and
-                            direction of a crossing (2*dim + (dir > 0))  */
+  double tp, tx;
+  int32_t partner;
   uint32_t pcoll;        /* partner's coll at prediction                 */
 } md_event;
+
+static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->tp : e->tx; }
 
 /* A calendar entry: the key is kept next to the particle index. */
 typedef struct md_slot {
@@ -140,26 +149,36 @@ void md_image_insert(sqw_md *md, int32_t i);
 void md_image_remove(sqw_md *md, int32_t i);
 /* Files particle i (position at md->now) in its cell and image list. */
 void md_cell_file(sqw_md *md, int32_t i);
-/* Earliest crossing of i's cell (or image cell) walls after now. */
-void md_next_crossing(const sqw_md *md, int32_t i, md_event *best);
-/* Executes the crossing event of i (already moved to now). */
-void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
+/* Earliest crossing of i's cell (or image cell) walls after now, or wall
+ * hit: sets ev[i].tx and part[i].xkind. */
+void md_next_crossing(sqw_md *md, int32_t i);
+/* Executes the crossing event of i (already moved to now).  Returns 1
+ * when i's new neighbourhood is its old one plus the layer of cells
+ * entered (md_for_layer may then replace the full search), else 0. */
+int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
+/* Calls f for every particle filed in the 3 x 3 layer of cells that a
+ * crossing in dimension d, direction step, brought next to i. */
 /* Calls f(md, i, k, ctx) for every particle k filed in a cell next to i's
  * (Lees-Edwards images included); stops when f returns non-zero. */
 typedef int (*md_visit)(sqw_md *md, int32_t i, int32_t k, void *ctx);
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx);
+int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx);
 
-/* md_calendar.c: 4-ary min-heap of the particles keyed by ev[i].t. */
+/* md_calendar.c: 4-ary min-heap of the particles keyed by md_ev_time. */
 void md_heap_build(sqw_md *md);
-void md_heap_update(sqw_md *md, int32_t i); /* after ev[i].t changed */
+void md_heap_update(sqw_md *md, int32_t i); /* after ev[i] changed */
 
 /* md_events.c */
 /* Separation r = r_i - r_k (minimum image) and relative velocity at now. */
 void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
                  double v[3]);
 int md_is_captured(const sqw_md *md, int32_t i, int32_t k);
-/* Predicts i's next event at now and reschedules it. */
+/* Predicts i's next events at now (every neighbour) and reschedules it. */
 int md_predict(sqw_md *md, int32_t i, sqw_error *err);
+/* The same after a crossing that md_do_crossing found layer-only: the
+ * pair event kept from before (if its partner has not changed since)
+ * against the particles of the layer entered; else md_predict. */
+int md_predict_layer(sqw_md *md, int32_t i, int d, int step, sqw_error *err);
 /* Adds the pair (i, k) to the captured set. */
 int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 /* Executes the pair event of (i, k) of the given kind at the clock, and

@@ -11,30 +11,36 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
   for (uint64_t done = 0; done < max_events; done++) {
     int32_t i = md->heap[0].i;
-    md_event e = md->ev[i];
-    if (!(e.t <= t_end)) {
+    double t = md->heap[0].t;
+    if (!(t <= t_end)) {
       md_obs_flight(md, t_end);
       md->now = t_end;
       md->D = md_shift(md, t_end);
       return SQW_OK;
     }
-    md_obs_flight(md, e.t);
-    md->now = e.t;
-    md->D = md_shift(md, e.t);
-    if (e.kind < MD_CELL) {
-      if (md->part[e.partner].coll != e.pcoll) {
+    if (isinf(t)) return SQW_OK; /* nothing moves: no event ever */
+    md_obs_flight(md, t);
+    md->now = t;
+    md->D = md_shift(md, t);
+    md_event *e = &md->ev[i];
+    md_part *p = &md->part[i];
+    if (e->tp <= e->tx) {
+      if (md->part[e->partner].coll != e->pcoll) {
         md->events[SQW_MD_EV_STALE]++;
         st = md_predict(md, i, err);
       } else {
-        st = md_pair_event(md, i, e.partner, e.kind, err);
+        st = md_pair_event(md, i, e->partner, p->pkind, err);
       }
-    } else if (e.kind == MD_WALL) {
+    } else if (p->xkind >> 3 == MD_WALL) {
       st = md_wall_event(md, i, err);
     } else {
+      int what = p->xkind & 7;
       md_to_now(md, i);
-      md_do_crossing(md, i, e.partner, e.kind == MD_IMAGE);
       md->events[SQW_MD_EV_CELL]++;
-      st = md_predict(md, i, err);
+      if (md_do_crossing(md, i, what, p->xkind >> 3 == MD_IMAGE))
+        st = md_predict_layer(md, i, what >> 1, (what & 1) ? 1 : -1, err);
+      else
+        st = md_predict(md, i, err);
     }
     if (st) return st;
   }
