@@ -144,7 +144,7 @@ static int finish(sqw_md *md, int32_t i, const pair_ctx *cx, sqw_error *err) {
   e->partner = cx->partner;
   e->pcoll = cx->pcoll;
   md->part[i].pkind = (uint8_t)cx->kind;
-  if (md->heap_ready) md_heap_update(md, i);
+  if (md->heap_ready) return md_heap_update(md, i, err);
   return SQW_OK;
 }
 

@@ -196,7 +196,8 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
     int st = md_predict(md, (int32_t)i, err);
     if (st) return st;
   }
-  md_heap_build(md);
+  int st = md_heap_build(md, err);
+  if (st) return st;
   md->heap_ready = 1;
   md_obs_recompute_S(md);
   return SQW_OK;
@@ -245,17 +246,18 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->ncap = alloc(md, n, sizeof *md->ncap);
   md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
   md->cap = alloc(md, n * (size_t)md->maxcap, sizeof *md->cap);
-  /* the heap's four children of slot s are 4s+1..4s+4: with &heap[1] on a
-   * 64-byte boundary each group of children is exactly one cache line */
-  md->heap_mem = alloc(md, n + 8, sizeof *md->heap);
-  if (md->heap_mem) {
-    uintptr_t a = (uintptr_t)(md->heap_mem + 1);
-    md->heap = md->heap_mem + ((64 - a % 64) % 64) / sizeof *md->heap;
-  }
+  md->nring = 1;
+  while ((size_t)md->nring < n) md->nring *= 2;
+  md->heap_cap = 64;
+  md->heap = alloc(md, (size_t)md->heap_cap, sizeof *md->heap);
+  md->ring = alloc(md, (size_t)md->nring, sizeof *md->ring);
+  md->cal_where = alloc(md, n, sizeof *md->cal_where);
+  md->cal_next = alloc(md, n, sizeof *md->cal_next);
+  md->cal_prev = alloc(md, n, sizeof *md->cal_prev);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
-  md->hpos = alloc(md, n, sizeof *md->hpos);
   if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->hpos || !md->occ) {
+      !md->heap || !md->ring || !md->cal_where || !md->cal_next || !md->cal_prev ||
+      !md->occ) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
@@ -280,8 +282,11 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->ihead);
   free(md->ncap);
   free(md->cap);
-  free(md->heap_mem);
+  free(md->heap);
+  free(md->ring);
+  free(md->cal_where);
+  free(md->cal_next);
+  free(md->cal_prev);
   free(md->occ);
-  free(md->hpos);
   free(md);
 }

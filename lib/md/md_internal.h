@@ -84,9 +84,16 @@ struct sqw_md {
   uint8_t *ncap;           /* captured partners per particle              */
   int32_t *cap;            /* n x maxcap                                  */
   int maxcap;
-  md_slot *heap;           /* calendar: 4-ary min-heap of particles       */
-  md_slot *heap_mem;       /* its allocation (heap is aligned inside)     */
-  int32_t *hpos;           /* slot of each particle in the heap           */
+  /* the calendar (md_calendar.c) */
+  md_slot *heap;           /* 4-ary min-heap of the current bucket(s)     */
+  int32_t nheap, heap_cap;
+  int32_t *cal_where;      /* heap slot, MD_CAL_OVF or -2 - ring slot     */
+  int32_t *cal_next, *cal_prev; /* the bucket lists                       */
+  int32_t *ring;           /* nring list heads (a power of two >= N)      */
+  int32_t nring, ring_count, cal_ovf;
+  double cal_w, cal_inv_w, cal_t0, cal_cur; /* width, origin, bucket now  */
+  double cal_mark_t;       /* time of the last wrap or rebuild            */
+  uint64_t cal_pops;       /* events since then                           */
   uint64_t *occ;           /* occupancy bitmap of the cells: most are
                               empty at low density, and one bit per cell
                               stays in cache where the heads do not       */
@@ -164,9 +171,12 @@ typedef int (*md_visit)(sqw_md *md, int32_t i, int32_t k, void *ctx);
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx);
 int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx);
 
-/* md_calendar.c: 4-ary min-heap of the particles keyed by md_ev_time. */
-void md_heap_build(sqw_md *md);
-void md_heap_update(sqw_md *md, int32_t i); /* after ev[i] changed */
+/* md_calendar.c: bucketed calendar of the particles keyed by md_ev_time. */
+#define MD_CAL_OVF (-1)
+int md_heap_build(sqw_md *md, sqw_error *err);
+int md_heap_update(sqw_md *md, int32_t i, sqw_error *err); /* after ev[i] changed */
+/* The earliest event (t, i); t = INFINITY, i = -1 when there is none. */
+int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err);
 
 /* md_events.c */
 /* Separation r = r_i - r_k (minimum image) and relative velocity at now. */

@@ -10,8 +10,10 @@
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
   for (uint64_t done = 0; done < max_events; done++) {
-    int32_t i = md->heap[0].i;
-    double t = md->heap[0].t;
+    md_slot top;
+    if ((st = md_cal_top(md, &top, err))) return st;
+    int32_t i = top.i;
+    double t = top.t;
     if (!(t <= t_end)) {
       md_obs_flight(md, t_end);
       md->now = t_end;
@@ -45,7 +47,9 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     if (st) return st;
   }
   if (isinf(t_end)) return SQW_OK;
-  if (!(md->heap[0].t <= t_end)) { /* the budget ended just there */
+  md_slot top;
+  if ((st = md_cal_top(md, &top, err))) return st;
+  if (!(top.t <= t_end)) { /* the budget ended just there */
     md_obs_flight(md, t_end);
     md->now = t_end;
     md->D = md_shift(md, t_end);
