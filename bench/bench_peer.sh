@@ -10,7 +10,8 @@
 # to T1 and a run to T2, so both starts are excluded).  The codes run
 # interleaved, REPS times (default 3); the medians and the median of the
 # per-repetition ratios are printed.  Usage: bench/bench_peer.sh DRIVER
-# (`make bench-peer`); PEER=folder of the peer, REPS=k, SCALE=x (run lengths).
+# (`make bench-peer`); PEER=folder of the peer, REPS=k, SCALE=x (the timed
+# spans), ROWS=1,2,3,4 (which rows).
 set -eu
 driver=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 peer=${PEER:-/work/shared/peers/smallenburg-edmd}
@@ -56,13 +57,18 @@ median() { sort -g | awk '{ x[NR] = $1 } END { print (NR % 2) ? x[(NR + 1) / 2] 
 echo "sqwell against the peer (Smallenburg EDMD, $peer): elastic hard spheres, T = 1, periodic"
 echo "collisions per CPU second, T1 to T2; medians of $reps interleaved repetitions"
 printf "%8s %6s %8s %8s %11s %11s %11s %13s\n" N phi T1 T2 "peer Cell" "peer Single" sqwell "sqwell/Cell"
-# cells phi T2 (T1 = T2 / 10): about 3 s of sqwell each at 0.3.0's speed
-for row in "10 0.01 1500" "10 0.1 400" "30 0.1 4" "50 0.1 1"; do
+# cells phi T1 span: T1 (not scaled) is past the FCC start's transient (the
+# first collisions come at t ~ 0.4 at phi = 0.1, ~1.4 at 0.01); T2 = T1 +
+# SCALE x span, about 3 s of sqwell each at 0.3.0's speed.  ROWS=1,3 picks rows.
+rows=${ROWS:-1,2,3,4}
+k=0
+for row in "10 0.01 150 1350" "10 0.1 40 360" "30 0.1 2 2" "50 0.1 2 0.8"; do
+  k=$((k + 1))
+  case ",$rows," in *",$k,"*) ;; *) continue ;; esac
   set -- $row
-  cells=$1 phi=$2
+  cells=$1 phi=$2 t1=$3
   n=$((4 * cells * cells * cells))
-  t2=$(awk -v t="$3" -v s="$scale" 'BEGIN { printf "%.6g", t * s }')
-  t1=$(awk -v t="$t2" 'BEGIN { printf "%.6g", t / 10 }')
+  t2=$(awk -v a="$3" -v t="$4" -v s="$scale" 'BEGIN { printf "%.6g", a + t * s }')
   for v in Cell Single; do
     build $v $n $phi $t1 >/dev/null
     build $v $n $phi $t2 >/dev/null

@@ -18,10 +18,13 @@
  *
  * The engine is exact event-driven dynamics (no time step): a cell list
  * valid under Lees-Edwards (the cells of the top row are also filed by
- * their image shifted by -D(t), so the cost of an event does not depend
- * on N), a binary-heap calendar of one next event per particle with
- * invalidation counters, Bannerman et al. (2014) stable event prediction,
- * and an explicit set of captured (inside-the-well) pairs. */
+ * their image shifted by -D(t), so the work of an event does not depend
+ * on N), with O(N) memory at every phi; a bucketed calendar (Paul 2007)
+ * of one entry per particle (its earliest pair event, kept across cell
+ * crossings, and its next crossing) with invalidation counters; a
+ * crossing searches only the layer of cells it enters; Bannerman et al.
+ * (2014) stable event prediction, and an explicit set of captured
+ * (inside-the-well) pairs. */
 #ifndef SQWELL_MD_H
 #define SQWELL_MD_H
 
