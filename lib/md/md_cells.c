@@ -236,9 +236,18 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
     }
   }
   if (d == 1 && md->walls && (c[1][0] < 0 || c[1][0] >= nc)) return 0;
+  /* three x-neighbours without a wrap are three consecutive bits of the
+   * occupancy map: one read skips an empty row (most rows at low phi) */
+  int run = n[0] == 3 && c[0][2] == c[0][0] + 2;
   for (int y = 0; y < n[1]; y++)
     for (int z = 0; z < n[2]; z++) {
       int32_t base = (c[1][y] * nc + c[2][z]) * nc;
+      if (run) {
+        int32_t c0 = base + c[0][0], b = c0 & 63;
+        uint64_t bits = md->occ[c0 >> 6] >> b;
+        if (b > 61) bits |= md->occ[(c0 >> 6) + 1] << (64 - b);
+        if (!(bits & 7)) continue;
+      }
       for (int x = 0; x < n[0]; x++)
         if (visit_cell(md, i, base + c[0][x], f, ctx)) return 1;
     }
