@@ -14,14 +14,17 @@
  * nc): the bottom particle scans the image list, the top one scans row 0
  * around its icell, so whichever index changes, the particle whose index
  * changed finds the other.  Needs nc >= 4 (no cell is its own neighbour
- * twice, and the minimum image of a neighbour is unique). */
+ * twice, and the minimum image of a neighbour is unique).
+ * Memory is O(N) at any phi: at most 32 cells per particle (one
+ * occupancy bit each) and, when the cells outnumber 4 N, their lists
+ * hashed onto 4 N heads (md_bucket in md_internal.h). */
 #include <math.h>
 
 #include "md_internal.h"
 
 static inline int wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
 
-int md_cell_index(const sqw_md *md, const int32_t c[3]) {
+int md_cell_index(const sqw_md *md, const int16_t c[3]) {
   return (c[1] * md->nc + c[2]) * md->nc + c[0];
 }
 
@@ -44,13 +47,17 @@ int md_cell_index(const sqw_md *md, const int32_t c[3]) {
 void md_cell_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
   int32_t c = p->cell = md_cell_index(md, p->ci);
-  LINK(&md->head[c], next, prev);
+  LINK(&md->head[md_bucket(md, c)], next, prev);
   md->occ[c >> 6] |= 1ULL << (c & 63);
 }
 void md_cell_remove(sqw_md *md, int32_t i) {
-  int32_t c = md->part[i].cell;
-  UNLINK(&md->head[c], next, prev);
-  if (md->head[c] < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
+  int32_t c = md->part[i].cell, *h = &md->head[md_bucket(md, c)];
+  UNLINK(h, next, prev);
+  /* the cell is empty when its bucket holds no other particle of it */
+  int32_t k = *h;
+  if (md->nbucket != md->ncells)
+    while (k >= 0 && md->part[k].cell != c) k = md->part[k].next;
+  if (k < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }
 void md_image_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
@@ -63,8 +70,8 @@ void md_image_remove(sqw_md *md, int32_t i) {
 }
 
 static int cell_of(const sqw_md *md, double x) {
-  int c = (int)floor(x * md->inv_w);
-  return c < 0 ? 0 : c >= md->nc ? md->nc - 1 : c;
+  double f = floor(x * md->inv_w); /* compared as a double: no int overflow */
+  return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
 }
 
 /* x reduced into [0, L). */
@@ -100,12 +107,10 @@ static double near_cell(const sqw_md *md, double x, int c) {
   return x - md->L * rint((x - (c + 0.5) * md->w) / md->L);
 }
 
-void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
-  const md_part *p = &md->part[i];
-  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0};
-  best->t = INFINITY;
-  best->kind = MD_NONE;
-  best->partner = 0;
+void md_next_crossing(sqw_md *md, int32_t i) {
+  md_part *p = &md->part[i];
+  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0}, best = INFINITY;
+  int xkind = MD_NONE * 8;
   for (int d = 0; d < 3; d++) {
     double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
     int kind = MD_CELL;
@@ -118,10 +123,9 @@ void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
     } else {
       dt = leave_time(x, v, p->ci[d] * md->w + off[d], md->w);
     }
-    if (dt < best->t) {
-      best->t = dt;
-      best->kind = kind;
-      best->partner = 2 * d + (v > 0);
+    if (dt < best) {
+      best = dt;
+      xkind = kind * 8 + 2 * d + (v > 0);
     }
   }
   if (p->icell >= 0) {
@@ -129,16 +133,16 @@ void md_next_crossing(const sqw_md *md, int32_t i, md_event *best) {
     double v = p->v[0] - md->gL;
     double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->D, p->icell);
     double dt = leave_time(xm, v, p->icell * md->w, md->w);
-    if (dt < best->t) {
-      best->t = dt;
-      best->kind = MD_IMAGE;
-      best->partner = v > 0;
+    if (dt < best) {
+      best = dt;
+      xkind = MD_IMAGE * 8 + (v > 0);
     }
   }
-  best->t += md->now;
+  md->ev[i].tx = md->now + best;
+  p->xkind = (uint8_t)xkind;
 }
 
-void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
+int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
   md_part *p = &md->part[i];
   int nc = md->nc, d = what >> 1, step = (what & 1) ? 1 : -1;
   int icell = p->icell, new_icell = -1;
@@ -146,7 +150,7 @@ void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
     md_image_remove(md, i);
     p->icell = wrap(icell + step, nc);
     md_image_insert(md, i);
-    return;
+    return 0;
   }
   md_cell_remove(md, i);
   if (icell >= 0) md_image_remove(md, i);
@@ -179,6 +183,18 @@ void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
     p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->D));
     md_image_insert(md, i);
   }
+  /* under Lees-Edwards the rows next to y = +-L/2 see shifted images: a
+   * layer there is not a plain 3 x 3 block, so only rows 2 .. nc-3 (whose
+   * old and new neighbourhoods are plain cells) take the layer scan */
+  return !md->le || (p->ci[1] >= 2 && p->ci[1] <= nc - 3);
+}
+
+/* Visits every particle filed in cell c (a bucket may hold others). */
+static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
+  if (!((md->occ[c >> 6] >> (c & 63)) & 1)) return 0;
+  for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
+    if (k != i && md->part[k].cell == c && f(md, i, k, ctx)) return 1;
+  return 0;
 }
 
 /* Visits every particle filed in x-cells cx-1..cx+1, z-cells cz-1..cz+1 of
@@ -191,16 +207,50 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
     for (int dx = -1; dx <= 1; dx++) {
       int x = wrap(cx + dx, nc);
       if (y >= 0) {
-        int32_t c = (y * nc + z) * nc + x;
-        if (!((md->occ[c >> 6] >> (c & 63)) & 1)) continue;
-        for (int32_t k = md->head[c]; k >= 0; k = md->part[k].next)
-          if (k != i && f(md, i, k, ctx)) return 1;
+        if (visit_cell(md, i, (y * nc + z) * nc + x, f, ctx)) return 1;
       } else {
         for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)
           if (f(md, i, k, ctx)) return 1;
       }
     }
   }
+  return 0;
+}
+
+int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
+  const md_part *p = &md->part[i];
+  int nc = md->nc, n[3], c[3][3];
+  /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
+  for (int a = 0; a < 3; a++) {
+    if (a == d) {
+      n[a] = 1, c[a][0] = p->ci[a] + step;
+      if (!(a == 1 && md->walls)) c[a][0] = wrap(c[a][0], nc);
+      continue;
+    }
+    n[a] = 0;
+    for (int o = -1; o <= 1; o++) {
+      int x = p->ci[a] + o;
+      /* no cells beyond a wall; under Lees-Edwards rows 1 .. nc-2 only */
+      if (a == 1 && md->walls && (x < 0 || x >= nc)) continue;
+      c[a][n[a]++] = wrap(x, nc);
+    }
+  }
+  if (d == 1 && md->walls && (c[1][0] < 0 || c[1][0] >= nc)) return 0;
+  /* three x-neighbours without a wrap are three consecutive bits of the
+   * occupancy map: one read skips an empty row (most rows at low phi) */
+  int run = n[0] == 3 && c[0][2] == c[0][0] + 2;
+  for (int y = 0; y < n[1]; y++)
+    for (int z = 0; z < n[2]; z++) {
+      int32_t base = (c[1][y] * nc + c[2][z]) * nc;
+      if (run) {
+        int32_t c0 = base + c[0][0], b = c0 & 63;
+        uint64_t bits = md->occ[c0 >> 6] >> b;
+        if (b > 61) bits |= md->occ[(c0 >> 6) + 1] << (64 - b);
+        if (!(bits & 7)) continue;
+      }
+      for (int x = 0; x < n[0]; x++)
+        if (visit_cell(md, i, base + c[0][x], f, ctx)) return 1;
+    }
   return 0;
 }
 

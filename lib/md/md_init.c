@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* md_init.c - parameters, the FCC start and the simulation's lifetime. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +30,36 @@ static double box_side(const sqw_md_params *p) {
   return cbrt(n * (M_PI / 6) / p->phi);
 }
 
+/* Headroom for the sums of squares built from the velocities (K, S_ab,
+ * the stress integrals): each |V|^2 <= 3 N T0 after the rescaling. */
+#define MD_HEADROOM 1e-6
+
+/* T0 (given, or resolved from gammadot when `resolved`) must be a normal
+ * positive number whose velocities and energies, and those of the imposed
+ * flow gammadot L, stay finite: N (3 T0 + (gammadot L)^2) <= 1e-6 DBL_MAX.
+ * A given T0 that fails is SQW_EINVAL naming T0; a resolved one SQW_ERANGE
+ * naming gammadot (the Bagnold T0 ~ gammadot^2 under- or overflows). */
+static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
+                           sqw_error *err) {
+  double n = 4.0 * p->cells * p->cells * p->cells, gL = p->gammadot * box_side(p);
+  double kin = n * 3 * T0, flow = n * gL * gL, top = MD_HEADROOM * DBL_MAX;
+  if (!(flow <= top))
+    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
+                    "gammadot = %.17g is out of range: the flow velocity gammadot L "
+                    "= %.6g overflows the energy sums of %.0f particles; need "
+                    "N (gammadot L)^2 <= %.3g", p->gammadot, gL, n, top);
+  if (T0 >= DBL_MIN && kin <= top) return SQW_OK;
+  if (resolved)
+    return sqw_fail_param(err, SQW_ERANGE, "gammadot", -1, (double)(p->gammadot),
+                    "gammadot = %.17g: its Bagnold temperature T0 = %.17g is not "
+                    "usable (need %.3g <= T0 <= %.3g for %.0f particles); give T0",
+                    p->gammadot, T0, DBL_MIN, top / (3 * n), n);
+  return sqw_fail_param(err, SQW_EINVAL, "T0", -1, (double)(T0),
+                  "T0 = %.17g is out of range: velocities and energies must stay "
+                  "finite, need %.3g <= T0 <= %.3g for %.0f particles", T0, DBL_MIN,
+                  top / (3 * n), n);
+}
+
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
@@ -51,6 +82,8 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
                     "or 0 (hard spheres)", p->eps);
   if (!isnan(p->T0) && (st = sqw_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
     return st;
+  if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
+  if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */
   if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
       p->boundary != SQW_MD_WALLS)
     return sqw_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary), "boundary = %d is not a boundary kind",
@@ -101,8 +134,9 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
   sqw_bagnold b;
   st = sqw_bagnold_eval(m, p->gammadot, &b, err);
   sqw_model_free(m);
-  if (!st) *T0 = b.T;
-  return st;
+  if (st) return st;
+  *T0 = b.T;
+  return md_scales_check(p, b.T, 1, err);
 }
 
 static void *alloc(sqw_md *md, size_t n, size_t size) {
@@ -162,7 +196,8 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
     int st = md_predict(md, (int32_t)i, err);
     if (st) return st;
   }
-  md_heap_build(md);
+  int st = md_heap_build(md, err);
+  if (st) return st;
   md->heap_ready = 1;
   md_obs_recompute_S(md);
   return SQW_OK;
@@ -185,36 +220,48 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->range = p->eps > 0 ? p->lambda : 1;
   md->range2 = md->range * md->range;
   md->lam2 = p->lambda * p->lambda;
-  md->nc = (int)floor(md->L / (md->range * p->cell_width));
+  /* cells of at least range x cell_width, at most MD_CELLS_PER_PARTICLE per
+   * particle (and nc <= MD_NC_MAX), at least 4 per side (checked) */
+  double ncw = floor(md->L / (md->range * p->cell_width));
+  double ncap = floor(cbrt((double)MD_CELLS_PER_PARTICLE * (double)md->n));
+  ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
+  md->nc = (int)ncw;
+  md->ncells = md->nc * md->nc * md->nc;
+  md->nbucket = md->ncells;
+  if ((double)md->ncells > (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
+    md->nbucket = (int32_t)(MD_BUCKETS_PER_PARTICLE * md->n);
   md->w = md->L / md->nc;
   md->inv_w = 1 / md->w;
   md->le = p->boundary == SQW_MD_LEES_EDWARDS;
   md->walls = p->boundary == SQW_MD_WALLS;
   md->gL = md->le ? p->gammadot * md->L : 0;
   md->U = md->walls ? p->gammadot * md->half : 0;
+  md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
+               (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;
   md->part = alloc(md, n, sizeof *md->part);
   md->ev = alloc(md, n, sizeof *md->ev);
-  md->head = alloc(md, nc * nc * nc, sizeof *md->head);
+  md->head = alloc(md, (size_t)md->nbucket, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
   md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
   md->cap = alloc(md, n * (size_t)md->maxcap, sizeof *md->cap);
-  /* the heap's four children of slot s are 4s+1..4s+4: with &heap[1] on a
-   * 64-byte boundary each group of children is exactly one cache line */
-  md->heap_mem = alloc(md, n + 8, sizeof *md->heap);
-  if (md->heap_mem) {
-    uintptr_t a = (uintptr_t)(md->heap_mem + 1);
-    md->heap = md->heap_mem + ((64 - a % 64) % 64) / sizeof *md->heap;
-  }
+  md->nring = 1;
+  while ((size_t)md->nring < n) md->nring *= 2;
+  md->heap_cap = 64;
+  md->heap = alloc(md, (size_t)md->heap_cap, sizeof *md->heap);
+  md->ring = alloc(md, (size_t)md->nring, sizeof *md->ring);
+  md->cal_where = alloc(md, n, sizeof *md->cal_where);
+  md->cal_next = alloc(md, n, sizeof *md->cal_next);
+  md->cal_prev = alloc(md, n, sizeof *md->cal_prev);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
-  md->hpos = alloc(md, n, sizeof *md->hpos);
   if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->hpos || !md->occ) {
+      !md->heap || !md->ring || !md->cal_where || !md->cal_next || !md->cal_prev ||
+      !md->occ) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
-  for (size_t c = 0; c < nc * nc * nc; c++) md->head[c] = -1;
+  for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);
@@ -235,8 +282,11 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->ihead);
   free(md->ncap);
   free(md->cap);
-  free(md->heap_mem);
+  free(md->heap);
+  free(md->ring);
+  free(md->cal_where);
+  free(md->cal_next);
+  free(md->cal_prev);
   free(md->occ);
-  free(md->hpos);
   free(md);
 }

@@ -30,22 +30,31 @@ typedef struct md_part {
   double r[3], v[3], t;
   uint32_t coll;
   int32_t cell;       /* index of the cell the particle is filed in      */
-  int32_t next, prev; /* doubly linked list of that cell                 */
+  int32_t next, prev; /* doubly linked list of that cell's bucket        */
   int32_t icell;      /* top row under Lees-Edwards: x-index of the image
                          shifted by -D(t), filed in the image list; -1   */
   int32_t inext, iprev;
-  int32_t ci[3];      /* cell coordinates                                */
+  int16_t ci[3];      /* cell coordinates (nc <= MD_NC_MAX)              */
+  uint8_t pkind;      /* kind of the pair event ev.tp                    */
+  uint8_t xkind;      /* kind of ev.tx (MD_CELL, MD_IMAGE, MD_WALL,
+                         MD_NONE) x 8 + its direction 2 dim + (dir > 0)  */
+  uint32_t hits;      /* collapse guard: core hits since hit_t0          */
   double hit_t0;      /* collapse guard: start of the counting interval  */
-  uint32_t hits;
 } md_part;
 
-/* A particle's next event. */
+/* A particle's next events: its earliest known pair event (tp, with
+ * partner and the partner's coll then; tp = INFINITY and partner = -1:
+ * none) and its next crossing of a cell or image wall, or wall hit (tx;
+ * kind and direction in md_part.xkind).  The calendar holds min(tp, tx).
+ * Keeping tp across crossings lets a crossing scan only the layer of cells
+ * it enters (md_predict_layer). */
 typedef struct md_event {
-  double t;
-  int32_t kind, partner; /* partner: other particle, or the dimension and
-                            direction of a crossing (2*dim + (dir > 0))  */
+  double tp, tx;
+  int32_t partner;
   uint32_t pcoll;        /* partner's coll at prediction                 */
 } md_event;
+
+static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->tp : e->tx; }
 
 /* A calendar entry: the key is kept next to the particle index. */
 typedef struct md_slot {
@@ -63,18 +72,28 @@ struct sqw_md {
   size_t n;
   double L, half, range, range2, lam2, w, inv_w, gL, U;
   int nc;                  /* cells per side                              */
+  int32_t ncells;          /* nc^3                                        */
+  int32_t nbucket;         /* list heads: ncells, or 4 N hashed buckets
+                              when the cells outnumber that (low phi)     */
   int le, walls;
   double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
   md_part *part;
   md_event *ev;
-  int32_t *head;           /* nc^3 cell heads                             */
+  int32_t *head;           /* nbucket list heads (md_bucket)              */
   int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
   uint8_t *ncap;           /* captured partners per particle              */
   int32_t *cap;            /* n x maxcap                                  */
   int maxcap;
-  md_slot *heap;           /* calendar: 4-ary min-heap of particles       */
-  md_slot *heap_mem;       /* its allocation (heap is aligned inside)     */
-  int32_t *hpos;           /* slot of each particle in the heap           */
+  /* the calendar (md_calendar.c) */
+  md_slot *heap;           /* 4-ary min-heap of the current bucket(s)     */
+  int32_t nheap, heap_cap;
+  int32_t *cal_where;      /* heap slot, MD_CAL_OVF or -2 - ring slot     */
+  int32_t *cal_next, *cal_prev; /* the bucket lists                       */
+  int32_t *ring;           /* nring list heads (a power of two >= N)      */
+  int32_t nring, ring_count, cal_ovf;
+  double cal_w, cal_inv_w, cal_t0, cal_cur; /* width, origin, bucket now  */
+  double cal_mark_t;       /* time of the last wrap or rebuild            */
+  uint64_t cal_pops;       /* events since then                           */
   uint64_t *occ;           /* occupancy bitmap of the cells: most are
                               empty at low density, and one bit per cell
                               stays in cache where the heads do not       */
@@ -89,6 +108,8 @@ struct sqw_md {
   double w_t0, w_intS[6], w_W[6], w_wall_px[2], w_int_inside;
   uint64_t w_events[SQW_MD_EV_KINDS];
   double K0U0;             /* K + U at creation                           */
+  double omega1;           /* Enskog core-hit rate per particle over
+                              sqrt(T): 4 sqrt(pi) n chi_CS(phi)          */
   size_t bytes;
   int heap_ready;          /* md_predict also reschedules              */
 };
@@ -109,34 +130,65 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
   p->t = md->now;
 }
 
+/* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
+ * particle (a bit each in the occupancy map; wider cells below phi ~ 0.005
+ * at lambda = 1.5, where nothing collides anyway) and at most
+ * MD_BUCKETS_PER_PARTICLE list heads per particle; nc <= MD_NC_MAX keeps
+ * nc^3 in int32 and the coordinates in int16. */
+#define MD_CELLS_PER_PARTICLE 32
+#define MD_BUCKETS_PER_PARTICLE 4
+#define MD_NC_MAX 1290
+
+/* The list head of cell c: the cell itself when there are few enough
+ * cells, else a multiplicative hash onto nbucket heads (a bucket's list
+ * may then hold particles of other cells: visitors compare part[k].cell). */
+static inline int32_t md_bucket(const sqw_md *md, int32_t c) {
+  if (md->nbucket == md->ncells) return c;
+  uint32_t h = (uint32_t)c * 2654435761u;
+  return (int32_t)(((uint64_t)h * (uint32_t)md->nbucket) >> 32);
+}
+
 /* md_cells.c */
-int md_cell_index(const sqw_md *md, const int32_t c[3]);
+int md_cell_index(const sqw_md *md, const int16_t c[3]);
 void md_cell_insert(sqw_md *md, int32_t i);
 void md_cell_remove(sqw_md *md, int32_t i);
 void md_image_insert(sqw_md *md, int32_t i);
 void md_image_remove(sqw_md *md, int32_t i);
 /* Files particle i (position at md->now) in its cell and image list. */
 void md_cell_file(sqw_md *md, int32_t i);
-/* Earliest crossing of i's cell (or image cell) walls after now. */
-void md_next_crossing(const sqw_md *md, int32_t i, md_event *best);
-/* Executes the crossing event of i (already moved to now). */
-void md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
+/* Earliest crossing of i's cell (or image cell) walls after now, or wall
+ * hit: sets ev[i].tx and part[i].xkind. */
+void md_next_crossing(sqw_md *md, int32_t i);
+/* Executes the crossing event of i (already moved to now).  Returns 1
+ * when i's new neighbourhood is its old one plus the layer of cells
+ * entered (md_for_layer may then replace the full search), else 0. */
+int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image);
+/* Calls f for every particle filed in the 3 x 3 layer of cells that a
+ * crossing in dimension d, direction step, brought next to i. */
 /* Calls f(md, i, k, ctx) for every particle k filed in a cell next to i's
  * (Lees-Edwards images included); stops when f returns non-zero. */
 typedef int (*md_visit)(sqw_md *md, int32_t i, int32_t k, void *ctx);
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx);
+int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx);
 
-/* md_calendar.c: 4-ary min-heap of the particles keyed by ev[i].t. */
-void md_heap_build(sqw_md *md);
-void md_heap_update(sqw_md *md, int32_t i); /* after ev[i].t changed */
+/* md_calendar.c: bucketed calendar of the particles keyed by md_ev_time. */
+#define MD_CAL_OVF (-1)
+int md_heap_build(sqw_md *md, sqw_error *err);
+int md_heap_update(sqw_md *md, int32_t i, sqw_error *err); /* after ev[i] changed */
+/* The earliest event (t, i); t = INFINITY, i = -1 when there is none. */
+int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err);
 
 /* md_events.c */
 /* Separation r = r_i - r_k (minimum image) and relative velocity at now. */
 void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
                  double v[3]);
 int md_is_captured(const sqw_md *md, int32_t i, int32_t k);
-/* Predicts i's next event at now and reschedules it. */
+/* Predicts i's next events at now (every neighbour) and reschedules it. */
 int md_predict(sqw_md *md, int32_t i, sqw_error *err);
+/* The same after a crossing that md_do_crossing found layer-only: the
+ * pair event kept from before (if its partner has not changed since)
+ * against the particles of the layer entered; else md_predict. */
+int md_predict_layer(sqw_md *md, int32_t i, int d, int step, sqw_error *err);
 /* Adds the pair (i, k) to the captured set. */
 int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 /* Executes the pair event of (i, k) of the given kind at the clock, and
