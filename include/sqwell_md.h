@@ -59,7 +59,8 @@ typedef enum sqw_md_wall {
 typedef struct sqw_md_params {
   int cells;          /* k: N = 4 k^3 particles on an FCC lattice, k >= 1
                          (default 7: N = 1372, the paper's system)         */
-  double phi;         /* packing fraction N (pi/6) / L^3 (default 0.01)    */
+  double phi;         /* packing fraction N (pi/6) / L^3, SQW_PHI_MIN <=
+                         phi (default 0.01)                                */
   double e;           /* core restitution, 0 < e <= 1 (default 0.99)       */
   double lambda;      /* well range in d, 1 < lambda <= 2 (default 1.5)    */
   double eps;         /* well depth: 1 (the square well, default) or 0 (hard

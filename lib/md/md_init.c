@@ -68,7 +68,7 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
     return sqw_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d is out of range: need 1 <= cells <= 812 "
                     "(N = 4 cells^3)", p->cells);
-  if ((st = sqw_check_range(err, "phi", p->phi, 0, 0, 0.74, 0)) ||
+  if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.74, 0)) ||
       (st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1)) ||
       (st = sqw_check_range(err, "lambda", p->lambda, 1, 0, 2, 1)) ||
       (st = sqw_check_range(err, "gammadot", p->gammadot, 0, 1, INFINITY, 0)) ||

@@ -347,9 +347,6 @@ def test_fuzz_argument_conversion():
     assert {"ok", "InvalidArgument", "TypeError"} <= seen
 
 
-@pytest.mark.xfail(strict=True, raises=sqwell.OutOfMemory,
-                   reason="lib/md: sqw_md_params_check does not bound the cell count: "
-                          "L / (lambda cell_width) overflows the int of md_init.c")
 @pytest.mark.parametrize("phi", [1e-300, 5e-324])
 def test_a_tiny_phi_is_refused_by_name(phi):
     with pytest.raises(sqwell.InvalidArgument, match=r"^(phi|cells)\b"):
