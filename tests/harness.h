@@ -1,27 +1,45 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* harness.h - a minimal test harness: counts checks, reports failures. */
+/* harness.h - a minimal test harness: counts checks, reports failures.
+ *
+ * Two kinds of checks are counted apart, so that the summary says what
+ * its number means:
+ *   CHECK, CHECK_REL          against something independent of the code
+ *                             under test (a closed form, an exact limit,
+ *                             an independent integration, a conservation
+ *                             law, a committed reference value);
+ *   CHECK_SELF, CHECK_REL_SELF the library against itself (fast path
+ *                             against plain path, one API against
+ *                             another, a status or contract check).
+ * A suite registered as self-consistency in test_main.c counts all of its
+ * checks as CHECK_SELF. */
 #ifndef SQW_HARNESS_H
 #define SQW_HARNESS_H
 
 #include <math.h>
 #include <stdio.h>
 
-extern int h_pass, h_fail;
+extern int h_pass, h_fail;           /* every check                     */
+extern int h_self_pass, h_self_fail; /* of them, self-consistency ones  */
 
-#define CHECK(cond, ...)                                          \
+#define CHECK_KIND_(self, cond, ...)                              \
   do {                                                            \
     if (cond) {                                                   \
       h_pass++;                                                   \
+      h_self_pass += (self);                                      \
     } else {                                                      \
       h_fail++;                                                   \
+      h_self_fail += (self);                                      \
       fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);        \
       fprintf(stderr, __VA_ARGS__);                               \
       fputc('\n', stderr);                                        \
     }                                                             \
   } while (0)
 
+#define CHECK(cond, ...) CHECK_KIND_(0, cond, __VA_ARGS__)
+#define CHECK_SELF(cond, ...) CHECK_KIND_(1, cond, __VA_ARGS__)
+
 /* A call whose status must be SQW_OK before its outputs are read. */
-#define CHECK_OK(call) CHECK((call) == SQW_OK, "%s", #call)
+#define CHECK_OK(call) CHECK_SELF((call) == SQW_OK, "%s", #call)
 
 /* Relative difference, safe for b = 0. */
 static inline double rel_diff(double a, double b) {
@@ -29,19 +47,24 @@ static inline double rel_diff(double a, double b) {
   return fabs(a - b) / s;
 }
 
-#define CHECK_REL(a, b, tol, ...)                                          \
+#define CHECK_REL_KIND_(self, a, b, tol, ...)                              \
   do {                                                                     \
     double a_ = (a), b_ = (b), r_ = rel_diff(a_, b_);                      \
     if (r_ <= (tol) && isfinite(a_)) {                                     \
       h_pass++;                                                            \
+      h_self_pass += (self);                                               \
     } else {                                                               \
       h_fail++;                                                            \
+      h_self_fail += (self);                                               \
       fprintf(stderr, "FAIL %s:%d: got %.17g want %.17g (rel %.2e > %.1e): ", \
               __FILE__, __LINE__, a_, b_, r_, (double)(tol));              \
       fprintf(stderr, __VA_ARGS__);                                        \
       fputc('\n', stderr);                                                 \
     }                                                                      \
   } while (0)
+
+#define CHECK_REL(a, b, tol, ...) CHECK_REL_KIND_(0, a, b, tol, __VA_ARGS__)
+#define CHECK_REL_SELF(a, b, tol, ...) CHECK_REL_KIND_(1, a, b, tol, __VA_ARGS__)
 
 /* Richardson-extrapolated central difference of samples f(x -+ h) and
  * f(x -+ h/2): error O(h^4). */
@@ -83,6 +106,7 @@ void suite_extremes(void);
 void suite_md(void);
 void suite_md_threads(void);
 void suite_md_stats(void);
+void suite_md_exact(void);
 /* test_md.c: the SQW_MD_SCALE factor of the MD run lengths. */
 double md_test_scale(void);
 void suite_cluster(void);

@@ -27,8 +27,12 @@ block() {
 }
 # SQW_RUNNER (e.g. valgrind) wraps every binary that runs
 run=${SQW_RUNNER:-}
+# (each suite in its own process under a time limit: a crash or a hang is a
+# failure of that suite and the others still run; test_main.c)
 $run "$testbin" >"$out"; sed 's/^/C tests: /' "$out"
 count "$out" "$testbin"
+c_line=$(grep -E '^independent checks: ' "$out" | tail -n 1)
+c_all=$total_p
 block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
@@ -59,5 +63,10 @@ if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
   block "python tests" sh python/tests/run.sh
 fi
 
+# the split: the C checks against independent oracles, the C checks of the
+# library against itself, and the script blocks (CLI, Python, README:
+# interfaces of the same library, so self-consistency too)
+ind=$(echo "$c_line" | sed -n 's/^independent checks: \([0-9]*\) passed.*/\1/p')
+echo "split: ${ind:-0} independent (C oracles); $((total_p - ${ind:-0})) self-consistency (C self $((c_all - ${ind:-0})), scripts $((total_p - c_all))) passed"
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]

@@ -1,15 +1,21 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_main.c - runs every suite; the last line is "N passed, M failed".
+ * Each suite runs in its own process under a time limit (below).
  * GSL's default error handler (abort) stays installed throughout: a
  * library path that let gsl_error fire would kill this process. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <errno.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "harness.h"
 
-int h_pass, h_fail;
+int h_pass, h_fail, h_self_pass, h_self_fail;
 
 long test_scaled(long n, long least) {
   const char *s = getenv("SQW_TEST_SCALE");
@@ -40,40 +46,143 @@ sqw_model *test_model(double e, double lambda, double phi,
   return m;
 }
 
-static const struct { const char *name; void (*run)(void); } suites[] = {
-    {"geometry", suite_geometry},
-    {"integrals", suite_integrals},
-    {"rates", suite_rates},
-    {"errors", suite_errors},
-    {"rheology", suite_rheology},
-    {"fastpath", suite_fastpath},
-    {"evolve", suite_evolve},
-    {"transients", suite_transients},
-    {"threads", suite_threads},
-    {"extremes", suite_extremes},
-    {"folds", suite_folds},
-    {"abi", suite_abi},
-    {"cluster", suite_cluster},
-    {"cluster_theory", suite_cluster_theory},
-    {"tables", suite_tables},
-    {"fmt", suite_fmt},
-    {"md", suite_md},
-    {"md_threads", suite_md_threads},
-    {"md_stats", suite_md_stats},
+/* Registration: one line per suite.  The third field
+ * (ORACLE or SELF) says whether a suite's CHECKs compare the library with
+ * something independent or with itself; a SELF suite counts all of its
+ * checks as self-consistency ones. */
+#define ORACLE 0
+#define SELF 1
+static const struct { const char *name; void (*run)(void); int self; } suites[] = {
+    {"geometry", suite_geometry, ORACLE},
+    {"integrals", suite_integrals, ORACLE},
+    {"rates", suite_rates, ORACLE},
+    {"errors", suite_errors, SELF},
+    {"rheology", suite_rheology, ORACLE},
+    {"fastpath", suite_fastpath, SELF},
+    {"evolve", suite_evolve, ORACLE},
+    {"transients", suite_transients, ORACLE},
+    {"threads", suite_threads, SELF},
+    {"extremes", suite_extremes, ORACLE},
+    {"folds", suite_folds, ORACLE},
+    {"abi", suite_abi, SELF},
+    {"cluster", suite_cluster, ORACLE},
+    {"cluster_theory", suite_cluster_theory, ORACLE},
+    {"tables", suite_tables, ORACLE},
+    {"fmt", suite_fmt, ORACLE},
+    {"md", suite_md, ORACLE},
+    {"md_threads", suite_md_threads, SELF},
+    {"md_stats", suite_md_stats, ORACLE},
+    {"md_exact", suite_md_exact, ORACLE},
 };
 
+/* Each suite runs in a child process under an alarm, so that a crash or a
+ * hang in one suite is reported as a failure of that suite while the
+ * others still run.  SQW_TEST_TIMEOUT=S sets the limit per suite
+ * (default 300 s; x20 under SQW_RUNNER, e.g. valgrind); SQW_TEST_NOFORK=1
+ * runs the suites in this process (for a debugger). */
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static unsigned time_limit(void) {
+  const char *s = getenv("SQW_TEST_TIMEOUT");
+  double v = s ? atof(s) : 300;
+  if (!(v >= 1 && v <= 1e6)) v = 300;
+  const char *r = getenv("SQW_RUNNER");
+  if (r && *r) v *= 20;
+  return (unsigned)v;
+}
+
+typedef struct { int pass, fail, self_pass, self_fail; } counts;
+
+static void run_here(size_t i, counts *c) {
+  h_pass = h_fail = h_self_pass = h_self_fail = 0;
+  suites[i].run();
+  if (suites[i].self) h_self_pass = h_pass, h_self_fail = h_fail;
+  *c = (counts){h_pass, h_fail, h_self_pass, h_self_fail};
+}
+
+/* 0: ran; 1: timed out; 2: crashed or exited abnormally */
+static int run_forked(size_t i, unsigned limit, counts *c) {
+  int fd[2];
+  if (pipe(fd) != 0) return run_here(i, c), 0;
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]), close(fd[1]);
+    return run_here(i, c), 0;
+  }
+  if (pid == 0) {
+    close(fd[0]);
+    alarm(limit);
+    run_here(i, c);
+    ssize_t w = write(fd[1], c, sizeof *c);
+    close(fd[1]);
+    fflush(NULL);
+    exit(w == (ssize_t)sizeof *c ? 0 : 3);
+  }
+  close(fd[1]);
+  ssize_t got = 0, r;
+  while (got < (ssize_t)sizeof *c &&
+         (r = read(fd[0], (char *)c + got, sizeof *c - (size_t)got)) != 0) {
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    got += r;
+  }
+  close(fd[0]);
+  int ws;
+  while (waitpid(pid, &ws, 0) < 0 && errno == EINTR) {}
+  if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGALRM) return 1;
+  if (got != (ssize_t)sizeof *c || !WIFEXITED(ws) || WEXITSTATUS(ws) != 0) {
+    if (got != (ssize_t)sizeof *c) *c = (counts){0, 0, 0, 0};
+    return 2;
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
+  unsigned limit = time_limit();
+  const char *nf = getenv("SQW_TEST_NOFORK");
+  int nofork = nf && *nf && strcmp(nf, "0") != 0;
+  counts tot = {0, 0, 0, 0};
+  int timeouts = 0, crashes = 0, ran = 0;
   for (size_t i = 0; i < sizeof suites / sizeof suites[0]; i++) {
     if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
-    int p0 = h_pass, f0 = h_fail;
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    suites[i].run();
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    ran++;
+    counts c;
+    double t0 = now_s();
+    int how = nofork ? (run_here(i, &c), 0) : run_forked(i, limit, &c);
+    double dt = now_s() - t0;
+    tot.pass += c.pass, tot.fail += c.fail;
+    tot.self_pass += c.self_pass, tot.self_fail += c.self_fail;
     /* the time too: make check should stay about a minute (docs/reliability.md) */
-    fprintf(stderr, "suite %-12s %4d passed, %d failed  (%.1f s)\n", suites[i].name,
-            h_pass - p0, h_fail - f0, (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+    if (how == 1) {
+      timeouts++;
+      fprintf(stderr, "FAIL suite %s: TIMEOUT after %u s (the time limit; SQW_TEST_TIMEOUT)\n",
+              suites[i].name, limit);
+    } else if (how == 2) {
+      crashes++;
+      fprintf(stderr, "FAIL suite %s: CRASHED (killed by a signal or exited abnormally)\n",
+              suites[i].name);
+    } else {
+      fprintf(stderr, "suite %-14s %5d passed, %d failed  (%.1f s)\n", suites[i].name,
+              c.pass, c.fail, dt);
+    }
   }
-  printf("%d passed, %d failed\n", h_pass, h_fail);
-  return h_fail ? 1 : 0;
+  if (argc > 1 && !ran) {
+    fprintf(stderr, "test_sqwell: no suite named '%s'\n", argv[1]);
+    crashes++;
+  }
+  /* the split first, then the line CI reads; a timed-out or crashed suite
+   * counts as one failure there, and is named apart here */
+  printf("independent checks: %d passed, %d failed; self-consistency checks: %d passed, %d failed\n",
+         tot.pass - tot.self_pass, tot.fail - tot.self_fail, tot.self_pass, tot.self_fail);
+  printf("assertion failures: %d; suites timed out: %d; suites crashed: %d\n", tot.fail,
+         timeouts, crashes);
+  printf("%d passed, %d failed\n", tot.pass, tot.fail + timeouts + crashes);
+  return tot.fail + timeouts + crashes ? 1 : 0;
 }

@@ -309,10 +309,70 @@ static void edges(void) {
   }
 }
 
+/* gammadot(T) of the steady state from nu and zeta (docs/physics.md s.5:
+ * dT/dt = 0 and dPxy/dt = 0 give gammadot^2 = (3/2) zeta nu^2/(nu - zeta)) */
+static double g_of_T(const sqw_model *m, double T) {
+  sqw_rates r;
+  if (sqw_rates_eval(m, T, &r, NULL)) return NAN;
+  double nu = r.nu.value, z = r.zeta.value;
+  return sqrt(1.5 * z * nu * nu / (nu - z));
+}
+
+/* The extremum of gammadot on [a, b] by golden section (max if sign > 0) */
+static double golden(const sqw_model *m, double a, double b, double sign) {
+  const double q = (sqrt(5) - 1) / 2;
+  double c = b - q * (b - a), d = a + q * (b - a);
+  double fc = sign * g_of_T(m, c), fd = sign * g_of_T(m, d);
+  for (int i = 0; i < 200 && b - a > 1e-15 * b; i++) {
+    if (fc > fd) b = d, d = c, fd = fc, c = b - q * (b - a), fc = sign * g_of_T(m, c);
+    else a = c, c = d, fc = fd, d = a + q * (b - a), fd = sign * g_of_T(m, d);
+  }
+  return 0.5 * (a + b);
+}
+
+/* A constructed close pair: at e = 0.9999, lambda = 1.253 (just below the
+ * lambda = 1.2530404 where the maximum and the colder minimum of the
+ * paper's S meet) the two folds lie 2 % apart in T, inside ONE interval
+ * of the 24-per-decade grid, where F has the same sign at both ends: only
+ * the scan's hidden-pair branch (F' changes sign, F at its extremum has
+ * the other sign) finds them.  Oracle: the extrema of gammadot(T)
+ * computed here by golden section. */
+static void hidden_pair(void) {
+  sqw_model *m = mk(0.9999, 1.253, SQW_NU12_PRINTED);
+  if (!m) return;
+  sqw_fold f[8];
+  size_t n = 0;
+  sqw_error err = {0, ""};
+  int st = sqw_folds(m, f, 8, &n, &err);
+  CHECK(st == SQW_OK && n == 3, "hidden pair: st %d, %zu folds (want 3): %s", st, n, err.message);
+  if (st == SQW_OK && n == 3) {
+    /* the case is what it claims: the pair within one grid interval */
+    double i1 = log10(SQW_T_MAX / f[1].T) * 24, i2 = log10(SQW_T_MAX / f[2].T) * 24;
+    CHECK(floor(i1) == floor(i2) && f[1].T / f[2].T < 1.05,
+          "hidden pair: the folds at T %.10g, %.10g are in grid intervals %.3f %.3f", f[1].T,
+          f[2].T, i1, i2);
+    CHECK(f[0].kind == SQW_FOLD_MIN && f[1].kind == SQW_FOLD_MAX && f[2].kind == SQW_FOLD_MIN,
+          "hidden pair: kinds %d %d %d", f[0].kind, f[1].kind, f[2].kind);
+    CHECK(f[0].T > f[1].T && f[1].T > f[2].T, "hidden pair: hottest first");
+    /* bracket each fold by the other and by 10 %: max above, min below */
+    double lo = f[2].T / 1.1, mid = sqrt(f[1].T * f[2].T), hi = f[1].T * 1.1;
+    double Tmax = golden(m, mid, hi, +1), Tmin = golden(m, lo, mid, -1);
+    /* the extremum is flat: gammadot to round-off, T to ~sqrt(eps) */
+    CHECK_REL(f[1].T, Tmax, 1e-6, "hidden pair: maximum's T against golden section");
+    CHECK_REL(f[2].T, Tmin, 1e-6, "hidden pair: minimum's T against golden section");
+    CHECK_REL(f[1].gammadot, g_of_T(m, Tmax), 1e-13, "hidden pair: gammadot at the maximum");
+    CHECK_REL(f[2].gammadot, g_of_T(m, Tmin), 1e-13, "hidden pair: gammadot at the minimum");
+    CHECK(f[1].gammadot > f[2].gammadot * (1 + 1e-9), "hidden pair: not flat (%.17g %.17g)",
+          f[1].gammadot, f[2].gammadot);
+  }
+  sqw_model_free(m);
+}
+
 void suite_folds(void) {
   issue_table();
   list_contract();
   edges();
   evolve_lands_on_listed_state();
   scan();
+  hidden_pair();
 }
