@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt
+        print-version python-check bench-md validate paper bench-fmt mutate
 
 all: lib cli
 
@@ -77,6 +77,7 @@ help:
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
+	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~20 min; QUICK=1, ONLY=id,id)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)
@@ -269,6 +270,13 @@ fuzz-merge:
 	    >$(B)/fuzz/merge_$$h.log 2>&1 && rm -f fuzz/corpus/$$h/* && cp $(B)/fuzz/min_$$h/* fuzz/corpus/$$h/ && \
 	  echo "fuzz-merge: $$h: $$(ls fuzz/corpus/$$h | wc -l) inputs" || { tail $(B)/fuzz/merge_$$h.log; exit 1; }; \
 	done
+
+# Mutation testing (scripts/mutate/mutants.txt): each mutant of lib/ applied
+# alone in a scratch copy under $TMPDIR, built, and run against its suites
+# under a time limit; prints the kill rate and the survivors and fails below
+# 90 %.  QUICK=1: the mutants marked quick; ONLY=id,id: those alone.
+mutate:
+	@python3 scripts/mutate/run.py $(if $(ONLY),--only $(ONLY)) $(if $(filter 1,$(QUICK)),--quick)
 
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt

@@ -67,7 +67,7 @@ static const struct { const char *name; void (*run)(void); int self; } suites[] 
     {"abi", suite_abi, SELF},
     {"cluster", suite_cluster, ORACLE},
     {"cluster_theory", suite_cluster_theory, ORACLE},
-    {"tables", suite_tables, ORACLE},
+    {"tables", suite_tables, SELF},
     {"fmt", suite_fmt, ORACLE},
     {"md", suite_md, ORACLE},
     {"md_threads", suite_md_threads, SELF},

@@ -180,7 +180,10 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   z.r0 = buf, z.v0 = buf + 3 * z.n, z.r1 = buf + 6 * z.n, z.v1 = buf + 9 * z.n;
   sqw_md_get_state(md, z.r0, z.v0, NULL);
   double K0 = K_of(&z, z.r0, z.v0);
+  /* the start: peculiar velocities rescaled to exactly T0 (T with N) */
+  CHECK_REL(K0, 1.5 * (double)z.n * p->T0, 1e-13, "%s: initial K = 3 N T0/2", name);
   size_t inside0 = f0.inside;
+  double int_inside = 0, worst_D = 0;
   long done = 0;
   for (; done < nev; done++) {
     st = sqw_md_advance(md, INFINITY, 1, &err);
@@ -188,6 +191,11 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
     sqw_md_get_info(md, &f1, NULL);
     sqw_md_get_state(md, z.r1, z.v1, NULL);
     double dt = f1.t - f0.t;
+    int_inside += dt * (double)f0.inside;
+    if (z.le) { /* D(t) = gammadot L t mod L, from the absolute time */
+      double D = fmod(z.g * z.L * f1.t, z.L), dD = fabs(f1.shift - D);
+      worst_D = fmax(worst_D, fmin(dD, z.L - dD));
+    }
     /* the flight before the event: S(t) is quadratic in t, Simpson exact */
     double Sa[6], Sm[6], Sb[6];
     S_at(&z, z.r0, z.v0, 0, Sa);
@@ -223,6 +231,7 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   CHECK(st == SQW_OK && done == nev, "%s: advance by one event (event %ld): %s", name, done,
         err.message);
   CHECK(z.bad == 0, "%s: %d of %ld events broke the spec's rules", name, z.bad, done);
+  CHECK(worst_D < 1e-12 * z.L, "%s: shift D(t) off gammadot L t mod L by %.3g", name, worst_D);
   /* the run must have exercised what it is meant to */
   long need_pairs = z.seen[SQW_MD_EV_CORE] > 50 &&
                     (p->eps == 0 || (z.seen[SQW_MD_EV_ENTRY] > 20 && z.seen[SQW_MD_EV_ESCAPE] > 20));
@@ -270,6 +279,9 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
       }
     }
   }
+  CHECK_REL(w.inside, int_inside / t, 1e-13, "%s: time-averaged pairs inside the well", name);
+  CHECK_REL(w.core_rate, 2.0 * (double)z.seen[SQW_MD_EV_CORE] / ((double)z.n * t), 1e-14,
+            "%s: core hits per particle per unit time", name);
   double es = fabs(E.K) + 1;
   CHECK(fabs(E.dissipated - z.diss) < 1e-13 * es, "%s: dissipated %.17g want %.17g", name,
         E.dissipated, z.diss);

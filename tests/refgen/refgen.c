@@ -157,9 +157,17 @@ static void outer(const model *m, const gl_rule *g, int K, ld q, ld T,
     }
 }
 
-int main(void) {
-  static const double lambdas[] = {1.05, 1.2, 1.5, 2.0, 3.0, 5.0};
-  static const double Ts[] = {1e-3, 1e-2, 0.1, 0.5, 0.91, 2.0, 10.0, 100.0, 1e4};
+int main(int argc, char **argv) {
+  /* `refgen edges`: the points outside the core box (lambda in [1.05, 5],
+   * T in [1e-3, 1e4]), for tests/reference_edges.txt */
+  int edges = argc > 1 && argv[1][0] == 'e';
+  static const double core_l[] = {1.05, 1.2, 1.5, 2.0, 3.0, 5.0};
+  static const double core_T[] = {1e-3, 1e-2, 0.1, 0.5, 0.91, 2.0, 10.0, 100.0, 1e4};
+  static const double edge_l[] = {1.01, 1.02, 8.0, 20.0};
+  static const double edge_T[] = {1e-5, 1e-4, 0.3, 1e5, 1e6};
+  const double *lambdas = edges ? edge_l : core_l, *Ts = edges ? edge_T : core_T;
+  size_t nl = edges ? sizeof edge_l / sizeof *edge_l : sizeof core_l / sizeof *core_l;
+  size_t nT = edges ? sizeof edge_T / sizeof *edge_T : sizeof core_T / sizeof *core_T;
   static const char *names[4] = {"zeta1", "nu0", "nu11", "nu12_noK"};
   ld pref[4] = {4.0L / 3, 1.0L / 5, 4.0L / 15, 1};
   gl_rule g1, g2;
@@ -173,12 +181,12 @@ int main(void) {
          "# value, d1 = d/dT, d2 = d2/dT2; selfcheck = max relative difference of the\n"
          "#   three between the 32-node/ratio-0.35 and 40-node/ratio-0.5 runs.\n"
          "# lambda T name value d1 d2 selfcheck\n");
-  for (size_t a = 0; a < sizeof lambdas / sizeof *lambdas; a++) {
+  for (size_t a = 0; a < nl; a++) {
     model m;
     m.lambda = lambdas[a];
     m.cl2 = 2 / ((m.lambda - 1) * (m.lambda + 1));
     m.cl = sqrtl(m.cl2);
-    for (size_t t = 0; t < sizeof Ts / sizeof *Ts; t++) {
+    for (size_t t = 0; t < nT; t++) {
       ld r1[4][3], r2[4][3];
       outer(&m, &g1, 22, 0.35L, Ts[t], r1);
       outer(&m, &g2, 33, 0.5L, Ts[t], r2);

@@ -30,8 +30,11 @@ static void steady_state_solves_moment_equations(void) {
     CHECK(fabs(rT) < 1e-14 * z * T && fabs(rP) < 1e-14 * nu * s.dP &&
               fabs(rX) < 1e-14 * g * T,
           "residuals %g %g %g at T=%g", rT, rP, rX, T);
+    /* eta by its definition from the Pxy the residuals verify (steady.c
+     * builds eta from the gap nu - zeta, not from Pxy); dT = dP is the
+     * definition steady.c copies, so a self-consistency check only */
     CHECK_REL(s.eta, -m->nstar * s.Pxy / s.gammadot, 1e-14, "eta = -n* Pxy/gammadot");
-    CHECK(s.dT == s.dP, "dT = dP");
+    CHECK_SELF(s.dT == s.dP, "dT = dP");
   }
   sqw_model_free(m);
 }
@@ -86,8 +89,8 @@ static void expansion_coefficients(void) {
   CHECK_OK(sqw_steady_at_T(m, c.T_c + h, &sp, NULL));
   CHECK_OK(sqw_steady_at_T(m, c.T_c - h, &sm, NULL));
   CHECK_OK(sqw_steady_at_T(m, c.T_c, &s0, NULL));
-  CHECK_REL(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
-  CHECK_REL(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
+  CHECK_REL_SELF(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
+  CHECK_REL_SELF(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
   double C1 = (sp.gammadot + sm.gammadot - 2 * s0.gammadot) / (2 * h * h * s0.gammadot);
   double C2 = (sp.eta - sm.eta) / (2 * h * s0.eta);
   CHECK_REL(C1, c.C1, 1e-4, "C1 vs flow curve");

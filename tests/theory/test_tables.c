@@ -166,8 +166,9 @@ static void zeta1_fast_vs_closed(void) {
       sqw_fn3 a, b;
       for (int nd = 0; nd <= 2; nd++) {
         sqw_zeta1_fast(m, T, nd, &a);
-        CHECK(nd >= 1 || isnan(a.d1), "d1 not computed at nderiv 0");
-        CHECK(nd >= 2 || isnan(a.d2), "d2 not computed below nderiv 2");
+        /* the contract: what nderiv leaves out is NaN (only those cases) */
+        if (nd == 0) CHECK_SELF(isnan(a.d1), "d1 not computed at nderiv 0");
+        if (nd <= 1) CHECK_SELF(isnan(a.d2), "d2 not computed below nderiv 2");
       }
       sqw_zeta1_closed(m, T, &b);
       double size = fmax(fabs(b.d2), fmax(fabs(b.d1) / T, fabs(b.value) / (T * T)));
@@ -197,8 +198,8 @@ static void thinnest_well(void) {
     sqw_rates a, b;
     CHECK(sqw_rates_eval(f, Ts[i], &a, NULL) == SQW_OK && sqw_rates_eval(q, Ts[i], &b, NULL) == SQW_OK,
           "status T=%g", Ts[i]);
-    CHECK_REL(a.nu.value, b.nu.value, 1e-10, "nu T=%g", Ts[i]);
-    CHECK_REL(a.nu.d1, b.nu.d1, 1e-10, "nu' T=%g", Ts[i]);
+    CHECK_REL(a.nu.value, b.nu.value, 2e-12, "nu T=%g", Ts[i]);
+    CHECK_REL(a.nu.d1, b.nu.d1, 2e-12, "nu' T=%g", Ts[i]);
   }
   sqw_model_free(f);
   sqw_model_free(q);
