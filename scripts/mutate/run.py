@@ -130,6 +130,7 @@ def compile_tests(work):
     """The test objects (again after a header changed: tests include
     lib/internal.h and lib/md/md_internal.h), and the link."""
     os.makedirs(os.path.join(work, "build", "mutate_tests"), exist_ok=True)
+    os.makedirs(os.path.join(work, "build", "tests"), exist_ok=True)
     objs = []
     for s in test_sources(work):
         o = os.path.join("build", "mutate_tests", s.replace("/", "_")[:-2] + ".o")

@@ -91,7 +91,9 @@ static int pair_rule(replay *z, int kind, double vn, double *vn_new) {
   case SQW_MD_EV_CORE: *vn_new = -z->e * vn; return vn < 0;
   case SQW_MD_EV_ENTRY: *vn_new = -sqrt(vn * vn + 4 * z->eps); return vn < 0;
   case SQW_MD_EV_ESCAPE: *vn_new = sqrt(vn * vn - 4 * z->eps); return vn > 0 && vn * vn > 4 * z->eps;
-  default: *vn_new = -vn; return vn > 0; /* bounce off the well edge */
+  default: /* bounce off the well edge: only without the energy to escape */
+    *vn_new = -vn;
+    return vn > 0 && vn * vn <= 4 * z->eps * (1 + 1e-12);
   }
 }
 
@@ -106,7 +108,7 @@ static void check_pair(replay *z, int kind, size_t a, size_t b, double D) {
   double nrm[3] = {dr[0] / rn, dr[1] / rn, dr[2] / rn};
   double vn = dv[0] * nrm[0] + dv[1] * nrm[1] + dv[2] * nrm[2], vn_new;
   if (!pair_rule(z, kind, vn, &vn_new)) {
-    rule_fail(z, kind, "velocities changed where the rule changes nothing", vn);
+    rule_fail(z, kind, "the event is not the one the rule gives for this vn", vn);
     return;
   }
   double half = 0.5 * (vn_new - vn), dev = 0, scale = fabs(vn) + fabs(vn_new) + 1;
@@ -282,6 +284,27 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   CHECK_REL(w.inside, int_inside / t, 1e-13, "%s: time-averaged pairs inside the well", name);
   CHECK_REL(w.core_rate, 2.0 * (double)z.seen[SQW_MD_EV_CORE] / ((double)z.n * t), 1e-14,
             "%s: core hits per particle per unit time", name);
+  /* the same run in calls of many events: the running sums between events
+   * (which a budget of one event per call restarts every time) must give
+   * the same window */
+  sqw_md *md2 = NULL;
+  double dk2 = INFINITY;
+  if (sqw_md_new(p, &md2, NULL) == SQW_OK) {
+    st = SQW_OK;
+    for (int k = 1; k <= 4 && !st; k++)
+      st = sqw_md_advance(md2, t * k / 4, (uint64_t)nev * 4 + 1000, &err);
+    sqw_md_window w2;
+    if (!st && sqw_md_get_window(md2, &w2, NULL) == SQW_OK) {
+      dk2 = 0;
+      for (int a = 0; a < 6; a++) {
+        dk2 = fmax(dk2, fabs(w2.Pk[a] * V * t - z.intS[a]) / sk);
+        dk2 = fmax(dk2, fabs(w2.Pc[a] * V * t - z.W[a]) / sc);
+      }
+    }
+  }
+  sqw_md_free(md2);
+  CHECK(dk2 < 1e-13, "%s: in 4 calls: window Pk, Pc against the replayed sums: %.3g (st %d: %s)",
+        name, dk2, st, err.message);
   double es = fabs(E.K) + 1;
   CHECK(fabs(E.dissipated - z.diss) < 1e-13 * es, "%s: dissipated %.17g want %.17g", name,
         E.dissipated, z.diss);
@@ -296,14 +319,66 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   CHECK(fabs(lhs - rhs) < 1e-12 * es, "%s: replayed energy balance %.3g vs %.3g", name, lhs, rhs);
   if (getenv("SQW_MD_VERBOSE"))
     fprintf(stderr, "md_exact %s: %ld events (core %ld entry %ld escape %ld bounce %ld wall %ld "
-            "cell %ld, wraps %ld, across %ld) worst rule %.2g contact %.2g Pk %.2g Pc %.2g balance %.2g\n",
+            "cell %ld, wraps %ld, across %ld) worst rule %.2g contact %.2g Pk %.2g Pc %.2g in 4 calls %.2g balance %.2g\n",
             name, done, z.seen[0], z.seen[1], z.seen[2], z.seen[3], z.seen[5], z.seen[4], z.wraps, z.across,
-            z.worst_rule, z.worst_contact, dk, dc, fabs(lhs - rhs) / es);
+            z.worst_rule, z.worst_contact, dk, dc, dk2, fabs(lhs - rhs) / es);
   free(buf);
   sqw_md_free(md);
 }
 
+/* splitmix64 and Box-Muller: the test's own generator */
+static uint64_t sm_next(uint64_t *s) {
+  uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+static double gauss(uint64_t *s) {
+  double u = ((double)(sm_next(s) >> 11) + 0.5) / 9007199254740992.0;
+  double v = ((double)(sm_next(s) >> 11) + 0.5) / 9007199254740992.0;
+  return sqrt(-2 * log(u)) * cos(2 * M_PI * v);
+}
+
+/* The block error on synthetic series with a known answer: AR(1) series
+ * x_t = rho x_(t-1) + sqrt(1 - rho^2) xi_t (unit variance, correlation
+ * time (1 + rho)/(1 - rho) = 19 samples at rho = 0.9), started in its
+ * stationary state, true mean 0.  Over M independent series the mean of
+ * (mean/err)^2 must be near 1: the documented estimator errs on the large
+ * side by up to ~17 %, and M = 400 gives a spread of ~0.07, so [0.6, 1.25]
+ * (measured 0.75 at rho = 0, 1.08 at rho = 0.9; SQW_MD_VERBOSE=1 prints
+ * them).  Bars too small by a factor
+ * 1.2 or more fail it. */
+static void block_error_calibrated(void) {
+  enum { M = 400, NS = 4096 };
+  double *x = malloc(NS * sizeof *x);
+  if (!x) return;
+  uint64_t seed = 12345;
+  const double rhos[] = {0, 0.9};
+  for (int r = 0; r < 2; r++) {
+    double rho = rhos[r], c = sqrt(1 - rho * rho), chi2 = 0;
+    int ok = 1;
+    for (int m = 0; m < M; m++) {
+      x[0] = gauss(&seed);
+      for (int t = 1; t < NS; t++) x[t] = rho * x[t - 1] + c * gauss(&seed);
+      double mean, err;
+      if (sqw_md_block_mean(x, NS, &mean, &err, NULL) != SQW_OK || !(err > 0)) {
+        ok = 0;
+        break;
+      }
+      chi2 += mean * mean / (err * err);
+    }
+    chi2 /= M;
+    CHECK(ok && chi2 > 0.6 && chi2 < 1.25,
+          "block error on AR(1) rho = %g: mean (mean/err)^2 over %d series = %.3f (want ~1)", rho,
+          M, chi2);
+    if (getenv("SQW_MD_VERBOSE"))
+      fprintf(stderr, "md_exact: block error, AR(1) rho = %g: <(mean/err)^2> = %.3f\n", rho, chi2);
+  }
+  free(x);
+}
+
 void suite_md_exact(void) {
+  block_error_calibrated();
   sqw_md_params p;
   sqw_md_params_default(&p);
   p.cells = 2, p.phi = 0.05, p.e = 0.9, p.T0 = 1, p.gammadot = 0.5, p.seed = 7;
