@@ -66,6 +66,11 @@ static inline double rel_diff(double a, double b) {
 #define CHECK_REL(a, b, tol, ...) CHECK_REL_KIND_(0, a, b, tol, __VA_ARGS__)
 #define CHECK_REL_SELF(a, b, tol, ...) CHECK_REL_KIND_(1, a, b, tol, __VA_ARGS__)
 
+/* The last of n stored points, or NaN when there is none (a failed call
+ * leaves n as it was: initialise it to 0 before the call). */
+#define LAST_OR_NAN(arr, n, cap, field) \
+  ((n) >= 1 && (n) <= (cap) ? (arr)[(n) - 1].field : NAN)
+
 /* Richardson-extrapolated central difference of samples f(x -+ h) and
  * f(x -+ h/2): error O(h^4). */
 static inline double fd_richardson(double fm, double fp, double fm2,

@@ -16,10 +16,20 @@ count() { # $1: file with a "N passed, M failed" last line
 # block LABEL CMD...: runs one test script, shows its summary line and its
 # failures (with a little context), and adds its counts to the total
 now() { date +%s.%N 2>/dev/null || date +%s; }
+# every block under a time limit (SQW_BLOCK_TIMEOUT, default 900 s; x20
+# under SQW_RUNNER): a hang is that block's failure, not the run's end
+limit=${SQW_BLOCK_TIMEOUT:-900}
+[ -n "${SQW_RUNNER:-}" ] && limit=$((limit * 20))
+tmo=
+command -v timeout >/dev/null 2>&1 && tmo="timeout -k 10 $limit"
 block() {
   label=$1; shift
   t0=$(now)
-  "$@" >"$out" 2>&1
+  $tmo "$@" >"$out" 2>&1
+  rc=$?
+  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
+    echo "FAIL $label: TIMEOUT after $limit s" >>"$out"
+  fi
   # the summary line, and the wall time the block took
   echo "$label: $(tail -n 1 "$out")  ($(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f s", b - a}'))"
   grep -E -A4 '^(FAIL|FAILED|ERROR|WARN)' "$out" || true

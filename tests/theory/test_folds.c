@@ -48,11 +48,11 @@ static void issue_table(void) {
   /* the transient from T0 = 3e-3 ends on the third one */
   sqw_evolve_opts o = {.gammadot = 1.732e-3, .T0 = 3e-3, .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
   sqw_evolve_point pts[8];
-  size_t np;
+  size_t np = 0;
   sqw_evolve_stop why;
   CHECK(sqw_evolve(m, &o, pts, 8, &np, &why, NULL) == SQW_OK && why == SQW_STOP_STEADY,
         "evolve to steady");
-  CHECK_REL(pts[np - 1].T, 2.098979e-3, 5e-7, "evolve ends on the state of piece 2");
+  CHECK_REL(LAST_OR_NAN(pts, np, 8, T), 2.098979e-3, 5e-7, "evolve ends on the state of piece 2");
   sqw_model_free(m);
 
   m = mk(0.999999, 1.1, SQW_NU12_PRINTED);
@@ -219,16 +219,16 @@ static void evolve_lands_on_listed_state(void) {
       if ((7 * (5 * ig + j)) % 15 >= keep) continue;
       sqw_evolve_opts o = {.gammadot = gs[ig], .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e12, .steady_tol = 0};
       sqw_evolve_point pts[8];
-      size_t np;
+      size_t np = 0;
       sqw_evolve_stop why;
       int st = sqw_evolve(m, &o, pts, 8, &np, &why, NULL);
       CHECK(st == SQW_OK, "evolve g %g T0 %g", gs[ig], T0s[j]);
       if (st || why != SQW_STOP_STEADY) continue;
       int hit = 0;
       for (size_t k = 0; s && k < n; k++)
-        if (fabs(pts[np - 1].T / s[k].T - 1) < 1e-6 && s[k].stable) hit = 1;
+        if (fabs(LAST_OR_NAN(pts, np, 8, T) / s[k].T - 1) < 1e-6 && s[k].stable) hit = 1;
       CHECK(hit, "evolve g %g T0 %g ends at T = %.10g, a listed stable state", gs[ig],
-            T0s[j], pts[np - 1].T);
+            T0s[j], LAST_OR_NAN(pts, np, 8, T));
     }
     free(s);
   }

@@ -364,6 +364,7 @@ void suite_evolve(void) {
     for (int j = 0; j < 3; j++) {
       double g = gs[i] * c.gammadot_c;
       sqw_evolve_opts o = {.gammadot = g, .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
+      n = 0;
       int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
       sqw_steady s[2];
       size_t ns;
@@ -371,20 +372,22 @@ void suite_evolve(void) {
       /* from a start on the lower branch's cold side it may fall below T_lb */
       if (st == SQW_OK && why == SQW_STOP_COLD && T0s[j] < s[1].T) continue;
       CHECK(st == SQW_OK && why == SQW_STOP_STEADY, "evolve g=%g T0=%g: st %d why %d", g, T0s[j], st, why);
-      CHECK_REL(pts[n - 1].T, s[0].T, 1e-6, "ends on the upper state g=%g T0=%g", g, T0s[j]);
-      CHECK_REL(pts[n - 1].Pxy, s[0].Pxy, 1e-6, "Pxy of the upper state");
+      CHECK_REL(LAST_OR_NAN(pts, n, 64, T), s[0].T, 1e-6, "ends on the upper state g=%g T0=%g", g, T0s[j]);
+      CHECK_REL(LAST_OR_NAN(pts, n, 64, Pxy), s[0].Pxy, 1e-6, "Pxy of the upper state");
       CHECK(n >= 2 && n <= 64 && pts[0].t == 0 && pts[0].T == T0s[j], "series bounds");
       int mono = 1;
-      for (size_t k = 1; k < n; k++) mono &= pts[k].t > pts[k - 1].t;
+      for (size_t k = 1; k < n && k < 64; k++) mono &= pts[k].t > pts[k - 1].t;
       CHECK(mono, "times increase");
     }
   sqw_evolve_opts below = {.gammadot = 0.8 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
+  n = 0;
   CHECK(sqw_evolve(m, &below, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_COLD &&
-            pts[n - 1].T < c.T_lb,
-        "below gammadot_c: T runs away (why %d, T %g)", why, pts[n - 1].T);
+            LAST_OR_NAN(pts, n, 64, T) < c.T_lb,
+        "below gammadot_c: T runs away (why %d, T %g)", why, LAST_OR_NAN(pts, n, 64, T));
+  n = 0;
   sqw_evolve_opts brief = {.gammadot = 2 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 10.0, .steady_tol = 0};
   CHECK(sqw_evolve(m, &brief, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_TIME &&
-            pts[n - 1].t == 10.0,
+            LAST_OR_NAN(pts, n, 64, t) == 10.0,
         "time limit");
   /* bad inputs */
   const double bad[] = {0, -1, NAN, INFINITY};
