@@ -77,7 +77,7 @@ help:
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
-	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~20 min; QUICK=1, ONLY=id,id)"
+	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~10 min; QUICK=1, ONLY=id,id)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)
