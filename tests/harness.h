@@ -10,8 +10,8 @@
  *   CHECK_SELF, CHECK_REL_SELF the library against itself (fast path
  *                             against plain path, one API against
  *                             another, a status or contract check).
- * A suite registered as self-consistency in test_main.c counts all of its
- * checks as CHECK_SELF. */
+ * A suite listed in test_main.c's self_suites counts all of its checks as
+ * CHECK_SELF. */
 #ifndef SQW_HARNESS_H
 #define SQW_HARNESS_H
 

@@ -46,34 +46,40 @@ sqw_model *test_model(double e, double lambda, double phi,
   return m;
 }
 
-/* Registration: one line per suite.  The third field
- * (ORACLE or SELF) says whether a suite's CHECKs compare the library with
- * something independent or with itself; a SELF suite counts all of its
- * checks as self-consistency ones. */
-#define ORACLE 0
-#define SELF 1
-static const struct { const char *name; void (*run)(void); int self; } suites[] = {
-    {"geometry", suite_geometry, ORACLE},
-    {"integrals", suite_integrals, ORACLE},
-    {"rates", suite_rates, ORACLE},
-    {"errors", suite_errors, SELF},
-    {"rheology", suite_rheology, ORACLE},
-    {"fastpath", suite_fastpath, SELF},
-    {"evolve", suite_evolve, ORACLE},
-    {"transients", suite_transients, ORACLE},
-    {"threads", suite_threads, SELF},
-    {"extremes", suite_extremes, ORACLE},
-    {"folds", suite_folds, ORACLE},
-    {"abi", suite_abi, SELF},
-    {"cluster", suite_cluster, ORACLE},
-    {"cluster_theory", suite_cluster_theory, ORACLE},
-    {"tables", suite_tables, SELF},
-    {"fmt", suite_fmt, ORACLE},
-    {"md", suite_md, ORACLE},
-    {"md_threads", suite_md_threads, SELF},
-    {"md_stats", suite_md_stats, ORACLE},
-    {"md_exact", suite_md_exact, ORACLE},
+/* Registration: one line per suite. */
+static const struct { const char *name; void (*run)(void); } suites[] = {
+    {"geometry", suite_geometry},
+    {"integrals", suite_integrals},
+    {"rates", suite_rates},
+    {"errors", suite_errors},
+    {"rheology", suite_rheology},
+    {"fastpath", suite_fastpath},
+    {"evolve", suite_evolve},
+    {"transients", suite_transients},
+    {"threads", suite_threads},
+    {"extremes", suite_extremes},
+    {"folds", suite_folds},
+    {"abi", suite_abi},
+    {"cluster", suite_cluster},
+    {"cluster_theory", suite_cluster_theory},
+    {"tables", suite_tables},
+    {"fmt", suite_fmt},
+    {"md", suite_md},
+    {"md_threads", suite_md_threads},
+    {"md_stats", suite_md_stats},
+    {"md_exact", suite_md_exact},
 };
+
+/* The suites whose checks all compare the library with itself (fast path
+ * against plain, one thread against four, statuses and contracts): counted
+ * as self-consistency checks whatever macro they use (tests/harness.h). */
+static const char *const self_suites[] = {"errors", "fastpath", "threads", "abi", "tables", "md_threads"};
+
+static int is_self(const char *name) {
+  for (size_t i = 0; i < sizeof self_suites / sizeof self_suites[0]; i++)
+    if (strcmp(self_suites[i], name) == 0) return 1;
+  return 0;
+}
 
 /* Each suite runs in a child process under an alarm, so that a crash or a
  * hang in one suite is reported as a failure of that suite while the
@@ -100,7 +106,7 @@ typedef struct { int pass, fail, self_pass, self_fail; } counts;
 static void run_here(size_t i, counts *c) {
   h_pass = h_fail = h_self_pass = h_self_fail = 0;
   suites[i].run();
-  if (suites[i].self) h_self_pass = h_pass, h_self_fail = h_fail;
+  if (is_self(suites[i].name)) h_self_pass = h_pass, h_self_fail = h_fail;
   *c = (counts){h_pass, h_fail, h_self_pass, h_self_fail};
 }
 
