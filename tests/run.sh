@@ -16,10 +16,20 @@ count() { # $1: file with a "N passed, M failed" last line
 # block LABEL CMD...: runs one test script, shows its summary line and its
 # failures (with a little context), and adds its counts to the total
 now() { date +%s.%N 2>/dev/null || date +%s; }
+# every block under a time limit (SQW_BLOCK_TIMEOUT, default 900 s; x20
+# under SQW_RUNNER): a hang is that block's failure, not the run's end
+limit=${SQW_BLOCK_TIMEOUT:-900}
+[ -n "${SQW_RUNNER:-}" ] && limit=$((limit * 20))
+tmo=
+command -v timeout >/dev/null 2>&1 && tmo="timeout -k 10 $limit"
 block() {
   label=$1; shift
   t0=$(now)
-  "$@" >"$out" 2>&1
+  $tmo "$@" >"$out" 2>&1
+  rc=$?
+  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
+    echo "FAIL $label: TIMEOUT after $limit s" >>"$out"
+  fi
   # the summary line, and the wall time the block took
   echo "$label: $(tail -n 1 "$out")  ($(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f s", b - a}'))"
   grep -E -A4 '^(FAIL|FAILED|ERROR|WARN)' "$out" || true
@@ -27,8 +37,12 @@ block() {
 }
 # SQW_RUNNER (e.g. valgrind) wraps every binary that runs
 run=${SQW_RUNNER:-}
+# (each suite in its own process under a time limit: a crash or a hang is a
+# failure of that suite and the others still run; test_main.c)
 $run "$testbin" >"$out"; sed 's/^/C tests: /' "$out"
 count "$out" "$testbin"
+c_line=$(grep -E '^independent checks: ' "$out" | tail -n 1)
+c_all=$total_p
 block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
@@ -60,5 +74,10 @@ if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
   block "python tests" sh python/tests/run.sh
 fi
 
+# the split: the C checks against independent oracles, the C checks of the
+# library against itself, and the script blocks (CLI, Python, README:
+# interfaces of the same library, so self-consistency too)
+ind=$(echo "$c_line" | sed -n 's/^independent checks: \([0-9]*\) passed.*/\1/p')
+echo "split: ${ind:-0} independent (C oracles); $((total_p - ${ind:-0})) self-consistency (C self $((c_all - ${ind:-0})), scripts $((total_p - c_all))) passed"
 echo "$total_p passed, $total_f failed"
 [ "$total_f" -eq 0 ]

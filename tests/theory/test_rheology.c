@@ -30,8 +30,11 @@ static void steady_state_solves_moment_equations(void) {
     CHECK(fabs(rT) < 1e-14 * z * T && fabs(rP) < 1e-14 * nu * s.dP &&
               fabs(rX) < 1e-14 * g * T,
           "residuals %g %g %g at T=%g", rT, rP, rX, T);
+    /* eta by its definition from the Pxy the residuals verify (steady.c
+     * builds eta from the gap nu - zeta, not from Pxy); dT = dP is the
+     * definition steady.c copies, so a self-consistency check only */
     CHECK_REL(s.eta, -m->nstar * s.Pxy / s.gammadot, 1e-14, "eta = -n* Pxy/gammadot");
-    CHECK(s.dT == s.dP, "dT = dP");
+    CHECK_SELF(s.dT == s.dP, "dT = dP");
   }
   sqw_model_free(m);
 }
@@ -86,8 +89,8 @@ static void expansion_coefficients(void) {
   CHECK_OK(sqw_steady_at_T(m, c.T_c + h, &sp, NULL));
   CHECK_OK(sqw_steady_at_T(m, c.T_c - h, &sm, NULL));
   CHECK_OK(sqw_steady_at_T(m, c.T_c, &s0, NULL));
-  CHECK_REL(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
-  CHECK_REL(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
+  CHECK_REL_SELF(s0.gammadot, c.gammadot_c, 1e-14, "gammadot_c = gammadot(T_c)");
+  CHECK_REL_SELF(s0.eta, c.eta_c, 1e-14, "eta_c = eta(T_c)");
   double C1 = (sp.gammadot + sm.gammadot - 2 * s0.gammadot) / (2 * h * h * s0.gammadot);
   double C2 = (sp.eta - sm.eta) / (2 * h * s0.eta);
   CHECK_REL(C1, c.C1, 1e-4, "C1 vs flow curve");
@@ -361,6 +364,7 @@ void suite_evolve(void) {
     for (int j = 0; j < 3; j++) {
       double g = gs[i] * c.gammadot_c;
       sqw_evolve_opts o = {.gammadot = g, .T0 = T0s[j], .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
+      n = 0;
       int st = sqw_evolve(m, &o, pts, 64, &n, &why, &err);
       sqw_steady s[2];
       size_t ns;
@@ -368,20 +372,22 @@ void suite_evolve(void) {
       /* from a start on the lower branch's cold side it may fall below T_lb */
       if (st == SQW_OK && why == SQW_STOP_COLD && T0s[j] < s[1].T) continue;
       CHECK(st == SQW_OK && why == SQW_STOP_STEADY, "evolve g=%g T0=%g: st %d why %d", g, T0s[j], st, why);
-      CHECK_REL(pts[n - 1].T, s[0].T, 1e-6, "ends on the upper state g=%g T0=%g", g, T0s[j]);
-      CHECK_REL(pts[n - 1].Pxy, s[0].Pxy, 1e-6, "Pxy of the upper state");
+      CHECK_REL(LAST_OR_NAN(pts, n, 64, T), s[0].T, 1e-6, "ends on the upper state g=%g T0=%g", g, T0s[j]);
+      CHECK_REL(LAST_OR_NAN(pts, n, 64, Pxy), s[0].Pxy, 1e-6, "Pxy of the upper state");
       CHECK(n >= 2 && n <= 64 && pts[0].t == 0 && pts[0].T == T0s[j], "series bounds");
       int mono = 1;
-      for (size_t k = 1; k < n; k++) mono &= pts[k].t > pts[k - 1].t;
+      for (size_t k = 1; k < n && k < 64; k++) mono &= pts[k].t > pts[k - 1].t;
       CHECK(mono, "times increase");
     }
   sqw_evolve_opts below = {.gammadot = 0.8 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 1e8, .steady_tol = 0};
+  n = 0;
   CHECK(sqw_evolve(m, &below, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_COLD &&
-            pts[n - 1].T < c.T_lb,
-        "below gammadot_c: T runs away (why %d, T %g)", why, pts[n - 1].T);
+            LAST_OR_NAN(pts, n, 64, T) < c.T_lb,
+        "below gammadot_c: T runs away (why %d, T %g)", why, LAST_OR_NAN(pts, n, 64, T));
+  n = 0;
   sqw_evolve_opts brief = {.gammadot = 2 * c.gammadot_c, .T0 = 1.0, .dP0 = 0, .Pxy0 = 0, .tmax = 10.0, .steady_tol = 0};
   CHECK(sqw_evolve(m, &brief, pts, 64, &n, &why, &err) == SQW_OK && why == SQW_STOP_TIME &&
-            pts[n - 1].t == 10.0,
+            LAST_OR_NAN(pts, n, 64, t) == 10.0,
         "time limit");
   /* bad inputs */
   const double bad[] = {0, -1, NAN, INFINITY};
