@@ -163,7 +163,8 @@ $(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
 paper:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory $(CLI) $(PAPER_TOOLS) >/dev/null
-	@QUICK=$(QUICK) sh scripts/paper.sh $(CLI) $(B)/bench
+	@$(if $(filter 1,$(MPI)),$(MAKE) --no-print-directory mpi >/dev/null)
+	@QUICK=$(QUICK) MPI=$(filter 1,$(MPI)) sh scripts/paper.sh $(CLI) $(B)/bench
 
 validate:
 	@$(MAKE) --no-print-directory deps

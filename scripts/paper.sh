@@ -6,7 +6,8 @@
 # sqw_clusters), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
 # every number plotted from the data files in build/paper/data/, and a
 # summary of the measured numbers in build/paper/summary.txt.
-# Independent runs go two at a time (PAPER_JOBS) on the 2-core machine.
+# Independent runs go two at a time (PAPER_JOBS) on the 2-core machine, the
+# sqwell ones through `sqwell sweep` (MPI=1: `mpirun build/sqwell-mpi sweep`).
 # QUICK=1: the same pipeline at a tiny scale (N = 256 and 500, short runs)
 # for CI, every figure and the summary marked "QUICK: not a result"; both
 # end with a check of every file: "N passed, M failed".  CLI output is read
@@ -50,6 +51,9 @@ csv() { "$S" --format csv "$@"; }
 # series), without its header; first FILE NAME: the summary value.
 scol() { cols "$1" "$2" | sed 1d; }
 first() { val "$1" "$2"; }
+# an error bar, or nan where md gives none (no plateau: the run is too short
+# to say; the column must exist)
+ferr() { _e=$(cols "$1" "$2" | sed -n 2p) || exit 3; echo "${_e:-nan}"; }
 runlen() { # TB [FACTOR]: K sqrt(68/TB), at most 4 K
   awk -v T="$1" -v k="$K" -v f="${2:-1}" 'BEGIN{t = f * k * sqrt(68 / T); if (t > 4 * f * k) t = 4 * f * k; printf "%d", t + 0.5}'
 }
@@ -61,10 +65,20 @@ third() { awk -v t="$1" 'BEGIN{printf "%d", t / 3}'; }
 J=$OUT/jobs.txt
 : >"$J"
 CPU_MAX=${PAPER_CPU_MAX:-$CPU_MAX}
+# The sqwell runs go through the sweep driver (docs/sweep.md): one plan line
+# each, its whole output into OUTFILE (written as OUTFILE.part and renamed
+# when the run succeeded); the others (paper_stress) stay shell jobs.
+P=$OUT/plan.txt
+: >"$P"
 job() {
   o=$1
   shift
-  echo "(ulimit -t $CPU_MAX; $* >$o.part) && mv $o.part $o || echo '$(basename "$o") (status '\$?')' >>$R/FAILED" >>"$J"
+  if [ "$1" = "$S" ]; then
+    shift
+    echo "task $o = $*" >>"$P"
+  else
+    echo "(ulimit -t $CPU_MAX; $* >$o.part) && mv $o.part $o || echo '$(basename "$o") (status '\$?')' >>$R/FAILED" >>"$J"
+  fi
 }
 # e = 0.7 at gammadot* = 0.2 (1.3 gammadot_c of the theory): the steady run of
 # sqwell md did not end in 5 min of CPU (an earlier attempt); this series,
@@ -104,8 +118,21 @@ done
 for g in $GPK; do
   job "$R/stress_g$g.dat" $STRESS 0.99 $g $CELLS $TPK 10 1 lees-edwards
 done
-echo "paper: $(wc -l <"$J") runs, ${PAPER_JOBS:-2} at a time"
-[ -n "${PAPER_REUSE:-}" ] || tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
+echo "paper: $(wc -l <"$P") sqwell runs through sqwell sweep, $(wc -l <"$J") other runs, ${PAPER_JOBS:-2} at a time"
+if [ -z "${PAPER_REUSE:-}" ]; then
+  # MPI=1: the same plan on mpirun's ranks (build/sqwell-mpi, make mpi);
+  # PAPER_JOBS tasks at once either way.  A failed run is a row of the
+  # sweep's result: it goes to runs/FAILED like a failed shell job.
+  if [ -n "${MPI:-}" ]; then
+    mpirun --oversubscribe -n $((${PAPER_JOBS:-2} + 1)) "$S-mpi" sweep --plan "$P" --output "$R/sweep.json" --progress 60 || true
+  else
+    "$S" sweep --plan "$P" --jobs "${PAPER_JOBS:-2}" --output "$R/sweep.json" --progress 60 || true
+  fi
+  [ -s "$R/sweep.json" ] || { echo "paper: the sweep of the sqwell runs wrote no result" >&2; exit 1; }
+  grep '"status": "failed"' "$R/sweep.json" | sed -n 's/.*"output": "\([^"]*\)".*/\1/p' |
+    while read -r f; do echo "$(basename "$f") (sweep: failed, see runs/sweep.json)" >>"$R/FAILED"; done
+  tr '\n' '\0' <"$J" | xargs -0 -n 1 -P "${PAPER_JOBS:-2}" sh -c
+fi
 runs_done=$(date +%s)
 
 # ---- theory and Bagnold ----------------------------------------------------
@@ -140,7 +167,7 @@ for f in "$R"/flow_e*.csv; do
   th=$(csv --e "$e" shear --gammadot "$g" | { cols - branch T eta dT 2>/dev/null || :; } | awk -F, '$1 == "upper" {print $2, $3, $4; exit}')
   [ -n "$th" ] || th="nan nan nan"
   bg=$(csv --e "$e" bagnold --gammadot "$g" | cols - T eta dT | sed -n 2p | tr , ' ')
-  echo "$e $g $(first "$f" T) $(first "$f" T_err) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" dT) $(first "$f" dT_err) $(first "$f" Pk_ratio) $(first "$f" M2) $(scol "$f" t | tail -n 1) $th $bg"
+  echo "$e $g $(first "$f" T) $(ferr "$f" T_err) $(first "$f" eta) $(ferr "$f" eta_err) $(first "$f" dT) $(ferr "$f" dT_err) $(first "$f" Pk_ratio) $(first "$f" M2) $(scol "$f" t | tail -n 1) $th $bg"
 done | sort -k1,1gr -k2,2g >>"$D/flow_md.dat"
 
 # ---- 2. clustering at gammadot* = 0.01 ----------------------------------------
@@ -250,7 +277,7 @@ done
 echo "# rule gammadot gammadot_bulk eta eta_err T T_err" >"$D/walls.dat"
 for f in "$R"/walls_*.csv; do
   w=$(basename "$f" | sed 's/walls_\(.*\)_g.*/\1/')
-  echo "$w $(basename "$f" .csv | sed 's/.*_g//') $(first "$f" gammadot_bulk) $(first "$f" eta) $(first "$f" eta_err) $(first "$f" T) $(first "$f" T_err)"
+  echo "$w $(basename "$f" .csv | sed 's/.*_g//') $(first "$f" gammadot_bulk) $(first "$f" eta) $(ferr "$f" eta_err) $(first "$f" T) $(ferr "$f" T_err)"
 done | sort -k1,1 -k2,2g >>"$D/walls.dat"
 for w in bounce-back printed; do
   { echo "# y n vx"; sed -n '/^# profile/,$p' "$R/profile_$w.dat" | sed 1d; } >"$D/profile_$w.dat"
