@@ -53,11 +53,24 @@ typedef struct sqw_cluster_stats {
  * any coordinates (wrapped into the box internally). labels (n entries, may be NULL): cluster
  * index 0..n_clusters-1, numbered in order of each cluster's lowest particle index. size_hist
  * (n+1 entries, may be NULL): size_hist[k] = number of clusters of size k. Cost O(n) with a cell
- * list; allocates its own workspace (SQW_ENOMEM on failure). Needs cutoff > 0 and
+ * list, memory O(n) (a hashed list when the box holds far more cells than points); allocates its
+ * own workspace (SQW_ENOMEM on failure). Needs cutoff > 0 and
  * cutoff < min(L)/2. Thread-safe, no global state.
  *
  * Details of this implementation:
  *  - The comparison is strict: a pair exactly at the cutoff is not joined.
+ *    It is made in units scaled by a power of two, so that a cutoff whose
+ *    square would underflow (any cutoff > 0 is accepted) keeps its pairs.
+ *  - Coincident points join at once; the cells are narrower than
+ *    cutoff/sqrt(3), so a cell's points join without pair tests; two
+ *    neighbouring cells are tested pair by pair only while not yet joined
+ *    and not kept apart by their bounding boxes, and the first touching
+ *    pair ends the test.  What remains quadratic: two neighbouring cells
+ *    of m points each whose pairs all lie just beyond the cutoff (m^2
+ *    tests; no exact method is known to be linear there), and a side of
+ *    more than 2^30 cell widths (cutoff below ~1e-9 of the box, or of the
+ *    y range with walls), where cells are wider and their points are
+ *    tested pair by pair.
  *  - With walls (periodic_y = 0) y is used as given, whatever its range;
  *    box->shift is then ignored (but must still be finite).
  *  - n = 0 is valid (pos may then be NULL): SQW_OK with n = n_clusters =

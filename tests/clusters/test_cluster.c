@@ -363,9 +363,9 @@ static double cpu_time(size_t n, int reps, double *M2) {
   return best;
 }
 
-/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 17 ms of CPU
- * here (-O2, shared machine; 60 ms for a first call into fresh memory),
- * n = 12500 1.7 ms: 8 times the particles, about 10 times the time (O(n);
+/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 0.17 s of
+ * CPU here (-O2, shared machine), n = 12500 9 ms: 8 times the particles,
+ * about 20 times the time (O(n) with the caches missing more at 1e5;
  * O(n^2) would give 64).  The ratio, unlike the time, holds under
  * sanitizers and valgrind. */
 static void cost(void) {
@@ -378,6 +378,96 @@ static void cost(void) {
   if (getenv("SQW_VERBOSE"))
     fprintf(stderr, "clusters: n = 1e5 in %.4f s CPU, n = 12500 in %.4f s (ratio %.1f), M2 %.4f\n",
             big, small, big / small, M2b);
+}
+
+/* Defined in lib/clusters/cluster.c (not in the API): sqw_clusters with
+ * the number of cell look-ups and pair tests it made in *ops. */
+int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box,
+                         double cutoff, size_t *labels, size_t *size_hist,
+                         sqw_cluster_stats *out, size_t *ops, sqw_error *err);
+
+/* The hostile layouts of cost_hostile: n points, a fixed seed. */
+enum { COINCIDENT, BLOB, WALL_LINE, WALL_FAR, TINY_CUTOFF, HUGE_BOX, NARROW_BOX, NLAYOUT };
+static const char *const layout_name[NLAYOUT] = {
+    "coincident", "one blob", "walls, a line in y", "walls, far in y",
+    "cutoff 1e-300", "box 1e9 cutoffs", "box 2.1 cutoffs"};
+
+/* The operation count of one layout; *ncl its number of clusters. */
+static size_t layout_ops(int kind, size_t n, size_t *ncl) {
+  double *p = malloc(3 * n * sizeof *p), rc = 1.5;
+  sqw_cluster_box box = {{20, 20, 20}, 7.3, 1};
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 11);
+  for (size_t i = 0; i < n; i++)
+    for (int d = 0; d < 3; d++) {
+      double u = gsl_rng_uniform(r), *x = p + 3 * i + d;
+      switch (kind) {
+      case COINCIDENT: *x = 3; break;
+      case BLOB: *x = 5 + 0.8 * u; break; /* within 0.8 sqrt(3) < rc */
+      case WALL_LINE: *x = d == 1 ? 2.0 * (double)i : 20 * u; break;
+      case WALL_FAR: *x = d == 1 ? (i % 2 ? 1e12 : -1e12) + 2.0 * (double)i : 5; break;
+      case TINY_CUTOFF: *x = i % 2 ? 4 : 4 + 1e-301 * (double)(i % 7); break;
+      case HUGE_BOX: *x = 1e3 * u; break;
+      case NARROW_BOX: *x = 3.15 * u; break;
+      }
+    }
+  if (kind == WALL_LINE || kind == WALL_FAR) box.periodic_y = 0;
+  if (kind == TINY_CUTOFF) rc = 1e-300;
+  if (kind == HUGE_BOX) box = (sqw_cluster_box){{1.5e9, 1.5e9, 1.5e9}, 0, 1};
+  if (kind == NARROW_BOX) box = (sqw_cluster_box){{3.15, 3.15, 3.15}, 1, 1};
+  gsl_rng_free(r);
+  sqw_cluster_stats s = {0, 0, 0, 0};
+  sqw_error err = {0, ""};
+  size_t ops = 0;
+  int st = sqw_clusters_counted(p, n, &box, rc, NULL, NULL, &s, &ops, &err);
+  CHECK(st == SQW_OK, "%s: status %d '%s'", layout_name[kind], st, err.message);
+  *ncl = s.n_clusters;
+  free(p);
+  return ops;
+}
+
+/* Cost on the inputs where a cell list alone is quadratic (every point in
+ * a few cells, or cells far apart in y with walls): the operations per
+ * point stay bounded and 4 times the points make about 4 times the
+ * operations (a quadratic cost makes 16).  Counted operations, unlike
+ * times, do not depend on the machine. */
+static void cost_hostile(void) {
+  for (int k = 0; k < NLAYOUT; k++) {
+    size_t n = 5000, c1, c4;
+    size_t o1 = layout_ops(k, n, &c1), o4 = layout_ops(k, 4 * n, &c4);
+    CHECK(o4 <= 6 * o1 + 1000 && o4 <= 200 * 4 * n, "%s: %zu operations at n = %zu, %zu at %zu",
+          layout_name[k], o1, n, o4, 4 * n);
+    /* the number of clusters each layout must have */
+    size_t want1 = k == WALL_LINE || k == WALL_FAR ? n : k == TINY_CUTOFF ? 1 : 0;
+    if (k <= BLOB || k == NARROW_BOX) want1 = 1;
+    if (want1)
+      CHECK(c1 == want1 && c4 == (want1 == 1 ? 1 : 4 * n), "%s: %zu and %zu clusters",
+            layout_name[k], c1, c4);
+    if (getenv("SQW_VERBOSE"))
+      fprintf(stderr, "clusters cost, %s: %zu and %zu operations, %zu and %zu clusters\n",
+              layout_name[k], o1, o4, c1, c4);
+  }
+}
+
+/* A cutoff whose square underflows: the comparison keeps the pairs
+ * closer than it (strictly) and only those. */
+static void tiny_cutoff(void) {
+  const double rc = 1e-300;
+  sqw_cluster_box b = {{10, 10, 10}, 0, 1};
+  double near[6] = {1, 1, 1, 1 + 0, 1, 1}, p[6] = {1, 1, 1, 1, 1, 1};
+  CHECK(run(near, 2, &b, rc, NULL).n_clusters == 1, "coincident points, cutoff 1e-300");
+  /* x = 2^-1000 apart in y: 9.3e-302 < 1e-300 */
+  p[4] = 1 + 0; p[1] = 0, p[4] = 0x1p-1000;
+  CHECK(run(p, 2, &b, rc, NULL).n_clusters == 1, "9.3e-302 apart at cutoff 1e-300");
+  p[4] = 0x1p-990; /* 9.5e-299 */
+  CHECK(run(p, 2, &b, rc, NULL).n_clusters == 2, "9.5e-299 apart at cutoff 1e-300");
+  p[4] = 1e-300;
+  CHECK(run(p, 2, &b, rc, NULL).n_clusters == 2, "exactly at the cutoff 1e-300");
+  double sub = 4e-320; /* a subnormal cutoff, a subnormal distance below it */
+  p[4] = 3e-320;
+  CHECK(run(p, 2, &b, sub, NULL).n_clusters == 1, "3e-320 apart at cutoff 4e-320");
+  p[4] = 5e-320;
+  CHECK(run(p, 2, &b, sub, NULL).n_clusters == 2, "5e-320 apart at cutoff 4e-320");
 }
 
 /* Thread safety: four threads on their own configurations at once give
@@ -445,4 +535,6 @@ void suite_cluster(void) {
   threads();
   ideal_gas_series();
   cost();
+  cost_hostile();
+  tiny_cutoff();
 }
