@@ -327,6 +327,12 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals);
 double sqw_gammadot_max(const sqw_model *m);
 int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot);
 
+/* representable.c: SQW_ERANGE unless each of the n values is finite and
+ * normal (|v| >= DBL_MIN), or (zero_ok) exactly 0: theory results pass
+ * it before they are returned (a subnormal or an underflow to 0 is not a
+ * result). */
+int sqw_normal(const double *v, size_t n, int zero_ok);
+
 /* errors.c: checks m and T (in the accepted range); shared by every T
  * entry point. */
 int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T);

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bagnold.c - hard-sphere Grad results of Santos et al. (2004)
  * (docs/physics.md section 8), the high-shear reference of the flow curve. */
+#include <float.h>
 #include <math.h>
 
 #include "internal.h"
@@ -37,17 +38,20 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
     return sqw_fail(err, SQW_ENOSOL,
                     "e = 1: elastic hard spheres have no sheared steady state "
                     "(nothing balances the viscous heating); need e < 1");
-  double g2 = gammadot * gammadot / (phi * phi);
-  double ep = 1 + e, em = 3 - e;
+  /* squares of normal numbers (gammadot^2 alone underflows first) */
+  double g = gammadot / phi, ep = 1 + e, em = 3 - e, sT = sqrt(bagnold_T_coef(m)) * gammadot;
+  double sd = sqrt(25 * M_PI * (2 + e) / (432 * ep * ep * em * em * em)) * g;
   sqw_bagnold b = {0};
   b.gammadot = gammadot;
-  b.T = bagnold_T_coef(m) * gammadot * gammadot;
+  b.T = sT * sT;
   b.eta = 5 * (2 + e) / (72 * ep * ep * em * em * em) *
-          sqrt(5 * (2 + e) / (3 * (1 - e))) * gammadot / phi;
-  b.dT = 25 * M_PI * (2 + e) / (432 * ep * ep * em * em * em) * g2;
-  if ((st = sqw_check_finite(err, "bagnold", &b.T, 3)))
+          sqrt(5 * (2 + e) / (3 * (1 - e))) * g;
+  b.dT = sd * sd;
+  if (sqw_normal(&b.T, 3, 0))
     return sqw_fail(err, SQW_ERANGE,
-                    "Bagnold values at gammadot = %.17g overflow", gammadot);
+                    "Bagnold values at gammadot = %.17g are not representable "
+                    "(T = %g, eta = %g, dT = %g: below %g or not finite)",
+                    gammadot, b.T, b.eta, b.dT, DBL_MIN);
   *out = b;
   return SQW_OK;
 }

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* rates.c - reduced integrals and the rates nu*(T), zeta*(T)
  * (docs/physics.md sections 3 and 4). */
+#include <float.h>
 #include <math.h>
 
 #include "internal.h"
@@ -48,6 +49,10 @@ SQW_API int sqw_integrals_eval(const sqw_model *m, double T,
   if ((st = sqw_check_finite(err, "collision integrals", &r.zeta1.value,
                              sizeof r / sizeof(double))))
     return st;
+  if (sqw_normal(&r.zeta1.value, sizeof r / sizeof(double), 1))
+    return sqw_fail(err, SQW_ERANGE,
+                    "collision integrals at T = %.17g: a value below %g "
+                    "(subnormal: not representable to double precision)", T, DBL_MIN);
   *out = r;
   return SQW_OK;
 }
@@ -98,9 +103,10 @@ int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
   double Tm25 = 1 / (T * T * sqrt(T)); /* T^(-5/2) without pow() */
   out->nu = times_power(T, -3.5, Tm25 / T, m->Pn, nu_red);
   out->zeta = times_power(T, -2.5, Tm25, m->Pn * d, zeta1);
-  const double *v = &out->nu.value;
-  for (int i = 0; i < 6; i++)
-    if ((i % 3) <= nderiv && !isfinite(v[i])) return SQW_ERANGE;
+  /* normal numbers or 0 (zeta = 0 exactly at e = 1): never subnormal */
+  if (sqw_normal(&out->nu.value, 1 + (size_t)nderiv, 1) ||
+      sqw_normal(&out->zeta.value, 1 + (size_t)nderiv, 1))
+    return SQW_ERANGE;
   return SQW_OK;
 }
 

@@ -23,8 +23,9 @@ int sqw_state_from_gap(const sqw_model *m, double T, const sqw_rates *r,
   s->dgammadot_dT = dG / (2 * s->gammadot);
   s->branch = s->dgammadot_dT >= 0 ? SQW_BRANCH_UPPER : SQW_BRANCH_LOWER;
   s->piece = 0;
-  if (!isfinite(s->gammadot) || !isfinite(s->dgammadot_dT) ||
-      !isfinite(s->eta))
+  if (sqw_normal(&s->gammadot, 1, 0) || sqw_normal(&s->eta, 1, 0) ||
+      sqw_normal(&s->Pxy, 1, 0) || sqw_normal(&s->dP, 1, 0) ||
+      sqw_normal(&s->dgammadot_dT, 1, 1))
     return SQW_ERANGE;
   sqw_stability stab;
   sqw_stability_from(s, r, SQW_MATRIX_FIXED_SHEAR, &stab);

@@ -109,6 +109,20 @@ static void range_edges(void) {
   CHECK(sqw_bagnold_eval(m, 1.01 * gmax, &b, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
         "Bagnold beyond gammadot_max: %s", err.message);
   CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, &err) == SQW_EINVAL, "Bagnold at DBL_MAX");
+  /* small shear rates: T_B and dT_B scale as gammadot^2, eta_B as gammadot,
+   * to the last digit while they are normal numbers; below, SQW_ERANGE
+   * (never a subnormal with fewer digits, or a 0) */
+  sqw_bagnold b1;
+  CHECK(sqw_bagnold_eval(m, 1, &b1, NULL) == SQW_OK, "Bagnold at 1");
+  double gmin = 1.1 * sqrt(DBL_MIN / fmin(b1.T, b1.dT));
+  CHECK(sqw_bagnold_eval(m, gmin, &b, &err) == SQW_OK, "Bagnold at %g: %s", gmin, err.message);
+  CHECK_REL(b.T, b1.T * gmin * gmin, 4e-16, "T_B at %g", gmin);
+  CHECK_REL(b.dT, b1.dT * gmin * gmin, 4e-16, "dT_B at %g", gmin);
+  CHECK_REL(b.eta, b1.eta * gmin, 4e-16, "eta_B at %g", gmin);
+  const double tiny[] = {gmin / 1.2, 1e-160, 1e-300, 4.9e-324};
+  for (int i = 0; i < 4; i++)
+    CHECK(sqw_bagnold_eval(m, tiny[i], &b, &err) == SQW_ERANGE && strstr(err.message, "not representable"),
+          "Bagnold at %g: %d %s", tiny[i], err.status, err.message);
   sqw_steady s[2];
   size_t n;
   CHECK(sqw_shear_states(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
