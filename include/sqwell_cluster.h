@@ -113,7 +113,8 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
 /* M2(t) = M2_0 / (1 - K0 M2_0 t) of the printed equation from any start
  * with M1 = 1 and M2(0) = M2_0 >= 1 (the monodisperse start: M2_0 = 1).
  * Needs K0 > 0, t >= 0 finite; at or past the gel time t_g = 1/(K0 M2_0)
- * M2 is infinite: SQW_ERANGE.  *t_gel (may be NULL) receives t_g. */
+ * M2 is infinite: SQW_ERANGE, and so when t_g itself is not a finite
+ * number (K0 M2_0 below DBL_MIN).  *t_gel (may be NULL) receives t_g. */
 SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
                                 double *t_gel, sqw_error *err);
 
@@ -146,8 +147,11 @@ typedef struct sqw_m2_fit {
  * standard errors from the scatter: s^2 = RSS/(n_used - p), p the number
  * of fitted parameters.  The points of a time series are correlated, so
  * these errors are a lower bound; compare runs (seeds) for the real one.
- * t and M2: n values; every t must be finite, every M2 in the window
- * finite and > 0.  Needs n_used >= p + 1 (3 or 2) points with distinct t. */
+ * t and M2: n values; every t must be finite; in the window |t - t_c|
+ * <= 1e100 and 1e-100 <= M2 <= 1e100 (and |alpha1_value| <= 1e100), so
+ * that the sums of squares cannot overflow (SQW_EINVAL otherwise; a fit
+ * that still overflows is SQW_ERANGE: success comes with finite numbers).
+ * Needs n_used >= p + 1 (3 or 2) points with distinct t. */
 SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
                        const sqw_m2_fit_opts *opts, sqw_m2_fit *out,
                        sqw_error *err);
@@ -170,8 +174,10 @@ typedef struct sqw_powerlaw_fit {
  * counted in n_skipped.  beta_err is the Poisson error; when chi2_dof is
  * well above 1 the counts scatter more than Poisson (correlated
  * snapshots) and sqrt(chi2_dof) beta_err is the honest error.  Bins with
- * a handful of counts bias ln n_k (by about -1/(2 n_k)).  Needs counts
- * finite and >= 0, 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
+ * a handful of counts bias ln n_k (by about -1/(2 n_k)).  Needs each
+ * count 0 or in [1e-100, 1e100] (SQW_EINVAL otherwise; SQW_ERANGE if the
+ * fit still overflows), 1 <= kmin < kmax < len, and at least 3 non-empty
+ * bins. */
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                              size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
 

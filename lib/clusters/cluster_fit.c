@@ -44,6 +44,20 @@ static int fit_line(const double *x, const double *y, const double *w,
   return SQW_OK;
 }
 
+/* Largest |t - t_c|, M2 and 1/M2, counts and 1/counts the fits accept:
+ * their squares, summed over any n, stay far from overflow. */
+#define FIT_MAX 1e100
+
+/* SQW_ERANGE (with a message) unless the fitted line is finite: success
+ * comes with finite numbers only. */
+static int fit_overflows(const line *L, sqw_error *err) {
+  if (isfinite(L->a) && isfinite(L->b) && isfinite(L->caa) && isfinite(L->cab) &&
+      isfinite(L->cbb) && isfinite(L->chi2))
+    return SQW_OK;
+  return sqw_fail(err, SQW_ERANGE, "the fit overflows: a = %g, b = %g, chi2 = %g", L->a,
+                  L->b, L->chi2);
+}
+
 /* Workspace of three arrays of n doubles (x, y, w), or NULL. */
 static double *workspace(size_t n, sqw_error *err) {
   double *ws = n <= ((size_t)-1) / (3 * sizeof(double)) ? malloc((3 * n + 1) * sizeof *ws) : NULL;
@@ -70,12 +84,20 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
                             INFINITY, 0)))
     return st;
   size_t m = 0, p = opts->fix_alpha1 ? 1 : 2;
+  /* FIT_MAX bounds the inputs so that the sums of squares stay finite */
+  if (opts->fix_alpha1 && !(fabs(opts->alpha1_value) <= FIT_MAX))
+    return sqw_fail(err, SQW_EINVAL, "opts->alpha1_value = %g: need |alpha1_value| <= %g",
+                    opts->alpha1_value, FIT_MAX);
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(t[i]))
       return sqw_fail(err, SQW_EINVAL, "t[%zu] = %g is not finite", i, t[i]);
     if (t[i] < opts->t_lo || t[i] > opts->t_hi) continue;
-    if (!isfinite(M2[i]) || !(M2[i] > 0))
-      return sqw_fail(err, SQW_EINVAL, "M2[%zu] = %g: need a finite M2 > 0", i, M2[i]);
+    if (!(fabs(t[i] - opts->t_c) <= FIT_MAX))
+      return sqw_fail(err, SQW_EINVAL, "t[%zu] = %g: need |t - t_c| <= %g (t_c = %g)", i,
+                      t[i], FIT_MAX, opts->t_c);
+    if (!(M2[i] >= 1 / FIT_MAX && M2[i] <= FIT_MAX))
+      return sqw_fail(err, SQW_EINVAL, "M2[%zu] = %g: need %g <= M2 <= %g", i, M2[i],
+                      1 / FIT_MAX, FIT_MAX);
     m++;
   }
   if (m < p + 1)
@@ -92,6 +114,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   st = fit_line(x, y, w, m, opts->fix_alpha1, opts->alpha1_value, &L);
   free(x);
   if (st) return sqw_fail(err, st, "t: every point of the window has the same time");
+  if (fit_overflows(&L, err)) return SQW_ERANGE;
   double s2 = L.chi2 / (double)(m - p); /* unit weights: variance from the scatter */
   out->alpha1 = L.a;
   out->alpha2 = -L.b;
@@ -116,9 +139,9 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                     kmin, kmax, len);
   size_t m = 0;
   for (size_t k = kmin; k <= kmax; k++) {
-    if (!isfinite(counts[k]) || counts[k] < 0)
-      return sqw_fail(err, SQW_EINVAL, "counts[%zu] = %g: need a finite count >= 0", k,
-                      counts[k]);
+    if (!(counts[k] == 0 || (counts[k] >= 1 / FIT_MAX && counts[k] <= FIT_MAX)))
+      return sqw_fail(err, SQW_EINVAL, "counts[%zu] = %g: need 0 or %g <= count <= %g", k,
+                      counts[k], 1 / FIT_MAX, FIT_MAX);
     if (counts[k] > 0) m++;
   }
   if (m < 3)
@@ -135,6 +158,7 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   st = fit_line(x, y, w, m, 0, 0, &L);
   free(x);
   if (st) return sqw_fail(err, st, "counts: the fit is degenerate");
+  if (fit_overflows(&L, err)) return SQW_ERANGE;
   out->beta = -L.b;
   out->beta_err = sqrt(L.cbb);
   out->ln_amp = L.a;

@@ -2,6 +2,7 @@
 /* smoluchowski.c - exact pre-gel solution of Smoluchowski's equation with
  * the product kernel (docs/physics.md section 10). */
 #include <gsl/gsl_sf_gamma.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 
@@ -44,6 +45,10 @@ SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
       (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
     return st;
   double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
+  if (!isfinite(tg) || K0 * M2_0 < DBL_MIN)
+    return sqw_fail(err, SQW_ERANGE,
+                    "K0 = %g, M2_0 = %g: the gel time 1/(K0 M2_0) is not representable", K0,
+                    M2_0);
   if (!(d > 0) || !isfinite(M2_0 / d))
     return sqw_fail(err, SQW_ERANGE,
                     "t = %.17g is at or past the gel time t_g = 1/(K0 M2_0) = "

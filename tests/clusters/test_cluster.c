@@ -470,6 +470,51 @@ static void tiny_cutoff(void) {
   CHECK(run(p, 2, &b, sub, NULL).n_clusters == 2, "5e-320 apart at cutoff 4e-320");
 }
 
+/* The fits and the Smoluchowski M2 on inputs whose squares or inverses
+ * overflow or underflow: a refusal (EINVAL or ERANGE, the output left as
+ * it was), or success with finite numbers only. */
+static int all_finite_d(const double *v, size_t n) {
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+static void hostile_fits(void) {
+  sqw_error err;
+  sqw_m2_fit f;
+  sqw_m2_fit_opts o = {.t_c = 0, .t_lo = -INFINITY, .t_hi = INFINITY};
+  const double t5[5] = {0, 1, 2, 3, 4}, big_t[5] = {0, 1e300, 2e300, 3e300, 4e300};
+  const double M2a[5] = {1e300, 1e-300, 1, 1, 1}, M2b[5] = {1, 1.1, 1.2, 1.3, 1.4};
+  memset(&f, 0x55, sizeof f);
+  CHECK(is_einval(sqw_fit_m2(t5, M2a, 5, &o, &f, &err), &err, "M2[0]"), "M2 = 1e300: %s", err.message);
+  CHECK(is_einval(sqw_fit_m2(big_t, M2b, 5, &o, &f, &err), &err, "t[1]"), "t = 1e300: %s", err.message);
+  o.fix_alpha1 = 1, o.alpha1_value = 1e300;
+  CHECK(is_einval(sqw_fit_m2(t5, M2b, 5, &o, &f, &err), &err, "alpha1_value"), "%s", err.message);
+  unsigned char ff[sizeof f];
+  memset(ff, 0x55, sizeof ff);
+  CHECK(memcmp(&f, ff, sizeof f) == 0, "a refused fit wrote its output");
+  /* at the edges of the accepted range every number stays finite */
+  const double edge_t[5] = {-1e100, -5e99, 0, 5e99, 1e100}, edge_M2[5] = {1e-100, 1e100, 1, 1e-100, 1e100};
+  o.fix_alpha1 = 0;
+  int st = sqw_fit_m2(edge_t, edge_M2, 5, &o, &f, &err);
+  CHECK(st == SQW_ERANGE || (st == SQW_OK && all_finite_d(&f.alpha1, 7)), "edge M2 fit: %d", st);
+  sqw_powerlaw_fit p;
+  double c[6] = {0, 1e308, 5, 3, 2, 1};
+  CHECK(is_einval(sqw_fit_powerlaw(c, 6, 1, 5, &p, &err), &err, "counts[1]"), "counts 1e308: %s", err.message);
+  c[1] = 1e100, c[2] = 1e-100, c[3] = 1e100;
+  st = sqw_fit_powerlaw(c, 6, 1, 5, &p, &err);
+  CHECK(st == SQW_ERANGE || (st == SQW_OK && all_finite_d(&p.beta, 6)), "edge counts: %d", st);
+  c[2] = 1e-320;
+  CHECK(is_einval(sqw_fit_powerlaw(c, 6, 1, 5, &p, &err), &err, "counts[2]"), "subnormal count: %s", err.message);
+  double M2 = 77, tg = 77;
+  CHECK(cluster_status_is(sqw_smol_product_M2(1e-320, 1, 0, &M2, &tg, &err), SQW_ERANGE, &err, "K0"),
+        "K0 = 1e-320: %s", err.message);
+  CHECK(M2 == 77 && tg == 77, "a refused M2 wrote %g %g", M2, tg);
+  CHECK(sqw_smol_product_M2(1e-300, 1, 1e299, &M2, &tg, &err) == SQW_OK && M2 > 1.11 && M2 < 1.12 &&
+            fabs(tg - 1e300) < 1e286,
+        "K0 = 1e-300: M2 %g, t_g %g", M2, tg);
+}
+
 /* Thread safety: four threads on their own configurations at once give
  * what one thread gives (run under check-tsan's build by hand:
  * build/tsan/tests/test_sqwell cluster). */
@@ -537,4 +582,5 @@ void suite_cluster(void) {
   cost();
   cost_hostile();
   tiny_cutoff();
+  hostile_fits();
 }
