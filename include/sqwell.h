@@ -451,8 +451,11 @@ SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
  * their number into *n and the reason it stopped into *why.  cap >= 2.
  * The end point is the last accepted state with T in [SQW_T_MIN,
  * SQW_T_MAX].  The work is bounded: 1e7 evaluations of the integrands
- * (1 to 5 s of CPU; a step costs 9 on the fast path, some 2000 on the
- * plain one), after which the call is SQW_ENOCONV,
+ * (1 to 5 s of CPU; a step costs 9 on the fast path, some 2000 outside
+ * its tables (T > 1e4, T < 1e-3), some 5e5 on the plain path: 7 rates of
+ * its 2D quadrature, 7e4 evaluations each, so that a plain run, an oracle
+ * for short transients, reaches the bound after about 20 steps), after
+ * which the call is SQW_ENOCONV,
  * its message giving the state reached, from which a new call can go on.
  * Runs to a steady state take 1e3 to 3e5 steps; the explicit stepper
  * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas

@@ -20,7 +20,8 @@
 /* The work bound (sqwell.h): integrand evaluations rather than steps,
  * since outside the fast path's tables (T > 1e4, T < 1e-3) one step costs
  * some 2000 of them (0.1 us each) instead of 9 (table look-ups, 0.3 us
- * each).  The heaviest run to a steady state in the tests takes 2.6e6.
+ * each), and on the plain path some 5e5 (seven rates, 7e4 each: 20 steps
+ * fit in the bound).  The heaviest run to a steady state in the tests takes 2.6e6.
  * The fuzz build lowers it, to keep each input fast. */
 #ifndef SQW_EVOLVE_MAX_EVALS
 #define SQW_EVOLVE_MAX_EVALS 10000000L
@@ -32,6 +33,7 @@ typedef struct ode_ctx {
   double gammadot;
   int status;  /* a failure of the rates, reported after the step */
   long nevals; /* integrand evaluations so far                   */
+  double nu;   /* nu at the last rhs evaluation (for residual)   */
 } ode_ctx;
 
 /* The rates at T, continued as constants beyond the verified range
@@ -55,19 +57,21 @@ static int rhs(double t, const double y[], double dydt[], void *p) {
     oc->status = st;
     return GSL_EBADFUNC;
   }
+  oc->nu = r.nu.value;
   dydt[0] = -2.0 / 3.0 * g * Pxy - r.zeta.value * T;
   dydt[1] = -2 * g * Pxy - r.nu.value * dP;
   dydt[2] = -g * (T - dP / 3) - r.nu.value * Pxy;
   return isfinite(dydt[0] + dydt[1] + dydt[2]) ? GSL_SUCCESS : GSL_EDOM;
 }
 
-/* Largest rate of change relative to nu T; < 0 when it cannot be told. */
+/* Largest rate of change relative to nu T; < 0 when it cannot be told.
+ * One rates evaluation: nu comes from rhs's (on the plain path a rates
+ * evaluation is some 7e4 integrand evaluations, a step's seven of them
+ * its whole cost). */
 static double residual(ode_ctx *oc, const double y[]) {
   double f[3];
   if (rhs(0, y, f, oc) != GSL_SUCCESS) return -1;
-  sqw_rates r;
-  if (rates_at(oc, y[0], &r)) return -1;
-  double scale = fabs(r.nu.value) * y[0];
+  double scale = fabs(oc->nu) * y[0];
   return fmax(fabs(f[0]), fmax(fabs(f[1]), fabs(f[2]))) / scale;
 }
 
@@ -141,7 +145,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
 
   /* the series goes to a scratch buffer: pts is written only on success */
   sqw_evolve_point *buf = malloc(cap * sizeof *buf);
-  ode_ctx oc = {m, o->gammadot, SQW_OK, 0};
+  ode_ctx oc = {m, o->gammadot, SQW_OK, 0, NAN};
   gsl_odeiv2_system sys = {rhs, NULL, 3, &oc};
   gsl_odeiv2_step *step = buf ? gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, 3) : NULL;
   gsl_odeiv2_control *con = step ? gsl_odeiv2_control_y_new(ODE_EPSABS, ODE_EPSREL) : NULL;

@@ -4,6 +4,7 @@
  * Every result is within the stated accuracy (sampled against the plain
  * path) or a clear status: never NaN or Inf with a success code. */
 #include <float.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -207,7 +208,32 @@ static void gsl_handler_untouched(void) {
   sqw_model_free(p);
 }
 
+/* The plain path's evolve: a step costs 7 rates evaluations (6 stages of
+ * the Runge-Kutta-Fehlberg step and the steady-state residual; a residual
+ * that evaluated the rates a second time made it 8), read from the
+ * budget's message against the measured cost of one rates evaluation. */
+static void plain_evolve_cost(void) {
+  sqw_model *p = model(0.99, 1.5, 0.01, SQW_METHOD_PLAIN);
+  sqw_rates r;
+  long per_rates = 0;
+  CHECK(sqw_rates_n(p, 1, 0, &r, &per_rates) == SQW_OK && per_rates > 1000, "plain rates: %ld", per_rates);
+  sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .tmax = 10};
+  sqw_evolve_point pts[16];
+  size_t n = 0;
+  sqw_evolve_stop why;
+  sqw_error err = {0, ""};
+  int st = sqw_evolve(p, &o, pts, 16, &n, &why, &err);
+  long steps = 0, evals = 0;
+  CHECK(st == SQW_ENOCONV && sscanf(err.message, "evolve: %ld steps, %ld evaluations", &steps, &evals) == 2 &&
+            steps > 0,
+        "plain evolve: %d %s", st, err.message);
+  double per_step = (double)evals / (double)(steps > 0 ? steps : 1) / (double)per_rates;
+  CHECK(per_step > 6.5 && per_step < 7.5, "plain evolve: %.2f rates evaluations a step", per_step);
+  sqw_model_free(p);
+}
+
 void suite_extremes(void) {
+  plain_evolve_cost();
   extreme_T_and_lambda();
   extreme_e_and_phi();
   range_edges();
