@@ -2,6 +2,7 @@
 /* clusters.c - `sqwell clusters`: cluster statistics of a snapshot in the
  * extended XYZ layout of docs/clusters.md. */
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -29,11 +30,13 @@ typedef struct reader {
   long line;
 } reader;
 
-/* "sqwell: FILE:LINE: message" on stderr; returns EXIT_USAGE. */
+/* "sqwell: FILE:LINE: message" on stderr; returns EXIT_USAGE.  Words of
+ * the file go into the message through quote(). */
 static int bad(const reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static int bad(const reader *r, const char *fmt, ...) {
   va_list ap;
-  fprintf(stderr, "sqwell: %s:%ld: ", r->file, r->line);
+  quoted q;
+  fprintf(stderr, "sqwell: %s:%ld: ", quote(&q, r->file), r->line);
   va_start(ap, fmt);
   vfprintf(stderr, fmt, ap);
   va_end(ap);
@@ -71,8 +74,13 @@ static char *word(char **s) {
 }
 
 static int number(const reader *r, const char *w, const char *what, double *out) {
-  if (parse_double(w, out) || !isfinite(*out))
-    return bad(r, "%s: '%s' is not a finite decimal number", what, w);
+  quoted q;
+  int why = parse_double(w, out);
+  if (why == PARSE_NOT_DOUBLE)
+    return bad(r, "%s: %s is not a double (need 0 or a magnitude from 2.2250738585072014e-308 "
+                  "to 1.7976931348623157e+308)", what, quote(&q, w));
+  if (why || !isfinite(*out))
+    return bad(r, "%s: '%s' is not a finite decimal number", what, quote(&q, w));
   return EXIT_OK;
 }
 
@@ -90,7 +98,8 @@ static int parse_lattice(const reader *r, char *v, snapshot *s) {
       return bad(r, "Lattice: the box must be orthorhombic (off-diagonal entries 0; "
                     "the Lees-Edwards offset goes in shift=)");
   for (int d = 0; d < 3; d++) {
-    if (!(m[4 * d] > 0)) return bad(r, "Lattice: the diagonal entries must be > 0");
+    if (!(m[4 * d] > 0 && m[4 * d] <= SQW_CLUSTER_L_MAX))
+      return bad(r, "Lattice: the diagonal entries must be > 0 and <= %g", SQW_CLUSTER_L_MAX);
     s->L[d] = m[4 * d];
   }
   return EXIT_OK;
@@ -107,14 +116,16 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
     while (*p && *p != '=' && !blank((unsigned char)*p)) p++;
     if (*p != '=') {
       if (*p) *p = '\0';
-      return bad(r, "'%s' is not key=value", key);
+      quoted q;
+      return bad(r, "'%s' is not key=value", quote(&q, key));
     }
     *p++ = '\0';
     char *val = p;
     if (*p == '"') {
       val = ++p;
       while (*p && *p != '"') p++;
-      if (*p != '"') return bad(r, "%s: unterminated quoted value", key);
+      quoted q;
+      if (*p != '"') return bad(r, "%s: unterminated quoted value", quote(&q, key));
     } else {
       while (*p && !blank((unsigned char)*p)) p++;
     }
@@ -127,7 +138,10 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
       if (seen_props++) return bad(r, "Properties given twice");
       if (strcmp(val, "species:S:1:pos:R:3") == 0) *ncol = 4;
       else if (strcmp(val, "species:S:1:pos:R:3:vel:R:3") == 0) *ncol = 7;
-      else return bad(r, "Properties=%s: need species:S:1:pos:R:3[:vel:R:3]", val);
+      else {
+        quoted q;
+        return bad(r, "Properties=%s: need species:S:1:pos:R:3[:vel:R:3]", quote(&q, val));
+      }
     } else if (strcmp(key, "shift") == 0) {
       if (s->has_shift++) return bad(r, "shift given twice");
       rc = number(r, val, "shift", &s->shift);
@@ -139,6 +153,10 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
       rc = number(r, val, "gammadot", &s->gammadot);
     } else if (strcmp(key, "boundary") == 0) {
       if (s->boundary) return bad(r, "boundary given twice");
+      if (strcmp(val, "lees-edwards") && strcmp(val, "walls") && strcmp(val, "periodic")) {
+        quoted q;
+        return bad(r, "boundary=%s: need lees-edwards, walls or periodic", quote(&q, val));
+      }
       s->boundary = val;
     } /* other keys: ignored */
     if (rc) return rc;
@@ -151,10 +169,14 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
 static int parse_count(reader *r, char *p, size_t bytes, size_t *n) {
   char *w = word(&p), *end;
   if (!w || word(&p)) return bad(r, "line 1 must hold N alone");
+  quoted q;
   for (char *c = w; *c; c++)
-    if (!isdigit((unsigned char)*c)) return bad(r, "N = '%s' is not a non-negative integer", w);
+    if (!isdigit((unsigned char)*c))
+      return bad(r, "N = '%s' is not a non-negative integer", quote(&q, w));
+  errno = 0;
   unsigned long long v = strtoull(w, &end, 10);
-  if (v > bytes / 8) return bad(r, "N = %s: more particles than the file can hold", w);
+  if (errno == ERANGE || v > bytes / 8)
+    return bad(r, "N = %s: more particles than the file can hold", quote(&q, w));
   *n = (size_t)v;
   return EXIT_OK;
 }
@@ -186,7 +208,8 @@ static int parse_particles(reader *r, snapshot *s, int ncol) {
   }
   for (char *p; (p = next_line(r));) {
     char *w = word(&p);
-    if (w) return bad(r, "text after the last particle ('%s'): one frame per file", w);
+    quoted q;
+    if (w) return bad(r, "text after the last particle ('%s'): one frame per file", quote(&q, w));
   }
   return EXIT_OK;
 }
@@ -226,7 +249,8 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   reader r = {file, NULL, NULL, 0};
   r.text = r.next = *text = slurp(file, &bytes);
   if (!r.text) {
-    fprintf(stderr, "sqwell: --snapshot: cannot read '%s' as a regular file\n", file);
+    quoted q;
+    fprintf(stderr, "sqwell: %s: cannot read it as a regular file (--snapshot)\n", quote(&q, file));
     return EXIT_USAGE;
   }
   if (strlen(r.text) != bytes) {
@@ -319,6 +343,31 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   return EXIT_OK;
 }
 
+/* What sqw_clusters would refuse in its own words (cutoff, pos[i]), said
+ * in the user's: the option as typed, or FILE:LINE of the particle. */
+static int check_fit(const cli_ctx *cx, const char *file, const snapshot *s, double cutoff,
+                     int periodic_y) {
+  double Lmin = fmin(s->L[0], fmin(s->L[1], s->L[2]));
+  const clusters_args *a = cx->args;
+  quoted q;
+  if (!(cutoff < Lmin / 2)) {
+    if (!isnan(a->cutoff))
+      fprintf(stderr, "sqwell: --cutoff = %s is out of range: need cutoff < %.17g, half the "
+              "smallest side of %s's box\n", opt_text(cx, CL_CUTOFF), Lmin / 2, quote(&q, file));
+    else
+      fprintf(stderr, "sqwell: the cutoff (lambda = %.17g, no --cutoff given) must be below "
+              "%.17g, half the smallest side of %s's box\n", cutoff, Lmin / 2, quote(&q, file));
+    return EXIT_USAGE;
+  }
+  for (size_t i = 0; periodic_y && i < s->n; i++)
+    if (fabs(s->pos[3 * i + 1]) > 0x1p50 * s->L[1]) {
+      fprintf(stderr, "sqwell: %s:%zu: y = %g: need |y| <= 2^50 Ly with periodic or "
+              "Lees-Edwards images (or --boundary walls)\n", quote(&q, file), i + 3, s->pos[3 * i + 1]);
+      return EXIT_USAGE;
+    }
+  return EXIT_OK;
+}
+
 static int cmd_clusters(cli_ctx *cx, doc *d) {
   const clusters_args *a = cx->args;
   const char *file = a->snapshot;
@@ -336,6 +385,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   if ((rc = boundary_of(b, &periodic_y, &sheared))) goto done;
   double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
   sqw_cluster_box box = {{s.L[0], s.L[1], s.L[2]}, sheared ? shift : 0, periodic_y};
+  if ((rc = check_fit(cx, file, &s, cutoff, periodic_y))) goto done;
   hist = malloc((s.n + 1) * sizeof *hist);
   if (!hist) {
     fprintf(stderr, "sqwell: out of memory\n");

@@ -25,14 +25,25 @@ int parse_double(const char *s, double *out) {
   return PARSE_OK;
 }
 
-int parse_error(const char *name, const char *s, int why) {
-  fprintf(stderr, why == PARSE_NOT_DOUBLE
-                      ? "sqwell: --%s = %s is out of range: need 0 or 2.2250738585072014e-308 <= "
-                        "|value| <= 1.7976931348623157e+308, a normal double\n"
-                      : "sqwell: --%s: '%s' is not a decimal number\n",
-          name, s);
-  return USAGE;
+const char *quote(quoted *q, const char *text) {
+  char *o = q->s;
+  size_t i = 0;
+  for (; text[i] && i < QUOTE_BYTES; i++) {
+    unsigned char c = (unsigned char)text[i];
+    if (c < 0x20 || c >= 0x7f || c == '\\') {
+      static const char hex[] = "0123456789abcdef";
+      *o++ = '\\', *o++ = 'x', *o++ = hex[c >> 4], *o++ = hex[c & 15];
+    } else {
+      *o++ = (char)c;
+    }
+  }
+  if (text[i]) *o++ = '.', *o++ = '.', *o++ = '.';
+  *o = '\0';
+  return q->s;
 }
+
+/* The magnitude a decimal number must have to be read as itself. */
+#define NORMAL_RANGE "a magnitude from 2.2250738585072014e-308 to 1.7976931348623157e+308"
 
 /* "lo <= name <= hi" and its one-sided forms */
 static void describe_range(const opt_spec *s, char *buf, size_t n) {
@@ -51,8 +62,9 @@ static void describe_range(const opt_spec *s, char *buf, size_t n) {
 
 int opt_range_error(const opt_spec *s, const char *name, const char *value) {
   char range[160];
+  quoted q;
   describe_range(s, range, sizeof range);
-  fprintf(stderr, "sqwell: --%s = %s is out of range: need %s\n", name, value, range);
+  fprintf(stderr, "sqwell: --%s = %s is out of range: need %s\n", name, quote(&q, value), range);
   return USAGE;
 }
 
@@ -66,16 +78,18 @@ static int in_range(const opt_spec *s, double v) {
 static int number(const opt_spec *s, const char *name, const char *text, const char *item,
                   double *v) {
   int why = parse_double(text, v);
-  if (why && item) {
-    fprintf(stderr, "sqwell: --%s: '%s' is not a decimal number\n", name, item);
+  quoted q;
+  if (why == PARSE_NOT_NUMBER) {
+    fprintf(stderr, "sqwell: --%s: '%s' is not a decimal number\n", name, quote(&q, text));
     return USAGE;
   }
-  if (why) return parse_error(name, text, why);
-  if (in_range(s, *v)) return 0;
-  if (!item) return opt_range_error(s, name, text);
+  if (!why && in_range(s, *v)) return 0;
+  /* out of range, or a decimal number a double cannot hold (below the
+   * smallest normal double or above the largest): the option's range */
   char range[160];
   describe_range(s, range, sizeof range);
-  fprintf(stderr, "sqwell: --%s: %s is out of range: need %s\n", name, item, range);
+  fprintf(stderr, "sqwell: --%s%s%s is out of range: need %s%s\n", name, item ? ": " : " = ",
+          quote(&q, text), range, why ? " (and " NORMAL_RANGE ")" : "");
   return USAGE;
 }
 
@@ -135,7 +149,8 @@ static int store(const opt_spec *s, const char *name, const char *text, char *ar
         *(int *)dst = i;
         return 0;
       }
-    fprintf(stderr, "sqwell: --%s: '%s' is not one of", name, text);
+    quoted q;
+    fprintf(stderr, "sqwell: --%s: '%s' is not one of", name, quote(&q, text));
     for (int i = 0; s->words[i]; i++) fprintf(stderr, "%s %s", i ? "," : "", s->words[i]);
     fputc('\n', stderr);
     return USAGE;

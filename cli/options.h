@@ -82,7 +82,15 @@ int opt_range_error(const opt_spec *s, const char *name, const char *value);
  * 0, it would be reported as a value the user did not give). */
 enum { PARSE_OK = 0, PARSE_NOT_NUMBER = -1, PARSE_NOT_DOUBLE = -2 };
 int parse_double(const char *s, double *out);
-/* Prints why option --name's value s was rejected; returns 2 (usage). */
-int parse_error(const char *name, const char *s, int why);
+/* User text (an option's value, a word of a file, a file name) as a
+ * message quotes it: its first QUOTE_BYTES bytes, then "..." if there is
+ * more, with control bytes, DEL, backslash and non-ASCII bytes written
+ * \xNN, so that a message stays short and nothing typed or read reaches
+ * the terminal as a control sequence.  The result lives in *q. */
+#define QUOTE_BYTES 40
+typedef struct quoted {
+  char s[4 * QUOTE_BYTES + 4];
+} quoted;
+const char *quote(quoted *q, const char *text);
 
 #endif

@@ -139,7 +139,8 @@ static int print_as_typed(const cli_ctx *cx, const char *msg) {
   char *rest;
   said = strtod(eq + 3, &rest);
   if (rest == eq + 3 || said != typed) return 0; /* about another value */
-  fprintf(stderr, "sqwell: --%s = %s%s\n", g->name, g->value, rest);
+  quoted q;
+  fprintf(stderr, "sqwell: --%s = %s%s\n", g->name, quote(&q, g->value), rest);
   return 1;
 }
 
@@ -173,9 +174,11 @@ int check_gammadot(const cli_ctx *cx, double gammadot) {
   return st ? report(cx, st, &err) : EXIT_OK;
 }
 
+/* a and b: user text or the tool's own words, quoted either way */
 static int usage_error(const char *fmt, const char *a, const char *b) {
+  quoted qa, qb;
   fprintf(stderr, "sqwell: ");
-  fprintf(stderr, fmt, a, b);
+  fprintf(stderr, fmt, quote(&qa, a), quote(&qb, b));
   fprintf(stderr, "\n(see sqwell --help)\n");
   return EXIT_USAGE;
 }
@@ -234,10 +237,16 @@ static int assign(const cmdline *cl, opt_given *gg, opt_given *cg) {
     if (g < 0 && o < 0)
       return usage_error("unknown option --%s for command %s", name, cmd->name);
     opt_given *slot = g >= 0 ? &gg[g] : &cg[o];
+    const char *table_name = g >= 0 ? global_opts[g].name : cmd->opts[o].name;
+    if (slot->name && strcmp(slot->name, name) != 0) {
+      fprintf(stderr, "sqwell: option --%s given twice, as --%s and as --%s (its deprecated "
+              "alias)\n(see sqwell --help)\n", table_name, table_name,
+              strcmp(slot->name, table_name) ? slot->name : name);
+      return EXIT_USAGE;
+    }
     if (slot->name) return usage_error("option --%s given twice%s", name, "");
     if (alias)
-      fprintf(stderr, "sqwell: --%s is deprecated: use --%s\n", name,
-              g >= 0 ? global_opts[g].name : cmd->opts[o].name);
+      fprintf(stderr, "sqwell: --%s is deprecated: use --%s\n", name, table_name);
     *slot = cl->opt[i];
   }
   for (int i = 0; i < cmd->nopts; i++)

@@ -259,6 +259,17 @@ cmp -s "$tmp/new" "$tmp/old" && [ ! -s "$tmp/new.err" ] && [ "$(cat "$tmp/old.er
   && ok || bad "evolve --tmax alias: $(cat "$tmp/old.err")"
 expect_fail 2 "twice" flow --Tmin 0.5 --Tmax 2 --points 4 --n 4
 expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
+expect_fail 2 "option --time given twice, as --time and as --tmax" evolve --gammadot 0.03 --time 1e6 --tmax 5
+# a value a double cannot hold: the option's own range, not a 0 it refuses
+expect_fail 2 "time = 1e-320 is out of range: need 0 < time <= 1000000000000000 (and a magnitude from 2.2250738585072014e-308" evolve --gammadot 0.03 --T0 1 --time 1e-320
+expect_fail 2 "e-list: 1e-320 is out of range: need 0 < e-list <= 1" map --lambda-list 1.5 --e-list 0.5,1e-320
+# user text in messages: bounded (40 bytes, then ...) and escaped
+"$S" bagnold --gammadot "$(awk 'BEGIN { for (i = 0; i < 100000; i++) printf "1"; printf "x" }')" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && [ "$(wc -c <"$tmp/err")" -lt 200 ] && grep -q "'1111111111111111111111111111111111111111\.\.\.'" "$tmp/err" && ok || bad "a 100 kB value: $(head -c 300 "$tmp/err")"
+"$S" bagnold --gammadot "$(printf '\033[31m1')" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && ! grep -q "$(printf '\033')" "$tmp/err" && grep -q 'x1b\[31m1' "$tmp/err" && ok || bad "an escape sequence in a value reaches stderr"
+"$S" "$(printf 'nope\033[2J')" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && ! grep -q "$(printf '\033')" "$tmp/err" && ok || bad "an escape sequence in a command name reaches stderr"
 expect_msg 2 "--n = 1 is out of range: need an integer 2 <= points <= 1000000" flow --Tmin 1 --Tmax 2 --n 1
 expect_fail 2 "needs --points" flow --Tmin 1 --Tmax 2
 # an alias belongs to its command: md has --time of its own, no --tmax

@@ -101,6 +101,31 @@ expect_bad 3 "velocity not a number" "1\n$L\nA 1 1 1 0 0 v\n"
 expect_bad 5 "fewer lines than N" "3\n$L\nA 1 1 1\nA 2 2 2\n"
 expect_bad 5 "a second frame" "2\n$L\nA 1 1 1\nA 2 2 2\n2\n"
 expect_bad 1 "NUL byte" "1\n$L\nA 1 1 1\n\0000x\n"
+expect_bad 2 "unknown boundary=" "1\n$L boundary=slab\nA 1 1 1\n"
+expect_bad 2 "a side beyond 1e100" "1\nLattice=\"1e101 0 0 0 10 0 0 0 10\"\nA 1 1 1\n"
+expect_bad 3 "a subnormal coordinate" "1\n$L\nA 1 1e-320 1\n"
+expect_bad 3 "y beyond 2^50 Ly" "1\n$L\nA 1 1e17 1\n"
+grep -q "box->\|pos\[" "$tmp/err" && bad "y beyond 2^50 Ly: internal names: $(cat "$tmp/err")" || ok
+# words of the file and its name are quoted bounded (40 bytes, then ...)
+# and escaped: no control byte (ESC) reaches the terminal
+esc=$(printf '\033')
+awk 'BEGIN { printf "1\nLattice=\"10 0 0 0 10 0 0 0 10\"\nA 1 "; for (i = 0; i < 1000000; i++) printf "1"; print "x 1" }' >"$tmp/long.xyz"
+sq clusters --snapshot "$tmp/long.xyz" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && [ "$(wc -c <"$tmp/err")" -lt 400 ] && grep -q "long.xyz:3: y: '1111.*\.\.\.'" "$tmp/err" && ok || bad "a 1 MB number: $(head -c 300 "$tmp/err")"
+printf '1\nLattice="10 0 0 0 10 0 0 0 10"\nA 1 \033[2J\033]0;x\007 1\n' >"$tmp/esc.xyz"
+sq clusters --snapshot "$tmp/esc.xyz" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && ! grep -q "$esc" "$tmp/err" && grep -q 'esc.xyz:3: .*\\x1b\[2J' "$tmp/err" && ok || bad "escape sequences in a file reach stderr"
+mkdir -p "$tmp/d$esc[31m"; cp "$tmp/esc.xyz" "$tmp/d$esc[31m/s.xyz"
+sq clusters --snapshot "$tmp/d$esc[31m/s.xyz" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && ! grep -q "$esc" "$tmp/err" && ok || bad "an escape sequence in the file name reaches stderr"
+sq clusters --snapshot "$f" --cutoff 1e-320 >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q -- "--cutoff = 1e-320 is out of range: need cutoff > 0 (and a magnitude" "$tmp/err" && ok || bad "--cutoff 1e-320: $(cat "$tmp/err")"
+sq --lambda 30 clusters --snapshot "$f" >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "lambda = 30" "$tmp/err" && ok || bad "cutoff = lambda beyond half the box: $(cat "$tmp/err")"
+# coincident particles are one cluster, whatever the cutoff (strictly
+# closer than it), in linear time
+awk 'BEGIN { n = 40000; print n; print "Lattice=\"20 0 0 0 20 0 0 0 20\""; for (i = 0; i < n; i++) print "A 1 1 1" }' >"$tmp/co.xyz"
+json --snapshot "$tmp/co.xyz" --cutoff 1e-300 | grep -q '"n_clusters": 1, "largest": 40000, "M2": 40000,' && ok || bad "coincident, cutoff 1e-300"
 # bad options: exit 2 naming them
 sq clusters --snapshot "$f" --boundary slab >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "slab" "$tmp/err" && ok || bad "--boundary slab"
 sq clusters --snapshot "$f" --cutoff 10 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "cutoff" "$tmp/err" && ok || bad "--cutoff 10 >= L/2"
