@@ -415,13 +415,14 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   doc_str(d, "snapshot", file); /* last: 0.2.0's columns keep their places */
   /* c_k = n_k / N for the sizes that occur */
   doc_list(d, "sizes");
-  for (size_t k = 1; k <= s.n; k++) {
+  for (size_t k = 1, rows = 0; k <= s.n && rc == EXIT_OK; k++) {
     if (!hist[k]) continue;
     row *r = doc_row(d);
     if (!r) break;
     row_num(r, "k", (double)k);
     row_num(r, "n_k", (double)hist[k]);
     row_num(r, "c_k", (double)hist[k] / (double)s.n);
+    if (++rows % 256 == 0) rc = emit_rows(cx, d); /* the rows stream */
   }
 done:
   free(hist);

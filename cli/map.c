@@ -10,6 +10,8 @@
 
 #include "cli.h"
 
+#define MAP_CHUNK 256
+
 typedef struct map_args {
   num_list e, lambda;
 } map_args;
@@ -69,11 +71,13 @@ static int cmd_map(cli_ctx *cx, doc *d) {
       break;
     }
     p.lambda = a->lambda.v[j];
-    for (size_t i = 0; i < a->e.n; i++) {
+    for (size_t i = 0; i < a->e.n && rc == EXIT_OK; i++) {
       row *r = doc_row(d);
       if (!r) break; /* the document reports it */
       p.e = a->e.v[i];
       map_point(r, &p, t);
+      /* the rows stream: memory stays that of MAP_CHUNK rows, whatever the grid */
+      if ((i + 1) % MAP_CHUNK == 0 || i + 1 == a->e.n) rc = emit_rows(cx, d);
     }
     sqw_tables_free(t);
   }
