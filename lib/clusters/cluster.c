@@ -385,7 +385,8 @@ static void summarise(size_t n, const size_t *root, size_t *label, size_t *size,
 static void fill_cells(const grid *g, cells *cs, const double *q, const size_t *rep,
                        size_t nrep, size_t *cell) {
   int ordered = cs->dense || cs->bits;
-  size_t ncell = (size_t)(cs->dims[0] * cs->dims[1] * cs->dims[2]);
+  /* the grid's size, which only the ordered forms bound (<= 256n + 65536) */
+  size_t ncell = ordered ? (size_t)cs->dims[0] * (size_t)cs->dims[1] * (size_t)cs->dims[2] : 0;
   if (ordered) {
     for (size_t r = 0; r < nrep; r++) {
       const double *qi = q + 3 * rep[r];
