@@ -21,17 +21,21 @@ done
 "$S" --format json map --e-list 0.99 --lambda-list 1.5 | grep -q '^{"points": \[{"lambda": 1.5, "e": 0.98999999999999999, "status": "ok", "T_c": 0.9101[0-9]*, "gammadot_c": 0.0228[0-9]*, "eta_c": [0-9.e-]*, "T_lb": [0-9.e-]*}\]}$' \
   && ok || bad "map JSON: $("$S" --format json map --e-list 0.99 --lambda-list 1.5)"
 # the rows stream: a grid of 80000 points (e = 1: no critical point, fast)
-# holds no more memory than a small one.  The reader takes the writer's
-# peak resident size (VmHWM, /proc) after row 70000, while it is still
+# holds no more memory than one of 10000.  The reader takes the writer's
+# peak resident size (VmHWM, /proc) at row NR, while the writer is still
 # writing (the pipe blocks it); a map that buffered its rows would have
-# built all 80000 (650 bytes each, 52 MB) before printing the first.
+# built all 80000 (650 bytes each, 52 MB) before printing the first.  The
+# difference of the two peaks takes out the runtime's own (ASan's: 23 MB;
+# its quarantine of freed memory, 256 MB, is cut to 1 MB here).
+ASAN_OPTIONS=${ASAN_OPTIONS:-}:quarantine_size_mb=1
+export ASAN_OPTIONS
 es=$(awk 'BEGIN { for (i = 0; i < 10000; i++) printf "%s1", i ? "," : "" }')
-hwm() { # RS ARGS: VmHWM in kB of `sqwell ARGS` after its 70000th record (RS)
-  rs=$1; shift
+hwm() { # RS NR ARGS: VmHWM in kB of `sqwell ARGS` at its NR-th record (RS)
+  rs=$1 nr=$2; shift 2
   mkfifo "$tmp/fifo"
   "$S" "$@" >"$tmp/fifo" &
   pid=$!
-  awk -v pid="$pid" -v RS="$rs" 'NR == 70000 { f = "/proc/" pid "/status"; RS = "\n"; while ((getline l < f) > 0) if (l ~ /^VmHWM/) { split(l, a, " "); print a[2] } }' "$tmp/fifo"
+  awk -v pid="$pid" -v RS="$rs" -v nr="$nr" 'NR == nr { f = "/proc/" pid "/status"; RS = "\n"; while ((getline l < f) > 0) if (l ~ /^VmHWM/) { split(l, a, " "); print a[2] } }' "$tmp/fifo"
   wait "$pid"
   rm -f "$tmp/fifo"
 }
@@ -39,8 +43,10 @@ nl='
 '
 for f in csv text json; do
   rs=$nl; [ "$f" = json ] && rs='}' # JSON is one line: count the rows' ends
-  kb=$(hwm "$rs" --format "$f" map --lambda-list 1.5,1.6,1.7,1.8,1.9,2,2.1,2.2 --e-list "$es")
-  [ -n "$kb" ] && [ "$kb" -lt 20000 ] && ok || bad "map --format $f of 80000 points: peak RSS ${kb:-?} kB (want < 20 MB)"
+  base=$(hwm "$rs" 100 --format "$f" map --lambda-list 1.5 --e-list "$es")
+  kb=$(hwm "$rs" 70000 --format "$f" map --lambda-list 1.5,1.6,1.7,1.8,1.9,2,2.1,2.2 --e-list "$es")
+  [ -n "$base" ] && [ -n "$kb" ] && [ $((kb - base)) -lt 16000 ] && ok ||
+    bad "map --format $f: peak RSS ${kb:-?} kB at 80000 points, ${base:-?} kB at 10000 (want < 16 MB more)"
 done
 # bad input: exit 2, the option named, nothing on stdout
 for args in "--e-list 0.9,1.5 --lambda-list 1.5" "--e-list 0.9 --lambda-list 1.5,0.8" \
