@@ -2,13 +2,14 @@
 /* cluster.c - clusters of a configuration: a hashed cell list + union-find
  * (docs/simulation.md section 5), with Lees-Edwards images (section 3).
  *
- * Why it stays O(n) on any input: coincident points are merged first (one
- * hash pass); the cells are narrower than cutoff/sqrt(3), so the points of
- * a cell all touch and join without a pair test; two neighbouring cells
- * are tested pair by pair only if they are not yet joined and their
- * bounding boxes do not keep them apart, and the first touching pair ends
- * the test.  Only occupied cells exist (a hash table), so memory is O(n)
- * whatever the box holds. */
+ * Why it stays O(n): the cells are narrower than cutoff/sqrt(3), so the
+ * points of a cell all touch and join without a pair test (where a side
+ * would need more than 2^30 such cells, coincident points are merged
+ * first, by a hash of their bits); two neighbouring cells are tested pair
+ * by pair only if they are not yet joined and their bounding boxes do not
+ * keep them apart, and the first touching pair ends the test.  The grid
+ * is an array of cells, a bitmap with ranks or a hash table of the
+ * occupied cells, whichever stays within O(n) memory. */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -454,20 +455,23 @@ int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box
   cells cs = {0, ws + 8 * n, ws + 9 * n + 1, q + 6 * n,
               {keys, cap - 1}, NULL, NULL, NULL, 0, {0, 0, 0}};
   double D = box->periodic_y ? fmod(box->shift, box->L[0]) : 0, ymax = 0;
-  /* coincident points join at once; the distinct ones (reps) go into cells */
-  table_clear(&cs.t);
-  size_t nrep = 0;
   for (size_t i = 0; i < n; i++) {
-    double *qi = q + 3 * i;
-    place(box, D, pos + 3 * i, qi);
-    uint64_t k[3];
-    memcpy(k, qi, sizeof k);
-    first[i] = table_get(&cs.t, k, i);
-    if (first[i] == i) rep[nrep++] = i, ymax = fmax(ymax, fabs(qi[1]));
+    place(box, D, pos + 3 * i, q + 3 * i);
+    ymax = fmax(ymax, fabs(q[3 * i + 1]));
   }
   grid g;
   grid_init(&g, box, cutoff, ymax);
-  table_clear(&cs.t);
+  /* without clique cells coincident points join first, by a hash of their
+   * bits, and only the distinct ones (reps) go into cells; clique cells
+   * join them anyway, at no cost */
+  size_t nrep = 0;
+  if (!g.clique) table_clear(&cs.t);
+  for (size_t i = 0; i < n; i++) {
+    uint64_t k[3];
+    memcpy(k, q + 3 * i, sizeof k);
+    first[i] = g.clique ? i : table_get(&cs.t, k, i);
+    if (first[i] == i) rep[nrep++] = i;
+  }
   /* the rows in use (walls: y as given) and the grid's size */
   int64_t yhi = 0;
   if (g.pery) {
@@ -489,6 +493,7 @@ int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box
   } else if (ncell <= 256 * (double)n + 65536) {
     cs.bits = calloc(2 * ((size_t)ncell / 64 + 1), sizeof *cs.bits);
   }
+  if (!cs.dense && !cs.bits) table_clear(&cs.t);
   fill_cells(&g, &cs, q, rep, nrep, cell);
   /* a counting sort of the reps by cell (mark: the fill pointers) */
   for (size_t c = 0, sum = 0; c <= cs.n; c++) {

@@ -363,9 +363,9 @@ static double cpu_time(size_t n, int reps, double *M2) {
   return best;
 }
 
-/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 0.17 s of
+/* Cost: n = 1e5 random points at phi = 0.01 (L = 173.6) take 0.13 s of
  * CPU here (-O2, shared machine), n = 12500 9 ms: 8 times the particles,
- * about 20 times the time (O(n) with the caches missing more at 1e5;
+ * about 15 times the time (O(n) with the caches missing more at 1e5;
  * O(n^2) would give 64).  The ratio, unlike the time, holds under
  * sanitizers and valgrind. */
 static void cost(void) {
