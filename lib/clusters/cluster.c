@@ -33,7 +33,8 @@ typedef struct grid {
   int clique;         /* cell diagonal < cutoff: a cell's points all touch */
   double s1, s2;      /* powers of two with cutoff s1 s2 in [1, 2)        */
   double rs2;         /* (cutoff s1 s2)^2                                  */
-  double reach;       /* cutoff plus a round-off margin                    */
+  double rc1;         /* cutoff plus a relative margin                     */
+  double margin[3];   /* round-off of a coordinate difference along each side */
 } grid;
 
 static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
@@ -77,7 +78,7 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
  * longer make cliques).  ymax: the largest |y| with walls. */
 static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
                       double ymax) {
-  double w0 = cutoff / (sqrt(3.0) * (1 + 1e-6)), span = 0;
+  double w0 = cutoff / (sqrt(3.0) * (1 + 1e-6));
   g->pery = box->periodic_y;
   g->clique = 1;
   for (int d = 0; d < 3; d++) {
@@ -85,11 +86,11 @@ static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
     if (d == 1 && !g->pery) {
       g->nc[d] = 0;
       g->w[d] = fmax(w0, ymax / CELLS_MAX);
-      span += ymax;
+      g->margin[d] = 16 * DBL_EPSILON * ymax;
     } else {
       g->nc[d] = fmin(ceil(g->L[d] / w0), CELLS_MAX);
       g->w[d] = g->L[d] / g->nc[d];
-      span += g->L[d];
+      g->margin[d] = 16 * DBL_EPSILON * g->L[d];
     }
     if (g->w[d] > w0 * (1 + 1e-9)) g->clique = 0;
   }
@@ -103,9 +104,10 @@ static void grid_init(grid *g, const sqw_cluster_box *box, double cutoff,
   g->s2 = ldexp(1.0, k - k / 2);
   double rs = cutoff * g->s1 * g->s2;
   g->rs2 = rs * rs;
-  /* coordinates lie within (-L, 2L) (y within ymax with walls): the margin
-   * covers their round-off in differences and images */
-  g->reach = cutoff * (1 + 1e-7) + 16 * DBL_EPSILON * span;
+  /* coordinates lie within (-L, 2L) (y within ymax with walls), shifts
+   * below Lx: the margins cover their round-off in differences and images,
+   * side by side (a side of 1e50 must not widen the others' windows) */
+  g->rc1 = cutoff * (1 + 1e-7);
 }
 
 /* u wrapped into [0, L) (fmod is exact), and the number of periods k
@@ -264,6 +266,11 @@ static double side_gap(double c, double h, double L) {
   return fmax(0, fabs(c) - h);
 }
 
+/* A gap along side d less its round-off margin: what is certainly there. */
+static double sure_gap(const grid *g, int d, double gap) {
+  return gap > g->margin[d] ? gap - g->margin[d] : 0;
+}
+
 /* No pair of points of cells a and b can touch (bounding boxes farther
  * apart than the reach under every image). */
 static int apart(const grid *g, const double *a, const double *b) {
@@ -271,14 +278,14 @@ static int apart(const grid *g, const double *a, const double *b) {
   for (int d = 0; d < 3; d++)
     c[d] = (b[d] + b[d + 3] - a[d] - a[d + 3]) / 2,
     h[d] = (a[d + 3] - a[d] + b[d + 3] - b[d]) / 2;
-  double gz = side_gap(c[2], h[2], g->L[2]), best = INFINITY;
+  double gz = sure_gap(g, 2, side_gap(c[2], h[2], g->L[2])), best = INFINITY;
   for (int img = -1; img <= 1; img++) {
     if (img && !g->pery) continue;
-    double gy = side_gap(c[1] + img * g->L[1], h[1], 0);
-    double gx = side_gap(c[0] + img * g->D, h[0], g->L[0]);
+    double gy = sure_gap(g, 1, side_gap(c[1] + img * g->L[1], h[1], 0));
+    double gx = sure_gap(g, 0, side_gap(c[0] + img * g->D, h[0], g->L[0]));
     best = fmin(best, gx * gx + gy * gy);
   }
-  return best + gz * gz > g->reach * g->reach;
+  return best + gz * gz > g->rc1 * g->rc1;
 }
 
 /* Joins the touching pairs between cells a and b (a == b: within a). With
@@ -301,8 +308,9 @@ static void join_cells(const grid *g, const cells *cs, const double *q, size_t a
  * unwrapped indices [*first, *last], or the whole periodic side. */
 static void window(const grid *g, int d, double lo, double hi, int64_t *first,
                    int64_t *last) {
-  *first = (int64_t)floor((lo - g->reach) / g->w[d]);
-  *last = (int64_t)floor((hi + g->reach) / g->w[d]);
+  double reach = g->rc1 + g->margin[d];
+  *first = (int64_t)floor((lo - reach) / g->w[d]);
+  *last = (int64_t)floor((hi + reach) / g->w[d]);
   /* not in y: a row's image number sets the x window */
   if (d != 1 && g->nc[d] > 0 && (double)(*last - *first + 1) >= g->nc[d])
     *first = 0, *last = (int64_t)g->nc[d] - 1;
@@ -319,7 +327,7 @@ static int64_t wrap_index(int64_t k, double nc) {
 static void join_neighbours(const grid *g, cells *cs, const double *q, size_t a,
                             size_t *parent, size_t *rank, size_t *ops) {
   const double *bx = cs->box + 6 * a;
-  double R2 = g->reach * g->reach;
+  double R2 = g->rc1 * g->rc1;
   int64_t y0, y1, z0, z1;
   window(g, 1, bx[1], bx[4], &y0, &y1);
   window(g, 2, bx[2], bx[5], &z0, &z1);
@@ -329,7 +337,7 @@ static void join_neighbours(const grid *g, cells *cs, const double *q, size_t a,
     double img = g->nc[1] > 0 ? (double)((ry - row) / (int64_t)g->nc[1]) : 0;
     /* gaps from the box to a cell's slab (0 when the window is the
      * whole side): cells beyond the reach are not looked up */
-    double gy = maxd(0, maxd((double)ry * g->w[1] - bx[4], bx[1] - (double)(ry + 1) * g->w[1]));
+    double gy = sure_gap(g, 1, maxd((double)ry * g->w[1] - bx[4], bx[1] - (double)(ry + 1) * g->w[1]));
     if (gy * gy > R2) continue;
     double xl = bx[0] - img * g->D, xh = bx[3] - img * g->D;
     int64_t x0, x1;
@@ -337,11 +345,11 @@ static void join_neighbours(const grid *g, cells *cs, const double *q, size_t a,
     int xall = g->nc[0] > 0 && (double)(x1 - x0 + 1) >= g->nc[0] && x0 == 0;
     int zall = g->nc[2] > 0 && (double)(z1 - z0 + 1) >= g->nc[2] && z0 == 0;
     for (int64_t rx = x0; rx <= x1; rx++) {
-      double gx = xall ? 0 : maxd(0, maxd((double)rx * g->w[0] - xh, xl - (double)(rx + 1) * g->w[0]));
+      double gx = xall ? 0 : sure_gap(g, 0, maxd((double)rx * g->w[0] - xh, xl - (double)(rx + 1) * g->w[0]));
       if (gx * gx + gy * gy > R2) continue;
       int64_t cx = wrap_index(rx, g->nc[0]);
       for (int64_t rz = z0; rz <= z1; rz++) {
-        double gz = zall ? 0 : maxd(0, maxd((double)rz * g->w[2] - bx[5], bx[2] - (double)(rz + 1) * g->w[2]));
+        double gz = zall ? 0 : sure_gap(g, 2, maxd((double)rz * g->w[2] - bx[5], bx[2] - (double)(rz + 1) * g->w[2]));
         if (gx * gx + gy * gy + gz * gz > R2) continue;
         (*ops)++;
         size_t b = cell_get(cs, cx, row, wrap_index(rz, g->nc[2]), SIZE_MAX);

@@ -468,6 +468,14 @@ static void tiny_cutoff(void) {
   CHECK(run(p, 2, &b, sub, NULL).n_clusters == 1, "3e-320 apart at cutoff 4e-320");
   p[4] = 5e-320;
   CHECK(run(p, 2, &b, sub, NULL).n_clusters == 2, "5e-320 apart at cutoff 4e-320");
+  /* sides 1e49 times apart (the fuzzer's find: one side's round-off
+   * margin widened the others' windows past int64): pairs along the short
+   * sides as in a cube, along the long one only where they are close */
+  sqw_cluster_box lng = {{1e50, 10, 10}, 3, 1};
+  double q[12] = {1, 1, 1, 1, 2.4, 1, 1, 1, 9.9, 4e49, 5, 5}; /* the third through z */
+  size_t lab[4];
+  CHECK(run(q, 4, &lng, 1.5, lab).n_clusters == 2 && lab[0] == lab[1] && lab[1] == lab[2] && lab[3] == 1,
+        "a box of 1e50 x 10 x 10: labels %zu %zu %zu %zu", lab[0], lab[1], lab[2], lab[3]);
 }
 
 /* The fits and the Smoluchowski M2 on inputs whose squares or inverses
