@@ -53,11 +53,24 @@ typedef struct sqw_cluster_stats {
  * any coordinates (wrapped into the box internally). labels (n entries, may be NULL): cluster
  * index 0..n_clusters-1, numbered in order of each cluster's lowest particle index. size_hist
  * (n+1 entries, may be NULL): size_hist[k] = number of clusters of size k. Cost O(n) with a cell
- * list; allocates its own workspace (SQW_ENOMEM on failure). Needs cutoff > 0 and
+ * list, memory O(n) (a hashed list when the box holds far more cells than points); allocates its
+ * own workspace (SQW_ENOMEM on failure). Needs cutoff > 0 and
  * cutoff < min(L)/2. Thread-safe, no global state.
  *
  * Details of this implementation:
  *  - The comparison is strict: a pair exactly at the cutoff is not joined.
+ *    It is made in units scaled by a power of two, so that a cutoff whose
+ *    square would underflow (any cutoff > 0 is accepted) keeps its pairs.
+ *  - Coincident points join at once; the cells are narrower than
+ *    cutoff/sqrt(3), so a cell's points join without pair tests; two
+ *    neighbouring cells are tested pair by pair only while not yet joined
+ *    and not kept apart by their bounding boxes, and the first touching
+ *    pair ends the test.  What remains quadratic: two neighbouring cells
+ *    of m points each whose pairs all lie just beyond the cutoff (m^2
+ *    tests; no exact method is known to be linear there), and a side of
+ *    more than 2^30 cell widths (cutoff below ~1e-9 of the box, or of the
+ *    y range with walls), where cells are wider and their points are
+ *    tested pair by pair.
  *  - With walls (periodic_y = 0) y is used as given, whatever its range;
  *    box->shift is then ignored (but must still be finite).
  *  - n = 0 is valid (pos may then be NULL): SQW_OK with n = n_clusters =
@@ -100,7 +113,8 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
 /* M2(t) = M2_0 / (1 - K0 M2_0 t) of the printed equation from any start
  * with M1 = 1 and M2(0) = M2_0 >= 1 (the monodisperse start: M2_0 = 1).
  * Needs K0 > 0, t >= 0 finite; at or past the gel time t_g = 1/(K0 M2_0)
- * M2 is infinite: SQW_ERANGE.  *t_gel (may be NULL) receives t_g. */
+ * M2 is infinite: SQW_ERANGE, and so when t_g itself is not a finite
+ * number (K0 M2_0 below DBL_MIN).  *t_gel (may be NULL) receives t_g. */
 SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
                                 double *t_gel, sqw_error *err);
 
@@ -133,8 +147,11 @@ typedef struct sqw_m2_fit {
  * standard errors from the scatter: s^2 = RSS/(n_used - p), p the number
  * of fitted parameters.  The points of a time series are correlated, so
  * these errors are a lower bound; compare runs (seeds) for the real one.
- * t and M2: n values; every t must be finite, every M2 in the window
- * finite and > 0.  Needs n_used >= p + 1 (3 or 2) points with distinct t. */
+ * t and M2: n values; every t must be finite; in the window |t - t_c|
+ * <= 1e100 and 1e-100 <= M2 <= 1e100 (and |alpha1_value| <= 1e100), so
+ * that the sums of squares cannot overflow (SQW_EINVAL otherwise; a fit
+ * that still overflows is SQW_ERANGE: success comes with finite numbers).
+ * Needs n_used >= p + 1 (3 or 2) points with distinct t. */
 SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
                        const sqw_m2_fit_opts *opts, sqw_m2_fit *out,
                        sqw_error *err);
@@ -174,8 +191,9 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
  * biased by about -1/(2 n_k) and the empty bins, dropped, are the thin
  * end of the tail; at beta = 2.67, k = 1..10, n_1 = 300 the bias is -0.085
  * (about one of its own errors).  Prefer sqw_fit_powerlaw_ml.  beta_err
- * is the Poisson error; chi2_dof as above.  Needs counts finite and >= 0,
- * 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
+ * is the Poisson error; chi2_dof as above.  Needs each count 0 or in
+ * [1e-100, 1e100] (SQW_EINVAL otherwise; SQW_ERANGE if the fit still
+ * overflows), 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                              size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
 

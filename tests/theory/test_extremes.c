@@ -4,6 +4,7 @@
  * Every result is within the stated accuracy (sampled against the plain
  * path) or a clear status: never NaN or Inf with a success code. */
 #include <float.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -109,6 +110,20 @@ static void range_edges(void) {
   CHECK(sqw_bagnold_eval(m, 1.01 * gmax, &b, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
         "Bagnold beyond gammadot_max: %s", err.message);
   CHECK(sqw_bagnold_eval(m, DBL_MAX, &b, &err) == SQW_EINVAL, "Bagnold at DBL_MAX");
+  /* small shear rates: T_B and dT_B scale as gammadot^2, eta_B as gammadot,
+   * to the last digit while they are normal numbers; below, SQW_ERANGE
+   * (never a subnormal with fewer digits, or a 0) */
+  sqw_bagnold b1;
+  CHECK(sqw_bagnold_eval(m, 1, &b1, NULL) == SQW_OK, "Bagnold at 1");
+  double gmin = 1.1 * sqrt(DBL_MIN / fmin(b1.T, b1.dT));
+  CHECK(sqw_bagnold_eval(m, gmin, &b, &err) == SQW_OK, "Bagnold at %g: %s", gmin, err.message);
+  CHECK_REL(b.T, b1.T * gmin * gmin, 4e-16, "T_B at %g", gmin);
+  CHECK_REL(b.dT, b1.dT * gmin * gmin, 4e-16, "dT_B at %g", gmin);
+  CHECK_REL(b.eta, b1.eta * gmin, 4e-16, "eta_B at %g", gmin);
+  const double tiny[] = {gmin / 1.2, 1e-160, 1e-300, 4.9e-324};
+  for (int i = 0; i < 4; i++)
+    CHECK(sqw_bagnold_eval(m, tiny[i], &b, &err) == SQW_ERANGE && strstr(err.message, "not representable"),
+          "Bagnold at %g: %d %s", tiny[i], err.status, err.message);
   sqw_steady s[2];
   size_t n;
   CHECK(sqw_shear_states(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
@@ -193,7 +208,32 @@ static void gsl_handler_untouched(void) {
   sqw_model_free(p);
 }
 
+/* The plain path's evolve: a step costs 7 rates evaluations (6 stages of
+ * the Runge-Kutta-Fehlberg step and the steady-state residual; a residual
+ * that evaluated the rates a second time made it 8), read from the
+ * budget's message against the measured cost of one rates evaluation. */
+static void plain_evolve_cost(void) {
+  sqw_model *p = model(0.99, 1.5, 0.01, SQW_METHOD_PLAIN);
+  sqw_rates r;
+  long per_rates = 0;
+  CHECK(sqw_rates_n(p, 1, 0, &r, &per_rates) == SQW_OK && per_rates > 1000, "plain rates: %ld", per_rates);
+  sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .tmax = 10};
+  sqw_evolve_point pts[16];
+  size_t n = 0;
+  sqw_evolve_stop why;
+  sqw_error err = {0};
+  int st = sqw_evolve(p, &o, pts, 16, &n, &why, &err);
+  long steps = 0, evals = 0;
+  CHECK(st == SQW_ENOCONV && sscanf(err.message, "evolve: %ld steps, %ld evaluations", &steps, &evals) == 2 &&
+            steps > 0,
+        "plain evolve: %d %s", st, err.message);
+  double per_step = (double)evals / (double)(steps > 0 ? steps : 1) / (double)per_rates;
+  CHECK(per_step > 6.5 && per_step < 7.5, "plain evolve: %.2f rates evaluations a step", per_step);
+  sqw_model_free(p);
+}
+
 void suite_extremes(void) {
+  plain_evolve_cost();
   extreme_T_and_lambda();
   extreme_e_and_phi();
   range_edges();
