@@ -223,22 +223,23 @@ typedef struct sqw_md_sample {
   double dt;         /* window length                                     */
   double gammadot;   /* the imposed shear rate (not a field)              */
   double T;          /* kinetic temperature sum m V^2 / (3N)              */
-  double eta;        /* -P_xy / gammadot = eta_k + eta_c; with walls the
-                        x-momentum flux into the walls over the imposed
-                        gammadot (sqw_md_summary corrects it to the bulk
-                        rate)                                             */
+  double eta;        /* -P_xy / gammadot = eta_k + eta_c (to round-off);
+                        with walls the x-momentum flux into the walls over
+                        the imposed gammadot (sqw_md_summarize divides by
+                        the bulk rate instead)                            */
   double eta_k;      /* -P^k_xy / gammadot (kinetic part)                 */
   double eta_c;      /* -P^c_xy / gammadot (collisional part)             */
   double dT;         /* (P_xx - P_yy) / n                                 */
   double dT_k;       /* (P^k_xx - P^k_yy) / n, its kinetic part           */
-  double Pxy;        /* P_xy / n = Pk_xy + Pc_xy (walls: the virial sum)  */
+  double Pxy;        /* P_xy / n = Pk_xy + Pc_xy to round-off (walls too:
+                        the virial, not the wall flux)                    */
   double Pk_xy;      /* P^k_xy / n                                        */
   double Pc_xy;      /* P^c_xy / n                                        */
-  double p;          /* trace(P) / (3 n) = p_k + p_c                      */
-  double p_k;        /* trace(P^k) / (3 n) = T up to N vs the box         */
+  double p;          /* trace(P) / (3 n) = p_k + p_c to round-off         */
+  double p_k;        /* trace(P^k) / (3 n), equal to T                    */
   double p_c;        /* trace(P^c) / (3 n)                                */
   double Pk_ratio;   /* trace(P^k) / trace(P)                             */
-  double inside;     /* time-averaged pairs inside the well, per particle */
+  double inside;     /* time-averaged number of pairs inside the well     */
   double core_rate;  /* core hits per particle per unit time              */
   double M2;         /* sum k^2 c_k of the clusters at the clock          */
   double n_clusters; /* number of clusters at the clock                   */
@@ -320,7 +321,8 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
 
 /* A whole run: sqw_md_new, samples every `sample` up to `time`, the
  * summary.  The samples are kept (the estimator needs them) up to
- * SQW_MD_MAX_SAMPLES = 2^20 samples (240 bytes each, 250 MB); more
+ * SQW_MD_MAX_SAMPLES = 2^20 samples (216 bytes each with the summary's
+ * column: 230 MB); more
  * is SQW_EINVAL before anything runs (stream longer runs with
  * sqw_md_sample_next and keep what is needed). */
 #define SQW_MD_MAX_SAMPLES 1048576
