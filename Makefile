@@ -133,7 +133,7 @@ bench-md:
 # Long MD validation: the statistical suite with 10x longer averages (its
 # measured values printed), the ensemble suite 4x longer, the calibration
 # of md's error bars (8 seeds at gammadot* = 0.1, tests/md/validate_md.sh),
-# then theory beside simulation (build/md/theory_vs_md.csv).  About 35 min
+# then theory beside simulation (build/md/theory_vs_md.csv).  About 45 min
 # of CPU; results in docs/md.md.
 # The paper's simulation section (issue 15): runs, fits and figures into
 # build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,

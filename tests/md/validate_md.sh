@@ -3,14 +3,15 @@
 # make validate: the error bars of `sqwell md` are honest on the paper's
 # system (e = 0.99, lambda = 1.5, phi = 0.01, N = 1372, Lees-Edwards).  At
 # gammadot* = 0.1 (T relaxes in ~1/zeta = 137 t0), 8 seeds of MD_TIME t0
-# (default 6000): chi2/dof of T and eta against each seed's own error below
-# the 99 % point of chi2 with 7 dof (2.64).  The ensemble JSON stays in
-# build/md/validate_0.1.json.  About 8 x 6000 x 1372 particle-t0: 10 min of
-# CPU.  Usage: tests/md/validate_md.sh build/sqwell.  "N passed, M failed".
+# (default 15000: T's own error converges only with n >= 100 tau, and at
+# 3000 t0 the seeds' T scattered at chi2/dof 4.8 against those lower
+# bounds): chi2/dof of T and eta against each seed's own error below the
+# 99 % point of chi2 with 7 dof (2.64).  The ensemble JSON stays in
+# build/md/validate_0.1.json.  About 20 min of CPU.  Usage: tests/md/validate_md.sh build/sqwell.  "N passed, M failed".
 . "$(dirname "$0")/../cli_lib.sh"
 mkdir -p build/md
 out=build/md/validate_0.1.json
-"$S" --format json md --gammadot 0.1 --time "${MD_TIME:-6000}" --seeds 8 --jobs "${JOBS:-2}" >"$out" 2>"$tmp/err" ||
+"$S" --format json md --gammadot 0.1 --time "${MD_TIME:-15000}" --seeds 8 --jobs "${JOBS:-2}" >"$out" 2>"$tmp/err" ||
   bad "the ensemble run: $(cat "$tmp/err")"
 cat "$tmp/err" >&2
 for f in T eta eta_k; do
