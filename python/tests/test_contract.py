@@ -250,9 +250,11 @@ def _model_targets(m):
         ("nu12", lambda v: sqwell.Model(nu12=v), ()),
         ("method", lambda v: sqwell.Model(method=v), ()),
         ("T", lambda v: m.steady(v), (sqwell.NoSolution,)),
-        ("T", lambda v: m.rates(v), ()),
-        ("gammadot", lambda v: m.bagnold(v), ()),
-        ("gammadot", lambda v: m.shear_states(v), ()),
+        # a tiny T or shear rate is accepted and its results underflow:
+        # SQW_ERANGE, a status of the library, not of the conversion
+        ("T", lambda v: m.rates(v), (sqwell.RangeError,)),
+        ("gammadot", lambda v: m.bagnold(v), (sqwell.RangeError,)),
+        ("gammadot", lambda v: m.shear_states(v), (sqwell.RangeError,)),
         ("matrix", lambda v: m.stability(1.0, matrix=v), ()),
         ("tmax", lambda v: m.evolve(0.03, 1.0, v, points=8), (sqwell.ConvergenceError,)),
         ("points", lambda v: m.evolve(0.03, 1.0, 1.0, points=v), ()),
@@ -324,8 +326,6 @@ def test_fuzz_argument_conversion():
     for _ in range(10000):
         name, call, allowed = rng.choice(targets)
         v = rng.choice(_VALUES)
-        if name == "phi" and call.__qualname__.startswith("_sim_targets") and isinstance(v, float) and 0 < v < 1e-200:
-            continue  # the C defect of test_a_tiny_phi_is_refused_by_name
         if name in _LONG and _long(v):
             continue  # valid, and as long as asked: the fuzz is about conversion
         calls += 1
