@@ -8,7 +8,7 @@ VERSION_MINOR := $(call sqw_version_part,MINOR)
 VERSION_PATCH := $(call sqw_version_part,PATCH)
 VERSION  := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
 # The soname's version: the major version from 1.0 on; before 1.0 every
-# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.3),
+# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.4),
 # and a program linked against 0.1 is refused by 0.2's loader instead of
 # misreading its structs.
 SOMAJOR  := $(if $(filter 0,$(VERSION_MAJOR)),0.$(VERSION_MINOR),$(VERSION_MAJOR))
@@ -281,10 +281,13 @@ check-tsan:
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_threads
 	@TSAN_OPTIONS=halt_on_error=1 ./build/tsan/tests/test_sqwell md_ensemble
 
+# SQW_MD_SCALE=0.2: md_stats' runs at a fifth of their length, the shortest
+# at which its sheared hard-sphere run is not biased by the start beyond
+# its error (at 0.1, T came out 3.6 % low against a lower-bound error).
 check-valgrind:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=valgrind
 	@$(MAKE) --no-print-directory WERROR=1 tests >/dev/null
-	@SQW_MD_SCALE=0.1 SQW_TEST_SCALE=0.05 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
+	@SQW_MD_SCALE=0.2 SQW_TEST_SCALE=0.05 SQW_RUNNER="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect" \
 	  sh tests/run.sh $(TESTBIN) $(CLI)
 
 # libFuzzer harnesses (clang): the CLI (parser and commands, on a pool of

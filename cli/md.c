@@ -491,7 +491,8 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   int rc = read_options(cx, &p, &run);
   if (rc) return rc;
   sqw_error err = {0};
-  md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = isatty(2)};
+  /* progress on a terminal, never inside a sweep (messages captured) */
+  md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2)};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
   void (*old_int)(int) = signal(SIGINT, on_signal);

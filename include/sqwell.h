@@ -43,7 +43,7 @@
  *  - The soname carries the major version (libsqwell.so.1) from 1.0 on.
  *    Before 1.0 a minor version may still change the API and ABI (listed
  *    in docs/changes.md, installed beside docs/physics.md), so the soname
- *    carries 0.MINOR (libsqwell.so.0.3): the loader refuses a mismatch
+ *    carries 0.MINOR (libsqwell.so.0.4): the loader refuses a mismatch
  *    rather than let a program read a struct of another layout.
  */
 #ifndef SQWELL_H
@@ -60,11 +60,11 @@ extern "C" {
 /* ------------------------------------------------------------------ */
 
 #define SQW_VERSION_MAJOR 0
-#define SQW_VERSION_MINOR 3
+#define SQW_VERSION_MINOR 4
 #define SQW_VERSION_PATCH 0
 #define SQW_VERSION_NUMBER \
   (SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH)
-#define SQW_VERSION_STRING "0.3.0"
+#define SQW_VERSION_STRING "0.4.0"
 
 #if defined(SQW_BUILDING_LIBRARY) && defined(__GNUC__)
 #define SQW_API __attribute__((visibility("default")))

@@ -55,7 +55,19 @@ static int steady(const sqw_md_params *p, double t_discard, double t_total,
     x[S_DT * n + k] = w.dT;
   }
   CHECK(st == SQW_OK, "advance: %s", e.message);
-  for (int q = 0; q < NS && !st; q++) sqw_md_block_mean(x + q * n, n, &mean[q], &err[q], NULL);
+  /* the library's estimator (docs/statistics.md); where a short run (the
+   * thinned SQW_MD_SCALE of check-valgrind) finds no plateau, its err is
+   * the largest blocking level, the best lower bound there is */
+  for (int q = 0; q < NS && !st; q++) {
+    sqw_series_stats ss;
+    int finite = 1;
+    for (size_t j = 0; j < n; j++) finite &= isfinite(x[q * n + j]) != 0;
+    mean[q] = err[q] = NAN; /* eta at rest: no such quantity */
+    if (!finite) continue;
+    st = sqw_series_stats_eval(x + q * n, n, 0, &ss, &e);
+    CHECK(st == SQW_OK, "series of quantity %d: %s", q, e.message);
+    if (!st) mean[q] = ss.mean, err[q] = ss.err;
+  }
   free(x);
   sqw_md_free(md);
   return st;
