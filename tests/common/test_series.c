@@ -417,7 +417,37 @@ static void edges(void) {
         "discard 8: mean %g n %zu", st.mean, st.n);
 }
 
+/* The documented rules of a verdict, on AR(1) series: a window of 60 tau
+ * (under the n >= 100 tau of converged) is never called converged, however
+ * flat its blocking curve looks; and a converged err is at least the
+ * autocorrelation view sqrt(2 tau) err_naive and the plateau level's
+ * blocking error (the larger of the two views). */
+static void verdict_rules(void) {
+  enum { N = 3000 };
+  static double x[N];
+  double e[32], ee[32];
+  rng r;
+  rng_seed(&r, 77);
+  long m = nseries(200), conv30 = 0, nconv = 0, below = 0;
+  for (long k = 0; k < m; k++) {
+    sqw_series_stats s;
+    ar1(&r, ar1_a(N / 60.0), x, N);
+    if (sqw_series_stats_eval(x, N, 0, &s, NULL) == SQW_OK) conv30 += s.converged;
+    ar1(&r, ar1_a(3.0), x, N);
+    size_t L = 0;
+    if (sqw_series_stats_eval(x, N, 0, &s, NULL) || sqw_series_blocking(x, N, e, ee, 32, &L, NULL))
+      continue;
+    if (!s.converged) continue;
+    nconv++;
+    below += s.err < sqrt(2 * s.tau) * s.err_naive * (1 - 1e-12) ||
+             (s.level >= 0 && (size_t)s.level < L && s.err < e[s.level] * (1 - 1e-12));
+  }
+  CHECK(conv30 == 0, "AR(1) windows of 60 tau: %ld of %ld called converged", conv30, m);
+  CHECK(nconv > m / 2 && below == 0, "converged errors below a view: %ld of %ld", below, nconv);
+}
+
 void suite_series(void) {
+  verdict_rules();
   edges();
   ar1_coverage();
   blocking_curve();
