@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* fmt.h - printf's "%.*g" of a double, without printf (issue 14).
+/* fmt.h - printf's "%.*g" of a double, without printf.
  *
  * sqw_fmt_g(buf, x, prec) writes exactly the bytes that glibc's
  *   snprintf(buf, SQW_FMT_BUF, "%.*g", prec, x)

@@ -149,7 +149,7 @@ expect_fail 2 "T0" evolve --gammadot 0.03 --time 10
 expect_fail 2 "method" --method fastest rates --T 1
 
 
-# Issue 10, rows 1, 1b, 2: a failed write is exit 3 with a message, on every
+# A failed write is exit 3 with a message, on every
 # path that writes (glibc drops its buffer after a failed write, so the
 # final fflush alone succeeds; the help paths skipped the check).
 # expect_write_fail DESC REDIRECT ARGS...: REDIRECT is "full" or "closed"
@@ -266,7 +266,7 @@ expect_reason hot --e 1 evolve --gammadot 1e4 --T0 1 --time 1e15
 [ -z "${SQW_RUNNER:-}" ] && expect_msg 3 "evaluations (the budget) reached only t = " --e 1 evolve --gammadot 1 --T0 1 --time 1e15
 
 
-# Issue 12 item 7: deprecated spellings still work, say so once on stderr,
+# Deprecated spellings still work, say so once on stderr,
 # and give the same output as the new ones
 "$S" flow --Tmin 0.5 --Tmax 2 --points 4 >"$tmp/new" 2>"$tmp/new.err"
 "$S" flow --Tmin 0.5 --Tmax 2 --n 4 >"$tmp/old" 2>"$tmp/old.err"
@@ -461,7 +461,7 @@ python3 "$tmp/rt.py" "$S" "$tmp" >"$tmp/rt.out" 2>&1
 grep '^FAIL' "$tmp/rt.out" | while read -r l; do echo "$l"; done
 grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL' "$tmp/rt.out" | tail -n 5)"
 
-# Review of issue 12 item 7: every message about a value the user typed names
+# Every message about a value the user typed names
 # the option with its dashes and shows the value as typed, also where the
 # library checks it (it prints "name = %.17g", which is not what was typed)
 expect_msg 2 "sqwell: --e = 1e30 is out of range: need 0 < e <= 1" --e 1e30 version

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_folds.c - flow curves that fold more than once (docs/physics.md
- * sections 5-7): the cases of issue 9 with their independently found
+ * sections 5-7): the multi-fold cases with their independently found
  * values, a scan over (e, lambda, convention) against a dense sampling of
  * gammadot(T) computed here from nu and zeta, the saddle-node at every
  * fold, and the cap/count contract of the list calls. */
@@ -263,7 +263,7 @@ static void list_contract(void) {
     if (fabs(at[i].T / f[1].T - 1) < 1e-3) near++;
   CHECK(near == 1, "the maximum fold's state once (%d of %zu)", near, k);
   free(at);
-  /* a flow curve that fails writes nothing (issue 10 row 5): here the
+  /* a flow curve that fails writes nothing : here the
    * second temperature is invalid, found only after the first is valid */
   {
     double Tbad[2] = {1, NAN};

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_transients.c - the contract of sqw_evolve at the edges of its range
- * (issue 10, rows 4, 6, 7): hard starts run, every run ends or reports,
+ * (hard starts run, every run ends or reports)
  * and a failed run writes nothing. */
 #include <float.h>
 #include <stdlib.h>
