@@ -63,6 +63,7 @@ SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))
     return st;
   sqw_md_info f;
+  memset(&f, 0, sizeof f); /* its padding too: callers compare results bitwise */
   f.n = md->n;
   f.L = md->L;
   f.t = md->now;
