@@ -115,6 +115,8 @@ typedef struct cli_take {
  * stderr); check_only stops after the checks.  Returns the exit code. */
 int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
                  const cli_take *take, int check_only);
+/* The name (as typed) of a global option given other than `except`, or NULL. */
+const char *cli_global_given(const cli_ctx *cx, const char *except);
 
 /* "upper"/"lower", "minimum"/"maximum" (commands.c) */
 const char *branch_name(sqw_branch b);

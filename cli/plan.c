@@ -48,11 +48,15 @@ static int add_range(plan_axis *a, const char *s) {
   long long lo = strtoll(s, &end, 10);
   if (end != dots || errno) return 0;
   long long hi = strtoll(dots + 2, &end, 10);
-  if (*end || errno || end == dots + 2 || hi < lo || hi - lo >= PLAN_MAX_VALUES) return -1;
+  /* hi - lo in unsigned arithmetic: the full range of long long fits */
+  if (*end || errno || end == dots + 2 || hi < lo ||
+      (unsigned long long)hi - (unsigned long long)lo >= PLAN_MAX_VALUES)
+    return -1;
   char buf[32];
-  for (long long k = lo; k <= hi; k++) {
+  for (long long k = lo;; k++) { /* k++ stops at hi: no overflow at LLONG_MAX */
     snprintf(buf, sizeof buf, "%lld", k);
     if (add_value(a, buf)) return -1;
+    if (k == hi) break;
   }
   return 1;
 }

@@ -350,6 +350,13 @@ static int run_line(int argc, char **argv, const cli_models *models, FILE *out, 
   return rc;
 }
 
+const char *cli_global_given(const cli_ctx *cx, const char *except) {
+  for (int i = 0; i < NGLOBAL; i++)
+    if (cx->global_given && cx->global_given[i].name && strcmp(global_opts[i].name, except))
+      return cx->global_given[i].name;
+  return NULL;
+}
+
 int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FILE *errf,
                  const cli_take *take, int check_only) {
   return run_line(argc, argv, models, out, errf, take, check_only);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gsl/gsl_cdf.h>
@@ -46,7 +47,7 @@ enum { TAG_READY = 1, TAG_TASK, TAG_RESULT, TAG_STOP };
 
 typedef struct sweep {
   const plan *p;
-  const char *plan_path;
+  const char *plan_path, *output;
   const cli_models *models;
   jrow *rows;          /* per task; n == 0: not done                        */
   size_t done, failed, reused, next;
@@ -403,10 +404,13 @@ static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
     double sum = 0, sum2 = 0, chi = 0;
     size_t n = 0, nchi = 0;
     for (size_t j = 0; j < m; j++)
-      if (ok_row(&s->rows[idx[j]]) && num(&s->rows[idx[j]], key, &x)) sum += x, sum2 += x * x, n++;
+      if (ok_row(&s->rows[idx[j]]) && num(&s->rows[idx[j]], key, &x)) sum += x, n++;
     double mean = n ? sum / (double)n : NAN, err = NAN, chi2 = NAN;
+    /* two passes: a one-pass sum of squares cancels for large means */
+    for (size_t j = 0; j < m; j++)
+      if (ok_row(&s->rows[idx[j]]) && num(&s->rows[idx[j]], key, &x)) sum2 += (x - mean) * (x - mean);
     if (n >= 2) {
-      double var = (sum2 - (double)n * mean * mean) / (double)(n - 1);
+      double var = sum2 / (double)(n - 1);
       err = gsl_cdf_tdist_Pinv(0.841344746068543, (double)(n - 1)) * sqrt(var > 0 ? var : 0) /
             sqrt((double)n);
       for (size_t j = 0; j < m; j++) {
@@ -530,6 +534,55 @@ static int write_result(const sweep *s, out_format fmt, FILE *fp) {
   return ferror(fp) ? -1 : 0;
 }
 
+static int str_cmp(const void *a, const void *b) {
+  return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* A path that exists and is not a regular file (a device, a folder): never
+ * renamed over, so refused as an output. */
+static int not_regular(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+}
+
+/* Plans whose tasks clash: the same command line twice (the same run
+ * counted as two seeds), two tasks writing one file, a task output that is
+ * the plan, the result or not a regular file. */
+static int clashes(const sweep *s) {
+  const plan *p = s->p;
+  char **keys = calloc(p->ntasks, sizeof *keys), **outs = calloc(p->ntasks, sizeof *outs);
+  size_t nk = 0, no = 0;
+  int rc = keys && outs ? EXIT_OK : EXIT_NUM;
+  for (size_t i = 0; i < p->ntasks && !rc; i++) {
+    if (!(keys[nk++] = plan_key(p, i))) rc = EXIT_NUM;
+    if (p->nlines && p->lines[i].out) outs[no++] = p->lines[i].out;
+  }
+  if (!rc) {
+    qsort(keys, nk, sizeof *keys, str_cmp);
+    qsort(outs, no, sizeof *outs, str_cmp);
+    for (size_t i = 1; i < nk && !rc; i++)
+      if (strcmp(keys[i], keys[i - 1]) == 0) {
+        fprintf(stderr, "sqwell: %s: the task '%.80s' is given twice (a run twice is not two "
+                        "seeds)\n", s->plan_path, keys[i]);
+        rc = EXIT_USAGE;
+      }
+    for (size_t i = 0; i < no && !rc; i++) {
+      const char *why = i > 0 && strcmp(outs[i], outs[i - 1]) == 0 ? "is written by two tasks"
+                        : strcmp(outs[i], s->plan_path) == 0        ? "is the plan"
+                        : s->output && strcmp(outs[i], s->output) == 0 ? "is the result"
+                        : not_regular(outs[i]) ? "exists and is not a regular file" : NULL;
+      if (why) {
+        fprintf(stderr, "sqwell: %s: task output '%.80s' %s\n", s->plan_path, outs[i], why);
+        rc = EXIT_USAGE;
+      }
+    }
+  }
+  for (size_t i = 0; keys && i < nk; i++) free(keys[i]);
+  free(keys);
+  free(outs);
+  return rc;
+}
+
 /* Every task's checks before anything runs: a bad value in the plan is
  * named with its task, and nothing is computed. */
 static int check_tasks(const sweep *s) {
@@ -539,10 +592,16 @@ static int check_tasks(const sweep *s) {
     int argc;
     const char *out;
     if (plan_argv(p, i, &argv, &argc, &out)) return EXIT_NUM;
-    int refused = 0;
-    for (int k = 1; k < argc; k++)
-      if (strncmp(argv[k], "--", 2) != 0) /* the command word */
-        refused |= strcmp(argv[k], "sweep") == 0 || strcmp(argv[k], commands[0]->name) == 0;
+    int refused = 0, words = 0;
+    for (int k = 1; k < argc; k++) {
+      if (strcmp(argv[k], "-h") == 0 || strcmp(argv[k], "--help") == 0) refused = 1;
+      else if (strncmp(argv[k], "--", 2) != 0) { /* the command word, or a value */
+        int value = k > 1 && strncmp(argv[k - 1], "--", 2) == 0 && !strchr(argv[k - 1], '=');
+        if (!value) words++;
+        if (!value) refused |= strcmp(argv[k], "sweep") == 0 || strcmp(argv[k], commands[0]->name) == 0;
+      }
+    }
+    refused |= words != 1; /* no command word: the main job */
     char *ebuf = NULL;
     size_t en = 0;
     FILE *errf = refused ? NULL : open_memstream(&ebuf, &en);
@@ -564,7 +623,7 @@ static int check_tasks(const sweep *s) {
     }
     free(ebuf);
   }
-  return EXIT_OK;
+  return clashes(s);
 }
 
 static int check_sweep(cli_ctx *cx) {
@@ -576,6 +635,21 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   (void)d;
   const sweep_args *a = cx->args;
   const cli_transport *t = cx->models->transport;
+  const char *g = cli_global_given(cx, "format");
+  struct stat ps, os;
+  const char *bad_out = !a->output ? NULL
+                        : not_regular(a->output) ? "exists and is not a regular file"
+                        : stat(a->output, &os) == 0 && stat(a->plan, &ps) == 0 &&
+                                  os.st_dev == ps.st_dev && os.st_ino == ps.st_ino
+                            ? "is the plan"
+                            : NULL;
+  if (g || bad_out) {
+    if (g) fprintf(stderr, "sqwell: --%s before sweep would be ignored: give it in the plan "
+                           "('%s = ...')\n", g, g);
+    else fprintf(stderr, "sqwell: --output '%.80s' %s\n", a->output, bad_out);
+    if (t && t->size > 1) t->all_ok(0);
+    return EXIT_USAGE;
+  }
   plan p;
   if (plan_read(a->plan, &p)) {
     if (t && t->size > 1) t->all_ok(0); /* every rank says once whether it goes on */
@@ -585,6 +659,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   memset(&s, 0, sizeof s);
   s.p = &p;
   s.plan_path = a->plan;
+  s.output = a->output;
   s.models = cx->models;
   s.progress = a->progress;
   s.t0 = s.last = now_s();

@@ -131,6 +131,27 @@ grep -A 3 '"points"' list.json | grep '"command": "md"' | grep -q '"seeds": 2' &
 printf 'command = md\ntask = bagnold\n' >p9; expect_fail 2 "not both" sweep --plan p9
 printf 'task = summary\n' >p10; expect_fail 2 "cannot be swept" sweep --plan p10
 
+# refused before anything runs: what a hostile user tried (a device as the
+# result, a range at the ends of long long, a run listed twice, two tasks
+# writing one file, options that would be ignored, the plan as its result)
+mkdir outdir
+expect_fail 2 "not a regular file" sweep --plan theory.plan --output outdir
+[ ! -e outdir.journal ] && ok || bad "a refused output left a journal"
+expect_fail 2 "is the plan" sweep --plan theory.plan --output theory.plan
+printf 'command = bagnold\ngammadot = 1\nseed = 9223372036854775806..9223372036854775807\n' >r1
+"$S" sweep --plan r1 >/dev/null 2>r1.err; rc=$?
+[ "$rc" -eq 2 ] && grep -q "seed" r1.err && ok || bad "a range at LLONG_MAX: exit $rc $(cat r1.err)"
+printf 'command = md\nseed = -9223372036854775808..-9223372036854775807\n' >r2
+expect_fail 2 "seed" sweep --plan r2
+printf 'command = md\ncells = 3\nseed = 1, 1\n' >d1; expect_fail 2 "given twice" sweep --plan d1
+printf 'task same.csv = md --cells 3 --time 8 --seed 1\ntask same.csv = md --cells 3 --time 8 --seed 2\n' >d2
+expect_fail 2 "written by two tasks" sweep --plan d2
+printf 'task outdir = md --cells 3 --time 8\n' >d3; expect_fail 2 "not a regular file" sweep --plan d3
+expect_fail 2 "ignored" --e 0.5 sweep --plan theory.plan
+expect_fail 2 "ignored" --lambda 1.2 --format csv sweep --plan theory.plan
+printf 'task = --help\n' >d4; expect_fail 2 "cannot be swept" sweep --plan d4
+printf 'task = --e 0.9\n' >d5; expect_fail 2 "cannot be swept" sweep --plan d5
+
 if [ -n "$MPI_BIN" ]; then
   for np in 2 3; do
     mpirun --allow-run-as-root --oversubscribe -n "$np" "$MPI_BIN" sweep --plan md.plan --output m$np.json 2>merr; rc=$?
