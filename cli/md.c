@@ -304,7 +304,11 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     c->rc = write_frame(md, name, bc_name(c->p->boundary));
     free(name);
     if (c->rc) return SQW_EINVAL;
-    while (c->next_snap <= s->t + 1e-9 * c->run->o.time) c->next_snap += c->run->snap_every;
+    /* the next multiple of dt after this sample, in one step: adding a tiny
+     * dt until it passes t would not end (--snapshot-every 1e-12) */
+    double dt = c->run->snap_every, lim = s->t + 1e-9 * c->run->o.time;
+    c->next_snap = (floor(lim / dt) + 1) * dt;
+    if (!(c->next_snap > lim)) c->next_snap = nextafter(lim, INFINITY);
   }
   if (c->snap && c->snap->fp && k + 1 == c->nsamp) write_xyz(md, c->snap->fp, bc_name(c->p->boundary));
   if (c->tty)

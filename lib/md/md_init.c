@@ -48,6 +48,12 @@ static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
                     "gammadot = %.17g is out of range: the flow velocity gammadot L "
                     "= %.6g overflows the energy sums of %.0f particles; need "
                     "N (gammadot L)^2 <= %.3g", p->gammadot, gL, n, top);
+  /* the event rate grows as sqrt(T0): a start far hotter than any state
+   * of the theory (SQW_T_MAX) would spend any budget before t moves */
+  if (!resolved && T0 > SQW_T_MAX)
+    return sqw_fail_param(err, SQW_EINVAL, "T0", -1, T0,
+                          "T0 = %.17g is out of range: need T0 <= %g (SQW_T_MAX)", T0,
+                          SQW_T_MAX);
   if (T0 >= DBL_MIN && kin <= top) return SQW_OK;
   if (resolved)
     return sqw_fail_param(err, SQW_ERANGE, "gammadot", -1, (double)(p->gammadot),

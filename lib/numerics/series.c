@@ -161,24 +161,41 @@ static double *work_alloc(size_t n, size_t *nfft, sqw_error *err) {
   return w;
 }
 
+/* Scales the centred y[0..n-1] by a power of two (exact) so that max |y|
+ * is near 1, and returns the factor that undoes it: squares of values near
+ * 1e-160 would underflow and give a zero error called converged. */
+static double unit_scale(double *y, size_t n) {
+  double amax = 0;
+  for (size_t i = 0; i < n; i++) amax = fabs(y[i]) > amax ? fabs(y[i]) : amax;
+  if (!(amax > 0)) return 1;
+  int ex;
+  frexp(amax, &ex);
+  double k = ldexp(1.0, -ex);
+  for (size_t i = 0; i < n; i++) y[i] *= k;
+  return ldexp(1.0, ex);
+}
+
 /* Everything of sqw_series_stats for y[0..n-1], n >= 2; ws from
  * work_alloc(n). */
 static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
                      sqw_series_stats *s) {
   double *y = ws, *buf = ws + n;
   double m = mean_of(x, n), v = 0;
-  for (size_t i = 0; i < n; i++) y[i] = x[i] - m, v += y[i] * y[i];
+  for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
+  double u = unit_scale(y, n);
+  for (size_t i = 0; i < n; i++) v += y[i] * y[i];
   v /= (double)(n - 1);
   double tau;
   size_t W;
   autocorr_time(y, n, buf, nfft, &tau, &W);
   double e[MAX_LEVELS], ee[MAX_LEVELS];
   size_t L = blocking(y, n, e, ee);
+  for (size_t l = 0; l < L; l++) e[l] *= u, ee[l] *= u; /* v stays scaled */
   int j = plateau(e, ee, L, n);
   memset(s, 0, sizeof *s);
   s->n = n;
   s->mean = m;
-  s->err_naive = sqrt(v / (double)n);
+  s->err_naive = sqrt(v / (double)n) * u;
   /* An anticorrelated series has tau < 1/2, and a noisy window sum can
    * reach 0 or below: the floor keeps n_eff and var(mean) positive. */
   if (tau < 0.05) tau = 0.05;
@@ -227,8 +244,10 @@ SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
   if (!y) return sqw_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
   double m = mean_of(x, n);
   for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
+  double u = unit_scale(y, n);
   double e[MAX_LEVELS], ee[MAX_LEVELS];
   size_t L = blocking(y, n, e, ee);
+  for (size_t l = 0; l < L; l++) e[l] *= u, ee[l] *= u;
   free(y);
   size_t k = L < cap ? L : cap;
   for (size_t l = 0; l < k; l++) err_level[l] = e[l], err_level_err[l] = ee[l];
@@ -245,7 +264,9 @@ static size_t discard_of(const double *x, size_t n, double *ws) {
     size_t t0 = G ? (size_t)((double)k * (double)half / (double)G) : 0, m = n - t0;
     double *y = ws;
     double mu = mean_of(x + t0, m), v = 0;
-    for (size_t i = 0; i < m; i++) y[i] = x[t0 + i] - mu, v += y[i] * y[i];
+    for (size_t i = 0; i < m; i++) y[i] = x[t0 + i] - mu;
+    unit_scale(y, m); /* tau and the sign of v do not depend on the scale */
+    for (size_t i = 0; i < m; i++) v += y[i] * y[i];
     double tau;
     size_t W;
     autocorr_time(y, m, ws + n, pow2_at_least(2 * m), &tau, &W);

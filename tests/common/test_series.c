@@ -446,7 +446,38 @@ static void verdict_rules(void) {
   CHECK(nconv > m / 2 && below == 0, "converged errors below a view: %ld of %ld", below, nconv);
 }
 
+/* Scale: a series times 2^-560 (about 2.6e-169, where squares underflow)
+ * gives the same verdict, tau and level, and err, mean and the blocking
+ * curve times 2^-560 exactly (the scaling is by a power of two). */
+static void tiny_scale(void) {
+  enum { N = 4096 };
+  static double x[N], y[N];
+  double e1[32], ee1[32], e2[32], ee2[32];
+  rng r;
+  rng_seed(&r, 91);
+  ar1(&r, ar1_a(4.0), x, N);
+  const double k = ldexp(1.0, -560);
+  for (int i = 0; i < N; i++) y[i] = (x[i] + 0.37) * k, x[i] += 0.37;
+  sqw_series_stats a, b;
+  size_t La = 0, Lb = 0, da = 0, db = 0;
+  CHECK(sqw_series_stats_eval(x, N, 0, &a, NULL) == SQW_OK &&
+            sqw_series_stats_eval(y, N, 0, &b, NULL) == SQW_OK &&
+            sqw_series_blocking(x, N, e1, ee1, 32, &La, NULL) == SQW_OK &&
+            sqw_series_blocking(y, N, e2, ee2, 32, &Lb, NULL) == SQW_OK &&
+            sqw_series_discard(x, N, &da, NULL) == SQW_OK &&
+            sqw_series_discard(y, N, &db, NULL) == SQW_OK,
+        "tiny series: status");
+  CHECK(b.err > 0 && b.err == a.err * k && b.mean == a.mean * k && b.tau == a.tau &&
+            b.converged == a.converged && b.level == a.level && da == db,
+        "tiny series: err %g (want %g), tau %g/%g, converged %d/%d", b.err, a.err * k, b.tau,
+        a.tau, b.converged, a.converged);
+  int same = La == Lb;
+  for (size_t l = 0; same && l < La; l++) same = e2[l] == e1[l] * k && ee2[l] == ee1[l] * k;
+  CHECK(same, "tiny series: the blocking curve scales exactly");
+}
+
 void suite_series(void) {
+  tiny_scale();
   verdict_rules();
   edges();
   ar1_coverage();

@@ -411,6 +411,7 @@ static void scales(void) {
   sqw_md *md = NULL;
   const struct { double T0, g; const char *name; int code; } c[] = {
       {1e308, 0.1, "T0", SQW_EINVAL},     /* K = 1.5 N T0 overflows      */
+      {1e290, 0.1, "T0", SQW_EINVAL},     /* above SQW_T_MAX: t would not move */
       {1e-320, 0.1, "T0", SQW_EINVAL},    /* subnormal: sqrt(T0) loses bits */
       {NAN, 1e-300, "gammadot", SQW_ERANGE}, /* Bagnold T0 ~ gammadot^2 = 0 */
       {NAN, 1e200, "gammadot", SQW_EINVAL},  /* the flow gammadot L overflows */
@@ -426,7 +427,7 @@ static void scales(void) {
           err.message);
   }
   /* the edges that are accepted give finite energies */
-  const double ok[][2] = {{1e290, 0.1}, {1e-300, 0.1}, {NAN, 1e-100}};
+  const double ok[][2] = {{SQW_T_MAX, 0.1}, {1e-300, 0.1}, {NAN, 1e-100}};
   for (size_t j = 0; j < sizeof ok / sizeof ok[0]; j++) {
     sqw_md_params q = p;
     q.T0 = ok[j][0], q.gammadot = ok[j][1];
