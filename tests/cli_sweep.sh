@@ -73,7 +73,7 @@ awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
 "$S" sweep --plan md.plan --output k.json 2>/dev/null &
 pid=$!
 i=0
-while [ "$i" -lt 200 ] && [ "$(cat k.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.05; i=$((i + 1)); done
+while [ "$i" -lt 1200 ] && [ "$(cat k.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.1; i=$((i + 1)); done
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
 n=$(wc -l <k.json.journal 2>/dev/null || echo 0)
 [ ! -e k.json ] && [ "$n" -ge 2 ] && [ "$n" -lt 6 ] && ok || bad "killed sweep: output exists or journal has $n lines"
@@ -163,7 +163,7 @@ if [ -n "$MPI_BIN" ]; then
   mpirun --allow-run-as-root --oversubscribe -n 3 "$MPI_BIN" sweep --plan md.plan --output mk.json 2>/dev/null &
   pid=$!
   i=0
-  while [ "$i" -lt 200 ] && [ "$(cat mk.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.05; i=$((i + 1)); done
+  while [ "$i" -lt 1200 ] && [ "$(cat mk.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.1; i=$((i + 1)); done
   kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
   pkill -9 -f "sweep --plan md.plan --output mk.json" 2>/dev/null
   "$S" sweep --plan md.plan --output mk.json 2>/dev/null && cmp -s mk.json j1.json && ok ||

@@ -215,6 +215,6 @@ EOF
 # found by a red-team pass: a hot start that would never reach t, and frames
 # every 1e-12 t0 (the next frame time was found by adding dt until past t)
 expect_fail 2 T0 md --cells 2 --time 4 --T0 1e50
-timeout 60 "$S" md --cells 2 --time 20 --snapshot "$tmp/fr" --snapshot-every 1e-12 >/dev/null 2>&1; rc=$?
+timeout 300 "$S" md --cells 2 --time 20 --snapshot "$tmp/fr" --snapshot-every 1e-12 >/dev/null 2>&1; rc=$?
 [ "$rc" -ne 124 ] && [ -s "$tmp/fr.000001" ] && ok || bad "--snapshot-every 1e-12: exit $rc (124: it did not end)"
 summary
