@@ -24,6 +24,7 @@ Run at build time only: the installed package needs no header, no
 compiler and no cffi parser of C text beyond ffi.cdef(CDEF)."""
 
 import argparse
+import importlib.util
 import os
 import re
 import shlex
@@ -207,14 +208,15 @@ def parse_probe(out):
 
 
 def layout_of(ffi):
-    """cffi's layout of every struct of ffi, as parse_probe gives the compiler's."""
-    out = {}
-    for name in ffi.list_types()[0]:
-        t = ffi.typeof(name)
-        if t.kind == "struct" and t.fields is not None:
-            out[name] = {"size": ffi.sizeof(t),
-                         "offsets": {f: cf.offset for f, cf in t.fields}}
-    return out
+    """cffi's layout of every struct of ffi, as parse_probe gives the
+    compiler's: the package's own layout_of (python/sqwell/_lib.py, loaded
+    by its path: the package cannot be imported before this script wrote its
+    declarations), so that the check here and the one at import are one."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "sqwell", "_lib.py")
+    spec = importlib.util.spec_from_file_location("_sqwell_lib_for_gen_decls", path)
+    lib = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(lib)
+    return lib.layout_of(ffi)
 
 
 _BOOL_DOC = re.compile(r"\b(?:int|_Bool|bool)\s+(\w+)\s*;\s*/\*\s*(?:1 if\b|1:|nonzero\b|true\b)")
