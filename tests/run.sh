@@ -39,10 +39,13 @@ block() {
 run=${SQW_RUNNER:-}
 # (each suite in its own process under a time limit: a crash or a hang is a
 # failure of that suite and the others still run; test_main.c)
-$run "$testbin" >"$out"; sed 's/^/C tests: /' "$out"
-count "$out" "$testbin"
-c_line=$(grep -E '^independent checks: ' "$out" | tail -n 1)
-c_all=$total_p
+# The C suites run in the background, two at a time (SQW_TEST_JOBS), beside
+# the script blocks: on two cores that halves the run under valgrind.
+# Their lines are shown when they are done, after the script blocks.
+cout=$(mktemp)
+trap 'rm -f "$out" "$cout"' EXIT
+SQW_TEST_JOBS=${SQW_TEST_JOBS:-2} $run "$testbin" >"$cout" 2>&1 &
+cpid=$!
 block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
@@ -74,6 +77,12 @@ if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
   block "python tests" sh python/tests/run.sh
 fi
 
+wait "$cpid"
+sed 's/^/C tests: /' "$cout"
+count "$cout" "$testbin"
+c_line=$(grep -E '^independent checks: ' "$cout" | tail -n 1)
+c_all=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$cout" | tail -n 1 | sed 's/ passed.*//')
+c_all=${c_all:-0}
 # the split: the C checks against independent oracles, the C checks of the
 # library against itself, and the script blocks (CLI, Python, README:
 # interfaces of the same library, so self-consistency too)

@@ -119,73 +119,157 @@ static void run_here(size_t i, counts *c) {
   *c = (counts){h_pass, h_fail, h_self_pass, h_self_fail};
 }
 
-/* 0: ran; 1: timed out; 2: crashed or exited abnormally */
-static int run_forked(size_t i, unsigned limit, counts *c) {
+/* A suite's child process: its counts come back through a pipe; with a
+ * capture file its output goes there, so that suites run side by side
+ * (SQW_TEST_JOBS) still print whole and in registration order. */
+typedef struct {
+  pid_t pid;
+  int fd;      /* read end of the counts pipe, -1 when none */
+  FILE *out;   /* captured stdout+stderr, NULL when printing directly */
+  double t0, dt;
+  counts c;
+  int how;     /* 0 ran, 1 timed out, 2 crashed; -1 not yet started or running */
+} job;
+
+static int start_forked(size_t i, unsigned limit, job *j) {
   int fd[2];
-  if (pipe(fd) != 0) return run_here(i, c), 0;
+  j->how = -1, j->fd = -1, j->pid = -1;
+  j->t0 = now_s();
+  if (pipe(fd) != 0) return -1;
   fflush(NULL);
   pid_t pid = fork();
   if (pid < 0) {
     close(fd[0]), close(fd[1]);
-    return run_here(i, c), 0;
+    return -1;
   }
   if (pid == 0) {
     close(fd[0]);
+    if (j->out) {
+      int o = fileno(j->out);
+      dup2(o, STDOUT_FILENO), dup2(o, STDERR_FILENO);
+    }
     alarm(limit);
-    run_here(i, c);
-    ssize_t w = write(fd[1], c, sizeof *c);
+    counts c;
+    run_here(i, &c);
+    ssize_t w = write(fd[1], &c, sizeof c);
     close(fd[1]);
     fflush(NULL);
-    exit(w == (ssize_t)sizeof *c ? 0 : 3);
+    exit(w == (ssize_t)sizeof c ? 0 : 3);
   }
   close(fd[1]);
+  j->pid = pid, j->fd = fd[0];
+  return 0;
+}
+
+/* after the child exited: its counts and how it ended */
+static void finish_forked(job *j, int ws) {
   ssize_t got = 0, r;
+  counts *c = &j->c;
   while (got < (ssize_t)sizeof *c &&
-         (r = read(fd[0], (char *)c + got, sizeof *c - (size_t)got)) != 0) {
+         (r = read(j->fd, (char *)c + got, sizeof *c - (size_t)got)) != 0) {
     if (r < 0) {
       if (errno == EINTR) continue;
       break;
     }
     got += r;
   }
-  close(fd[0]);
-  int ws;
-  while (waitpid(pid, &ws, 0) < 0 && errno == EINTR) {}
-  if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGALRM) return 1;
-  if (got != (ssize_t)sizeof *c || !WIFEXITED(ws) || WEXITSTATUS(ws) != 0) {
-    if (got != (ssize_t)sizeof *c) *c = (counts){0, 0, 0, 0};
-    return 2;
+  close(j->fd);
+  j->fd = -1;
+  j->dt = now_s() - j->t0;
+  if (WIFSIGNALED(ws) && WTERMSIG(ws) == SIGALRM) j->how = 1;
+  else if (got != (ssize_t)sizeof *c || !WIFEXITED(ws) || WEXITSTATUS(ws) != 0) j->how = 2;
+  else j->how = 0;
+  if (j->how && got != (ssize_t)sizeof *c) *c = (counts){0, 0, 0, 0};
+}
+
+static void report(const char *name, const job *j, unsigned limit, counts *tot,
+                   int *timeouts, int *crashes) {
+  if (j->out) { /* the suite's own lines first, as they came */
+    char buf[4096];
+    size_t n;
+    fflush(j->out);
+    rewind(j->out);
+    while ((n = fread(buf, 1, sizeof buf, j->out)) > 0) fwrite(buf, 1, n, stdout);
+    fflush(stdout);
   }
-  return 0;
+  tot->pass += j->c.pass, tot->fail += j->c.fail;
+  tot->self_pass += j->c.self_pass, tot->self_fail += j->c.self_fail;
+  /* the time too: make check should stay about a minute (docs/reliability.md) */
+  if (j->how == 1) {
+    (*timeouts)++;
+    fprintf(stderr, "FAIL suite %s: TIMEOUT after %u s (the time limit; SQW_TEST_TIMEOUT)\n",
+            name, limit);
+  } else if (j->how == 2) {
+    (*crashes)++;
+    fprintf(stderr, "FAIL suite %s: CRASHED (killed by a signal or exited abnormally)\n", name);
+  } else {
+    fprintf(stderr, "suite %-14s %5d passed, %d failed  (%.1f s)\n", name, j->c.pass,
+            j->c.fail, j->dt);
+  }
+  fflush(stderr);
+}
+
+/* SQW_TEST_JOBS=J (1..64, default 1): up to J suites at once */
+static int test_jobs(void) {
+  const char *s = getenv("SQW_TEST_JOBS");
+  int v = s ? atoi(s) : 1;
+  return v >= 1 && v <= 64 ? v : 1;
 }
 
 int main(int argc, char **argv) {
   unsigned limit = time_limit();
   const char *nf = getenv("SQW_TEST_NOFORK");
   int nofork = nf && *nf && strcmp(nf, "0") != 0;
+  int jobs = nofork ? 1 : test_jobs();
+  enum { NS = sizeof suites / sizeof suites[0] };
+  job js[NS];
+  size_t todo[NS], nt = 0;
+  for (size_t i = 0; i < NS; i++)
+    if (argc <= 1 || strcmp(argv[1], suites[i].name) == 0) todo[nt++] = i;
   counts tot = {0, 0, 0, 0};
-  int timeouts = 0, crashes = 0, ran = 0;
-  for (size_t i = 0; i < sizeof suites / sizeof suites[0]; i++) {
-    if (argc > 1 && strcmp(argv[1], suites[i].name) != 0) continue;
-    ran++;
-    counts c;
-    double t0 = now_s();
-    int how = nofork ? (run_here(i, &c), 0) : run_forked(i, limit, &c);
-    double dt = now_s() - t0;
-    tot.pass += c.pass, tot.fail += c.fail;
-    tot.self_pass += c.self_pass, tot.self_fail += c.self_fail;
-    /* the time too: make check should stay about a minute (docs/reliability.md) */
-    if (how == 1) {
-      timeouts++;
-      fprintf(stderr, "FAIL suite %s: TIMEOUT after %u s (the time limit; SQW_TEST_TIMEOUT)\n",
-              suites[i].name, limit);
-    } else if (how == 2) {
-      crashes++;
-      fprintf(stderr, "FAIL suite %s: CRASHED (killed by a signal or exited abnormally)\n",
-              suites[i].name);
-    } else {
-      fprintf(stderr, "suite %-14s %5d passed, %d failed  (%.1f s)\n", suites[i].name,
-              c.pass, c.fail, dt);
+  int timeouts = 0, crashes = 0, ran = (int)nt;
+  size_t next = 0, shown = 0;
+  int running = 0;
+  while (shown < nt) {
+    /* start what the pool allows */
+    while (next < nt && running < jobs) {
+      job *j = &js[next];
+      memset(j, 0, sizeof *j);
+      j->out = jobs > 1 ? tmpfile() : NULL;
+      size_t i = todo[next++];
+      if (nofork || start_forked(i, limit, j) != 0) { /* here, in this process */
+        if (j->out) fclose(j->out), j->out = NULL;
+        j->t0 = now_s();
+        run_here(i, &j->c);
+        j->dt = now_s() - j->t0;
+        j->how = 0;
+      } else {
+        running++;
+      }
+    }
+    /* reap one child if any runs, then show every finished suite in order */
+    if (running > 0) {
+      int ws;
+      pid_t pid = waitpid(-1, &ws, 0);
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        /* no child left to wait for: what still runs is lost, a crash each */
+        for (size_t k = shown; k < next; k++)
+          if (js[k].how < 0) js[k].how = 2, js[k].c = (counts){0, 0, 0, 0}, close(js[k].fd);
+        running = 0;
+        continue;
+      }
+      for (size_t k = shown; k < next; k++)
+        if (js[k].pid == pid && js[k].how < 0) {
+          finish_forked(&js[k], ws);
+          running--;
+          break;
+        }
+    }
+    while (shown < next && js[shown].how >= 0) {
+      report(suites[todo[shown]].name, &js[shown], limit, &tot, &timeouts, &crashes);
+      if (js[shown].out) fclose(js[shown].out);
+      shown++;
     }
   }
   if (argc > 1 && !ran) {
