@@ -8,7 +8,7 @@ VERSION_MINOR := $(call sqw_version_part,MINOR)
 VERSION_PATCH := $(call sqw_version_part,PATCH)
 VERSION  := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
 # The soname's version: the major version from 1.0 on; before 1.0 every
-# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.4),
+# minor version may change the ABI, so it is 0.MINOR (libsqwell.so.0.5),
 # and a program linked against 0.1 is refused by 0.2's loader instead of
 # misreading its structs.
 SOMAJOR  := $(if $(filter 0,$(VERSION_MAJOR)),0.$(VERSION_MINOR),$(VERSION_MAJOR))
@@ -294,7 +294,7 @@ check-valgrind:
 # models) and the API with arbitrary doubles; each runs FUZZ_SECONDS on its
 # corpus in fuzz/corpus/, which keeps what it finds (commit it, after
 # `make fuzz-merge`).  The work per input is capped (fuzz/*.c, and a lower
-# evaluation budget of sqw_evolve) so that each harness runs thousands of
+# evaluation budget of sqw_evolve_run) so that each harness runs thousands of
 # inputs a second; an input slower than FUZZ_TIMEOUT is a finding.
 FUZZ_SECONDS ?= 60
 FUZZ_TIMEOUT ?= 10

@@ -12,6 +12,12 @@
  * outputs are written only on success; no global state, so simulations in
  * different threads do not interfere (one simulation is not thread-safe).
  *
+ * ABI policy (as in sqwell.h): every struct here ends with `double
+ * reserved[SQW_RESERVED]`; a new field takes reserved entries, so layouts
+ * stay; reserved entries of inputs must be 0 (start from the _default
+ * function or `= {0}`), those of outputs are set to 0.  Enumerations only
+ * gain values; arrays indexed by one have a fixed length (SQW_MD_EV_MAX).
+ *
  * Coordinates: x, z in [0, L), y in [-L/2, L/2) (gradient direction);
  * the imposed flow is u_x = gammadot y.  Peculiar velocity
  * V = v - gammadot y e_x; every observable uses V.
@@ -88,6 +94,7 @@ typedef struct sqw_md_params {
                            4 sqrt(pi) n chi_CS sqrt(T)), so the guard
                            follows the gas's own collision rate at any
                            T and phi; default 1                           */
+  double reserved[SQW_RESERVED]; /* must be 0 (sqw_md_params_default)      */
 } sqw_md_params;
 
 /* The defaults documented field by field above. */
@@ -133,8 +140,13 @@ typedef enum sqw_md_event_kind {
   SQW_MD_EV_WALL = 5,   /* wall hit                                      */
   SQW_MD_EV_STALE = 6,  /* invalidated prediction, recomputed (not an
                            event of the dynamics)                        */
-  SQW_MD_EV_KINDS = 7
+  SQW_MD_EV_KINDS = 7   /* the kinds there are now; may grow up to
+                           SQW_MD_EV_MAX without changing a layout       */
 } sqw_md_event_kind;
+
+/* The length of the events[] arrays below: fixed, so that a new event
+ * kind changes no struct; the entries from SQW_MD_EV_KINDS on are 0. */
+#define SQW_MD_EV_MAX 16
 
 /* The simulation's size, clock and counters. */
 typedef struct sqw_md_info {
@@ -146,17 +158,18 @@ typedef struct sqw_md_info {
   int ncell;           /* cells per side                                 */
   double cell;         /* cell width                                     */
   size_t inside;       /* pairs inside the well now                      */
-  uint64_t events[SQW_MD_EV_KINDS]; /* since creation, by kind            */
+  uint64_t events[SQW_MD_EV_MAX]; /* since creation, by kind              */
   size_t bytes;        /* heap memory held by the simulation             */
+  double reserved[SQW_RESERVED]; /* 0                                     */
 } sqw_md_info;
 
 /* Fills out; SQW_EINVAL for a NULL argument. */
-SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out,
+SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out,
                             sqw_error *err);
 
 /* Positions (x, z in [0, L), y in [-L/2, L/2)) and lab velocities at the
  * clock, 3n doubles each, x y z interleaved; either may be NULL. */
-SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
+SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err);
 
 /* Exact conserved and balanced quantities at the clock, for tests and
@@ -173,7 +186,7 @@ typedef struct sqw_md_energy {
 } sqw_md_energy;
 
 /* Sums K and P over the particles now (O(N)); SQW_EINVAL for NULL. */
-SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
+SQW_API int sqw_md_energy_get(const sqw_md *md, sqw_md_energy *out,
                               sqw_error *err);
 
 /* Time-weighted averages over the window from the last
@@ -194,11 +207,12 @@ typedef struct sqw_md_window {
                       mean of both walls; NAN otherwise                   */
   double inside;   /* time-averaged number of pairs inside the well       */
   double core_rate;/* core hits per particle per unit time                */
-  uint64_t events[SQW_MD_EV_KINDS]; /* in the window                      */
+  uint64_t events[SQW_MD_EV_MAX]; /* in the window                        */
+  double reserved[SQW_RESERVED]; /* 0                                     */
 } sqw_md_window;
 
 /* SQW_EINVAL for NULL or an empty window (no time since the reset). */
-SQW_API int sqw_md_get_window(const sqw_md *md, sqw_md_window *out,
+SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
                               sqw_error *err);
 /* Starts a new averaging window at the clock. */
 SQW_API void sqw_md_window_reset(sqw_md *md);
@@ -206,7 +220,7 @@ SQW_API void sqw_md_window_reset(sqw_md *md);
 /* Instantaneous profiles in nslab equal slabs along y (slab 0 at
  * y = -L/2): number density (particles per unit volume) and mean lab v_x
  * (NAN in an empty slab); either output may be NULL. */
-SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
+SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
                            double *vx, sqw_error *err);
 
 /* Mean of n correlated samples and its standard error by block averaging
@@ -278,12 +292,12 @@ SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field);
 /* Its name as in the sample record ("T", "eta_k", ...), NULL outside. */
 SQW_API const char *sqw_md_field_name(int field);
 
-/* Clusters of the simulation's state now (sqw_clusters): box, Lees-Edwards
+/* Clusters of the simulation's state now (sqw_cluster_find): box, Lees-Edwards
  * shift and boundary from md, bonds shorter than cutoff (cutoff <= 0: p's
  * lambda, the paper's criterion).  p must be the parameters md was made
  * from.  hist (n + 1 entries) may be NULL. */
 struct sqw_cluster_stats; /* include/sqwell_cluster.h */
-SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cutoff,
+SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double cutoff,
                             size_t *hist, struct sqw_cluster_stats *cs, sqw_error *err);
 
 /* The sampling step: advances md to t_end, reads the window since the
@@ -299,7 +313,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
 /* Summary of a series of samples. */
 typedef struct sqw_md_summary_opts {
   size_t discard;    /* samples to leave out, or SQW_SERIES_DETECT (default):
-                        sqw_series_discard on the slowest field, T, and the
+                        sqw_series_discard_find on the slowest field, T, and the
                         same discard for every field                      */
   double reserved[SQW_RESERVED]; /* must be 0                              */
 } sqw_md_summary_opts;

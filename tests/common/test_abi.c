@@ -8,6 +8,8 @@
 #include <string.h>
 
 #include "harness.h"
+#include "sqwell_md.h"
+#include "sqwell_cluster.h"
 
 #define D 8 /* double */
 #define I 4 /* int, enum */
@@ -45,6 +47,68 @@ static int reserved_zero(const double *r) {
   return 1;
 }
 
+/* sqwell_md.h and sqwell_cluster.h under the same policy */
+#define TAIL(T) (offsetof(T, reserved) + R == sizeof(T))
+static void layout_md(void) {
+  /* cells (+4 padding), phi e lambda eps gammadot T0, boundary, wall, seed,
+   * cell_width collapse_hits collapse_time, reserved */
+  CHECK(sizeof(sqw_md_params) == 8 + 6 * D + 2 * I + 8 + 3 * D + R, "sqw_md_params %zu",
+        sizeof(sqw_md_params));
+  CHECK(offsetof(sqw_md_params, reserved) == 8 + 6 * D + 2 * I + 8 + 3 * D,
+        "md_params reserved offset");
+  /* the events arrays have SQW_MD_EV_MAX entries whatever the kinds */
+  CHECK(SQW_MD_EV_MAX == 16 && SQW_MD_EV_KINDS <= SQW_MD_EV_MAX, "SQW_MD_EV_MAX");
+  /* n, L t shift gammadot T0, ncell (+4), cell, inside, events, bytes, reserved */
+  CHECK(sizeof(sqw_md_info) == 8 + 5 * D + 8 + D + 8 + 16 * 8 + 8 + R, "sqw_md_info %zu",
+        sizeof(sqw_md_info));
+  CHECK(offsetof(sqw_md_info, events) == 8 + 5 * D + 8 + D + 8, "md_info events offset");
+  /* t0 t1 T, Pk Pc P, p eta dT Pk_ratio Pxy_wall inside core_rate, events, reserved */
+  CHECK(sizeof(sqw_md_window) == 3 * D + 18 * D + 7 * D + 16 * 8 + R, "sqw_md_window %zu",
+        sizeof(sqw_md_window));
+  CHECK(offsetof(sqw_md_window, events) == 28 * D, "md_window events offset");
+  CHECK(TAIL(sqw_md_params) && TAIL(sqw_md_info) && TAIL(sqw_md_window) &&
+            TAIL(sqw_md_sample) && TAIL(sqw_md_summary_opts) && TAIL(sqw_md_summary) &&
+            TAIL(sqw_md_run_opts) && TAIL(sqw_md_result) && TAIL(sqw_md_ensemble_stat) &&
+            TAIL(sqw_md_ensemble),
+        "md structs end with reserved");
+  CHECK(TAIL(sqw_fit_m2_opts) && TAIL(sqw_fit_m2_result) && TAIL(sqw_fit_powerlaw_result),
+        "fit structs end with reserved");
+  /* frozen small structs (sqwell_cluster.h): no reserved space */
+  CHECK(sizeof(sqw_cluster_box) == 4 * D + I + 4 && sizeof(sqw_cluster_stats) == 3 * 8 + D,
+        "cluster box, stats");
+}
+
+static void reserved_md(void) {
+  sqw_md_params p;
+  memset(&p, 0x7f, sizeof p);
+  sqw_md_params_default(&p);
+  CHECK(reserved_zero(p.reserved), "sqw_md_params_default zeroes reserved");
+  p.cells = 2;
+  p.reserved[1] = 1;
+  sqw_error err = {0};
+  sqw_md *md = NULL;
+  CHECK(sqw_md_new(&p, &md, &err) == SQW_EINVAL && md == NULL &&
+            strstr(err.message, "params.reserved[1]") && strcmp(err.param, "params.reserved") == 0 &&
+            err.index == 1,
+        "md nonzero reserved: %s", err.message);
+  p.reserved[1] = 0;
+  CHECK_OK(sqw_md_new(&p, &md, &err));
+  if (!md) return;
+  CHECK_OK(sqw_md_advance(md, 0.5, UINT64_MAX, &err));
+  sqw_md_info f;
+  sqw_md_window w;
+  memset(&f, 0xff, sizeof f);
+  memset(&w, 0xff, sizeof w);
+  CHECK_OK(sqw_md_info_get(md, &f, NULL));
+  CHECK_OK(sqw_md_window_get(md, &w, NULL));
+  CHECK(reserved_zero(f.reserved) && reserved_zero(w.reserved), "md info, window reserved");
+  int zero = 1;
+  for (int k = SQW_MD_EV_KINDS; k < SQW_MD_EV_MAX; k++) zero &= f.events[k] == 0 && w.events[k] == 0;
+  CHECK(zero, "events past the kinds are 0");
+  sqw_md_free(md);
+}
+
+
 static void reserved_entries(void) {
   sqw_params p;
   memset(&p, 0x7f, sizeof p);
@@ -62,9 +126,9 @@ static void reserved_entries(void) {
   sqw_evolve_point pts[4];
   size_t n;
   sqw_evolve_stop why;
-  CHECK(sqw_evolve(m, &o, pts, 4, &n, &why, &err) == SQW_OK, "evolve with zero reserved");
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &n, &why, &err) == SQW_OK, "evolve with zero reserved");
   o.reserved[3] = 1e-300;
-  CHECK(sqw_evolve(m, &o, pts, 4, &n, &why, &err) == SQW_EINVAL &&
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &n, &why, &err) == SQW_EINVAL &&
             strstr(err.message, "opts.reserved[3]"),
         "evolve nonzero reserved: %s", err.message);
   /* results: reserved zero whatever was there */
@@ -78,10 +142,10 @@ static void reserved_entries(void) {
   memset(f, 0xff, sizeof f);
   memset(&st, 0xff, sizeof st);
   memset(&b, 0xff, sizeof b);
-  CHECK_OK(sqw_shear_states(m, 0.03, s, 2, &n, NULL));
-  CHECK_OK(sqw_critical_point(m, &c, NULL));
-  CHECK_OK(sqw_folds(m, f, 1, &n, NULL));
-  CHECK_OK(sqw_stability_at_T(m, 1, SQW_MATRIX_PAPER, &st, NULL));
+  CHECK_OK(sqw_steady_find(m, 0.03, s, 2, &n, NULL));
+  CHECK_OK(sqw_critical_find(m, &c, NULL));
+  CHECK_OK(sqw_folds_find(m, f, 1, &n, NULL));
+  CHECK_OK(sqw_stability_eval(m, 1, SQW_MATRIX_PAPER, &st, NULL));
   CHECK_OK(sqw_bagnold_eval(m, 0.03, &b, NULL));
   CHECK(reserved_zero(s[0].reserved) && reserved_zero(s[1].reserved), "steady reserved");
   CHECK(reserved_zero(c.reserved) && reserved_zero(f[0].reserved), "critical, fold reserved");
@@ -91,5 +155,7 @@ static void reserved_entries(void) {
 
 void suite_abi(void) {
   layout();
+  layout_md();
   reserved_entries();
+  reserved_md();
 }
