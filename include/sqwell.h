@@ -172,7 +172,9 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
                           sqw_error *err);
 /* Frees a model; NULL is a no-op. */
 SQW_API void sqw_model_free(sqw_model *m);
-/* The parameters the model was created with. */
+/* The parameters the model was created with, except that `method` is the
+ * path the model takes: SQW_METHOD_PLAIN where SQW_METHOD_FAST was asked
+ * but its tables could not be built (sqw_tables_new, SQW_ENOCONV). */
 SQW_API int sqw_model_params_get(const sqw_model *m, sqw_params *out,
                              sqw_error *err);
 

@@ -65,8 +65,10 @@ int sqwi_fail(sqw_error *err, int status, const char *fmt, ...)
 int sqwi_fail_param(sqw_error *err, int status, const char *param,
                    long long index, double value, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
-/* SQW_OK if x is finite and lo < x (strict) / x < hi, else SQW_EINVAL with
- * a message naming `name`.  Pass +-INFINITY for an open side. */
+/* SQW_OK if x is finite and inside [lo or (lo, hi] or hi), else SQW_EINVAL
+ * with a message naming `name`.  Each end is SQWI_CLOSED (x may equal it)
+ * or SQWI_OPEN; pass +-INFINITY for an unbounded side. */
+enum { SQWI_OPEN = 0, SQWI_CLOSED = 1 };
 int sqwi_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed);
 int sqwi_check_ptr(sqw_error *err, const char *name, const void *p);

@@ -46,17 +46,17 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
   if ((st = sqwi_check_ptr(err, "out", out))) return st;
   if (n > 0 && (st = sqwi_check_ptr(err, "pos", pos))) return st;
   for (int d = 0; d < 3; d++)
-    if ((st = sqwi_check_range(err, side[d], box->L[d], 0, 0, SQW_CLUSTER_L_MAX, 1)))
+    if ((st = sqwi_check_range(err, side[d], box->L[d], 0, SQWI_OPEN, SQW_CLUSTER_L_MAX, SQWI_CLOSED)))
       return st;
-  if ((st = sqwi_check_range(err, "box->shift", box->shift, -INFINITY, 0,
-                            INFINITY, 0)))
+  if ((st = sqwi_check_range(err, "box->shift", box->shift, -INFINITY, SQWI_OPEN,
+                            INFINITY, SQWI_OPEN)))
     return st;
   if (box->periodic_y != 0 && box->periodic_y != 1)
     return sqwi_fail_param(err, SQW_EINVAL, "box->periodic_y", -1, (double)(box->periodic_y),
                     "box->periodic_y = %d: need 1 (periodic or Lees-Edwards) "
                     "or 0 (walls)", box->periodic_y);
   double Lmin = fmin(box->L[0], fmin(box->L[1], box->L[2]));
-  if ((st = sqwi_check_range(err, "cutoff", cutoff, 0, 0, Lmin / 2, 0)))
+  if ((st = sqwi_check_range(err, "cutoff", cutoff, 0, SQWI_OPEN, Lmin / 2, SQWI_OPEN)))
     return st;
   for (size_t i = 0; i < 3 * n; i++) {
     if (!isfinite(pos[i]))

@@ -73,7 +73,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   int st;
   if ((st = sqwi_check_ptr(err, "opts", opts)) || (st = sqwi_check_ptr(err, "out", out)) ||
       (st = sqwi_check_ptr(err, "t", t)) || (st = sqwi_check_ptr(err, "M2", M2)) ||
-      (st = sqwi_check_range(err, "opts->t_c", opts->t_c, -INFINITY, 0, INFINITY, 0)) ||
+      (st = sqwi_check_range(err, "opts->t_c", opts->t_c, -INFINITY, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
       (st = sqwi_check_reserved(err, "opts", opts->reserved)))
     return st;
   if (isnan(opts->t_lo) || isnan(opts->t_hi) || !(opts->t_lo <= opts->t_hi))
@@ -82,8 +82,8 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   if (opts->fix_alpha1 != 0 && opts->fix_alpha1 != 1)
     return sqwi_fail_param(err, SQW_EINVAL, "opts->fix_alpha1", -1, (double)(opts->fix_alpha1), "opts->fix_alpha1 = %d: need 0 or 1", opts->fix_alpha1);
   if (opts->fix_alpha1 &&
-      (st = sqwi_check_range(err, "opts->alpha1_value", opts->alpha1_value, -INFINITY, 0,
-                            INFINITY, 0)))
+      (st = sqwi_check_range(err, "opts->alpha1_value", opts->alpha1_value, -INFINITY, SQWI_OPEN,
+                            INFINITY, SQWI_OPEN)))
     return st;
   size_t m = 0, p = opts->fix_alpha1 ? 1 : 2;
   /* FIT_MAX bounds the inputs so that the sums of squares stay finite */

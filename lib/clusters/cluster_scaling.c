@@ -12,9 +12,9 @@ SQW_API int sqw_cluster_scale(sqw_cluster_scaling form, double M2, double eta,
   int st;
   if ((st = sqwi_check_ptr(err, "eta_eff", eta_eff)) ||
       (st = sqwi_check_ptr(err, "gammadot_eff", gammadot_eff)) ||
-      (st = sqwi_check_range(err, "M2", M2, 1, 1, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "eta", eta, -INFINITY, 0, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "gammadot", gammadot, -INFINITY, 0, INFINITY, 0)))
+      (st = sqwi_check_range(err, "M2", M2, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "eta", eta, -INFINITY, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "gammadot", gammadot, -INFINITY, SQWI_OPEN, INFINITY, SQWI_OPEN)))
     return st;
   /* the sign of the exponents is all that tells the two forms apart */
   double s;

@@ -13,8 +13,8 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
                                 sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "ck", ck)) ||
-      (st = sqwi_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+      (st = sqwi_check_range(err, "K0", K0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "t", t, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
   if (kmax < 1 || kmax == SIZE_MAX)
     return sqwi_fail_param(err, SQW_EINVAL, "kmax", -1, (double)(kmax), "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
@@ -40,9 +40,9 @@ SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
                                 double *t_gel, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "M2", M2)) ||
-      (st = sqwi_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "M2_0", M2_0, 1, 1, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+      (st = sqwi_check_range(err, "K0", K0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "M2_0", M2_0, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "t", t, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
   double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
   if (!isfinite(tg) || K0 * M2_0 < DBL_MIN)

@@ -76,19 +76,19 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
     return sqwi_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d is out of range: need 1 <= cells <= 812 "
                     "(N = 4 cells^3)", p->cells);
-  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.74, 0)) ||
-      (st = sqwi_check_range(err, "e", p->e, 0, 0, 1, 1)) ||
-      (st = sqwi_check_range(err, "lambda", p->lambda, 1, 0, 2, 1)) ||
-      (st = sqwi_check_range(err, "gammadot", p->gammadot, 0, 1, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "cell_width", p->cell_width, 1, 1, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "collapse_hits", p->collapse_hits, 1, 1, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "collapse_time", p->collapse_time, 0, 0, INFINITY, 0)))
+  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, SQWI_CLOSED, 0.74, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "e", p->e, 0, SQWI_OPEN, 1, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "lambda", p->lambda, 1, SQWI_OPEN, 2, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "gammadot", p->gammadot, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "cell_width", p->cell_width, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "collapse_hits", p->collapse_hits, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "collapse_time", p->collapse_time, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)))
     return st;
   if (!(p->eps == 0 || p->eps == 1))
     return sqwi_fail_param(err, SQW_EINVAL, "eps", -1, (double)(p->eps),
                     "eps = %.17g is out of range: need eps = 1 (square well) "
                     "or 0 (hard spheres)", p->eps);
-  if (!isnan(p->T0) && (st = sqwi_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
+  if (!isnan(p->T0) && (st = sqwi_check_range(err, "T0", p->T0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)))
     return st;
   if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
   if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */

@@ -273,10 +273,10 @@ SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "opts", o)) ||
       (st = sqwi_check_reserved(err, "sqw_md_run_opts", o->reserved)) ||
-      (st = sqwi_check_range(err, "time", o->time, 0, 0, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "sample", o->sample, 0, 0, o->time, 1)))
+      (st = sqwi_check_range(err, "time", o->time, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "sample", o->sample, 0, SQWI_OPEN, o->time, SQWI_CLOSED)))
     return st;
-  if (!isnan(o->discard) && (st = sqwi_check_range(err, "discard", o->discard, 0, 1, o->time, 0)))
+  if (!isnan(o->discard) && (st = sqwi_check_range(err, "discard", o->discard, 0, SQWI_CLOSED, o->time, SQWI_OPEN)))
     return st;
   if (o->clusters != 0 && o->clusters != 1)
     return sqwi_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);

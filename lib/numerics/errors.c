@@ -123,5 +123,5 @@ int sqwi_check_finite(sqw_error *err, const char *what, const double *v,
 int sqwi_check_model_T(sqw_error *err, const sqw_model *m, double T) {
   int st;
   if ((st = sqwi_check_ptr(err, "model", m))) return st;
-  return sqwi_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
+  return sqwi_check_range(err, "T", T, SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED);
 }

@@ -24,7 +24,7 @@ int sqwi_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot) {
                     "gammadot = %.17g is out of range: need 0 < gammadot <= "
                     "%.17g (its Bagnold temperature would exceed T = %g)",
                     gammadot, gmax, SQW_T_MAX);
-  return sqwi_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0);
+  return sqwi_check_range(err, "gammadot", gammadot, 0, SQWI_OPEN, INFINITY, SQWI_OPEN);
 }
 
 SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,

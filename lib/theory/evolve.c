@@ -95,16 +95,16 @@ static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
 SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *o, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "opts", o)) ||
-      (st = sqwi_check_range(err, "gammadot", o->gammadot, 0, 0, INFINITY, 0)) ||
-      (st = sqwi_check_range(err, "T0", o->T0, SQW_T_MIN, 1, SQW_T_MAX, 1)) ||
+      (st = sqwi_check_range(err, "gammadot", o->gammadot, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "T0", o->T0, SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED)) ||
       /* a realizable start: Pxx = T + 2dP/3 >= 0, Pyy = Pzz = T - dP/3 >= 0 */
-      (st = sqwi_check_range(err, "dP0", o->dP0, -1.5 * o->T0, 1, 3 * o->T0, 1)))
+      (st = sqwi_check_range(err, "dP0", o->dP0, -1.5 * o->T0, SQWI_CLOSED, 3 * o->T0, SQWI_CLOSED)))
     return st;
   double pxx = o->T0 + 2 * o->dP0 / 3, pyy = o->T0 - o->dP0 / 3;
   double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
-  if ((st = sqwi_check_range(err, "Pxy0", o->Pxy0, -pxy_max, 1, pxy_max, 1)) ||
-      (st = sqwi_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
-      (st = sqwi_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)) ||
+  if ((st = sqwi_check_range(err, "Pxy0", o->Pxy0, -pxy_max, SQWI_CLOSED, pxy_max, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "tmax", o->tmax, 0, SQWI_OPEN, SQW_TMAX_MAX, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "steady_tol", o->steady_tol, 0, SQWI_CLOSED, 1, SQWI_OPEN)) ||
       (st = sqwi_check_reserved(err, "opts", o->reserved)))
     return st;
   return SQW_OK;

@@ -19,10 +19,10 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "params", p))) return st;
   if ((st = sqwi_check_reserved(err, "params", p->reserved))) return st;
-  if ((st = sqwi_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
-  if ((st = sqwi_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)))
+  if ((st = sqwi_check_range(err, "e", p->e, 0, SQWI_OPEN, 1, SQWI_CLOSED))) return st;
+  if ((st = sqwi_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, SQWI_CLOSED, SQW_LAMBDA_MAX, SQWI_CLOSED)))
     return st;
-  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.5, 0))) return st;
+  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, SQWI_CLOSED, 0.5, SQWI_OPEN))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)
     return sqwi_fail_param(err, SQW_EINVAL, "nu12", -1, (double)p->nu12,
                     "nu12 = %d is not a convention: need SQW_NU12_PRINTED (0) "
@@ -111,7 +111,10 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
     sqw_tables_free(t); /* the model holds its own reference */
     return st;
   }
-  return sqwi_model_alloc(p, out, err);
+  /* and says so: sqw_model_params_get reports the path the model takes */
+  if ((st = sqwi_model_alloc(p, out, err))) return st;
+  (*out)->p.method = SQW_METHOD_PLAIN;
+  return SQW_OK;
 }
 
 SQW_API void sqw_model_free(sqw_model *m) {

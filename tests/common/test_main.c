@@ -222,6 +222,10 @@ int main(int argc, char **argv) {
   int nofork = nf && *nf && strcmp(nf, "0") != 0;
   int jobs = nofork ? 1 : test_jobs();
   enum { NS = sizeof suites / sizeof suites[0] };
+  if (argc > 1 && strcmp(argv[1], "--list") == 0) { /* the names a run takes */
+    for (size_t i = 0; i < NS; i++) printf("%s\n", suites[i].name);
+    return 0;
+  }
   job js[NS];
   size_t todo[NS], nt = 0;
   for (size_t i = 0; i < NS; i++)
