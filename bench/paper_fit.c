@@ -7,6 +7,7 @@
  *                               over TLO <= t <= THI (sqw_fit_m2); prints
  *                               "alpha1 alpha1_err alpha2 alpha2_err K0 rms n_used"
  *   paper_fit powerlaw KMIN KMAX  stdin "k n_k" rows (counts, summed over frames);
+ *                               log-log (sqw_fit_powerlaw) and ML beta;
  *                               c_k ~ k^-beta (sqw_fit_powerlaw); prints
  *                               "beta beta_err chi2_dof n_used n_skipped ln_amp"
  *   paper_fit scale             stdin "t M2 eta gammadot"; prints the row followed by
@@ -80,14 +81,17 @@ static int do_powerlaw(char **av) {
     if (k >= 1 && k <= (double)kmax) counts[(size_t)k] += r[2 * i + 1];
   }
   free(r);
-  sqw_fit_powerlaw_result f;
+  sqw_fit_powerlaw_result f, ml;
   sqw_error err;
-  /* counts[0] is unused: index k holds size k, so len = kmax + 1 */
+  /* counts[0] is unused: index k holds size k, so len = kmax + 1; the
+   * log-log fit first (the one comparable with the paper's line), then the
+   * Poisson ML beta and its error (the measurement, docs/clusters.md) */
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
+  if (!st) st = sqw_fit_powerlaw_ml(counts, kmax + 1, kmin, kmax, &ml, &err);
   free(counts);
   if (st) return fail("powerlaw fit", &err);
-  printf("%.6g %.3g %.4g %zu %zu %.6g\n", f.beta, f.beta_err, f.chi2_dof, f.n_used,
-         f.n_skipped, f.ln_amp);
+  printf("%.6g %.3g %.4g %zu %zu %.6g %.6g %.3g\n", f.beta, f.beta_err, f.chi2_dof, f.n_used,
+         f.n_skipped, f.ln_amp, ml.beta, ml.beta_err);
   return 0;
 }
 

@@ -319,7 +319,12 @@ static int check_clusters(cli_ctx *cx) {
   return EXIT_USAGE;
 }
 
-/* beta of c_k ~ k^(-beta) over [kmin, kmax] (sqw_fit_powerlaw). */
+/* beta of c_k ~ k^(-beta) over [kmin, kmax]: the Poisson maximum
+ * likelihood fit (sqw_fit_powerlaw_ml, empty bins kept: unbiased at the
+ * counts of one snapshot) as `beta`, and the log-log least squares
+ * (sqw_fit_powerlaw, empty bins skipped) as `beta_loglog`, the estimator a
+ * line on log axes is, for comparison with published fits
+ * (docs/clusters.md, "beta: which estimator"). */
 static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t kmax) {
   if (kmax > n) {
     fprintf(stderr, "sqwell: --kmax = %zu: the snapshot has only N = %zu particles\n", kmax, n);
@@ -331,15 +336,28 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
     return EXIT_NUM;
   }
   for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
-  sqw_fit_powerlaw_result f;
-  sqw_error err = {0};
-  int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
+  sqw_fit_powerlaw_result ml, ll;
+  sqw_error err = {0}, lerr = {0};
+  int st = sqw_fit_powerlaw_ml(counts, kmax + 1, kmin, kmax, &ml, &err);
+  int lst = st ? st : sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &ll, &lerr);
   free(counts);
   if (st) return report(NULL, st, &err);
-  doc_num(d, "beta", f.beta);
-  doc_num(d, "beta_err", f.beta_err);
-  doc_num(d, "beta_chi2_dof", f.chi2_dof);
-  doc_num(d, "beta_bins", (double)f.n_used);
+  doc_num(d, "beta", ml.beta);
+  doc_num(d, "beta_err", ml.beta_err);
+  doc_num(d, "beta_chi2_dof", ml.chi2_dof); /* the Poisson deviance per dof */
+  doc_num(d, "beta_bins", (double)ml.n_used);
+  /* the log-log fit needs non-empty bins the ML fit does not: absent is
+   * null with its reason on stderr, not a failure of the command */
+  if (lst) {
+    fprintf(stderr, "sqwell: warning: beta_loglog: %s\n", lerr.message);
+    doc_null(d, "beta_loglog");
+    doc_null(d, "beta_loglog_err");
+    doc_null(d, "beta_loglog_bins");
+  } else {
+    doc_num(d, "beta_loglog", ll.beta);
+    doc_num(d, "beta_loglog_err", ll.beta_err);
+    doc_num(d, "beta_loglog_bins", (double)ll.n_used);
+  }
   return EXIT_OK;
 }
 

@@ -58,12 +58,25 @@ awk 'BEGIN { print 28; print "Lattice=\"40 0 0 0 40 0 0 0 40\"";
   for (i = 0; i < 4; i++) printf "A %d 15 0\nA %d 16 0\n", 5 * i, 5 * i;
   for (i = 0; i < 4; i++) printf "A %d 25 0\n", i }' >"$tmp/pl.xyz"
 json --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 4 >"$tmp/pl.json"
-grep -q '"M2": 1.7142857142857' "$tmp/pl.json" && grep -q '"beta_bins": 3,' "$tmp/pl.json" &&
-  sed 's/.*"beta": \([^,]*\),.*/\1/' "$tmp/pl.json" | awk '{ d = $1 - 2; exit !(d < 1e-12 && d > -1e-12) }' \
-  && ok || bad "beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
+grep -q '"M2": 1.7142857142857' "$tmp/pl.json" && grep -q '"beta_loglog_bins": 3,' "$tmp/pl.json" &&
+  sed 's/.*"beta_loglog": \([^,]*\),.*/\1/' "$tmp/pl.json" | awk '{ d = $1 - 2; exit !(d < 1e-12 && d > -1e-12) }' \
+  && ok || bad "log-log beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
+# the ML beta keeps the empty bin: it solves <ln k>_beta = (4 ln 2 + ln 4)/21
+# over k = 1..4 (bisection here, independent of the library's solver)
+grep -q '"beta_bins": 4,' "$tmp/pl.json" &&
+  sed 's/.*"beta": \([^,]*\),.*/\1/' "$tmp/pl.json" | awk '
+  function m(b,  k, s, w) { s = 0; w = 0; for (k = 1; k <= 4; k++) { s += k^-b * log(k); w += k^-b }; return s / w }
+  { t = 6 * log(2) / 21; lo = 0; hi = 10; for (i = 0; i < 200; i++) { c = (lo + hi) / 2; if (m(c) > t) lo = c; else hi = c }
+    d = $1 - c; exit !(d < 1e-9 && d > -1e-9 && c > 2.3) }' \
+  && ok || bad "ML beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmin alone"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 29 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmax > N"
-sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "non-empty bins" "$tmp/err" && ok || bad "too few bins"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmin" "$tmp/err" && ok || bad "too few bins"
+# a range the ML fit takes but the log-log one cannot (two non-empty bins of
+# three): beta, and beta_loglog null with the reason on stderr
+json --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 4 >"$tmp/pl2.json" 2>"$tmp/err" &&
+  grep -q '"beta_loglog": null' "$tmp/pl2.json" && grep -q '"beta": [0-9]' "$tmp/pl2.json" &&
+  grep -q 'warning: beta_loglog' "$tmp/err" && ok || bad "ML without log-log: $(cat "$tmp/pl2.json" "$tmp/err")"
 
 # malformed files: exit 2, FILE:LINE on stderr, nothing on stdout
 expect_bad() { # LINE WHAT CONTENT
