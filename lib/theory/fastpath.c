@@ -61,7 +61,7 @@
 #define NM 9 /* 3 derivative orders x 3 kernels, moment q = 3 j + k */
 
 struct sqwi_fast {
-  double lambda, cl, cl2, c1; /* c_lambda^2, c_lambda, end of piece 1 */
+  double lambda, cl, cl2, c1; /* lambda, c_lambda, c_lambda^2, end of piece 1 */
   sqwi_chebtab B[3];   /* level 1, per piece, 3 functions */
   sqwi_chebtab M;      /* level 2, 9 functions of log10 T */
   long build_evals;
