@@ -2,10 +2,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the C test binary and the CLI tests; the last line sums them as
 # "N passed, M failed".  Usage: tests/run.sh TESTBIN CLI
+#
+# Three streams run side by side, so that two cores stay busy (under
+# valgrind a run is otherwise an hour): the C suites (two at a time,
+# SQW_TEST_JOBS), the CLI scripts, and the md and sweep scripts.  Each
+# block's line is shown when it ends; the counts are summed at the end.
 set -u
 testbin=$1 cli=$2
-out=$(mktemp)
-trap 'rm -f "$out"' EXIT
+tmpd=$(mktemp -d)
+trap 'rm -rf "$tmpd"' EXIT
 total_p=0 total_f=0
 count() { # $1: file with a "N passed, M failed" last line
   line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$1" | tail -n 1)
@@ -13,8 +18,6 @@ count() { # $1: file with a "N passed, M failed" last line
   p=${line%% passed*}; f=${line#*passed, }; f=${f%% failed*}
   total_p=$((total_p + p)); total_f=$((total_f + f))
 }
-# block LABEL CMD...: runs one test script, shows its summary line and its
-# failures (with a little context), and adds its counts to the total
 now() { date +%s.%N 2>/dev/null || date +%s; }
 # every block under a time limit (SQW_BLOCK_TIMEOUT, default 900 s; x20
 # under SQW_RUNNER): a hang is that block's failure, not the run's end
@@ -22,35 +25,39 @@ limit=${SQW_BLOCK_TIMEOUT:-900}
 [ -n "${SQW_RUNNER:-}" ] && limit=$((limit * 20))
 tmo=
 command -v timeout >/dev/null 2>&1 && tmo="timeout -k 10 $limit"
+# block LABEL CMD...: runs one test script into $tmpd/LABEL.out, then shows
+# its summary line and its failures (with a little context) in one write
 block() {
   label=$1; shift
+  f="$tmpd/$(printf '%s' "$label" | tr -c 'A-Za-z0-9' '_').out"
   t0=$(now)
-  $tmo "$@" >"$out" 2>&1
+  $tmo "$@" >"$f" 2>&1
   rc=$?
   if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
-    echo "FAIL $label: TIMEOUT after $limit s" >>"$out"
+    echo "FAIL $label: TIMEOUT after $limit s" >>"$f"
   fi
+  echo "$*" >"$f.cmd"
   # the summary line, and the wall time the block took
-  echo "$label: $(tail -n 1 "$out")  ($(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f s", b - a}'))"
-  grep -E -A4 '^(FAIL|FAILED|ERROR|WARN)' "$out" || true
-  count "$out" "$*"
+  msg="$label: $(tail -n 1 "$f")  ($(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.1f s", b - a}'))
+$(grep -E -A4 '^(FAIL|FAILED|ERROR|WARN)' "$f" || true)"
+  printf '%s\n' "$msg" | sed '/^$/d'
 }
 # SQW_RUNNER (e.g. valgrind) wraps every binary that runs
 run=${SQW_RUNNER:-}
-# (each suite in its own process under a time limit: a crash or a hang is a
-# failure of that suite and the others still run; test_main.c)
-# The C suites run in the background, two at a time (SQW_TEST_JOBS), beside
-# the script blocks: on two cores that halves the run under valgrind.
-# Their lines are shown when they are done, after the script blocks.
-cout=$(mktemp)
-trap 'rm -f "$out" "$cout"' EXIT
+# the C suites (each in its own process under a time limit: a crash or a
+# hang is a failure of that suite and the others still run; test_main.c);
+# their lines are shown when they are all done
+cout="$tmpd/C.log"
 SQW_TEST_JOBS=${SQW_TEST_JOBS:-2} $run "$testbin" >"$cout" 2>&1 &
 cpid=$!
+(
+  block "CLI md tests" sh tests/md/cli_md.sh "$cli"
+  block "CLI sweep tests" sh tests/cli_sweep.sh "$cli"
+) &
+mpid=$!
 block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
-block "CLI md tests" sh tests/md/cli_md.sh "$cli"
-block "CLI sweep tests" sh tests/cli_sweep.sh "$cli"
 # the downstream example against an installed copy (not under a runner)
 if [ -z "$run" ]; then
   block "example tests" sh tests/example.sh
@@ -77,12 +84,17 @@ if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
   block "python tests" sh python/tests/run.sh
 fi
 
+wait "$mpid"
 wait "$cpid"
 sed 's/^/C tests: /' "$cout"
 count "$cout" "$testbin"
+c_all=$total_p
 c_line=$(grep -E '^independent checks: ' "$cout" | tail -n 1)
-c_all=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$cout" | tail -n 1 | sed 's/ passed.*//')
-c_all=${c_all:-0}
+for f in "$tmpd"/*.out; do
+  [ -e "$f" ] || continue
+  count "$f" "$(cat "$f.cmd" 2>/dev/null)"
+done
+
 # the split: the C checks against independent oracles, the C checks of the
 # library against itself, and the script blocks (CLI, Python, README:
 # interfaces of the same library, so self-consistency too)
