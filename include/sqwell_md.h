@@ -51,6 +51,21 @@ typedef enum sqw_md_boundary {
                               U = gammadot L/2; x and z periodic            */
 } sqw_md_boundary;
 
+/* The kinds' names, indexed by value: the words of the CLI (--boundary),
+ * of snapshot files (boundary=) and of Python.  A static initialiser, so
+ * a front end's word list is this one table; sqw_md_boundary_name and
+ * sqw_md_boundary_parse read it. */
+#define SQW_MD_BOUNDARY_NAMES {"lees-edwards", "periodic", "walls"}
+#define SQW_MD_BOUNDARY_KINDS 3
+
+/* The name of b; NULL for a value that is not a kind. */
+SQW_API const char *sqw_md_boundary_name(sqw_md_boundary b);
+
+/* The kind `name` is (one of SQW_MD_BOUNDARY_NAMES, exactly); SQW_EINVAL
+ * naming `boundary` otherwise (NULL too). */
+SQW_API int sqw_md_boundary_parse(const char *name, sqw_md_boundary *out,
+                                  sqw_error *err);
+
 /* Collision rule of the moving walls (only with SQW_MD_WALLS). */
 typedef enum sqw_md_wall {
   SQW_MD_WALL_BOUNCE_BACK = 0, /* default: in the wall frame w_x, w_y -> -w_x,

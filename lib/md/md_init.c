@@ -92,8 +92,7 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
     return st;
   if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
   if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */
-  if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
-      p->boundary != SQW_MD_WALLS)
+  if (!sqw_md_boundary_name(p->boundary))
     return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary), "boundary = %d is not a boundary kind",
                     (int)p->boundary);
   if (p->wall != SQW_MD_WALL_BOUNCE_BACK && p->wall != SQW_MD_WALL_PRINTED)

@@ -589,7 +589,43 @@ static void memory(void) {
   }
 }
 
+/* The one name table: every kind round-trips, nothing else parses, and
+ * the words are the documented ones (docs/md.md, snapshot boundary=). */
+static void boundary_names(void) {
+  const char *want[] = {"lees-edwards", "periodic", "walls"};
+  const sqw_md_boundary kinds[] = {SQW_MD_LEES_EDWARDS, SQW_MD_PERIODIC, SQW_MD_WALLS};
+  for (int k = 0; k < 3; k++) {
+    const char *n = sqw_md_boundary_name(kinds[k]);
+    sqw_md_boundary b = (sqw_md_boundary)-1;
+    CHECK(n && strcmp(n, want[k]) == 0, "name of kind %d: %s", k, n ? n : "(null)");
+    CHECK(sqw_md_boundary_parse(want[k], &b, NULL) == SQW_OK && b == kinds[k], "parse %s", want[k]);
+  }
+  CHECK(sqw_md_boundary_name((sqw_md_boundary)3) == NULL &&
+            sqw_md_boundary_name((sqw_md_boundary)-1) == NULL,
+        "no name for a value that is not a kind");
+  const char *bad[] = {"Lees-Edwards", "wall", "", "periodic ", "lees-edwards\n"};
+  for (int k = 0; k < 5; k++) {
+    sqw_error err = {0};
+    sqw_md_boundary b = SQW_MD_WALLS;
+    CHECK(sqw_md_boundary_parse(bad[k], &b, &err) == SQW_EINVAL && b == SQW_MD_WALLS &&
+              strcmp(err.param, "boundary") == 0 && strstr(err.message, "periodic"),
+          "refuse '%s': %s", bad[k], err.message);
+  }
+  sqw_error err = {0};
+  sqw_md_boundary b;
+  CHECK(sqw_md_boundary_parse(NULL, &b, &err) == SQW_EINVAL && strcmp(err.param, "boundary") == 0,
+        "NULL name: %s", err.message);
+  CHECK(sqw_md_boundary_parse("walls", NULL, &err) == SQW_EINVAL, "NULL out");
+  /* the params check uses the same table */
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.boundary = (sqw_md_boundary)3;
+  CHECK(sqw_md_params_check(&p, &err) == SQW_EINVAL && strcmp(err.param, "boundary") == 0,
+        "params with boundary 3: %s", err.message);
+}
+
 void suite_md(void) {
+  boundary_names();
   block_mean();
   conservation();
   energy_balance(SQW_MD_LEES_EDWARDS);
