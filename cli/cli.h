@@ -60,6 +60,16 @@ struct cli_ctx {
  * typed, the message says "--name = VALUE AS TYPED...": 0.9 is shown as
  * 0.9, not 0.90000000000000002, and with the option's spelling. */
 int report(const cli_ctx *cx, int status, const sqw_error *err);
+/* printf to the command's message sink, cx->errf (NULL cx or errf:
+ * stderr): every message of a command goes there, so that a sweep's row
+ * carries it. */
+void cli_err(const cli_ctx *cx, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* The identity of a file to write (files.c): "inode DEV:INO" when it
+ * exists, else the real path of its folder and its name; malloc'd, NULL
+ * when out of memory.  Two outputs alias when their ids are equal. */
+char *cli_file_id(const char *path);
+/* 1 if paths a and b name one file (or memory ran out), else 0. */
+int cli_same_file(const char *a, const char *b);
 /* The value of cmd->opts[i] as typed, else its default's text, else ""
  * (for messages). */
 const char *opt_text(const cli_ctx *cx, int i);

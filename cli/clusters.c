@@ -25,22 +25,24 @@ typedef struct snapshot {
 
 /* The file as lines: the text is cut in place at each '\n'. */
 typedef struct reader {
+  const cli_ctx *cx; /* messages go to its sink */
   const char *file;
   char *text, *next;
   long line;
 } reader;
 
-/* "sqwell: FILE:LINE: message" on stderr; returns EXIT_USAGE.  Words of
+/* "sqwell: FILE:LINE: message" to the command's message sink; returns EXIT_USAGE.  Words of
  * the file go into the message through quote(). */
 static int bad(const reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static int bad(const reader *r, const char *fmt, ...) {
   va_list ap;
   quoted q;
-  fprintf(stderr, "sqwell: %s:%ld: ", quote(&q, r->file), r->line);
+  FILE *ef = r->cx && r->cx->errf ? r->cx->errf : stderr;
+  fprintf(ef, "sqwell: %s:%ld: ", quote(&q, r->file), r->line);
   va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
+  vfprintf(ef, fmt, ap);
   va_end(ap);
-  fputc('\n', stderr);
+  fputc('\n', ef);
   return EXIT_USAGE;
 }
 
@@ -244,13 +246,13 @@ static char *slurp(const char *file, size_t *bytes) {
   return buf;
 }
 
-static int read_snapshot(const char *file, snapshot *s, char **text) {
+static int read_snapshot(const cli_ctx *cx, const char *file, snapshot *s, char **text) {
   size_t bytes = 0;
-  reader r = {file, NULL, NULL, 0};
+  reader r = {cx, file, NULL, NULL, 0};
   r.text = r.next = *text = slurp(file, &bytes);
   if (!r.text) {
     quoted q;
-    fprintf(stderr, "sqwell: %s: cannot read it as a regular file (--snapshot)\n", quote(&q, file));
+    cli_err(cx, "sqwell: %s: cannot read it as a regular file (--snapshot)\n", quote(&q, file));
     return EXIT_USAGE;
   }
   if (strlen(r.text) != bytes) {
@@ -265,7 +267,7 @@ static int read_snapshot(const char *file, snapshot *s, char **text) {
   if ((rc = parse_comment(&r, p, s, &ncol))) return rc;
   s->pos = malloc((3 * s->n + 1) * sizeof *s->pos);
   if (!s->pos) {
-    fprintf(stderr, "sqwell: out of memory for %zu particles\n", s->n);
+    cli_err(cx, "sqwell: out of memory for %zu particles\n", s->n);
     return EXIT_NUM;
   }
   return parse_particles(&r, s, ncol);
@@ -298,12 +300,12 @@ static const opt_spec clusters_opts[] = {
 };
 
 /* the file's boundary= */
-static int boundary_of(const char *b, int *periodic_y, int *sheared) {
+static int boundary_of(const cli_ctx *cx, const char *b, int *periodic_y, int *sheared) {
   if (strcmp(b, "lees-edwards") == 0) *periodic_y = 1, *sheared = 1;
   else if (strcmp(b, "periodic") == 0) *periodic_y = 1, *sheared = 0;
   else if (strcmp(b, "walls") == 0) *periodic_y = 0, *sheared = 0;
   else {
-    fprintf(stderr, "sqwell: boundary '%s' is not one of lees-edwards, walls, periodic\n", b);
+    cli_err(cx, "sqwell: boundary '%s' is not one of lees-edwards, walls, periodic\n", b);
     return EXIT_USAGE;
   }
   return EXIT_OK;
@@ -314,20 +316,21 @@ static int check_clusters(cli_ctx *cx) {
   const clusters_args *a = cx->args;
   if (!a->kmin && !a->kmax) return EXIT_OK;
   if (a->kmin && a->kmax && a->kmin < a->kmax) return EXIT_OK;
-  fprintf(stderr, "sqwell: --kmin = %s, --kmax = %s: need both, integers with 1 <= kmin < kmax\n",
+  cli_err(cx, "sqwell: --kmin = %s, --kmax = %s: need both, integers with 1 <= kmin < kmax\n",
           a->kmin ? opt_text(cx, CL_KMIN) : "(none)", a->kmax ? opt_text(cx, CL_KMAX) : "(none)");
   return EXIT_USAGE;
 }
 
 /* beta of c_k ~ k^(-beta) over [kmin, kmax] (sqw_fit_powerlaw). */
-static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t kmax) {
+static int fit_beta(const cli_ctx *cx, doc *d, const size_t *hist, size_t n, size_t kmin,
+                    size_t kmax) {
   if (kmax > n) {
-    fprintf(stderr, "sqwell: --kmax = %zu: the snapshot has only N = %zu particles\n", kmax, n);
+    cli_err(cx, "sqwell: --kmax = %zu: the snapshot has only N = %zu particles\n", kmax, n);
     return EXIT_USAGE;
   }
   double *counts = malloc((kmax + 1) * sizeof *counts);
   if (!counts) {
-    fprintf(stderr, "sqwell: out of memory\n");
+    cli_err(cx, "sqwell: out of memory\n");
     return EXIT_NUM;
   }
   for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
@@ -335,7 +338,7 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   sqw_error err = {0};
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
   free(counts);
-  if (st) return report(NULL, st, &err);
+  if (st) return report(cx, st, &err);
   doc_num(d, "beta", f.beta);
   doc_num(d, "beta_err", f.beta_err);
   doc_num(d, "beta_chi2_dof", f.chi2_dof);
@@ -352,16 +355,16 @@ static int check_fit(const cli_ctx *cx, const char *file, const snapshot *s, dou
   quoted q;
   if (!(cutoff < Lmin / 2)) {
     if (!isnan(a->cutoff))
-      fprintf(stderr, "sqwell: --cutoff = %s is out of range: need cutoff < %.17g, half the "
+      cli_err(cx, "sqwell: --cutoff = %s is out of range: need cutoff < %.17g, half the "
               "smallest side of %s's box\n", opt_text(cx, CL_CUTOFF), Lmin / 2, quote(&q, file));
     else
-      fprintf(stderr, "sqwell: the cutoff (lambda = %.17g, no --cutoff given) must be below "
+      cli_err(cx, "sqwell: the cutoff (lambda = %.17g, no --cutoff given) must be below "
               "%.17g, half the smallest side of %s's box\n", cutoff, Lmin / 2, quote(&q, file));
     return EXIT_USAGE;
   }
   for (size_t i = 0; periodic_y && i < s->n; i++)
     if (fabs(s->pos[3 * i + 1]) > 0x1p50 * s->L[1]) {
-      fprintf(stderr, "sqwell: %s:%zu: y = %g: need |y| <= 2^50 Ly with periodic or "
+      cli_err(cx, "sqwell: %s:%zu: y = %g: need |y| <= 2^50 Ly with periodic or "
               "Lees-Edwards images (or --boundary walls)\n", quote(&q, file), i + 3, s->pos[3 * i + 1]);
       return EXIT_USAGE;
     }
@@ -376,19 +379,19 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   int rc;
   snapshot s = {0};
   char *text = NULL;
-  rc = read_snapshot(file, &s, &text);
+  rc = read_snapshot(cx, file, &s, &text);
   size_t *hist = NULL;
   if (rc) goto done;
   static const char *const names[3] = {"lees-edwards", "periodic", "walls"};
   const char *b = a->boundary >= 0 ? bc_words[a->boundary] : s.boundary ? s.boundary : names[0];
   int periodic_y, sheared;
-  if ((rc = boundary_of(b, &periodic_y, &sheared))) goto done;
+  if ((rc = boundary_of(cx, b, &periodic_y, &sheared))) goto done;
   double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
   sqw_cluster_box box = {{s.L[0], s.L[1], s.L[2]}, sheared ? shift : 0, periodic_y};
   if ((rc = check_fit(cx, file, &s, cutoff, periodic_y))) goto done;
   hist = malloc((s.n + 1) * sizeof *hist);
   if (!hist) {
-    fprintf(stderr, "sqwell: out of memory\n");
+    cli_err(cx, "sqwell: out of memory\n");
     rc = EXIT_NUM;
     goto done;
   }
@@ -411,7 +414,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   doc_num(d, "n_clusters", (double)st.n_clusters);
   doc_num(d, "largest", (double)st.largest);
   doc_num(d, "M2", st.M2);
-  if (kmax && (rc = fit_beta(d, hist, s.n, kmin, kmax))) goto done;
+  if (kmax && (rc = fit_beta(cx, d, hist, s.n, kmin, kmax))) goto done;
   doc_str(d, "snapshot", file); /* last: 0.2.0's columns keep their places */
   /* c_k = n_k / N for the sizes that occur */
   doc_list(d, "sizes");

@@ -121,7 +121,7 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   if (st) return report(cx, st, &err);
   sqw_steady *s = malloc((n ? n : 1) * sizeof *s);
   if (!s) {
-    fprintf(stderr, "sqwell: out of memory for %zu states\n", n);
+    cli_err(cx, "sqwell: out of memory for %zu states\n", n);
     return EXIT_NUM;
   }
   if ((st = sqw_shear_states(cx->model, g, s, n, &n, &err))) {
@@ -162,10 +162,10 @@ static int flow_range_error(cli_ctx *cx, double Tmin, const char *tmin_text) {
   const char *tmax = cx->given[FLOW_TMAX].name ? opt_text(cx, FLOW_TMAX) : "1000 (the default)";
   /* the values as given: "%g" would print 1.00000000001e12 as 1e+12 */
   if (tmin_text)
-    fprintf(stderr, "sqwell: --Tmax = %s is out of range: need Tmin = %s < Tmax <= %g\n", tmax,
+    cli_err(cx, "sqwell: --Tmax = %s is out of range: need Tmin = %s < Tmax <= %g\n", tmax,
             tmin_text, SQW_T_MAX);
   else
-    fprintf(stderr,
+    cli_err(cx,
             "sqwell: --Tmax = %s is out of range: need Tmin = %g T_lb = %.10g (the default) "
             "< Tmax <= %g\n",
             tmax, FLOW_TMIN_OVER_TLB, Tmin, SQW_T_MAX);
@@ -269,7 +269,7 @@ static int cmd_critical(cli_ctx *cx, doc *d) {
   if (st) return report(cx, st, &err);
   sqw_fold *f = malloc((n ? n : 1) * sizeof *f);
   if (!f) {
-    fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
+    cli_err(cx, "sqwell: out of memory for %zu folds\n", n);
     return EXIT_NUM;
   }
   if ((st = sqw_folds(cx->model, f, n, &n, &err))) {
@@ -359,7 +359,7 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
   size_t cap = (size_t)a->points, n = 0;
   sqw_evolve_point *pts = malloc(cap * sizeof *pts);
   if (!pts) {
-    fprintf(stderr, "sqwell: out of memory for %zu points\n", cap);
+    cli_err(cx, "sqwell: out of memory for %zu points\n", cap);
     return EXIT_NUM;
   }
   sqw_evolve_stop why;

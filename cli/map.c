@@ -34,7 +34,7 @@ static int check_map(cli_ctx *cx) {
     p.e = is_e ? a->e.v[i] : q.e;
     p.lambda = is_e ? q.lambda : a->lambda.v[i - a->e.n];
     if (sqw_params_check(&p, &err)) {
-      fprintf(stderr, "sqwell: --%s: %s\n", is_e ? "e-list" : "lambda-list", err.message);
+      cli_err(cx, "sqwell: --%s: %s\n", is_e ? "e-list" : "lambda-list", err.message);
       return EXIT_USAGE;
     }
   }

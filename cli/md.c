@@ -60,11 +60,11 @@ static const opt_spec md_opts[] = {
                  .help = "threads for --seeds (the results do not depend on J)"},
     {.name = "eps", OPT_ENUM(md_args, eps, eps_words), .def = "1", .meta = "1|0",
      .help = "well depth: 1 the square well, 0 hard spheres"},
-    {.name = "snapshot", OPT_STR(md_args, snapshot), .meta = "FILE",
+    {.name = "snapshot", OPT_STR(md_args, snapshot), .meta = "FILE", .output = 1,
      .help = "extended XYZ frame of the end (docs/clusters.md)"},
     {.name = "snapshot-every", OPT_NUM(md_args, snap_every), .lo = 0, .lo_open = 1,
      .hi = HUGE_VAL, .meta = "dt", .help = "also a frame FILE.000001, ... every dt"},
-    {.name = "ck", OPT_STR(md_args, ck), .meta = "FILE",
+    {.name = "ck", OPT_STR(md_args, ck), .meta = "FILE", .output = 1,
      .help = "c_k at every sample time, CSV t,k,n_k,c_k"},
 };
 
@@ -85,6 +85,21 @@ typedef struct md_run {
 static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
   snprintf(buf, n, "--%s = %s%s", md_opts[i].name, opt_text(cx, i),
            cx->given[i].name ? "" : " (the default)");
+}
+
+/* 1 if ck is (an alias of) a frame "snapshot.NNNNNN" of --snapshot-every. */
+static int is_frame_of(const char *ck, const char *snapshot) {
+  size_t n = strlen(ck);
+  if (n < 7 || ck[n - 7] != '.') return 0;
+  for (size_t i = n - 6; i < n; i++)
+    if (ck[i] < '0' || ck[i] > '9') return 0;
+  char *head = malloc(n - 6);
+  if (!head) return 1;
+  memcpy(head, ck, n - 7);
+  head[n - 7] = 0;
+  int same = cli_same_file(head, snapshot);
+  free(head);
+  return same;
 }
 
 /* The options into p and the run controls, every value checked before
@@ -117,38 +132,41 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   opt_quote(cx, MD_TIME, qt, sizeof qt);
   opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
   if (!isnan(a->discard) && !(a->discard < a->time)) {
-    fprintf(stderr, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
+    cli_err(cx, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
             opt_text(cx, MD_DISCARD), opt_text(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (!(a->sample <= a->time)) {
-    fprintf(stderr, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
+    cli_err(cx, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
             opt_text(cx, MD_TIME));
     return EXIT_USAGE;
   }
   double ns = ceil(a->time / a->sample - 1e-9);
   if (!(ns <= MD_CLI_MAX_SAMPLES)) {
-    fprintf(stderr, "sqwell: %s with %s is %.6g samples: at most %d (give a larger --sample)\n",
+    cli_err(cx, "sqwell: %s with %s is %.6g samples: at most %d (give a larger --sample)\n",
             qt, qs, ns, MD_CLI_MAX_SAMPLES);
     return EXIT_USAGE;
   }
   sqw_error err = {0};
   if (sqw_md_run_opts_check(&run->o, &err)) {
-    fprintf(stderr, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs,
+    cli_err(cx, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs,
             err.message);
     return EXIT_USAGE;
   }
   if (run->snap_every > 0 && !run->snapshot) {
-    fprintf(stderr, "sqwell: --snapshot-every needs --snapshot FILE\n");
+    cli_err(cx, "sqwell: --snapshot-every needs --snapshot FILE\n");
     return EXIT_USAGE;
   }
   if (run->seeds > 1 && (run->snapshot || run->ck)) {
-    fprintf(stderr, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
+    cli_err(cx, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
             opt_text(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
-  if (run->snapshot && run->ck && strcmp(run->snapshot, run->ck) == 0) {
-    fprintf(stderr, "sqwell: --ck and --snapshot name the same file '%s'\n", run->ck);
+  if (run->snapshot && run->ck && (cli_same_file(run->snapshot, run->ck) ||
+                                   (run->snap_every > 0 && is_frame_of(run->ck, run->snapshot)))) {
+    quoted q1, q2;
+    cli_err(cx, "sqwell: --ck '%s' and --snapshot '%s' name the same file%s\n", quote(&q1, run->ck),
+            quote(&q2, run->snapshot), run->snap_every > 0 ? " (or one of its frames)" : "");
     return EXIT_USAGE;
   }
   return EXIT_OK;
@@ -179,6 +197,7 @@ static void on_signal(int sig) {
 }
 
 typedef struct out_file {
+  const cli_ctx *cx;       /* messages go to its sink */
   const char *path, *what; /* the name asked for, the option */
   char *tmp;               /* the name written (path itself if not regular) */
   FILE *fp;
@@ -188,16 +207,17 @@ typedef struct out_file {
 /* Opens path's temporary sibling "path.tmp-PID" for writing; a path that
  * exists and is not a regular file (/dev/null, a pipe) is written in
  * place, never replaced. */
-static int out_open(out_file *f, const char *path, const char *what, int slot) {
+static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what, int slot) {
   memset(f, 0, sizeof *f);
-  f->path = path, f->what = what, f->slot = slot;
+  f->cx = cx, f->path = path, f->what = what, f->slot = slot;
   struct stat sb;
   f->direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
   size_t n = strlen(path) + 32;
   if (!(f->tmp = malloc(n))) return EXIT_NUM;
   snprintf(f->tmp, n, f->direct ? "%s" : "%s.tmp-%ld", path, (long)getpid());
   if (!(f->fp = fopen(f->tmp, "w"))) {
-    fprintf(stderr, "sqwell: %s: cannot write '%s'\n", what, path);
+    quoted q;
+    cli_err(cx, "sqwell: %s: cannot write '%s'\n", what, quote(&q, path));
     free(f->tmp);
     f->tmp = NULL;
     return EXIT_USAGE;
@@ -212,9 +232,11 @@ static int out_close(out_file *f, int keep) {
   if (!f->tmp) return EXIT_OK;
   int bad = f->fp ? (ferror(f->fp) | (fclose(f->fp) != 0)) : 0;
   int rc = EXIT_OK;
-  if (keep && bad) fprintf(stderr, "sqwell: %s: error writing '%s'\n", f->what, f->path), rc = EXIT_NUM;
+  quoted q;
+  if (keep && bad)
+    cli_err(f->cx, "sqwell: %s: error writing '%s'\n", f->what, quote(&q, f->path)), rc = EXIT_NUM;
   if (keep && !bad && !f->direct && rename(f->tmp, f->path) != 0) {
-    fprintf(stderr, "sqwell: %s: cannot rename to '%s'\n", f->what, f->path);
+    cli_err(f->cx, "sqwell: %s: cannot rename to '%s'\n", f->what, quote(&q, f->path));
     rc = EXIT_NUM;
   }
   if ((!keep || rc) && !f->direct) unlink(f->tmp);
@@ -244,9 +266,9 @@ static int write_xyz(const sqw_md *md, FILE *fp, const char *bc) {
 }
 
 /* A whole frame file at path (temporary name, then renamed). */
-static int write_frame(const sqw_md *md, const char *path, const char *bc) {
+static int write_frame(const cli_ctx *cx, const sqw_md *md, const char *path, const char *bc) {
   out_file f;
-  int rc = out_open(&f, path, "--snapshot", 1);
+  int rc = out_open(cx, &f, path, "--snapshot", 1);
   if (rc) return rc;
   rc = write_xyz(md, f.fp, bc);
   int rc2 = out_close(&f, rc == EXIT_OK);
@@ -301,7 +323,7 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     char *name = malloc(strlen(c->run->snapshot) + 16);
     if (!name) return SQW_ENOMEM;
     snprintf(name, strlen(c->run->snapshot) + 16, "%s.%06zu", c->run->snapshot, ++c->nsnap);
-    c->rc = write_frame(md, name, bc_name(c->p->boundary));
+    c->rc = write_frame(c->cx, md, name, bc_name(c->p->boundary));
     free(name);
     if (c->rc) return SQW_EINVAL;
     /* the next multiple of dt after this sample, in one step: adding a tiny
@@ -310,7 +332,8 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     c->next_snap = (floor(lim / dt) + 1) * dt;
     if (!(c->next_snap > lim)) c->next_snap = nextafter(lim, INFINITY);
   }
-  if (c->snap && c->snap->fp && k + 1 == c->nsamp) write_xyz(md, c->snap->fp, bc_name(c->p->boundary));
+  if (c->snap && c->snap->fp && k + 1 == c->nsamp && write_xyz(md, c->snap->fp, bc_name(c->p->boundary)))
+    return SQW_ENOMEM;
   if (c->tty)
     fprintf(stderr, "\rsqwell md: t = %.6g of %.6g, T = %.6g, M2 = %.4g   ", s->t,
             c->run->o.time, s->T, s->M2);
@@ -455,14 +478,14 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
     if (!is_warned(f) || !isfinite(mean[f])) continue;
     if (!ens && !s0->f[f].converged) {
       double need = discard_t + s0->f[f].n_needed * s0->dt;
-      fprintf(stderr, "sqwell md: warning: %s: %s (tau = %.3g t0); run >= %.2g t0 or use --seeds 8\n",
+      cli_err(cx, "sqwell md: warning: %s: %s (tau = %.3g t0); run >= %.2g t0 or use --seeds 8\n",
               sqw_md_field_name(f), f != SQW_MD_F_T && !s0->f[SQW_MD_F_T].converged
               ? "no error to trust while T's has no plateau" : "no plateau of its error",
               s0->f[f].tau * s0->dt,
               need > run->o.time ? need : 2 * run->o.time);
     }
     if (ens && ens->f[f].chi2_dof > ens->f[f].chi2_dof_99)
-      fprintf(stderr, "sqwell md: warning: %s: the seeds scatter beyond their own errors "
+      cli_err(cx, "sqwell md: warning: %s: the seeds scatter beyond their own errors "
               "(chi2/dof = %.3g > %.3g, the 99 %% point); the ensemble error stands\n",
               sqw_md_field_name(f), ens->f[f].chi2_dof, ens->f[f].chi2_dof_99);
   }
@@ -505,9 +528,9 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   uint64_t *seeds = NULL;
   sqw_md_ensemble ens;
   /* every output file can be created before anything is simulated */
-  if (run.snapshot && (rc = out_open(&snap, run.snapshot, "--snapshot", 0))) goto done;
+  if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", 0))) goto done;
   if (run.ck) {
-    if ((rc = out_open(&c.ck, run.ck, "--ck", 2))) goto done;
+    if ((rc = out_open(cx, &c.ck, run.ck, "--ck", 2))) goto done;
     fputs("t,k,n_k,c_k\n", c.ck.fp);
     if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
       rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});

@@ -60,11 +60,11 @@ static void describe_range(const opt_spec *s, char *buf, size_t n) {
     snprintf(buf, n, "%s", s->type == OT_INT ? "an integer" : "a finite number");
 }
 
-int opt_range_error(const opt_spec *s, const char *name, const char *value) {
+int opt_range_error(const opt_spec *s, const char *name, const char *value, FILE *errf) {
   char range[160];
   quoted q;
   describe_range(s, range, sizeof range);
-  fprintf(stderr, "sqwell: --%s = %s is out of range: need %s\n", name, quote(&q, value), range);
+  fprintf(errf, "sqwell: --%s = %s is out of range: need %s\n", name, quote(&q, value), range);
   return USAGE;
 }
 
@@ -76,11 +76,11 @@ static int in_range(const opt_spec *s, double v) {
 /* One number of an OT_NUM, OT_INT or OT_LIST option; item is the text of
  * the list's element (for messages), NULL for a single value. */
 static int number(const opt_spec *s, const char *name, const char *text, const char *item,
-                  double *v) {
+                  double *v, FILE *errf) {
   int why = parse_double(text, v);
   quoted q;
   if (why == PARSE_NOT_NUMBER) {
-    fprintf(stderr, "sqwell: --%s: '%s' is not a decimal number\n", name, quote(&q, text));
+    fprintf(errf, "sqwell: --%s: '%s' is not a decimal number\n", name, quote(&q, text));
     return USAGE;
   }
   if (!why && in_range(s, *v)) return 0;
@@ -88,18 +88,19 @@ static int number(const opt_spec *s, const char *name, const char *text, const c
    * smallest normal double or above the largest): the option's range */
   char range[160];
   describe_range(s, range, sizeof range);
-  fprintf(stderr, "sqwell: --%s%s%s is out of range: need %s%s\n", name, item ? ": " : " = ",
+  fprintf(errf, "sqwell: --%s%s%s is out of range: need %s%s\n", name, item ? ": " : " = ",
           quote(&q, text), range, why ? " (and " NORMAL_RANGE ")" : "");
   return USAGE;
 }
 
 #define LIST_MAX 10000
 
-static int parse_list(const opt_spec *s, const char *name, const char *text, num_list *out) {
+static int parse_list(const opt_spec *s, const char *name, const char *text, num_list *out,
+                      FILE *errf) {
   size_t cap = 1;
   for (const char *p = text; *p; p++) cap += *p == ',';
   if (cap > LIST_MAX) {
-    fprintf(stderr, "sqwell: --%s: more than %d values\n", name, LIST_MAX);
+    fprintf(errf, "sqwell: --%s: more than %d values\n", name, LIST_MAX);
     return USAGE;
   }
   double *v = malloc(cap * sizeof *v);
@@ -107,7 +108,7 @@ static int parse_list(const opt_spec *s, const char *name, const char *text, num
   if (!v || !buf) {
     free(v);
     free(buf);
-    fprintf(stderr, "sqwell: out of memory\n");
+    fprintf(errf, "sqwell: out of memory\n");
     return NUMERIC;
   }
   strcpy(buf, text);
@@ -115,7 +116,7 @@ static int parse_list(const opt_spec *s, const char *name, const char *text, num
   for (char *item = buf;;) {
     char *comma = strchr(item, ',');
     if (comma) *comma = '\0';
-    int rc = number(s, name, item, item, &v[k]);
+    int rc = number(s, name, item, item, &v[k], errf);
     if (rc) {
       free(v);
       free(buf);
@@ -132,14 +133,14 @@ static int parse_list(const opt_spec *s, const char *name, const char *text, num
 }
 
 /* Stores the value text of spec s (given as --name) into args. */
-static int store(const opt_spec *s, const char *name, const char *text, char *args) {
+static int store(const opt_spec *s, const char *name, const char *text, char *args, FILE *errf) {
   void *dst = args + s->off;
   double v;
   int rc;
   switch (s->type) {
   case OT_NUM:
   case OT_INT:
-    if ((rc = number(s, name, text, NULL, &v))) return rc;
+    if ((rc = number(s, name, text, NULL, &v, errf))) return rc;
     if (s->type == OT_NUM) *(double *)dst = v;
     else *(long long *)dst = (long long)v;
     return 0;
@@ -150,15 +151,15 @@ static int store(const opt_spec *s, const char *name, const char *text, char *ar
         return 0;
       }
     quoted q;
-    fprintf(stderr, "sqwell: --%s: '%s' is not one of", name, quote(&q, text));
-    for (int i = 0; s->words[i]; i++) fprintf(stderr, "%s %s", i ? "," : "", s->words[i]);
-    fputc('\n', stderr);
+    fprintf(errf, "sqwell: --%s: '%s' is not one of", name, quote(&q, text));
+    for (int i = 0; s->words[i]; i++) fprintf(errf, "%s %s", i ? "," : "", s->words[i]);
+    fputc('\n', errf);
     return USAGE;
   case OT_STR:
     *(const char **)dst = text;
     return 0;
   default:
-    return parse_list(s, name, text, dst);
+    return parse_list(s, name, text, dst, errf);
   }
 }
 
@@ -174,13 +175,14 @@ static void unset(const opt_spec *s, char *args) {
   }
 }
 
-int opt_parse(const opt_spec *specs, int n, const opt_given *given, void *args) {
+int opt_parse(const opt_spec *specs, int n, const opt_given *given, void *args, FILE *errf) {
+  if (!errf) errf = stderr;
   for (int i = 0; i < n; i++) unset(&specs[i], args);
   for (int i = 0; i < n; i++) {
     const opt_spec *s = &specs[i];
     int rc = 0;
-    if (given[i].name) rc = store(s, given[i].name, given[i].value, args);
-    else if (s->def) rc = store(s, s->name, s->def, args);
+    if (given[i].name) rc = store(s, given[i].name, given[i].value, args, errf);
+    else if (s->def) rc = store(s, s->name, s->def, args, errf);
     if (rc) {
       opt_free(specs, n, args);
       return rc;

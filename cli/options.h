@@ -43,6 +43,8 @@ typedef struct opt_spec {
   const char *meta;          /* the value's name in the help                 */
   const char *help;
   const char *alias;         /* a deprecated spelling, or NULL               */
+  int output;                /* OT_STR: a file the command writes (a sweep
+                                refuses two tasks writing one file)          */
 } opt_spec;
 
 /* off of member m of struct S, which must have C type T */
@@ -63,8 +65,9 @@ typedef struct opt_given {
 
 /* Fills the struct at args from the options given: given[i] is the value
  * of specs[i] (name NULL: not given; the default is used).  Returns 0 or
- * prints why not and returns the exit status (2 usage, 3 out of memory). */
-int opt_parse(const opt_spec *specs, int n, const opt_given *given, void *args);
+ * prints why not to errf (NULL: stderr) and returns the exit status (2
+ * usage, 3 out of memory). */
+int opt_parse(const opt_spec *specs, int n, const opt_given *given, void *args, FILE *errf);
 /* Frees what opt_parse allocated in args (the lists). */
 void opt_free(const opt_spec *specs, int n, void *args);
 /* The index of option `name` in specs, by name or alias (*alias set when it
@@ -73,7 +76,7 @@ int opt_find(const opt_spec *specs, int n, const char *name, int *alias);
 /* "  --name META   help (default ...)" lines. */
 void opt_help(const opt_spec *specs, int n, FILE *fp);
 /* "--name = VALUE is out of range: need ...": the range of spec s. */
-int opt_range_error(const opt_spec *s, const char *name, const char *value);
+int opt_range_error(const opt_spec *s, const char *name, const char *value, FILE *errf);
 
 /* Parses a whole string as a decimal floating-point number ("nan" and
  * "inf" included, so that the range check can name them); hexadecimal,

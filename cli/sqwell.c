@@ -9,6 +9,7 @@
  * check) before a model exists, and a model is made only for a command
  * that needs one. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -73,28 +74,35 @@ static void print_command_help(const command *c) {
   printf("\nSee sqwell --help for the global options.\n");
 }
 
-static int write_failed(void) {
-  fprintf(stderr, "sqwell: cannot write the output\n");
+void cli_err(const cli_ctx *cx, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vfprintf(cx && cx->errf ? cx->errf : stderr, fmt, ap);
+  va_end(ap);
+}
+
+static int write_failed(const cli_ctx *cx) {
+  cli_err(cx, "sqwell: cannot write the output\n");
   return EXIT_WRITE_FAILED;
 }
 
 /* Why a document did not render: memory, a field past its capacity (a
  * bug: a test of the command shows it), or the write. */
-static int render_failed(const doc *d) {
+static int render_failed(const cli_ctx *cx, const doc *d) {
   if (d->overflow) {
-    fprintf(stderr, "sqwell: internal error: output field '%s' exceeds the document's "
+    cli_err(cx, "sqwell: internal error: output field '%s' exceeds the document's "
                     "capacity (output.h)\n", d->overflow);
     return EXIT_NUM;
   }
   if (d->oom) {
-    fprintf(stderr, "sqwell: out of memory\n");
+    cli_err(cx, "sqwell: out of memory\n");
     return EXIT_NUM;
   }
-  return write_failed();
+  return write_failed(cx);
 }
 
 int emit_rows(cli_ctx *cx, doc *d) {
-  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(d) : EXIT_OK;
+  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(cx, d) : EXIT_OK;
 }
 
 /* Every path ends here.  A failed write is exit 3 even when glibc dropped
@@ -103,7 +111,7 @@ int emit_rows(cli_ctx *cx, doc *d) {
 static int finish(int rc) {
   if (rc == EXIT_WRITE_FAILED) return EXIT_NUM;
   if (fflush(stdout) != 0 || ferror(stdout)) {
-    write_failed();
+    write_failed(NULL);
     return EXIT_NUM;
   }
   return rc;
@@ -185,11 +193,12 @@ int check_gammadot(const cli_ctx *cx, double gammadot) {
 }
 
 /* a and b: user text or the tool's own words, quoted either way */
-static int usage_error(const char *fmt, const char *a, const char *b) {
+static int usage_error(FILE *errf, const char *fmt, const char *a, const char *b) {
   quoted qa, qb;
-  fprintf(stderr, "sqwell: ");
-  fprintf(stderr, fmt, quote(&qa, a), quote(&qb, b));
-  fprintf(stderr, "\n(see sqwell --help)\n");
+  if (!errf) errf = stderr;
+  fprintf(errf, "sqwell: ");
+  fprintf(errf, fmt, quote(&qa, a), quote(&qb, b));
+  fprintf(errf, "\n(see sqwell --help)\n");
   return EXIT_USAGE;
 }
 
@@ -204,7 +213,7 @@ typedef struct cmdline {
   const command *cmd;
 } cmdline;
 
-static int split(int argc, char **argv, cmdline *cl) {
+static int split(int argc, char **argv, cmdline *cl, FILE *errf) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
@@ -213,62 +222,63 @@ static int split(int argc, char **argv, cmdline *cl) {
     }
     if (strncmp(a, "--", 2) == 0 && a[2]) {
       const char *name = a + 2, *eq = strchr(name, '='), *val;
-      if (cl->n == MAX_ARGS) return usage_error("too many options%s%s", "", "");
+      if (cl->n == MAX_ARGS) return usage_error(errf, "too many options%s%s", "", "");
       if (eq) {
         size_t n = (size_t)(eq - name);
-        if (n >= MAX_NAME) return usage_error("unknown option '%s'%s", a, "");
+        if (n >= MAX_NAME) return usage_error(errf, "unknown option '%s'%s", a, "");
         memcpy(cl->names[cl->n], name, n);
         cl->names[cl->n][n] = '\0';
         name = cl->names[cl->n];
         val = eq + 1;
       } else {
-        if (i + 1 >= argc) return usage_error("option --%s needs a value%s", name, "");
+        if (i + 1 >= argc) return usage_error(errf, "option --%s needs a value%s", name, "");
         val = argv[++i];
       }
       cl->opt[cl->n++] = (opt_given){name, val};
       continue;
     }
-    if (cl->cmd) return usage_error("unexpected argument '%s' after command %s", a, cl->cmd->name);
+    if (cl->cmd) return usage_error(errf, "unexpected argument '%s' after command %s", a, cl->cmd->name);
     for (int c = 0; c < ncommands; c++)
       if (strcmp(a, commands[c]->name) == 0) cl->cmd = commands[c];
-    if (!cl->cmd) return usage_error("unknown command '%s'%s", a, "");
+    if (!cl->cmd) return usage_error(errf, "unknown command '%s'%s", a, "");
   }
   return EXIT_OK;
 }
 
 /* Assigns every option to the global table or the command's, by name or
  * deprecated alias (one line on stderr), each at most once. */
-static int assign(const cmdline *cl, opt_given *gg, opt_given *cg) {
+static int assign(const cmdline *cl, opt_given *gg, opt_given *cg, FILE *errf) {
+  FILE *ef = errf ? errf : stderr;
   const command *cmd = cl->cmd;
   for (int i = 0; i < cl->n; i++) {
     const char *name = cl->opt[i].name;
     int alias = 0, g = opt_find(global_opts, NGLOBAL, name, &alias), o = -1;
     if (g < 0) o = opt_find(cmd->opts, cmd->nopts, name, &alias);
     if (g < 0 && o < 0)
-      return usage_error("unknown option --%s for command %s", name, cmd->name);
+      return usage_error(errf, "unknown option --%s for command %s", name, cmd->name);
     opt_given *slot = g >= 0 ? &gg[g] : &cg[o];
     const char *table_name = g >= 0 ? global_opts[g].name : cmd->opts[o].name;
     if (slot->name && strcmp(slot->name, name) != 0) {
-      fprintf(stderr, "sqwell: option --%s given twice, as --%s and as --%s (its deprecated "
+      fprintf(ef, "sqwell: option --%s given twice, as --%s and as --%s (its deprecated "
               "alias)\n(see sqwell --help)\n", table_name, table_name,
               strcmp(slot->name, table_name) ? slot->name : name);
       return EXIT_USAGE;
     }
-    if (slot->name) return usage_error("option --%s given twice%s", name, "");
+    if (slot->name) return usage_error(errf, "option --%s given twice%s", name, "");
     if (alias)
-      fprintf(stderr, "sqwell: --%s is deprecated: use --%s\n", name, table_name);
+      fprintf(ef, "sqwell: --%s is deprecated: use --%s\n", name, table_name);
     *slot = cl->opt[i];
   }
   for (int i = 0; i < cmd->nopts; i++)
     if (cmd->opts[i].required && !cg[i].name)
-      return usage_error("command %s needs --%s", cmd->name, cmd->opts[i].name);
+      return usage_error(errf, "command %s needs --%s", cmd->name, cmd->opts[i].name);
   return EXIT_OK;
 }
 
 /* The global options into cx: parameters (checked) and format. */
 static int set_globals(cli_ctx *cx, const opt_given *gg) {
   global_args g;
-  int rc = opt_parse(global_opts, NGLOBAL, gg, &g);
+  int rc = opt_parse(global_opts, NGLOBAL, gg, &g, cx->errf);
   if (rc) return rc;
   sqw_params *p = &cx->params;
   if (!isnan(g.e)) p->e = g.e; /* NAN: not given (a given NAN is refused) */
@@ -303,7 +313,7 @@ static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int 
   if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
   else if (rc == EXIT_OK && take) take->fn(&d, cx->format, take->ctx);
   else if (rc == EXIT_OK && doc_render(&d, cx->format, cx->out ? cx->out : stdout))
-    rc = render_failed(&d);
+    rc = render_failed(cx, &d);
   doc_free(&d);
   if (cmd->model == MODEL_FULL) models->release(cx->model);
   else sqw_model_free(cx->model);
@@ -315,7 +325,7 @@ static int run_line(int argc, char **argv, const cli_models *models, FILE *out, 
                     const cli_take *take, int check_only) {
   cmdline cl;
   memset(&cl, 0, sizeof cl);
-  int rc = split(argc, argv, &cl);
+  int rc = split(argc, argv, &cl, errf);
   if (rc) return rc;
   if (!cl.cmd) cl.cmd = commands[0]; /* the main job */
   const command *cmd = cl.cmd;
@@ -339,8 +349,8 @@ static int run_line(int argc, char **argv, const cli_models *models, FILE *out, 
   cx.out = out;
   cx.errf = errf;
   int parsed = 0;
-  if (!(rc = assign(&cl, gg, cg)) && !(rc = set_globals(&cx, gg)) &&
-      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args))) {
+  if (!(rc = assign(&cl, gg, cg, errf)) && !(rc = set_globals(&cx, gg)) &&
+      !(rc = opt_parse(cmd->opts, cmd->nopts, cg, args, errf))) {
     parsed = 1;
     rc = run(&cx, models, take, check_only);
   }
@@ -365,7 +375,7 @@ int cli_run_line(int argc, char **argv, const cli_models *models, FILE *out, FIL
 int sqwell_main(int argc, char **argv, const cli_models *models) {
   cmdline cl;
   memset(&cl, 0, sizeof cl);
-  int rc = split(argc, argv, &cl);
+  int rc = split(argc, argv, &cl, NULL);
   if (rc) return rc;
   if (cl.help) {
     if (cl.cmd) print_command_help(cl.cmd);

@@ -37,7 +37,7 @@ static int compute(const cli_ctx *cx, summary *S) {
   size_t n = 0;
   if ((st = sqw_folds(cx->model, NULL, 0, &n, &err))) return report(cx, st, &err);
   if (!(S->folds = malloc((n ? n : 1) * sizeof *S->folds))) {
-    fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
+    cli_err(cx, "sqwell: out of memory for %zu folds\n", n);
     return EXIT_NUM;
   }
   if ((st = sqw_folds(cx->model, S->folds, n, &S->nf, &err))) return report(cx, st, &err);
@@ -149,7 +149,7 @@ static void fill_doc(const cli_ctx *cx, const summary *S, doc *d) {
 static int cmd_summary(cli_ctx *cx, doc *d) {
   summary *S = calloc(1, sizeof *S);
   if (!S) {
-    fprintf(stderr, "sqwell: out of memory\n");
+    cli_err(cx, "sqwell: out of memory\n");
     return EXIT_NUM;
   }
   int rc = compute(cx, S);

@@ -9,6 +9,7 @@
  * appended to OUTPUT.journal at once, so a killed sweep re-run with the
  * same plan and output goes on from what is done. */
 #include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -52,6 +53,7 @@ typedef struct sweep {
   jrow *rows;          /* per task; n == 0: not done                        */
   size_t done, failed, reused, next;
   FILE *journal;
+  char fp[17];         /* the plan's fingerprint (hex), in the journal      */
   pthread_mutex_t lock;
   double t0, progress, last;
   int oom;
@@ -123,11 +125,18 @@ static void take_scalars(doc *d, out_format fmt, void *vctx) {
   free(part);
 }
 
-/* A message's last line, without "sqwell: " and the newline. */
+/* A message's last line, without "sqwell: ", the newline and a closing
+ * "(see sqwell --help)". */
 static void last_message(char *buf, size_t n, char *out, size_t cap) {
-  while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r')) buf[--n] = 0;
-  char *s = strrchr(buf, '\n');
-  s = s ? s + 1 : buf;
+  char *s;
+  for (;;) {
+    while (n && (buf[n - 1] == '\n' || buf[n - 1] == '\r')) buf[--n] = 0;
+    s = strrchr(buf, '\n');
+    s = s ? s + 1 : buf;
+    if (s == buf || strncmp(s, "(see ", 5) != 0) break;
+    n = (size_t)(s - buf);
+    buf[n] = 0;
+  }
   if (strncmp(s, "sqwell: ", 8) == 0) s += 8;
   snprintf(out, cap, "%s", s);
 }
@@ -193,6 +202,40 @@ static void progress(sweep *s) {
   fflush(stderr);
 }
 
+/* ---- the journal: a header, then one checksummed row a line ----------- */
+
+/* FNV-1a, 64 bits, over n bytes, from h. */
+static uint64_t fnv(uint64_t h, const void *p, size_t n) {
+  const unsigned char *c = p;
+  for (size_t i = 0; i < n; i++) h = (h ^ c[i]) * 0x100000001b3ULL;
+  return h;
+}
+#define FNV0 0xcbf29ce484222325ULL
+
+/* A row's checksum: its bytes under the plan's fingerprint, so that a row
+ * edited, cut and mended, or copied from another plan's journal fails. */
+static uint64_t row_sum(const char *fp, const char *line) {
+  return fnv(fnv(FNV0, fp, strlen(fp)), line, strlen(line));
+}
+
+/* The plan's fingerprint: every task's command line and output file, in
+ * order; a plan changed in any task (its options, its output name, the
+ * tasks' order or number) has another. */
+static int plan_fingerprint(const plan *p, char out[17]) {
+  uint64_t h = fnv(FNV0, &p->ntasks, sizeof p->ntasks);
+  for (size_t i = 0; i < p->ntasks; i++) {
+    char *key = plan_key(p, i);
+    if (!key) return -1;
+    const char *o = p->nlines && p->lines[i].out ? p->lines[i].out : "";
+    h = fnv(fnv(fnv(h, key, strlen(key) + 1), "\x01", 1), o, strlen(o) + 1);
+    free(key);
+  }
+  snprintf(out, 17, "%016llx", (unsigned long long)h);
+  return 0;
+}
+
+#define JOURNAL_FORMAT 1
+
 /* Files a finished row (a JSON line): journal, store, count.  Under the lock. */
 static void file_row(sweep *s, size_t i, const char *line) {
   jrow r;
@@ -201,8 +244,7 @@ static void file_row(sweep *s, size_t i, const char *line) {
     return;
   }
   if (s->journal) { /* the row is on disk before it counts as done */
-    fputs(line, s->journal);
-    fputc('\n', s->journal);
+    fprintf(s->journal, "%016llx %s\n", (unsigned long long)row_sum(s->fp, line), line);
     if (fflush(s->journal) || fsync(fileno(s->journal))) s->oom = 1;
   }
   s->rows[i] = r;
@@ -299,39 +341,110 @@ static int run_worker(sweep *s, const cli_transport *t) {
   return rc;
 }
 
-/* Rows of an earlier run of the same plan from the journal: lines whose
- * task number and key match, with status ok (failed ones run again). */
-static void resume(sweep *s, const char *path) {
+/* A message about the journal's line ln: "sqwell sweep: J:LN: ignored: WHY". */
+static void jnote(const char *path, long ln, const char *why, size_t *nnotes) {
+  if ((*nnotes)++ < 20) fprintf(stderr, "sqwell sweep: %s:%ld: ignored: %s\n", path, ln, why);
+}
+
+/* The journal's header line for this plan (no newline). */
+static void header_line(const sweep *s, char *buf, size_t n) {
+  snprintf(buf, n, "{\"journal\": \"sqwell sweep\", \"format\": %d, \"version\": \"%s\", "
+                   "\"plan\": \"%s\", \"tasks\": %zu}", JOURNAL_FORMAT, sqw_version(), s->fp,
+           s->p->ntasks);
+}
+
+/* Rows of an earlier run of the same plan from the journal at path: a
+ * header naming this format, version and plan fingerprint, then lines
+ * "CHECKSUM ROW" whose checksum, task number, key and output match, with
+ * status ok (failed ones run again).  Every other line is ignored with a
+ * message; a last line cut by a kill silently.  EXIT_OK (*fresh: no usable
+ * journal, start a new one; *cut: where the complete lines end when the
+ * last line is cut, else -1), or
+ * EXIT_USAGE: the journal belongs to another plan or version, refused. */
+static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
+  *fresh = 1, *cut = -1;
   FILE *fp = fopen(path, "r");
-  if (!fp) return;
-  char *line = NULL;
-  size_t cap = 0;
+  if (!fp) return EXIT_OK;
+  char *line = NULL, want_h[512];
+  size_t cap = 0, nnotes = 0;
   ssize_t len;
+  long ln = 0;
+  int rc = EXIT_OK;
+  header_line(s, want_h, sizeof want_h);
+  off_t good = 0;
   while ((len = getline(&line, &cap, fp)) > 0) {
+    ln++;
+    if (line[len - 1] != '\n') { /* cut by a kill: not a row */
+      *cut = good;
+      break;
+    }
+    good += len;
+    line[--len] = 0;
+    if (ln == 1) {
+      jrow h;
+      if (strcmp(line, want_h) == 0) {
+        *fresh = 0;
+        continue;
+      }
+      if (jrow_parse(line, &h) == 0 && jrow_get(&h, "journal")) {
+        const char *v = jrow_get(&h, "version"), *pf = jrow_get(&h, "plan");
+        fprintf(stderr, "sqwell: --output: the journal %s was written by sqwell %s for a plan "
+                        "with fingerprint %s; this is %s with %s: finish it with that plan "
+                        "and version, or remove the journal to start again\n", path,
+                v ? v : "(unknown)", pf ? pf : "(none)", sqw_version(), s->fp);
+        jrow_free(&h);
+      } else {
+        fprintf(stderr, "sqwell: --output: %s is not a journal of sqwell %s (no header line): "
+                        "remove it to start again\n", path, sqw_version());
+      }
+      rc = EXIT_USAGE;
+      break;
+    }
+    char *sp = strchr(line, ' '), *end;
+    unsigned long long sum = sp && sp - line == 16 ? strtoull(line, &end, 16) : 0;
+    if (!sp || sp - line != 16 || end != sp || sum != row_sum(s->fp, sp + 1)) {
+      jnote(path, ln, "its checksum does not match the row (edited, or from another plan)",
+            &nnotes);
+      continue;
+    }
     jrow r;
-    if (line[len - 1] != '\n' || jrow_parse(line, &r)) continue; /* cut by a kill */
+    if (jrow_parse(sp + 1, &r)) {
+      jnote(path, ln, "not a row", &nnotes);
+      continue;
+    }
     const char *ti = jrow_get(&r, "task"), *st = jrow_get(&r, "status");
-    char *end;
-    double x = ti ? strtod(ti, &end) : -1;
-    size_t i = x >= 0 && x < (double)s->p->ntasks ? (size_t)x : s->p->ntasks;
+    double x = ti && jrow_is_number(ti) ? strtod(ti, NULL) : -1;
+    size_t i = x >= 0 && x < (double)s->p->ntasks && x == floor(x) ? (size_t)x : s->p->ntasks;
     char *key = i < s->p->ntasks ? plan_key(s->p, i) : NULL;
-    const char *k = jrow_get(&r, "key");
-    char *want = NULL;
-    size_t wn = 0;
+    const char *k = jrow_get(&r, "key"), *o = jrow_get(&r, "output");
+    const char *want_o = i < s->p->ntasks && s->p->nlines ? s->p->lines[i].out : NULL;
+    char *want = NULL, *wo = NULL;
+    size_t wn = 0, won = 0;
     FILE *m = key ? open_memstream(&want, &wn) : NULL;
     if (m) out_json_str(key, m), fclose(m);
-    if (want && k && strcmp(k, want) == 0 && st && strcmp(st, "\"ok\"") == 0 &&
-        !s->rows[i].n) {
+    m = want_o ? open_memstream(&wo, &won) : NULL;
+    if (m) out_json_str(want_o, m), fclose(m);
+    const char *why = i == s->p->ntasks ? "no task of this plan has its number"
+                      : !want || !k || strcmp(k, want) ? "its command line is not its task's"
+                      : (want_o ? !wo || !o || strcmp(o, wo) : o != NULL)
+                          ? "its output file is not its task's"
+                      : s->rows[i].n ? "its task is done already"
+                                     : NULL;
+    if (!why && st && strcmp(st, "\"ok\"") == 0) {
       s->rows[i] = r;
       s->done++, s->reused++;
     } else {
+      if (why) jnote(path, ln, why, &nnotes);
       jrow_free(&r);
     }
     free(key);
     free(want);
+    free(wo);
   }
+  if (nnotes > 20) fprintf(stderr, "sqwell sweep: %s: %zu lines ignored in all\n", path, nnotes);
   free(line);
   fclose(fp);
+  return rc;
 }
 
 /* ---- the result: tasks and ensemble means ------------------------------ */
@@ -545,21 +658,81 @@ static int not_regular(const char *path) {
   return stat(path, &st) == 0 && !S_ISREG(st.st_mode);
 }
 
+/* The files task i writes: its whole document's, and the values of its
+ * command's output options (md --snapshot, --ck); appended to *outs (n,
+ * cap) as "who" strings for messages, with their identities. */
+typedef struct out_ref { char *id, *name; size_t task; } out_ref;
+static int add_out(out_ref **v, size_t *n, size_t *cap, const char *name, size_t task) {
+  if (*n == *cap) {
+    size_t c = *cap ? 2 * *cap : 16;
+    out_ref *nv = realloc(*v, c * sizeof *nv);
+    if (!nv) return -1;
+    *v = nv, *cap = c;
+  }
+  out_ref *r = &(*v)[*n];
+  r->task = task;
+  r->name = strdup(name);
+  r->id = cli_file_id(name);
+  (*n)++;
+  return r->name && r->id ? 0 : -1;
+}
+static int task_outputs(const plan *p, size_t i, out_ref **v, size_t *n, size_t *cap) {
+  char **argv;
+  int argc;
+  const char *out;
+  if (plan_argv(p, i, &argv, &argc, &out)) return -1;
+  int bad = out ? add_out(v, n, cap, out, i) : 0;
+  const command *cmd = NULL;
+  for (int k = 1; k < argc && !cmd; k++) /* the command word (refused if not one) */
+    if (strncmp(argv[k], "--", 2) != 0 && !(k > 1 && strncmp(argv[k - 1], "--", 2) == 0 &&
+                                             !strchr(argv[k - 1], '=')))
+      for (int c = 0; c < ncommands; c++)
+        if (strcmp(argv[k], commands[c]->name) == 0) cmd = commands[c];
+  for (int k = 1; cmd && k < argc && !bad; k++) {
+    if (strncmp(argv[k], "--", 2) != 0) continue;
+    const char *name = argv[k] + 2, *eq = strchr(name, '='), *val = eq ? eq + 1 : k + 1 < argc ? argv[k + 1] : NULL;
+    char nm[72];
+    size_t len = eq ? (size_t)(eq - name) : strlen(name);
+    if (len >= sizeof nm || !val) continue;
+    memcpy(nm, name, len), nm[len] = 0;
+    int alias, o = opt_find(cmd->opts, cmd->nopts, nm, &alias);
+    if (o >= 0 && cmd->opts[o].output) bad = add_out(v, n, cap, val, i);
+    if (!eq) k++;
+  }
+  plan_argv_free(argv);
+  return bad;
+}
+
+static int ref_cmp(const void *a, const void *b) {
+  const out_ref *x = a, *y = b;
+  int c = strcmp(x->id, y->id);
+  return c ? c : x->task < y->task ? -1 : x->task > y->task;
+}
+
 /* Plans whose tasks clash: the same command line twice (the same run
- * counted as two seeds), two tasks writing one file, a task output that is
- * the plan, the result or not a regular file. */
+ * counted as two seeds), two tasks writing one file (under any names: a
+ * link, "./x" and "x"), a task output that is the plan, the result, its
+ * journal, or not a regular file. */
 static int clashes(const sweep *s) {
   const plan *p = s->p;
-  char **keys = calloc(p->ntasks, sizeof *keys), **outs = calloc(p->ntasks, sizeof *outs);
-  size_t nk = 0, no = 0;
-  int rc = keys && outs ? EXIT_OK : EXIT_NUM;
+  char **keys = calloc(p->ntasks, sizeof *keys);
+  out_ref *outs = NULL;
+  size_t nk = 0, no = 0, cap = 0;
+  int rc = keys ? EXIT_OK : EXIT_NUM;
   for (size_t i = 0; i < p->ntasks && !rc; i++) {
     if (!(keys[nk++] = plan_key(p, i))) rc = EXIT_NUM;
-    if (p->nlines && p->lines[i].out) outs[no++] = p->lines[i].out;
+    else if (task_outputs(p, i, &outs, &no, &cap)) rc = EXIT_NUM;
   }
+  char *plan_id = cli_file_id(s->plan_path), *res_id = s->output ? cli_file_id(s->output) : NULL;
+  char *jname = NULL, *j_id = NULL;
+  if (s->output && (jname = malloc(strlen(s->output) + 16))) {
+    sprintf(jname, "%s.journal", s->output);
+    j_id = cli_file_id(jname);
+  }
+  if (!plan_id || (s->output && (!res_id || !j_id))) rc = rc ? rc : EXIT_NUM;
   if (!rc) {
     qsort(keys, nk, sizeof *keys, str_cmp);
-    qsort(outs, no, sizeof *outs, str_cmp);
+    qsort(outs, no, sizeof *outs, ref_cmp);
     for (size_t i = 1; i < nk && !rc; i++)
       if (strcmp(keys[i], keys[i - 1]) == 0) {
         fprintf(stderr, "sqwell: %s: the task '%.80s' is given twice (a run twice is not two "
@@ -567,19 +740,28 @@ static int clashes(const sweep *s) {
         rc = EXIT_USAGE;
       }
     for (size_t i = 0; i < no && !rc; i++) {
-      const char *why = i > 0 && strcmp(outs[i], outs[i - 1]) == 0 ? "is written by two tasks"
-                        : strcmp(outs[i], s->plan_path) == 0        ? "is the plan"
-                        : s->output && strcmp(outs[i], s->output) == 0 ? "is the result"
-                        : not_regular(outs[i]) ? "exists and is not a regular file" : NULL;
+      const out_ref *o = &outs[i];
+      int twice = i > 0 && strcmp(o->id, outs[i - 1].id) == 0;
+      const char *why = twice && o->task != outs[i - 1].task ? "is written by two tasks"
+                        : twice                               ? "is written twice by one task"
+                        : strcmp(o->id, plan_id) == 0         ? "is the plan"
+                        : res_id && strcmp(o->id, res_id) == 0 ? "is the result"
+                        : j_id && strcmp(o->id, j_id) == 0     ? "is the result's journal"
+                        : not_regular(o->name) ? "exists and is not a regular file" : NULL;
       if (why) {
-        fprintf(stderr, "sqwell: %s: task output '%.80s' %s\n", s->plan_path, outs[i], why);
+        quoted q;
+        fprintf(stderr, "sqwell: %s: task %zu: output '%.80s' %s%s%.80s%s\n", s->plan_path,
+                o->task, quote(&q, o->name), why, twice ? " (also as '" : "",
+                twice ? outs[i - 1].name : "", twice ? "')" : "");
         rc = EXIT_USAGE;
       }
     }
   }
   for (size_t i = 0; keys && i < nk; i++) free(keys[i]);
+  for (size_t i = 0; i < no; i++) free(outs[i].id), free(outs[i].name);
   free(keys);
   free(outs);
+  free(plan_id), free(res_id), free(j_id), free(jname);
   return rc;
 }
 
@@ -612,7 +794,6 @@ static int check_tasks(const sweep *s) {
     if (rc) {
       char *key = plan_key(p, i), msg[512] = "";
       if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
-      /* option errors are printed as they are parsed (above this line) */
       fprintf(stderr, "sqwell: %s: task %zu (%s): %s\n", s->plan_path, i, key ? key : "",
               refused ? "this command cannot be swept: give one that computes (md, shear, "
                         "steady, bagnold, ...)"
@@ -680,13 +861,29 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     }
     snprintf(jpath, n, "%s.journal", a->output);
     snprintf(tmp, n, "%s.tmp.%ld", a->output, (long)getpid());
-    resume(&s, jpath);
+    int fresh;
+    off_t cut;
+    if (plan_fingerprint(&p, s.fp)) {
+      rc = EXIT_NUM;
+      goto out;
+    }
+    if ((rc = resume(&s, jpath, &fresh, &cut))) goto out;
     if (s.reused)
       fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s\n", s.reused,
               p.ntasks, jpath);
-    if (!(s.journal = fopen(jpath, "a"))) {
+    /* a new journal starts with its header; a line cut by a kill goes */
+    if ((!fresh && cut >= 0 && truncate(jpath, cut)) ||
+        !(s.journal = fopen(jpath, fresh ? "w" : "a"))) {
       fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
       rc = EXIT_USAGE;
+      goto out;
+    }
+    char h[512];
+    header_line(&s, h, sizeof h);
+    if (fresh) fprintf(s.journal, "%s\n", h);
+    if (fflush(s.journal) || fsync(fileno(s.journal))) {
+      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
+      rc = EXIT_NUM;
       goto out;
     }
   }

@@ -73,9 +73,10 @@ awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
 "$S" sweep --plan md.plan --output k.json 2>/dev/null &
 pid=$!
 i=0
-while [ "$i" -lt 1200 ] && [ "$(cat k.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.1; i=$((i + 1)); done
+# (the journal: a header line, then a row a line)
+while [ "$i" -lt 1200 ] && [ "$(cat k.json.journal 2>/dev/null | wc -l)" -lt 3 ]; do sleep 0.1; i=$((i + 1)); done
 kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-n=$(wc -l <k.json.journal 2>/dev/null || echo 0)
+n=$(($(cat k.json.journal 2>/dev/null | wc -l) - 1))
 [ ! -e k.json ] && [ "$n" -ge 2 ] && [ "$n" -lt 6 ] && ok || bad "killed sweep: output exists or journal has $n lines"
 "$S" sweep --plan md.plan --output k.json 2>kerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" kerr && ok || bad "resume exit $rc: $(cat kerr)"
@@ -84,6 +85,59 @@ cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one
 printf '{"task": 0, "key": "md --cells 3' >cut.json.journal
 "$S" sweep --plan md.plan --output cut.json 2>cerr && cmp -s cut.json j1.json && ok ||
   bad "a cut journal line: $(cat cerr)"
+
+# the journal belongs to its plan, version and format: a task list killed
+# after its first task (its file o_a.csv), then resumed with another plan,
+# another version's header, no header, or an injected row
+cat >l1.plan <<'P'
+task o_a.csv = --format csv bagnold --gammadot 1
+task = md --cells 3 --time 1500 --sample 3 --discard 300
+P
+sed 's/o_a.csv/o_b.csv/' l1.plan >l2.plan
+"$S" sweep --plan l1.plan --output l.json 2>/dev/null &
+pid=$!
+i=0
+while [ "$i" -lt 1200 ] && [ "$(cat l.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.1; i=$((i + 1)); done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+cp l.json.journal l.saved
+[ ! -e l.json ] && [ "$(wc -l <l.saved)" -eq 2 ] && ok || bad "killed task list: journal $(wc -l <l.saved) lines"
+# the output's name changed: another plan, refused (it was resumed, o_b.csv never written)
+"$S" sweep --plan l2.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 2 ] && grep -q "fingerprint" lerr && [ ! -e o_b.csv ] && [ ! -e l.json ] && ok ||
+  bad "a changed task output resumed: exit $rc: $(cat lerr)"
+cmp -s l.json.journal l.saved && ok || bad "a refused resume changed the journal"
+# rows of another version: refused, naming it
+sed '1s/"version": "[^"]*"/"version": "0.3.0"/' l.saved >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 2 ] && grep -q "0.3.0" lerr && ok || bad "another version's journal: exit $rc: $(cat lerr)"
+# no header (0.4.0's rows as they were): refused
+tail -n +2 l.saved | sed 's/^[0-9a-f]* //' >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 2 ] && grep -q "no header" lerr && ok || bad "a journal without header: exit $rc: $(cat lerr)"
+# an injected row (no checksum, a made-up T) is ignored with a message, its task runs
+{ cat l.saved; printf '{"task": 1, "key": "md --cells 3 --time 1500 --sample 3 --discard 300", "status": "ok", "exit": 0, "message": "", "T": 12345}\n'; } >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "l.json.journal:3: ignored" lerr && grep -q "resuming: 1 of 2" lerr &&
+  ! grep -q 12345 l.json && [ -s o_a.csv ] && ok || bad "an injected journal row: exit $rc: $(cat lerr)"
+# the same row with the checksum of a genuine one: still ignored
+sed -n 2p l.saved | cut -d' ' -f1 >sum
+{ cat l.saved; printf '%s {"task": 1, "key": "md --cells 3 --time 1500 --sample 3 --discard 300", "status": "ok", "T": 12345}\n' "$(cat sum)"; } >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "checksum" lerr && ! grep -q 12345 l.json && ok || bad "a row with a borrowed checksum: exit $rc: $(cat lerr)"
+
+# two tasks writing one file under two names, or through md's own outputs
+printf 'task ./same2.csv = bagnold --gammadot 1\ntask same2.csv = bagnold --gammadot 2\n' >a1
+expect_fail 2 "written by two tasks" sweep --plan a1
+printf 'command = md\ncells = 3\ntime = 10\nsnapshot = shared.xyz\nseed = 1, 2\n' >a2
+expect_fail 2 "written by two tasks" sweep --plan a2
+[ ! -e shared.xyz ] && ok || bad "a refused plan wrote shared.xyz"
+printf 'task = md --cells 3 --time 10 --ck a3.out\n' >a3
+expect_fail 2 "is the result" sweep --plan a3 --output a3.out
+# a task that fails on its file: its row carries md's message (it went to stderr)
+printf 'task = md --cells 3 --time 10 --sample 1 --snapshot /nonexistent/dir/x.xyz\n' >a4
+"$S" sweep --plan a4 >a4.json 2>/dev/null; rc=$?
+[ "$rc" -eq 3 ] && grep -q '"message": "--snapshot: cannot write' a4.json && ok ||
+  bad "a failed md task's message: exit $rc: $(grep -o '"message": "[^"]*"' a4.json)"
 
 # a task that fails when it runs is a row, the others go on, exit 3
 cat >fail.plan <<'P'
@@ -163,7 +217,7 @@ if [ -n "$MPI_BIN" ]; then
   mpirun --allow-run-as-root --oversubscribe -n 3 "$MPI_BIN" sweep --plan md.plan --output mk.json 2>/dev/null &
   pid=$!
   i=0
-  while [ "$i" -lt 1200 ] && [ "$(cat mk.json.journal 2>/dev/null | wc -l)" -lt 2 ]; do sleep 0.1; i=$((i + 1)); done
+  while [ "$i" -lt 1200 ] && [ "$(cat mk.json.journal 2>/dev/null | wc -l)" -lt 3 ]; do sleep 0.1; i=$((i + 1)); done
   kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
   pkill -9 -f "sweep --plan md.plan --output mk.json" 2>/dev/null
   "$S" sweep --plan md.plan --output mk.json 2>/dev/null && cmp -s mk.json j1.json && ok ||

@@ -45,6 +45,16 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
+# ... or under two names: "./x" and "x", a symbolic or a hard link, a frame
+# of --snapshot-every (these ran, and left one mixed file or none)
+mkdir "$tmp/al"
+expect_fail 2 "same file" md $small --ck "$tmp/al/x" --snapshot "$tmp/al/./x"
+expect_fail 2 "same file" md $small --ck "$tmp/al/x" --snapshot "$tmp/al/../al/x"
+touch "$tmp/al/t"; ln -s t "$tmp/al/sym"; ln "$tmp/al/t" "$tmp/al/hard"
+expect_fail 2 "same file" md $small --ck "$tmp/al/sym" --snapshot "$tmp/al/t"
+expect_fail 2 "same file" md $small --ck "$tmp/al/hard" --snapshot "$tmp/al/t"
+expect_fail 2 "its frames" md $small --ck "$tmp/al/f.000002" --snapshot "$tmp/al/./f" --snapshot-every 2
+[ "$(ls "$tmp/al" | tr '\n' ' ')" = "hard sym t " ] && [ ! -s "$tmp/al/t" ] && ok || bad "refused aliases left files: $(ls "$tmp/al")"
 # a bad path is refused before simulating: a long run would not end soon
 start=$(date +%s)
 expect_fail 2 snapshot md --cells 3 --time 100000 --snapshot /nonexistent/x.xyz

@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* files.c - the identity of a file the tool writes, so that two outputs
+ * that are one file under different names ("./x" and "x", a symbolic or a
+ * hard link, "d/../x") are refused before anything is written. */
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+
+char *cli_file_id(const char *path) {
+  struct stat st;
+  char *id;
+  if (stat(path, &st) == 0) { /* it exists (through any links): its inode */
+    if (!(id = malloc(64))) return NULL;
+    snprintf(id, 64, "inode %llu:%llu", (unsigned long long)st.st_dev,
+             (unsigned long long)st.st_ino);
+    return id;
+  }
+  /* not there yet: the real path of its folder and its last name */
+  const char *slash = strrchr(path, '/');
+  const char *base = slash ? slash + 1 : path;
+  size_t dn = slash ? (size_t)(slash - path) : 0;
+  char *dir = malloc(dn + 2);
+  if (!dir) return NULL;
+  if (slash) memcpy(dir, path, dn), dir[dn] = 0;
+  if (!slash) strcpy(dir, ".");
+  else if (dn == 0) strcpy(dir, "/");
+  char *real = realpath(dir, NULL);
+  const char *d = real ? real : dir; /* no such folder: as written */
+  size_t n = strlen(d) + strlen(base) + 8;
+  if ((id = malloc(n))) snprintf(id, n, "path %s/%s", d, base);
+  free(real);
+  free(dir);
+  return id;
+}
+
+int cli_same_file(const char *a, const char *b) {
+  if (strcmp(a, b) == 0) return 1;
+  char *x = cli_file_id(a), *y = cli_file_id(b);
+  int same = !x || !y || strcmp(x, y) == 0; /* out of memory: refuse */
+  free(x);
+  free(y);
+  return same;
+}
