@@ -161,10 +161,42 @@ static int print_as_typed(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
   return 1;
 }
 
+/* When the parameter a message names was not typed (a default, or one
+ * derived from others), what was typed, so that the refusal names the
+ * user's own values: " (gammadot not given; with --phi = 1e-9 as typed)". */
+static void typed_context(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
+  size_t n = strlen(err->param);
+  if (!cx || !n || given_as(cx, err->param, n)) return;
+  char buf[320];
+  size_t k = 0;
+  buf[0] = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    const opt_spec *specs = pass ? (cx->cmd ? cx->cmd->opts : NULL) : global_opts;
+    const opt_given *g = pass ? cx->given : cx->global_given;
+    int ns = pass ? (cx->cmd ? cx->cmd->nopts : 0) : NGLOBAL;
+    for (int i = 0; g && specs && i < ns && k < sizeof buf - 1; i++) {
+      if (!g[i].name || (specs[i].type != OT_NUM && specs[i].type != OT_INT)) continue;
+      quoted q;
+      int w = snprintf(buf + k, sizeof buf - k, "%s--%s = %s", k ? ", " : "", g[i].name,
+                       quote(&q, g[i].value));
+      if (w < 0 || (size_t)w >= sizeof buf - k) {
+        buf[k] = 0;
+        break;
+      }
+      k += (size_t)w;
+    }
+  }
+  fprintf(fp, " (%s not given%s%s%s)", err->param, k ? "; with " : "", buf, k ? " as typed" : "");
+}
+
 int report(const cli_ctx *cx, int status, const sqw_error *err) {
   const char *msg = err->message[0] ? err->message : sqw_strerror(status);
   FILE *fp = cx && cx->errf ? cx->errf : stderr;
-  if (!print_as_typed(cx, err, fp)) fprintf(fp, "sqwell: %s\n", msg);
+  if (!print_as_typed(cx, err, fp)) {
+    fprintf(fp, "sqwell: %s", msg);
+    typed_context(cx, err, fp);
+    fputc('\n', fp);
+  }
   switch (status) {
   case SQW_OK: return EXIT_OK;
   case SQW_EINVAL: return EXIT_USAGE;

@@ -126,10 +126,15 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
     *T0 = p->T0;
     return SQW_OK;
   }
-  if (!(p->gammadot > 0) || !(p->e < 1))
-    return sqw_fail(err, SQW_EINVAL,
-                    "T0 = nan (the default, the Bagnold temperature) needs "
-                    "gammadot > 0 and e < 1: give T0");
+  /* the parameter that rules the default out is named, with its value */
+  if (!(p->e < 1))
+    return sqw_fail_param(err, SQW_EINVAL, "e", -1, p->e,
+                          "e = %.17g: the default T0 (the Bagnold temperature) needs e < 1: "
+                          "give T0", p->e);
+  if (!(p->gammadot > 0))
+    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, p->gammadot,
+                          "gammadot = %.17g: the default T0 (the Bagnold temperature) needs "
+                          "gammadot > 0: give T0", p->gammadot);
   sqw_params tp;
   sqw_params_default(&tp);
   tp.e = p->e, tp.lambda = p->lambda, tp.phi = p->phi;

@@ -45,6 +45,12 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
+# a refusal names what the user typed, as typed: phi makes the default
+# gammadot too fast (it blamed gammadot alone), e = 1 rules out the default
+# T0 (it said "T0 = nan")
+expect_fail 2 "with --phi = 1e-9" --phi 1e-9 md $small
+expect_fail 2 "^sqwell: --e = 1.0000000000000001: the default T0" --e 1.0000000000000001 md $small
+grep -q nan "$tmp/err" && bad "e = 1: a nan in the message: $(cat "$tmp/err")" || ok
 # ... or under two names: "./x" and "x", a symbolic or a hard link, a frame
 # of --snapshot-every (these ran, and left one mixed file or none)
 mkdir "$tmp/al"
