@@ -60,7 +60,7 @@ void doc_list(doc *d, const char *key) {
     if (!d->overflow) d->overflow = key;
     return;
   }
-  d->lists[d->nlists++] = (out_list){key, NULL, 0, 0};
+  d->lists[d->nlists++] = (out_list){.key = key};
 }
 
 row *doc_row(doc *d) {
@@ -194,6 +194,10 @@ static void put_json_field(const field *f, int first, FILE *fp) {
 #define CSV_COLS (DOC_LISTS * ROW_FIELDS)
 static int csv_columns(const doc *d, const char **cols) {
   int n = 0;
+  if (d->nlists == 1) {
+    for (; n < d->lists[0].ncols; n++) cols[n] = d->lists[0].cols[n];
+    return n;
+  }
   for (int l = 0; l < d->nlists; l++)
     for (size_t i = 0; i < d->lists[l].nrows; i++) {
       const row *r = &d->lists[l].rows[i];
@@ -202,7 +206,6 @@ static int csv_columns(const doc *d, const char **cols) {
         while (j < n && strcmp(cols[j], r->f[k].key) != 0) j++;
         if (j == n && n < CSV_COLS) cols[n++] = r->f[k].key;
       }
-      if (d->nlists == 1) return n;
     }
   return n;
 }
@@ -292,7 +295,7 @@ static void put_list_head(const doc *d, int l, out_format fmt, FILE *fp) {
     fputs(": [", fp);
   } else if (fmt == FMT_TEXT && L->nrows) {
     fprintf(fp, "%s:\n", L->key);
-    for (int i = 0; i < L->rows[0].n; i++) fprintf(fp, "%19s", L->rows[0].f[i].key);
+    for (int i = 0; i < L->ncols; i++) fprintf(fp, "%19s", L->cols[i]);
     fputc('\n', fp);
   }
 }
@@ -301,6 +304,13 @@ static void put_list_end(const doc *d, int l, out_format fmt, FILE *fp) {
   if (fmt == FMT_JSON) fputc(']', fp);
   else if (fmt == FMT_TEXT && !d->lists[l].nrows && !(l == 0 && d->written))
     fprintf(fp, "%s: none\n", d->lists[l].key);
+}
+
+/* The field of r with key, or NULL. */
+static const field *row_field(const row *r, const char *key) {
+  for (int i = 0; i < r->n; i++)
+    if (strcmp(r->f[i].key, key) == 0) return &r->f[i];
+  return NULL;
 }
 
 /* One row of list l; `index` counts the rows of that list. */
@@ -324,24 +334,46 @@ static void put_row(const doc *d, int l, const row *r, size_t index, out_format 
           if (strcmp(r->f[i].key, cols[c]) == 0) put_value(&r->f[i], FMT_CSV, 0, fp);
       }
     } else {
-      for (int i = 0; i < r->n; i++) {
-        if (i || d->nscalars) fputc(',', fp);
-        put_value(&r->f[i], FMT_CSV, 0, fp);
+      const out_list *L = &d->lists[l];
+      for (int c = 0; c < L->ncols; c++) {
+        if (c || d->nscalars) fputc(',', fp);
+        const field *f = row_field(r, L->cols[c]);
+        if (f) put_value(f, FMT_CSV, 0, fp);
       }
     }
     fputc('\n', fp);
     break;
-  default:
-    for (int i = 0; i < r->n; i++) put_value(&r->f[i], FMT_TEXT, 19, fp);
+  default: {
+    const out_list *L = &d->lists[l];
+    for (int c = 0; c < L->ncols; c++) {
+      const field *f = row_field(r, L->cols[c]);
+      if (f) put_value(f, FMT_TEXT, 19, fp);
+      else fprintf(fp, "%19s", "-");
+    }
     fputc('\n', fp);
+  }
   }
 }
 
 /* -1 (nothing written) if a field did not fit anywhere in the document */
+/* Also the lists' columns: the union of their rows' keys until the head
+ * is written, then fixed (a row with a key outside them overflows). */
 static int check_overflow(doc *d) {
-  for (int l = 0; l < d->nlists && !d->overflow; l++)
-    for (size_t i = 0; i < d->lists[l].nrows && !d->overflow; i++)
-      d->overflow = d->lists[l].rows[i].overflow;
+  for (int l = 0; l < d->nlists && !d->overflow; l++) {
+    out_list *L = &d->lists[l];
+    if (!d->started) L->ncols = 0;
+    for (size_t i = 0; i < L->nrows && !d->overflow; i++) {
+      const row *r = &L->rows[i];
+      d->overflow = r->overflow;
+      for (int k = 0; k < r->n && !d->overflow; k++) {
+        int j = 0;
+        while (j < L->ncols && strcmp(L->cols[j], r->f[k].key) != 0) j++;
+        if (j < L->ncols) continue;
+        if (d->started || L->ncols == ROW_FIELDS) d->overflow = r->f[k].key;
+        else L->cols[L->ncols++] = r->f[k].key;
+      }
+    }
+  }
   return d->overflow ? -1 : 0;
 }
 

@@ -45,6 +45,11 @@ typedef struct out_list {
   const char *key;
   row *rows;
   size_t nrows, cap;
+  /* the columns: the union of the rows' keys in order of appearance, fixed
+   * when the head is written (a later row with another key is an overflow,
+   * never a shifted line); text and CSV put each value under its key */
+  const char *cols[ROW_FIELDS];
+  int ncols;
 } out_list;
 
 typedef struct doc {

@@ -45,6 +45,14 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
+# text output: every value under its column, "-" where a row has none (the
+# theory table's bagnold row, which has no piece, was shifted one left)
+"$S" md $small >"$tmp/t.txt" 2>/dev/null
+"$S" --format json bagnold --gammadot 0.1 >"$tmp/b.json"
+bT=$(grep -o '"T": [^,}]*' "$tmp/b.json" | head -n 1 | sed 's/^[^:]*: //')
+awk -v bT="$bT" '/^theory:/ { on = 1; next } on && !head { for (i = 1; i <= NF; i++) col[$i] = i; n = NF; head = 1; next }
+  on && $1 == "bagnold" { found = 1; x = $(col["T_theory"]); if (NF != n || $(col["piece"]) != "-" || (x - bT)^2 > (1e-9 * bT)^2) bad = 1 }
+  END { exit !(found && !bad) }' "$tmp/t.txt" && ok || bad "the theory table's bagnold row: $(grep -A 4 '^theory:' "$tmp/t.txt")"
 # a refusal names what the user typed, as typed: phi makes the default
 # gammadot too fast (it blamed gammadot alone), e = 1 rules out the default
 # T0 (it said "T0 = nan")
