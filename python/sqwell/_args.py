@@ -72,9 +72,29 @@ def c_int(name, x, lo=None):
                    "a C int" if lo is None else "%d or more, a C int" % lo)
 
 
-def c_size(name, x, lo=0):
-    """An int for a C size_t / uint64_t (64 bits)."""
-    return integer(name, x, lo, 2 ** 64 - 1, "a 64-bit unsigned integer")
+def c_size(name, x, lo=0, reserved=None):
+    """An int for a C size_t / uint64_t (64 bits).  reserved: what the C
+    API means by 2**64 - 1 (SQW_SERIES_DETECT, no budget), which the
+    caller spells None; the int itself is then refused, never silently
+    read as that."""
+    if reserved is None:
+        return integer(name, x, lo, 2 ** 64 - 1, "a 64-bit unsigned integer")
+    return integer(name, x, lo, 2 ** 64 - 2,
+                   "2**64 - 1 is the C API's %s: pass None for it" % reserved)
+
+
+def plain_array(name, x):
+    """np.asarray(x), refusing a numpy masked array with masked entries
+    (asarray would drop the mask and use the values under it)."""
+    from ._types import np
+    if isinstance(x, np.ma.MaskedArray):
+        nmask = int(np.ma.getmaskarray(x).sum())
+        if nmask:
+            raise InvalidArgument("%s has %d masked entries: a masked value is no number; pass "
+                                  "%s.compressed() to drop them or %s.filled(v) to fill them"
+                                  % (name, nmask, name, name))
+        x = np.ma.getdata(x)
+    return np.asarray(x)
 
 
 def choice(name, value, cls):
@@ -109,7 +129,13 @@ def fill(struct, name, value, conv, *args):
     if value is None:
         return
     field = {v: k for k, v in _RENAMED.items()}.get(name, name)
-    setattr(struct, field, conv(name, value, *args))
+    v = conv(name, value, *args)
+    # a field whose C default is NaN reads NaN as "the default": a NaN
+    # given is refused, never silently that default (None is)
+    d = getattr(struct, field)
+    if isinstance(v, float) and math.isnan(v) and isinstance(d, float) and math.isnan(d):
+        raise InvalidArgument("%s = nan is not a number: pass None for its default" % name)
+    setattr(struct, field, v)
 
 
 def is_nan(x):

@@ -16,7 +16,10 @@ The library, first match wins:
   1. SQWELL_LIBRARY, the path of the shared library (an error if it does
      not load: a set variable is never silently ignored);
   2. the library `make install` recorded in the installed _decls.py;
-  3. the build tree this package sits in: ../../build/libsqwell.so;
+  3. a libsqwell.so next to the package (sqwell/libsqwell.so*), then the
+     build tree this package sits in: ../../build/libsqwell.so* for
+     python/sqwell, ../../libsqwell.so* for the staged build/python/sqwell
+     (PYTHONPATH=build/python);
   4. an installed copy: PREFIX/lib/libsqwell.so.0.MINOR for PREFIX in
      sys.prefix, /usr/local, /usr, then ctypes.util.find_library("sqwell").
 
@@ -99,9 +102,13 @@ def _candidates(decls):
     recorded = getattr(decls, "LIBRARY", None)
     if recorded and os.path.exists(recorded):
         found.append(recorded)
-    tree_lib = os.path.join(_TREE, "build", "libsqwell.so")
-    if os.path.exists(tree_lib):
-        found.append(tree_lib)
+    # next to the package itself, then the build tree: the package in
+    # python/ (python/../build/), or the copy make stages in
+    # build/python/sqwell/ (build/python/sqwell/../../, PYTHONPATH=build/python)
+    for d in (_PKG, os.path.join(_TREE, "build"), _TREE):
+        for name in _NAMES:
+            found += [p for p in sorted(glob.glob(os.path.join(d, name)), reverse=True)
+                      if p not in found]
     for prefix in _PREFIXES:
         for libdir in _LIBDIRS:
             for name in _NAMES:

@@ -163,6 +163,7 @@ class Model(CHandle):
         fields of Steady (same names; `stable` numpy bool) and `exists`
         (bool): where exists is False there is no steady state at that T,
         and every field but T is 0."""
+        T = _args.plain_array("T", T) if isinstance(T, np.ma.MaskedArray) else T
         try:
             T = np.asarray(T)
         except (ValueError, TypeError, OverflowError):

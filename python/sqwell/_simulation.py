@@ -137,7 +137,8 @@ class Simulation(CHandle):
         return f.t
 
     def _budget(self, max_events):
-        return NO_BUDGET if max_events is None else _args.c_size("max_events", max_events)
+        return NO_BUDGET if max_events is None else _args.c_size("max_events", max_events,
+                                                                  reserved="no budget")
 
     def run(self, time, max_events=None):
         """Runs for `time` (RELATIVE: from the clock t to t + time exactly)

@@ -15,6 +15,7 @@ _MAX_LEVELS = 64
 
 def _series(x, min_n=0):
     """x as a contiguous 1-D float64 array (a copy only if needed)."""
+    x = _args.plain_array("x", x) if isinstance(x, np.ma.MaskedArray) else x
     try:
         arr = np.asarray(x)
     except (TypeError, ValueError, OverflowError):
@@ -47,7 +48,7 @@ def series_stats(x, discard=None):
     samples would do)."""
     arr = _series(x)
     d = (a.constants["SQW_SERIES_DETECT"] if discard is None
-         else _args.c_size("discard", discard))
+         else _args.c_size("discard", discard, reserved="SQW_SERIES_DETECT (detect)"))
     out = a.ffi.new("sqw_series_stats *")
     err = a.ffi.new("sqw_error *")
     _raise(a.lib.sqw_series_stats_eval(_ptr(arr), arr.size, d, out, err), err)

@@ -351,3 +351,63 @@ def test_fuzz_argument_conversion():
 def test_a_tiny_phi_is_refused_by_name(phi):
     with pytest.raises(sqwell.InvalidArgument, match=r"^(phi|cells)\b"):
         sqwell.Simulation(cells=2, T0=1.0, phi=phi)
+
+
+# ---- defaults spelled None, never NaN or a C sentinel ----------------------
+
+
+@pytest.mark.parametrize("kw", [{"T0": float("nan")}, {"T0": np.float64("nan")}])
+def test_a_nan_T0_is_refused_not_read_as_the_default(kw):
+    # the C default of T0 is NaN (the Bagnold temperature): a NaN given
+    # was that default, silently; None is the default
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T0 = nan .*None"):
+        sqwell.Simulation(cells=1, boundary="periodic", gammadot=0, **kw)
+
+
+def test_a_nan_discard_is_refused_not_read_as_detect():
+    with pytest.raises(sqwell.InvalidArgument, match=r"^discard = nan .*None"):
+        sqwell.md_run(time=50, sample=1, discard=float("nan"), cells=1)
+
+
+def test_discard_2_64_minus_1_is_not_detect():
+    x = np.sin(np.arange(400.0))
+    with pytest.raises(sqwell.InvalidArgument, match="discard = 18446744073709551615.*None"):
+        sqwell.series_stats(x, discard=2 ** 64 - 1)
+    # the largest int that is a count is still one (and too many samples)
+    with pytest.raises(sqwell.InvalidArgument):
+        sqwell.series_stats(x, discard=2 ** 64 - 2)
+
+
+def test_max_events_2_64_minus_1_is_not_no_budget():
+    with sqwell.Simulation(cells=3, boundary="periodic", gammadot=0, T0=1) as s:
+        with pytest.raises(sqwell.InvalidArgument, match="max_events.*None"):
+            s.run(1, max_events=2 ** 64 - 1)
+
+
+def test_a_masked_array_is_refused_not_read_unmasked():
+    x = np.ma.masked_array(np.arange(64.0), mask=np.arange(64) % 2 == 0)
+    with pytest.raises(sqwell.InvalidArgument, match="x has 32 masked entries"):
+        sqwell.series_stats(x)
+    with pytest.raises(sqwell.InvalidArgument, match="T has 1 masked entries"):
+        sqwell.Model().flow_curve(np.ma.masked_array([1.0, 2.0], mask=[True, False]))
+    # without masked entries it is its data: the same numbers as a plain array
+    y = np.sin(np.arange(300.0))
+    assert sqwell.series_stats(np.ma.masked_array(y)) == sqwell.series_stats(y)
+
+
+def test_the_staged_package_finds_the_build_trees_library(tmp_path):
+    # PYTHONPATH=build/python (the copy make stages): the library is found
+    # in the build tree it sits in, without SQWELL_LIBRARY
+    import os
+    import subprocess
+    import sys
+    tree = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+    staged = os.path.join(tree, "build", "python")
+    if not os.path.exists(os.path.join(staged, "sqwell", "__init__.py")):
+        pytest.fail("build/python/sqwell is not staged: run make python")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SQWELL_")}
+    env["PYTHONPATH"] = staged
+    r = subprocess.run([sys.executable, "-c", "import sqwell; print(sqwell.library_path)"],
+                       cwd=str(tmp_path), env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert os.path.realpath(r.stdout.strip()).startswith(os.path.join(os.path.realpath(tree), "build"))
