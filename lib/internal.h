@@ -65,6 +65,9 @@ int sqw_fail(sqw_error *err, int status, const char *fmt, ...)
 int sqw_fail_param(sqw_error *err, int status, const char *param,
                    long long index, double value, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
+/* Sets err's accepted interval (after sqw_fail_param); returns status. */
+int sqw_fail_range(sqw_error *err, int status, double lo, int lo_closed, double hi,
+                   int hi_closed);
 /* SQW_OK if x is finite and lo < x (strict) / x < hi, else SQW_EINVAL with
  * a message naming `name`.  Pass +-INFINITY for an open side. */
 int sqw_check_range(sqw_error *err, const char *name, double x, double lo,

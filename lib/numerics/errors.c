@@ -62,6 +62,15 @@ int sqw_fail_param(sqw_error *err, int status, const char *param,
   return status;
 }
 
+int sqw_fail_range(sqw_error *err, int status, double lo, int lo_closed, double hi,
+                   int hi_closed) {
+  if (err) {
+    err->lo = lo, err->hi = hi;
+    err->lo_closed = lo_closed, err->hi_closed = hi_closed;
+  }
+  return status;
+}
+
 /* Describes the accepted interval, e.g. "need 0 < e <= 1". */
 static void describe_range(char *buf, size_t n, const char *name, double lo,
                            int lo_closed, double hi, int hi_closed) {

@@ -29,18 +29,21 @@ static int check_series(const double *x, size_t n, size_t least,
                         sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "x", x))) return st;
+  /* every refusal with its accepted interval (sqwell.h: lo/hi) */
   if (n < least)
-    return sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= %zu",
-                    n, least);
-  for (size_t i = 0; i < n; i++) {
-    if (!isfinite(x[i]))
-      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]), "x[%zu] = %g is not finite: need finite samples",
-                      i, x[i]);
-    if (fabs(x[i]) > SQW_SERIES_X_MAX)
-      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
-                      "x[%zu] = %g is out of range: need |x| <= %g (rescale the series)", i,
-                      x[i], SQW_SERIES_X_MAX);
-  }
+    return sqw_fail_range(err, sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n),
+                                              "n = %zu is out of range: need n >= %zu", n, least),
+                          (double)least, 1, INFINITY, 0);
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i]) || fabs(x[i]) > SQW_SERIES_X_MAX)
+      return sqw_fail_range(
+          err, sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
+                              isfinite(x[i]) ? "x[%zu] = %g is out of range: need |x| <= %g "
+                                               "(rescale the series)"
+                                             : "x[%zu] = %g is not finite: need finite "
+                                               "samples, |x| <= %g",
+                              i, x[i], SQW_SERIES_X_MAX),
+          -SQW_SERIES_X_MAX, 1, SQW_SERIES_X_MAX, 1);
   return SQW_OK;
 }
 
@@ -297,9 +300,10 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
       (st = sqw_check_ptr(err, "out", out)))
     return st;
   if (discard != SQW_SERIES_DETECT && discard > n - 2)
-    return sqw_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
-                    "discard = %zu is out of range: need discard <= n - 2 = %zu "
-                    "(or SQW_SERIES_DETECT)", discard, n - 2);
+    return sqw_fail_range(err, sqw_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
+                                              "discard = %zu is out of range: need discard <= "
+                                              "n - 2 = %zu (or SQW_SERIES_DETECT)", discard, n - 2),
+                          0, 1, (double)(n - 2), 1);
   size_t nfft;
   double *ws = work_alloc(n, &nfft, err);
   if (!ws) return SQW_ENOMEM;

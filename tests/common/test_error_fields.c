@@ -74,4 +74,24 @@ void suite_error_fields(void) {
             err.lo == SQW_T_MIN,
         "steady T 1e-9: status %d param '%s'", st, err.param);
   sqw_model_free(m);
+
+  /* the series' refusals carry their interval too (lo/hi were NAN) */
+  double x[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  sqw_series_stats ss;
+  memset(&err, 0x5a, sizeof err);
+  expect(&err, sqw_series_stats_eval(x, 1, 0, &ss, &err), "series n 1", "n", -1, 1, 2, INFINITY);
+  CHECK(err.lo_closed == 1, "series n: n >= 2 is closed");
+  memset(&err, 0x5a, sizeof err);
+  expect(&err, sqw_series_stats_eval(x, 8, 7, &ss, &err), "series discard 7", "discard", -1, 7,
+         0, 6);
+  CHECK(err.lo_closed == 1 && err.hi_closed == 1, "series discard: [0, n - 2]");
+  x[3] = 1e200;
+  memset(&err, 0x5a, sizeof err);
+  expect(&err, sqw_series_stats_eval(x, 8, 0, &ss, &err), "series x 1e200", "x", 3, 1e200,
+         -SQW_SERIES_X_MAX, SQW_SERIES_X_MAX);
+  x[3] = NAN;
+  size_t dsc;
+  memset(&err, 0x5a, sizeof err);
+  expect(&err, sqw_series_discard(x, 8, &dsc, &err), "series x NaN", "x", 3, NAN,
+         -SQW_SERIES_X_MAX, SQW_SERIES_X_MAX);
 }
