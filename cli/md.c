@@ -439,7 +439,7 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
   doc_bool(d, "discard_detected", isnan(run->o.discard));
   doc_num(d, "N", (double)res[0].info.n);
   doc_num(d, "L", res[0].info.L);
-  doc_num(d, "steady_samples", (double)(s0->n - s0->discard));
+  doc_num(d, "steady_samples", (double)s0->f[SQW_MD_F_T].n); /* used, after the discard */
   if (p->boundary == SQW_MD_WALLS) doc_num(d, "gammadot_bulk", mean[SQW_MD_F_GAMMADOT_BULK]);
   else doc_null(d, "gammadot_bulk");
   for (size_t i = 0; i < sizeof headline / sizeof *headline; i++) {

@@ -307,7 +307,10 @@ typedef struct sqw_md_summary_opts {
 SQW_API void sqw_md_summary_opts_default(sqw_md_summary_opts *o);
 
 typedef struct sqw_md_summary {
-  size_t n;          /* samples given                                     */
+  size_t n;          /* samples given (a last one whose window is shorter
+                        than the one before it, time not a multiple of the
+                        sample interval, is left out of every field: f[].n
+                        says how many were used)                          */
   size_t discard;    /* samples left out (detected or as asked)           */
   double dt;         /* mean window length (the unit of tau, n_needed)    */
   int walls;         /* 1: eta, eta_k, eta_c are over the bulk rate       */

@@ -191,6 +191,11 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
     if ((st = sqw_check_reserved(err, "sqw_md_summary_opts", opts->reserved))) return st;
     o = *opts;
   }
+  /* a last window shorter than the one before it (time not a multiple of
+   * the sample interval) is left out: the estimator weighs every sample
+   * alike, and that window's mean has the larger variance */
+  size_t given = n;
+  if (n >= 3 && s[n - 1].dt < (1 - 1e-9) * s[n - 2].dt) n--;
   int detect = o.discard == SQW_SERIES_DETECT;
   if (detect ? n < 4 : (n < 2 || o.discard > n - 2))
     return sqw_fail(err, SQW_EINVAL,
@@ -201,7 +206,7 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
   if (!x) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   sqw_md_summary r;
   memset(&r, 0, sizeof r);
-  r.n = n;
+  r.n = given;
   for (size_t i = 0; i < n; i++) x[i] = s[i].T;
   size_t discard = o.discard;
   if (detect && (st = sqw_series_discard(x, n, &discard, err))) goto done;
@@ -286,12 +291,15 @@ SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
                     "time / sample = %.6g samples is out of range: at most %d are kept "
                     "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
   size_t n = run_samples(o->time, o->sample);
+  /* a last window shorter than sample is left out of the summary */
+  if (o->time - (double)(n - 1) * o->sample < (1 - 1e-9) * o->sample) n--;
   if (isnan(o->discard) ? n < 4 : n < discard_samples(o->discard, o->sample) + 2)
     return sqw_fail_param(err, SQW_EINVAL, "time", -1, (double)(o->time),
                     isnan(o->discard)
-                        ? "time = %.6g with sample = %.6g gives %zu samples: need at least 4"
-                        : "time = %.6g with sample = %.6g gives %zu samples: need at least 2 "
-                          "after the discard",
+                        ? "time = %.6g with sample = %.6g gives %zu whole samples: need at "
+                          "least 4"
+                        : "time = %.6g with sample = %.6g gives %zu whole samples: need at "
+                          "least 2 after the discard",
                     o->time, o->sample, n);
   return SQW_OK;
 }

@@ -53,6 +53,18 @@ bT=$(grep -o '"T": [^,}]*' "$tmp/b.json" | head -n 1 | sed 's/^[^:]*: //')
 awk -v bT="$bT" '/^theory:/ { on = 1; next } on && !head { for (i = 1; i <= NF; i++) col[$i] = i; n = NF; head = 1; next }
   on && $1 == "bagnold" { found = 1; x = $(col["T_theory"]); if (NF != n || $(col["piece"]) != "-" || (x - bT)^2 > (1e-9 * bT)^2) bad = 1 }
   END { exit !(found && !bad) }' "$tmp/t.txt" && ok || bad "the theory table's bagnold row: $(grep -A 4 '^theory:' "$tmp/t.txt")"
+# --time not a multiple of --sample: the last, shorter window is in the
+# series but not in the means (it was weighed like a whole one)
+"$S" --format json md --cells 3 --time 10.5 --sample 1 --discard 2 >"$tmp/w.json" 2>/dev/null
+"$PY" - "$tmp/w.json" <<'EOF2' && ok || bad "the short last window in the means"
+import json, sys
+d = json.load(open(sys.argv[1]))
+T = [r["T"] for r in d["series"]]
+assert len(T) == 11 and d["steady_samples"] == 8, (len(T), d["steady_samples"])
+want = sum(T[2:10]) / 8
+assert abs(d["T"] - want) <= 1e-12 * abs(want), (d["T"], want)
+EOF2
+expect_fail 2 "3 whole samples" md --cells 3 --time 3.5 --sample 1
 # a refusal names what the user typed, as typed: phi makes the default
 # gammadot too fast (it blamed gammadot alone), e = 1 rules out the default
 # T0 (it said "T0 = nan")

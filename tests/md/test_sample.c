@@ -194,6 +194,23 @@ static void summary_synthetic(void) {
   CHECK(sqw_md_summarize(s, 3, NULL, &r, NULL) == SQW_EINVAL, "3 samples cannot detect");
   so.discard = 0, so.reserved[1] = 1;
   CHECK(sqw_md_summarize(s, N, &so, &r, NULL) == SQW_EINVAL, "reserved");
+  /* a last window shorter than the one before (time not a multiple of
+   * sample) is left out, not weighed like a whole one: the summary of N
+   * samples whose last is 1e-3 long and far off is that of the N - 1 */
+  so.discard = 0, so.reserved[1] = 0;
+  double keep_T = s[N - 1].T, keep_dt = s[N - 1].dt;
+  s[N - 1].T = 1e3, s[N - 1].dt = 1e-3;
+  CHECK_OK(sqw_md_summarize(s, N, &so, &r, NULL));
+  for (int i = 0; i < N - 1; i++) col[i] = s[i].T;
+  CHECK_OK(sqw_series_stats_eval(col, N - 1, 0, &ref, NULL));
+  CHECK(r.n == N && r.f[SQW_MD_F_T].n == N - 1 && r.dt == 1 &&
+            memcmp(&ref, &r.f[SQW_MD_F_T], sizeof ref) == 0,
+        "the short last window: n %zu, T's n %zu, mean %.17g (the N - 1: %.17g)", r.n,
+        r.f[SQW_MD_F_T].n, r.f[SQW_MD_F_T].mean, ref.mean);
+  s[N - 1].dt = 1; /* a whole last window counts */
+  CHECK_OK(sqw_md_summarize(s, N, &so, &r, NULL));
+  CHECK(r.f[SQW_MD_F_T].n == N, "a whole last window: T's n %zu", r.f[SQW_MD_F_T].n);
+  s[N - 1].T = keep_T, s[N - 1].dt = keep_dt;
   /* T slow (a = 0.995, tau ~ 200 over 2000 samples: no verdict), eta iid:
    * eta's own error would be converged, but no field is more converged
    * than T; the constant p stays converged */
