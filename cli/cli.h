@@ -70,6 +70,11 @@ void cli_err(const cli_ctx *cx, const char *fmt, ...) __attribute__((format(prin
 char *cli_file_id(const char *path);
 /* 1 if paths a and b name one file (or memory ran out), else 0. */
 int cli_same_file(const char *a, const char *b);
+/* 1 if path is the file the document goes to (cx->out, else stdout) and
+ * that is a regular file, a pipe or a socket: renamed over, the document
+ * would be lost, written in place, mixed into it (a terminal or /dev/null
+ * is no such clash). */
+int cli_is_document(const cli_ctx *cx, const char *path);
 /* The value of cmd->opts[i] as typed, else its default's text, else ""
  * (for messages). */
 const char *opt_text(const cli_ctx *cx, int i);

@@ -45,3 +45,12 @@ int cli_same_file(const char *a, const char *b) {
   free(y);
   return same;
 }
+
+int cli_is_document(const cli_ctx *cx, const char *path) {
+  FILE *o = cx && cx->out ? cx->out : stdout;
+  int fd = fileno(o);
+  struct stat a, b;
+  if (fd < 0 || fstat(fd, &a) != 0 || stat(path, &b) != 0) return 0;
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino &&
+         (S_ISREG(a.st_mode) || S_ISFIFO(a.st_mode) || S_ISSOCK(a.st_mode));
+}

@@ -162,6 +162,14 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
             opt_text(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
+  const char *outs[2] = {run->snapshot, run->ck}, *what[2] = {"--snapshot", "--ck"};
+  for (int i = 0; i < 2; i++)
+    if (outs[i] && cli_is_document(cx, outs[i])) {
+      quoted q;
+      cli_err(cx, "sqwell: %s '%s' is the file the output document goes to (stdout): it would "
+                  "be lost or mixed\n", what[i], quote(&q, outs[i]));
+      return EXIT_USAGE;
+    }
   if (run->snapshot && run->ck && (cli_same_file(run->snapshot, run->ck) ||
                                    (run->snap_every > 0 && is_frame_of(run->ck, run->snapshot)))) {
     quoted q1, q2;

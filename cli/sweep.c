@@ -713,7 +713,7 @@ static int ref_cmp(const void *a, const void *b) {
  * counted as two seeds), two tasks writing one file (under any names: a
  * link, "./x" and "x"), a task output that is the plan, the result, its
  * journal, or not a regular file. */
-static int clashes(const sweep *s) {
+static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   char **keys = calloc(p->ntasks, sizeof *keys);
   out_ref *outs = NULL;
@@ -747,6 +747,7 @@ static int clashes(const sweep *s) {
                         : strcmp(o->id, plan_id) == 0         ? "is the plan"
                         : res_id && strcmp(o->id, res_id) == 0 ? "is the result"
                         : j_id && strcmp(o->id, j_id) == 0     ? "is the result's journal"
+                        : !s->output && cli_is_document(cx, o->name) ? "is the standard output"
                         : not_regular(o->name) ? "exists and is not a regular file" : NULL;
       if (why) {
         quoted q;
@@ -767,7 +768,7 @@ static int clashes(const sweep *s) {
 
 /* Every task's checks before anything runs: a bad value in the plan is
  * named with its task, and nothing is computed. */
-static int check_tasks(const sweep *s) {
+static int check_tasks(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   for (size_t i = 0; i < p->ntasks; i++) {
     char **argv;
@@ -804,7 +805,7 @@ static int check_tasks(const sweep *s) {
     }
     free(ebuf);
   }
-  return clashes(s);
+  return clashes(s, cx);
 }
 
 static int check_sweep(cli_ctx *cx) {
@@ -844,7 +845,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   s.models = cx->models;
   s.progress = a->progress;
   s.t0 = s.last = now_s();
-  int rc = check_tasks(&s), started = 0;
+  int rc = check_tasks(&s, cx), started = 0;
   char *jpath = NULL, *tmp = NULL;
   if (rc) goto out;
   if (!(s.rows = calloc(p.ntasks, sizeof *s.rows)) || pthread_mutex_init(&s.lock, NULL)) {

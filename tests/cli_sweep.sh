@@ -133,6 +133,8 @@ expect_fail 2 "written by two tasks" sweep --plan a2
 [ ! -e shared.xyz ] && ok || bad "a refused plan wrote shared.xyz"
 printf 'task = md --cells 3 --time 10 --ck a3.out\n' >a3
 expect_fail 2 "is the result" sweep --plan a3 --output a3.out
+"$S" sweep --plan a3 >a3.out 2>a3.err; rc=$?
+[ "$rc" -eq 2 ] && grep -q "is the standard output" a3.err && ok || bad "a task's file as the sweep's stdout: exit $rc"
 # a task that fails on its file: its row carries md's message (it went to stderr)
 printf 'task = md --cells 3 --time 10 --sample 1 --snapshot /nonexistent/dir/x.xyz\n' >a4
 "$S" sweep --plan a4 >a4.json 2>/dev/null; rc=$?

@@ -81,6 +81,13 @@ expect_fail 2 "same file" md $small --ck "$tmp/al/sym" --snapshot "$tmp/al/t"
 expect_fail 2 "same file" md $small --ck "$tmp/al/hard" --snapshot "$tmp/al/t"
 expect_fail 2 "its frames" md $small --ck "$tmp/al/f.000002" --snapshot "$tmp/al/./f" --snapshot-every 2
 [ "$(ls "$tmp/al" | tr '\n' ' ')" = "hard sym t " ] && [ ! -s "$tmp/al/t" ] && ok || bad "refused aliases left files: $(ls "$tmp/al")"
+# an output that is the file the document goes to: renamed over it, the
+# document was lost (exit 0); written in place into a pipe, mixed into it
+"$S" md $small --snapshot "$tmp/al/doc.txt" >"$tmp/al/doc.txt" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "standard\|stdout" "$tmp/err" && ok || bad "--snapshot = stdout's file: exit $rc"
+"$S" md $small --ck /dev/stdout 2>"$tmp/err" | cat >/dev/null
+grep -q "ck '/dev/stdout' is the file the output document goes to" "$tmp/err" && ok || bad "--ck /dev/stdout into a pipe: $(cat "$tmp/err")"
+"$S" md $small --snapshot /dev/null >/dev/null 2>&1 && ok || bad "--snapshot /dev/null is no clash"
 # a bad path is refused before simulating: a long run would not end soon
 start=$(date +%s)
 expect_fail 2 snapshot md --cells 3 --time 100000 --snapshot /nonexistent/x.xyz
