@@ -338,6 +338,12 @@ static int fit_beta(const cli_ctx *cx, doc *d, const size_t *hist, size_t n, siz
   sqw_error err = {0};
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
   free(counts);
+  /* the fit's "counts" are the sizes the user bounded with --kmin/--kmax */
+  if (st == SQW_EINVAL && strncmp(err.message, "counts: ", 8) == 0) {
+    cli_err(cx, "sqwell: --kmin = %s, --kmax = %s: the snapshot's sizes: %s\n",
+            opt_text(cx, CL_KMIN), opt_text(cx, CL_KMAX), err.message + 8);
+    return EXIT_USAGE;
+  }
   if (st) return report(cx, st, &err);
   doc_num(d, "beta", f.beta);
   doc_num(d, "beta_err", f.beta_err);

@@ -63,7 +63,7 @@ grep -q '"M2": 1.7142857142857' "$tmp/pl.json" && grep -q '"beta_bins": 3,' "$tm
   && ok || bad "beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmin alone"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 29 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmax > N"
-sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "non-empty bins" "$tmp/err" && ok || bad "too few bins"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^sqwell: --kmin = 2, --kmax = 3: .*non-empty bins" "$tmp/err" && ! grep -q "counts:" "$tmp/err" && ok || bad "too few bins"
 
 # malformed files: exit 2, FILE:LINE on stderr, nothing on stdout
 expect_bad() { # LINE WHAT CONTENT
