@@ -230,7 +230,7 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
     f->tmp = NULL;
     return EXIT_USAGE;
   }
-  if (!f->direct) tmp_names[slot] = f->tmp;
+  if (!f->direct && !cx->errf) tmp_names[slot] = f->tmp; /* the process's own run only */
   return EXIT_OK;
 }
 
@@ -248,7 +248,7 @@ static int out_close(out_file *f, int keep) {
     rc = EXIT_NUM;
   }
   if ((!keep || rc) && !f->direct) unlink(f->tmp);
-  tmp_names[f->slot] = NULL;
+  if (!f->cx->errf) tmp_names[f->slot] = NULL;
   free(f->tmp);
   f->tmp = NULL;
   f->fp = NULL;
@@ -530,8 +530,12 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2)};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
-  void (*old_int)(int) = signal(SIGINT, on_signal);
-  void (*old_term)(int) = signal(SIGTERM, on_signal);
+  /* the signal handlers and their list of names are the process's: a
+   * command run in-process (a sweep's task, on threads) leaves them alone,
+   * and a killed sweep leaves its tasks' FILE.tmp-PID as it leaves FILE.part */
+  int own = !cx->errf;
+  void (*old_int)(int) = own ? signal(SIGINT, on_signal) : SIG_DFL;
+  void (*old_term)(int) = own ? signal(SIGTERM, on_signal) : SIG_DFL;
   sqw_md_result *res = NULL;
   uint64_t *seeds = NULL;
   sqw_md_ensemble ens;
@@ -579,8 +583,10 @@ done:
     int r2 = out_close(&c.ck, rc == EXIT_OK);
     if (!rc) rc = r2;
   }
-  signal(SIGINT, old_int);
-  signal(SIGTERM, old_term);
+  if (own) {
+    signal(SIGINT, old_int);
+    signal(SIGTERM, old_term);
+  }
   free(c.hist);
   free(res);
   free(seeds);

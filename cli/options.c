@@ -61,6 +61,7 @@ static void describe_range(const opt_spec *s, char *buf, size_t n) {
 }
 
 int opt_range_error(const opt_spec *s, const char *name, const char *value, FILE *errf) {
+  if (!errf) errf = stderr;
   char range[160];
   quoted q;
   describe_range(s, range, sizeof range);

@@ -167,6 +167,10 @@ static int print_as_typed(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
 static void typed_context(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
   size_t n = strlen(err->param);
   if (!cx || !n || given_as(cx, err->param, n)) return;
+  /* only a parameter the user could have typed: an option's name */
+  int alias, is_opt = opt_find(global_opts, NGLOBAL, err->param, &alias) >= 0 ||
+                      (cx->cmd && opt_find(cx->cmd->opts, cx->cmd->nopts, err->param, &alias) >= 0);
+  if (!is_opt) return;
   char buf[320];
   size_t k = 0;
   buf[0] = 0;

@@ -134,7 +134,10 @@ expect_fail 2 "written by two tasks" sweep --plan a2
 printf 'task = md --cells 3 --time 10 --ck a3.out\n' >a3
 expect_fail 2 "is the result" sweep --plan a3 --output a3.out
 "$S" sweep --plan a3 >a3.out 2>a3.err; rc=$?
-[ "$rc" -eq 2 ] && grep -q "is the standard output" a3.err && ok || bad "a task's file as the sweep's stdout: exit $rc"
+[ "$rc" -eq 2 ] && grep -q "standard output\|output document goes to" a3.err && ok || bad "a task's file as the sweep's stdout: exit $rc"
+printf 'task a5.txt = bagnold --gammadot 1\n' >a5
+"$S" sweep --plan a5 >a5.txt 2>a5.err; rc=$?
+[ "$rc" -eq 2 ] && grep -q "a5.txt' is the standard output" a5.err && ok || bad "a task's whole file as the sweep's stdout: exit $rc"
 # a task that fails on its file: its row carries md's message (it went to stderr)
 printf 'task = md --cells 3 --time 10 --sample 1 --snapshot /nonexistent/dir/x.xyz\n' >a4
 "$S" sweep --plan a4 >a4.json 2>/dev/null; rc=$?
