@@ -730,6 +730,12 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
     j_id = cli_file_id(jname);
   }
   if (!plan_id || (s->output && (!res_id || !j_id))) rc = rc ? rc : EXIT_NUM;
+  if (!rc && j_id && (strcmp(j_id, plan_id) == 0 || not_regular(jname))) {
+    quoted q;
+    fprintf(stderr, "sqwell: --output: its journal '%s' %s\n", quote(&q, jname),
+            strcmp(j_id, plan_id) == 0 ? "is the plan" : "exists and is not a regular file");
+    rc = EXIT_USAGE;
+  }
   if (!rc) {
     qsort(keys, nk, sizeof *keys, str_cmp);
     qsort(outs, no, sizeof *outs, ref_cmp);

@@ -135,6 +135,10 @@ printf 'task = md --cells 3 --time 10 --ck a3.out\n' >a3
 expect_fail 2 "is the result" sweep --plan a3 --output a3.out
 "$S" sweep --plan a3 >a3.out 2>a3.err; rc=$?
 [ "$rc" -eq 2 ] && grep -q "standard output\|output document goes to" a3.err && ok || bad "a task's file as the sweep's stdout: exit $rc"
+# the result's journal a link to the plan: the plan was truncated
+cp theory.plan keep.plan; ln -s keep.plan jl.json.journal
+expect_fail 2 "journal 'jl.json.journal' is the plan" sweep --plan keep.plan --output jl.json
+cmp -s keep.plan theory.plan && ok || bad "the plan was overwritten through its journal link"
 printf 'task a5.txt = bagnold --gammadot 1\n' >a5
 "$S" sweep --plan a5 >a5.txt 2>a5.err; rc=$?
 [ "$rc" -eq 2 ] && grep -q "a5.txt' is the standard output" a5.err && ok || bad "a task's whole file as the sweep's stdout: exit $rc"
