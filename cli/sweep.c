@@ -381,22 +381,23 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
     good += len;
     line[--len] = 0;
     if (ln == 1) {
-      jrow h;
+      jrow h = {0};
       if (strcmp(line, want_h) == 0) {
         *fresh = 0;
         continue;
       }
-      if (jrow_parse(line, &h) == 0 && jrow_get(&h, "journal")) {
+      if (jrow_parse(line, &h) != 0) h = (jrow){0};
+      if (jrow_get(&h, "journal")) {
         const char *v = jrow_get(&h, "version"), *pf = jrow_get(&h, "plan");
         fprintf(stderr, "sqwell: --output: the journal %s was written by sqwell %s for a plan "
                         "with fingerprint %s; this is %s with %s: finish it with that plan "
                         "and version, or remove the journal to start again\n", path,
                 v ? v : "(unknown)", pf ? pf : "(none)", sqw_version(), s->fp);
-        jrow_free(&h);
       } else {
         fprintf(stderr, "sqwell: --output: %s is not a journal of sqwell %s (no header line): "
                         "remove it to start again\n", path, sqw_version());
       }
+      jrow_free(&h);
       rc = EXIT_USAGE;
       break;
     }
@@ -738,7 +739,7 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
   }
   if (!rc) {
     qsort(keys, nk, sizeof *keys, str_cmp);
-    qsort(outs, no, sizeof *outs, ref_cmp);
+    if (no) qsort(outs, no, sizeof *outs, ref_cmp);
     for (size_t i = 1; i < nk && !rc; i++)
       if (strcmp(keys[i], keys[i - 1]) == 0) {
         fprintf(stderr, "sqwell: %s: the task '%.80s' is given twice (a run twice is not two "
