@@ -65,10 +65,14 @@ int sqwi_fail(sqw_error *err, int status, const char *fmt, ...)
 int sqwi_fail_param(sqw_error *err, int status, const char *param,
                    long long index, double value, const char *fmt, ...)
     __attribute__((format(printf, 6, 7)));
-/* SQW_OK if x is finite and inside [lo or (lo, hi] or hi), else SQW_EINVAL
- * with a message naming `name`.  Each end is SQWI_CLOSED (x may equal it)
- * or SQWI_OPEN; pass +-INFINITY for an unbounded side. */
+/* The ends of an interval: SQWI_CLOSED (x may equal it) or SQWI_OPEN. */
 enum { SQWI_OPEN = 0, SQWI_CLOSED = 1 };
+/* Sets err's accepted interval (after sqwi_fail_param); returns status. */
+int sqwi_fail_range(sqw_error *err, int status, double lo, int lo_closed, double hi,
+                   int hi_closed);
+/* SQW_OK if x is finite and inside [lo or (lo, hi] or hi, each end
+ * SQWI_CLOSED or SQWI_OPEN), else SQW_EINVAL with a message naming `name`.
+ * Pass +-INFINITY for an unbounded side. */
 int sqwi_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed);
 int sqwi_check_ptr(sqw_error *err, const char *name, const void *p);

@@ -29,18 +29,21 @@ static int check_series(const double *x, size_t n, size_t least,
                         sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "x", x))) return st;
+  /* every refusal with its accepted interval (sqwell.h: lo/hi) */
   if (n < least)
-    return sqwi_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= %zu",
-                    n, least);
-  for (size_t i = 0; i < n; i++) {
-    if (!isfinite(x[i]))
-      return sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]), "x[%zu] = %g is not finite: need finite samples",
-                      i, x[i]);
-    if (fabs(x[i]) > SQW_SERIES_X_MAX)
-      return sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
-                      "x[%zu] = %g is out of range: need |x| <= %g (rescale the series)", i,
-                      x[i], SQW_SERIES_X_MAX);
-  }
+    return sqwi_fail_range(err, sqwi_fail_param(err, SQW_EINVAL, "n", -1, (double)(n),
+                                              "n = %zu is out of range: need n >= %zu", n, least),
+                          (double)least, SQWI_CLOSED, INFINITY, SQWI_OPEN);
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i]) || fabs(x[i]) > SQW_SERIES_X_MAX)
+      return sqwi_fail_range(
+          err, sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
+                              isfinite(x[i]) ? "x[%zu] = %g is out of range: need |x| <= %g "
+                                               "(rescale the series)"
+                                             : "x[%zu] = %g is not finite: need finite "
+                                               "samples, |x| <= %g",
+                              i, x[i], SQW_SERIES_X_MAX),
+          -SQW_SERIES_X_MAX, SQWI_CLOSED, SQW_SERIES_X_MAX, SQWI_CLOSED);
   return SQW_OK;
 }
 
@@ -297,9 +300,10 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
       (st = sqwi_check_ptr(err, "out", out)))
     return st;
   if (discard != SQW_SERIES_DETECT && discard > n - 2)
-    return sqwi_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
-                    "discard = %zu is out of range: need discard <= n - 2 = %zu "
-                    "(or SQW_SERIES_DETECT)", discard, n - 2);
+    return sqwi_fail_range(err, sqwi_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
+                                              "discard = %zu is out of range: need discard <= "
+                                              "n - 2 = %zu (or SQW_SERIES_DETECT)", discard, n - 2),
+                          0, SQWI_CLOSED, (double)(n - 2), SQWI_CLOSED);
   size_t nfft;
   double *ws = work_alloc(n, &nfft, err);
   if (!ws) return SQW_ENOMEM;

@@ -71,7 +71,7 @@ grep -q '"beta_bins": 4,' "$tmp/pl.json" &&
   && ok || bad "ML beta of counts 16, 4, 0, 1: $(cat "$tmp/pl.json")"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmin alone"
 sq clusters --snapshot "$tmp/pl.xyz" --kmin 1 --kmax 29 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmax" "$tmp/err" && ok || bad "--kmax > N"
-sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "kmin" "$tmp/err" && ok || bad "too few bins"
+sq clusters --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 3 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^sqwell: --kmin = 2, --kmax = 3: need kmax >= kmin + 2" "$tmp/err" && ! grep -q "len" "$tmp/err" && ok || bad "too few sizes: $(cat "$tmp/err")"
 # a range the ML fit takes but the log-log one cannot (two non-empty bins of
 # three): beta, and beta_loglog null with the reason on stderr
 json --snapshot "$tmp/pl.xyz" --kmin 2 --kmax 4 >"$tmp/pl2.json" 2>"$tmp/err" &&

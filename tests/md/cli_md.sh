@@ -45,6 +45,49 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
+# text output: every value under its column, "-" where a row has none (the
+# theory table's bagnold row, which has no piece, was shifted one left)
+"$S" md $small >"$tmp/t.txt" 2>/dev/null
+"$S" --format json bagnold --gammadot 0.1 >"$tmp/b.json"
+bT=$(grep -o '"T": [^,}]*' "$tmp/b.json" | head -n 1 | sed 's/^[^:]*: //')
+awk -v bT="$bT" '/^theory:/ { on = 1; next } on && !head { for (i = 1; i <= NF; i++) col[$i] = i; n = NF; head = 1; next }
+  on && $1 == "bagnold" { found = 1; x = $(col["T_theory"]); if (NF != n || $(col["piece"]) != "-" || (x - bT)^2 > (1e-9 * bT)^2) bad = 1 }
+  END { exit !(found && !bad) }' "$tmp/t.txt" && ok || bad "the theory table's bagnold row: $(grep -A 4 '^theory:' "$tmp/t.txt")"
+# --time not a multiple of --sample: the last, shorter window is in the
+# series but not in the means (it was weighed like a whole one)
+"$S" --format json md --cells 3 --time 10.5 --sample 1 --discard 2 >"$tmp/w.json" 2>/dev/null
+"$PY" - "$tmp/w.json" <<'EOF2' && ok || bad "the short last window in the means"
+import json, sys
+d = json.load(open(sys.argv[1]))
+T = [r["T"] for r in d["series"]]
+assert len(T) == 11 and d["steady_samples"] == 8, (len(T), d["steady_samples"])
+want = sum(T[2:10]) / 8
+assert abs(d["T"] - want) <= 1e-12 * abs(want), (d["T"], want)
+EOF2
+expect_fail 2 "3 whole samples" md --cells 3 --time 3.5 --sample 1
+# a refusal names what the user typed, as typed: phi makes the default
+# gammadot too fast (it blamed gammadot alone), e = 1 rules out the default
+# T0 (it said "T0 = nan")
+expect_fail 2 "with --phi = 1e-9" --phi 1e-9 md $small
+expect_fail 2 "^sqwell: --e = 1.0000000000000001: the default T0" --e 1.0000000000000001 md $small
+grep -q nan "$tmp/err" && bad "e = 1: a nan in the message: $(cat "$tmp/err")" || ok
+# ... or under two names: "./x" and "x", a symbolic or a hard link, a frame
+# of --snapshot-every (these ran, and left one mixed file or none)
+mkdir "$tmp/al"
+expect_fail 2 "same file" md $small --ck "$tmp/al/x" --snapshot "$tmp/al/./x"
+expect_fail 2 "same file" md $small --ck "$tmp/al/x" --snapshot "$tmp/al/../al/x"
+touch "$tmp/al/t"; ln -s t "$tmp/al/sym"; ln "$tmp/al/t" "$tmp/al/hard"
+expect_fail 2 "same file" md $small --ck "$tmp/al/sym" --snapshot "$tmp/al/t"
+expect_fail 2 "same file" md $small --ck "$tmp/al/hard" --snapshot "$tmp/al/t"
+expect_fail 2 "its frames" md $small --ck "$tmp/al/f.000002" --snapshot "$tmp/al/./f" --snapshot-every 2
+[ "$(ls "$tmp/al" | tr '\n' ' ')" = "hard sym t " ] && [ ! -s "$tmp/al/t" ] && ok || bad "refused aliases left files: $(ls "$tmp/al")"
+# an output that is the file the document goes to: renamed over it, the
+# document was lost (exit 0); written in place into a pipe, mixed into it
+"$S" md $small --snapshot "$tmp/al/doc.txt" >"$tmp/al/doc.txt" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "standard\|stdout" "$tmp/err" && ok || bad "--snapshot = stdout's file: exit $rc"
+"$S" md $small --ck /dev/stdout 2>"$tmp/err" | cat >/dev/null
+grep -q "ck '/dev/stdout' is the file the output document goes to" "$tmp/err" && ok || bad "--ck /dev/stdout into a pipe: $(cat "$tmp/err")"
+"$S" md $small --snapshot /dev/null >/dev/null 2>&1 && ok || bad "--snapshot /dev/null is no clash"
 # a bad path is refused before simulating: a long run would not end soon
 start=$(date +%s)
 expect_fail 2 snapshot md --cells 3 --time 100000 --snapshot /nonexistent/x.xyz
