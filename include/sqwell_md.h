@@ -374,6 +374,67 @@ typedef struct sqw_md_result {
 SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
                        void *ctx, sqw_md_result *out, sqw_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Checkpoint and restart (docs/md.md "Checkpoint and restart")        */
+/* ------------------------------------------------------------------ */
+
+/* Writes the whole state of md (every particle, cell list, calendar,
+ * captured set, counter and running sum; md is not changed) and, when o
+ * is not NULL, the sampled run so far: o's time, sample, discard and
+ * clusters and the ns samples s[0..ns-1] (ns <= SQW_MD_MAX_SAMPLES; s may
+ * be NULL when ns = 0).  The file carries a magic, a format version, the
+ * library version, a fingerprint of the engine's layout, the byte order,
+ * the payload's length and a 64-bit checksum; it is written under a
+ * temporary name in path's folder, fsync'd and renamed onto path, so a
+ * crash or a failed write leaves any old file at path whole.  A
+ * checkpoint of N = 10^6 particles is about 290 MB and takes ~0.3-0.6 s
+ * (docs/md.md).  SQW_EINVAL (a file that cannot be written: the message
+ * names it and the system's reason), SQW_ENOMEM. */
+SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
+                                    const sqw_md_sample *s, size_t ns, const char *path,
+                                    sqw_error *err);
+
+/* A simulation from a checkpoint: advancing it gives bitwise the events,
+ * samples and sums the written one would have given.  It also holds the
+ * checkpoint's run, if any (sqw_md_checkpoint_series), until it is freed
+ * with sqw_md_free.  A file that is not a checkpoint (foreign), is
+ * shorter or longer than its header says (truncated), fails its checksum
+ * (corrupt), was written by another format version, another library
+ * version or another build's layout, or whose sizes contradict its own
+ * parameters is refused: SQW_EINVAL with a message naming the file and
+ * the reason.  *out is written on success only; SQW_ENOMEM. */
+SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err);
+
+/* The run a checkpoint carried: its options into *o (o->time = 0 when
+ * it carried none, as for a simulation made by sqw_md_new), its samples
+ * (*s, owned by md, valid until sqw_md_free; s may be NULL) and their
+ * number *ns (0 when none).  SQW_EINVAL for a NULL md or ns. */
+SQW_API int sqw_md_checkpoint_series(const sqw_md *md, sqw_md_run_opts *o,
+                                     const sqw_md_sample **s, size_t *ns, sqw_error *err);
+
+/* The parameters md runs with (T0 resolved: the Bagnold one when the
+ * default NAN was given).  SQW_EINVAL for NULL. */
+SQW_API int sqw_md_get_params(const sqw_md *md, sqw_md_params *out, sqw_error *err);
+
+/* sqw_md_run with checkpoints and restart.  from = NULL: a new run from
+ * p, exactly sqw_md_run's.  from = a simulation from
+ * sqw_md_checkpoint_read: the run it carried continues (from is used and
+ * advanced, not freed): p must equal its parameters field by field (p's
+ * T0 may be NAN: the checkpoint's rules) and o's sample, discard and
+ * clusters its run's, else SQW_EINVAL naming the field; o->time may be
+ * longer than the checkpointed run's (an extension) as long as the
+ * checkpoint's clock is on o's sample grid (then the series, the summary
+ * and every callback equal those of one run of o->time, bitwise);
+ * on_sample is called for the new samples only (k counts from the
+ * checkpoint's samples).  checkpoint != NULL: a checkpoint of the run is
+ * written there at the first sample at or after every multiple of
+ * `every` (every = 0 or INFINITY: none on the way) and at the end;
+ * every < 0 or NAN is SQW_EINVAL.  Errors as sqw_md_run's and
+ * sqw_md_checkpoint_write's. */
+SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_run_opts *o,
+                            const char *checkpoint, double every, sqw_md_sample_fn on_sample,
+                            void *ctx, sqw_md_result *out, sqw_error *err);
+
 /* A seed ensemble: the ensemble mean and its error from the scatter of
  * the seeds' means, and the seeds' calibration. */
 typedef struct sqw_md_ensemble_stat {

@@ -96,7 +96,7 @@ static void list_unlink(sqw_md *md, int32_t i) {
 /* Files i by its event time. */
 static int place(sqw_md *md, int32_t i, sqw_error *err) {
   double t = md_ev_time(&md->ev[i]), q = floor((t - md->cal_t0) * md->cal_inv_w);
-  if (q <= md->cal_cur) return heap_push(md, (md_slot){t, i}, err);
+  if (q <= md->cal_cur) return heap_push(md, (md_slot){.t = t, .i = i}, err);
   if (q < md->cal_cur + (double)md->nring) {
     list_push(md, i, -2 - (int32_t)((int64_t)q & (md->nring - 1)));
   } else {
@@ -188,7 +188,7 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
       double tmin = INFINITY;
       for (; k >= 0; k = md->cal_next[k]) tmin = fmin(tmin, md_ev_time(&md->ev[k]));
       if (!(tmin < INFINITY)) {
-        *top = (md_slot){INFINITY, -1};
+        *top = (md_slot){.t = INFINITY, .i = -1};
         return SQW_OK;
       }
       if ((st = rebuild(md, 0, err))) return st;
@@ -209,7 +209,7 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
     while (k >= 0) {
       int32_t next = md->cal_next[k];
       md->ring_count--;
-      if ((st = heap_push(md, (md_slot){md_ev_time(&md->ev[k]), k}, err))) return st;
+      if ((st = heap_push(md, (md_slot){.t = md_ev_time(&md->ev[k]), .i = k}, err))) return st;
       k = next;
     }
   }

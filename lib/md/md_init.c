@@ -294,5 +294,6 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->cal_next);
   free(md->cal_prev);
   free(md->occ);
+  free(md->ck_s);
   free(md);
 }

@@ -60,6 +60,7 @@ static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->
 typedef struct md_slot {
   double t;
   int32_t i;
+  int32_t pad;           /* 0: no uninitialised padding in a checkpoint  */
 } md_slot;
 
 /* Partners inside the well per particle: an FCC cluster puts 18 centres
@@ -112,6 +113,12 @@ struct sqw_md {
                               sqrt(T): 4 sqrt(pi) n chi_CS(phi)          */
   size_t bytes;
   int heap_ready;          /* md_predict also reschedules              */
+  /* a restored run's series (sqw_md_checkpoint_read; not engine state,
+   * not in the table of owned arrays, never written back as a pointer) */
+  sqw_md_sample *ck_s;
+  size_t ck_n;
+  sqw_md_run_opts ck_run;  /* time, sample, discard, clusters of its run */
+  int ck_has_run;
 };
 
 /* Lees-Edwards offset at time t, from the absolute time. */

@@ -79,6 +79,14 @@ SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   return SQW_OK;
 }
 
+SQW_API int sqw_md_get_params(const sqw_md *md, sqw_md_params *out, sqw_error *err) {
+  int st;
+  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))
+    return st;
+  *out = md->p;
+  return SQW_OK;
+}
+
 SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err) {
   int st;

@@ -300,24 +300,102 @@ SQW_API size_t sqw_md_run_samples(const sqw_md_run_opts *o) {
   return sqw_md_run_opts_check(o, NULL) ? 0 : run_samples(o->time, o->sample);
 }
 
-SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
-                       void *ctx, sqw_md_result *out, sqw_error *err) {
+/* A restarted run: p against the checkpoint's parameters and o against
+ * its run, field by field; the checkpoint's samples into s (n of them
+ * fit) and their number into *k0. */
+static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_run_opts *o,
+                        size_t n, sqw_md_sample *s, size_t *k0, sqw_error *err) {
+  sqw_md_params c;
+  sqw_md_run_opts r;
+  const sqw_md_sample *cs = NULL;
+  size_t ns = 0;
+  sqw_md_info f;
+  int st;
+  if ((st = sqw_md_get_params(md, &c, err)) ||
+      (st = sqw_md_checkpoint_series(md, &r, &cs, &ns, err)) || (st = sqw_md_get_info(md, &f, err)))
+    return st;
+#define DIFF(name, a, b, fmt)                                                              \
+  if ((a) != (b))                                                                          \
+    return sqw_fail_param(err, SQW_EINVAL, name, -1, (double)(a),                          \
+                          name " = " fmt " contradicts the checkpoint's " name " = " fmt,  \
+                          a, b);
+  DIFF("cells", p->cells, c.cells, "%d")
+  DIFF("phi", p->phi, c.phi, "%.17g")
+  DIFF("e", p->e, c.e, "%.17g")
+  DIFF("lambda", p->lambda, c.lambda, "%.17g")
+  DIFF("eps", p->eps, c.eps, "%.17g")
+  DIFF("gammadot", p->gammadot, c.gammadot, "%.17g")
+  if (!isnan(p->T0)) DIFF("T0", p->T0, c.T0, "%.17g")
+  DIFF("boundary", (int)p->boundary, (int)c.boundary, "%d")
+  DIFF("wall", (int)p->wall, (int)c.wall, "%d")
+  DIFF("seed", (unsigned long long)p->seed, (unsigned long long)c.seed, "%llu")
+  DIFF("cell_width", p->cell_width, c.cell_width, "%.17g")
+  DIFF("collapse_hits", p->collapse_hits, c.collapse_hits, "%.17g")
+  DIFF("collapse_time", p->collapse_time, c.collapse_time, "%.17g")
+  if (!(r.time > 0))
+    return sqw_fail(err, SQW_EINVAL, "the checkpoint carries no run (written without one): "
+                    "continue it with sqw_md_sample_next");
+  DIFF("sample", o->sample, r.sample, "%.17g")
+  DIFF("clusters", o->clusters, r.clusters, "%d")
+  if (!(isnan(o->discard) && isnan(r.discard)))
+    DIFF("discard", o->discard, r.discard, "%.17g")
+#undef DIFF
+  /* the clock on o's grid: the k0-th sample of o ends at k0 sample (the
+   * last one at time) */
+  double want = ns == 0 ? 0 : ns < n ? (double)ns * o->sample : o->time;
+  if (ns > n || f.t != want || (ns > 0 && cs[ns - 1].t != f.t))
+    return sqw_fail_param(err, SQW_EINVAL, "time", -1, o->time,
+                          "time = %.17g: the checkpoint's clock t = %.17g after %zu samples is "
+                          "not on this run's sample grid (its run had time = %.17g; a run "
+                          "continues when its time is a multiple of sample)",
+                          o->time, f.t, ns, r.time);
+  if (ns) memcpy(s, cs, ns * sizeof *s);
+  *k0 = ns;
+  return SQW_OK;
+}
+
+SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_run_opts *o,
+                            const char *checkpoint, double every, sqw_md_sample_fn on_sample,
+                            void *ctx, sqw_md_result *out, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "out", out)) || (st = sqw_check_ptr(err, "params", p)) ||
       (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
     return st;
-  size_t n = run_samples(o->time, o->sample);
+  if (!(every >= 0))
+    return sqw_fail_param(err, SQW_EINVAL, "every", -1, every,
+                          "every = %.17g is out of range: need every >= 0", every);
+  size_t n = run_samples(o->time, o->sample), k0 = 0;
   sqw_md_sample *s = malloc(n * sizeof *s);
   if (!s) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
-  sqw_md *md = NULL;
+  sqw_md *md = from;
   sqw_md_result r;
   memset(&r, 0, sizeof r);
-  if ((st = sqw_md_new(p, &md, err))) goto done;
-  for (size_t k = 0; k < n && !st; k++) {
+  if (from) st = resume_check(from, p, o, n, s, &k0, err);
+  else st = sqw_md_new(p, &md, err);
+  if (st) goto done;
+  /* checkpoints at the first sample at or after each multiple of every */
+  double tol = 1e-9 * o->time, next_ck = INFINITY;
+  int on_way = checkpoint && every > 0 && isfinite(every);
+  if (on_way) {
+    double t = k0 ? s[k0 - 1].t + tol : 0;
+    next_ck = (floor(t / every) + 1) * every;
+  }
+  for (size_t k = k0; k < n && !st; k++) {
     double t = k + 1 == n ? o->time : (double)(k + 1) * o->sample;
     if ((st = sqw_md_sample_next(md, p, t, o->clusters, NULL, &s[k], err))) break;
-    if (on_sample && (st = on_sample(ctx, md, &s[k], k)))
+    if (on_sample && (st = on_sample(ctx, md, &s[k], k))) {
       st = sqw_fail(err, st, "stopped by the sample callback at t = %.17g", t);
+      break;
+    }
+    if (checkpoint && (k + 1 == n || s[k].t >= next_ck - tol)) {
+      if ((st = sqw_md_checkpoint_write(md, o, s, k + 1, checkpoint, err))) break;
+      if (on_way) {
+        /* the next multiple after this sample, in one step */
+        double lim = s[k].t + tol;
+        next_ck = (floor(lim / every) + 1) * every;
+        if (!(next_ck > lim)) next_ck = nextafter(lim, INFINITY);
+      }
+    }
   }
   if (st) goto done;
   sqw_md_summary_opts so;
@@ -327,7 +405,12 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
   sqw_md_get_info(md, &r.info, NULL);
   *out = r;
 done:
-  sqw_md_free(md);
+  if (!from) sqw_md_free(md);
   free(s);
   return st;
+}
+
+SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
+                       void *ctx, sqw_md_result *out, sqw_error *err) {
+  return sqw_md_run_from(NULL, p, o, NULL, 0, on_sample, ctx, out, err);
 }

@@ -48,6 +48,7 @@ sqw_model *test_model(double e, double lambda, double phi,
 
 void suite_series(void); /* test_series.c */
 void suite_md_sample(void), suite_md_ensemble(void), suite_md_calib(void); /* test_sample.c */
+void suite_md_checkpoint(void); /* test_md_checkpoint.c */
 
 /* Registration: one line per suite. */
 static const struct { const char *name; void (*run)(void); } suites[] = {
@@ -76,6 +77,7 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"md_ensemble", suite_md_ensemble},
     {"md_calib", suite_md_calib},
     {"md_exact", suite_md_exact},
+    {"md_checkpoint", suite_md_checkpoint},
 };
 
 /* The suites whose checks all compare the library with itself (fast path

@@ -1,0 +1,442 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test_md_checkpoint.c - checkpoint and restart (docs/md.md "Checkpoint
+ * and restart"): a restored simulation continues bitwise like the one
+ * that never stopped (state, counters, sums, window; Lees-Edwards, walls
+ * and periodic; hard spheres and the square well), a restarted sampled
+ * run gives the uninterrupted run's series and summary, and every bad
+ * file (foreign, truncated, corrupt, longer, another format or library
+ * version or layout) is refused naming it; a failed write leaves the old
+ * checkpoint whole and no temporary file behind. */
+#include <dirent.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "harness.h"
+#include "md/md_internal.h"
+
+#define BUDGET 50000000u
+
+static char dir[64];
+
+static void path_in(char *buf, size_t n, const char *name) {
+  snprintf(buf, n, "%s/%s", dir, name);
+}
+
+static unsigned char *slurp(const char *path, size_t *n) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return NULL;
+  fseek(fp, 0, SEEK_END);
+  long len = ftell(fp);
+  fseek(fp, 0, SEEK_SET);
+  unsigned char *b = malloc(len > 0 ? (size_t)len : 1);
+  if (b && fread(b, 1, (size_t)len, fp) != (size_t)len) free(b), b = NULL;
+  fclose(fp);
+  *n = (size_t)len;
+  return b;
+}
+
+static void spit(const char *path, const void *b, size_t n) {
+  FILE *fp = fopen(path, "wb");
+  if (!fp) return;
+  fwrite(b, 1, n, fp);
+  fclose(fp);
+}
+
+/* Everything observable of a simulation, for a bitwise comparison. */
+typedef struct snap {
+  double *x;
+  sqw_md_info info;
+  sqw_md_energy E;
+  sqw_md_window w;
+} snap;
+
+static void take(const sqw_md *md, snap *s) {
+  sqw_md_get_info(md, &s->info, NULL);
+  s->x = malloc(6 * s->info.n * sizeof *s->x);
+  sqw_md_get_state(md, s->x, s->x + 3 * s->info.n, NULL);
+  memset(&s->E, 0, sizeof s->E);
+  memset(&s->w, 0, sizeof s->w);
+  sqw_md_get_energy(md, &s->E, NULL);
+  sqw_md_get_window(md, &s->w, NULL);
+}
+
+static int same(const snap *a, const snap *b) {
+  return a->info.n == b->info.n && memcmp(&a->info, &b->info, sizeof a->info) == 0 &&
+         memcmp(a->x, b->x, 6 * a->info.n * sizeof *a->x) == 0 &&
+         memcmp(&a->E, &b->E, sizeof a->E) == 0 && memcmp(&a->w, &b->w, sizeof a->w) == 0;
+}
+
+/* 0 - t1, checkpoint, t1 - t2 against a restore continued to t2 and a run
+ * that never wrote a checkpoint. */
+static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2) {
+  char ck[128];
+  path_in(ck, sizeof ck, "engine.ck");
+  sqw_md *a = NULL, *b = NULL, *c = NULL;
+  sqw_error err = {0};
+  CHECK_OK(sqw_md_new(&p, &a, &err));
+  CHECK_OK(sqw_md_new(&p, &c, &err));
+  if (!a || !c) return;
+  CHECK_OK(sqw_md_advance(a, t1, BUDGET, &err));
+  sqw_md_window_reset(a); /* a window that straddles the checkpoint */
+  CHECK_OK(sqw_md_advance(a, t1 + 0.5 * (t2 - t1) * 0.1, BUDGET, &err));
+  int st = sqw_md_checkpoint_write(a, NULL, NULL, 0, ck, &err);
+  CHECK(st == SQW_OK, "%s: write: %s", what, err.message);
+  st = sqw_md_checkpoint_read(ck, &b, &err);
+  CHECK(st == SQW_OK, "%s: read: %s", what, err.message);
+  if (!b) goto out;
+  snap s0a, s0b;
+  take(a, &s0a), take(b, &s0b);
+  CHECK(same(&s0a, &s0b), "%s: the restored state differs at the checkpoint", what);
+  CHECK_OK(sqw_md_advance(a, t2, BUDGET, &err));
+  CHECK_OK(sqw_md_advance(b, t2, BUDGET, &err));
+  sqw_md_advance(c, t1, BUDGET, NULL);
+  sqw_md_window_reset(c);
+  sqw_md_advance(c, t1 + 0.5 * (t2 - t1) * 0.1, BUDGET, NULL);
+  sqw_md_advance(c, t2, BUDGET, NULL);
+  snap sa, sb, sc;
+  take(a, &sa), take(b, &sb), take(c, &sc);
+  uint64_t ev = 0;
+  for (int k = 0; k < SQW_MD_EV_STALE; k++) ev += sb.info.events[k];
+  /* the run must have done something after the checkpoint */
+  CHECK(ev > s0b.info.events[0] + 1000, "%s: too few events (%llu)", what,
+        (unsigned long long)ev);
+  CHECK(same(&sa, &sb), "%s: the restored run differs from the uninterrupted one at t = %g",
+        what, t2);
+  CHECK(memcmp(sa.x, sc.x, 6 * sa.info.n * sizeof *sa.x) == 0 &&
+            memcmp(sa.info.events, sc.info.events, sizeof sa.info.events) == 0,
+        "%s: writing a checkpoint changed the run", what);
+  /* and the conservation law holds across the restart: K + U - (K0 + U0)
+   * = -work - dissipated + wall_work (the restored K0 + U0 and sums) */
+  double lhs = sb.E.K + sb.E.U, rhs = -sb.E.work - sb.E.dissipated + sb.E.wall_work;
+  sqw_md_energy e0 = {0};
+  sqw_md *f = NULL;
+  sqw_md_new(&p, &f, NULL);
+  if (f) sqw_md_get_energy(f, &e0, NULL);
+  sqw_md_free(f);
+  double K0U0 = e0.K + e0.U;
+  CHECK(fabs(lhs - K0U0 - rhs) <= 1e-9 * (fabs(K0U0) + fabs(lhs) + 1),
+        "%s: energy balance after the restart: %.17g vs %.17g", what, lhs - K0U0, rhs);
+  free(sa.x), free(sb.x), free(sc.x);
+  free(s0a.x), free(s0b.x);
+out:
+  sqw_md_free(a), sqw_md_free(b), sqw_md_free(c);
+  unlink(ck);
+}
+
+static void bitwise(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.05, p.T0 = 1, p.gammadot = 0.5;
+  bitwise_case("lees-edwards, square well", p, 5, 12);
+  p.eps = 0;
+  bitwise_case("lees-edwards, hard spheres", p, 5, 12);
+  p.boundary = SQW_MD_WALLS;
+  bitwise_case("walls, hard spheres", p, 5, 12);
+  p.eps = 1;
+  bitwise_case("walls, square well", p, 5, 12);
+  p.boundary = SQW_MD_PERIODIC, p.gammadot = 0, p.e = 1;
+  bitwise_case("periodic, square well, elastic", p, 5, 12);
+  p.eps = 0, p.e = 0.9;
+  bitwise_case("periodic, hard spheres", p, 5, 12);
+}
+
+/* The sampled run: sqw_md_run over 0-40 against 0-20 with a checkpoint
+ * and sqw_md_run_from to 40; every sample and the summary bitwise. */
+typedef struct rec { sqw_md_sample s[64]; size_t n, first; } rec;
+
+static int record(void *ctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
+  (void)md;
+  rec *r = ctx;
+  if (r->n == 0) r->first = k;
+  if (k < 64) r->s[k] = *s;
+  r->n++;
+  return 0;
+}
+
+static void sampled(void) {
+  char ck[128];
+  path_in(ck, sizeof ck, "run.ck");
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.05, p.gammadot = 0.5; /* T0 the Bagnold one */
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 40, o.sample = 1;
+  rec full = {0}, part = {0}, rest = {0};
+  sqw_md_result rf, rp, rr;
+  sqw_error err = {0};
+  CHECK_OK(sqw_md_run(&p, &o, record, &full, &rf, &err));
+  sqw_md_run_opts h = o;
+  h.time = 20;
+  int st = sqw_md_run_from(NULL, &p, &h, ck, 7, record, &part, &rp, &err);
+  CHECK(st == SQW_OK, "run to 20 with checkpoints: %s", err.message);
+  sqw_md *md = NULL;
+  st = sqw_md_checkpoint_read(ck, &md, &err);
+  CHECK(st == SQW_OK, "read: %s", err.message);
+  if (!md) return;
+  sqw_md_run_opts co;
+  const sqw_md_sample *cs = NULL;
+  size_t ns = 0;
+  CHECK_OK(sqw_md_checkpoint_series(md, &co, &cs, &ns, &err));
+  CHECK(ns == 20 && co.time == 20 && co.sample == 1 && isnan(co.discard) && co.clusters == 1,
+        "the checkpoint's run: %zu samples, time %g", ns, co.time);
+  CHECK(ns == 20 && memcmp(cs, full.s, 20 * sizeof *cs) == 0,
+        "the checkpoint's series is not the first 20 samples");
+  /* contradicting the checkpoint: refused, naming the field */
+  sqw_md_params q = p;
+  q.seed = 2;
+  st = sqw_md_run_from(md, &q, &o, NULL, 0, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "seed") == 0, "a different seed: %d %s", st,
+        err.message);
+  q = p, q.cells = 3;
+  st = sqw_md_run_from(md, &q, &o, NULL, 0, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "cells") == 0, "different cells: %s", err.message);
+  sqw_md_run_opts oo = o;
+  oo.sample = 2;
+  st = sqw_md_run_from(md, &p, &oo, NULL, 0, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "sample") == 0, "a different sample: %s",
+        err.message);
+  oo = o, oo.time = 10;
+  st = sqw_md_run_from(md, &p, &oo, NULL, 0, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "time") == 0, "a time before the clock: %s",
+        err.message);
+  st = sqw_md_run_from(md, &p, &o, NULL, -1, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "every") == 0, "every < 0: %s", err.message);
+  /* the refusals did not move it: the continuation */
+  st = sqw_md_run_from(md, &p, &o, NULL, 0, record, &rest, &rr, &err);
+  CHECK(st == SQW_OK, "run from the checkpoint to 40: %s", err.message);
+  CHECK(rest.n == 20 && rest.first == 20, "the callback saw %zu samples from %zu", rest.n,
+        rest.first);
+  CHECK(memcmp(rest.s + 20, full.s + 20, 20 * sizeof *rest.s) == 0,
+        "the restarted samples differ from the uninterrupted run's");
+  CHECK(memcmp(&rr.summary, &rf.summary, sizeof rr.summary) == 0,
+        "the restarted summary differs from the uninterrupted run's");
+  CHECK(memcmp(&rr.info, &rf.info, sizeof rr.info) == 0, "the final info differs");
+  sqw_md_free(md);
+  /* a simulation that carries no run cannot continue one */
+  sqw_md *fresh = NULL;
+  sqw_md_new(&p, &fresh, NULL);
+  if (fresh) {
+    CHECK_OK(sqw_md_checkpoint_series(fresh, &co, &cs, &ns, &err));
+    CHECK(ns == 0 && co.time == 0 && cs == NULL, "a new simulation carries no run");
+    CHECK_OK(sqw_md_checkpoint_write(fresh, NULL, NULL, 0, ck, &err));
+    sqw_md_free(fresh);
+    fresh = NULL;
+    CHECK_OK(sqw_md_checkpoint_read(ck, &fresh, &err));
+    st = fresh ? sqw_md_run_from(fresh, &p, &o, NULL, 0, NULL, NULL, &rr, &err) : -1;
+    CHECK(st == SQW_EINVAL && strstr(err.message, "no run"), "no run: %s", err.message);
+    sqw_md_free(fresh);
+  }
+  unlink(ck);
+}
+
+/* Every bad file refused, the message naming it and the reason. */
+static void expect_refused(const char *path, const char *why, const char *what) {
+  sqw_md *md = NULL;
+  sqw_error err = {0};
+  int st = sqw_md_checkpoint_read(path, &md, &err);
+  CHECK(st == SQW_EINVAL && md == NULL && strstr(err.message, path) &&
+            strstr(err.message, why),
+        "%s: status %d, message '%s' (want '%s')", what, st, err.message, why);
+  sqw_md_free(md);
+}
+
+static void refusals(void) {
+  char ck[128], bad[128];
+  path_in(ck, sizeof ck, "good.ck");
+  path_in(bad, sizeof bad, "bad.ck");
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 3, p.phi = 0.05, p.T0 = 1, p.gammadot = 0.5;
+  sqw_md *md = NULL;
+  sqw_md_new(&p, &md, NULL);
+  if (!md) return;
+  sqw_md_advance(md, 2, BUDGET, NULL);
+  sqw_md_sample s[3];
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  for (int k = 0; k < 3; k++) sqw_md_sample_next(md, &p, 3 + k, 1, NULL, &s[k], NULL);
+  CHECK_OK(sqw_md_checkpoint_write(md, &o, s, 3, ck, NULL));
+  sqw_md_free(md);
+  size_t n = 0;
+  unsigned char *b = slurp(ck, &n);
+  if (!b) return;
+  CHECK(n > 64 + sizeof(sqw_md), "the file has %zu bytes", n);
+  /* the good one reads */
+  md = NULL;
+  CHECK_OK(sqw_md_checkpoint_read(ck, &md, NULL));
+  sqw_md_free(md);
+  /* foreign: text, an empty file, a file of another program */
+  spit(bad, "t,T,eta\n0,1,2\n", 14);
+  expect_refused(bad, "not a checkpoint", "a CSV file");
+  spit(bad, "", 0);
+  expect_refused(bad, "not a checkpoint", "an empty file");
+  unsigned char *c = malloc(n);
+  memcpy(c, b, n);
+  c[0] ^= 0x20;
+  spit(bad, c, n);
+  expect_refused(bad, "not a checkpoint", "a changed magic");
+  /* truncated anywhere */
+  size_t cuts[] = {4, 63, 64, 65, 64 + sizeof(sqw_md) / 2, n / 2, n - 8, n - 1};
+  for (size_t i = 0; i < sizeof cuts / sizeof cuts[0]; i++) {
+    spit(bad, b, cuts[i]);
+    char what[64];
+    snprintf(what, sizeof what, "cut at %zu of %zu bytes", cuts[i], n);
+    expect_refused(bad, cuts[i] < 8 ? "not a checkpoint" : "truncated", what);
+  }
+  /* longer than written */
+  memcpy(c, b, n);
+  unsigned char *l = malloc(n + 1);
+  memcpy(l, b, n);
+  l[n] = 0;
+  spit(bad, l, n + 1);
+  expect_refused(bad, "longer than written", "one byte appended");
+  free(l);
+  /* a bit flipped anywhere in the payload: the checksum (or, in the sizes,
+   * the consistency checks) refuse it */
+  unsigned seed = 12345;
+  for (int i = 0; i < 40; i++) {
+    seed = seed * 1103515245u + 12345u;
+    size_t pos = 64 + (size_t)(seed >> 8) % (n - 64);
+    int bit = (int)(seed >> 4) & 7;
+    memcpy(c, b, n);
+    c[pos] ^= (unsigned char)(1u << bit);
+    spit(bad, c, n);
+    sqw_md *m2 = NULL;
+    sqw_error err = {0};
+    int st = sqw_md_checkpoint_read(bad, &m2, &err);
+    CHECK(st == SQW_EINVAL && m2 == NULL && strstr(err.message, bad),
+          "bit %d of byte %zu flipped: status %d '%s'", bit, pos, st, err.message);
+    sqw_md_free(m2);
+  }
+  /* and in the last byte, the first payload byte, the checksum itself */
+  size_t at[] = {64, n - 1, 48};
+  for (size_t i = 0; i < 3; i++) {
+    memcpy(c, b, n);
+    c[at[i]] ^= 1;
+    spit(bad, c, n);
+    expect_refused(bad, i < 2 ? "" : "corrupt", "a flipped bit at a boundary");
+  }
+  memcpy(c, b, n);
+  c[48] ^= 1;
+  spit(bad, c, n);
+  expect_refused(bad, "corrupt", "the checksum field flipped");
+  /* header fields: format version (offset 8), byte order (12), library
+   * version (16), layout (32), length (40) */
+  memcpy(c, b, n);
+  c[8] ^= 2;
+  spit(bad, c, n);
+  expect_refused(bad, "format version", "another format version");
+  memcpy(c, b, n);
+  uint32_t order;
+  memcpy(&order, c + 12, 4);
+  order = ((order & 0xff) << 24) | ((order & 0xff00) << 8) | ((order >> 8) & 0xff00) | (order >> 24);
+  memcpy(c + 12, &order, 4);
+  spit(bad, c, n);
+  expect_refused(bad, "byte order", "the other byte order");
+  memcpy(c, b, n);
+  memset(c + 16, 0, 16);
+  memcpy(c + 16, "0.3.9", 5);
+  spit(bad, c, n);
+  expect_refused(bad, "written by libsqwell 0.3.9", "another library version");
+  memcpy(c, b, n);
+  c[33] ^= 0x10;
+  spit(bad, c, n);
+  expect_refused(bad, "layout", "another layout");
+  memcpy(c, b, n);
+  c[40] ^= 0x08;
+  spit(bad, c, n);
+  expect_refused(bad, "truncated", "a length that says more");
+  /* a missing file */
+  char none[160];
+  path_in(none, sizeof none, "none/such.ck");
+  expect_refused(none, "cannot open", "a missing file");
+  free(c);
+  free(b);
+  unlink(bad);
+  unlink(ck);
+}
+
+static int count_tmp(void) {
+  DIR *d = opendir(dir);
+  int k = 0;
+  struct dirent *e;
+  while (d && (e = readdir(d)))
+    if (strstr(e->d_name, ".tmp-")) k++;
+  if (d) closedir(d);
+  return k;
+}
+
+/* A write that fails half-way (the file size limit, in a child) leaves
+ * the old checkpoint bitwise as it was and no temporary file. */
+static void failed_write(void) {
+  char ck[128];
+  path_in(ck, sizeof ck, "keep.ck");
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.05, p.T0 = 1;
+  sqw_md *md = NULL;
+  sqw_md_new(&p, &md, NULL);
+  if (!md) return;
+  CHECK_OK(sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, NULL));
+  size_t n0 = 0;
+  unsigned char *old = slurp(ck, &n0);
+  sqw_md_advance(md, 3, BUDGET, NULL);
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid == 0) {
+    signal(SIGXFSZ, SIG_IGN);
+    struct rlimit rl = {n0 / 2, n0 / 2};
+    setrlimit(RLIMIT_FSIZE, &rl);
+    sqw_error err = {0};
+    int st = sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, &err);
+    _exit(st == SQW_EINVAL && strstr(err.message, ck) && strstr(err.message, "old file") ? 0
+                                                                                        : 1);
+  }
+  int ws = 0;
+  waitpid(pid, &ws, 0);
+  CHECK(WIFEXITED(ws) && WEXITSTATUS(ws) == 0, "the failing write did not report SQW_EINVAL");
+  size_t n1 = 0;
+  unsigned char *now = slurp(ck, &n1);
+  CHECK(old && now && n0 == n1 && memcmp(old, now, n0) == 0,
+        "the old checkpoint changed under a failed write");
+  CHECK(count_tmp() == 0, "a temporary file was left behind");
+  /* the new one, when the write can finish, replaces it and reads back */
+  CHECK_OK(sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, NULL));
+  sqw_md *r = NULL;
+  CHECK_OK(sqw_md_checkpoint_read(ck, &r, NULL));
+  sqw_md_info fi = {0};
+  if (r) sqw_md_get_info(r, &fi, NULL);
+  CHECK(fi.t == 3, "the replaced checkpoint is at t = %g, want 3", fi.t);
+  /* a folder that does not exist */
+  char none[160];
+  path_in(none, sizeof none, "none/such.ck");
+  sqw_error err = {0};
+  int st = sqw_md_checkpoint_write(md, NULL, NULL, 0, none, &err);
+  CHECK(st == SQW_EINVAL && strstr(err.message, none), "a missing folder: %s", err.message);
+  CHECK(sqw_md_checkpoint_write(md, NULL, NULL, 1, ck, NULL) == SQW_EINVAL, "ns = 1, s NULL");
+  CHECK(sqw_md_checkpoint_write(NULL, NULL, NULL, 0, ck, NULL) == SQW_EINVAL, "md NULL");
+  CHECK(sqw_md_checkpoint_read(NULL, &r, NULL) == SQW_EINVAL, "path NULL");
+  sqw_md_free(r);
+  sqw_md_free(md);
+  free(old), free(now);
+  unlink(ck);
+}
+
+void suite_md_checkpoint(void) {
+  snprintf(dir, sizeof dir, "/tmp/sqw_ck_XXXXXX");
+  if (!mkdtemp(dir)) {
+    CHECK(0, "cannot make a temporary folder");
+    return;
+  }
+  bitwise();
+  sampled();
+  refusals();
+  failed_write();
+  rmdir(dir);
+}
