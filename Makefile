@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate
+        print-version python-check bench-md bench-ckpt validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate
 
 all: lib cli
 
@@ -74,6 +74,7 @@ help:
 	@echo "make bench    plain against fast path, one run, ratios (about a minute)"
 	@echo "make bench-fmt the CLI's %g formatter against snprintf (seconds)"
 	@echo "make bench-md MD engine speed, paper's system, N = 1372 ... 7e5 (LARGE=1: 1e6)"
+	@echo "make bench-ckpt checkpoint write and read at N = 10^6 (seconds)"
 	@echo "make bench-peer MD engine against Smallenburg's EDMD codes (about 10 min)"
 	@echo "make validate long MD validation runs and theory beside simulation (minutes)"
 	@echo "make paper    the paper's simulation section into build/paper/ (~11 min; QUICK=1: ~20 s; docs/paper.md)"
@@ -121,6 +122,17 @@ $(BENCH_FMT): bench/bench_fmt.c cli/fmt.c cli/fmt.h
 bench-fmt:
 	@$(MAKE) --no-print-directory $(BENCH_FMT) >/dev/null
 	@./$(BENCH_FMT)
+
+# Checkpoint write and read at N = 10^6 (docs/md.md "Checkpoint and restart").
+BENCH_CKPT := $(B)/bench/bench_ckpt
+$(BENCH_CKPT): bench/bench_ckpt.c $(STATIC) $(HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
+CK ?= $(B)/bench/ck.bin
+K ?= 63
+bench-ckpt:
+	@$(MAKE) --no-print-directory $(BENCH_CKPT) >/dev/null
+	@./$(BENCH_CKPT) $(CK) $(K)
 
 BENCH_MD := $(B)/bench/bench_md
 $(BENCH_MD): bench/bench_md.c $(STATIC) $(HDR)

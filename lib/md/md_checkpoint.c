@@ -11,7 +11,8 @@
  *     u64 payload length | u64 checksum of the payload | u64 0
  *   payload:
  *     the struct sqw_md, its pointers zeroed;
- *     for each entry of md_arrays, in order: u64 count, count elements;
+ *     for each entry of md_arrays, in order: u64 count, count elements
+ *     (a packed array row by row: row i's first ncap[i] slots);
  *     the run: 3 doubles (time, sample, discard), u64 clusters, u64 has_run,
  *     u64 ns, ns sqw_md_sample.
  * Checksum: FNV-1a 64 over the payload taken as 8-byte words (the tail
@@ -37,7 +38,7 @@
 /* ---- the table of owned arrays ---------------------------------------- */
 
 /* How many elements an array holds, from the struct's own sizes. */
-enum { CK_N, CK_NBUCKET, CK_NC2, CK_CAP, CK_NHEAP, CK_HEAP_CAP, CK_NRING, CK_OCC };
+enum { CK_N, CK_NBUCKET, CK_NC2, CK_CAP, CK_CAP_USED, CK_NHEAP, CK_HEAP_CAP, CK_NRING, CK_OCC };
 
 static size_t ck_count(const sqw_md *md, int kind) {
   size_t n = md->n, nc = md->nc > 0 ? (size_t)md->nc : 0;
@@ -46,6 +47,11 @@ static size_t ck_count(const sqw_md *md, int kind) {
     case CK_NBUCKET: return md->nbucket > 0 ? (size_t)md->nbucket : 0;
     case CK_NC2: return nc * nc;
     case CK_CAP: return n * (md->maxcap > 0 ? (size_t)md->maxcap : 0);
+    case CK_CAP_USED: { /* the rows' used slots (0 before ncap is known) */
+      size_t u = 0;
+      for (size_t i = 0; md->ncap && i < n; i++) u += md->ncap[i];
+      return u;
+    }
     case CK_NHEAP: return md->nheap > 0 ? (size_t)md->nheap : 0;
     case CK_HEAP_CAP: return md->heap_cap > 0 ? (size_t)md->heap_cap : 0;
     case CK_NRING: return md->nring > 0 ? (size_t)md->nring : 0;
@@ -58,10 +64,14 @@ typedef struct md_array {
   const char *name;
   size_t off, size; /* offset of the pointer member, element size */
   int count, cap;   /* elements stored, elements allocated (ck_count) */
+  int packed;       /* 1: rows of maxcap slots, row i's first ncap[i] stored */
 } md_array;
 
 #define MD_ARRAY(member, count, cap) \
-  {#member, offsetof(sqw_md, member), sizeof *((sqw_md *)0)->member, count, cap}
+  {#member, offsetof(sqw_md, member), sizeof *((sqw_md *)0)->member, count, cap, 0}
+/* the captured partners: most rows are nearly empty (ncap precedes it) */
+#define MD_PACKED(member, count, cap) \
+  {#member, offsetof(sqw_md, member), sizeof *((sqw_md *)0)->member, count, cap, 1}
 
 /* EVERY array that struct sqw_md owns, once (a new array is one line
  * here; its allocation stays in sqw_md_new).  The checkpoint stores each
@@ -72,7 +82,7 @@ static const md_array md_arrays[] = {
     MD_ARRAY(head, CK_NBUCKET, CK_NBUCKET),
     MD_ARRAY(ihead, CK_NC2, CK_NC2),
     MD_ARRAY(ncap, CK_N, CK_N),
-    MD_ARRAY(cap, CK_CAP, CK_CAP),
+    MD_PACKED(cap, CK_CAP_USED, CK_CAP),
     MD_ARRAY(heap, CK_NHEAP, CK_HEAP_CAP),
     MD_ARRAY(ring, CK_NRING, CK_NRING),
     MD_ARRAY(cal_where, CK_N, CK_N),
@@ -181,6 +191,7 @@ static uint64_t layout_fingerprint(void) {
   for (size_t k = 0; k < MD_NARRAYS; k++) {
     const md_array *a = &md_arrays[k];
     sum_word(&c, a->off), sum_word(&c, a->size), sum_word(&c, (uint64_t)a->count);
+    sum_word(&c, (uint64_t)a->cap), sum_word(&c, (uint64_t)a->packed);
     sum_add(&c, a->name, strlen(a->name));
   }
   return sum_end(&c);
@@ -212,15 +223,16 @@ static uint64_t payload_length(const sqw_md *md, size_t ns) {
 
 /* ---- writing ------------------------------------------------------------ */
 
+#define CK_BUF ((size_t)1 << 20)
 typedef struct ck_out {
   int fd;
   ck_sum sum;
   int failed; /* errno of the first failed write, or 0 */
+  char *buf;  /* CK_BUF bytes: small pieces are gathered here */
+  size_t nbuf;
 } ck_out;
 
-static void out_put(ck_out *o, const void *data, size_t n) {
-  sum_add(&o->sum, data, n);
-  const char *b = data;
+static void out_raw(ck_out *o, const char *b, size_t n) {
   while (n && !o->failed) {
     ssize_t w = write(o->fd, b, n > ((size_t)1 << 30) ? (size_t)1 << 30 : n);
     if (w < 0 && errno == EINTR) continue;
@@ -230,6 +242,29 @@ static void out_put(ck_out *o, const void *data, size_t n) {
     }
     b += w, n -= (size_t)w;
   }
+}
+
+static void out_flush(ck_out *o) {
+  out_raw(o, o->buf, o->nbuf);
+  o->nbuf = 0;
+}
+
+static void out_put(ck_out *o, const void *data, size_t n) {
+  sum_add(&o->sum, data, n);
+  if (o->nbuf + n > CK_BUF) out_flush(o);
+  if (n >= CK_BUF) out_raw(o, data, n);
+  else memcpy(o->buf + o->nbuf, data, n), o->nbuf += n;
+}
+
+/* An array's stored elements (a packed one row by row). */
+static void out_array(ck_out *o, const sqw_md *md, const md_array *a) {
+  const char *p = array_get(md, a);
+  if (!a->packed) {
+    out_put(o, p, ck_count(md, a->count) * a->size);
+    return;
+  }
+  size_t row = (size_t)md->maxcap * a->size;
+  for (size_t i = 0; i < md->n; i++) out_put(o, p + i * row, md->ncap[i] * a->size);
 }
 
 /* The folder of path, for the temporary name and the fsync after the
@@ -264,11 +299,15 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
     return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's name");
   }
   snprintf(tmp, plen + 16, "%s.tmp-XXXXXX", path);
-  ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0};
+  ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, malloc(CK_BUF), 0};
+  if (!out.buf) {
+    free(tmp), free(dir);
+    return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
+  }
   if ((out.fd = mkstemp(tmp)) < 0) {
     st = sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create a temporary file in '%s' (%s)",
                   path, dir, strerror(errno));
-    free(tmp), free(dir);
+    free(tmp), free(dir), free(out.buf);
     return st;
   }
   ck_header h;
@@ -287,7 +326,7 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
     const md_array *a = &md_arrays[k];
     uint64_t cnt = ck_count(md, a->count);
     out_put(&out, &cnt, sizeof cnt);
-    out_put(&out, array_get(md, a), (size_t)cnt * a->size);
+    out_array(&out, md, a);
   }
   ck_run run = {0};
   if (o) run.time = o->time, run.sample = o->sample, run.discard = o->discard;
@@ -295,6 +334,8 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   run.ns = ns;
   out_put(&out, &run, sizeof run);
   if (ns) out_put(&out, s, ns * sizeof *s);
+  out_flush(&out);
+  free(out.buf);
   h.checksum = sum_end(&out.sum);
   if (!out.failed && pwrite(out.fd, &h, sizeof h, 0) != (ssize_t)sizeof h)
     out.failed = errno ? errno : EIO;
@@ -439,7 +480,14 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
                       a->name);
     }
     array_set(md, a, p);
-    if (in_get(&in, p, (size_t)cnt * a->size)) bad = "truncated";
+    if (!a->packed) {
+      if (in_get(&in, p, (size_t)cnt * a->size)) bad = "truncated";
+      continue;
+    }
+    size_t row = (size_t)md->maxcap * a->size;
+    for (size_t i = 0; i < md->n && !bad; i++)
+      if (md->ncap[i] > md->maxcap) bad = "a row count exceeds its capacity";
+      else if (in_get(&in, (char *)p + i * row, md->ncap[i] * a->size)) bad = "truncated";
   }
   ck_run run = {0};
   if (!bad && in_get(&in, &run, sizeof run)) bad = "truncated";

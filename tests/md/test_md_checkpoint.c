@@ -349,7 +349,10 @@ static void refusals(void) {
   spit(bad, c, n);
   expect_refused(bad, "layout", "another layout");
   memcpy(c, b, n);
-  c[40] ^= 0x08;
+  uint64_t len;
+  memcpy(&len, c + 40, 8);
+  len += 8;
+  memcpy(c + 40, &len, 8);
   spit(bad, c, n);
   expect_refused(bad, "truncated", "a length that says more");
   /* a missing file */
