@@ -32,9 +32,12 @@ typedef struct md_args {
   long long cells, seed, seeds, jobs;
   int boundary, wall, eps; /* eps: the index of its word, which is its value */
   const char *snapshot, *ck;
+  const char *checkpoint, *restart; /* checkpoint and restart */
+  double ck_every;
 } md_args;
 /* the options that messages quote (their place in md_opts) */
 enum { MD_TIME = 5, MD_DISCARD, MD_SAMPLE, MD_SEED, MD_SEEDS, MD_JOBS };
+enum { MD_CHECKPOINT = 15, MD_CK_EVERY, MD_RESTART };
 static const opt_spec md_opts[] = {
     {.name = "gammadot", OPT_NUM(md_args, gammadot), .lo = 0, .hi = HUGE_VAL, .meta = "G",
      .help = "shear rate (default 0.1; periodic: 0)"},
@@ -66,6 +69,12 @@ static const opt_spec md_opts[] = {
      .hi = HUGE_VAL, .meta = "dt", .help = "also a frame FILE.000001, ... every dt"},
     {.name = "ck", OPT_STR(md_args, ck), .meta = "FILE",
      .help = "c_k at every sample time, CSV t,k,n_k,c_k"},
+    [MD_CHECKPOINT] = {.name = "checkpoint", OPT_STR(md_args, checkpoint), .meta = "FILE",
+                       .help = "checkpoint of the run at the end (and every --checkpoint-every)"},
+    [MD_CK_EVERY] = {.name = "checkpoint-every", OPT_NUM(md_args, ck_every), .lo = 0, .lo_open = 1,
+                     .hi = HUGE_VAL, .meta = "dt", .help = "also a checkpoint every dt on the way"},
+    [MD_RESTART] = {.name = "restart", OPT_STR(md_args, restart), .meta = "FILE",
+                    .help = "continue the run of a checkpoint (same options; --time may grow)"},
 };
 
 static const char *bc_name(sqw_md_boundary b) {
@@ -77,6 +86,8 @@ typedef struct md_run {
   sqw_md_run_opts o;
   double snap_every;
   const char *snapshot, *ck;
+  const char *checkpoint, *restart;
+  double ck_every; /* 0: at the end only */
   size_t seeds;
   int jobs;
 } md_run;
@@ -85,6 +96,43 @@ typedef struct md_run {
 static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
   snprintf(buf, n, "--%s = %s%s", md_opts[i].name, opt_text(cx, i),
            cx->given[i].name ? "" : " (the default)");
+}
+
+/* --checkpoint, --checkpoint-every, --restart against the rest. */
+static int read_ck_options(cli_ctx *cx, const md_run *run) {
+  if (run->ck_every > 0 && !run->checkpoint) {
+    fprintf(stderr, "sqwell: --checkpoint-every needs --checkpoint FILE\n");
+    return EXIT_USAGE;
+  }
+  if (run->seeds > 1 && (run->checkpoint || run->restart)) {
+    fprintf(stderr, "sqwell: --seeds %s: --checkpoint and --restart belong to one run\n",
+            opt_text(cx, MD_SEEDS));
+    return EXIT_USAGE;
+  }
+  if (run->checkpoint) {
+    /* its folder must take the temporary file: refused before simulating */
+    const char *sl = strrchr(run->checkpoint, '/');
+    size_t n = sl ? (size_t)(sl - run->checkpoint) + 1 : 0;
+    char *dir = malloc(n + 2);
+    if (!dir) return EXIT_NUM;
+    memcpy(dir, run->checkpoint, n);
+    strcpy(dir + n, n ? "" : ".");
+    int okdir = access(dir, W_OK | X_OK) == 0;
+    free(dir);
+    if (!okdir) {
+      fprintf(stderr, "sqwell: --checkpoint: cannot write '%s' (its folder is missing or not "
+              "writable)\n", run->checkpoint);
+      return EXIT_USAGE;
+    }
+  }
+  const char *other[] = {run->snapshot, run->ck}, *oname[] = {"--snapshot", "--ck"};
+  for (int i = 0; i < 2 && run->checkpoint; i++)
+    if (other[i] && strcmp(other[i], run->checkpoint) == 0) {
+      fprintf(stderr, "sqwell: --checkpoint and %s name the same file '%s'\n", oname[i],
+              run->checkpoint);
+      return EXIT_USAGE;
+    }
+  return EXIT_OK;
 }
 
 /* The options into p and the run controls, every value checked before
@@ -111,6 +159,9 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   run->snap_every = isnan(a->snap_every) ? 0 : a->snap_every;
   run->snapshot = a->snapshot;
   run->ck = a->ck;
+  run->checkpoint = a->checkpoint;
+  run->restart = a->restart;
+  run->ck_every = isnan(a->ck_every) ? 0 : a->ck_every;
   run->seeds = (size_t)a->seeds;
   run->jobs = (int)a->jobs;
   char qt[128], qs[128];
@@ -151,7 +202,7 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
     fprintf(stderr, "sqwell: --ck and --snapshot name the same file '%s'\n", run->ck);
     return EXIT_USAGE;
   }
-  return EXIT_OK;
+  return read_ck_options(cx, run);
 }
 
 static int check_md(cli_ctx *cx) {
@@ -268,9 +319,8 @@ typedef struct md_ctx {
   int tty, rc; /* rc: a CLI failure inside the callback */
 } md_ctx;
 
-/* The sampling callback: a series row, the c_k rows, frames. */
-static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
-  md_ctx *c = vctx;
+/* The series row of a sample. */
+static int series_row(md_ctx *c, const sqw_md_sample *s) {
   row *r = doc_row(c->d);
   if (!r) return SQW_ENOMEM;
   row_num(r, "t", s->t);
@@ -286,6 +336,27 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
   row_num(r, "inside", s->inside);
   row_num(r, "events", s->events);
   if (c->p->boundary == SQW_MD_WALLS) row_num(r, "gammadot_bulk", s->gammadot_bulk);
+  return SQW_OK;
+}
+
+/* 1 when a frame is due at sample time t (the first sample time at or
+ * after each multiple of --snapshot-every), counted and the next one set. */
+static int frame_due(md_ctx *c, double t) {
+  if (!(c->run->snap_every > 0 && t >= c->next_snap - 1e-9 * c->run->o.time)) return 0;
+  ++c->nsnap;
+  /* the next multiple of dt after this sample, in one step: adding a tiny
+   * dt until it passes t would not end (--snapshot-every 1e-12) */
+  double dt = c->run->snap_every, lim = t + 1e-9 * c->run->o.time;
+  c->next_snap = (floor(lim / dt) + 1) * dt;
+  if (!(c->next_snap > lim)) c->next_snap = nextafter(lim, INFINITY);
+  return 1;
+}
+
+/* The sampling callback: a series row, the c_k rows, frames. */
+static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
+  md_ctx *c = vctx;
+  int st0 = series_row(c, s);
+  if (st0) return st0;
   if (c->ck.fp) {
     sqw_cluster_stats cs;
     sqw_error err = {0};
@@ -297,18 +368,13 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
                 (double)c->hist[j] / (double)cs.n);
   }
   /* a frame at the first sample time at or after each multiple of dt */
-  if (c->run->snap_every > 0 && s->t >= c->next_snap - 1e-9 * c->run->o.time) {
+  if (frame_due(c, s->t)) {
     char *name = malloc(strlen(c->run->snapshot) + 16);
     if (!name) return SQW_ENOMEM;
-    snprintf(name, strlen(c->run->snapshot) + 16, "%s.%06zu", c->run->snapshot, ++c->nsnap);
+    snprintf(name, strlen(c->run->snapshot) + 16, "%s.%06zu", c->run->snapshot, c->nsnap);
     c->rc = write_frame(md, name, bc_name(c->p->boundary));
     free(name);
     if (c->rc) return SQW_EINVAL;
-    /* the next multiple of dt after this sample, in one step: adding a tiny
-     * dt until it passes t would not end (--snapshot-every 1e-12) */
-    double dt = c->run->snap_every, lim = s->t + 1e-9 * c->run->o.time;
-    c->next_snap = (floor(lim / dt) + 1) * dt;
-    if (!(c->next_snap > lim)) c->next_snap = nextafter(lim, INFINITY);
   }
   if (c->snap && c->snap->fp && k + 1 == c->nsamp) write_xyz(md, c->snap->fp, bc_name(c->p->boundary));
   if (c->tty)
@@ -489,6 +555,50 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
   return rc;
 }
 
+/* The option of md_opts (or the global --e, --lambda, --phi) that
+ * carries the library's field `param`; NULL for none. */
+static const char *option_of(const char *param) {
+  static const char *const same[] = {"cells", "gammadot", "T0", "boundary", "wall", "seed",
+                                     "eps", "time", "sample", "discard", "e", "lambda", "phi"};
+  for (size_t i = 0; i < sizeof same / sizeof *same; i++)
+    if (strcmp(param, same[i]) == 0) return same[i];
+  return NULL;
+}
+
+/* A restart the library refused because an option contradicts the
+ * checkpoint (or its clock is off this run's sample grid): the option's
+ * name, the file, the library's reason; else report's message. */
+static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md *from, int st,
+                           const sqw_error *err) {
+  const char *opt = st == SQW_EINVAL ? option_of(err->param) : NULL;
+  if (!opt) return report(cx, st, err);
+  sqw_md_params c;
+  sqw_md_get_params(from, &c, NULL);
+  if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
+    fprintf(stderr, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
+            "options of the checkpointed run\n", opt, run->restart, opt,
+            opt[0] == 'b' ? bc_name(c.boundary)
+                          : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
+  else
+    fprintf(stderr, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
+            "checkpointed run\n", opt, err->message, run->restart);
+  return EXIT_USAGE;
+}
+
+/* The restored run's samples as series rows and counted frames (written
+ * by the run that made the checkpoint; the --ck file and frames of this
+ * run begin after the restart). */
+static int replay(md_ctx *c, const sqw_md *from) {
+  const sqw_md_sample *s = NULL;
+  size_t ns = 0;
+  sqw_md_checkpoint_series(from, NULL, &s, &ns, NULL);
+  for (size_t k = 0; k < ns; k++) {
+    if (series_row(c, &s[k])) return SQW_ENOMEM;
+    frame_due(c, s[k].t);
+  }
+  return SQW_OK;
+}
+
 static int cmd_md(cli_ctx *cx, doc *d) {
   sqw_md_params p;
   md_run run;
@@ -524,11 +634,24 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   }
   for (size_t i = 0; i < m; i++) seeds[i] = p.seed + i;
   if (m == 1) {
+    sqw_md *from = NULL;
+    if (run.restart && (st = sqw_md_checkpoint_read(run.restart, &from, &err))) {
+      rc = report(cx, st, &err);
+      goto done;
+    }
     doc_list(d, "series");
-    st = sqw_md_run(&p, &run.o, on_sample, &c, &res[0], &err);
+    if (from && replay(&c, from)) {
+      sqw_md_free(from);
+      rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
+      goto done;
+    }
+    st = sqw_md_run_from(from, &p, &run.o, run.checkpoint, run.ck_every, on_sample, &c, &res[0],
+                         &err);
     if (c.tty) fputc('\n', stderr);
-    if (st && c.rc) {
-      rc = c.rc;
+    if (st && from && !c.rc) rc = restart_refused(cx, &run, from, st, &err);
+    sqw_md_free(from);
+    if (st && (c.rc || rc)) {
+      if (c.rc) rc = c.rc;
       goto done;
     }
   } else {

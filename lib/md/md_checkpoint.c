@@ -317,6 +317,8 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   snprintf(h.version, sizeof h.version, "%s", sqw_version());
   h.layout = layout_fingerprint();
   h.length = payload_length(md, ns);
+  /* the mode of an output file (mkstemp's is 0600) */
+  fchmod(out.fd, S_IRUSR | S_IWUSR | S_IRGRP | S_IROTH);
   /* the header's place first; it is written again with the checksum */
   if (write(out.fd, &h, sizeof h) != (ssize_t)sizeof h) out.failed = errno ? errno : EIO;
   sqw_md img;

@@ -342,6 +342,10 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
 #undef DIFF
   /* the clock on o's grid: the k0-th sample of o ends at k0 sample (the
    * last one at time) */
+  if (f.t > o->time)
+    return sqw_fail_param(err, SQW_EINVAL, "time", -1, o->time,
+                          "time = %.17g is before the checkpoint's clock t = %.17g", o->time,
+                          f.t);
   double want = ns == 0 ? 0 : ns < n ? (double)ns * o->sample : o->time;
   if (ns > n || f.t != want || (ns > 0 && cs[ns - 1].t != f.t))
     return sqw_fail_param(err, SQW_EINVAL, "time", -1, o->time,
