@@ -217,4 +217,98 @@ EOF
 expect_fail 2 T0 md --cells 2 --time 4 --T0 1e50
 timeout 300 "$S" md --cells 2 --time 20 --snapshot "$tmp/fr" --snapshot-every 1e-12 >/dev/null 2>&1; rc=$?
 [ "$rc" -ne 124 ] && [ -s "$tmp/fr.000001" ] && ok || bad "--snapshot-every 1e-12: exit $rc (124: it did not end)"
+# ---- checkpoint and restart (docs/md.md "Checkpoint and restart") ----
+# 0-200 t0 straight against 0-100 with --checkpoint then --restart to 200:
+# stdout and stderr byte for byte, the final frame, the frames and the c_k
+# rows after the restart point, under Lees-Edwards, walls and periodic, for
+# hard spheres and the square well (N = 256)
+mkdir -p "$tmp/st" "$tmp/rs"
+SA=$(cd "$(dirname "$S")" && pwd)/$(basename "$S") # for the runs in those folders
+for bc in lees-edwards walls periodic; do
+  for eps in 0 1; do
+    g=0.5; [ "$bc" = periodic ] && g=0
+    o="md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot $g --boundary $bc --eps $eps --sample 2"
+    (cd "$tmp/st" && rm -f ./* && "$SA" $o --time 200 --ck ck.csv --snapshot f.xyz --snapshot-every 50 >out 2>err)
+    (cd "$tmp/rs" && rm -f ./* && "$SA" $o --time 100 --checkpoint c.bin >/dev/null 2>&1 &&
+      "$SA" $o --time 200 --restart c.bin --ck ck.csv --snapshot f.xyz --snapshot-every 50 >out 2>err)
+    what="restart $bc eps $eps"
+    [ -s "$tmp/st/out" ] && cmp -s "$tmp/st/out" "$tmp/rs/out" && cmp -s "$tmp/st/err" "$tmp/rs/err" && ok ||
+      bad "$what: stdout or stderr differ from the straight run's"
+    cmp -s "$tmp/st/f.xyz" "$tmp/rs/f.xyz" && cmp -s "$tmp/st/f.xyz.000003" "$tmp/rs/f.xyz.000003" &&
+      cmp -s "$tmp/st/f.xyz.000004" "$tmp/rs/f.xyz.000004" && [ ! -e "$tmp/rs/f.xyz.000002" ] && ok ||
+      bad "$what: the frames differ (or the restarted run rewrote the first run's)"
+    awk -F, 'NR == 1 || $1 > 100' "$tmp/st/ck.csv" | cmp -s - "$tmp/rs/ck.csv" && ok ||
+      bad "$what: the c_k rows after the restart differ"
+  done
+done
+# a restarted run's JSON: the whole series (the checkpoint's rows first)
+# and the summary equal the straight run's; and the restart continues the
+# checkpoint written by --checkpoint-every on the way (a 0-200 run that
+# wrote every 30 t0 and at its end: restart to 260 against straight 260)
+o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
+"$S" --format json $o --time 260 >"$tmp/s.json" 2>/dev/null
+"$S" --format json $o --time 200 --checkpoint "$tmp/e.bin" --checkpoint-every 30 >/dev/null 2>&1
+"$S" --format json $o --time 260 --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
+[ -s "$tmp/s.json" ] && cmp -s "$tmp/s.json" "$tmp/r.json" && ok || bad "restart to a longer --time: JSON differs"
+ls "$tmp" | grep -q "tmp-" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
+
+# options that contradict the checkpoint are refused naming the option
+o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
+"$S" $o --time 20 --checkpoint "$tmp/c3.bin" >/dev/null 2>&1
+expect_fail 2 -- "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
+expect_fail 2 -- "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 -- "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
+expect_fail 2 -- "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 -- "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 -- "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 -- "--time" $o --time 10 --restart "$tmp/c3.bin"
+expect_fail 2 -- "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
+expect_fail 2 -- "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
+expect_fail 2 -- "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
+expect_fail 2 -- "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
+# bad files refused naming the file: foreign, truncated, corrupt, another
+# format version, another library version, another layout, missing
+printf 't,T\n0,1\n' >"$tmp/foreign.bin"
+expect_fail 2 "foreign.bin' is refused: not a checkpoint" $o --time 40 --restart "$tmp/foreign.bin"
+head -c 5000 "$tmp/c3.bin" >"$tmp/trunc.bin"
+expect_fail 2 "trunc.bin' is refused: truncated" $o --time 40 --restart "$tmp/trunc.bin"
+patch() { # FILE OUT OFFSET XOR
+  "$PY" -c 'import sys; b = bytearray(open(sys.argv[1], "rb").read()); b[int(sys.argv[3])] ^= int(sys.argv[4]); open(sys.argv[2], "wb").write(b)' "$@"
+}
+n=$(wc -c <"$tmp/c3.bin")
+patch "$tmp/c3.bin" "$tmp/flip.bin" $((n / 2)) 16
+expect_fail 2 "flip.bin' is refused" $o --time 40 --restart "$tmp/flip.bin"
+patch "$tmp/c3.bin" "$tmp/flip2.bin" $((n - 3)) 1
+expect_fail 2 "flip2.bin' is refused: corrupt" $o --time 40 --restart "$tmp/flip2.bin"
+patch "$tmp/c3.bin" "$tmp/fmt.bin" 8 1
+expect_fail 2 "fmt.bin' is refused: format version" $o --time 40 --restart "$tmp/fmt.bin"
+patch "$tmp/c3.bin" "$tmp/ver.bin" 18 1
+expect_fail 2 "ver.bin' is refused: written by libsqwell" $o --time 40 --restart "$tmp/ver.bin"
+patch "$tmp/c3.bin" "$tmp/lay.bin" 35 4
+expect_fail 2 "lay.bin' is refused: its layout" $o --time 40 --restart "$tmp/lay.bin"
+expect_fail 2 "missing.bin': cannot open" $o --time 40 --restart "$tmp/missing.bin"
+
+# a run killed while it writes leaves the old checkpoint whole: the file
+# size limit kills this one (SIGXFSZ) part-way through the new file
+cp "$tmp/c3.bin" "$tmp/keep.bin"
+sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/keep.bin" >"$tmp/rc" 2>/dev/null
+[ "$(cat "$tmp/rc")" -gt 128 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ok ||
+  bad "a write killed part-way (exit $(cat "$tmp/rc")) changed the old checkpoint"
+# and kill -9 at an arbitrary moment of a run that writes a checkpoint
+# at every sample: what is left at the name continues bitwise
+o="md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 0.5"
+"$S" $o --time 300 >"$tmp/k0.out" 2>/dev/null
+for delay in 0.3 0.7; do
+  rm -f "$tmp/k.bin"
+  "$S" $o --time 300 --checkpoint "$tmp/k.bin" --checkpoint-every 0.5 >/dev/null 2>&1 &
+  pid=$!
+  i=0; while [ ! -s "$tmp/k.bin" ] && [ $i -lt 1200 ]; do sleep 0.1; i=$((i + 1)); done
+  sleep $delay
+  kill -9 $pid 2>/dev/null && killed=yes || killed=no
+  wait $pid 2>/dev/null
+  "$S" $o --time 300 --restart "$tmp/k.bin" >"$tmp/k1.out" 2>/dev/null
+  [ $killed = yes ] && cmp -s "$tmp/k0.out" "$tmp/k1.out" && ok ||
+    bad "kill -9 after $delay s (killed: $killed): the restart does not continue bitwise"
+done
+
 summary
