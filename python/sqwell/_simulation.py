@@ -8,6 +8,7 @@ sqw_md_run and `sqwell md --sample dt` do."""
 import contextlib
 import dataclasses
 import math
+import os
 import threading
 
 from . import _api as a
@@ -33,6 +34,17 @@ class Clusters:
     largest: int
     M2: float
     size_hist: object
+
+
+def _path(name, x):
+    """A file name (str, bytes or os.PathLike) as the C char * it names."""
+    try:
+        b = os.fsencode(x)
+    except TypeError:
+        raise TypeError("%s must be a file name, not %s" % (name, type(x).__name__)) from None
+    if not b or b"\0" in b:
+        raise InvalidArgument("%s = %r is not a file name" % (name, x))
+    return a.ffi.new("char[]", b)
 
 
 def _flag(name, x):
@@ -83,6 +95,43 @@ class Simulation(CHandle):
         self._own(out[0], a.lib.sqw_md_free)
         self._p = p  # the parameters md was made from (the sampling calls need them)
         self._n = self.info.n
+
+    @classmethod
+    def restore(cls, path):
+        """A simulation from a checkpoint written by checkpoint() (or by
+        `sqwell md --checkpoint`; sqw_md_checkpoint_read): running it
+        gives bitwise the events, state and sums the written simulation
+        would have given.  Its parameters are the checkpoint's (the T0
+        used, resolved).  A foreign, truncated, corrupt, other-version or
+        other-layout file raises InvalidArgument naming the file."""
+        if "sqw_md_checkpoint_read" not in a.md_functions:
+            raise ImportError("sqwell: the declarations %s have no checkpoints" % a.decls_path)
+        cpath = _path("path", path)
+        out = a.ffi.new("sqw_md **")
+        err = a.ffi.new("sqw_error *")
+        st = a.lib.sqw_md_checkpoint_read(cpath, out, err)
+        if st:
+            raise from_status(st, a.message(st, err))
+        self = cls.__new__(cls)
+        self._lock = threading.RLock()
+        self._own(out[0], a.lib.sqw_md_free)
+        p = a.ffi.new("sqw_md_params *")
+        a.lib.sqw_md_get_params(out[0], p, a.ffi.NULL)
+        self._p = p
+        self._n = self.info.n
+        return self
+
+    def checkpoint(self, path):
+        """Writes the whole state of the simulation to path
+        (sqw_md_checkpoint_write: versioned, checksummed, written under a
+        temporary name in path's folder and renamed, so an old file at path
+        stays whole if the write fails); Simulation.restore(path) continues
+        it bitwise.  The simulation is not changed."""
+        cpath = _path("path", path)
+        err = a.ffi.new("sqw_error *")
+        with self._call() as md:
+            self._check(a.lib.sqw_md_checkpoint_write(md, a.ffi.NULL, a.ffi.NULL, 0, cpath, err),
+                        err)
 
     def _check(self, st, err):
         if st:

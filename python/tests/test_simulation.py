@@ -254,3 +254,77 @@ def test_clusters_equal_a_brute_force_count(seed):
     hist[0] = 0
     assert f.shift != 0 and c.n_clusters < 108  # the images and some clusters are exercised
     assert np.array_equal(c.size_hist, hist)
+
+
+def _everything(s):
+    return (s.positions, s.velocities, s.info, s.energy, s.window())
+
+
+def _bits(x):
+    """x's value as bytes: arrays and every field of a result (NaN == NaN)."""
+    import dataclasses
+    if dataclasses.is_dataclass(x):
+        return b"".join(_bits(getattr(x, f.name)) for f in dataclasses.fields(x))
+    return np.asarray(x).tobytes()
+
+
+@pytest.mark.parametrize("kw", [dict(), dict(eps=0, boundary="walls"),
+                                dict(boundary="periodic", gammadot=0, e=1, T0=1)])
+def test_checkpoint_restore_continues_bitwise(tmp_path, kw):
+    # 0-2, checkpoint, 2-5 against a restore continued 2-5: every bit of
+    # the state, counters, energy sums and window; the parameters kept
+    args = dict(cells=3, phi=0.05, seed=7, **kw)
+    a = sqwell.Simulation(**args)
+    a.run(2)
+    a.reset_window()
+    a.run(0.5)
+    path = tmp_path / "sim.ck"
+    a.checkpoint(path)
+    b = sqwell.Simulation.restore(str(path))
+    for x, y in zip(_everything(a), _everything(b)):
+        assert _bits(x) == _bits(y)
+    a.run(2.5)
+    b.run(2.5)
+    pa, va, ia, ea, wa = _everything(a)
+    pb, vb, ib, eb, wb = _everything(b)
+    assert ia.t == 5 and sum(int(k) for k in ib.events) > 1000
+    assert pa.tobytes() == pb.tobytes() and va.tobytes() == vb.tobytes()
+    assert _bits(ia) == _bits(ib) and _bits(ea) == _bits(eb) and _bits(wa) == _bits(wb)
+    # a restored simulation samples with the checkpoint's parameters
+    assert a.sample(6).T == b.sample(6).T
+    # and a third simulation that never checkpointed agrees: writing does not perturb
+    c = sqwell.Simulation(**args)
+    c.run(2)
+    c.reset_window()
+    c.run(0.5)
+    c.run(2.5)
+    assert c.positions.tobytes() == pa.tobytes()
+
+
+def test_checkpoint_bad_files_refused(tmp_path):
+    bad = tmp_path / "bad.ck"
+    bad.write_bytes(b"not a checkpoint at all")
+    with pytest.raises(sqwell.InvalidArgument, match="bad.ck' is refused: not a checkpoint"):
+        sqwell.Simulation.restore(bad)
+    s = sqwell.Simulation(cells=3, phi=0.05)
+    good = tmp_path / "good.ck"
+    s.checkpoint(good)
+    data = bytearray(good.read_bytes())
+    bad.write_bytes(data[: len(data) - 10])
+    with pytest.raises(sqwell.InvalidArgument, match="truncated"):
+        sqwell.Simulation.restore(bad)
+    data[len(data) // 2] ^= 4
+    bad.write_bytes(data)
+    with pytest.raises(sqwell.InvalidArgument, match="bad.ck' is refused"):
+        sqwell.Simulation.restore(bad)
+    with pytest.raises(sqwell.InvalidArgument, match="cannot open"):
+        sqwell.Simulation.restore(tmp_path / "none.ck")
+    # a failed write names the file and leaves the old one whole
+    old = good.read_bytes()
+    with pytest.raises(sqwell.InvalidArgument, match="no/such.ck"):
+        s.checkpoint(tmp_path / "no" / "such.ck")
+    assert good.read_bytes() == old
+    with pytest.raises(TypeError):
+        s.checkpoint(3.5)
+    with pytest.raises(sqwell.InvalidArgument):
+        s.checkpoint("")
