@@ -405,8 +405,9 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
  * the reason.  *out is written on success only; SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err);
 
-/* The run a checkpoint carried: its options into *o (o->time = 0 when
- * it carried none, as for a simulation made by sqw_md_new), its samples
+/* The run a checkpoint carried: its options into *o (every field 0 and
+ * discard NAN when it carried none, as for a simulation made by
+ * sqw_md_new), its samples
  * (*s, owned by md, valid until sqw_md_free; s may be NULL) and their
  * number *ns (0 when none).  SQW_EINVAL for a NULL md or ns. */
 SQW_API int sqw_md_checkpoint_series(const sqw_md *md, sqw_md_run_opts *o,

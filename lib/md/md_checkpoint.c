@@ -511,7 +511,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   }
   md->ck_n = run.ns;
   md->ck_has_run = run.has_run != 0;
-  sqw_md_run_opts_default(&md->ck_run);
+  memset(&md->ck_run, 0, sizeof md->ck_run);
   if (md->ck_has_run) {
     md->ck_run.time = run.time, md->ck_run.sample = run.sample;
     md->ck_run.discard = run.discard, md->ck_run.clusters = (int)run.clusters;
@@ -524,10 +524,10 @@ SQW_API int sqw_md_checkpoint_series(const sqw_md *md, sqw_md_run_opts *o,
                                      const sqw_md_sample **s, size_t *ns, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "ns", ns))) return st;
-  if (o) {
-    sqw_md_run_opts_default(o);
-    if (md->ck_has_run) *o = md->ck_run;
-    else o->time = 0; /* no run */
+  if (o && md->ck_has_run) *o = md->ck_run;
+  if (o && !md->ck_has_run) { /* all 0, discard NAN: no run */
+    memset(o, 0, sizeof *o);
+    o->discard = NAN;
   }
   if (s) *s = md->ck_s;
   *ns = md->ck_n;

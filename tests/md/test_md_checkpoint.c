@@ -223,7 +223,8 @@ static void sampled(void) {
   sqw_md_new(&p, &fresh, NULL);
   if (fresh) {
     CHECK_OK(sqw_md_checkpoint_series(fresh, &co, &cs, &ns, &err));
-    CHECK(ns == 0 && co.time == 0 && cs == NULL, "a new simulation carries no run");
+    CHECK(ns == 0 && co.time == 0 && isnan(co.discard) && cs == NULL,
+          "a new simulation carries no run");
     CHECK_OK(sqw_md_checkpoint_write(fresh, NULL, NULL, 0, ck, &err));
     sqw_md_free(fresh);
     fresh = NULL;
