@@ -27,7 +27,7 @@
 typedef struct sweep_args {
   const char *plan, *output;
   long long jobs;
-  double progress;
+  double progress, ck_every;
 } sweep_args;
 
 static const opt_spec sweep_opts[] = {
@@ -40,6 +40,9 @@ static const opt_spec sweep_opts[] = {
              "a re-run resumes"},
     {.name = "progress", OPT_NUM(sweep_args, progress), .lo = 0, .hi = 86400, .def = "0",
      .meta = "S", .help = "a progress line on stderr at most every S seconds (0: none)"},
+    {.name = "checkpoint-every", OPT_NUM(sweep_args, ck_every), .lo = 0, .lo_open = 1,
+     .hi = HUGE_VAL, .meta = "dt", .help = "md tasks checkpoint every dt t0 to FILE.task-N.ck: "
+     "a re-run continues them (needs --output)"},
 };
 
 /* Message tags of the distributed sweep. */
@@ -54,6 +57,7 @@ typedef struct sweep {
   FILE *journal;
   pthread_mutex_t lock;
   double t0, progress, last;
+  double ck_every; /* > 0: md tasks checkpoint (OUTPUT.task-N.ck) */
   int oom;
 } sweep;
 
@@ -132,6 +136,69 @@ static void last_message(char *buf, size_t n, char *out, size_t cap) {
   snprintf(out, cap, "%s", s);
 }
 
+/* The index of a command line's command word (the one word that is not an
+ * option nor an option's value), or -1 when there is not exactly one. */
+static int command_word(char **argv, int argc) {
+  int at = -1, words = 0;
+  for (int k = 1; k < argc; k++) {
+    if (strncmp(argv[k], "--", 2) == 0) continue;
+    int value = k > 1 && strncmp(argv[k - 1], "--", 2) == 0 && !strchr(argv[k - 1], '=');
+    if (!value) words++, at = k;
+  }
+  return words == 1 ? at : -1;
+}
+
+/* Whether task i runs as a checkpointed md run: an md command of one run
+ * (no --seeds but 1) that names no checkpoint of its own. */
+static int checkpointed(const sweep *s, char **argv, int argc) {
+  int c = command_word(argv, argc);
+  if (!(s->ck_every > 0) || !s->output || c < 0 || strcmp(argv[c], "md") != 0) return 0;
+  for (int k = 1; k < argc; k++) {
+    if (strcmp(argv[k], "--checkpoint") == 0 || strcmp(argv[k], "--restart") == 0 ||
+        strcmp(argv[k], "--checkpoint-every") == 0 || strncmp(argv[k], "--checkpoint=", 13) == 0 ||
+        strncmp(argv[k], "--restart=", 10) == 0)
+      return 0;
+    if (strcmp(argv[k], "--seeds") == 0 && k + 1 < argc && strcmp(argv[k + 1], "1") != 0) return 0;
+    if (strncmp(argv[k], "--seeds=", 8) == 0 && strcmp(argv[k] + 8, "1") != 0) return 0;
+  }
+  return 1;
+}
+
+/* Task i's md command line with --checkpoint CK --checkpoint-every dt and,
+ * when CK exists (an earlier, killed sweep), --restart CK: a restarted md
+ * run prints the uninterrupted run's bytes, so the row is the same.
+ * Returns the exit code; a checkpoint refused on restart (exit 2: another
+ * plan's, or damaged) is dropped and the task run from its start. */
+static int run_checkpointed(const sweep *s, size_t i, char **argv, int argc, FILE *devnull,
+                            FILE *errf, cli_take *take, take_ctx *t) {
+  size_t n = strlen(s->output) + 48;
+  char *ck = malloc(n), every[40], **av = malloc(((size_t)argc + 7) * sizeof *av);
+  if (!ck || !av) {
+    free(ck), free(av);
+    return EXIT_NUM;
+  }
+  snprintf(ck, n, "%s.task-%zu.ck", s->output, i);
+  snprintf(every, sizeof every, "%.17g", s->ck_every);
+  memcpy(av, argv, (size_t)argc * sizeof *av);
+  int ac = argc;
+  av[ac++] = "--checkpoint", av[ac++] = ck, av[ac++] = "--checkpoint-every", av[ac++] = every;
+  struct stat sb;
+  int restart = stat(ck, &sb) == 0;
+  if (restart) av[ac++] = "--restart", av[ac++] = ck;
+  av[ac] = NULL;
+  int rc = cli_run_line(ac, av, s->models, devnull, errf, take, 0);
+  if (restart && rc == EXIT_USAGE) { /* not this task's: from the start */
+    unlink(ck);
+    jrow_free(t->r);
+    t->failed = t->oom = 0;
+    rc = cli_run_line(ac - 2, av, s->models, devnull, errf, take, 0);
+  }
+  if (rc == EXIT_OK) unlink(ck); /* done: its row is the record */
+  free(ck);
+  free(av);
+  return rc;
+}
+
 /* Runs task i and renders its row as one JSON line (malloc'd), the form in
  * which it is journalled and sent; every driver reads it back from there,
  * so rows are the same bytes whichever way they travelled. */
@@ -150,7 +217,10 @@ static char *run_task(const sweep *s, size_t i, FILE *devnull) {
   jrow res = {0};
   take_ctx t = {.r = &res, .out = out};
   cli_take take = {take_scalars, &t};
-  int rc = errf ? cli_run_line(argc, argv, s->models, devnull, errf, &take, 0) : EXIT_NUM;
+  int rc = !errf ? EXIT_NUM
+           : checkpointed(s, argv, argc)
+               ? run_checkpointed(s, i, argv, argc, devnull, errf, &take, &t)
+               : cli_run_line(argc, argv, s->models, devnull, errf, &take, 0);
   if (errf) fclose(errf);
   char msg[512] = "";
   if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
@@ -592,16 +662,11 @@ static int check_tasks(const sweep *s) {
     int argc;
     const char *out;
     if (plan_argv(p, i, &argv, &argc, &out)) return EXIT_NUM;
-    int refused = 0, words = 0;
-    for (int k = 1; k < argc; k++) {
+    int refused = 0, c = command_word(argv, argc);
+    for (int k = 1; k < argc; k++)
       if (strcmp(argv[k], "-h") == 0 || strcmp(argv[k], "--help") == 0) refused = 1;
-      else if (strncmp(argv[k], "--", 2) != 0) { /* the command word, or a value */
-        int value = k > 1 && strncmp(argv[k - 1], "--", 2) == 0 && !strchr(argv[k - 1], '=');
-        if (!value) words++;
-        if (!value) refused |= strcmp(argv[k], "sweep") == 0 || strcmp(argv[k], commands[0]->name) == 0;
-      }
-    }
-    refused |= words != 1; /* no command word: the main job */
+    /* no command word: the main job */
+    refused |= c < 0 || strcmp(argv[c], "sweep") == 0 || strcmp(argv[c], commands[0]->name) == 0;
     char *ebuf = NULL;
     size_t en = 0;
     FILE *errf = refused ? NULL : open_memstream(&ebuf, &en);
@@ -662,7 +727,15 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   s.output = a->output;
   s.models = cx->models;
   s.progress = a->progress;
+  s.ck_every = isnan(a->ck_every) ? 0 : a->ck_every;
   s.t0 = s.last = now_s();
+  if (s.ck_every > 0 && !a->output) {
+    fprintf(stderr, "sqwell: --checkpoint-every needs --output FILE (the checkpoints go "
+                    "beside it)\n");
+    if (t && t->size > 1) t->all_ok(0);
+    plan_free(&p);
+    return EXIT_USAGE;
+  }
   int rc = check_tasks(&s), started = 0;
   char *jpath = NULL, *tmp = NULL;
   if (rc) goto out;
@@ -684,6 +757,19 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     if (s.reused)
       fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s\n", s.reused,
               p.ntasks, jpath);
+    if (s.ck_every > 0) { /* the md tasks a killed sweep left part-way */
+      size_t k = 0, n2 = strlen(a->output) + 48;
+      char *ck = malloc(n2);
+      struct stat sb;
+      for (size_t i = 0; ck && i < p.ntasks; i++) {
+        snprintf(ck, n2, "%s.task-%zu.ck", a->output, i);
+        k += !s.rows[i].n && stat(ck, &sb) == 0;
+      }
+      free(ck);
+      if (k)
+        fprintf(stderr, "sqwell sweep: %zu unfinished md task%s continue%s from %s.task-N.ck\n",
+                k, k > 1 ? "s" : "", k > 1 ? "" : "s", a->output);
+    }
     if (!(s.journal = fopen(jpath, "a"))) {
       fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
       rc = EXIT_USAGE;

@@ -80,6 +80,36 @@ n=$(wc -l <k.json.journal 2>/dev/null || echo 0)
 "$S" sweep --plan md.plan --output k.json 2>kerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" kerr && ok || bad "resume exit $rc: $(cat kerr)"
 cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one"
+# --checkpoint-every: md tasks killed part-way continue from their
+# checkpoints (OUTPUT.task-N.ck), and the result is the same bytes; a
+# checkpoint that is not the task's (damaged) is dropped and the task run
+# from its start; none is left after success
+cat >ck.plan <<'P'
+command = md
+cells = 3
+time = 60
+sample = 1
+gammadot = 0.5, 1
+seed = 1..2
+P
+"$S" sweep --plan ck.plan --output c0.json 2>/dev/null
+"$S" sweep --plan ck.plan --output c1.json --checkpoint-every 5 2>/dev/null &
+pid=$!
+i=0
+while [ "$i" -lt 1200 ] && ! ls c1.json.task-*.ck >/dev/null 2>&1; do sleep 0.05; i=$((i + 1)); done
+sleep 0.2
+kill -9 "$pid" 2>/dev/null && killed=yes || killed=no
+wait "$pid" 2>/dev/null
+left=$(ls c1.json.task-*.ck 2>/dev/null | wc -l)
+"$S" sweep --plan ck.plan --output c1.json --checkpoint-every 5 2>cerr; rc=$?
+[ "$killed" = yes ] && [ "$left" -ge 1 ] && [ "$rc" -eq 0 ] && grep -q "continue.* from c1.json.task-N.ck" cerr && ok ||
+  bad "checkpointed sweep: killed $killed, $left checkpoints, exit $rc: $(grep sweep cerr)"
+[ -s c0.json ] && cmp -s c0.json c1.json && ok || bad "a sweep resumed from md checkpoints differs from the straight one"
+ls c1.json.task-* >/dev/null 2>&1 && bad "checkpoints left after success: $(ls c1.json.task-*)" || ok
+printf 'SQWMDCK\nnot really' >c2.json.task-1.ck
+"$S" sweep --plan ck.plan --output c2.json --checkpoint-every 5 2>/dev/null && cmp -s c0.json c2.json &&
+  [ ! -e c2.json.task-1.ck ] && ok || bad "a damaged task checkpoint was not dropped"
+expect_fail 2 "needs --output" sweep --plan ck.plan --checkpoint-every 5
 # a journal line cut mid-row (kill during the write) is not a done task
 printf '{"task": 0, "key": "md --cells 3' >cut.json.journal
 "$S" sweep --plan md.plan --output cut.json 2>cerr && cmp -s cut.json j1.json && ok ||
