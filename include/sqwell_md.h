@@ -386,9 +386,10 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * library version, a fingerprint of the engine's layout, the byte order,
  * the payload's length and a 64-bit checksum; it is written under a
  * temporary name in path's folder, fsync'd and renamed onto path, so a
- * crash or a failed write leaves any old file at path whole.  A
- * checkpoint of N = 10^6 particles is about 290 MB and takes ~0.3-0.6 s
- * (docs/md.md).  SQW_EINVAL (a file that cannot be written: the message
+ * crash or a failed write leaves any old file at path whole (a kill may
+ * leave the temporary file).  A checkpoint of N = 10^6 particles is
+ * 164 MB, written in about 0.5 s with the fsync (docs/md.md, make
+ * bench-ckpt).  SQW_EINVAL (a file that cannot be written: the message
  * names it and the system's reason), SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                                     const sqw_md_sample *s, size_t ns, const char *path,
@@ -402,7 +403,10 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
  * (corrupt), was written by another format version, another library
  * version or another build's layout, or whose sizes contradict its own
  * parameters is refused: SQW_EINVAL with a message naming the file and
- * the reason.  *out is written on success only; SQW_ENOMEM. */
+ * the reason.  The checksum detects damage, not forgery: the arrays of a
+ * file made to pass it and the size checks are trusted.  Memory is
+ * bounded by the file's length.  *out is written on success only;
+ * SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err);
 
 /* The run a checkpoint carried: its options into *o (every field 0 and
