@@ -404,8 +404,8 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
  * version or another build's layout, or whose sizes contradict its own
  * parameters is refused: SQW_EINVAL with a message naming the file and
  * the reason.  The checksum detects damage, not forgery: the arrays of a
- * file made to pass it and the size checks are trusted.  Memory is
- * bounded by the file's length.  *out is written on success only;
+ * file made to pass it and the size checks are trusted.  Memory stays
+ * within a small multiple of the file's length.  *out is written on success only;
  * SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err);
 
