@@ -119,6 +119,12 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
     strcpy(dir + n, n ? "" : ".");
     int okdir = access(dir, W_OK | X_OK) == 0;
     free(dir);
+    struct stat sb;
+    if (stat(run->checkpoint, &sb) == 0 && !S_ISREG(sb.st_mode)) {
+      fprintf(stderr, "sqwell: --checkpoint: '%s' exists and is not a regular file\n",
+              run->checkpoint);
+      return EXIT_USAGE;
+    }
     if (!okdir) {
       fprintf(stderr, "sqwell: --checkpoint: cannot write '%s' (its folder is missing or not "
               "writable)\n", run->checkpoint);

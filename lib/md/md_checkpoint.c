@@ -292,6 +292,11 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                           "ns = %zu samples is out of range: at most %d (SQW_MD_MAX_SAMPLES)",
                           ns, SQW_MD_MAX_SAMPLES);
   if (!*path) return sqw_fail_param(err, SQW_EINVAL, "path", -1, NAN, "path is empty");
+  /* a device or a folder is never renamed over */
+  struct stat sb;
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
+    return sqw_fail_param(err, SQW_EINVAL, "path", -1, NAN,
+                          "checkpoint '%s' exists and is not a regular file", path);
   size_t plen = strlen(path);
   char *tmp = malloc(plen + 16), *dir = dir_of(path);
   if (!tmp || !dir) {

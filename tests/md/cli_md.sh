@@ -266,6 +266,8 @@ expect_fail 2 -- "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
 expect_fail 2 -- "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
 expect_fail 2 -- "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
 expect_fail 2 -- "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
+expect_fail 2 -- "not a regular file" $o --time 10 --checkpoint /dev/null
+[ -c /dev/null ] && ok || bad "/dev/null was replaced"
 # bad files refused naming the file: foreign, truncated, corrupt, another
 # format version, another library version, another layout, missing
 printf 't,T\n0,1\n' >"$tmp/foreign.bin"

@@ -424,6 +424,12 @@ static void failed_write(void) {
   int st = sqw_md_checkpoint_write(md, NULL, NULL, 0, none, &err);
   CHECK(st == SQW_EINVAL && strstr(err.message, none), "a missing folder: %s", err.message);
   CHECK(sqw_md_checkpoint_write(md, NULL, NULL, 1, ck, NULL) == SQW_EINVAL, "ns = 1, s NULL");
+  /* a folder (or a device) at the name is never replaced */
+  st = sqw_md_checkpoint_write(md, NULL, NULL, 0, dir, &err);
+  struct stat sb;
+  CHECK(st == SQW_EINVAL && strstr(err.message, "not a regular file") && stat(dir, &sb) == 0 &&
+            S_ISDIR(sb.st_mode),
+        "a folder as the checkpoint: %d %s", st, err.message);
   CHECK(sqw_md_checkpoint_write(NULL, NULL, NULL, 0, ck, NULL) == SQW_EINVAL, "md NULL");
   CHECK(sqw_md_checkpoint_read(NULL, &r, NULL) == SQW_EINVAL, "path NULL");
   sqw_md_free(r);
