@@ -92,6 +92,13 @@ static const md_array md_arrays[] = {
 };
 #define MD_NARRAYS (sizeof md_arrays / sizeof md_arrays[0])
 
+/* A tripwire for whoever changes struct sqw_md: a pointer member missing
+ * from md_arrays would be restored as the writer's address.  When this
+ * fails, list any new owned array above (and any new field in
+ * layout_fingerprint), then set the new size here. */
+_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 952,
+               "struct sqw_md changed: update md_arrays, layout_fingerprint and this size");
+
 static void *array_get(const sqw_md *md, const md_array *a) {
   void *p;
   memcpy(&p, (const char *)md + a->off, sizeof p);
