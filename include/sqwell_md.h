@@ -384,10 +384,11 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * clusters and the ns samples s[0..ns-1] (ns <= SQW_MD_MAX_SAMPLES; s may
  * be NULL when ns = 0).  The file carries a magic, a format version, the
  * library version, a fingerprint of the engine's layout, the byte order,
- * the payload's length and a 64-bit checksum; it is written under a
- * temporary name in path's folder, fsync'd and renamed onto path, so a
- * crash or a failed write leaves any old file at path whole (a kill may
- * leave the temporary file).  A checkpoint of N = 10^6 particles is
+ * the payload's length and a 64-bit checksum; it is written to
+ * path.tmp, fsync'd and renamed onto path, so a crash or a failed write
+ * leaves any old file at path whole (a kill may leave path.tmp, which the
+ * next write replaces; one writer per path at a time).  A path that
+ * exists and is not a regular file is refused.  A checkpoint of N = 10^6 particles is
  * 164 MB, written in about 0.5 s with the fsync (docs/md.md, make
  * bench-ckpt).  SQW_EINVAL (a file that cannot be written: the message
  * names it and the system's reason), SQW_ENOMEM. */

@@ -16,7 +16,7 @@
  *     the run: 3 doubles (time, sample, discard), u64 clusters, u64 has_run,
  *     u64 ns, ns sqw_md_sample.
  * Checksum: FNV-1a 64 over the payload taken as 8-byte words (the tail
- * bytewise), so it runs at memory speed.  Written to a mkstemp name in
+ * bytewise), so it runs at memory speed.  Written to PATH.tmp in
  * the same folder, fsync'd, renamed over the target, the folder fsync'd:
  * a crash at any moment leaves the old file or the new one. */
 #include <errno.h>
@@ -310,15 +310,18 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
     free(tmp), free(dir);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's name");
   }
-  snprintf(tmp, plen + 16, "%s.tmp-XXXXXX", path);
+  /* one fixed name: a write killed part-way leaves PATH.tmp, which the
+   * next write replaces (a run killed at every wall-time limit does not
+   * pile them up); one writer per checkpoint at a time */
+  snprintf(tmp, plen + 16, "%s.tmp", path);
   ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, malloc(CK_BUF), 0};
   if (!out.buf) {
     free(tmp), free(dir);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
   }
-  if ((out.fd = mkstemp(tmp)) < 0) {
-    st = sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create a temporary file in '%s' (%s)",
-                  path, dir, strerror(errno));
+  if ((out.fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
+    st = sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' (%s)",
+                  path, tmp, strerror(errno));
     free(tmp), free(dir), free(out.buf);
     return st;
   }
@@ -329,8 +332,6 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   snprintf(h.version, sizeof h.version, "%s", sqw_version());
   h.layout = layout_fingerprint();
   h.length = payload_length(md, ns);
-  /* the mode of an output file (mkstemp's is 0600) */
-  fchmod(out.fd, S_IRUSR | S_IWUSR | S_IRGRP | S_IROTH);
   /* the header's place first; it is written again with the checksum */
   if (write(out.fd, &h, sizeof h) != (ssize_t)sizeof h) out.failed = errno ? errno : EIO;
   sqw_md img;

@@ -250,7 +250,7 @@ o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 "$S" --format json $o --time 200 --checkpoint "$tmp/e.bin" --checkpoint-every 30 >/dev/null 2>&1
 "$S" --format json $o --time 260 --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
 [ -s "$tmp/s.json" ] && cmp -s "$tmp/s.json" "$tmp/r.json" && ok || bad "restart to a longer --time: JSON differs"
-ls "$tmp" | grep -q "tmp-" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
+ls "$tmp" | grep -q "bin.tmp" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
 
 # options that contradict the checkpoint are refused naming the option
 o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"

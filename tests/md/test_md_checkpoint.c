@@ -371,7 +371,7 @@ static int count_tmp(void) {
   int k = 0;
   struct dirent *e;
   while (d && (e = readdir(d)))
-    if (strstr(e->d_name, ".tmp-")) k++;
+    if (strstr(e->d_name, ".tmp")) k++;
   if (d) closedir(d);
   return k;
 }
@@ -410,8 +410,13 @@ static void failed_write(void) {
   CHECK(old && now && n0 == n1 && memcmp(old, now, n0) == 0,
         "the old checkpoint changed under a failed write");
   CHECK(count_tmp() == 0, "a temporary file was left behind");
-  /* the new one, when the write can finish, replaces it and reads back */
+  /* the new one, when the write can finish, replaces it and reads back,
+   * and takes the place of what a killed write left (keep.ck.tmp) */
+  char left[160];
+  snprintf(left, sizeof left, "%s.tmp", ck);
+  spit(left, "half a checkpoint", 17);
   CHECK_OK(sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, NULL));
+  CHECK(count_tmp() == 0, "a killed write's temporary file stays after the next write");
   sqw_md *r = NULL;
   CHECK_OK(sqw_md_checkpoint_read(ck, &r, NULL));
   sqw_md_info fi = {0};
