@@ -56,7 +56,7 @@ int main(int argc, char **argv) {
   struct stat sb;
   stat(path, &sb);
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   qsort(tw, 5, sizeof *tw, cmp);
   qsort(tr, 5, sizeof *tr, cmp);
   printf("N = %zu, file %.1f MB (%s)\n", f.n, sb.st_size / 1e6, path);

@@ -291,24 +291,24 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                                     const sqw_md_sample *s, size_t ns, const char *path,
                                     sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "path", path))) return st;
-  if (ns && !s) return sqw_check_ptr(err, "s", s);
-  if (ns && !o) return sqw_check_ptr(err, "o", o);
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "path", path))) return st;
+  if (ns && !s) return sqwi_check_ptr(err, "s", s);
+  if (ns && !o) return sqwi_check_ptr(err, "o", o);
   if (ns > SQW_MD_MAX_SAMPLES)
-    return sqw_fail_param(err, SQW_EINVAL, "ns", -1, (double)ns,
+    return sqwi_fail_param(err, SQW_EINVAL, "ns", -1, (double)ns,
                           "ns = %zu samples is out of range: at most %d (SQW_MD_MAX_SAMPLES)",
                           ns, SQW_MD_MAX_SAMPLES);
-  if (!*path) return sqw_fail_param(err, SQW_EINVAL, "path", -1, NAN, "path is empty");
+  if (!*path) return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "path is empty");
   /* a device or a folder is never renamed over */
   struct stat sb;
   if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
-    return sqw_fail_param(err, SQW_EINVAL, "path", -1, NAN,
+    return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN,
                           "checkpoint '%s' exists and is not a regular file", path);
   size_t plen = strlen(path);
   char *tmp = malloc(plen + 16), *dir = dir_of(path);
   if (!tmp || !dir) {
     free(tmp), free(dir);
-    return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's name");
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's name");
   }
   /* one fixed name: a write killed part-way leaves PATH.tmp, which the
    * next write replaces (a run killed at every wall-time limit does not
@@ -317,10 +317,10 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, malloc(CK_BUF), 0};
   if (!out.buf) {
     free(tmp), free(dir);
-    return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
   }
   if ((out.fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
-    st = sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' (%s)",
+    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' (%s)",
                   path, tmp, strerror(errno));
     free(tmp), free(dir), free(out.buf);
     return st;
@@ -359,7 +359,7 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   if (!out.failed && rename(tmp, path) != 0) out.failed = errno;
   if (out.failed) {
     unlink(tmp);
-    st = sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot write it (%s); the old file is "
+    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot write it (%s); the old file is "
                   "left as it was", path, strerror(out.failed));
   } else {
     /* the rename itself survives a crash once the folder is synced */
@@ -415,14 +415,14 @@ static const char *struct_inconsistent(const sqw_md *m) {
 }
 
 static int refuse(sqw_error *err, const char *path, const char *why) {
-  return sqw_fail(err, SQW_EINVAL, "checkpoint '%s' is refused: %s", path, why);
+  return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s' is refused: %s", path, why);
 }
 
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "path", path)) || (st = sqw_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_ptr(err, "path", path)) || (st = sqwi_check_ptr(err, "out", out))) return st;
   FILE *fp = fopen(path, "rb");
-  if (!fp) return sqw_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", path,
+  if (!fp) return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", path,
                            strerror(errno));
   sqw_md *md = NULL;
   ck_header h;
@@ -469,7 +469,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   const char *bad = NULL;
   if (!(md = calloc(1, sizeof *md))) {
     fclose(fp);
-    return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s'", path);
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s'", path);
   }
   in_get(&in, md, sizeof *md);
   /* nothing in the struct is a pointer any more */
@@ -491,7 +491,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     if (!p) {
       fclose(fp);
       sqw_md_free(md);
-      return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (%s)", path,
+      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (%s)", path,
                       a->name);
     }
     array_set(md, a, p);
@@ -512,7 +512,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     if (!(md->ck_s = malloc(run.ns * sizeof *md->ck_s))) {
       fclose(fp);
       sqw_md_free(md);
-      return sqw_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (series)", path);
+      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (series)", path);
     }
     if (in_get(&in, md->ck_s, run.ns * sizeof *md->ck_s)) bad = "truncated";
   }
@@ -536,7 +536,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
 SQW_API int sqw_md_checkpoint_series(const sqw_md *md, sqw_md_run_opts *o,
                                      const sqw_md_sample **s, size_t *ns, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "ns", ns))) return st;
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "ns", ns))) return st;
   if (o && md->ck_has_run) *o = md->ck_run;
   if (o && !md->ck_has_run) { /* all 0, discard NAN: no run */
     memset(o, 0, sizeof *o);

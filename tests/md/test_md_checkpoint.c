@@ -56,13 +56,13 @@ typedef struct snap {
 } snap;
 
 static void take(const sqw_md *md, snap *s) {
-  sqw_md_get_info(md, &s->info, NULL);
+  sqw_md_info_get(md, &s->info, NULL);
   s->x = malloc(6 * s->info.n * sizeof *s->x);
-  sqw_md_get_state(md, s->x, s->x + 3 * s->info.n, NULL);
+  sqw_md_state_get(md, s->x, s->x + 3 * s->info.n, NULL);
   memset(&s->E, 0, sizeof s->E);
   memset(&s->w, 0, sizeof s->w);
-  sqw_md_get_energy(md, &s->E, NULL);
-  sqw_md_get_window(md, &s->w, NULL);
+  sqw_md_energy_get(md, &s->E, NULL);
+  sqw_md_window_get(md, &s->w, NULL);
 }
 
 static int same(const snap *a, const snap *b) {
@@ -116,7 +116,7 @@ static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2
   sqw_md_energy e0 = {0};
   sqw_md *f = NULL;
   sqw_md_new(&p, &f, NULL);
-  if (f) sqw_md_get_energy(f, &e0, NULL);
+  if (f) sqw_md_energy_get(f, &e0, NULL);
   sqw_md_free(f);
   double K0U0 = e0.K + e0.U;
   CHECK(fabs(lhs - K0U0 - rhs) <= 1e-9 * (fabs(K0U0) + fabs(lhs) + 1),
@@ -420,7 +420,7 @@ static void failed_write(void) {
   sqw_md *r = NULL;
   CHECK_OK(sqw_md_checkpoint_read(ck, &r, NULL));
   sqw_md_info fi = {0};
-  if (r) sqw_md_get_info(r, &fi, NULL);
+  if (r) sqw_md_info_get(r, &fi, NULL);
   CHECK(fi.t == 3, "the replaced checkpoint is at t = %g, want 3", fi.t);
   /* a folder that does not exist */
   char none[160];
