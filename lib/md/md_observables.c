@@ -79,6 +79,14 @@ SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   return SQW_OK;
 }
 
+SQW_API int sqw_md_params_get(const sqw_md *md, sqw_md_params *out, sqw_error *err) {
+  int st;
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "out", out)))
+    return st;
+  *out = md->p;
+  return SQW_OK;
+}
+
 SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err) {
   int st;
