@@ -80,6 +80,11 @@ touch "$tmp/al/t"; ln -s t "$tmp/al/sym"; ln "$tmp/al/t" "$tmp/al/hard"
 expect_fail 2 "same file" md $small --ck "$tmp/al/sym" --snapshot "$tmp/al/t"
 expect_fail 2 "same file" md $small --ck "$tmp/al/hard" --snapshot "$tmp/al/t"
 expect_fail 2 "its frames" md $small --ck "$tmp/al/f.000002" --snapshot "$tmp/al/./f" --snapshot-every 2
+# the checkpoint and the file restarted from are outputs too (the rename at
+# the end would replace a checkpoint with c_k rows)
+expect_fail 2 "^sqwell: --checkpoint and --ck name the same file" md $small --ck "$tmp/al/./c" --checkpoint "$tmp/al/c"
+expect_fail 2 "^sqwell: --restart and --snapshot name the same file" md $small --snapshot "$tmp/al/hard" --restart "$tmp/al/t"
+expect_fail 2 "^sqwell: --checkpoint and --snapshot name the same file" md $small --snapshot "$tmp/al/g" --snapshot-every 1 --checkpoint "$tmp/al/g.000001"
 [ "$(ls "$tmp/al" | tr '\n' ' ')" = "hard sym t " ] && [ ! -s "$tmp/al/t" ] && ok || bad "refused aliases left files: $(ls "$tmp/al")"
 # an output that is the file the document goes to: renamed over it, the
 # document was lost (exit 0); written in place into a pipe, mixed into it
