@@ -114,7 +114,11 @@ static int do_labels(char **av) {
   if (!pos) return fail("labels: stdin must hold rows 'x y z'", NULL);
   const char *c = getenv("CUTOFF");
   double L = atof(av[0]);
-  sqw_cluster_box box = {{L, L, L}, atof(av[1]), 1};
+  double Ls[3] = {L, L, L};
+  sqw_cluster_box box;
+  sqw_error berr;
+  if (sqw_md_boundary_box(SQW_MD_LEES_EDWARDS, Ls, atof(av[1]), &box, &berr))
+    return fail("labels", &berr);
   size_t *lab = malloc((n + 1) * sizeof *lab), *size = calloc(n + 1, sizeof *size);
   sqw_cluster_stats s;
   sqw_error err;

@@ -36,7 +36,7 @@ int main(int argc, char **argv) {
   p.cells = atoi(argv[3]);
   double tend = atof(argv[4]), win = atof(argv[5]);
   p.seed = (uint64_t)strtoull(argv[6], NULL, 10);
-  if (strcmp(argv[7], "lees-edwards")) {
+  if (strcmp(argv[7], sqw_md_boundary_name(SQW_MD_LEES_EDWARDS))) { /* else a wall rule */
     p.boundary = SQW_MD_WALLS;
     p.wall = strcmp(argv[7], "printed") ? SQW_MD_WALL_BOUNCE_BACK : SQW_MD_WALL_PRINTED;
   }

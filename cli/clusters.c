@@ -12,6 +12,7 @@
 
 #include "cli.h"
 #include "sqwell_cluster.h"
+#include "sqwell_md.h"
 
 /* What the snapshot holds. */
 typedef struct snapshot {
@@ -21,6 +22,7 @@ typedef struct snapshot {
   double shift, time, gammadot;
   int has_shift, has_time, has_gammadot;
   const char *boundary;   /* from the file, or NULL (points into text) */
+  sqw_md_boundary bkind;  /* its kind, when boundary is set */
 } snapshot;
 
 /* The file as lines: the text is cut in place at each '\n'. */
@@ -155,9 +157,11 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
       rc = number(r, val, "gammadot", &s->gammadot);
     } else if (strcmp(key, "boundary") == 0) {
       if (s->boundary) return bad(r, "boundary given twice");
-      if (strcmp(val, "lees-edwards") && strcmp(val, "walls") && strcmp(val, "periodic")) {
+      if (sqw_md_boundary_parse(val, &s->bkind, NULL)) {
         quoted q;
-        return bad(r, "boundary=%s: need lees-edwards, walls or periodic", quote(&q, val));
+        return bad(r, "boundary=%s: need %s, %s or %s", quote(&q, val),
+                   sqw_md_boundary_name(SQW_MD_LEES_EDWARDS), sqw_md_boundary_name(SQW_MD_PERIODIC),
+                   sqw_md_boundary_name(SQW_MD_WALLS));
       }
       s->boundary = val;
     } /* other keys: ignored */
@@ -273,7 +277,7 @@ static int read_snapshot(const cli_ctx *cx, const char *file, snapshot *s, char 
   return parse_particles(&r, s, ncol);
 }
 
-static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
+static const char *const bc_words[] = {SQW_MD_BOUNDARY_NAMES, NULL}; /* index = value */
 
 typedef struct clusters_args {
   const char *snapshot;
@@ -298,18 +302,6 @@ static const opt_spec clusters_opts[] = {
     [CL_KMAX] = {.name = "kmax", OPT_INT(clusters_args, kmax), .lo = 1, .hi = 1e15, .meta = "B",
      .help = "the fit's largest size, > kmin (with --kmin)"},
 };
-
-/* the file's boundary= */
-static int boundary_of(const cli_ctx *cx, const char *b, int *periodic_y, int *sheared) {
-  if (strcmp(b, "lees-edwards") == 0) *periodic_y = 1, *sheared = 1;
-  else if (strcmp(b, "periodic") == 0) *periodic_y = 1, *sheared = 0;
-  else if (strcmp(b, "walls") == 0) *periodic_y = 0, *sheared = 0;
-  else {
-    cli_err(cx, "sqwell: boundary '%s' is not one of lees-edwards, walls, periodic\n", b);
-    return EXIT_USAGE;
-  }
-  return EXIT_OK;
-}
 
 /* --kmin/--kmax: both or neither, kmin < kmax. */
 static int check_clusters(cli_ctx *cx) {
@@ -401,12 +393,18 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   rc = read_snapshot(cx, file, &s, &text);
   size_t *hist = NULL;
   if (rc) goto done;
-  static const char *const names[3] = {"lees-edwards", "periodic", "walls"};
-  const char *b = a->boundary >= 0 ? bc_words[a->boundary] : s.boundary ? s.boundary : names[0];
-  int periodic_y, sheared;
-  if ((rc = boundary_of(cx, b, &periodic_y, &sheared))) goto done;
+  /* the option, else the file's boundary=, else Lees-Edwards */
+  sqw_md_boundary b = a->boundary >= 0 ? (sqw_md_boundary)a->boundary
+                      : s.boundary        ? s.bkind
+                                          : SQW_MD_LEES_EDWARDS;
+  int periodic_y = b != SQW_MD_WALLS;
   double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
-  sqw_cluster_box box = {{s.L[0], s.L[1], s.L[2]}, sheared ? shift : 0, periodic_y};
+  sqw_cluster_box box;
+  sqw_error berr = {0};
+  if (sqw_md_boundary_box(b, s.L, shift, &box, &berr)) {
+    rc = report(cx, SQW_EINVAL, &berr);
+    goto done;
+  }
   if ((rc = check_fit(cx, file, &s, cutoff, periodic_y))) goto done;
   hist = malloc((s.n + 1) * sizeof *hist);
   if (!hist) {
@@ -425,7 +423,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   doc_num(d, "Lx", s.L[0]);
   doc_num(d, "Ly", s.L[1]);
   doc_num(d, "Lz", s.L[2]);
-  doc_str(d, "boundary", sheared ? names[0] : periodic_y ? names[1] : names[2]);
+  doc_str(d, "boundary", sqw_md_boundary_name(b));
   doc_num(d, "shift", box.shift);
   doc_num(d, "cutoff", cutoff);
   if (s.has_time) doc_num(d, "time", s.time); else doc_null(d, "time");

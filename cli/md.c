@@ -18,7 +18,7 @@
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
-static const char *const bc_words[] = {"lees-edwards", "walls", "periodic", NULL};
+static const char *const bc_words[] = {SQW_MD_BOUNDARY_NAMES, NULL}; /* index = value */
 static const char *const wall_words[] = {"bounce-back", "printed", NULL};
 static const char *const eps_words[] = {"0", "1", NULL};
 
@@ -44,7 +44,7 @@ static const opt_spec md_opts[] = {
     {.name = "cells", OPT_INT(md_args, cells), .lo = 1, .hi = 812, .meta = "K",
      .help = "fcc cells per side, N = 4 K^3 (default 7: 1372)"},
     {.name = "boundary", OPT_ENUM(md_args, boundary, bc_words), .def = "lees-edwards",
-     .help = "Lees-Edwards shear, moving walls, or periodic at rest"},
+     .help = "Lees-Edwards shear, periodic at rest, or moving walls"},
     {.name = "wall", OPT_ENUM(md_args, wall, wall_words), .def = "bounce-back",
      .help = "the walls' collision rule"},
     {.name = "T0", OPT_NUM(md_args, T0), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .meta = "T",
@@ -77,9 +77,7 @@ static const opt_spec md_opts[] = {
                     .help = "continue the run of a checkpoint (same options; --time may grow)"},
 };
 
-static const char *bc_name(sqw_md_boundary b) {
-  return b == SQW_MD_WALLS ? "walls" : b == SQW_MD_PERIODIC ? "periodic" : "lees-edwards";
-}
+static const char *bc_name(sqw_md_boundary b) { return sqw_md_boundary_name(b); }
 
 /* The run controls besides the library's parameters. */
 typedef struct md_run {
@@ -164,10 +162,9 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
  * anything is computed (the library checks p). */
 static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   const md_args *a = cx->args;
-  static const sqw_md_boundary bcs[] = {SQW_MD_LEES_EDWARDS, SQW_MD_WALLS, SQW_MD_PERIODIC};
   static const sqw_md_wall walls[] = {SQW_MD_WALL_BOUNCE_BACK, SQW_MD_WALL_PRINTED};
   sqw_md_params_default(p);
-  p->boundary = bcs[a->boundary];
+  p->boundary = (sqw_md_boundary)a->boundary; /* bc_words is indexed by value */
   p->wall = walls[a->wall];
   p->gammadot = !isnan(a->gammadot) ? a->gammadot : p->boundary == SQW_MD_PERIODIC ? 0 : 0.1;
   if (a->cells) p->cells = (int)a->cells;

@@ -52,10 +52,11 @@ typedef enum sqw_md_boundary {
 } sqw_md_boundary;
 
 /* The kinds' names, indexed by value: the words of the CLI (--boundary),
- * of snapshot files (boundary=) and of Python.  A static initialiser, so
- * a front end's word list is this one table; sqw_md_boundary_name and
+ * of snapshot files (boundary=) and of Python.  A list for a static
+ * initialiser (`{SQW_MD_BOUNDARY_NAMES, NULL}`), so that a front end's
+ * word list is this one table; sqw_md_boundary_name and
  * sqw_md_boundary_parse read it. */
-#define SQW_MD_BOUNDARY_NAMES {"lees-edwards", "periodic", "walls"}
+#define SQW_MD_BOUNDARY_NAMES "lees-edwards", "periodic", "walls"
 #define SQW_MD_BOUNDARY_KINDS 3
 
 /* The name of b; NULL for a value that is not a kind. */
@@ -65,6 +66,16 @@ SQW_API const char *sqw_md_boundary_name(sqw_md_boundary b);
  * naming `boundary` otherwise (NULL too). */
 SQW_API int sqw_md_boundary_parse(const char *name, sqw_md_boundary *out,
                                   sqw_error *err);
+
+/* The cluster box (sqwell_cluster.h) of a box of sides L[3] under
+ * boundary b: Lees-Edwards images offset by `shift` in x across y,
+ * plain periodic, or walls in y (no image across them).  The one place
+ * where a boundary kind becomes cluster geometry.  SQW_EINVAL for a b
+ * that is not a kind or a NULL argument (the box's own ranges are
+ * sqw_cluster_find's to check). */
+struct sqw_cluster_box; /* include/sqwell_cluster.h */
+SQW_API int sqw_md_boundary_box(sqw_md_boundary b, const double L[3], double shift,
+                                struct sqw_cluster_box *out, sqw_error *err);
 
 /* Collision rule of the moving walls (only with SQW_MD_WALLS). */
 typedef enum sqw_md_wall {

@@ -5,9 +5,10 @@
 #include <string.h>
 
 #include "internal.h"
+#include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
-static const char *const names[SQW_MD_BOUNDARY_KINDS] = SQW_MD_BOUNDARY_NAMES;
+static const char *const names[SQW_MD_BOUNDARY_KINDS] = {SQW_MD_BOUNDARY_NAMES};
 
 /* the table is indexed by value: a kind added to the enum but not here
  * (or the other way round) does not compile */
@@ -32,4 +33,17 @@ SQW_API int sqw_md_boundary_parse(const char *name, sqw_md_boundary *out, sqw_er
   return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, NAN,
                          "boundary = '%.64s' is not a boundary kind: need %s, %s or %s", name,
                          names[0], names[1], names[2]);
+}
+
+SQW_API int sqw_md_boundary_box(sqw_md_boundary b, const double L[3], double shift,
+                                sqw_cluster_box *out, sqw_error *err) {
+  int st;
+  if ((st = sqwi_check_ptr(err, "L", L)) || (st = sqwi_check_ptr(err, "out", out))) return st;
+  if (!sqw_md_boundary_name(b))
+    return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, (double)(int)b,
+                           "boundary = %d is not a boundary kind", (int)b);
+  sqw_cluster_box box = {{L[0], L[1], L[2]}, b == SQW_MD_LEES_EDWARDS ? shift : 0,
+                         b != SQW_MD_WALLS};
+  *out = box;
+  return SQW_OK;
 }

@@ -68,7 +68,9 @@ SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double
   double *pos = malloc(3 * f.n * sizeof *pos);
   if (!pos) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu positions", f.n);
   st = sqw_md_state_get(md, pos, NULL, err);
-  sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p->boundary != SQW_MD_WALLS};
+  double L[3] = {f.L, f.L, f.L};
+  sqw_cluster_box box;
+  if (!st) st = sqw_md_boundary_box(p->boundary, L, f.shift, &box, err);
   if (!st) st = sqw_cluster_find(pos, f.n, &box, cutoff > 0 ? cutoff : p->lambda, NULL, hist, cs, err);
   free(pos);
   return st;

@@ -246,3 +246,15 @@ def test_without_cffi_the_import_error_says_where_it_is():
     last = r.stderr.strip().splitlines()[-1]
     assert last.startswith("ImportError") and sys.executable in last
     assert "/usr/bin/python3" in last and "python3-cffi" in last
+
+
+def test_boundary_words_are_the_library_table():
+    # Python's words come from the enum's member names; they must be the
+    # library's one name table (sqw_md_boundary_name), value by value
+    a = sqwell._api
+    cls = a.types.enums["sqw_md_boundary"]
+    for m in cls:
+        word = m.name.lower().replace("_", "-")
+        name = a.ffi.string(sqwell.lib.sqw_md_boundary_name(int(m))).decode()
+        assert word == name, (m, name)
+    assert sqwell.lib.sqw_md_boundary_name(len(cls)) == a.ffi.NULL

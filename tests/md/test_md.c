@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "sqwell_cluster.h"
 #include "md/md_internal.h"
 
 /* SQW_MD_SCALE=K (0.05 ... 1000, default 1) lengthens or shortens the MD
@@ -616,6 +617,19 @@ static void boundary_names(void) {
   CHECK(sqw_md_boundary_parse(NULL, &b, &err) == SQW_EINVAL && strcmp(err.param, "boundary") == 0,
         "NULL name: %s", err.message);
   CHECK(sqw_md_boundary_parse("walls", NULL, &err) == SQW_EINVAL, "NULL out");
+  /* the one boundary -> cluster geometry map */
+  const double L[3] = {10, 11, 12};
+  sqw_cluster_box box;
+  CHECK_OK(sqw_md_boundary_box(SQW_MD_LEES_EDWARDS, L, 3.5, &box, NULL));
+  CHECK(box.L[0] == 10 && box.L[1] == 11 && box.L[2] == 12 && box.shift == 3.5 && box.periodic_y == 1,
+        "LE box");
+  CHECK_OK(sqw_md_boundary_box(SQW_MD_PERIODIC, L, 3.5, &box, NULL));
+  CHECK(box.shift == 0 && box.periodic_y == 1, "periodic box: no offset");
+  CHECK_OK(sqw_md_boundary_box(SQW_MD_WALLS, L, 3.5, &box, NULL));
+  CHECK(box.shift == 0 && box.periodic_y == 0, "walls box: no image in y");
+  CHECK(sqw_md_boundary_box((sqw_md_boundary)7, L, 0, &box, &err) == SQW_EINVAL &&
+            strcmp(err.param, "boundary") == 0,
+        "box of a kind that is not one: %s", err.message);
   /* the params check uses the same table */
   sqw_md_params p;
   sqw_md_params_default(&p);
