@@ -266,6 +266,9 @@ expect_fail 2 T0 md --cells 2 --time 4 --T0 1e50
 timeout 300 "$S" md --cells 2 --time 20 --snapshot "$tmp/fr" --snapshot-every 1e-12 >/dev/null 2>&1; rc=$?
 [ "$rc" -ne 124 ] && [ -s "$tmp/fr.000001" ] && ok || bad "--snapshot-every 1e-12: exit $rc (124: it did not end)"
 # ---- checkpoint and restart (docs/md.md "Checkpoint and restart") ----
+# (under a runner, valgrind, every length here is a fifth: the same checks
+# on shorter runs, so that the block stays minutes, not an hour)
+k=1; [ -n "${SQW_RUNNER:-}" ] && k=5
 # 0-200 t0 straight against 0-100 with --checkpoint then --restart to 200:
 # stdout and stderr byte for byte, the final frame, the frames and the c_k
 # rows after the restart point, under Lees-Edwards, walls and periodic, for
@@ -276,16 +279,16 @@ for bc in lees-edwards walls periodic; do
   for eps in 0 1; do
     g=0.5; [ "$bc" = periodic ] && g=0
     o="md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot $g --boundary $bc --eps $eps --sample 2"
-    (cd "$tmp/st" && rm -f ./* && "$SA" $o --time 200 --ck ck.csv --snapshot f.xyz --snapshot-every 50 >out 2>err)
-    (cd "$tmp/rs" && rm -f ./* && "$SA" $o --time 100 --checkpoint c.bin >/dev/null 2>&1 &&
-      "$SA" $o --time 200 --restart c.bin --ck ck.csv --snapshot f.xyz --snapshot-every 50 >out 2>err)
+    (cd "$tmp/st" && rm -f ./* && "$SA" $o --time $((200 / k)) --ck ck.csv --snapshot f.xyz --snapshot-every $((50 / k)) >out 2>err)
+    (cd "$tmp/rs" && rm -f ./* && "$SA" $o --time $((100 / k)) --checkpoint c.bin >/dev/null 2>&1 &&
+      "$SA" $o --time $((200 / k)) --restart c.bin --ck ck.csv --snapshot f.xyz --snapshot-every $((50 / k)) >out 2>err)
     what="restart $bc eps $eps"
     [ -s "$tmp/st/out" ] && cmp -s "$tmp/st/out" "$tmp/rs/out" && cmp -s "$tmp/st/err" "$tmp/rs/err" && ok ||
       bad "$what: stdout or stderr differ from the straight run's"
     cmp -s "$tmp/st/f.xyz" "$tmp/rs/f.xyz" && cmp -s "$tmp/st/f.xyz.000003" "$tmp/rs/f.xyz.000003" &&
       cmp -s "$tmp/st/f.xyz.000004" "$tmp/rs/f.xyz.000004" && [ ! -e "$tmp/rs/f.xyz.000002" ] && ok ||
       bad "$what: the frames differ (or the restarted run rewrote the first run's)"
-    awk -F, 'NR == 1 || $1 > 100' "$tmp/st/ck.csv" | cmp -s - "$tmp/rs/ck.csv" && ok ||
+    awk -F, -v h=$((100 / k)) 'NR == 1 || $1 > h' "$tmp/st/ck.csv" | cmp -s - "$tmp/rs/ck.csv" && ok ||
       bad "$what: the c_k rows after the restart differ"
   done
 done
@@ -294,9 +297,9 @@ done
 # checkpoint written by --checkpoint-every on the way (a 0-200 run that
 # wrote every 30 t0 and at its end: restart to 260 against straight 260)
 o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
-"$S" --format json $o --time 260 >"$tmp/s.json" 2>/dev/null
-"$S" --format json $o --time 200 --checkpoint "$tmp/e.bin" --checkpoint-every 30 >/dev/null 2>&1
-"$S" --format json $o --time 260 --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
+"$S" --format json $o --time $((260 / k)) >"$tmp/s.json" 2>/dev/null
+"$S" --format json $o --time $((200 / k)) --checkpoint "$tmp/e.bin" --checkpoint-every $((30 / k)) >/dev/null 2>&1
+"$S" --format json $o --time $((260 / k)) --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
 [ -s "$tmp/s.json" ] && cmp -s "$tmp/s.json" "$tmp/r.json" && ok || bad "restart to a longer --time: JSON differs"
 ls "$tmp" | grep -q "bin.tmp" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
 
@@ -347,16 +350,16 @@ sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/kee
 # and kill -9 at an arbitrary moment of a run that writes a checkpoint
 # at every sample: what is left at the name continues bitwise
 o="md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 0.5"
-"$S" $o --time 300 >"$tmp/k0.out" 2>/dev/null
+"$S" $o --time $((300 / k)) >"$tmp/k0.out" 2>/dev/null
 for delay in 0.3 0.7; do
   rm -f "$tmp/k.bin"
-  "$S" $o --time 300 --checkpoint "$tmp/k.bin" --checkpoint-every 0.5 >/dev/null 2>&1 &
+  "$S" $o --time $((300 / k)) --checkpoint "$tmp/k.bin" --checkpoint-every 0.5 >/dev/null 2>&1 &
   pid=$!
   i=0; while [ ! -s "$tmp/k.bin" ] && [ $i -lt 1200 ]; do sleep 0.1; i=$((i + 1)); done
   sleep $delay
   kill -9 $pid 2>/dev/null && killed=yes || killed=no
   wait $pid 2>/dev/null
-  "$S" $o --time 300 --restart "$tmp/k.bin" >"$tmp/k1.out" 2>/dev/null
+  "$S" $o --time $((300 / k)) --restart "$tmp/k.bin" >"$tmp/k1.out" 2>/dev/null
   [ $killed = yes ] && cmp -s "$tmp/k0.out" "$tmp/k1.out" && ok ||
     bad "kill -9 after $delay s (killed: $killed): the restart does not continue bitwise"
 done
