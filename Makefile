@@ -167,11 +167,11 @@ bench-peer:
 # of md's error bars (8 seeds at gammadot* = 0.1, tests/md/validate_md.sh),
 # then theory beside simulation (build/md/theory_vs_md.csv).  About 45 min
 # of CPU; results in docs/md.md.
-# The paper's simulation section (issue 15): runs, fits and figures into
+# The paper's simulation section: runs, fits and figures into
 # build/paper/ (docs/paper.md).  QUICK=1: the same pipeline at a tiny scale,
 # every file checked ("N passed, M failed"), for CI.
-PAPER_TOOLS := $(B)/bench/paper_fit $(B)/bench/paper_stress
-$(B)/bench/paper_%: bench/paper_%.c $(STATIC) $(HDR)
+PAPER_TOOLS := $(B)/paper-tools/paper_fit $(B)/paper-tools/paper_stress
+$(B)/paper-tools/paper_%: paper/paper_%.c $(STATIC) $(HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -o $@ $< $(STATIC) $(LDFLAGS) $(GSL_LIBS) -lm -pthread
 
@@ -179,7 +179,7 @@ paper:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory $(CLI) $(PAPER_TOOLS) >/dev/null
 	@$(if $(filter 1,$(MPI)),$(MAKE) --no-print-directory mpi >/dev/null)
-	@QUICK=$(QUICK) MPI=$(filter 1,$(MPI)) sh scripts/paper.sh $(CLI) $(B)/bench
+	@QUICK=$(QUICK) MPI=$(filter 1,$(MPI)) sh paper/run.sh $(CLI) $(B)/paper-tools
 
 validate:
 	@$(MAKE) --no-print-directory deps

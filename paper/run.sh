@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The paper's simulation section (docs/paper.md):
 # MD runs of the sheared cohesive gas, fits through the library
-# (bench/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,
+# (paper/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,
 # sqw_cluster_find), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
 # every number plotted from the data files in build/paper/data/, and a
 # summary of the measured numbers in build/paper/summary.txt.
@@ -13,7 +13,7 @@
 # end with a check of every file: "N passed, M failed".  CLI output is read
 # by column name (scripts/csvcol.sh); each data file written here has a
 # "# name name ..." header line that the figures read by name (dcol).
-# Usage: scripts/paper.sh build/sqwell build/bench
+# Usage: paper/run.sh build/sqwell build/paper-tools
 set -eu
 S=$1
 FIT=$2/paper_fit
@@ -44,7 +44,7 @@ else
   NSLAB=24 TPROF=2000 KMAX=10 PKB=100
 fi
 csv() { "$S" --format csv "$@"; }
-. "$(dirname "$0")/csvcol.sh"
+. "$(dirname "$0")/../scripts/csvcol.sh"
 # sqwell md's CSV repeats the summary scalars on every row, then the series
 # columns; a series column named like a scalar (T, eta, M2) is headed
 # series.NAME.  scol FILE NAME: the column NAME (series.NAME for the
@@ -222,7 +222,7 @@ for t in $CKT; do
 done
 
 # ---- 3. effective flow curve, 4. stress shares ---------------------------------
-# paper_stress's windows: t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2 (bench/paper_stress.c)
+# paper_stress's windows: t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2 (paper/paper_stress.c)
 for f in "$R"/stress_g*.dat; do
   { echo "# t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2"; cat "$f"; } >"$D/$(basename "$f")"
 done
@@ -291,12 +291,12 @@ done
 # ---- figures -------------------------------------------------------------------
 # the box of the wall runs (walls at y = +-L/2) for the profiles
 Lw=$(first "$(ls "$R"/walls_*.csv | head -n 1)" L)
-sh scripts/paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$PKB" "$NSLAB" "$Lw" "$QUICK"
+sh paper/figures.sh "$D" "$OUT" "$gc" "$etaB1" "$CKT" "$PKB" "$NSLAB" "$Lw" "$QUICK"
 
 # ---- summary and check ----------------------------------------------------------
 { [ -z "$QUICK" ] || echo "QUICK: not a result (make paper QUICK=1: N = 256 and 500, runs of 60 t0; the pipeline's check, not its numbers)"
-  sh scripts/paper/summary.sh "$D"; } >"$OUT/summary.txt"
+  sh paper/summary.sh "$D"; } >"$OUT/summary.txt"
 end=$(date +%s)
 echo "paper: runs $((runs_done - start)) s, total $((end - start)) s wall" | tee -a "$OUT/summary.txt"
 cat "$OUT/summary.txt"
-sh scripts/paper/check.sh "$OUT" "$CKT" "$GEFF $GPK"
+sh paper/check.sh "$OUT" "$CKT" "$GEFF $GPK"

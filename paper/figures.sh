@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Figures of make paper (scripts/paper.sh), drawn from the data files only,
+# Figures of make paper (paper/run.sh), drawn from the data files only,
 # each column taken by the name in its file's "# name ..." header (dcol,
 # scripts/csvcol.sh: a missing one stops the script).  One style with make
 # figures: enhanced text, the key beside or below the data, decades as 10^k.
@@ -8,7 +8,7 @@
 # Usage: figures.sh DATA_DIR OUT_DIR gammadot_c eta_B(1) "CK_TIMES" PK_BLOCK NSLAB L_WALLS [QUICK]
 set -eu
 D=$1 OUT=$2 gc=$3 cB=$4 CKT=$5 PKB=$6 NSLAB=$7 LW=$8 QUICK=${9:-}
-. "$(dirname "$0")/../csvcol.sh"
+. "$(dirname "$0")/../scripts/csvcol.sh"
 if [ -n "$QUICK" ]; then Q="QUICK: not a result - "; else Q=""; fi
 STYLE="set datafile commentschars '#'
 set key outside below center horizontal spacing 1.1 samplen 3

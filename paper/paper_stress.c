@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* paper_stress: what `sqwell md` does not print, for scripts/paper.sh:
+/* paper_stress: what `sqwell md` does not print, for paper/run.sh:
  * the kinetic shares of the stress per window (Appendix C: P^k/P,
  * P^k_xy/P_xy, dP^k/dP, as ratios of one window's means, where md gives
  * eta_k, p_k and the totals as run means) and, with walls, the time-averaged

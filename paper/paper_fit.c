@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* paper_fit: the library's cluster fits and scalings as a filter for
- * scripts/paper.sh, so that every fitted number
+ * paper/run.sh, so that every fitted number
  * of `make paper` comes from include/sqwell_cluster.h, not from awk.
  *
  *   paper_fit m2 TC TLO THI     stdin "t M2" rows; fit 1/M2 = alpha1 - alpha2 (t - TC)
