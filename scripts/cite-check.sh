@@ -7,7 +7,7 @@
 # section or a document that does not exist.  A spec path that leaves the
 # tree (../shared/PHYSICS.md) is listed as a WARN line.
 # Usage: scripts/cite-check.sh [FILE...]
-#   default FILEs: the tracked files of lib/ include/ cli/ tests/ bench/
+#   default FILEs: the tracked files of lib/ include/ cli/ tests/ bench/ paper/
 #   fuzz/ examples/ scripts/ docs/, README.md and sqwell.1 (not this script,
 #   whose comments are examples)
 # Prints "N passed, M failed" (one count per cited section, plus one for the
@@ -15,7 +15,7 @@
 set -u
 cd "$(dirname "$0")/.." || exit 1
 if [ $# -eq 0 ]; then
-  set -- $(git ls-files lib include cli tests bench fuzz examples scripts docs README.md sqwell.1 2>/dev/null |
+  set -- $(git ls-files lib include cli tests bench paper fuzz examples python scripts docs README.md sqwell.1 2>/dev/null |
            grep -v -e '^fuzz/corpus/' -e '^scripts/cite-check.sh$')
   [ $# -gt 0 ] || set -- $(find lib include cli tests docs README.md -type f 2>/dev/null)
 fi
