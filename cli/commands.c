@@ -113,6 +113,54 @@ static int cmd_steady(cli_ctx *cx, doc *d) {
   return EXIT_OK;
 }
 
+/* enskog: --T T or --gammadot G (one of them) */
+typedef struct enskog_args {
+  double T, gammadot;
+} enskog_args;
+static const opt_spec enskog_opts[] = {
+    {.name = "T", OPT_NUM(enskog_args, T), T_RANGE, .meta = "T",
+     .help = "the state at this temperature"},
+    {.name = "gammadot", OPT_NUM(enskog_args, gammadot), GAMMADOT_RANGE, .meta = "G",
+     .help = "or the hottest state at this shear rate"},
+};
+
+static int check_enskog(cli_ctx *cx) {
+  const enskog_args *a = cx->args;
+  if (isnan(a->T) == isnan(a->gammadot)) {
+    fprintf(stderr, "sqwell: command enskog needs one of --T and --gammadot\n"
+                    "(see sqwell --help)\n");
+    return EXIT_USAGE;
+  }
+  return isnan(a->gammadot) ? EXIT_OK : check_gammadot(cx, a->gammadot);
+}
+
+static int cmd_enskog(cli_ctx *cx, doc *d) {
+  const enskog_args *a = cx->args;
+  sqw_enskog s;
+  sqw_error err = {0};
+  int st = isnan(a->gammadot) ? sqw_enskog_at_T(cx->model, a->T, &s, &err)
+                              : sqw_enskog_shear(cx->model, a->gammadot, &s, &err);
+  if (st) return report(cx, st, &err);
+  doc_str(d, "density", cx->params.density == SQW_DENSITY_ENSKOG ? "enskog" : "dilute");
+  doc_str(d, "hardcore", cx->params.hardcore == SQW_HARDCORE_EXACT ? "exact" : "first-order");
+  doc_num(d, "chi", s.chi);
+  doc_num(d, "T", s.T);
+  doc_num(d, "gammadot", s.gammadot);
+  doc_num(d, "eta", s.eta);
+  doc_num(d, "eta_k", s.eta_k);
+  doc_num(d, "Pxy", s.Pxy);
+  doc_num(d, "Pxy_k", s.Pxy_k);
+  doc_num(d, "p", s.p);
+  doc_num(d, "p_k", s.p_k);
+  doc_num(d, "dP", s.dP);
+  doc_num(d, "dP_k", s.dP_k);
+  doc_num(d, "dT", s.dT);
+  doc_num(d, "Pxx", s.Pxx);
+  doc_num(d, "Pyy", s.Pyy);
+  doc_num(d, "Pzz", s.Pzz);
+  return EXIT_OK;
+}
+
 static int cmd_shear(cli_ctx *cx, doc *d) {
   double g = ((const G_args *)cx->args)->gammadot;
   size_t n;
@@ -408,6 +456,9 @@ static const command steady_def = {
 static const command shear_def = {
     "shear", "every steady state at a shear rate, one per monotone piece",
     CMD_OPTS(G_opts, G_args), FMT_TEXT, MODEL_FULL, check_G, cmd_shear};
+static const command enskog_def = {
+    "enskog", "Grad-Enskog steady state at T or at a shear rate: total and kinetic stresses",
+    CMD_OPTS(enskog_opts, enskog_args), FMT_TEXT, MODEL_FULL, check_enskog, cmd_enskog};
 static const command flow_def = {
     "flow", "flow curve at N log-spaced temperatures in [Tmin, Tmax]",
     CMD_OPTS(flow_opts, flow_args), FMT_TEXT, MODEL_FULL, check_flow, cmd_flow};
@@ -424,7 +475,7 @@ static const command stability_def = {
 /* commands[0] is what runs without a command */
 const command *const commands[] = {
     &cmd_summary_def, &version_def, &integrals_def, &rates_def, &bagnold_def, &steady_def,
-    &shear_def, &flow_def, &critical_def, &cmd_map_def, &evolve_def, &stability_def,
+    &shear_def, &enskog_def, &flow_def, &critical_def, &cmd_map_def, &evolve_def, &stability_def,
     &cmd_clusters_def, &cmd_md_def, &cmd_sweep_def,
 };
 const int ncommands = (int)(sizeof commands / sizeof commands[0]);

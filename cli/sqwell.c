@@ -18,11 +18,13 @@
 /* The global options: the model's parameters and the output format. */
 typedef struct global_args {
   double e, lambda, phi;
-  int nu12, method, format;
+  int nu12, method, hardcore, density, format;
 } global_args;
 
 static const char *const nu12_words[] = {"printed", "derived", NULL};
 static const char *const method_words[] = {"fast", "plain", NULL};
+static const char *const hardcore_words[] = {"first-order", "exact", NULL};
+static const char *const density_words[] = {"dilute", "enskog", NULL};
 static const char *const format_words[] = {"text", "csv", "json", NULL};
 
 /* e, lambda and phi have no default here: unset keeps sqw_params_default's,
@@ -38,6 +40,10 @@ static const opt_spec global_opts[] = {
      .help = "prefactor of nu12: 2/5 as printed, or 1/5 as derived"},
     {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",
      .help = "tabulated fast path, or adaptive 2D quadrature at every T (the oracle)"},
+    {.name = "hardcore", OPT_ENUM(global_args, hardcore, hardcore_words), .def = "first-order",
+     .help = "hard core first order in 1-e (the paper), or exact in e"},
+    {.name = "density", OPT_ENUM(global_args, density, density_words), .def = "dilute",
+     .help = "Boltzmann gas, or Enskog (chi(phi), collisional transfer: command enskog)"},
     {.name = "format", OPT_ENUM(global_args, format, format_words),
      .help = "output format (text; csv for map)"},
 };
@@ -276,6 +282,8 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
   if (!isnan(g.phi)) p->phi = g.phi;
   p->nu12 = g.nu12 == 1 ? SQW_NU12_DERIVED : SQW_NU12_PRINTED;
   p->method = g.method == 1 ? SQW_METHOD_PLAIN : SQW_METHOD_FAST;
+  p->hardcore = g.hardcore == 1 ? SQW_HARDCORE_EXACT : SQW_HARDCORE_FIRST_ORDER;
+  p->density = g.density == 1 ? SQW_DENSITY_ENSKOG : SQW_DENSITY_DILUTE;
   static const out_format formats[] = {FMT_TEXT, FMT_CSV, FMT_JSON};
   cx->format = g.format >= 0 ? formats[g.format] : cx->cmd->default_format;
   sqw_error err = {0};

@@ -41,7 +41,9 @@ static int compute(const cli_ctx *cx, summary *S) {
     return EXIT_NUM;
   }
   if ((st = sqw_folds(cx->model, S->folds, n, &S->nf, &err))) return report(cx, st, &err);
-  S->paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
+  /* the paper's parameters and its model (first order in 1 - e, dilute) */
+  S->paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01 &&
+             p->hardcore == SQW_HARDCORE_FIRST_ORDER && p->density == SQW_DENSITY_DILUTE;
   S->reproduced = p->nu12 == SQW_NU12_PRINTED && fabs(c->T_c - 0.910) < 5e-4 &&
                   fabs(c->gammadot_c - 0.0228) < 5e-5;
   /* a short flow curve: both branches around T_c, and the Bagnold regime;

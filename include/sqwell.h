@@ -148,13 +148,43 @@ typedef enum sqw_method {
   SQW_METHOD_PLAIN = 1  /* adaptive 2D quadrature at every T: the oracle */
 } sqw_method;
 
+/* How the hard core's part of the rates depends on e (docs/physics.md
+ * section 11). */
+typedef enum sqw_hardcore {
+  SQW_HARDCORE_FIRST_ORDER = 0, /* the paper: zeta and nu first order in
+                                   delta = 1 - e throughout (default)     */
+  SQW_HARDCORE_EXACT = 1        /* the core's energy loss (1 - e^2)/2 in
+                                   place of delta, and nu's hard-sphere
+                                   term exact in e; the well's corrections
+                                   stay first order.  At T >> eps the
+                                   rates, and the flow curve, are the
+                                   Bagnold ones (section 8) exactly      */
+} sqw_hardcore;
+
+/* Dilute (Boltzmann) or dense (Enskog) gas (docs/physics.md section 12). */
+typedef enum sqw_density {
+  SQW_DENSITY_DILUTE = 0, /* the paper's Boltzmann gas (default)          */
+  SQW_DENSITY_ENSKOG = 1  /* Enskog: every collision rate times the contact
+                             value chi(phi) (Carnahan-Starling), and the
+                             collisional transfer of momentum in the
+                             stresses.  Its steady states come from
+                             sqw_enskog_at_T and sqw_enskog_shear; the
+                             functions of the dilute flow curve (steady,
+                             shear states, folds, critical point,
+                             stability, evolve) refuse such a model,
+                             naming `density`                           */
+} sqw_density;
+
 typedef struct sqw_params {
   double e;                  /* restitution coefficient, 0 < e <= 1      */
   double lambda;             /* well range / diameter, lambda > 1        */
   double phi;                /* packing fraction, 0 < phi < 0.5          */
   sqw_nu12_convention nu12;  /* K12 convention                           */
   sqw_method method;         /* fast (default) or plain                  */
-  double reserved[SQW_RESERVED]; /* must be 0 (ABI policy above)         */
+  sqw_hardcore hardcore;     /* first order (default) or exact in e; with
+                                `density` in the place of reserved[0]    */
+  sqw_density density;       /* dilute (default) or Enskog               */
+  double reserved[SQW_RESERVED - 1]; /* must be 0 (ABI policy above)     */
 } sqw_params;
 
 /* The paper's parameters: e = 0.99, lambda = 1.5, phi = 0.01, printed,
@@ -331,6 +361,46 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
 SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
                            sqw_steady *out, int *point_status,
                            sqw_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Grad-Enskog steady states (docs/physics.md section 12)              */
+/* ------------------------------------------------------------------ */
+
+/* The uniformly sheared steady state of the Grad-Enskog moment equations:
+ * the kinetic stress from the model's rates (times chi for an Enskog
+ * model) and the collision term of the shear-shifted partner; the
+ * collisional transfer of momentum at core contact in the stresses.  Per
+ * particle and reduced like sqw_steady (P* = P/(n eps)); eta and eta_k
+ * carry n* like sqw_steady's eta.  For a dilute model (density 0) every
+ * transfer term is 0 and the state is sqw_steady_at_T's (section 5). */
+typedef struct sqw_enskog {
+  double T;          /* temperature (kinetic)                           */
+  double gammadot;   /* shear rate                                      */
+  double chi;        /* the contact value used (1 when dilute)          */
+  double eta;        /* total viscosity -n* Pxy / gammadot              */
+  double eta_k;      /* its kinetic part -n* Pxy_k / gammadot           */
+  double Pxy, Pxy_k; /* shear stress: total, kinetic                    */
+  double p, p_k;     /* pressure (trace / 3): total, kinetic (= T)      */
+  double dP, dP_k;   /* Pxx - Pyy: total, kinetic                       */
+  double dT;         /* temperature difference Txx - Tyy (= dP_k)       */
+  double Pxx, Pyy, Pzz; /* total normal stresses (Pyy = Pzz)            */
+  double reserved[SQW_RESERVED]; /* 0 */
+} sqw_enskog;
+
+/* The state at T.  SQW_ENOSOL where none exists: nu <= 0 or zeta <= 0
+ * (e = 1), a dilute model at nu <= zeta, or a density and e at which the
+ * kinetic shear stress changes sign (1 - c_a <= 0, section 12).  No
+ * landscape is built: one evaluation of the rates. */
+SQW_API int sqw_enskog_at_T(const sqw_model *m, double T, sqw_enskog *out,
+                            sqw_error *err);
+
+/* The hottest state at shear rate gammadot > 0 (the Bagnold side): the
+ * largest T in [SQW_T_MIN, SQW_T_MAX] where gammadot(T) crosses it, found
+ * by a scan down from SQW_T_MAX in factors of 2 and Brent's method (T to
+ * 1e-15 relative).  SQW_ENOSOL if there is none; SQW_EINVAL if it would
+ * lie above SQW_T_MAX.  Other states (colder pieces) are not searched. */
+SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot,
+                             sqw_enskog *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Folds of the flow curve (docs/physics.md sections 5-6)                   */

@@ -36,12 +36,24 @@ struct sqw_model {
   double nstar;   /* n* = 6 phi/pi                              */
   double Pn;      /* n* sqrt(pi)                                */
   double K12;     /* prefactor of nu12: 2/5 printed, 1/5 derived */
+  double chi;     /* Enskog contact value chi(phi); 1 when dilute */
+  double zfac;    /* zeta's factor of delta: 1, or (1 + e)/2 with the
+                     hard core exact in e (1 - e^2 = 2 delta zfac)   */
+  double hs2;     /* nu's hard-sphere term exact in e: -delta^2/4 (0
+                     at first order), times omega_HC               */
   const sqw_fast *fast; /* the tables' numbers; NULL: plain path  */
   sqw_tables *tables;   /* the reference that keeps them alive     */
   struct sqw_chebtab *nu; /* fast path: this model's series of nu*  */
   /* A cache, not part of the value: set once by sqw_landscape_get. */
   _Atomic(sqw_landscape *) land;
 };
+
+/* The Carnahan-Starling contact value of the pair correlation of hard
+ * spheres, chi = (1 - phi/2)/(1 - phi)^3 (docs/physics.md section 12). */
+static inline double sqw_chi_cs(double phi) {
+  double q = 1 - phi;
+  return (1 - phi / 2) / (q * q * q);
+}
 
 /* c_lambda^2 = 2/(lambda^2 - 1), with lambda^2 - 1 factored so that it
  * keeps its digits as lambda -> 1; shared by models and tables. */
@@ -53,6 +65,10 @@ static inline double sqw_cl2(double lambda) {
 int sqw_check_lambda(sqw_error *err, double lambda);
 /* model.c: a model for p (checked) with no tables yet: the plain path. */
 int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err);
+/* model.c: SQW_OK for a dilute model; SQW_EINVAL naming density for an
+ * Enskog one, whose steady states the flow-curve function fn (its name,
+ * for the message) does not give (docs/physics.md section 12). */
+int sqw_check_dilute(sqw_error *err, const sqw_model *m, const char *fn);
 
 /* errors.c */
 /* Fills err (if any) with status and a printf-style message; returns
@@ -72,6 +88,8 @@ int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
 int sqw_check_ptr(sqw_error *err, const char *name, const void *p);
 /* SQW_OK if the SQW_RESERVED entries r of struct `name` are all zero. */
 int sqw_check_reserved(sqw_error *err, const char *name, const double *r);
+/* The same for a tail of n entries (a struct whose new fields took some). */
+int sqw_check_reserved_n(sqw_error *err, const char *name, const double *r, int n);
 /* SQW_ENOCONV unless every value is finite. */
 int sqw_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n);

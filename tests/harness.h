@@ -100,6 +100,8 @@ void suite_geometry(void);
 void suite_transients(void);
 void suite_integrals(void);
 void suite_rates(void);
+void suite_hardcore(void); /* test_hardcore.c */
+void suite_enskog(void);   /* test_enskog.c */
 void suite_folds(void);
 void suite_abi(void);
 void suite_errors(void);

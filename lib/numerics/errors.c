@@ -99,7 +99,11 @@ int sqw_check_ptr(sqw_error *err, const char *name, const void *p) {
 }
 
 int sqw_check_reserved(sqw_error *err, const char *name, const double *r) {
-  for (int i = 0; i < SQW_RESERVED; i++)
+  return sqw_check_reserved_n(err, name, r, SQW_RESERVED);
+}
+
+int sqw_check_reserved_n(sqw_error *err, const char *name, const double *r, int n) {
+  for (int i = 0; i < n; i++)
     if (r[i] != 0) {
       char field[32];
       snprintf(field, sizeof field, "%s.reserved", name);

@@ -68,6 +68,7 @@ SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
                                sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_critical_point"))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   const sqw_landscape *L;
   if ((st = sqw_landscape_get(m, &L, NULL))) return landscape_failure(err, m, st);
@@ -88,6 +89,7 @@ SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
                       size_t *n, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_folds"))) return st;
   if ((st = sqw_check_ptr(err, "n", n))) return st;
   if (cap > 0 && (st = sqw_check_ptr(err, "out", out))) return st;
   const sqw_landscape *L;

@@ -133,6 +133,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
                        sqw_evolve_stop *why, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_evolve"))) return st;
   if ((st = sqw_check_ptr(err, "opts", o))) return st;
   if ((st = sqw_check_ptr(err, "pts", pts))) return st;
   if ((st = sqw_check_ptr(err, "n", n))) return st;

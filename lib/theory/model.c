@@ -12,13 +12,15 @@ SQW_API void sqw_params_default(sqw_params *p) {
   p->phi = 0.01;
   p->nu12 = SQW_NU12_PRINTED;
   p->method = SQW_METHOD_FAST;
-  for (int i = 0; i < SQW_RESERVED; i++) p->reserved[i] = 0;
+  p->hardcore = SQW_HARDCORE_FIRST_ORDER;
+  p->density = SQW_DENSITY_DILUTE;
+  for (int i = 0; i < SQW_RESERVED - 1; i++) p->reserved[i] = 0;
 }
 
 SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "params", p))) return st;
-  if ((st = sqw_check_reserved(err, "params", p->reserved))) return st;
+  if ((st = sqw_check_reserved_n(err, "params", p->reserved, SQW_RESERVED - 1))) return st;
   if ((st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1))) return st;
   if ((st = sqw_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, 1, SQW_LAMBDA_MAX, 1)))
     return st;
@@ -33,6 +35,16 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
                     "method = %d is not a method: need SQW_METHOD_FAST (0) "
                     "or SQW_METHOD_PLAIN (1)",
                     (int)p->method);
+  if (p->hardcore != SQW_HARDCORE_FIRST_ORDER && p->hardcore != SQW_HARDCORE_EXACT)
+    return sqw_fail_param(err, SQW_EINVAL, "hardcore", -1, (double)p->hardcore,
+                    "hardcore = %d is not a hard-core model: need "
+                    "SQW_HARDCORE_FIRST_ORDER (0) or SQW_HARDCORE_EXACT (1)",
+                    (int)p->hardcore);
+  if (p->density != SQW_DENSITY_DILUTE && p->density != SQW_DENSITY_ENSKOG)
+    return sqw_fail_param(err, SQW_EINVAL, "density", -1, (double)p->density,
+                    "density = %d is not a density model: need "
+                    "SQW_DENSITY_DILUTE (0) or SQW_DENSITY_ENSKOG (1)",
+                    (int)p->density);
   return SQW_OK;
 }
 
@@ -50,6 +62,10 @@ int sqw_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
   m->nstar = 6 * p->phi / M_PI;
   m->Pn = m->nstar * sqrt(M_PI);
   m->K12 = p->nu12 == SQW_NU12_PRINTED ? 2.0 / 5.0 : 1.0 / 5.0;
+  int exact = p->hardcore == SQW_HARDCORE_EXACT;
+  m->zfac = exact ? (1 + p->e) / 2 : 1;
+  m->hs2 = exact ? -m->delta * m->delta / 4 : 0;
+  m->chi = p->density == SQW_DENSITY_ENSKOG ? sqw_chi_cs(p->phi) : 1;
   m->fast = NULL;
   m->tables = NULL;
   m->nu = NULL;
@@ -130,4 +146,12 @@ SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   *out = m->p;
   return SQW_OK;
+}
+
+int sqw_check_dilute(sqw_error *err, const sqw_model *m, const char *fn) {
+  if (m->p.density == SQW_DENSITY_DILUTE) return SQW_OK;
+  return sqw_fail_param(err, SQW_EINVAL, "density", -1, (double)m->p.density,
+                        "density = %d (Enskog): %s is the dilute theory's; an Enskog "
+                        "model's steady states are sqw_enskog_at_T and sqw_enskog_shear",
+                        (int)m->p.density, fn);
 }

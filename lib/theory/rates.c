@@ -100,9 +100,17 @@ int sqw_rates_n(const sqw_model *m, double T, int nderiv, sqw_rates *out,
     nu_red.d2 = I.nu0.d2 + d * (I.nu11.d2 + I.nu12.d2);
     zeta1 = I.zeta1;
   }
+  if (m->hs2 != 0) {
+    /* the hard-sphere term exact in e (docs/physics.md section 11):
+     * hs2 nu0_HS with nu0_HS = (16/5) T^4, the T -> inf limit of nu0 */
+    double T2 = T * T, h = m->hs2 * 16.0 / 5.0;
+    nu_red.value += h * T2 * T2;
+    nu_red.d1 += h * 4 * T2 * T;
+    nu_red.d2 += h * 12 * T2;
+  }
   double Tm25 = 1 / (T * T * sqrt(T)); /* T^(-5/2) without pow() */
-  out->nu = times_power(T, -3.5, Tm25 / T, m->Pn, nu_red);
-  out->zeta = times_power(T, -2.5, Tm25, m->Pn * d, zeta1);
+  out->nu = times_power(T, -3.5, Tm25 / T, m->Pn * m->chi, nu_red);
+  out->zeta = times_power(T, -2.5, Tm25, m->Pn * m->chi * d * m->zfac, zeta1);
   /* normal numbers or 0 (zeta = 0 exactly at e = 1): never subnormal */
   if (sqw_normal(&out->nu.value, 1 + (size_t)nderiv, 1) ||
       sqw_normal(&out->zeta.value, 1 + (size_t)nderiv, 1))

@@ -134,6 +134,7 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
                              sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_shear_states"))) return st;
   if ((st = sqw_check_ptr(err, "n", n))) return st;
   if (cap > 0 && (st = sqw_check_ptr(err, "out", out))) return st;
   if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
@@ -175,6 +176,7 @@ SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
                            sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_flow_curve"))) return st;
   if (n == 0) return SQW_OK;
   if ((st = sqw_check_ptr(err, "T", T))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;

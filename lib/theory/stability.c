@@ -9,6 +9,7 @@ SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
                                sqw_stability *out, sqw_error *err) {
   int st;
   if ((st = sqw_check_model_T(err, m, T))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_stability_at_T"))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if (which != SQW_MATRIX_FIXED_SHEAR && which != SQW_MATRIX_PAPER)
     return sqw_fail_param(err, SQW_EINVAL, "matrix", -1, (double)((int)which),

@@ -74,6 +74,7 @@ SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
                             sqw_error *err) {
   int st;
   if ((st = sqw_check_model_T(err, m, T))) return st;
+  if ((st = sqw_check_dilute(err, m, "sqw_steady_at_T"))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   sqw_steady s;
   st = sqw_steady_n(m, T, &s, NULL);

@@ -20,11 +20,13 @@ def _scalar(name, x):
 class Model(CHandle):
     """An immutable libsqwell model (sqw_model) for the parameters given.
 
-    Model(e=None, lambda_=None, phi=None, nu12=None, method=None): e the
+    Model(e=None, lambda_=None, phi=None, nu12=None, method=None,
+    hardcore=None, density=None): e the
     restitution coefficient, lambda_ the well range over the diameter
     (`lambda` is a Python keyword), phi the packing fraction, nu12
-    "printed" or "derived", method "fast" or "plain" (or the enums
-    Nu12Convention, Method).  None (each default) is the library's
+    "printed" or "derived", method "fast" or "plain", hardcore
+    "first_order" or "exact", density "dilute" or "enskog" (or the enums
+    Nu12Convention, Method, Hardcore, Density).  None (each default) is the library's
     default, sqw_params_default: the paper's parameters.
 
     A context manager (`with Model() as m:` frees it at the end) and freed
@@ -41,7 +43,8 @@ class Model(CHandle):
     """
     _what = "model"
 
-    def __init__(self, e=None, lambda_=None, phi=None, nu12=None, method=None):
+    def __init__(self, e=None, lambda_=None, phi=None, nu12=None, method=None,
+                 hardcore=None, density=None):
         p = a.ffi.new("sqw_params *")
         a.lib.sqw_params_default(p)
         _args.fill(p, "e", e, _real)
@@ -49,6 +52,8 @@ class Model(CHandle):
         _args.fill(p, "phi", phi, _real)
         _args.fill(p, "nu12", nu12, _choice, a.types.enums["sqw_nu12_convention"])
         _args.fill(p, "method", method, _choice, a.types.enums["sqw_method"])
+        _args.fill(p, "hardcore", hardcore, _choice, a.types.enums["sqw_hardcore"])
+        _args.fill(p, "density", density, _choice, a.types.enums["sqw_density"])
         out = a.ffi.new("sqw_model **")
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_model_new(p, out, err)
@@ -58,7 +63,8 @@ class Model(CHandle):
 
     def _args(self):
         p = self.params
-        return (p.e, p.lambda_, p.phi, int(p.nu12), int(p.method))
+        return (p.e, p.lambda_, p.phi, int(p.nu12), int(p.method), int(p.hardcore),
+                int(p.density))
 
     def __copy__(self):
         return Model(*self._args())
@@ -80,8 +86,10 @@ class Model(CHandle):
         if self.closed:
             return "<sqwell.Model (closed)>"
         p = self.params
-        return "sqwell.Model(e=%r, lambda_=%r, phi=%r, nu12=%r, method=%r)" % (
-            p.e, p.lambda_, p.phi, p.nu12.name.lower(), p.method.name.lower())
+        return ("sqwell.Model(e=%r, lambda_=%r, phi=%r, nu12=%r, method=%r, hardcore=%r, "
+                "density=%r)" % (p.e, p.lambda_, p.phi, p.nu12.name.lower(),
+                                 p.method.name.lower(), p.hardcore.name.lower(),
+                                 p.density.name.lower()))
 
     # ---- the C functions ------------------------------------------------
 
@@ -106,6 +114,16 @@ class Model(CHandle):
     def steady(self, T):
         """The steady state at temperature T (Steady); NoSolution where none."""
         return self._call(a.lib.sqw_steady_at_T, (_scalar("T", T),), "sqw_steady")
+
+    def enskog(self, T):
+        """The Grad-Enskog steady state at temperature T (Enskog: total and
+        kinetic stresses); for a dilute model the state of steady(T)."""
+        return self._call(a.lib.sqw_enskog_at_T, (_scalar("T", T),), "sqw_enskog")
+
+    def enskog_shear(self, gammadot):
+        """The hottest Grad-Enskog steady state at a shear rate (Enskog)."""
+        return self._call(a.lib.sqw_enskog_shear, (_scalar("gammadot", gammadot),),
+                          "sqw_enskog")
 
     def critical_point(self):
         """The critical point (Critical); fields the header calls NaN-if-none

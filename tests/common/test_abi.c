@@ -21,8 +21,12 @@ static void layout(void) {
             offsetof(sqw_error, value) == 304 && offsetof(sqw_error, lo_closed) == 328 &&
             offsetof(sqw_error, reserved) == 336,
         "sqw_error offsets");
+  /* hardcore and density took the place of reserved[0]: same size */
   CHECK(sizeof(sqw_params) == 3 * D + 2 * I + R, "sqw_params %zu", sizeof(sqw_params));
-  CHECK(offsetof(sqw_params, reserved) == 3 * D + 2 * I, "params reserved offset");
+  CHECK(offsetof(sqw_params, hardcore) == 3 * D + 2 * I &&
+            offsetof(sqw_params, density) == 3 * D + 3 * I,
+        "params hardcore, density offsets");
+  CHECK(offsetof(sqw_params, reserved) == 3 * D + 4 * I, "params reserved offset");
   CHECK(sizeof(sqw_fn3) == 3 * D && sizeof(sqw_complex) == 2 * D, "fn3, complex");
   CHECK(sizeof(sqw_integrals) == 4 * 3 * D && sizeof(sqw_rates) == 2 * 3 * D, "integrals, rates");
   CHECK(sizeof(sqw_bagnold) == 4 * D + R, "sqw_bagnold");
@@ -49,7 +53,9 @@ static void reserved_entries(void) {
   sqw_params p;
   memset(&p, 0x7f, sizeof p);
   sqw_params_default(&p);
-  CHECK(reserved_zero(p.reserved), "sqw_params_default zeroes reserved");
+  CHECK(p.reserved[0] == 0 && p.reserved[1] == 0 && p.reserved[2] == 0 &&
+            p.hardcore == SQW_HARDCORE_FIRST_ORDER && p.density == SQW_DENSITY_DILUTE,
+        "sqw_params_default zeroes reserved, the new fields 0");
   sqw_error err = {0};
   sqw_model *m = NULL;
   p.reserved[2] = 1;

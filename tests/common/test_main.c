@@ -54,6 +54,8 @@ static const struct { const char *name; void (*run)(void); } suites[] = {
     {"geometry", suite_geometry},
     {"integrals", suite_integrals},
     {"rates", suite_rates},
+    {"hardcore", suite_hardcore},
+    {"enskog", suite_enskog},
     {"errors", suite_errors},
     {"error_fields", suite_error_fields},
     {"rheology", suite_rheology},
