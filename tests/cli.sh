@@ -17,6 +17,18 @@ check_keys "T nu zeta dnu_dT dzeta_dT " rates --T 0.91
 check_keys "gammadot T eta dT " bagnold --gammadot 0.05
 
 check_keys "piece T gammadot eta Pxy dP dT stable " steady --T 0.91
+# enskog: the Grad-Enskog state; a dilute model gives steady's numbers
+check_keys "density hardcore chi T gammadot eta eta_k Pxy Pxy_k p p_k dP dP_k dT Pxx Pyy Pzz " enskog --T 0.91
+[ "$("$S" --format json enskog --T 0.91 | sed 's/.*"gammadot": \([^,]*\),.*/\1/')" = "$("$S" --format json steady --T 0.91 | sed 's/.*"gammadot": \([^,]*\),.*/\1/')" ] \
+  && ok || bad "enskog of a dilute model: steady's gammadot"
+"$S" --format csv --e 0.7 --phi 0.05 --hardcore exact --density enskog enskog --gammadot 5 | awk -F, 'NR == 2 {exit !($3 > 1.137 && $3 < 1.1372 && $4 > 150)}' \
+  && ok || bad "enskog --gammadot: chi(0.05) and a hot state"
+expect_fail 2 "density" --density enskog steady --T 1
+expect_fail 2 "density" --density packed enskog --T 1
+expect_fail 2 "hardcore" --hardcore second enskog --T 1
+expect_fail 2 "gammadot" enskog
+expect_fail 2 "gammadot" enskog --T 1 --gammadot 1
+expect_fail 1 "gammadot" --e 0.7 --phi 0.05 --density enskog enskog --gammadot 0.5
 check_keys "T_c gammadot_c eta_c C1 C2 T_lb T_nu0 n_folds sqrt_law folds T gammadot eta global_minimum " critical
 "$S" --format json shear --gammadot 0.03 | grep -q '^{"gammadot": 0.029999999999999999, "states": \[{"branch": "upper", "piece": 0, "T": [0-9.e-]*, "gammadot": [0-9.e-]*, "eta": [0-9.e-]*, "Pxy": -[0-9.e-]*, "dP": [0-9.e-]*, "dT": [0-9.e-]*, "stable": true}, {"branch": "lower", "piece": 1, .*"stable": false}\]}$' \
   && ok || bad "shear JSON: $("$S" --format json shear --gammadot 0.03)"
@@ -56,7 +68,7 @@ awk -v a="$Tshear" -v b="$Tev" 'BEGIN { r = (a - b) / a; if (r < 0) r = -r; exit
 
 # the man page formats without a warning and documents every command
 groff -man -Tutf8 -ww -z sqwell.1 2>"$tmp/man.err" && [ ! -s "$tmp/man.err" ] && ok || bad "man page warnings: $(cat "$tmp/man.err")"
-for c in version integrals rates bagnold steady shear flow critical stability evolve; do
+for c in version integrals rates bagnold steady shear enskog flow critical stability evolve; do
   grep -q "^\.B.* $c\|^\.B $c\|^\.BI \"$c" sqwell.1 && ok || bad "man page lacks $c"
 done
 
@@ -298,7 +310,7 @@ expect_fail 2 "s-linear" stability --T 0.01 --s-linear maybe
 
 # --help comes from the option tables: every option of every command, its
 # range and default
-for c in integrals rates bagnold steady shear flow critical evolve stability map clusters md version; do
+for c in integrals rates bagnold steady shear enskog flow critical evolve stability map clusters md version; do
   "$S" $c --help >"$tmp/help" 2>&1 && grep -q "^usage: sqwell \[global options\] $c" "$tmp/help" && ok || bad "$c --help: $(head -n 2 "$tmp/help")"
 done
 "$S" flow --help | grep -q -- '--points N .*an integer 2 <= points <= 1000000 (default 50) \[--n: deprecated alias\]' && ok || bad "flow --help: points"

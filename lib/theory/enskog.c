@@ -162,8 +162,9 @@ SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *ou
         }
         if (s == SQW_ENOSOL || !(fa < 0))
           return sqw_fail_param(err, SQW_ENOSOL, "gammadot", -1, gammadot,
-                                "gammadot = %.17g: no Grad-Enskog steady state (below the "
-                                "lowest shear rate of the states' range)", gammadot);
+                                "gammadot = %.17g: no Grad-Enskog steady state (gammadot(T) "
+                                "stays above it down to T = %.6g, where the states end)",
+                                gammadot, exp(b));
       }
       double root;
       s = SQW_OK;

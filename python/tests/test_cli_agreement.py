@@ -131,3 +131,34 @@ def test_version():
     j = run_cli({}, "version")
     assert sqwell.version() == sqwell.__version__ == j["version"]
     assert sqwell.lib.sqw_version_number() == j["version_number"]
+
+
+ENSKOG = [dict(e=0.7, phi=0.05, hardcore="exact", density="enskog"),
+          dict(e=0.9, hardcore="exact"),
+          dict(e=0.9, lambda_=2.0, phi=0.05, density="enskog")]
+ENSKOG_FIELDS = ("chi", "T", "gammadot", "eta", "eta_k", "Pxy", "Pxy_k", "p", "p_k", "dP",
+                 "dP_k", "dT", "Pxx", "Pyy", "Pzz")
+
+
+@pytest.mark.parametrize("kw", ENSKOG, ids=param_id)
+@pytest.mark.parametrize("how,x", [("T", 3.0), ("T", 250.0), ("gammadot", 5.0)])
+def test_enskog(kw, models, how, x):
+    """The Grad-Enskog state and the hard-core option: Python and the CLI agree."""
+    j = run_cli(kw, "enskog", "--" + how, repr(x))
+    m = models(kw)
+    s = m.enskog(x) if how == "T" else m.enskog_shear(x)
+    for k in ENSKOG_FIELDS:
+        assert getattr(s, k) == j[k], k
+    assert j["density"] == kw.get("density", "dilute")
+    assert j["hardcore"] == {"exact": "exact"}.get(kw.get("hardcore"), "first-order")
+    p = m.params
+    assert p.hardcore == sqwell.Hardcore[kw.get("hardcore", "first_order").upper()]
+    assert p.density == sqwell.Density[kw.get("density", "dilute").upper()]
+
+
+def test_enskog_model_refuses_the_dilute_flow_curve(models):
+    m = models(ENSKOG[0])
+    with pytest.raises(sqwell.InvalidArgument, match="density"):
+        m.steady(3.0)
+    with pytest.raises(sqwell.InvalidArgument, match="hardcore"):
+        sqwell.Model(hardcore="second-order")
