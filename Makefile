@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate
+        print-version python-check bench-md validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate atlas
 
 all: lib cli
 
@@ -80,6 +80,7 @@ help:
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 	@echo "make mpi      build/sqwell-mpi, sweeps over MPI (installs Open MPI); make check-mpi tests it"
 	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~10 min; QUICK=1, ONLY=id,id)"
+	@echo "make atlas    MD ensembles against every theory variant (docs/atlas.md; ~30 min; SUBSET=full)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)
@@ -250,6 +251,18 @@ figures:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS=gnuplot-nox
 	@$(MAKE) --no-print-directory cli >/dev/null
 	@sh scripts/figures.sh $(CLI) $(FIGURE_ARGS)
+
+# The atlas (docs/atlas.md): MD seed ensembles against every theory variant
+# and Bagnold.  SUBSET=quick (default) or full; SEEDS, JOBS, SCALE (run
+# length factor); TABLE=docs/atlas.md rewrites the published table.
+SUBSET ?= quick
+SEEDS  ?= 4
+JOBS   ?= 2
+SCALE  ?= 1
+atlas:
+	@$(MAKE) --no-print-directory cli >/dev/null
+	$(PYTHON) scripts/atlas.py --cli $(CLI) --out $(B)/atlas --subset $(SUBSET) --seeds $(SEEDS) \
+	  --jobs $(JOBS) --scale $(SCALE) $(if $(TABLE),--table $(TABLE))
 
 # ABI against the stored baseline abi/libsqwell.so.$(SOMAJOR).abi (libabigail):
 # removed symbols and changed types fail, added functions do not.  After a
