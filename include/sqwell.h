@@ -272,9 +272,12 @@ SQW_API int sqw_integrals_eval(const sqw_model *m, double T,
 
 /* nu*(T) and zeta*(T) in units of 1/t0, with first and second T-derivatives:
  *   zeta* = delta Pn T^(-5/2) zeta1,  nu* = Pn T^(-7/2) [nu0 + delta (nu11 + nu12)]
- * with delta = 1 - e and Pn = n* sqrt(pi), n* = 6 phi/pi.  nu* can be
- * negative at low T (the first-order theory leaves its range): reported
- * as it is. */
+ * with delta = 1 - e and Pn = n* sqrt(pi), n* = 6 phi/pi.  With the hard
+ * core exact in e (section 11) zeta* has delta (1 + e)/2 in place of
+ * delta and nu* gains -(delta^2/4) omega_HC, omega_HC = (16/5) n*
+ * sqrt(pi T); an Enskog model (section 12) multiplies both by chi(phi).
+ * nu* can be negative at low T (the first-order theory leaves its range):
+ * reported as it is. */
 typedef struct sqw_rates {
   sqw_fn3 nu, zeta;
 } sqw_rates;

@@ -133,6 +133,10 @@ SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *ou
   if ((st = sqw_check_ptr(err, "model", m))) return st;
   if ((st = sqw_check_ptr(err, "out", out))) return st;
   if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
+  if (!(m->p.e < 1))
+    return sqw_fail_param(err, SQW_ENOSOL, "e", -1, m->p.e,
+                          "e = 1: elastic spheres have no sheared steady state (nothing "
+                          "balances the viscous heating); need e < 1");
   shear_ctx c = {m, log(gammadot)};
   double hi = log(SQW_T_MAX), lo_end = log(SQW_T_MIN);
   int s = SQW_OK;

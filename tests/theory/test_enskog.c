@@ -155,6 +155,8 @@ static void refusals(void) {
   /* e = 1: nothing balances the heating */
   m = model_en(1, 1.5, 0.05, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
   CHECK(sqw_enskog_at_T(m, 10, &x, &err) == SQW_ENOSOL, "e = 1: %s", err.message);
+  CHECK(sqw_enskog_shear(m, 1, &x, &err) == SQW_ENOSOL && strcmp(err.param, "e") == 0,
+        "e = 1, shear: %s", err.message);
   sqw_model_free(m);
   /* nearly sticky and dense: 1 - c_a <= 0, the kinetic shear stress
    * would change sign */
