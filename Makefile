@@ -253,7 +253,7 @@ figures:
 	@sh scripts/figures.sh $(CLI) $(FIGURE_ARGS)
 
 # The atlas (docs/atlas.md): MD seed ensembles against every theory variant
-# and Bagnold.  SUBSET=quick (default) or full; SEEDS, JOBS, SCALE (run
+# and Bagnold.  SUBSET=quick (default), dense (hard spheres, phi 0.05) or full; SEEDS, JOBS, SCALE (run
 # length factor); TABLE=docs/atlas.md rewrites the published table.
 SUBSET ?= quick
 SEEDS  ?= 4
@@ -262,7 +262,7 @@ SCALE  ?= 1
 atlas:
 	@$(MAKE) --no-print-directory cli >/dev/null
 	$(PYTHON) scripts/atlas.py --cli $(CLI) --out $(B)/atlas --subset $(SUBSET) --seeds $(SEEDS) \
-	  --jobs $(JOBS) --scale $(SCALE) $(if $(TABLE),--table $(TABLE))
+	  --jobs $(JOBS) --scale $(SCALE) $(if $(TABLE),--table $(TABLE)) $(if $(MARKER),--marker $(MARKER))
 
 # ABI against the stored baseline abi/libsqwell.so.$(SOMAJOR).abi (libabigail):
 # removed symbols and changed types fail, added functions do not.  After a

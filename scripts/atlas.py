@@ -19,6 +19,7 @@ Writes OUT/atlas.csv (one row per state point), OUT/atlas_T.svg and OUT/atlas_et
 replaces the block between the markers `<!-- atlas:begin -->` and `<!-- atlas:end -->`
 of FILE by the table.  Outputs are written under a temporary name and renamed.
 --subset quick (the default) is what 2 shared cores run in about half an hour; --subset
+dense the hard spheres at phi = 0.05 (where Enskog's corrections are largest); --subset
 full is the issue's whole grid (e 0.99, 0.9, 0.7; phi 0.01, 0.05; eps 0, 1; gammadot
 from 1.2 to 50 gammadot_c), far more CPU.  --scale multiplies every run's length.
 """
@@ -106,13 +107,15 @@ def plan(subset, exe):
     """The state points: (e, phi, eps, gammadot, gammadot/gammadot_c or None)."""
     pts = []
     es = [0.99, 0.9, 0.7]
-    phis = [0.01] if subset == "quick" else [0.01, 0.05]
+    phis = {"quick": [0.01], "dense": [0.05], "full": [0.01, 0.05]}[subset]
     for phi in phis:
         for e in es:
             # hard spheres: one rate (every rate is the same state rescaled), at T_B ~ 600
             cT = 5 * math.pi * (2 + e) / (432 * (1 - e) * (1 + e) ** 2 * (3 - e) ** 2) / phi ** 2
             T_target = 100.0 if e == 0.99 else 600.0
             pts.append((e, phi, 0, math.sqrt(T_target / cT), None))
+            if subset == "dense":  # hard spheres only: the Enskog corrections at their largest
+                continue
             gc = gammadot_c(exe, e, phi)
             ks = {"quick": {0.99: [10], 0.9: [2, 10], 0.7: [2, 10]},
                   "full": {x: [1.2, 2, 5, 10, 20, 50] for x in es}}[subset][e]
@@ -222,7 +225,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--cli", default="build/sqwell")
     ap.add_argument("--out", default="build/atlas")
-    ap.add_argument("--subset", choices=["quick", "full"], default="quick")
+    ap.add_argument("--subset", choices=["quick", "dense", "full"], default="quick")
+    ap.add_argument("--marker", default="atlas", help="the table goes between <!-- M:begin --> and <!-- M:end -->")
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--cells", type=int, default=7)
@@ -256,7 +260,7 @@ def main():
     svg(rows, "eta", os.path.join(a.out, "atlas_eta.svg"))
     if a.table:
         text = open(a.table).read()
-        b, e = "<!-- atlas:begin -->\n", "<!-- atlas:end -->"
+        b, e = "<!-- %s:begin -->\n" % a.marker, "<!-- %s:end -->" % a.marker
         i, j = text.index(b) + len(b), text.index(e)
         write(a.table, text[:i] + tab + text[j:])
     print("atlas: wrote %s/atlas.csv, table.md, atlas_T.svg, atlas_eta.svg" % a.out, file=sys.stderr)
