@@ -63,14 +63,14 @@ static int state_at(const sqw_model *m, double T, const sqw_rates *r, sqw_enskog
   s->Pzz = s->Pyy;
   s->eta = -m->nstar * s->Pxy / g;
   s->eta_k = -m->nstar * s->Pxy_k / g;
-  if (sqw_normal(&s->T, 15, 0)) return SQW_ERANGE; /* T .. Pzz */
+  if (sqwi_normal(&s->T, 15, 0)) return SQW_ERANGE; /* T .. Pzz */
   return SQW_OK;
 }
 
 /* The state at T, computed; nevals as elsewhere. */
 static int enskog_n(const sqw_model *m, double T, sqw_enskog *s) {
   sqw_rates r;
-  int st = sqw_rates_n(m, T, 0, &r, NULL);
+  int st = sqwi_rates_n(m, T, 0, &r, NULL);
   return st ? st : state_at(m, T, &r, s);
 }
 
@@ -78,29 +78,29 @@ static int nosol(sqw_error *err, const sqw_model *m, double T) {
   sqw_rates r;
   transfer t = transfer_of(m);
   if (!(1 - t.ca > 0))
-    return sqw_fail_param(err, SQW_ENOSOL, "phi", -1, m->p.phi,
+    return sqwi_fail_param(err, SQW_ENOSOL, "phi", -1, m->p.phi,
                           "phi = %.17g, e = %.17g: the Grad-Enskog kinetic stress has no "
                           "steady state (1 - c_a = %.17g <= 0, docs/physics.md section 12)",
                           m->p.phi, m->p.e, 1 - t.ca);
-  if (sqw_rates_n(m, T, 0, &r, NULL) == SQW_OK)
-    return sqw_fail_param(err, SQW_ENOSOL, "T", -1, T,
+  if (sqwi_rates_n(m, T, 0, &r, NULL) == SQW_OK)
+    return sqwi_fail_param(err, SQW_ENOSOL, "T", -1, T,
                           "T = %.17g: no Grad-Enskog steady state (need nu > 0, zeta > 0 "
                           "and, when dilute, nu > zeta: nu = %.17g, zeta = %.17g)",
                           T, r.nu.value, r.zeta.value);
-  return sqw_fail_param(err, SQW_ENOSOL, "T", -1, T, "T = %.17g: no steady state", T);
+  return sqwi_fail_param(err, SQW_ENOSOL, "T", -1, T, "T = %.17g: no steady state", T);
 }
 
 static int failure(sqw_error *err, int st, const sqw_model *m, double T) {
   if (st == SQW_ENOSOL) return nosol(err, m, T);
   if (st == SQW_ERANGE)
-    return sqw_fail(err, st, "Grad-Enskog state at T = %.17g is not representable", T);
-  return sqw_fail(err, st, "Grad-Enskog state at T = %.17g: %s", T, sqw_strerror(st));
+    return sqwi_fail(err, st, "Grad-Enskog state at T = %.17g is not representable", T);
+  return sqwi_fail(err, st, "Grad-Enskog state at T = %.17g: %s", T, sqw_strerror(st));
 }
 
-SQW_API int sqw_enskog_at_T(const sqw_model *m, double T, sqw_enskog *out, sqw_error *err) {
+SQW_API int sqw_enskog_eval(const sqw_model *m, double T, sqw_enskog *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_model_T(err, m, T))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_model_T(err, m, T))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
   sqw_enskog s;
   if ((st = enskog_n(m, T, &s))) return failure(err, st, m, T);
   *out = s;
@@ -127,14 +127,14 @@ static double shear_residual(double u, void *ctx, int *status) {
 /* Scan down from SQW_T_MAX by a factor 2 for the hottest bracket. */
 #define SCAN_FACTOR 0.69314718055994531 /* log 2 */
 
-SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *out,
+SQW_API int sqw_enskog_find(const sqw_model *m, double gammadot, sqw_enskog *out,
                              sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_gammadot(err, m, gammadot))) return st;
   if (!(m->p.e < 1))
-    return sqw_fail_param(err, SQW_ENOSOL, "e", -1, m->p.e,
+    return sqwi_fail_param(err, SQW_ENOSOL, "e", -1, m->p.e,
                           "e = 1: elastic spheres have no sheared steady state (nothing "
                           "balances the viscous heating); need e < 1");
   shear_ctx c = {m, log(gammadot)};
@@ -143,7 +143,7 @@ SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *ou
   double fhi = shear_residual(hi, &c, &s);
   if (s) return failure(err, s, m, SQW_T_MAX);
   if (!(fhi >= 0))
-    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, gammadot,
+    return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, gammadot,
                           "gammadot = %.17g: its Grad-Enskog temperature exceeds T = %g",
                           gammadot, SQW_T_MAX);
   /* the hottest root: the first sign change below SQW_T_MAX (at most
@@ -165,15 +165,15 @@ SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *ou
           else b = mid, hi = mid, fhi = fm;
         }
         if (s == SQW_ENOSOL || !(fa < 0))
-          return sqw_fail_param(err, SQW_ENOSOL, "gammadot", -1, gammadot,
+          return sqwi_fail_param(err, SQW_ENOSOL, "gammadot", -1, gammadot,
                                 "gammadot = %.17g: no Grad-Enskog steady state (gammadot(T) "
                                 "stays above it down to T = %.6g, where the states end)",
                                 gammadot, exp(b));
       }
       double root;
       s = SQW_OK;
-      st = sqw_brent(shear_residual, &c, a, hi, fa, fhi, 1e-15, &root);
-      if (st) return sqw_fail(err, st, "Grad-Enskog state at gammadot = %.17g: %s", gammadot,
+      st = sqwi_brent(shear_residual, &c, a, hi, fa, fhi, 1e-15, &root);
+      if (st) return sqwi_fail(err, st, "Grad-Enskog state at gammadot = %.17g: %s", gammadot,
                               sqw_strerror(st));
       sqw_enskog r;
       if ((st = enskog_n(m, exp(root), &r))) return failure(err, st, m, exp(root));
@@ -184,7 +184,7 @@ SQW_API int sqw_enskog_shear(const sqw_model *m, double gammadot, sqw_enskog *ou
     hi = u;
     fhi = f;
     if (u == lo_end)
-      return sqw_fail_param(err, SQW_ENOSOL, "gammadot", -1, gammadot,
+      return sqwi_fail_param(err, SQW_ENOSOL, "gammadot", -1, gammadot,
                             "gammadot = %.17g: no Grad-Enskog steady state down to T = %g",
                             gammadot, SQW_T_MIN);
   }

@@ -35,7 +35,7 @@ static void hard_spheres_published(void) {
       double e = es[i], phi = phis[j], chi = chi_cs(phi), T = 1e9, nstar = 6 * phi / M_PI;
       sqw_model *m = model_en(e, 1.5, phi, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
       sqw_enskog s;
-      CHECK_OK(sqw_enskog_at_T(m, T, &s, NULL));
+      CHECK_OK(sqw_enskog_eval(m, T, &s, NULL));
       CHECK_REL(s.chi, chi, 1e-15, "chi phi=%g", phi);
       /* equation of state p = n T [1 + 2 (1 + e) phi chi] */
       CHECK_REL(s.p, T * (1 + 2 * (1 + e) * phi * chi), 1e-14, "p e=%g phi=%g", e, phi);
@@ -62,7 +62,7 @@ static void hard_spheres_published(void) {
       CHECK_REL(-2.0 / 3 * s.gammadot * s.Pxy, zeta * T, 1e-7, "energy balance");
       /* inherent rheology: gammadot / omega depends on e and phi alone */
       sqw_enskog s2;
-      CHECK_OK(sqw_enskog_at_T(m, 100 * T, &s2, NULL));
+      CHECK_OK(sqw_enskog_eval(m, 100 * T, &s2, NULL));
       CHECK_REL(s2.gammadot / (10 * s.gammadot), 1, 1e-7, "a* independent of T");
       sqw_model_free(m);
     }
@@ -76,7 +76,7 @@ static void elastic_limit(void) {
     double phi = phis[j], chi = chi_cs(phi), T = 1e9, d = 1e-7;
     sqw_model *m = model_en(1 - d, 1.5, phi, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
     sqw_enskog s;
-    CHECK_OK(sqw_enskog_at_T(m, T, &s, NULL));
+    CHECK_OK(sqw_enskog_eval(m, T, &s, NULL));
     double eta0 = 5.0 / 16 * sqrt(T / M_PI);
     double want = eta0 * (pow(1 + 1.6 * phi * chi, 2) / chi + 768 / (25 * M_PI) * phi * phi * chi);
     CHECK_REL(s.eta, want, 1e-5, "elastic Enskog eta phi=%g", phi);
@@ -84,7 +84,7 @@ static void elastic_limit(void) {
   }
 }
 
-/* The dilute model in this struct is sqw_steady_at_T's state; an Enskog
+/* The dilute model in this struct is sqw_steady_eval's state; an Enskog
  * model tends to it linearly in phi. */
 static void phi_to_zero(void) {
   const double Ts[] = {0.5, 0.91, 40};
@@ -93,8 +93,8 @@ static void phi_to_zero(void) {
     sqw_model *dm = model_en(0.99, 1.5, 0.01, SQW_HARDCORE_FIRST_ORDER, SQW_DENSITY_DILUTE);
     sqw_enskog s;
     sqw_steady st;
-    CHECK_OK(sqw_enskog_at_T(dm, T, &s, NULL));
-    CHECK_OK(sqw_steady_at_T(dm, T, &st, NULL));
+    CHECK_OK(sqw_enskog_eval(dm, T, &s, NULL));
+    CHECK_OK(sqw_steady_eval(dm, T, &st, NULL));
     CHECK_REL(s.gammadot, st.gammadot, 1e-12, "gammadot T=%g", T);
     CHECK_REL(s.eta, st.eta, 1e-12, "eta T=%g", T);
     CHECK_REL(s.Pxy, st.Pxy, 1e-12, "Pxy T=%g", T);
@@ -106,8 +106,8 @@ static void phi_to_zero(void) {
       sqw_model *en = model_en(0.99, 1.5, phi, SQW_HARDCORE_FIRST_ORDER, SQW_DENSITY_ENSKOG);
       sqw_model *di = model_en(0.99, 1.5, phi, SQW_HARDCORE_FIRST_ORDER, SQW_DENSITY_DILUTE);
       sqw_enskog a, b;
-      CHECK_OK(sqw_enskog_at_T(en, T, &a, NULL));
-      CHECK_OK(sqw_enskog_at_T(di, T, &b, NULL));
+      CHECK_OK(sqw_enskog_eval(en, T, &a, NULL));
+      CHECK_OK(sqw_enskog_eval(di, T, &b, NULL));
       double dev = fabs(a.eta / b.eta - 1) + fabs(a.gammadot / b.gammadot - 1);
       CHECK(dev < 20 * phi, "phi=%g T=%g: deviation %g", phi, T, dev);
       if (prev > 0 && phi >= 1e-8) CHECK(fabs(prev / dev / 1e4 - 1) < 0.01, "linear in phi: %g", prev / dev);
@@ -118,15 +118,15 @@ static void phi_to_zero(void) {
   }
 }
 
-/* sqw_enskog_shear inverts sqw_enskog_at_T on the hot side; the square
+/* sqw_enskog_find inverts sqw_enskog_eval on the hot side; the square
  * well's Enskog state at high shear tends to the hard-sphere one. */
 static void shear_inverse(void) {
   sqw_model *m = model_en(0.7, 1.5, 0.05, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
   const double Ts[] = {3, 200, 1e6};
   for (int i = 0; i < 3; i++) {
     sqw_enskog a, b;
-    CHECK_OK(sqw_enskog_at_T(m, Ts[i], &a, NULL));
-    CHECK_OK(sqw_enskog_shear(m, a.gammadot, &b, NULL));
+    CHECK_OK(sqw_enskog_eval(m, Ts[i], &a, NULL));
+    CHECK_OK(sqw_enskog_find(m, a.gammadot, &b, NULL));
     CHECK_REL_SELF(b.T, Ts[i], 1e-12, "round trip T=%g", Ts[i]);
   }
   sqw_model_free(m);
@@ -138,30 +138,30 @@ static void refusals(void) {
   sqw_steady s;
   sqw_critical c;
   size_t n;
-  CHECK(sqw_steady_at_T(m, 1, &s, &err) == SQW_EINVAL && strcmp(err.param, "density") == 0,
+  CHECK(sqw_steady_eval(m, 1, &s, &err) == SQW_EINVAL && strcmp(err.param, "density") == 0,
         "steady on Enskog: %s", err.message);
-  CHECK(sqw_critical_point(m, &c, &err) == SQW_EINVAL && strcmp(err.param, "density") == 0,
+  CHECK(sqw_critical_find(m, &c, &err) == SQW_EINVAL && strcmp(err.param, "density") == 0,
         "critical on Enskog: %s", err.message);
-  CHECK(sqw_shear_states(m, 1, NULL, 0, &n, &err) == SQW_EINVAL &&
+  CHECK(sqw_steady_find(m, 1, NULL, 0, &n, &err) == SQW_EINVAL &&
             strcmp(err.param, "density") == 0,
         "shear states on Enskog: %s", err.message);
   sqw_enskog x;
-  CHECK(sqw_enskog_at_T(m, -1, &x, &err) == SQW_EINVAL && strcmp(err.param, "T") == 0,
+  CHECK(sqw_enskog_eval(m, -1, &x, &err) == SQW_EINVAL && strcmp(err.param, "T") == 0,
         "T = -1: %s", err.message);
-  CHECK(sqw_enskog_at_T(m, 1, NULL, &err) == SQW_EINVAL, "out NULL");
-  CHECK(sqw_enskog_shear(m, -1, &x, &err) == SQW_EINVAL && strcmp(err.param, "gammadot") == 0,
+  CHECK(sqw_enskog_eval(m, 1, NULL, &err) == SQW_EINVAL, "out NULL");
+  CHECK(sqw_enskog_find(m, -1, &x, &err) == SQW_EINVAL && strcmp(err.param, "gammadot") == 0,
         "gammadot = -1: %s", err.message);
   sqw_model_free(m);
   /* e = 1: nothing balances the heating */
   m = model_en(1, 1.5, 0.05, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
-  CHECK(sqw_enskog_at_T(m, 10, &x, &err) == SQW_ENOSOL, "e = 1: %s", err.message);
-  CHECK(sqw_enskog_shear(m, 1, &x, &err) == SQW_ENOSOL && strcmp(err.param, "e") == 0,
+  CHECK(sqw_enskog_eval(m, 10, &x, &err) == SQW_ENOSOL, "e = 1: %s", err.message);
+  CHECK(sqw_enskog_find(m, 1, &x, &err) == SQW_ENOSOL && strcmp(err.param, "e") == 0,
         "e = 1, shear: %s", err.message);
   sqw_model_free(m);
   /* nearly sticky and dense: 1 - c_a <= 0, the kinetic shear stress
    * would change sign */
   m = model_en(0.01, 1.5, 0.49, SQW_HARDCORE_EXACT, SQW_DENSITY_ENSKOG);
-  CHECK(sqw_enskog_at_T(m, 10, &x, &err) == SQW_ENOSOL && strcmp(err.param, "phi") == 0,
+  CHECK(sqw_enskog_eval(m, 10, &x, &err) == SQW_ENOSOL && strcmp(err.param, "phi") == 0,
         "1 - c_a <= 0: %s", err.message);
   sqw_model_free(m);
 }

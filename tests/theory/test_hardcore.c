@@ -60,7 +60,7 @@ static sqw_steady hottest(const sqw_model *m, double g) {
   sqw_steady s[8];
   size_t n = 0;
   memset(s, 0, sizeof s);
-  CHECK_OK(sqw_shear_states(m, g, s, 8, &n, NULL));
+  CHECK_OK(sqw_steady_find(m, g, s, 8, &n, NULL));
   CHECK(n >= 1, "no state at gammadot = %g", g);
   return s[0];
 }
@@ -130,8 +130,8 @@ static void e_to_one(void) {
     sqw_rates rf;
     sqw_steady sx, sf;
     CHECK_OK(sqw_rates_eval(f, T, &rf, NULL));
-    CHECK_OK(sqw_steady_at_T(x, T, &sx, NULL));
-    CHECK_OK(sqw_steady_at_T(f, T, &sf, NULL));
+    CHECK_OK(sqw_steady_eval(x, T, &sx, NULL));
+    CHECK_OK(sqw_steady_eval(f, T, &sf, NULL));
     double omega = 16.0 / 5 * nstar * sqrt(M_PI * T);
     double z = rf.zeta.value * (1 + e) / 2, nu = rf.nu.value - d * d / 4 * omega;
     CHECK_REL(sx.gammadot, sqrt(1.5 * nu * nu * z / (nu - z)), 1e-12, "gammadot d=%g", d);
@@ -139,8 +139,8 @@ static void e_to_one(void) {
     double r = (sx.gammadot / sf.gammadot - 1) / d;
     CHECK(fabs(r + 0.25) < 3 * d + 1e-3, "(gx/gf - 1)/delta = %g at delta %g", r, d);
     sqw_critical cx, cf;
-    CHECK_OK(sqw_critical_point(x, &cx, NULL));
-    CHECK_OK(sqw_critical_point(f, &cf, NULL));
+    CHECK_OK(sqw_critical_find(x, &cx, NULL));
+    CHECK_OK(sqw_critical_find(f, &cf, NULL));
     /* the factor -delta/4 nu/(nu - zeta) varies with T only at O(delta^2):
      * T_c moves by O(delta^2), gammadot_c by -delta/4 */
     double dTc = cx.T_c / cf.T_c - 1, rg = (cx.gammadot_c / cf.gammadot_c - 1) / d;
