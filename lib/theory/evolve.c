@@ -133,6 +133,7 @@ SQW_API int sqw_evolve_run(const sqw_model *m, const sqw_evolve_opts *o,
                        sqw_evolve_stop *why, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_dilute(err, m, "sqw_evolve_run"))) return st;
   if ((st = sqwi_check_ptr(err, "opts", o))) return st;
   if ((st = sqwi_check_ptr(err, "pts", pts))) return st;
   if ((st = sqwi_check_ptr(err, "n", n))) return st;

@@ -134,6 +134,7 @@ SQW_API int sqw_steady_find(const sqw_model *m, double gammadot,
                              sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_dilute(err, m, "sqw_steady_find"))) return st;
   if ((st = sqwi_check_ptr(err, "n", n))) return st;
   if (cap > 0 && (st = sqwi_check_ptr(err, "out", out))) return st;
   if ((st = sqwi_check_gammadot(err, m, gammadot))) return st;
@@ -175,6 +176,7 @@ SQW_API int sqw_flow_curve_eval(const sqw_model *m, const double *T, size_t n,
                            sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_dilute(err, m, "sqw_flow_curve_eval"))) return st;
   if (n == 0) return SQW_OK;
   if ((st = sqwi_check_ptr(err, "T", T))) return st;
   if ((st = sqwi_check_ptr(err, "out", out))) return st;
