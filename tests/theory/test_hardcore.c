@@ -194,7 +194,38 @@ static void parameter_checked(void) {
   CHECK(sqw_params_check(&p, &err) == SQW_OK, "exact, dilute accepted");
 }
 
+/* The derivatives the folds and stability read, against central
+ * differences of the values (an independent check of every hand-written
+ * d1 and d2, the exact core's term included): h = 1e-4 T, so the
+ * truncation error is ~1e-8 relative and the round-off ~1e-12 / 1e-4. */
+static void derivatives_against_differences(void) {
+  const double es[] = {0.7, 0.9, 0.99};
+  for (int i = 0; i < 3; i++) {
+    sqw_model *m = model_hc(es[i], 1.5, 0.01, SQW_HARDCORE_EXACT, SQW_METHOD_FAST);
+    for (double T = 0.5; T < 1e4; T *= 7) {
+      double h = 1e-4 * T;
+      sqw_rates lo, mid, hi;
+      if (sqw_rates_eval(m, T - h, &lo, NULL) || sqw_rates_eval(m, T, &mid, NULL) ||
+          sqw_rates_eval(m, T + h, &hi, NULL)) {
+        CHECK(0, "rates at T = %g", T);
+        continue;
+      }
+      double dnu = (hi.nu.value - lo.nu.value) / (2 * h);
+      double dz = (hi.zeta.value - lo.zeta.value) / (2 * h);
+      double d2nu = (hi.nu.d1 - lo.nu.d1) / (2 * h);
+      CHECK(fabs(dnu - mid.nu.d1) <= 1e-6 * fabs(mid.nu.d1) + 1e-12 * fabs(mid.nu.value) / T,
+            "e %g T %g: nu' %.12g, differences %.12g", es[i], T, mid.nu.d1, dnu);
+      CHECK(fabs(dz - mid.zeta.d1) <= 1e-6 * fabs(mid.zeta.d1) + 1e-12 * fabs(mid.zeta.value) / T,
+            "e %g T %g: zeta' %.12g, differences %.12g", es[i], T, mid.zeta.d1, dz);
+      CHECK(fabs(d2nu - mid.nu.d2) <= 1e-5 * fabs(mid.nu.d2) + 1e-10 * fabs(mid.nu.d1) / T,
+            "e %g T %g: nu'' %.12g, differences %.12g", es[i], T, mid.nu.d2, d2nu);
+    }
+    sqw_model_free(m);
+  }
+}
+
 void suite_hardcore(void) {
+  derivatives_against_differences();
   rates_tend_to_hard_spheres();
   flow_curve_tends_to_bagnold();
   eps_to_zero();
