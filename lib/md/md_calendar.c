@@ -120,8 +120,8 @@ static int rebuild(sqw_md *md, double W, sqw_error *err) {
   if (!(W > 0 && isfinite(W))) {
     double sum = 0;
     size_t nf = 0;
-    for (size_t i = 0; i < md->n; i++) {
-      double dt = md_ev_time(&md->ev[i]) - md->now;
+    for (size_t k = 0; k < md->n; k++) { /* in the API's order: md_renumber.c */
+      double dt = md_ev_time(&md->ev[md->slot[k]]) - md->now;
       if (isfinite(dt)) sum += dt, nf++;
     }
     W = nf && sum > 0 ? sum / (double)nf / (double)md->n : 1;
@@ -137,8 +137,8 @@ static int rebuild(sqw_md *md, double W, sqw_error *err) {
   md->ring_count = 0;
   md->cal_ovf = -1;
   for (int32_t s = 0; s < md->nring; s++) md->ring[s] = -1;
-  for (int32_t i = 0; i < (int32_t)md->n; i++) {
-    int st = place(md, i, err);
+  for (size_t k = 0; k < md->n; k++) {
+    int st = place(md, md->slot[k], err);
     if (st) return st;
   }
   return SQW_OK;

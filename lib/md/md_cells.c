@@ -16,8 +16,9 @@
  * changed finds the other.  Needs nc >= 4 (no cell is its own neighbour
  * twice, and the minimum image of a neighbour is unique).
  * Memory is O(N) at any phi: at most 32 cells per particle (one
- * occupancy bit each) and, when the cells outnumber 4 N, their lists
- * hashed onto 4 N heads (md_bucket in md_internal.h). */
+ * occupancy bit each) and, when the cells outnumber 2 N, one list head
+ * for each run of 2, 4, 8 ... consecutive cell numbers (md_bucket in
+ * md_internal.h). */
 #include <math.h>
 
 #include "md_internal.h"
@@ -55,7 +56,7 @@ void md_cell_remove(sqw_md *md, int32_t i) {
   UNLINK(h, next, prev);
   /* the cell is empty when its bucket holds no other particle of it */
   int32_t k = *h;
-  if (md->nbucket != md->ncells)
+  if (md->bshift)
     while (k >= 0 && md->part[k].cell != c) k = md->part[k].next;
   if (k < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }

@@ -233,9 +233,11 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
   md->nc = (int)ncw;
   md->ncells = md->nc * md->nc * md->nc;
-  md->nbucket = md->ncells;
-  if ((double)md->ncells > (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
-    md->nbucket = (int32_t)(MD_BUCKETS_PER_PARTICLE * md->n);
+  md->bshift = 0;
+  while ((double)(((md->ncells - 1) >> md->bshift) + 1) >
+         (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
+    md->bshift++;
+  md->nbucket = ((md->ncells - 1) >> md->bshift) + 1;
   md->w = md->L / md->nc;
   md->inv_w = 1 / md->w;
   md->le = p->boundary == SQW_MD_LEES_EDWARDS;
@@ -261,7 +263,9 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->cal_next = alloc(md, n, sizeof *md->cal_next);
   md->cal_prev = alloc(md, n, sizeof *md->cal_prev);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
-  if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
+  md->id = alloc(md, n, sizeof *md->id);
+  md->slot = alloc(md, n, sizeof *md->slot);
+  if (!md->id || !md->slot || !md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
       !md->heap || !md->ring || !md->cal_where || !md->cal_next || !md->cal_prev ||
       !md->occ) {
     sqw_md_free(md);
@@ -269,6 +273,8 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   }
   for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
+  for (size_t i = 0; i < n; i++) md->id[i] = md->slot[i] = (int32_t)i;
+  md->renumber_every = md->renumber_left = MD_RENUMBER_EVENTS * n;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);
     return st;
@@ -294,5 +300,7 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->cal_next);
   free(md->cal_prev);
   free(md->occ);
+  free(md->id);
+  free(md->slot);
   free(md);
 }

@@ -65,7 +65,8 @@ typedef struct md_slot {
 /* Partners inside the well per particle: an FCC cluster puts 18 centres
  * within 1.5 d of one and 54 within 2 d, so 32 for lambda <= 1.5 and 64
  * above (more is reported as an error, never written). */
-static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : 64; }
+#define MD_MAXCAP_MAX 64
+static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : MD_MAXCAP_MAX; }
 
 struct sqw_md {
   sqw_md_params p;
@@ -73,8 +74,9 @@ struct sqw_md {
   double L, half, range, range2, lam2, w, inv_w, gL, U;
   int nc;                  /* cells per side                              */
   int32_t ncells;          /* nc^3                                        */
-  int32_t nbucket;         /* list heads: ncells, or 4 N hashed buckets
-                              when the cells outnumber that (low phi)     */
+  int32_t nbucket;         /* list heads: ncells >> bshift (rounded up)   */
+  int bshift;              /* cells per head 2^bshift, the least with at
+                              most MD_BUCKETS_PER_PARTICLE N heads        */
   int le, walls;
   double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
   md_part *part;
@@ -112,6 +114,12 @@ struct sqw_md {
                               sqrt(T): 4 sqrt(pi) n chi_CS(phi)          */
   size_t bytes;
   int heap_ready;          /* md_predict also reschedules              */
+  /* renumbering (md_renumber.c): particle i of the arrays is particle
+   * id[i] of the public API, and particle k of the API is slot[k] */
+  int32_t *id, *slot;      /* n each                                      */
+  uint64_t renumber_every; /* events between renumberings; 0: never       */
+  uint64_t renumber_left;  /* events until the next one                   */
+  uint64_t renumbers;      /* renumberings done                           */
 };
 
 /* Lees-Edwards offset at time t, from the absolute time. */
@@ -136,17 +144,16 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
  * MD_BUCKETS_PER_PARTICLE list heads per particle; nc <= MD_NC_MAX keeps
  * nc^3 in int32 and the coordinates in int16. */
 #define MD_CELLS_PER_PARTICLE 32
-#define MD_BUCKETS_PER_PARTICLE 4
+#define MD_BUCKETS_PER_PARTICLE 2
 #define MD_NC_MAX 1290
 
 /* The list head of cell c: the cell itself when there are few enough
- * cells, else a multiplicative hash onto nbucket heads (a bucket's list
- * may then hold particles of other cells: visitors compare part[k].cell). */
-static inline int32_t md_bucket(const sqw_md *md, int32_t c) {
-  if (md->nbucket == md->ncells) return c;
-  uint32_t h = (uint32_t)c * 2654435761u;
-  return (int32_t)(((uint64_t)h * (uint32_t)md->nbucket) >> 32);
-}
+ * cells, else the head of its run of 2^bshift consecutive cell numbers
+ * (along x; a run may end one row and start the next), whose list then
+ * holds the particles of the whole run: visitors compare part[k].cell.  Neighbouring cells keep neighbouring
+ * heads, as in the occupancy map, so a neighbour search reads a few cache
+ * lines of heads, not one per cell (a hash did). */
+static inline int32_t md_bucket(const sqw_md *md, int32_t c) { return c >> md->bshift; }
 
 /* md_cells.c */
 int md_cell_index(const sqw_md *md, const int16_t c[3]);
@@ -196,6 +203,15 @@ int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind, sqw_error *err);
 /* Executes i's wall hit at the clock and predicts it again. */
 int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
+
+/* md_renumber.c: renumbers the particles in the Morton order of their
+ * cells (a relabelling: the trajectory is bitwise the same).  Returns 1
+ * when the numbers changed, 0 when they were in that order already or
+ * the scratch memory (16 bytes per particle) could not be had. */
+int md_renumber(sqw_md *md);
+/* Events per particle between renumberings (the default of
+ * md->renumber_every / n). */
+#define MD_RENUMBER_EVENTS 4
 
 /* md_run.c: the main loop of sqw_md_advance (arguments checked). */
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);

@@ -55,7 +55,7 @@ void md_obs_S(sqw_md *md, int32_t i, double sign) {
 
 void md_obs_recompute_S(sqw_md *md) {
   memset(md->S, 0, sizeof md->S);
-  for (size_t i = 0; i < md->n; i++) md_obs_S(md, (int32_t)i, +1);
+  for (size_t k = 0; k < md->n; k++) md_obs_S(md, md->slot[k], +1); /* API order */
 }
 
 SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) {
@@ -83,8 +83,9 @@ SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err) {
   int st;
   if ((st = sqw_check_ptr(err, "md", md))) return st;
-  for (size_t i = 0; i < md->n; i++) {
-    const md_part *p = &md->part[i];
+  for (size_t j = 0; j < md->n; j++) {
+    const md_part *p = &md->part[j];
+    size_t i = (size_t)md->id[j]; /* the API's number */
     double dt = md->now - p->t;
     for (int d = 0; d < 3; d++) {
       if (pos) {
@@ -113,9 +114,9 @@ SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
     return st;
   sqw_md_energy E;
   memset(&E, 0, sizeof E);
-  for (size_t i = 0; i < md->n; i++) {
+  for (size_t k = 0; k < md->n; k++) { /* in the API's order: the sums' bits */
     double V[3];
-    md_peculiar(md, (int32_t)i, V);
+    md_peculiar(md, md->slot[k], V);
     E.K += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
     for (int d = 0; d < 3; d++) E.P[d] += V[d];
   }
@@ -187,8 +188,8 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
   double *cnt = calloc((size_t)nslab * 2, sizeof *cnt);
   if (!cnt) return sqw_fail(err, SQW_ENOMEM, "out of memory for %d slabs", nslab);
   double *sv = cnt + nslab, h = md->L / nslab;
-  for (size_t i = 0; i < md->n; i++) {
-    const md_part *p = &md->part[i];
+  for (size_t k = 0; k < md->n; k++) { /* in the API's order: the sums' bits */
+    const md_part *p = &md->part[md->slot[k]];
     double y = p->r[1] + p->v[1] * (md->now - p->t) + md->half;
     int s = (int)floor(y / h);
     s = s < 0 ? 0 : s >= nslab ? nslab - 1 : s;

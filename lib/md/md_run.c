@@ -45,6 +45,10 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
         st = md_predict(md, i, err);
     }
     if (st) return st;
+    if (md->renumber_every && --md->renumber_left == 0) {
+      md_renumber(md);
+      md->renumber_left = md->renumber_every;
+    }
   }
   if (isinf(t_end)) return SQW_OK;
   md_slot top;

@@ -137,7 +137,7 @@ static void audit(const sqw_md *md, const char *what) {
       r[0] -= L * rint(r[0] / L);
       r[2] -= L * rint(r[2] / L);
       double rr = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-      int cap = md_is_captured(md, (int32_t)i, (int32_t)k);
+      int cap = md_is_captured(md, md->slot[i], md->slot[k]); /* API numbers */
       inside += cap;
       if (rr < 1 - 1e-9) overlaps++;
       if (md->p.eps > 0 && ((rr < md->p.lambda - 1e-9 && !cap) ||
@@ -589,6 +589,96 @@ static void memory(void) {
   }
 }
 
+/* Renumbering (md_renumber.c) is a relabelling: the same seed with
+ * renumbering off and with a renumbering every few dozen events gives
+ * bitwise the same run.  Compared at the end of each of several advances:
+ * the public state, info, energy, window and profile (memcmp), and, per
+ * original particle, its record, events and captured partners (by
+ * original number) inside the engine. */
+static int same_particle(const sqw_md *a, const sqw_md *b, int32_t k) {
+  int32_t i = a->slot[k], j = b->slot[k];
+  const md_part *p = &a->part[i], *q = &b->part[j];
+  const md_event *e = &a->ev[i], *f = &b->ev[j];
+  if (memcmp(p->r, q->r, sizeof p->r) || memcmp(p->v, q->v, sizeof p->v) ||
+      memcmp(&p->t, &q->t, sizeof p->t) || p->coll != q->coll || p->cell != q->cell ||
+      p->pkind != q->pkind || p->xkind != q->xkind || p->hits != q->hits ||
+      memcmp(&e->tp, &f->tp, sizeof e->tp) || memcmp(&e->tx, &f->tx, sizeof e->tx) ||
+      e->pcoll != f->pcoll || (e->partner < 0) != (f->partner < 0) ||
+      (e->partner >= 0 && a->id[e->partner] != b->id[f->partner]) || a->ncap[i] != b->ncap[j])
+    return 0;
+  for (int c = 0; c < a->ncap[i]; c++) /* the same partners in the same order */
+    if (a->id[a->cap[(size_t)i * a->maxcap + c]] != b->id[b->cap[(size_t)j * b->maxcap + c]])
+      return 0;
+  return 1;
+}
+
+static void renumber_case(const char *what, const sqw_md_params *p, double t_end) {
+  sqw_md *a = make(p), *b = make(p);
+  if (!a || !b) {
+    sqw_md_free(a);
+    sqw_md_free(b);
+    return;
+  }
+  size_t n = a->n;
+  a->renumber_every = 0; /* never */
+  b->renumber_every = b->renumber_left = 37;
+  double *sa = calloc(12 * n, sizeof *sa), *sb = sa + 6 * n;
+  int chunks = 8, bad = 0;
+  uint64_t ev = 0;
+  for (int c = 1; c <= chunks && !bad; c++) {
+    double t = t_end * c / chunks;
+    if (run(a, t) || run(b, t)) break;
+    sqw_md_get_state(a, sa, sa + 3 * n, NULL);
+    sqw_md_get_state(b, sb, sb + 3 * n, NULL);
+    sqw_md_info fa, fb;
+    sqw_md_energy ea, eb;
+    sqw_md_window wa, wb;
+    double pa[2 * 8], pb[2 * 8];
+    sqw_md_get_info(a, &fa, NULL), sqw_md_get_info(b, &fb, NULL);
+    sqw_md_get_energy(a, &ea, NULL), sqw_md_get_energy(b, &eb, NULL);
+    sqw_md_get_window(a, &wa, NULL), sqw_md_get_window(b, &wb, NULL);
+    sqw_md_profile(a, 8, pa, pa + 8, NULL), sqw_md_profile(b, 8, pb, pb + 8, NULL);
+    bad += memcmp(sa, sb, 6 * n * sizeof *sa) != 0;
+    bad += 2 * (memcmp(&fa, &fb, sizeof fa) != 0);
+    bad += 4 * (memcmp(&ea, &eb, sizeof ea) != 0);
+    bad += 8 * (memcmp(&wa, &wb, sizeof wa) != 0);
+    bad += 16 * (memcmp(pa, pb, sizeof pa) != 0);
+    for (size_t k = 0; k < n && !bad; k++) bad += 32 * !same_particle(a, b, (int32_t)k);
+    CHECK(!bad, "%s: renumbered run differs at t = %g (what: %d)", what, t, bad);
+    ev = 0;
+    for (int k = 0; k < SQW_MD_EV_KINDS; k++) ev += fa.events[k];
+  }
+  size_t moved = 0;
+  for (size_t i = 0; i < n; i++) moved += b->id[i] != (int32_t)i;
+  /* the comparison means something only if the numbers did change, often */
+  CHECK(b->renumbers >= 100 && moved > n / 2 && a->renumbers == 0,
+        "%s: %llu renumberings (%zu of %zu particles moved), %llu events", what,
+        (unsigned long long)b->renumbers, moved, n, (unsigned long long)ev);
+  free(sa);
+  sqw_md_free(a);
+  sqw_md_free(b);
+}
+
+static void renumber(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  /* the paper's phi: 14 cells per particle, runs of 4 cells per list head */
+  p.cells = 5, p.e = 0.95, p.gammadot = 0.2, p.T0 = 4;
+  renumber_case("Lees-Edwards, square well, phi 0.01", &p, 40);
+  p.phi = 0.05;
+  renumber_case("Lees-Edwards, square well, phi 0.05", &p, 15);
+  p.boundary = SQW_MD_WALLS, p.wall = SQW_MD_WALL_PRINTED;
+  renumber_case("walls (printed), square well", &p, 15);
+  p.wall = SQW_MD_WALL_BOUNCE_BACK;
+  renumber_case("walls (bounce-back), square well", &p, 15);
+  sqw_md_params_default(&p);
+  p.cells = 5, p.eps = 0, p.e = 1, p.gammadot = 0, p.T0 = 1, p.phi = 0.1;
+  p.boundary = SQW_MD_PERIODIC;
+  renumber_case("periodic, hard spheres", &p, 10);
+  p.boundary = SQW_MD_LEES_EDWARDS, p.e = 0.9, p.gammadot = 0.3;
+  renumber_case("Lees-Edwards, hard spheres", &p, 10);
+}
+
 void suite_md(void) {
   block_mean();
   conservation();
@@ -604,4 +694,5 @@ void suite_md(void) {
   graze();
   exit_noop();
   memory();
+  renumber();
 }
