@@ -7,10 +7,12 @@
  * >= N) are unsorted doubly linked lists in a ring; later events wait in
  * one overflow list, scanned when the ring wraps.  Since floor is
  * monotone, an event in a list is later than every event in the heap: the
- * heap's top is the earliest event, exactly.  W is the mean time between
- * events (about one event per bucket, so the heap stays tiny and insert,
- * remove and pop cost O(1)); it is measured again and everything rebucketed
- * when the rate drifts by more than 4x or the ring runs empty.
+ * heap's top is the earliest event, exactly.  W is MD_CAL_PER_BUCKET mean
+ * times between events (a few events per bucket, so the heap stays tiny
+ * and insert, remove and pop cost O(1)); it is measured again and
+ * everything rebucketed when the rate drifts by more than 4x or the ring
+ * runs empty.  The list links sit in md_event beside the time they are
+ * filed by.
  * where[i]: heap slot (>= 0), MD_CAL_OVF, or ring slot s as -2 - s. */
 #include <math.h>
 #include <stdlib.h>
@@ -18,6 +20,13 @@
 #include "md_internal.h"
 
 #define ARITY 4
+
+/* Events per bucket that W aims at.  The ring then spans about
+ * MD_CAL_PER_BUCKET mean times between a particle's events, and the
+ * overflow (scanned at every wrap, one cache miss per entry at large N)
+ * holds the tail beyond: about exp(-MD_CAL_PER_BUCKET) of the particles
+ * where the times are exponential (a third of them at 1). */
+#define MD_CAL_PER_BUCKET 4
 
 static inline void put(sqw_md *md, int32_t slot, md_slot s) {
   md->heap[slot] = s;
@@ -78,18 +87,18 @@ static inline int32_t *list_head(sqw_md *md, int32_t where) {
 
 static void list_push(sqw_md *md, int32_t i, int32_t where) {
   int32_t *h = list_head(md, where);
-  md->cal_prev[i] = -1;
-  md->cal_next[i] = *h;
-  if (*h >= 0) md->cal_prev[*h] = i;
+  md->ev[i].cprev = -1;
+  md->ev[i].cnext = *h;
+  if (*h >= 0) md->ev[*h].cprev = i;
   *h = i;
   md->cal_where[i] = where;
   if (where != MD_CAL_OVF) md->ring_count++;
 }
 
 static void list_unlink(sqw_md *md, int32_t i) {
-  int32_t where = md->cal_where[i], nx = md->cal_next[i], pv = md->cal_prev[i];
-  if (pv >= 0) md->cal_next[pv] = nx; else *list_head(md, where) = nx;
-  if (nx >= 0) md->cal_prev[nx] = pv;
+  int32_t where = md->cal_where[i], nx = md->ev[i].cnext, pv = md->ev[i].cprev;
+  if (pv >= 0) md->ev[pv].cnext = nx; else *list_head(md, where) = nx;
+  if (nx >= 0) md->ev[nx].cprev = pv;
   if (where != MD_CAL_OVF) md->ring_count--;
 }
 
@@ -124,7 +133,7 @@ static int rebuild(sqw_md *md, double W, sqw_error *err) {
       double dt = md_ev_time(&md->ev[md->slot[k]]) - md->now;
       if (isfinite(dt)) sum += dt, nf++;
     }
-    W = nf && sum > 0 ? sum / (double)nf / (double)md->n : 1;
+    W = nf && sum > 0 ? MD_CAL_PER_BUCKET * sum / (double)nf / (double)md->n : 1;
     if (!(W > 0 && isfinite(W))) W = 1;
   }
   md->cal_w = W;
@@ -155,7 +164,7 @@ int md_heap_update(sqw_md *md, int32_t i, sqw_error *err) {
 static int pull_overflow(sqw_md *md, sqw_error *err) {
   int32_t k = md->cal_ovf;
   while (k >= 0) {
-    int32_t next = md->cal_next[k];
+    int32_t next = md->ev[k].cnext;
     double q = floor((md_ev_time(&md->ev[k]) - md->cal_t0) * md->cal_inv_w);
     if (q < md->cal_cur + (double)md->nring) {
       list_unlink(md, k);
@@ -171,9 +180,9 @@ static int pull_overflow(sqw_md *md, sqw_error *err) {
  * buckets, W becomes the measured mean time between events (rebuild);
  * else the overflow is pulled in. */
 static int wrapped(sqw_md *md, sqw_error *err) {
-  uint64_t pops = md->cal_pops, nb = (uint64_t)md->nring;
+  uint64_t pops = md->cal_pops, nb = (uint64_t)md->nring * MD_CAL_PER_BUCKET;
   if ((pops > 4 * nb || 4 * pops < nb) && pops > 0 && md->now > md->cal_mark_t)
-    return rebuild(md, (md->now - md->cal_mark_t) / (double)pops, err);
+    return rebuild(md, MD_CAL_PER_BUCKET * (md->now - md->cal_mark_t) / (double)pops, err);
   md->cal_pops = 0;
   md->cal_mark_t = md->now;
   return pull_overflow(md, err);
@@ -186,7 +195,7 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
       /* only overflow left: none at all, or rebucket around them */
       int32_t k = md->cal_ovf;
       double tmin = INFINITY;
-      for (; k >= 0; k = md->cal_next[k]) tmin = fmin(tmin, md_ev_time(&md->ev[k]));
+      for (; k >= 0; k = md->ev[k].cnext) tmin = fmin(tmin, md_ev_time(&md->ev[k]));
       if (!(tmin < INFINITY)) {
         *top = (md_slot){INFINITY, -1};
         return SQW_OK;
@@ -207,7 +216,7 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
     int32_t k = md->ring[s];
     md->ring[s] = -1;
     while (k >= 0) {
-      int32_t next = md->cal_next[k];
+      int32_t next = md->ev[k].cnext;
       md->ring_count--;
       if ((st = heap_push(md, (md_slot){md_ev_time(&md->ev[k]), k}, err))) return st;
       k = next;

@@ -233,10 +233,12 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
   md->nc = (int)ncw;
   md->ncells = md->nc * md->nc * md->nc;
+  /* hard spheres have no captured lists (128 B per particle): their
+   * heads may take 4x more: one per cell at phi >= 0.066 (width 1) */
+  md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0;
+  double heads = (md->maxcap ? 1 : 4) * (double)MD_BUCKETS_PER_PARTICLE * (double)md->n;
   md->bshift = 0;
-  while ((double)(((md->ncells - 1) >> md->bshift) + 1) >
-         (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
-    md->bshift++;
+  while ((double)(((md->ncells - 1) >> md->bshift) + 1) > heads) md->bshift++;
   md->nbucket = ((md->ncells - 1) >> md->bshift) + 1;
   md->w = md->L / md->nc;
   md->inv_w = 1 / md->w;
@@ -252,7 +254,6 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->head = alloc(md, (size_t)md->nbucket, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
-  md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
   md->cap = alloc(md, n * (size_t)md->maxcap, sizeof *md->cap);
   md->nring = 1;
   while ((size_t)md->nring < n) md->nring *= 2;
@@ -260,13 +261,11 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->heap = alloc(md, (size_t)md->heap_cap, sizeof *md->heap);
   md->ring = alloc(md, (size_t)md->nring, sizeof *md->ring);
   md->cal_where = alloc(md, n, sizeof *md->cal_where);
-  md->cal_next = alloc(md, n, sizeof *md->cal_next);
-  md->cal_prev = alloc(md, n, sizeof *md->cal_prev);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
   md->id = alloc(md, n, sizeof *md->id);
   md->slot = alloc(md, n, sizeof *md->slot);
   if (!md->id || !md->slot || !md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->ring || !md->cal_where || !md->cal_next || !md->cal_prev ||
+      !md->heap || !md->ring || !md->cal_where ||
       !md->occ) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
@@ -297,8 +296,6 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->heap);
   free(md->ring);
   free(md->cal_where);
-  free(md->cal_next);
-  free(md->cal_prev);
   free(md->occ);
   free(md->id);
   free(md->slot);

@@ -52,6 +52,9 @@ typedef struct md_event {
   double tp, tx;
   int32_t partner;
   uint32_t pcoll;        /* partner's coll at prediction                 */
+  int32_t cnext, cprev;  /* the calendar's bucket list (md_calendar.c):
+                            next to the time it is filed by, one cache
+                            line for both                                */
 } md_event;
 
 static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->tp : e->tx; }
@@ -90,7 +93,6 @@ struct sqw_md {
   md_slot *heap;           /* 4-ary min-heap of the current bucket(s)     */
   int32_t nheap, heap_cap;
   int32_t *cal_where;      /* heap slot, MD_CAL_OVF or -2 - ring slot     */
-  int32_t *cal_next, *cal_prev; /* the bucket lists                       */
   int32_t *ring;           /* nring list heads (a power of two >= N)      */
   int32_t nring, ring_count, cal_ovf;
   double cal_w, cal_inv_w, cal_t0, cal_cur; /* width, origin, bucket now  */
@@ -141,7 +143,8 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
 /* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
  * particle (a bit each in the occupancy map; wider cells below phi ~ 0.005
  * at lambda = 1.5, where nothing collides anyway) and at most
- * MD_BUCKETS_PER_PARTICLE list heads per particle; nc <= MD_NC_MAX keeps
+ * MD_BUCKETS_PER_PARTICLE list heads per particle (4x that for hard
+ * spheres, which have no captured lists); nc <= MD_NC_MAX keeps
  * nc^3 in int32 and the coordinates in int16. */
 #define MD_CELLS_PER_PARTICLE 32
 #define MD_BUCKETS_PER_PARTICLE 2

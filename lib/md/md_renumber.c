@@ -61,7 +61,7 @@ typedef struct md_item {
   md_part part;
   md_event ev;
   uint8_t ncap;
-  int32_t where, next, prev, id;
+  int32_t where, id;
   int32_t cap[MD_MAXCAP_MAX];
 } md_item;
 
@@ -70,8 +70,6 @@ static void get_item(const sqw_md *md, int32_t i, md_item *t) {
   t->ev = md->ev[i];
   t->ncap = md->ncap[i];
   t->where = md->cal_where[i];
-  t->next = md->cal_next[i];
-  t->prev = md->cal_prev[i];
   t->id = md->id[i];
   if (md->maxcap)
     memcpy(t->cap, md->cap + (size_t)i * md->maxcap, (size_t)md->maxcap * sizeof *md->cap);
@@ -82,8 +80,6 @@ static void put_item(sqw_md *md, int32_t i, const md_item *t) {
   md->ev[i] = t->ev;
   md->ncap[i] = t->ncap;
   md->cal_where[i] = t->where;
-  md->cal_next[i] = t->next;
-  md->cal_prev[i] = t->prev;
   md->id[i] = t->id;
   if (md->maxcap)
     memcpy(md->cap + (size_t)i * md->maxcap, t->cap, (size_t)md->maxcap * sizeof *md->cap);
@@ -94,8 +90,6 @@ static void move_item(sqw_md *md, int32_t to, int32_t from) {
   md->ev[to] = md->ev[from];
   md->ncap[to] = md->ncap[from];
   md->cal_where[to] = md->cal_where[from];
-  md->cal_next[to] = md->cal_next[from];
-  md->cal_prev[to] = md->cal_prev[from];
   md->id[to] = md->id[from];
   if (md->maxcap)
     memcpy(md->cap + (size_t)to * md->maxcap, md->cap + (size_t)from * md->maxcap,
@@ -152,8 +146,8 @@ int md_renumber(sqw_md *md) {
     p->next = relabel(to, p->next), p->prev = relabel(to, p->prev);
     p->inext = relabel(to, p->inext), p->iprev = relabel(to, p->iprev);
     md->ev[i].partner = relabel(to, md->ev[i].partner);
-    md->cal_next[i] = relabel(to, md->cal_next[i]);
-    md->cal_prev[i] = relabel(to, md->cal_prev[i]);
+    md->ev[i].cnext = relabel(to, md->ev[i].cnext);
+    md->ev[i].cprev = relabel(to, md->ev[i].cprev);
     int32_t *c = md->cap + i * (size_t)md->maxcap;
     for (int q = 0; q < md->ncap[i]; q++) c[q] = to[c[q]];
     md->slot[md->id[i]] = (int32_t)i;

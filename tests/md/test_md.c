@@ -612,13 +612,14 @@ static int same_particle(const sqw_md *a, const sqw_md *b, int32_t k) {
   return 1;
 }
 
-static void renumber_case(const char *what, const sqw_md_params *p, double t_end) {
+static void renumber_case(const char *what, const sqw_md_params *p, double t_end, int runs) {
   sqw_md *a = make(p), *b = make(p);
   if (!a || !b) {
     sqw_md_free(a);
     sqw_md_free(b);
     return;
   }
+  CHECK((a->bshift > 0) == runs, "%s: list heads per run of %d cells", what, 1 << a->bshift);
   size_t n = a->n;
   a->renumber_every = 0; /* never */
   b->renumber_every = b->renumber_left = 37;
@@ -662,21 +663,22 @@ static void renumber_case(const char *what, const sqw_md_params *p, double t_end
 static void renumber(void) {
   sqw_md_params p;
   sqw_md_params_default(&p);
-  /* the paper's phi: 14 cells per particle, runs of 4 cells per list head */
+  /* the paper's phi: 14 cells per particle, a list head per 8 cells; at
+   * phi = 0.05 per 2; hard spheres at phi = 0.1 one per cell */
   p.cells = 5, p.e = 0.95, p.gammadot = 0.2, p.T0 = 4;
-  renumber_case("Lees-Edwards, square well, phi 0.01", &p, 40);
+  renumber_case("Lees-Edwards, square well, phi 0.01", &p, 40, 1);
   p.phi = 0.05;
-  renumber_case("Lees-Edwards, square well, phi 0.05", &p, 15);
+  renumber_case("Lees-Edwards, square well, phi 0.05", &p, 15, 1);
   p.boundary = SQW_MD_WALLS, p.wall = SQW_MD_WALL_PRINTED;
-  renumber_case("walls (printed), square well", &p, 15);
+  renumber_case("walls (printed), square well", &p, 15, 1);
   p.wall = SQW_MD_WALL_BOUNCE_BACK;
-  renumber_case("walls (bounce-back), square well", &p, 15);
+  renumber_case("walls (bounce-back), square well", &p, 15, 1);
   sqw_md_params_default(&p);
   p.cells = 5, p.eps = 0, p.e = 1, p.gammadot = 0, p.T0 = 1, p.phi = 0.1;
   p.boundary = SQW_MD_PERIODIC;
-  renumber_case("periodic, hard spheres", &p, 10);
+  renumber_case("periodic, hard spheres", &p, 10, 0);
   p.boundary = SQW_MD_LEES_EDWARDS, p.e = 0.9, p.gammadot = 0.3;
-  renumber_case("Lees-Edwards, hard spheres", &p, 10);
+  renumber_case("Lees-Edwards, hard spheres", &p, 10, 0);
 }
 
 void suite_md(void) {
