@@ -11,12 +11,14 @@
 # interleaved, REPS times (default 3); the medians and the median of the
 # per-repetition ratios are printed.  Usage: bench/bench_peer.sh DRIVER
 # (`make bench-peer`); PEER=folder of the peer, REPS=k, SCALE=x (the timed
-# spans), ROWS=1,2,3,4 (which rows).
+# spans), ROWS=1,2,3,4 (which rows); BASE=another bench_peer driver (e.g.
+# an older tree's) runs interleaved too, with the median of sqwell/BASE.
 set -eu
 driver=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 peer=${PEER:-/work/shared/peers/smallenburg-edmd}
 reps=${REPS:-3}
 scale=${SCALE:-1}
+base=${BASE:+$(cd "$(dirname "$BASE")" && pwd)/$(basename "$BASE")}
 [ -d "$peer/Cell" ] || { echo "bench_peer: no peer at $peer (set PEER)" >&2; exit 2; }
 scr=$(mktemp -d "${TMPDIR:-/tmp}/sqwell_bench_peer.XXXXXX")
 trap 'rm -rf "$scr"' EXIT INT TERM
@@ -56,7 +58,12 @@ median() { sort -g | awk '{ x[NR] = $1 } END { print (NR % 2) ? x[(NR + 1) / 2] 
 
 echo "sqwell against the peer (Smallenburg EDMD, $peer): elastic hard spheres, T = 1, periodic"
 echo "collisions per CPU second, T1 to T2; medians of $reps interleaved repetitions"
-printf "%8s %6s %8s %8s %11s %11s %11s %13s\n" N phi T1 T2 "peer Cell" "peer Single" sqwell "sqwell/Cell"
+if [ -n "$base" ]; then
+  printf "%8s %6s %8s %8s %11s %11s %11s %13s %11s %12s\n" N phi T1 T2 "peer Cell" "peer Single" \
+    sqwell "sqwell/Cell" base "sqwell/base"
+else
+  printf "%8s %6s %8s %8s %11s %11s %11s %13s\n" N phi T1 T2 "peer Cell" "peer Single" sqwell "sqwell/Cell"
+fi
 # cells phi T1 span: T1 (not scaled) is past the FCC start's transient (the
 # first collisions come at t ~ 0.4 at phi = 0.1, ~1.4 at 0.01); T2 = T1 +
 # SCALE x span, about 3 s of sqwell each at 0.3.0's speed.  ROWS=1,3 picks rows.
@@ -73,16 +80,27 @@ for row in "10 0.01 150 1350" "10 0.1 40 360" "30 0.1 2 2" "50 0.1 2 0.8"; do
     build $v $n $phi $t1 >/dev/null
     build $v $n $phi $t2 >/dev/null
   done
-  : >"$scr/cell" ; : >"$scr/single" ; : >"$scr/sq" ; : >"$scr/ratio"
+  : >"$scr/cell" ; : >"$scr/single" ; : >"$scr/sq" ; : >"$scr/ratio" ; : >"$scr/base" ; : >"$scr/rbase"
   for r in $(seq "$reps"); do
     c=$(peer_rate Cell $n $phi $t1 $t2)
     s=$(peer_rate Single $n $phi $t1 $t2)
     q=$("$driver" sqwell $cells $phi $t1 $t2 | awk '{ printf "%.6g\n", $2 / $3 }')
     echo "$c" >>"$scr/cell"; echo "$s" >>"$scr/single"; echo "$q" >>"$scr/sq"
     awk -v q="$q" -v c="$c" 'BEGIN { printf "%.4g\n", q / c }' >>"$scr/ratio"
+    if [ -n "$base" ]; then
+      o=$("$base" sqwell $cells $phi $t1 $t2 | awk '{ printf "%.6g\n", $2 / $3 }')
+      echo "$o" >>"$scr/base"
+      awk -v q="$q" -v o="$o" 'BEGIN { printf "%.4g\n", q / o }' >>"$scr/rbase"
+    fi
   done
-  printf "%8d %6s %8s %8s %11.4g %11.4g %11.4g %13.3f\n" $n $phi $t1 $t2 \
-    "$(median <"$scr/cell")" "$(median <"$scr/single")" "$(median <"$scr/sq")" "$(median <"$scr/ratio")"
+  if [ -n "$base" ]; then
+    printf "%8d %6s %8s %8s %11.4g %11.4g %11.4g %13.3f %11.4g %12.3f\n" $n $phi $t1 $t2 \
+      "$(median <"$scr/cell")" "$(median <"$scr/single")" "$(median <"$scr/sq")" \
+      "$(median <"$scr/ratio")" "$(median <"$scr/base")" "$(median <"$scr/rbase")"
+  else
+    printf "%8d %6s %8s %8s %11.4g %11.4g %11.4g %13.3f\n" $n $phi $t1 $t2 \
+      "$(median <"$scr/cell")" "$(median <"$scr/single")" "$(median <"$scr/sq")" "$(median <"$scr/ratio")"
+  fi
   rm -rf "$scr"/Cell-* "$scr"/Single-*
 done
 echo "target: sqwell/Cell >= 1.2 at every row"

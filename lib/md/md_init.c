@@ -273,7 +273,8 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
   for (size_t i = 0; i < n; i++) md->id[i] = md->slot[i] = (int32_t)i;
-  md->renumber_every = md->renumber_left = MD_RENUMBER_EVENTS * n;
+  md->renumber_every = n >= MD_RENUMBER_MIN_N ? MD_RENUMBER_EVENTS * n : 0;
+  md->renumber_left = md->renumber_every;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);
     return st;

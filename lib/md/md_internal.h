@@ -213,8 +213,12 @@ int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
  * the scratch memory (16 bytes per particle) could not be had. */
 int md_renumber(sqw_md *md);
 /* Events per particle between renumberings (the default of
- * md->renumber_every / n). */
-#define MD_RENUMBER_EVENTS 4
+ * md->renumber_every / n), and the least N renumbered by default.  A
+ * renumbering costs 130 (N = 1372 ... 87808) to 400 ns (702464) per
+ * particle, 1 to 3 events' time; below ~10^5 particles the working set
+ * (300 B each) is in the last-level cache anyway and it buys nothing. */
+#define MD_RENUMBER_EVENTS 16
+#define MD_RENUMBER_MIN_N 65536
 
 /* md_run.c: the main loop of sqw_md_advance (arguments checked). */
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);
