@@ -25,10 +25,6 @@
 
 static inline int wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
 
-int md_cell_index(const sqw_md *md, const int16_t c[3]) {
-  return (c[1] * md->nc + c[2]) * md->nc + c[0];
-}
-
 /* Doubly linked lists through next/prev (or inext/iprev); -1 ends. */
 #define LINK(headp, nx, pv)                                  \
   do {                                                       \
@@ -47,17 +43,17 @@ int md_cell_index(const sqw_md *md, const int16_t c[3]) {
 
 void md_cell_insert(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
-  int32_t c = p->cell = md_cell_index(md, p->ci);
+  int32_t c = md_cell_of(md, p);
   LINK(&md->head[md_bucket(md, c)], next, prev);
   md->occ[c >> 6] |= 1ULL << (c & 63);
 }
 void md_cell_remove(sqw_md *md, int32_t i) {
-  int32_t c = md->part[i].cell, *h = &md->head[md_bucket(md, c)];
+  int32_t c = md_cell_of(md, &md->part[i]), *h = &md->head[md_bucket(md, c)];
   UNLINK(h, next, prev);
   /* the cell is empty when its bucket holds no other particle of it */
   int32_t k = *h;
   if (md->bshift)
-    while (k >= 0 && md->part[k].cell != c) k = md->part[k].next;
+    while (k >= 0 && md_cell_of(md, &md->part[k]) != c) k = md->part[k].next;
   if (k < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }
 void md_image_insert(sqw_md *md, int32_t i) {
@@ -194,7 +190,7 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
 static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
   if (!((md->occ[c >> 6] >> (c & 63)) & 1)) return 0;
   for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
-    if (k != i && md->part[k].cell == c && f(md, i, k, ctx)) return 1;
+    if (k != i && md_cell_of(md, &md->part[k]) == c && f(md, i, k, ctx)) return 1;
   return 0;
 }
 

@@ -260,12 +260,11 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->heap_cap = 64;
   md->heap = alloc(md, (size_t)md->heap_cap, sizeof *md->heap);
   md->ring = alloc(md, (size_t)md->nring, sizeof *md->ring);
-  md->cal_where = alloc(md, n, sizeof *md->cal_where);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
   md->id = alloc(md, n, sizeof *md->id);
   md->slot = alloc(md, n, sizeof *md->slot);
   if (!md->id || !md->slot || !md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->ring || !md->cal_where ||
+      !md->heap || !md->ring ||
       !md->occ) {
     sqw_md_free(md);
     return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
@@ -296,7 +295,6 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->cap);
   free(md->heap);
   free(md->ring);
-  free(md->cal_where);
   free(md->occ);
   free(md->id);
   free(md->slot);

@@ -29,7 +29,9 @@ enum {
 typedef struct md_part {
   double r[3], v[3], t;
   uint32_t coll;
-  int32_t cell;       /* index of the cell the particle is filed in      */
+  int32_t where;      /* its place in the calendar (md_calendar.c): heap
+                         slot, MD_CAL_OVF, or -2 - ring slot; kept here,
+                         where the popped particle's record is read anyway */
   int32_t next, prev; /* doubly linked list of that cell's bucket        */
   int32_t icell;      /* top row under Lees-Edwards: x-index of the image
                          shifted by -D(t), filed in the image list; -1   */
@@ -92,7 +94,6 @@ struct sqw_md {
   /* the calendar (md_calendar.c) */
   md_slot *heap;           /* 4-ary min-heap of the current bucket(s)     */
   int32_t nheap, heap_cap;
-  int32_t *cal_where;      /* heap slot, MD_CAL_OVF or -2 - ring slot     */
   int32_t *ring;           /* nring list heads (a power of two >= N)      */
   int32_t nring, ring_count, cal_ovf;
   double cal_w, cal_inv_w, cal_t0, cal_cur; /* width, origin, bucket now  */
@@ -153,13 +154,17 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
 /* The list head of cell c: the cell itself when there are few enough
  * cells, else the head of its run of 2^bshift consecutive cell numbers
  * (along x; a run may end one row and start the next), whose list then
- * holds the particles of the whole run: visitors compare part[k].cell.  Neighbouring cells keep neighbouring
- * heads, as in the occupancy map, so a neighbour search reads a few cache
- * lines of heads, not one per cell (a hash did). */
+ * holds the particles of the whole run: visitors compare md_cell_of.
+ * Neighbouring cells keep neighbouring heads, as in the occupancy map, so
+ * a neighbour search reads a few cache lines of heads, not one per cell
+ * (a hash did). */
 static inline int32_t md_bucket(const sqw_md *md, int32_t c) { return c >> md->bshift; }
 
 /* md_cells.c */
-int md_cell_index(const sqw_md *md, const int16_t c[3]);
+/* The index of the cell particle p is filed in. */
+static inline int32_t md_cell_of(const sqw_md *md, const md_part *p) {
+  return (p->ci[1] * md->nc + p->ci[2]) * md->nc + p->ci[0];
+}
 void md_cell_insert(sqw_md *md, int32_t i);
 void md_cell_remove(sqw_md *md, int32_t i);
 void md_image_insert(sqw_md *md, int32_t i);

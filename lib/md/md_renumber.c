@@ -61,7 +61,7 @@ typedef struct md_item {
   md_part part;
   md_event ev;
   uint8_t ncap;
-  int32_t where, id;
+  int32_t id;
   int32_t cap[MD_MAXCAP_MAX];
 } md_item;
 
@@ -69,7 +69,6 @@ static void get_item(const sqw_md *md, int32_t i, md_item *t) {
   t->part = md->part[i];
   t->ev = md->ev[i];
   t->ncap = md->ncap[i];
-  t->where = md->cal_where[i];
   t->id = md->id[i];
   if (md->maxcap)
     memcpy(t->cap, md->cap + (size_t)i * md->maxcap, (size_t)md->maxcap * sizeof *md->cap);
@@ -79,7 +78,6 @@ static void put_item(sqw_md *md, int32_t i, const md_item *t) {
   md->part[i] = t->part;
   md->ev[i] = t->ev;
   md->ncap[i] = t->ncap;
-  md->cal_where[i] = t->where;
   md->id[i] = t->id;
   if (md->maxcap)
     memcpy(md->cap + (size_t)i * md->maxcap, t->cap, (size_t)md->maxcap * sizeof *md->cap);
@@ -89,7 +87,6 @@ static void move_item(sqw_md *md, int32_t to, int32_t from) {
   md->part[to] = md->part[from];
   md->ev[to] = md->ev[from];
   md->ncap[to] = md->ncap[from];
-  md->cal_where[to] = md->cal_where[from];
   md->id[to] = md->id[from];
   if (md->maxcap)
     memcpy(md->cap + (size_t)to * md->maxcap, md->cap + (size_t)from * md->maxcap,

@@ -600,7 +600,7 @@ static int same_particle(const sqw_md *a, const sqw_md *b, int32_t k) {
   const md_part *p = &a->part[i], *q = &b->part[j];
   const md_event *e = &a->ev[i], *f = &b->ev[j];
   if (memcmp(p->r, q->r, sizeof p->r) || memcmp(p->v, q->v, sizeof p->v) ||
-      memcmp(&p->t, &q->t, sizeof p->t) || p->coll != q->coll || p->cell != q->cell ||
+      memcmp(&p->t, &q->t, sizeof p->t) || p->coll != q->coll || p->where != q->where ||
       p->pkind != q->pkind || p->xkind != q->xkind || p->hits != q->hits ||
       memcmp(&e->tp, &f->tp, sizeof e->tp) || memcmp(&e->tx, &f->tx, sizeof e->tx) ||
       e->pcoll != f->pcoll || (e->partner < 0) != (f->partner < 0) ||
