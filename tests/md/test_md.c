@@ -583,7 +583,7 @@ static void memory(void) {
       if (!big) CHECK(f.bytes < 100000, "4 particles at phi %g: %zu bytes", phis[j], f.bytes);
       sqw_md_free(md);
     }
-    /* measured 298 B (N = 4000, lambda = 1.5: 128 of them the captured
+    /* measured 292 B (N = 4000, lambda = 1.5: 128 of them the captured
      * lists); the sizeof of the simulation adds 1 kB to N = 4 */
     if (big) CHECK(most <= 300, "N = 4000: %g bytes per particle at worst", most);
   }
