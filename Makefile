@@ -294,7 +294,7 @@ check-valgrind:
 # models) and the API with arbitrary doubles; each runs FUZZ_SECONDS on its
 # corpus in fuzz/corpus/, which keeps what it finds (commit it, after
 # `make fuzz-merge`).  The work per input is capped (fuzz/*.c, and a lower
-# evaluation budget of sqw_evolve) so that each harness runs thousands of
+# evaluation budget of sqw_evolve_run) so that each harness runs thousands of
 # inputs a second; an input slower than FUZZ_TIMEOUT is a finding.
 FUZZ_SECONDS ?= 60
 FUZZ_TIMEOUT ?= 10

@@ -70,7 +70,7 @@ static double flow_T[NFLOW];
 
 static int op_rates(const sqw_model *m, double *res, int *nres, long *nevals) {
   sqw_rates r;
-  int st = sqw_rates_n(m, 0.91, 2, &r, nevals);
+  int st = sqwi_rates_n(m, 0.91, 2, &r, nevals);
   memcpy(res, &r, sizeof r);
   *nres = 6;
   return st;
@@ -79,7 +79,7 @@ static int op_rates(const sqw_model *m, double *res, int *nres, long *nevals) {
 static int op_flow(const sqw_model *m, double *res, int *nres, long *nevals) {
   for (int i = 0; i < NFLOW; i++) {
     sqw_steady s;
-    int st = sqw_steady_n(m, flow_T[i], &s, nevals);
+    int st = sqwi_steady_n(m, flow_T[i], &s, nevals);
     if (st) return st;
     res[2 * i] = s.gammadot;
     res[2 * i + 1] = s.eta;
@@ -90,7 +90,7 @@ static int op_flow(const sqw_model *m, double *res, int *nres, long *nevals) {
 
 static int op_critical(const sqw_model *m, double *res, int *nres, long *nevals) {
   sqw_critical c;
-  int st = sqw_critical_n(m, &c, nevals);
+  int st = sqwi_critical_n(m, &c, nevals);
   double v[] = {c.T_c, c.gammadot_c, c.eta_c, c.C1, c.C2, c.T_lb, c.T_nu0};
   memcpy(res, v, sizeof v);
   *nres = 7;
@@ -102,9 +102,9 @@ static int op_stability(const sqw_model *m, double *res, int *nres, long *nevals
     sqw_rates r;
     sqw_steady s;
     sqw_stability stab;
-    int st = sqw_rates_n(m, flow_T[i], 1, &r, nevals);
-    if (st || (st = sqw_state_from_rates(m, flow_T[i], &r, &s))) return st;
-    sqw_stability_from(&s, &r, SQW_MATRIX_FIXED_SHEAR, &stab);
+    int st = sqwi_rates_n(m, flow_T[i], 1, &r, nevals);
+    if (st || (st = sqwi_state_from_rates(m, flow_T[i], &r, &s))) return st;
+    sqwi_stability_from(&s, &r, SQW_MATRIX_FIXED_SHEAR, &stab);
     /* the leading eigenvalue, the one that decides stability, and the
      * largest modulus, its scale */
     res[2 * i] = stab.eig[0].re;
@@ -140,7 +140,7 @@ static double diagram(int shared, double *res) {
       sqw_model *m = NULL;
       sqw_critical c;
       int st = shared ? sqw_model_new_with_tables(&p, t, &m, NULL) : sqw_model_new(&p, &m, NULL);
-      if (st == SQW_OK) st = sqw_critical_point(m, &c, NULL);
+      if (st == SQW_OK) st = sqw_critical_find(m, &c, NULL);
       res[2 * (j * DIAG_NE + i)] = st ? NAN : c.T_c;
       res[2 * (j * DIAG_NE + i) + 1] = st ? NAN : c.gammadot_c;
       sqw_model_free(m);
@@ -183,7 +183,7 @@ int main(int argc, char **argv) {
   /* the flow-curve temperatures: 1000 log-spaced over [1.01 T_lb, 100] */
   sqw_model *fm = make(SQW_METHOD_FAST);
   sqw_critical crit;
-  if (sqw_critical_n(fm, &crit, NULL)) return 1;
+  if (sqwi_critical_n(fm, &crit, NULL)) return 1;
   sqw_model_free(fm);
   for (int i = 0; i < NFLOW; i++)
     flow_T[i] = 1.01 * crit.T_lb * pow(100 / (1.01 * crit.T_lb), i / (NFLOW - 1.0));
@@ -231,7 +231,7 @@ int main(int argc, char **argv) {
       long n = 0;
       double t0 = now();
       sqw_model *m = make(SQW_METHOD_FAST);
-      n += sqw_fast_build_evals(m->fast);
+      n += sqwi_fast_build_evals(m->fast);
       if (op->run(m, res_f, &nres, &n)) return 1;
       tf[r] = now() - t0;
       nf = n;
@@ -287,7 +287,7 @@ int main(int argc, char **argv) {
   double t0 = now(), sink = 0;
   for (int i = 0; i < N; i++) {
     sqw_rates r;
-    sqw_rates_n(m, flow_T[i % NFLOW], 1, &r, NULL);
+    sqwi_rates_n(m, flow_T[i % NFLOW], 1, &r, NULL);
     sink += r.nu.value;
   }
   double per_T = (now() - t0) / N;

@@ -50,14 +50,14 @@ static int measure(int cells, double cell_width, double warm, double span, resul
     return 1;
   }
   sqw_md_info a, b;
-  sqw_md_get_info(md, &a, NULL);
+  sqw_md_info_get(md, &a, NULL);
   sqw_md_window_reset(md);
   double c0 = cpu();
   int st = sqw_md_advance(md, warm + span, UINT64_MAX, &err);
   double dt = cpu() - c0;
-  sqw_md_get_info(md, &b, NULL);
+  sqw_md_info_get(md, &b, NULL);
   sqw_md_window w;
-  sqw_md_get_window(md, &w, NULL);
+  sqw_md_window_get(md, &w, NULL);
   sqw_md_free(md);
   if (st) {
     fprintf(stderr, "bench_md: %s\n", err.message);

@@ -42,11 +42,11 @@ static int run_sqwell(int cells, double phi, double t1, double t2) {
   }
   sqw_md_info a, f;
   int st = sqw_md_advance(md, t1, UINT64_MAX, &err);
-  sqw_md_get_info(md, &a, NULL);
+  sqw_md_info_get(md, &a, NULL);
   double c0 = cpu();
   if (!st) st = sqw_md_advance(md, t2, UINT64_MAX, &err);
   double dt = cpu() - c0;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   sqw_md_free(md);
   if (st) {
     fprintf(stderr, "bench_peer: %s\n", err.message);

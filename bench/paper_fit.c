@@ -52,14 +52,14 @@ static double *read_rows(int cols, size_t *n_out) {
 }
 
 static int do_m2(char **av) {
-  sqw_m2_fit_opts o = {.t_c = atof(av[0]), .t_lo = atof(av[1]), .t_hi = atof(av[2])};
+  sqw_fit_m2_opts o = {.t_c = atof(av[0]), .t_lo = atof(av[1]), .t_hi = atof(av[2])};
   size_t n;
   double *r = read_rows(2, &n);
   if (!r) return fail("m2: stdin must hold rows 't M2'", NULL);
   double *t = malloc((n + 1) * sizeof *t), *m = malloc((n + 1) * sizeof *m);
   if (!t || !m) { free(r); free(t); free(m); return fail("out of memory", NULL); }
   for (size_t i = 0; i < n; i++) t[i] = r[2 * i], m[i] = r[2 * i + 1];
-  sqw_m2_fit f;
+  sqw_fit_m2_result f;
   sqw_error err;
   int st = sqw_fit_m2(t, m, n, &o, &f, &err);
   free(r), free(t), free(m);
@@ -80,7 +80,7 @@ static int do_powerlaw(char **av) {
     if (k >= 1 && k <= (double)kmax) counts[(size_t)k] += r[2 * i + 1];
   }
   free(r);
-  sqw_powerlaw_fit f;
+  sqw_fit_powerlaw_result f;
   sqw_error err;
   /* counts[0] is unused: index k holds size k, so len = kmax + 1 */
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
@@ -115,7 +115,7 @@ static int do_labels(char **av) {
   sqw_cluster_stats s;
   sqw_error err;
   int st = !lab || !size ? SQW_ENOMEM
-                         : sqw_clusters(pos, n, &box, c ? atof(c) : 1.5, lab, NULL, &s, &err);
+                         : sqw_cluster_find(pos, n, &box, c ? atof(c) : 1.5, lab, NULL, &s, &err);
   if (!st) {
     for (size_t i = 0; i < n; i++) size[lab[i]]++;
     for (size_t i = 0; i < n; i++)

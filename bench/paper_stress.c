@@ -12,7 +12,7 @@
  *     "t T eta_k eta Pk_P Pkxy_Pxy dPk_dP M2"
  *     (eta_k = -P^k_xy/gammadot, the paper's eta; eta = -P_xy/gammadot with the
  *     collisional part, or the wall stress with walls; ratios of window means;
- *     M2 of the lambda-d clusters at the window end, sqw_clusters);
+ *     M2 of the lambda-d clusters at the window end, sqw_cluster_find);
  *   with NSLAB: then "# profile" and NSLAB rows "y density vx", the mean of the
  *     instantaneous profiles at the window ends with t > DISCARD.
  * Exit 0 on success, 2 on bad input, 3 if the MD fails (message on stderr). */
@@ -57,7 +57,7 @@ int main(int argc, char **argv) {
   double *rs = calloc((size_t)nslab + 1, sizeof *rs), *vs = calloc((size_t)nslab + 1, sizeof *vs);
   double *vn = calloc((size_t)nslab + 1, sizeof *vn);
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   size_t nprof = 0;
   if (!rho || !vx || !rs || !vs || !vn) st = SQW_ENOMEM, snprintf(err.message, sizeof err.message, "out of memory");
   for (double t = win; !st && t <= tend + 1e-9 * tend; t += win) {
@@ -68,7 +68,7 @@ int main(int argc, char **argv) {
            s.Pk_xy / s.Pxy, s.dT_k / s.dT, s.M2);
     fflush(stdout); /* a run stopped by a CPU limit keeps its rows */
     if (nslab && t > discard) {
-      if ((st = sqw_md_profile(md, nslab, rho, vx, &err))) break;
+      if ((st = sqw_md_profile_get(md, nslab, rho, vx, &err))) break;
       for (int k = 0; k < nslab; k++) {
         rs[k] += rho[k];
         if (isfinite(vx[k])) vs[k] += vx[k], vn[k] += 1;

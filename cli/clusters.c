@@ -331,7 +331,7 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
     return EXIT_NUM;
   }
   for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
-  sqw_powerlaw_fit f;
+  sqw_fit_powerlaw_result f;
   sqw_error err = {0};
   int st = sqw_fit_powerlaw(counts, kmax + 1, kmin, kmax, &f, &err);
   free(counts);
@@ -343,7 +343,7 @@ static int fit_beta(doc *d, const size_t *hist, size_t n, size_t kmin, size_t km
   return EXIT_OK;
 }
 
-/* What sqw_clusters would refuse in its own words (cutoff, pos[i]), said
+/* What sqw_cluster_find would refuse in its own words (cutoff, pos[i]), said
  * in the user's: the option as typed, or FILE:LINE of the particle. */
 static int check_fit(const cli_ctx *cx, const char *file, const snapshot *s, double cutoff,
                      int periodic_y) {
@@ -394,7 +394,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   }
   sqw_cluster_stats st;
   sqw_error err = {0};
-  int status = sqw_clusters(s.pos, s.n, &box, cutoff, NULL, hist, &st, &err);
+  int status = sqw_cluster_find(s.pos, s.n, &box, cutoff, NULL, hist, &st, &err);
   if (status) {
     rc = report(cx, status, &err);
     goto done;

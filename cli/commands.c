@@ -105,7 +105,7 @@ static int cmd_steady(cli_ctx *cx, doc *d) {
   const T_args *a = cx->args;
   sqw_steady s;
   sqw_error err = {0};
-  int st = sqw_steady_at_T(cx->model, a->T, &s, &err);
+  int st = sqw_steady_eval(cx->model, a->T, &s, &err);
   if (st) return report(cx, st, &err);
   row r = {.n = 0};
   steady_row(&r, &s, 0);
@@ -117,14 +117,14 @@ static int cmd_shear(cli_ctx *cx, doc *d) {
   double g = ((const G_args *)cx->args)->gammadot;
   size_t n;
   sqw_error err = {0};
-  int st = sqw_shear_states(cx->model, g, NULL, 0, &n, &err);
+  int st = sqw_steady_find(cx->model, g, NULL, 0, &n, &err);
   if (st) return report(cx, st, &err);
   sqw_steady *s = malloc((n ? n : 1) * sizeof *s);
   if (!s) {
     fprintf(stderr, "sqwell: out of memory for %zu states\n", n);
     return EXIT_NUM;
   }
-  if ((st = sqw_shear_states(cx->model, g, s, n, &n, &err))) {
+  if ((st = sqw_steady_find(cx->model, g, s, n, &n, &err))) {
     free(s);
     return report(cx, st, &err);
   }
@@ -204,7 +204,7 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
   if (isnan(Tmin)) {
     sqw_critical c;
     sqw_error err = {0};
-    int st = sqw_critical_point(cx->model, &c, &err);
+    int st = sqw_critical_find(cx->model, &c, &err);
     if (st) return report(cx, st, &err);
     Tmin = isfinite(c.T_lb) ? FLOW_TMIN_OVER_TLB * c.T_lb : SQW_T_MIN;
     if (!(Tmax > Tmin)) return flow_range_error(cx, Tmin, NULL);
@@ -221,7 +221,7 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
       T[k] = i == n - 1 ? Tmax : Tmin * pow(Tmax / Tmin, (double)i / (double)(n - 1));
     }
     sqw_error err = {0};
-    int st = sqw_flow_curve(cx->model, T, m, s, ps, &err);
+    int st = sqw_flow_curve_eval(cx->model, T, m, s, ps, &err);
     if (st) return report(cx, st, &err); /* rows before i0 are already out */
     for (size_t k = 0; k < m; k++) {
       row *r = doc_row(d);
@@ -264,15 +264,15 @@ static int cmd_critical(cli_ctx *cx, doc *d) {
   sqw_critical c;
   sqw_error err = {0};
   size_t n;
-  int st = sqw_critical_point(cx->model, &c, &err);
-  if (!st) st = sqw_folds(cx->model, NULL, 0, &n, &err);
+  int st = sqw_critical_find(cx->model, &c, &err);
+  if (!st) st = sqw_folds_find(cx->model, NULL, 0, &n, &err);
   if (st) return report(cx, st, &err);
   sqw_fold *f = malloc((n ? n : 1) * sizeof *f);
   if (!f) {
     fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
     return EXIT_NUM;
   }
-  if ((st = sqw_folds(cx->model, f, n, &n, &err))) {
+  if ((st = sqw_folds_find(cx->model, f, n, &n, &err))) {
     free(f);
     return report(cx, st, &err);
   }
@@ -301,7 +301,7 @@ static int cmd_stability(cli_ctx *cx, doc *d) {
   static const sqw_matrix kinds[] = {SQW_MATRIX_FIXED_SHEAR, SQW_MATRIX_PAPER};
   sqw_stability s;
   sqw_error err = {0};
-  int st = sqw_stability_at_T(cx->model, a->T, kinds[a->matrix], &s, &err);
+  int st = sqw_stability_eval(cx->model, a->T, kinds[a->matrix], &s, &err);
   if (st) return report(cx, st, &err);
   doc_num(d, "T", a->T);
   doc_str(d, "matrix", matrix_words[a->matrix]);
@@ -364,7 +364,7 @@ static int cmd_evolve(cli_ctx *cx, doc *d) {
   }
   sqw_evolve_stop why;
   sqw_error err = {0};
-  int st = sqw_evolve(cx->model, &o, pts, cap, &n, &why, &err);
+  int st = sqw_evolve_run(cx->model, &o, pts, cap, &n, &why, &err);
   if (st) {
     free(pts);
     return report(cx, st, &err);

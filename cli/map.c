@@ -46,7 +46,7 @@ static void map_point(row *r, const sqw_params *p, sqw_tables *t) {
   sqw_model *m = NULL;
   sqw_critical c;
   int st = t ? sqw_model_new_with_tables(p, t, &m, NULL) : sqw_model_new(p, &m, NULL);
-  if (st == SQW_OK) st = sqw_critical_point(m, &c, NULL);
+  if (st == SQW_OK) st = sqw_critical_find(m, &c, NULL);
   sqw_model_free(m);
   row_num(r, "lambda", p->lambda);
   row_num(r, "e", p->e);

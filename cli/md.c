@@ -228,10 +228,10 @@ static int out_close(out_file *f, int keep) {
 /* One extended XYZ frame (docs/clusters.md) into fp. */
 static int write_xyz(const sqw_md *md, FILE *fp, const char *bc) {
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   double *x = malloc(6 * f.n * sizeof *x);
   if (!x) return EXIT_NUM;
-  sqw_md_get_state(md, x, x + 3 * f.n, NULL);
+  sqw_md_state_get(md, x, x + 3 * f.n, NULL);
   fprintf(fp, "%zu\nLattice=\"%.17g 0 0 0 %.17g 0 0 0 %.17g\" "
           "Properties=species:S:1:pos:R:3:vel:R:3 time=%.17g shift=%.17g "
           "gammadot=%.17g boundary=%s\n", f.n, f.L, f.L, f.L, f.t, f.shift, f.gammadot, bc);
@@ -289,7 +289,7 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
   if (c->ck.fp) {
     sqw_cluster_stats cs;
     sqw_error err = {0};
-    int st = sqw_md_clusters(md, c->p, 0, c->hist, &cs, &err);
+    int st = sqw_md_cluster_find(md, c->p, 0, c->hist, &cs, &err);
     if (st) return st;
     for (size_t j = 1; j <= cs.n; j++)
       if (c->hist[j])
@@ -358,7 +358,7 @@ static void theory_rows(cli_ctx *cx, doc *d, const sqw_md_params *p, const doubl
   size_t ns = 0;
   sqw_bagnold b;
   int have_b = sqw_bagnold_eval(cx->model, p->gammadot, &b, NULL) == SQW_OK;
-  if (sqw_shear_states(cx->model, p->gammadot, st, 8, &ns, NULL) != SQW_OK) ns = 0;
+  if (sqw_steady_find(cx->model, p->gammadot, st, 8, &ns, NULL) != SQW_OK) ns = 0;
   doc_list(d, "theory");
   static const int q[3] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K};
   static const char *dev[3] = {"T_dev", "eta_dev", "eta_k_dev"};

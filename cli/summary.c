@@ -30,17 +30,17 @@ static int cmp_double(const void *a, const void *b) {
 
 static int compute(const cli_ctx *cx, summary *S) {
   sqw_error err = {0};
-  int st = sqw_critical_point(cx->model, &S->c, &err);
+  int st = sqw_critical_find(cx->model, &S->c, &err);
   if (st) return report(cx, st, &err);
   const sqw_critical *c = &S->c;
   const sqw_params *p = &cx->params;
   size_t n = 0;
-  if ((st = sqw_folds(cx->model, NULL, 0, &n, &err))) return report(cx, st, &err);
+  if ((st = sqw_folds_find(cx->model, NULL, 0, &n, &err))) return report(cx, st, &err);
   if (!(S->folds = malloc((n ? n : 1) * sizeof *S->folds))) {
     fprintf(stderr, "sqwell: out of memory for %zu folds\n", n);
     return EXIT_NUM;
   }
-  if ((st = sqw_folds(cx->model, S->folds, n, &S->nf, &err))) return report(cx, st, &err);
+  if ((st = sqw_folds_find(cx->model, S->folds, n, &S->nf, &err))) return report(cx, st, &err);
   S->paper = p->e == 0.99 && p->lambda == 1.5 && p->phi == 0.01;
   S->reproduced = p->nu12 == SQW_NU12_PRINTED && fabs(c->T_c - 0.910) < 5e-4 &&
                   fabs(c->gammadot_c - 0.0228) < 5e-5;
@@ -54,7 +54,7 @@ static int compute(const cli_ctx *cx, summary *S) {
   S->nflow = 0;
   for (int i = 0; i < NFLOW; i++)
     if (Ts[i] > lo && (S->nflow == 0 || Ts[i] > S->Ts[S->nflow - 1])) S->Ts[S->nflow++] = Ts[i];
-  if ((st = sqw_flow_curve(cx->model, S->Ts, (size_t)S->nflow, S->s, S->ps, &err))) return report(cx, st, &err);
+  if ((st = sqw_flow_curve_eval(cx->model, S->Ts, (size_t)S->nflow, S->s, S->ps, &err))) return report(cx, st, &err);
   for (int i = 0; i < S->nflow; i++) {
     sqw_bagnold b;
     S->ratio[i] = S->ps[i] == SQW_OK &&

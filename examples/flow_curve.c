@@ -20,7 +20,7 @@ int main(void) {
     return 1;
   }
   sqw_critical c;
-  if (sqw_critical_point(m, &c, &err)) {
+  if (sqw_critical_find(m, &c, &err)) {
     fprintf(stderr, "flow_curve: %s\n", err.message);
     sqw_model_free(m);
     return 1;
@@ -33,7 +33,7 @@ int main(void) {
   sqw_steady s[N];
   int ps[N];
   for (int i = 0; i < N; i++) T[i] = 1.02 * c.T_lb * pow(1000 / (1.02 * c.T_lb), i / (N - 1.0));
-  if (sqw_flow_curve(m, T, N, s, ps, &err)) {
+  if (sqw_flow_curve_eval(m, T, N, s, ps, &err)) {
     fprintf(stderr, "flow_curve: %s\n", err.message);
     sqw_model_free(m);
     return 1;

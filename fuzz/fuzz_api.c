@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "internal.h" /* sqw_zeta1_quadrature, the oracle of the closed form */
+#include "internal.h" /* sqwi_zeta1_quadrature, the oracle of the closed form */
 
 static sqw_model *shared; /* the paper's parameters, fast path */
 /* e, lambda, phi at the edges: elastic, strongly inelastic, narrow and
@@ -91,12 +91,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   case 2: {
     sqw_steady s;
-    if (sqw_steady_at_T(shared, d[0], &s, &err) == SQW_OK) finite_or_die(&s.T, 7);
+    if (sqw_steady_eval(shared, d[0], &s, &err) == SQW_OK) finite_or_die(&s.T, 7);
     break;
   }
   case 3: {
     sqw_stability s;
-    if (sqw_stability_at_T(shared, d[0], (sqw_matrix)(data[0] / 10 % 3), &s, &err) == SQW_OK)
+    if (sqw_stability_eval(shared, d[0], (sqw_matrix)(data[0] / 10 % 3), &s, &err) == SQW_OK)
       finite_or_die(&s.eig[0].re, 6);
     break;
   }
@@ -104,7 +104,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     sqw_steady s[16];
     size_t n;
     if (!rare(data) && d[0] > 1) d[0] = squash(d[0], 0, 1); /* a cold upper state */
-    if (sqw_shear_states(shared, d[0], s, 16, &n, &err) == SQW_OK)
+    if (sqw_steady_find(shared, d[0], s, 16, &n, &err) == SQW_OK)
       for (size_t i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
@@ -116,7 +116,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   case 6: {
     sqw_steady s[5];
     int ps[5];
-    if (sqw_flow_curve(shared, d, nd < 5 ? nd : 5, s, ps, &err) == SQW_OK)
+    if (sqw_flow_curve_eval(shared, d, nd < 5 ? nd : 5, s, ps, &err) == SQW_OK)
       for (size_t i = 0; i < (nd < 5 ? nd : 5); i++)
         if (ps[i] == SQW_OK) finite_or_die(&s[i].T, 7);
     break;
@@ -129,7 +129,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     sqw_evolve_point pts[16];
     size_t n;
     sqw_evolve_stop why;
-    if (sqw_evolve(data[0] / 10 % 2 ? pool[0] : shared, &o, pts, 16, &n, &why, &err) == SQW_OK) {
+    if (sqw_evolve_run(data[0] / 10 % 2 ? pool[0] : shared, &o, pts, 16, &n, &why, &err) == SQW_OK) {
       if (n < 2 || n > 16 || why > SQW_STOP_HOT) abort();
       for (size_t i = 0; i < n; i++) finite_or_die(&pts[i].t, 4);
       if (!(pts[n - 1].T >= SQW_T_MIN && pts[n - 1].T <= SQW_T_MAX)) abort();
@@ -139,20 +139,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   case 8: { /* extreme parameters (the pool): critical point, rates, shear */
     sqw_model *m = pool[data[0] / 10 % NPOOL];
     sqw_critical c;
-    if (sqw_critical_point(m, &c, &err) == SQW_OK) finite_or_die(&c.T_c, 8);
+    if (sqw_critical_find(m, &c, &err) == SQW_OK) finite_or_die(&c.T_c, 8);
     sqw_rates r;
     if (sqw_rates_eval(m, d[3], &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
     if (sqw_rates_eval(m, squash(d[4], 1e-8, 1e12), &r, &err) == SQW_OK) finite_or_die(&r.nu.value, 6);
     sqw_steady s[16];
     size_t n;
     if (!rare(data) && d[5] > 1) d[5] = squash(d[5], 0, 1);
-    if (sqw_shear_states(m, d[5], s, 16, &n, &err) == SQW_OK)
+    if (sqw_steady_find(m, d[5], s, 16, &n, &err) == SQW_OK)
       for (size_t i = 0; i < n; i++) finite_or_die(&s[i].T, 7);
     break;
   }
   default: {
     sqw_fn3 f;
-    if (sqw_zeta1_quadrature(shared, d[0], &f, &err) == SQW_OK) finite_or_die(&f.value, 3);
+    if (sqwi_zeta1_quadrature(shared, d[0], &f, &err) == SQW_OK) finite_or_die(&f.value, 3);
     (void)sqw_strerror((int)data[0] - 128);
   }
   }

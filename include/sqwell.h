@@ -23,7 +23,7 @@
  *    any number of threads without locking.
  *  - The library never calls abort() or exit(), never prints, and does not
  *    let GSL's error handler fire (the one exception: malloc failing inside
- *    GSL's own ODE workspace allocation in sqw_evolve); it does not touch
+ *    GSL's own ODE workspace allocation in sqw_evolve_run); it does not touch
  *    the caller's handler either (README.md, "GSL error handler").
  *  - A success status comes with finite numbers only.
  *
@@ -102,7 +102,7 @@ enum sqw_status {
                                  defeat the quadrature at high T          */
 #define SQW_LAMBDA_MAX 100.0  /* lambda <= SQW_LAMBDA_MAX                 */
 #define SQW_PHI_MIN 1e-12     /* SQW_PHI_MIN <= phi < 0.5               */
-#define SQW_TMAX_MAX 1e15     /* time limit of sqw_evolve                */
+#define SQW_TMAX_MAX 1e15     /* time limit of sqw_evolve_run                */
 /* Shear rates: 0 < gammadot with a Bagnold temperature <= SQW_T_MAX. */
 
 /* A short, static, English description of a status code. */
@@ -173,7 +173,7 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
 /* Frees a model; NULL is a no-op. */
 SQW_API void sqw_model_free(sqw_model *m);
 /* The parameters the model was created with. */
-SQW_API int sqw_model_params(const sqw_model *m, sqw_params *out,
+SQW_API int sqw_model_params_get(const sqw_model *m, sqw_params *out,
                              sqw_error *err);
 
 /* Shared collision tables -------------------------------------------- */
@@ -202,7 +202,7 @@ SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err);
 /* Drops the caller's reference; NULL is a no-op. */
 SQW_API void sqw_tables_free(sqw_tables *t);
 /* The lambda the tables were built for. */
-SQW_API int sqw_tables_lambda(const sqw_tables *t, double *lambda,
+SQW_API int sqw_tables_lambda_get(const sqw_tables *t, double *lambda,
                               sqw_error *err);
 
 /* Like sqw_model_new, but with tables built beforehand instead of its
@@ -278,7 +278,7 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
  * rises to infinity at T_lb and with T (Bagnold), and in between it may
  * fold several times (docs/physics.md section 5).  Its folds (extrema) split it
  * into monotone pieces, numbered from the hottest: piece 0 is the Bagnold
- * piece, piece k lies between fold k-1 and fold k (sqw_folds).  A piece
+ * piece, piece k lies between fold k-1 and fold k (sqw_folds_find).  A piece
  * where gammadot rises with T is stable in the paper's case; where it
  * falls, unstable (a saddle-node at every fold, section 7). */
 typedef enum sqw_branch {
@@ -308,8 +308,8 @@ typedef struct sqw_steady {
  * is integrated from T_lb (where it is zero) instead of subtracted, so
  * that gammadot, eta and Pxy keep their digits where nu - zeta is many
  * orders below nu.  The first call on a model finds the folds
- * (sqw_folds) and keeps them. */
-SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
+ * (sqw_folds_find) and keeps them. */
+SQW_API int sqw_steady_eval(const sqw_model *m, double T, sqw_steady *out,
                             sqw_error *err);
 
 /* Every steady state at shear rate gammadot > 0, however many, hottest
@@ -319,7 +319,7 @@ SQW_API int sqw_steady_at_T(const sqw_model *m, double T, sqw_steady *out,
  * Writes *n; with out = NULL and cap = 0 it only counts.  If cap is less
  * than the count: SQW_ERANGE, nothing written.  A state exactly at a fold
  * is listed once.  An empty result is SQW_OK. */
-SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
+SQW_API int sqw_steady_find(const sqw_model *m, double gammadot,
                              sqw_steady *out, size_t cap, size_t *n,
                              sqw_error *err);
 
@@ -328,7 +328,7 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
  * SQW_ENOSOL (no steady state there; out[i] is then zeroed).  Returns
  * SQW_OK unless an argument is invalid or a computation fails; on failure
  * neither out nor point_status is touched. */
-SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
+SQW_API int sqw_flow_curve_eval(const sqw_model *m, const double *T, size_t n,
                            sqw_steady *out, int *point_status,
                            sqw_error *err);
 
@@ -354,9 +354,9 @@ typedef struct sqw_fold {
  * range; in a grid interval where F keeps its sign but F' changes sign, the
  * extremum of F is checked, so that a close pair of folds is not missed.
  * A pair whose shear rates agree to 1e-12 relative is flat to rounding and
- * not listed.  Same count/cap rule as sqw_shear_states.  With no fold
+ * not listed.  Same count/cap rule as sqw_steady_find.  With no fold
  * (possible only without a T_lb) *n = 0.  SQW_ENOSOL at e = 1. */
-SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
+SQW_API int sqw_folds_find(const sqw_model *m, sqw_fold *out, size_t cap,
                       size_t *n, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
@@ -365,7 +365,7 @@ SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
 
 typedef struct sqw_critical {
   double T_c;        /* the GLOBAL minimum of gammadot(T): the minimum fold
-                        with the smallest gammadot (sqw_folds)            */
+                        with the smallest gammadot (sqw_folds_find)            */
   double gammadot_c; /* critical shear rate gammadot(T_c)                */
   double eta_c;      /* eta(T_c) = n* T_c (nu - zeta)/nu^2               */
   double C1;         /* gammadot/gammadot_c = 1 + C1 (T-T_c)^2: G''/(4G)  */
@@ -376,14 +376,14 @@ typedef struct sqw_critical {
                         sqrt_law = sqrt(C2^2 eta_c^2 / (C1 gammadot_c))    */
   double T_lb;       /* largest T with nu = zeta; NaN if none >= SQW_T_MIN */
   double T_nu0;      /* largest T < T_lb with nu = 0; NaN if none >= SQW_T_MIN */
-  size_t n_folds;    /* number of folds (sqw_folds); 1 in the paper's case */
+  size_t n_folds;    /* number of folds (sqw_folds_find); 1 in the paper's case */
   double reserved[SQW_RESERVED]; /* 0 */
 } sqw_critical;
 
 /* SQW_ENOSOL when there is no sheared steady state at all (e = 1), or when
  * gammadot(T) has no minimum on the accepted range (it keeps falling down
  * to SQW_T_MIN: the critical shear rate is below what the range reaches). */
-SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
+SQW_API int sqw_critical_find(const sqw_model *m, sqw_critical *out,
                                sqw_error *err);
 
 /* ------------------------------------------------------------------ */
@@ -412,14 +412,14 @@ typedef struct sqw_stability {
 } sqw_stability;
 
 /* Stability of the steady state at T.  SQW_ENOSOL where there is none. */
-SQW_API int sqw_stability_at_T(const sqw_model *m, double T, sqw_matrix which,
+SQW_API int sqw_stability_eval(const sqw_model *m, double T, sqw_matrix which,
                                sqw_stability *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Transients at a fixed shear rate (docs/physics.md section 5)             */
 /* ------------------------------------------------------------------ */
 
-/* Why sqw_evolve stopped. */
+/* Why sqw_evolve_run stopped. */
 typedef enum sqw_evolve_stop {
   SQW_STOP_STEADY = 0, /* reached a steady state: every rate of change
                           below steady_tol * nu * T                        */
@@ -447,12 +447,12 @@ typedef struct sqw_evolve_point {
   double t, T, dP, Pxy;
 } sqw_evolve_point;
 
-/* The checks of sqw_evolve that need no model: gammadot > 0 and finite,
+/* The checks of sqw_evolve_run that need no model: gammadot > 0 and finite,
  * T0 in [SQW_T_MIN, SQW_T_MAX], a realizable start (-3 T0/2 <= dP0 <=
  * 3 T0, Pxy0^2 <= Pxx Pyy), 0 < tmax <= SQW_TMAX_MAX, 0 <= steady_tol < 1,
  * reserved entries 0.  SQW_OK, or SQW_EINVAL with a message naming the
- * field, the same as sqw_evolve's.  For refusing options before a model
- * is built; sqw_evolve itself also needs gammadot within the model's
+ * field, the same as sqw_evolve_run's.  For refusing options before a model
+ * is built; sqw_evolve_run itself also needs gammadot within the model's
  * range and T0 > T_lb. */
 SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
 
@@ -474,7 +474,7 @@ SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *opts, sqw_error *err);
  * needs about (nu/gammadot)^2 steps per e-fold of T, so a hot, dense gas
  * far from one (e = 1, where T grows without bound) reaches the bound.
  * Nothing is written on failure. */
-SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
+SQW_API int sqw_evolve_run(const sqw_model *m, const sqw_evolve_opts *opts,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err);
 
@@ -508,7 +508,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *opts,
 typedef struct sqw_series_stats {
   size_t n;          /* samples used (after the discard)                  */
   size_t discard;    /* samples left out at the start (as asked, or
-                        detected by sqw_series_discard)                   */
+                        detected by sqw_series_discard_find)                   */
   double mean;       /* mean of the samples used                          */
   double err;        /* standard error of the mean (see above)            */
   double err_err;    /* the uncertainty of err itself                     */
@@ -531,7 +531,7 @@ typedef struct sqw_series_stats {
 
 /* Mean, error, tau and the plateau verdict of x[discard..n-1].
  * discard: samples to leave out at the start, or SQW_SERIES_DETECT to
- * detect them (sqw_series_discard).  Needs at least 2 samples after the
+ * detect them (sqw_series_discard_find).  Needs at least 2 samples after the
  * discard (n >= 4 to detect); every x[0..n-1] must be finite with |x| <=
  * SQW_SERIES_X_MAX (SQW_EINVAL naming x[i] otherwise, the discarded part
  * included); SQW_ENOMEM.
@@ -545,7 +545,7 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
  * (Chodera, JCTC 12, 1799 (2016)), over the candidate starts t0 =
  * floor(k floor(n/2) / 40), k = 0..40 (never more than n/2; the smallest
  * on ties).  Needs n >= 4 and x as for sqw_series_stats_eval. */
-SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
+SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
                                sqw_error *err);
 
 /* The blocking curve: for level j = 0..*nlevels-1 (blocks of 2^j samples,
@@ -555,7 +555,7 @@ SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
  * levels (at most 64); writes min(cap, that) and sets *nlevels to it.
  * err_level and err_level_err may be NULL when cap = 0.  Needs n >= 2 and
  * x as for sqw_series_stats_eval. */
-SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
+SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_level,
                                 double *err_level_err, size_t cap,
                                 size_t *nlevels, sqw_error *err);
 

@@ -27,7 +27,7 @@
 extern "C" {
 #endif
 
-/* Largest box side that sqw_clusters accepts (keeps every image shift
+/* Largest box side that sqw_cluster_find accepts (keeps every image shift
  * finite). */
 #define SQW_CLUSTER_L_MAX 1e100
 
@@ -83,7 +83,7 @@ typedef struct sqw_cluster_stats {
  *    a double has), box or out NULL, L[i] not in (0, SQW_CLUSTER_L_MAX],
  *    a non-finite shift, periodic_y not 0 or 1, cutoff not in
  *    (0, min(L)/2). */
-SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box,
+SQW_API int sqw_cluster_find(const double *pos, size_t n, const sqw_cluster_box *box,
                          double cutoff, size_t *labels, size_t *size_hist,
                          sqw_cluster_stats *out, sqw_error *err);
 
@@ -123,15 +123,15 @@ SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
 /* ------------------------------------------------------------------ */
 
 /* Which points of a time series a fit of 1/M2 uses, and how. */
-typedef struct sqw_m2_fit_opts {
+typedef struct sqw_fit_m2_opts {
   double t_c;          /* origin of the time axis of the fit (the paper: 180) */
   double t_lo, t_hi;   /* window: the points with t_lo <= t <= t_hi           */
   int fix_alpha1;      /* 1: alpha1 held at alpha1_value, only alpha2 fitted  */
   double alpha1_value; /* e.g. 1 = 1/M2(0) for 1/M2 = 1 - K0 t, t_c = 0        */
   double reserved[SQW_RESERVED]; /* must be 0 */
-} sqw_m2_fit_opts;
+} sqw_fit_m2_opts;
 
-typedef struct sqw_m2_fit {
+typedef struct sqw_fit_m2_result {
   double alpha1, alpha2;         /* 1/M2 = alpha1 - alpha2 (t - t_c)             */
   double alpha1_err, alpha2_err; /* standard errors (alpha1_err = 0 when fixed)  */
   double cov;                    /* covariance of alpha1 and alpha2              */
@@ -140,7 +140,7 @@ typedef struct sqw_m2_fit {
   double rms;                    /* root-mean-square residual of 1/M2           */
   size_t n_used;                 /* points in the window                         */
   double reserved[SQW_RESERVED]; /* 0 */
-} sqw_m2_fit;
+} sqw_fit_m2_result;
 
 /* Least squares of 1/M2 = alpha1 - alpha2 (t - t_c) over the points of the
  * window, unweighted (1/M2 is roughly equally noisy along a run), with
@@ -153,10 +153,10 @@ typedef struct sqw_m2_fit {
  * that still overflows is SQW_ERANGE: success comes with finite numbers).
  * Needs n_used >= p + 1 (3 or 2) points with distinct t. */
 SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
-                       const sqw_m2_fit_opts *opts, sqw_m2_fit *out,
+                       const sqw_fit_m2_opts *opts, sqw_fit_m2_result *out,
                        sqw_error *err);
 
-typedef struct sqw_powerlaw_fit {
+typedef struct sqw_fit_powerlaw_result {
   double beta, beta_err;   /* counts_k = exp(ln_amp) k^(-beta)                  */
   double ln_amp, ln_amp_err;
   double cov;              /* covariance of ln_amp and beta                     */
@@ -164,7 +164,7 @@ typedef struct sqw_powerlaw_fit {
   size_t n_used;           /* bins of [kmin, kmax] in the fit                    */
   size_t n_skipped;        /* empty bins of [kmin, kmax] left out (ML: none)     */
   double reserved[SQW_RESERVED]; /* 0 */
-} sqw_powerlaw_fit;
+} sqw_fit_powerlaw_result;
 
 /* Power law counts_k ~ k^(-beta) over kmin <= k <= kmax by Poisson
  * maximum likelihood: the counts n_k (clusters of size k, summed over the
@@ -182,7 +182,7 @@ typedef struct sqw_powerlaw_fit {
  * finite and >= 0, 1 <= kmin, kmin + 2 <= kmax < len, and at least 2
  * non-empty bins; SQW_ENOCONV if the counts leave no finite maximum. */
 SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
-                                size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
+                                size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err);
 
 /* The older estimator, kept for comparison with published log-log fits:
  * weighted least squares of ln counts_k against ln k, w_k = n_k (var(ln
@@ -195,7 +195,7 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
  * [1e-100, 1e100] (SQW_EINVAL otherwise; SQW_ERANGE if the fit still
  * overflows), 1 <= kmin < kmax < len, and at least 3 non-empty bins. */
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
-                             size_t kmax, sqw_powerlaw_fit *out, sqw_error *err);
+                             size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Effective cluster scaling (docs/physics.md s.10, docs/simulation.md s.7)      */

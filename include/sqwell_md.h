@@ -151,12 +151,12 @@ typedef struct sqw_md_info {
 } sqw_md_info;
 
 /* Fills out; SQW_EINVAL for a NULL argument. */
-SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out,
+SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out,
                             sqw_error *err);
 
 /* Positions (x, z in [0, L), y in [-L/2, L/2)) and lab velocities at the
  * clock, 3n doubles each, x y z interleaved; either may be NULL. */
-SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
+SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err);
 
 /* Exact conserved and balanced quantities at the clock, for tests and
@@ -173,7 +173,7 @@ typedef struct sqw_md_energy {
 } sqw_md_energy;
 
 /* Sums K and P over the particles now (O(N)); SQW_EINVAL for NULL. */
-SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
+SQW_API int sqw_md_energy_get(const sqw_md *md, sqw_md_energy *out,
                               sqw_error *err);
 
 /* Time-weighted averages over the window from the last
@@ -198,7 +198,7 @@ typedef struct sqw_md_window {
 } sqw_md_window;
 
 /* SQW_EINVAL for NULL or an empty window (no time since the reset). */
-SQW_API int sqw_md_get_window(const sqw_md *md, sqw_md_window *out,
+SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
                               sqw_error *err);
 /* Starts a new averaging window at the clock. */
 SQW_API void sqw_md_window_reset(sqw_md *md);
@@ -206,7 +206,7 @@ SQW_API void sqw_md_window_reset(sqw_md *md);
 /* Instantaneous profiles in nslab equal slabs along y (slab 0 at
  * y = -L/2): number density (particles per unit volume) and mean lab v_x
  * (NAN in an empty slab); either output may be NULL. */
-SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
+SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
                            double *vx, sqw_error *err);
 
 /* Mean of n correlated samples and its standard error by block averaging
@@ -278,12 +278,12 @@ SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field);
 /* Its name as in the sample record ("T", "eta_k", ...), NULL outside. */
 SQW_API const char *sqw_md_field_name(int field);
 
-/* Clusters of the simulation's state now (sqw_clusters): box, Lees-Edwards
+/* Clusters of the simulation's state now (sqw_cluster_find): box, Lees-Edwards
  * shift and boundary from md, bonds shorter than cutoff (cutoff <= 0: p's
  * lambda, the paper's criterion).  p must be the parameters md was made
  * from.  hist (n + 1 entries) may be NULL. */
 struct sqw_cluster_stats; /* include/sqwell_cluster.h */
-SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cutoff,
+SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double cutoff,
                             size_t *hist, struct sqw_cluster_stats *cs, sqw_error *err);
 
 /* The sampling step: advances md to t_end, reads the window since the
@@ -299,7 +299,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
 /* Summary of a series of samples. */
 typedef struct sqw_md_summary_opts {
   size_t discard;    /* samples to leave out, or SQW_SERIES_DETECT (default):
-                        sqw_series_discard on the slowest field, T, and the
+                        sqw_series_discard_find on the slowest field, T, and the
                         same discard for every field                      */
   double reserved[SQW_RESERVED]; /* must be 0                              */
 } sqw_md_summary_opts;

@@ -3,7 +3,7 @@
 # The paper's simulation section (docs/paper.md):
 # MD runs of the sheared cohesive gas, fits through the library
 # (bench/paper_fit: sqw_fit_m2, sqw_fit_powerlaw, sqw_cluster_scale,
-# sqw_clusters), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
+# sqw_cluster_find), figures (gnuplot pngcairo, 800 px wide) into build/paper/,
 # every number plotted from the data files in build/paper/data/, and a
 # summary of the measured numbers in build/paper/summary.txt.
 # Independent runs go two at a time (PAPER_JOBS) on the 2-core machine, the

@@ -42,30 +42,30 @@ static int check_input(const double *pos, size_t n, const sqw_cluster_box *box,
                        sqw_error *err) {
   static const char *const side[3] = {"box->L[0]", "box->L[1]", "box->L[2]"};
   int st;
-  if ((st = sqw_check_ptr(err, "box", box))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  if (n > 0 && (st = sqw_check_ptr(err, "pos", pos))) return st;
+  if ((st = sqwi_check_ptr(err, "box", box))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
+  if (n > 0 && (st = sqwi_check_ptr(err, "pos", pos))) return st;
   for (int d = 0; d < 3; d++)
-    if ((st = sqw_check_range(err, side[d], box->L[d], 0, 0, SQW_CLUSTER_L_MAX, 1)))
+    if ((st = sqwi_check_range(err, side[d], box->L[d], 0, SQWI_OPEN, SQW_CLUSTER_L_MAX, SQWI_CLOSED)))
       return st;
-  if ((st = sqw_check_range(err, "box->shift", box->shift, -INFINITY, 0,
-                            INFINITY, 0)))
+  if ((st = sqwi_check_range(err, "box->shift", box->shift, -INFINITY, SQWI_OPEN,
+                            INFINITY, SQWI_OPEN)))
     return st;
   if (box->periodic_y != 0 && box->periodic_y != 1)
-    return sqw_fail_param(err, SQW_EINVAL, "box->periodic_y", -1, (double)(box->periodic_y),
+    return sqwi_fail_param(err, SQW_EINVAL, "box->periodic_y", -1, (double)(box->periodic_y),
                     "box->periodic_y = %d: need 1 (periodic or Lees-Edwards) "
                     "or 0 (walls)", box->periodic_y);
   double Lmin = fmin(box->L[0], fmin(box->L[1], box->L[2]));
-  if ((st = sqw_check_range(err, "cutoff", cutoff, 0, 0, Lmin / 2, 0)))
+  if ((st = sqwi_check_range(err, "cutoff", cutoff, 0, SQWI_OPEN, Lmin / 2, SQWI_OPEN)))
     return st;
   for (size_t i = 0; i < 3 * n; i++) {
     if (!isfinite(pos[i]))
-      return sqw_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
+      return sqwi_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
                       "pos[%zu] = %g (%c of particle %zu) is not finite", i,
                       pos[i], "xyz"[i % 3], i / 3);
     /* the Lees-Edwards image needs the number of periods in y exactly */
     if (i % 3 == 1 && box->periodic_y && fabs(pos[i]) > 0x1p50 * box->L[1])
-      return sqw_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
+      return sqwi_fail_param(err, SQW_EINVAL, "pos", (long long)(i), (double)(pos[i]),
                       "pos[%zu] = %g (y of particle %zu): need |y| <= 2^50 Ly "
                       "with Lees-Edwards images", i, pos[i], i / 3);
   }
@@ -431,7 +431,7 @@ static void fill_cells(const grid *g, cells *cs, const double *q, const size_t *
       if (cs->dense[c] != SIZE_MAX) cs->dense[c] = SIZE_MAX - 1 - cs->dense[c];
 }
 
-/* sqw_clusters, and in *ops (may be NULL) the number of cell look-ups and
+/* sqw_cluster_find, and in *ops (may be NULL) the number of cell look-ups and
  * pair tests it made: the cost that tests/clusters/test_cluster.c checks
  * is linear (the test declares it too; it is not part of the API). */
 int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box,
@@ -443,7 +443,7 @@ int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box
   int st = check_input(pos, n, box, cutoff, out, err);
   if (st) return st;
   if (n > SIZE_MAX / 256)
-    return sqw_fail_param(err, SQW_ENOMEM, "n", -1, (double)(n), "n = %zu particles: workspace too large", n);
+    return sqwi_fail_param(err, SQW_ENOMEM, "n", -1, (double)(n), "n = %zu particles: workspace too large", n);
   size_t cap = 16;
   while (cap < 2 * n) cap *= 2;
   /* first (the rep of each point), rep, cell, inv, parent, rank, label,
@@ -454,7 +454,7 @@ int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box
   double *q = malloc((12 * n + 1) * sizeof *q);
   if (!ws || !keys || !q) {
     free(ws), free(keys), free(q);
-    return sqw_fail(err, SQW_ENOMEM, "sqw_clusters: no memory for %zu particles", n);
+    return sqwi_fail(err, SQW_ENOMEM, "sqw_cluster_find: no memory for %zu particles", n);
   }
   size_t *first = ws, *rep = ws + n, *cell = ws + 2 * n, *inv = ws + 3 * n,
          *parent = ws + 4 * n, *rank = ws + 5 * n, *label = ws + 6 * n,
@@ -532,7 +532,7 @@ int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box
   return SQW_OK;
 }
 
-SQW_API int sqw_clusters(const double *pos, size_t n, const sqw_cluster_box *box,
+SQW_API int sqw_cluster_find(const double *pos, size_t n, const sqw_cluster_box *box,
                          double cutoff, size_t *labels, size_t *size_hist,
                          sqw_cluster_stats *out, sqw_error *err) {
   return sqw_clusters_counted(pos, n, box, cutoff, labels, size_hist, out, NULL, err);

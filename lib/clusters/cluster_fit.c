@@ -56,54 +56,54 @@ static int fit_overflows(const line *L, sqw_error *err) {
   if (isfinite(L->a) && isfinite(L->b) && isfinite(L->caa) && isfinite(L->cab) &&
       isfinite(L->cbb) && isfinite(L->chi2))
     return SQW_OK;
-  return sqw_fail(err, SQW_ERANGE, "the fit overflows: a = %g, b = %g, chi2 = %g", L->a,
+  return sqwi_fail(err, SQW_ERANGE, "the fit overflows: a = %g, b = %g, chi2 = %g", L->a,
                   L->b, L->chi2);
 }
 
 /* Workspace of three arrays of n doubles (x, y, w), or NULL. */
 static double *workspace(size_t n, sqw_error *err) {
   double *ws = n <= ((size_t)-1) / (3 * sizeof(double)) ? malloc((3 * n + 1) * sizeof *ws) : NULL;
-  if (!ws) sqw_fail(err, SQW_ENOMEM, "no memory for a fit of %zu points", n);
+  if (!ws) sqwi_fail(err, SQW_ENOMEM, "no memory for a fit of %zu points", n);
   return ws;
 }
 
 SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
-                       const sqw_m2_fit_opts *opts, sqw_m2_fit *out,
+                       const sqw_fit_m2_opts *opts, sqw_fit_m2_result *out,
                        sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "opts", opts)) || (st = sqw_check_ptr(err, "out", out)) ||
-      (st = sqw_check_ptr(err, "t", t)) || (st = sqw_check_ptr(err, "M2", M2)) ||
-      (st = sqw_check_range(err, "opts->t_c", opts->t_c, -INFINITY, 0, INFINITY, 0)) ||
-      (st = sqw_check_reserved(err, "opts", opts->reserved)))
+  if ((st = sqwi_check_ptr(err, "opts", opts)) || (st = sqwi_check_ptr(err, "out", out)) ||
+      (st = sqwi_check_ptr(err, "t", t)) || (st = sqwi_check_ptr(err, "M2", M2)) ||
+      (st = sqwi_check_range(err, "opts->t_c", opts->t_c, -INFINITY, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_reserved(err, "opts", opts->reserved)))
     return st;
   if (isnan(opts->t_lo) || isnan(opts->t_hi) || !(opts->t_lo <= opts->t_hi))
-    return sqw_fail_param(err, SQW_EINVAL, "opts->t_lo", -1, (double)(opts->t_lo), "opts->t_lo = %g, opts->t_hi = %g: need t_lo <= t_hi",
+    return sqwi_fail_param(err, SQW_EINVAL, "opts->t_lo", -1, (double)(opts->t_lo), "opts->t_lo = %g, opts->t_hi = %g: need t_lo <= t_hi",
                     opts->t_lo, opts->t_hi);
   if (opts->fix_alpha1 != 0 && opts->fix_alpha1 != 1)
-    return sqw_fail_param(err, SQW_EINVAL, "opts->fix_alpha1", -1, (double)(opts->fix_alpha1), "opts->fix_alpha1 = %d: need 0 or 1", opts->fix_alpha1);
+    return sqwi_fail_param(err, SQW_EINVAL, "opts->fix_alpha1", -1, (double)(opts->fix_alpha1), "opts->fix_alpha1 = %d: need 0 or 1", opts->fix_alpha1);
   if (opts->fix_alpha1 &&
-      (st = sqw_check_range(err, "opts->alpha1_value", opts->alpha1_value, -INFINITY, 0,
-                            INFINITY, 0)))
+      (st = sqwi_check_range(err, "opts->alpha1_value", opts->alpha1_value, -INFINITY, SQWI_OPEN,
+                            INFINITY, SQWI_OPEN)))
     return st;
   size_t m = 0, p = opts->fix_alpha1 ? 1 : 2;
   /* FIT_MAX bounds the inputs so that the sums of squares stay finite */
   if (opts->fix_alpha1 && !(fabs(opts->alpha1_value) <= FIT_MAX))
-    return sqw_fail_param(err, SQW_EINVAL, "opts->alpha1_value", -1, (double)(opts->alpha1_value), "opts->alpha1_value = %g: need |alpha1_value| <= %g",
+    return sqwi_fail_param(err, SQW_EINVAL, "opts->alpha1_value", -1, (double)(opts->alpha1_value), "opts->alpha1_value = %g: need |alpha1_value| <= %g",
                     opts->alpha1_value, FIT_MAX);
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(t[i]))
-      return sqw_fail_param(err, SQW_EINVAL, "t", (long long)(i), (double)(t[i]), "t[%zu] = %g is not finite", i, t[i]);
+      return sqwi_fail_param(err, SQW_EINVAL, "t", (long long)(i), (double)(t[i]), "t[%zu] = %g is not finite", i, t[i]);
     if (t[i] < opts->t_lo || t[i] > opts->t_hi) continue;
     if (!(fabs(t[i] - opts->t_c) <= FIT_MAX))
-      return sqw_fail_param(err, SQW_EINVAL, "t", (long long)(i), (double)(t[i]), "t[%zu] = %g: need |t - t_c| <= %g (t_c = %g)", i,
+      return sqwi_fail_param(err, SQW_EINVAL, "t", (long long)(i), (double)(t[i]), "t[%zu] = %g: need |t - t_c| <= %g (t_c = %g)", i,
                       t[i], FIT_MAX, opts->t_c);
     if (!(M2[i] >= 1 / FIT_MAX && M2[i] <= FIT_MAX))
-      return sqw_fail_param(err, SQW_EINVAL, "M2", (long long)(i), (double)(M2[i]), "M2[%zu] = %g: need %g <= M2 <= %g", i, M2[i],
+      return sqwi_fail_param(err, SQW_EINVAL, "M2", (long long)(i), (double)(M2[i]), "M2[%zu] = %g: need %g <= M2 <= %g", i, M2[i],
                       1 / FIT_MAX, FIT_MAX);
     m++;
   }
   if (m < p + 1)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "opts->t_lo, opts->t_hi: %zu points in [%g, %g], need at least %zu",
                     m, opts->t_lo, opts->t_hi, p + 1);
   double *x = workspace(m, err);
@@ -115,7 +115,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   line L;
   st = fit_line(x, y, w, m, opts->fix_alpha1, opts->alpha1_value, &L);
   free(x);
-  if (st) return sqw_fail(err, st, "t: every point of the window has the same time");
+  if (st) return sqwi_fail(err, st, "t: every point of the window has the same time");
   if (fit_overflows(&L, err)) return SQW_ERANGE;
   double s2 = L.chi2 / (double)(m - p); /* unit weights: variance from the scatter */
   out->alpha1 = L.a;
@@ -131,23 +131,23 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
 }
 
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
-                             size_t kmax, sqw_powerlaw_fit *out, sqw_error *err) {
+                             size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "counts", counts)) || (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "counts", counts)) || (st = sqwi_check_ptr(err, "out", out)))
     return st;
   if (!(kmin >= 1 && kmin < kmax && kmax < len))
-    return sqw_fail_param(err, SQW_EINVAL, "kmin", -1, (double)(kmin),
+    return sqwi_fail_param(err, SQW_EINVAL, "kmin", -1, (double)(kmin),
                     "kmin = %zu, kmax = %zu, len = %zu: need 1 <= kmin < kmax < len",
                     kmin, kmax, len);
   size_t m = 0;
   for (size_t k = kmin; k <= kmax; k++) {
     if (!(counts[k] == 0 || (counts[k] >= 1 / FIT_MAX && counts[k] <= FIT_MAX)))
-      return sqw_fail_param(err, SQW_EINVAL, "counts", (long long)(k), (double)(counts[k]), "counts[%zu] = %g: need 0 or %g <= count <= %g", k,
+      return sqwi_fail_param(err, SQW_EINVAL, "counts", (long long)(k), (double)(counts[k]), "counts[%zu] = %g: need 0 or %g <= count <= %g", k,
                       counts[k], 1 / FIT_MAX, FIT_MAX);
     if (counts[k] > 0) m++;
   }
   if (m < 3)
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 3",
                     m, kmin, kmax);
   double *x = workspace(m, err);
@@ -159,7 +159,7 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   line L;
   st = fit_line(x, y, w, m, 0, 0, &L);
   free(x);
-  if (st) return sqw_fail(err, st, "counts: the fit is degenerate");
+  if (st) return sqwi_fail(err, st, "counts: the fit is degenerate");
   if (fit_overflows(&L, err)) return SQW_ERANGE;
   out->beta = -L.b;
   out->beta_err = sqrt(L.cbb);
@@ -224,34 +224,34 @@ static int ml_beta(double lbar, size_t kmin, size_t kmax, double *beta) {
 }
 
 SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
-                                size_t kmax, sqw_powerlaw_fit *out, sqw_error *err) {
+                                size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "counts", counts)) || (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "counts", counts)) || (st = sqwi_check_ptr(err, "out", out)))
     return st;
   if (!(kmin >= 1 && kmin + 2 <= kmax && kmax < len))
-    return sqw_fail_param(err, SQW_EINVAL, "kmin", -1, (double)(kmin),
+    return sqwi_fail_param(err, SQW_EINVAL, "kmin", -1, (double)(kmin),
                     "kmin = %zu, kmax = %zu, len = %zu: need 1 <= kmin, kmin + 2 <= kmax < len",
                     kmin, kmax, len);
   double N = 0, sum_nl = 0;
   size_t nonempty = 0;
   for (size_t k = kmin; k <= kmax; k++) {
     if (!isfinite(counts[k]) || counts[k] < 0)
-      return sqw_fail_param(err, SQW_EINVAL, "counts", (long long)(k), (double)(counts[k]), "counts[%zu] = %g: need a finite count >= 0", k,
+      return sqwi_fail_param(err, SQW_EINVAL, "counts", (long long)(k), (double)(counts[k]), "counts[%zu] = %g: need a finite count >= 0", k,
                       counts[k]);
     if (counts[k] > 0) nonempty++, N += counts[k], sum_nl += counts[k] * log((double)k);
   }
   if (nonempty < 2 || !isfinite(N))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 2 "
                     "(and a finite total)", nonempty, kmin, kmax);
   double beta;
   if (ml_beta(sum_nl / N, kmin, kmax, &beta))
-    return sqw_fail(err, SQW_ENOCONV,
+    return sqwi_fail(err, SQW_ENOCONV,
                     "counts: the likelihood has no maximum in beta (the counts of [%zu, %zu] "
                     "sit at one end)", kmin, kmax);
   lnk_moments m = lnk_moments_at(beta, kmin, kmax);
   if (!(m.var > 0))
-    return sqw_fail(err, SQW_ENOCONV, "counts: the fitted beta = %g leaves no information", beta);
+    return sqwi_fail(err, SQW_ENOCONV, "counts: the fitted beta = %g leaves no information", beta);
   /* A = N / S0; the information of (ln A, beta) is N [[1, -m1], [-m1,
    * <ln^2 k>]] (observed = expected for this exponential family); its
    * inverse has var(beta) = 1/(N var), var(ln A) = <ln^2 k>/(N var),
@@ -269,7 +269,7 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
   size_t bins = kmax - kmin + 1;
   double res[6] = {beta, sqrt(1 / nv), ln_amp, sqrt((m.var + m.m1 * m.m1) / nv), m.m1 / nv,
                    dev / (double)(bins - 2)};
-  if ((st = sqw_check_finite(err, "sqw_fit_powerlaw_ml", res, 6))) return st;
+  if ((st = sqwi_check_finite(err, "sqw_fit_powerlaw_ml", res, 6))) return st;
   out->beta = res[0];
   out->beta_err = res[1];
   out->ln_amp = res[2];

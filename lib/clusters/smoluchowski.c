@@ -12,15 +12,15 @@
 SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
                                 sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "ck", ck)) ||
-      (st = sqw_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+  if ((st = sqwi_check_ptr(err, "ck", ck)) ||
+      (st = sqwi_check_range(err, "K0", K0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "t", t, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
   if (kmax < 1 || kmax == SIZE_MAX)
-    return sqw_fail_param(err, SQW_EINVAL, "kmax", -1, (double)(kmax), "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
+    return sqwi_fail_param(err, SQW_EINVAL, "kmax", -1, (double)(kmax), "kmax = %zu: need 1 <= kmax < SIZE_MAX", kmax);
   double x = K0 * t;
   if (!(x <= 1))
-    return sqw_fail(err, SQW_ERANGE,
+    return sqwi_fail(err, SQW_ERANGE,
                     "K0 t = %.17g is past the gel time t_g = 1/K0: the pre-gel "
                     "solution ends at K0 t = 1", x);
   double lnx = log(x); /* -inf at t = 0: then only c_1 = 1 survives */
@@ -39,18 +39,18 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
 SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
                                 double *t_gel, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "M2", M2)) ||
-      (st = sqw_check_range(err, "K0", K0, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "M2_0", M2_0, 1, 1, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "t", t, 0, 1, INFINITY, 0)))
+  if ((st = sqwi_check_ptr(err, "M2", M2)) ||
+      (st = sqwi_check_range(err, "K0", K0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "M2_0", M2_0, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "t", t, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
   double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
   if (!isfinite(tg) || K0 * M2_0 < DBL_MIN)
-    return sqw_fail_param(err, SQW_ERANGE, "K0", -1, (double)(K0),
+    return sqwi_fail_param(err, SQW_ERANGE, "K0", -1, (double)(K0),
                     "K0 = %g, M2_0 = %g: the gel time 1/(K0 M2_0) is not representable", K0,
                     M2_0);
   if (!(d > 0) || !isfinite(M2_0 / d))
-    return sqw_fail_param(err, SQW_ERANGE, "t", -1, (double)(t),
+    return sqwi_fail_param(err, SQW_ERANGE, "t", -1, (double)(t),
                     "t = %.17g is at or past the gel time t_g = 1/(K0 M2_0) = "
                     "%.17g: M2 is infinite there", t, tg);
   *M2 = M2_0 / d;

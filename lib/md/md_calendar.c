@@ -63,7 +63,7 @@ static int heap_push(sqw_md *md, md_slot s, sqw_error *err) {
     int32_t cap = md->heap_cap * 2;
     md_slot *h = realloc(md->heap, (size_t)cap * sizeof *h);
     if (!h)
-      return sqw_fail(err, SQW_ENOMEM, "out of memory for the event calendar "
+      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the event calendar "
                       "(%d events in one bucket)", (int)cap);
     md->bytes += (size_t)(cap - md->heap_cap) * sizeof *h;
     md->heap = h, md->heap_cap = cap;

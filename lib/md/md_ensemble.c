@@ -21,8 +21,8 @@
 SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemble *out,
                                  sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "results", r)) || (st = sqw_check_ptr(err, "out", out))) return st;
-  if (m < 2) return sqw_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds: need at least 2", m);
+  if ((st = sqwi_check_ptr(err, "results", r)) || (st = sqwi_check_ptr(err, "out", out))) return st;
+  if (m < 2) return sqwi_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds: need at least 2", m);
   sqw_md_ensemble e;
   memset(&e, 0, sizeof e);
   e.m = m;
@@ -87,21 +87,21 @@ SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o
                                 sqw_md_result *results, sqw_md_ensemble *out,
                                 sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "params", p)) || (st = sqw_check_ptr(err, "seeds", seeds)) ||
-      (st = sqw_check_ptr(err, "results", results)) || (st = sqw_check_ptr(err, "out", out)) ||
+  if ((st = sqwi_check_ptr(err, "params", p)) || (st = sqwi_check_ptr(err, "seeds", seeds)) ||
+      (st = sqwi_check_ptr(err, "results", results)) || (st = sqwi_check_ptr(err, "out", out)) ||
       (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
     return st;
   if (m < 2 || m > 100000)
-    return sqw_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
+    return sqwi_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
   if (jobs < 1 || jobs > 256)
-    return sqw_fail_param(err, SQW_EINVAL, "jobs", -1, (double)(jobs), "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
+    return sqwi_fail_param(err, SQW_EINVAL, "jobs", -1, (double)(jobs), "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
   if ((size_t)jobs > m) jobs = (int)m;
   pool P = {p, o, seeds, m, 0, results, calloc(m, sizeof(int)), calloc(m, sizeof(sqw_error)),
             PTHREAD_MUTEX_INITIALIZER};
   pthread_t *th = calloc((size_t)jobs, sizeof *th);
   if (!P.status || !P.errs || !th) {
     free(P.status), free(P.errs), free(th);
-    return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu seeds", m);
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu seeds", m);
   }
   int started = 0;
   for (; started < jobs - 1; started++)
@@ -112,7 +112,7 @@ SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o
   st = SQW_OK;
   for (size_t i = 0; i < m && !st; i++)
     if (P.status[i]) {
-      st = sqw_fail(err, P.status[i], "seed %llu: %s", (unsigned long long)seeds[i],
+      st = sqwi_fail(err, P.status[i], "seed %llu: %s", (unsigned long long)seeds[i],
                     P.errs[i].message);
     }
   if (!st) st = sqw_md_ensemble_eval(results, m, out, err);

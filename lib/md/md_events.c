@@ -58,7 +58,7 @@ static void cap_del1(sqw_md *md, int32_t i, int32_t k) {
 
 int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err) {
   if (!cap_add1(md, i, k) || !cap_add1(md, k, i))
-    return sqw_fail(err, SQW_ENOCONV,
+    return sqwi_fail(err, SQW_ENOCONV,
                     "more than %d particles inside the well of particle %d "
                     "(overlapping particles?)", md->maxcap, (int)md->id[i]);
   md->inside++;
@@ -132,12 +132,12 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
  * and reschedules i. */
 static int finish(sqw_md *md, int32_t i, const pair_ctx *cx, sqw_error *err) {
   if (cx->overlap)
-    return sqw_fail(err, SQW_ENOCONV,
+    return sqwi_fail(err, SQW_ENOCONV,
                     "particles %d and %d overlap at t = %.17g (|r| = %.17g)",
                     (int)md->id[i], (int)md->id[cx->who], md->now, sqrt(cx->r2));
   md_event *e = &md->ev[i];
   if (isnan(cx->t) || isnan(e->tx))
-    return sqw_fail(err, SQW_ENOCONV,
+    return sqwi_fail(err, SQW_ENOCONV,
                     "non-finite event time for particle %d at t = %.17g",
                     (int)md->id[i], md->now);
   e->tp = cx->t;
@@ -181,7 +181,7 @@ static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
   double window = md->p.collapse_time / (md->omega1 * sqrt(T > 0 ? T : 0));
   if (!(md->now - p->hit_t0 <= window)) p->hit_t0 = md->now, p->hits = 0;
   if (++p->hits > md->p.collapse_hits)
-    return sqw_fail(err, SQW_ENOCONV,
+    return sqwi_fail(err, SQW_ENOCONV,
                     "inelastic collapse: particle %d had more than %g core "
                     "hits within %g mean collision times (t = %.17g)", (int)md->id[i],
                     md->p.collapse_hits, md->p.collapse_time, md->now);

@@ -44,23 +44,23 @@ static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
   double n = 4.0 * p->cells * p->cells * p->cells, gL = p->gammadot * box_side(p);
   double kin = n * 3 * T0, flow = n * gL * gL, top = MD_HEADROOM * DBL_MAX;
   if (!(flow <= top))
-    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
+    return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
                     "gammadot = %.17g is out of range: the flow velocity gammadot L "
                     "= %.6g overflows the energy sums of %.0f particles; need "
                     "N (gammadot L)^2 <= %.3g", p->gammadot, gL, n, top);
   /* the event rate grows as sqrt(T0): a start far hotter than any state
    * of the theory (SQW_T_MAX) would spend any budget before t moves */
   if (!resolved && T0 > SQW_T_MAX)
-    return sqw_fail_param(err, SQW_EINVAL, "T0", -1, T0,
+    return sqwi_fail_param(err, SQW_EINVAL, "T0", -1, T0,
                           "T0 = %.17g is out of range: need T0 <= %g (SQW_T_MAX)", T0,
                           SQW_T_MAX);
   if (T0 >= DBL_MIN && kin <= top) return SQW_OK;
   if (resolved)
-    return sqw_fail_param(err, SQW_ERANGE, "gammadot", -1, (double)(p->gammadot),
+    return sqwi_fail_param(err, SQW_ERANGE, "gammadot", -1, (double)(p->gammadot),
                     "gammadot = %.17g: its Bagnold temperature T0 = %.17g is not "
                     "usable (need %.3g <= T0 <= %.3g for %.0f particles); give T0",
                     p->gammadot, T0, DBL_MIN, top / (3 * n), n);
-  return sqw_fail_param(err, SQW_EINVAL, "T0", -1, (double)(T0),
+  return sqwi_fail_param(err, SQW_EINVAL, "T0", -1, (double)(T0),
                   "T0 = %.17g is out of range: velocities and energies must stay "
                   "finite, need %.3g <= T0 <= %.3g for %.0f particles", T0, DBL_MIN,
                   top / (3 * n), n);
@@ -68,36 +68,36 @@ static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
 
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "params", p))) return st;
+  if ((st = sqwi_check_ptr(err, "params", p))) return st;
   /* 4 k^3 <= 2^31 - 1 particles: int32 indices */
   if (p->cells < 1 || p->cells > 812)
-    return sqw_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
+    return sqwi_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d is out of range: need 1 <= cells <= 812 "
                     "(N = 4 cells^3)", p->cells);
-  if ((st = sqw_check_range(err, "phi", p->phi, SQW_PHI_MIN, 1, 0.74, 0)) ||
-      (st = sqw_check_range(err, "e", p->e, 0, 0, 1, 1)) ||
-      (st = sqw_check_range(err, "lambda", p->lambda, 1, 0, 2, 1)) ||
-      (st = sqw_check_range(err, "gammadot", p->gammadot, 0, 1, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "cell_width", p->cell_width, 1, 1, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "collapse_hits", p->collapse_hits, 1, 1, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "collapse_time", p->collapse_time, 0, 0, INFINITY, 0)))
+  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, SQWI_CLOSED, 0.74, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "e", p->e, 0, SQWI_OPEN, 1, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "lambda", p->lambda, 1, SQWI_OPEN, 2, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "gammadot", p->gammadot, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "cell_width", p->cell_width, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "collapse_hits", p->collapse_hits, 1, SQWI_CLOSED, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "collapse_time", p->collapse_time, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)))
     return st;
   if (!(p->eps == 0 || p->eps == 1))
-    return sqw_fail_param(err, SQW_EINVAL, "eps", -1, (double)(p->eps),
+    return sqwi_fail_param(err, SQW_EINVAL, "eps", -1, (double)(p->eps),
                     "eps = %.17g is out of range: need eps = 1 (square well) "
                     "or 0 (hard spheres)", p->eps);
-  if (!isnan(p->T0) && (st = sqw_check_range(err, "T0", p->T0, 0, 0, INFINITY, 0)))
+  if (!isnan(p->T0) && (st = sqwi_check_range(err, "T0", p->T0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)))
     return st;
   if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
   if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */
   if (p->boundary != SQW_MD_LEES_EDWARDS && p->boundary != SQW_MD_PERIODIC &&
       p->boundary != SQW_MD_WALLS)
-    return sqw_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary), "boundary = %d is not a boundary kind",
+    return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary), "boundary = %d is not a boundary kind",
                     (int)p->boundary);
   if (p->wall != SQW_MD_WALL_BOUNCE_BACK && p->wall != SQW_MD_WALL_PRINTED)
-    return sqw_fail_param(err, SQW_EINVAL, "wall", -1, (double)((int)p->wall), "wall = %d is not a wall rule", (int)p->wall);
+    return sqwi_fail_param(err, SQW_EINVAL, "wall", -1, (double)((int)p->wall), "wall = %d is not a wall rule", (int)p->wall);
   if (p->boundary == SQW_MD_PERIODIC && p->gammadot != 0)
-    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
+    return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
                     "gammadot = %.17g with periodic boundaries: need gammadot = 0 "
                     "(shear needs lees-edwards or walls)", p->gammadot);
   /* the FCC start: nearest neighbours a/sqrt(2) apart must not overlap,
@@ -106,14 +106,14 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   double amin = p->boundary == SQW_MD_WALLS ? 2 : M_SQRT2;
   if (!(a > amin * (1 + 1e-9))) {
     double phimax = 4 * (M_PI / 6) / (amin * amin * amin);
-    return sqw_fail_param(err, SQW_EINVAL, "phi", -1, (double)(p->phi),
+    return sqwi_fail_param(err, SQW_EINVAL, "phi", -1, (double)(p->phi),
                     "phi = %.17g is too high for the FCC start%s: need phi < %.6g",
                     p->phi, p->boundary == SQW_MD_WALLS ? " between walls" : "",
                     phimax);
   }
   double range = p->eps > 0 ? p->lambda : 1;
   if (!(L >= 4 * range * p->cell_width))
-    return sqw_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
+    return sqwi_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d: the box (L = %.6g) is narrower than 4 cells of "
                     "width %.6g (cell_width x interaction range); use more cells "
                     "or a smaller phi", p->cells, L, range * p->cell_width);
@@ -127,7 +127,7 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
     return SQW_OK;
   }
   if (!(p->gammadot > 0) || !(p->e < 1))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "T0 = nan (the default, the Bagnold temperature) needs "
                     "gammadot > 0 and e < 1: give T0");
   sqw_params tp;
@@ -212,11 +212,11 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
 SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   int st;
   double T0 = NAN;
-  if ((st = sqw_check_ptr(err, "out", out)) || (st = sqw_md_params_check(p, err)) ||
+  if ((st = sqwi_check_ptr(err, "out", out)) || (st = sqw_md_params_check(p, err)) ||
       (st = resolve_T0(p, &T0, err)))
     return st;
   sqw_md *md = calloc(1, sizeof *md);
-  if (!md) return sqw_fail(err, SQW_ENOMEM, "out of memory for the simulation");
+  if (!md) return sqwi_fail(err, SQW_ENOMEM, "out of memory for the simulation");
   md->bytes = sizeof *md;
   md->p = *p;
   md->p.T0 = T0;
@@ -267,7 +267,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
       !md->heap || !md->ring ||
       !md->occ) {
     sqw_md_free(md);
-    return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
   for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
@@ -279,7 +279,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
     return st;
   }
   sqw_md_energy E;
-  sqw_md_get_energy(md, &E, NULL);
+  sqw_md_energy_get(md, &E, NULL);
   md->K0U0 = E.K + E.U;
   *out = md;
   return SQW_OK;

@@ -58,9 +58,9 @@ void md_obs_recompute_S(sqw_md *md) {
   for (size_t k = 0; k < md->n; k++) md_obs_S(md, md->slot[k], +1); /* API order */
 }
 
-SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) {
+SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "out", out)))
     return st;
   sqw_md_info f;
   memset(&f, 0, sizeof f); /* its padding too: callers compare results bitwise */
@@ -79,10 +79,10 @@ SQW_API int sqw_md_get_info(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   return SQW_OK;
 }
 
-SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
+SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
                              sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md))) return st;
+  if ((st = sqwi_check_ptr(err, "md", md))) return st;
   for (size_t j = 0; j < md->n; j++) {
     const md_part *p = &md->part[j];
     size_t i = (size_t)md->id[j]; /* the API's number */
@@ -107,10 +107,10 @@ SQW_API int sqw_md_get_state(const sqw_md *md, double *pos, double *vel,
   return SQW_OK;
 }
 
-SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
+SQW_API int sqw_md_energy_get(const sqw_md *md, sqw_md_energy *out,
                               sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "out", out)))
     return st;
   sqw_md_energy E;
   memset(&E, 0, sizeof E);
@@ -128,14 +128,14 @@ SQW_API int sqw_md_get_energy(const sqw_md *md, sqw_md_energy *out,
   return SQW_OK;
 }
 
-SQW_API int sqw_md_get_window(const sqw_md *md, sqw_md_window *out,
+SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
                               sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "out", out)))
     return st;
   double dt = md->now - md->w_t0;
   if (!(dt > 0))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "the averaging window is empty (t = %.17g): advance first",
                     md->now);
   sqw_md_window w;
@@ -178,15 +178,15 @@ SQW_API void sqw_md_window_reset(sqw_md *md) {
   memcpy(md->w_events, md->events, sizeof md->events);
 }
 
-SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
+SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
                            double *vx, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md))) return st;
+  if ((st = sqwi_check_ptr(err, "md", md))) return st;
   if (nslab < 1)
-    return sqw_fail_param(err, SQW_EINVAL, "nslab", -1, (double)(nslab), "nslab = %d is out of range: need nslab >= 1",
+    return sqwi_fail_param(err, SQW_EINVAL, "nslab", -1, (double)(nslab), "nslab = %d is out of range: need nslab >= 1",
                     nslab);
   double *cnt = calloc((size_t)nslab * 2, sizeof *cnt);
-  if (!cnt) return sqw_fail(err, SQW_ENOMEM, "out of memory for %d slabs", nslab);
+  if (!cnt) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %d slabs", nslab);
   double *sv = cnt + nslab, h = md->L / nslab;
   for (size_t k = 0; k < md->n; k++) { /* in the API's order: the sums' bits */
     const md_part *p = &md->part[md->slot[k]];
@@ -207,13 +207,13 @@ SQW_API int sqw_md_profile(const sqw_md *md, int nslab, double *density,
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "x", x)) || (st = sqw_check_ptr(err, "mean", mean)) ||
-      (st = sqw_check_ptr(err, "err_out", err_out)))
+  if ((st = sqwi_check_ptr(err, "x", x)) || (st = sqwi_check_ptr(err, "mean", mean)) ||
+      (st = sqwi_check_ptr(err, "err_out", err_out)))
     return st;
   if (n < 2)
-    return sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= 2", n);
+    return sqwi_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= 2", n);
   double *b = malloc(n * sizeof *b);
-  if (!b) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+  if (!b) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   memcpy(b, x, n * sizeof *b);
   double m = 0;
   for (size_t i = 0; i < n; i++) m += b[i];

@@ -59,7 +59,7 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     md->D = md_shift(md, t_end);
     return SQW_OK;
   }
-  return sqw_fail(err, SQW_ERANGE,
+  return sqwi_fail(err, SQW_ERANGE,
                   "event budget of %llu events ran out at t = %.17g before "
                   "t_end = %.17g", (unsigned long long)max_events, md->now, t_end);
 }
@@ -67,9 +67,9 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
 SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
                            sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md))) return st;
+  if ((st = sqwi_check_ptr(err, "md", md))) return st;
   if (isnan(t_end) || t_end < md->now)
-    return sqw_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end),
+    return sqwi_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end),
                     "t_end = %.17g is out of range: need t_end >= the clock "
                     "t = %.17g", t_end, md->now);
   st = md_advance(md, t_end, max_events, err);

@@ -57,19 +57,19 @@ SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field) {
   }
 }
 
-SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cutoff,
+SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double cutoff,
                             size_t *hist, sqw_cluster_stats *cs, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "p", p)) ||
-      (st = sqw_check_ptr(err, "cs", cs)))
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "p", p)) ||
+      (st = sqwi_check_ptr(err, "cs", cs)))
     return st;
   sqw_md_info f;
-  if ((st = sqw_md_get_info(md, &f, err))) return st;
+  if ((st = sqw_md_info_get(md, &f, err))) return st;
   double *pos = malloc(3 * f.n * sizeof *pos);
-  if (!pos) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu positions", f.n);
-  st = sqw_md_get_state(md, pos, NULL, err);
+  if (!pos) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu positions", f.n);
+  st = sqw_md_state_get(md, pos, NULL, err);
   sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, p->boundary != SQW_MD_WALLS};
-  if (!st) st = sqw_clusters(pos, f.n, &box, cutoff > 0 ? cutoff : p->lambda, NULL, hist, cs, err);
+  if (!st) st = sqw_cluster_find(pos, f.n, &box, cutoff > 0 ? cutoff : p->lambda, NULL, hist, cs, err);
   free(pos);
   return st;
 }
@@ -78,7 +78,7 @@ SQW_API int sqw_md_clusters(const sqw_md *md, const sqw_md_params *p, double cut
  * slabs. */
 static int bulk_rate(const sqw_md *md, double L, double *rate, sqw_error *err) {
   double vx[NSLAB];
-  int st = sqw_md_profile(md, NSLAB, NULL, vx, err);
+  int st = sqw_md_profile_get(md, NSLAB, NULL, vx, err);
   if (st) return st;
   double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
   for (int s = NSLAB_WALL; s < NSLAB - NSLAB_WALL; s++) {
@@ -88,7 +88,7 @@ static int bulk_rate(const sqw_md *md, double L, double *rate, sqw_error *err) {
   }
   double den = n * sxx - sx * sx;
   if (!(n >= 2 && den > 0))
-    return sqw_fail(err, SQW_ENOCONV, "walls: fewer than 2 occupied bulk slabs for the shear rate");
+    return sqwi_fail(err, SQW_ENOCONV, "walls: fewer than 2 occupied bulk slabs for the shear rate");
   *rate = (n * sxy - sx * sy) / den;
   return SQW_OK;
 }
@@ -96,19 +96,19 @@ static int bulk_rate(const sqw_md *md, double L, double *rate, sqw_error *err) {
 SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end, int clusters,
                                size_t *hist, sqw_md_sample *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "md", md)) || (st = sqw_check_ptr(err, "p", p)) ||
-      (st = sqw_check_ptr(err, "out", out)))
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "p", p)) ||
+      (st = sqwi_check_ptr(err, "out", out)))
     return st;
   sqw_md_info f;
-  if ((st = sqw_md_get_info(md, &f, err))) return st;
+  if ((st = sqw_md_info_get(md, &f, err))) return st;
   if (!(t_end > f.t))
-    return sqw_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end), "t_end = %.17g is out of range: need t_end > t = %.17g",
+    return sqwi_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end), "t_end = %.17g is out of range: need t_end > t = %.17g",
                     t_end, f.t);
   if ((st = sqw_md_advance(md, t_end, EVENTS_PER_SAMPLE, err))) return st;
   sqw_md_window w;
-  if ((st = sqw_md_get_window(md, &w, err))) return st;
+  if ((st = sqw_md_window_get(md, &w, err))) return st;
   sqw_md_window_reset(md);
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   sqw_md_sample s;
   memset(&s, 0, sizeof s);
   double nd = (double)f.n / (f.L * f.L * f.L), g = f.gammadot;
@@ -141,7 +141,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
   s.M2 = s.n_clusters = NAN;
   if (clusters) {
     sqw_cluster_stats cs;
-    if ((st = sqw_md_clusters(md, p, 0, hist, &cs, err))) return st;
+    if ((st = sqw_md_cluster_find(md, p, 0, hist, &cs, err))) return st;
     s.M2 = cs.M2;
     s.n_clusters = (double)cs.n_clusters;
   }
@@ -184,27 +184,27 @@ static int column_stats(const double *x, size_t n, size_t discard, sqw_series_st
 SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summary_opts *opts,
                              sqw_md_summary *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "s", s)) || (st = sqw_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_ptr(err, "s", s)) || (st = sqwi_check_ptr(err, "out", out))) return st;
   sqw_md_summary_opts o;
   sqw_md_summary_opts_default(&o);
   if (opts) {
-    if ((st = sqw_check_reserved(err, "sqw_md_summary_opts", opts->reserved))) return st;
+    if ((st = sqwi_check_reserved(err, "sqw_md_summary_opts", opts->reserved))) return st;
     o = *opts;
   }
   int detect = o.discard == SQW_SERIES_DETECT;
   if (detect ? n < 4 : (n < 2 || o.discard > n - 2))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     detect ? "%zu samples: need at least 4 to detect the discard"
                            : "%zu samples with discard = %zu: need at least 2 after the discard",
                     n, o.discard);
   double *x = malloc(n * sizeof *x);
-  if (!x) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+  if (!x) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   sqw_md_summary r;
   memset(&r, 0, sizeof r);
   r.n = n;
   for (size_t i = 0; i < n; i++) x[i] = s[i].T;
   size_t discard = o.discard;
-  if (detect && (st = sqw_series_discard(x, n, &discard, err))) goto done;
+  if (detect && (st = sqw_series_discard_find(x, n, &discard, err))) goto done;
   r.discard = discard;
   double dtsum = 0;
   for (size_t i = discard; i < n; i++) dtsum += s[i].dt;
@@ -271,23 +271,23 @@ static size_t discard_samples(double discard, double sample) {
 
 SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "opts", o)) ||
-      (st = sqw_check_reserved(err, "sqw_md_run_opts", o->reserved)) ||
-      (st = sqw_check_range(err, "time", o->time, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "sample", o->sample, 0, 0, o->time, 1)))
+  if ((st = sqwi_check_ptr(err, "opts", o)) ||
+      (st = sqwi_check_reserved(err, "sqw_md_run_opts", o->reserved)) ||
+      (st = sqwi_check_range(err, "time", o->time, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "sample", o->sample, 0, SQWI_OPEN, o->time, SQWI_CLOSED)))
     return st;
-  if (!isnan(o->discard) && (st = sqw_check_range(err, "discard", o->discard, 0, 1, o->time, 0)))
+  if (!isnan(o->discard) && (st = sqwi_check_range(err, "discard", o->discard, 0, SQWI_CLOSED, o->time, SQWI_OPEN)))
     return st;
   if (o->clusters != 0 && o->clusters != 1)
-    return sqw_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);
+    return sqwi_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);
   double ns = ceil(o->time / o->sample - 1e-9);
   if (!(ns <= SQW_MD_MAX_SAMPLES))
-    return sqw_fail(err, SQW_EINVAL,
+    return sqwi_fail(err, SQW_EINVAL,
                     "time / sample = %.6g samples is out of range: at most %d are kept "
                     "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
   size_t n = run_samples(o->time, o->sample);
   if (isnan(o->discard) ? n < 4 : n < discard_samples(o->discard, o->sample) + 2)
-    return sqw_fail_param(err, SQW_EINVAL, "time", -1, (double)(o->time),
+    return sqwi_fail_param(err, SQW_EINVAL, "time", -1, (double)(o->time),
                     isnan(o->discard)
                         ? "time = %.6g with sample = %.6g gives %zu samples: need at least 4"
                         : "time = %.6g with sample = %.6g gives %zu samples: need at least 2 "
@@ -303,12 +303,12 @@ SQW_API size_t sqw_md_run_samples(const sqw_md_run_opts *o) {
 SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_sample_fn on_sample,
                        void *ctx, sqw_md_result *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "out", out)) || (st = sqw_check_ptr(err, "params", p)) ||
+  if ((st = sqwi_check_ptr(err, "out", out)) || (st = sqwi_check_ptr(err, "params", p)) ||
       (st = sqw_md_run_opts_check(o, err)) || (st = sqw_md_params_check(p, err)))
     return st;
   size_t n = run_samples(o->time, o->sample);
   sqw_md_sample *s = malloc(n * sizeof *s);
-  if (!s) return sqw_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+  if (!s) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   sqw_md *md = NULL;
   sqw_md_result r;
   memset(&r, 0, sizeof r);
@@ -317,14 +317,14 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
     double t = k + 1 == n ? o->time : (double)(k + 1) * o->sample;
     if ((st = sqw_md_sample_next(md, p, t, o->clusters, NULL, &s[k], err))) break;
     if (on_sample && (st = on_sample(ctx, md, &s[k], k)))
-      st = sqw_fail(err, st, "stopped by the sample callback at t = %.17g", t);
+      st = sqwi_fail(err, st, "stopped by the sample callback at t = %.17g", t);
   }
   if (st) goto done;
   sqw_md_summary_opts so;
   sqw_md_summary_opts_default(&so);
   if (!isnan(o->discard)) so.discard = discard_samples(o->discard, o->sample);
   if ((st = sqw_md_summarize(s, n, &so, &r.summary, err))) goto done;
-  sqw_md_get_info(md, &r.info, NULL);
+  sqw_md_info_get(md, &r.info, NULL);
   *out = r;
 done:
   sqw_md_free(md);

@@ -20,8 +20,8 @@
 #define CHEB_DEPTH 12
 
 typedef struct fitter {
-  sqw_chebtab *t;
-  sqw_sampler f;
+  sqwi_chebtab *t;
+  sqwi_sampler f;
   void *ctx;
   double tol;
   int min_nodes, max_nodes;
@@ -31,11 +31,11 @@ typedef struct fitter {
 
 static int push_segment(fitter *ft, double a, double b, int len,
                         const double *coef) {
-  sqw_chebtab *t = ft->t;
+  sqwi_chebtab *t = ft->t;
   size_t need = (size_t)len * (size_t)t->nfunc;
   if (t->nseg == (int)ft->cap_segs) {
     size_t cap = ft->cap_segs ? 2 * ft->cap_segs : 16;
-    sqw_cheb_seg *s = realloc(t->segs, cap * sizeof *s);
+    sqwi_cheb_seg *s = realloc(t->segs, cap * sizeof *s);
     if (!s) return SQW_ENOMEM;
     t->segs = s;
     ft->cap_segs = cap;
@@ -48,7 +48,7 @@ static int push_segment(fitter *ft, double a, double b, int len,
     t->coef = c;
     ft->cap_coef = cap;
   }
-  sqw_cheb_seg *s = &t->segs[t->nseg++];
+  sqwi_cheb_seg *s = &t->segs[t->nseg++];
   s->a = a;
   s->b = b;
   s->len = len;
@@ -139,12 +139,12 @@ static int fit(fitter *ft, double a, double b, int depth) {
   return fit(ft, mid, b, depth + 1);
 }
 
-int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
+int sqwi_chebtab_build(sqwi_chebtab *t, int nfunc, sqwi_sampler f, void *ctx,
                       const double *breaks, int nbreaks, double tol,
                       int min_nodes, int max_nodes) {
   memset(t, 0, sizeof *t);
   t->nfunc = nfunc;
-  if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQW_CHEB_MAXF) return SQW_EINVAL;
+  if (min_nodes < 4 || max_nodes < min_nodes || nfunc > SQWI_CHEB_MAXF) return SQW_EINVAL;
   fitter ft = {t, f, ctx, tol, min_nodes, max_nodes, 0, 0, 0, 0};
   int st = SQW_OK;
   t->nint = nbreaks - 1;
@@ -154,11 +154,11 @@ int sqw_chebtab_build(sqw_chebtab *t, int nfunc, sqw_sampler f, void *ctx,
     t->start[i] = t->nseg;
     st = fit(&ft, breaks[i], breaks[i + 1], 0);
   }
-  if (st) sqw_chebtab_free(t);
+  if (st) sqwi_chebtab_free(t);
   return st;
 }
 
-void sqw_chebtab_free(sqw_chebtab *t) {
+void sqwi_chebtab_free(sqwi_chebtab *t) {
   free(t->segs);
   free(t->coef);
   free(t->start);
@@ -178,8 +178,8 @@ void sqw_chebtab_free(sqw_chebtab *t) {
  * the recurrences stay in registers. */
 #define CLENSHAW(NOUT)                                                      \
   do {                                                                      \
-    double e1[SQW_CHEB_MAXF] = {0}, e2[SQW_CHEB_MAXF] = {0};                \
-    double o1[SQW_CHEB_MAXF] = {0}, o2[SQW_CHEB_MAXF] = {0};                \
+    double e1[SQWI_CHEB_MAXF] = {0}, e2[SQWI_CHEB_MAXF] = {0};                \
+    double o1[SQWI_CHEB_MAXF] = {0}, o2[SQWI_CHEB_MAXF] = {0};                \
     for (int k = (len - 1) / 2; k >= 1; k--) {                              \
       const double *ce = c + (size_t)(2 * k) * nf;                          \
       const double *co = 2 * k + 1 < len ? ce + nf : zero;                  \
@@ -198,10 +198,10 @@ void sqw_chebtab_free(sqw_chebtab *t) {
                  u * ((c1[q] - o2[q]) + (w2 - 1) * o1[q]);                  \
   } while (0)
 
-static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
+static void seg_eval(const sqwi_chebtab *t, int k, double x, int nout,
                      double *out) {
-  static const double zero[SQW_CHEB_MAXF]; /* the coefficients past len */
-  const sqw_cheb_seg *s = &t->segs[k];
+  static const double zero[SQWI_CHEB_MAXF]; /* the coefficients past len */
+  const sqwi_cheb_seg *s = &t->segs[k];
   double u = (2 * x - s->a - s->b) / (s->b - s->a), w = 2 * u * u - 1, w2 = 2 * w;
   const double *c = t->coef + s->offset;
   int nf = t->nfunc, len = s->len; /* all: a value must not depend on nout */
@@ -215,7 +215,7 @@ static void seg_eval(const sqw_chebtab *t, int k, double x, int nout,
   }
 }
 
-int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
+int sqwi_chebtab_eval(const sqwi_chebtab *t, double x, int nout, double *out,
                      int *hint) {
   if (t->nseg == 0 || !(x >= t->segs[0].a) || !(x <= t->segs[t->nseg - 1].b))
     return SQW_EINVAL;
@@ -236,7 +236,7 @@ int sqw_chebtab_eval(const sqw_chebtab *t, double x, int nout, double *out,
   return SQW_OK;
 }
 
-int sqw_chebtab_eval_in(const sqw_chebtab *t, int i, double x, int nout,
+int sqwi_chebtab_eval_in(const sqwi_chebtab *t, int i, double x, int nout,
                         double *out) {
   if (i < 0 || i >= t->nint) return SQW_EINVAL;
   int k = t->start[i], end = i + 1 < t->nint ? t->start[i + 1] : t->nseg;

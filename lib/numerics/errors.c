@@ -41,7 +41,7 @@ static void fill(sqw_error *err, int status, const char *param,
   for (int i = 0; i < SQW_RESERVED; i++) err->reserved[i] = 0;
 }
 
-int sqw_fail(sqw_error *err, int status, const char *fmt, ...) {
+int sqwi_fail(sqw_error *err, int status, const char *fmt, ...) {
   if (err) {
     va_list ap;
     va_start(ap, fmt);
@@ -51,7 +51,7 @@ int sqw_fail(sqw_error *err, int status, const char *fmt, ...) {
   return status;
 }
 
-int sqw_fail_param(sqw_error *err, int status, const char *param,
+int sqwi_fail_param(sqw_error *err, int status, const char *param,
                    long long index, double value, const char *fmt, ...) {
   if (err) {
     va_list ap;
@@ -76,14 +76,14 @@ static void describe_range(char *buf, size_t n, const char *name, double lo,
              name, hi_closed ? "<=" : "<", hi);
 }
 
-int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
+int sqwi_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed) {
   int ok = isfinite(x) && (lo_closed ? x >= lo : x > lo) &&
            (hi_closed ? x <= hi : x < hi);
   if (ok) return SQW_OK;
   char range[160];
   describe_range(range, sizeof range, name, lo, lo_closed, hi, hi_closed);
-  sqw_fail_param(err, SQW_EINVAL, name, -1, x, "%s = %.17g is out of range: %s",
+  sqwi_fail_param(err, SQW_EINVAL, name, -1, x, "%s = %.17g is out of range: %s",
                  name, x, range);
   if (err) {
     err->lo = lo, err->hi = hi;
@@ -92,18 +92,18 @@ int sqw_check_range(sqw_error *err, const char *name, double x, double lo,
   return SQW_EINVAL;
 }
 
-int sqw_check_ptr(sqw_error *err, const char *name, const void *p) {
+int sqwi_check_ptr(sqw_error *err, const char *name, const void *p) {
   if (p) return SQW_OK;
-  return sqw_fail_param(err, SQW_EINVAL, name, -1, NAN,
+  return sqwi_fail_param(err, SQW_EINVAL, name, -1, NAN,
                         "%s is NULL: need a valid pointer", name);
 }
 
-int sqw_check_reserved(sqw_error *err, const char *name, const double *r) {
+int sqwi_check_reserved(sqw_error *err, const char *name, const double *r) {
   for (int i = 0; i < SQW_RESERVED; i++)
     if (r[i] != 0) {
       char field[32];
       snprintf(field, sizeof field, "%s.reserved", name);
-      return sqw_fail_param(err, SQW_EINVAL, field, i, r[i],
+      return sqwi_fail_param(err, SQW_EINVAL, field, i, r[i],
                             "%s.reserved[%d] = %.17g: need 0 (initialise the "
                             "struct with its default or with = {0})",
                             name, i, r[i]);
@@ -111,17 +111,17 @@ int sqw_check_reserved(sqw_error *err, const char *name, const double *r) {
   return SQW_OK;
 }
 
-int sqw_check_finite(sqw_error *err, const char *what, const double *v,
+int sqwi_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n) {
   for (size_t i = 0; i < n; i++)
     if (!isfinite(v[i]))
-      return sqw_fail(err, SQW_ENOCONV,
+      return sqwi_fail(err, SQW_ENOCONV,
                       "%s: the computation gave a non-finite value", what);
   return SQW_OK;
 }
 
-int sqw_check_model_T(sqw_error *err, const sqw_model *m, double T) {
+int sqwi_check_model_T(sqw_error *err, const sqw_model *m, double T) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  return sqw_check_range(err, "T", T, SQW_T_MIN, 1, SQW_T_MAX, 1);
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  return sqwi_check_range(err, "T", T, SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED);
 }

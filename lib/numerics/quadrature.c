@@ -40,7 +40,7 @@ typedef struct interval {
 } interval;
 
 typedef struct counted {
-  sqw_integrand f;
+  sqwi_integrand f;
   void *ctx;
   long n;
 } counted;
@@ -57,8 +57,8 @@ static void rule(const gsl_function *g, interval *iv) {
                        &resasc);
 }
 
-int sqw_quad(sqw_integrand f, void *ctx, double a, double b, double epsabs,
-             double epsrel, double epsfloor, sqw_quad_result *r) {
+int sqwi_quad(sqwi_integrand f, void *ctx, double a, double b, double epsabs,
+             double epsrel, double epsfloor, sqwi_quad_result *r) {
   interval small[QUAD_ON_STACK], *iv = small;
   int cap = QUAD_ON_STACK;
   counted cf = {f, ctx, 0};
@@ -152,18 +152,18 @@ static const double gl8[4][2] = {
 #define ERR_SAFETY 1e3
 
 typedef struct vinterval {
-  double a, b, val[SQW_QVEC_MAX], err[SQW_QVEC_MAX], abs[SQW_QVEC_MAX];
+  double a, b, val[SQWI_QVEC_MAX], err[SQWI_QVEC_MAX], abs[SQWI_QVEC_MAX];
 } vinterval;
 
 /* G16 on the interval, with |G16 - G8| as the measure of G8's error.  For
  * the analytic integrands it is used on, G16 squares that error relative
  * to the size of the integral; kept with a safety factor and never below
  * the rounding level. */
-static void vrule(sqw_vintegrand f, void *ctx, int n, vinterval *iv,
+static void vrule(sqwi_vintegrand f, void *ctx, int n, vinterval *iv,
                   long *nevals) {
   double mid = 0.5 * (iv->a + iv->b), half = 0.5 * (iv->b - iv->a);
-  double v16[SQW_QVEC_MAX] = {0}, v8[SQW_QVEC_MAX] = {0}, a16[SQW_QVEC_MAX] = {0};
-  double y[SQW_QVEC_MAX];
+  double v16[SQWI_QVEC_MAX] = {0}, v8[SQWI_QVEC_MAX] = {0}, a16[SQWI_QVEC_MAX] = {0};
+  double y[SQWI_QVEC_MAX];
   for (int i = 0; i < 8; i++)
     for (int side = -1; side <= 1; side += 2) {
       f(mid + side * half * gl16[i][0], ctx, y);
@@ -186,21 +186,21 @@ static void vrule(sqw_vintegrand f, void *ctx, int n, vinterval *iv,
   }
 }
 
-int sqw_quad_vec(sqw_vintegrand f, void *ctx, int n, double a, double b,
+int sqwi_quad_vec(sqwi_vintegrand f, void *ctx, int n, double a, double b,
                  int panels, double epsabs, double epsrel, double epsfloor,
                  double *out, long *nevals) {
   vinterval small[QUAD_ON_STACK / 2], *iv = small;
   int cap = QUAD_ON_STACK / 2;
   long count = 0;
   int nint = panels < 1 ? 1 : panels > cap ? cap : panels, status = SQW_OK;
-  double tot[SQW_QVEC_MAX];
+  double tot[SQWI_QVEC_MAX];
   for (int i = 0; i < nint; i++) {
     iv[i].a = i ? iv[i - 1].b : a;
     iv[i].b = i == nint - 1 ? b : a + (b - a) * (i + 1) / nint;
     vrule(f, ctx, n, &iv[i], &count);
   }
   for (;;) {
-    double err[SQW_QVEC_MAX] = {0}, ab[SQW_QVEC_MAX] = {0}, tol[SQW_QVEC_MAX];
+    double err[SQWI_QVEC_MAX] = {0}, ab[SQWI_QVEC_MAX] = {0}, tol[SQWI_QVEC_MAX];
     for (int q = 0; q < n; q++) tot[q] = 0;
     for (int i = 0; i < nint; i++)
       for (int q = 0; q < n; q++) {

@@ -10,7 +10,7 @@
 
 #include "internal.h"
 
-int sqw_brent(sqw_scalar_fn f, void *ctx, double a, double b, double fa,
+int sqwi_brent(sqwi_scalar_fn f, void *ctx, double a, double b, double fa,
               double fb, double xtol_rel, double *root) {
   if (!(isfinite(fa) && isfinite(fb)) || fa * fb > 0) return SQW_ENOCONV;
   if (fa == 0) { *root = a; return SQW_OK; }

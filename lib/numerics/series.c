@@ -20,7 +20,7 @@
  * and the plateau level at least PLATEAU_NB_MIN blocks. */
 #define CONV_NTAU 100.0
 #define PLATEAU_NB_MIN 16
-/* Candidate starts of sqw_series_discard over [0, n/2]. */
+/* Candidate starts of sqw_series_discard_find over [0, n/2]. */
 #define DISCARD_GRID 40
 /* Enough for any size_t n: nb = n / 2^j >= 2. */
 #define MAX_LEVELS 64
@@ -28,16 +28,16 @@
 static int check_series(const double *x, size_t n, size_t least,
                         sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "x", x))) return st;
+  if ((st = sqwi_check_ptr(err, "x", x))) return st;
   if (n < least)
-    return sqw_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= %zu",
+    return sqwi_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= %zu",
                     n, least);
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(x[i]))
-      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]), "x[%zu] = %g is not finite: need finite samples",
+      return sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]), "x[%zu] = %g is not finite: need finite samples",
                       i, x[i]);
     if (fabs(x[i]) > SQW_SERIES_X_MAX)
-      return sqw_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
+      return sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
                       "x[%zu] = %g is out of range: need |x| <= %g (rescale the series)", i,
                       x[i], SQW_SERIES_X_MAX);
   }
@@ -157,7 +157,7 @@ static double *work_alloc(size_t n, size_t *nfft, sqw_error *err) {
     *nfft = pow2_at_least(2 * n);
     w = malloc((n + *nfft) * sizeof *w);
   }
-  if (!w) sqw_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
+  if (!w) sqwi_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
   return w;
 }
 
@@ -231,17 +231,17 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   }
 }
 
-SQW_API int sqw_series_blocking(const double *x, size_t n, double *err_level,
+SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_level,
                                 double *err_level_err, size_t cap,
                                 size_t *nlevels, sqw_error *err) {
   int st;
-  if ((st = check_series(x, n, 2, err)) || (st = sqw_check_ptr(err, "nlevels", nlevels)))
+  if ((st = check_series(x, n, 2, err)) || (st = sqwi_check_ptr(err, "nlevels", nlevels)))
     return st;
-  if (cap > 0 && ((st = sqw_check_ptr(err, "err_level", err_level)) ||
-                  (st = sqw_check_ptr(err, "err_level_err", err_level_err))))
+  if (cap > 0 && ((st = sqwi_check_ptr(err, "err_level", err_level)) ||
+                  (st = sqwi_check_ptr(err, "err_level_err", err_level_err))))
     return st;
   double *y = malloc(n * sizeof *y);
-  if (!y) return sqw_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
+  if (!y) return sqwi_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
   double m = mean_of(x, n);
   for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
   double u = unit_scale(y, n);
@@ -277,10 +277,10 @@ static size_t discard_of(const double *x, size_t n, double *ws) {
   return best;
 }
 
-SQW_API int sqw_series_discard(const double *x, size_t n, size_t *discard,
+SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
                                sqw_error *err) {
   int st;
-  if ((st = check_series(x, n, 4, err)) || (st = sqw_check_ptr(err, "discard", discard)))
+  if ((st = check_series(x, n, 4, err)) || (st = sqwi_check_ptr(err, "discard", discard)))
     return st;
   size_t nfft;
   double *ws = work_alloc(n, &nfft, err);
@@ -294,10 +294,10 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
                                   sqw_series_stats *out, sqw_error *err) {
   int st;
   if ((st = check_series(x, n, discard == SQW_SERIES_DETECT ? 4 : 2, err)) ||
-      (st = sqw_check_ptr(err, "out", out)))
+      (st = sqwi_check_ptr(err, "out", out)))
     return st;
   if (discard != SQW_SERIES_DETECT && discard > n - 2)
-    return sqw_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
+    return sqwi_fail_param(err, SQW_EINVAL, "discard", -1, (double)(discard),
                     "discard = %zu is out of range: need discard <= n - 2 = %zu "
                     "(or SQW_SERIES_DETECT)", discard, n - 2);
   size_t nfft;

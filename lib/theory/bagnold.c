@@ -12,30 +12,30 @@ static double bagnold_T_coef(const sqw_model *m) {
   return 5 * M_PI * (2 + e) / (432 * (1 - e) * ep * ep * em * em) / (phi * phi);
 }
 
-double sqw_gammadot_max(const sqw_model *m) {
+double sqwi_gammadot_max(const sqw_model *m) {
   if (!(m->p.e < 1)) return INFINITY;
   return sqrt(SQW_T_MAX / bagnold_T_coef(m));
 }
 
-int sqw_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot) {
-  double gmax = sqw_gammadot_max(m);
+int sqwi_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot) {
+  double gmax = sqwi_gammadot_max(m);
   if (isfinite(gammadot) && gammadot > gmax)
-    return sqw_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(gammadot),
+    return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(gammadot),
                     "gammadot = %.17g is out of range: need 0 < gammadot <= "
                     "%.17g (its Bagnold temperature would exceed T = %g)",
                     gammadot, gmax, SQW_T_MAX);
-  return sqw_check_range(err, "gammadot", gammadot, 0, 0, INFINITY, 0);
+  return sqwi_check_range(err, "gammadot", gammadot, 0, SQWI_OPEN, INFINITY, SQWI_OPEN);
 }
 
 SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
                              sqw_bagnold *out, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_gammadot(err, m, gammadot))) return st;
   double e = m->p.e, phi = m->p.phi;
   if (!(e < 1))
-    return sqw_fail(err, SQW_ENOSOL,
+    return sqwi_fail(err, SQW_ENOSOL,
                     "e = 1: elastic hard spheres have no sheared steady state "
                     "(nothing balances the viscous heating); need e < 1");
   /* squares of normal numbers (gammadot^2 alone underflows first) */
@@ -47,8 +47,8 @@ SQW_API int sqw_bagnold_eval(const sqw_model *m, double gammadot,
   b.eta = 5 * (2 + e) / (72 * ep * ep * em * em * em) *
           sqrt(5 * (2 + e) / (3 * (1 - e))) * g;
   b.dT = sd * sd;
-  if (sqw_normal(&b.T, 3, 0))
-    return sqw_fail(err, SQW_ERANGE,
+  if (sqwi_normal(&b.T, 3, 0))
+    return sqwi_fail(err, SQW_ERANGE,
                     "Bagnold values at gammadot = %.17g are not representable "
                     "(T = %g, eta = %g, dT = %g: below %g or not finite)",
                     gammadot, b.T, b.eta, b.dT, DBL_MIN);

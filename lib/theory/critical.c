@@ -12,12 +12,12 @@
 static int expansion(const sqw_model *m, double T_c, sqw_critical *c,
                      long *nevals) {
   sqw_rates r;
-  int st = sqw_rates_n(m, T_c, 2, &r, nevals);
+  int st = sqwi_rates_n(m, T_c, 2, &r, nevals);
   if (st) return st;
   double nu = r.nu.value, n1 = r.nu.d1, n2 = r.nu.d2;
   double z = r.zeta.value, z1 = r.zeta.d1, z2 = r.zeta.d2;
-  double gap = nu - z, F = sqw_critical_F(&r), F1 = sqw_critical_F1(&r);
-  double G = sqw_gammadot2(nu, z, gap);
+  double gap = nu - z, F = sqwi_critical_F(&r), F1 = sqwi_critical_F1(&r);
+  double G = sqwi_gammadot2(nu, z, gap);
   /* G' = 3/2 nu F/gap^2; its derivative, kept whole although F ~ 0 */
   double G2 = 1.5 * (n1 * F + nu * F1) / (gap * gap) -
               3 * nu * F * (n1 - z1) / (gap * gap * gap);
@@ -35,9 +35,9 @@ static int expansion(const sqw_model *m, double T_c, sqw_critical *c,
   return SQW_OK;
 }
 
-int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals) {
-  const sqw_landscape *L;
-  int st = sqw_landscape_get(m, &L, nevals);
+int sqwi_critical_n(const sqw_model *m, sqw_critical *out, long *nevals) {
+  const sqwi_landscape *L;
+  int st = sqwi_landscape_get(m, &L, nevals);
   if (st) return st;
   const sqw_fold *best = NULL;
   for (size_t i = 0; i < L->nfolds; i++)
@@ -57,47 +57,47 @@ int sqw_critical_n(const sqw_model *m, sqw_critical *out, long *nevals) {
 
 static int landscape_failure(sqw_error *err, const sqw_model *m, int st) {
   if (st == SQW_ENOSOL)
-    return sqw_fail(err, st,
+    return sqwi_fail(err, st,
                     "e = %.17g: no sheared steady state exists (zeta = 0 "
                     "at e = 1), so there is no critical point",
                     m->p.e);
-  return sqw_fail(err, st, "folds of the flow curve: %s", sqw_strerror(st));
+  return sqwi_fail(err, st, "folds of the flow curve: %s", sqw_strerror(st));
 }
 
-SQW_API int sqw_critical_point(const sqw_model *m, sqw_critical *out,
+SQW_API int sqw_critical_find(const sqw_model *m, sqw_critical *out,
                                sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  const sqw_landscape *L;
-  if ((st = sqw_landscape_get(m, &L, NULL))) return landscape_failure(err, m, st);
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
+  const sqwi_landscape *L;
+  if ((st = sqwi_landscape_get(m, &L, NULL))) return landscape_failure(err, m, st);
   sqw_critical c;
-  st = sqw_critical_n(m, &c, NULL);
+  st = sqwi_critical_n(m, &c, NULL);
   if (st == SQW_ENOSOL)
-    return sqw_fail(err, st,
+    return sqwi_fail(err, st,
                     "no critical point: gammadot(T) has no minimum above "
                     "T = %.17g (it keeps falling towards the lowest accepted "
                     "temperature SQW_T_MIN)",
                     L->T_bottom);
-  if (st) return sqw_fail(err, st, "critical point: %s", sqw_strerror(st));
+  if (st) return sqwi_fail(err, st, "critical point: %s", sqw_strerror(st));
   *out = c;
   return SQW_OK;
 }
 
-SQW_API int sqw_folds(const sqw_model *m, sqw_fold *out, size_t cap,
+SQW_API int sqw_folds_find(const sqw_model *m, sqw_fold *out, size_t cap,
                       size_t *n, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "n", n))) return st;
-  if (cap > 0 && (st = sqw_check_ptr(err, "out", out))) return st;
-  const sqw_landscape *L;
-  if ((st = sqw_landscape_get(m, &L, NULL))) return landscape_failure(err, m, st);
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "n", n))) return st;
+  if (cap > 0 && (st = sqwi_check_ptr(err, "out", out))) return st;
+  const sqwi_landscape *L;
+  if ((st = sqwi_landscape_get(m, &L, NULL))) return landscape_failure(err, m, st);
   if (L->nfolds > cap) {
     if (cap == 0 && !out) {
       *n = L->nfolds;
       return SQW_OK;
     }
-    return sqw_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
+    return sqwi_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
                     "cap = %zu is too small: the flow curve has %zu folds",
                     cap, L->nfolds);
   }

@@ -40,7 +40,7 @@ typedef struct ode_ctx {
  * [SQW_T_MIN, SQW_T_MAX]: only trial stages of the step that leaves the
  * range see them, and that step ends the run (hot or cold). */
 static int rates_at(ode_ctx *oc, double T, sqw_rates *r) {
-  return sqw_rates_n(oc->m, fmin(fmax(T, SQW_T_MIN), SQW_T_MAX), 0, r, &oc->nevals);
+  return sqwi_rates_n(oc->m, fmin(fmax(T, SQW_T_MIN), SQW_T_MAX), 0, r, &oc->nevals);
 }
 
 /* A trial state with T <= 0 (or a non-finite one) is the step's fault, not
@@ -94,18 +94,18 @@ static void record(sqw_evolve_point *pts, size_t cap, size_t *n,
 
 SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *o, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "opts", o)) ||
-      (st = sqw_check_range(err, "gammadot", o->gammadot, 0, 0, INFINITY, 0)) ||
-      (st = sqw_check_range(err, "T0", o->T0, SQW_T_MIN, 1, SQW_T_MAX, 1)) ||
+  if ((st = sqwi_check_ptr(err, "opts", o)) ||
+      (st = sqwi_check_range(err, "gammadot", o->gammadot, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
+      (st = sqwi_check_range(err, "T0", o->T0, SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED)) ||
       /* a realizable start: Pxx = T + 2dP/3 >= 0, Pyy = Pzz = T - dP/3 >= 0 */
-      (st = sqw_check_range(err, "dP0", o->dP0, -1.5 * o->T0, 1, 3 * o->T0, 1)))
+      (st = sqwi_check_range(err, "dP0", o->dP0, -1.5 * o->T0, SQWI_CLOSED, 3 * o->T0, SQWI_CLOSED)))
     return st;
   double pxx = o->T0 + 2 * o->dP0 / 3, pyy = o->T0 - o->dP0 / 3;
   double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
-  if ((st = sqw_check_range(err, "Pxy0", o->Pxy0, -pxy_max, 1, pxy_max, 1)) ||
-      (st = sqw_check_range(err, "tmax", o->tmax, 0, 0, SQW_TMAX_MAX, 1)) ||
-      (st = sqw_check_range(err, "steady_tol", o->steady_tol, 0, 1, 1, 0)) ||
-      (st = sqw_check_reserved(err, "opts", o->reserved)))
+  if ((st = sqwi_check_range(err, "Pxy0", o->Pxy0, -pxy_max, SQWI_CLOSED, pxy_max, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "tmax", o->tmax, 0, SQWI_OPEN, SQW_TMAX_MAX, SQWI_CLOSED)) ||
+      (st = sqwi_check_range(err, "steady_tol", o->steady_tol, 0, SQWI_CLOSED, 1, SQWI_OPEN)) ||
+      (st = sqwi_check_reserved(err, "opts", o->reserved)))
     return st;
   return SQW_OK;
 }
@@ -114,31 +114,31 @@ SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *o, sqw_error *err) {
 static int check_opts(const sqw_model *m, const sqw_evolve_opts *o, double *T_cold,
                       sqw_error *err) {
   int st;
-  if ((st = sqw_evolve_opts_check(o, err)) || (st = sqw_check_gammadot(err, m, o->gammadot)))
+  if ((st = sqw_evolve_opts_check(o, err)) || (st = sqwi_check_gammadot(err, m, o->gammadot)))
     return st;
   sqw_critical crit;
   *T_cold = SQW_T_MIN;
-  st = sqw_critical_n(m, &crit, NULL);
+  st = sqwi_critical_n(m, &crit, NULL);
   if (st == SQW_OK && isfinite(crit.T_lb)) *T_cold = crit.T_lb;
   else if (st != SQW_OK && st != SQW_ENOSOL)
-    return sqw_fail(err, st, "critical point: %s", sqw_strerror(st));
+    return sqwi_fail(err, st, "critical point: %s", sqw_strerror(st));
   if (!(o->T0 > *T_cold))
-    return sqw_fail_param(err, SQW_EINVAL, "T0", -1, (double)(o->T0),
+    return sqwi_fail_param(err, SQW_EINVAL, "T0", -1, (double)(o->T0),
                     "T0 = %.17g is out of range: need T0 > T_lb = %.17g", o->T0, *T_cold);
   return SQW_OK;
 }
 
-SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
+SQW_API int sqw_evolve_run(const sqw_model *m, const sqw_evolve_opts *o,
                        sqw_evolve_point *pts, size_t cap, size_t *n,
                        sqw_evolve_stop *why, sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "opts", o))) return st;
-  if ((st = sqw_check_ptr(err, "pts", pts))) return st;
-  if ((st = sqw_check_ptr(err, "n", n))) return st;
-  if ((st = sqw_check_ptr(err, "why", why))) return st;
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "opts", o))) return st;
+  if ((st = sqwi_check_ptr(err, "pts", pts))) return st;
+  if ((st = sqwi_check_ptr(err, "n", n))) return st;
+  if ((st = sqwi_check_ptr(err, "why", why))) return st;
   if (cap < 2)
-    return sqw_fail_param(err, SQW_EINVAL, "cap", -1, (double)(cap), "cap = %zu is out of range: need cap >= 2", cap);
+    return sqwi_fail_param(err, SQW_EINVAL, "cap", -1, (double)(cap), "cap = %zu is out of range: need cap >= 2", cap);
   double T_cold = SQW_T_MIN;
   if ((st = check_opts(m, o, &T_cold, err))) return st;
   double tol = o->steady_tol > 0 ? o->steady_tol : DEFAULT_STEADY_TOL;
@@ -154,7 +154,7 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
     gsl_odeiv2_control_free(con);
     gsl_odeiv2_step_free(step);
     free(buf);
-    return sqw_fail(err, SQW_ENOMEM, "evolve: out of memory");
+    return sqwi_fail(err, SQW_ENOMEM, "evolve: out of memory");
   }
   double y[3] = {o->T0, o->dP0, o->Pxy0}, t = 0, h = 1e-3;
   double y_in[3] = {y[0], y[1], y[2]}, t_in = 0; /* the last state inside the range */
@@ -185,10 +185,10 @@ SQW_API int sqw_evolve(const sqw_model *m, const sqw_evolve_opts *o,
   if (st) {
     free(buf);
     if (oc.nevals >= MAX_EVALS) /* the message says how to go on */
-      return sqw_fail(err, st, "evolve: %ld steps, %ld evaluations (the budget) reached only "
+      return sqwi_fail(err, st, "evolve: %ld steps, %ld evaluations (the budget) reached only "
                       "t = %.17g < tmax (T = %.17g, dP = %.17g, Pxy = %.17g: a new start)",
                       steps, oc.nevals, t, y[0], y[1], y[2]);
-    return sqw_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0], sqw_strerror(st));
+    return sqwi_fail(err, st, "evolve at t = %.17g, T = %.17g: %s", t, y[0], sqw_strerror(st));
   }
   /* the end point, the last state inside the accepted range of T (its rates
    * are verified), replacing the last sample if that is where it was */

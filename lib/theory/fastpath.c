@@ -60,10 +60,10 @@
 #define NK 3 /* kernels nu0, nu11, nu12 */
 #define NM 9 /* 3 derivative orders x 3 kernels, moment q = 3 j + k */
 
-struct sqw_fast {
+struct sqwi_fast {
   double lambda, cl, cl2, c1; /* c_lambda^2, c_lambda, end of piece 1 */
-  sqw_chebtab B[3];   /* level 1, per piece, 3 functions */
-  sqw_chebtab M;      /* level 2, 9 functions of log10 T */
+  sqwi_chebtab B[3];   /* level 1, per piece, 3 functions */
+  sqwi_chebtab M;      /* level 2, 9 functions of log10 T */
   long build_evals;
 };
 
@@ -84,13 +84,13 @@ static void powers(double T, double Tp[5]) {
 /* ------------------------------------------------------------------ */
 
 /* c and c_lambda^2 - c^2 at piece variable x. */
-static double piece_c(const sqw_fast *f, int piece, double x,
+static double piece_c(const sqwi_fast *f, int piece, double x,
                       double *cl2mc2) {
   double c;
   switch (piece) {
   case 0:
   case 1:
-    c = sqw_c_near_cl(f->cl, piece == 0 ? -1 : 1, x, cl2mc2);
+    c = sqwi_c_near_cl(f->cl, piece == 0 ? -1 : 1, x, cl2mc2);
     break;
   default:
     c = f->c1 / sqrt(x);
@@ -100,7 +100,7 @@ static double piece_c(const sqw_fast *f, int piece, double x,
 }
 
 typedef struct b_sampler_ctx {
-  const sqw_fast *f;
+  const sqwi_fast *f;
   int piece;
   long nevals;
 } b_sampler_ctx;
@@ -109,9 +109,9 @@ typedef struct b_sampler_ctx {
 static int b_sampler(double x, void *p, double *out) {
   b_sampler_ctx *bc = p;
   double cl2mc2, c = piece_c(bc->f, bc->piece, x, &cl2mc2);
-  sqw_speed s;
-  sqw_speed_init(&s, c, cl2mc2, bc->f->lambda, bc->f->cl2);
-  int st = sqw_inner_nu_all(&s, B_INNER_EPSREL, out, &bc->nevals);
+  sqwi_speed s;
+  sqwi_speed_init(&s, c, cl2mc2, bc->f->lambda, bc->f->cl2);
+  int st = sqwi_inner_nu_all(&s, B_INNER_EPSREL, out, &bc->nevals);
   out[1] *= c * c;
   out[2] *= c * c;
   return st;
@@ -122,7 +122,7 @@ static int b_sampler(double x, void *p, double *out) {
 /* ------------------------------------------------------------------ */
 
 typedef struct moment_ctx {
-  const sqw_fast *f;
+  const sqwi_fast *f;
   int piece, nm, hint;
   double T;
   long nevals;
@@ -131,7 +131,7 @@ typedef struct moment_ctx {
 
 /* The nm moment integrands at integration variable v. */
 static void moment_integrands(moment_ctx *mc, double v, double *out) {
-  const sqw_fast *f = mc->f;
+  const sqwi_fast *f = mc->f;
   double cl2mc2, c, x, jac;
   if (mc->in_c) { /* x from c: c from x would lose digits as c -> 0 */
     c = v;
@@ -145,14 +145,14 @@ static void moment_integrands(moment_ctx *mc, double v, double *out) {
   double c2 = c * c, T = mc->T;
   double w = exp(-c2 / (2 * T)) * jac;
   double fk[NK];
-  if (!(w > 0) || !(c > 0) || sqw_chebtab_eval(&f->B[mc->piece], x, NK, fk, &mc->hint)) {
+  if (!(w > 0) || !(c > 0) || sqwi_chebtab_eval(&f->B[mc->piece], x, NK, fk, &mc->hint)) {
     for (int i = 0; i < mc->nm; i++) out[i] = 0;
     return;
   }
   double c7 = c2 * c2 * c2 * c;
   double base[NK] = {c7 * fk[0], c7 * fk[1] / c2, c7 * fk[2] / c2};
   double P[3];
-  sqw_dT_factors(c2, T, P);
+  sqwi_dT_factors(c2, T, P);
   for (int q = 0; q < mc->nm; q++) out[q] = w * base[q % 3] * P[q / 3];
 }
 
@@ -164,7 +164,7 @@ static void moment_vec(double v, void *p, double *out) {
 static int vquad(moment_ctx *mc, double a, double b, double *sum) {
   double part[NM];
   long n = 0;
-  int st = sqw_quad_vec(moment_vec, mc, mc->nm, a, b, 1, 0, QUAD_EPSREL,
+  int st = sqwi_quad_vec(moment_vec, mc, mc->nm, a, b, 1, 0, QUAD_EPSREL,
                         QUAD_EPSFLOOR, part, &n);
   mc->nevals += n;
   for (int q = 0; q < mc->nm; q++) sum[q] += part[q];
@@ -172,11 +172,11 @@ static int vquad(moment_ctx *mc, double a, double b, double *sum) {
 }
 
 /* The nm = 3 (nderiv + 1) moments at T, by the level-1 integral. */
-static int moments_direct(const sqw_fast *f, double T, int nm, double *sum,
+static int moments_direct(const sqwi_fast *f, double T, int nm, double *sum,
                           long *nevals) {
   moment_ctx mc = {f, 0, nm, -1, T, 0, 1};
   for (int q = 0; q < NM; q++) sum[q] = 0;
-  double cmax = sqrt(SQW_TAIL_C2 * T); /* the plain path's tail cut */
+  double cmax = sqrt(SQWI_TAIL_C2 * T); /* the plain path's tail cut */
   double chalf = 0.5 * f->cl;   /* piece 0 in c below, in x above */
   int st = vquad(&mc, 0, fmin(cmax, chalf), sum);
   if (st == SQW_OK && cmax > chalf) {
@@ -211,7 +211,7 @@ typedef struct grid {
 } grid;
 
 /* Node at v on side 0 (c < c_lambda) or 1 (c > c_lambda). */
-static int grid_node(const sqw_fast *f, int side, double v, int *hint,
+static int grid_node(const sqwi_fast *f, int side, double v, int *hint,
                      double *c2, double base[NK]) {
   double c, jac, x;
   int piece;
@@ -234,7 +234,7 @@ static int grid_node(const sqw_fast *f, int side, double v, int *hint,
     }
   }
   double fk[NK];
-  int st = sqw_chebtab_eval(&f->B[piece], x, NK, fk, &hint[piece]);
+  int st = sqwi_chebtab_eval(&f->B[piece], x, NK, fk, &hint[piece]);
   double cc = c * c, c5 = cc * cc * c, hj = GRID_H * jac;
   *c2 = cc;
   base[0] = hj * c5 * cc * fk[0];
@@ -245,9 +245,9 @@ static int grid_node(const sqw_fast *f, int side, double v, int *hint,
 
 /* Nodes from where the smallest T's Gaussian starts to matter, c = 1e-3
  * sqrt(T_MIN), to where the largest T's ends, c^2 = 140 T_MAX. */
-static int grid_build(const sqw_fast *f, grid *g) {
+static int grid_build(const sqwi_fast *f, grid *g) {
   double vlo[2] = {log(1e-3 * sqrt(SQW_T_MIN) / f->cl) - 1, -GRID_V_EDGE};
-  double vhi[2] = {GRID_V_EDGE, log(sqrt(SQW_TAIL_C2 * SQW_T_MAX) / f->cl) + 1};
+  double vhi[2] = {GRID_V_EDGE, log(sqrt(SQWI_TAIL_C2 * SQW_T_MAX) / f->cl) + 1};
   int n[2], hint[3] = {-1, -1, -1};
   for (int side = 0; side < 2; side++) n[side] = (int)ceil((vhi[side] - vlo[side]) / GRID_H) + 1;
   g->n = n[0] + n[1];
@@ -268,7 +268,7 @@ static void grid_free(grid *g) {
 
 /* All NM moments at T by the trapezoidal rule on the grid. */
 static void grid_moments(const grid *g, double T, double *out) {
-  double lo = 1e-6 * T, hi = SQW_TAIL_C2 * T; /* the c^2 that matter at T */
+  double lo = 1e-6 * T, hi = SQWI_TAIL_C2 * T; /* the c^2 that matter at T */
   int a = 0, b = g->n;
   while (a < b) { /* first node with c^2 >= lo */
     int mid = (a + b) / 2;
@@ -302,11 +302,11 @@ static int m_sampler(double logT, void *p, double *out) {
   return SQW_OK;
 }
 
-int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
-  sqw_fast *f = calloc(1, sizeof *f);
+int sqwi_fast_build(double lambda, sqwi_fast **out, long *nevals) {
+  sqwi_fast *f = calloc(1, sizeof *f);
   if (!f) return SQW_ENOMEM;
   f->lambda = lambda;
-  f->cl2 = sqw_cl2(lambda);
+  f->cl2 = sqwi_cl2(lambda);
   f->cl = sqrt(f->cl2);
   f->c1 = 2 * f->cl + 1;
   int st = SQW_OK;
@@ -332,7 +332,7 @@ int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
       breaks[nb++] = ldexp(ends[piece], -3 * k);
     }
     bc.piece = piece;
-    st = sqw_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
+    st = sqwi_chebtab_build(&f->B[piece], NK, b_sampler, &bc, breaks, nb, B_TOL,
                            B_MIN_NODES, B_MAX_NODES);
   }
   grid g = {0, NULL, NULL};
@@ -341,34 +341,34 @@ int sqw_fast_build(double lambda, sqw_fast **out, long *nevals) {
     double breaks[64];
     int nb = 0;
     for (int i = 0; LOG_TMIN + i * LOG_STEP <= LOG_TMAX; i++) breaks[nb++] = LOG_TMIN + i * LOG_STEP;
-    st = sqw_chebtab_build(&f->M, NM, m_sampler, &g, breaks, nb, M_TOL,
+    st = sqwi_chebtab_build(&f->M, NM, m_sampler, &g, breaks, nb, M_TOL,
                            M_MIN_NODES, M_MAX_NODES);
   }
   grid_free(&g);
   f->build_evals = bc.nevals;
   if (nevals) *nevals += f->build_evals;
   if (st) {
-    sqw_fast_free(f);
+    sqwi_fast_free(f);
     return st;
   }
   *out = f;
   return SQW_OK;
 }
 
-void sqw_fast_free(sqw_fast *f) {
+void sqwi_fast_free(sqwi_fast *f) {
   if (!f) return;
-  for (int i = 0; i < 3; i++) sqw_chebtab_free(&f->B[i]);
-  sqw_chebtab_free(&f->M);
+  for (int i = 0; i < 3; i++) sqwi_chebtab_free(&f->B[i]);
+  sqwi_chebtab_free(&f->M);
   free(f);
 }
 
-int sqw_fast_segments(const sqw_fast *f) {
+int sqwi_fast_segments(const sqwi_fast *f) {
   return f ? f->B[0].nseg + f->B[1].nseg + f->B[2].nseg : 0;
 }
 
-int sqw_fast_moment_segments(const sqw_fast *f) { return f ? f->M.nseg : 0; }
+int sqwi_fast_moment_segments(const sqwi_fast *f) { return f ? f->M.nseg : 0; }
 
-long sqw_fast_build_evals(const sqw_fast *f) { return f ? f->build_evals : 0; }
+long sqwi_fast_build_evals(const sqwi_fast *f) { return f ? f->build_evals : 0; }
 
 /* Moments q = 3 j + k into value, d1, d2 of the three kernels; orders
  * above nderiv were not computed and are NaN. */
@@ -381,20 +381,20 @@ static void unpack_moments(const double *v, int nderiv, sqw_fn3 out[3]) {
 }
 
 /* The level-2 interval of log10 T, or -1 outside [T_MIN, T_MAX]. */
-static int interval_of(const sqw_chebtab *t, double logT) {
+static int interval_of(const sqwi_chebtab *t, double logT) {
   if (!(logT >= LOG_TMIN && logT <= LOG_TMAX)) return -1;
   int i = (int)((logT - LOG_TMIN) / LOG_STEP);
   return i < t->nint ? i : t->nint - 1; /* T = T_MAX ends the last one */
 }
 
-int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
+int sqwi_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
                    long *nevals) {
-  const sqw_fast *f = m->fast;
+  const sqwi_fast *f = m->fast;
   int nm = NK * (nderiv + 1);
   double v[NM] = {0};
   double logT = log10(T);
   int st, i = interval_of(&f->M, logT);
-  if (i >= 0 && sqw_chebtab_eval_in(&f->M, i, logT, nm, v) == SQW_OK) {
+  if (i >= 0 && sqwi_chebtab_eval_in(&f->M, i, logT, nm, v) == SQW_OK) {
     double Tp[5];
     powers(T, Tp);
     for (int q = 0; q < nm; q++) v[q] *= Tp[moment_power(q)];
@@ -406,7 +406,7 @@ int sqw_outer_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 out[3],
   return SQW_OK;
 }
 
-int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
+int sqwi_outer_fast_direct(const sqw_model *m, double T, int nderiv,
                           sqw_fn3 out[3], long *nevals) {
   double v[NM];
   int st = moments_direct(m->fast, T, NK * (nderiv + 1), v, nevals);
@@ -415,8 +415,8 @@ int sqw_outer_fast_direct(const sqw_model *m, double T, int nderiv,
   return SQW_OK;
 }
 
-int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out) {
-  const sqw_chebtab *M = &f->M;
+int sqwi_fast_nu_series(const sqwi_fast *f, const double w[3], sqwi_chebtab *out) {
+  const sqwi_chebtab *M = &f->M;
   memset(out, 0, sizeof *out);
   size_t ncoef = 0;
   for (int k = 0; k < M->nseg; k++) ncoef += (size_t)M->segs[k].len * 2;
@@ -424,7 +424,7 @@ int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out) {
   out->coef = malloc(ncoef * sizeof *out->coef);
   out->start = malloc((size_t)M->nint * sizeof *out->start);
   if (!out->segs || !out->coef || !out->start) {
-    sqw_chebtab_free(out);
+    sqwi_chebtab_free(out);
     return SQW_ENOMEM;
   }
   out->nfunc = 2;
@@ -433,7 +433,7 @@ int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out) {
   memcpy(out->start, M->start, (size_t)M->nint * sizeof *out->start);
   size_t at = 0;
   for (int k = 0; k < M->nseg; k++) {
-    const sqw_cheb_seg *s = &M->segs[k];
+    const sqwi_cheb_seg *s = &M->segs[k];
     const double *c = M->coef + s->offset;
     out->segs[k] = *s;
     out->segs[k].offset = at;
@@ -445,10 +445,10 @@ int sqw_fast_nu_series(const sqw_fast *f, const double w[3], sqw_chebtab *out) {
   return SQW_OK;
 }
 
-int sqw_fast_nu(const sqw_chebtab *nu, double T, sqw_fn3 *out) {
+int sqwi_fast_nu(const sqwi_chebtab *nu, double T, sqw_fn3 *out) {
   double logT = log10(T), v[2];
   int i = interval_of(nu, logT);
-  if (i < 0 || sqw_chebtab_eval_in(nu, i, logT, 2, v)) return SQW_EINVAL;
+  if (i < 0 || sqwi_chebtab_eval_in(nu, i, logT, 2, v)) return SQW_EINVAL;
   double T3 = T * T * T;
   out->value = v[0] * T3 * T;
   out->d1 = v[1] * T3;

@@ -32,12 +32,12 @@
 /* The gap nu - zeta is integrated from T_lb below this relative distance */
 #define NEAR_LB 1e-2
 
-double sqw_critical_F(const sqw_rates *r) {
+double sqwi_critical_F(const sqw_rates *r) {
   double nu = r->nu.value, zeta = r->zeta.value;
   return (nu - 2 * zeta) * zeta * r->nu.d1 + nu * nu * r->zeta.d1;
 }
 
-double sqw_critical_F1(const sqw_rates *r) {
+double sqwi_critical_F1(const sqw_rates *r) {
   double nu = r->nu.value, n1 = r->nu.d1, n2 = r->nu.d2;
   double z = r->zeta.value, z1 = r->zeta.d1, z2 = r->zeta.d2;
   return (n1 - 2 * z1) * z * n1 + (nu - 2 * z) * z1 * n1 +
@@ -51,8 +51,8 @@ static double fn_of(int which, const sqw_rates *r) {
   switch (which) {
   case FN_GAP: return r->nu.value - r->zeta.value;
   case FN_GAP1: return r->nu.d1 - r->zeta.d1;
-  case FN_F: return sqw_critical_F(r);
-  case FN_F1: return sqw_critical_F1(r);
+  case FN_F: return sqwi_critical_F(r);
+  case FN_F1: return sqwi_critical_F1(r);
   case FN_NU: return r->nu.value;
   default: return r->nu.d1;
   }
@@ -68,7 +68,7 @@ static double fn_eval(double T, void *p, int *status) {
   const fn_ctx *c = p;
   sqw_rates r;
   int nd = c->which == FN_F1 ? 2 : 1;
-  int st = sqw_rates_n(c->m, T, nd, &r, c->nevals);
+  int st = sqwi_rates_n(c->m, T, nd, &r, c->nevals);
   if (st) {
     *status = st;
     return 0;
@@ -85,7 +85,7 @@ static int solve(const sqw_model *m, int which, double a, double b,
   double fa = fn_eval(a, &c, &st), fb = fn_eval(b, &c, &st);
   if (st) return st;
   if (fa * fb > 0) return SQW_ENOCONV; /* twin and model disagree */
-  return sqw_brent(fn_eval, &c, a, b, fa, fb, xtol, root);
+  return sqwi_brent(fn_eval, &c, a, b, fa, fb, xtol, root);
 }
 
 /* Roots of f on the grid interval [a, b] (f(a) = fa, f(b) = fb, slopes
@@ -125,7 +125,7 @@ typedef struct grid_pt {
 static int grid_eval(const sqw_model *scan, double T, grid_pt *p,
                      long *nevals) {
   sqw_rates r;
-  int st = sqw_rates_n(scan, T, 2, &r, nevals);
+  int st = sqwi_rates_n(scan, T, 2, &r, nevals);
   if (st) return st;
   p->T = T;
   p->ok = 1;
@@ -138,13 +138,13 @@ static int grid_eval(const sqw_model *scan, double T, grid_pt *p,
 static double gammadot_of(const sqw_rates *r, double gap) {
   double nu = r->nu.value, zeta = r->zeta.value;
   if (!(zeta > 0) || !(gap > 0)) return NAN;
-  return sqrt(sqw_gammadot2(nu, zeta, gap));
+  return sqrt(sqwi_gammadot2(nu, zeta, gap));
 }
 
 /* Drops adjacent fold pairs that are flat to rounding, then names the
  * kinds: F > 0 at SQW_T_MAX and every fold is a simple root of F, so going
  * down in T the first fold is a minimum and the kinds alternate. */
-static void tidy_folds(sqw_landscape *L) {
+static void tidy_folds(sqwi_landscape *L) {
   size_t n = L->nfolds, w = 0;
   sqw_fold *f = L->folds;
   for (size_t i = 0; i < n; i++) {
@@ -160,10 +160,10 @@ static void tidy_folds(sqw_landscape *L) {
     f[i].kind = i % 2 == 0 ? SQW_FOLD_MIN : SQW_FOLD_MAX;
 }
 
-static int add_fold(const sqw_model *m, sqw_landscape *L, size_t *cap,
+static int add_fold(const sqw_model *m, sqwi_landscape *L, size_t *cap,
                     double T, long *nevals) {
   sqw_rates r;
-  int st = sqw_rates_n(m, T, 2, &r, nevals);
+  int st = sqwi_rates_n(m, T, 2, &r, nevals);
   if (st) return st;
   if (L->nfolds == *cap) {
     size_t nc = *cap ? 2 * *cap : 8;
@@ -184,7 +184,7 @@ static int add_fold(const sqw_model *m, sqw_landscape *L, size_t *cap,
 
 /* The whole analysis, sampling with `scan` and solving with `m`. */
 static int analyse(const sqw_model *m, const sqw_model *scan,
-                   sqw_landscape *L, long *nevals) {
+                   sqwi_landscape *L, long *nevals) {
   size_t cap = 0;
   L->nfolds = 0;
   L->folds = NULL;
@@ -196,7 +196,7 @@ static int analyse(const sqw_model *m, const sqw_model *scan,
   if (st) return st;
   {
     sqw_rates r;
-    if ((st = sqw_rates_n(m, SQW_T_MAX, 1, &r, nevals))) return st;
+    if ((st = sqwi_rates_n(m, SQW_T_MAX, 1, &r, nevals))) return st;
     if (!(r.zeta.value > 0)) return SQW_ENOSOL; /* e = 1 */
     if (!(hi.f[FN_GAP] > 0) || !(hi.f[FN_F] > 0)) return SQW_ENOCONV;
     L->G_top = gammadot_of(&r, r.nu.value - r.zeta.value);
@@ -259,7 +259,7 @@ static int analyse(const sqw_model *m, const sqw_model *scan,
     L->G_bottom = INFINITY;
   } else {
     sqw_rates r;
-    if ((st = sqw_rates_n(m, SQW_T_MIN, 1, &r, nevals))) return st;
+    if ((st = sqwi_rates_n(m, SQW_T_MIN, 1, &r, nevals))) return st;
     L->G_bottom = gammadot_of(&r, r.nu.value - r.zeta.value);
     if (!isfinite(L->G_bottom)) return SQW_ENOCONV;
   }
@@ -267,8 +267,8 @@ static int analyse(const sqw_model *m, const sqw_model *scan,
 }
 
 /* The analysis, packed into one block (the model frees it with free()). */
-static sqw_landscape *landscape_new(const sqw_model *m, long *nevals) {
-  sqw_landscape work = {0};
+static sqwi_landscape *landscape_new(const sqw_model *m, long *nevals) {
+  sqwi_landscape work = {0};
   const sqw_model *scan = m;
   sqw_model *twin = NULL;
   if (!m->fast) {
@@ -279,7 +279,7 @@ static sqw_landscape *landscape_new(const sqw_model *m, long *nevals) {
   work.status = analyse(m, scan, &work, nevals);
   sqw_model_free(twin);
   if (work.status) work.nfolds = 0;
-  sqw_landscape *L = malloc(sizeof *L + work.nfolds * sizeof(sqw_fold));
+  sqwi_landscape *L = malloc(sizeof *L + work.nfolds * sizeof(sqw_fold));
   if (L) {
     *L = work;
     L->folds = (sqw_fold *)(L + 1);
@@ -292,18 +292,18 @@ static sqw_landscape *landscape_new(const sqw_model *m, long *nevals) {
 /* Computed once per model on first use and kept: the model stays
  * logically immutable, and concurrent first callers race benignly (the
  * loser frees its copy). */
-int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
+int sqwi_landscape_get(const sqw_model *m, const sqwi_landscape **out,
                       long *nevals) {
   sqw_model *mm = (sqw_model *)m; /* the cache is not part of the value */
-  sqw_landscape *L = atomic_load_explicit(&mm->land, memory_order_acquire);
+  sqwi_landscape *L = atomic_load_explicit(&mm->land, memory_order_acquire);
   if (!L) {
-    sqw_landscape *fresh = landscape_new(m, nevals);
+    sqwi_landscape *fresh = landscape_new(m, nevals);
     if (!fresh) return SQW_ENOMEM;
     if (fresh->status == SQW_ENOMEM) { /* not kept: may pass next time */
       free(fresh);
       return SQW_ENOMEM;
     }
-    sqw_landscape *expected = NULL;
+    sqwi_landscape *expected = NULL;
     if (atomic_compare_exchange_strong_explicit(&mm->land, &expected, fresh,
                                                 memory_order_acq_rel,
                                                 memory_order_acquire))
@@ -317,7 +317,7 @@ int sqw_landscape_get(const sqw_model *m, const sqw_landscape **out,
   return L->status;
 }
 
-size_t sqw_landscape_piece(const sqw_landscape *L, double T) {
+size_t sqwi_landscape_piece(const sqwi_landscape *L, double T) {
   size_t k = 0;
   while (k < L->nfolds && L->folds[k].T > T) k++;
   return k;
@@ -329,12 +329,12 @@ static const double GL_X[4] = {-0.86113631159405257522, -0.33998104358485626480,
 static const double GL_W[4] = {0.34785484513745385737, 0.65214515486254614263,
                                0.65214515486254614263, 0.34785484513745385737};
 
-int sqw_gap_above_lb(const sqw_model *m, const sqw_landscape *L, double s,
+int sqwi_gap_above_lb(const sqw_model *m, const sqwi_landscape *L, double s,
                      double *gap, long *nevals) {
   double sum = 0;
   for (int i = 0; i < 4; i++) {
     sqw_rates r;
-    int st = sqw_rates_n(m, L->T_lb + 0.5 * s * (1 + GL_X[i]), 1, &r, nevals);
+    int st = sqwi_rates_n(m, L->T_lb + 0.5 * s * (1 + GL_X[i]), 1, &r, nevals);
     if (st) return st;
     sum += GL_W[i] * (r.nu.d1 - r.zeta.d1);
   }
@@ -342,14 +342,14 @@ int sqw_gap_above_lb(const sqw_model *m, const sqw_landscape *L, double s,
   return SQW_OK;
 }
 
-int sqw_gap_at(const sqw_model *m, const sqw_landscape *L, double T,
+int sqwi_gap_at(const sqw_model *m, const sqwi_landscape *L, double T,
                const sqw_rates *r, double *gap, long *nevals) {
   if (isfinite(L->T_lb) && T > L->T_lb && T - L->T_lb < NEAR_LB * L->T_lb)
-    return sqw_gap_above_lb(m, L, T - L->T_lb, gap, nevals);
+    return sqwi_gap_above_lb(m, L, T - L->T_lb, gap, nevals);
   *gap = r->nu.value - r->zeta.value;
   return SQW_OK;
 }
 
-int sqw_near_lb(const sqw_landscape *L, double s) {
+int sqwi_near_lb(const sqwi_landscape *L, double s) {
   return isfinite(L->T_lb) && s < NEAR_LB * L->T_lb;
 }

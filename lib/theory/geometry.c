@@ -9,7 +9,7 @@
 
 #include "internal.h"
 
-void sqw_speed_init(sqw_speed *s, double c, double cl2_minus_c2,
+void sqwi_speed_init(sqwi_speed *s, double c, double cl2_minus_c2,
                     double lambda, double cl2) {
   double c2 = c * c;
   s->c = c;
@@ -24,17 +24,17 @@ void sqw_speed_init(sqw_speed *s, double c, double cl2_minus_c2,
   s->grazing = cl2_minus_c2 < 0;
 }
 
-double sqw_chi0_core(const sqw_speed *s, double b) {
+double sqwi_chi0_core(const sqwi_speed *s, double b) {
   double l = s->lambda, N = s->N;
   return M_PI - 2 * asin(b / l) - 2 * asin(b / N) + 2 * asin(b / (N * l));
 }
 
-double sqw_chi0_grazing(const sqw_speed *s, double b) {
+double sqwi_chi0_grazing(const sqwi_speed *s, double b) {
   double l = s->lambda, N = s->N;
   return 2 * asin(b / (N * l)) - 2 * asin(b / l);
 }
 
-double sqw_chi1(const sqw_speed *s, double b) {
+double sqwi_chi1(const sqwi_speed *s, double b) {
   double l2 = s->lambda2, N2 = s->N2, b2 = b * b;
   double cos2_thc = 1 - b2 / N2;
   return -(b * N2 / sqrt(l2 - b2) + b / sqrt(N2 - b2) -
@@ -46,7 +46,7 @@ double sqw_chi1(const sqw_speed *s, double b) {
  * at r = lambda into a line of impact parameter b/N, inelastic hit at
  * r = 1 (normal speed times e, tangential kept), straight line out,
  * refracted again at r = lambda.  chi = pi - (polar angle swept). */
-double sqw_chi_exact(const sqw_speed *s, double b, double e) {
+double sqwi_chi_exact(const sqwi_speed *s, double b, double e) {
   double l = s->lambda, N = s->N;
   double c2 = s->c * s->c;
   double vin2 = c2 + 2.0;                 /* speed^2 inside the well  */

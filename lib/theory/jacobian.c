@@ -54,7 +54,7 @@ static sqw_complex polish(sqw_complex z, double a, double b, double c) {
   return z;
 }
 
-void sqw_stability_from(const sqw_steady *s, const sqw_rates *r,
+void sqwi_stability_from(const sqw_steady *s, const sqw_rates *r,
                         sqw_matrix which, sqw_stability *out) {
   double g = s->gammadot, T = s->T, dP = s->dP, Pxy = s->Pxy;
   double nu = r->nu.value, nuT = r->nu.d1, zeta = r->zeta.value, zetaT = r->zeta.d1;

@@ -21,13 +21,13 @@
 /* c^p d^j/dT^j w(c) for j = 0, 1, 2. */
 static double weight(double c, int p, int j, double T) {
   double c2 = c * c, P[3];
-  sqw_dT_factors(c2, T, P);
+  sqwi_dT_factors(c2, T, P);
   return pow(c, p) * exp(-c2 / (2 * T)) * P[j];
 }
 
 typedef struct outer_ctx {
   const sqw_model *m;
-  sqw_kernel k;
+  sqwi_kernel k;
   int p, j;
   double T;
   int side; /* 0: c = u, 1: c = cl - u^2, 2: c = cl + u^2 */
@@ -42,7 +42,7 @@ static double outer_integrand(double u, void *p) {
   switch (oc->side) {
   case 1:
   case 2:
-    c = sqw_c_near_cl(m->cl, oc->side == 1 ? -1 : 1, u, &cl2mc2);
+    c = sqwi_c_near_cl(m->cl, oc->side == 1 ? -1 : 1, u, &cl2mc2);
     jac = 2 * u;
     break;
   default:
@@ -52,10 +52,10 @@ static double outer_integrand(double u, void *p) {
   if (!(c > 1e-100) || jac == 0) return 0; /* integrand ~ c^3 there */
   double w = weight(c, oc->p, oc->j, oc->T);
   if (w == 0) return 0;
-  sqw_speed s;
-  sqw_speed_init(&s, c, cl2mc2, m->p.lambda, m->cl2);
+  sqwi_speed s;
+  sqwi_speed_init(&s, c, cl2mc2, m->p.lambda, m->cl2);
   double B;
-  int st = sqw_inner_at(&s, oc->k, SQW_INNER_EPSREL, &B, &oc->nevals);
+  int st = sqwi_inner_at(&s, oc->k, SQWI_INNER_EPSREL, &B, &oc->nevals);
   if (st != SQW_OK) {
     oc->status = st;
     return 0;
@@ -64,27 +64,27 @@ static double outer_integrand(double u, void *p) {
 }
 
 /* One moment Int c^p d^j w/dT^j B_k dc over the split range. */
-static int outer_moment(const sqw_model *m, sqw_kernel k, int j, double T,
+static int outer_moment(const sqw_model *m, sqwi_kernel k, int j, double T,
                         double *out, long *nevals) {
-  outer_ctx oc = {m, k, sqw_kernel_cpow(k), j, T, 0, SQW_OK, 0};
-  double cmax = sqrt(SQW_TAIL_C2 * T);
-  sqw_quad_result r;
+  outer_ctx oc = {m, k, sqwi_kernel_cpow(k), j, T, 0, SQW_OK, 0};
+  double cmax = sqrt(SQWI_TAIL_C2 * T);
+  sqwi_quad_result r;
   double total = 0;
   int st;
   if (cmax <= m->cl) {
     oc.side = 0;
-    st = sqw_quad(outer_integrand, &oc, 0, cmax, 0, OUTER_EPSREL,
+    st = sqwi_quad(outer_integrand, &oc, 0, cmax, 0, OUTER_EPSREL,
                   OUTER_EPSFLOOR, &r);
     total = r.value;
   } else {
     /* Both sides together reach the tolerance: each gets half of it. */
     oc.side = 1;
-    st = sqw_quad(outer_integrand, &oc, 0, sqrt(m->cl), 0, OUTER_EPSREL / 2,
+    st = sqwi_quad(outer_integrand, &oc, 0, sqrt(m->cl), 0, OUTER_EPSREL / 2,
                   OUTER_EPSFLOOR, &r);
     double below = r.value, below_abs = r.resabs;
     if (st == SQW_OK) {
       oc.side = 2;
-      st = sqw_quad(outer_integrand, &oc, 0, sqrt(cmax - m->cl),
+      st = sqwi_quad(outer_integrand, &oc, 0, sqrt(cmax - m->cl),
                     OUTER_EPSREL / 2 * fabs(below) + OUTER_EPSFLOOR * below_abs,
                     OUTER_EPSREL / 2, OUTER_EPSFLOOR, &r);
     }
@@ -96,7 +96,7 @@ static int outer_moment(const sqw_model *m, sqw_kernel k, int j, double T,
   return st;
 }
 
-int sqw_outer_plain(const sqw_model *m, sqw_kernel k, double T, int nderiv,
+int sqwi_outer_plain(const sqw_model *m, sqwi_kernel k, double T, int nderiv,
                     sqw_fn3 *out, long *nevals) {
   double v[3] = {NAN, NAN, NAN};
   for (int j = 0; j <= nderiv && j < 3; j++) {

@@ -7,7 +7,7 @@
 
 #include "internal.h"
 
-int sqw_normal(const double *v, size_t n, int zero_ok) {
+int sqwi_normal(const double *v, size_t n, int zero_ok) {
   for (size_t i = 0; i < n; i++) {
     double a = fabs(v[i]);
     if (!isfinite(a) || (a < DBL_MIN && !(zero_ok && a == 0))) return SQW_ERANGE;

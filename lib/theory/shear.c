@@ -19,7 +19,7 @@
 
 typedef struct piece_ctx {
   const sqw_model *m;
-  const sqw_landscape *L;
+  const sqwi_landscape *L;
   double target;
   int in_s; /* unknown is s = T - T_lb */
 } piece_ctx;
@@ -28,10 +28,10 @@ typedef struct piece_ctx {
 static int at_x(const piece_ctx *c, double x, int nderiv, double *T,
                 sqw_rates *r, double *gap) {
   *T = c->in_s ? c->L->T_lb + x : x;
-  int st = sqw_rates_n(c->m, *T, nderiv, r, NULL);
+  int st = sqwi_rates_n(c->m, *T, nderiv, r, NULL);
   if (st) return st;
-  if (c->in_s && sqw_near_lb(c->L, x))
-    return sqw_gap_above_lb(c->m, c->L, x, gap, NULL);
+  if (c->in_s && sqwi_near_lb(c->L, x))
+    return sqwi_gap_above_lb(c->m, c->L, x, gap, NULL);
   *gap = r->nu.value - r->zeta.value;
   return SQW_OK;
 }
@@ -48,7 +48,7 @@ static double piece_fn(double x, void *p, int *status) {
   }
   double nu = r.nu.value, zeta = r.zeta.value;
   if (!(gap > 0) || !(zeta > 0)) return 1e300; /* only at T_lb itself */
-  return sqrt(sqw_gammadot2(nu, zeta, gap)) / c->target - 1;
+  return sqrt(sqwi_gammadot2(nu, zeta, gap)) / c->target - 1;
 }
 
 static int state_at_x(const piece_ctx *c, double x, sqw_steady *out) {
@@ -56,14 +56,14 @@ static int state_at_x(const piece_ctx *c, double x, sqw_steady *out) {
   sqw_rates r;
   int st = at_x(c, x, 1, &T, &r, &gap);
   if (st) return st;
-  if ((st = sqw_state_from_gap(c->m, T, &r, gap, out))) return st;
-  out->piece = (int)sqw_landscape_piece(c->L, T);
+  if ((st = sqwi_state_from_gap(c->m, T, &r, gap, out))) return st;
+  out->piece = (int)sqwi_landscape_piece(c->L, T);
   return SQW_OK;
 }
 
 /* The state on piece j (between fold j-1, or SQW_T_MAX, and fold j, or the
  * bottom), which contains the target strictly inside its range. */
-static int solve_piece(const sqw_model *m, const sqw_landscape *L, size_t j,
+static int solve_piece(const sqw_model *m, const sqwi_landscape *L, size_t j,
                        double target, sqw_steady *out) {
   double T_hot = j == 0 ? SQW_T_MAX : L->folds[j - 1].T;
   double T_cold = j == L->nfolds ? L->T_bottom : L->folds[j].T;
@@ -93,7 +93,7 @@ static int solve_piece(const sqw_model *m, const sqw_landscape *L, size_t j,
     /* the target sits within rounding of a piece end: take that end */
     x = fabs(fa) < fabs(fb) ? a : b;
     if (!(fmin(fabs(fa), fabs(fb)) < 1e-12)) return SQW_ENOCONV;
-  } else if ((st = sqw_brent(piece_fn, &c, a, b, fa, fb, 1e-15, &x))) {
+  } else if ((st = sqwi_brent(piece_fn, &c, a, b, fa, fb, 1e-15, &x))) {
     return st;
   }
   return state_at_x(&c, x, out);
@@ -101,7 +101,7 @@ static int solve_piece(const sqw_model *m, const sqw_landscape *L, size_t j,
 
 /* Every state at gammadot, hottest first, into out[cap]; *n the count
  * (out may be NULL with cap 0).  SQW_ERANGE when cap is too small. */
-static int all_states(const sqw_model *m, const sqw_landscape *L,
+static int all_states(const sqw_model *m, const sqwi_landscape *L,
                       double target, sqw_steady *out, size_t cap,
                       size_t *n) {
   size_t count = 0, nf = L->nfolds;
@@ -110,7 +110,7 @@ static int all_states(const sqw_model *m, const sqw_landscape *L,
     sqw_steady s;
     /* a target at fold j-1: the state there, once, for both pieces */
     if (j > 0 && fabs(L->folds[j - 1].gammadot - target) <= AT_FOLD * target) {
-      if ((st = sqw_steady_n(m, L->folds[j - 1].T, &s, NULL))) return st;
+      if ((st = sqwi_steady_n(m, L->folds[j - 1].T, &s, NULL))) return st;
       if (count < cap) out[count] = s;
       count++;
     }
@@ -129,28 +129,28 @@ static int all_states(const sqw_model *m, const sqw_landscape *L,
   return count > cap ? SQW_ERANGE : SQW_OK;
 }
 
-SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
+SQW_API int sqw_steady_find(const sqw_model *m, double gammadot,
                              sqw_steady *out, size_t cap, size_t *n,
                              sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
-  if ((st = sqw_check_ptr(err, "n", n))) return st;
-  if (cap > 0 && (st = sqw_check_ptr(err, "out", out))) return st;
-  if ((st = sqw_check_gammadot(err, m, gammadot))) return st;
-  const sqw_landscape *L;
-  st = sqw_landscape_get(m, &L, NULL);
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "n", n))) return st;
+  if (cap > 0 && (st = sqwi_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_gammadot(err, m, gammadot))) return st;
+  const sqwi_landscape *L;
+  st = sqwi_landscape_get(m, &L, NULL);
   if (st == SQW_ENOSOL) { /* e = 1: no sheared steady state at all */
     *n = 0;
     return SQW_OK;
   }
-  if (st) return sqw_fail(err, st, "folds of the flow curve: %s", sqw_strerror(st));
+  if (st) return sqwi_fail(err, st, "folds of the flow curve: %s", sqw_strerror(st));
   /* count first, so that nothing is written unless everything fits */
   size_t count;
   sqw_steady buf[16];
   st = all_states(m, L, gammadot, buf, 16, &count);
   if (st == SQW_ERANGE) {
     sqw_steady *big = malloc(count * sizeof *big);
-    if (!big) return sqw_fail(err, SQW_ENOMEM, "shear states: out of memory");
+    if (!big) return sqwi_fail(err, SQW_ENOMEM, "shear states: out of memory");
     size_t again;
     st = all_states(m, L, gammadot, big, count, &again);
     if (st == SQW_OK && count <= cap) memcpy(out, big, count * sizeof *big);
@@ -159,10 +159,10 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
     memcpy(out, buf, count * sizeof *buf);
   }
   if (st)
-    return sqw_fail(err, st, "steady states at gammadot = %.17g: %s",
+    return sqwi_fail(err, st, "steady states at gammadot = %.17g: %s",
                     gammadot, sqw_strerror(st));
   if (count > cap && !(cap == 0 && !out))
-    return sqw_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
+    return sqwi_fail_param(err, SQW_ERANGE, "cap", -1, (double)(cap),
                     "cap = %zu is too small: gammadot = %.17g has %zu steady "
                     "states",
                     cap, gammadot, count);
@@ -170,17 +170,17 @@ SQW_API int sqw_shear_states(const sqw_model *m, double gammadot,
   return SQW_OK;
 }
 
-SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
+SQW_API int sqw_flow_curve_eval(const sqw_model *m, const double *T, size_t n,
                            sqw_steady *out, int *point_status,
                            sqw_error *err) {
   int st;
-  if ((st = sqw_check_ptr(err, "model", m))) return st;
+  if ((st = sqwi_check_ptr(err, "model", m))) return st;
   if (n == 0) return SQW_OK;
-  if ((st = sqw_check_ptr(err, "T", T))) return st;
-  if ((st = sqw_check_ptr(err, "out", out))) return st;
-  if ((st = sqw_check_ptr(err, "point_status", point_status))) return st;
+  if ((st = sqwi_check_ptr(err, "T", T))) return st;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st;
+  if ((st = sqwi_check_ptr(err, "point_status", point_status))) return st;
   for (size_t i = 0; i < n; i++)
-    if ((st = sqw_check_range(err, "T[i]", T[i], SQW_T_MIN, 1, SQW_T_MAX, 1)))
+    if ((st = sqwi_check_range(err, "T[i]", T[i], SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED)))
       return st;
   /* outputs only on success: the points go to scratch first */
   sqw_steady *s = malloc(n * sizeof *s);
@@ -188,16 +188,16 @@ SQW_API int sqw_flow_curve(const sqw_model *m, const double *T, size_t n,
   if (!s || !ps) {
     free(s);
     free(ps);
-    return sqw_fail(err, SQW_ENOMEM, "flow curve: out of memory for %zu points", n);
+    return sqwi_fail(err, SQW_ENOMEM, "flow curve: out of memory for %zu points", n);
   }
   for (size_t i = 0; i < n; i++) {
-    st = sqw_steady_n(m, T[i], &s[i], NULL);
+    st = sqwi_steady_n(m, T[i], &s[i], NULL);
     if (st == SQW_ENOSOL) memset(&s[i], 0, sizeof s[i]);
     ps[i] = st;
     if (st != SQW_OK && st != SQW_ENOSOL) {
       free(s);
       free(ps);
-      return sqw_fail(err, st, "flow curve at T = %.17g: %s", T[i],
+      return sqwi_fail(err, st, "flow curve at T = %.17g: %s", T[i],
                       sqw_strerror(st));
     }
   }

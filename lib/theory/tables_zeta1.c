@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tables_zeta1.c - the zeta1 closed form (docs/physics.md s.3) for the fast
  * path: the same incomplete gamma functions as zeta1.c's
- * sqw_zeta1_closed, which stays the plain path's and this one's oracle,
+ * sqwi_zeta1_closed, which stays the plain path's and this one's oracle,
  * computed together instead of one by one.
  *
  * zeta1 and its T-derivatives are sums of S_n P(n, x) and S_n Q(n, x),
@@ -24,7 +24,7 @@
 static const double inv[64] = {0, R(1), R(2), R(3), R(4), R(5), R(6), R(7),
                                R8(8), R8(16), R8(24), R8(32), R8(40), R8(48), R8(56)};
 
-void sqw_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
+void sqwi_zeta1_fast(const sqw_model *m, double T, int nderiv, sqw_fn3 *out) {
   /* every P, Q up to NMAX, so that a value does not depend on nderiv */
   int nmax = NMAX, nd = nderiv < 0 ? 0 : nderiv > 2 ? 2 : nderiv;
   double x = m->cl2 / (2 * T), ex = exp(-x);

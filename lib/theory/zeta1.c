@@ -62,7 +62,7 @@ static double zeta1_moment(const sqw_model *m, int extra, double T, double x,
   return total;
 }
 
-void sqw_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out) {
+void sqwi_zeta1_closed(const sqw_model *m, double T, sqw_fn3 *out) {
   double T2 = T * T, T3 = T2 * T, T4 = T2 * T2;
   double x = m->cl2 / (2 * T), ex = exp(-x);
   double M0 = zeta1_moment(m, 0, T, x, ex), M2 = zeta1_moment(m, 2, T, x, ex);

@@ -88,7 +88,7 @@ class Model(CHandle):
     @property
     def params(self):
         """The parameters (Params; `lambda_` is the C field `lambda`)."""
-        return self._call(a.lib.sqw_model_params, (), "sqw_params")
+        return self._call(a.lib.sqw_model_params_get, (), "sqw_params")
 
     def integrals(self, T):
         """zeta1, nu0, nu11, nu12 at T, each an Fn3 (value, d1, d2)."""
@@ -105,19 +105,19 @@ class Model(CHandle):
 
     def steady(self, T):
         """The steady state at temperature T (Steady); NoSolution where none."""
-        return self._call(a.lib.sqw_steady_at_T, (_scalar("T", T),), "sqw_steady")
+        return self._call(a.lib.sqw_steady_eval, (_scalar("T", T),), "sqw_steady")
 
     def critical_point(self):
         """The critical point (Critical); fields the header calls NaN-if-none
         (T_lb, T_nu0) are None there."""
-        return self._call(a.lib.sqw_critical_point, (), "sqw_critical")
+        return self._call(a.lib.sqw_critical_find, (), "sqw_critical")
 
     def stability(self, T, matrix=None):
         """Linear stability at T (Stability: M a 3x3 array, eig a complex
         array by decreasing real part); matrix "fixed-shear" or "paper"."""
         # None: the enum's 0, the header's default (ABI policy: 0 is the present behaviour)
         which = 0 if matrix is None else _choice("matrix", matrix, a.types.enums["sqw_matrix"])
-        return self._call(a.lib.sqw_stability_at_T, (_scalar("T", T), which), "sqw_stability")
+        return self._call(a.lib.sqw_stability_eval, (_scalar("T", T), which), "sqw_stability")
 
     def _counted(self, fn, args, item):
         """For the C functions (model, *args, out, cap, n, err) that fail
@@ -149,13 +149,13 @@ class Model(CHandle):
         """Every steady state at shear rate gammadot, hottest first (at most
         one per monotone piece of gammadot(T)): a tuple of Steady, empty
         below the critical shear rate."""
-        return self._counted(a.lib.sqw_shear_states, (_scalar("gammadot", gammadot),),
+        return self._counted(a.lib.sqw_steady_find, (_scalar("gammadot", gammadot),),
                              "sqw_steady")
 
     def folds(self):
         """The folds (extrema) of gammadot(T) on (T_lb, SQW_T_MAX], hottest
         first, kinds alternating from a minimum: a tuple of Fold."""
-        return self._counted(a.lib.sqw_folds, (), "sqw_fold")
+        return self._counted(a.lib.sqw_folds_find, (), "sqw_fold")
 
     def flow_curve(self, T):
         """The flow curve at the temperatures T (any shape, any order), in
@@ -177,7 +177,7 @@ class Model(CHandle):
         status = np.empty(n, np.intc)
         err = a.ffi.new("sqw_error *")
         with self._use() as m:
-            st = a.lib.sqw_flow_curve(
+            st = a.lib.sqw_flow_curve_eval(
                 m, a.ffi.from_buffer("double[]", flat), n,
                 a.ffi.from_buffer("sqw_steady[]", cbuf, require_writable=True),
                 a.ffi.from_buffer("int[]", status, require_writable=True), err)
@@ -213,7 +213,7 @@ class Model(CHandle):
         n = a.ffi.new("size_t *")
         why = a.ffi.new("sqw_evolve_stop *")
         with self._use() as m:
-            st = a.lib.sqw_evolve(m, o, a.ffi.from_buffer("sqw_evolve_point[]", pts,
+            st = a.lib.sqw_evolve_run(m, o, a.ffi.from_buffer("sqw_evolve_point[]", pts,
                                                           require_writable=True),
                                   points, n, why, err)
         if st:

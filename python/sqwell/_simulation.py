@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Simulation: the Pythonic face of sqw_md (sqwell_md.h) and sqw_clusters.
+"""Simulation: the Pythonic face of sqw_md (sqwell_md.h) and sqw_cluster_find.
 
 Every number is the C library's; the loops in Python are the chunks of a
 run (CHUNK_EVENTS) and series(), one sqw_md_sample_next per sample as
@@ -133,7 +133,7 @@ class Simulation(CHandle):
     @staticmethod
     def _clock(md):
         f = a.ffi.new("sqw_md_info *")
-        a.lib.sqw_md_get_info(md, f, a.ffi.NULL)
+        a.lib.sqw_md_info_get(md, f, a.ffi.NULL)
         return f.t
 
     def _budget(self, max_events):
@@ -182,7 +182,7 @@ class Simulation(CHandle):
         err = a.ffi.new("sqw_error *")
         args = (ptr, a.ffi.NULL) if which == "pos" else (a.ffi.NULL, ptr)
         with self._call() as md:
-            self._check(a.lib.sqw_md_get_state(md, *args, err), err)
+            self._check(a.lib.sqw_md_state_get(md, *args, err), err)
         return buf
 
     @property
@@ -198,18 +198,18 @@ class Simulation(CHandle):
     @property
     def info(self):
         """MdInfo (sqw_md_info): n, L, t, shift, gammadot, T0, ..., events."""
-        return self._get(a.lib.sqw_md_get_info, "sqw_md_info")
+        return self._get(a.lib.sqw_md_info_get, "sqw_md_info")
 
     @property
     def energy(self):
         """MdEnergy (sqw_md_energy): K, U, P, dissipated, work, wall_work,
         with K + U - (K0 + U0) = -work - dissipated + wall_work."""
-        return self._get(a.lib.sqw_md_get_energy, "sqw_md_energy")
+        return self._get(a.lib.sqw_md_energy_get, "sqw_md_energy")
 
     def window(self):
         """MdWindow (sqw_md_window): time-weighted averages from the last
         reset_window() (or creation) to the clock; InvalidArgument if empty."""
-        return self._get(a.lib.sqw_md_get_window, "sqw_md_window")
+        return self._get(a.lib.sqw_md_window_get, "sqw_md_window")
 
     def reset_window(self):
         """Starts a new averaging window at the clock."""
@@ -217,11 +217,11 @@ class Simulation(CHandle):
             a.lib.sqw_md_window_reset(md)
 
     def clusters(self, cutoff=None):
-        """Clusters of the state now (sqw_md_clusters: the simulation's
+        """Clusters of the state now (sqw_md_cluster_find: the simulation's
         box, shift and boundary; pairs closer than cutoff, None: the
         library's default, lambda, the paper's criterion)."""
         if cutoff is None:
-            c = 0.0  # sqw_md_clusters: cutoff <= 0 is its default
+            c = 0.0  # sqw_md_cluster_find: cutoff <= 0 is its default
         else:
             c = _args.real("cutoff", cutoff)
             if not c > 0:
@@ -233,7 +233,7 @@ class Simulation(CHandle):
         out = a.ffi.new("sqw_cluster_stats *")
         err = a.ffi.new("sqw_error *")
         with self._call() as md:
-            self._check(a.lib.sqw_md_clusters(md, self._p, c, a.ffi.from_buffer("size_t[]", hist),
+            self._check(a.lib.sqw_md_cluster_find(md, self._p, c, a.ffi.from_buffer("size_t[]", hist),
                                               out, err), err)
         return Clusters(out.n, out.n_clusters, out.largest, out.M2, hist)
 

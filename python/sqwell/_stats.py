@@ -41,7 +41,7 @@ def _raise(st, err):
 def series_stats(x, discard=None):
     """Mean, standard error (blocking, with its own uncertainty), tau_int
     and the plateau verdict of the series x[discard:] (sqw_series_stats_eval).
-    discard None: detected (SQW_SERIES_DETECT, sqw_series_discard).
+    discard None: detected (SQW_SERIES_DETECT, sqw_series_discard_find).
     Returns SeriesStats (sqw_series_stats's fields; `converged` a bool:
     False means `err` is a lower bound, and `n_needed` says how many
     samples would do)."""
@@ -56,16 +56,16 @@ def series_stats(x, discard=None):
 
 def series_discard(x):
     """The number of samples to leave out at the start of x before it is
-    stationary (sqw_series_discard): an int."""
+    stationary (sqw_series_discard_find): an int."""
     arr = _series(x)
     out = a.ffi.new("size_t *")
     err = a.ffi.new("sqw_error *")
-    _raise(a.lib.sqw_series_discard(_ptr(arr), arr.size, out, err), err)
+    _raise(a.lib.sqw_series_discard_find(_ptr(arr), arr.size, out, err), err)
     return int(out[0])
 
 
 def blocking(x):
-    """The blocking curve of x (sqw_series_blocking): two float64 arrays,
+    """The blocking curve of x (sqw_series_blocking_eval): two float64 arrays,
     err[j] the naive error of the means of blocks of 2^j samples and
     err_err[j] its uncertainty, one entry per level with at least 2 blocks."""
     arr = _series(x)
@@ -73,7 +73,7 @@ def blocking(x):
     lev_err = np.zeros(_MAX_LEVELS)
     n = a.ffi.new("size_t *")
     err = a.ffi.new("sqw_error *")
-    _raise(a.lib.sqw_series_blocking(_ptr(arr), arr.size,
+    _raise(a.lib.sqw_series_blocking_eval(_ptr(arr), arr.size,
                                      a.ffi.from_buffer("double[]", lev, require_writable=True),
                                      a.ffi.from_buffer("double[]", lev_err, require_writable=True),
                                      _MAX_LEVELS, n, err), err)

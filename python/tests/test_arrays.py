@@ -16,7 +16,7 @@ def test_flow_curve_shape_dtype_and_pointwise_equality(paper):
     assert fc["T"].dtype == np.float64 and fc["exists"].dtype == np.bool_
     assert fc["stable"].dtype == np.bool_ and fc["branch"].dtype.kind == "i"
     assert (fc["T"] == T).all()
-    for idx in np.ndindex(T.shape):  # the same numbers as one sqw_steady_at_T each
+    for idx in np.ndindex(T.shape):  # the same numbers as one sqw_steady_eval each
         p = fc[idx]
         if p["exists"]:
             s = paper.steady(T[idx])

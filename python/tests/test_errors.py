@@ -157,7 +157,7 @@ def test_status_classes():
 
 
 def test_counted_refetches_when_the_buffer_is_too_small(paper):
-    # the cap rule of sqw_shear_states / sqw_folds (0.2.0): SQW_ERANGE and
+    # the cap rule of sqw_steady_find / sqw_folds_find (0.2.0): SQW_ERANGE and
     # nothing written when cap < count; out NULL with cap 0 counts
     total = 11
     calls = []

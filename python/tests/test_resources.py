@@ -75,7 +75,7 @@ def test_c_calls_release_the_gil(paper):
         while count[0] == 0:
             time.sleep(0.001)
         before = count[0]
-        assert sqwell.lib.sqw_flow_curve(*args) == 0  # ~0.07 s of C
+        assert sqwell.lib.sqw_flow_curve_eval(*args) == 0  # ~0.07 s of C
         during = count[0] - before
         stop.set()
         t.join()
@@ -117,7 +117,7 @@ def test_no_leak_over_1e5_models():
 
 
 def test_flow_curve_costs_one_c_call(paper):
-    # 1e5 points through Model.flow_curve against sqw_flow_curve itself,
+    # 1e5 points through Model.flow_curve against sqw_flow_curve_eval itself,
     # called as a C program would for a new curve (fresh output buffers);
     # CPU time, best of 5 runs interleaved (the machine is shared: one C
     # call varies by +-10% from run to run, min filters that).  The
@@ -129,7 +129,7 @@ def test_flow_curve_costs_one_c_call(paper):
 
     def c_call():
         out, status = np.empty(T.size, dt), np.empty(T.size, np.intc)
-        assert lib.sqw_flow_curve(paper._h, ffi.from_buffer("double[]", T), T.size,
+        assert lib.sqw_flow_curve_eval(paper._h, ffi.from_buffer("double[]", T), T.size,
                                   ffi.from_buffer("sqw_steady[]", out),
                                   ffi.from_buffer("int[]", status), ffi.NULL) == 0
         kept.update(out=out, status=status)

@@ -19,7 +19,7 @@ from conftest import run_cli
 
 
 def test_every_md_function_is_bound():
-    assert "sqw_md_new" in sqwell._api.md_functions and "sqw_clusters" in sqwell._api.md_functions
+    assert "sqw_md_new" in sqwell._api.md_functions and "sqw_cluster_find" in sqwell._api.md_functions
     for name in sqwell._api.md_functions:
         assert callable(getattr(sqwell.lib, name)), name
 

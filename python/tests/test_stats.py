@@ -30,11 +30,11 @@ int main(int argc, char **argv) {
          s.mean, s.err, s.err_err, s.err_naive, s.tau, s.tau_err, s.n_eff, s.converged,
          s.level, s.n_needed);
   size_t dd;
-  st = sqw_series_discard(x, n, &dd, &e);
+  st = sqw_series_discard_find(x, n, &dd, &e);
   printf("discard %d %zu\n", st, st ? 0 : dd);
   double lev[64], lerr[64];
   size_t nl;
-  st = sqw_series_blocking(x, n, lev, lerr, 64, &nl, &e);
+  st = sqw_series_blocking_eval(x, n, lev, lerr, 64, &nl, &e);
   printf("levels %d %zu\n", st, st ? 0 : nl);
   for (size_t j = 0; !st && j < nl; j++) printf("%.17g %.17g\n", lev[j], lerr[j]);
   return 0;

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* test_cluster.c - sqw_clusters on configurations with known clusters,
+/* test_cluster.c - sqw_cluster_find on configurations with known clusters,
  * against an O(n^2) oracle, on bad input, and its cost. */
 #include <gsl/gsl_rng.h>
 #include <math.h>
@@ -15,7 +15,7 @@
 
 static const sqw_cluster_box cube20 = {{20, 20, 20}, 0, 1};
 
-/* Runs sqw_clusters and checks the identities every result must obey:
+/* Runs sqw_cluster_find and checks the identities every result must obey:
  * sizes add up to n (M1 = 1), the histogram matches the labels, M2 and
  * largest agree with the histogram, labels appear in first-index order. */
 static sqw_cluster_stats run(const double *pos, size_t n,
@@ -25,8 +25,8 @@ static sqw_cluster_stats run(const double *pos, size_t n,
   size_t *lab = labels ? labels : malloc((n + 1) * sizeof *lab);
   sqw_cluster_stats s = {0, 0, 0, NAN};
   sqw_error err = {0};
-  int st = sqw_clusters(pos, n, box, cutoff, lab, hist, &s, &err);
-  CHECK(st == SQW_OK, "sqw_clusters: status %d '%s'", st, err.message);
+  int st = sqw_cluster_find(pos, n, box, cutoff, lab, hist, &s, &err);
+  CHECK(st == SQW_OK, "sqw_cluster_find: status %d '%s'", st, err.message);
   size_t m1 = 0, nclu = 0, largest = 0, next = 0;
   double m2 = 0;
   for (size_t k = 0; k <= n; k++) {
@@ -263,38 +263,38 @@ static void bad_input(void) {
   };
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
     sqw_error err = {0};
-    int st = sqw_clusters(p, 2, &cases[c].box, cases[c].rc, lab, hist, &s, &err);
+    int st = sqw_cluster_find(p, 2, &cases[c].box, cases[c].rc, lab, hist, &s, &err);
     CHECK(is_einval(st, &err, cases[c].param), "case %zu: %d '%s'", c, st, err.message);
   }
   sqw_error err = {0};
-  CHECK(is_einval(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos"), "pos");
-  CHECK(is_einval(sqw_clusters(p, 2, NULL, 1.5, lab, hist, &s, &err), &err, "box"), "box");
-  CHECK(is_einval(sqw_clusters(p, 2, &cube20, 1.5, lab, hist, NULL, &err), &err, "out"), "out");
+  CHECK(is_einval(sqw_cluster_find(NULL, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos"), "pos");
+  CHECK(is_einval(sqw_cluster_find(p, 2, NULL, 1.5, lab, hist, &s, &err), &err, "box"), "box");
+  CHECK(is_einval(sqw_cluster_find(p, 2, &cube20, 1.5, lab, hist, NULL, &err), &err, "out"), "out");
   for (int i = 0; i < 6; i++) {
     double q[6] = {1, 1, 1, 2, 1, 1};
     q[i] = i % 2 ? NAN : -INFINITY;
     char want[32];
     snprintf(want, sizeof want, "pos[%d]", i);
-    CHECK(is_einval(sqw_clusters(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
+    CHECK(is_einval(sqw_cluster_find(q, 2, &cube20, 1.5, lab, hist, &s, &err), &err, want),
           "non-finite pos[%d]: '%s'", i, err.message);
   }
   double far[6] = {1, 0x1p50 * 20 * 1.01, 1, 2, 1, 1};
-  CHECK(is_einval(sqw_clusters(far, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos[1]"),
+  CHECK(is_einval(sqw_cluster_find(far, 2, &cube20, 1.5, lab, hist, &s, &err), &err, "pos[1]"),
         "y beyond 2^50 Ly: '%s'", err.message);
-  CHECK(sqw_clusters(NULL, 2, &cube20, 1.5, lab, hist, &s, NULL) == SQW_EINVAL, "NULL err");
+  CHECK(sqw_cluster_find(NULL, 2, &cube20, 1.5, lab, hist, &s, NULL) == SQW_EINVAL, "NULL err");
   CHECK(lab[0] == 77 && lab[1] == 77 && hist[0] == 77 && hist[2] == 77 && s.n == 77 &&
             s.M2 == 77, "outputs written on failure");
   /* labels and size_hist may be NULL */
-  CHECK(sqw_clusters(p, 2, &cube20, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
+  CHECK(sqw_cluster_find(p, 2, &cube20, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
         "NULL labels and size_hist");
   /* a huge box with a tiny cutoff: the grid stays bounded */
   sqw_cluster_box huge = {{1e100, 1e100, 1e100}, 3e99, 1};
-  CHECK(sqw_clusters(p, 2, &huge, 1e-300, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 2,
+  CHECK(sqw_cluster_find(p, 2, &huge, 1e-300, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 2,
         "huge box");
   /* far images, with walls any y: still the same point */
   sqw_cluster_box walls = {{20, 20, 20}, 0, 0};
   double w[6] = {1e300, 1e300, -1e300, 1e300 + 0, 1e300, -1e300};
-  CHECK(sqw_clusters(w, 2, &walls, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
+  CHECK(sqw_cluster_find(w, 2, &walls, 1.5, NULL, NULL, &s, NULL) == SQW_OK && s.n_clusters == 1,
         "far coordinates with walls");
 }
 
@@ -321,7 +321,7 @@ static void ideal_gas_series(void) {
       for (size_t i = 0; i < 3 * n; i++) p[i] = gsl_rng_uniform(r) * L;
       sqw_cluster_box box = {{L, L, L}, 0.3 * L, 1};
       sqw_cluster_stats st;
-      CHECK(sqw_clusters(p, n, &box, rc, NULL, NULL, &st, NULL) == SQW_OK, "ideal gas");
+      CHECK(sqw_cluster_find(p, n, &box, rc, NULL, NULL, &st, NULL) == SQW_OK, "ideal gas");
       double c2 = (st.M2 - 1 - etas[e]) / (etas[e] * etas[e]);
       s += c2, ss += c2 * c2;
     }
@@ -337,7 +337,7 @@ static void ideal_gas_series(void) {
   CHECK(fabs(c2 - 17.0 / 32) < 4 * err && err < 0.1, "c2 = %.3f +- %.3f, want 17/32", c2, err);
 }
 
-/* CPU seconds of sqw_clusters on n random points at phi = 0.01 (cutoff
+/* CPU seconds of sqw_cluster_find on n random points at phi = 0.01 (cutoff
  * 1.5, a Lees-Edwards shift), the best of `reps` runs after one untimed
  * run (the first call pays the page faults of fresh memory); M2 through
  * *M2. */
@@ -353,7 +353,7 @@ static double cpu_time(size_t n, int reps, double *M2) {
     struct timespec t0, t1;
     sqw_cluster_stats s;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t0);
-    int st = sqw_clusters(p, n, &box, 1.5, NULL, NULL, &s, NULL);
+    int st = sqw_cluster_find(p, n, &box, 1.5, NULL, NULL, &s, NULL);
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
     CHECK(st == SQW_OK, "status %d", st);
     *M2 = s.M2;
@@ -380,7 +380,7 @@ static void cost(void) {
             big, small, big / small, M2b);
 }
 
-/* Defined in lib/clusters/cluster.c (not in the API): sqw_clusters with
+/* Defined in lib/clusters/cluster.c (not in the API): sqw_cluster_find with
  * the number of cell look-ups and pair tests it made in *ops. */
 int sqw_clusters_counted(const double *pos, size_t n, const sqw_cluster_box *box,
                          double cutoff, size_t *labels, size_t *size_hist,
@@ -489,8 +489,8 @@ static int all_finite_d(const double *v, size_t n) {
 
 static void hostile_fits(void) {
   sqw_error err;
-  sqw_m2_fit f;
-  sqw_m2_fit_opts o = {.t_c = 0, .t_lo = -INFINITY, .t_hi = INFINITY};
+  sqw_fit_m2_result f;
+  sqw_fit_m2_opts o = {.t_c = 0, .t_lo = -INFINITY, .t_hi = INFINITY};
   const double t5[5] = {0, 1, 2, 3, 4}, big_t[5] = {0, 1e300, 2e300, 3e300, 4e300};
   const double M2a[5] = {1e300, 1e-300, 1, 1, 1}, M2b[5] = {1, 1.1, 1.2, 1.3, 1.4};
   memset(&f, 0x55, sizeof f);
@@ -506,7 +506,7 @@ static void hostile_fits(void) {
   o.fix_alpha1 = 0;
   int st = sqw_fit_m2(edge_t, edge_M2, 5, &o, &f, &err);
   CHECK(st == SQW_ERANGE || (st == SQW_OK && all_finite_d(&f.alpha1, 7)), "edge M2 fit: %d", st);
-  sqw_powerlaw_fit p;
+  sqw_fit_powerlaw_result p;
   double c[6] = {0, 1e308, 5, 3, 2, 1};
   CHECK(is_einval(sqw_fit_powerlaw(c, 6, 1, 5, &p, &err), &err, "counts[1]"), "counts 1e308: %s", err.message);
   c[1] = 1e100, c[2] = 1e-100, c[3] = 1e100;
@@ -531,7 +531,7 @@ typedef struct job { double *p; size_t n; sqw_cluster_box box; size_t *lab; int 
 static void *job_run(void *arg) {
   job *j = arg;
   sqw_cluster_stats s;
-  j->st = sqw_clusters(j->p, j->n, &j->box, 1.5, j->lab, NULL, &s, NULL);
+  j->st = sqw_cluster_find(j->p, j->n, &j->box, 1.5, j->lab, NULL, &s, NULL);
   return NULL;
 }
 
@@ -555,7 +555,7 @@ static void threads(void) {
   size_t *lab = malloc(n * sizeof *lab);
   for (int k = 0; k < NT; k++) {
     sqw_cluster_stats s;
-    int st = sqw_clusters(jobs[k].p, n, &jobs[k].box, 1.5, lab, NULL, &s, NULL);
+    int st = sqw_cluster_find(jobs[k].p, n, &jobs[k].box, 1.5, lab, NULL, &s, NULL);
     CHECK(jobs[k].st == SQW_OK && st == SQW_OK && memcmp(lab, jobs[k].lab, n * sizeof *lab) == 0,
           "thread %d differs from the sequential run", k);
     free(jobs[k].p);
@@ -571,12 +571,12 @@ static void abi_layout(void) {
   const size_t D = 8, R = SQW_RESERVED * 8;
   CHECK(sizeof(sqw_cluster_box) == 4 * D + 8, "box %zu", sizeof(sqw_cluster_box));
   CHECK(sizeof(sqw_cluster_stats) == 4 * D, "stats %zu", sizeof(sqw_cluster_stats));
-  CHECK(sizeof(sqw_m2_fit_opts) == 5 * D + R && offsetof(sqw_m2_fit_opts, reserved) == 5 * D,
-        "m2 opts %zu", sizeof(sqw_m2_fit_opts));
-  CHECK(sizeof(sqw_m2_fit) == 8 * D + R && offsetof(sqw_m2_fit, reserved) == 8 * D,
-        "m2 fit %zu", sizeof(sqw_m2_fit));
-  CHECK(sizeof(sqw_powerlaw_fit) == 8 * D + R && offsetof(sqw_powerlaw_fit, reserved) == 8 * D,
-        "power-law fit %zu", sizeof(sqw_powerlaw_fit));
+  CHECK(sizeof(sqw_fit_m2_opts) == 5 * D + R && offsetof(sqw_fit_m2_opts, reserved) == 5 * D,
+        "m2 opts %zu", sizeof(sqw_fit_m2_opts));
+  CHECK(sizeof(sqw_fit_m2_result) == 8 * D + R && offsetof(sqw_fit_m2_result, reserved) == 8 * D,
+        "m2 fit %zu", sizeof(sqw_fit_m2_result));
+  CHECK(sizeof(sqw_fit_powerlaw_result) == 8 * D + R && offsetof(sqw_fit_powerlaw_result, reserved) == 8 * D,
+        "power-law fit %zu", sizeof(sqw_fit_powerlaw_result));
 }
 
 void suite_cluster(void) {

@@ -113,7 +113,7 @@ static void gelation_tail(void) {
   /* the power-law fit sees the local slope 5/2 - dS/d ln k = 5/2 - 1/(12k),
    * k >= 20: beta between 5/2 - 1/240 and 5/2 */
   for (size_t k = 0; k <= 1000; k++) ck[k] *= 1e15; /* as counts */
-  sqw_powerlaw_fit f;
+  sqw_fit_powerlaw_result f;
   CHECK(sqw_fit_powerlaw(ck, 1001, 20, 1000, &f, NULL) == SQW_OK, "fit");
   if (getenv("SQW_VERBOSE")) fprintf(stderr, "beta at t_g, k in [20, 1000]: %.6f\n", f.beta);
   CHECK(f.beta > 2.5 - 1.0 / 240 && f.beta < 2.5 && f.n_used == 981 && f.n_skipped == 0, "beta at t_g %.6f",
@@ -146,8 +146,8 @@ static void fit_exact(void) {
   /* 1/M2 = alpha1 - alpha2 (t - t_c) at t = 170 ... 200, window [180, 195] */
   double t[61], M2[61];
   for (int i = 0; i < 61; i++) t[i] = 170 + 0.5 * i, M2[i] = 1 / (0.8 - 0.012 * (t[i] - 180));
-  sqw_m2_fit_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 195};
-  sqw_m2_fit f;
+  sqw_fit_m2_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 195};
+  sqw_fit_m2_result f;
   memset(&f, 0xff, sizeof f);
   CHECK(sqw_fit_m2(t, M2, 61, &o, &f, NULL) == SQW_OK && f.n_used == 31, "fit %zu", f.n_used);
   CHECK(f.reserved[0] == 0 && f.reserved[SQW_RESERVED - 1] == 0, "reserved zeroed");
@@ -158,7 +158,7 @@ static void fit_exact(void) {
         f.alpha1_err, f.alpha2_err);
   /* K0 from 1/M2 = 1 - K0 t (fixed intercept) */
   for (int i = 0; i < 61; i++) t[i] = 0.1 * i, M2[i] = 1 / (1 - 0.137 * t[i]);
-  sqw_m2_fit_opts o1 = {.t_hi = 6, .fix_alpha1 = 1, .alpha1_value = 1};
+  sqw_fit_m2_opts o1 = {.t_hi = 6, .fix_alpha1 = 1, .alpha1_value = 1};
   CHECK(sqw_fit_m2(t, M2, 61, &o1, &f, NULL) == SQW_OK && f.n_used == 61, "fixed");
   CHECK_REL(f.K0, 0.137, 1e-14, "K0");
   CHECK(f.alpha1 == 1 && f.alpha1_err == 0 && f.cov == 0, "fixed alpha1");
@@ -166,7 +166,7 @@ static void fit_exact(void) {
   double n[11] = {0};
   for (int k = 1; k <= 10; k++) n[k] = 1e5 * pow(k, -2.67);
   n[4] = n[7] = 0;
-  sqw_powerlaw_fit p;
+  sqw_fit_powerlaw_result p;
   memset(&p, 0xff, sizeof p);
   CHECK(sqw_fit_powerlaw(n, 11, 1, 10, &p, NULL) == SQW_OK, "power law");
   CHECK(p.reserved[0] == 0 && p.reserved[SQW_RESERVED - 1] == 0, "reserved zeroed");
@@ -193,14 +193,14 @@ static void fit_noisy(void) {
       t[i] = 180 + 0.3 * i;
       M2[i] = 1 / (0.8 - 0.012 * (t[i] - 180) + gsl_ran_gaussian(r, 0.005));
     }
-    sqw_m2_fit_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 200};
-    sqw_m2_fit f;
+    sqw_fit_m2_opts o = {.t_c = 180, .t_lo = 180, .t_hi = 200};
+    sqw_fit_m2_result f;
     CHECK(sqw_fit_m2(t, M2, 50, &o, &f, NULL) == SQW_OK, "noisy M2 fit");
     double pa = (f.alpha2 - 0.012) / f.alpha2_err;
     sa += pa, saa += pa * pa;
     double n[11] = {0};
     for (int k = 1; k <= 10; k++) n[k] = gsl_ran_poisson(r, 1e5 * pow(k, -2.67));
-    sqw_powerlaw_fit p;
+    sqw_fit_powerlaw_result p;
     CHECK(sqw_fit_powerlaw(n, 11, 1, 10, &p, NULL) == SQW_OK, "noisy power law");
     double pb = (p.beta - 2.67) / p.beta_err;
     sb += pb, sbb += pb * pb, schi += p.chi2_dof;
@@ -263,8 +263,8 @@ static void bad_input(void) {
   CHECK(M2 == 7 && tg == 7, "M2 written on failure");
 
   double t[4] = {0, 1, 2, 3}, m2[4] = {1, 1.1, 1.2, 1.3};
-  sqw_m2_fit f = {.alpha1 = 7};
-  sqw_m2_fit_opts o = {.t_hi = 3};
+  sqw_fit_m2_result f = {.alpha1 = 7};
+  sqw_fit_m2_opts o = {.t_hi = 3};
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, NULL, &f, &e), SQW_EINVAL, &e, "opts"), "%s", e.message);
   o.t_lo = 2.5;
   CHECK(cluster_status_is(sqw_fit_m2(t, m2, 4, &o, &f, &e), SQW_EINVAL, &e, "t_lo"), "%s", e.message);
@@ -288,7 +288,7 @@ static void bad_input(void) {
   CHECK(f.alpha1 == 7, "fit written on failure");
 
   double n[6] = {0, 10, 0, 3, 0, 0};
-  sqw_powerlaw_fit p = {.beta = 7};
+  sqw_fit_powerlaw_result p = {.beta = 7};
   CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 1, 5, &p, &e), SQW_EINVAL, &e, "non-empty"), "%s", e.message);
   CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 0, 5, &p, &e), SQW_EINVAL, &e, "kmin"), "%s", e.message);
   CHECK(cluster_status_is(sqw_fit_powerlaw(n, 6, 1, 6, &p, &e), SQW_EINVAL, &e, "kmax"), "%s", e.message);

@@ -29,7 +29,7 @@ static void ml_exact(void) {
   const double betas[] = {2.67, 0, -1.3, 6};
   for (int q = 0; q < 4; q++) {
     for (int k = 1; k <= 12; k++) n[k] = 1e5 * pow(k, -betas[q]);
-    sqw_powerlaw_fit p;
+    sqw_fit_powerlaw_result p;
     memset(&p, 0xff, sizeof p);
     CHECK(sqw_fit_powerlaw_ml(n, 13, 1, 12, &p, NULL) == SQW_OK, "exact beta %g", betas[q]);
     CHECK(fabs(p.beta - betas[q]) < 1e-12, "beta %.15g want %g", p.beta, betas[q]);
@@ -41,7 +41,7 @@ static void ml_exact(void) {
   /* the errors: the inverse of the finite-difference Hessian of ln L */
   for (int k = 1; k <= 10; k++) n[k] = floor(300 * pow(k, -2.67) + 0.5);
   n[9] = 0;
-  sqw_powerlaw_fit p;
+  sqw_fit_powerlaw_result p;
   CHECK_OK(sqw_fit_powerlaw_ml(n, 11, 1, 10, &p, NULL));
   double a = p.ln_amp, b = p.beta, h = 1e-4;
   double haa = (loglik(n, 1, 10, a + h, b) - 2 * loglik(n, 1, 10, a, b) + loglik(n, 1, 10, a - h, b)) / (h * h);
@@ -73,7 +73,7 @@ static void ml_poisson(void) {
     for (long s = 0; s < sets; s++) {
       double n[11] = {0};
       for (int k = 1; k <= 10; k++) n[k] = gsl_ran_poisson(r, n1s[q] * pow(k, -beta0));
-      sqw_powerlaw_fit p, o;
+      sqw_fit_powerlaw_result p, o;
       if (sqw_fit_powerlaw_ml(n, 11, 1, 10, &p, NULL) != SQW_OK) { bad++; continue; }
       double d = p.beta - beta0, pull = d / p.beta_err;
       sb += d, sbb += d * d, sp += pull, spp += pull * pull, serr += p.beta_err,
@@ -140,7 +140,7 @@ static void ml_borel(void) {
     CHECK(fabs(slope[k] + k * (lc[1] - lc[0]) / (2 * h)) < 1e-6, "local slope at k = %d", k);
   }
   double slope1 = slope[1], slope10 = slope[10];
-  sqw_powerlaw_fit p, o;
+  sqw_fit_powerlaw_result p, o;
   CHECK_OK(sqw_fit_powerlaw_ml(n, 11, 1, 10, &p, NULL));
   CHECK_OK(sqw_fit_powerlaw(n, 11, 1, 10, &o, NULL));
   if (getenv("SQW_VERBOSE"))
@@ -156,7 +156,7 @@ static void ml_borel(void) {
 
 static void ml_bad_input(void) {
   double n[8] = {0, 5, 3, 0, 1, 0, 0, 0};
-  sqw_powerlaw_fit p = {.beta = 7};
+  sqw_fit_powerlaw_result p = {.beta = 7};
   sqw_error e = {0};
   CHECK(sqw_fit_powerlaw_ml(n, 8, 1, 2, &p, &e) == SQW_EINVAL && strstr(e.message, "kmax"),
         "two bins: %s", e.message);

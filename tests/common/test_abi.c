@@ -62,9 +62,9 @@ static void reserved_entries(void) {
   sqw_evolve_point pts[4];
   size_t n;
   sqw_evolve_stop why;
-  CHECK(sqw_evolve(m, &o, pts, 4, &n, &why, &err) == SQW_OK, "evolve with zero reserved");
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &n, &why, &err) == SQW_OK, "evolve with zero reserved");
   o.reserved[3] = 1e-300;
-  CHECK(sqw_evolve(m, &o, pts, 4, &n, &why, &err) == SQW_EINVAL &&
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &n, &why, &err) == SQW_EINVAL &&
             strstr(err.message, "opts.reserved[3]"),
         "evolve nonzero reserved: %s", err.message);
   /* results: reserved zero whatever was there */
@@ -78,10 +78,10 @@ static void reserved_entries(void) {
   memset(f, 0xff, sizeof f);
   memset(&st, 0xff, sizeof st);
   memset(&b, 0xff, sizeof b);
-  CHECK_OK(sqw_shear_states(m, 0.03, s, 2, &n, NULL));
-  CHECK_OK(sqw_critical_point(m, &c, NULL));
-  CHECK_OK(sqw_folds(m, f, 1, &n, NULL));
-  CHECK_OK(sqw_stability_at_T(m, 1, SQW_MATRIX_PAPER, &st, NULL));
+  CHECK_OK(sqw_steady_find(m, 0.03, s, 2, &n, NULL));
+  CHECK_OK(sqw_critical_find(m, &c, NULL));
+  CHECK_OK(sqw_folds_find(m, f, 1, &n, NULL));
+  CHECK_OK(sqw_stability_eval(m, 1, SQW_MATRIX_PAPER, &st, NULL));
   CHECK_OK(sqw_bagnold_eval(m, 0.03, &b, NULL));
   CHECK(reserved_zero(s[0].reserved) && reserved_zero(s[1].reserved), "steady reserved");
   CHECK(reserved_zero(c.reserved) && reserved_zero(f[0].reserved), "critical, fold reserved");

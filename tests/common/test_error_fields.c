@@ -69,7 +69,7 @@ void suite_error_fields(void) {
   sqw_params_default(&p);
   CHECK(sqw_model_new(&p, &m, NULL) == SQW_OK, "default model");
   sqw_steady s;
-  int st = sqw_steady_at_T(m, 1e-9, &s, &err); /* below SQW_T_MIN: names T */
+  int st = sqw_steady_eval(m, 1e-9, &s, &err); /* below SQW_T_MIN: names T */
   CHECK(st == SQW_EINVAL && strcmp(err.param, "T") == 0 && err.value == 1e-9 &&
             err.lo == SQW_T_MIN,
         "steady T 1e-9: status %d param '%s'", st, err.param);

@@ -60,7 +60,7 @@ static void bad_temperatures(void) {
   for (int i = 0; i < 6; i++) {
     CHECK_EINVAL(sqw_integrals_eval(m, bad_T[i], &I, &err_), "T");
     CHECK_EINVAL(sqw_rates_eval(m, bad_T[i], &r, &err_), "T");
-    CHECK_EINVAL(sqw_zeta1_quadrature(m, bad_T[i], &f, &err_), "T");
+    CHECK_EINVAL(sqwi_zeta1_quadrature(m, bad_T[i], &f, &err_), "T");
     CHECK_EINVAL(sqw_bagnold_eval(m, bad_T[i], &b, &err_), "gammadot");
   }
   CHECK_EINVAL(sqw_integrals_eval(NULL, 1, &I, &err_), "model");
@@ -68,7 +68,7 @@ static void bad_temperatures(void) {
   CHECK_EINVAL(sqw_rates_eval(NULL, 1, &r, &err_), "model");
   CHECK_EINVAL(sqw_rates_eval(m, 1, NULL, &err_), "out");
   CHECK_EINVAL(sqw_bagnold_eval(NULL, 1, &b, &err_), "model");
-  CHECK_EINVAL(sqw_model_params(NULL, &p, &err_), "model");
+  CHECK_EINVAL(sqw_model_params_get(NULL, &p, &err_), "model");
   sqw_model_free(m);
 }
 

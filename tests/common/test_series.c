@@ -79,7 +79,7 @@ static int cmp_double(const void *a, const void *b) {
 static double old_rule(const double *x, size_t n) {
   double e[64], ee[64], best = 0;
   size_t L = 0;
-  if (sqw_series_blocking(x, n, e, ee, 64, &L, NULL)) return NAN;
+  if (sqw_series_blocking_eval(x, n, e, ee, 64, &L, NULL)) return NAN;
   for (size_t l = 0; l < L && (n >> l) >= 16; l++)
     if (e[l] > best) best = e[l];
   return best;
@@ -246,7 +246,7 @@ static void blocking_curve(void) {
   ar1(&r, a, x, n);
   double e[64], ee[64];
   size_t L = 0;
-  CHECK_OK(sqw_series_blocking(x, n, e, ee, 64, &L, NULL));
+  CHECK_OK(sqw_series_blocking_eval(x, n, e, ee, 64, &L, NULL));
   CHECK(L == lg, "levels %zu: blocks of 2^0 ... 2^%u leave >= 2 blocks", L, lg - 1);
   double worst = 0;
   for (size_t j = 0; j < L; j++) {
@@ -270,7 +270,7 @@ static void blocking_curve(void) {
   CHECK_REL(st.err_naive, e[0], 1e-12, "level 0 is the naive error");
   CHECK_REL(st.n_eff, (double)n / (2 * st.tau), 1e-14, "n_eff");
   /* fewer levels asked: that many written */
-  CHECK_OK(sqw_series_blocking(x, n, e, ee, 3, &L, NULL));
+  CHECK_OK(sqw_series_blocking_eval(x, n, e, ee, 3, &L, NULL));
   CHECK(L == 3, "cap 3: %zu levels", L);
   free(x);
 }
@@ -299,7 +299,7 @@ static void discard_detection(void) {
     ar1(&r, a, x, n);
     for (size_t i = 0; i < n; i++) x[i] += A * exp(-(double)i / T);
     size_t d = 0;
-    CHECK_OK(sqw_series_discard(x, n, &d, NULL));
+    CHECK_OK(sqw_series_discard_find(x, n, &d, NULL));
     below += (double)d < lo, above += (double)d > hi;
     dsum += (double)d;
     if (d < dmin) dmin = d;
@@ -313,7 +313,7 @@ static void discard_detection(void) {
     if (st.converged) conv++, cov += fabs(st.mean - bias) <= st.err;
     /* stationary: the same noise without the transient */
     for (size_t i = 0; i < n; i++) x[i] -= A * exp(-(double)i / T);
-    CHECK_OK(sqw_series_discard(x, n, &d, NULL));
+    CHECK_OK(sqw_series_discard_find(x, n, &d, NULL));
     ssum += (double)d;
     if (d > dmax_stat) dmax_stat = d;
     stat_big += d > n / 8;
@@ -345,7 +345,7 @@ static void edges(void) {
         "constant: mean %g err %g tau %g n_eff %g converged %d", st.mean, st.err, st.tau,
         st.n_eff, st.converged);
   size_t d = 99;
-  CHECK(sqw_series_discard(c, 100, &d, NULL) == SQW_OK && d == 0, "constant: discard %zu", d);
+  CHECK(sqw_series_discard_find(c, 100, &d, NULL) == SQW_OK && d == 0, "constant: discard %zu", d);
   /* two samples: the smallest series; a mean and a finite error */
   double two[2] = {1, 2};
   CHECK(sqw_series_stats_eval(two, 2, 0, &st, NULL) == SQW_OK && st.mean == 1.5 &&
@@ -365,11 +365,11 @@ static void edges(void) {
     sqw_error e = {0};
     CHECK(sqw_series_stats_eval(x, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "stats non-finite: %s", e.message);
-    CHECK(sqw_series_discard(x, 16, &d, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
+    CHECK(sqw_series_discard_find(x, 16, &d, &e) == SQW_EINVAL && strstr(e.message, "x[5]"),
           "discard non-finite: %s", e.message);
     size_t L;
     double el[8], eel[8];
-    CHECK(sqw_series_blocking(x, 16, el, eel, 8, &L, &e) == SQW_EINVAL &&
+    CHECK(sqw_series_blocking_eval(x, 16, el, eel, 8, &L, &e) == SQW_EINVAL &&
               strstr(e.message, "x[5]"),
           "blocking non-finite: %s", e.message);
     /* a non-finite sample in the discarded part is still an error */
@@ -397,18 +397,18 @@ static void edges(void) {
   CHECK(sqw_series_stats_eval(x, 3, SQW_SERIES_DETECT, &st, &e) == SQW_EINVAL &&
             strstr(e.message, "n = 3"),
         "detect on 3: %s", e.message);
-  CHECK(sqw_series_discard(x, 3, &d, &e) == SQW_EINVAL && strstr(e.message, "n = 3"),
+  CHECK(sqw_series_discard_find(x, 3, &d, &e) == SQW_EINVAL && strstr(e.message, "n = 3"),
         "discard on 3: %s", e.message);
   CHECK(sqw_series_stats_eval(NULL, 16, 0, &st, &e) == SQW_EINVAL && strstr(e.message, "x"),
         "NULL x: %s", e.message);
   CHECK(sqw_series_stats_eval(x, 16, 0, NULL, &e) == SQW_EINVAL && strstr(e.message, "out"),
         "NULL out: %s", e.message);
-  CHECK(sqw_series_discard(x, 16, NULL, &e) == SQW_EINVAL && strstr(e.message, "discard"),
+  CHECK(sqw_series_discard_find(x, 16, NULL, &e) == SQW_EINVAL && strstr(e.message, "discard"),
         "NULL discard: %s", e.message);
   size_t L = 7;
-  CHECK(sqw_series_blocking(x, 16, NULL, NULL, 0, &L, NULL) == SQW_OK && L == 0,
+  CHECK(sqw_series_blocking_eval(x, 16, NULL, NULL, 0, &L, NULL) == SQW_OK && L == 0,
         "cap 0: %zu levels", L);
-  CHECK(sqw_series_blocking(x, 16, NULL, NULL, 4, &L, &e) == SQW_EINVAL &&
+  CHECK(sqw_series_blocking_eval(x, 16, NULL, NULL, 4, &L, &e) == SQW_EINVAL &&
             strstr(e.message, "err_level"),
         "NULL err_level: %s", e.message);
   /* the discard given is honoured: the mean of the rest */
@@ -435,7 +435,7 @@ static void verdict_rules(void) {
     if (sqw_series_stats_eval(x, N, 0, &s, NULL) == SQW_OK) conv30 += s.converged;
     ar1(&r, ar1_a(3.0), x, N);
     size_t L = 0;
-    if (sqw_series_stats_eval(x, N, 0, &s, NULL) || sqw_series_blocking(x, N, e, ee, 32, &L, NULL))
+    if (sqw_series_stats_eval(x, N, 0, &s, NULL) || sqw_series_blocking_eval(x, N, e, ee, 32, &L, NULL))
       continue;
     if (!s.converged) continue;
     nconv++;
@@ -462,10 +462,10 @@ static void tiny_scale(void) {
   size_t La = 0, Lb = 0, da = 0, db = 0;
   CHECK(sqw_series_stats_eval(x, N, 0, &a, NULL) == SQW_OK &&
             sqw_series_stats_eval(y, N, 0, &b, NULL) == SQW_OK &&
-            sqw_series_blocking(x, N, e1, ee1, 32, &La, NULL) == SQW_OK &&
-            sqw_series_blocking(y, N, e2, ee2, 32, &Lb, NULL) == SQW_OK &&
-            sqw_series_discard(x, N, &da, NULL) == SQW_OK &&
-            sqw_series_discard(y, N, &db, NULL) == SQW_OK,
+            sqw_series_blocking_eval(x, N, e1, ee1, 32, &La, NULL) == SQW_OK &&
+            sqw_series_blocking_eval(y, N, e2, ee2, 32, &Lb, NULL) == SQW_OK &&
+            sqw_series_discard_find(x, N, &da, NULL) == SQW_OK &&
+            sqw_series_discard_find(y, N, &db, NULL) == SQW_OK,
         "tiny series: status");
   CHECK(b.err > 0 && b.err == a.err * k && b.mean == a.mean * k && b.tau == a.tau &&
             b.converged == a.converged && b.level == a.level && da == db,

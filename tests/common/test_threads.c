@@ -34,13 +34,13 @@ static void work(job *j) {
   int st[NPTS];
   memset(out, 0, sizeof out);
   for (int i = 0; i < NPTS; i++) T[i] = T_of((i + 37 * j->seed) % NPTS);
-  j->ok = sqw_flow_curve(j->m, T, NPTS, out, st, NULL) == SQW_OK;
+  j->ok = sqw_flow_curve_eval(j->m, T, NPTS, out, st, NULL) == SQW_OK;
   for (int i = 0; i < NPTS; i++) {
     j->flow[(i + 37 * j->seed) % NPTS] = out[i];
     j->status[(i + 37 * j->seed) % NPTS] = st[i];
   }
-  j->ok &= sqw_critical_point(j->m, &j->crit, NULL) == SQW_OK;
-  j->ok &= sqw_shear_states(j->m, 0.04, j->shear, 2, &j->nshear, NULL) == SQW_OK;
+  j->ok &= sqw_critical_find(j->m, &j->crit, NULL) == SQW_OK;
+  j->ok &= sqw_steady_find(j->m, 0.04, j->shear, 2, &j->nshear, NULL) == SQW_OK;
 }
 
 static void *thread_main(void *p) {
@@ -103,12 +103,12 @@ static void *small_stack_work(void *p) {
   sqw_steady s[2];
   size_t n;
   *ok &= sqw_rates_eval(pl, 0.05, &r, NULL) == SQW_OK;
-  *ok &= sqw_critical_point(f, &c, NULL) == SQW_OK;
-  *ok &= sqw_shear_states(f, 7000, s, 2, &n, NULL) == SQW_OK && n == 2;
+  *ok &= sqw_critical_find(f, &c, NULL) == SQW_OK;
+  *ok &= sqw_steady_find(f, 7000, s, 2, &n, NULL) == SQW_OK && n == 2;
   sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .tmax = 1e3};
   sqw_evolve_point pts[8];
   sqw_evolve_stop why;
-  *ok &= sqw_evolve(f, &o, pts, 8, &n, &why, NULL) == SQW_OK;
+  *ok &= sqw_evolve_run(f, &o, pts, 8, &n, &why, NULL) == SQW_OK;
   sqw_model_free(f);
   sqw_model_free(pl);
   return NULL;

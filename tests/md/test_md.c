@@ -44,7 +44,7 @@ static int run(sqw_md *md, double t) {
 
 static uint64_t all_events(const sqw_md *md) {
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   uint64_t s = 0;
   for (int k = 0; k < SQW_MD_EV_STALE; k++) s += f.events[k];
   return s;
@@ -60,18 +60,18 @@ static void conservation(void) {
   sqw_md *md = make(&p);
   if (!md) return;
   sqw_md_energy E0, E;
-  sqw_md_get_energy(md, &E0, NULL);
+  sqw_md_energy_get(md, &E0, NULL);
   double worst = 0, pmax = 0;
   uint64_t n = 0, want = (uint64_t)(1e6 * fmin(md_test_scale(), 1));
   for (int s = 1; s <= 100 && n < want; s++) {
     if (run(md, 15.0 * s)) break;
-    sqw_md_get_energy(md, &E, NULL);
+    sqw_md_energy_get(md, &E, NULL);
     worst = fmax(worst, fabs((E.K + E.U) - (E0.K + E0.U)) / E0.K);
     for (int d = 0; d < 3; d++) pmax = fmax(pmax, fabs(E.P[d]));
     n = all_events(md);
   }
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   CHECK(n >= want, "only %llu events", (unsigned long long)n);
   CHECK(f.events[SQW_MD_EV_ENTRY] > 1000 && f.events[SQW_MD_EV_BOUNCE] > 1000,
         "the well was exercised: %llu entries, %llu bounces",
@@ -97,11 +97,11 @@ static void energy_balance(sqw_md_boundary bc) {
   sqw_md *md = make(&p);
   if (!md) return;
   sqw_md_energy E0, E;
-  sqw_md_get_energy(md, &E0, NULL);
+  sqw_md_energy_get(md, &E0, NULL);
   double worst = 0;
   for (int s = 1; s <= 20; s++) {
     if (run(md, 5.0 * s)) break;
-    sqw_md_get_energy(md, &E, NULL);
+    sqw_md_energy_get(md, &E, NULL);
     double lhs = (E.K + E.U) - (E0.K + E0.U) - E.wall_work;
     double rhs = -E.work - E.dissipated;
     worst = fmax(worst, fabs(lhs - rhs) / (fabs(E.work) + E.dissipated));
@@ -122,7 +122,7 @@ static void energy_balance(sqw_md_boundary bc) {
 static void audit(const sqw_md *md, const char *what) {
   size_t n = md->n, bad_cap = 0, overlaps = 0, inside = 0;
   double *x = malloc(3 * n * sizeof *x);
-  sqw_md_get_state(md, x, NULL, NULL);
+  sqw_md_state_get(md, x, NULL, NULL);
   double L = md->L, D = md->D;
   for (size_t i = 0; i < n; i++)
     for (size_t k = i + 1; k < n; k++) {
@@ -200,9 +200,9 @@ static void le_crossing(void) {
   double L = md->L, t = 3 * L / v0[1] + 0.1; /* three upward crossings */
   if (run(md, t)) return;
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   double x[3 * 4], v[3 * 4];
-  sqw_md_get_state(md, x, v, NULL);
+  sqw_md_state_get(md, x, v, NULL);
   int k = (int)floor((r0[1] + v0[1] * t + L / 2) / L);
   double gL = p.gammadot * L;
   double xe = fmod(r0[0] + (v0[0] - k * gL) * t, L);
@@ -229,7 +229,7 @@ static void determinism(void) {
     sqw_md *md = make(&p);
     s[j] = calloc(6 * md->n, sizeof(double));
     run(md, 30);
-    sqw_md_get_state(md, s[j], s[j] + 3 * md->n, NULL);
+    sqw_md_state_get(md, s[j], s[j] + 3 * md->n, NULL);
     sqw_md_free(md);
   }
   CHECK(memcmp(s[0], s[1], 6 * 108 * sizeof(double)) == 0, "same seed differs");
@@ -253,9 +253,9 @@ static void cell_size(void) {
     sqw_md *md = make(&p);
     s[j] = calloc(3 * md->n, sizeof(double));
     run(md, 4);
-    sqw_md_get_state(md, s[j], NULL, NULL);
+    sqw_md_state_get(md, s[j], NULL, NULL);
     sqw_md_info f;
-    sqw_md_get_info(md, &f, NULL);
+    sqw_md_info_get(md, &f, NULL);
     memcpy(ev[j], f.events, sizeof ev[j]);
     nc[j] = f.ncell;
     L = f.L;
@@ -318,7 +318,7 @@ static void errors(void) {
   CHECK(sqw_md_advance(md, INFINITY, 500, &err) == SQW_OK, "by a number of events");
   sqw_md_window w;
   sqw_md_window_reset(md);
-  CHECK(sqw_md_get_window(md, &w, &err) == SQW_EINVAL, "empty window");
+  CHECK(sqw_md_window_get(md, &w, &err) == SQW_EINVAL, "empty window");
   /* an overlap planted by hand is reported, not followed */
   md_part *a = &md->part[0], *b = &md->part[1];
   for (int d = 0; d < 3; d++) b->r[d] = a->r[d] + a->v[d] * (md->now - a->t) + 0.3 * (d == 0),
@@ -352,7 +352,7 @@ static void *tmain(void *v) {
   sqw_md *md = NULL;
   j->st = sqw_md_new(&j->p, &md, NULL);
   if (!j->st) j->st = sqw_md_advance(md, 20, MD_TEST_BUDGET, NULL);
-  if (!j->st) sqw_md_get_state(md, j->x, j->x + 3 * 108, NULL);
+  if (!j->st) sqw_md_state_get(md, j->x, j->x + 3 * 108, NULL);
   sqw_md_free(md);
   return NULL;
 }
@@ -435,10 +435,10 @@ static void scales(void) {
     CHECK(st == SQW_OK, "T0 %g gammadot %g: %s", ok[j][0], ok[j][1], err.message);
     if (st) continue;
     sqw_md_energy E;
-    CHECK(sqw_md_get_energy(md, &E, NULL) == SQW_OK && isfinite(E.K) && E.K > 0,
+    CHECK(sqw_md_energy_get(md, &E, NULL) == SQW_OK && isfinite(E.K) && E.K > 0,
           "T0 %g: K = %g", ok[j][0], E.K);
     sqw_md_info f;
-    sqw_md_get_info(md, &f, NULL);
+    sqw_md_info_get(md, &f, NULL);
     CHECK(f.T0 >= DBL_MIN && isfinite(f.T0), "resolved T0 %g", f.T0);
     sqw_md_free(md);
     md = NULL;
@@ -458,7 +458,7 @@ static void no_false_collapse(void) {
   sqw_error err = {0};
   int st = sqw_md_advance(md, t, MD_TEST_BUDGET, &err);
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   double per = 2.0 * (double)f.events[SQW_MD_EV_CORE] / (double)f.n / t;
   CHECK(st == SQW_OK, "elastic dense gas: %d %s", st, err.message);
   CHECK(t < 1 || per > 1.05e4, "core hits per particle per t0: %g (more than the old\n        per-t0 guard allowed)", per);
@@ -514,7 +514,7 @@ static void graze(void) {
     int st = sqw_md_advance(md, md->now + 1e-6, 1000, &err);
     CHECK(st == SQW_OK, "graze: %d %s", st, err.message);
     sqw_md_info f;
-    sqw_md_get_info(md, &f, NULL);
+    sqw_md_info_get(md, &f, NULL);
     CHECK(f.events[SQW_MD_EV_CORE] >= 1, "the grazing hit was executed");
   }
   sqw_md_free(md);
@@ -543,12 +543,12 @@ static void exit_noop(void) {
   sqw_error err = {0};
   CHECK(md_capture(md, 0, 1, &err) == SQW_OK, "capture: %s", err.message);
   sqw_md_info a, b;
-  sqw_md_get_info(md, &a, NULL);
+  sqw_md_info_get(md, &a, NULL);
   double v0[2][3];
   memcpy(v0[0], md->part[0].v, sizeof v0[0]);
   memcpy(v0[1], md->part[1].v, sizeof v0[1]);
   CHECK(md_pair_event(md, 0, 1, MD_EXIT, &err) == SQW_OK, "exit: %s", err.message);
-  sqw_md_get_info(md, &b, NULL);
+  sqw_md_info_get(md, &b, NULL);
   CHECK(b.events[SQW_MD_EV_BOUNCE] == a.events[SQW_MD_EV_BOUNCE] &&
             b.events[SQW_MD_EV_ESCAPE] == a.events[SQW_MD_EV_ESCAPE],
         "an inward exit counted as a bounce or an escape");
@@ -576,7 +576,7 @@ static void memory(void) {
       sqw_md *md = make(&p);
       if (!md) continue;
       sqw_md_info f;
-      sqw_md_get_info(md, &f, NULL);
+      sqw_md_info_get(md, &f, NULL);
       CHECK(sqw_md_advance(md, 1, 1000000, NULL) == SQW_OK, "phi %g runs", phis[j]);
       double per = (double)f.bytes / (double)f.n;
       most = fmax(most, per);
@@ -629,16 +629,16 @@ static void renumber_case(const char *what, const sqw_md_params *p, double t_end
   for (int c = 1; c <= chunks && !bad; c++) {
     double t = t_end * c / chunks;
     if (run(a, t) || run(b, t)) break;
-    sqw_md_get_state(a, sa, sa + 3 * n, NULL);
-    sqw_md_get_state(b, sb, sb + 3 * n, NULL);
+    sqw_md_state_get(a, sa, sa + 3 * n, NULL);
+    sqw_md_state_get(b, sb, sb + 3 * n, NULL);
     sqw_md_info fa, fb;
     sqw_md_energy ea, eb;
     sqw_md_window wa, wb;
     double pa[2 * 8], pb[2 * 8];
-    sqw_md_get_info(a, &fa, NULL), sqw_md_get_info(b, &fb, NULL);
-    sqw_md_get_energy(a, &ea, NULL), sqw_md_get_energy(b, &eb, NULL);
-    sqw_md_get_window(a, &wa, NULL), sqw_md_get_window(b, &wb, NULL);
-    sqw_md_profile(a, 8, pa, pa + 8, NULL), sqw_md_profile(b, 8, pb, pb + 8, NULL);
+    sqw_md_info_get(a, &fa, NULL), sqw_md_info_get(b, &fb, NULL);
+    sqw_md_energy_get(a, &ea, NULL), sqw_md_energy_get(b, &eb, NULL);
+    sqw_md_window_get(a, &wa, NULL), sqw_md_window_get(b, &wb, NULL);
+    sqw_md_profile_get(a, 8, pa, pa + 8, NULL), sqw_md_profile_get(b, 8, pb, pb + 8, NULL);
     bad += memcmp(sa, sb, 6 * n * sizeof *sa) != 0;
     bad += 2 * (memcmp(&fa, &fb, sizeof fa) != 0);
     bad += 4 * (memcmp(&ea, &eb, sizeof ea) != 0);

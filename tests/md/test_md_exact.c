@@ -168,7 +168,7 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   CHECK(st == SQW_OK, "%s: sqw_md_new: %s", name, err.message);
   if (st) return;
   sqw_md_info f0, f1;
-  sqw_md_get_info(md, &f0, NULL);
+  sqw_md_info_get(md, &f0, NULL);
   replay z = {.name = name, .n = f0.n, .L = f0.L, .g = p->gammadot, .e = p->e,
               .eps = p->eps, .lam = p->lambda, .le = p->boundary == SQW_MD_LEES_EDWARDS,
               .walls = p->boundary == SQW_MD_WALLS, .printed = p->wall == SQW_MD_WALL_PRINTED};
@@ -180,7 +180,7 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
     return;
   }
   z.r0 = buf, z.v0 = buf + 3 * z.n, z.r1 = buf + 6 * z.n, z.v1 = buf + 9 * z.n;
-  sqw_md_get_state(md, z.r0, z.v0, NULL);
+  sqw_md_state_get(md, z.r0, z.v0, NULL);
   double K0 = K_of(&z, z.r0, z.v0);
   /* the start: peculiar velocities rescaled to exactly T0 (T with N) */
   CHECK_REL(K0, 1.5 * (double)z.n * p->T0, 1e-13, "%s: initial K = 3 N T0/2", name);
@@ -190,8 +190,8 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
   for (; done < nev; done++) {
     st = sqw_md_advance(md, INFINITY, 1, &err);
     if (st) break;
-    sqw_md_get_info(md, &f1, NULL);
-    sqw_md_get_state(md, z.r1, z.v1, NULL);
+    sqw_md_info_get(md, &f1, NULL);
+    sqw_md_state_get(md, z.r1, z.v1, NULL);
     double dt = f1.t - f0.t;
     int_inside += dt * (double)f0.inside;
     if (z.le) { /* D(t) = gammadot L t mod L, from the absolute time */
@@ -246,8 +246,8 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
 
   sqw_md_window w;
   sqw_md_energy E;
-  CHECK_OK(sqw_md_get_window(md, &w, NULL));
-  CHECK_OK(sqw_md_get_energy(md, &E, NULL));
+  CHECK_OK(sqw_md_window_get(md, &w, NULL));
+  CHECK_OK(sqw_md_energy_get(md, &E, NULL));
   double V = z.L * z.L * z.L, t = f0.t, nd = (double)z.n / V;
   /* round-off: ~1e-13 relative to the scale of each tensor */
   double sk = (z.intS[XX] + z.intS[YY] + z.intS[ZZ]), sc = 0;
@@ -294,7 +294,7 @@ static void replay_run(const char *name, const sqw_md_params *p, long nev) {
     for (int k = 1; k <= 4 && !st; k++)
       st = sqw_md_advance(md2, t * k / 4, (uint64_t)nev * 4 + 1000, &err);
     sqw_md_window w2;
-    if (!st && sqw_md_get_window(md2, &w2, NULL) == SQW_OK) {
+    if (!st && sqw_md_window_get(md2, &w2, NULL) == SQW_OK) {
       dk2 = 0;
       for (int a = 0; a < 6; a++) {
         dk2 = fmax(dk2, fabs(w2.Pk[a] * V * t - z.intS[a]) / sk);

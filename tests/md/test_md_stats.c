@@ -39,13 +39,13 @@ static int steady(const sqw_md_params *p, double t_discard, double t_total,
   double *x = malloc(NS * n * sizeof *x);
   st = sqw_md_advance(md, t_discard, UINT64_MAX, &e);
   sqw_md_info f;
-  sqw_md_get_info(md, &f, NULL);
+  sqw_md_info_get(md, &f, NULL);
   double nd = (double)f.n / (f.L * f.L * f.L);
   sqw_md_window_reset(md);
   for (k = 0; k < n && !st; k++) {
     st = sqw_md_advance(md, t_discard + (k + 1) * dt, UINT64_MAX, &e);
     sqw_md_window w;
-    sqw_md_get_window(md, &w, NULL);
+    sqw_md_window_get(md, &w, NULL);
     sqw_md_window_reset(md);
     x[S_T * n + k] = w.T;
     x[S_Z * n + k] = w.p / (nd * w.T);
@@ -128,7 +128,7 @@ static void haff(void) {
       double t = t1 + (t2 - t1) * k / NT;
       sqw_md_advance(md, t, UINT64_MAX, NULL);
       sqw_md_energy E;
-      sqw_md_get_energy(md, &E, NULL);
+      sqw_md_energy_get(md, &E, NULL);
       double y = 1 / sqrt(2 * E.K / (3.0 * 4 * p.cells * p.cells * p.cells));
       sx += t, sy += y, sxx += t * t, sxy += t * y;
     }

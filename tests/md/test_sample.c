@@ -54,8 +54,8 @@ static void record_vs_window(sqw_md_boundary b) {
   size_t hist[109] = {0};
   CHECK_OK(sqw_md_sample_next(a, &p, 5, 1, hist, &s, NULL));
   CHECK_OK(sqw_md_advance(c, 5, UINT64_MAX, NULL));
-  CHECK_OK(sqw_md_get_window(c, &w, NULL));
-  CHECK_OK(sqw_md_get_info(c, &f, NULL));
+  CHECK_OK(sqw_md_window_get(c, &w, NULL));
+  CHECK_OK(sqw_md_info_get(c, &f, NULL));
   double nd = (double)f.n / (f.L * f.L * f.L), g = p.gammadot;
   CHECK(s.t == 5 && s.dt == 5 && s.gammadot == g, "t %g dt %g", s.t, s.dt);
   CHECK(s.T == w.T, "T %.17g window %.17g", s.T, w.T);
@@ -88,11 +88,11 @@ static void record_vs_window(sqw_md_boundary b) {
   else CHECK(s.gammadot_bulk == g, "gammadot_bulk %g", s.gammadot_bulk);
   /* clusters of the same state by hand */
   double pos[3 * 108];
-  sqw_md_get_state(c, pos, NULL, NULL);
+  sqw_md_state_get(c, pos, NULL, NULL);
   sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, b != SQW_MD_WALLS};
   sqw_cluster_stats cs;
   size_t h2[109] = {0};
-  CHECK_OK(sqw_clusters(pos, f.n, &box, p.lambda, NULL, h2, &cs, NULL));
+  CHECK_OK(sqw_cluster_find(pos, f.n, &box, p.lambda, NULL, h2, &cs, NULL));
   CHECK(s.M2 == cs.M2 && s.n_clusters == (double)cs.n_clusters, "M2 %g %g", s.M2, cs.M2);
   CHECK(memcmp(hist, h2, sizeof hist) == 0, "the size histogram");
   /* the window was reset: the next sample covers (5, 6] only */

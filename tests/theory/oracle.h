@@ -7,6 +7,6 @@
 
 /* Inner b-integral B_k(c) of kernel k evaluated with the plain formulas of
  * geometry.c (no hard-sphere subtraction): oracle_inner.c. */
-int sqw_inner_direct(const sqw_model *m, sqw_kernel k, double c, double *out);
+int sqw_inner_direct(const sqw_model *m, sqwi_kernel k, double c, double *out);
 
 #endif

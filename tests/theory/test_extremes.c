@@ -54,7 +54,7 @@ static void extreme_e_and_phi(void) {
     sqw_model *m = model(es[i], 1.5, 0.01, SQW_METHOD_FAST);
     sqw_critical c;
     sqw_error err;
-    int st = sqw_critical_point(m, &c, &err);
+    int st = sqw_critical_find(m, &c, &err);
     if (es[i] == 1.0)
       CHECK(st == SQW_ENOSOL && strstr(err.message, "e = 1"), "e = 1: no critical point");
     else
@@ -62,16 +62,16 @@ static void extreme_e_and_phi(void) {
     for (double T = 1e-4; T <= 1e6; T *= 10) {
       sqw_steady s;
       sqw_stability stab;
-      st = sqw_steady_at_T(m, T, &s, NULL);
+      st = sqw_steady_eval(m, T, &s, NULL);
       CHECK(st == SQW_OK ? all_finite(&s.T, 7) : st == SQW_ENOSOL, "steady e=%g T=%g: %d", es[i], T, st);
-      st = sqw_stability_at_T(m, T, SQW_MATRIX_PAPER, &stab, NULL);
+      st = sqw_stability_eval(m, T, SQW_MATRIX_PAPER, &stab, NULL);
       CHECK(st == SQW_OK ? all_finite(&stab.eig[0].re, 6) : st == SQW_ENOSOL, "stability e=%g T=%g", es[i], T);
     }
     sqw_model_free(m);
   }
   sqw_model *a = model(0.95, 1.5, 1e-8, SQW_METHOD_FAST), *b = model(0.95, 1.5, 0.4999, SQW_METHOD_FAST);
   sqw_critical ca, cb;
-  CHECK(sqw_critical_point(a, &ca, NULL) == SQW_OK && sqw_critical_point(b, &cb, NULL) == SQW_OK, "phi ends");
+  CHECK(sqw_critical_find(a, &ca, NULL) == SQW_OK && sqw_critical_find(b, &cb, NULL) == SQW_OK, "phi ends");
   CHECK_REL(ca.T_c, cb.T_c, 1e-10, "T_c independent of phi from 1e-8 to 0.4999");
   CHECK_REL(ca.gammadot_c / 1e-8, cb.gammadot_c / 0.4999, 1e-10, "gammadot_c ~ phi");
   sqw_model_free(a);
@@ -101,9 +101,9 @@ static void range_edges(void) {
               strstr(err.message, "need 1e-08 <= T <= 1000000000000"),
           "rates at T=%g: %s", beyond[i], err.message);
     CHECK(sqw_integrals_eval(m, beyond[i], &I, &err) == SQW_EINVAL, "integrals at T=%g", beyond[i]);
-    CHECK(sqw_steady_at_T(m, beyond[i], &s, &err) == SQW_EINVAL, "steady at T=%g", beyond[i]);
+    CHECK(sqw_steady_eval(m, beyond[i], &s, &err) == SQW_EINVAL, "steady at T=%g", beyond[i]);
   }
-  double gmax = sqw_gammadot_max(m);
+  double gmax = sqwi_gammadot_max(m);
   sqw_bagnold b;
   CHECK(sqw_bagnold_eval(m, gmax, &b, NULL) == SQW_OK && all_finite(&b.T, 3), "Bagnold at gammadot_max");
   CHECK_REL(b.T, SQW_T_MAX, 1e-12, "gammadot_max has T_B = T_MAX");
@@ -126,20 +126,20 @@ static void range_edges(void) {
           "Bagnold at %g: %d %s", tiny[i], err.status, err.message);
   sqw_steady s[2];
   size_t n;
-  CHECK(sqw_shear_states(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
-  CHECK(sqw_shear_states(m, 0.1 * gmax, s, 2, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
+  CHECK(sqw_steady_find(m, 1e200, s, 2, &n, &err) == SQW_EINVAL && strstr(err.message, "gammadot"), "shear 1e200");
+  CHECK(sqw_steady_find(m, 0.1 * gmax, s, 2, &n, &err) == SQW_OK && n == 2 && all_finite(&s[0].T, 7),
         "shear at 0.1 gammadot_max: %s", err.message);
   sqw_evolve_point pts[4];
   size_t np;
   sqw_evolve_stop why;
   sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .dP0 = 3.5, .Pxy0 = 0, .tmax = 10, .steady_tol = 0}; /* dP0 > 3 T0: Pyy < 0 */
-  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0 unrealizable");
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "dP0"), "dP0 unrealizable");
   o.dP0 = 0;
   o.Pxy0 = 1.01; /* |Pxy| > sqrt(Pxx Pyy) = T */
-  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "Pxy0"), "Pxy0 unrealizable");
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "Pxy0"), "Pxy0 unrealizable");
   o.Pxy0 = 0;
   o.tmax = 1e300;
-  CHECK(sqw_evolve(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "tmax"), "tmax absurd");
+  CHECK(sqw_evolve_run(m, &o, pts, 4, &np, &why, &err) == SQW_EINVAL && strstr(err.message, "tmax"), "tmax absurd");
   sqw_model_free(m);
   sqw_model_free(p);
   sqw_params q;
@@ -179,20 +179,20 @@ static void gsl_handler_untouched(void) {
     int ps[1];
     sqw_rates_eval(m, bad[i], &r, &err);
     sqw_rates_eval(p, bad[i], &r, &err);
-    sqw_steady_at_T(m, bad[i], s, &err);
-    sqw_stability_at_T(m, bad[i], SQW_MATRIX_PAPER, &stab, &err);
-    sqw_shear_states(m, bad[i], s, 2, &n, &err);
+    sqw_steady_eval(m, bad[i], s, &err);
+    sqw_stability_eval(m, bad[i], SQW_MATRIX_PAPER, &stab, &err);
+    sqw_steady_find(m, bad[i], s, 2, &n, &err);
     sqw_bagnold_eval(m, bad[i], &b, &err);
-    sqw_flow_curve(m, &bad[i], 1, s, ps, &err);
+    sqw_flow_curve_eval(m, &bad[i], 1, s, ps, &err);
     sqw_evolve_opts o = {.gammadot = bad[i], .T0 = 1, .dP0 = 0, .Pxy0 = 0, .tmax = 10, .steady_tol = 0};
     sqw_evolve_point pts[4];
     size_t np;
     sqw_evolve_stop why;
-    sqw_evolve(m, &o, pts, 4, &np, &why, &err);
+    sqw_evolve_run(m, &o, pts, 4, &np, &why, &err);
     o.gammadot = 0.01; /* below gammadot_c: runs cold */
     o.T0 = 1;
     o.tmax = 1e7;
-    sqw_evolve(m, &o, pts, 4, &np, &why, &err);
+    sqw_evolve_run(m, &o, pts, 4, &np, &why, &err);
     sqw_params q = {.e = bad[i], .lambda = bad[i], .phi = bad[i], .nu12 = SQW_NU12_PRINTED, .method = SQW_METHOD_FAST};
     sqw_model *x = NULL;
     sqw_model_new(&q, &x, &err);
@@ -200,7 +200,7 @@ static void gsl_handler_untouched(void) {
   }
   sqw_model *el = model(1.0, 1.5, 0.01, SQW_METHOD_FAST);
   sqw_critical c;
-  sqw_critical_point(el, &c, &err);
+  sqw_critical_find(el, &c, &err);
   sqw_model_free(el);
   CHECK(gsl_calls == 0, "GSL's handler was called %d times", gsl_calls);
   CHECK(gsl_set_error_handler(old) == counting_handler, "the caller's handler is still installed");
@@ -216,13 +216,13 @@ static void plain_evolve_cost(void) {
   sqw_model *p = model(0.99, 1.5, 0.01, SQW_METHOD_PLAIN);
   sqw_rates r;
   long per_rates = 0;
-  CHECK(sqw_rates_n(p, 1, 0, &r, &per_rates) == SQW_OK && per_rates > 1000, "plain rates: %ld", per_rates);
+  CHECK(sqwi_rates_n(p, 1, 0, &r, &per_rates) == SQW_OK && per_rates > 1000, "plain rates: %ld", per_rates);
   sqw_evolve_opts o = {.gammadot = 0.03, .T0 = 1, .tmax = 10};
   sqw_evolve_point pts[16];
   size_t n = 0;
   sqw_evolve_stop why;
   sqw_error err = {0};
-  int st = sqw_evolve(p, &o, pts, 16, &n, &why, &err);
+  int st = sqw_evolve_run(p, &o, pts, 16, &n, &why, &err);
   long steps = 0, evals = 0;
   CHECK(st == SQW_ENOCONV && sscanf(err.message, "evolve: %ld steps, %ld evaluations", &steps, &evals) == 2 &&
             steps > 0,

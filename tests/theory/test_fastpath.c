@@ -111,8 +111,8 @@ static void level2_vs_level1(void) {
     for (int i = 0; i <= 60; i++) {
       double T = SQW_T_MIN * pow(SQW_T_MAX / SQW_T_MIN, (i + 0.43) / 61.0);
       sqw_fn3 d[3], t[3];
-      CHECK(sqw_outer_fast_direct(f, T, 2, d, NULL) == SQW_OK, "level 1 status T=%g", T);
-      CHECK(sqw_outer_fast(f, T, 2, t, NULL) == SQW_OK, "level 2 status T=%g", T);
+      CHECK(sqwi_outer_fast_direct(f, T, 2, d, NULL) == SQW_OK, "level 1 status T=%g", T);
+      CHECK(sqwi_outer_fast(f, T, 2, t, NULL) == SQW_OK, "level 2 status T=%g", T);
       for (int k = 0; k < 3; k++)
         for (int j = 0; j < 3; j++) {
           double dev = family_deviation(&t[k], &d[k], T, j);
@@ -138,7 +138,7 @@ static void model_series(void) {
       for (int i = 0; i <= 50; i++) {
         double T = SQW_T_MIN * pow(SQW_T_MAX / SQW_T_MIN, (i + 0.29) / 51.0);
         sqw_rates a, b, c;
-        CHECK(sqw_rates_n(f, T, 1, &a, NULL) == SQW_OK && sqw_rates_n(f, T, 2, &b, NULL) == SQW_OK,
+        CHECK(sqwi_rates_n(f, T, 1, &a, NULL) == SQW_OK && sqwi_rates_n(f, T, 2, &b, NULL) == SQW_OK,
               "status T=%g", T);
         /* nu crosses zero at low T: relative to the family's size */
         double size = fmax(fabs(b.nu.value), fabs(b.nu.d1 * T));
@@ -150,7 +150,7 @@ static void model_series(void) {
                 k, d[k]);
         }
         if (i % 5 == 0 && T >= 1e-3 && T <= 1e4) {
-          CHECK(sqw_rates_n(p, T, 1, &c, NULL) == SQW_OK, "plain status");
+          CHECK(sqwi_rates_n(p, T, 1, &c, NULL) == SQW_OK, "plain status");
           double dp = fmax(fabs(a.nu.value - c.nu.value), fabs(a.nu.d1 - c.nu.d1) * T) /
                       fmax(fabs(c.nu.value), fabs(c.nu.d1 * T));
           if (dp > worst_plain) worst_plain = dp;
@@ -166,7 +166,7 @@ static void model_series(void) {
 static void critical_point_fast_vs_plain(void) {
   sqw_model *f = model(1.5, SQW_METHOD_FAST), *p = model(1.5, SQW_METHOD_PLAIN);
   sqw_critical a, b;
-  CHECK(sqw_critical_point(f, &a, NULL) == SQW_OK && sqw_critical_point(p, &b, NULL) == SQW_OK, "status");
+  CHECK(sqw_critical_find(f, &a, NULL) == SQW_OK && sqw_critical_find(p, &b, NULL) == SQW_OK, "status");
   CHECK_REL(a.T_c, b.T_c, 1e-10, "T_c");
   CHECK_REL(a.gammadot_c, b.gammadot_c, 1e-12, "gammadot_c");
   CHECK_REL(a.C1, b.C1, 1e-8, "C1");

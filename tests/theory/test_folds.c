@@ -17,11 +17,11 @@ static sqw_model *mk(double e, double lambda, sqw_nu12_convention c) {
 /* All states at g into a fresh array; *n the count. */
 static sqw_steady *states(const sqw_model *m, double g, size_t *n) {
   sqw_error err = {0};
-  int st = sqw_shear_states(m, g, NULL, 0, n, &err);
+  int st = sqw_steady_find(m, g, NULL, 0, n, &err);
   CHECK(st == SQW_OK, "count states at %g: %s", g, err.message);
   if (st) return NULL;
   sqw_steady *s = calloc(*n + 1, sizeof *s);
-  st = sqw_shear_states(m, g, s, *n, n, &err);
+  st = sqw_steady_find(m, g, s, *n, n, &err);
   CHECK(st == SQW_OK, "states at %g: %s", g, err.message);
   return s;
 }
@@ -50,19 +50,19 @@ static void issue_table(void) {
   sqw_evolve_point pts[8];
   size_t np = 0;
   sqw_evolve_stop why;
-  CHECK(sqw_evolve(m, &o, pts, 8, &np, &why, NULL) == SQW_OK && why == SQW_STOP_STEADY,
+  CHECK(sqw_evolve_run(m, &o, pts, 8, &np, &why, NULL) == SQW_OK && why == SQW_STOP_STEADY,
         "evolve to steady");
   CHECK_REL(LAST_OR_NAN(pts, np, 8, T), 2.098979e-3, 5e-7, "evolve ends on the state of piece 2");
   sqw_model_free(m);
 
   m = mk(0.999999, 1.1, SQW_NU12_PRINTED);
   sqw_critical c;
-  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical e 0.999999 lambda 1.1");
+  CHECK(sqw_critical_find(m, &c, NULL) == SQW_OK, "critical e 0.999999 lambda 1.1");
   CHECK_REL(c.T_c, 1.10729e-5, 5e-6, "global minimum T_c");
   CHECK_REL(c.gammadot_c, 1.4591374e-4, 5e-8, "global minimum gammadot_c");
   CHECK(c.n_folds == 3, "three folds: %zu", c.n_folds);
   sqw_steady st;
-  CHECK(sqw_steady_at_T(m, 1.1092035549752613e-05, &st, NULL) == SQW_OK &&
+  CHECK(sqw_steady_eval(m, 1.1092035549752613e-05, &st, NULL) == SQW_OK &&
             st.gammadot >= c.gammadot_c && st.stable,
         "the stable state there lies above gammadot_c");
   s = states(m, 1.46e-4, &n);
@@ -77,7 +77,7 @@ static void issue_table(void) {
 
   /* T_lb below the old hidden floor of 1e-4 */
   m = mk(0.999999, 1.5, SQW_NU12_PRINTED);
-  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical e 0.999999");
+  CHECK(sqw_critical_find(m, &c, NULL) == SQW_OK, "critical e 0.999999");
   CHECK_REL(c.T_lb, 1.83511e-6, 5e-6, "T_lb");
   s = states(m, 0.001, &n);
   CHECK(n >= 1 && s && s[0].piece == 0 && s[0].stable, "upper state at 0.001: %zu", n);
@@ -88,12 +88,12 @@ static void issue_table(void) {
   sqw_model_free(m);
 
   m = mk(0.999999, 1.05, SQW_NU12_PRINTED); /* exit 3 in 0.1.0 */
-  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK && c.T_c > 0 && c.T_c < 1e-4,
+  CHECK(sqw_critical_find(m, &c, NULL) == SQW_OK && c.T_c > 0 && c.T_c < 1e-4,
         "critical e 0.999999 lambda 1.05: T_c %g", c.T_c);
   sqw_model_free(m);
 
   m = mk(0.99999, 1.1, SQW_NU12_PRINTED);
-  CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical e 0.99999 lambda 1.1");
+  CHECK(sqw_critical_find(m, &c, NULL) == SQW_OK, "critical e 0.99999 lambda 1.1");
   CHECK(fabs(c.T_c / 1.12e-4 - 1) < 0.01, "minimum near 1.12e-4: %g", c.T_c);
   sqw_model_free(m);
 
@@ -108,7 +108,7 @@ static void issue_table(void) {
       CHECK_REL(s[k].gammadot, gs[i], 1e-12, "state %zu at %g", k, gs[i]);
     if (n == 2) {
       sqw_steady up;
-      CHECK(sqw_steady_at_T(m, s[0].T, &up, NULL) == SQW_OK, "upper state again");
+      CHECK(sqw_steady_eval(m, s[0].T, &up, NULL) == SQW_OK, "upper state again");
       CHECK_REL(up.gammadot, gs[i], 1e-12, "upper state at its T reproduces %g", gs[i]);
       /* eta = n* T gap/nu^2 must be the one of the shear rate: with the
        * gap from the rates at T_lb, gap = 1.5 nu^2 zeta/gammadot^2 */
@@ -152,9 +152,9 @@ static void scan(void) {
         sqw_fold f[32];
         size_t nf = 0;
         sqw_critical c;
-        int st = sqw_folds(m, f, 32, &nf, NULL);
+        int st = sqw_folds_find(m, f, 32, &nf, NULL);
         CHECK(st == SQW_OK, "folds e %g lambda %g conv %d", es[ie], ls[il], conv);
-        CHECK(sqw_critical_point(m, &c, NULL) == SQW_OK, "critical e %g lambda %g", es[ie], ls[il]);
+        CHECK(sqw_critical_find(m, &c, NULL) == SQW_OK, "critical e %g lambda %g", es[ie], ls[il]);
         if (nf > 1) multi++;
         /* samples from just above T_lb to T_MAX */
         double lo = isfinite(c.T_lb) ? c.T_lb * (1 + 1e-3) : SQW_T_MIN;
@@ -191,8 +191,8 @@ static void scan(void) {
           /* the saddle-node: det of the fixed-shear Jacobian (-A3)
            * changes sign across every fold */
           sqw_stability a, b;
-          CHECK(sqw_stability_at_T(m, f[k].T * (1 + 1e-4), 0, &a, NULL) == SQW_OK &&
-                    sqw_stability_at_T(m, f[k].T * (1 - 1e-4), 0, &b, NULL) == SQW_OK &&
+          CHECK(sqw_stability_eval(m, f[k].T * (1 + 1e-4), 0, &a, NULL) == SQW_OK &&
+                    sqw_stability_eval(m, f[k].T * (1 - 1e-4), 0, &b, NULL) == SQW_OK &&
                     (a.A3 > 0) != (b.A3 > 0),
                 "det changes sign at fold %zu (e %g lambda %g)", k, es[ie], ls[il]);
         }
@@ -221,7 +221,7 @@ static void evolve_lands_on_listed_state(void) {
       sqw_evolve_point pts[8];
       size_t np = 0;
       sqw_evolve_stop why;
-      int st = sqw_evolve(m, &o, pts, 8, &np, &why, NULL);
+      int st = sqw_evolve_run(m, &o, pts, 8, &np, &why, NULL);
       CHECK(st == SQW_OK, "evolve g %g T0 %g", gs[ig], T0s[j]);
       if (st || why != SQW_STOP_STEADY) continue;
       int hit = 0;
@@ -243,19 +243,19 @@ static void list_contract(void) {
   sqw_steady s[4], guard;
   memset(s, 0x5a, sizeof s);
   memcpy(&guard, &s[0], sizeof guard);
-  CHECK(sqw_shear_states(m, 1.732e-3, s, 3, &n, &err) == SQW_ERANGE && n == 99 &&
+  CHECK(sqw_steady_find(m, 1.732e-3, s, 3, &n, &err) == SQW_ERANGE && n == 99 &&
             strstr(err.message, "cap"),
         "cap 3 for 4 states: %s", err.message);
   CHECK(memcmp(&s[0], &guard, sizeof guard) == 0, "nothing written on ERANGE");
-  CHECK(sqw_shear_states(m, 1.732e-3, NULL, 0, &n, NULL) == SQW_OK && n == 4, "count only");
-  CHECK(sqw_shear_states(m, 1.732e-3, NULL, 4, &n, &err) == SQW_EINVAL, "NULL out with cap");
+  CHECK(sqw_steady_find(m, 1.732e-3, NULL, 0, &n, NULL) == SQW_OK && n == 4, "count only");
+  CHECK(sqw_steady_find(m, 1.732e-3, NULL, 4, &n, &err) == SQW_EINVAL, "NULL out with cap");
   sqw_fold f[3];
-  CHECK(sqw_folds(m, f, 2, &n, &err) == SQW_ERANGE, "folds cap 2 for 3");
-  CHECK(sqw_folds(m, NULL, 0, &n, NULL) == SQW_OK && n == 3, "folds count");
-  CHECK(sqw_folds(NULL, f, 3, &n, &err) == SQW_EINVAL, "folds NULL model");
-  CHECK(sqw_folds(m, f, 3, NULL, &err) == SQW_EINVAL, "folds NULL n");
+  CHECK(sqw_folds_find(m, f, 2, &n, &err) == SQW_ERANGE, "folds cap 2 for 3");
+  CHECK(sqw_folds_find(m, NULL, 0, &n, NULL) == SQW_OK && n == 3, "folds count");
+  CHECK(sqw_folds_find(NULL, f, 3, &n, &err) == SQW_EINVAL, "folds NULL model");
+  CHECK(sqw_folds_find(m, f, 3, NULL, &err) == SQW_EINVAL, "folds NULL n");
   /* a state exactly at a fold is listed once */
-  CHECK(sqw_folds(m, f, 3, &n, NULL) == SQW_OK, "folds");
+  CHECK(sqw_folds_find(m, f, 3, &n, NULL) == SQW_OK, "folds");
   size_t k;
   sqw_steady *at = states(m, f[1].gammadot, &k);
   int near = 0;
@@ -271,7 +271,7 @@ static void list_contract(void) {
     int so[2] = {77, 77};
     memset(o, 0x5a, sizeof o);
     memcpy(og, o, sizeof o);
-    CHECK(sqw_flow_curve(m, Tbad, 2, o, so, &err) == SQW_EINVAL && strstr(err.message, "T[i]"),
+    CHECK(sqw_flow_curve_eval(m, Tbad, 2, o, so, &err) == SQW_EINVAL && strstr(err.message, "T[i]"),
           "flow with a NaN: %s", err.message);
     CHECK(memcmp(o, og, sizeof o) == 0 && so[0] == 77 && so[1] == 77, "flow wrote nothing");
   }
@@ -279,7 +279,7 @@ static void list_contract(void) {
   double T[3] = {f[0].T * 2, f[1].T * 0.9, 1e-8};
   sqw_steady fc[3];
   int ps[3];
-  CHECK(sqw_flow_curve(m, T, 3, fc, ps, NULL) == SQW_OK && ps[0] == SQW_OK &&
+  CHECK(sqw_flow_curve_eval(m, T, 3, fc, ps, NULL) == SQW_OK && ps[0] == SQW_OK &&
             fc[0].piece == 0 && ps[1] == SQW_OK && fc[1].piece == 2 && ps[2] == SQW_ENOSOL,
         "flow pieces");
   sqw_model_free(m);
@@ -290,8 +290,8 @@ static void edges(void) {
   sqw_model *m = mk(1, 1.5, SQW_NU12_PRINTED);
   size_t n = 7;
   sqw_error err = {0};
-  CHECK(sqw_folds(m, NULL, 0, &n, &err) == SQW_ENOSOL, "no folds at e = 1");
-  CHECK(sqw_shear_states(m, 0.1, NULL, 0, &n, NULL) == SQW_OK && n == 0, "no states at e = 1");
+  CHECK(sqw_folds_find(m, NULL, 0, &n, &err) == SQW_ENOSOL, "no folds at e = 1");
+  CHECK(sqw_steady_find(m, 0.1, NULL, 0, &n, NULL) == SQW_OK && n == 0, "no states at e = 1");
   sqw_model_free(m);
   /* the thinnest accepted well: rates at both ends of the T range, the
    * folds, and both states at a high shear rate (below it: SQW_EINVAL) */
@@ -302,8 +302,8 @@ static void edges(void) {
     CHECK(sqw_rates_eval(m, SQW_T_MIN, &r, &err) == SQW_OK, "lambda_min T_min: %s", err.message);
     CHECK(sqw_rates_eval(m, SQW_T_MAX, &r, &err) == SQW_OK, "lambda_min T_max: %s", err.message);
     sqw_critical c;
-    CHECK(sqw_critical_point(m, &c, &err) == SQW_OK, "lambda_min critical e %g: %s", es[i], err.message);
-    CHECK(sqw_shear_states(m, 100, NULL, 0, &n, &err) == SQW_OK && n >= 2, "lambda_min states: %s",
+    CHECK(sqw_critical_find(m, &c, &err) == SQW_OK, "lambda_min critical e %g: %s", es[i], err.message);
+    CHECK(sqw_steady_find(m, 100, NULL, 0, &n, &err) == SQW_OK && n >= 2, "lambda_min states: %s",
           err.message);
     sqw_model_free(m);
   }
@@ -343,7 +343,7 @@ static void hidden_pair(void) {
   sqw_fold f[8];
   size_t n = 0;
   sqw_error err = {0};
-  int st = sqw_folds(m, f, 8, &n, &err);
+  int st = sqw_folds_find(m, f, 8, &n, &err);
   CHECK(st == SQW_OK && n == 3, "hidden pair: st %d, %zu folds (want 3): %s", st, n, err.message);
   if (st == SQW_OK && n == 3) {
     /* the case is what it claims: the pair within one grid interval */

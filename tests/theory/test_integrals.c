@@ -102,8 +102,8 @@ static void zeta1_closed_vs_quadrature(void) {
     sqw_model *m = model(lambdas[i], SQW_NU12_PRINTED);
     for (int j = 0; j < 7; j++) {
       sqw_fn3 q, c;
-      sqw_zeta1_closed(m, Ts[j], &c);
-      int st = sqw_zeta1_quadrature(m, Ts[j], &q, NULL);
+      sqwi_zeta1_closed(m, Ts[j], &c);
+      int st = sqwi_zeta1_quadrature(m, Ts[j], &q, NULL);
       CHECK(st == SQW_OK, "zeta1 quadrature status");
       CHECK_REL(c.value, q.value, 1e-12, "zeta1 lambda=%g T=%g", lambdas[i], Ts[j]);
       CHECK_REL(c.d1, q.d1, 1e-12, "zeta1' lambda=%g T=%g", lambdas[i], Ts[j]);

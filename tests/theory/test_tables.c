@@ -24,7 +24,7 @@ static void evaluate(const sqw_model *m, outcome *o) {
   const double Ts[5] = {1e-7, 0.03, 0.91, 40, 3e10};
   memset(o, 0, sizeof *o);
   for (int i = 0; i < 5; i++) o->st |= sqw_rates_eval(m, Ts[i], &o->r[i], NULL);
-  o->st |= sqw_critical_point(m, &o->c, NULL);
+  o->st |= sqw_critical_find(m, &o->c, NULL);
 }
 
 /* Every (e, phi, convention) on one set of tables, against models that
@@ -33,7 +33,7 @@ static void shared_equals_own(void) {
   sqw_tables *t = NULL;
   CHECK(sqw_tables_new(1.5, &t, NULL) == SQW_OK && t, "tables for lambda = 1.5");
   double lambda = 0;
-  CHECK(sqw_tables_lambda(t, &lambda, NULL) == SQW_OK && lambda == 1.5, "tables' lambda");
+  CHECK(sqw_tables_lambda_get(t, &lambda, NULL) == SQW_OK && lambda == 1.5, "tables' lambda");
   const double es[3] = {0.99, 0.9, 0.5}, phis[2] = {0.01, 0.3};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++)
@@ -92,7 +92,7 @@ static void bad_arguments(void) {
   CHECK(sqw_model_new_with_tables(&p, NULL, &m, &err) == SQW_EINVAL && strstr(err.message, "tables"),
         "tables NULL: %s", err.message);
   CHECK(sqw_model_new_with_tables(NULL, t, &m, &err) == SQW_EINVAL, "params NULL");
-  CHECK(sqw_tables_lambda(NULL, &p.lambda, &err) == SQW_EINVAL, "tables_lambda NULL");
+  CHECK(sqw_tables_lambda_get(NULL, &p.lambda, &err) == SQW_EINVAL, "tables_lambda NULL");
   /* the plain method does not use (nor reference) the tables */
   p.method = SQW_METHOD_PLAIN;
   p.lambda = 7;
@@ -150,7 +150,7 @@ static void threads_share_tables(void) {
           "thread %d bitwise equal to one thread", i);
 }
 
-/* sqw_zeta1_fast against zeta1.c's sqw_zeta1_closed over the whole
+/* sqwi_zeta1_fast against zeta1.c's sqwi_zeta1_closed over the whole
  * accepted T range: value and d1 to 4e-15 (a few ulp), d2, which crosses
  * zero, to 4e-15 of its family's size. */
 static void zeta1_fast_vs_closed(void) {
@@ -165,12 +165,12 @@ static void zeta1_fast_vs_closed(void) {
       double T = SQW_T_MIN * pow(SQW_T_MAX / SQW_T_MIN, (i + 0.31) / 401.31);
       sqw_fn3 a, b;
       for (int nd = 0; nd <= 2; nd++) {
-        sqw_zeta1_fast(m, T, nd, &a);
+        sqwi_zeta1_fast(m, T, nd, &a);
         /* the contract: what nderiv leaves out is NaN (only those cases) */
         if (nd == 0) CHECK_SELF(isnan(a.d1), "d1 not computed at nderiv 0");
         if (nd <= 1) CHECK_SELF(isnan(a.d2), "d2 not computed below nderiv 2");
       }
-      sqw_zeta1_closed(m, T, &b);
+      sqwi_zeta1_closed(m, T, &b);
       double size = fmax(fabs(b.d2), fmax(fabs(b.d1) / T, fabs(b.value) / (T * T)));
       double d[3] = {rel_diff(a.value, b.value), rel_diff(a.d1, b.d1), fabs(a.d2 - b.d2) / size};
       for (int k = 0; k < 3; k++) {

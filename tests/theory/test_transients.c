@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* test_transients.c - the contract of sqw_evolve at the edges of its range
+/* test_transients.c - the contract of sqw_evolve_run at the edges of its range
  * (hard starts run, every run ends or reports)
  * and a failed run writes nothing. */
 #include <float.h>
@@ -11,7 +11,7 @@
 static int run(const sqw_model *m, double g, double T0, double tmax, sqw_evolve_point *pts,
                size_t cap, size_t *n, sqw_evolve_stop *why, sqw_error *err) {
   sqw_evolve_opts o = {.gammadot = g, .T0 = T0, .tmax = tmax};
-  return sqw_evolve(m, &o, pts, cap, n, why, err);
+  return sqw_evolve_run(m, &o, pts, cap, n, why, err);
 }
 
 /* Row 4: a first trial step that overshoots to T <= 0 (or above SQW_T_MAX)
@@ -39,7 +39,7 @@ static void hard_starts(void) {
     }
     sqw_evolve_opts o = {.gammadot = c[i].g, .T0 = half[nh - 1].T, .dP0 = half[nh - 1].dP,
                          .Pxy0 = half[nh - 1].Pxy, .tmax = c[i].tmax / 2};
-    st |= sqw_evolve(c[i].m, &o, half, 64, &nh, &why, &err);
+    st |= sqw_evolve_run(c[i].m, &o, half, 64, &nh, &why, &err);
     CHECK(st == SQW_OK && nh > 0, "hard start %d in halves: %s", i, err.message);
     if (st != SQW_OK || nh == 0) continue;
     CHECK_REL(half[nh - 1].T, pts[n - 1].T, 1e-7, "hard start %d: halves agree (T)", i);
@@ -141,7 +141,7 @@ static void trajectories(void) {
     size_t n = 0;
     sqw_evolve_stop why;
     sqw_error err = {0};
-    int st = sqw_evolve(m, &o, pts, CAP, &n, &why, &err);
+    int st = sqw_evolve_run(m, &o, pts, CAP, &n, &why, &err);
     CHECK(st == SQW_OK && n >= 2 && (why == SQW_STOP_TIME || why == SQW_STOP_STEADY), "trajectory %d: st %d n %zu why %d: %s", i,
           st, n, (int)why, err.message);
     if (st != SQW_OK || n < 2) continue;
