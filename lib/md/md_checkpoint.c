@@ -85,9 +85,8 @@ static const md_array md_arrays[] = {
     MD_PACKED(cap, CK_CAP_USED, CK_CAP),
     MD_ARRAY(heap, CK_NHEAP, CK_HEAP_CAP),
     MD_ARRAY(ring, CK_NRING, CK_NRING),
-    MD_ARRAY(cal_where, CK_N, CK_N),
-    MD_ARRAY(cal_next, CK_N, CK_N),
-    MD_ARRAY(cal_prev, CK_N, CK_N),
+    MD_ARRAY(id, CK_N, CK_N),
+    MD_ARRAY(slot, CK_N, CK_N),
     MD_ARRAY(occ, CK_OCC, CK_OCC),
 };
 #define MD_NARRAYS (sizeof md_arrays / sizeof md_arrays[0])
@@ -96,7 +95,7 @@ static const md_array md_arrays[] = {
  * from md_arrays would be restored as the writer's address.  When this
  * fails, list any new owned array above (and any new field in
  * layout_fingerprint), then set the new size here. */
-_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 984,
+_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1000,
                "struct sqw_md changed: update md_arrays, layout_fingerprint and this size");
 
 static void *array_get(const sqw_md *md, const md_array *a) {
@@ -169,11 +168,12 @@ static uint64_t layout_fingerprint(void) {
       sizeof(sqw_md), sizeof(md_part), sizeof(md_event), sizeof(md_slot),
       sizeof(sqw_md_params), sizeof(sqw_md_sample), sizeof(void *), sizeof(size_t),
       MD_NARRAYS, SQW_MD_EV_KINDS,
-      F(md_part, r), F(md_part, v), F(md_part, t), F(md_part, coll), F(md_part, cell),
+      F(md_part, r), F(md_part, v), F(md_part, t), F(md_part, coll), F(md_part, where),
       F(md_part, next), F(md_part, prev), F(md_part, icell), F(md_part, inext),
       F(md_part, iprev), F(md_part, ci), F(md_part, pkind), F(md_part, xkind),
       F(md_part, hits), F(md_part, hit_t0),
       F(md_event, tp), F(md_event, tx), F(md_event, partner), F(md_event, pcoll),
+      F(md_event, cnext), F(md_event, cprev),
       F(md_slot, t), F(md_slot, i),
       F(sqw_md_params, cells), F(sqw_md_params, phi), F(sqw_md_params, e),
       F(sqw_md_params, lambda), F(sqw_md_params, eps), F(sqw_md_params, gammadot),
@@ -192,7 +192,8 @@ static uint64_t layout_fingerprint(void) {
       F(sqw_md, wall_dK), F(sqw_md, wall_px), F(sqw_md, t_obs), F(sqw_md, int_inside),
       F(sqw_md, w_t0), F(sqw_md, w_intS), F(sqw_md, w_W), F(sqw_md, w_wall_px),
       F(sqw_md, w_int_inside), F(sqw_md, w_events), F(sqw_md, K0U0), F(sqw_md, omega1),
-      F(sqw_md, bytes), F(sqw_md, heap_ready)};
+      F(sqw_md, bytes), F(sqw_md, heap_ready), F(sqw_md, renumber_every),
+      F(sqw_md, renumber_left), F(sqw_md, renumbers), F(sqw_md, bshift)};
 #undef F
   ck_sum c = {FNV_OFFSET, {0}, 0};
   for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) sum_word(&c, v[i]);
@@ -398,7 +399,9 @@ static const char *struct_inconsistent(const sqw_md *m) {
   if (m->n != (size_t)4 * p->cells * p->cells * p->cells) return "n is not 4 cells^3";
   if (m->nc < 4 || m->nc > MD_NC_MAX || m->ncells != m->nc * m->nc * m->nc)
     return "the cell grid is inconsistent";
-  if (m->nbucket != m->ncells && (size_t)m->nbucket != MD_BUCKETS_PER_PARTICLE * m->n)
+  /* the list heads cover runs of 2^bshift cells (md_init.c) */
+  if (m->bshift < 0 || m->bshift > 30 || m->nbucket != ((m->ncells - 1) >> m->bshift) + 1 ||
+      (double)m->nbucket > 4.0 * MD_BUCKETS_PER_PARTICLE * (double)m->n + 1)
     return "the bucket count is inconsistent";
   if (m->nring < 1 || (m->nring & (m->nring - 1)) || (size_t)m->nring < m->n ||
       (size_t)m->nring >= 2 * m->n + 1)
@@ -518,6 +521,10 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     if (in_get(&in, md->ck_s, run.ns * sizeof *md->ck_s)) bad = "truncated";
   }
   if (!bad && sum_end(&in.sum) != h.checksum) bad = "corrupt (its checksum does not match)";
+  /* the renumbering's maps index every array: inverse permutations */
+  for (size_t i = 0; !bad && i < md->n; i++)
+    if (md->id[i] < 0 || (size_t)md->id[i] >= md->n || md->slot[md->id[i]] != (int32_t)i)
+      bad = "its particle numbering is inconsistent";
   fclose(fp);
   if (bad) {
     sqw_md_free(md);

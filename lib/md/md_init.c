@@ -239,9 +239,13 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
   md->nc = (int)ncw;
   md->ncells = md->nc * md->nc * md->nc;
-  md->nbucket = md->ncells;
-  if ((double)md->ncells > (double)MD_BUCKETS_PER_PARTICLE * (double)md->n)
-    md->nbucket = (int32_t)(MD_BUCKETS_PER_PARTICLE * md->n);
+  /* hard spheres have no captured lists (128 B per particle): their
+   * heads may take 4x more: one per cell at phi >= 0.066 (width 1) */
+  md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0;
+  double heads = (md->maxcap ? 1 : 4) * (double)MD_BUCKETS_PER_PARTICLE * (double)md->n;
+  md->bshift = 0;
+  while ((double)(((md->ncells - 1) >> md->bshift) + 1) > heads) md->bshift++;
+  md->nbucket = ((md->ncells - 1) >> md->bshift) + 1;
   md->w = md->L / md->nc;
   md->inv_w = 1 / md->w;
   md->le = p->boundary == SQW_MD_LEES_EDWARDS;
@@ -256,25 +260,26 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->head = alloc(md, (size_t)md->nbucket, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
-  md->maxcap = p->eps > 0 ? md_maxcap(p->lambda) : 0; /* hard spheres: no well */
   md->cap = alloc(md, n * (size_t)md->maxcap, sizeof *md->cap);
   md->nring = 1;
   while ((size_t)md->nring < n) md->nring *= 2;
   md->heap_cap = 64;
   md->heap = alloc(md, (size_t)md->heap_cap, sizeof *md->heap);
   md->ring = alloc(md, (size_t)md->nring, sizeof *md->ring);
-  md->cal_where = alloc(md, n, sizeof *md->cal_where);
-  md->cal_next = alloc(md, n, sizeof *md->cal_next);
-  md->cal_prev = alloc(md, n, sizeof *md->cal_prev);
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
-  if (!md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
-      !md->heap || !md->ring || !md->cal_where || !md->cal_next || !md->cal_prev ||
+  md->id = alloc(md, n, sizeof *md->id);
+  md->slot = alloc(md, n, sizeof *md->slot);
+  if (!md->id || !md->slot || !md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
+      !md->heap || !md->ring ||
       !md->occ) {
     sqw_md_free(md);
     return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu particles", n);
   }
   for (size_t c = 0; c < (size_t)md->nbucket; c++) md->head[c] = -1;
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
+  for (size_t i = 0; i < n; i++) md->id[i] = md->slot[i] = (int32_t)i;
+  md->renumber_every = n >= MD_RENUMBER_MIN_N ? MD_RENUMBER_EVENTS * n : 0;
+  md->renumber_left = md->renumber_every;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);
     return st;
@@ -296,10 +301,9 @@ SQW_API void sqw_md_free(sqw_md *md) {
   free(md->cap);
   free(md->heap);
   free(md->ring);
-  free(md->cal_where);
-  free(md->cal_next);
-  free(md->cal_prev);
   free(md->occ);
   free(md->ck_s);
+  free(md->id);
+  free(md->slot);
   free(md);
 }

@@ -29,7 +29,9 @@ enum {
 typedef struct md_part {
   double r[3], v[3], t;
   uint32_t coll;
-  int32_t cell;       /* index of the cell the particle is filed in      */
+  int32_t where;      /* its place in the calendar (md_calendar.c): heap
+                         slot, MD_CAL_OVF, or -2 - ring slot; kept here,
+                         where the popped particle's record is read anyway */
   int32_t next, prev; /* doubly linked list of that cell's bucket        */
   int32_t icell;      /* top row under Lees-Edwards: x-index of the image
                          shifted by -D(t), filed in the image list; -1   */
@@ -52,6 +54,9 @@ typedef struct md_event {
   double tp, tx;
   int32_t partner;
   uint32_t pcoll;        /* partner's coll at prediction                 */
+  int32_t cnext, cprev;  /* the calendar's bucket list (md_calendar.c):
+                            next to the time it is filed by, one cache
+                            line for both                                */
 } md_event;
 
 static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->tp : e->tx; }
@@ -66,7 +71,8 @@ typedef struct md_slot {
 /* Partners inside the well per particle: an FCC cluster puts 18 centres
  * within 1.5 d of one and 54 within 2 d, so 32 for lambda <= 1.5 and 64
  * above (more is reported as an error, never written). */
-static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : 64; }
+#define MD_MAXCAP_MAX 64
+static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : MD_MAXCAP_MAX; }
 
 struct sqw_md {
   sqw_md_params p;
@@ -74,8 +80,9 @@ struct sqw_md {
   double L, half, range, range2, lam2, w, inv_w, gL, U;
   int nc;                  /* cells per side                              */
   int32_t ncells;          /* nc^3                                        */
-  int32_t nbucket;         /* list heads: ncells, or 4 N hashed buckets
-                              when the cells outnumber that (low phi)     */
+  int32_t nbucket;         /* list heads: ncells >> bshift (rounded up)   */
+  int bshift;              /* cells per head 2^bshift, the least with at
+                              most MD_BUCKETS_PER_PARTICLE N heads        */
   int le, walls;
   double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
   md_part *part;
@@ -88,8 +95,6 @@ struct sqw_md {
   /* the calendar (md_calendar.c) */
   md_slot *heap;           /* 4-ary min-heap of the current bucket(s)     */
   int32_t nheap, heap_cap;
-  int32_t *cal_where;      /* heap slot, MD_CAL_OVF or -2 - ring slot     */
-  int32_t *cal_next, *cal_prev; /* the bucket lists                       */
   int32_t *ring;           /* nring list heads (a power of two >= N)      */
   int32_t nring, ring_count, cal_ovf;
   double cal_w, cal_inv_w, cal_t0, cal_cur; /* width, origin, bucket now  */
@@ -119,6 +124,12 @@ struct sqw_md {
   size_t ck_n;
   sqw_md_run_opts ck_run;  /* time, sample, discard, clusters of its run */
   int ck_has_run;
+  /* renumbering (md_renumber.c): particle i of the arrays is particle
+   * id[i] of the public API, and particle k of the API is slot[k] */
+  int32_t *id, *slot;      /* n each                                      */
+  uint64_t renumber_every; /* events between renumberings; 0: never       */
+  uint64_t renumber_left;  /* events until the next one                   */
+  uint64_t renumbers;      /* renumberings done                           */
 };
 
 /* Lees-Edwards offset at time t, from the absolute time. */
@@ -140,23 +151,27 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
 /* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
  * particle (a bit each in the occupancy map; wider cells below phi ~ 0.005
  * at lambda = 1.5, where nothing collides anyway) and at most
- * MD_BUCKETS_PER_PARTICLE list heads per particle; nc <= MD_NC_MAX keeps
+ * MD_BUCKETS_PER_PARTICLE list heads per particle (4x that for hard
+ * spheres, which have no captured lists); nc <= MD_NC_MAX keeps
  * nc^3 in int32 and the coordinates in int16. */
 #define MD_CELLS_PER_PARTICLE 32
-#define MD_BUCKETS_PER_PARTICLE 4
+#define MD_BUCKETS_PER_PARTICLE 2
 #define MD_NC_MAX 1290
 
 /* The list head of cell c: the cell itself when there are few enough
- * cells, else a multiplicative hash onto nbucket heads (a bucket's list
- * may then hold particles of other cells: visitors compare part[k].cell). */
-static inline int32_t md_bucket(const sqw_md *md, int32_t c) {
-  if (md->nbucket == md->ncells) return c;
-  uint32_t h = (uint32_t)c * 2654435761u;
-  return (int32_t)(((uint64_t)h * (uint32_t)md->nbucket) >> 32);
-}
+ * cells, else the head of its run of 2^bshift consecutive cell numbers
+ * (along x; a run may end one row and start the next), whose list then
+ * holds the particles of the whole run: visitors compare md_cell_of.
+ * Neighbouring cells keep neighbouring heads, as in the occupancy map, so
+ * a neighbour search reads a few cache lines of heads, not one per cell
+ * (a hash did). */
+static inline int32_t md_bucket(const sqw_md *md, int32_t c) { return c >> md->bshift; }
 
 /* md_cells.c */
-int md_cell_index(const sqw_md *md, const int16_t c[3]);
+/* The index of the cell particle p is filed in. */
+static inline int32_t md_cell_of(const sqw_md *md, const md_part *p) {
+  return (p->ci[1] * md->nc + p->ci[2]) * md->nc + p->ci[0];
+}
 void md_cell_insert(sqw_md *md, int32_t i);
 void md_cell_remove(sqw_md *md, int32_t i);
 void md_image_insert(sqw_md *md, int32_t i);
@@ -203,6 +218,19 @@ int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind, sqw_error *err);
 /* Executes i's wall hit at the clock and predicts it again. */
 int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
+
+/* md_renumber.c: renumbers the particles in the Morton order of their
+ * cells (a relabelling: the trajectory is bitwise the same).  Returns 1
+ * when the numbers changed, 0 when they were in that order already or
+ * the scratch memory (16 bytes per particle) could not be had. */
+int md_renumber(sqw_md *md);
+/* Events per particle between renumberings (the default of
+ * md->renumber_every / n), and the least N renumbered by default.  A
+ * renumbering costs 130 (N = 1372 ... 87808) to 400 ns (702464) per
+ * particle, 1 to 3 events' time; below ~10^5 particles the working set
+ * (300 B each) is in the last-level cache anyway and it buys nothing. */
+#define MD_RENUMBER_EVENTS 16
+#define MD_RENUMBER_MIN_N 65536
 
 /* md_run.c: the main loop of sqw_md_advance (arguments checked). */
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);

@@ -73,7 +73,8 @@ static int same(const snap *a, const snap *b) {
 
 /* 0 - t1, checkpoint, t1 - t2 against a restore continued to t2 and a run
  * that never wrote a checkpoint. */
-static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2) {
+static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2,
+                         uint64_t renumber) {
   char ck[128];
   path_in(ck, sizeof ck, "engine.ck");
   sqw_md *a = NULL, *b = NULL, *c = NULL;
@@ -81,6 +82,8 @@ static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2
   CHECK_OK(sqw_md_new(&p, &a, &err));
   CHECK_OK(sqw_md_new(&p, &c, &err));
   if (!a || !c) return;
+  if (renumber) /* renumbered every few events (md_renumber.c), a and c alike */
+    a->renumber_every = a->renumber_left = c->renumber_every = c->renumber_left = renumber;
   CHECK_OK(sqw_md_advance(a, t1, BUDGET, &err));
   sqw_md_window_reset(a); /* a window that straddles the checkpoint */
   CHECK_OK(sqw_md_advance(a, t1 + 0.5 * (t2 - t1) * 0.1, BUDGET, &err));
@@ -91,6 +94,7 @@ static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2
   if (!b) goto out;
   snap s0a, s0b;
   take(a, &s0a), take(b, &s0b);
+  uint64_t s0b_renumbers = b->renumbers;
   CHECK(same(&s0a, &s0b), "%s: the restored state differs at the checkpoint", what);
   CHECK_OK(sqw_md_advance(a, t2, BUDGET, &err));
   CHECK_OK(sqw_md_advance(b, t2, BUDGET, &err));
@@ -107,6 +111,12 @@ static void bitwise_case(const char *what, sqw_md_params p, double t1, double t2
         (unsigned long long)ev);
   CHECK(same(&sa, &sb), "%s: the restored run differs from the uninterrupted one at t = %g",
         what, t2);
+  if (renumber) /* the restored run went on renumbering, from the same count */
+    CHECK(b->renumbers > s0b_renumbers && b->renumbers == a->renumbers &&
+              b->renumber_left == a->renumber_left,
+          "%s: renumberings %llu after the restart (%llu before), want %llu", what,
+          (unsigned long long)b->renumbers, (unsigned long long)s0b_renumbers,
+          (unsigned long long)a->renumbers);
   CHECK(memcmp(sa.x, sc.x, 6 * sa.info.n * sizeof *sa.x) == 0 &&
             memcmp(sa.info.events, sc.info.events, sizeof sa.info.events) == 0,
         "%s: writing a checkpoint changed the run", what);
@@ -132,17 +142,18 @@ static void bitwise(void) {
   sqw_md_params p;
   sqw_md_params_default(&p);
   p.cells = 4, p.phi = 0.05, p.T0 = 1, p.gammadot = 0.5;
-  bitwise_case("lees-edwards, square well", p, 5, 12);
+  bitwise_case("lees-edwards, square well", p, 5, 12, 0);
+  bitwise_case("lees-edwards, square well, renumbered every 37 events", p, 5, 12, 37);
   p.eps = 0;
-  bitwise_case("lees-edwards, hard spheres", p, 5, 12);
+  bitwise_case("lees-edwards, hard spheres", p, 5, 12, 0);
   p.boundary = SQW_MD_WALLS;
-  bitwise_case("walls, hard spheres", p, 5, 12);
+  bitwise_case("walls, hard spheres", p, 5, 12, 0);
   p.eps = 1;
-  bitwise_case("walls, square well", p, 5, 12);
+  bitwise_case("walls, square well", p, 5, 12, 0);
   p.boundary = SQW_MD_PERIODIC, p.gammadot = 0, p.e = 1;
-  bitwise_case("periodic, square well, elastic", p, 5, 12);
+  bitwise_case("periodic, square well, elastic", p, 5, 12, 0);
   p.eps = 0, p.e = 0.9;
-  bitwise_case("periodic, hard spheres", p, 5, 12);
+  bitwise_case("periodic, hard spheres", p, 5, 12, 0);
 }
 
 /* The sampled run: sqw_md_run over 0-40 against 0-20 with a checkpoint
