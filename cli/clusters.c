@@ -223,6 +223,8 @@ static int parse_particles(reader *r, snapshot *s, int ncol) {
 /* The whole of a regular file (not a device or pipe, which might never
  * end), NUL-terminated; NULL if it cannot be read. */
 static char *slurp(const char *file, size_t *bytes) {
+  struct stat pre; /* before the open, which would wait on a FIFO */
+  if (stat(file, &pre) == 0 && !S_ISREG(pre.st_mode)) return NULL;
   FILE *fp = fopen(file, "rb");
   if (!fp) return NULL;
   struct stat sb;

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -69,7 +70,7 @@ static const opt_spec md_opts[] = {
      .hi = HUGE_VAL, .meta = "dt", .help = "also a frame FILE.000001, ... every dt"},
     {.name = "ck", OPT_STR(md_args, ck), .meta = "FILE", .output = 1,
      .help = "c_k at every sample time, CSV t,k,n_k,c_k"},
-    [MD_CHECKPOINT] = {.name = "checkpoint", OPT_STR(md_args, checkpoint), .meta = "FILE",
+    [MD_CHECKPOINT] = {.name = "checkpoint", OPT_STR(md_args, checkpoint), .meta = "FILE", .output = 1,
                        .help = "checkpoint of the run at the end (and every --checkpoint-every)"},
     [MD_CK_EVERY] = {.name = "checkpoint-every", OPT_NUM(md_args, ck_every), .lo = 0, .lo_open = 1,
                      .hi = HUGE_VAL, .meta = "dt", .help = "also a checkpoint every dt on the way"},
@@ -133,14 +134,15 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
     int okdir = access(dir, W_OK | X_OK) == 0;
     free(dir);
     struct stat sb;
+    quoted q;
     if (stat(run->checkpoint, &sb) == 0 && !S_ISREG(sb.st_mode)) {
       cli_err(cx, "sqwell: --checkpoint: '%s' exists and is not a regular file\n",
-              run->checkpoint);
+              quote(&q, run->checkpoint));
       return EXIT_USAGE;
     }
     if (!okdir) {
       cli_err(cx, "sqwell: --checkpoint: cannot write '%s' (its folder is missing or not "
-              "writable)\n", run->checkpoint);
+              "writable)\n", quote(&q, run->checkpoint));
       return EXIT_USAGE;
     }
   }
@@ -152,7 +154,9 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
     for (int i = 0; i < 2 && cks[j]; i++)
       if (other[i] && (cli_same_file(other[i], cks[j]) ||
                        (i == 0 && run->snap_every > 0 && is_frame_of(cks[j], other[i])))) {
-        cli_err(cx, "sqwell: %s and %s name the same file '%s'\n", ckname[j], oname[i], cks[j]);
+        quoted q;
+        cli_err(cx, "sqwell: %s and %s name the same file '%s'\n", ckname[j], oname[i],
+                quote(&q, cks[j]));
         return EXIT_USAGE;
       }
   return EXIT_OK;
@@ -220,8 +224,9 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
             opt_text(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
-  const char *outs[2] = {run->snapshot, run->ck}, *what[2] = {"--snapshot", "--ck"};
-  for (int i = 0; i < 2; i++)
+  const char *outs[3] = {run->snapshot, run->ck, run->checkpoint},
+             *what[3] = {"--snapshot", "--ck", "--checkpoint"};
+  for (int i = 0; i < 3; i++)
     if (outs[i] && cli_is_document(cx, outs[i])) {
       quoted q;
       cli_err(cx, "sqwell: %s '%s' is the file the output document goes to (stdout): it would "
@@ -281,7 +286,11 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
   size_t n = strlen(path) + 32;
   if (!(f->tmp = malloc(n))) return EXIT_NUM;
   snprintf(f->tmp, n, f->direct ? "%s" : "%s.tmp-%ld", path, (long)getpid());
-  if (!(f->fp = fopen(f->tmp, "w"))) {
+  /* a FIFO without a reader would block the open: refused (ENXIO) */
+  int fifo_fd = f->direct && S_ISFIFO(sb.st_mode) ? open(path, O_WRONLY | O_NONBLOCK) : -2;
+  if (fifo_fd >= 0) fcntl(fifo_fd, F_SETFL, fcntl(fifo_fd, F_GETFL) & ~O_NONBLOCK);
+  if (fifo_fd == -1 || !(f->fp = fifo_fd >= 0 ? fdopen(fifo_fd, "w") : fopen(f->tmp, "w"))) {
+    if (fifo_fd >= 0) close(fifo_fd);
     quoted q;
     cli_err(cx, "sqwell: %s: cannot write '%s'\n", what, quote(&q, path));
     free(f->tmp);

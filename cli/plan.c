@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "plan.h"
 
@@ -76,6 +77,9 @@ void plan_free(plan *p) {
 
 int plan_read(const char *path, plan *p) {
   memset(p, 0, sizeof *p);
+  struct stat pre; /* before the open, which would wait on a FIFO */
+  if (stat(path, &pre) == 0 && !S_ISREG(pre.st_mode))
+    return fail(path, 0, "the plan is not a regular file%s", "");
   FILE *fp = fopen(path, "r");
   if (!fp) return fail(path, 0, "cannot read the plan%s", "");
   char *text = malloc(PLAN_MAX_BYTES + 1);

@@ -199,11 +199,20 @@ static void typed_context(const cli_ctx *cx, const sqw_error *err, FILE *fp) {
   fprintf(fp, " (%s not given%s%s%s)", err->param, k ? "; with " : "", buf, k ? " as typed" : "");
 }
 
+/* A library message on the terminal: it may carry a file name as given
+ * (checkpoint paths), so control bytes go out escaped, never raw. */
+static void put_clean(FILE *fp, const char *msg) {
+  for (const unsigned char *c = (const unsigned char *)msg; *c; c++)
+    if (*c < 0x20 || *c == 0x7f) fprintf(fp, "\\x%02x", *c);
+    else fputc(*c, fp);
+}
+
 int report(const cli_ctx *cx, int status, const sqw_error *err) {
   const char *msg = err->message[0] ? err->message : sqw_strerror(status);
   FILE *fp = cx && cx->errf ? cx->errf : stderr;
   if (!print_as_typed(cx, err, fp)) {
-    fprintf(fp, "sqwell: %s", msg);
+    fputs("sqwell: ", fp);
+    put_clean(fp, msg);
     typed_context(cx, err, fp);
     fputc('\n', fp);
   }

@@ -90,7 +90,9 @@ enum sqw_status {
   SQW_ENOSOL = 2,    /* no solution exists (e.g. no steady state at T)  */
   SQW_ENOCONV = 3,   /* a numerical method did not reach its tolerance  */
   SQW_ENOMEM = 4,    /* out of memory                                   */
-  SQW_ERANGE = 5     /* result not representable (overflow/underflow)   */
+  SQW_ERANGE = 5,    /* result not representable (overflow/underflow)   */
+  SQW_EIO = 6        /* a file could not be written (disk full, file
+                        size limit): the old file is left as it was      */
 };
 
 /* Accepted ranges, besides the physical ones (0 < e <= 1, lambda > 1,

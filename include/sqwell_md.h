@@ -97,12 +97,14 @@ typedef struct sqw_md_params {
   double lambda;      /* well range in d, 1 < lambda <= 2 (default 1.5)    */
   double eps;         /* well depth: 1 (the square well, default) or 0 (hard
                          spheres: no well, lambda ignored)                 */
-  double gammadot;    /* shear rate, >= 0 (default 0.1)                    */
+  double gammadot;    /* shear rate: 0 or >= SQW_MD_GAMMADOT_MIN (default
+                         0.1)                                              */
   double T0;          /* initial temperature; NAN (default): the Bagnold
                          temperature of gammadot (sqw_bagnold_eval, needs
-                         e < 1 and gammadot > 0).  Must be normal (>=
-                         DBL_MIN) with N (3 T0 + (gammadot L)^2) <= 1e-6
-                         DBL_MAX, so velocities and energies stay finite:
+                         e < 1 and gammadot > 0).  Given, SQW_T_MIN <=
+                         T0 <= SQW_T_MAX; resolved, >= DBL_MIN; either
+                         way N (3 T0 + (gammadot L)^2) <= 1e-6 DBL_MAX,
+                         so velocities and energies stay finite:
                          SQW_EINVAL naming T0 (given) or SQW_ERANGE naming
                          gammadot (its Bagnold T0 under- or overflows)     */
   sqw_md_boundary boundary; /* default SQW_MD_LEES_EDWARDS                 */
@@ -122,6 +124,10 @@ typedef struct sqw_md_params {
                            T and phi; default 1                           */
   double reserved[SQW_RESERVED]; /* must be 0 (sqw_md_params_default)      */
 } sqw_md_params;
+
+/* The least nonzero shear rate: below it eta = -P_xy/gammadot leaves the
+ * range of the series statistics.  A given T0 is at least SQW_T_MIN. */
+#define SQW_MD_GAMMADOT_MIN 1e-8
 
 /* The defaults documented field by field above. */
 SQW_API void sqw_md_params_default(sqw_md_params *p);
@@ -433,8 +439,10 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * next write replaces; one writer per path at a time).  A path that
  * exists and is not a regular file is refused.  A checkpoint of N = 10^6 particles is
  * 164 MB, written in about 0.5 s with the fsync (docs/md.md, make
- * bench-ckpt).  SQW_EINVAL (a file that cannot be written: the message
- * names it and the system's reason), SQW_ENOMEM. */
+ * bench-ckpt).  SQW_EINVAL (a path that is not a regular file or whose
+ * folder cannot take the temporary file), SQW_EIO (a write that failed
+ * part-way: disk full, file size limit; the old file stays), each
+ * message naming the file and the system's reason; SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                                     const sqw_md_sample *s, size_t ns, const char *path,
                                     sqw_error *err);

@@ -231,6 +231,15 @@ mkdir outdir
 expect_fail 2 "not a regular file" sweep --plan theory.plan --output outdir
 [ ! -e outdir.journal ] && ok || bad "a refused output left a journal"
 expect_fail 2 "is the plan" sweep --plan theory.plan --output theory.plan
+# a task's --checkpoint is one of its outputs: as the plan it overwrote it
+printf 'task t1 = md --cells 2 --time 5 --checkpoint ckp.plan\n' >ckp.plan
+cp ckp.plan ckp.orig
+expect_fail 2 "output 'ckp.plan' is the plan" sweep --plan ckp.plan --output ckp.json
+cmp -s ckp.plan ckp.orig && ok || bad "a refused --checkpoint changed the plan"
+# a plan that is a FIFO is refused at once (the open waited forever)
+mkfifo fifo.plan
+timeout 60 "$S" sweep --plan fifo.plan >/dev/null 2>fifo.err; rc=$?
+[ "$rc" -eq 2 ] && grep -q "not a regular file" fifo.err && ok || bad "a FIFO plan: exit $rc $(cat fifo.err)"
 printf 'command = bagnold\ngammadot = 1\nseed = 9223372036854775806..9223372036854775807\n' >r1
 "$S" sweep --plan r1 >/dev/null 2>r1.err; rc=$?
 [ "$rc" -eq 2 ] && grep -q "seed" r1.err && ok || bad "a range at LLONG_MAX: exit $rc $(cat r1.err)"

@@ -361,7 +361,7 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   if (!out.failed && rename(tmp, path) != 0) out.failed = errno;
   if (out.failed) {
     unlink(tmp);
-    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot write it (%s); the old file is "
+    st = sqwi_fail(err, SQW_EIO, "checkpoint '%s': cannot write it (%s); the old file is "
                   "left as it was", path, strerror(out.failed));
   } else {
     /* the rename itself survives a crash once the folder is synced */
@@ -425,6 +425,9 @@ static int refuse(sqw_error *err, const char *path, const char *why) {
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "path", path)) || (st = sqwi_check_ptr(err, "out", out))) return st;
+  struct stat pre; /* before the open, which would wait on a FIFO */
+  if (stat(path, &pre) == 0 && !S_ISREG(pre.st_mode))
+    return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': not a regular file", path);
   FILE *fp = fopen(path, "rb");
   if (!fp) return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", path,
                            strerror(errno));

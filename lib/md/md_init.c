@@ -88,8 +88,18 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
     return sqwi_fail_param(err, SQW_EINVAL, "eps", -1, (double)(p->eps),
                     "eps = %.17g is out of range: need eps = 1 (square well) "
                     "or 0 (hard spheres)", p->eps);
-  if (!isnan(p->T0) && (st = sqwi_check_range(err, "T0", p->T0, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)))
+  /* a given T0 in the theory's range of temperatures: far below it the
+   * series of T underflow in their squares (tau came out NaN at 1e-300) */
+  if (!isnan(p->T0) &&
+      (st = sqwi_check_range(err, "T0", p->T0, SQW_T_MIN, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
+  /* eta = -P_xy / gammadot must stay a number the series take */
+  if (p->gammadot > 0 && p->gammadot < SQW_MD_GAMMADOT_MIN)
+    return sqwi_fail_range(
+        err, sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, p->gammadot,
+                             "gammadot = %.17g is out of range: need gammadot = 0 or "
+                             "gammadot >= %g", p->gammadot, SQW_MD_GAMMADOT_MIN),
+        SQW_MD_GAMMADOT_MIN, SQWI_CLOSED, INFINITY, SQWI_OPEN);
   if (!isnan(p->T0) && (st = md_scales_check(p, p->T0, 0, err))) return st;
   if ((st = md_scales_check(p, 1, 0, err))) return st; /* gammadot alone */
   if (!sqw_md_boundary_name(p->boundary))

@@ -17,6 +17,7 @@ SQW_API const char *sqw_strerror(int status) {
   case SQW_ENOCONV: return "numerical method did not converge";
   case SQW_ENOMEM: return "out of memory";
   case SQW_ERANGE: return "result out of the representable range";
+  case SQW_EIO: return "a file could not be written";
   default: return "unknown status";
   }
 }

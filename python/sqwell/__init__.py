@@ -19,7 +19,8 @@ sqwell_md.h) and its Clusters; series_stats, series_discard and blocking
 (the error analysis of a correlated series); md_run and ensemble (the
 library's run driver and seed ensemble) with MdRun and Ensemble; the exceptions SqwellError, InvalidArgument
 (a ValueError), NoSolution, ConvergenceError, OutOfMemory (a
-MemoryError), RangeError (an OverflowError); one IntEnum per C enum
+MemoryError), RangeError (an OverflowError), FileError (an OSError: a file
+could not be written); one IntEnum per C enum
 (Status, Branch, Matrix, Method, Nu12Convention, EvolveStop, ...), one
 frozen dataclass per C struct (Steady, Rates, Fn3, Integrals, Bagnold,
 Critical, Stability, Params, ...) and Evolution; the numeric SQW_*
@@ -29,8 +30,8 @@ raw binding as `ffi` and `lib` for what the wrappers do not cover.
 
 from . import _api
 from ._api import Evolution, constants, decls_path, ffi, functions, lib, library_path, version
-from ._errors import (ConvergenceError, InvalidArgument, NoSolution, OutOfMemory, RangeError,
-                      SqwellError)
+from ._errors import (ConvergenceError, FileError, InvalidArgument, NoSolution, OutOfMemory,
+                      RangeError, SqwellError)
 from ._model import Model
 from ._simulation import Clusters, Simulation
 from ._stats import blocking, series_discard, series_stats
@@ -45,7 +46,7 @@ del _cls
 
 __all__ = (["Model", "Simulation", "Clusters", "Evolution", "series_stats", "series_discard",
             "blocking", "md_run", "MdRun", "ensemble", "Ensemble", "SqwellError", "InvalidArgument", "NoSolution",
-            "ConvergenceError", "OutOfMemory", "RangeError", "version", "constants",
+            "ConvergenceError", "OutOfMemory", "RangeError", "FileError", "version", "constants",
             "ffi", "lib", "library_path", "decls_path", "functions"]
            + sorted(constants)
            + sorted(c.__name__ for c in _api.types.enums.values())

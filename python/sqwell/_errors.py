@@ -42,8 +42,13 @@ class RangeError(SqwellError, OverflowError):
     status = 5
 
 
+class FileError(SqwellError, OSError):
+    """SQW_EIO: a file could not be written (the old one is left as it was)."""
+    status = 6
+
+
 BY_STATUS = {c.status: c for c in (InvalidArgument, NoSolution, ConvergenceError,
-                                   OutOfMemory, RangeError)}
+                                   OutOfMemory, RangeError, FileError)}
 
 
 def from_status(status, message):

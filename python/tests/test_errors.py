@@ -147,7 +147,7 @@ def test_closed_model():
 def test_status_classes():
     want = {1: (sqwell.InvalidArgument, ValueError), 2: (sqwell.NoSolution, sqwell.SqwellError),
             3: (sqwell.ConvergenceError, ArithmeticError), 4: (sqwell.OutOfMemory, MemoryError),
-            5: (sqwell.RangeError, OverflowError)}
+            5: (sqwell.RangeError, OverflowError), 6: (sqwell.FileError, OSError)}
     assert sorted(want) == sorted(int(s) for s in sqwell.Status if s != sqwell.Status.OK)
     for status, (cls, base) in want.items():
         e = _errors.from_status(status, "m")

@@ -148,4 +148,9 @@ sq clusters --snapshot "$tmp/none.xyz" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && 
 sq clusters --snapshot /dev/null >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "regular file" "$tmp/err" && ok || bad "a device is refused"
 sq clusters >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "snapshot" "$tmp/err" && ok || bad "no --snapshot"
 
+# a FIFO snapshot is refused at once, as not a regular file (the open waited)
+mkfifo "$tmp/ff.xyz"
+timeout 60 "$S" clusters --snapshot "$tmp/ff.xyz" >/dev/null 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "regular file" "$tmp/err" && ok || bad "a FIFO snapshot: exit $rc $(cat "$tmp/err")"
+
 summary

@@ -97,8 +97,8 @@ static void strings(void) {
             SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH,
         "version number %d", sqw_version_number());
   /* every status has its own text; anything else a fixed "unknown" one */
-  for (int a = SQW_OK; a <= SQW_ERANGE; a++)
-    for (int b = a + 1; b <= SQW_ERANGE; b++)
+  for (int a = SQW_OK; a <= SQW_EIO; a++)
+    for (int b = a + 1; b <= SQW_EIO; b++)
       CHECK(strcmp(sqw_strerror(a), sqw_strerror(b)) != 0, "strerror %d and %d differ", a, b);
   CHECK(strcmp(sqw_strerror(-1), sqw_strerror(99)) == 0 && strstr(sqw_strerror(99), "unknown"),
         "unknown status: %s", sqw_strerror(99));

@@ -341,12 +341,31 @@ patch "$tmp/c3.bin" "$tmp/lay.bin" 35 4
 expect_fail 2 "lay.bin' is refused: its layout" $o --time 40 --restart "$tmp/lay.bin"
 expect_fail 2 "missing.bin': cannot open" $o --time 40 --restart "$tmp/missing.bin"
 
-# a run killed while it writes leaves the old checkpoint whole: the file
-# size limit kills this one (SIGXFSZ) part-way through the new file
+# a write that fails part-way leaves the old checkpoint whole: past the
+# file size limit (`ulimit -f`, EFBIG: sqwell ignores SIGXFSZ, so it is a
+# failure it reports, exit 3, not a kill) and with no temporary file left
 cp "$tmp/c3.bin" "$tmp/keep.bin"
-sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/keep.bin" >"$tmp/rc" 2>/dev/null
-[ "$(cat "$tmp/rc")" -gt 128 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ok ||
-  bad "a write killed part-way (exit $(cat "$tmp/rc")) changed the old checkpoint"
+sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/keep.bin" >"$tmp/rc" 2>"$tmp/err"
+[ "$(cat "$tmp/rc")" -eq 3 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ! ls "$tmp" | grep -q 'keep.bin.tmp' &&
+  grep -q "keep.bin" "$tmp/err" && ok ||
+  bad "a write past ulimit -f: exit $(cat "$tmp/rc"), old checkpoint changed or a temporary left: $(cat "$tmp/err")"
+# the same for --snapshot and --ck: exit 3, no temporary file left
+mkdir -p "$tmp/fs" && sh -c 'ulimit -f 4; "$0" "$@"; echo $?' "$S" md --cells 3 --time 20 --snapshot "$tmp/fs/k.xyz" --ck "$tmp/fs/k.csv" >"$tmp/rc" 2>/dev/null
+[ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls "$tmp/fs")"
+# a checkpoint that is the file the document goes to (it lost the document)
+"$S" md --cells 2 --time 5 --checkpoint "$tmp/doc2" >"$tmp/doc2" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "checkpoint '.*doc2' is the file the output document goes to" "$tmp/err" && ok ||
+  bad "--checkpoint = stdout's file: exit $rc $(cat "$tmp/err")"
+# ranges that failed after the whole run (x[0] of the series) or gave NaN
+expect_fail 2 "^sqwell: --gammadot = 1e-150 is out of range: need gammadot = 0 or gammadot >= 1e-08" md --cells 2 --time 5 --gammadot 1e-150 --T0 1
+expect_fail 2 "^sqwell: --T0 = 1e-300 is out of range: need T0 >= 1e-08" md --cells 2 --time 5 --T0 1e-300
+# a FIFO as an input or as an output without a reader is refused at once
+# (the open would wait for the other end forever)
+mkfifo "$tmp/ff"
+for c in "--snapshot $tmp/ff" "--ck $tmp/ff" "--restart $tmp/ff"; do
+  timeout 60 "$S" md --cells 2 --time 5 $c >/dev/null 2>"$tmp/err"; rc=$?
+  [ "$rc" -eq 2 ] && ok || bad "md $c (a FIFO): exit $rc (124: it waited) $(cat "$tmp/err")"
+done
 # and kill -9 at an arbitrary moment of a run that writes a checkpoint
 # at every sample: what is left at the name continues bitwise
 o="md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 0.5"

@@ -414,7 +414,8 @@ static void scales(void) {
       {1e308, 0.1, "T0", SQW_EINVAL},     /* K = 1.5 N T0 overflows      */
       {1e290, 0.1, "T0", SQW_EINVAL},     /* above SQW_T_MAX: t would not move */
       {1e-320, 0.1, "T0", SQW_EINVAL},    /* subnormal: sqrt(T0) loses bits */
-      {NAN, 1e-300, "gammadot", SQW_ERANGE}, /* Bagnold T0 ~ gammadot^2 = 0 */
+      {1e-300, 0.1, "T0", SQW_EINVAL},    /* below SQW_T_MIN: the series of T underflow */
+      {NAN, 1e-300, "gammadot", SQW_EINVAL}, /* below SQW_MD_GAMMADOT_MIN: eta leaves the series' range */
       {NAN, 1e200, "gammadot", SQW_EINVAL},  /* the flow gammadot L overflows */
       {1, 1e160, "gammadot", SQW_EINVAL},
   };
@@ -428,7 +429,7 @@ static void scales(void) {
           err.message);
   }
   /* the edges that are accepted give finite energies */
-  const double ok[][2] = {{SQW_T_MAX, 0.1}, {1e-300, 0.1}, {NAN, 1e-100}};
+  const double ok[][2] = {{SQW_T_MAX, 0.1}, {SQW_T_MIN, 0.1}, {NAN, SQW_MD_GAMMADOT_MIN}};
   for (size_t j = 0; j < sizeof ok / sizeof ok[0]; j++) {
     sqw_md_params q = p;
     q.T0 = ok[j][0], q.gammadot = ok[j][1];

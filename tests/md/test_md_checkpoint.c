@@ -260,6 +260,15 @@ static void expect_refused(const char *path, const char *why, const char *what) 
 
 static void refusals(void) {
   char ck[128], bad[128];
+  /* a FIFO: refused before the open, which would wait for a writer */
+  char fifo[128];
+  path_in(fifo, sizeof fifo, "ck.fifo");
+  if (mkfifo(fifo, 0600) == 0) {
+    expect_refused(fifo, "not a regular file", "a FIFO");
+    unlink(fifo);
+  } else {
+    CHECK(0, "mkfifo %s", fifo);
+  }
   path_in(ck, sizeof ck, "good.ck");
   path_in(bad, sizeof bad, "bad.ck");
   sqw_md_params p;
@@ -410,12 +419,12 @@ static void failed_write(void) {
     setrlimit(RLIMIT_FSIZE, &rl);
     sqw_error err = {0};
     int st = sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, &err);
-    _exit(st == SQW_EINVAL && strstr(err.message, ck) && strstr(err.message, "old file") ? 0
+    _exit(st == SQW_EIO && strstr(err.message, ck) && strstr(err.message, "old file") ? 0
                                                                                         : 1);
   }
   int ws = 0;
   waitpid(pid, &ws, 0);
-  CHECK(WIFEXITED(ws) && WEXITSTATUS(ws) == 0, "the failing write did not report SQW_EINVAL");
+  CHECK(WIFEXITED(ws) && WEXITSTATUS(ws) == 0, "the failing write did not report SQW_EIO");
   size_t n1 = 0;
   unsigned char *now = slurp(ck, &n1);
   CHECK(old && now && n0 == n1 && memcmp(old, now, n0) == 0,
