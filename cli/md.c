@@ -363,6 +363,7 @@ typedef struct md_ctx {
   double next_snap;
   size_t nsnap;
   int tty, rc; /* rc: a CLI failure inside the callback */
+  int final_done; /* the final frame is written */
 } md_ctx;
 
 /* The series row of a sample. */
@@ -422,8 +423,10 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     free(name);
     if (c->rc) return SQW_EINVAL;
   }
-  if (c->snap && c->snap->fp && k + 1 == c->nsamp && write_xyz(md, c->snap->fp, bc_name(c->p->boundary)))
-    return SQW_ENOMEM;
+  if (c->snap && c->snap->fp && k + 1 == c->nsamp) {
+    if (write_xyz(md, c->snap->fp, bc_name(c->p->boundary))) return SQW_ENOMEM;
+    c->final_done = 1;
+  }
   if (c->tty)
     fprintf(stderr, "\rsqwell md: t = %.6g of %.6g, T = %.6g, M2 = %.4g   ", s->t,
             c->run->o.time, s->T, s->M2);
@@ -620,15 +623,16 @@ static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md *from, i
   const char *opt = st == SQW_EINVAL ? option_of(err->param) : NULL;
   if (!opt) return report(cx, st, err);
   sqw_md_params c;
+  quoted q;
   sqw_md_params_get(from, &c, NULL);
   if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
-    fprintf(stderr, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
-            "options of the checkpointed run\n", opt, run->restart, opt,
+    cli_err(cx, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
+            "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,
             opt[0] == 'b' ? bc_name(c.boundary)
                           : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
   else
-    fprintf(stderr, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
-            "checkpointed run\n", opt, err->message, run->restart);
+    cli_err(cx, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
+            "checkpointed run\n", opt, err->message, quote(&q, run->restart));
   return EXIT_USAGE;
 }
 
@@ -699,6 +703,11 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     st = sqw_md_run_from(from, &p, &run.o, run.checkpoint, run.ck_every, on_sample, &c, &res[0],
                          &err);
     if (c.tty) fputc('\n', stderr);
+    /* a checkpoint of the run's end leaves no sample to run: its state
+     * is the final frame (it was written empty) */
+    if (!st && from && c.snap && c.snap->fp && !c.final_done &&
+        write_xyz(from, c.snap->fp, bc_name(p.boundary)))
+      st = SQW_ENOMEM, err = (sqw_error){.status = SQW_ENOMEM, .message = "out of memory"};
     if (st && from && !c.rc) rc = restart_refused(cx, &run, from, st, &err);
     sqw_md_free(from);
     if (st && (c.rc || rc)) {

@@ -158,14 +158,18 @@ static int command_word(char **argv, int argc) {
 }
 
 /* Whether task i runs as a checkpointed md run: an md command of one run
- * (no --seeds but 1) that names no checkpoint of its own. */
+ * (no --seeds but 1) that names no checkpoint of its own and writes no
+ * per-sample file (--ck, --snapshot-every): a restart writes those from
+ * the restart point on, so a resumed task would leave them short. */
 static int checkpointed(const sweep *s, char **argv, int argc) {
   int c = command_word(argv, argc);
   if (!(s->ck_every > 0) || !s->output || c < 0 || strcmp(argv[c], "md") != 0) return 0;
   for (int k = 1; k < argc; k++) {
     if (strcmp(argv[k], "--checkpoint") == 0 || strcmp(argv[k], "--restart") == 0 ||
         strcmp(argv[k], "--checkpoint-every") == 0 || strncmp(argv[k], "--checkpoint=", 13) == 0 ||
-        strncmp(argv[k], "--restart=", 10) == 0)
+        strncmp(argv[k], "--restart=", 10) == 0 || strcmp(argv[k], "--ck") == 0 ||
+        strncmp(argv[k], "--ck=", 5) == 0 || strcmp(argv[k], "--snapshot-every") == 0 ||
+        strncmp(argv[k], "--snapshot-every=", 17) == 0)
       return 0;
     if (strcmp(argv[k], "--seeds") == 0 && k + 1 < argc && strcmp(argv[k + 1], "1") != 0) return 0;
     if (strncmp(argv[k], "--seeds=", 8) == 0 && strcmp(argv[k] + 8, "1") != 0) return 0;

@@ -352,6 +352,11 @@ sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/kee
 # the same for --snapshot and --ck: exit 3, no temporary file left
 mkdir -p "$tmp/fs" && sh -c 'ulimit -f 4; "$0" "$@"; echo $?' "$S" md --cells 3 --time 20 --snapshot "$tmp/fs/k.xyz" --ck "$tmp/fs/k.csv" >"$tmp/rc" 2>/dev/null
 [ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls "$tmp/fs")"
+# a restart from the checkpoint of a run's end has no sample left to run:
+# its final frame is still the run's (it was written empty)
+mkdir -p "$tmp/end" && (cd "$tmp/end" && "$SA" md --cells 2 --time 6 --checkpoint e.ck --snapshot a.xyz >/dev/null 2>&1 &&
+  "$SA" md --cells 2 --time 6 --restart e.ck --snapshot b.xyz >/dev/null 2>&1) &&
+  [ -s "$tmp/end/b.xyz" ] && cmp -s "$tmp/end/a.xyz" "$tmp/end/b.xyz" && ok || bad "restart at the end: the final frame differs or is empty"
 # a checkpoint that is the file the document goes to (it lost the document)
 "$S" md --cells 2 --time 5 --checkpoint "$tmp/doc2" >"$tmp/doc2" 2>"$tmp/err"; rc=$?
 [ "$rc" -eq 2 ] && grep -q "checkpoint '.*doc2' is the file the output document goes to" "$tmp/err" && ok ||
