@@ -788,6 +788,23 @@ static int ref_cmp(const void *a, const void *b) {
  * counted as two seeds), two tasks writing one file (under any names: a
  * link, "./x" and "x"), a task output that is the plan, the result, its
  * journal, or not a regular file. */
+/* 1 if name is a file the sweep itself writes beside the outputs: another
+ * output's temporary "NAME.part", or a checkpoint "OUTPUT.task-N.ck" (an
+ * output so named was deleted or renamed over by the sweep). */
+static int sweep_own_name(const sweep *s, const out_ref *outs, size_t no, const char *name) {
+  size_t n = strlen(name);
+  if (n > 5 && strcmp(name + n - 5, ".part") == 0)
+    for (size_t j = 0; j < no; j++)
+      if (strlen(outs[j].name) == n - 5 && strncmp(outs[j].name, name, n - 5) == 0) return 1;
+  if (s->output) {
+    size_t m = strlen(s->output);
+    if (n > m + 9 && strncmp(name, s->output, m) == 0 && strncmp(name + m, ".task-", 6) == 0 &&
+        strcmp(name + n - 3, ".ck") == 0)
+      return 1;
+  }
+  return 0;
+}
+
 static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   char **keys = calloc(p->ntasks, sizeof *keys);
@@ -829,6 +846,8 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
                         : res_id && strcmp(o->id, res_id) == 0 ? "is the result"
                         : j_id && strcmp(o->id, j_id) == 0     ? "is the result's journal"
                         : !s->output && cli_is_document(cx, o->name) ? "is the standard output"
+                        : sweep_own_name(s, outs, no, o->name) ? "is a name the sweep writes itself "
+                                                                 "(a temporary or checkpoint file)"
                         : not_regular(o->name) ? "exists and is not a regular file" : NULL;
       if (why) {
         quoted q;

@@ -236,6 +236,12 @@ printf 'task t1 = md --cells 2 --time 5 --checkpoint ckp.plan\n' >ckp.plan
 cp ckp.plan ckp.orig
 expect_fail 2 "output 'ckp.plan' is the plan" sweep --plan ckp.plan --output ckp.json
 cmp -s ckp.plan ckp.orig && ok || bad "a refused --checkpoint changed the plan"
+# outputs named like the sweep's own files (another task's temporary
+# NAME.part, a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
+printf 'task t1.part = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
+expect_fail 2 "output 't1.part' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
+printf 'task own2.json.task-1.ck = --format json md --cells 2 --time 5\ntask t2 = md --cells 2 --time 5 --seed 3\n' >own2.plan
+expect_fail 2 "output 'own2.json.task-1.ck' is a name the sweep writes itself" sweep --plan own2.plan --output own2.json --checkpoint-every 1
 # a plan that is a FIFO is refused at once (the open waited forever)
 mkfifo fifo.plan
 timeout 60 "$S" sweep --plan fifo.plan >/dev/null 2>fifo.err; rc=$?
