@@ -114,6 +114,13 @@ static int is_frame_of(const char *ck, const char *snapshot) {
 
 /* --checkpoint, --checkpoint-every, --restart against the rest. */
 static int read_ck_options(cli_ctx *cx, const md_run *run) {
+  if (run->ck_every > 0 && run->checkpoint && run->o.time / run->ck_every > SQW_MD_MAX_CHECKPOINTS) {
+    cli_err(cx, "sqwell: --checkpoint-every = %s is out of range: at most %d checkpoints in "
+                "--time = %s, need --checkpoint-every >= %.6g\n",
+            opt_text(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, opt_text(cx, MD_TIME),
+            run->o.time / SQW_MD_MAX_CHECKPOINTS);
+    return EXIT_USAGE;
+  }
   if (run->ck_every > 0 && !run->checkpoint) {
     cli_err(cx, "sqwell: --checkpoint-every needs --checkpoint FILE\n");
     return EXIT_USAGE;

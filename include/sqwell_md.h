@@ -486,8 +486,11 @@ SQW_API int sqw_md_params_get(const sqw_md *md, sqw_md_params *out, sqw_error *e
  * checkpoint's samples).  checkpoint != NULL: a checkpoint of the run is
  * written there at the first sample at or after every multiple of
  * `every` (every = 0 or INFINITY: none on the way) and at the end;
- * every < 0 or NAN is SQW_EINVAL.  Errors as sqw_md_run's and
+ * every < 0 or NAN is SQW_EINVAL, and so is an every that would write
+ * more than SQW_MD_MAX_CHECKPOINTS in o->time (each holds the series so
+ * far: the writing stays linear in the run).  Errors as sqw_md_run's and
  * sqw_md_checkpoint_write's. */
+#define SQW_MD_MAX_CHECKPOINTS 10000
 SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_run_opts *o,
                             const char *checkpoint, double every, sqw_md_sample_fn on_sample,
                             void *ctx, sqw_md_result *out, sqw_error *err);

@@ -378,6 +378,16 @@ SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_r
   if (!(every >= 0))
     return sqwi_fail_param(err, SQW_EINVAL, "every", -1, every,
                           "every = %.17g is out of range: need every >= 0", every);
+  /* each checkpoint holds the series so far: a bounded count keeps the
+   * writing linear in the run, not quadratic */
+  if (checkpoint && every > 0 && o->time / every > SQW_MD_MAX_CHECKPOINTS)
+    return sqwi_fail_range(
+        err,
+        sqwi_fail_param(err, SQW_EINVAL, "every", -1, every,
+                        "every = %.17g is out of range: at most %d checkpoints in a run of "
+                        "time %.17g, need every >= %.17g", every, SQW_MD_MAX_CHECKPOINTS,
+                        o->time, o->time / SQW_MD_MAX_CHECKPOINTS),
+        o->time / SQW_MD_MAX_CHECKPOINTS, SQWI_CLOSED, INFINITY, SQWI_OPEN);
   size_t n = run_samples(o->time, o->sample), k0 = 0;
   sqw_md_sample *s = malloc(n * sizeof *s);
   if (!s) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);

@@ -28,7 +28,12 @@ class CHandle:
     _mu = None
 
     def _own(self, ptr, free):
-        """Takes ownership of a new C pointer freed by free(ptr)."""
+        """Takes ownership of a new C pointer freed by free(ptr), once: a
+        second __init__ on a live object would reset the count of running
+        calls (and could free the object under one)."""
+        if self._mu is not None:
+            free(ptr)
+            raise InvalidArgument("this %s is already initialised: make a new one" % self._what)
         self._mu = threading.Lock()
         self._users = 0
         self._h = a.ffi.gc(ptr, free)

@@ -411,3 +411,19 @@ def test_the_staged_package_finds_the_build_trees_library(tmp_path):
                        cwd=str(tmp_path), env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert os.path.realpath(r.stdout.strip()).startswith(os.path.join(os.path.realpath(tree), "build"))
+
+
+def test_second_init_is_refused_and_leaves_the_object_alive():
+    # __init__ again on a live object reset its count of running calls
+    # (red team: the count went to -1, so close() could free it under a call)
+    s = sqwell.Simulation(cells=2, T0=1, gammadot=0.1)
+    with pytest.raises(sqwell.InvalidArgument, match="already initialised"):
+        s.__init__(cells=2, T0=1, gammadot=0.1)
+    s.run_until(0.5)
+    assert s.info.t == 0.5
+    s.close()
+    m = sqwell.Model()
+    with pytest.raises(sqwell.InvalidArgument, match="already initialised"):
+        m.__init__()
+    assert m.rates(1.0) is not None
+    m.close()

@@ -314,6 +314,9 @@ expect_fail 2 -- "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --s
 expect_fail 2 -- "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
 expect_fail 2 -- "--time" $o --time 10 --restart "$tmp/c3.bin"
 expect_fail 2 -- "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
+# each checkpoint holds the series so far: at most 10000 in a run (one
+# every 1e-9 t0 of 10 t0 at --sample 0.001 took 115 s, quadratic in the run)
+expect_fail 2 -- "^sqwell: --checkpoint-every = 1e-9 is out of range: at most 10000 checkpoints" $o --time 10 --checkpoint "$tmp/q.bin" --checkpoint-every 1e-9
 expect_fail 2 -- "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
 expect_fail 2 -- "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
 expect_fail 2 -- "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"

@@ -184,7 +184,14 @@ static void sampled(void) {
   CHECK_OK(sqw_md_run(&p, &o, record, &full, &rf, &err));
   sqw_md_run_opts h = o;
   h.time = 20;
-  int st = sqw_md_run_from(NULL, &p, &h, ck, 7, record, &part, &rp, &err);
+  /* more than SQW_MD_MAX_CHECKPOINTS on the way: refused before running */
+  rec none = {0};
+  int st = sqw_md_run_from(NULL, &p, &h, ck, 20.0 / SQW_MD_MAX_CHECKPOINTS / 2, record, &none,
+                           &rp, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "every") == 0 && none.n == 0 &&
+            err.lo == 20.0 / SQW_MD_MAX_CHECKPOINTS,
+        "too many checkpoints: status %d, %s", st, err.message);
+  st = sqw_md_run_from(NULL, &p, &h, ck, 7, record, &part, &rp, &err);
   CHECK(st == SQW_OK, "run to 20 with checkpoints: %s", err.message);
   sqw_md *md = NULL;
   st = sqw_md_checkpoint_read(ck, &md, &err);
