@@ -3,9 +3,9 @@
 # Runs the C test binary and the CLI tests; the last line sums them as
 # "N passed, M failed".  Usage: tests/run.sh TESTBIN CLI
 #
-# Three streams run side by side, so that two cores stay busy (under
-# valgrind a run is otherwise an hour): the C suites (two at a time,
-# SQW_TEST_JOBS), the CLI scripts, and the md and sweep scripts.  Each
+# Four streams run side by side, so that two cores stay busy to the end
+# (under valgrind a run is otherwise an hour): the C suites (two at a
+# time, SQW_TEST_JOBS), the CLI scripts, the md script, the sweep script.  Each
 # block's line is shown when it ends; the counts are summed at the end.
 set -u
 testbin=$1 cli=$2
@@ -50,11 +50,10 @@ run=${SQW_RUNNER:-}
 cout="$tmpd/C.log"
 SQW_TEST_JOBS=${SQW_TEST_JOBS:-2} $run "$testbin" >"$cout" 2>&1 &
 cpid=$!
-(
-  block "CLI md tests" sh tests/md/cli_md.sh "$cli"
-  block "CLI sweep tests" sh tests/cli_sweep.sh "$cli"
-) &
+block "CLI md tests" sh tests/md/cli_md.sh "$cli" &
 mpid=$!
+block "CLI sweep tests" sh tests/cli_sweep.sh "$cli" &
+spid=$!
 block "CLI tests" sh tests/cli.sh "$cli"
 block "CLI cluster tests" sh tests/clusters/cli_clusters.sh "$cli"
 block "CLI map tests" sh tests/cli_map.sh "$cli"
@@ -85,6 +84,7 @@ if [ -n "${SQW_PYTHON_TESTS:-}" ] && [ -z "$run" ]; then
 fi
 
 wait "$mpid"
+wait "$spid"
 wait "$cpid"
 sed 's/^/C tests: /' "$cout"
 count "$cout" "$testbin"
