@@ -10,14 +10,18 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "options.h"
 #include "plan.h"
 
 #define PLAN_MAX_BYTES (1 << 20) /* a plan is a few lines: 1 MB is a typo */
 #define PLAN_MAX_VALUES 100000   /* values of one axis                    */
 
+/* path and a are the user's (a file name, a plan's words): quoted, so
+ * that no control byte reaches the terminal and a message stays short */
 static int fail(const char *path, int line, const char *fmt, const char *a) {
-  fprintf(stderr, "sqwell: %s:%d: ", path, line);
-  fprintf(stderr, fmt, a);
+  quoted qp, qa;
+  fprintf(stderr, "sqwell: %s:%d: ", quote(&qp, path), line);
+  fprintf(stderr, fmt, quote(&qa, a));
   fputc('\n', stderr);
   return -1;
 }

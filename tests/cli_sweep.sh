@@ -242,6 +242,9 @@ printf 'task t1.part = --format json md --cells 2 --time 5\ntask t1 = --format c
 expect_fail 2 "output 't1.part' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
 printf 'task own2.json.task-1.ck = --format json md --cells 2 --time 5\ntask t2 = md --cells 2 --time 5 --seed 3\n' >own2.plan
 expect_fail 2 "output 'own2.json.task-1.ck' is a name the sweep writes itself" sweep --plan own2.plan --output own2.json --checkpoint-every 1
+# a plan's name reaches the terminal quoted, never as a control sequence
+"$S" sweep --plan "$(printf '\033[31mnoplan')" >/dev/null 2>esc.err
+grep -q 'x1b\[31mnoplan' esc.err && ! grep -q "$(printf '\033')" esc.err && ok || bad "an escape in the plan's name: $(od -c esc.err | head -2)"
 # a plan that is a FIFO is refused at once (the open waited forever)
 mkfifo fifo.plan
 timeout 60 "$S" sweep --plan fifo.plan >/dev/null 2>fifo.err; rc=$?
