@@ -85,14 +85,9 @@ cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one
 # checkpoints (OUTPUT.task-N.ck), and the result is the same bytes; a
 # checkpoint that is not the task's (damaged) is dropped and the task run
 # from its start; none is left after success
-cat >ck.plan <<'P'
-command = md
-cells = 3
-time = 60
-sample = 1
-gammadot = 0.5, 1
-seed = 1..2
-P
+# (a third as long under a runner, valgrind: the same checks, minutes less)
+ckt=60; [ -n "${SQW_RUNNER:-}" ] && ckt=20
+printf 'command = md\ncells = 3\ntime = %s\nsample = 1\ngammadot = 0.5, 1\nseed = 1..2\n' "$ckt" >ck.plan
 "$S" sweep --plan ck.plan --output c0.json 2>/dev/null
 "$S" sweep --plan ck.plan --output c1.json --checkpoint-every 5 2>/dev/null &
 pid=$!
