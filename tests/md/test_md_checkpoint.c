@@ -426,8 +426,11 @@ static void failed_write(void) {
     setrlimit(RLIMIT_FSIZE, &rl);
     sqw_error err = {0};
     int st = sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, &err);
-    _exit(st == SQW_EIO && strstr(err.message, ck) && strstr(err.message, "old file") ? 0
-                                                                                        : 1);
+    int good = st == SQW_EIO && strstr(err.message, ck) && strstr(err.message, "old file");
+    /* the child's copies freed: valgrind's leak check runs at its exit too */
+    free(old);
+    sqw_md_free(md);
+    _exit(good ? 0 : 1);
   }
   int ws = 0;
   waitpid(pid, &ws, 0);
