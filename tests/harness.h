@@ -94,6 +94,9 @@ sqw_params test_params(double e, double lambda, double phi,
 long test_scaled(long n, long least);
 sqw_model *test_model(double e, double lambda, double phi,
                       sqw_nu12_convention nu12, sqw_method method);
+/* The same for parameters filled by the caller (the options test_model
+ * does not take: hardcore, density). */
+sqw_model *test_model_of(const sqw_params *p);
 
 /* Every suite is a void function registered in test_main.c. */
 void suite_geometry(void);

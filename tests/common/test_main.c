@@ -36,14 +36,19 @@ sqw_params test_params(double e, double lambda, double phi,
   return p;
 }
 
+sqw_model *test_model_of(const sqw_params *p) {
+  sqw_model *m = NULL;
+  int st = sqw_model_new(p, &m, NULL);
+  CHECK(st == SQW_OK, "model e=%g lambda=%g phi=%g method %d hardcore %d density %d: status %d",
+        p->e, p->lambda, p->phi, (int)p->method, (int)p->hardcore, (int)p->density, st);
+  return m;
+}
+
 sqw_model *test_model(double e, double lambda, double phi,
                       sqw_nu12_convention nu12, sqw_method method) {
   sqw_params p = test_params(e, lambda, phi, nu12);
   p.method = method;
-  sqw_model *m = NULL;
-  int st = sqw_model_new(&p, &m, NULL);
-  CHECK(st == SQW_OK, "model e=%g lambda=%g phi=%g: status %d", e, lambda, phi, st);
-  return m;
+  return test_model_of(&p);
 }
 
 void suite_series(void); /* test_series.c */

@@ -16,10 +16,7 @@ static sqw_model *model_en(double e, double lambda, double phi, sqw_hardcore hc,
   sqw_params p = test_params(e, lambda, phi, SQW_NU12_PRINTED);
   p.hardcore = hc;
   p.density = dens;
-  sqw_model *m = NULL;
-  int st = sqw_model_new(&p, &m, NULL);
-  CHECK(st == SQW_OK, "model e=%g phi=%g density=%d: status %d", e, phi, (int)dens, st);
-  return m;
+  return test_model_of(&p);
 }
 
 static double chi_cs(double phi) { return (1 - phi / 2) / pow(1 - phi, 3); }

@@ -13,10 +13,7 @@ static sqw_model *model_hc(double e, double lambda, double phi, sqw_hardcore hc,
   sqw_params p = test_params(e, lambda, phi, SQW_NU12_PRINTED);
   p.method = method;
   p.hardcore = hc;
-  sqw_model *m = NULL;
-  int st = sqw_model_new(&p, &m, NULL);
-  CHECK(st == SQW_OK, "model e=%g hardcore=%d: status %d", e, (int)hc, st);
-  return m;
+  return test_model_of(&p);
 }
 
 /* Santos et al. (2004), written out here (not the library's bagnold.c):
