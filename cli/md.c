@@ -78,7 +78,6 @@ static const opt_spec md_opts[] = {
                     .help = "continue the run of a checkpoint (same options; --time may grow)"},
 };
 
-static const char *bc_name(sqw_md_boundary b) { return sqw_md_boundary_name(b); }
 
 /* The run controls besides the library's parameters. */
 typedef struct md_run {
@@ -426,12 +425,12 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     char *name = malloc(strlen(c->run->snapshot) + 16);
     if (!name) return SQW_ENOMEM;
     snprintf(name, strlen(c->run->snapshot) + 16, "%s.%06zu", c->run->snapshot, c->nsnap);
-    c->rc = write_frame(c->cx, md, name, bc_name(c->p->boundary));
+    c->rc = write_frame(c->cx, md, name, sqw_md_boundary_name(c->p->boundary));
     free(name);
     if (c->rc) return SQW_EINVAL;
   }
   if (c->snap && c->snap->fp && k + 1 == c->nsamp) {
-    if (write_xyz(md, c->snap->fp, bc_name(c->p->boundary))) return SQW_ENOMEM;
+    if (write_xyz(md, c->snap->fp, sqw_md_boundary_name(c->p->boundary))) return SQW_ENOMEM;
     c->final_done = 1;
   }
   if (c->tty)
@@ -449,7 +448,7 @@ static void provenance(doc *d, const sqw_md_params *p, const md_run *run, double
   doc_num(d, "eps", p->eps);
   doc_num(d, "gammadot", p->gammadot);
   doc_num(d, "cells", p->cells);
-  doc_str(d, "boundary", bc_name(p->boundary));
+  doc_str(d, "boundary", sqw_md_boundary_name(p->boundary));
   doc_str(d, "wall", p->wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
   doc_num(d, "T0", T0);
   doc_num(d, "seed", (double)p->seed);
@@ -635,7 +634,7 @@ static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md *from, i
   if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
     cli_err(cx, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
             "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,
-            opt[0] == 'b' ? bc_name(c.boundary)
+            opt[0] == 'b' ? sqw_md_boundary_name(c.boundary)
                           : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
   else
     cli_err(cx, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
@@ -713,7 +712,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     /* a checkpoint of the run's end leaves no sample to run: its state
      * is the final frame (it was written empty) */
     if (!st && from && c.snap && c.snap->fp && !c.final_done &&
-        write_xyz(from, c.snap->fp, bc_name(p.boundary)))
+        write_xyz(from, c.snap->fp, sqw_md_boundary_name(p.boundary)))
       st = SQW_ENOMEM, err = (sqw_error){.status = SQW_ENOMEM, .message = "out of memory"};
     if (st && from && !c.rc) rc = restart_refused(cx, &run, from, st, &err);
     sqw_md_free(from);
