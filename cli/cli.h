@@ -18,9 +18,10 @@ enum {
 };
 
 /* What a command needs of the library before it runs: nothing (version,
- * clusters, md and map, which makes its own), a model without tables (the
+ * clusters, and map, which makes its own), a model without tables (the
  * plain path, microseconds: bagnold needs only e and phi) or the full
- * model (the fast path's tables take 5-8 ms to build). */
+ * model (the fast path's tables take 5-8 ms to build; md takes it for its
+ * theory rows, whose steady states cost 0.4 s on the plain path). */
 typedef enum { MODEL_NONE, MODEL_LIGHT, MODEL_FULL } model_need;
 
 typedef struct cli_ctx cli_ctx;

@@ -749,4 +749,4 @@ done:
 
 const command cmd_md_def = {
     "md", "event-driven MD: time series, steady means with honest errors, theory beside",
-    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_LIGHT, check_md, cmd_md};
+    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_FULL, check_md, cmd_md};
