@@ -31,15 +31,10 @@ got=$(field theory.json 3 T)
 [ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "task 3 T '$got', sqwell bagnold alone says '$want'"
 [ "$(grep -c '"status": "ok"' theory.json)" -eq 4 ] && ok || bad "theory: 4 ok rows"
 
-cat >md.plan <<'P'
-command = md
-cells = 3
-time = 30
-sample = 2
-discard = 10
-gammadot = 0.5, 1
-seed = 1..3
-P
+# md runs a third as long under a runner (valgrind: this plan runs five
+# times; the checks are the same)
+mdt=30; [ -n "${SQW_RUNNER:-}" ] && mdt=12
+printf 'command = md\ncells = 3\ntime = %s\nsample = 2\ndiscard = %s\ngammadot = 0.5, 1\nseed = 1..3\n' "$mdt" $((mdt / 3)) >md.plan
 "$S" sweep --plan md.plan --jobs 1 --output j1.json 2>err1; rc1=$?
 "$S" sweep --plan md.plan --jobs 2 --output j2.json 2>err2; rc2=$?
 [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && ok || bad "md sweeps exit $rc1 $rc2: $(cat err1 err2)"
@@ -47,7 +42,7 @@ cmp -s j1.json j2.json && ok || bad "--jobs 1 and --jobs 2 differ"
 [ ! -e j1.json.journal ] && ! ls j1.json.tmp.* >/dev/null 2>&1 && ok || bad "journal or temporary left after success"
 [ "$(grep -c '"status": "ok"' j1.json)" -eq 6 ] && ok || bad "md: 6 ok rows"
 # a row is what md alone prints (task 4: gammadot 1, seed 2)
-"$S" md --cells 3 --time 30 --sample 2 --discard 10 --gammadot 1 --seed 2 --format json >alone.json
+"$S" md --cells 3 --time "$mdt" --sample 2 --discard $((mdt / 3)) --gammadot 1 --seed 2 --format json >alone.json
 want=$(first alone.json T)
 got=$(field j1.json 4 T)
 [ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "md task 4 T '$got', md alone '$want'"
@@ -114,10 +109,10 @@ printf '{"task": 0, "key": "md --cells 3' >cut.json.journal
 # the journal belongs to its plan, version and format: a task list killed
 # after its first task (its file o_a.csv), then resumed with another plan,
 # another version's header, no header, or an injected row
-cat >l1.plan <<'P'
-task o_a.csv = --format csv bagnold --gammadot 1
-task = md --cells 3 --time 1500 --sample 3 --discard 300
-P
+# (its md task long enough to be killed in; a fifth as long under a runner)
+lt=1500; [ -n "${SQW_RUNNER:-}" ] && lt=300
+lkey="md --cells 3 --time $lt --sample 3 --discard $((lt / 5))"
+printf 'task o_a.csv = --format csv bagnold --gammadot 1\ntask = %s\n' "$lkey" >l1.plan
 sed 's/o_a.csv/o_b.csv/' l1.plan >l2.plan
 "$S" sweep --plan l1.plan --output l.json 2>/dev/null &
 pid=$!
@@ -140,13 +135,13 @@ tail -n +2 l.saved | sed 's/^[0-9a-f]* //' >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
 [ "$rc" -eq 2 ] && grep -q "no header" lerr && ok || bad "a journal without header: exit $rc: $(cat lerr)"
 # an injected row (no checksum, a made-up T) is ignored with a message, its task runs
-{ cat l.saved; printf '{"task": 1, "key": "md --cells 3 --time 1500 --sample 3 --discard 300", "status": "ok", "exit": 0, "message": "", "T": 12345}\n'; } >l.json.journal
+{ cat l.saved; printf '{"task": 1, "key": "%s", "status": "ok", "exit": 0, "message": "", "T": 12345}\n' "$lkey"; } >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "l.json.journal:3: ignored" lerr && grep -q "resuming: 1 of 2" lerr &&
   ! grep -q 12345 l.json && [ -s o_a.csv ] && ok || bad "an injected journal row: exit $rc: $(cat lerr)"
 # the same row with the checksum of a genuine one: still ignored
 sed -n 2p l.saved | cut -d' ' -f1 >sum
-{ cat l.saved; printf '%s {"task": 1, "key": "md --cells 3 --time 1500 --sample 3 --discard 300", "status": "ok", "T": 12345}\n' "$(cat sum)"; } >l.json.journal
+{ cat l.saved; printf '%s {"task": 1, "key": "%s", "status": "ok", "T": 12345}\n' "$(cat sum)" "$lkey"; } >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "checksum" lerr && ! grep -q 12345 l.json && ok || bad "a row with a borrowed checksum: exit $rc: $(cat lerr)"
 
