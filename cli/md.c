@@ -460,6 +460,8 @@ static void provenance(doc *d, const sqw_md_params *p, const md_run *run, double
 /* Where the summary's headline fields go (the 0.3 names). */
 static const int headline[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_DT, SQW_MD_F_PK_RATIO, SQW_MD_F_M2};
 static const char *const headline_err[] = {"T_err", "eta_err", "dT_err", "Pk_ratio_err", "M2_err"};
+static const char *const headline_est[] = {"T_err_estimate", "eta_err_estimate", "dT_err_estimate",
+                                           "Pk_ratio_err_estimate", "M2_err_estimate"};
 
 /* The quantities whose verdict is warned about. */
 static const int warned[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_P, SQW_MD_F_DT};
@@ -546,6 +548,11 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
     const char *name = sqw_md_field_name(f), *key = headline_err[i];
     if (isfinite(mean[f])) doc_num(d, name, mean[f]); else doc_null(d, name);
     if (judged[f] && isfinite(err[f])) doc_num(d, key, err[f]); else doc_null(d, key);
+    if (!ens) { /* one run: the model's estimate, for any length */
+      double x = s0->f[f].err_estimate;
+      if (isfinite(mean[f]) && isfinite(x)) doc_num(d, headline_est[i], x);
+      else doc_null(d, headline_est[i]);
+    }
   }
   if (run->snapshot) doc_str(d, "snapshot", run->snapshot); else doc_null(d, "snapshot");
   if (run->ck) doc_str(d, "ck", run->ck); else doc_null(d, "ck");
@@ -560,6 +567,11 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
     row_num(r, "value", mean[f]);
     if (judged[f]) row_num(r, "err", err[f]);
     else if (isfinite(q->err)) row_num(r, "err_lower_bound", q->err);
+    /* the model's 68 % half-width: what one run can say without a plateau */
+    if (!ens && !judged[f] && isfinite(q->err_estimate)) {
+      row_num(r, "err_estimate", q->err_estimate);
+      row_num(r, "n_eff_model", q->n_eff_model);
+    }
     if (ens) {
       row_num(r, "sd", ens->f[f].sd);
       if (isfinite(ens->f[f].chi2_dof)) row_num(r, "chi2_dof", ens->f[f].chi2_dof);
@@ -577,10 +589,11 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
     if (!is_warned(f) || !isfinite(mean[f])) continue;
     if (!ens && !s0->f[f].converged) {
       double need = discard_t + s0->f[f].n_needed * s0->dt;
-      cli_err(cx, "sqwell md: warning: %s: %s (tau = %.3g t0); run >= %.2g t0 or use --seeds 8\n",
+      cli_err(cx, "sqwell md: warning: %s: %s (tau = %.3g t0); model estimate +- %.2g "
+              "(%.3g effective samples); run >= %.2g t0 or use --seeds 8\n",
               sqw_md_field_name(f), f != SQW_MD_F_T && !s0->f[SQW_MD_F_T].converged
-              ? "no error to trust while T's has no plateau" : "no plateau of its error",
-              s0->f[f].tau * s0->dt,
+              ? "no plateau to trust while T's has none" : "no plateau of its error",
+              s0->f[f].tau * s0->dt, s0->f[f].err_estimate, s0->f[f].n_eff_model,
               need > run->o.time ? need : 2 * run->o.time);
     }
     if (ens && ens->f[f].chi2_dof > ens->f[f].chi2_dof_99)
@@ -597,11 +610,16 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
       row_num(r, "seed", (double)(p->seed + i));
       static const int cols[] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K, SQW_MD_F_P};
       static const char *errs[] = {"T_err", "eta_err", "eta_k_err", "p_err"};
+      static const char *ests[] = {"T_err_estimate", "eta_err_estimate",
+                                   "eta_k_err_estimate", "p_err_estimate"};
       for (size_t k = 0; k < sizeof cols / sizeof *cols; k++) {
         const sqw_series_stats *q = &s->f[cols[k]];
         if (!isfinite(q->mean)) continue;
         row_num(r, sqw_md_field_name(cols[k]), q->mean);
-        row_num(r, errs[k], q->err);
+        /* a seed's error as one run would print it: its plateau's, else
+         * none, and the model's estimate beside (the one chi2_dof uses) */
+        if (q->converged) row_num(r, errs[k], q->err); else row_null(r, errs[k]);
+        row_num(r, ests[k], q->err_estimate);
       }
       row_bool(r, "converged", s->f[SQW_MD_F_T].converged);
       row_num(r, "discard_used", (double)s->discard * run->o.sample);

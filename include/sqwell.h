@@ -580,7 +580,17 @@ SQW_API int sqw_evolve_run(const sqw_model *m, const sqw_evolve_opts *opts,
  * docs/statistics.md; a slow mode of small amplitude, whose own time is
  * far above tau, needs n well beyond 100 of that time: it is not seen).  converged = 0: err is the largest estimate of any
  * level, a LOWER BOUND, never a number to quote as final; run longer
- * (n_needed).  A constant series: err = 0, tau = 1/2, n_eff = n,
+ * (n_needed).
+ *
+ * A third view, for any length: err_estimate fits the whole blocking
+ * curve with a white part plus one exponential (variance c, white share
+ * r, time tau; maximum likelihood, each level chi2 with nb - 1 dof, the
+ * sample mean's subtraction included in the model) and extrapolates it
+ * to var(mean); n_eff_model = var(x) / var(mean) of that fit; err_estimate
+ * is the 68.27 % half-width of Student's t with n_eff_model - 1 dof (at
+ * least 0.5).  Tested on AR(1) series from 5 to 100 tau long (coverage
+ * 62-72 %, docs/statistics.md).  It assumes one slow time: a slow mode
+ * of small amplitude that the window does not resolve is not in it.  A constant series: err = 0, tau = 1/2, n_eff = n,
  * converged = 1. */
 typedef struct sqw_series_stats {
   size_t n;          /* samples used (after the discard)                  */
@@ -599,7 +609,11 @@ typedef struct sqw_series_stats {
                         of the largest estimate (not); blocks of 2^level  */
   double n_needed;   /* when not converged: samples that would do, 100
                         times the larger view of tau (at least 2 n); else 0 */
-  double reserved[SQW_RESERVED]; /* 0 */
+  double err_estimate; /* the model's error (see above): a 68 % half-width
+                        for any window length, the one to quote (marked
+                        as such) when converged = 0                      */
+  double n_eff_model;  /* effective samples of that model, var(x)/var(mean) */
+  double reserved[SQW_RESERVED - 2]; /* 0 */
 } sqw_series_stats;
 
 /* |x| <= SQW_SERIES_X_MAX for every sample of the three functions: sums

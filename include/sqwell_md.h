@@ -503,8 +503,9 @@ typedef struct sqw_md_ensemble_stat {
   double err;        /* Student-t error: t_{m-1}(0.8413) sd / sqrt(m), the
                         half-width of the 68.27 % interval                */
   double chi2_dof;   /* sum (mean_i - mean)^2 / err_i^2 / (m - 1): near 1
-                        when the seeds' own errors are honest (NAN when an
-                        err_i is 0 or NAN)                                */
+                        when the seeds' own errors are honest; err_i the
+                        seed's err where converged, else its err_estimate
+                        (NAN when an err_i is 0 or NAN)                   */
   double chi2_dof_99;/* the 99 % point of chi2_dof for m - 1 dof          */
   int converged;     /* seeds whose own error was converged               */
   double reserved[SQW_RESERVED]; /* 0                                      */

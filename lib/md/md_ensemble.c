@@ -47,7 +47,10 @@ SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemb
       if (s->n == 0 || !isfinite(s->mean)) continue;
       double d = s->mean - q->mean;
       ss += d * d;
-      chi2 += s->err > 0 ? d * d / (s->err * s->err) : NAN;
+      /* against the error the seed reports: its plateau's, or where it
+       * has none the model's estimate (its err is then a lower bound) */
+      double e_i = s->converged ? s->err : s->err_estimate;
+      chi2 += e_i > 0 ? d * d / (e_i * e_i) : NAN;
     }
     q->sd = sqrt(ss / (k - 1));
     q->err = gsl_cdf_tdist_Pinv(ONE_SIGMA, k - 1) * q->sd / sqrt(k);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
 
@@ -24,6 +25,14 @@
 #define DISCARD_GRID 40
 /* Enough for any size_t n: nb = n / 2^j >= 2. */
 #define MAX_LEVELS 64
+/* The model of the blocking curve: tau on a log grid from MODEL_TAU_LO to
+ * MODEL_TAU_HI n samples, MODEL_NTAU points; the white share on
+ * MODEL_NR points of [0, 1]; the Student-t dof floored at MODEL_DOF_MIN. */
+#define MODEL_NTAU 80
+#define MODEL_TAU_LO 0.05
+#define MODEL_TAU_HI 1.0
+#define MODEL_NR 11
+#define MODEL_DOF_MIN 0.5
 
 static int check_series(const double *x, size_t n, size_t least,
                         sqw_error *err) {
@@ -178,6 +187,76 @@ static double unit_scale(double *y, size_t n) {
   return ldexp(1.0, ex);
 }
 
+/* Variance of the mean of m consecutive samples, per unit variance, of a
+ * process with autocorrelation rho(0) = 1, rho(k) = (1 - r) phi^k (k >= 1):
+ * a white share r and an exponential one of time -1/ln phi.  om = 1 - phi,
+ * passed apart for its accuracy when phi is near 1. */
+static double vmean(double m, double r, double phi, double om) {
+  double pm = pow(phi, m);
+  return (r + (1 - r) * (1 + phi) / om) / m - 2 * (1 - r) * phi * (1 - pm) / (m * m * om * om);
+}
+
+/* The model's view of the error, for runs too short for a plateau: the
+ * process above (variance c, white share r, time tau) fitted to the whole
+ * blocking curve, each level's err_j^2 taken as E_j chi2_nu / nu with nu
+ * = nb_j - 1 and E_j its expectation, (V(B) - V(nb B)) c / (nb - 1) (V
+ * the variance of a mean of that many samples: the subtraction of the
+ * sample mean is in it, which is what biases short blocks low).  c is
+ * profiled out; (ln tau, r) on a grid with flat priors, tau in
+ * [MODEL_TAU_LO, MODEL_TAU_HI n].  The estimate is the posterior median
+ * of var(mean) = c V(n) (the maximum of the likelihood sits at too short
+ * a tau in a window of a few tau and under-covers; the posterior's mean is
+ * dragged by the unbounded tail), n_model = 1 / V(n) at that point, and
+ * err_est the 68.27 % half-width of Student's t with n_model - 1 dof (at
+ * least MODEL_DOF_MIN): few effective samples make a wide interval.  e2
+ * the squared level errors (scaled), L levels. */
+typedef struct grid_point { double nll, var, V; } grid_point;
+static int by_var(const void *a, const void *b) {
+  double x = ((const grid_point *)a)->var, y = ((const grid_point *)b)->var;
+  return (x > y) - (x < y);
+}
+static void model_err(const double *e2, size_t L, size_t n, double *err_est,
+                      double *n_model) {
+  grid_point g[MODEL_NTAU * MODEL_NR];
+  size_t ng = 0;
+  double sum_nu = 0, best = INFINITY;
+  for (size_t l = 0; l < L; l++) sum_nu += (double)((n >> l) - 1);
+  for (int k = 0; k < MODEL_NTAU; k++) {
+    double lt = log(MODEL_TAU_LO) +
+                (log(MODEL_TAU_HI * (double)n) - log(MODEL_TAU_LO)) * k / (MODEL_NTAU - 1);
+    double om = -expm1(-exp(-lt)), phi = 1 - om;
+    for (int ir = 0; ir < MODEL_NR; ir++) {
+      double r = (double)ir / (MODEL_NR - 1), sg = 0, slg = 0;
+      int ok = 1;
+      for (size_t l = 0; l < L && ok; l++) {
+        double B = ldexp(1.0, (int)l), nb = (double)(n >> l);
+        double gl = (vmean(B, r, phi, om) - vmean(nb * B, r, phi, om)) / (nb - 1);
+        if (!(gl > 0)) ok = 0;
+        else sg += (nb - 1) * e2[l] / gl, slg += 0.5 * (nb - 1) * log(gl);
+      }
+      double c = sg / sum_nu, V = vmean((double)n, r, phi, om);
+      if (!ok || !(c > 0) || !(V > 0)) continue;
+      g[ng].nll = 0.5 * sum_nu * log(c) + slg, g[ng].var = c * V, g[ng].V = V;
+      if (g[ng].nll < best) best = g[ng].nll;
+      ng++;
+    }
+  }
+  if (ng == 0) { /* no level had spread */
+    *err_est = 0, *n_model = (double)n;
+    return;
+  }
+  qsort(g, ng, sizeof *g, by_var);
+  double wsum = 0, acc = 0;
+  for (size_t i = 0; i < ng; i++) wsum += exp(best - g[i].nll);
+  size_t med = 0;
+  for (; med + 1 < ng; med++)
+    if ((acc += exp(best - g[med].nll)) >= 0.5 * wsum) break;
+  double dof = 1 / g[med].V - 1;
+  if (dof < MODEL_DOF_MIN) dof = MODEL_DOF_MIN;
+  *n_model = 1 / g[med].V;
+  *err_est = gsl_cdf_tdist_Pinv(0.841344746068543, dof) * sqrt(g[med].var);
+}
+
 /* Everything of sqw_series_stats for y[0..n-1], n >= 2; ws from
  * work_alloc(n). */
 static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
@@ -195,7 +274,12 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   size_t L = blocking(y, n, e, ee);
   for (size_t l = 0; l < L; l++) e[l] *= u, ee[l] *= u; /* v stays scaled */
   int j = plateau(e, ee, L, n);
+  double e2[MAX_LEVELS], err_est, n_model;
+  for (size_t l = 0; l < L; l++) e2[l] = e[l] / u * (e[l] / u); /* scaled: no underflow */
+  model_err(e2, L, n, &err_est, &n_model);
   memset(s, 0, sizeof *s);
+  s->err_estimate = err_est * u;
+  s->n_eff_model = n_model;
   s->n = n;
   s->mean = m;
   s->err_naive = sqrt(v / (double)n) * u;
@@ -208,6 +292,7 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   if (!(v > 0)) { /* constant: exact */
     s->err = 0, s->err_err = 0, s->tau = 0.5, s->tau_err = 0;
     s->n_eff = (double)n, s->converged = 1, s->level = 0, s->n_needed = 0;
+    s->err_estimate = 0, s->n_eff_model = (double)n;
     return;
   }
   size_t lm = 0; /* the top of the blocking curve */

@@ -94,6 +94,9 @@ def test_ensemble_statistics_recomputed():
     assert e.sd[k] == pytest.approx(np.std(x, ddof=1), rel=1e-12)
     # Student-t, 4 dof, the 84.13 % point: 1.1417 (tables; the normal's would be 1)
     assert e.err[k] / (e.sd[k] / math.sqrt(5)) == pytest.approx(1.1417, abs=2e-4)
+    # against each seed's reported error: its plateau's, else the model's
+    conv = e.per_seed["converged"][:, k].astype(bool)
+    s = np.where(conv, s, e.per_seed["err_estimate"][:, k])
     chi2 = np.sum((x - np.mean(x)) ** 2 / s ** 2) / 4
     assert e.chi2_dof[k] == pytest.approx(chi2, rel=1e-12)
     assert e.converged[k] == int(np.sum(e.per_seed["converged"][:, k]))

@@ -26,9 +26,9 @@ int main(int argc, char **argv) {
   sqw_error e;
   int st = sqw_series_stats_eval(x, n, d < 0 ? SQW_SERIES_DETECT : (size_t)d, &s, &e);
   if (st) { printf("status %d %s\n", st, e.message); return 0; }
-  printf("%zu %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g\n", s.n, s.discard,
-         s.mean, s.err, s.err_err, s.err_naive, s.tau, s.tau_err, s.n_eff, s.converged,
-         s.level, s.n_needed);
+  printf("%zu %zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %.17g %.17g\n", s.n,
+         s.discard, s.mean, s.err, s.err_err, s.err_naive, s.tau, s.tau_err, s.n_eff,
+         s.converged, s.level, s.n_needed, s.err_estimate, s.n_eff_model);
   size_t dd;
   st = sqw_series_discard_find(x, n, &dd, &e);
   printf("discard %d %zu\n", st, st ? 0 : dd);
@@ -42,7 +42,7 @@ int main(int argc, char **argv) {
 '''
 
 FIELDS = ("n", "discard", "mean", "err", "err_err", "err_naive", "tau", "tau_err", "n_eff",
-          "converged", "level", "n_needed")
+          "converged", "level", "n_needed", "err_estimate", "n_eff_model")
 
 
 def ar1(n, a, seed, start=0.0):

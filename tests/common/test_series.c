@@ -476,6 +476,79 @@ static void tiny_scale(void) {
   CHECK(same, "tiny series: the blocking curve scales exactly");
 }
 
+/* The model's error, err_estimate, where a plateau cannot be had: AR(1)
+ * series 100 down to 5 tau long, and the same with white noise of equal
+ * variance on top (the white share of the model).  Its 68 % interval
+ * covers the true mean in the measured fraction (docs/statistics.md),
+ * while err (the lower bound) does not; n_eff_model follows the true
+ * n / (2 tau); and for the white series var(mean) adds the white part's
+ * 1/n. */
+static void model_estimate(void) {
+  const double ntaus[] = {100, 20, 10, 7, 5};
+  const long m = nseries(1000);
+  double *x = malloc(NS * sizeof *x), *ratio = malloc((size_t)m * sizeof *ratio),
+         *ne = malloc((size_t)m * sizeof *ne);
+  CHECK(x != NULL && ratio != NULL && ne != NULL, "memory");
+  if (!x || !ratio || !ne) {
+    free(x), free(ratio), free(ne);
+    return;
+  }
+  rng r;
+  rng_seed(&r, 70511);
+  if (verbose())
+    fprintf(stderr, "  err_estimate: n = %d, %ld series per row\n  %6s %6s %9s %9s %9s %9s %9s\n",
+            NS, m, "n/tau", "white", "cov(est)", "cov(err)", "med ratio", "med n_eff", "true");
+  for (int w = 0; w < 2; w++)
+    for (size_t q = 0; q < sizeof ntaus / sizeof *ntaus; q++) {
+      /* the AR(1)'s exponential time n / ntau: a = exp(-ntau / n) */
+      double a = exp(-ntaus[q] / NS), white = w ? 1.0 : 0.0;
+      double sd = sqrt(ar1_var_mean(a, NS) + white * white / NS);
+      double n_true = (1 + white * white) / (sd * sd);
+      long cov = 0, cov_lb = 0, bad = 0;
+      for (long s = 0; s < m; s++) {
+        ar1(&r, a, x, NS);
+        for (size_t i = 0; w && i < NS; i++) x[i] += white * rng_gauss(&r);
+        sqw_series_stats st;
+        if (sqw_series_stats_eval(x, NS, 0, &st, NULL) != SQW_OK ||
+            !(st.err_estimate > 0 && isfinite(st.err_estimate) && st.n_eff_model > 0 &&
+              st.n_eff_model <= NS)) {
+          bad++;
+          ratio[s] = ne[s] = 0;
+          continue;
+        }
+        cov += fabs(st.mean) <= st.err_estimate;
+        cov_lb += fabs(st.mean) <= st.err;
+        ratio[s] = st.err_estimate / sd, ne[s] = st.n_eff_model;
+      }
+      qsort(ratio, (size_t)m, sizeof *ratio, cmp_double);
+      qsort(ne, (size_t)m, sizeof *ne, cmp_double);
+      double fc = (double)cov / (double)m, flb = (double)cov_lb / (double)m;
+      double mr = ratio[m / 2], mn = ne[m / 2];
+      if (verbose())
+        fprintf(stderr, "  %6.0f %6.1f %9.3f %9.3f %9.3f %9.1f %9.1f\n", ntaus[q], white, fc,
+                flb, mr, mn, n_true);
+      CHECK(bad == 0, "n/tau %g white %g: %ld failed or non-finite estimates", ntaus[q],
+            white, bad);
+      /* a posterior median over the model's time: conservative where
+       * the window holds 7-20 tau (0.75 measured), never optimistic by
+       * more than the band the plateau is held to */
+      CHECK(fc >= P68 - 0.06 && fc <= P68 + 0.09, "n/tau %g white %g: err_estimate covers %.3f",
+            ntaus[q], white, fc);
+      /* its median within 30 % of the truth (Student's factor included:
+       * it is a 68 % half-width, wider than the sd for few samples;
+       * 0.99 ... 1.27 measured) */
+      CHECK(mr > 0.7 && mr < 1.35, "n/tau %g white %g: median err_estimate / sd = %.3f",
+            ntaus[q], white, mr);
+      CHECK(mn > 0.5 * n_true && mn < 2.5 * n_true,
+            "n/tau %g white %g: median n_eff_model %.1f, true %.1f", ntaus[q], white, mn, n_true);
+      /* teeth: where no plateau can be had, the lower bound under-covers */
+      if (ntaus[q] <= 10 && m >= 200)
+        CHECK(flb < P68 - 4 * sqrt(P68 * (1 - P68) / (double)m),
+              "n/tau %g white %g: the lower bound covers %.3f", ntaus[q], white, flb);
+    }
+  free(x), free(ratio), free(ne);
+}
+
 void suite_series(void) {
   tiny_scale();
   verdict_rules();
@@ -483,5 +556,6 @@ void suite_series(void) {
   ar1_coverage();
   blocking_curve();
   two_timescales();
+  model_estimate();
   discard_detection();
 }

@@ -127,13 +127,22 @@ assert abs(rows["eta"]["value"] - rows["eta_k"]["value"] - rows["eta_c"]["value"
 assert abs(rows["p"]["value"] - rows["p_k"]["value"] - rows["p_c"]["value"]) < 1e-12 * rows["p"]["value"]
 # the headline scalar error is null unless converged
 assert (j["T_err"] is None) == (not rows["T"]["converged"])
+# without a plateau: the model's estimate and its effective samples, the
+# same number in the headline, never below the lower bound's level
+# wherever the model sees at least a few effective samples
+for f in ("T", "eta", "dT", "Pk_ratio", "M2"):
+    r = rows[f]
+    assert j[f + "_err_estimate"] is not None and j[f + "_err_estimate"] > 0, f
+    if not r["converged"]:
+        assert r["err_estimate"] == j[f + "_err_estimate"] and r["n_eff_model"] > 0, r
+assert rows["T"]["n_eff_model"] <= j["steady_samples"], rows["T"]
 # the theory beside: sigmas only where the error is converged
 for t in j["theory"]:
     assert "T_theory" in t and "eta_theory" in t
     assert ("T_sigmas" in t) == rows["T"]["converged"]
 EOF
 # 10 t0 is far too short for T's plateau: a warning naming the run length
-grep -q "warning: T: no plateau of its error.*run >= .* t0 or use --seeds 8" "$tmp/err" && ok ||
+grep -q "warning: T: no plateau of its error.*model estimate +- .* effective samples); run >= .* t0 or use --seeds 8" "$tmp/err" && ok ||
   bad "md --time 10: no warning: $(cat "$tmp/err")"
 grep -q "sqwell md: t = " "$tmp/err" && bad "md printed progress when stderr is not a terminal" || ok
 # same seed: the same bytes; another seed: different
