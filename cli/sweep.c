@@ -563,7 +563,8 @@ static int pk_cmp(const void *a, const void *b) {
  * count of seeds, and each output X with an X_err: the mean, X_err =
  * t(68 %, M-1) s / sqrt(M) from the seeds' scatter, and X_chi2 =
  * sum (x - mean)^2 / err^2 / (M - 1), the seeds against their own error
- * bars (near 1 when those are honest). */
+ * bars (X_err, or X_err_estimate where X_err is null; near 1 when those
+ * are honest). */
 static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
   char **argv;
   int argc;
@@ -582,9 +583,10 @@ static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
     const char *key = proto->key[k];
     int skip = strlen(key) > 140;
     for (int q = 0; own[q]; q++) skip |= strcmp(key, own[q]) == 0;
-    char ekey[160], ckey[160];
+    char ekey[160], ckey[160], mkey[160];
     snprintf(ekey, sizeof ekey, "%s_err", key);
     snprintf(ckey, sizeof ckey, "%s_chi2", key);
+    snprintf(mkey, sizeof mkey, "%s_err_estimate", key);
     double x, e;
     /* an output with an error bar, even when this run's is null (md: no
      * plateau): the seeds' scatter still gives the point's error */
@@ -603,7 +605,9 @@ static int point_row(const sweep *s, const size_t *idx, size_t m, jrow *out) {
             sqrt((double)n);
       for (size_t j = 0; j < m; j++) {
         const jrow *r = &s->rows[idx[j]];
-        if (ok_row(r) && num(r, key, &x) && num(r, ekey, &e) && e > 0)
+        /* each seed against the error it reports: its plateau's, or
+         * without one the model's estimate (md: X_err_estimate) */
+        if (ok_row(r) && num(r, key, &x) && (num(r, ekey, &e) || num(r, mkey, &e)) && e > 0)
           chi += (x - mean) * (x - mean) / (e * e), nchi++;
       }
       chi2 = nchi == n ? chi / (double)(n - 1) : NAN;

@@ -48,7 +48,11 @@ got=$(field j1.json 4 T)
 [ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "md task 4 T '$got', md alone '$want'"
 # the point of gammadot 1: mean, t-error and chi2 of its 3 seeds, by awk
 # (Student's t at 68.27 % for 2 degrees of freedom: (2p-1)/sqrt(2p(1-p)))
-for k in 3 4 5; do echo "$(field j1.json $k T) $(field j1.json $k T_err)"; done >seeds
+# (a seed without a plateau counts with its T_err_estimate)
+for k in 3 4 5; do
+  e=$(field j1.json $k T_err); [ "$e" = null ] && e=$(field j1.json $k T_err_estimate)
+  echo "$(field j1.json $k T) $e"
+done >seeds
 line=$(grep '"points"' -A 3 j1.json | grep '"gammadot": 1,')
 echo "$line" >point
 pm=$(first point T) pe=$(first point T_err) pc=$(first point T_chi2)
