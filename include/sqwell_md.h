@@ -370,7 +370,11 @@ typedef struct sqw_md_summary {
                         With walls, eta's three fields are
                         mean(-P_xy)/mean(gammadot_bulk), their err from
                         the linearised ratio series (the rate's error and
-                        its covariance included)                          */
+                        its covariance included).  err_estimate of every
+                        field but T adds T's slow mode: the field y split
+                        as b T + (y - b T), b the slope of y's block means
+                        on T's, the residual's estimate and b times T's
+                        error (err, or err_estimate) in quadrature        */
   double reserved[SQW_RESERVED]; /* 0                                      */
 } sqw_md_summary;
 

@@ -170,17 +170,52 @@ static int column_stats(const double *x, size_t n, size_t discard, sqw_series_st
   }
   if (!exists) {
     o->mean = o->err = o->err_err = o->err_naive = o->tau = o->tau_err = o->n_eff = NAN;
+    o->err_estimate = o->n_eff_model = NAN;
     return SQW_OK;
   }
   if (constant) {
     o->n = n - discard;
     o->mean = x[discard];
     o->tau = 0.5;
-    o->n_eff = (double)o->n;
+    o->n_eff = o->n_eff_model = (double)o->n;
     o->converged = 1;
     return SQW_OK;
   }
   return sqw_series_stats_eval(x, n, discard, o, err);
+}
+
+/* The model's estimate of a field that follows T: y = b T + (y - b T),
+ * b the slope of y's block means on T's (blocks of 2^k >= 4 tau_y
+ * samples, at least 8 of them: the fast noise averaged out, T's slow
+ * moves kept), the residual's own estimate and b times T's error in
+ * quadrature.  A field's own blocking cannot see T's slow mode when its
+ * amplitude in y is small, yet it moves y's mean (eta at gammadot* =
+ * 0.05, 16 seeds of 2400 t0: chi2/dof 2.04 against eta's own estimate,
+ * 0.82 against this one).  y (n samples, from discard on) is overwritten;
+ * T is T's series; eT T's error (its plateau's, or its estimate). */
+static int follow_T(double *y, const double *T, size_t n, size_t discard, double eT,
+                    sqw_series_stats *q, sqw_error *err) {
+  size_t m = n - discard, B = 1;
+  while ((double)B < 4 * q->tau && m / (2 * B) >= 8) B *= 2;
+  size_t nb = m / B;
+  if (nb < 3) return SQW_OK; /* too few blocks for a slope: its own stands */
+  double ym = 0, Tm = 0, sxy = 0, sxx = 0;
+  for (size_t i = discard; i < discard + nb * B; i++) ym += y[i], Tm += T[i];
+  ym /= (double)(nb * B), Tm /= (double)(nb * B);
+  for (size_t k = 0; k < nb; k++) {
+    double a = 0, c = 0;
+    for (size_t i = discard + k * B; i < discard + (k + 1) * B; i++) a += y[i] - ym, c += T[i] - Tm;
+    sxy += a * c, sxx += c * c;
+  }
+  if (!(sxx > 0)) return SQW_OK;
+  double b = sxy / sxx;
+  for (size_t i = 0; i < n; i++) y[i] -= b * T[i];
+  sqw_series_stats z;
+  int st = sqw_series_stats_eval(y, n, discard, &z, err);
+  if (st == SQW_EINVAL) return SQW_OK; /* a residual out of range: its own stands */
+  if (st) return st;
+  q->err_estimate = hypot(z.converged ? z.err : z.err_estimate, b * eT);
+  return SQW_OK;
 }
 
 SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summary_opts *opts,
@@ -245,6 +280,26 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
    * one-run errors, chi2/dof 4.9 over 8 seeds).  So no field is more
    * converged than T. */
   const sqw_series_stats *T = &r.f[SQW_MD_F_T];
+  if (T->n > 0 && T->err > 0) {
+    double *Tx = malloc(n * sizeof *Tx), eT = T->converged ? T->err : T->err_estimate;
+    if (!Tx) {
+      st = sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
+      goto done;
+    }
+    for (size_t i = 0; i < n; i++) Tx[i] = s[i].T;
+    const double gB = r.f[SQW_MD_F_GAMMADOT_BULK].mean;
+    for (int f = 0; f < SQW_MD_NFIELDS && !st; f++) {
+      sqw_series_stats *q = &r.f[f];
+      if (f == SQW_MD_F_T || f == SQW_MD_F_GAMMADOT_BULK || q->n == 0 || !(q->err > 0)) continue;
+      int ratio = r.walls && f >= SQW_MD_F_ETA && f <= SQW_MD_F_ETA_C;
+      for (size_t i = 0; i < n; i++) /* the series q's error came from */
+        x[i] = ratio ? (sqw_md_sample_get(&s[i], f) * s[i].gammadot - q->mean * s[i].gammadot_bulk) / gB
+                     : sqw_md_sample_get(&s[i], f);
+      st = follow_T(x, Tx, n, discard, eT, q, err);
+    }
+    free(Tx);
+    if (st) goto done;
+  }
   for (int f = 0; f < SQW_MD_NFIELDS && !st && !T->converged; f++) {
     sqw_series_stats *q = &r.f[f];
     if (q->n == 0 || !q->converged || f == SQW_MD_F_GAMMADOT_BULK) continue;

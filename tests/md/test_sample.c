@@ -358,12 +358,63 @@ static void callback_stops(void) {
   CHECK(sqw_md_run(&p, &o, stop_at_3, &last, &r, NULL) == SQW_ERANGE && last == 3, "stopped at %zu", last);
 }
 
+/* A field that follows T's slow mode with a small amplitude: T = mu +
+ * slow AR(1) (tau 100) + white, eta = 1 + b (T - mu) + fast AR(1): eta's
+ * own blocking sees mostly its fast noise, while T's slow moves carry most
+ * of var(mean eta).  The summary's err_estimate of eta (eta - b T apart,
+ * b times T's error added) covers the true mean 1; eta's own estimate
+ * does not (so the test can fail). */
+static void follows_T(void) {
+  enum { N = 2000 };
+  static sqw_md_sample s[N];
+  static double col[N];
+  const long m = 300;
+  const double mu = 15, aT = exp(-1.0 / 100), sT = 0.3, aE = 0.5, sE = 0.03, b = 0.05;
+  long cov = 0, cov_own = 0, bad = 0;
+  sm_state = 4242;
+  for (long k = 0; k < m; k++) {
+    double xT = sT * gauss(), xE = sE * gauss();
+    for (int i = 0; i < N; i++) {
+      xT = aT * xT + sT * sqrt(1 - aT * aT) * gauss();
+      xE = aE * xE + sE * sqrt(1 - aE * aE) * gauss();
+      memset(&s[i], 0, sizeof s[i]);
+      s[i].t = i + 1, s[i].dt = 1, s[i].gammadot = 0.1, s[i].gammadot_bulk = 0.1;
+      s[i].T = mu + xT + 0.1 * gauss();
+      s[i].eta = 1 + b * xT + xE;
+      s[i].eta_k = s[i].eta_c = s[i].dT = s[i].dT_k = s[i].Pxy = NAN;
+      s[i].M2 = s[i].n_clusters = NAN;
+      col[i] = s[i].eta;
+    }
+    sqw_md_summary_opts so;
+    sqw_md_summary_opts_default(&so);
+    so.discard = 0;
+    sqw_md_summary r;
+    sqw_series_stats own;
+    if (sqw_md_summarize(s, N, &so, &r, NULL) || sqw_series_stats_eval(col, N, 0, &own, NULL)) {
+      bad++;
+      continue;
+    }
+    const sqw_series_stats *q = &r.f[SQW_MD_F_ETA];
+    if (!(q->err_estimate > 0 && isfinite(q->err_estimate))) bad++;
+    cov += fabs(q->mean - 1) <= q->err_estimate;
+    cov_own += fabs(own.mean - 1) <= own.err_estimate;
+  }
+  double fc = (double)cov / (double)m, fo = (double)cov_own / (double)m;
+  if (verbose())
+    fprintf(stderr, "eta following T (%ld series): coverage %.3f, its own estimate %.3f\n", m, fc, fo);
+  const double p68 = 0.682689492137086, band = 4 * sqrt(p68 * (1 - p68) / (double)m);
+  CHECK(bad == 0, "%ld series failed", bad);
+  CHECK(fc >= p68 - fmax(0.06, band) && fc <= p68 + 0.09 + band, "eta's estimate covers %.3f", fc);
+  CHECK(fo < p68 - band, "eta's own estimate covers %.3f: the case has no teeth", fo);
+}
+
 void suite_md_sample(void) {
   record_vs_window(SQW_MD_LEES_EDWARDS);
   record_vs_window(SQW_MD_WALLS);
   record_vs_window(SQW_MD_PERIODIC);
   eos_run();
   summary_synthetic();
+  follows_T();
   walls_ratio();
   student_t();
   run_opts();
