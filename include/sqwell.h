@@ -631,11 +631,12 @@ typedef struct sqw_series_stats {
 SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
                                   sqw_series_stats *out, sqw_error *err);
 
-/* The start of the stationary part of x: the discard that maximises the
- * number of effectively independent samples left, (n - t0) / (2 tau(t0))
- * (Chodera, JCTC 12, 1799 (2016)), over the candidate starts t0 =
- * floor(k floor(n/2) / 40), k = 0..40 (never more than n/2; the smallest
- * on ties).  Needs n >= 4 and x as for sqw_series_stats_eval. */
+/* The start of the stationary part of x: MSER (White, Simulation 69, 323
+ * (1997)), the discard that minimises the marginal standard error of
+ * what is kept, sum_{i >= t0} (x_i - mean)^2 / (n - t0)^2, over the
+ * candidate starts t0 = floor(k floor(n/2) / 40), k = 0..40 (never more
+ * than n/2; the smallest on ties).  Needs n >= 4 and x as for
+ * sqw_series_stats_eval. */
 SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
                                sqw_error *err);
 

@@ -2,7 +2,7 @@
 /* series.c - mean and honest error of a correlated time series
  * (docs/statistics.md): Flyvbjerg-Petersen blocking with a plateau test,
  * the integrated autocorrelation time with Sokal's automatic window, and
- * the equilibration detector of Chodera (maximum effective samples). */
+ * and the equilibration detector MSER (White's marginal standard error). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -343,24 +343,27 @@ SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_leve
   return SQW_OK;
 }
 
-/* Candidate starts t0 = k (n/2) / DISCARD_GRID; the one with the largest
- * (n - t0) / (2 tau(t0)) wins, the first on ties (the least discard). */
+/* MSER (White, Simulation 69, 323 (1997)): over the candidate starts t0
+ * = k (n/2) / DISCARD_GRID, the one with the smallest marginal standard
+ * error sum_{i >= t0} (x_i - mean_t0)^2 / (n - t0)^2, the first on ties
+ * (the least discard).  A transient inflates the spread of what is kept;
+ * dropping more than it costs samples.  It needs no tau: a rule that
+ * maximises n / (2 tau) picks, among the candidates, the window whose
+ * tau came out low, and the error bar of that window with it (paper's
+ * system, gammadot* = 0.1, 16 seeds of 1200 t0: chi2/dof 2.98 against
+ * the model's estimate, 1.24 with MSER).  One scale for every candidate,
+ * so that the sums compare. */
 static size_t discard_of(const double *x, size_t n, double *ws) {
   size_t best = 0, half = n / 2, G = half < DISCARD_GRID ? half : DISCARD_GRID;
-  double best_neff = -1;
+  double *y = ws, mu = mean_of(x, n), best_mser = INFINITY;
+  for (size_t i = 0; i < n; i++) y[i] = x[i] - mu;
+  unit_scale(y, n);
   for (size_t k = 0; k <= G; k++) {
     size_t t0 = G ? (size_t)((double)k * (double)half / (double)G) : 0, m = n - t0;
-    double *y = ws;
-    double mu = mean_of(x + t0, m), v = 0;
-    for (size_t i = 0; i < m; i++) y[i] = x[t0 + i] - mu;
-    unit_scale(y, m); /* tau and the sign of v do not depend on the scale */
-    for (size_t i = 0; i < m; i++) v += y[i] * y[i];
-    double tau;
-    size_t W;
-    autocorr_time(y, m, ws + n, pow2_at_least(2 * m), &tau, &W);
-    if (tau < 0.05) tau = 0.05;
-    double neff = v > 0 ? (double)m / (2 * tau) : (double)m;
-    if (neff > best_neff) best_neff = neff, best = t0;
+    double mt = mean_of(y + t0, m), v = 0;
+    for (size_t i = t0; i < n; i++) v += (y[i] - mt) * (y[i] - mt);
+    double mser = v / ((double)m * (double)m);
+    if (mser < best_mser) best_mser = mser, best = t0;
   }
   return best;
 }

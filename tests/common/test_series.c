@@ -549,6 +549,47 @@ static void model_estimate(void) {
   free(x), free(ratio), free(ne);
 }
 
+/* The discard and the estimate together, as md uses them: AR(1) series 16
+ * exponential times long that start one sd high and relax at that time
+ * (T at gammadot* = 0.1 over 1200 t0), the discard detected.  The model's
+ * 68 % interval still covers the tail's true mean (measured 0.693 with
+ * MSER; 0.663 with Chodera's maximum of n / (2 tau), the detector before
+ * 0.5.1, whose choice of the window with the lowest tau lowers the error
+ * with it).  What survives the discard of the start is in no error bar:
+ * at 8 exponential times and 1.2 sd the same coverage is 0.58. */
+static void detect_then_estimate(void) {
+  const double texp = NS / 16.0, a = exp(-1 / texp), A = 1;
+  const long m = nseries(1000);
+  double *x = malloc(NS * sizeof *x);
+  CHECK(x != NULL, "memory");
+  if (!x) return;
+  rng r;
+  rng_seed(&r, 1997);
+  long cov = 0, bad = 0;
+  double dsum = 0;
+  for (long s = 0; s < m; s++) {
+    ar1(&r, a, x, NS);
+    for (size_t i = 0; i < NS; i++) x[i] += A * exp(-(double)i / texp);
+    sqw_series_stats st;
+    if (sqw_series_stats_eval(x, NS, SQW_SERIES_DETECT, &st, NULL) != SQW_OK) {
+      bad++;
+      continue;
+    }
+    double d = (double)st.discard;
+    double tail = A * texp * (exp(-d / texp) - exp(-(double)NS / texp)) / ((double)NS - d);
+    cov += fabs(st.mean - tail) <= st.err_estimate;
+    dsum += d;
+  }
+  double fc = (double)cov / (double)m;
+  if (verbose())
+    fprintf(stderr, "  detected discard then err_estimate (n = 16 tau, start 1 sd high): mean "
+            "discard %.0f, coverage %.3f of %ld\n", dsum / (double)m, fc, m);
+  CHECK(bad == 0, "%ld series failed", bad);
+  CHECK(fc >= P68 - fmax(0.06, 4 * sqrt(P68 * (1 - P68) / (double)m)) && fc <= P68 + 0.09,
+        "detected discard then err_estimate: coverage %.3f", fc);
+  free(x);
+}
+
 void suite_series(void) {
   tiny_scale();
   verdict_rules();
@@ -557,5 +598,6 @@ void suite_series(void) {
   blocking_curve();
   two_timescales();
   model_estimate();
+  detect_then_estimate();
   discard_detection();
 }
