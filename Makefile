@@ -59,7 +59,7 @@ REFGEN   := $(B)/tests/refgen
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md bench-ckpt validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate atlas
+        print-version python-check bench-md bench-ckpt validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate mutate-check atlas
 
 all: lib cli
 
@@ -84,6 +84,7 @@ help:
 	@echo "make reference  regenerate tests/reference_integrals.txt (slow)"
 	@echo "make mpi      build/sqwell-mpi, sweeps over MPI (installs Open MPI); make check-mpi tests it"
 	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~10 min; QUICK=1, ONLY=id,id)"
+	@echo "make mutate-check  only that the mutants' snippets still occur once (seconds)"
 	@echo "make atlas    MD ensembles against every theory variant (docs/atlas.md; ~30 min; SUBSET=full)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
@@ -225,6 +226,7 @@ tests: $(TESTBIN) $(CLI)
 check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python time"
 	@$(MAKE) --no-print-directory WERROR=1 tests lib python
+	@python3 scripts/mutate/run.py --check
 	@SQW_PYTHON_TESTS=1 sh tests/run.sh $(TESTBIN) $(CLI)
 
 # The figures as their own check (CI runs it after make check): each a
@@ -364,6 +366,10 @@ fuzz-merge:
 # 90 %.  QUICK=1: the mutants marked quick; ONLY=id,id: those alone.
 mutate:
 	@python3 scripts/mutate/run.py $(if $(ONLY),--only $(ONLY)) $(if $(filter 1,$(QUICK)),--quick)
+# Only that every mutant's snippets still occur once in lib/ (no build; part
+# of make check, so a rename that moves an anchor is caught at once).
+mutate-check:
+	@python3 scripts/mutate/run.py --check
 
 reference: $(REFGEN)
 	./$(REFGEN) > tests/reference_integrals.txt

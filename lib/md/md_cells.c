@@ -67,7 +67,7 @@ void md_image_remove(sqw_md *md, int32_t i) {
 }
 
 static int cell_of(const sqw_md *md, double x) {
-  double f = floor(x * md->inv_w); /* compared as a double: no int overflow */
+  double f = floor(x * md->inv_cell_side); /* compared as a double: no int overflow */
   return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
 }
 
@@ -80,12 +80,12 @@ static double wrap_x(const sqw_md *md, double x) {
 void md_cell_file(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
   p->ci[0] = cell_of(md, p->r[0]);
-  p->ci[1] = cell_of(md, p->r[1] + md->half);
+  p->ci[1] = cell_of(md, p->r[1] + md->half_L);
   p->ci[2] = cell_of(md, p->r[2]);
   md_cell_insert(md, i);
   p->icell = -1;
   if (md->le && p->ci[1] == md->nc - 1) {
-    p->icell = cell_of(md, wrap_x(md, p->r[0] - md->D));
+    p->icell = cell_of(md, wrap_x(md, p->r[0] - md->le_offset));
     md_image_insert(md, i);
   }
 }
@@ -101,12 +101,12 @@ static double leave_time(double x, double v, double lo, double w) {
  * that a position and the cell it is filed in never disagree by a period
  * after round-off. */
 static double near_cell(const sqw_md *md, double x, int c) {
-  return x - md->L * rint((x - (c + 0.5) * md->w) / md->L);
+  return x - md->L * rint((x - (c + 0.5) * md->cell_side) / md->L);
 }
 
 void md_next_crossing(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
-  double dt0 = md->now - p->t, off[3] = {0, -md->half, 0}, best = INFINITY;
+  double dt0 = md->now - p->t, off[3] = {0, -md->half_L, 0}, best = INFINITY;
   int xkind = MD_NONE * 8;
   for (int d = 0; d < 3; d++) {
     double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
@@ -114,11 +114,11 @@ void md_next_crossing(sqw_md *md, int32_t i) {
     if (d == 1 && md->walls &&
         ((p->ci[1] == md->nc - 1 && v > 0) || (p->ci[1] == 0 && v < 0))) {
       /* the sphere touches a wall when its centre is at |y| = L/2 - d/2 */
-      dt = ((v > 0 ? 1 : -1) * (md->half - 0.5) - x) / v;
+      dt = ((v > 0 ? 1 : -1) * (md->half_L - 0.5) - x) / v;
       if (!(dt > 0)) dt = 0;
       kind = MD_WALL;
     } else {
-      dt = leave_time(x, v, p->ci[d] * md->w + off[d], md->w);
+      dt = leave_time(x, v, p->ci[d] * md->cell_side + off[d], md->cell_side);
     }
     if (dt < best) {
       best = dt;
@@ -127,9 +127,9 @@ void md_next_crossing(sqw_md *md, int32_t i) {
   }
   if (p->icell >= 0) {
     /* the image x - D(t) below the bottom row moves with v_x - gammadot L */
-    double v = p->v[0] - md->gL;
-    double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->D, p->icell);
-    double dt = leave_time(xm, v, p->icell * md->w, md->w);
+    double v = p->v[0] - md->le_speed;
+    double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->le_offset, p->icell);
+    double dt = leave_time(xm, v, p->icell * md->cell_side, md->cell_side);
     if (dt < best) {
       best = dt;
       xkind = MD_IMAGE * 8 + (v > 0);
@@ -163,21 +163,21 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
     p->ci[1] = 0;
     p->ci[0] = icell;
     p->r[1] -= md->L;
-    p->r[0] = near_cell(md, p->r[0] - md->D, icell);
-    p->v[0] -= md->gL;
+    p->r[0] = near_cell(md, p->r[0] - md->le_offset, icell);
+    p->v[0] -= md->le_speed;
   } else {
     /* out through y = -L/2: into the top row at x + D; its image there
      * (x + D - D) is where it was, so its image cell is its old cell */
     new_icell = p->ci[0];
     p->ci[1] = nc - 1;
     p->r[1] += md->L;
-    p->r[0] = wrap_x(md, p->r[0] + md->D);
-    p->v[0] += md->gL;
+    p->r[0] = wrap_x(md, p->r[0] + md->le_offset);
+    p->v[0] += md->le_speed;
     p->ci[0] = cell_of(md, p->r[0]);
   }
   md_cell_insert(md, i);
   if (md->le && p->ci[1] == nc - 1) {
-    p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->D));
+    p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->le_offset));
     md_image_insert(md, i);
   }
   /* under Lees-Edwards the rows next to y = +-L/2 see shifted images: a

@@ -21,10 +21,10 @@ void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
   if (md->le) {
     /* the image of b across y = +-L/2 is shifted by +-D and moves with
      * +-gammadot L (docs/simulation.md s.3) */
-    if (r[1] > md->half) {
-      r[1] -= L, r[0] -= md->D, v[0] -= md->gL;
-    } else if (r[1] < -md->half) {
-      r[1] += L, r[0] += md->D, v[0] += md->gL;
+    if (r[1] > md->half_L) {
+      r[1] -= L, r[0] -= md->le_offset, v[0] -= md->le_speed;
+    } else if (r[1] < -md->half_L) {
+      r[1] += L, r[0] += md->le_offset, v[0] += md->le_speed;
     }
   } else if (!md->walls) {
     r[1] -= L * rint(r[1] / L);
@@ -104,9 +104,9 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
       dt = (r2 - 1) / (-b + sqrt(disc));
       kind = MD_CORE;
     } else if (v2 > 0) {
-      double s = sqrt(fmax(b * b - v2 * (r2 - md->lam2), 0));
+      double s = sqrt(fmax(b * b - v2 * (r2 - md->lambda2), 0));
       /* b <= 0: inward or tangent, the larger root (never 0/0 at b = 0) */
-      dt = b <= 0 ? (s - b) / v2 : (md->lam2 - r2) / (b + s);
+      dt = b <= 0 ? (s - b) / v2 : (md->lambda2 - r2) / (b + s);
       kind = MD_EXIT;
     }
   } else if (b < 0) {
@@ -210,7 +210,7 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   case MD_CORE:
     if (b < 0) {
       dvn = -(1 + e) * vn;
-      md->diss += (1 - e * e) * vn * vn / 4;
+      md->dissipated += (1 - e * e) * vn * vn / 4;
       ev = SQW_MD_EV_CORE;
       if (e < 1 && ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err))))
         return st;
@@ -260,7 +260,7 @@ int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
   md_to_now(md, i);
   md_part *p = &md->part[i];
   int top = p->v[1] > 0;
-  double Uw = top ? md->U : -md->U, vx0 = p->v[0];
+  double Uw = top ? md->wall_speed : -md->wall_speed, vx0 = p->v[0];
   double V[3];
   md_peculiar(md, i, V);
   double K0 = 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);

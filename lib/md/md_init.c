@@ -172,7 +172,7 @@ static int build_captured(sqw_md *md, int32_t i, int32_t k, void *ctx) {
   if (k < i) return 0;
   double r[3], v[3];
   md_pair_sep(md, i, k, r, v);
-  if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < md->lam2)
+  if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < md->lambda2)
     return md_capture(md, i, k, err) != SQW_OK;
   return 0;
 }
@@ -190,7 +190,7 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
         for (int b = 0; b < 4; b++, i++) {
           md_part *q = &md->part[i];
           q->r[0] = (ix + basis[b][0] + 0.25) * a;
-          q->r[1] = (iy + basis[b][1] + 0.25) * a - md->half;
+          q->r[1] = (iy + basis[b][1] + 0.25) * a - md->half_L;
           q->r[2] = (iz + basis[b][2] + 0.25) * a;
         }
   /* Maxwellian peculiar velocities, zero momentum, rescaled to T0 */
@@ -238,10 +238,10 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->p.T0 = T0;
   md->n = (size_t)4 * p->cells * p->cells * p->cells;
   md->L = box_side(p);
-  md->half = md->L / 2;
+  md->half_L = md->L / 2;
   md->range = p->eps > 0 ? p->lambda : 1;
   md->range2 = md->range * md->range;
-  md->lam2 = p->lambda * p->lambda;
+  md->lambda2 = p->lambda * p->lambda;
   /* cells of at least range x cell_width, at most MD_CELLS_PER_PARTICLE per
    * particle (and nc <= MD_NC_MAX), at least 4 per side (checked) */
   double ncw = floor(md->L / (md->range * p->cell_width));
@@ -256,12 +256,12 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->bshift = 0;
   while ((double)(((md->ncells - 1) >> md->bshift) + 1) > heads) md->bshift++;
   md->nbucket = ((md->ncells - 1) >> md->bshift) + 1;
-  md->w = md->L / md->nc;
-  md->inv_w = 1 / md->w;
+  md->cell_side = md->L / md->nc;
+  md->inv_cell_side = 1 / md->cell_side;
   md->le = p->boundary == SQW_MD_LEES_EDWARDS;
   md->walls = p->boundary == SQW_MD_WALLS;
-  md->gL = md->le ? p->gammadot * md->L : 0;
-  md->U = md->walls ? p->gammadot * md->half : 0;
+  md->le_speed = md->le ? p->gammadot * md->L : 0;
+  md->wall_speed = md->walls ? p->gammadot * md->half_L : 0;
   md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
                (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;

@@ -74,17 +74,34 @@ typedef struct md_slot {
 #define MD_MAXCAP_MAX 64
 static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : MD_MAXCAP_MAX; }
 
+/* Units are those of docs/simulation.md: lengths in d, velocities in
+ * d / t0, times in t0 = sqrt(m d^2 / eps), energies in eps (m = d = eps = 1). */
 struct sqw_md {
   sqw_md_params p;
-  size_t n;
-  double L, half, range, range2, lam2, w, inv_w, gL, U;
+  size_t n;                /* particles, N = 4 cells^3                    */
+  double L;                /* box side (d)                                */
+  double half_L;           /* L / 2 (d): the box is y in [-L/2, L/2)      */
+  double range;            /* interaction range: lambda with a well, else
+                              1 (d)                                       */
+  double range2;           /* range^2 (d^2)                               */
+  double lambda2;          /* lambda^2, the well's edge squared (d^2)     */
+  double cell_side;        /* side of a cell, L / nc >= range x
+                              p.cell_width (d)                            */
+  double inv_cell_side;    /* 1 / cell_side (1/d)                         */
+  double le_speed;         /* x-velocity of the image box above, gammadot
+                              L, under Lees-Edwards; else 0 (d/t0)        */
+  double wall_speed;       /* speed U = gammadot L/2 of the walls at
+                              y = +-L/2 (the top moves at +U); 0 without
+                              walls (d/t0)                                */
   int nc;                  /* cells per side                              */
   int32_t ncells;          /* nc^3                                        */
   int32_t nbucket;         /* list heads: ncells >> bshift (rounded up)   */
   int bshift;              /* cells per head 2^bshift, the least with at
                               most MD_BUCKETS_PER_PARTICLE N heads        */
-  int le, walls;
-  double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
+  int le, walls;           /* p.boundary is Lees-Edwards, walls (0 or 1)  */
+  double now;              /* the clock (t0)                              */
+  double le_offset;        /* Lees-Edwards offset D(now) = gammadot L now
+                              mod L, in [0, L); else 0 (d)                */
   md_part *part;
   md_event *ev;
   int32_t *head;           /* nbucket list heads (md_bucket)              */
@@ -103,13 +120,18 @@ struct sqw_md {
   uint64_t *occ;           /* occupancy bitmap of the cells: most are
                               empty at low density, and one bit per cell
                               stays in cache where the heads do not       */
-  size_t inside;
-  uint64_t events[SQW_MD_EV_KINDS];
+  size_t inside;           /* captured pairs now                          */
+  uint64_t events[SQW_MD_EV_KINDS]; /* events since creation, by public kind */
   /* running sums: S_ab = sum m V_a V_b now; integrals since creation */
   double S[6];
-  double intS[6], W[6], diss, wall_dK, wall_px[2];
+  double intS[6], W[6];    /* Int S_ab dt; the collisional virial, the
+                              sum of dp_1 r_12 over events (both eps t0)  */
+  double dissipated;       /* energy lost in core hits (eps)              */
+  double wall_dK, wall_px[2]; /* walls: peculiar kinetic energy they gave
+                              (eps); x-momentum given by the bottom [0]
+                              and top [1] wall (m d/t0)                   */
   double t_obs;            /* time up to which intS is integrated         */
-  double int_inside;
+  double int_inside;       /* Int inside dt (t0)                          */
   /* the window: copies of the totals at its start */
   double w_t0, w_intS[6], w_W[6], w_wall_px[2], w_int_inside;
   uint64_t w_events[SQW_MD_EV_KINDS];
@@ -135,7 +157,7 @@ struct sqw_md {
 /* Lees-Edwards offset at time t, from the absolute time. */
 static inline double md_shift(const sqw_md *md, double t) {
   if (!md->le) return 0;
-  double D = fmod(md->gL * t, md->L);
+  double D = fmod(md->le_speed * t, md->L);
   return D < 0 ? D + md->L : D;
 }
 

@@ -67,11 +67,11 @@ SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   f.n = md->n;
   f.L = md->L;
   f.t = md->now;
-  f.shift = md->D;
+  f.shift = md->le_offset;
   f.gammadot = md->p.gammadot;
   f.T0 = md->p.T0;
   f.ncell = md->nc;
-  f.cell = md->w;
+  f.cell = md->cell_side;
   f.inside = md->inside;
   memcpy(f.events, md->events, sizeof md->events); /* the rest stays 0 */
   f.bytes = md->bytes;
@@ -104,8 +104,8 @@ SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
           if (x >= md->L) x = 0;
         } else if (!md->walls) {
           /* round-off at the crossing: at most a sliver outside */
-          if (x >= md->half) x = nextafter(md->half, 0);
-          if (x < -md->half) x = -md->half;
+          if (x >= md->half_L) x = nextafter(md->half_L, 0);
+          if (x < -md->half_L) x = -md->half_L;
         }
         pos[3 * i + d] = x;
       }
@@ -129,7 +129,7 @@ SQW_API int sqw_md_energy_get(const sqw_md *md, sqw_md_energy *out,
     for (int d = 0; d < 3; d++) E.P[d] += V[d];
   }
   E.U = -md->p.eps * (double)md->inside;
-  E.dissipated = md->diss;
+  E.dissipated = md->dissipated;
   E.work = md->p.gammadot * (md->intS[XY] + md->W[XY]);
   E.wall_work = md->wall_dK;
   *out = E;
@@ -199,7 +199,7 @@ SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
   double *sv = cnt + nslab, h = md->L / nslab;
   for (size_t k = 0; k < md->n; k++) { /* in the API's order: the sums' bits */
     const md_part *p = &md->part[md->slot[k]];
-    double y = p->r[1] + p->v[1] * (md->now - p->t) + md->half;
+    double y = p->r[1] + p->v[1] * (md->now - p->t) + md->half_L;
     int s = (int)floor(y / h);
     s = s < 0 ? 0 : s >= nslab ? nslab - 1 : s;
     cnt[s] += 1;

@@ -11,7 +11,9 @@ a time-out, a crash or a build failure is reported apart and is not a
 kill.  A mutant whose original snippet does not occur exactly once in its
 file is STALE (the code moved: re-anchor it).
 
-Usage: run.py [--only id,id] [--quick] [--jobs N] [--keep] [--list]
+Usage: run.py [--only id,id] [--quick] [--jobs N] [--keep] [--list] [--check]
+--check builds and runs nothing: it fails when any mutant is STALE in the
+real tree (seconds; make mutate-check, part of make check).
 Environment: MUTATE_TIMEOUT (seconds per suite run, default 240).
 """
 import argparse
@@ -167,17 +169,27 @@ def run_suite(work, suite):
     return a, note
 
 
-def try_mutant(work, mu):
-    path = os.path.join(work, mu["file"])
+def mutate_text(root, mu):
+    """(original text, mutated text, None), or (None, None, why STALE): each
+    orig must occur exactly once, after the pairs before it were applied."""
+    path = os.path.join(root, mu["file"])
     if not os.path.isfile(path):
-        return "STALE", f"{mu['file']} does not exist", 0
+        return None, None, f"{mu['file']} does not exist"
     orig = open(path, encoding="utf-8").read()
     text = orig
     for a, b in mu["pairs"]:
         c = text.count(a)
         if c != 1:
-            return "STALE", f"snippet occurs {c} times: {a.strip()[:60]!r}", 0
+            return None, None, f"snippet occurs {c} times: {a.strip()[:60]!r}"
         text = text.replace(a, b)
+    return orig, text, None
+
+
+def try_mutant(work, mu):
+    path = os.path.join(work, mu["file"])
+    orig, text, why = mutate_text(work, mu)
+    if why:
+        return "STALE", why, 0
     t0 = time.time()
     try:
         with open(path, "w", encoding="utf-8") as f:
@@ -215,8 +227,17 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--keep", action="store_true")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--check", action="store_true")
     args = ap.parse_args()
     muts = parse(LIST)
+    if args.check:
+        stale = [(m, why) for m in muts for _, _, why in [mutate_text(ROOT, m)] if why]
+        for m, why in stale:
+            print(f"{LIST}:{m['line']}: STALE {m['id']} ({m['file']}): {why}")
+        npairs = sum(len(m["pairs"]) for m in muts)
+        print(f"mutate-check: {len(muts) - len(stale)} of {len(muts)} mutants anchored "
+              f"({npairs} snippets)")
+        return 1 if stale else 0
     if args.list:
         for m in muts:
             print(f"{m['id']:28s} {m['file']:32s} {' '.join(m['suites'])}")

@@ -124,7 +124,7 @@ static void audit(const sqw_md *md, const char *what) {
   size_t n = md->n, bad_cap = 0, overlaps = 0, inside = 0;
   double *x = malloc(3 * n * sizeof *x);
   sqw_md_state_get(md, x, NULL, NULL);
-  double L = md->L, D = md->D;
+  double L = md->L, D = md->le_offset;
   for (size_t i = 0; i < n; i++)
     for (size_t k = i + 1; k < n; k++) {
       double r[3];
