@@ -205,13 +205,14 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   double b = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
   double n[3] = {r[0] / rn, r[1] / rn, r[2] / rn}, vn = b / rn;
   double dvn = 0, eps = md->p.eps, e = md->p.e;
-  int st = SQW_OK, ev = SQW_MD_EV_STALE;
+  int st = SQW_OK;
+  md_outcome ev = MD_OUT_GRAZE;
   switch (kind) {
   case MD_CORE:
     if (b < 0) {
       dvn = -(1 + e) * vn;
       md->dissipated += (1 - e * e) * vn * vn / 4;
-      ev = SQW_MD_EV_CORE;
+      ev = MD_OUT_CORE;
       if (e < 1 && ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err))))
         return st;
     }
@@ -219,7 +220,7 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   case MD_ENTRY:
     if (b < 0) { /* vn' = -sqrt(vn^2 + 4 eps); vn' - vn = 4 eps/(vn' + vn) */
       dvn = 4 * eps / (-sqrt(vn * vn + 4 * eps) + vn);
-      ev = SQW_MD_EV_ENTRY;
+      ev = MD_OUT_ENTRY;
       if ((st = md_capture(md, i, k, err))) return st;
     }
     break;
@@ -227,14 +228,14 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
     if (b > 0 && vn * vn > 4 * eps) { /* escape: vn' = +sqrt(vn^2 - 4 eps) */
       dvn = -4 * eps / (sqrt(vn * vn - 4 * eps) + vn);
       release(md, i, k);
-      ev = SQW_MD_EV_ESCAPE;
+      ev = MD_OUT_ESCAPE;
     } else if (b > 0) {
       dvn = -2 * vn; /* bounce off the edge */
-      ev = SQW_MD_EV_BOUNCE;
+      ev = MD_OUT_BOUNCE;
     }
   }
-  md->events[ev]++;
-  if (ev != SQW_MD_EV_STALE) {
+  md_count(md, ev);
+  if (ev != MD_OUT_GRAZE) {
     md_obs_S(md, i, -1);
     md_obs_S(md, k, -1);
     double dp[3];
@@ -274,7 +275,7 @@ int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
   md_peculiar(md, i, V);
   md->wall_dK += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]) - K0;
   md->wall_px[top] += p->v[0] - vx0;
-  md->events[SQW_MD_EV_WALL]++;
+  md_count(md, MD_OUT_WALL);
   p->coll++;
   return md_predict(md, i, err);
 }

@@ -15,13 +15,47 @@ uint64_t md_rng_next(md_rng *r);
 double md_rng_uniform(md_rng *r);  /* in (0, 1), 53 bits  */
 double md_rng_normal(md_rng *r);   /* Box-Muller, N(0, 1) */
 
-/* Kinds of scheduled events (the first four are pair kinds and map onto
- * sqw_md_event_kind). */
+/* Kinds of scheduled events, as predicted: md_part.pkind (a pair event)
+ * and xkind >> 3 (a crossing or wall hit).  They are stored in checkpoints,
+ * so the values stay; they are not the public sqw_md_event_kind, which
+ * counts what an event turned out to be (md_outcome). */
 enum {
   MD_CORE = 0, MD_ENTRY = 1, MD_EXIT = 2, /* exit: escape or bounce, decided
                                              when it happens */
   MD_CELL = 4, MD_IMAGE = 5, MD_WALL = 6, MD_NONE = 7
 };
+
+/* What an executed event was.  The engine counts outcomes only through
+ * md_count, which files each under exactly one public kind by the table
+ * md_outcome_kind: the internal and public numbers never need to agree. */
+typedef enum md_outcome {
+  MD_OUT_CORE,     /* core hit (MD_CORE, approaching)                     */
+  MD_OUT_ENTRY,    /* well entry (MD_ENTRY, approaching)                  */
+  MD_OUT_ESCAPE,   /* well exit with escape (MD_EXIT, vn^2 > 4 eps)       */
+  MD_OUT_BOUNCE,   /* well exit refused, bounce off the edge (MD_EXIT)    */
+  MD_OUT_GRAZE,    /* a pair event whose sign test failed after round-off:
+                      nothing changes, both are predicted again           */
+  MD_OUT_OUTDATED, /* a pair event whose partner's velocity changed since
+                      the prediction: predicted again                     */
+  MD_OUT_CELL,     /* crossing of a cell's wall (periodic wraps and the
+                      Lees-Edwards y-boundary included)                   */
+  MD_OUT_IMAGE,    /* crossing of a top-row particle's image cell wall
+                      (Lees-Edwards, md_cells.c)                          */
+  MD_OUT_WALL,     /* hit of a moving wall                                */
+  MD_OUTCOMES
+} md_outcome;
+
+/* The public kind of each outcome (tests/md/test_md.c checks that every
+ * outcome has one and every public kind is fed by one). */
+static const uint8_t md_outcome_kind[] = {
+    [MD_OUT_CORE] = SQW_MD_EV_CORE,     [MD_OUT_ENTRY] = SQW_MD_EV_ENTRY,
+    [MD_OUT_ESCAPE] = SQW_MD_EV_ESCAPE, [MD_OUT_BOUNCE] = SQW_MD_EV_BOUNCE,
+    [MD_OUT_GRAZE] = SQW_MD_EV_STALE,   [MD_OUT_OUTDATED] = SQW_MD_EV_STALE,
+    [MD_OUT_CELL] = SQW_MD_EV_CELL,     [MD_OUT_IMAGE] = SQW_MD_EV_CELL,
+    [MD_OUT_WALL] = SQW_MD_EV_WALL,
+};
+_Static_assert(sizeof md_outcome_kind == MD_OUTCOMES,
+               "md_outcome_kind has one entry per md_outcome");
 
 /* One particle; its position is stored at its own time t (lazy update:
  * r(now) = r + v (now - t)).  coll counts the velocity changes, so that a
@@ -153,6 +187,9 @@ struct sqw_md {
   uint64_t renumber_left;  /* events until the next one                   */
   uint64_t renumbers;      /* renumberings done                           */
 };
+
+/* Counts one executed event under its public kind. */
+static inline void md_count(sqw_md *md, md_outcome o) { md->events[md_outcome_kind[o]]++; }
 
 /* Lees-Edwards offset at time t, from the absolute time. */
 static inline double md_shift(const sqw_md *md, double t) {

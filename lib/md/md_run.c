@@ -28,7 +28,7 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     md_part *p = &md->part[i];
     if (e->tp <= e->tx) {
       if (md->part[e->partner].coll != e->pcoll) {
-        md->events[SQW_MD_EV_STALE]++;
+        md_count(md, MD_OUT_OUTDATED);
         st = md_predict(md, i, err);
       } else {
         st = md_pair_event(md, i, e->partner, p->pkind, err);
@@ -36,10 +36,10 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     } else if (p->xkind >> 3 == MD_WALL) {
       st = md_wall_event(md, i, err);
     } else {
-      int what = p->xkind & 7;
+      int what = p->xkind & 7, image = p->xkind >> 3 == MD_IMAGE;
       md_to_now(md, i);
-      md->events[SQW_MD_EV_CELL]++;
-      if (md_do_crossing(md, i, what, p->xkind >> 3 == MD_IMAGE))
+      md_count(md, image ? MD_OUT_IMAGE : MD_OUT_CELL);
+      if (md_do_crossing(md, i, what, image))
         st = md_predict_layer(md, i, what >> 1, (what & 1) ? 1 : -1, err);
       else
         st = md_predict(md, i, err);

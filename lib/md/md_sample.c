@@ -135,8 +135,10 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
   s.Pk_ratio = w.Pk_ratio;
   s.inside = w.inside;
   s.core_rate = w.core_rate;
+  /* every kind but the recomputed predictions, wherever a new kind goes */
   uint64_t nev = 0;
-  for (int k = 0; k < SQW_MD_EV_STALE; k++) nev += w.events[k];
+  for (int k = 0; k < SQW_MD_EV_KINDS; k++)
+    if (k != SQW_MD_EV_STALE) nev += w.events[k];
   s.events = (double)nev;
   s.gammadot_bulk = g;
   if (p->boundary == SQW_MD_WALLS && (st = bulk_rate(md, f.L, &s.gammadot_bulk, err))) return st;

@@ -731,8 +731,37 @@ static void renumber(void) {
   renumber_case("Lees-Edwards, hard spheres", &p, 10, 0);
 }
 
+/* The engine counts what each event turned out to be (md_outcome) under
+ * one public kind (md_outcome_kind): every outcome has a public kind, every
+ * public kind is fed, and only the two bookkeeping kinds merge outcomes (a
+ * graze and an outdated partner are both STALE; image and cell crossings
+ * are both CELL).  Each kind of the dynamics has exactly one outcome, so an
+ * entry left out of the table (0, SQW_MD_EV_CORE) fails here.  That each
+ * executed event counts exactly once, under the kind whose rule it obeyed,
+ * is md_exact's event-by-event check. */
+static void event_kinds(void) {
+  int feeds[SQW_MD_EV_KINDS] = {0}, bad = 0;
+  for (int o = 0; o < MD_OUTCOMES; o++) {
+    int k = md_outcome_kind[o];
+    if (k >= SQW_MD_EV_KINDS) bad++;
+    else feeds[k]++;
+  }
+  CHECK(bad == 0, "%d outcomes map past SQW_MD_EV_KINDS", bad);
+  for (int k = 0; k < SQW_MD_EV_KINDS; k++) {
+    int merged = k == SQW_MD_EV_STALE || k == SQW_MD_EV_CELL;
+    CHECK(merged ? feeds[k] == 2 : feeds[k] == 1, "public kind %d is fed by %d outcomes", k,
+          feeds[k]);
+  }
+  CHECK(md_outcome_kind[MD_OUT_GRAZE] == SQW_MD_EV_STALE &&
+            md_outcome_kind[MD_OUT_OUTDATED] == SQW_MD_EV_STALE &&
+            md_outcome_kind[MD_OUT_IMAGE] == SQW_MD_EV_CELL &&
+            md_outcome_kind[MD_OUT_CELL] == SQW_MD_EV_CELL,
+        "the merged outcomes are filed under STALE and CELL");
+}
+
 void suite_md(void) {
   boundary_names();
+  event_kinds();
   block_mean();
   conservation();
   energy_balance(SQW_MD_LEES_EDWARDS);
