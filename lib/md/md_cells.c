@@ -21,9 +21,7 @@
  * md_internal.h). */
 #include <math.h>
 
-#include "md_internal.h"
-
-static inline int wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
+#include "md_bc.h"
 
 /* Doubly linked lists through next/prev (or inext/iprev); -1 ends. */
 #define LINK(headp, nx, pv)                                  \
@@ -66,26 +64,15 @@ void md_image_remove(sqw_md *md, int32_t i) {
   p->icell = -1;
 }
 
-static int cell_of(const sqw_md *md, double x) {
-  double f = floor(x * md->inv_cell_side); /* compared as a double: no int overflow */
-  return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
-}
-
-/* x reduced into [0, L). */
-static double wrap_x(const sqw_md *md, double x) {
-  x = fmod(x, md->L);
-  return x < 0 ? x + md->L : x;
-}
-
 void md_cell_file(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
-  p->ci[0] = cell_of(md, p->r[0]);
-  p->ci[1] = cell_of(md, p->r[1] + md->half_L);
-  p->ci[2] = cell_of(md, p->r[2]);
+  p->ci[0] = md_cell_coord(md, p->r[0]);
+  p->ci[1] = md_cell_coord(md, p->r[1] + md->half_L);
+  p->ci[2] = md_cell_coord(md, p->r[2]);
   md_cell_insert(md, i);
   p->icell = -1;
-  if (md->le && p->ci[1] == md->nc - 1) {
-    p->icell = cell_of(md, wrap_x(md, p->r[0] - md->le_offset));
+  if (md_bc_has_image(md, p)) {
+    p->icell = md_bc_image_cell(md, p->r[0]);
     md_image_insert(md, i);
   }
 }
@@ -97,13 +84,6 @@ static double leave_time(double x, double v, double lo, double w) {
   return dt > 0 ? dt : 0;
 }
 
-/* x moved by whole periods to within L/2 of the centre of x-cell c, so
- * that a position and the cell it is filed in never disagree by a period
- * after round-off. */
-static double near_cell(const sqw_md *md, double x, int c) {
-  return x - md->L * rint((x - (c + 0.5) * md->cell_side) / md->L);
-}
-
 void md_next_crossing(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
   double dt0 = md->now - p->t, off[3] = {0, -md->half_L, 0}, best = INFINITY;
@@ -111,11 +91,7 @@ void md_next_crossing(sqw_md *md, int32_t i) {
   for (int d = 0; d < 3; d++) {
     double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
     int kind = MD_CELL;
-    if (d == 1 && md->walls &&
-        ((p->ci[1] == md->nc - 1 && v > 0) || (p->ci[1] == 0 && v < 0))) {
-      /* the sphere touches a wall when its centre is at |y| = L/2 - d/2 */
-      dt = ((v > 0 ? 1 : -1) * (md->half_L - 0.5) - x) / v;
-      if (!(dt > 0)) dt = 0;
+    if (d == 1 && md_bc_wall_ahead(md, p->ci[1], x, v, &dt)) {
       kind = MD_WALL;
     } else {
       dt = leave_time(x, v, p->ci[d] * md->cell_side + off[d], md->cell_side);
@@ -126,9 +102,8 @@ void md_next_crossing(sqw_md *md, int32_t i) {
     }
   }
   if (p->icell >= 0) {
-    /* the image x - D(t) below the bottom row moves with v_x - gammadot L */
-    double v = p->v[0] - md->le_speed;
-    double xm = near_cell(md, p->r[0] + p->v[0] * dt0 - md->le_offset, p->icell);
+    double v = md_bc_image_vx(md, p);
+    double xm = md_near_cell(md, md_bc_image_x(md, p, dt0), p->icell);
     double dt = leave_time(xm, v, p->icell * md->cell_side, md->cell_side);
     if (dt < best) {
       best = dt;
@@ -145,45 +120,23 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
   int icell = p->icell, new_icell = -1;
   if (image) {
     md_image_remove(md, i);
-    p->icell = wrap(icell + step, nc);
+    p->icell = md_wrap(icell + step, nc);
     md_image_insert(md, i);
     return 0;
   }
   md_cell_remove(md, i);
   if (icell >= 0) md_image_remove(md, i);
   int c = p->ci[d] + step;
-  if (c >= 0 && c < nc) {
-    p->ci[d] = c;
-  } else if (d != 1 || !md->le) {
-    p->ci[d] = wrap(c, nc); /* periodic */
-    p->r[d] -= step * md->L;
-  } else if (step > 0) {
-    /* out through y = +L/2: the particle becomes its own image below the
-     * bottom row, which was filed in x-cell icell */
-    p->ci[1] = 0;
-    p->ci[0] = icell;
-    p->r[1] -= md->L;
-    p->r[0] = near_cell(md, p->r[0] - md->le_offset, icell);
-    p->v[0] -= md->le_speed;
-  } else {
-    /* out through y = -L/2: into the top row at x + D; its image there
-     * (x + D - D) is where it was, so its image cell is its old cell */
-    new_icell = p->ci[0];
-    p->ci[1] = nc - 1;
-    p->r[1] += md->L;
-    p->r[0] = wrap_x(md, p->r[0] + md->le_offset);
-    p->v[0] += md->le_speed;
-    p->ci[0] = cell_of(md, p->r[0]);
-  }
+  if (c >= 0 && c < nc)
+    p->ci[d] = (int16_t)c;
+  else
+    new_icell = md_bc_wrap(md, p, d, step, icell);
   md_cell_insert(md, i);
-  if (md->le && p->ci[1] == nc - 1) {
-    p->icell = new_icell >= 0 ? new_icell : cell_of(md, wrap_x(md, p->r[0] - md->le_offset));
+  if (md_bc_has_image(md, p)) {
+    p->icell = new_icell >= 0 ? new_icell : md_bc_image_cell(md, p->r[0]);
     md_image_insert(md, i);
   }
-  /* under Lees-Edwards the rows next to y = +-L/2 see shifted images: a
-   * layer there is not a plain 3 x 3 block, so only rows 2 .. nc-3 (whose
-   * old and new neighbourhoods are plain cells) take the layer scan */
-  return !md->le || (p->ci[1] >= 2 && p->ci[1] <= nc - 3);
+  return md_bc_layer_ok(md, p->ci[1]);
 }
 
 /* Visits every particle filed in cell c (a bucket may hold others). */
@@ -200,9 +153,9 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
                      void *ctx) {
   int nc = md->nc;
   for (int dz = -1; dz <= 1; dz++) {
-    int z = wrap(cz + dz, nc);
+    int z = md_wrap(cz + dz, nc);
     for (int dx = -1; dx <= 1; dx++) {
-      int x = wrap(cx + dx, nc);
+      int x = md_wrap(cx + dx, nc);
       if (y >= 0) {
         if (visit_cell(md, i, (y * nc + z) * nc + x, f, ctx)) return 1;
       } else {
@@ -220,19 +173,17 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
   /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
   for (int a = 0; a < 3; a++) {
     if (a == d) {
-      n[a] = 1, c[a][0] = p->ci[a] + step;
-      if (!(a == 1 && md->walls)) c[a][0] = wrap(c[a][0], nc);
+      int x = p->ci[a] + step;
+      n[a] = 1, c[a][0] = a == 1 ? md_bc_plain_row(md, x) : md_wrap(x, nc);
+      if (c[a][0] < 0) return 0; /* beyond a wall */
       continue;
     }
     n[a] = 0;
     for (int o = -1; o <= 1; o++) {
-      int x = p->ci[a] + o;
-      /* no cells beyond a wall; under Lees-Edwards rows 1 .. nc-2 only */
-      if (a == 1 && md->walls && (x < 0 || x >= nc)) continue;
-      c[a][n[a]++] = wrap(x, nc);
+      int x = p->ci[a] + o, y = a == 1 ? md_bc_plain_row(md, x) : md_wrap(x, nc);
+      if (y >= 0) c[a][n[a]++] = y; /* no cells beyond a wall */
     }
   }
-  if (d == 1 && md->walls && (c[1][0] < 0 || c[1][0] >= nc)) return 0;
   /* three x-neighbours without a wrap are three consecutive bits of the
    * occupancy map: one read skips an empty row (most rows at low phi) */
   int run = n[0] == 3 && c[0][2] == c[0][0] + 2;
@@ -256,19 +207,9 @@ int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
   int nc = md->nc;
   for (int dy = -1; dy <= 1; dy++) {
     int y = p->ci[1] + dy;
-    if (y >= 0 && y < nc) {
-      if (visit_row(md, i, p->ci[0], y, p->ci[2], f, ctx)) return 1;
-    } else if (md->walls) {
-      continue;
-    } else if (!md->le) {
-      if (visit_row(md, i, p->ci[0], wrap(y, nc), p->ci[2], f, ctx)) return 1;
-    } else if (y == nc) {
-      /* top row: the bottom row around this particle's image cell */
-      if (visit_row(md, i, p->icell, 0, p->ci[2], f, ctx)) return 1;
-    } else {
-      /* bottom row: the images of the top row */
-      if (visit_row(md, i, p->ci[0], -1, p->ci[2], f, ctx)) return 1;
-    }
+    int cx = p->ci[0], row = y;
+    if ((y >= 0 && y < nc) || md_bc_row_beyond(md, p, y, &cx, &row))
+      if (visit_row(md, i, cx, row, p->ci[2], f, ctx)) return 1;
   }
   return 0;
 }

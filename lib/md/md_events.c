@@ -5,7 +5,7 @@
  * pair changes vn^2 by 4 dE. */
 #include <math.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 /* Overlap beyond this (|r| < 1 - tolerance) is an error, not round-off. */
 #define MD_OVERLAP_TOL 1e-6
@@ -13,24 +13,12 @@
 void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
                  double v[3]) {
   const md_part *a = &md->part[i], *b = &md->part[k];
-  double ta = md->now - a->t, tb = md->now - b->t, L = md->L;
+  double ta = md->now - a->t, tb = md->now - b->t;
   for (int d = 0; d < 3; d++) {
     r[d] = (a->r[d] + a->v[d] * ta) - (b->r[d] + b->v[d] * tb);
     v[d] = a->v[d] - b->v[d];
   }
-  if (md->le) {
-    /* the image of b across y = +-L/2 is shifted by +-D and moves with
-     * +-gammadot L (docs/simulation.md s.3) */
-    if (r[1] > md->half_L) {
-      r[1] -= L, r[0] -= md->le_offset, v[0] -= md->le_speed;
-    } else if (r[1] < -md->half_L) {
-      r[1] += L, r[0] += md->le_offset, v[0] += md->le_speed;
-    }
-  } else if (!md->walls) {
-    r[1] -= L * rint(r[1] / L);
-  }
-  r[0] -= L * rint(r[0] / L);
-  r[2] -= L * rint(r[2] / L);
+  md_bc_min_image(md, r, v);
 }
 
 /* The captured set: each particle lists its partners inside the well. */
@@ -255,27 +243,4 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   }
   if ((st = md_predict(md, i, err))) return st;
   return md_predict(md, k, err);
-}
-
-int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
-  md_to_now(md, i);
-  md_part *p = &md->part[i];
-  int top = p->v[1] > 0;
-  double Uw = top ? md->wall_speed : -md->wall_speed, vx0 = p->v[0];
-  double V[3];
-  md_peculiar(md, i, V);
-  double K0 = 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
-  md_obs_S(md, i, -1);
-  if (md->p.wall == SQW_MD_WALL_PRINTED)
-    p->v[0] += Uw;
-  else
-    p->v[0] = 2 * Uw - p->v[0];
-  p->v[1] = -p->v[1];
-  md_obs_S(md, i, +1);
-  md_peculiar(md, i, V);
-  md->wall_dK += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]) - K0;
-  md->wall_px[top] += p->v[0] - vx0;
-  md_count(md, MD_OUT_WALL);
-  p->coll++;
-  return md_predict(md, i, err);
 }

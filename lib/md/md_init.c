@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 SQW_API void sqw_md_params_default(sqw_md_params *p) {
   if (!p) return;
@@ -258,10 +258,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->nbucket = ((md->ncells - 1) >> md->bshift) + 1;
   md->cell_side = md->L / md->nc;
   md->inv_cell_side = 1 / md->cell_side;
-  md->le = p->boundary == SQW_MD_LEES_EDWARDS;
-  md->walls = p->boundary == SQW_MD_WALLS;
-  md->le_speed = md->le ? p->gammadot * md->L : 0;
-  md->wall_speed = md->walls ? p->gammadot * md->half_L : 0;
+  md_bc_init(md);
   md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
                (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;

@@ -132,7 +132,9 @@ struct sqw_md {
   int32_t nbucket;         /* list heads: ncells >> bshift (rounded up)   */
   int bshift;              /* cells per head 2^bshift, the least with at
                               most MD_BUCKETS_PER_PARTICLE N heads        */
-  int le, walls;           /* p.boundary is Lees-Edwards, walls (0 or 1)  */
+  int le, walls;           /* p.boundary is Lees-Edwards, walls (0 or 1):
+                              set by md_bc_init, which the checkpoint's
+                              check compares; the engine asks md_bc.h     */
   double now;              /* the clock (t0)                              */
   double le_offset;        /* Lees-Edwards offset D(now) = gammadot L now
                               mod L, in [0, L); else 0 (d)                */
@@ -191,13 +193,6 @@ struct sqw_md {
 /* Counts one executed event under its public kind. */
 static inline void md_count(sqw_md *md, md_outcome o) { md->events[md_outcome_kind[o]]++; }
 
-/* Lees-Edwards offset at time t, from the absolute time. */
-static inline double md_shift(const sqw_md *md, double t) {
-  if (!md->le) return 0;
-  double D = fmod(md->le_speed * t, md->L);
-  return D < 0 ? D + md->L : D;
-}
-
 /* Brings particle i's stored position to the clock (inline: every event
  * does it). */
 static inline void md_to_now(sqw_md *md, int32_t i) {
@@ -205,6 +200,25 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
   double dt = md->now - p->t;
   for (int d = 0; d < 3; d++) p->r[d] += p->v[d] * dt;
   p->t = md->now;
+}
+
+/* Cell geometry (md_cells.c, md_bc.h). */
+static inline int md_wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
+/* The cell coordinate of x, clamped to 0 .. nc-1. */
+static inline int md_cell_coord(const sqw_md *md, double x) {
+  double f = floor(x * md->inv_cell_side); /* compared as a double: no int overflow */
+  return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
+}
+/* x reduced into [0, L). */
+static inline double md_wrap_x(const sqw_md *md, double x) {
+  x = fmod(x, md->L);
+  return x < 0 ? x + md->L : x;
+}
+/* x moved by whole periods to within L/2 of the centre of x-cell c, so
+ * that a position and the cell it is filed in never disagree by a period
+ * after round-off. */
+static inline double md_near_cell(const sqw_md *md, double x, int c) {
+  return x - md->L * rint((x - (c + 0.5) * md->cell_side) / md->L);
 }
 
 /* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
@@ -275,8 +289,6 @@ int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 /* Executes the pair event of (i, k) of the given kind at the clock, and
  * predicts both again. */
 int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind, sqw_error *err);
-/* Executes i's wall hit at the clock and predicts it again. */
-int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
 
 /* md_renumber.c: renumbers the particles in the Morton order of their
  * cells (a relabelling: the trajectory is bitwise the same).  Returns 1

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 enum { XX, YY, ZZ, XY, XZ, YZ };
 
@@ -102,10 +102,8 @@ SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
           x = fmod(x, md->L);
           if (x < 0) x += md->L;
           if (x >= md->L) x = 0;
-        } else if (!md->walls) {
-          /* round-off at the crossing: at most a sliver outside */
-          if (x >= md->half_L) x = nextafter(md->half_L, 0);
-          if (x < -md->half_L) x = -md->half_L;
+        } else {
+          x = md_bc_report_y(md, x);
         }
         pos[3 * i + d] = x;
       }
@@ -162,13 +160,7 @@ SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
   w.dT = (w.P[XX] - w.P[YY]) / nd;
   w.Pxy_wall = NAN;
   double Pxy = w.P[XY];
-  if (md->walls) {
-    /* the top wall gives the gas x-momentum at the rate -P_xy L^2, the
-     * bottom one at +P_xy L^2 */
-    w.Pxy_wall = ((md->wall_px[0] - md->w_wall_px[0]) -
-                  (md->wall_px[1] - md->w_wall_px[1])) / (2 * md->L * md->L * dt);
-    Pxy = w.Pxy_wall;
-  }
+  if (md_bc_wall_Pxy(md, dt, &w.Pxy_wall)) Pxy = w.Pxy_wall; /* with walls */
   w.eta = md->p.gammadot > 0 ? -Pxy / md->p.gammadot : NAN;
   w.inside = (md->int_inside - md->w_int_inside) / dt;
   for (int k = 0; k < SQW_MD_EV_KINDS; k++) w.events[k] = md->events[k] - md->w_events[k];

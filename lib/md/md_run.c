@@ -5,7 +5,7 @@
  * observables, and nothing below calls it back. */
 #include <math.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
@@ -17,13 +17,13 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     if (!(t <= t_end)) {
       md_obs_flight(md, t_end);
       md->now = t_end;
-      md->le_offset = md_shift(md, t_end);
+      md->le_offset = md_bc_offset(md, t_end);
       return SQW_OK;
     }
     if (isinf(t)) return SQW_OK; /* nothing moves: no event ever */
     md_obs_flight(md, t);
     md->now = t;
-    md->le_offset = md_shift(md, t);
+    md->le_offset = md_bc_offset(md, t);
     md_event *e = &md->ev[i];
     md_part *p = &md->part[i];
     if (e->tp <= e->tx) {
@@ -56,7 +56,7 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   if (!(top.t <= t_end)) { /* the budget ended just there */
     md_obs_flight(md, t_end);
     md->now = t_end;
-    md->le_offset = md_shift(md, t_end);
+    md->le_offset = md_bc_offset(md, t_end);
     return SQW_OK;
   }
   return sqwi_fail(err, SQW_ERANGE,
