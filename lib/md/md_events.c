@@ -5,7 +5,7 @@
  * pair changes vn^2 by 4 dE. */
 #include <math.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 /* Overlap beyond this (|r| < 1 - tolerance) is an error, not round-off. */
 #define MD_OVERLAP_TOL 1e-6
@@ -13,24 +13,12 @@
 void md_pair_sep(const sqw_md *md, int32_t i, int32_t k, double r[3],
                  double v[3]) {
   const md_part *a = &md->part[i], *b = &md->part[k];
-  double ta = md->now - a->t, tb = md->now - b->t, L = md->L;
+  double ta = md->now - a->t, tb = md->now - b->t;
   for (int d = 0; d < 3; d++) {
     r[d] = (a->r[d] + a->v[d] * ta) - (b->r[d] + b->v[d] * tb);
     v[d] = a->v[d] - b->v[d];
   }
-  if (md->le) {
-    /* the image of b across y = +-L/2 is shifted by +-D and moves with
-     * +-gammadot L (docs/simulation.md s.3) */
-    if (r[1] > md->half) {
-      r[1] -= L, r[0] -= md->D, v[0] -= md->gL;
-    } else if (r[1] < -md->half) {
-      r[1] += L, r[0] += md->D, v[0] += md->gL;
-    }
-  } else if (!md->walls) {
-    r[1] -= L * rint(r[1] / L);
-  }
-  r[0] -= L * rint(r[0] / L);
-  r[2] -= L * rint(r[2] / L);
+  md_bc_min_image(md, r, v);
 }
 
 /* The captured set: each particle lists its partners inside the well. */
@@ -104,9 +92,9 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
       dt = (r2 - 1) / (-b + sqrt(disc));
       kind = MD_CORE;
     } else if (v2 > 0) {
-      double s = sqrt(fmax(b * b - v2 * (r2 - md->lam2), 0));
+      double s = sqrt(fmax(b * b - v2 * (r2 - md->lambda2), 0));
       /* b <= 0: inward or tangent, the larger root (never 0/0 at b = 0) */
-      dt = b <= 0 ? (s - b) / v2 : (md->lam2 - r2) / (b + s);
+      dt = b <= 0 ? (s - b) / v2 : (md->lambda2 - r2) / (b + s);
       kind = MD_EXIT;
     }
   } else if (b < 0) {
@@ -205,13 +193,14 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   double b = r[0] * v[0] + r[1] * v[1] + r[2] * v[2];
   double n[3] = {r[0] / rn, r[1] / rn, r[2] / rn}, vn = b / rn;
   double dvn = 0, eps = md->p.eps, e = md->p.e;
-  int st = SQW_OK, ev = SQW_MD_EV_STALE;
+  int st = SQW_OK;
+  md_outcome ev = MD_OUT_GRAZE;
   switch (kind) {
   case MD_CORE:
     if (b < 0) {
       dvn = -(1 + e) * vn;
-      md->diss += (1 - e * e) * vn * vn / 4;
-      ev = SQW_MD_EV_CORE;
+      md->dissipated += (1 - e * e) * vn * vn / 4;
+      ev = MD_OUT_CORE;
       if (e < 1 && ((st = collapse_guard(md, i, err)) || (st = collapse_guard(md, k, err))))
         return st;
     }
@@ -219,7 +208,7 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   case MD_ENTRY:
     if (b < 0) { /* vn' = -sqrt(vn^2 + 4 eps); vn' - vn = 4 eps/(vn' + vn) */
       dvn = 4 * eps / (-sqrt(vn * vn + 4 * eps) + vn);
-      ev = SQW_MD_EV_ENTRY;
+      ev = MD_OUT_ENTRY;
       if ((st = md_capture(md, i, k, err))) return st;
     }
     break;
@@ -227,14 +216,14 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
     if (b > 0 && vn * vn > 4 * eps) { /* escape: vn' = +sqrt(vn^2 - 4 eps) */
       dvn = -4 * eps / (sqrt(vn * vn - 4 * eps) + vn);
       release(md, i, k);
-      ev = SQW_MD_EV_ESCAPE;
+      ev = MD_OUT_ESCAPE;
     } else if (b > 0) {
       dvn = -2 * vn; /* bounce off the edge */
-      ev = SQW_MD_EV_BOUNCE;
+      ev = MD_OUT_BOUNCE;
     }
   }
-  md->events[ev]++;
-  if (ev != SQW_MD_EV_STALE) {
+  md_count(md, ev);
+  if (ev != MD_OUT_GRAZE) {
     md_obs_S(md, i, -1);
     md_obs_S(md, k, -1);
     double dp[3];
@@ -254,27 +243,4 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
   }
   if ((st = md_predict(md, i, err))) return st;
   return md_predict(md, k, err);
-}
-
-int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
-  md_to_now(md, i);
-  md_part *p = &md->part[i];
-  int top = p->v[1] > 0;
-  double Uw = top ? md->U : -md->U, vx0 = p->v[0];
-  double V[3];
-  md_peculiar(md, i, V);
-  double K0 = 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
-  md_obs_S(md, i, -1);
-  if (md->p.wall == SQW_MD_WALL_PRINTED)
-    p->v[0] += Uw;
-  else
-    p->v[0] = 2 * Uw - p->v[0];
-  p->v[1] = -p->v[1];
-  md_obs_S(md, i, +1);
-  md_peculiar(md, i, V);
-  md->wall_dK += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]) - K0;
-  md->wall_px[top] += p->v[0] - vx0;
-  md->events[SQW_MD_EV_WALL]++;
-  p->coll++;
-  return md_predict(md, i, err);
 }

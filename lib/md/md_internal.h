@@ -15,13 +15,47 @@ uint64_t md_rng_next(md_rng *r);
 double md_rng_uniform(md_rng *r);  /* in (0, 1), 53 bits  */
 double md_rng_normal(md_rng *r);   /* Box-Muller, N(0, 1) */
 
-/* Kinds of scheduled events (the first four are pair kinds and map onto
- * sqw_md_event_kind). */
+/* Kinds of scheduled events, as predicted: md_part.pkind (a pair event)
+ * and xkind >> 3 (a crossing or wall hit).  They are stored in checkpoints,
+ * so the values stay; they are not the public sqw_md_event_kind, which
+ * counts what an event turned out to be (md_outcome). */
 enum {
   MD_CORE = 0, MD_ENTRY = 1, MD_EXIT = 2, /* exit: escape or bounce, decided
                                              when it happens */
   MD_CELL = 4, MD_IMAGE = 5, MD_WALL = 6, MD_NONE = 7
 };
+
+/* What an executed event was.  The engine counts outcomes only through
+ * md_count, which files each under exactly one public kind by the table
+ * md_outcome_kind: the internal and public numbers never need to agree. */
+typedef enum md_outcome {
+  MD_OUT_CORE,     /* core hit (MD_CORE, approaching)                     */
+  MD_OUT_ENTRY,    /* well entry (MD_ENTRY, approaching)                  */
+  MD_OUT_ESCAPE,   /* well exit with escape (MD_EXIT, vn^2 > 4 eps)       */
+  MD_OUT_BOUNCE,   /* well exit refused, bounce off the edge (MD_EXIT)    */
+  MD_OUT_GRAZE,    /* a pair event whose sign test failed after round-off:
+                      nothing changes, both are predicted again           */
+  MD_OUT_OUTDATED, /* a pair event whose partner's velocity changed since
+                      the prediction: predicted again                     */
+  MD_OUT_CELL,     /* crossing of a cell's wall (periodic wraps and the
+                      Lees-Edwards y-boundary included)                   */
+  MD_OUT_IMAGE,    /* crossing of a top-row particle's image cell wall
+                      (Lees-Edwards, md_cells.c)                          */
+  MD_OUT_WALL,     /* hit of a moving wall                                */
+  MD_OUTCOMES
+} md_outcome;
+
+/* The public kind of each outcome (tests/md/test_md.c checks that every
+ * outcome has one and every public kind is fed by one). */
+static const uint8_t md_outcome_kind[] = {
+    [MD_OUT_CORE] = SQW_MD_EV_CORE,     [MD_OUT_ENTRY] = SQW_MD_EV_ENTRY,
+    [MD_OUT_ESCAPE] = SQW_MD_EV_ESCAPE, [MD_OUT_BOUNCE] = SQW_MD_EV_BOUNCE,
+    [MD_OUT_GRAZE] = SQW_MD_EV_STALE,   [MD_OUT_OUTDATED] = SQW_MD_EV_STALE,
+    [MD_OUT_CELL] = SQW_MD_EV_CELL,     [MD_OUT_IMAGE] = SQW_MD_EV_CELL,
+    [MD_OUT_WALL] = SQW_MD_EV_WALL,
+};
+_Static_assert(sizeof md_outcome_kind == MD_OUTCOMES,
+               "md_outcome_kind has one entry per md_outcome");
 
 /* One particle; its position is stored at its own time t (lazy update:
  * r(now) = r + v (now - t)).  coll counts the velocity changes, so that a
@@ -74,17 +108,36 @@ typedef struct md_slot {
 #define MD_MAXCAP_MAX 64
 static inline int md_maxcap(double lambda) { return lambda <= 1.5 ? 32 : MD_MAXCAP_MAX; }
 
+/* Units are those of docs/simulation.md: lengths in d, velocities in
+ * d / t0, times in t0 = sqrt(m d^2 / eps), energies in eps (m = d = eps = 1). */
 struct sqw_md {
   sqw_md_params p;
-  size_t n;
-  double L, half, range, range2, lam2, w, inv_w, gL, U;
+  size_t n;                /* particles, N = 4 cells^3                    */
+  double L;                /* box side (d)                                */
+  double half_L;           /* L / 2 (d): the box is y in [-L/2, L/2)      */
+  double range;            /* interaction range: lambda with a well, else
+                              1 (d)                                       */
+  double range2;           /* range^2 (d^2)                               */
+  double lambda2;          /* lambda^2, the well's edge squared (d^2)     */
+  double cell_side;        /* side of a cell, L / nc >= range x
+                              p.cell_width (d)                            */
+  double inv_cell_side;    /* 1 / cell_side (1/d)                         */
+  double le_speed;         /* x-velocity of the image box above, gammadot
+                              L, under Lees-Edwards; else 0 (d/t0)        */
+  double wall_speed;       /* speed U = gammadot L/2 of the walls at
+                              y = +-L/2 (the top moves at +U); 0 without
+                              walls (d/t0)                                */
   int nc;                  /* cells per side                              */
   int32_t ncells;          /* nc^3                                        */
   int32_t nbucket;         /* list heads: ncells >> bshift (rounded up)   */
   int bshift;              /* cells per head 2^bshift, the least with at
                               most MD_BUCKETS_PER_PARTICLE N heads        */
-  int le, walls;
-  double now, D;           /* clock, Lees-Edwards offset D(now) in [0, L) */
+  int le, walls;           /* p.boundary is Lees-Edwards, walls (0 or 1):
+                              set by md_bc_init, which the checkpoint's
+                              check compares; the engine asks md_bc.h     */
+  double now;              /* the clock (t0)                              */
+  double le_offset;        /* Lees-Edwards offset D(now) = gammadot L now
+                              mod L, in [0, L); else 0 (d)                */
   md_part *part;
   md_event *ev;
   int32_t *head;           /* nbucket list heads (md_bucket)              */
@@ -103,13 +156,18 @@ struct sqw_md {
   uint64_t *occ;           /* occupancy bitmap of the cells: most are
                               empty at low density, and one bit per cell
                               stays in cache where the heads do not       */
-  size_t inside;
-  uint64_t events[SQW_MD_EV_KINDS];
+  size_t inside;           /* captured pairs now                          */
+  uint64_t events[SQW_MD_EV_KINDS]; /* events since creation, by public kind */
   /* running sums: S_ab = sum m V_a V_b now; integrals since creation */
   double S[6];
-  double intS[6], W[6], diss, wall_dK, wall_px[2];
+  double intS[6], W[6];    /* Int S_ab dt; the collisional virial, the
+                              sum of dp_1 r_12 over events (both eps t0)  */
+  double dissipated;       /* energy lost in core hits (eps)              */
+  double wall_dK, wall_px[2]; /* walls: peculiar kinetic energy they gave
+                              (eps); x-momentum given by the bottom [0]
+                              and top [1] wall (m d/t0)                   */
   double t_obs;            /* time up to which intS is integrated         */
-  double int_inside;
+  double int_inside;       /* Int inside dt (t0)                          */
   /* the window: copies of the totals at its start */
   double w_t0, w_intS[6], w_W[6], w_wall_px[2], w_int_inside;
   uint64_t w_events[SQW_MD_EV_KINDS];
@@ -132,12 +190,8 @@ struct sqw_md {
   uint64_t renumbers;      /* renumberings done                           */
 };
 
-/* Lees-Edwards offset at time t, from the absolute time. */
-static inline double md_shift(const sqw_md *md, double t) {
-  if (!md->le) return 0;
-  double D = fmod(md->gL * t, md->L);
-  return D < 0 ? D + md->L : D;
-}
+/* Counts one executed event under its public kind. */
+static inline void md_count(sqw_md *md, md_outcome o) { md->events[md_outcome_kind[o]]++; }
 
 /* Brings particle i's stored position to the clock (inline: every event
  * does it). */
@@ -146,6 +200,25 @@ static inline void md_to_now(sqw_md *md, int32_t i) {
   double dt = md->now - p->t;
   for (int d = 0; d < 3; d++) p->r[d] += p->v[d] * dt;
   p->t = md->now;
+}
+
+/* Cell geometry (md_cells.c, md_bc.h). */
+static inline int md_wrap(int c, int nc) { return c < 0 ? c + nc : c >= nc ? c - nc : c; }
+/* The cell coordinate of x, clamped to 0 .. nc-1. */
+static inline int md_cell_coord(const sqw_md *md, double x) {
+  double f = floor(x * md->inv_cell_side); /* compared as a double: no int overflow */
+  return f < 0 ? 0 : f >= md->nc ? md->nc - 1 : (int)f;
+}
+/* x reduced into [0, L). */
+static inline double md_wrap_x(const sqw_md *md, double x) {
+  x = fmod(x, md->L);
+  return x < 0 ? x + md->L : x;
+}
+/* x moved by whole periods to within L/2 of the centre of x-cell c, so
+ * that a position and the cell it is filed in never disagree by a period
+ * after round-off. */
+static inline double md_near_cell(const sqw_md *md, double x, int c) {
+  return x - md->L * rint((x - (c + 0.5) * md->cell_side) / md->L);
 }
 
 /* Memory O(N) at any phi: at most MD_CELLS_PER_PARTICLE cells per
@@ -216,8 +289,6 @@ int md_capture(sqw_md *md, int32_t i, int32_t k, sqw_error *err);
 /* Executes the pair event of (i, k) of the given kind at the clock, and
  * predicts both again. */
 int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind, sqw_error *err);
-/* Executes i's wall hit at the clock and predicts it again. */
-int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
 
 /* md_renumber.c: renumbers the particles in the Morton order of their
  * cells (a relabelling: the trajectory is bitwise the same).  Returns 1

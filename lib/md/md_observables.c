@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 enum { XX, YY, ZZ, XY, XZ, YZ };
 
@@ -67,11 +67,11 @@ SQW_API int sqw_md_info_get(const sqw_md *md, sqw_md_info *out, sqw_error *err) 
   f.n = md->n;
   f.L = md->L;
   f.t = md->now;
-  f.shift = md->D;
+  f.shift = md->le_offset;
   f.gammadot = md->p.gammadot;
   f.T0 = md->p.T0;
   f.ncell = md->nc;
-  f.cell = md->w;
+  f.cell = md->cell_side;
   f.inside = md->inside;
   memcpy(f.events, md->events, sizeof md->events); /* the rest stays 0 */
   f.bytes = md->bytes;
@@ -102,10 +102,8 @@ SQW_API int sqw_md_state_get(const sqw_md *md, double *pos, double *vel,
           x = fmod(x, md->L);
           if (x < 0) x += md->L;
           if (x >= md->L) x = 0;
-        } else if (!md->walls) {
-          /* round-off at the crossing: at most a sliver outside */
-          if (x >= md->half) x = nextafter(md->half, 0);
-          if (x < -md->half) x = -md->half;
+        } else {
+          x = md_bc_report_y(md, x);
         }
         pos[3 * i + d] = x;
       }
@@ -129,7 +127,7 @@ SQW_API int sqw_md_energy_get(const sqw_md *md, sqw_md_energy *out,
     for (int d = 0; d < 3; d++) E.P[d] += V[d];
   }
   E.U = -md->p.eps * (double)md->inside;
-  E.dissipated = md->diss;
+  E.dissipated = md->dissipated;
   E.work = md->p.gammadot * (md->intS[XY] + md->W[XY]);
   E.wall_work = md->wall_dK;
   *out = E;
@@ -162,13 +160,7 @@ SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
   w.dT = (w.P[XX] - w.P[YY]) / nd;
   w.Pxy_wall = NAN;
   double Pxy = w.P[XY];
-  if (md->walls) {
-    /* the top wall gives the gas x-momentum at the rate -P_xy L^2, the
-     * bottom one at +P_xy L^2 */
-    w.Pxy_wall = ((md->wall_px[0] - md->w_wall_px[0]) -
-                  (md->wall_px[1] - md->w_wall_px[1])) / (2 * md->L * md->L * dt);
-    Pxy = w.Pxy_wall;
-  }
+  if (md_bc_wall_Pxy(md, dt, &w.Pxy_wall)) Pxy = w.Pxy_wall; /* with walls */
   w.eta = md->p.gammadot > 0 ? -Pxy / md->p.gammadot : NAN;
   w.inside = (md->int_inside - md->w_int_inside) / dt;
   for (int k = 0; k < SQW_MD_EV_KINDS; k++) w.events[k] = md->events[k] - md->w_events[k];
@@ -199,7 +191,7 @@ SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
   double *sv = cnt + nslab, h = md->L / nslab;
   for (size_t k = 0; k < md->n; k++) { /* in the API's order: the sums' bits */
     const md_part *p = &md->part[md->slot[k]];
-    double y = p->r[1] + p->v[1] * (md->now - p->t) + md->half;
+    double y = p->r[1] + p->v[1] * (md->now - p->t) + md->half_L;
     int s = (int)floor(y / h);
     s = s < 0 ? 0 : s >= nslab ? nslab - 1 : s;
     cnt[s] += 1;

@@ -5,7 +5,7 @@
  * observables, and nothing below calls it back. */
 #include <math.h>
 
-#include "md_internal.h"
+#include "md_bc.h"
 
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
@@ -17,18 +17,18 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     if (!(t <= t_end)) {
       md_obs_flight(md, t_end);
       md->now = t_end;
-      md->D = md_shift(md, t_end);
+      md->le_offset = md_bc_offset(md, t_end);
       return SQW_OK;
     }
     if (isinf(t)) return SQW_OK; /* nothing moves: no event ever */
     md_obs_flight(md, t);
     md->now = t;
-    md->D = md_shift(md, t);
+    md->le_offset = md_bc_offset(md, t);
     md_event *e = &md->ev[i];
     md_part *p = &md->part[i];
     if (e->tp <= e->tx) {
       if (md->part[e->partner].coll != e->pcoll) {
-        md->events[SQW_MD_EV_STALE]++;
+        md_count(md, MD_OUT_OUTDATED);
         st = md_predict(md, i, err);
       } else {
         st = md_pair_event(md, i, e->partner, p->pkind, err);
@@ -36,10 +36,10 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     } else if (p->xkind >> 3 == MD_WALL) {
       st = md_wall_event(md, i, err);
     } else {
-      int what = p->xkind & 7;
+      int what = p->xkind & 7, image = p->xkind >> 3 == MD_IMAGE;
       md_to_now(md, i);
-      md->events[SQW_MD_EV_CELL]++;
-      if (md_do_crossing(md, i, what, p->xkind >> 3 == MD_IMAGE))
+      md_count(md, image ? MD_OUT_IMAGE : MD_OUT_CELL);
+      if (md_do_crossing(md, i, what, image))
         st = md_predict_layer(md, i, what >> 1, (what & 1) ? 1 : -1, err);
       else
         st = md_predict(md, i, err);
@@ -56,7 +56,7 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   if (!(top.t <= t_end)) { /* the budget ended just there */
     md_obs_flight(md, t_end);
     md->now = t_end;
-    md->D = md_shift(md, t_end);
+    md->le_offset = md_bc_offset(md, t_end);
     return SQW_OK;
   }
   return sqwi_fail(err, SQW_ERANGE,
