@@ -292,6 +292,15 @@ static void student_t(void) {
   CHECK_REL(q->chi2_dof, chi2, 1e-13, "chi2/dof");
   CHECK_REL(q->chi2_dof_99, 11.3449 / 3, 2e-5, "99 %% point");
   CHECK(q->converged == 4 && E.m == 4 && isnan(E.f[SQW_MD_F_ETA].mean), "counts, absent field");
+  /* a seed without a plateau counts with its err_estimate (0.4), not
+   * with its err (a lower bound, 0.02) */
+  r[2].summary.f[SQW_MD_F_T].converged = 0;
+  r[2].summary.f[SQW_MD_F_T].err = 0.02, r[2].summary.f[SQW_MD_F_T].err_estimate = 0.4;
+  CHECK_OK(sqw_md_ensemble_eval(r, 4, &E, NULL));
+  CHECK_REL(E.f[SQW_MD_F_T].chi2_dof, (0.0025 / 0.01 + 0.0225 / 0.01 + 0.0225 / 0.16 + 0.0025 / 0.0025) / 3,
+            1e-13, "chi2/dof with a seed's estimate");
+  CHECK(E.f[SQW_MD_F_T].converged == 3, "3 of 4 converged");
+  r[2].summary.f[SQW_MD_F_T].converged = 1, r[2].summary.f[SQW_MD_F_T].err = er[2];
   CHECK_OK(sqw_md_ensemble_eval(r, 2, &E, NULL));
   /* t at 1 dof (Cauchy): tan(pi (0.8413447 - 1/2)) */
   CHECK_REL(E.f[SQW_MD_F_T].err, tan(M_PI * (0.8413447460685429 - 0.5)) * fabs(m[1] - m[0]) / 2,
