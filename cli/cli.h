@@ -83,6 +83,10 @@ const char *opt_text(const cli_ctx *cx, int i);
  * its Bagnold temperature <= SQW_T_MAX), checked on a model without
  * tables; EXIT_OK or the library's message and its exit code. */
 int check_gammadot(const cli_ctx *cx, double gammadot);
+/* The model's four convention options into d as the words the user types
+ * (nu12, method, hardcore, density): what a run's output needs so that it
+ * can be repeated from it. */
+void model_words(doc *d, const sqw_params *p);
 /* Writes the rows buffered in d to stdout and drops them (a long list
  * streams); EXIT_OK, or the error printed and its exit code. */
 int emit_rows(cli_ctx *cx, doc *d);

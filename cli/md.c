@@ -440,11 +440,13 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
 }
 
 /* The inputs, so that a run can be repeated from its own output. */
-static void provenance(doc *d, const sqw_md_params *p, const md_run *run, double T0) {
+static void provenance(const cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run *run,
+                       double T0) {
   doc_str(d, "version", sqw_version());
   doc_num(d, "e", p->e);
   doc_num(d, "lambda", p->lambda);
   doc_num(d, "phi", p->phi);
+  model_words(d, &cx->params); /* the theory rows depend on them */
   doc_num(d, "eps", p->eps);
   doc_num(d, "gammadot", p->gammadot);
   doc_num(d, "cells", p->cells);
@@ -482,7 +484,12 @@ static void theory_rows(cli_ctx *cx, doc *d, const sqw_md_params *p, const doubl
   size_t ns = 0;
   sqw_bagnold b;
   int have_b = sqw_bagnold_eval(cx->model, p->gammadot, &b, NULL) == SQW_OK;
-  if (sqw_steady_find(cx->model, p->gammadot, st, 8, &ns, NULL) != SQW_OK) ns = 0;
+  /* Enskog's model has one steady state, the hottest, with the
+   * collisional parts apart; the dilute one every steady state */
+  int enskog = cx->params.density == SQW_DENSITY_ENSKOG;
+  sqw_enskog es;
+  if (enskog) ns = sqw_enskog_find(cx->model, p->gammadot, &es, NULL) == SQW_OK;
+  else if (sqw_steady_find(cx->model, p->gammadot, st, 8, &ns, NULL) != SQW_OK) ns = 0;
   doc_list(d, "theory");
   static const int q[3] = {SQW_MD_F_T, SQW_MD_F_ETA, SQW_MD_F_ETA_K};
   static const char *dev[3] = {"T_dev", "eta_dev", "eta_k_dev"};
@@ -490,7 +497,12 @@ static void theory_rows(cli_ctx *cx, doc *d, const sqw_md_params *p, const doubl
     double th[3];
     row *r = doc_row(d);
     if (!r) return;
-    if (i < ns) {
+    if (i < ns && enskog) {
+      row_str(r, "state", "enskog");
+      th[0] = es.T, th[1] = es.eta, th[2] = es.eta_k;
+      row_num(r, "dT_theory", es.dT);
+      row_num(r, "eta_k_theory", es.eta_k);
+    } else if (i < ns) {
       row_str(r, "state", st[i].stable ? "steady, stable" : "steady, unstable");
       row_num(r, "piece", st[i].piece);
       th[0] = st[i].T, th[1] = st[i].eta, th[2] = st[i].eta;
@@ -534,7 +546,7 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
   double discard_t = 0;
   for (size_t i = 0; i < s0->discard; i++) discard_t += run->o.sample;
   if (discard_t > run->o.time) discard_t = run->o.time;
-  provenance(d, p, run, res[0].info.T0);
+  provenance(cx, d, p, run, res[0].info.T0);
   if (isnan(run->o.discard)) doc_null(d, "discard"); else doc_num(d, "discard", run->o.discard);
   doc_num(d, "discard_used", discard_t);
   doc_bool(d, "discard_detected", isnan(run->o.discard));

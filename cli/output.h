@@ -31,7 +31,7 @@ typedef struct field {
   int flag;
 } field;
 
-#define DOC_FIELDS 40
+#define DOC_FIELDS 64
 #define ROW_FIELDS 16
 #define DOC_LISTS 4
 

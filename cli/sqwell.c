@@ -232,6 +232,13 @@ static int light_model(const sqw_params *p, sqw_model **m, sqw_error *err) {
   return sqw_model_new(&q, m, err);
 }
 
+void model_words(doc *d, const sqw_params *p) {
+  doc_str(d, "nu12", nu12_words[p->nu12 == SQW_NU12_DERIVED]);
+  doc_str(d, "method", method_words[p->method == SQW_METHOD_PLAIN]);
+  doc_str(d, "hardcore", hardcore_words[p->hardcore == SQW_HARDCORE_EXACT]);
+  doc_str(d, "density", density_words[p->density == SQW_DENSITY_ENSKOG]);
+}
+
 int check_gammadot(const cli_ctx *cx, double gammadot) {
   sqw_model *m = NULL;
   sqw_bagnold b;

@@ -153,13 +153,15 @@ cmp -s "$tmp/a.json" "$tmp/c.json" && bad "md ignores --seed" || ok
 
 # provenance: the run repeated from its own JSON (every input read back
 # from the output, nothing from this script) gives the same bytes
-"$S" --e 0.95 --lambda 1.7 --phi 0.02 --format json md --cells 3 --time 12 --sample 2 --seed 5 \
-  --gammadot 0.3 --discard 2 >"$tmp/p.json" 2>/dev/null || bad "md provenance run"
+"$S" --e 0.95 --lambda 1.7 --phi 0.02 --nu12 derived --hardcore exact --method plain --format json \
+  md --cells 3 --time 12 --sample 2 --seed 5 --gammadot 0.3 --discard 2 >"$tmp/p.json" 2>/dev/null ||
+  bad "md provenance run"
 args=$("$PY" - "$tmp/p.json" <<'EOF'
 import json, sys
 j = json.load(open(sys.argv[1]))
 g = lambda k: repr(j[k]) if isinstance(j[k], float) else str(j[k])
-a = ["--e", g("e"), "--lambda", g("lambda"), "--phi", g("phi"), "--format", "json", "md",
+a = ["--e", g("e"), "--lambda", g("lambda"), "--phi", g("phi"), "--nu12", j["nu12"],
+     "--method", j["method"], "--hardcore", j["hardcore"], "--density", j["density"], "--format", "json", "md",
      "--gammadot", g("gammadot"), "--cells", g("cells"), "--boundary", j["boundary"], "--wall", j["wall"],
      "--T0", g("T0"), "--time", g("time"), "--sample", g("sample"), "--seed", g("seed"),
      "--seeds", g("seeds"), "--eps", g("eps")]
@@ -171,6 +173,20 @@ EOF
 # shellcheck disable=SC2086
 "$S" $args >"$tmp/p2.json" 2>/dev/null
 cmp -s "$tmp/p.json" "$tmp/p2.json" && ok || bad "md run repeated from its JSON differs (sqwell $args)"
+grep -q '"nu12": "derived", "method": "plain", "hardcore": "exact", "density": "dilute"' "$tmp/p.json" && ok ||
+  bad "the model's conventions are not in md's output"
+# Enskog's model: its one steady state beside the run, with its kinetic part
+"$S" --density enskog --format json md --cells 2 --time 12 --sample 2 >"$tmp/en.json" 2>/dev/null &&
+  "$PY" - "$tmp/en.json" <<'EOF' && ok || bad "md --density enskog: no Enskog state beside the run"
+import json, sys
+j = json.load(open(sys.argv[1]))
+st = [t for t in j["theory"] if t["state"] == "enskog"]
+assert j["density"] == "enskog" and len(st) == 1, j["theory"]
+t = st[0]
+assert 0 < t["eta_k_theory"] < t["eta_theory"] and t["T_theory"] > 0, t
+eta_k = next(r for r in j["summary"] if r["field"] == "eta_k")["value"]
+assert abs(t["eta_k_dev"] - (eta_k / t["eta_k_theory"] - 1)) < 1e-12
+EOF
 grep -q '"discard": 2,' "$tmp/p.json" && grep -q '"discard_detected": false' "$tmp/p.json" && ok ||
   bad "an explicit --discard is reported as given"
 
