@@ -3,6 +3,8 @@
 #ifndef SQW_CLI_H
 #define SQW_CLI_H
 
+#include <signal.h>
+
 #include "options.h"
 #include "output.h"
 #include "sqwell.h"
@@ -14,8 +16,36 @@ enum {
   EXIT_USAGE = 2, /* usage error or invalid input              */
   EXIT_NUM = 3,   /* numerical failure (no convergence, range) */
   EXIT_SUMMARY_PRINTED = 100, /* handler printed its own output: success */
-  EXIT_WRITE_FAILED = 101     /* stdout failed, already reported: exit 3  */
+  EXIT_WRITE_FAILED = 101,    /* stdout failed, already reported: exit 3  */
+  EXIT_SIGNAL = 128           /* + N: stopped by signal N (SIGINT 130,
+                                 SIGTERM 143, SIGHUP 129), nothing written */
 };
+
+/* SIGINT, SIGTERM and SIGHUP as a request to stop (stop.c).  cli_stop_begin
+ * installs handlers that only record the signal (a second one takes the
+ * default action at once); a command that writes files checks
+ * cli_stopped() between chunks of work, removes its temporaries and
+ * returns EXIT_SIGNAL + cli_stopped(); cli_stop_end puts the old
+ * handlers back.  A command run inside a sweep installs nothing but
+ * checks the flag the sweep's handlers set. */
+#define CLI_STOP_SIGNALS 3
+typedef struct cli_stop {
+  struct sigaction old[CLI_STOP_SIGNALS];
+  int set[CLI_STOP_SIGNALS];
+} cli_stop;
+void cli_stop_begin(cli_stop *s);
+void cli_stop_end(const cli_stop *s);
+/* The signal received since cli_stop_begin, or 0. */
+int cli_stopped(void);
+/* "SIGTERM" etc. for messages. */
+const char *cli_stop_name(int sig);
+/* A temporary name for path in its folder, short whatever the length of
+ * path's own name (a name near NAME_MAX takes no suffix): "DIR/.sqw-PID-TAG.tmp"
+ * (malloc'd, NULL when out of memory).  Names of this form are the tool's
+ * own: refused as outputs of a sweep's tasks. */
+char *cli_tmp_name(const char *path, const char *tag);
+/* 1 if path's last name is of the form of cli_tmp_name's (".sqw-*.tmp"). */
+int cli_is_tmp_name(const char *path);
 
 /* What a command needs of the library before it runs: nothing (version,
  * clusters, md and map, which makes its own), a model without tables (the
@@ -78,6 +108,10 @@ int cli_is_document(const cli_ctx *cx, const char *path);
 /* The value of cmd->opts[i] as typed, else its default's text, else ""
  * (for messages). */
 const char *opt_text(const cli_ctx *cx, int i);
+/* opt_text as a message echoes it: quote()'s first QUOTE_BYTES bytes and
+ * "...", control bytes escaped (a 100 KB value gives a short message); it
+ * lives to the end of the enclosing block. */
+#define OPT_QUOTED(cx, i) quote(&(quoted){{0}}, opt_text((cx), (i)))
 /* A shear rate the library will accept for the parameters (0 < gammadot,
  * its Bagnold temperature <= SQW_T_MAX), checked on a model without
  * tables; EXIT_OK or the library's message and its exit code. */

@@ -311,7 +311,7 @@ static int check_clusters(cli_ctx *cx) {
   if (!a->kmin && !a->kmax) return EXIT_OK;
   if (a->kmin && a->kmax && a->kmin < a->kmax) return EXIT_OK;
   cli_err(cx, "sqwell: --kmin = %s, --kmax = %s: need both, integers with 1 <= kmin < kmax\n",
-          a->kmin ? opt_text(cx, CL_KMIN) : "(none)", a->kmax ? opt_text(cx, CL_KMAX) : "(none)");
+          a->kmin ? OPT_QUOTED(cx, CL_KMIN) : "(none)", a->kmax ? OPT_QUOTED(cx, CL_KMAX) : "(none)");
   return EXIT_USAGE;
 }
 
@@ -330,7 +330,7 @@ static int fit_beta(const cli_ctx *cx, doc *d, const size_t *hist, size_t n, siz
   if (kmin + 2 > kmax) { /* the ML fit's least range, said in the options' words */
     free(counts);
     cli_err(cx, "sqwell: --kmin = %s, --kmax = %s: need kmax >= kmin + 2 (three sizes at least)\n",
-            opt_text(cx, CL_KMIN), opt_text(cx, CL_KMAX));
+            OPT_QUOTED(cx, CL_KMIN), OPT_QUOTED(cx, CL_KMAX));
     return EXIT_USAGE;
   }
   for (size_t k = 0; k <= kmax; k++) counts[k] = (double)hist[k];
@@ -369,7 +369,7 @@ static int check_fit(const cli_ctx *cx, const char *file, const snapshot *s, dou
   if (!(cutoff < Lmin / 2)) {
     if (!isnan(a->cutoff))
       cli_err(cx, "sqwell: --cutoff = %s is out of range: need cutoff < %.17g, half the "
-              "smallest side of %s's box\n", opt_text(cx, CL_CUTOFF), Lmin / 2, quote(&q, file));
+              "smallest side of %s's box\n", OPT_QUOTED(cx, CL_CUTOFF), Lmin / 2, quote(&q, file));
     else
       cli_err(cx, "sqwell: the cutoff (lambda = %.17g, no --cutoff given) must be below "
               "%.17g, half the smallest side of %s's box\n", cutoff, Lmin / 2, quote(&q, file));

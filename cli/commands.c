@@ -207,7 +207,7 @@ static const opt_spec flow_opts[] = {
 
 /* Tmin < Tmax, with Tmin as given or as its default (tmin_text NULL) */
 static int flow_range_error(cli_ctx *cx, double Tmin, const char *tmin_text) {
-  const char *tmax = cx->given[FLOW_TMAX].name ? opt_text(cx, FLOW_TMAX) : "1000 (the default)";
+  const char *tmax = cx->given[FLOW_TMAX].name ? OPT_QUOTED(cx, FLOW_TMAX) : "1000 (the default)";
   /* the values as given: "%g" would print 1.00000000001e12 as 1e+12 */
   if (tmin_text)
     cli_err(cx, "sqwell: --Tmax = %s is out of range: need Tmin = %s < Tmax <= %g\n", tmax,
@@ -223,7 +223,7 @@ static int flow_range_error(cli_ctx *cx, double Tmin, const char *tmin_text) {
 static int check_flow(cli_ctx *cx) {
   const flow_args *a = cx->args;
   if (isnan(a->Tmin) || a->Tmax > a->Tmin) return EXIT_OK; /* the default: after the model */
-  return flow_range_error(cx, a->Tmin, opt_text(cx, FLOW_TMIN));
+  return flow_range_error(cx, a->Tmin, OPT_QUOTED(cx, FLOW_TMIN));
 }
 
 /* Rows of the flow curve are computed and written FLOW_CHUNK at a time, so

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -53,4 +54,20 @@ int cli_is_document(const cli_ctx *cx, const char *path) {
   if (fd < 0 || fstat(fd, &a) != 0 || stat(path, &b) != 0) return 0;
   return a.st_dev == b.st_dev && a.st_ino == b.st_ino &&
          (S_ISREG(a.st_mode) || S_ISFIFO(a.st_mode) || S_ISSOCK(a.st_mode));
+}
+
+char *cli_tmp_name(const char *path, const char *tag) {
+  const char *slash = strrchr(path, '/');
+  size_t dn = slash ? (size_t)(slash - path) + 1 : 0, n = dn + strlen(tag) + 48;
+  char *t = malloc(n);
+  if (!t) return NULL;
+  memcpy(t, path, dn);
+  snprintf(t + dn, n - dn, ".sqw-%ld-%s.tmp", (long)getpid(), tag);
+  return t;
+}
+
+int cli_is_tmp_name(const char *path) {
+  const char *slash = strrchr(path, '/'), *b = slash ? slash + 1 : path;
+  size_t n = strlen(b);
+  return n >= 9 && strncmp(b, ".sqw-", 5) == 0 && strcmp(b + n - 4, ".tmp") == 0;
 }

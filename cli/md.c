@@ -7,7 +7,6 @@
  * version in the output.  Files (--snapshot, frames, --ck) are written
  * under a temporary name and renamed when complete. */
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,7 +91,7 @@ typedef struct md_run {
 
 /* "--name = VALUE" as typed, or "--name = VALUE (the default)". */
 static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
-  snprintf(buf, n, "--%s = %s%s", md_opts[i].name, opt_text(cx, i),
+  snprintf(buf, n, "--%s = %s%s", md_opts[i].name, OPT_QUOTED(cx, i),
            cx->given[i].name ? "" : " (the default)");
 }
 
@@ -116,7 +115,7 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
   if (run->ck_every > 0 && run->checkpoint && run->o.time / run->ck_every > SQW_MD_MAX_CHECKPOINTS) {
     cli_err(cx, "sqwell: --checkpoint-every = %s is out of range: at most %d checkpoints in "
                 "--time = %s, need --checkpoint-every >= %.6g\n",
-            opt_text(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, opt_text(cx, MD_TIME),
+            OPT_QUOTED(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, OPT_QUOTED(cx, MD_TIME),
             run->o.time / SQW_MD_MAX_CHECKPOINTS);
     return EXIT_USAGE;
   }
@@ -126,7 +125,7 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
   }
   if (run->seeds > 1 && (run->checkpoint || run->restart)) {
     cli_err(cx, "sqwell: --seeds %s: --checkpoint and --restart belong to one run\n",
-            opt_text(cx, MD_SEEDS));
+            OPT_QUOTED(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
   if (run->checkpoint) {
@@ -201,12 +200,12 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
   if (!isnan(a->discard) && !(a->discard < a->time)) {
     cli_err(cx, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
-            opt_text(cx, MD_DISCARD), opt_text(cx, MD_TIME));
+            OPT_QUOTED(cx, MD_DISCARD), OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (!(a->sample <= a->time)) {
     cli_err(cx, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
-            opt_text(cx, MD_TIME));
+            OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
   double ns = ceil(a->time / a->sample - 1e-9);
@@ -227,7 +226,7 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   }
   if (run->seeds > 1 && (run->snapshot || run->ck)) {
     cli_err(cx, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
-            opt_text(cx, MD_SEEDS));
+            OPT_QUOTED(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
   const char *outs[3] = {run->snapshot, run->ck, run->checkpoint},
@@ -261,37 +260,24 @@ static int check_md(cli_ctx *cx) {
 
 /* ---- files written under a temporary name, renamed when complete ---- */
 
-/* The temporary names in use, removed by a SIGINT or SIGTERM (unlink is
- * async-signal-safe). */
-#define MD_TMP_FILES 3
-static char *volatile tmp_names[MD_TMP_FILES];
-
-static void on_signal(int sig) {
-  for (int i = 0; i < MD_TMP_FILES; i++)
-    if (tmp_names[i]) unlink(tmp_names[i]);
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
-
 typedef struct out_file {
   const cli_ctx *cx;       /* messages go to its sink */
   const char *path, *what; /* the name asked for, the option */
   char *tmp;               /* the name written (path itself if not regular) */
   FILE *fp;
-  int slot, direct;        /* direct: a device or pipe, written in place  */
+  int direct;              /* direct: a device or pipe, written in place  */
 } out_file;
 
-/* Opens path's temporary sibling "path.tmp-PID" for writing; a path that
- * exists and is not a regular file (/dev/null, a pipe) is written in
- * place, never replaced. */
-static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what, int slot) {
+/* Opens a temporary sibling of path (cli_tmp_name: "DIR/.sqw-PID-TAG.tmp",
+ * short whatever path's length) for writing; a path that exists and is not
+ * a regular file (/dev/null, a pipe) is written in place, never replaced. */
+static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what,
+                    const char *tag) {
   memset(f, 0, sizeof *f);
-  f->cx = cx, f->path = path, f->what = what, f->slot = slot;
+  f->cx = cx, f->path = path, f->what = what;
   struct stat sb;
   f->direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
-  size_t n = strlen(path) + 32;
-  if (!(f->tmp = malloc(n))) return EXIT_NUM;
-  snprintf(f->tmp, n, f->direct ? "%s" : "%s.tmp-%ld", path, (long)getpid());
+  if (!(f->tmp = f->direct ? strdup(path) : cli_tmp_name(path, tag))) return EXIT_NUM;
   /* a FIFO without a reader would block the open: refused (ENXIO) */
   int fifo_fd = f->direct && S_ISFIFO(sb.st_mode) ? open(path, O_WRONLY | O_NONBLOCK) : -2;
   if (fifo_fd >= 0) fcntl(fifo_fd, F_SETFL, fcntl(fifo_fd, F_GETFL) & ~O_NONBLOCK);
@@ -303,7 +289,6 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
     f->tmp = NULL;
     return EXIT_USAGE;
   }
-  if (!f->direct && !cx->errf) tmp_names[slot] = f->tmp; /* the process's own run only */
   return EXIT_OK;
 }
 
@@ -321,7 +306,6 @@ static int out_close(out_file *f, int keep) {
     rc = EXIT_NUM;
   }
   if ((!keep || rc) && !f->direct) unlink(f->tmp);
-  if (!f->cx->errf) tmp_names[f->slot] = NULL;
   free(f->tmp);
   f->tmp = NULL;
   f->fp = NULL;
@@ -349,7 +333,7 @@ static int write_xyz(const sqw_md *md, FILE *fp, const char *bc) {
 /* A whole frame file at path (temporary name, then renamed). */
 static int write_frame(const cli_ctx *cx, const sqw_md *md, const char *path, const char *bc) {
   out_file f;
-  int rc = out_open(cx, &f, path, "--snapshot", 1);
+  int rc = out_open(cx, &f, path, "--snapshot", "frame");
   if (rc) return rc;
   rc = write_xyz(md, f.fp, bc);
   int rc2 = out_close(&f, rc == EXIT_OK);
@@ -408,6 +392,10 @@ static int frame_due(md_ctx *c, double t) {
 /* The sampling callback: a series row, the c_k rows, frames. */
 static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
   md_ctx *c = vctx;
+  if (cli_stopped()) { /* SIGINT, SIGTERM, SIGHUP: stop here, nothing kept */
+    c->rc = EXIT_SIGNAL + cli_stopped();
+    return SQW_EINVAL;
+  }
   int st0 = series_row(c, s);
   if (st0) return st0;
   if (c->ck.fp) {
@@ -666,19 +654,21 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2)};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
-  /* the signal handlers and their list of names are the process's: a
-   * command run in-process (a sweep's task, on threads) leaves them alone,
-   * and a killed sweep leaves its tasks' FILE.tmp-PID as it leaves FILE.part */
-  int own = !cx->errf;
-  void (*old_int)(int) = own ? signal(SIGINT, on_signal) : SIG_DFL;
-  void (*old_term)(int) = own ? signal(SIGTERM, on_signal) : SIG_DFL;
+  /* SIGINT, SIGTERM, SIGHUP stop the run at its next sample (cli.h): the
+   * handlers are the process's, so a command run in-process (a sweep's
+   * task, on threads) installs none and sees the sweep's; an ensemble has
+   * no callback to stop it and writes no file, so it keeps the default
+   * action (killed at once) */
+  int own = !cx->errf && run.seeds == 1;
+  cli_stop stop;
+  if (own) cli_stop_begin(&stop);
   sqw_md_result *res = NULL;
   uint64_t *seeds = NULL;
   sqw_md_ensemble ens;
   /* every output file can be created before anything is simulated */
-  if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", 0))) goto done;
+  if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", "snapshot"))) goto done;
   if (run.ck) {
-    if ((rc = out_open(cx, &c.ck, run.ck, "--ck", 2))) goto done;
+    if ((rc = out_open(cx, &c.ck, run.ck, "--ck", "ck"))) goto done;
     fputs("t,k,n_k,c_k\n", c.ck.fp);
     if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
       rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
@@ -729,6 +719,12 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   }
   rc = summary_doc(cx, d, &p, &run, res, m, m > 1 ? &ens : NULL);
 done:
+  if (cli_stopped() && (own || cx->errf)) { /* whatever was under way: nothing is kept */
+    rc = EXIT_SIGNAL + cli_stopped();
+    if (!cx->errf)
+      cli_err(cx, "sqwell md: stopped by %s: no output written (its temporary files removed)\n",
+              cli_stop_name(cli_stopped()));
+  }
   if (snap.tmp) {
     int r2 = out_close(&snap, rc == EXIT_OK);
     if (!rc) rc = r2;
@@ -737,10 +733,7 @@ done:
     int r2 = out_close(&c.ck, rc == EXIT_OK);
     if (!rc) rc = r2;
   }
-  if (own) {
-    signal(SIGINT, old_int);
-    signal(SIGTERM, old_term);
-  }
+  if (own) cli_stop_end(&stop);
   free(c.hist);
   free(res);
   free(seeds);

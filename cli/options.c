@@ -156,7 +156,11 @@ static int store(const opt_spec *s, const char *name, const char *text, char *ar
     for (int i = 0; s->words[i]; i++) fprintf(errf, "%s %s", i ? "," : "", s->words[i]);
     fputc('\n', errf);
     return USAGE;
-  case OT_STR:
+  case OT_STR: /* every one is a file name: "" names none (refused before anything runs) */
+    if (!*text) {
+      fprintf(errf, "sqwell: --%s: an empty file name\n", name);
+      return USAGE;
+    }
     *(const char **)dst = text;
     return 0;
   default:

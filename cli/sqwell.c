@@ -66,7 +66,8 @@ static void print_global_help(FILE *fp) {
     fprintf(fp, "  %-12s %s\n", commands[i]->name, commands[i]->summary);
   fprintf(fp,
           "\nexit status: 0 success, 1 no solution exists, 2 usage error or\n"
-          "invalid input, 3 numerical failure or output not written.  Errors go\n"
+          "invalid input, 3 numerical failure or output not written, 128+N\n"
+          "stopped by signal N (md, sweep: temporaries removed).  Errors go\n"
           "to stderr.\n");
 }
 

@@ -99,6 +99,7 @@ static int add_params(jrow *r, char **argv, int argc, int skip_seed) {
 typedef struct take_ctx {
   jrow *r;
   const char *out; /* the task's file for its whole document, or NULL */
+  size_t task;
   int oom, failed;
 } take_ctx;
 static void take_scalars(doc *d, out_format fmt, void *vctx) {
@@ -117,12 +118,13 @@ static void take_scalars(doc *d, out_format fmt, void *vctx) {
   if (!t->out) return;
   /* the whole document, in the task's --format, under a temporary name
    * renamed on success (a killed sweep leaves no file that looks whole) */
-  size_t n = strlen(t->out) + 8;
-  char *part = malloc(n);
-  FILE *fp = part ? (snprintf(part, n, "%s.part", t->out), fopen(part, "w")) : NULL;
+  char tag[32];
+  snprintf(tag, sizeof tag, "task-%zu", t->task);
+  char *part = cli_tmp_name(t->out, tag);
+  FILE *fp = part ? fopen(part, "w") : NULL;
   int bad = !fp || doc_render(d, fmt, fp) != 0;
   if (fp) bad |= fclose(fp) != 0;
-  if (bad || rename(part, t->out)) {
+  if (bad || cli_stopped() || rename(part, t->out)) {
     if (part) unlink(part);
     t->failed = 1;
   }
@@ -228,7 +230,7 @@ static char *run_task(const sweep *s, size_t i, FILE *devnull) {
   size_t en = 0;
   FILE *errf = open_memstream(&ebuf, &en);
   jrow res = {0};
-  take_ctx t = {.r = &res, .out = out};
+  take_ctx t = {.r = &res, .out = out, .task = i};
   cli_take take = {take_scalars, &t};
   int rc = !errf ? EXIT_NUM
            : checkpointed(s, argv, argc)
@@ -339,12 +341,14 @@ static void *worker(void *vs) {
   FILE *devnull = fopen("/dev/null", "w");
   for (;;) {
     pthread_mutex_lock(&s->lock);
-    size_t i = s->oom ? s->p->ntasks : next_task(s);
+    size_t i = s->oom || cli_stopped() ? s->p->ntasks : next_task(s);
     pthread_mutex_unlock(&s->lock);
     if (i == s->p->ntasks) break;
     char *line = run_task(s, i, devnull);
     pthread_mutex_lock(&s->lock);
-    file_row(s, i, line);
+    /* a task under way when a signal came stopped part-way: no row (a
+     * re-run does it again, from its checkpoint if it has one) */
+    if (!cli_stopped()) file_row(s, i, line);
     pthread_mutex_unlock(&s->lock);
     free(line);
   }
@@ -417,7 +421,8 @@ static int run_worker(sweep *s, const cli_transport *t) {
 
 /* A message about the journal's line ln: "sqwell sweep: J:LN: ignored: WHY". */
 static void jnote(const char *path, long ln, const char *why, size_t *nnotes) {
-  if ((*nnotes)++ < 20) fprintf(stderr, "sqwell sweep: %s:%ld: ignored: %s\n", path, ln, why);
+  quoted q;
+  if ((*nnotes)++ < 20) fprintf(stderr, "sqwell sweep: %s:%ld: ignored: %s\n", quote(&q, path), ln, why);
 }
 
 /* The journal's header line for this plan (no newline). */
@@ -441,6 +446,7 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
   if (!fp) return EXIT_OK;
   char *line = NULL, want_h[512];
   size_t cap = 0, nnotes = 0;
+  quoted q;
   ssize_t len;
   long ln = 0;
   int rc = EXIT_OK;
@@ -465,11 +471,11 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
         const char *v = jrow_get(&h, "version"), *pf = jrow_get(&h, "plan");
         fprintf(stderr, "sqwell: --output: the journal %s was written by sqwell %s for a plan "
                         "with fingerprint %s; this is %s with %s: finish it with that plan "
-                        "and version, or remove the journal to start again\n", path,
+                        "and version, or remove the journal to start again\n", quote(&q, path),
                 v ? v : "(unknown)", pf ? pf : "(none)", sqw_version(), s->fp);
       } else {
         fprintf(stderr, "sqwell: --output: %s is not a journal of sqwell %s (no header line): "
-                        "remove it to start again\n", path, sqw_version());
+                        "remove it to start again\n", quote(&q, path), sqw_version());
       }
       jrow_free(&h);
       rc = EXIT_USAGE;
@@ -516,7 +522,7 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
     free(want);
     free(wo);
   }
-  if (nnotes > 20) fprintf(stderr, "sqwell sweep: %s: %zu lines ignored in all\n", path, nnotes);
+  if (nnotes > 20) fprintf(stderr, "sqwell sweep: %s: %zu lines ignored in all\n", quote(&q, path), nnotes);
   free(line);
   fclose(fp);
   return rc;
@@ -788,14 +794,13 @@ static int ref_cmp(const void *a, const void *b) {
  * counted as two seeds), two tasks writing one file (under any names: a
  * link, "./x" and "x"), a task output that is the plan, the result, its
  * journal, or not a regular file. */
-/* 1 if name is a file the sweep itself writes beside the outputs: another
- * output's temporary "NAME.part", or a checkpoint "OUTPUT.task-N.ck" (an
- * output so named was deleted or renamed over by the sweep). */
-static int sweep_own_name(const sweep *s, const out_ref *outs, size_t no, const char *name) {
+/* 1 if name is a file the sweep itself writes beside the outputs: a
+ * temporary ".sqw-PID-TAG.tmp" (cli_tmp_name), or a checkpoint
+ * "OUTPUT.task-N.ck" (an output so named was deleted or renamed over by
+ * the sweep). */
+static int sweep_own_name(const sweep *s, const char *name) {
   size_t n = strlen(name);
-  if (n > 5 && strcmp(name + n - 5, ".part") == 0)
-    for (size_t j = 0; j < no; j++)
-      if (strlen(outs[j].name) == n - 5 && strncmp(outs[j].name, name, n - 5) == 0) return 1;
+  if (cli_is_tmp_name(name)) return 1;
   if (s->output) {
     size_t m = strlen(s->output);
     if (n > m + 9 && strncmp(name, s->output, m) == 0 && strncmp(name + m, ".task-", 6) == 0 &&
@@ -833,8 +838,8 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
     if (no) qsort(outs, no, sizeof *outs, ref_cmp);
     for (size_t i = 1; i < nk && !rc; i++)
       if (strcmp(keys[i], keys[i - 1]) == 0) {
-        fprintf(stderr, "sqwell: %s: the task '%.80s' is given twice (a run twice is not two "
-                        "seeds)\n", s->plan_path, keys[i]);
+        fprintf(stderr, "sqwell: %s: the task '%s' is given twice (a run twice is not two "
+                        "seeds)\n", quote(&(quoted){{0}}, s->plan_path), quote(&(quoted){{0}}, keys[i]));
         rc = EXIT_USAGE;
       }
     for (size_t i = 0; i < no && !rc; i++) {
@@ -846,12 +851,12 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
                         : res_id && strcmp(o->id, res_id) == 0 ? "is the result"
                         : j_id && strcmp(o->id, j_id) == 0     ? "is the result's journal"
                         : !s->output && cli_is_document(cx, o->name) ? "is the standard output"
-                        : sweep_own_name(s, outs, no, o->name) ? "is a name the sweep writes itself "
+                        : sweep_own_name(s, o->name) ? "is a name the sweep writes itself "
                                                                  "(a temporary or checkpoint file)"
                         : not_regular(o->name) ? "exists and is not a regular file" : NULL;
       if (why) {
         quoted q;
-        fprintf(stderr, "sqwell: %s: task %zu: output '%.80s' %s%s%.80s%s\n", s->plan_path,
+        fprintf(stderr, "sqwell: %s: task %zu: output '%.80s' %s%s%.80s%s\n", quote(&(quoted){{0}}, s->plan_path),
                 o->task, quote(&q, o->name), why, twice ? " (also as '" : "",
                 twice ? outs[i - 1].name : "", twice ? "')" : "");
         rc = EXIT_USAGE;
@@ -890,7 +895,8 @@ static int check_tasks(const sweep *s, const cli_ctx *cx) {
     if (rc) {
       char *key = plan_key(p, i), msg[512] = "";
       if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
-      fprintf(stderr, "sqwell: %s: task %zu (%s): %s\n", s->plan_path, i, key ? key : "",
+      fprintf(stderr, "sqwell: %s: task %zu (%s): %s\n", quote(&(quoted){{0}}, s->plan_path), i,
+              quote(&(quoted){{0}}, key ? key : ""),
               refused ? "this command cannot be swept: give one that computes (md, shear, "
                         "steady, bagnold, ...)"
               : msg[0] ? msg : "refused (the option named above)");
@@ -923,7 +929,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   if (g || bad_out) {
     if (g) fprintf(stderr, "sqwell: --%s before sweep would be ignored: give it in the plan "
                            "('%s = ...')\n", g, g);
-    else fprintf(stderr, "sqwell: --output '%.80s' %s\n", a->output, bad_out);
+    else fprintf(stderr, "sqwell: --output '%s' %s\n", quote(&(quoted){{0}}, a->output), bad_out);
     if (t && t->size > 1) t->all_ok(0);
     return EXIT_USAGE;
   }
@@ -948,7 +954,8 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     plan_free(&p);
     return EXIT_USAGE;
   }
-  int rc = check_tasks(&s, cx), started = 0;
+  int rc = check_tasks(&s, cx), started = 0, own_stop = 0;
+  cli_stop stop;
   char *jpath = NULL, *tmp = NULL;
   if (rc) goto out;
   if (!(s.rows = calloc(p.ntasks, sizeof *s.rows)) || pthread_mutex_init(&s.lock, NULL)) {
@@ -964,7 +971,11 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
       goto out;
     }
     snprintf(jpath, n, "%s.journal", a->output);
-    snprintf(tmp, n, "%s.tmp.%ld", a->output, (long)getpid());
+    free(tmp);
+    if (!(tmp = cli_tmp_name(a->output, "sweep"))) {
+      rc = EXIT_NUM;
+      goto out;
+    }
     int fresh;
     off_t cut;
     if (plan_fingerprint(&p, s.fp)) {
@@ -974,7 +985,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     if ((rc = resume(&s, jpath, &fresh, &cut))) goto out;
     if (s.reused)
       fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s\n", s.reused,
-              p.ntasks, jpath);
+              p.ntasks, quote(&(quoted){{0}}, jpath));
     if (s.ck_every > 0) { /* the md tasks a killed sweep left part-way */
       size_t k = 0, n2 = strlen(a->output) + 48;
       char *ck = malloc(n2);
@@ -986,12 +997,12 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
       free(ck);
       if (k)
         cli_err(cx, "sqwell sweep: %zu unfinished md task%s continue%s from %s.task-N.ck\n",
-                k, k > 1 ? "s" : "", k > 1 ? "" : "s", a->output);
+                k, k > 1 ? "s" : "", k > 1 ? "" : "s", quote(&(quoted){{0}}, a->output));
     }
     /* a new journal starts with its header; a line cut by a kill goes */
     if ((!fresh && cut >= 0 && truncate(jpath, cut)) ||
         !(s.journal = fopen(jpath, fresh ? "w" : "a"))) {
-      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
+      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, jpath));
       rc = EXIT_USAGE;
       goto out;
     }
@@ -999,7 +1010,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     header_line(&s, h, sizeof h);
     if (fresh) fprintf(s.journal, "%s\n", h);
     if (fflush(s.journal) || fsync(fileno(s.journal))) {
-      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", jpath);
+      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, jpath));
       rc = EXIT_NUM;
       goto out;
     }
@@ -1009,9 +1020,22 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     rc = EXIT_NUM;
     goto out;
   }
+  /* SIGINT, SIGTERM, SIGHUP (cli.h): no new task starts, the md tasks under
+   * way stop at their next sample, nothing is filed for them; the journal
+   * keeps what was done (an MPI job is stopped by its launcher) */
+  own_stop = !t || t->size == 1;
+  if (own_stop) cli_stop_begin(&stop);
   int st = !t || t->size == 1 ? run_threads(&s, (int)a->jobs)
            : master          ? run_master(&s, t)
                              : run_worker(&s, t);
+  if (own_stop && cli_stopped()) {
+    fprintf(stderr, "sqwell sweep: stopped by %s: %zu of %zu tasks done%s%s%s\n",
+            cli_stop_name(cli_stopped()), s.done, p.ntasks, jpath ? " and kept in " : "",
+            jpath ? jpath : " (nothing written: without --output nothing is kept)",
+            jpath ? ": the same command resumes" : "");
+    rc = EXIT_SIGNAL + cli_stopped();
+    goto out;
+  }
   if (st) {
     fprintf(stderr, "sqwell: sweep: %s\n", s.oom ? "out of memory or a failed journal write"
                                                   : "the ranks lost contact");
@@ -1024,7 +1048,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   }
   FILE *fp = a->output ? fopen(tmp, "w") : (cx->out ? cx->out : stdout);
   if (!fp) {
-    fprintf(stderr, "sqwell: --output: cannot write '%s'\n", tmp);
+    fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, tmp));
     rc = EXIT_USAGE;
     goto out;
   }
@@ -1032,9 +1056,17 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   if (a->output) {
     bad |= fflush(fp) != 0 || fsync(fileno(fp)) != 0;
     bad |= fclose(fp) != 0;
-    if (bad || rename(tmp, a->output)) {
+    if (bad || cli_stopped() || rename(tmp, a->output)) {
       unlink(tmp);
-      fprintf(stderr, "sqwell: --output: error writing '%s'\n", a->output);
+      if (cli_stopped()) {
+        fprintf(stderr, "sqwell sweep: stopped by %s: the result is not written; the journal "
+                "%s keeps every row: the same command writes it\n", cli_stop_name(cli_stopped()),
+                jpath);
+        rc = EXIT_SIGNAL + cli_stopped();
+        goto out;
+      }
+      quoted q;
+      fprintf(stderr, "sqwell: --output: error writing '%s'\n", quote(&q, a->output));
       rc = EXIT_NUM;
       goto out;
     }
@@ -1050,6 +1082,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
             p.ntasks);
   if (rc == EXIT_OK) rc = EXIT_SUMMARY_PRINTED;
 out:
+  if (own_stop) cli_stop_end(&stop);
   if (t && t->size > 1 && !started) t->all_ok(0);
   if (s.journal) fclose(s.journal);
   if (s.rows) {

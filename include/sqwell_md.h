@@ -434,9 +434,11 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * be NULL when ns = 0).  The file carries a magic, a format version, the
  * library version, a fingerprint of the engine's layout, the byte order,
  * the payload's length and a 64-bit checksum; it is written to
- * path.tmp, fsync'd and renamed onto path, so a crash or a failed write
- * leaves any old file at path whole (a kill may leave path.tmp, which the
- * next write replaces; one writer per path at a time).  A path that
+ * ".sqw-ck-H.tmp" in path's folder (H: 16 hex digits of the FNV-1a 64 of
+ * path's last name, so any name the folder takes works), fsync'd and
+ * renamed onto path, so a crash or a failed write leaves any old file at
+ * path whole (a kill may leave the temporary, which the next write
+ * replaces; one writer per path at a time).  A path that
  * exists and is not a regular file is refused.  A checkpoint of N = 10^6 particles is
  * 164 MB, written in about 0.5 s with the fsync (docs/md.md, make
  * bench-ckpt).  SQW_EINVAL (a path that is not a regular file or whose

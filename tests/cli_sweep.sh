@@ -44,7 +44,7 @@ P
 "$S" sweep --plan md.plan --jobs 2 --output j2.json 2>err2; rc2=$?
 [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && ok || bad "md sweeps exit $rc1 $rc2: $(cat err1 err2)"
 cmp -s j1.json j2.json && ok || bad "--jobs 1 and --jobs 2 differ"
-[ ! -e j1.json.journal ] && ! ls j1.json.tmp.* >/dev/null 2>&1 && ok || bad "journal or temporary left after success"
+[ ! -e j1.json.journal ] && ! ls -A | grep -q '\.tmp$' && ok || bad "journal or temporary left after success"
 [ "$(grep -c '"status": "ok"' j1.json)" -eq 6 ] && ok || bad "md: 6 ok rows"
 # a row is what md alone prints (task 4: gammadot 1, seed 2)
 "$S" md --cells 3 --time 30 --sample 2 --discard 10 --gammadot 1 --seed 2 --format json >alone.json
@@ -81,6 +81,26 @@ n=$(($(cat k.json.journal 2>/dev/null | wc -l) - 1))
 "$S" sweep --plan md.plan --output k.json 2>kerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" kerr && ok || bad "resume exit $rc: $(cat kerr)"
 cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one"
+# SIGTERM and SIGHUP in the middle: exit 128 + N, the journal kept (a row
+# for each task done, none for the one under way), no temporary (a task's
+# document nor the result), no result; the same command resumes to the
+# same bytes (SIGHUP killed it by its default action before)
+for sig in TERM:143 HUP:129; do
+  name=${sig%%:*} want=${sig##*:}
+  rm -f t.json t.json.journal
+  "$S" sweep --plan md.plan --output t.json 2>terr &
+  pid=$!
+  i=0
+  while [ "$i" -lt 1200 ] && [ "$(cat t.json.journal 2>/dev/null | wc -l)" -lt 3 ]; do sleep 0.1; i=$((i + 1)); done
+  kill -"$name" "$pid" 2>/dev/null; wait "$pid"; rc=$?
+  n=$(($(cat t.json.journal 2>/dev/null | wc -l) - 1))
+  [ "$rc" -eq "$want" ] && [ ! -e t.json ] && [ "$n" -ge 2 ] && ! ls -A | grep -q '\.tmp$' &&
+    grep -q "stopped by SIG$name" terr && ok ||
+    bad "SIG$name: exit $rc (want $want), journal $n rows, $(ls -A | grep tmp) $(cat terr)"
+  "$S" sweep --plan md.plan --output t.json 2>terr; rc=$?
+  [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" terr && cmp -s t.json j1.json && ok ||
+    bad "SIG$name: resume exit $rc: $(cat terr)"
+done
 # --checkpoint-every: md tasks killed part-way continue from their
 # checkpoints (OUTPUT.task-N.ck), and the result is the same bytes; a
 # checkpoint that is not the task's (damaged) is dropped and the task run
@@ -231,10 +251,10 @@ printf 'task t1 = md --cells 2 --time 5 --checkpoint ckp.plan\n' >ckp.plan
 cp ckp.plan ckp.orig
 expect_fail 2 "output 'ckp.plan' is the plan" sweep --plan ckp.plan --output ckp.json
 cmp -s ckp.plan ckp.orig && ok || bad "a refused --checkpoint changed the plan"
-# outputs named like the sweep's own files (another task's temporary
-# NAME.part, a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
-printf 'task t1.part = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
-expect_fail 2 "output 't1.part' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
+# outputs named like the sweep's own files (a temporary .sqw-PID-TAG.tmp,
+# a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
+printf 'task .sqw-1-task-1.tmp = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
+expect_fail 2 "output '.sqw-1-task-1.tmp' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
 printf 'task own2.json.task-1.ck = --format json md --cells 2 --time 5\ntask t2 = md --cells 2 --time 5 --seed 3\n' >own2.plan
 expect_fail 2 "output 'own2.json.task-1.ck' is a name the sweep writes itself" sweep --plan own2.plan --output own2.json --checkpoint-every 1
 # a plan's name reaches the terminal quoted, never as a control sequence

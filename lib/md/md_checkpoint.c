@@ -16,9 +16,12 @@
  *     the run: 3 doubles (time, sample, discard), u64 clusters, u64 has_run,
  *     u64 ns, ns sqw_md_sample.
  * Checksum: FNV-1a 64 over the payload taken as 8-byte words (the tail
- * bytewise), so it runs at memory speed.  Written to PATH.tmp in
- * the same folder, fsync'd, renamed over the target, the folder fsync'd:
- * a crash at any moment leaves the old file or the new one. */
+ * bytewise), so it runs at memory speed.  Written to DIR/.sqw-ck-H.tmp
+ * (H: 16 hex digits of FNV-1a 64 of PATH's last name; short, so that any
+ * name the folder takes works, and fixed, so that the next write replaces
+ * what a killed one left) in the same folder, fsync'd, renamed over the
+ * target, the folder fsync'd: a crash at any moment leaves the old file or
+ * the new one. */
 #include <errno.h>
 #include <fcntl.h>
 #include <stddef.h>
@@ -307,15 +310,21 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
     return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN,
                           "checkpoint '%s' exists and is not a regular file", path);
   size_t plen = strlen(path);
-  char *tmp = malloc(plen + 16), *dir = dir_of(path);
+  char *tmp = malloc(plen + 32), *dir = dir_of(path);
   if (!tmp || !dir) {
     free(tmp), free(dir);
     return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's name");
   }
-  /* one fixed name: a write killed part-way leaves PATH.tmp, which the
-   * next write replaces (a run killed at every wall-time limit does not
-   * pile them up); one writer per checkpoint at a time */
-  snprintf(tmp, plen + 16, "%s.tmp", path);
+  /* one fixed name per target: a write killed part-way leaves it, the
+   * next write replaces it (a run killed at every wall-time limit does not
+   * pile them up); one writer per checkpoint at a time.  Short whatever
+   * the target's name: PATH.tmp would not exist for a name near NAME_MAX */
+  const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+  uint64_t hb = FNV_OFFSET;
+  for (const unsigned char *c = (const unsigned char *)base; *c; c++) hb = (hb ^ *c) * FNV_PRIME;
+  size_t dn = (size_t)(base - path);
+  memcpy(tmp, path, dn);
+  snprintf(tmp + dn, plen + 32 - dn, ".sqw-ck-%016llx.tmp", (unsigned long long)hb);
   ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, malloc(CK_BUF), 0};
   if (!out.buf) {
     free(tmp), free(dir);

@@ -43,6 +43,20 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
 "$S" md --cells 3 --time 1 --sample 0.5 >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q -- "--sample = 0.5 with\|--sample = 0.5\b" "$tmp/err" && ! grep -q "(the default)" "$tmp/err" && ok ||
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
+# empty file names are refused before anything runs, naming the option
+# (--ck '' simulated and exited 0, --checkpoint '' simulated first)
+for o in ck snapshot checkpoint restart; do
+  expect_fail 2 "--$o: an empty file name" md $small --$o ''
+done
+# a name near NAME_MAX (250 bytes) works for every output and a restart:
+# the temporary names are short (FILE.tmp-PID and FILE.tmp did not exist)
+n250=$(printf '%0250d' 0)
+S0=$(cd "$(dirname "$S")" && pwd)/$(basename "$S")
+mkdir -p "$tmp/long" && (cd "$tmp/long" && "$S0" md --cells 2 --time 6 --ck "$n250.c" --snapshot "$n250.x" \
+  --checkpoint "$n250.k" --checkpoint-every 2 >/dev/null 2>"$tmp/err" &&
+  "$S0" md --cells 2 --time 8 --restart "$n250.k" --checkpoint "$n250.k" >/dev/null 2>>"$tmp/err") &&
+  [ -s "$tmp/long/$n250.c" ] && [ -s "$tmp/long/$n250.x" ] && [ -s "$tmp/long/$n250.k" ] &&
+  ! ls -A "$tmp/long" | grep -q '\.tmp' && ok || bad "250-byte names: $(head -c 300 "$tmp/err")"
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
 # text output: every value under its column, "-" where a row has none (the
@@ -214,17 +228,32 @@ for f in "$tmp/s.xyz" "$tmp/s.xyz.000001" "$tmp/s.xyz.000002"; do
     sed -n 2p "$f" | grep -q 'Lattice="' && ok || bad "snapshot $f"
 done
 [ -e "$tmp/s.xyz.000003" ] && bad "a third periodic snapshot" || ok
-ls "$tmp" | grep -q "tmp-" && bad "a temporary file left: $(ls "$tmp")" || ok
+ls -A "$tmp" | grep -q '\.tmp' && bad "a temporary file left: $(ls -A "$tmp")" || ok
 # a device is written in place, not replaced by a rename
 "$S" md $small --snapshot /dev/null >/dev/null 2>&1 && [ -c /dev/null ] && ok || bad "--snapshot /dev/null"
 
-# interrupted or failed: no file that looks complete
-"$S" md --cells 3 --time 100000 --snapshot "$tmp/k.xyz" --ck "$tmp/k.csv" >/dev/null 2>&1 &
-pid=$!
-sleep 1
-kill -TERM "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-[ -e "$tmp/k.xyz" ] || [ -e "$tmp/k.csv" ] || ls "$tmp" | grep -q "^k\." && bad "SIGTERM left $(ls "$tmp" | grep '^k')" || ok
+# interrupted or failed: no file that looks complete.  SIGTERM and SIGHUP
+# mid-run (a checkpoint written on the way): exit 128 + N, the message, no
+# --snapshot, --ck or document, no temporary of any of them (SIGHUP killed
+# the run by its default action and left FILE.tmp-PID); the checkpoint
+# written on the way stays, whole (a restart reads it)
+for sig in TERM:143 HUP:129; do
+  name=${sig%%:*} want=${sig##*:} d="$tmp/sig$name"
+  mkdir -p "$d"
+  "$S" md --cells 3 --time 100000 --snapshot "$d/k.xyz" --ck "$d/k.csv" --checkpoint "$d/k.ck" \
+    --checkpoint-every 50 >"$d/out" 2>"$d/err" &
+  pid=$!
+  i=0; while [ ! -s "$d/k.ck" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+  sleep 0.2
+  kill -"$name" "$pid" 2>/dev/null
+  wait "$pid"; rc=$?
+  [ "$rc" -eq "$want" ] && [ ! -e "$d/k.xyz" ] && [ ! -e "$d/k.csv" ] && [ ! -s "$d/out" ] &&
+    ! ls -A "$d" | grep -q '\.tmp' && grep -q "stopped by SIG$name" "$d/err" && ok ||
+    bad "SIG$name: exit $rc (want $want), left: $(ls -A "$d" | tr '\n' ' ') $(cat "$d/err")"
+  "$S" md --cells 3 --time 100000 --restart "$d/k.ck" --seeds 1 --checkpoint "$d/k2.ck" >/dev/null 2>"$d/err2" &
+  pid=$!; sleep 0.5; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+  [ "$rc" -eq 143 ] && ! grep -q "refused" "$d/err2" && ok || bad "SIG$name: the checkpoint left is not whole: $rc $(cat "$d/err2")"
+done
 # inelastic collapse (exit 3): e = 0.05 at phi = 0.3
 "$S" --e 0.05 --phi 0.3 md --cells 3 --eps 0 --boundary periodic --T0 1 --time 100 \
   --snapshot "$tmp/x.xyz" --ck "$tmp/x.csv" >/dev/null 2>"$tmp/err"
@@ -301,7 +330,7 @@ o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 "$S" --format json $o --time $((200 / k)) --checkpoint "$tmp/e.bin" --checkpoint-every $((30 / k)) >/dev/null 2>&1
 "$S" --format json $o --time $((260 / k)) --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
 [ -s "$tmp/s.json" ] && cmp -s "$tmp/s.json" "$tmp/r.json" && ok || bad "restart to a longer --time: JSON differs"
-ls "$tmp" | grep -q "bin.tmp" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
+ls -A "$tmp" | grep -q '\.tmp' && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
 
 # options that contradict the checkpoint are refused naming the option
 o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
@@ -349,12 +378,12 @@ expect_fail 2 "missing.bin': cannot open" $o --time 40 --restart "$tmp/missing.b
 # failure it reports, exit 3, not a kill) and with no temporary file left
 cp "$tmp/c3.bin" "$tmp/keep.bin"
 sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/keep.bin" >"$tmp/rc" 2>"$tmp/err"
-[ "$(cat "$tmp/rc")" -eq 3 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ! ls "$tmp" | grep -q 'keep.bin.tmp' &&
+[ "$(cat "$tmp/rc")" -eq 3 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ! ls -A "$tmp" | grep -q '\.tmp' &&
   grep -q "keep.bin" "$tmp/err" && ok ||
   bad "a write past ulimit -f: exit $(cat "$tmp/rc"), old checkpoint changed or a temporary left: $(cat "$tmp/err")"
 # the same for --snapshot and --ck: exit 3, no temporary file left
 mkdir -p "$tmp/fs" && sh -c 'ulimit -f 4; "$0" "$@"; echo $?' "$S" md --cells 3 --time 20 --snapshot "$tmp/fs/k.xyz" --ck "$tmp/fs/k.csv" >"$tmp/rc" 2>/dev/null
-[ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls "$tmp/fs")"
+[ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls -A "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls -A "$tmp/fs")"
 # a restart from the checkpoint of a run's end has no sample left to run:
 # its final frame is still the run's (it was written empty)
 mkdir -p "$tmp/end" && (cd "$tmp/end" && "$SA" md --cells 2 --time 6 --checkpoint e.ck --snapshot a.xyz >/dev/null 2>&1 &&

@@ -441,9 +441,13 @@ static void failed_write(void) {
         "the old checkpoint changed under a failed write");
   CHECK(count_tmp() == 0, "a temporary file was left behind");
   /* the new one, when the write can finish, replaces it and reads back,
-   * and takes the place of what a killed write left (keep.ck.tmp) */
-  char left[160];
-  snprintf(left, sizeof left, "%s.tmp", ck);
+   * and takes the place of what a killed write left (.sqw-ck-H.tmp, H the
+   * FNV-1a 64 of the name "keep.ck", computed here from its definition) */
+  uint64_t h = 14695981039346656037ULL;
+  for (const char *c = "keep.ck"; *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+  char hname[64], left[192];
+  snprintf(hname, sizeof hname, ".sqw-ck-%016llx.tmp", (unsigned long long)h);
+  path_in(left, sizeof left, hname);
   spit(left, "half a checkpoint", 17);
   CHECK_OK(sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, NULL));
   CHECK(count_tmp() == 0, "a killed write's temporary file stays after the next write");
