@@ -248,6 +248,42 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   return read_ck_options(cx, run);
 }
 
+/* The cost of a run, estimated before it starts (docs/md.md "Cost"): the
+ * events per t0 of the dilute gas at the temperature T the run holds (T0,
+ * or the Bagnold temperature of the shear rate when higher: shear heats
+ * the gas to it), N/2 * 4 n sqrt(pi T) pair collisions per t0 (times
+ * 1 + 2 lambda^2 with the well: its entries and exits) and N * 3
+ * sqrt(2 T / pi) / w cell crossings (w = lambda, the least cell width),
+ * times --time and the seeds.  Within a factor 2 of the events counted
+ * at phi <= 0.1 (tests/md/cli_md.sh); the engine does about 2e6 events/s
+ * at N = 1372 (docs/performance.md). */
+#define MD_CLI_MAX_EVENTS 1e12 /* refused: about a week of one core      */
+#define MD_CLI_WARN_EVENTS 2e9 /* warned: about 15 minutes or more       */
+static double md_events_estimate(const sqw_md_params *p, const md_run *run, double T) {
+  double N = 4.0 * p->cells * p->cells * p->cells, n = 6 * p->phi / M_PI;
+  double w = p->eps > 0 ? p->lambda : 1;
+  double pair = 0.5 * N * 4 * n * sqrt(M_PI * T) * (p->eps > 0 ? 1 + 2 * p->lambda * p->lambda : 1);
+  double cross = N * 3 * sqrt(2 * T / M_PI) / w;
+  return (pair + cross) * run->o.time * (double)run->seeds;
+}
+
+/* The temperature the run holds, for the estimate: T0 as given, the
+ * Bagnold T of gammadot when higher (or when T0 is its default). */
+static double md_hold_T(const cli_ctx *cx, const sqw_md_params *p) {
+  double T = p->T0;
+  if (p->gammadot > 0) {
+    sqw_params q = cx->params;
+    q.method = SQW_METHOD_PLAIN;
+    sqw_model *m = NULL;
+    sqw_bagnold b;
+    if (sqw_model_new(&q, &m, NULL) == SQW_OK && sqw_bagnold_eval(m, p->gammadot, &b, NULL) == SQW_OK &&
+        (isnan(T) || b.T > T))
+      T = b.T;
+    sqw_model_free(m);
+  }
+  return T;
+}
+
 static int check_md(cli_ctx *cx) {
   sqw_md_params p;
   md_run run;
@@ -255,7 +291,25 @@ static int check_md(cli_ctx *cx) {
   if (rc) return rc;
   sqw_error err = {0};
   int st = sqw_md_params_check(&p, &err);
-  return st ? report(cx, st, &err) : EXIT_OK;
+  if (st) return report(cx, st, &err);
+  double T = md_hold_T(cx, &p), ev = isfinite(T) && T > 0 ? md_events_estimate(&p, &run, T) : 0;
+  if (ev > MD_CLI_WARN_EVENTS) {
+    char qt[128], why[160];
+    opt_quote(cx, MD_TIME, qt, sizeof qt);
+    snprintf(why, sizeof why, "N = %.0f, T ~ %.3g (%s)%s%s", 4.0 * p.cells * p.cells * p.cells, T,
+             p.gammadot > 0 && !(p.T0 >= T) ? "the Bagnold temperature of the shear rate"
+                                             : "T0", run.seeds > 1 ? ", seeds " : "",
+             run.seeds > 1 ? OPT_QUOTED(cx, MD_SEEDS) : "");
+    if (!(ev <= MD_CLI_MAX_EVENTS)) {
+      cli_err(cx, "sqwell: %s is too long a run: about %.2g events (%s), at most %.0e (about a "
+              "week of computing at 2e6 events/s): give a shorter --time\n", qt, ev, why,
+              MD_CLI_MAX_EVENTS);
+      return EXIT_USAGE;
+    }
+    cli_err(cx, "sqwell md: warning: %s: about %.2g events (%s), some %.2g hours at 2e6 events/s\n",
+            qt, ev, why, ev / 2e6 / 3600);
+  }
+  return EXIT_OK;
 }
 
 /* ---- files written under a temporary name, renamed when complete ---- */

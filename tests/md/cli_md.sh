@@ -36,6 +36,35 @@ expect_fail 2 "time = 2305843009213693952" md --time 2305843009213693952 --sampl
 expect_fail 2 "time = 288230376151711744" md --time 288230376151711744
 expect_fail 2 "time = 1e20" md --time 1e20 --sample 1 --snapshot "$tmp/big.xyz"
 [ -e "$tmp/big.xyz" ] && bad "--time 1e20 left a snapshot" || ok
+# the cost: --time 1e300 --sample 1e299 (10 samples) ran into the event
+# budget of each sample (a hang); refused by its estimate, naming --time
+expect_fail 2 "time = 1e300 is too long a run: about" md --time 1e300 --sample 1e299
+expect_fail 2 "time = 1e14 is too long a run" md --cells 3 --time 1e14 --sample 1e10
+# a long run is warned of before it starts (the run itself stops at the
+# missing folder): the estimate against the formula of docs/md.md with the
+# Bagnold T from `sqwell bagnold`, and the formula against the events a
+# short run counts (within a factor 2)
+"$S" md --cells 10 --gammadot 10 --time 1e4 --sample 10 --snapshot "$tmp/no/such/x.xyz" >/dev/null 2>"$tmp/err"
+rc=$?
+"$S" --format json bagnold --gammadot 10 >"$tmp/b10.json"
+"$S" --format csv md --cells 4 --time 40 --sample 1 >"$tmp/ev.csv" 2>/dev/null
+"$PY" - "$tmp/err" "$tmp/b10.json" "$tmp/ev.csv" "$rc" <<'EOF2' && ok || bad "the cost estimate: exit $rc $(cat "$tmp/err")"
+import csv, json, math, re, sys
+def est(N, phi, lam, T, time):
+    n = 6 * phi / math.pi
+    return (N / 2 * 4 * n * math.sqrt(math.pi * T) * (1 + 2 * lam * lam) + N * 3 * math.sqrt(2 * T / math.pi) / lam) * time
+err = open(sys.argv[1]).read()
+m = re.search(r"warning: --time = 1e4: about ([0-9.e+]+) events", err)
+T = json.load(open(sys.argv[2]))["T"]
+want = est(4000, 0.01, 1.5, T, 1e4)
+assert sys.argv[4] == "2" and m and abs(float(m.group(1)) / want - 1) < 0.01, (m, want)
+rows = [r for r in csv.DictReader(open(sys.argv[3])) if r.get("t") and r.get("events")]
+rows = [r for r in rows if float(r["t"]) > 10]
+ev = sum(float(r["events"]) for r in rows) / len(rows)
+Tm = sum(float(r["T"]) for r in rows) / len(rows)
+ratio = est(256, 0.01, 1.5, Tm, 1) / ev
+assert 0.5 < ratio < 2, ratio
+EOF2
 # too short for a steady mean: an error naming what was typed and what is
 # a default (never NaN means with exit 0)
 expect_fail 2 "time = 3 with --sample = 1 (the default)" md --cells 3 --time 3
