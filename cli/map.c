@@ -11,6 +11,10 @@
 #include "cli.h"
 
 #define MAP_CHUNK 256
+/* The grid's cap: some 0.25 ms a point on the fast path, so a few minutes
+ * (each list alone may hold 10000 values: 10000 x 10000 was accepted, a
+ * week of computing) */
+#define MAP_MAX_POINTS 1000000
 
 typedef struct map_args {
   num_list e, lambda;
@@ -29,6 +33,12 @@ static int check_map(cli_ctx *cx) {
   sqw_params p = cx->params, q;
   sqw_error err = {0};
   sqw_params_default(&q);
+  if ((double)a->e.n * (double)a->lambda.n > MAP_MAX_POINTS) {
+    cli_err(cx, "sqwell: --%s (%zu values) x --%s (%zu values) is %.0f points: at most %d\n",
+            cx->given[0].name, a->e.n, cx->given[1].name, a->lambda.n,
+            (double)a->e.n * (double)a->lambda.n, MAP_MAX_POINTS);
+    return EXIT_USAGE;
+  }
   for (size_t i = 0; i < a->e.n + a->lambda.n; i++) {
     int is_e = i < a->e.n;
     p.e = is_e ? a->e.v[i] : q.e;

@@ -55,4 +55,11 @@ for args in "--e-list 0.9,1.5 --lambda-list 1.5" "--e-list 0.9 --lambda-list 1.5
   "$S" map $args >"$tmp/out" 2>"$tmp/err"; rc=$?
   [ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "-list" "$tmp/err" && ok || bad "map $args: exit $rc, $(cat "$tmp/err")"
 done
+# the grid's cap: 1e6 points (10000 x 10000 was accepted, a week of work;
+# each list alone takes up to 10000), refused naming both lists as typed
+e10k=$(awk 'BEGIN { for (i = 0; i < 10000; i++) printf "%s0.9", i ? "," : "" }')
+l101=$(awk 'BEGIN { for (i = 0; i < 101; i++) printf "%s1.5", i ? "," : "" }')
+"$S" map --e-list "$e10k" --lambda-list "$l101" >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "--e-list (10000 values) x --lambda-list (101 values) is 1010000 points: at most 1000000" "$tmp/err" &&
+  ok || bad "map of 1010000 points: exit $rc, $(cat "$tmp/err")"
 summary

@@ -208,6 +208,11 @@ class Ensemble:
         return float(self.mean[k]), float(self.err[k]), float(self.chi2_dof[k])
 
 
+# The seeds of one ensemble: sqwell md --seeds's cap (each seed is a whole
+# run; the library's own bound, 100000, is a size, not a cost).
+MAX_SEEDS = 4096
+
+
 def ensemble(seeds, jobs=1, time=None, sample=None, discard=None, clusters=None, **params):
     """`seeds` = M runs of the same parameters with the seeds S, S+1, ...,
     S+M-1 (S the `seed` keyword, the library's default if None), on
@@ -215,7 +220,7 @@ def ensemble(seeds, jobs=1, time=None, sample=None, discard=None, clusters=None,
     over them: the numbers of sqw_md_ensemble_run, bit for bit, whatever
     jobs.  Returns Ensemble.  Ctrl-C stops every thread at its next
     sample (KeyboardInterrupt)."""
-    m = _args.integer("seeds", seeds, 2, 100000, "the library's ensemble size")
+    m = _args.integer("seeds", seeds, 2, MAX_SEEDS, "the ensemble's cap, as sqwell md --seeds")
     jobs = _args.integer("jobs", jobs, 1, 256, "threads")
     p = md_params(**params)
     o = run_opts(time, sample, discard, clusters)

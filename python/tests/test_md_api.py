@@ -132,6 +132,9 @@ def test_ctrl_c_stops_the_run_driver_at_a_sample(call):
     (lambda: sqwell.ensemble(seeds=1, cells=3), "seeds"),
     (lambda: sqwell.ensemble(seeds=2, jobs=0, cells=3), "jobs"),
     (lambda: sqwell.ensemble(seeds=2.5, cells=3), "seeds"),
+    # the cap of sqwell md --seeds (100000 seeds, each a whole run, were accepted)
+    (lambda: sqwell.ensemble(seeds=4097, cells=3), "seeds = 4097 is out of range: need 2 <= seeds <= 4096"),
+    (lambda: sqwell.ensemble(seeds=100000, cells=3), "seeds = 100000 is out of range: need 2 <= seeds <= 4096"),
     (lambda: sqwell.ensemble(seeds=3, seed=2 ** 64 - 2, cells=3, time=4), "seed"),
 ])
 def test_bad_arguments_are_named(call, name):
