@@ -42,9 +42,6 @@ const char *quote(quoted *q, const char *text) {
   return q->s;
 }
 
-/* The magnitude a decimal number must have to be read as itself. */
-#define NORMAL_RANGE "a magnitude from 2.2250738585072014e-308 to 1.7976931348623157e+308"
-
 /* "lo <= name <= hi" and its one-sided forms */
 static void describe_range(const opt_spec *s, char *buf, size_t n) {
   int has_lo = isfinite(s->lo), has_hi = isfinite(s->hi);
@@ -85,12 +82,21 @@ static int number(const opt_spec *s, const char *name, const char *text, const c
     return USAGE;
   }
   if (!why && in_range(s, *v)) return 0;
-  /* out of range, or a decimal number a double cannot hold (below the
-   * smallest normal double or above the largest): the option's range */
   char range[160];
   describe_range(s, range, sizeof range);
-  fprintf(errf, "sqwell: --%s%s%s is out of range: need %s%s\n", name, item ? ": " : " = ",
-          quote(&q, text), range, why ? " (and " NORMAL_RANGE ")" : "");
+  if (why == PARSE_NOT_DOUBLE) {
+    /* a decimal number no double holds: read, it would be 0 or a
+     * subnormal with lost digits, or inf (a value the user did not give) */
+    int big = fabs(strtod(text, NULL)) > 1;
+    fprintf(errf, "sqwell: --%s%s%s is not representable as a double: its magnitude is %s "
+            "(%s); need %s\n", name, item ? ": " : " = ", quote(&q, text),
+            big ? "above the largest, 1.7976931348623157e+308"
+                : "below the smallest normal one, 2.2250738585072014e-308",
+            big ? "it would be read as inf" : "it would be read as 0 or lose its digits", range);
+    return USAGE;
+  }
+  fprintf(errf, "sqwell: --%s%s%s is out of range: need %s\n", name, item ? ": " : " = ",
+          quote(&q, text), range);
   return USAGE;
 }
 

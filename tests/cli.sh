@@ -216,14 +216,14 @@ expect_msg 2 "need Tmin = 0.30000000000000004 < Tmax" flow --Tmin 0.300000000000
 expect_msg 2 "--Tmin = 9.9999999e-9 is out of range" flow --Tmin 9.9999999e-9 --Tmax 1 --points 3
 expect_msg 2 "--points = 1000001 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --points 1000001
 for o in T; do
-  expect_msg 2 "--$o = 1e-400 is out of range" rates --$o 1e-400
-  expect_msg 2 "--$o = 1e400 is out of range" rates --$o 1e400
-  expect_msg 2 "--$o = -1e-310 is out of range" steady --$o -1e-310
+  expect_msg 2 "--$o = 1e-400 is not representable as a double" rates --$o 1e-400
+  expect_msg 2 "--$o = 1e400 is not representable as a double" rates --$o 1e400
+  expect_msg 2 "--$o = -1e-310 is not representable as a double" steady --$o -1e-310
 done
-expect_msg 2 "--phi = 1e-400 is out of range" --phi 1e-400 rates --T 1
-expect_msg 2 "--e = 1e-330 is out of range" --e 1e-330 critical
-expect_msg 2 "--gammadot = 1e-400 is out of range" shear --gammadot 1e-400
-expect_msg 2 "--dP0 = 1e-400 is out of range" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e-400
+expect_msg 2 "--phi = 1e-400 is not representable as a double" --phi 1e-400 rates --T 1
+expect_msg 2 "--e = 1e-330 is not representable as a double" --e 1e-330 critical
+expect_msg 2 "--gammadot = 1e-400 is not representable as a double" shear --gammadot 1e-400
+expect_msg 2 "--dP0 = 1e-400 is not representable as a double" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 1e-400
 expect_msg 2 "--T = 1.0000000000000001e-9 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e-9
 expect_msg 2 "--kmin = 1.0000000001 is out of range: need an integer 1 <= kmin" clusters --snapshot /nonexistent --kmin 1.0000000001 --kmax 3
 expect_msg 2 "--kmin = 3, --kmax = 2: need both" clusters --snapshot /nonexistent --kmin 3 --kmax 2
@@ -292,8 +292,12 @@ expect_fail 2 "twice" flow --Tmin 0.5 --Tmax 2 --points 4 --n 4
 expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
 expect_fail 2 "option --time given twice, as --time and as --tmax" evolve --gammadot 0.03 --time 1e6 --tmax 5
 # a value a double cannot hold: the option's own range, not a 0 it refuses
-expect_fail 2 "time = 1e-320 is out of range: need 0 < time <= 1000000000000000 (and a magnitude from 2.2250738585072014e-308" evolve --gammadot 0.03 --T0 1 --time 1e-320
-expect_fail 2 "e-list: 1e-320 is out of range: need 0 < e-list <= 1" map --lambda-list 1.5 --e-list 0.5,1e-320
+# (the message said "out of range" as for any value: it says why: no double holds it)
+expect_fail 2 "time = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need 0 < time <= 1000000000000000" evolve --gammadot 0.03 --T0 1 --time 1e-320
+expect_fail 2 "e-list: 1e-320 is not representable as a double: its magnitude is below the smallest normal one" map --lambda-list 1.5 --e-list 0.5,1e-320
+expect_fail 2 "e = 1e-320 is not representable as a double: its magnitude is below the smallest normal one" --e 1e-320 md --cells 3
+expect_fail 2 "e = 1e-310 is not representable as a double" --e 1e-310 bagnold --gammadot 0.1
+expect_fail 2 "gammadot = 1e400 is not representable as a double: its magnitude is above the largest, 1.7976931348623157e+308 (it would be read as inf); need gammadot >= 0" md --gammadot 1e400
 # user text in messages: bounded (40 bytes, then ...) and escaped
 "$S" bagnold --gammadot "$(awk 'BEGIN { for (i = 0; i < 100000; i++) printf "1"; printf "x" }')" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && [ "$(wc -c <"$tmp/err")" -lt 200 ] && grep -q "'1111111111111111111111111111111111111111\.\.\.'" "$tmp/err" && ok || bad "a 100 kB value: $(head -c 300 "$tmp/err")"

@@ -132,7 +132,7 @@ mkdir -p "$tmp/d$esc[31m"; cp "$tmp/esc.xyz" "$tmp/d$esc[31m/s.xyz"
 sq clusters --snapshot "$tmp/d$esc[31m/s.xyz" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && ! grep -q "$esc" "$tmp/err" && ok || bad "an escape sequence in the file name reaches stderr"
 sq clusters --snapshot "$f" --cutoff 1e-320 >/dev/null 2>"$tmp/err"
-[ $? -eq 2 ] && grep -q -- "--cutoff = 1e-320 is out of range: need cutoff > 0 (and a magnitude" "$tmp/err" && ok || bad "--cutoff 1e-320: $(cat "$tmp/err")"
+[ $? -eq 2 ] && grep -q -- "--cutoff = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need cutoff > 0" "$tmp/err" && ok || bad "--cutoff 1e-320: $(cat "$tmp/err")"
 sq --lambda 30 clusters --snapshot "$f" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "lambda = 30" "$tmp/err" && ok || bad "cutoff = lambda beyond half the box: $(cat "$tmp/err")"
 # coincident particles are one cluster, whatever the cutoff (strictly
