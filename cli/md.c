@@ -666,19 +666,64 @@ static const char *option_of(const char *param) {
 /* A restart the library refused because an option contradicts the
  * checkpoint (or its clock is off this run's sample grid): the option's
  * name, the file, the library's reason; else report's message. */
-static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md *from, int st,
-                           const sqw_error *err) {
+/* The value of a numeric option of md (or a global one) in a checkpoint:
+ * its text into buf ("not given (detected from T)" for a NAN discard, the
+ * Bagnold one for a NAN T0); 0 if opt is none of them. */
+static int ck_value(const char *opt, const sqw_md_params *c, const sqw_md_run_opts *o, char *buf,
+                    size_t n) {
+  static const char *const names[] = {"time", "sample", "discard", "gammadot", "T0", "e",
+                                      "lambda", "phi", "eps", "cells", "seed"};
+  double v[] = {o->time, o->sample, o->discard, c->gammadot, c->T0, c->e, c->lambda, c->phi,
+                c->eps, (double)c->cells, (double)c->seed};
+  for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+    if (strcmp(opt, names[i]) != 0) continue;
+    if (!isnan(v[i])) snprintf(buf, n, "%s = %.17g", opt, v[i]);
+    else snprintf(buf, n, "%s %s", opt, i == 2 ? "not given (detected from T)" : "the Bagnold one");
+    return 1;
+  }
+  return 0;
+}
+
+/* This run's value of option opt as the user gave it: "--opt = TYPED",
+ * "--opt = DEF (the default)", "--opt not given (...)"; a global option
+ * (e, lambda, phi) with the number this run uses. */
+static void run_value(const cli_ctx *cx, const char *opt, const sqw_md_params *p, char *buf,
+                      size_t n) {
+  int alias, i = opt_find(md_opts, (int)(sizeof md_opts / sizeof *md_opts), opt, &alias);
+  if (i >= 0 && (cx->given[i].name || md_opts[i].def)) opt_quote(cx, i, buf, n);
+  else if (i >= 0)
+    snprintf(buf, n, "--%s not given (%s)", opt, strcmp(opt, "discard") == 0 ? "detected from T"
+                                                : strcmp(opt, "T0") == 0 ? "the Bagnold one"
+                                                                         : "the default");
+  else
+    snprintf(buf, n, "--%s = %.17g", opt, strcmp(opt, "e") == 0 ? p->e
+                                          : strcmp(opt, "lambda") == 0 ? p->lambda : p->phi);
+}
+
+static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *p,
+                           const sqw_md *from, int st, const sqw_error *err) {
   const char *opt = st == SQW_EINVAL ? option_of(err->param) : NULL;
   if (!opt) return report(cx, st, err);
   sqw_md_params c;
+  sqw_md_run_opts o;
+  size_t ns = 0;
+  char there[128], here[160];
   quoted q;
   sqw_md_params_get(from, &c, NULL);
+  sqw_md_checkpoint_series_get(from, &o, NULL, &ns, NULL);
   if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
     cli_err(cx, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
             "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,
             opt[0] == 'b' ? sqw_md_boundary_name(c.boundary)
                           : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
-  else
+  else if (strcmp(opt, "time") != 0 && ck_value(opt, &c, &o, there, sizeof there) &&
+           !strstr(err->message, "grid")) {
+    /* the two values, each as its run gave it (the library's message
+     * printed a NAN discard, "detected", as "nan") */
+    run_value(cx, opt, p, here, sizeof here);
+    cli_err(cx, "sqwell: %s contradicts the checkpoint '%s' (%s there); give the options of "
+            "the checkpointed run\n", here, quote(&q, run->restart), there);
+  } else
     cli_err(cx, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
             "checkpointed run\n", opt, err->message, quote(&q, run->restart));
   return EXIT_USAGE;
@@ -758,7 +803,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     if (!st && from && c.snap && c.snap->fp && !c.final_done &&
         write_xyz(from, c.snap->fp, sqw_md_boundary_name(p.boundary)))
       st = SQW_ENOMEM, err = (sqw_error){.status = SQW_ENOMEM, .message = "out of memory"};
-    if (st && from && !c.rc) rc = restart_refused(cx, &run, from, st, &err);
+    if (st && from && !c.rc) rc = restart_refused(cx, &run, &p, from, st, &err);
     sqw_md_free(from);
     if (st && (c.rc || rc)) {
       if (c.rc) rc = c.rc;

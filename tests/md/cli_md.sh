@@ -364,21 +364,28 @@ ls -A "$tmp" | grep -q '\.tmp' && bad "a temporary checkpoint was left: $(ls "$t
 # options that contradict the checkpoint are refused naming the option
 o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 "$S" $o --time 20 --checkpoint "$tmp/c3.bin" >/dev/null 2>&1
-expect_fail 2 -- "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
-expect_fail 2 -- "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
-expect_fail 2 -- "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--time" $o --time 10 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
+expect_fail 2 "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
+expect_fail 2 "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
+expect_fail 2 "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--time" $o --time 10 --restart "$tmp/c3.bin"
+# the two values, as each run gave them: a detected discard (NAN) was
+# printed "nan" on either side
+expect_fail 2 "--discard = 5 contradicts the checkpoint '.*c3.bin' (discard not given (detected from T) there)" $o --time 40 --restart "$tmp/c3.bin" --discard 5
+"$S" $o --time 20 --discard 4 --checkpoint "$tmp/c4.bin" >/dev/null 2>&1
+expect_fail 2 "--discard not given (detected from T) contradicts the checkpoint '.*c4.bin' (discard = 4 there)" $o --time 40 --restart "$tmp/c4.bin"
+expect_fail 2 "--sample = 1 contradicts the checkpoint '.*c3.bin' (sample = 2 there)" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
+"$S" $o --time 40 --restart "$tmp/c3.bin" --discard 5 2>&1 | grep -qi nan && bad "a restart's refusal printed nan" || ok
+expect_fail 2 "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
 # each checkpoint holds the series so far: at most 10000 in a run (one
 # every 1e-9 t0 of 10 t0 at --sample 0.001 took 115 s, quadratic in the run)
-expect_fail 2 -- "^sqwell: --checkpoint-every = 1e-9 is out of range: at most 10000 checkpoints" $o --time 10 --checkpoint "$tmp/q.bin" --checkpoint-every 1e-9
-expect_fail 2 -- "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
-expect_fail 2 -- "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
-expect_fail 2 -- "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
-expect_fail 2 -- "not a regular file" $o --time 10 --checkpoint /dev/null
+expect_fail 2 "^sqwell: --checkpoint-every = 1e-9 is out of range: at most 10000 checkpoints" $o --time 10 --checkpoint "$tmp/q.bin" --checkpoint-every 1e-9
+expect_fail 2 "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
+expect_fail 2 "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
+expect_fail 2 "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
+expect_fail 2 "not a regular file" $o --time 10 --checkpoint /dev/null
 [ -c /dev/null ] && ok || bad "/dev/null was replaced"
 # bad files refused naming the file: foreign, truncated, corrupt, another
 # format version, another library version, another layout, missing
