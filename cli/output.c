@@ -164,7 +164,9 @@ static void put_csv_str(const char *s, FILE *fp) {
   fputc('"', fp);
 }
 
-/* A field's value; width > 0 right-aligns text in that many columns. */
+/* A field's value; width > 0 right-aligns text in that many columns, with
+ * at least one space before it however long it is (a table's columns stay
+ * apart: -1.23456789012e-300 fills 19 and was glued to its neighbour). */
 static void put_value(const field *f, out_format fmt, int width, FILE *fp) {
   char buf[64];
   const char *s = buf;
@@ -176,7 +178,9 @@ static void put_value(const field *f, out_format fmt, int width, FILE *fp) {
     value_str(f, fmt, buf, sizeof buf);
   }
   /* "%*s" by hand: a flow curve writes thousands of values */
-  for (int pad = width - (int)strlen(s); pad > 0; pad--) fputc(' ', fp);
+  int pad = width - (int)strlen(s);
+  if (width > 0 && pad < 1) pad = 1;
+  for (; pad > 0; pad--) fputc(' ', fp);
   fputs(s, fp);
 }
 
@@ -295,7 +299,8 @@ static void put_list_head(const doc *d, int l, out_format fmt, FILE *fp) {
     fputs(": [", fp);
   } else if (fmt == FMT_TEXT && L->nrows) {
     fprintf(fp, "%s:\n", L->key);
-    for (int i = 0; i < L->ncols; i++) fprintf(fp, "%19s", L->cols[i]);
+    for (int i = 0; i < L->ncols; i++) /* a key of 19 or more: one space before it */
+      fprintf(fp, strlen(L->cols[i]) < 19 ? "%19s" : " %s", L->cols[i]);
     fputc('\n', fp);
   }
 }
@@ -348,7 +353,7 @@ static void put_row(const doc *d, int l, const row *r, size_t index, out_format 
     for (int c = 0; c < L->ncols; c++) {
       const field *f = row_field(r, L->cols[c]);
       if (f) put_value(f, FMT_TEXT, 19, fp);
-      else fprintf(fp, "%19s", "-");
+      else fputs("                  -", fp);
     }
     fputc('\n', fp);
   }

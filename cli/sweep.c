@@ -56,6 +56,8 @@ typedef struct sweep {
   jrow *rows;          /* per task; n == 0: not done                        */
   size_t done, failed, reused, next;
   FILE *journal;
+  const char *jpath;   /* the journal's name, for messages                */
+  int jerr;            /* errno of a failed journal write, or 0             */
   char fp[17];         /* the plan's fingerprint (hex), in the journal      */
   pthread_mutex_t lock;
   double t0, progress, last;
@@ -320,8 +322,14 @@ static void file_row(sweep *s, size_t i, const char *line) {
     return;
   }
   if (s->journal) { /* the row is on disk before it counts as done */
+    errno = 0;
     fprintf(s->journal, "%016llx %s\n", (unsigned long long)row_sum(s->fp, line), line);
-    if (fflush(s->journal) || fsync(fileno(s->journal))) s->oom = 1;
+    if (ferror(s->journal) || fflush(s->journal) || fsync(fileno(s->journal))) {
+      s->oom = 1;
+      s->jerr = errno ? errno : EIO;
+      jrow_free(&r);
+      return;
+    }
   }
   s->rows[i] = r;
   s->done++;
@@ -419,10 +427,12 @@ static int run_worker(sweep *s, const cli_transport *t) {
   return rc;
 }
 
-/* A message about the journal's line ln: "sqwell sweep: J:LN: ignored: WHY". */
+/* A message about the journal's line ln: "sqwell sweep: J:LN: ignored: WHY",
+ * for the first JNOTES; resume counts the rest in one line. */
+#define JNOTES 3
 static void jnote(const char *path, long ln, const char *why, size_t *nnotes) {
   quoted q;
-  if ((*nnotes)++ < 20) fprintf(stderr, "sqwell sweep: %s:%ld: ignored: %s\n", quote(&q, path), ln, why);
+  if ((*nnotes)++ < JNOTES) fprintf(stderr, "sqwell sweep: %s:%ld: ignored: %s\n", quote(&q, path), ln, why);
 }
 
 /* The journal's header line for this plan (no newline). */
@@ -452,6 +462,10 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
   int rc = EXIT_OK;
   header_line(s, want_h, sizeof want_h);
   off_t good = 0;
+  struct stat jst;
+  if (fstat(fileno(fp), &jst) == 0 && jst.st_size == 0) /* killed before its header */
+    fprintf(stderr, "sqwell sweep: %s is empty (a sweep stopped before it wrote its header): "
+            "starting afresh\n", quote(&q, path));
   while ((len = getline(&line, &cap, fp)) > 0) {
     ln++;
     if (line[len - 1] != '\n') { /* cut by a kill: not a row */
@@ -468,11 +482,26 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
       }
       if (jrow_parse(line, &h) != 0) h = (jrow){0};
       if (jrow_get(&h, "journal")) {
-        const char *v = jrow_get(&h, "version"), *pf = jrow_get(&h, "plan");
-        fprintf(stderr, "sqwell: --output: the journal %s was written by sqwell %s for a plan "
-                        "with fingerprint %s; this is %s with %s: finish it with that plan "
-                        "and version, or remove the journal to start again\n", quote(&q, path),
-                v ? v : "(unknown)", pf ? pf : "(none)", sqw_version(), s->fp);
+        /* the fields that differ, each as written there and here */
+        jrow w = {0};
+        char diff[480] = "";
+        size_t k = 0;
+        static const char *const keys[] = {"journal", "format", "version", "plan", "tasks"};
+        if (jrow_parse(want_h, &w) == 0)
+          for (size_t j = 0; j < sizeof keys / sizeof *keys && k < sizeof diff; j++) {
+            const char *x = jrow_get(&h, keys[j]), *y = jrow_get(&w, keys[j]);
+            if (x && y && strcmp(x, y) == 0) continue;
+            int m = snprintf(diff + k, sizeof diff - k, "%s%s %s there, %s here", k ? "; " : "",
+                             keys[j], x ? quote(&(quoted){{0}}, x) : "(none)", y ? y : "(none)");
+            if (m > 0) k += (size_t)m;
+          }
+        jrow_free(&w);
+        if (!diff[0]) /* the same fields, another line: keys added or spaced otherwise */
+          snprintf(diff, sizeof diff, "its header line is not the one sqwell %s writes",
+                   sqw_version());
+        fprintf(stderr, "sqwell: --output: the journal %s belongs to another sweep (%s): finish "
+                        "it with that plan and version, or remove the journal to start "
+                        "again\n", quote(&q, path), diff);
       } else {
         fprintf(stderr, "sqwell: --output: %s is not a journal of sqwell %s (no header line): "
                         "remove it to start again\n", quote(&q, path), sqw_version());
@@ -522,7 +551,9 @@ static int resume(sweep *s, const char *path, int *fresh, off_t *cut) {
     free(want);
     free(wo);
   }
-  if (nnotes > 20) fprintf(stderr, "sqwell sweep: %s: %zu lines ignored in all\n", quote(&q, path), nnotes);
+  if (nnotes > JNOTES)
+    fprintf(stderr, "sqwell sweep: %s: %zu lines ignored in all (the first %d above)\n",
+            quote(&q, path), nnotes, JNOTES);
   free(line);
   fclose(fp);
   return rc;
@@ -810,14 +841,55 @@ static int sweep_own_name(const sweep *s, const char *name) {
   return 0;
 }
 
+/* A task's identity for the check of tasks given twice: its command word
+ * and its options sorted by name, each number as the double it is, so
+ * that 0.9 and 0.90, 1e-1 and 0.1, "--a 1 --b 2" and "--b 2 --a 1" are one
+ * task (malloc'd; NULL when out of memory). */
+static char *task_identity(const plan *p, size_t i) {
+  char **argv;
+  int argc;
+  const char *out;
+  if (plan_argv(p, i, &argv, &argc, &out)) return NULL;
+  char **tok = calloc((size_t)argc + 1, sizeof *tok), *id = NULL;
+  size_t nt = 0, len = 1;
+  int bad = !tok;
+  for (int k = 1; k < argc && !bad; k++) {
+    const char *w = argv[k], *val;
+    char *t, num[40];
+    if (strncmp(w, "--", 2) != 0) {
+      t = strdup(w);
+    } else {
+      const char *eq = strchr(w, '=');
+      size_t nl = eq ? (size_t)(eq - w) : strlen(w);
+      val = eq ? eq + 1 : k + 1 < argc ? argv[++k] : "";
+      double x;
+      if (parse_double(val, &x) == PARSE_OK && isfinite(x))
+        snprintf(num, sizeof num, "%.17g", x), val = num;
+      if ((t = malloc(nl + strlen(val) + 2))) sprintf(t, "%.*s=%s", (int)nl, w, val);
+    }
+    if (!(tok[nt++] = t)) bad = 1;
+    else len += strlen(t) + 1;
+  }
+  if (!bad && (id = malloc(len))) {
+    qsort(tok, nt, sizeof *tok, str_cmp);
+    id[0] = 0;
+    for (size_t k = 0; k < nt; k++) strcat(strcat(id, k ? "\x1f" : ""), tok[k]);
+  }
+  for (size_t k = 0; tok && k < nt; k++) free(tok[k]);
+  free(tok);
+  plan_argv_free(argv);
+  return id;
+}
+
 static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
-  char **keys = calloc(p->ntasks, sizeof *keys);
+  pk *keys = calloc(p->ntasks, sizeof *keys);
   out_ref *outs = NULL;
   size_t nk = 0, no = 0, cap = 0;
   int rc = keys ? EXIT_OK : EXIT_NUM;
   for (size_t i = 0; i < p->ntasks && !rc; i++) {
-    if (!(keys[nk++] = plan_key(p, i))) rc = EXIT_NUM;
+    keys[nk].i = i;
+    if (!(keys[nk++].key = task_identity(p, i))) rc = EXIT_NUM;
     else if (task_outputs(p, i, &outs, &no, &cap)) rc = EXIT_NUM;
   }
   char *plan_id = cli_file_id(s->plan_path), *res_id = s->output ? cli_file_id(s->output) : NULL;
@@ -834,12 +906,16 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
     rc = EXIT_USAGE;
   }
   if (!rc) {
-    qsort(keys, nk, sizeof *keys, str_cmp);
+    qsort(keys, nk, sizeof *keys, pk_cmp);
     if (no) qsort(outs, no, sizeof *outs, ref_cmp);
     for (size_t i = 1; i < nk && !rc; i++)
-      if (strcmp(keys[i], keys[i - 1]) == 0) {
-        fprintf(stderr, "sqwell: %s: the task '%s' is given twice (a run twice is not two "
-                        "seeds)\n", quote(&(quoted){{0}}, s->plan_path), quote(&(quoted){{0}}, keys[i]));
+      if (strcmp(keys[i].key, keys[i - 1].key) == 0) {
+        char *a = plan_key(p, keys[i - 1].i), *b = plan_key(p, keys[i].i);
+        fprintf(stderr, "sqwell: %s: tasks %zu '%s' and %zu '%s' are one task (the same "
+                        "options and values; a run twice is not two seeds)\n",
+                quote(&(quoted){{0}}, s->plan_path), keys[i - 1].i,
+                quote(&(quoted){{0}}, a ? a : ""), keys[i].i, quote(&(quoted){{0}}, b ? b : ""));
+        free(a), free(b);
         rc = EXIT_USAGE;
       }
     for (size_t i = 0; i < no && !rc; i++) {
@@ -863,7 +939,7 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
       }
     }
   }
-  for (size_t i = 0; keys && i < nk; i++) free(keys[i]);
+  for (size_t i = 0; keys && i < nk; i++) free((char *)keys[i].key);
   for (size_t i = 0; i < no; i++) free(outs[i].id), free(outs[i].name);
   free(keys);
   free(outs);
@@ -884,7 +960,8 @@ static int check_tasks(const sweep *s, const cli_ctx *cx) {
     for (int k = 1; k < argc; k++)
       if (strcmp(argv[k], "-h") == 0 || strcmp(argv[k], "--help") == 0) refused = 1;
     /* no command word: the main job */
-    refused |= c < 0 || strcmp(argv[c], "sweep") == 0 || strcmp(argv[c], commands[0]->name) == 0;
+    refused |= c < 0 || strcmp(argv[c], "sweep") == 0 || strcmp(argv[c], "version") == 0 ||
+               strcmp(argv[c], commands[0]->name) == 0;
     char *ebuf = NULL;
     size_t en = 0;
     FILE *errf = refused ? NULL : open_memstream(&ebuf, &en);
@@ -983,9 +1060,9 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
       goto out;
     }
     if ((rc = resume(&s, jpath, &fresh, &cut))) goto out;
-    if (s.reused)
-      fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s\n", s.reused,
-              p.ntasks, quote(&(quoted){{0}}, jpath));
+    if (!fresh) /* a journal of this plan, even with no row yet (header only) */
+      fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s%s\n", s.reused,
+              p.ntasks, quote(&(quoted){{0}}, jpath), s.reused ? "" : " (nothing done yet)");
     if (s.ck_every > 0) { /* the md tasks a killed sweep left part-way */
       size_t k = 0, n2 = strlen(a->output) + 48;
       char *ck = malloc(n2);
@@ -1008,9 +1085,12 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     }
     char h[512];
     header_line(&s, h, sizeof h);
+    s.jpath = jpath;
+    errno = 0;
     if (fresh) fprintf(s.journal, "%s\n", h);
-    if (fflush(s.journal) || fsync(fileno(s.journal))) {
-      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, jpath));
+    if (ferror(s.journal) || fflush(s.journal) || fsync(fileno(s.journal))) {
+      fprintf(stderr, "sqwell: --output: cannot write the journal '%s' (%s)\n",
+              quote(&(quoted){{0}}, jpath), strerror(errno ? errno : EIO));
       rc = EXIT_NUM;
       goto out;
     }
@@ -1036,9 +1116,15 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     rc = EXIT_SIGNAL + cli_stopped();
     goto out;
   }
+  if (st && s.jerr) {
+    fprintf(stderr, "sqwell: sweep: cannot write the journal '%s' (%s): the rows before are in "
+            "it, the same command resumes from them\n", quote(&(quoted){{0}}, jpath),
+            strerror(s.jerr));
+    rc = EXIT_NUM;
+    goto out;
+  }
   if (st) {
-    fprintf(stderr, "sqwell: sweep: %s\n", s.oom ? "out of memory or a failed journal write"
-                                                  : "the ranks lost contact");
+    fprintf(stderr, "sqwell: sweep: %s\n", s.oom ? "out of memory" : "the ranks lost contact");
     rc = EXIT_NUM;
     goto out;
   }

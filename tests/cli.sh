@@ -298,6 +298,13 @@ expect_fail 2 "e-list: 1e-320 is not representable as a double: its magnitude is
 expect_fail 2 "e = 1e-320 is not representable as a double: its magnitude is below the smallest normal one" --e 1e-320 md --cells 3
 expect_fail 2 "e = 1e-310 is not representable as a double" --e 1e-310 bagnold --gammadot 0.1
 expect_fail 2 "gammadot = 1e400 is not representable as a double: its magnitude is above the largest, 1.7976931348623157e+308 (it would be read as inf); need gammadot >= 0" md --gammadot 1e400
+# a text table's columns stay apart for values that fill the width (19:
+# -1.23456789012e-300 was glued to the column before it): every row has as
+# many words as the head, and the dP column reads back the value given
+"$S" evolve --gammadot 0.03 --T0 1 --time 10 --dP0 -1.23456789012e-300 >"$tmp/wide.txt" 2>/dev/null
+awk '/^series:/ { on = 1; next } on && !n { n = NF; c = 0; for (i = 1; i <= NF; i++) if ($i == "dP") c = i; next }
+  on && NF != n { bad = 1 } on && !first { first = 1; if ($c != "-1.23456789012e-300") bad = 1 }
+  END { exit !(n == 4 && c && first && !bad) }' "$tmp/wide.txt" && ok || bad "a 19-character value glued to its neighbour: $(sed -n 4,5p "$tmp/wide.txt")"
 # user text in messages: bounded (40 bytes, then ...) and escaped
 "$S" bagnold --gammadot "$(awk 'BEGIN { for (i = 0; i < 100000; i++) printf "1"; printf "x" }')" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && [ "$(wc -c <"$tmp/err")" -lt 200 ] && grep -q "'1111111111111111111111111111111111111111\.\.\.'" "$tmp/err" && ok || bad "a 100 kB value: $(head -c 300 "$tmp/err")"

@@ -69,6 +69,15 @@ awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
         if (bad) { printf "mean %.17g/%s err %.17g/%s chi2 %.17g/%s\n", m, pm, err, pe, chi, pc; exit 1 } }' seeds \
   && ok || bad "ensemble point of gammadot 1 against awk"
 
+# a journal write that fails (past ulimit -f: EFBIG, as a full disk's
+# ENOSPC) stops the sweep with exit 3 and a message naming the journal and
+# the reason (it said "out of memory or a failed journal write"); the same
+# command without the limit resumes to the same bytes
+rm -f jf.json jf.json.journal
+sh -c 'ulimit -f 1; "$0" "$@"' "$S" sweep --plan md.plan --output jf.json 2>jferr; rc=$?
+[ "$rc" -eq 3 ] && grep -q "cannot write the journal 'jf.json.journal' (File too large)" jferr && [ ! -e jf.json ] &&
+  ! ls -A | grep -q '\.tmp$' && ok || bad "a failed journal write: exit $rc: $(cat jferr)"
+"$S" sweep --plan md.plan --output jf.json 2>jferr && cmp -s jf.json j1.json && ok || bad "resume after a failed journal write: $(cat jferr)"
 # kill -9 in the middle, then the same command again: the same bytes
 "$S" sweep --plan md.plan --output k.json 2>/dev/null &
 pid=$!
@@ -148,13 +157,35 @@ cp l.json.journal l.saved
 [ ! -e l.json ] && [ "$(wc -l <l.saved)" -eq 2 ] && ok || bad "killed task list: journal $(wc -l <l.saved) lines"
 # the output's name changed: another plan, refused (it was resumed, o_b.csv never written)
 "$S" sweep --plan l2.plan --output l.json >/dev/null 2>lerr; rc=$?
-[ "$rc" -eq 2 ] && grep -q "fingerprint" lerr && [ ! -e o_b.csv ] && [ ! -e l.json ] && ok ||
+# (the message names the field that differs with both values: it printed
+# "written by sqwell 0.5.0 ...; this is 0.5.0" for equal versions)
+pa=$(sed -n '1s/.*"plan": "\([0-9a-f]*\)".*/\1/p' l.saved)
+[ "$rc" -eq 2 ] && grep -q "belongs to another sweep (plan \"$pa\" there, \"[0-9a-f]*\" here)" lerr &&
+  ! grep -q "plan \"$pa\" there, \"$pa\" here" lerr && [ ! -e o_b.csv ] && [ ! -e l.json ] && ok ||
   bad "a changed task output resumed: exit $rc: $(cat lerr)"
 cmp -s l.json.journal l.saved && ok || bad "a refused resume changed the journal"
 # rows of another version: refused, naming it
 sed '1s/"version": "[^"]*"/"version": "0.3.0"/' l.saved >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
-[ "$rc" -eq 2 ] && grep -q "0.3.0" lerr && ok || bad "another version's journal: exit $rc: $(cat lerr)"
+[ "$rc" -eq 2 ] && grep -q "(version \"0.3.0\" there, \"$("$S" version --format json | sed -n 's/.*"version": "\([^"]*\)".*/\1/p')\" here)" lerr && ! grep -q "plan \"" lerr &&
+  ok || bad "another version's journal: exit $rc: $(cat lerr)"
+# a header-only journal (stopped before its first row): nothing done yet,
+# resumed as such; an empty one (stopped before its header): started afresh
+head -n 1 l.saved >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "resuming: 0 of 2 tasks done in l.json.journal (nothing done yet)" lerr && [ -s l.json ] &&
+  ok || bad "a header-only journal: exit $rc: $(cat lerr)"
+rm -f l.json; : >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "l.json.journal is empty (a sweep stopped before it wrote its header): starting afresh" lerr &&
+  [ -s l.json ] && ok || bad "an empty journal: exit $rc: $(cat lerr)"
+rm -f l.json
+# 100000 bad lines: the first 3 and one line with the count (100000 lines of messages)
+{ cat l.saved; awk 'BEGIN { for (i = 0; i < 100000; i++) print "junk" }'; } >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && [ "$(grep -c ': ignored: ' lerr)" -eq 3 ] && grep -q "l.json.journal: 100000 lines ignored in all (the first 3 above)" lerr &&
+  [ "$(wc -l <lerr)" -le 6 ] && ok || bad "100000 bad journal lines: exit $rc, $(wc -l <lerr) lines: $(head -c 400 lerr)"
+rm -f l.json
 # no header (0.4.0's rows as they were): refused
 tail -n +2 l.saved | sed 's/^[0-9a-f]* //' >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
@@ -269,7 +300,19 @@ printf 'command = bagnold\ngammadot = 1\nseed = 9223372036854775806..92233720368
 [ "$rc" -eq 2 ] && grep -q "seed" r1.err && ok || bad "a range at LLONG_MAX: exit $rc $(cat r1.err)"
 printf 'command = md\nseed = -9223372036854775808..-9223372036854775807\n' >r2
 expect_fail 2 "seed" sweep --plan r2
-printf 'command = md\ncells = 3\nseed = 1, 1\n' >d1; expect_fail 2 "given twice" sweep --plan d1
+printf 'command = md\ncells = 3\nseed = 1, 1\n' >d1; expect_fail 2 "are one task" sweep --plan d1
+# one value spelled twice is one task too (0.9 and 0.90, 1e-1 and 0.1, the
+# options in another order): each was run twice and counted as two seeds
+printf 'command = bagnold\ne = 0.9, 0.90\ngammadot = 1\n' >d1b
+expect_fail 2 "tasks 0 'bagnold --e 0.9 --gammadot 1' and 1 'bagnold --e 0.90 --gammadot 1' are one task" sweep --plan d1b
+printf 'command = bagnold\ngammadot = 1e-1, 0.1\n' >d1c; expect_fail 2 "are one task" sweep --plan d1c
+printf 'task = bagnold --gammadot 1 --e 0.9\ntask = --e 0.90 bagnold --gammadot=1.0\n' >d1d
+expect_fail 2 "are one task" sweep --plan d1d
+printf 'command = bagnold\ngammadot = 0.1, 0.10000000000000001, 0.2\n' >d1e; expect_fail 2 "are one task" sweep --plan d1e
+printf 'command = bagnold\ngammadot = 0.1, 0.1000000000000001\n' >d1f
+"$S" sweep --plan d1f >/dev/null 2>&1 && ok || bad "two values a double tells apart were one task"
+# a command that computes nothing is no task ('task = version' was run and averaged)
+printf 'task = version\n' >d1g; expect_fail 2 "cannot be swept" sweep --plan d1g
 printf 'task same.csv = md --cells 3 --time 8 --seed 1\ntask same.csv = md --cells 3 --time 8 --seed 2\n' >d2
 expect_fail 2 "written by two tasks" sweep --plan d2
 printf 'task outdir = md --cells 3 --time 8\n' >d3; expect_fail 2 "not a regular file" sweep --plan d3

@@ -7,8 +7,11 @@
  * File (native byte order; a file of the other order is refused):
  *   header, 64 bytes:
  *     magic "SQWMDCK\n" | u32 format version | u32 0x01020304 (order) |
- *     char[16] library version | u64 layout fingerprint |
- *     u64 payload length | u64 checksum of the payload | u64 0
+ *     char[16] library version (NUL-terminated, the bytes after the NUL
+ *     0: 22-31 for "0.5.0") | u64 layout fingerprint |
+ *     u64 payload length | u64 checksum of the payload | u64 0 (56-63);
+ *   the reserved bytes are written 0 and a file whose are not is refused
+ *   (the checksum covers the payload only: they would pass unseen)
  *   payload:
  *     the struct sqw_md, its pointers zeroed;
  *     for each entry of md_arrays, in order: u64 count, count elements
@@ -462,7 +465,22 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     fclose(fp);
     return refuse(err, path, why);
   }
-  h.version[sizeof h.version - 1] = 0;
+  /* the reserved bytes: the version's after its NUL, and the last word */
+  size_t vlen = strnlen(h.version, sizeof h.version), zpos = 0;
+  for (size_t i = vlen + 1; !zpos && i < sizeof h.version; i++)
+    if (h.version[i]) zpos = offsetof(ck_header, version) + i;
+  if (!zpos && h.zero) {
+    const unsigned char *z = (const unsigned char *)&h.zero;
+    for (size_t i = 0; !zpos && i < sizeof h.zero; i++)
+      if (z[i]) zpos = offsetof(ck_header, zero) + i;
+  }
+  if (zpos || vlen == sizeof h.version) {
+    if (vlen == sizeof h.version) zpos = offsetof(ck_header, version) + sizeof h.version - 1;
+    snprintf(why, sizeof why, "its reserved header byte %zu is not 0 (bytes after the "
+             "version's NUL and 56-63 are written 0): damaged or not written by libsqwell", zpos);
+    fclose(fp);
+    return refuse(err, path, why);
+  }
   if (strcmp(h.version, sqw_version()) != 0) {
     snprintf(why, sizeof why, "written by libsqwell %.15s, this is %s (a restart continues "
              "bitwise only under the same version)", h.version, sqw_version());

@@ -164,18 +164,21 @@ static double *work_alloc(size_t n, size_t *nfft, sqw_error *err) {
   return w;
 }
 
-/* Scales the centred y[0..n-1] by a power of two (exact) so that max |y|
- * is near 1, and returns the factor that undoes it: squares of values near
- * 1e-160 would underflow and give a zero error called converged. */
-static double unit_scale(double *y, size_t n) {
+/* Scales the centred y[0..n-1] by 2^-ex (exact: ldexp of each value, so
+ * that a subnormal max |y|, ex < -1021, needs no factor 2^-ex beyond the
+ * largest double) so that max |y| is in [1/2, 1), and returns ex: squares
+ * of values near 1e-160 would underflow and give a zero error called
+ * converged, and a factor 2^1030 was inf (NaN and inf errors for
+ * deviations near 1e-310).  Everything is computed scaled and multiplied
+ * by 2^ex at the end (ldexp: at worst a subnormal result, never inf). */
+static int unit_scale(double *y, size_t n) {
   double amax = 0;
   for (size_t i = 0; i < n; i++) amax = fabs(y[i]) > amax ? fabs(y[i]) : amax;
-  if (!(amax > 0)) return 1;
+  if (!(amax > 0)) return 0;
   int ex;
   frexp(amax, &ex);
-  double k = ldexp(1.0, -ex);
-  for (size_t i = 0; i < n; i++) y[i] *= k;
-  return ldexp(1.0, ex);
+  for (size_t i = 0; i < n; i++) y[i] = ldexp(y[i], -ex);
+  return ex;
 }
 
 /* Everything of sqw_series_stats for y[0..n-1], n >= 2; ws from
@@ -185,7 +188,7 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   double *y = ws, *buf = ws + n;
   double m = mean_of(x, n), v = 0;
   for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
-  double u = unit_scale(y, n);
+  int u = unit_scale(y, n); /* y, v, e, ee, err_naive scaled by 2^-u until the end */
   for (size_t i = 0; i < n; i++) v += y[i] * y[i];
   v /= (double)(n - 1);
   double tau;
@@ -193,12 +196,11 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   autocorr_time(y, n, buf, nfft, &tau, &W);
   double e[MAX_LEVELS], ee[MAX_LEVELS];
   size_t L = blocking(y, n, e, ee);
-  for (size_t l = 0; l < L; l++) e[l] *= u, ee[l] *= u; /* v stays scaled */
   int j = plateau(e, ee, L, n);
   memset(s, 0, sizeof *s);
   s->n = n;
   s->mean = m;
-  s->err_naive = sqrt(v / (double)n) * u;
+  s->err_naive = sqrt(v / (double)n);
   /* An anticorrelated series has tau < 1/2, and a noisy window sum can
    * reach 0 or below: the floor keeps n_eff and var(mean) positive. */
   if (tau < 0.05) tau = 0.05;
@@ -208,6 +210,7 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
   if (!(v > 0)) { /* constant: exact */
     s->err = 0, s->err_err = 0, s->tau = 0.5, s->tau_err = 0;
     s->n_eff = (double)n, s->converged = 1, s->level = 0, s->n_needed = 0;
+    s->err_naive = 0;
     return;
   }
   size_t lm = 0; /* the top of the blocking curve */
@@ -232,6 +235,9 @@ static void stats_of(const double *x, size_t n, double *ws, size_t nfft,
     s->n_needed = ceil(CONV_NTAU * (tau > tb ? tau : tb));
     if (s->n_needed <= (double)n) s->n_needed = 2.0 * (double)n;
   }
+  /* back to the series' scale */
+  s->err = ldexp(s->err, u), s->err_err = ldexp(s->err_err, u);
+  s->err_naive = ldexp(s->err_naive, u);
 }
 
 SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_level,
@@ -247,10 +253,10 @@ SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_leve
   if (!y) return sqwi_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
   double m = mean_of(x, n);
   for (size_t i = 0; i < n; i++) y[i] = x[i] - m;
-  double u = unit_scale(y, n);
+  int u = unit_scale(y, n);
   double e[MAX_LEVELS], ee[MAX_LEVELS];
   size_t L = blocking(y, n, e, ee);
-  for (size_t l = 0; l < L; l++) e[l] *= u, ee[l] *= u;
+  for (size_t l = 0; l < L; l++) e[l] = ldexp(e[l], u), ee[l] = ldexp(ee[l], u);
   free(y);
   size_t k = L < cap ? L : cap;
   for (size_t l = 0; l < k; l++) err_level[l] = e[l], err_level_err[l] = ee[l];

@@ -476,8 +476,49 @@ static void tiny_scale(void) {
   CHECK(same, "tiny series: the blocking curve scales exactly");
 }
 
+/* Deviations below the smallest normal double (a mean near 1e-300 with
+ * scatter 1e-310, and a series of subnormals): every field finite and
+ * equal to the same series computed at a normal scale, scaled back (err
+ * and err_naive were inf or NaN: the scale factor 2^1030 overflowed). */
+static void subnormal_scale(void) {
+  enum { N = 4096 };
+  static double x[N], y[N], z[N], w[N];
+  rng r;
+  rng_seed(&r, 17);
+  ar1(&r, ar1_a(3.0), x, N);
+  const int k1 = -1000;
+  for (int i = 0; i < N; i++) {
+    x[i] = 0.37 + 1e-10 * x[i];             /* relative scatter 1e-10 */
+    y[i] = ldexp(x[i], k1);                 /* ~3.4e-302, deviations ~3e-312 */
+    z[i] = floor(ldexp(x[i] - 0.37, 73));   /* integers up to ~2^40 */
+    w[i] = ldexp(z[i], -1074);              /* exact subnormals */
+  }
+  sqw_series_stats a, b, c, d;
+  CHECK(sqw_series_stats_eval(x, N, 0, &a, NULL) == SQW_OK &&
+            sqw_series_stats_eval(y, N, 0, &b, NULL) == SQW_OK &&
+            sqw_series_stats_eval(z, N, 0, &c, NULL) == SQW_OK &&
+            sqw_series_stats_eval(w, N, 0, &d, NULL) == SQW_OK,
+        "subnormal deviations: status");
+  const sqw_series_stats *big[2] = {&a, &c}, *tiny[2] = {&b, &d};
+  int sc[2] = {k1, -1074};
+  for (int t = 0; t < 2; t++) {
+    const sqw_series_stats *p = big[t], *q = tiny[t];
+    CHECK(isfinite(q->err) && isfinite(q->err_naive) && isfinite(q->err_err) &&
+              isfinite(q->tau) && isfinite(q->n_eff) && isfinite(q->mean) && q->err > 0 &&
+              q->err_naive > 0,
+          "case %d: err %g err_naive %g err_err %g tau %g", t, q->err, q->err_naive, q->err_err,
+          q->tau);
+    CHECK_REL(q->err, ldexp(p->err, sc[t]), 1e-6, "case %d: err against the normal scale", t);
+    CHECK_REL(q->err_naive, ldexp(p->err_naive, sc[t]), 1e-6, "case %d: err_naive", t);
+    CHECK_REL(q->tau, p->tau, 1e-6, "case %d: tau", t);
+    CHECK(q->converged == p->converged && q->level == p->level, "case %d: verdict %d/%d level %d/%d",
+          t, q->converged, p->converged, q->level, p->level);
+  }
+}
+
 void suite_series(void) {
   tiny_scale();
+  subnormal_scale();
   verdict_rules();
   edges();
   ar1_coverage();

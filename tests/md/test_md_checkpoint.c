@@ -383,6 +383,27 @@ static void refusals(void) {
   memcpy(c + 40, &len, 8);
   spit(bad, c, n);
   expect_refused(bad, "truncated", "a length that says more");
+  /* the reserved header bytes (after the version's NUL: 22-31 for a
+   * 5-character version; the last word, 56-63), outside the checksum: any
+   * one not 0 is refused, naming it (they were read past unseen) */
+  size_t vl = strlen(sqw_version());
+  CHECK(vl == 5 && b[16 + vl] == 0, "the version '%s' is not 5 characters and a NUL", sqw_version());
+  size_t reserved[] = {16 + vl + 1, 27, 31, 56, 60, 63};
+  for (size_t i = 0; i < sizeof reserved / sizeof *reserved; i++) {
+    memcpy(c, b, n);
+    CHECK(c[reserved[i]] == 0, "reserved byte %zu written %d, want 0", reserved[i], c[reserved[i]]);
+    c[reserved[i]] = 0x5a;
+    spit(bad, c, n);
+    char want[64], what[64];
+    snprintf(want, sizeof want, "reserved header byte %zu is not 0", reserved[i]);
+    snprintf(what, sizeof what, "reserved byte %zu set", reserved[i]);
+    expect_refused(bad, want, what);
+  }
+  /* a version with no NUL in its 16 bytes: refused the same way */
+  memcpy(c, b, n);
+  memset(c + 16, 'x', 16);
+  spit(bad, c, n);
+  expect_refused(bad, "reserved header byte 31 is not 0", "a version of 16 bytes, no NUL");
   /* a missing file */
   char none[160];
   path_in(none, sizeof none, "none/such.ck");
