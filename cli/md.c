@@ -224,6 +224,27 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
     cli_err(cx, "sqwell: --snapshot-every needs --snapshot FILE\n");
     return EXIT_USAGE;
   }
+  if (run->snap_every > 0) {
+    /* the frames FILE.NNNNNN must be names the folder takes: a --snapshot
+     * near NAME_MAX was refused at its first frame, mid-run */
+    const char *sl = strrchr(run->snapshot, '/'), *base = sl ? sl + 1 : run->snapshot;
+    size_t dn = sl ? (size_t)(sl - run->snapshot) + 1 : 0;
+    char *dir = malloc(dn + 2);
+    if (!dir) return EXIT_NUM;
+    memcpy(dir, run->snapshot, dn);
+    strcpy(dir + dn, dn ? "" : ".");
+    long nmax = pathconf(dir, _PC_NAME_MAX);
+    free(dir);
+    double frames = floor(run->o.time / run->snap_every) + 1;
+    int digits = frames >= 1e6 ? (int)floor(log10(frames)) + 1 : 6;
+    if (nmax > 0 && strlen(base) + 1 + (size_t)digits > (size_t)nmax) {
+      quoted q;
+      cli_err(cx, "sqwell: --snapshot '%s': its frames (--snapshot-every) would be named "
+              "FILE.%0*d, %zu bytes, more than its folder takes (%ld): give a shorter name\n",
+              quote(&q, run->snapshot), digits, 1, strlen(base) + 1 + (size_t)digits, nmax);
+      return EXIT_USAGE;
+    }
+  }
   if (run->seeds > 1 && (run->snapshot || run->ck)) {
     cli_err(cx, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
             OPT_QUOTED(cx, MD_SEEDS));

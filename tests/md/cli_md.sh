@@ -86,6 +86,9 @@ mkdir -p "$tmp/long" && (cd "$tmp/long" && "$S0" md --cells 2 --time 6 --ck "$n2
   "$S0" md --cells 2 --time 8 --restart "$n250.k" --checkpoint "$n250.k" >/dev/null 2>>"$tmp/err") &&
   [ -s "$tmp/long/$n250.c" ] && [ -s "$tmp/long/$n250.x" ] && [ -s "$tmp/long/$n250.k" ] &&
   ! ls -A "$tmp/long" | grep -q '\.tmp' && ok || bad "250-byte names: $(head -c 300 "$tmp/err")"
+# frames of a 252-byte --snapshot (FILE.000001: 259 bytes) cannot exist:
+# refused before anything runs (it failed at the first frame, mid-run)
+expect_fail 2 "its frames (--snapshot-every) would be named FILE.000001, 259 bytes" md $small --snapshot "$tmp/long/$n250.f" --snapshot-every 2
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
 # text output: every value under its column, "-" where a row has none (the
