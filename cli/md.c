@@ -7,7 +7,6 @@
  * version in the output.  Files (--snapshot, frames, --ck) are written
  * under a temporary name and renamed when complete. */
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,7 +91,7 @@ typedef struct md_run {
 
 /* "--name = VALUE" as typed, or "--name = VALUE (the default)". */
 static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
-  snprintf(buf, n, "--%s = %s%s", md_opts[i].name, opt_text(cx, i),
+  snprintf(buf, n, "--%s = %s%s", md_opts[i].name, OPT_QUOTED(cx, i),
            cx->given[i].name ? "" : " (the default)");
 }
 
@@ -116,7 +115,7 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
   if (run->ck_every > 0 && run->checkpoint && run->o.time / run->ck_every > SQW_MD_MAX_CHECKPOINTS) {
     cli_err(cx, "sqwell: --checkpoint-every = %s is out of range: at most %d checkpoints in "
                 "--time = %s, need --checkpoint-every >= %.6g\n",
-            opt_text(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, opt_text(cx, MD_TIME),
+            OPT_QUOTED(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, OPT_QUOTED(cx, MD_TIME),
             run->o.time / SQW_MD_MAX_CHECKPOINTS);
     return EXIT_USAGE;
   }
@@ -126,7 +125,7 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
   }
   if (run->seeds > 1 && (run->checkpoint || run->restart)) {
     cli_err(cx, "sqwell: --seeds %s: --checkpoint and --restart belong to one run\n",
-            opt_text(cx, MD_SEEDS));
+            OPT_QUOTED(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
   if (run->checkpoint) {
@@ -201,12 +200,12 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
   if (!isnan(a->discard) && !(a->discard < a->time)) {
     cli_err(cx, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
-            opt_text(cx, MD_DISCARD), opt_text(cx, MD_TIME));
+            OPT_QUOTED(cx, MD_DISCARD), OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (!(a->sample <= a->time)) {
     cli_err(cx, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
-            opt_text(cx, MD_TIME));
+            OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
   double ns = ceil(a->time / a->sample - 1e-9);
@@ -225,9 +224,30 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
     cli_err(cx, "sqwell: --snapshot-every needs --snapshot FILE\n");
     return EXIT_USAGE;
   }
+  if (run->snap_every > 0) {
+    /* the frames FILE.NNNNNN must be names the folder takes: a --snapshot
+     * near NAME_MAX was refused at its first frame, mid-run */
+    const char *sl = strrchr(run->snapshot, '/'), *base = sl ? sl + 1 : run->snapshot;
+    size_t dn = sl ? (size_t)(sl - run->snapshot) + 1 : 0;
+    char *dir = malloc(dn + 2);
+    if (!dir) return EXIT_NUM;
+    memcpy(dir, run->snapshot, dn);
+    strcpy(dir + dn, dn ? "" : ".");
+    long nmax = pathconf(dir, _PC_NAME_MAX);
+    free(dir);
+    double frames = floor(run->o.time / run->snap_every) + 1;
+    int digits = frames >= 1e6 ? (int)floor(log10(frames)) + 1 : 6;
+    if (nmax > 0 && strlen(base) + 1 + (size_t)digits > (size_t)nmax) {
+      quoted q;
+      cli_err(cx, "sqwell: --snapshot '%s': its frames (--snapshot-every) would be named "
+              "FILE.%0*d, %zu bytes, more than its folder takes (%ld): give a shorter name\n",
+              quote(&q, run->snapshot), digits, 1, strlen(base) + 1 + (size_t)digits, nmax);
+      return EXIT_USAGE;
+    }
+  }
   if (run->seeds > 1 && (run->snapshot || run->ck)) {
     cli_err(cx, "sqwell: --seeds %s: --snapshot and --ck belong to one run\n",
-            opt_text(cx, MD_SEEDS));
+            OPT_QUOTED(cx, MD_SEEDS));
     return EXIT_USAGE;
   }
   const char *outs[3] = {run->snapshot, run->ck, run->checkpoint},
@@ -249,6 +269,42 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   return read_ck_options(cx, run);
 }
 
+/* The cost of a run, estimated before it starts (docs/md.md "Cost"): the
+ * events per t0 of the dilute gas at the temperature T the run holds (T0,
+ * or the Bagnold temperature of the shear rate when higher: shear heats
+ * the gas to it), N/2 * 4 n sqrt(pi T) pair collisions per t0 (times
+ * 1 + 2 lambda^2 with the well: its entries and exits) and N * 3
+ * sqrt(2 T / pi) / w cell crossings (w = lambda, the least cell width),
+ * times --time and the seeds.  Within a factor 2 of the events counted
+ * at phi <= 0.1 (tests/md/cli_md.sh); the engine does about 2e6 events/s
+ * at N = 1372 (docs/performance.md). */
+#define MD_CLI_MAX_EVENTS 1e12 /* refused: about a week of one core      */
+#define MD_CLI_WARN_EVENTS 2e9 /* warned: about 15 minutes or more       */
+static double md_events_estimate(const sqw_md_params *p, const md_run *run, double T) {
+  double N = 4.0 * p->cells * p->cells * p->cells, n = 6 * p->phi / M_PI;
+  double w = p->eps > 0 ? p->lambda : 1;
+  double pair = 0.5 * N * 4 * n * sqrt(M_PI * T) * (p->eps > 0 ? 1 + 2 * p->lambda * p->lambda : 1);
+  double cross = N * 3 * sqrt(2 * T / M_PI) / w;
+  return (pair + cross) * run->o.time * (double)run->seeds;
+}
+
+/* The temperature the run holds, for the estimate: T0 as given, the
+ * Bagnold T of gammadot when higher (or when T0 is its default). */
+static double md_hold_T(const cli_ctx *cx, const sqw_md_params *p) {
+  double T = p->T0;
+  if (p->gammadot > 0) {
+    sqw_params q = cx->params;
+    q.method = SQW_METHOD_PLAIN;
+    sqw_model *m = NULL;
+    sqw_bagnold b;
+    if (sqw_model_new(&q, &m, NULL) == SQW_OK && sqw_bagnold_eval(m, p->gammadot, &b, NULL) == SQW_OK &&
+        (isnan(T) || b.T > T))
+      T = b.T;
+    sqw_model_free(m);
+  }
+  return T;
+}
+
 static int check_md(cli_ctx *cx) {
   sqw_md_params p;
   md_run run;
@@ -256,42 +312,47 @@ static int check_md(cli_ctx *cx) {
   if (rc) return rc;
   sqw_error err = {0};
   int st = sqw_md_params_check(&p, &err);
-  return st ? report(cx, st, &err) : EXIT_OK;
+  if (st) return report(cx, st, &err);
+  double T = md_hold_T(cx, &p), ev = isfinite(T) && T > 0 ? md_events_estimate(&p, &run, T) : 0;
+  if (ev > MD_CLI_WARN_EVENTS) {
+    char qt[128], why[160];
+    opt_quote(cx, MD_TIME, qt, sizeof qt);
+    snprintf(why, sizeof why, "N = %.0f, T ~ %.3g (%s)%s%s", 4.0 * p.cells * p.cells * p.cells, T,
+             p.gammadot > 0 && !(p.T0 >= T) ? "the Bagnold temperature of the shear rate"
+                                             : "T0", run.seeds > 1 ? ", seeds " : "",
+             run.seeds > 1 ? OPT_QUOTED(cx, MD_SEEDS) : "");
+    if (!(ev <= MD_CLI_MAX_EVENTS)) {
+      cli_err(cx, "sqwell: %s is too long a run: about %.2g events (%s), at most %.0e (about a "
+              "week of computing at 2e6 events/s): give a shorter --time\n", qt, ev, why,
+              MD_CLI_MAX_EVENTS);
+      return EXIT_USAGE;
+    }
+    cli_err(cx, "sqwell md: warning: %s: about %.2g events (%s), some %.2g hours at 2e6 events/s\n",
+            qt, ev, why, ev / 2e6 / 3600);
+  }
+  return EXIT_OK;
 }
 
 /* ---- files written under a temporary name, renamed when complete ---- */
-
-/* The temporary names in use, removed by a SIGINT or SIGTERM (unlink is
- * async-signal-safe). */
-#define MD_TMP_FILES 3
-static char *volatile tmp_names[MD_TMP_FILES];
-
-static void on_signal(int sig) {
-  for (int i = 0; i < MD_TMP_FILES; i++)
-    if (tmp_names[i]) unlink(tmp_names[i]);
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
 
 typedef struct out_file {
   const cli_ctx *cx;       /* messages go to its sink */
   const char *path, *what; /* the name asked for, the option */
   char *tmp;               /* the name written (path itself if not regular) */
   FILE *fp;
-  int slot, direct;        /* direct: a device or pipe, written in place  */
+  int direct;              /* direct: a device or pipe, written in place  */
 } out_file;
 
-/* Opens path's temporary sibling "path.tmp-PID" for writing; a path that
- * exists and is not a regular file (/dev/null, a pipe) is written in
- * place, never replaced. */
-static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what, int slot) {
+/* Opens a temporary sibling of path (cli_tmp_name: "DIR/.sqw-PID-TAG.tmp",
+ * short whatever path's length) for writing; a path that exists and is not
+ * a regular file (/dev/null, a pipe) is written in place, never replaced. */
+static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what,
+                    const char *tag) {
   memset(f, 0, sizeof *f);
-  f->cx = cx, f->path = path, f->what = what, f->slot = slot;
+  f->cx = cx, f->path = path, f->what = what;
   struct stat sb;
   f->direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
-  size_t n = strlen(path) + 32;
-  if (!(f->tmp = malloc(n))) return EXIT_NUM;
-  snprintf(f->tmp, n, f->direct ? "%s" : "%s.tmp-%ld", path, (long)getpid());
+  if (!(f->tmp = f->direct ? strdup(path) : cli_tmp_name(path, tag))) return EXIT_NUM;
   /* a FIFO without a reader would block the open: refused (ENXIO) */
   int fifo_fd = f->direct && S_ISFIFO(sb.st_mode) ? open(path, O_WRONLY | O_NONBLOCK) : -2;
   if (fifo_fd >= 0) fcntl(fifo_fd, F_SETFL, fcntl(fifo_fd, F_GETFL) & ~O_NONBLOCK);
@@ -303,7 +364,6 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
     f->tmp = NULL;
     return EXIT_USAGE;
   }
-  if (!f->direct && !cx->errf) tmp_names[slot] = f->tmp; /* the process's own run only */
   return EXIT_OK;
 }
 
@@ -321,7 +381,6 @@ static int out_close(out_file *f, int keep) {
     rc = EXIT_NUM;
   }
   if ((!keep || rc) && !f->direct) unlink(f->tmp);
-  if (!f->cx->errf) tmp_names[f->slot] = NULL;
   free(f->tmp);
   f->tmp = NULL;
   f->fp = NULL;
@@ -349,7 +408,7 @@ static int write_xyz(const sqw_md *md, FILE *fp, const char *bc) {
 /* A whole frame file at path (temporary name, then renamed). */
 static int write_frame(const cli_ctx *cx, const sqw_md *md, const char *path, const char *bc) {
   out_file f;
-  int rc = out_open(cx, &f, path, "--snapshot", 1);
+  int rc = out_open(cx, &f, path, "--snapshot", "frame");
   if (rc) return rc;
   rc = write_xyz(md, f.fp, bc);
   int rc2 = out_close(&f, rc == EXIT_OK);
@@ -408,6 +467,10 @@ static int frame_due(md_ctx *c, double t) {
 /* The sampling callback: a series row, the c_k rows, frames. */
 static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
   md_ctx *c = vctx;
+  if (cli_stopped()) { /* SIGINT, SIGTERM, SIGHUP: stop here, nothing kept */
+    c->rc = EXIT_SIGNAL + cli_stopped();
+    return SQW_EINVAL;
+  }
   int st0 = series_row(c, s);
   if (st0) return st0;
   if (c->ck.fp) {
@@ -654,19 +717,64 @@ static const char *option_of(const char *param) {
 /* A restart the library refused because an option contradicts the
  * checkpoint (or its clock is off this run's sample grid): the option's
  * name, the file, the library's reason; else report's message. */
-static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md *from, int st,
-                           const sqw_error *err) {
+/* The value of a numeric option of md (or a global one) in a checkpoint:
+ * its text into buf ("not given (detected from T)" for a NAN discard, the
+ * Bagnold one for a NAN T0); 0 if opt is none of them. */
+static int ck_value(const char *opt, const sqw_md_params *c, const sqw_md_run_opts *o, char *buf,
+                    size_t n) {
+  static const char *const names[] = {"time", "sample", "discard", "gammadot", "T0", "e",
+                                      "lambda", "phi", "eps", "cells", "seed"};
+  double v[] = {o->time, o->sample, o->discard, c->gammadot, c->T0, c->e, c->lambda, c->phi,
+                c->eps, (double)c->cells, (double)c->seed};
+  for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
+    if (strcmp(opt, names[i]) != 0) continue;
+    if (!isnan(v[i])) snprintf(buf, n, "%s = %.17g", opt, v[i]);
+    else snprintf(buf, n, "%s %s", opt, i == 2 ? "not given (detected from T)" : "the Bagnold one");
+    return 1;
+  }
+  return 0;
+}
+
+/* This run's value of option opt as the user gave it: "--opt = TYPED",
+ * "--opt = DEF (the default)", "--opt not given (...)"; a global option
+ * (e, lambda, phi) with the number this run uses. */
+static void run_value(const cli_ctx *cx, const char *opt, const sqw_md_params *p, char *buf,
+                      size_t n) {
+  int alias, i = opt_find(md_opts, (int)(sizeof md_opts / sizeof *md_opts), opt, &alias);
+  if (i >= 0 && (cx->given[i].name || md_opts[i].def)) opt_quote(cx, i, buf, n);
+  else if (i >= 0)
+    snprintf(buf, n, "--%s not given (%s)", opt, strcmp(opt, "discard") == 0 ? "detected from T"
+                                                : strcmp(opt, "T0") == 0 ? "the Bagnold one"
+                                                                         : "the default");
+  else
+    snprintf(buf, n, "--%s = %.17g", opt, strcmp(opt, "e") == 0 ? p->e
+                                          : strcmp(opt, "lambda") == 0 ? p->lambda : p->phi);
+}
+
+static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *p,
+                           const sqw_md *from, int st, const sqw_error *err) {
   const char *opt = st == SQW_EINVAL ? option_of(err->param) : NULL;
   if (!opt) return report(cx, st, err);
   sqw_md_params c;
+  sqw_md_run_opts o;
+  size_t ns = 0;
+  char there[128], here[160];
   quoted q;
   sqw_md_params_get(from, &c, NULL);
+  sqw_md_checkpoint_series_get(from, &o, NULL, &ns, NULL);
   if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
     cli_err(cx, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
             "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,
             opt[0] == 'b' ? sqw_md_boundary_name(c.boundary)
                           : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
-  else
+  else if (strcmp(opt, "time") != 0 && ck_value(opt, &c, &o, there, sizeof there) &&
+           !strstr(err->message, "grid")) {
+    /* the two values, each as its run gave it (the library's message
+     * printed a NAN discard, "detected", as "nan") */
+    run_value(cx, opt, p, here, sizeof here);
+    cli_err(cx, "sqwell: %s contradicts the checkpoint '%s' (%s there); give the options of "
+            "the checkpointed run\n", here, quote(&q, run->restart), there);
+  } else
     cli_err(cx, "sqwell: --%s: %s (checkpoint '%s'); give the options of the "
             "checkpointed run\n", opt, err->message, quote(&q, run->restart));
   return EXIT_USAGE;
@@ -696,19 +804,21 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2)};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
-  /* the signal handlers and their list of names are the process's: a
-   * command run in-process (a sweep's task, on threads) leaves them alone,
-   * and a killed sweep leaves its tasks' FILE.tmp-PID as it leaves FILE.part */
-  int own = !cx->errf;
-  void (*old_int)(int) = own ? signal(SIGINT, on_signal) : SIG_DFL;
-  void (*old_term)(int) = own ? signal(SIGTERM, on_signal) : SIG_DFL;
+  /* SIGINT, SIGTERM, SIGHUP stop the run at its next sample (cli.h): the
+   * handlers are the process's, so a command run in-process (a sweep's
+   * task, on threads) installs none and sees the sweep's; an ensemble has
+   * no callback to stop it and writes no file, so it keeps the default
+   * action (killed at once) */
+  int own = !cx->errf && run.seeds == 1;
+  cli_stop stop;
+  if (own) cli_stop_begin(&stop);
   sqw_md_result *res = NULL;
   uint64_t *seeds = NULL;
   sqw_md_ensemble ens;
   /* every output file can be created before anything is simulated */
-  if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", 0))) goto done;
+  if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", "snapshot"))) goto done;
   if (run.ck) {
-    if ((rc = out_open(cx, &c.ck, run.ck, "--ck", 2))) goto done;
+    if ((rc = out_open(cx, &c.ck, run.ck, "--ck", "ck"))) goto done;
     fputs("t,k,n_k,c_k\n", c.ck.fp);
     if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
       rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
@@ -744,7 +854,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
     if (!st && from && c.snap && c.snap->fp && !c.final_done &&
         write_xyz(from, c.snap->fp, sqw_md_boundary_name(p.boundary)))
       st = SQW_ENOMEM, err = (sqw_error){.status = SQW_ENOMEM, .message = "out of memory"};
-    if (st && from && !c.rc) rc = restart_refused(cx, &run, from, st, &err);
+    if (st && from && !c.rc) rc = restart_refused(cx, &run, &p, from, st, &err);
     sqw_md_free(from);
     if (st && (c.rc || rc)) {
       if (c.rc) rc = c.rc;
@@ -759,6 +869,12 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   }
   rc = summary_doc(cx, d, &p, &run, res, m, m > 1 ? &ens : NULL);
 done:
+  if (cli_stopped() && (own || cx->errf)) { /* whatever was under way: nothing is kept */
+    rc = EXIT_SIGNAL + cli_stopped();
+    if (!cx->errf)
+      cli_err(cx, "sqwell md: stopped by %s: no output written (its temporary files removed)\n",
+              cli_stop_name(cli_stopped()));
+  }
   if (snap.tmp) {
     int r2 = out_close(&snap, rc == EXIT_OK);
     if (!rc) rc = r2;
@@ -767,10 +883,7 @@ done:
     int r2 = out_close(&c.ck, rc == EXIT_OK);
     if (!rc) rc = r2;
   }
-  if (own) {
-    signal(SIGINT, old_int);
-    signal(SIGTERM, old_term);
-  }
+  if (own) cli_stop_end(&stop);
   free(c.hist);
   free(res);
   free(seeds);

@@ -39,7 +39,7 @@ printf 'command = md\ncells = 3\ntime = %s\nsample = 2\ndiscard = %s\ngammadot =
 "$S" sweep --plan md.plan --jobs 2 --output j2.json 2>err2; rc2=$?
 [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && ok || bad "md sweeps exit $rc1 $rc2: $(cat err1 err2)"
 cmp -s j1.json j2.json && ok || bad "--jobs 1 and --jobs 2 differ"
-[ ! -e j1.json.journal ] && ! ls j1.json.tmp.* >/dev/null 2>&1 && ok || bad "journal or temporary left after success"
+[ ! -e j1.json.journal ] && ! ls -A | grep -q '\.tmp$' && ok || bad "journal or temporary left after success"
 [ "$(grep -c '"status": "ok"' j1.json)" -eq 6 ] && ok || bad "md: 6 ok rows"
 # a row is what md alone prints (task 4: gammadot 1, seed 2)
 "$S" md --cells 3 --time "$mdt" --sample 2 --discard $((mdt / 3)) --gammadot 1 --seed 2 --format json >alone.json
@@ -68,6 +68,15 @@ awk -v pm="$pm" -v pe="$pe" -v pc="$pc" '
         if (bad) { printf "mean %.17g/%s err %.17g/%s chi2 %.17g/%s\n", m, pm, err, pe, chi, pc; exit 1 } }' seeds \
   && ok || bad "ensemble point of gammadot 1 against awk"
 
+# a journal write that fails (past ulimit -f: EFBIG, as a full disk's
+# ENOSPC) stops the sweep with exit 3 and a message naming the journal and
+# the reason (it said "out of memory or a failed journal write"); the same
+# command without the limit resumes to the same bytes
+rm -f jf.json jf.json.journal
+sh -c 'ulimit -f 1; "$0" "$@"' "$S" sweep --plan md.plan --output jf.json 2>jferr; rc=$?
+[ "$rc" -eq 3 ] && grep -q "cannot write the journal 'jf.json.journal' (File too large)" jferr && [ ! -e jf.json ] &&
+  ! ls -A | grep -q '\.tmp$' && ok || bad "a failed journal write: exit $rc: $(cat jferr)"
+"$S" sweep --plan md.plan --output jf.json 2>jferr && cmp -s jf.json j1.json && ok || bad "resume after a failed journal write: $(cat jferr)"
 # kill -9 in the middle, then the same command again: the same bytes
 "$S" sweep --plan md.plan --output k.json 2>/dev/null &
 pid=$!
@@ -80,6 +89,26 @@ n=$(($(cat k.json.journal 2>/dev/null | wc -l) - 1))
 "$S" sweep --plan md.plan --output k.json 2>kerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" kerr && ok || bad "resume exit $rc: $(cat kerr)"
 cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one"
+# SIGTERM and SIGHUP in the middle: exit 128 + N, the journal kept (a row
+# for each task done, none for the one under way), no temporary (a task's
+# document nor the result), no result; the same command resumes to the
+# same bytes (SIGHUP killed it by its default action before)
+for sig in TERM:143 HUP:129; do
+  name=${sig%%:*} want=${sig##*:}
+  rm -f t.json t.json.journal
+  "$S" sweep --plan md.plan --output t.json 2>terr &
+  pid=$!
+  i=0
+  while [ "$i" -lt 1200 ] && [ "$(cat t.json.journal 2>/dev/null | wc -l)" -lt 3 ]; do sleep 0.1; i=$((i + 1)); done
+  kill -"$name" "$pid" 2>/dev/null; wait "$pid"; rc=$?
+  n=$(($(cat t.json.journal 2>/dev/null | wc -l) - 1))
+  [ "$rc" -eq "$want" ] && [ ! -e t.json ] && [ "$n" -ge 2 ] && ! ls -A | grep -q '\.tmp$' &&
+    grep -q "stopped by SIG$name" terr && ok ||
+    bad "SIG$name: exit $rc (want $want), journal $n rows, $(ls -A | grep tmp) $(cat terr)"
+  "$S" sweep --plan md.plan --output t.json 2>terr; rc=$?
+  [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" terr && cmp -s t.json j1.json && ok ||
+    bad "SIG$name: resume exit $rc: $(cat terr)"
+done
 # --checkpoint-every: md tasks killed part-way continue from their
 # checkpoints (OUTPUT.task-N.ck), and the result is the same bytes; a
 # checkpoint that is not the task's (damaged) is dropped and the task run
@@ -127,13 +156,35 @@ cp l.json.journal l.saved
 [ ! -e l.json ] && [ "$(wc -l <l.saved)" -eq 2 ] && ok || bad "killed task list: journal $(wc -l <l.saved) lines"
 # the output's name changed: another plan, refused (it was resumed, o_b.csv never written)
 "$S" sweep --plan l2.plan --output l.json >/dev/null 2>lerr; rc=$?
-[ "$rc" -eq 2 ] && grep -q "fingerprint" lerr && [ ! -e o_b.csv ] && [ ! -e l.json ] && ok ||
+# (the message names the field that differs with both values: it printed
+# "written by sqwell 0.5.0 ...; this is 0.5.0" for equal versions)
+pa=$(sed -n '1s/.*"plan": "\([0-9a-f]*\)".*/\1/p' l.saved)
+[ "$rc" -eq 2 ] && grep -q "belongs to another sweep (plan \"$pa\" there, \"[0-9a-f]*\" here)" lerr &&
+  ! grep -q "plan \"$pa\" there, \"$pa\" here" lerr && [ ! -e o_b.csv ] && [ ! -e l.json ] && ok ||
   bad "a changed task output resumed: exit $rc: $(cat lerr)"
 cmp -s l.json.journal l.saved && ok || bad "a refused resume changed the journal"
 # rows of another version: refused, naming it
 sed '1s/"version": "[^"]*"/"version": "0.3.0"/' l.saved >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
-[ "$rc" -eq 2 ] && grep -q "0.3.0" lerr && ok || bad "another version's journal: exit $rc: $(cat lerr)"
+[ "$rc" -eq 2 ] && grep -q "(version \"0.3.0\" there, \"$("$S" version --format json | sed -n 's/.*"version": "\([^"]*\)".*/\1/p')\" here)" lerr && ! grep -q "plan \"" lerr &&
+  ok || bad "another version's journal: exit $rc: $(cat lerr)"
+# a header-only journal (stopped before its first row): nothing done yet,
+# resumed as such; an empty one (stopped before its header): started afresh
+head -n 1 l.saved >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "resuming: 0 of 2 tasks done in l.json.journal (nothing done yet)" lerr && [ -s l.json ] &&
+  ok || bad "a header-only journal: exit $rc: $(cat lerr)"
+rm -f l.json; : >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && grep -q "l.json.journal is empty (a sweep stopped before it wrote its header): starting afresh" lerr &&
+  [ -s l.json ] && ok || bad "an empty journal: exit $rc: $(cat lerr)"
+rm -f l.json
+# 100000 bad lines: the first 3 and one line with the count (100000 lines of messages)
+{ cat l.saved; awk 'BEGIN { for (i = 0; i < 100000; i++) print "junk" }'; } >l.json.journal
+"$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
+[ "$rc" -eq 0 ] && [ "$(grep -c ': ignored: ' lerr)" -eq 3 ] && grep -q "l.json.journal: 100000 lines ignored in all (the first 3 above)" lerr &&
+  [ "$(wc -l <lerr)" -le 6 ] && ok || bad "100000 bad journal lines: exit $rc, $(wc -l <lerr) lines: $(head -c 400 lerr)"
+rm -f l.json
 # no header (0.4.0's rows as they were): refused
 tail -n +2 l.saved | sed 's/^[0-9a-f]* //' >l.json.journal
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
@@ -230,10 +281,10 @@ printf 'task t1 = md --cells 2 --time 5 --checkpoint ckp.plan\n' >ckp.plan
 cp ckp.plan ckp.orig
 expect_fail 2 "output 'ckp.plan' is the plan" sweep --plan ckp.plan --output ckp.json
 cmp -s ckp.plan ckp.orig && ok || bad "a refused --checkpoint changed the plan"
-# outputs named like the sweep's own files (another task's temporary
-# NAME.part, a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
-printf 'task t1.part = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
-expect_fail 2 "output 't1.part' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
+# outputs named like the sweep's own files (a temporary .sqw-PID-TAG.tmp,
+# a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
+printf 'task .sqw-1-task-1.tmp = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
+expect_fail 2 "output '.sqw-1-task-1.tmp' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
 printf 'task own2.json.task-1.ck = --format json md --cells 2 --time 5\ntask t2 = md --cells 2 --time 5 --seed 3\n' >own2.plan
 expect_fail 2 "output 'own2.json.task-1.ck' is a name the sweep writes itself" sweep --plan own2.plan --output own2.json --checkpoint-every 1
 # a plan's name reaches the terminal quoted, never as a control sequence
@@ -248,7 +299,19 @@ printf 'command = bagnold\ngammadot = 1\nseed = 9223372036854775806..92233720368
 [ "$rc" -eq 2 ] && grep -q "seed" r1.err && ok || bad "a range at LLONG_MAX: exit $rc $(cat r1.err)"
 printf 'command = md\nseed = -9223372036854775808..-9223372036854775807\n' >r2
 expect_fail 2 "seed" sweep --plan r2
-printf 'command = md\ncells = 3\nseed = 1, 1\n' >d1; expect_fail 2 "given twice" sweep --plan d1
+printf 'command = md\ncells = 3\nseed = 1, 1\n' >d1; expect_fail 2 "are one task" sweep --plan d1
+# one value spelled twice is one task too (0.9 and 0.90, 1e-1 and 0.1, the
+# options in another order): each was run twice and counted as two seeds
+printf 'command = bagnold\ne = 0.9, 0.90\ngammadot = 1\n' >d1b
+expect_fail 2 "tasks 0 'bagnold --e 0.9 --gammadot 1' and 1 'bagnold --e 0.90 --gammadot 1' are one task" sweep --plan d1b
+printf 'command = bagnold\ngammadot = 1e-1, 0.1\n' >d1c; expect_fail 2 "are one task" sweep --plan d1c
+printf 'task = bagnold --gammadot 1 --e 0.9\ntask = --e 0.90 bagnold --gammadot=1.0\n' >d1d
+expect_fail 2 "are one task" sweep --plan d1d
+printf 'command = bagnold\ngammadot = 0.1, 0.10000000000000001, 0.2\n' >d1e; expect_fail 2 "are one task" sweep --plan d1e
+printf 'command = bagnold\ngammadot = 0.1, 0.1000000000000001\n' >d1f
+"$S" sweep --plan d1f >/dev/null 2>&1 && ok || bad "two values a double tells apart were one task"
+# a command that computes nothing is no task ('task = version' was run and averaged)
+printf 'task = version\n' >d1g; expect_fail 2 "cannot be swept" sweep --plan d1g
 printf 'task same.csv = md --cells 3 --time 8 --seed 1\ntask same.csv = md --cells 3 --time 8 --seed 2\n' >d2
 expect_fail 2 "written by two tasks" sweep --plan d2
 printf 'task outdir = md --cells 3 --time 8\n' >d3; expect_fail 2 "not a regular file" sweep --plan d3

@@ -36,6 +36,35 @@ expect_fail 2 "time = 2305843009213693952" md --time 2305843009213693952 --sampl
 expect_fail 2 "time = 288230376151711744" md --time 288230376151711744
 expect_fail 2 "time = 1e20" md --time 1e20 --sample 1 --snapshot "$tmp/big.xyz"
 [ -e "$tmp/big.xyz" ] && bad "--time 1e20 left a snapshot" || ok
+# the cost: --time 1e300 --sample 1e299 (10 samples) ran into the event
+# budget of each sample (a hang); refused by its estimate, naming --time
+expect_fail 2 "time = 1e300 is too long a run: about" md --time 1e300 --sample 1e299
+expect_fail 2 "time = 1e14 is too long a run" md --cells 3 --time 1e14 --sample 1e10
+# a long run is warned of before it starts (the run itself stops at the
+# missing folder): the estimate against the formula of docs/md.md with the
+# Bagnold T from `sqwell bagnold`, and the formula against the events a
+# short run counts (within a factor 2)
+"$S" md --cells 10 --gammadot 10 --time 1e4 --sample 10 --snapshot "$tmp/no/such/x.xyz" >/dev/null 2>"$tmp/err"
+rc=$?
+"$S" --format json bagnold --gammadot 10 >"$tmp/b10.json"
+"$S" --format csv md --cells 4 --time 40 --sample 1 >"$tmp/ev.csv" 2>/dev/null
+"$PY" - "$tmp/err" "$tmp/b10.json" "$tmp/ev.csv" "$rc" <<'EOF2' && ok || bad "the cost estimate: exit $rc $(cat "$tmp/err")"
+import csv, json, math, re, sys
+def est(N, phi, lam, T, time):
+    n = 6 * phi / math.pi
+    return (N / 2 * 4 * n * math.sqrt(math.pi * T) * (1 + 2 * lam * lam) + N * 3 * math.sqrt(2 * T / math.pi) / lam) * time
+err = open(sys.argv[1]).read()
+m = re.search(r"warning: --time = 1e4: about ([0-9.e+]+) events", err)
+T = json.load(open(sys.argv[2]))["T"]
+want = est(4000, 0.01, 1.5, T, 1e4)
+assert sys.argv[4] == "2" and m and abs(float(m.group(1)) / want - 1) < 0.01, (m, want)
+rows = [r for r in csv.DictReader(open(sys.argv[3])) if r.get("t") and r.get("events")]
+rows = [r for r in rows if float(r["t"]) > 10]
+ev = sum(float(r["events"]) for r in rows) / len(rows)
+Tm = sum(float(r["T"]) for r in rows) / len(rows)
+ratio = est(256, 0.01, 1.5, Tm, 1) / ev
+assert 0.5 < ratio < 2, ratio
+EOF2
 # too short for a steady mean: an error naming what was typed and what is
 # a default (never NaN means with exit 0)
 expect_fail 2 "time = 3 with --sample = 1 (the default)" md --cells 3 --time 3
@@ -43,6 +72,23 @@ expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
 "$S" md --cells 3 --time 1 --sample 0.5 >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q -- "--sample = 0.5 with\|--sample = 0.5\b" "$tmp/err" && ! grep -q "(the default)" "$tmp/err" && ok ||
   bad "md --time 1 --sample 0.5: $(cat "$tmp/err")"
+# empty file names are refused before anything runs, naming the option
+# (--ck '' simulated and exited 0, --checkpoint '' simulated first)
+for o in ck snapshot checkpoint restart; do
+  expect_fail 2 "--$o: an empty file name" md $small --$o ''
+done
+# a name near NAME_MAX (250 bytes) works for every output and a restart:
+# the temporary names are short (FILE.tmp-PID and FILE.tmp did not exist)
+n250=$(printf '%0250d' 0)
+S0=$(cd "$(dirname "$S")" && pwd)/$(basename "$S")
+mkdir -p "$tmp/long" && (cd "$tmp/long" && "$S0" md --cells 2 --time 6 --ck "$n250.c" --snapshot "$n250.x" \
+  --checkpoint "$n250.k" --checkpoint-every 2 >/dev/null 2>"$tmp/err" &&
+  "$S0" md --cells 2 --time 8 --restart "$n250.k" --checkpoint "$n250.k" >/dev/null 2>>"$tmp/err") &&
+  [ -s "$tmp/long/$n250.c" ] && [ -s "$tmp/long/$n250.x" ] && [ -s "$tmp/long/$n250.k" ] &&
+  ! ls -A "$tmp/long" | grep -q '\.tmp' && ok || bad "250-byte names: $(head -c 300 "$tmp/err")"
+# frames of a 252-byte --snapshot (FILE.000001: 259 bytes) cannot exist:
+# refused before anything runs (it failed at the first frame, mid-run)
+expect_fail 2 "its frames (--snapshot-every) would be named FILE.000001, 259 bytes" md $small --snapshot "$tmp/long/$n250.f" --snapshot-every 2
 # the same file for two outputs
 expect_fail 2 "same file" md $small --ck "$tmp/same" --snapshot "$tmp/same"
 # text output: every value under its column, "-" where a row has none (the
@@ -239,17 +285,32 @@ for f in "$tmp/s.xyz" "$tmp/s.xyz.000001" "$tmp/s.xyz.000002"; do
     sed -n 2p "$f" | grep -q 'Lattice="' && ok || bad "snapshot $f"
 done
 [ -e "$tmp/s.xyz.000003" ] && bad "a third periodic snapshot" || ok
-ls "$tmp" | grep -q "tmp-" && bad "a temporary file left: $(ls "$tmp")" || ok
+ls -A "$tmp" | grep -q '\.tmp' && bad "a temporary file left: $(ls -A "$tmp")" || ok
 # a device is written in place, not replaced by a rename
 "$S" md $small --snapshot /dev/null >/dev/null 2>&1 && [ -c /dev/null ] && ok || bad "--snapshot /dev/null"
 
-# interrupted or failed: no file that looks complete
-"$S" md --cells 3 --time 100000 --snapshot "$tmp/k.xyz" --ck "$tmp/k.csv" >/dev/null 2>&1 &
-pid=$!
-sleep 1
-kill -TERM "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-[ -e "$tmp/k.xyz" ] || [ -e "$tmp/k.csv" ] || ls "$tmp" | grep -q "^k\." && bad "SIGTERM left $(ls "$tmp" | grep '^k')" || ok
+# interrupted or failed: no file that looks complete.  SIGTERM and SIGHUP
+# mid-run (a checkpoint written on the way): exit 128 + N, the message, no
+# --snapshot, --ck or document, no temporary of any of them (SIGHUP killed
+# the run by its default action and left FILE.tmp-PID); the checkpoint
+# written on the way stays, whole (a restart reads it)
+for sig in TERM:143 HUP:129; do
+  name=${sig%%:*} want=${sig##*:} d="$tmp/sig$name"
+  mkdir -p "$d"
+  "$S" md --cells 3 --time 100000 --snapshot "$d/k.xyz" --ck "$d/k.csv" --checkpoint "$d/k.ck" \
+    --checkpoint-every 50 >"$d/out" 2>"$d/err" &
+  pid=$!
+  i=0; while [ ! -s "$d/k.ck" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+  sleep 0.2
+  kill -"$name" "$pid" 2>/dev/null
+  wait "$pid"; rc=$?
+  [ "$rc" -eq "$want" ] && [ ! -e "$d/k.xyz" ] && [ ! -e "$d/k.csv" ] && [ ! -s "$d/out" ] &&
+    ! ls -A "$d" | grep -q '\.tmp' && grep -q "stopped by SIG$name" "$d/err" && ok ||
+    bad "SIG$name: exit $rc (want $want), left: $(ls -A "$d" | tr '\n' ' ') $(cat "$d/err")"
+  "$S" md --cells 3 --time 100000 --restart "$d/k.ck" --seeds 1 --checkpoint "$d/k2.ck" >/dev/null 2>"$d/err2" &
+  pid=$!; sleep 0.5; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+  [ "$rc" -eq 143 ] && ! grep -q "refused" "$d/err2" && ok || bad "SIG$name: the checkpoint left is not whole: $rc $(cat "$d/err2")"
+done
 # inelastic collapse (exit 3): e = 0.05 at phi = 0.3
 "$S" --e 0.05 --phi 0.3 md --cells 3 --eps 0 --boundary periodic --T0 1 --time 100 \
   --snapshot "$tmp/x.xyz" --ck "$tmp/x.csv" >/dev/null 2>"$tmp/err"
@@ -326,26 +387,33 @@ o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 "$S" --format json $o --time $((200 / k)) --checkpoint "$tmp/e.bin" --checkpoint-every $((30 / k)) >/dev/null 2>&1
 "$S" --format json $o --time $((260 / k)) --restart "$tmp/e.bin" --checkpoint "$tmp/e.bin" >"$tmp/r.json" 2>/dev/null
 [ -s "$tmp/s.json" ] && cmp -s "$tmp/s.json" "$tmp/r.json" && ok || bad "restart to a longer --time: JSON differs"
-ls "$tmp" | grep -q "bin.tmp" && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
+ls -A "$tmp" | grep -q '\.tmp' && bad "a temporary checkpoint was left: $(ls "$tmp")" || ok
 
 # options that contradict the checkpoint are refused naming the option
 o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 "$S" $o --time 20 --checkpoint "$tmp/c3.bin" >/dev/null 2>&1
-expect_fail 2 -- "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
-expect_fail 2 -- "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
-expect_fail 2 -- "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--time" $o --time 10 --restart "$tmp/c3.bin"
-expect_fail 2 -- "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
+expect_fail 2 "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
+expect_fail 2 "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
+expect_fail 2 "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "--time" $o --time 10 --restart "$tmp/c3.bin"
+# the two values, as each run gave them: a detected discard (NAN) was
+# printed "nan" on either side
+expect_fail 2 "--discard = 5 contradicts the checkpoint '.*c3.bin' (discard not given (detected from T) there)" $o --time 40 --restart "$tmp/c3.bin" --discard 5
+"$S" $o --time 20 --discard 4 --checkpoint "$tmp/c4.bin" >/dev/null 2>&1
+expect_fail 2 "--discard not given (detected from T) contradicts the checkpoint '.*c4.bin' (discard = 4 there)" $o --time 40 --restart "$tmp/c4.bin"
+expect_fail 2 "--sample = 1 contradicts the checkpoint '.*c3.bin' (sample = 2 there)" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
+"$S" $o --time 40 --restart "$tmp/c3.bin" --discard 5 2>&1 | grep -qi nan && bad "a restart's refusal printed nan" || ok
+expect_fail 2 "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
 # each checkpoint holds the series so far: at most 10000 in a run (one
 # every 1e-9 t0 of 10 t0 at --sample 0.001 took 115 s, quadratic in the run)
-expect_fail 2 -- "^sqwell: --checkpoint-every = 1e-9 is out of range: at most 10000 checkpoints" $o --time 10 --checkpoint "$tmp/q.bin" --checkpoint-every 1e-9
-expect_fail 2 -- "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
-expect_fail 2 -- "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
-expect_fail 2 -- "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
-expect_fail 2 -- "not a regular file" $o --time 10 --checkpoint /dev/null
+expect_fail 2 "^sqwell: --checkpoint-every = 1e-9 is out of range: at most 10000 checkpoints" $o --time 10 --checkpoint "$tmp/q.bin" --checkpoint-every 1e-9
+expect_fail 2 "--seeds" $o --time 10 --seeds 2 --checkpoint "$tmp/x.bin"
+expect_fail 2 "--checkpoint" $o --time 10 --checkpoint "$tmp/no/such/x.bin"
+expect_fail 2 "same file" $o --time 10 --checkpoint "$tmp/same.bin" --ck "$tmp/same.bin"
+expect_fail 2 "not a regular file" $o --time 10 --checkpoint /dev/null
 [ -c /dev/null ] && ok || bad "/dev/null was replaced"
 # bad files refused naming the file: foreign, truncated, corrupt, another
 # format version, another library version, another layout, missing
@@ -374,12 +442,12 @@ expect_fail 2 "missing.bin': cannot open" $o --time 40 --restart "$tmp/missing.b
 # failure it reports, exit 3, not a kill) and with no temporary file left
 cp "$tmp/c3.bin" "$tmp/keep.bin"
 sh -c 'ulimit -f 8; "$0" "$@"; echo $?' "$S" $o --time 40 --checkpoint "$tmp/keep.bin" >"$tmp/rc" 2>"$tmp/err"
-[ "$(cat "$tmp/rc")" -eq 3 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ! ls "$tmp" | grep -q 'keep.bin.tmp' &&
+[ "$(cat "$tmp/rc")" -eq 3 ] && cmp -s "$tmp/c3.bin" "$tmp/keep.bin" && ! ls -A "$tmp" | grep -q '\.tmp' &&
   grep -q "keep.bin" "$tmp/err" && ok ||
   bad "a write past ulimit -f: exit $(cat "$tmp/rc"), old checkpoint changed or a temporary left: $(cat "$tmp/err")"
 # the same for --snapshot and --ck: exit 3, no temporary file left
 mkdir -p "$tmp/fs" && sh -c 'ulimit -f 4; "$0" "$@"; echo $?' "$S" md --cells 3 --time 20 --snapshot "$tmp/fs/k.xyz" --ck "$tmp/fs/k.csv" >"$tmp/rc" 2>/dev/null
-[ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls "$tmp/fs")"
+[ "$(cat "$tmp/rc")" -eq 3 ] && [ -z "$(ls -A "$tmp/fs")" ] && ok || bad "outputs past ulimit -f: exit $(cat "$tmp/rc"), left: $(ls -A "$tmp/fs")"
 # a restart from the checkpoint of a run's end has no sample left to run:
 # its final frame is still the run's (it was written empty)
 mkdir -p "$tmp/end" && (cd "$tmp/end" && "$SA" md --cells 2 --time 6 --checkpoint e.ck --snapshot a.xyz >/dev/null 2>&1 &&

@@ -383,6 +383,27 @@ static void refusals(void) {
   memcpy(c + 40, &len, 8);
   spit(bad, c, n);
   expect_refused(bad, "truncated", "a length that says more");
+  /* the reserved header bytes (after the version's NUL: 22-31 for a
+   * 5-character version; the last word, 56-63), outside the checksum: any
+   * one not 0 is refused, naming it (they were read past unseen) */
+  size_t vl = strlen(sqw_version());
+  CHECK(vl == 5 && b[16 + vl] == 0, "the version '%s' is not 5 characters and a NUL", sqw_version());
+  size_t reserved[] = {16 + vl + 1, 27, 31, 56, 60, 63};
+  for (size_t i = 0; i < sizeof reserved / sizeof *reserved; i++) {
+    memcpy(c, b, n);
+    CHECK(c[reserved[i]] == 0, "reserved byte %zu written %d, want 0", reserved[i], c[reserved[i]]);
+    c[reserved[i]] = 0x5a;
+    spit(bad, c, n);
+    char want[64], what[64];
+    snprintf(want, sizeof want, "reserved header byte %zu is not 0", reserved[i]);
+    snprintf(what, sizeof what, "reserved byte %zu set", reserved[i]);
+    expect_refused(bad, want, what);
+  }
+  /* a version with no NUL in its 16 bytes: refused the same way */
+  memcpy(c, b, n);
+  memset(c + 16, 'x', 16);
+  spit(bad, c, n);
+  expect_refused(bad, "reserved header byte 31 is not 0", "a version of 16 bytes, no NUL");
   /* a missing file */
   char none[160];
   path_in(none, sizeof none, "none/such.ck");
@@ -441,9 +462,13 @@ static void failed_write(void) {
         "the old checkpoint changed under a failed write");
   CHECK(count_tmp() == 0, "a temporary file was left behind");
   /* the new one, when the write can finish, replaces it and reads back,
-   * and takes the place of what a killed write left (keep.ck.tmp) */
-  char left[160];
-  snprintf(left, sizeof left, "%s.tmp", ck);
+   * and takes the place of what a killed write left (.sqw-ck-H.tmp, H the
+   * FNV-1a 64 of the name "keep.ck", computed here from its definition) */
+  uint64_t h = 14695981039346656037ULL;
+  for (const char *c = "keep.ck"; *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+  char hname[64], left[192];
+  snprintf(hname, sizeof hname, ".sqw-ck-%016llx.tmp", (unsigned long long)h);
+  path_in(left, sizeof left, hname);
   spit(left, "half a checkpoint", 17);
   CHECK_OK(sqw_md_checkpoint_write(md, NULL, NULL, 0, ck, NULL));
   CHECK(count_tmp() == 0, "a killed write's temporary file stays after the next write");
