@@ -216,8 +216,12 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   }
   sqw_error err = {0};
   if (sqw_md_run_opts_check(&run->o, &err)) {
-    cli_err(cx, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs,
-            err.message);
+    /* a --discard given is part of the cause: name it too */
+    if (!isnan(a->discard))
+      cli_err(cx, "sqwell: %s with %s and --discard = %s: too short for a steady mean (%s)\n",
+              qt, qs, OPT_QUOTED(cx, MD_DISCARD), err.message);
+    else
+      cli_err(cx, "sqwell: %s with %s: too short for a steady mean (%s)\n", qt, qs, err.message);
     return EXIT_USAGE;
   }
   if (run->snap_every > 0 && !run->snapshot) {

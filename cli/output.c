@@ -151,17 +151,37 @@ static void put_json_str(const char *s, FILE *fp) {
 
 /* A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a
  * comma, a quote or a line break. */
+static size_t put_plain(const char *s, FILE *fp);
 static void put_csv_str(const char *s, FILE *fp) {
   if (!strpbrk(s, ",\"\r\n")) {
-    fputs(s, fp);
+    put_plain(s, fp);
     return;
   }
   fputc('"', fp);
   for (const char *p = s; *p; p++) {
     if (*p == '"') fputc('"', fp);
-    fputc(*p, fp);
+    if (*p == '\r' || *p == '\n' || !((unsigned char)*p < 0x20 || *p == 0x7f)) fputc(*p, fp);
+    else fprintf(fp, "\\x%02x", (unsigned char)*p);
   }
   fputc('"', fp);
+}
+
+/* A control byte of a string (a file name as the user gave it) as \xNN in
+ * text and CSV: no escape sequence reaches the terminal (JSON escapes
+ * them itself).  Returns the length written, or with fp NULL the length
+ * it would be. */
+static size_t put_plain(const char *s, FILE *fp) {
+  size_t len = 0;
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    if (*p < 0x20 || *p == 0x7f) {
+      if (fp) fprintf(fp, "\\x%02x", *p);
+      len += 4;
+    } else {
+      if (fp) fputc(*p, fp);
+      len++;
+    }
+  }
+  return len;
 }
 
 /* A field's value; width > 0 right-aligns text in that many columns, with
@@ -178,10 +198,10 @@ static void put_value(const field *f, out_format fmt, int width, FILE *fp) {
     value_str(f, fmt, buf, sizeof buf);
   }
   /* "%*s" by hand: a flow curve writes thousands of values */
-  int pad = width - (int)strlen(s);
+  int pad = width - (int)put_plain(s, NULL);
   if (width > 0 && pad < 1) pad = 1;
   for (; pad > 0; pad--) fputc(' ', fp);
-  fputs(s, fp);
+  put_plain(s, fp);
 }
 
 /* "key": value, for JSON objects */
