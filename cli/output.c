@@ -151,24 +151,30 @@ static void put_json_str(const char *s, FILE *fp) {
 
 /* A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a
  * comma, a quote or a line break. */
-static size_t put_plain(const char *s, FILE *fp);
+/* CSV keeps a string's bytes exactly (it is data: a reader gets the file
+ * name back), quoted where it holds a separator, a quote or any control
+ * byte. */
+static int has_control(const char *s) {
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+    if (*p < 0x20 || *p == 0x7f) return 1;
+  return 0;
+}
 static void put_csv_str(const char *s, FILE *fp) {
-  if (!strpbrk(s, ",\"\r\n")) {
-    put_plain(s, fp);
+  if (!strpbrk(s, ",\"") && !has_control(s)) {
+    fputs(s, fp);
     return;
   }
   fputc('"', fp);
   for (const char *p = s; *p; p++) {
     if (*p == '"') fputc('"', fp);
-    if (*p == '\r' || *p == '\n' || !((unsigned char)*p < 0x20 || *p == 0x7f)) fputc(*p, fp);
-    else fprintf(fp, "\\x%02x", (unsigned char)*p);
+    fputc(*p, fp);
   }
   fputc('"', fp);
 }
 
 /* A control byte of a string (a file name as the user gave it) as \xNN in
- * text and CSV: no escape sequence reaches the terminal (JSON escapes
- * them itself).  Returns the length written, or with fp NULL the length
+ * text, the format for a terminal: no escape sequence reaches it (JSON
+ * escapes them itself, CSV keeps them exact inside quotes).  Returns the length written, or with fp NULL the length
  * it would be. */
 static size_t put_plain(const char *s, FILE *fp) {
   size_t len = 0;

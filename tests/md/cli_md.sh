@@ -71,8 +71,9 @@ expect_fail 2 "time = 3 with --sample = 1 (the default)" md --cells 3 --time 3
 expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
 # a --discard that leaves too little is named as a cause
 expect_fail 2 "and --discard = 8.5: too short" md --cells 2 --time 10 --discard 8.5
-# a file name's control bytes reach no terminal: text and CSV write \xNN
-for f in text csv; do
+# a file name's control bytes reach no terminal: text writes \xNN (CSV
+# and JSON keep the name exact: tests/cli.sh round-trips it)
+for f in text; do
   "$S" --format $f md $small --snapshot "$tmp/s$(printf '\033')[31m.xyz" >"$tmp/esc.out" 2>/dev/null
   ! grep -q "$(printf '\033')" "$tmp/esc.out" && grep -q 's\\x1b\[31m\.xyz' "$tmp/esc.out" && ok ||
     bad "md --format $f echoed a raw escape from --snapshot's name"
