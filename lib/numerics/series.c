@@ -47,9 +47,9 @@ static int check_series(const double *x, size_t n, size_t least,
     if (!isfinite(x[i]) || fabs(x[i]) > SQW_SERIES_X_MAX)
       return sqwi_fail_range(
           err, sqwi_fail_param(err, SQW_EINVAL, "x", (long long)(i), (double)(x[i]),
-                              isfinite(x[i]) ? "x[%zu] = %g is out of range: need |x| <= %g "
+                              isfinite(x[i]) ? "x[%zu] = %.17g is out of range: need |x| <= %g "
                                                "(rescale the series)"
-                                             : "x[%zu] = %g is not finite: need finite "
+                                             : "x[%zu] = %.17g is not finite: need finite "
                                                "samples, |x| <= %g",
                               i, x[i], SQW_SERIES_X_MAX),
           -SQW_SERIES_X_MAX, SQWI_CLOSED, SQW_SERIES_X_MAX, SQWI_CLOSED);
