@@ -44,17 +44,19 @@ static int check_map(cli_ctx *cx) {
 /* One grid point: the critical point, or a row that says there is none. */
 static void map_point(row *r, const sqw_params *p, sqw_tables *t) {
   sqw_model *m = NULL;
-  sqw_critical c;
+  sqw_critical c = {0};
   int st = t ? sqw_model_new_with_tables(p, t, &m, NULL) : sqw_model_new(p, &m, NULL);
   if (st == SQW_OK) st = sqw_critical_find(m, &c, NULL);
   sqw_model_free(m);
   row_num(r, "lambda", p->lambda);
   row_num(r, "e", p->e);
   row_str(r, "status", st == SQW_OK ? "ok" : st == SQW_ENOSOL ? "no-solution" : "no-convergence");
-  row_num(r, "T_c", st == SQW_OK ? c.T_c : NAN);
-  row_num(r, "gammadot_c", st == SQW_OK ? c.gammadot_c : NAN);
-  row_num(r, "eta_c", st == SQW_OK ? c.eta_c : NAN);
-  row_num(r, "T_lb", st == SQW_OK ? c.T_lb : NAN);
+  static const char *const keys[] = {"T_c", "gammadot_c", "eta_c", "T_lb"};
+  const double v[] = {c.T_c, c.gammadot_c, c.eta_c, c.T_lb};
+  for (int k = 0; k < 4; k++) { /* no critical point: the values do not exist */
+    if (st == SQW_OK) row_num(r, keys[k], v[k]);
+    else row_null(r, keys[k]);
+  }
 }
 
 static int cmd_map(cli_ctx *cx, doc *d) {

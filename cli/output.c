@@ -107,13 +107,15 @@ void row_null(row *r, const char *key) { (void)cell(r, key, F_NULL); }
 static void value_str(const field *f, out_format fmt, char *buf, size_t n) {
   switch (f->type) {
   case F_NUM:
-    if (!isfinite(f->num))
-      snprintf(buf, n, "%s", fmt == FMT_JSON ? "null" : "nan");
-    else /* the bytes of %.12g / %.17g, several times faster (fmt.h) */
+    if (isfinite(f->num)) { /* the bytes of %.12g / %.17g, several times faster (fmt.h) */
       sqw_fmt_g(buf, f->num, fmt == FMT_TEXT ? 12 : 17);
-    break;
+      break;
+    }
+    /* a number that is not finite does not exist: printed as null, the
+     * same in every format (docs/cli.md: never nan) */
+    /* fall through */
+  default: snprintf(buf, n, "%s", fmt == FMT_TEXT ? "-" : fmt == FMT_CSV ? "" : "null"); break;
   case F_BOOL: snprintf(buf, n, "%s", f->flag ? "true" : "false"); break;
-  default: snprintf(buf, n, "%s", fmt == FMT_TEXT ? "-" : fmt == FMT_CSV ? "" : "null");
   }
 }
 

@@ -16,7 +16,20 @@ for l in 1.2 2; do
     got=$(awk -F, -v l="$l" -v e="$e" '$1 == l + 0 && $2 == e + 0 && $3 == "ok" {print $4 "," $5 "," $6 "," $7}' "$tmp/map")
     [ -n "$want" ] && [ "$got" = "$want" ] && ok || bad "map e=$e lambda=$l: '$got' want critical's '$want'"
   done
-  [ "$(awk -F, -v l="$l" '$1 == l + 0 && $2 == 1 {print $3 "," $4}' "$tmp/map")" = "no-solution,nan" ] && ok || bad "map e=1 lambda=$l: no solution"
+  # no critical point: every value is empty, never nan (docs/cli.md)
+  [ "$(awk -F, -v l="$l" '$1 == l + 0 && $2 == 1 {print $3 "," $4 "," $5 "," $6 "," $7 "/" NF}' "$tmp/map")" = "no-solution,,,,/7" ] && ok || bad "map e=1 lambda=$l: no solution: $(grep "^$l,1," "$tmp/map")"
+done
+# the same in text (-) and JSON (null), beside a point that has one
+"$S" --format text map --e-list 1,0.99 --lambda-list 1.5 | awk 'NR == 3 {ok = $3 == "no-solution" && $4 == "-" && $5 == "-" && $6 == "-" && $7 == "-" && NF == 7} END {exit !ok}' \
+  && ok || bad "map text, no solution: $("$S" --format text map --e-list 1,0.99 --lambda-list 1.5)"
+"$S" --format json map --e-list 1 --lambda-list 1.5 | grep -q '^{"points": \[{"lambda": 1.5, "e": 1, "status": "no-solution", "T_c": null, "gammadot_c": null, "eta_c": null, "T_lb": null}\]}$' \
+  && ok || bad "map JSON, no solution: $("$S" --format json map --e-list 1 --lambda-list 1.5)"
+# no document of any command prints nan or inf, whatever the format
+for f in csv text json; do
+  for c in "map --e-list 1,0.99 --lambda-list 1.5" "flow --Tmin 0.005 --Tmax 0.03 --points 4" "critical" "--e 1 critical"; do
+    "$S" --format $f $c >"$tmp/out" 2>/dev/null
+    ! grep -qiw -e nan -e inf -e -inf "$tmp/out" && ok || bad "$f $c prints nan/inf: $(grep -iw -e nan -e inf "$tmp/out" | head -n 2)"
+  done
 done
 "$S" --format json map --e-list 0.99 --lambda-list 1.5 | grep -q '^{"points": \[{"lambda": 1.5, "e": 0.98999999999999999, "status": "ok", "T_c": 0.9101[0-9]*, "gammadot_c": 0.0228[0-9]*, "eta_c": [0-9.e-]*, "T_lb": [0-9.e-]*}\]}$' \
   && ok || bad "map JSON: $("$S" --format json map --e-list 0.99 --lambda-list 1.5)"
