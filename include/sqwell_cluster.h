@@ -150,7 +150,8 @@ typedef struct sqw_fit_m2_result {
  * t and M2: n values; every t must be finite; in the window |t - t_c|
  * <= 1e100 and 1e-100 <= M2 <= 1e100 (and |alpha1_value| <= 1e100), so
  * that the sums of squares cannot overflow (SQW_EINVAL otherwise; a fit
- * that still overflows is SQW_ERANGE: success comes with finite numbers).
+ * any of whose outputs still overflows is SQW_ERANGE, the message naming
+ * that output and *out left as it was: success comes with finite numbers).
  * Needs n_used >= p + 1 (3 or 2) points with distinct t. */
 SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
                        const sqw_fit_m2_opts *opts, sqw_fit_m2_result *out,
@@ -180,7 +181,9 @@ typedef struct sqw_fit_powerlaw_result {
  * n_used = kmax - kmin + 1 (every bin), n_skipped = 0.  Unbiased to
  * well below its error at n_1 = 300 (docs/clusters.md).  Needs counts
  * finite and >= 0, 1 <= kmin, kmin + 2 <= kmax < len, and at least 2
- * non-empty bins; SQW_ENOCONV if the counts leave no finite maximum. */
+ * non-empty bins; SQW_ENOCONV if the counts leave no finite maximum,
+ * SQW_ERANGE (naming the output) if a result overflows, e.g. a deviance
+ * past DBL_MAX: success comes with finite numbers. */
 SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
                                 size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err);
 

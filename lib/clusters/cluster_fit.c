@@ -50,14 +50,19 @@ static int fit_line(const double *x, const double *y, const double *w,
  * their squares, summed over any n, stay far from overflow. */
 #define FIT_MAX 1e100
 
-/* SQW_ERANGE (with a message) unless the fitted line is finite: success
- * comes with finite numbers only. */
-static int fit_overflows(const line *L, sqw_error *err) {
-  if (isfinite(L->a) && isfinite(L->b) && isfinite(L->caa) && isfinite(L->cab) &&
-      isfinite(L->cbb) && isfinite(L->chi2))
-    return SQW_OK;
-  return sqwi_fail(err, SQW_ERANGE, "the fit overflows: a = %g, b = %g, chi2 = %g", L->a,
-                  L->b, L->chi2);
+/* SQW_ERANGE naming the first of a fit's n outputs (names[i] = v[i]) that
+ * is not finite, SQW_OK if none: every path of every fit ends here before
+ * it writes its result, so that success comes with finite numbers only
+ * (an input near the ends of its range can still overflow a derived
+ * number, e.g. an error sqrt(s^2 / sxx) whose sxx is 1e-200). */
+static int outputs_finite(sqw_error *err, const char *fn, const char *const *names,
+                          const double *v, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i]))
+      return sqwi_fail(err, SQW_ERANGE,
+                       "%s: %s = %g overflows (inputs too close to the ends of their ranges)",
+                       fn, names[i], v[i]);
+  return SQW_OK;
 }
 
 /* Workspace of three arrays of n doubles (x, y, w), or NULL. */
@@ -116,19 +121,27 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   st = fit_line(x, y, w, m, opts->fix_alpha1, opts->alpha1_value, &L);
   free(x);
   if (st) return sqwi_fail(err, st, "t: every point of the window has the same time");
-  if (fit_overflows(&L, err)) return SQW_ERANGE;
   double s2 = L.chi2 / (double)(m - p); /* unit weights: variance from the scatter */
-  out->alpha1 = L.a;
-  out->alpha2 = -L.b;
-  out->alpha1_err = sqrt(s2 * L.caa);
-  out->alpha2_err = sqrt(s2 * L.cbb);
-  out->cov = -s2 * L.cab;
-  out->K0 = -L.b;
-  out->rms = sqrt(L.chi2 / (double)m);
+  static const char *const names[] = {"alpha1", "alpha2", "alpha1_err", "alpha2_err",
+                                      "cov", "rms"};
+  const double v[] = {L.a, -L.b, sqrt(s2 * L.caa), sqrt(s2 * L.cbb), -s2 * L.cab,
+                      sqrt(L.chi2 / (double)m)};
+  if ((st = outputs_finite(err, "sqw_fit_m2", names, v, 6))) return st;
+  out->alpha1 = v[0];
+  out->alpha2 = v[1];
+  out->alpha1_err = v[2];
+  out->alpha2_err = v[3];
+  out->cov = v[4];
+  out->K0 = v[1];
+  out->rms = v[5];
   out->n_used = m;
   for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
   return SQW_OK;
 }
+
+/* The outputs of both power-law fits, in the order of their result. */
+static const char *const powerlaw_names[] = {"beta", "beta_err", "ln_amp", "ln_amp_err",
+                                             "cov", "chi2_dof"};
 
 SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
                              size_t kmax, sqw_fit_powerlaw_result *out, sqw_error *err) {
@@ -160,13 +173,14 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   st = fit_line(x, y, w, m, 0, 0, &L);
   free(x);
   if (st) return sqwi_fail(err, st, "counts: the fit is degenerate");
-  if (fit_overflows(&L, err)) return SQW_ERANGE;
-  out->beta = -L.b;
-  out->beta_err = sqrt(L.cbb);
-  out->ln_amp = L.a;
-  out->ln_amp_err = sqrt(L.caa);
-  out->cov = -L.cab;
-  out->chi2_dof = L.chi2 / (double)(m - 2);
+  const double v[] = {-L.b, sqrt(L.cbb), L.a, sqrt(L.caa), -L.cab, L.chi2 / (double)(m - 2)};
+  if ((st = outputs_finite(err, "sqw_fit_powerlaw", powerlaw_names, v, 6))) return st;
+  out->beta = v[0];
+  out->beta_err = v[1];
+  out->ln_amp = v[2];
+  out->ln_amp_err = v[3];
+  out->cov = v[4];
+  out->chi2_dof = v[5];
   out->n_used = m;
   out->n_skipped = kmax - kmin + 1 - m;
   for (int i = 0; i < SQW_RESERVED; i++) out->reserved[i] = 0;
@@ -261,15 +275,17 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
    * (bins - 2) degrees of freedom for counts that are not small */
   double dev = 0;
   for (size_t k = kmin; k <= kmax; k++) {
-    double mu = exp(ln_amp - beta * log((double)k)), n = counts[k];
-    /* n ln(n/mu) - (n - mu) with ln(n/mu) = log1p((n - mu)/mu): no
-     * cancellation where the fit is close */
-    dev += 2 * (n > 0 ? n * log1p((n - mu) / mu) - (n - mu) : mu);
+    double ln_mu = ln_amp - beta * log((double)k), mu = exp(ln_mu), n = counts[k];
+    double q = (n - mu) / mu; /* NaN or inf where mu over- or underflows */
+    /* n ln(n/mu) - (n - mu) with ln(n/mu) = log1p(q): no cancellation
+     * where the fit is close; far from it ln n - ln mu, which neither
+     * n/mu nor an underflowing mu can turn into an infinity */
+    dev += 2 * (n > 0 ? (fabs(q) < 0.5 ? n * log1p(q) : n * (log(n) - ln_mu)) - (n - mu) : mu);
   }
   size_t bins = kmax - kmin + 1;
   double res[6] = {beta, sqrt(1 / nv), ln_amp, sqrt((m.var + m.m1 * m.m1) / nv), m.m1 / nv,
                    dev / (double)(bins - 2)};
-  if ((st = sqwi_check_finite(err, "sqw_fit_powerlaw_ml", res, 6))) return st;
+  if ((st = outputs_finite(err, "sqw_fit_powerlaw_ml", powerlaw_names, res, 6))) return st;
   out->beta = res[0];
   out->beta_err = res[1];
   out->ln_amp = res[2];

@@ -523,6 +523,118 @@ static void hostile_fits(void) {
         "K0 = 1e-300: M2 %g, t_g %g", M2, tg);
 }
 
+/* The red team's case (issue 20): alpha1 held at 1e100, two times 1e-100
+ * apart: alpha2 = 1e200 is finite but its error sqrt(s^2 / sxx) is not. */
+static void fit_error_overflow(void) {
+  sqw_error err;
+  sqw_fit_m2_result f;
+  memset(&f, 0x55, sizeof f);
+  unsigned char ff[sizeof f];
+  memset(ff, 0x55, sizeof ff);
+  const double t[2] = {0, 1e-100}, M2[2] = {3, 0.75};
+  sqw_fit_m2_opts o = {.t_c = 0, .t_lo = -1, .t_hi = 1, .fix_alpha1 = 1, .alpha1_value = 1e100};
+  int st = sqw_fit_m2(t, M2, 2, &o, &f, &err);
+  CHECK(cluster_status_is(st, SQW_ERANGE, &err, "alpha2_err") && strstr(err.message, "overflows"),
+        "alpha2_err overflow: status %d, %s (alpha2 %g, alpha2_err %g)", st, err.message, f.alpha2,
+        f.alpha2_err);
+  CHECK(memcmp(&f, ff, sizeof f) == 0, "an overflowing fit wrote its output");
+}
+
+/* 10^u, u uniform in [lo, hi], with a random sign if sign. */
+static double log_uniform(gsl_rng *r, double lo, double hi, int sign) {
+  double v = pow(10, lo + (hi - lo) * gsl_rng_uniform(r));
+  return sign && gsl_rng_uniform(r) < 0.5 ? -v : v;
+}
+
+/* Random inputs inside the documented ranges of the three fits (seeded):
+ * every call is SQW_OK with finite outputs, or a refusal (SQW_ERANGE for
+ * an overflow, SQW_EINVAL only for the documented degenerate windows,
+ * SQW_ENOCONV for a likelihood without a maximum) that leaves its output
+ * as it was and says so in err.  Both outcomes must occur, so that the
+ * test reaches the overflow paths. */
+static void fit_fuzz(void) {
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 20);
+  sqw_error err;
+  int n_ok = 0, n_range = 0, bad = 0;
+  unsigned char ff[sizeof(sqw_fit_m2_result)];
+  memset(ff, 0x55, sizeof ff);
+  for (int c = 0; c < 4000; c++) {
+    double t[8], M2[8];
+    size_t n = 2 + gsl_rng_uniform_int(r, 7);
+    sqw_fit_m2_opts o = {0};
+    o.t_c = gsl_rng_uniform(r) < 0.5 ? 0 : log_uniform(r, -100, 99, 1);
+    o.t_lo = -INFINITY, o.t_hi = INFINITY;
+    o.fix_alpha1 = gsl_rng_uniform(r) < 0.5;
+    o.alpha1_value = gsl_rng_uniform(r) < 0.1 ? 0 : log_uniform(r, -100, 100, 1);
+    double scale = log_uniform(r, -100, 99, 0); /* the times' spread, often tiny */
+    for (size_t i = 0; i < n; i++) {
+      /* |t - t_c| <= 2 scale < 1e100; now and then a repeated time */
+      double x = i > 0 && gsl_rng_uniform(r) < 0.1 ? t[i - 1] - o.t_c : scale * (2 * gsl_rng_uniform(r) - 1);
+      t[i] = o.t_c + x;
+      M2[i] = log_uniform(r, -100, 100, 0);
+    }
+    size_t p = o.fix_alpha1 ? 1 : 2, distinct = 0;
+    for (size_t i = 0; i < n; i++) {
+      size_t j = 0;
+      while (j < i && t[j] - o.t_c != t[i] - o.t_c) j++;
+      distinct += j == i;
+    }
+    sqw_fit_m2_result f;
+    memset(&f, 0x55, sizeof f);
+    int st = sqw_fit_m2(t, M2, n, &o, &f, &err);
+    if (st == SQW_OK) {
+      n_ok++;
+      if (!(all_finite_d(&f.alpha1, 7) && f.n_used == n && f.K0 == f.alpha2 &&
+            (o.fix_alpha1 ? f.alpha1 == o.alpha1_value && f.alpha1_err == 0 : 1))) {
+        if (bad++ < 5)
+          fprintf(stderr, "fit_fuzz m2 case %d: OK with alpha1 %g alpha2 %g errs %g %g cov %g rms %g\n",
+                  c, f.alpha1, f.alpha2, f.alpha1_err, f.alpha2_err, f.cov, f.rms);
+      }
+    } else {
+      n_range += st == SQW_ERANGE;
+      /* EINVAL: too few points, or (for 2 and more) every x the same */
+      int einval_ok = st == SQW_EINVAL && (n < p + 1 || distinct < 2);
+      if (!((st == SQW_ERANGE || einval_ok) && err.status == st && memcmp(&f, ff, sizeof f) == 0)) {
+        if (bad++ < 5) fprintf(stderr, "fit_fuzz m2 case %d: status %d: %s\n", c, st, err.message);
+      }
+    }
+  }
+  CHECK(bad == 0 && n_ok > 1000 && n_range > 100, "sqw_fit_m2 fuzz: %d bad, %d OK, %d ERANGE", bad,
+        n_ok, n_range);
+  /* the power laws: counts 0 or in [1e-100, 1e100] (least squares), any
+   * finite count >= 0 (maximum likelihood) */
+  int ok_ls = 0, ok_ml = 0;
+  bad = 0;
+  for (int c = 0; c < 3000; c++) {
+    double counts[12];
+    size_t len = 5 + gsl_rng_uniform_int(r, 8), kmin = 1 + gsl_rng_uniform_int(r, 2);
+    size_t kmax = kmin + 2 + gsl_rng_uniform_int(r, len - kmin - 2);
+    int ml = c % 2;
+    counts[0] = 0;
+    for (size_t k = 1; k < len; k++)
+      counts[k] = gsl_rng_uniform(r) < 0.2 ? 0 : ml ? log_uniform(r, -320, 308, 0) : log_uniform(r, -100, 100, 0);
+    sqw_fit_powerlaw_result f;
+    memset(&f, 0x55, sizeof f);
+    unsigned char pf[sizeof f];
+    memset(pf, 0x55, sizeof pf);
+    int st = ml ? sqw_fit_powerlaw_ml(counts, len, kmin, kmax, &f, &err)
+                : sqw_fit_powerlaw(counts, len, kmin, kmax, &f, &err);
+    if (st == SQW_OK) {
+      ok_ls += !ml, ok_ml += ml;
+      if (!all_finite_d(&f.beta, 6) && bad++ < 5)
+        fprintf(stderr, "fit_fuzz powerlaw%s case %d: OK with beta %g err %g ln_amp %g err %g\n",
+                ml ? "_ml" : "", c, f.beta, f.beta_err, f.ln_amp, f.ln_amp_err);
+    } else if (!((st == SQW_ERANGE || st == SQW_EINVAL || st == SQW_ENOCONV) && err.status == st &&
+                 memcmp(&f, pf, sizeof f) == 0) && bad++ < 5)
+      fprintf(stderr, "fit_fuzz powerlaw%s case %d: status %d: %s\n", ml ? "_ml" : "", c, st,
+              err.message);
+  }
+  CHECK(bad == 0 && ok_ls > 500 && ok_ml > 500, "power-law fuzz: %d bad, %d + %d OK", bad, ok_ls,
+        ok_ml);
+  gsl_rng_free(r);
+}
+
 /* Thread safety: four threads on their own configurations at once give
  * what one thread gives (run under check-tsan's build by hand:
  * build/tsan/tests/test_sqwell cluster). */
@@ -591,4 +703,6 @@ void suite_cluster(void) {
   cost_hostile();
   tiny_cutoff();
   hostile_fits();
+  fit_error_overflow();
+  fit_fuzz();
 }
