@@ -326,8 +326,13 @@ SQW_API const char *sqw_md_field_name(int field);
 
 /* Clusters of the simulation's state now (sqw_cluster_find): box, Lees-Edwards
  * shift and boundary from md, bonds shorter than cutoff (cutoff <= 0: p's
- * lambda, the paper's criterion).  p must be the parameters md was made
- * from.  hist (n + 1 entries) may be NULL. */
+ * lambda, the paper's criterion; a NaN or infinite cutoff is SQW_EINVAL
+ * naming cutoff).  p must be the parameters md was made from: it is
+ * compared with sqw_md_params_get's, field by field (a NAN T0 matches the
+ * resolved one), and a p that differs is SQW_EINVAL naming the first
+ * field that does ("lambda = 1.2 contradicts the simulation's lambda =
+ * 1.5"), so that a caller's mix-up is an error, not other clusters.
+ * hist (n + 1 entries) may be NULL. */
 struct sqw_cluster_stats; /* include/sqwell_cluster.h */
 SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double cutoff,
                             size_t *hist, struct sqw_cluster_stats *cs, sqw_error *err);
@@ -335,9 +340,10 @@ SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double
 /* The sampling step: advances md to t_end, reads the window since the
  * last reset, resets it, and (clusters != 0) takes the clusters of the
  * state at t_end (lambda criterion; their sizes into hist if not NULL).
- * p must be the parameters md was made from.  Errors of sqw_md_advance
- * pass through; SQW_EINVAL for t_end not after the clock.  *out is
- * written on success only. */
+ * p must be the parameters md was made from (checked as in
+ * sqw_md_cluster_find, before the clock moves: SQW_EINVAL naming the first
+ * field that differs).  Errors of sqw_md_advance pass through; SQW_EINVAL
+ * for t_end not after the clock.  *out is written on success only. */
 SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
                                int clusters, size_t *hist, sqw_md_sample *out,
                                sqw_error *err);

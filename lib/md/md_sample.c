@@ -57,12 +57,50 @@ SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field) {
   }
 }
 
+/* SQW_OK if p is the parameters c that a simulation runs with (a NAN T0
+ * matches any: the default, resolved there), else SQW_EINVAL naming the
+ * first field that differs, "X = a contradicts WHOSE X = b". */
+static int params_match(const sqw_md_params *p, const sqw_md_params *c, const char *whose,
+                        sqw_error *err) {
+#define DIFF(name, a, b, fmt)                                                              \
+  if ((a) != (b))                                                                          \
+    return sqwi_fail_param(err, SQW_EINVAL, name, -1, (double)(a),                          \
+                          name " = " fmt " contradicts %s " name " = " fmt, a, whose, b);
+  DIFF("cells", p->cells, c->cells, "%d")
+  DIFF("phi", p->phi, c->phi, "%.17g")
+  DIFF("e", p->e, c->e, "%.17g")
+  DIFF("lambda", p->lambda, c->lambda, "%.17g")
+  DIFF("eps", p->eps, c->eps, "%.17g")
+  DIFF("gammadot", p->gammadot, c->gammadot, "%.17g")
+  if (!isnan(p->T0)) DIFF("T0", p->T0, c->T0, "%.17g")
+  DIFF("boundary", (int)p->boundary, (int)c->boundary, "%d")
+  DIFF("wall", (int)p->wall, (int)c->wall, "%d")
+  DIFF("seed", (unsigned long long)p->seed, (unsigned long long)c->seed, "%llu")
+  DIFF("cell_width", p->cell_width, c->cell_width, "%.17g")
+  DIFF("collapse_hits", p->collapse_hits, c->collapse_hits, "%.17g")
+  DIFF("collapse_time", p->collapse_time, c->collapse_time, "%.17g")
+#undef DIFF
+  return sqwi_check_reserved(err, "p", p->reserved);
+}
+
+/* p against the parameters md was made from (the sampling calls take p
+ * so that a caller's mistake shows, not to override md's own). */
+static int check_md_params(const sqw_md *md, const sqw_md_params *p, sqw_error *err) {
+  sqw_md_params c;
+  int st = sqw_md_params_get(md, &c, err);
+  return st ? st : params_match(p, &c, "the simulation's", err);
+}
+
 SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double cutoff,
                             size_t *hist, sqw_cluster_stats *cs, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "p", p)) ||
-      (st = sqwi_check_ptr(err, "cs", cs)))
+      (st = sqwi_check_ptr(err, "cs", cs)) || (st = check_md_params(md, p, err)))
     return st;
+  if (!isfinite(cutoff)) /* not the default: only cutoff <= 0 is */
+    return sqwi_fail_param(err, SQW_EINVAL, "cutoff", -1, cutoff,
+                           "cutoff = %g is out of range: need a finite cutoff (<= 0: lambda)",
+                           cutoff);
   sqw_md_info f;
   if ((st = sqw_md_info_get(md, &f, err))) return st;
   double *pos = malloc(3 * f.n * sizeof *pos);
@@ -99,7 +137,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
                                size_t *hist, sqw_md_sample *out, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "p", p)) ||
-      (st = sqwi_check_ptr(err, "out", out)))
+      (st = sqwi_check_ptr(err, "out", out)) || (st = check_md_params(md, p, err)))
     return st;
   sqw_md_info f;
   if ((st = sqw_md_info_get(md, &f, err))) return st;
@@ -379,24 +417,12 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
   if ((st = sqw_md_params_get(md, &c, err)) ||
       (st = sqw_md_checkpoint_series_get(md, &r, &cs, &ns, err)) || (st = sqw_md_info_get(md, &f, err)))
     return st;
+  if ((st = params_match(p, &c, "the checkpoint's", err))) return st;
 #define DIFF(name, a, b, fmt)                                                              \
   if ((a) != (b))                                                                          \
     return sqwi_fail_param(err, SQW_EINVAL, name, -1, (double)(a),                          \
                           name " = " fmt " contradicts the checkpoint's " name " = " fmt,  \
                           a, b);
-  DIFF("cells", p->cells, c.cells, "%d")
-  DIFF("phi", p->phi, c.phi, "%.17g")
-  DIFF("e", p->e, c.e, "%.17g")
-  DIFF("lambda", p->lambda, c.lambda, "%.17g")
-  DIFF("eps", p->eps, c.eps, "%.17g")
-  DIFF("gammadot", p->gammadot, c.gammadot, "%.17g")
-  if (!isnan(p->T0)) DIFF("T0", p->T0, c.T0, "%.17g")
-  DIFF("boundary", (int)p->boundary, (int)c.boundary, "%d")
-  DIFF("wall", (int)p->wall, (int)c.wall, "%d")
-  DIFF("seed", (unsigned long long)p->seed, (unsigned long long)c.seed, "%llu")
-  DIFF("cell_width", p->cell_width, c.cell_width, "%.17g")
-  DIFF("collapse_hits", p->collapse_hits, c.collapse_hits, "%.17g")
-  DIFF("collapse_time", p->collapse_time, c.collapse_time, "%.17g")
   if (!(r.time > 0))
     return sqwi_fail(err, SQW_EINVAL, "the checkpoint carries no run (written without one): "
                     "continue it with sqw_md_sample_next");

@@ -408,6 +408,80 @@ static void follows_T(void) {
   CHECK(fo < p68 - band, "eta's own estimate covers %.3f: the case has no teeth", fo);
 }
 
+/* The sampling calls take p, "the parameters md was made from": a p that
+ * differs in any field is refused naming that field, before anything runs
+ * (the red team's case: another lambda gave other clusters with SQW_OK);
+ * a NaN or infinite cutoff is refused, only cutoff <= 0 means lambda. */
+static void params_checked(void) {
+  sqw_md_params p;
+  small_params(&p, SQW_MD_LEES_EDWARDS);
+  sqw_md *md = NULL;
+  CHECK_OK(sqw_md_new(&p, &md, NULL));
+  if (!md) return;
+  CHECK_OK(sqw_md_advance(md, 2, UINT64_MAX, NULL));
+  sqw_error err;
+  sqw_cluster_stats cs, ref;
+  /* the default cutoff is lambda: against the clusters of the state by hand */
+  sqw_md_info f;
+  CHECK_OK(sqw_md_info_get(md, &f, NULL));
+  double pos[3 * 108];
+  CHECK_OK(sqw_md_state_get(md, pos, NULL, NULL));
+  sqw_cluster_box box = {{f.L, f.L, f.L}, f.shift, 1};
+  CHECK_OK(sqw_cluster_find(pos, f.n, &box, p.lambda, NULL, NULL, &ref, NULL));
+  for (int k = 0; k < 2; k++) {
+    CHECK_OK(sqw_md_cluster_find(md, &p, k ? -1 : 0, NULL, &cs, NULL));
+    CHECK(cs.n_clusters == ref.n_clusters && cs.M2 == ref.M2, "cutoff %d: %zu clusters, want %zu",
+          k ? -1 : 0, cs.n_clusters, ref.n_clusters);
+  }
+  const double bad_cut[3] = {NAN, INFINITY, -INFINITY};
+  for (int k = 0; k < 3; k++) {
+    int st = sqw_md_cluster_find(md, &p, bad_cut[k], NULL, &cs, &err);
+    CHECK(st == SQW_EINVAL && !strcmp(err.param, "cutoff") && strstr(err.message, "cutoff"),
+          "cutoff %g: status %d, %s", bad_cut[k], st, err.message);
+  }
+  /* each field changed alone; the clock and *out stay as they were */
+  static const char *const names[] = {"cells", "phi", "e", "lambda", "eps", "gammadot", "T0",
+                                      "boundary", "wall", "seed", "cell_width", "collapse_hits",
+                                      "collapse_time"};
+  for (int k = 0; k < 13; k++) {
+    sqw_md_params q = p;
+    switch (k) {
+      case 0: q.cells = 4; break;
+      case 1: q.phi = 0.06; break;
+      case 2: q.e = 0.9; break;
+      case 3: q.lambda = 1.2; break;
+      case 4: q.eps = 0; break;
+      case 5: q.gammadot = 0.3; break;
+      case 6: q.T0 = 2; break;
+      case 7: q.boundary = SQW_MD_WALLS; break;
+      case 8: q.wall = SQW_MD_WALL_PRINTED; break;
+      case 9: q.seed = 8; break;
+      case 10: q.cell_width = 2; break;
+      case 11: q.collapse_hits = 5; break;
+      default: q.collapse_time = 2;
+    }
+    int st = sqw_md_cluster_find(md, &q, 0, NULL, &cs, &err);
+    CHECK(st == SQW_EINVAL && !strcmp(err.param, names[k]) && strstr(err.message, "the simulation's"),
+          "cluster_find with another %s: status %d, %s", names[k], st, err.message);
+    sqw_md_sample s, s0;
+    memset(&s, 0x55, sizeof s);
+    s0 = s;
+    st = sqw_md_sample_next(md, &q, 3, 1, NULL, &s, &err);
+    CHECK(st == SQW_EINVAL && !strcmp(err.param, names[k]) && memcmp(&s, &s0, sizeof s) == 0,
+          "sample_next with another %s: status %d, %s", names[k], st, err.message);
+  }
+  CHECK_OK(sqw_md_info_get(md, &f, NULL));
+  CHECK(f.t == 2, "a refused sample moved the clock to %g", f.t);
+  /* T0 NAN: the default, resolved in md; it matches */
+  sqw_md_params q = p;
+  q.T0 = NAN;
+  CHECK_OK(sqw_md_cluster_find(md, &q, 0, NULL, &cs, NULL));
+  q.reserved[0] = 1;
+  CHECK(sqw_md_cluster_find(md, &q, 0, NULL, &cs, &err) == SQW_EINVAL && strstr(err.message, "reserved"),
+        "reserved: %s", err.message);
+  sqw_md_free(md);
+}
+
 void suite_md_sample(void) {
   record_vs_window(SQW_MD_LEES_EDWARDS);
   record_vs_window(SQW_MD_WALLS);
@@ -419,6 +493,7 @@ void suite_md_sample(void) {
   student_t();
   run_opts();
   callback_stops();
+  params_checked();
 }
 
 /* ---- suite md_ensemble ---- */
