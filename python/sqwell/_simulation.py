@@ -332,7 +332,10 @@ class Simulation(CHandle):
         quantity does not exist: the viscosities at gammadot = 0, M2 and
         n_clusters without clusters).  Ctrl-C is seen between samples,
         and within a sample between chunks once the event rate is known
-        (after the first time step of a fresh simulation)."""
+        (after the first time step of a fresh simulation).  A dt too
+        small for the clock (far from 0, t + k dt rounds to the sample
+        before it) raises InvalidArgument naming dt before anything runs;
+        a sample that lands on t_end by rounding is the last one."""
         t_end, dt = _args.real("t_end", t_end), _args.real("dt", dt)
         clusters = _flag("clusters", clusters)
         with self._lock:
@@ -344,16 +347,32 @@ class Simulation(CHandle):
                 raise InvalidArgument("dt = %r is out of range: need 0 < dt <= t_end - t" % dt)
             ratio = (t_end - t0) / dt
             nsamp = int(math.ceil(ratio - 1e-9)) if ratio < 2 ** 62 else 2 ** 62
+            # t_end - t rounds (by up to the spacing of doubles at t): a
+            # sample t + k dt that lands on t_end is the last one, not one
+            # before it (t = 2, t_end = t + 1e-6, dt = 1e-7: 10 samples, not 11)
+            if nsamp > 1 and t0 + (nsamp - 1) * dt >= t_end:
+                nsamp -= 1
             if nsamp > a.constants["SQW_MD_MAX_SAMPLES"]:
                 raise InvalidArgument("dt = %r is out of range: (t_end - t) / dt = %d samples, "
                                       "need at most SQW_MD_MAX_SAMPLES = %d"
                                       % (dt, nsamp, a.constants["SQW_MD_MAX_SAMPLES"]))
+            # the sample times as the loop below makes them: each must be
+            # after the one before (far from 0, t + dt can round to t)
+            times = t0 + np.arange(1, nsamp, dtype=np.float64) * dt
+            times = np.append(times, t_end)
+            steps = np.diff(times, prepend=t0)
+            if not np.all(steps > 0):
+                k = int(np.argmin(steps > 0))
+                raise InvalidArgument(
+                    "dt = %r is out of range: at t = %r the sample times t + k dt do not "
+                    "advance (sample %d ends at %r, no later than the one before: doubles "
+                    "there are %r apart); need dt well above that spacing"
+                    % (dt, t0, k + 1, float(times[k]), math.ulp(t_end)))
             cbuf = np.zeros(nsamp, a.types.dtype("sqw_md_sample"))
             rows = a.ffi.from_buffer("sqw_md_sample[]", cbuf, require_writable=True)
             self.reset_window()
-            for k in range(1, nsamp + 1):
-                t = t_end if k == nsamp else t0 + k * dt
-                self._sample_into(t, clusters, rows + (k - 1))
+            for k in range(nsamp):
+                self._sample_into(float(times[k]), clusters, rows + k)
         return _md.samples_array(cbuf)
 
     def __repr__(self):

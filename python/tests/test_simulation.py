@@ -166,6 +166,25 @@ def test_bad_calls_raise():
         s.info
 
 
+def test_series_refuses_sample_times_that_do_not_advance():
+    # issue 20 (G1): at t = 1e7, t + 1e-12 == t; the C layer then refused
+    # a t_end the user never typed.  The same at t = 2 with dt below the
+    # spacing of doubles there (4.4e-16): refused up front, naming dt
+    with sqwell.Simulation(cells=3) as s:
+        s.run(2)
+        t = s.info.t
+        assert t == 2.0 and math.ulp(t) > 1e-17
+        with pytest.raises(sqwell.InvalidArgument, match=r"^dt = 1e-17 is out of range: at t = 2\.0 "
+                           r"the sample times t \+ k dt do not advance"):
+            s.series(t + 1e-13, 1e-17)
+        assert s.info.t == t  # nothing ran
+        # (t + 1e-6 - t) / 1e-7 = 10.0000000014: t + 10 dt is t_end itself,
+        # the 10th and last sample, not an 11th after it
+        r = s.series(t + 1e-6, 1e-7)
+        assert list(r["t"]) == [t + k * 1e-7 for k in range(1, 10)] + [t + 1e-6]
+        assert s.info.t == t + 1e-6
+
+
 def test_two_threads_do_not_interfere():
     def run(seed):
         with sqwell.Simulation(cells=3, seed=seed) as s:
