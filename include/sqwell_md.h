@@ -111,8 +111,10 @@ typedef struct sqw_md_params {
   sqw_md_wall wall;   /* default SQW_MD_WALL_BOUNCE_BACK                   */
   uint64_t seed;      /* seed of xoshiro256** (via splitmix64), default 1  */
   double cell_width;  /* minimum cell width in units of the interaction
-                         range (lambda, or 1 for hard spheres), >= 1;
-                         default 1 (measured fastest, docs/md.md)          */
+                         range (lambda, or 1 for hard spheres), >= 1
+                         and <= L / (4 range), SQW_EINVAL naming it
+                         otherwise (4 cells per side); default 1
+                         (measured fastest, docs/md.md)                    */
   double collapse_hits; /* inelastic-collapse guard (only at e < 1: an
                            elastic gas cannot collapse): more core hits
                            than this by one particle within collapse_time

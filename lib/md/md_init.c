@@ -122,7 +122,16 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
                     p->phi, p->boundary == SQW_MD_WALLS ? " between walls" : "",
                     phimax);
   }
-  double range = p->eps > 0 ? p->lambda : 1;
+  double range = p->eps > 0 ? p->lambda : 1, cw_max = L / (4 * range);
+  /* the box holds 4 cells of the least width: only cell_width is too big */
+  if (!(L >= 4 * range * p->cell_width) && cw_max >= 1)
+    return sqwi_fail_range(
+        err, sqwi_fail_param(err, SQW_EINVAL, "cell_width", -1, p->cell_width,
+                             "cell_width = %.17g is out of range: the box (L = %.6g, cells = "
+                             "%d) holds 4 cells of width cell_width x %.6g (the interaction "
+                             "range) only for 1 <= cell_width <= %.6g", p->cell_width, L,
+                             p->cells, range, cw_max),
+        1, SQWI_CLOSED, cw_max, SQWI_CLOSED);
   if (!(L >= 4 * range * p->cell_width))
     return sqwi_fail_param(err, SQW_EINVAL, "cells", -1, (double)(p->cells),
                     "cells = %d: the box (L = %.6g) is narrower than 4 cells of "

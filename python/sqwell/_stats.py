@@ -2,6 +2,7 @@
 """Statistics of a correlated time series (sqwell.h, docs/statistics.md):
 each function is one C call on a float64 copy of the series."""
 
+import math
 import re
 
 from . import _api as a
@@ -31,12 +32,22 @@ def _ptr(arr):
     return a.ffi.from_buffer("double[]", arr)
 
 
-def _raise(st, err):
-    if st:
-        msg = a.message(st, err)
-        if msg.startswith("n = "):  # C's n is the length of the x the user gave
-            msg = re.sub(r"\bn\b", "len(x)", msg)
-        raise from_status(st, msg)
+def _raise(st, err, discard=None):
+    """Raises the failure of a C call; discard: the user's discard (an
+    int), whose C message is rebuilt from err's fields (param, lo, hi),
+    since it names C's n and SQW_SERIES_DETECT, which Python spells
+    len(x) and None."""
+    if not st:
+        return
+    msg = a.message(st, err)
+    param = a.ffi.string(err.param).decode("utf-8", "replace")
+    if (param == "discard" and discard is not None and math.isfinite(err.lo)
+            and math.isfinite(err.hi)):
+        msg = ("discard = %d is out of range: need %d <= discard <= len(x) - 2 = %d "
+               "(or None: detected)" % (discard, err.lo, err.hi))
+    elif msg.startswith("n = "):  # C's n is the length of the x the user gave
+        msg = re.sub(r"\bn\b", "len(x)", msg)
+    raise from_status(st, msg)
 
 
 def series_stats(x, discard=None):
@@ -51,7 +62,8 @@ def series_stats(x, discard=None):
          else _args.c_size("discard", discard, reserved="SQW_SERIES_DETECT (detect)"))
     out = a.ffi.new("sqw_series_stats *")
     err = a.ffi.new("sqw_error *")
-    _raise(a.lib.sqw_series_stats_eval(_ptr(arr), arr.size, d, out, err), err)
+    _raise(a.lib.sqw_series_stats_eval(_ptr(arr), arr.size, d, out, err), err,
+           None if discard is None else d)
     return a.types.convert(out[0], a.ffi.typeof("sqw_series_stats"))
 
 

@@ -369,6 +369,31 @@ def test_a_nan_discard_is_refused_not_read_as_detect():
         sqwell.md_run(time=50, sample=1, discard=float("nan"), cells=1)
 
 
+@pytest.mark.parametrize("discard", [4, np.uint8(4), 7])
+def test_a_discard_too_large_is_told_in_python_spelling(discard):
+    # issue 20 (H5): the C message offers "(or SQW_SERIES_DETECT)" and
+    # names C's n; Python spells them None and len(x)
+    with pytest.raises(sqwell.InvalidArgument) as ex:
+        sqwell.series_stats([1.0, 2.0, 3.0, 4.0, 5.0], discard=discard)
+    msg = str(ex.value)
+    assert msg == ("discard = %d is out of range: need 0 <= discard <= len(x) - 2 = 3 "
+                   "(or None: detected)" % int(discard)), msg
+    assert "SQW_" not in msg
+    # the bound is the one the call takes: len(x) - 2 = 3 works
+    assert sqwell.series_stats([1.0, 2.0, 3.0, 4.0, 5.0], discard=3).mean == 4.5
+
+
+@pytest.mark.parametrize("kw", [dict(cell_width=1e300, cells=2), dict(cell_width=2.0, cells=2)])
+def test_a_box_too_narrow_for_its_cell_width_names_cell_width(kw):
+    # issue 20 (H4): cells = 2 holds 4 cells of width 1.5 (L = 11.88 at
+    # phi = 0.01), so cell_width is what is wrong, not cells
+    with pytest.raises(sqwell.InvalidArgument, match=r"^cell_width = .* 1 <= cell_width <= 1\.979"):
+        sqwell.Simulation(T0=1.0, **kw)
+    sqwell.Simulation(T0=1.0, cells=2, cell_width=1.97).close()
+    with pytest.raises(sqwell.InvalidArgument, match=r"^cells = 1: .*use more cells"):
+        sqwell.Simulation(T0=1.0, cells=1)
+
+
 def test_discard_2_64_minus_1_is_not_detect():
     x = np.sin(np.arange(400.0))
     with pytest.raises(sqwell.InvalidArgument, match="discard = 18446744073709551615.*None"):

@@ -290,6 +290,26 @@ static void errors(void) {
   q = p, q.phi = 0.7;
   CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "phi"),
         "phi 0.7: %s", err.message);
+  /* a box too narrow for 4 cells: cell_width is named when the least width
+   * (cell_width = 1) fits, cells when even that does not (issue 20 H4).
+   * cells = 2 at phi = 0.01: L = (32 pi / 6 / 0.01)^(1/3) = 11.877, the
+   * widest cell_width L / (4 lambda) = 1.9795 */
+  double L2 = cbrt(32 * M_PI / 6 / 0.01), cw_max = L2 / (4 * 1.5);
+  q = p, q.cells = 2, q.phi = 0.01, q.lambda = 1.5, q.eps = 1;
+  const double cws[3] = {1e300, cw_max * (1 + 1e-9), 2};
+  for (int k = 0; k < 3; k++) {
+    q.cell_width = cws[k];
+    CHECK(sqw_md_params_check(&q, &err) == SQW_EINVAL && !strcmp(err.param, "cell_width") &&
+              err.value == cws[k] && err.lo == 1 && fabs(err.hi / cw_max - 1) < 1e-12 &&
+              strstr(err.message, "cell_width = ") == err.message,
+          "cell_width %g, cells 2: param %s, hi %.17g (want %.17g): %s", cws[k], err.param, err.hi,
+          cw_max, err.message);
+  }
+  q.cell_width = cw_max * (1 - 1e-9);
+  CHECK(sqw_md_params_check(&q, &err) == SQW_OK, "cell_width just below %g: %s", cw_max, err.message);
+  q.cells = 1, q.cell_width = 1; /* L = 5.94 < 4 x 1.5 */
+  CHECK(sqw_md_params_check(&q, &err) == SQW_EINVAL && !strcmp(err.param, "cells"),
+        "cells 1: param %s: %s", err.param, err.message);
   q = p, q.gammadot = -1;
   CHECK(sqw_md_new(&q, &md, &err) == SQW_EINVAL && strstr(err.message, "gammadot"),
         "gammadot < 0: %s", err.message);
