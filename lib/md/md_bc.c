@@ -18,6 +18,22 @@ void md_bc_init(sqw_md *md) {
   }
 }
 
+int md_bc_params_check(const sqw_md_params *p, double *amin, sqw_error *err) {
+  switch (p->boundary) {
+  case SQW_MD_PERIODIC:
+    if (p->gammadot != 0)
+      return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
+                             "gammadot = %.17g with periodic boundaries: need gammadot = 0 "
+                             "(shear needs lees-edwards or walls)", p->gammadot);
+    *amin = M_SQRT2;
+    return SQW_OK;
+  case SQW_MD_LEES_EDWARDS: *amin = M_SQRT2; return SQW_OK;
+  case SQW_MD_WALLS: *amin = 2; return SQW_OK;
+  }
+  return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary),
+                         "boundary = %d is not a boundary kind", (int)p->boundary);
+}
+
 /* The wall at y = +L/2 moves at +U, the one at -L/2 at -U.  Bounce-back
  * (the default) reverses the velocity in the wall's frame, v_x -> 2 (+-U) -
  * v_x; the paper's printed rule adds +-U to v_x; v_y -> -v_y either way.

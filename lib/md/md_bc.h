@@ -21,6 +21,11 @@
 /* The boundary's derived state at creation: md->le, md->walls (the kind's
  * flags, kept for the checkpoint's layout), le_speed and wall_speed. */
 void md_bc_init(sqw_md *md);
+/* What the boundary asks of the parameters before a simulation exists:
+ * periodic boxes take no shear; the FCC start's lattice constant a must
+ * exceed amin (sqrt 2 d, or 2 d between walls, whose outer layers sit a/4
+ * from them).  SQW_EINVAL naming gammadot, or sets *amin. */
+int md_bc_params_check(const sqw_md_params *p, double *amin, sqw_error *err);
 /* Executes i's wall hit at the clock and predicts it again. */
 int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
 

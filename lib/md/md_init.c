@@ -107,14 +107,11 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
                     (int)p->boundary);
   if (p->wall != SQW_MD_WALL_BOUNCE_BACK && p->wall != SQW_MD_WALL_PRINTED)
     return sqwi_fail_param(err, SQW_EINVAL, "wall", -1, (double)((int)p->wall), "wall = %d is not a wall rule", (int)p->wall);
-  if (p->boundary == SQW_MD_PERIODIC && p->gammadot != 0)
-    return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, (double)(p->gammadot),
-                    "gammadot = %.17g with periodic boundaries: need gammadot = 0 "
-                    "(shear needs lees-edwards or walls)", p->gammadot);
   /* the FCC start: nearest neighbours a/sqrt(2) apart must not overlap,
-   * and with walls the outer layers (a/4 from the wall) must fit */
+   * and what the boundary needs of it (md_bc.c) */
+  double amin;
+  if ((st = md_bc_params_check(p, &amin, err))) return st;
   double L = box_side(p), a = L / p->cells;
-  double amin = p->boundary == SQW_MD_WALLS ? 2 : M_SQRT2;
   if (!(a > amin * (1 + 1e-9))) {
     double phimax = 4 * (M_PI / 6) / (amin * amin * amin);
     return sqwi_fail_param(err, SQW_EINVAL, "phi", -1, (double)(p->phi),
