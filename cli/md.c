@@ -662,8 +662,24 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
       row_bool(r, "converged", q->converged);
     }
   }
-  /* warnings: one run whose error found no plateau; an ensemble whose
-   * seeds scatter beyond their own errors */
+  /* warnings: a detected discard at its cap (half the run: T still
+   * drifting at the middle, so the start's bias may remain and no error
+   * bar covers it); one run whose error found no plateau; an ensemble
+   * whose seeds scatter beyond their own errors */
+  if (isnan(run->o.discard)) {
+    size_t capped = 0;
+    for (size_t i = 0; i < m; i++) {
+      const sqw_md_summary *s = &res[i].summary;
+      size_t used = s->f[SQW_MD_F_T].n + s->discard; /* the samples summarised */
+      capped += s->discard > 0 && 2 * s->discard + 1 >= used;
+    }
+    char who[64] = "the";
+    if (m > 1) snprintf(who, sizeof who, "in %zu of %zu seeds the", capped, m);
+    if (capped)
+      cli_err(cx, "sqwell md: warning: %s detected discard is half the run (T still drifting "
+              "at its middle): the start's bias may remain, in no error bar; run longer than "
+              "%.3g t0\n", who, 2 * run->o.time);
+  }
   for (int f = 0; f < SQW_MD_NFIELDS; f++) {
     if (!is_warned(f) || !isfinite(mean[f])) continue;
     if (!ens && !s0->f[f].converged) {

@@ -69,6 +69,14 @@ EOF2
 # a default (never NaN means with exit 0)
 expect_fail 2 "time = 3 with --sample = 1 (the default)" md --cells 3 --time 3
 expect_fail 2 "sample = 1 (the default) is out of range" md --cells 3 --time 0.5
+# a detected discard at its cap (half the run: a start still relaxing) is
+# warned about; an equilibrium start is not
+"$S" --format json md --cells 3 --time 20 --sample 1 --gammadot 0.5 --T0 5000 >"$tmp/cap.json" 2>"$tmp/cap.err"
+grep -q '"discard_used": 10,' "$tmp/cap.json" && grep -q "detected discard is half the run" "$tmp/cap.err" && ok ||
+  bad "a capped discard without its warning: $(grep -o '"discard_used": [^,]*' "$tmp/cap.json") $(cat "$tmp/cap.err")"
+"$S" --e 1 --format json md --cells 3 --time 20 --sample 1 --gammadot 0 --boundary periodic --eps 0 --T0 1 \
+  >"$tmp/cap.json" 2>"$tmp/cap.err"
+! grep -q "half the run" "$tmp/cap.err" && ok || bad "a discard below the cap warned about"
 # a --discard that leaves too little is named as a cause
 expect_fail 2 "and --discard = 8.5: too short" md --cells 2 --time 10 --discard 8.5
 # a file name's control bytes reach no terminal: text writes \xNN (CSV
