@@ -40,7 +40,7 @@ int cli_stopped(void);
 /* "SIGTERM" etc. for messages. */
 const char *cli_stop_name(int sig);
 /* A temporary name for path in its folder, short whatever the length of
- * path's own name (a name near NAME_MAX takes no suffix): "DIR/.sqw-PID-TAG.tmp"
+ * path's own name (a name near NAME_MAX takes no suffix): "DIR/.sqw-PID-H-TAG.tmp"
  * (malloc'd, NULL when out of memory).  Names of this form are the tool's
  * own: refused as outputs of a sweep's tasks. */
 char *cli_tmp_name(const char *path, const char *tag);

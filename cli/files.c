@@ -58,11 +58,17 @@ int cli_is_document(const cli_ctx *cx, const char *path) {
 
 char *cli_tmp_name(const char *path, const char *tag) {
   const char *slash = strrchr(path, '/');
-  size_t dn = slash ? (size_t)(slash - path) + 1 : 0, n = dn + strlen(tag) + 48;
+  size_t dn = slash ? (size_t)(slash - path) + 1 : 0, n = dn + strlen(tag) + 64;
   char *t = malloc(n);
   if (!t) return NULL;
   memcpy(t, path, dn);
-  snprintf(t + dn, n - dn, ".sqw-%ld-%s.tmp", (long)getpid(), tag);
+  /* the target's own hash (FNV-1a 64) beside the pid: a sweep's tasks are
+   * threads of one process writing into one folder (a snapshot's frames
+   * side by side), and two targets must not share a temporary */
+  unsigned long long h = 0xcbf29ce484222325ULL;
+  for (const unsigned char *p = (const unsigned char *)path; *p; p++)
+    h = (h ^ *p) * 0x100000001b3ULL;
+  snprintf(t + dn, n - dn, ".sqw-%ld-%016llx-%s.tmp", (long)getpid(), h, tag);
   return t;
 }
 

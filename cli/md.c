@@ -347,7 +347,7 @@ typedef struct out_file {
   int direct;              /* direct: a device or pipe, written in place  */
 } out_file;
 
-/* Opens a temporary sibling of path (cli_tmp_name: "DIR/.sqw-PID-TAG.tmp",
+/* Opens a temporary sibling of path (cli_tmp_name: "DIR/.sqw-PID-H-TAG.tmp",
  * short whatever path's length) for writing; a path that exists and is not
  * a regular file (/dev/null, a pipe) is written in place, never replaced. */
 static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char *what,

@@ -830,7 +830,7 @@ static int ref_cmp(const void *a, const void *b) {
  * link, "./x" and "x"), a task output that is the plan, the result, its
  * journal, or not a regular file. */
 /* 1 if name is a file the sweep itself writes beside the outputs: a
- * temporary ".sqw-PID-TAG.tmp" (cli_tmp_name), or a checkpoint
+ * temporary ".sqw-PID-H-TAG.tmp" (cli_tmp_name), or a checkpoint
  * "OUTPUT.task-N.ck" (an output so named was deleted or renamed over by
  * the sweep). */
 static int sweep_own_name(const sweep *s, const char *name) {

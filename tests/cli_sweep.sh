@@ -200,6 +200,12 @@ sed -n 2p l.saved | cut -d' ' -f1 >sum
 "$S" sweep --plan l1.plan --output l.json >/dev/null 2>lerr; rc=$?
 [ "$rc" -eq 0 ] && grep -q "checksum" lerr && ! grep -q 12345 l.json && ok || bad "a row with a borrowed checksum: exit $rc: $(cat lerr)"
 
+# tasks on threads of one process writing snapshots and frames into one
+# folder at once: every temporary its own (they shared .sqw-PID-TAG.tmp)
+printf 'task = md --cells 3 --time 12 --sample 1 --snapshot par1.xyz --snapshot-every 1 --ck par1.csv\ntask = md --cells 3 --time 12 --sample 1 --seed 2 --snapshot par2.xyz --snapshot-every 1 --ck par2.csv\n' >par.plan
+"$S" sweep --plan par.plan --jobs 2 --output par.json 2>parerr; rc=$?
+[ "$rc" -eq 0 ] && [ "$(grep -c '"status": "ok"' par.json)" -eq 2 ] && [ -s par1.xyz.000012 ] && [ -s par2.xyz.000012 ] &&
+  ! ls .sqw-* >/dev/null 2>&1 && ok || bad "parallel snapshots in one folder: exit $rc: $(grep -o '"message": "[^"]*"' par.json | sort -u)"
 # two tasks writing one file under two names, or through md's own outputs
 printf 'task ./same2.csv = bagnold --gammadot 1\ntask same2.csv = bagnold --gammadot 2\n' >a1
 expect_fail 2 "written by two tasks" sweep --plan a1
@@ -281,7 +287,7 @@ printf 'task t1 = md --cells 2 --time 5 --checkpoint ckp.plan\n' >ckp.plan
 cp ckp.plan ckp.orig
 expect_fail 2 "output 'ckp.plan' is the plan" sweep --plan ckp.plan --output ckp.json
 cmp -s ckp.plan ckp.orig && ok || bad "a refused --checkpoint changed the plan"
-# outputs named like the sweep's own files (a temporary .sqw-PID-TAG.tmp,
+# outputs named like the sweep's own files (a temporary .sqw-PID-H-TAG.tmp,
 # a checkpoint OUTPUT.task-N.ck) were deleted after "ok" rows
 printf 'task .sqw-1-task-1.tmp = --format json md --cells 2 --time 5\ntask t1 = --format csv md --cells 2 --time 5 --seed 2\n' >own1.plan
 expect_fail 2 "output '.sqw-1-task-1.tmp' is a name the sweep writes itself" sweep --plan own1.plan --output own1.json
