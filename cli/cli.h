@@ -101,6 +101,14 @@ void cli_err(const cli_ctx *cx, const char *fmt, ...) __attribute__((format(prin
 char *cli_file_id(const char *path);
 /* 1 if paths a and b name one file (or memory ran out), else 0. */
 int cli_same_file(const char *a, const char *b);
+/* The file id (cli_file_id) of the snapshot a frame name "F.NNNNNN"
+ * (--snapshot-every: a dot and at least 6 digits) belongs to, F's; NULL
+ * if name is no frame name (or memory ran out: *oom set). */
+char *cli_frame_head_id(const char *name, int *oom);
+/* 1 if a frame "snapshot.NNNNNN" of snapshot (up to frames of them) is
+ * the file the document goes to: the folder's entries of that form are
+ * compared with it (bounded by the folder, not the run). */
+int cli_frame_is_document(const cli_ctx *cx, const char *snapshot);
 /* 1 if path is the file the document goes to (cx->out, else stdout) and
  * that is a regular file, a pipe or a socket: renamed over, the document
  * would be lost, written in place, mixed into it (a terminal or /dev/null

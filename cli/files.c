@@ -2,6 +2,7 @@
 /* files.c - the identity of a file the tool writes, so that two outputs
  * that are one file under different names ("./x" and "x", a symbolic or a
  * hard link, "d/../x") are refused before anything is written. */
+#include <dirent.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,6 +46,46 @@ int cli_same_file(const char *a, const char *b) {
   free(x);
   free(y);
   return same;
+}
+
+char *cli_frame_head_id(const char *name, int *oom) {
+  size_t n = strlen(name), d = 0;
+  *oom = 0;
+  while (d < n && name[n - 1 - d] >= '0' && name[n - 1 - d] <= '9') d++;
+  if (d < 6 || d >= n || name[n - 1 - d] != '.') return NULL;
+  char *head = malloc(n - d);
+  if (!head) return *oom = 1, NULL;
+  memcpy(head, name, n - d - 1);
+  head[n - d - 1] = 0;
+  char *id = cli_file_id(head);
+  free(head);
+  if (!id) *oom = 1;
+  return id;
+}
+
+int cli_frame_is_document(const cli_ctx *cx, const char *snapshot) {
+  const char *sl = strrchr(snapshot, '/'), *base = sl ? sl + 1 : snapshot;
+  size_t dn = sl ? (size_t)(sl - snapshot) + 1 : 0, bn = strlen(base);
+  char *dir = malloc(dn + 2);
+  if (!dir) return 1;
+  memcpy(dir, snapshot, dn);
+  strcpy(dir + dn, dn ? "" : "./");
+  DIR *dp = opendir(dir);
+  int hit = 0;
+  for (struct dirent *e; dp && !hit && (e = readdir(dp));) {
+    size_t n = strlen(e->d_name), d = 0;
+    if (n <= bn + 1 || strncmp(e->d_name, base, bn) != 0 || e->d_name[bn] != '.') continue;
+    while (bn + 1 + d < n && e->d_name[bn + 1 + d] >= '0' && e->d_name[bn + 1 + d] <= '9') d++;
+    if (d < 6 || bn + 1 + d != n) continue;
+    char *path = malloc(strlen(dir) + n + 1);
+    if (!path) { hit = 1; break; }
+    sprintf(path, "%s%s", dir, e->d_name);
+    hit = cli_is_document(cx, path);
+    free(path);
+  }
+  if (dp) closedir(dp);
+  free(dir);
+  return hit;
 }
 
 int cli_is_document(const cli_ctx *cx, const char *path) {

@@ -97,16 +97,10 @@ static void opt_quote(const cli_ctx *cx, int i, char *buf, size_t n) {
 
 /* 1 if ck is (an alias of) a frame "snapshot.NNNNNN" of --snapshot-every. */
 static int is_frame_of(const char *ck, const char *snapshot) {
-  size_t n = strlen(ck);
-  if (n < 7 || ck[n - 7] != '.') return 0;
-  for (size_t i = n - 6; i < n; i++)
-    if (ck[i] < '0' || ck[i] > '9') return 0;
-  char *head = malloc(n - 6);
-  if (!head) return 1;
-  memcpy(head, ck, n - 7);
-  head[n - 7] = 0;
-  int same = cli_same_file(head, snapshot);
-  free(head);
+  int oom;
+  char *head = cli_frame_head_id(ck, &oom), *snap = head ? cli_file_id(snapshot) : NULL;
+  int same = oom || (head && (!snap || strcmp(head, snap) == 0));
+  free(head), free(snap);
   return same;
 }
 
@@ -263,6 +257,12 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
                   "be lost or mixed\n", what[i], quote(&q, outs[i]));
       return EXIT_USAGE;
     }
+  if (run->snapshot && run->snap_every > 0 && cli_frame_is_document(cx, run->snapshot)) {
+    quoted q;
+    cli_err(cx, "sqwell: --snapshot '%s': one of its frames (--snapshot-every) is the file the "
+                "output document goes to (stdout): it would be lost\n", quote(&q, run->snapshot));
+    return EXIT_USAGE;
+  }
   if (run->snapshot && run->ck && (cli_same_file(run->snapshot, run->ck) ||
                                    (run->snap_every > 0 && is_frame_of(run->ck, run->snapshot)))) {
     quoted q1, q2;

@@ -777,7 +777,9 @@ static int not_regular(const char *path) {
 /* The files task i writes: its whole document's, and the values of its
  * command's output options (md --snapshot, --ck); appended to *outs (n,
  * cap) as "who" strings for messages, with their identities. */
-typedef struct out_ref { char *id, *name; size_t task; } out_ref;
+/* family: the output is a --snapshot whose task has --snapshot-every, so
+ * its frames "name.NNNNNN" are outputs too */
+typedef struct out_ref { char *id, *name; size_t task; int family; } out_ref;
 static int add_out(out_ref **v, size_t *n, size_t *cap, const char *name, size_t task) {
   if (*n == *cap) {
     size_t c = *cap ? 2 * *cap : 16;
@@ -786,7 +788,7 @@ static int add_out(out_ref **v, size_t *n, size_t *cap, const char *name, size_t
     *v = nv, *cap = c;
   }
   out_ref *r = &(*v)[*n];
-  r->task = task;
+  r->task = task, r->family = 0;
   r->name = strdup(name);
   r->id = cli_file_id(name);
   (*n)++;
@@ -804,6 +806,8 @@ static int task_outputs(const plan *p, size_t i, out_ref **v, size_t *n, size_t 
                                              !strchr(argv[k - 1], '=')))
       for (int c = 0; c < ncommands; c++)
         if (strcmp(argv[k], commands[c]->name) == 0) cmd = commands[c];
+  long snap = -1; /* this task's --snapshot in v, and whether it has frames */
+  int frames = 0;
   for (int k = 1; cmd && k < argc && !bad; k++) {
     if (strncmp(argv[k], "--", 2) != 0) continue;
     const char *name = argv[k] + 2, *eq = strchr(name, '='), *val = eq ? eq + 1 : k + 1 < argc ? argv[k + 1] : NULL;
@@ -812,9 +816,14 @@ static int task_outputs(const plan *p, size_t i, out_ref **v, size_t *n, size_t 
     if (len >= sizeof nm || !val) continue;
     memcpy(nm, name, len), nm[len] = 0;
     int alias, o = opt_find(cmd->opts, cmd->nopts, nm, &alias);
-    if (o >= 0 && cmd->opts[o].output) bad = add_out(v, n, cap, val, i);
+    if (o >= 0 && strcmp(cmd->opts[o].name, "snapshot-every") == 0) frames = 1;
+    if (o >= 0 && cmd->opts[o].output) {
+      if (strcmp(cmd->opts[o].name, "snapshot") == 0) snap = (long)*n;
+      bad = add_out(v, n, cap, val, i);
+    }
     if (!eq) k++;
   }
+  if (!bad && frames && snap >= 0) (*v)[snap].family = 1;
   plan_argv_free(argv);
   return bad;
 }
@@ -885,6 +894,39 @@ static char *task_identity(const plan *p, size_t i) {
   return id;
 }
 
+/* The frames "F.NNNNNN" of a --snapshot F with --snapshot-every are files
+ * the task writes: no other output, nor the plan, the result or its
+ * journal, may be one of them. */
+static int frame_clashes(const sweep *s, const out_ref *outs, size_t no, const char *jname) {
+  int rc = EXIT_OK;
+  for (size_t f = 0; f < no && !rc; f++) {
+    if (!outs[f].family) continue;
+    const char *other[3] = {s->plan_path, s->output, jname};
+    static const char *const what[3] = {"the plan", "the result", "the result's journal"};
+    for (size_t k = 0; k < no + 3 && !rc; k++) {
+      const char *name = k < no ? outs[k].name : other[k - no];
+      if (!name || k == f) continue;
+      int oom;
+      char *head = cli_frame_head_id(name, &oom);
+      if (oom) return EXIT_NUM;
+      if (head && strcmp(head, outs[f].id) == 0) {
+        quoted q1, q2;
+        if (k < no)
+          fprintf(stderr, "sqwell: %s: task %zu: output '%s' is a frame of task %zu's --snapshot "
+                  "'%s' (--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), outs[k].task,
+                  quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
+        else
+          fprintf(stderr, "sqwell: %s: %s '%s' is a frame of task %zu's --snapshot '%s' "
+                  "(--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), what[k - no],
+                  quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
+        rc = EXIT_USAGE;
+      }
+      free(head);
+    }
+  }
+  return rc;
+}
+
 static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   pk *keys = calloc(p->ntasks, sizeof *keys);
@@ -942,6 +984,7 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
         rc = EXIT_USAGE;
       }
     }
+    if (!rc) rc = frame_clashes(s, outs, no, jname);
   }
   for (size_t i = 0; keys && i < nk; i++) free((char *)keys[i].key);
   for (size_t i = 0; i < no; i++) free(outs[i].id), free(outs[i].name);

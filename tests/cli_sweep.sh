@@ -206,6 +206,18 @@ printf 'task = md --cells 3 --time 12 --sample 1 --snapshot par1.xyz --snapshot-
 "$S" sweep --plan par.plan --jobs 2 --output par.json 2>parerr; rc=$?
 [ "$rc" -eq 0 ] && [ "$(grep -c '"status": "ok"' par.json)" -eq 2 ] && [ -s par1.xyz.000012 ] && [ -s par2.xyz.000012 ] &&
   ! ls .sqw-* >/dev/null 2>&1 && ok || bad "parallel snapshots in one folder: exit $rc: $(grep -o '"message": "[^"]*"' par.json | sort -u)"
+# the frames F.NNNNNN of --snapshot F --snapshot-every are outputs too:
+# no task file, --ck, plan, result or journal may be one of them
+printf 'task fr8.000002 = --e 0.9 bagnold --gammadot 1\ntask = md --cells 2 --time 5 --snapshot fr8 --snapshot-every 1\n' >fr1.plan
+expect_fail 2 "output 'fr8.000002' is a frame of task 1's --snapshot 'fr8'" sweep --plan fr1.plan
+printf 'task = md --cells 2 --time 5 --snapshot fr7 --snapshot-every 1\ntask = md --cells 2 --time 5 --ck fr7.000001\n' >fr2.plan
+expect_fail 2 "output 'fr7.000001' is a frame of task 0's --snapshot" sweep --plan fr2.plan
+printf 'task = md --cells 2 --time 5 --snapshot frp --snapshot-every 1\n' >frp.000002
+cp frp.000002 frp.keep
+expect_fail 2 "the plan 'frp.000002' is a frame of task 0's --snapshot" sweep --plan frp.000002
+cmp -s frp.000002 frp.keep && ok || bad "a plan that is a frame was overwritten"
+printf 'task = md --cells 2 --time 5 --snapshot fro.json --snapshot-every 1\n' >fr4.plan
+expect_fail 2 "the result 'fro.json.000003' is a frame of task 0's --snapshot" sweep --plan fr4.plan --output fro.json.000003
 # two tasks writing one file under two names, or through md's own outputs
 printf 'task ./same2.csv = bagnold --gammadot 1\ntask same2.csv = bagnold --gammadot 2\n' >a1
 expect_fail 2 "written by two tasks" sweep --plan a1

@@ -77,6 +77,11 @@ grep -q '"discard_used": 10,' "$tmp/cap.json" && grep -q "detected discard is ha
 "$S" --e 1 --format json md --cells 3 --time 20 --sample 1 --gammadot 0 --boundary periodic --eps 0 --T0 1 \
   >"$tmp/cap.json" 2>"$tmp/cap.err"
 ! grep -q "half the run" "$tmp/cap.err" && ok || bad "a discard below the cap warned about"
+# a frame of --snapshot-every that is the file stdout goes to: refused
+# before the run (the frame was renamed over the document)
+"$S" md $small --snapshot "$tmp/G" --snapshot-every 1 >"$tmp/G.000002" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && grep -q "one of its frames (--snapshot-every) is the file the output document goes to" "$tmp/err" &&
+  [ ! -e "$tmp/G" ] && ok || bad "a frame as stdout: exit $rc: $(cat "$tmp/err")"
 # a --discard that leaves too little is named as a cause
 expect_fail 2 "and --discard = 8.5: too short" md --cells 2 --time 10 --discard 8.5
 # a file name's control bytes reach no terminal: text writes \xNN (CSV
