@@ -284,6 +284,9 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
  * at N = 1372 (docs/performance.md). */
 #define MD_CLI_MAX_EVENTS 1e12 /* refused: about a week of one core      */
 #define MD_CLI_WARN_EVENTS 2e9 /* warned: about 15 minutes or more       */
+/* one sample at most: a signal is acted on between samples, and the
+ * library gives one sample 4e9 events at most (about 8 minutes here) */
+#define MD_CLI_MAX_SAMPLE_EVENTS 1e9
 static double md_events_estimate(const sqw_md_params *p, const md_run *run, double T) {
   double N = 4.0 * p->cells * p->cells * p->cells, n = 6 * p->phi / M_PI;
   double w = p->eps > 0 ? p->lambda : 1;
@@ -318,6 +321,15 @@ static int check_md(cli_ctx *cx) {
   int st = sqw_md_params_check(&p, &err);
   if (st) return report(cx, st, &err);
   double T = md_hold_T(cx, &p), ev = isfinite(T) && T > 0 ? md_events_estimate(&p, &run, T) : 0;
+  double ev1 = ev / (double)run.seeds * (run.o.sample / run.o.time); /* one sample's */
+  if (ev1 > MD_CLI_MAX_SAMPLE_EVENTS && ev <= MD_CLI_MAX_EVENTS) {
+    char qs[128];
+    opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
+    cli_err(cx, "sqwell: %s is too long a sample: about %.2g events each (N = %.0f, T ~ %.3g), at "
+            "most %.0e (a stop signal is acted on between samples): give a smaller --sample\n",
+            qs, ev1, 4.0 * p.cells * p.cells * p.cells, T, MD_CLI_MAX_SAMPLE_EVENTS);
+    return EXIT_USAGE;
+  }
   if (ev > MD_CLI_WARN_EVENTS) {
     char qt[128], why[160];
     opt_quote(cx, MD_TIME, qt, sizeof qt);
@@ -609,6 +621,17 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
       judged[f] = s0->f[f].converged && s0->f[f].n > 0;
     }
   }
+  /* a run in which nothing happened (every sample 0 events: a window far
+   * shorter than a collision time) is the start, not a steady mean: its
+   * constant series would say "converged, err 0" */
+  int still = 0;
+  for (size_t i = 0; i < m; i++) still |= res[i].summary.f[SQW_MD_F_EVENTS].mean == 0;
+  if (still) {
+    for (int f = 0; f < SQW_MD_NFIELDS; f++) judged[f] = 0;
+    cli_err(cx, "sqwell md: warning: %s no event in the run (each window far shorter than a "
+            "collision time): these are the starting state's values, with no error bar\n",
+            m > 1 ? "a seed had" : "there was");
+  }
   /* the discard as time: the first seed's for the ensemble's rows */
   double discard_t = 0;
   for (size_t i = 0; i < s0->discard; i++) discard_t += run->o.sample;
@@ -659,7 +682,7 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
       row_bool(r, "converged", 1);
     } else {
       row_num(r, "tau", q->tau * s0->dt);
-      row_bool(r, "converged", q->converged);
+      row_bool(r, "converged", q->converged && !still);
     }
   }
   /* warnings: a detected discard at its cap (half the run: T still

@@ -82,6 +82,12 @@ grep -q '"discard_used": 10,' "$tmp/cap.json" && grep -q "detected discard is ha
 "$S" md $small --snapshot "$tmp/G" --snapshot-every 1 >"$tmp/G.000002" 2>"$tmp/err"; rc=$?
 [ "$rc" -eq 2 ] && grep -q "one of its frames (--snapshot-every) is the file the output document goes to" "$tmp/err" &&
   [ ! -e "$tmp/G" ] && ok || bad "a frame as stdout: exit $rc: $(cat "$tmp/err")"
+# one sample too long to stop in (a signal waits for its end): refused
+expect_fail 2 "--sample = 1e4 is too long a sample" md --cells 20 --time 4e4 --sample 1e4
+# a run in which nothing happened is no converged steady mean
+"$S" --format json md --cells 2 --phi 0.001 --time 4e-300 --sample 1e-300 >"$tmp/still.json" 2>"$tmp/err"
+grep -q "no event in the run" "$tmp/err" && ! grep -q '"converged": true' "$tmp/still.json" &&
+  grep -q '"T_err": null' "$tmp/still.json" && ok || bad "a run without events: $(head -c 300 "$tmp/err")"
 # a --discard that leaves too little is named as a cause
 expect_fail 2 "and --discard = 8.5: too short" md --cells 2 --time 10 --discard 8.5
 # a file name's control bytes reach no terminal: text writes \xNN (CSV
