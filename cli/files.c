@@ -66,7 +66,7 @@ char *cli_frame_head_id(const char *name, int *oom) {
 int cli_frame_is_document(const cli_ctx *cx, const char *snapshot) {
   const char *sl = strrchr(snapshot, '/'), *base = sl ? sl + 1 : snapshot;
   size_t dn = sl ? (size_t)(sl - snapshot) + 1 : 0, bn = strlen(base);
-  char *dir = malloc(dn + 2);
+  char *dir = malloc(dn + 3); /* "DIR/" or "./" and its NUL */
   if (!dir) return 1;
   memcpy(dir, snapshot, dn);
   strcpy(dir + dn, dn ? "" : "./");
