@@ -532,13 +532,15 @@ static void model_estimate(void) {
       /* a posterior median over the model's time: conservative where
        * the window holds 7-20 tau (0.75 measured), never optimistic by
        * more than the band the plateau is held to */
-      CHECK(fc >= P68 - 0.06 && fc <= P68 + 0.09, "n/tau %g white %g: err_estimate covers %.3f",
-            ntaus[q], white, fc);
+      double bw = 4 * sqrt(P68 * (1 - P68) / (double)m); /* a thinned run's wider band */
+      CHECK(fc >= P68 - fmax(0.06, bw) && fc <= P68 + fmax(0.09, bw),
+            "n/tau %g white %g: err_estimate covers %.3f", ntaus[q], white, fc);
       /* its median within 30 % of the truth (Student's factor included:
        * it is a 68 % half-width, wider than the sd for few samples;
        * 0.99 ... 1.27 measured) */
-      CHECK(mr > 0.7 && mr < 1.35, "n/tau %g white %g: median err_estimate / sd = %.3f",
-            ntaus[q], white, mr);
+      /* (in a thinned run, m < 200, the median of few ratios: only its scale) */
+      CHECK(m < 200 ? mr > 0.5 && mr < 2 : mr > 0.7 && mr < 1.35,
+            "n/tau %g white %g: median err_estimate / sd = %.3f", ntaus[q], white, mr);
       CHECK(mn > 0.5 * n_true && mn < 2.5 * n_true,
             "n/tau %g white %g: median n_eff_model %.1f, true %.1f", ntaus[q], white, mn, n_true);
       /* teeth: where no plateau can be had, the lower bound under-covers */
@@ -585,7 +587,8 @@ static void detect_then_estimate(void) {
     fprintf(stderr, "  detected discard then err_estimate (n = 16 tau, start 1 sd high): mean "
             "discard %.0f, coverage %.3f of %ld\n", dsum / (double)m, fc, m);
   CHECK(bad == 0, "%ld series failed", bad);
-  CHECK(fc >= P68 - fmax(0.06, 4 * sqrt(P68 * (1 - P68) / (double)m)) && fc <= P68 + 0.09,
+  double bw = 4 * sqrt(P68 * (1 - P68) / (double)m); /* a thinned run's wider band */
+  CHECK(fc >= P68 - fmax(0.06, bw) && fc <= P68 + fmax(0.09, bw),
         "detected discard then err_estimate: coverage %.3f", fc);
   free(x);
 }
