@@ -93,10 +93,18 @@ cmp -s k.json j1.json && ok || bad "resumed output differs from the straight one
 # for each task done, none for the one under way), no temporary (a task's
 # document nor the result), no result; the same command resumes to the
 # same bytes (SIGHUP killed it by its default action before)
+# (natively a plan of longer tasks: md.plan's finish in a fraction of a
+# second, before the signal; under a runner md.plan is slow enough)
+sigplan=md.plan sigref=j1.json
+if [ -z "${SQW_RUNNER:-}" ]; then
+  printf 'command = md\ncells = 3\ntime = 300\nsample = 2\ndiscard = 100\ngammadot = 0.5, 1\nseed = 1..3\n' >sig.plan
+  "$S" sweep --plan sig.plan --output sref.json 2>/dev/null
+  sigplan=sig.plan sigref=sref.json
+fi
 for sig in TERM:143 HUP:129; do
   name=${sig%%:*} want=${sig##*:}
   rm -f t.json t.json.journal
-  "$S" sweep --plan md.plan --output t.json 2>terr &
+  "$S" sweep --plan "$sigplan" --output t.json 2>terr &
   pid=$!
   i=0
   while [ "$i" -lt 1200 ] && [ "$(cat t.json.journal 2>/dev/null | wc -l)" -lt 3 ]; do sleep 0.1; i=$((i + 1)); done
@@ -105,8 +113,8 @@ for sig in TERM:143 HUP:129; do
   [ "$rc" -eq "$want" ] && [ ! -e t.json ] && [ "$n" -ge 2 ] && ! ls -A | grep -q '\.tmp$' &&
     grep -q "stopped by SIG$name" terr && ok ||
     bad "SIG$name: exit $rc (want $want), journal $n rows, $(ls -A | grep tmp) $(cat terr)"
-  "$S" sweep --plan md.plan --output t.json 2>terr; rc=$?
-  [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" terr && cmp -s t.json j1.json && ok ||
+  "$S" sweep --plan "$sigplan" --output t.json 2>terr; rc=$?
+  [ "$rc" -eq 0 ] && grep -q "resuming: $n of 6" terr && cmp -s t.json "$sigref" && ok ||
     bad "SIG$name: resume exit $rc: $(cat terr)"
 done
 # --checkpoint-every: md tasks killed part-way continue from their
