@@ -626,7 +626,7 @@ typedef struct sqw_series_stats {
  * discard (n >= 4 to detect); every x[0..n-1] must be finite with |x| <=
  * SQW_SERIES_X_MAX (SQW_EINVAL naming x[i] otherwise, the discarded part
  * included); SQW_ENOMEM.
- * Memory O(n), time O(n log n) (with detection 41 times that at most). */
+ * Memory O(n), time O(n log n) (detection adds 41 passes over x). */
 #define SQW_SERIES_DETECT ((size_t)-1)
 SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
                                   sqw_series_stats *out, sqw_error *err);
@@ -636,7 +636,7 @@ SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
  * what is kept, sum_{i >= t0} (x_i - mean)^2 / (n - t0)^2, over the
  * candidate starts t0 = floor(k floor(n/2) / 40), k = 0..40 (never more
  * than n/2; the smallest on ties).  Needs n >= 4 and x as for
- * sqw_series_stats_eval. */
+ * sqw_series_stats_eval; memory n doubles, time 41 passes over x. */
 SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
                                sqw_error *err);
 

@@ -2,7 +2,7 @@
 /* series.c - mean and honest error of a correlated time series
  * (docs/statistics.md): Flyvbjerg-Petersen blocking with a plateau test,
  * the integrated autocorrelation time with Sokal's automatic window, and
- * and the equilibration detector MSER (White's marginal standard error). */
+ * the equilibration detector MSER (White's marginal standard error). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -348,7 +348,7 @@ SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_leve
   return SQW_OK;
 }
 
-/* MSER (White, Simulation 69, 323 (1997)): over the candidate starts t0
+/* MSER (White, Simulation 69, 323 (1997)), ws n doubles: over the candidate starts t0
  * = k (n/2) / DISCARD_GRID, the one with the smallest marginal standard
  * error sum_{i >= t0} (x_i - mean_t0)^2 / (n - t0)^2, the first on ties
  * (the least discard).  A transient inflates the spread of what is kept;
@@ -378,9 +378,9 @@ SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
   int st;
   if ((st = check_series(x, n, 4, err)) || (st = sqwi_check_ptr(err, "discard", discard)))
     return st;
-  size_t nfft;
-  double *ws = work_alloc(n, &nfft, err);
-  if (!ws) return SQW_ENOMEM;
+  /* MSER needs one centred copy, not work_alloc's FFT buffer */
+  double *ws = n <= SIZE_MAX / sizeof(double) ? malloc(n * sizeof *ws) : NULL;
+  if (!ws) return sqwi_fail(err, SQW_ENOMEM, "out of memory for a series of %zu samples", n);
   *discard = discard_of(x, n, ws);
   free(ws);
   return SQW_OK;
