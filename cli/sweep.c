@@ -896,33 +896,35 @@ static char *task_identity(const plan *p, size_t i) {
 
 /* The frames "F.NNNNNN" of a --snapshot F with --snapshot-every are files
  * the task writes: no other output, nor the plan, the result or its
- * journal, may be one of them. */
+ * journal, may be one of them.  Each name's frame head is resolved once
+ * (a file id is a stat or a realpath), then held against every family. */
 static int frame_clashes(const sweep *s, const out_ref *outs, size_t no, const char *jname) {
+  int families = 0;
+  for (size_t f = 0; f < no; f++) families |= outs[f].family;
+  if (!families) return EXIT_OK;
+  const char *other[3] = {s->plan_path, s->output, jname};
+  static const char *const what[3] = {"the plan", "the result", "the result's journal"};
   int rc = EXIT_OK;
-  for (size_t f = 0; f < no && !rc; f++) {
-    if (!outs[f].family) continue;
-    const char *other[3] = {s->plan_path, s->output, jname};
-    static const char *const what[3] = {"the plan", "the result", "the result's journal"};
-    for (size_t k = 0; k < no + 3 && !rc; k++) {
-      const char *name = k < no ? outs[k].name : other[k - no];
-      if (!name || k == f) continue;
-      int oom;
-      char *head = cli_frame_head_id(name, &oom);
-      if (oom) return EXIT_NUM;
-      if (head && strcmp(head, outs[f].id) == 0) {
-        quoted q1, q2;
-        if (k < no)
-          fprintf(stderr, "sqwell: %s: task %zu: output '%s' is a frame of task %zu's --snapshot "
-                  "'%s' (--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), outs[k].task,
-                  quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
-        else
-          fprintf(stderr, "sqwell: %s: %s '%s' is a frame of task %zu's --snapshot '%s' "
-                  "(--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), what[k - no],
-                  quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
-        rc = EXIT_USAGE;
-      }
-      free(head);
+  for (size_t k = 0; k < no + 3 && !rc; k++) {
+    const char *name = k < no ? outs[k].name : other[k - no];
+    if (!name) continue;
+    int oom;
+    char *head = cli_frame_head_id(name, &oom);
+    if (oom) return EXIT_NUM;
+    for (size_t f = 0; head && f < no && !rc; f++) {
+      if (!outs[f].family || f == k || strcmp(head, outs[f].id) != 0) continue;
+      quoted q1, q2;
+      if (k < no)
+        fprintf(stderr, "sqwell: %s: task %zu: output '%s' is a frame of task %zu's --snapshot "
+                "'%s' (--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), outs[k].task,
+                quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
+      else
+        fprintf(stderr, "sqwell: %s: %s '%s' is a frame of task %zu's --snapshot '%s' "
+                "(--snapshot-every)\n", quote(&(quoted){{0}}, s->plan_path), what[k - no],
+                quote(&q1, name), outs[f].task, quote(&q2, outs[f].name));
+      rc = EXIT_USAGE;
     }
+    free(head);
   }
   return rc;
 }
