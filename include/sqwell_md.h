@@ -164,6 +164,24 @@ SQW_API void sqw_md_free(sqw_md *md);
 SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
                            sqw_error *err);
 
+/* A progress hook: called by every call that advances md (sqw_md_advance,
+ * sqw_md_sample_next, sqw_md_run_from on it) after each
+ * SQW_MD_PROGRESS_EVENTS executed events of that call, between two events
+ * (the state is consistent: the clock is the last event's time).  A
+ * nonzero return stops the advance there with that status (use an
+ * sqw_status) and the message "stopped by the progress hook at t = ..."; md
+ * stays usable (advancing it again goes on from its clock, the events those
+ * of one uninterrupted call).  It must not change md; reading it
+ * (sqw_md_info_get, ...) is allowed.  It is what makes a long call
+ * interruptible: a Ctrl-C handler's flag, a deadline, another thread's
+ * request. */
+typedef int (*sqw_md_progress_fn)(void *ctx, const sqw_md *md);
+#define SQW_MD_PROGRESS_EVENTS 65536
+/* Sets md's hook (fn NULL: none, as after sqw_md_new and
+ * sqw_md_checkpoint_read; a checkpoint does not carry it) and the ctx it is
+ * given.  SQW_EINVAL for a NULL md. */
+SQW_API int sqw_md_progress_set(sqw_md *md, sqw_md_progress_fn fn, void *ctx, sqw_error *err);
+
 /* Kinds of events, the indices of sqw_md_info.events. */
 typedef enum sqw_md_event_kind {
   SQW_MD_EV_CORE = 0,   /* core hit                                      */
@@ -488,7 +506,9 @@ SQW_API int sqw_md_checkpoint_series_get(const sqw_md *md, sqw_md_run_opts *o,
 SQW_API int sqw_md_params_get(const sqw_md *md, sqw_md_params *out, sqw_error *err);
 
 /* sqw_md_run with checkpoints and restart.  from = NULL: a new run from
- * p, exactly sqw_md_run's.  from = a simulation from
+ * p, exactly sqw_md_run's.  from = a simulation at t = 0 that carries no
+ * run (from sqw_md_new(p), its progress hook set, say): the same run, from
+ * it, bitwise.  from = a simulation from
  * sqw_md_checkpoint_read: the run it carried continues (from is used and
  * advanced, not freed): p must equal its parameters field by field (p's
  * T0 may be NAN: the checkpoint's rules) and o's sample, discard and

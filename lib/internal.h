@@ -7,6 +7,10 @@
 
 #include "sqwell.h"
 
+/* The theory's packing fractions: phi < SQWI_PHI_MAX (sqw_params_check;
+ * the md engine's own bound is wider, and its default T0 needs this one). */
+#define SQWI_PHI_MAX 0.5
+
 /* fastpath.c: the numbers of the collision tables of one lambda (opaque
  * here); tables.c: their shared, reference-counted owner (sqwell.h). */
 typedef struct sqwi_fast sqwi_fast;
@@ -91,6 +95,10 @@ int sqwi_fail_range(sqw_error *err, int status, double lo, int lo_closed, double
  * Pass +-INFINITY for an unbounded side. */
 int sqwi_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed);
+/* The same for the element x = name[index] of an array argument: the
+ * message says "name[index] = x", err->param is name, err->index index. */
+int sqwi_check_range_at(sqw_error *err, const char *name, long long index, double x, double lo,
+                        int lo_closed, double hi, int hi_closed);
 int sqwi_check_ptr(sqw_error *err, const char *name, const void *p);
 /* SQW_OK if the SQW_RESERVED entries r of struct `name` are all zero. */
 int sqwi_check_reserved(sqw_error *err, const char *name, const double *r);

@@ -101,7 +101,7 @@ static const md_array md_arrays[] = {
  * from md_arrays would be restored as the writer's address.  When this
  * fails, list any new owned array above (and any new field in
  * layout_fingerprint), then set the new size here. */
-_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1000,
+_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1016,
                "struct sqw_md changed: update md_arrays, layout_fingerprint and this size");
 
 static void *array_get(const sqw_md *md, const md_array *a) {
@@ -119,6 +119,8 @@ static void struct_image(const sqw_md *md, sqw_md *img) {
   for (size_t k = 0; k < MD_NARRAYS; k++) array_set(img, &md_arrays[k], NULL);
   img->ck_s = NULL;
   img->ck_n = 0;
+  img->progress = NULL;
+  img->progress_ctx = NULL;
   img->ck_has_run = 0;
   memset(&img->ck_run, 0, sizeof img->ck_run);
 }
@@ -510,6 +512,8 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   /* nothing in the struct is a pointer any more */
   for (size_t k = 0; k < MD_NARRAYS; k++) array_set(md, &md_arrays[k], NULL);
   md->ck_s = NULL;
+  md->progress = NULL;
+  md->progress_ctx = NULL;
   if (in.short_read) bad = "truncated";
   if (!bad && (bad = struct_inconsistent(md)) == NULL &&
       payload_length(md, 0) > h.length)

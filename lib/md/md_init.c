@@ -152,6 +152,17 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
     return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, p->gammadot,
                           "gammadot = %.17g: the default T0 (the Bagnold temperature) needs "
                           "gammadot > 0: give T0", p->gammadot);
+  /* the theory's ranges are narrower than md's: say so, naming md's
+   * parameter, rather than pass on a range md itself does not have */
+  if (!(p->lambda >= SQW_LAMBDA_MIN))
+    return sqwi_fail_param(err, SQW_EINVAL, "lambda", -1, p->lambda,
+                          "lambda = %.17g: the default T0 (the Bagnold temperature of the "
+                          "theory) needs lambda >= %g (SQW_LAMBDA_MIN): give T0", p->lambda,
+                          SQW_LAMBDA_MIN);
+  if (!(p->phi < SQWI_PHI_MAX))
+    return sqwi_fail_param(err, SQW_EINVAL, "phi", -1, p->phi,
+                          "phi = %.17g: the default T0 (the Bagnold temperature of the "
+                          "theory) needs phi < %g: give T0", p->phi, SQWI_PHI_MAX);
   sqw_params tp;
   sqw_params_default(&tp);
   tp.e = p->e, tp.lambda = p->lambda, tp.phi = p->phi;

@@ -188,6 +188,10 @@ struct sqw_md {
   uint64_t renumber_every; /* events between renumberings; 0: never       */
   uint64_t renumber_left;  /* events until the next one                   */
   uint64_t renumbers;      /* renumberings done                           */
+  /* the caller's progress hook (sqw_md_progress_set; not engine state,
+   * never written to a checkpoint) */
+  sqw_md_progress_fn progress;
+  void *progress_ctx;
 };
 
 /* Counts one executed event under its public kind. */

@@ -9,6 +9,7 @@
 
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
+  uint32_t until_hook = SQW_MD_PROGRESS_EVENTS;
   for (uint64_t done = 0; done < max_events; done++) {
     md_slot top;
     if ((st = md_cal_top(md, &top, err))) return st;
@@ -49,6 +50,11 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
       md_renumber(md);
       md->renumber_left = md->renumber_every;
     }
+    if (--until_hook == 0) {
+      until_hook = SQW_MD_PROGRESS_EVENTS;
+      int h = md->progress ? md->progress(md->progress_ctx, md) : 0;
+      if (h) return sqwi_fail(err, h, "stopped by the progress hook at t = %.17g", md->now);
+    }
   }
   if (isinf(t_end)) return SQW_OK;
   md_slot top;
@@ -76,4 +82,12 @@ SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
   /* the running sums drift by round-off over many events: restart them */
   md_obs_recompute_S(md);
   return st;
+}
+
+SQW_API int sqw_md_progress_set(sqw_md *md, sqw_md_progress_fn fn, void *ctx, sqw_error *err) {
+  int st;
+  if ((st = sqwi_check_ptr(err, "md", md))) return st;
+  md->progress = fn;
+  md->progress_ctx = ctx;
+  return SQW_OK;
 }

@@ -425,9 +425,19 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
     return sqwi_fail_param(err, SQW_EINVAL, name, -1, (double)(a),                          \
                           name " = " fmt " contradicts the checkpoint's " name " = " fmt,  \
                           a, b);
-  if (!(r.time > 0))
-    return sqwi_fail(err, SQW_EINVAL, "the checkpoint carries no run (written without one): "
-                    "continue it with sqw_md_sample_next");
+  if (!(r.time > 0)) {
+    /* a fresh simulation (sqw_md_new's, a hook set on it): the run starts
+     * from it, as from p */
+    uint64_t nev = 0;
+    for (int k = 0; k < SQW_MD_EV_KINDS; k++) nev += f.events[k];
+    if (f.t == 0 && nev == 0) {
+      *k0 = 0;
+      return SQW_OK;
+    }
+    return sqwi_fail(err, SQW_EINVAL, "the simulation carries no run (a checkpoint written "
+                    "without one, or advanced since sqw_md_new: t = %.17g, %llu events): "
+                    "continue it with sqw_md_sample_next", f.t, (unsigned long long)nev);
+  }
   DIFF("sample", o->sample, r.sample, "%.17g")
   DIFF("clusters", o->clusters, r.clusters, "%d")
   if (!(isnan(o->discard) && isnan(r.discard)))

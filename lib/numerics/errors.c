@@ -88,13 +88,20 @@ static void describe_range(char *buf, size_t n, const char *name, double lo,
 
 int sqwi_check_range(sqw_error *err, const char *name, double x, double lo,
                     int lo_closed, double hi, int hi_closed) {
+  return sqwi_check_range_at(err, name, -1, x, lo, lo_closed, hi, hi_closed);
+}
+
+int sqwi_check_range_at(sqw_error *err, const char *name, long long index, double x, double lo,
+                        int lo_closed, double hi, int hi_closed) {
   int ok = isfinite(x) && (lo_closed ? x >= lo : x > lo) &&
            (hi_closed ? x <= hi : x < hi);
   if (ok) return SQW_OK;
-  char range[160];
+  char range[160], what[96];
   describe_range(range, sizeof range, name, lo, lo_closed, hi, hi_closed);
-  sqwi_fail_param(err, SQW_EINVAL, name, -1, x, "%s = %.17g is out of range: %s",
-                 name, x, range);
+  if (index >= 0) snprintf(what, sizeof what, "%s[%lld]", name, index);
+  else snprintf(what, sizeof what, "%s", name);
+  sqwi_fail_param(err, SQW_EINVAL, name, index, x, "%s = %.17g is out of range: %s",
+                 what, x, range);
   if (err) {
     err->lo = lo, err->hi = hi;
     err->lo_closed = lo_closed, err->hi_closed = hi_closed;

@@ -24,7 +24,7 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err) {
   if ((st = sqwi_check_range(err, "e", p->e, 0, SQWI_OPEN, 1, SQWI_CLOSED))) return st;
   if ((st = sqwi_check_range(err, "lambda", p->lambda, SQW_LAMBDA_MIN, SQWI_CLOSED, SQW_LAMBDA_MAX, SQWI_CLOSED)))
     return st;
-  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, SQWI_CLOSED, 0.5, SQWI_OPEN))) return st;
+  if ((st = sqwi_check_range(err, "phi", p->phi, SQW_PHI_MIN, SQWI_CLOSED, SQWI_PHI_MAX, SQWI_OPEN))) return st;
   if (p->nu12 != SQW_NU12_PRINTED && p->nu12 != SQW_NU12_DERIVED)
     return sqwi_fail_param(err, SQW_EINVAL, "nu12", -1, (double)p->nu12,
                     "nu12 = %d is not a convention: need SQW_NU12_PRINTED (0) "

@@ -182,7 +182,7 @@ SQW_API int sqw_flow_curve_eval(const sqw_model *m, const double *T, size_t n,
   if ((st = sqwi_check_ptr(err, "out", out))) return st;
   if ((st = sqwi_check_ptr(err, "point_status", point_status))) return st;
   for (size_t i = 0; i < n; i++)
-    if ((st = sqwi_check_range(err, "T[i]", T[i], SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED)))
+    if ((st = sqwi_check_range_at(err, "T", (long long)i, T[i], SQW_T_MIN, SQWI_CLOSED, SQW_T_MAX, SQWI_CLOSED)))
       return st;
   /* outputs only on success: the points go to scratch first */
   sqw_steady *s = malloc(n * sizeof *s);

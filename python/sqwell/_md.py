@@ -3,9 +3,10 @@
 the run driver (sqw_md_run) and the seed ensemble (sqw_md_run per seed on
 threads, then sqw_md_ensemble_eval: the numbers of sqw_md_ensemble_run).
 
-Every number is the library's.  A run or an ensemble stops at the next
-sample when Ctrl-C arrives (or, for the ensemble, in every thread): the
-sample callback returns a failing status and KeyboardInterrupt is raised
+Every number is the library's.  A run or an ensemble stops within
+SQW_MD_PROGRESS_EVENTS events when Ctrl-C arrives (or, for the ensemble,
+in every thread): the simulation's progress hook (or, at a sample, the
+sample callback) returns a failing status and KeyboardInterrupt is raised
 once the C calls have returned."""
 
 import dataclasses
@@ -107,9 +108,57 @@ class MdRun:
         return a.types.classes["sqw_series_stats"](**{f: row[f].item() for f in row.dtype.names})
 
 
+class Progress:
+    """A progress hook (sqw_md_progress_fn, called by the C engine every
+    SQW_MD_PROGRESS_EVENTS events of a call) that stops the call once
+    should_stop() is true or Python raises in it (Ctrl-C arrives while
+    Python code runs, and the hook is Python code): the exception is kept
+    and take() raises it once the C call has returned.  One per
+    simulation, kept alive as long as the simulation can call it."""
+
+    def __init__(self, should_stop):
+        self.should_stop = should_stop
+        self.raised = None
+        self.stopped = False  # the last call ended by this hook
+        self.cb = a.ffi.callback("sqw_md_progress_fn", self._on, error=a.lib.SQW_EINVAL,
+                                 onerror=self._on_error)
+
+    def _on_error(self, exc_type, exc, tb):
+        """An exception cffi caught outside _on's try (Ctrl-C on its first
+        instruction): the call stops (the error value) and it is raised
+        afterwards."""
+        self.raised = exc
+        self.stopped = True
+
+    def _on(self, ctx, md):
+        try:
+            if self.should_stop():
+                self.stopped = True
+                return a.lib.SQW_EINVAL
+            return 0
+        except BaseException as exc:
+            self.raised = exc
+            self.stopped = True
+            return a.lib.SQW_EINVAL
+
+    def arm(self, md):
+        """Installs the hook on md (a sqw_md *)."""
+        a.lib.sqw_md_progress_set(md, self.cb, a.ffi.NULL, a.ffi.NULL)
+
+    def reset(self):
+        self.stopped = False
+
+    def take(self):
+        """Raises what the hook caught during the last call, if anything."""
+        exc, self.raised = self.raised, None
+        if exc is not None:
+            raise exc
+
+
 class _Stop:
     """Sample callbacks that store each sample and stop every run once
-    `stop` is set; one per run, kept alive until the run returns."""
+    `stop` is set (between samples, and within one by the progress hook);
+    one per run, kept alive until the run returns."""
 
     def __init__(self, nsamp, stop):
         self.buf = np.zeros(nsamp, a.types.dtype("sqw_md_sample"))
@@ -119,6 +168,10 @@ class _Stop:
         self.stopped = False  # this run ended by the stop, not by the library
         self.cb = a.ffi.callback("sqw_md_sample_fn", self._on_sample, error=a.lib.SQW_EINVAL,
                                  onerror=self._on_error)
+        self.progress = Progress(self._should_stop)
+
+    def _should_stop(self):
+        return self.stop.is_set()
 
     def _on_error(self, exc_type, exc, tb):
         """An exception cffi caught outside _on_sample's try (Ctrl-C on its
@@ -141,13 +194,34 @@ class _Stop:
             self.stop.set()
             return a.lib.SQW_EINVAL
 
+    def collect(self):
+        """After the run: what the progress hook caught counts as this
+        run's (and stops the others)."""
+        if self.progress.raised is not None and self.raised is None:
+            self.raised = self.progress.raised
+            self.progress.raised = None
+            self.stop.set()
+        if self.progress.stopped:
+            self.stopped = True
+
 
 def _run_one(p, o, stop):
-    """sqw_md_run with the stopping callback: (status, err, result, callback)."""
+    """sqw_md_run (as sqw_md_run_from on a fresh simulation, the same run
+    bitwise) with the stopping callback and progress hook: (status, err,
+    result, callback)."""
     cb = _Stop(a.lib.sqw_md_run_samples(o), stop)
     res = a.ffi.new("sqw_md_result *")
     err = a.ffi.new("sqw_error *")
-    st = a.lib.sqw_md_run(p, o, cb.cb, a.ffi.NULL, res, err)
+    md = a.ffi.new("sqw_md **")
+    st = a.lib.sqw_md_new(p, md, err)
+    if st:
+        return st, err, res, cb
+    try:
+        cb.progress.arm(md[0])
+        st = a.lib.sqw_md_run_from(md[0], p, o, a.ffi.NULL, 0.0, cb.cb, a.ffi.NULL, res, err)
+    finally:
+        a.lib.sqw_md_free(md[0])
+    cb.collect()
     return st, err, res, cb
 
 
@@ -165,8 +239,9 @@ def md_run(time=None, sample=None, discard=None, clusters=None, **params):
     `params` (the Simulation keywords), sampled every `sample` up to
     `time`, `discard` (a time; None: detected from T) left out of the
     summary, clusters (None: the default, on) at every sample.  None is
-    the library's default everywhere.  Returns MdRun.  Ctrl-C stops it at
-    the next sample (KeyboardInterrupt; nothing is returned)."""
+    the library's default everywhere.  Returns MdRun.  Ctrl-C stops it
+    within SQW_MD_PROGRESS_EVENTS events (KeyboardInterrupt; nothing is
+    returned)."""
     p = md_params(**params)
     o = run_opts(time, sample, discard, clusters)
     stop = threading.Event()
@@ -218,8 +293,8 @@ def ensemble(seeds, jobs=1, time=None, sample=None, discard=None, clusters=None,
     S+M-1 (S the `seed` keyword, the library's default if None), on
     `jobs` threads; each seed is one sqw_md_run, then sqw_md_ensemble_eval
     over them: the numbers of sqw_md_ensemble_run, bit for bit, whatever
-    jobs.  Returns Ensemble.  Ctrl-C stops every thread at its next
-    sample (KeyboardInterrupt)."""
+    jobs.  Returns Ensemble.  Ctrl-C stops every thread within
+    SQW_MD_PROGRESS_EVENTS events (KeyboardInterrupt)."""
     m = _args.integer("seeds", seeds, 2, MAX_SEEDS, "the ensemble's cap, as sqwell md --seeds")
     jobs = _args.integer("jobs", jobs, 1, 256, "threads")
     p = md_params(**params)

@@ -1,15 +1,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Simulation: the Pythonic face of sqw_md (sqwell_md.h) and sqw_cluster_find.
 
-Every number is the C library's; the loops in Python are the chunks of a
-run (CHUNK_EVENTS) and series(), one sqw_md_sample_next per sample as
-sqw_md_run and `sqwell md --sample dt` do."""
+Every number is the C library's; the one loop in Python is series(), one
+sqw_md_sample_next per sample as sqw_md_run and `sqwell md --sample dt`
+do.  Every C call that advances the simulation is interruptible: its
+progress hook (sqw_md_progress_set) is Python code that runs every
+SQW_MD_PROGRESS_EVENTS events, so Ctrl-C and close() stop the call there."""
 
 import contextlib
 import dataclasses
 import math
 import os
 import threading
+import weakref
 
 from . import _api as a
 from . import _args, _md
@@ -17,10 +20,6 @@ from ._errors import InvalidArgument, RangeError, from_status
 from ._handle import CHandle
 from ._types import np
 
-# events per C call of a run: about 0.1 s at the engine's 1 to 1.5 million
-# events a second (docs/md.md), so that Ctrl-C and close() are seen within
-# that (docs/python.md, "Interrupting a run")
-CHUNK_EVENTS = 100000
 # a run's default budget: none (a runaway is stopped by Ctrl-C)
 NO_BUDGET = 2 ** 64 - 1
 
@@ -67,12 +66,14 @@ class Simulation(CHandle):
 
     A context manager and freed by the garbage collector.  Distinct
     simulations may run in distinct threads at once (cffi releases the
-    GIL); calls on one simulation are serialised by its lock.  A run goes
-    in chunks of at most CHUNK_EVENTS events: between two, Ctrl-C raises
-    KeyboardInterrupt and leaves the simulation at that chunk's end (a
-    consistent state: info.t says where, and run_until goes on from
-    there), and a close() from another thread stops the run with
-    InvalidArgument (close() itself never waits).  copy and pickle raise
+    GIL); calls on one simulation are serialised by its lock.  Every
+    call that advances it (run, run_until, advance_events, sample,
+    series) is stopped within SQW_MD_PROGRESS_EVENTS events (about 0.05 s)
+    by Ctrl-C, which raises KeyboardInterrupt and leaves the simulation
+    at an event (a consistent state: info.t says where, and run_until
+    goes on from there along the trajectory it would have taken), and by
+    a close() from another thread, which raises InvalidArgument (close()
+    itself never waits).  copy and pickle raise
     TypeError: the engine has no copy of its state.
     """
     _what = "simulation"
@@ -94,6 +95,7 @@ class Simulation(CHandle):
         self._lock = threading.RLock()
         self._own(out[0], a.lib.sqw_md_free)
         self._p = p  # the parameters md was made from (the sampling calls need them)
+        self._arm(out[0])
         self._n = self.info.n
 
     @classmethod
@@ -115,6 +117,7 @@ class Simulation(CHandle):
         self = cls.__new__(cls)
         self._lock = threading.RLock()
         self._own(out[0], a.lib.sqw_md_free)
+        self._arm(out[0])
         p = a.ffi.new("sqw_md_params *")
         a.lib.sqw_md_params_get(out[0], p, a.ffi.NULL)
         self._p = p
@@ -133,9 +136,32 @@ class Simulation(CHandle):
             self._check(a.lib.sqw_md_checkpoint_write(md, a.ffi.NULL, a.ffi.NULL, 0, cpath, err),
                         err)
 
+    def _arm(self, md):
+        """The progress hook: it stops a call once this simulation is
+        closed (a weak reference: the hook does not keep it alive)."""
+        me = weakref.ref(self)
+
+        def closed():
+            s = me()
+            return s is None or s._closed
+        self._progress = _md.Progress(closed)
+        self._progress.arm(md)
+
     def _check(self, st, err):
         if st:
             raise from_status(st, a.message(st, err))
+
+    def _hooked(self, md, st, err):
+        """After a C call that advances md: what its progress hook caught
+        (Ctrl-C) is raised, a stop by close() is InvalidArgument, any
+        other failure its status."""
+        stopped = self._progress.stopped
+        self._progress.reset()
+        self._progress.take()
+        if st and stopped:
+            raise InvalidArgument("simulation was closed during the run, at t = %.17g"
+                                  % self._clock(md))
+        self._check(st, err)
 
     @contextlib.contextmanager
     def _call(self):
@@ -155,29 +181,17 @@ class Simulation(CHandle):
     # ---- running --------------------------------------------------------
 
     def _advance(self, t_end, max_events):
-        """sqw_md_advance(t_end, max_events) in chunks of CHUNK_EVENTS
-        (signals and close() are seen between two).  The dynamics is that
-        of one call, bit for bit; the running sums are recomputed after
-        each chunk (sqw_md_advance does), so window averages may differ
-        from one call's in the last digits."""
+        """sqw_md_advance(t_end, max_events), one C call (its progress hook
+        sees Ctrl-C and close())."""
         err = a.ffi.new("sqw_error *")
-        left = max_events
         with self._call() as md:
-            while True:
-                budget = min(CHUNK_EVENTS, left)
-                st = a.lib.sqw_md_advance(md, t_end, budget, err)
-                if st == a.lib.SQW_OK and (not math.isinf(t_end) or budget == left):
-                    return
-                if st not in (a.lib.SQW_OK, a.lib.SQW_ERANGE):
-                    self._check(st, err)
-                left -= budget  # the chunk ran its whole budget
-                if left == 0:
-                    t = self._clock(md)
-                    raise RangeError("max_events = %d ran out at t = %.17g before t_end = %.17g"
-                                     % (max_events, t, t_end), a.lib.SQW_ERANGE)
-                if self._closed:
-                    raise InvalidArgument("simulation was closed during the run, at t = %.17g"
-                                          % self._clock(md))
+            st = a.lib.sqw_md_advance(md, t_end, max_events, err)
+            if st == a.lib.SQW_ERANGE and not self._progress.stopped:
+                self._progress.reset()
+                self._progress.take()
+                raise RangeError("max_events = %d ran out at t = %.17g before t_end = %.17g"
+                                 % (max_events, self._clock(md), t_end), a.lib.SQW_ERANGE)
+            self._hooked(md, st, err)
 
     @staticmethod
     def _clock(md):
@@ -305,23 +319,12 @@ class Simulation(CHandle):
         return a.types.convert(out[0], a.ffi.typeof("sqw_md_sample"))
 
     def _sample_into(self, t_end, clusters, out):
-        """sqw_md_sample_next into out (an sqw_md_sample *), the advance
-        before it in chunks when the sample is expected to hold more than
-        CHUNK_EVENTS events (from the event rate so far)."""
-        t = self.info.t
-        rate = self._rate()
-        if rate is not None and rate * (t_end - t) > CHUNK_EVENTS and t_end > t:
-            # all but the last instant in chunks: Ctrl-C and close() are seen
-            self._advance(max(t, math.nextafter(t_end, -math.inf)), NO_BUDGET)
+        """sqw_md_sample_next into out (an sqw_md_sample *): one C call, as
+        sqw_md_run's, bitwise."""
         err = a.ffi.new("sqw_error *")
         with self._call() as md:
-            self._check(a.lib.sqw_md_sample_next(md, self._p, t_end, clusters, a.ffi.NULL,
-                                                 out, err), err)
-
-    def _rate(self):
-        """Events per unit time so far, None before any time has passed."""
-        f = self.info
-        return sum(int(x) for x in f.events) / f.t if f.t > 0 else None
+            st = a.lib.sqw_md_sample_next(md, self._p, t_end, clusters, a.ffi.NULL, out, err)
+            self._hooked(md, st, err)
 
     def series(self, t_end, dt, clusters=True):
         """Samples to the ABSOLUTE time t_end every dt, as `sqwell md
@@ -330,9 +333,8 @@ class Simulation(CHandle):
         (the last at t_end), each one sqw_md_sample_next.  Returns a numpy
         structured array with the fields of sqw_md_sample (NaN where a
         quantity does not exist: the viscosities at gammadot = 0, M2 and
-        n_clusters without clusters).  Ctrl-C is seen between samples,
-        and within a sample between chunks once the event rate is known
-        (after the first time step of a fresh simulation).  A dt too
+        n_clusters without clusters).  Ctrl-C and close() stop it within
+        SQW_MD_PROGRESS_EVENTS events, also within a sample.  A dt too
         small for the clock (far from 0, t + k dt rounds to the sample
         before it) raises InvalidArgument naming dt before anything runs;
         a sample that lands on t_end by rounding is the last one."""

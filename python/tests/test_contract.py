@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The promises a hostile user tests: no path to a freed pointer (copies,
-pickles, close() from another thread), a run that Ctrl-C stops within a
-chunk, every argument named with its range, and a fuzz of the argument
+pickles, close() from another thread), a run that Ctrl-C stops within
+SQW_MD_PROGRESS_EVENTS events, every argument named with its range, and a fuzz of the argument
 conversion that sees only InvalidArgument or TypeError."""
 
 import copy
+import dataclasses
 import decimal
 import fractions
 import math
@@ -20,7 +21,9 @@ import numpy as np
 import pytest
 
 import sqwell
-from sqwell import _simulation
+from sqwell import _api
+
+PROGRESS = _api.constants["SQW_MD_PROGRESS_EVENTS"]  # the hook's interval (65536 events)
 
 # ---- copies, pickles ------------------------------------------------------
 
@@ -53,7 +56,7 @@ def test_a_simulation_is_not_copied():
 # ---- close() from another thread -----------------------------------------
 
 
-def test_close_during_a_run_is_seen_at_the_next_chunk():
+def test_close_during_a_run_is_seen_by_the_progress_hook():
     s = sqwell.Simulation()  # N = 1372: run(200) takes seconds
     got = {}
 
@@ -74,7 +77,7 @@ def test_close_during_a_run_is_seen_at_the_next_chunk():
     assert not t.is_alive()
     assert close_took < 0.05  # close() never waits
     assert got["result"].startswith("simulation was closed during the run, at t = ")
-    assert got["end"] - t0 < 1.0, got["end"] - t0  # one chunk, about 0.1 s
+    assert got["end"] - t0 < 1.0, got["end"] - t0  # 65536 events, about 0.05 s
     assert s._h is None  # freed by the run when it let go of it
     with pytest.raises(sqwell.InvalidArgument, match="simulation is closed"):
         s.info
@@ -142,7 +145,7 @@ def _interrupted_run(send):
     try:
         # a budget far above 0.4 s of events: the test ends even if Ctrl-C
         # were ignored (RangeError then)
-        s.run(8000, max_events=40 * _simulation.CHUNK_EVENTS)
+        s.run(8000, max_events=40 * PROGRESS)
         caught = None
     except KeyboardInterrupt:
         caught = time.monotonic()
@@ -151,18 +154,18 @@ def _interrupted_run(send):
 
 
 @pytest.mark.parametrize("how", ["pthread_kill", "interrupt_main"])
-def test_ctrl_c_stops_a_run_within_a_chunk(how):
+def test_ctrl_c_stops_a_run_at_the_progress_hook(how):
     main = threading.main_thread().ident
     send = {"pthread_kill": lambda: signal.pthread_kill(main, signal.SIGINT),
             "interrupt_main": _thread.interrupt_main}[how]
     s, events0, sent, caught = _interrupted_run(send)
     assert caught is not None, "no KeyboardInterrupt"
     latency = caught - sent
-    assert latency < 0.6, latency  # one chunk is about 0.1 s
-    # the state is that of a chunk boundary: a whole number of chunks ran
+    assert latency < 0.6, latency  # 65536 events are about 0.05 s
+    # the state is that of a hook call: a whole number of its intervals ran
     f = s.info
     assert 0 < f.t < 8000
-    assert (sum(f.events) - events0) % _simulation.CHUNK_EVENTS == 0
+    assert (sum(f.events) - events0) % PROGRESS == 0
     # and consistent: the run goes on, and energy still balances
     e0 = sqwell.Simulation().energy
     t = s.run(1.0)
@@ -173,37 +176,34 @@ def test_ctrl_c_stops_a_run_within_a_chunk(how):
     assert abs(lhs - rhs) < 1e-9 * (abs(e.work) + abs(e.dissipated) + e.K)
 
 
-def test_chunks_give_the_dynamics_of_one_call():
-    # the same trajectory, bit for bit, whatever the chunk size
+def test_a_run_is_the_c_call_bitwise():
+    # run() is one sqw_md_advance: trajectory, counters and window bitwise
     a = sqwell.Simulation(cells=3, seed=8)
     b = sqwell.Simulation(cells=3, seed=8)
-    a.run(30)
-    saved = _simulation.CHUNK_EVENTS
-    _simulation.CHUNK_EVENTS = 777
-    try:
-        b.run(30)
-    finally:
-        _simulation.CHUNK_EVENTS = saved
+    a.run(150)
+    err = sqwell.ffi.new("sqw_error *")
+    assert sqwell.lib.sqw_md_advance(b._h, 150.0, 2 ** 64 - 1, err) == 0
+    assert sum(a.info.events) > 3 * PROGRESS  # the hook ran in it
     assert np.array_equal(a.positions, b.positions)
     assert np.array_equal(a.velocities, b.velocities)
     assert list(a.info.events) == list(b.info.events)
     wa, wb = a.window(), b.window()
-    assert wa.T == pytest.approx(wb.T, rel=1e-12)
+    for f in dataclasses.fields(wa):
+        assert np.array_equal(getattr(wa, f.name), getattr(wb, f.name)), f.name
 
 
-def test_budget_is_counted_across_chunks():
+def test_the_budget_counts_events():
     s = sqwell.Simulation(cells=3, seed=2)
     n0 = sum(s.info.events)
-    saved = _simulation.CHUNK_EVENTS
-    _simulation.CHUNK_EVENTS = 1000
-    try:
-        s.advance_events(2500)
-        assert sum(s.info.events) - n0 == 2500
-        with pytest.raises(sqwell.RangeError, match=r"^max_events = 3500 ran out at t = "):
-            s.run(1e6, max_events=3500)
-        assert sum(s.info.events) - n0 == 6000
-    finally:
-        _simulation.CHUNK_EVENTS = saved
+    s.advance_events(2500)
+    assert sum(s.info.events) - n0 == 2500
+    with pytest.raises(sqwell.RangeError, match=r"^max_events = 3500 ran out at t = "):
+        s.run(1e6, max_events=3500)
+    assert sum(s.info.events) - n0 == 6000
+    # a budget beyond the hook's interval: the hook does not stop it
+    with pytest.raises(sqwell.RangeError, match=r"^max_events = %d ran out" % (3 * PROGRESS + 7)):
+        s.run(1e6, max_events=3 * PROGRESS + 7)
+    assert sum(s.info.events) - n0 == 6000 + 3 * PROGRESS + 7
 
 
 # ---- argument conversion ---------------------------------------------------

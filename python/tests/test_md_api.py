@@ -146,21 +146,51 @@ def test_bad_arguments_are_named(call, name):
     assert str(ei.value).startswith(name + " "), str(ei.value)
 
 
-def test_a_long_sample_goes_in_chunks_with_the_same_trajectory(monkeypatch):
-    # once the event rate is known, a sample expected to exceed CHUNK_EVENTS
-    # is advanced in chunks (interruptible) before sqw_md_sample_next ends it
-    from sqwell import _simulation
-    monkeypatch.setattr(_simulation, "CHUNK_EVENTS", 500)
+def test_a_long_sample_is_the_c_call_bitwise():
+    # a sample of many hook intervals is one sqw_md_sample_next: bitwise
     a, b = sqwell.Simulation(cells=3, seed=6), sqwell.Simulation(cells=3, seed=6)
     a.run(1)
     b.run(1)
-    calls = []
-    real = a._advance
-    monkeypatch.setattr(a, "_advance", lambda *x: (calls.append(x), real(*x)))
-    x = a.sample(11.0)
+    x = a.sample(201.0)
     out, err = sqwell.ffi.new("sqw_md_sample *"), sqwell.ffi.new("sqw_error *")
-    assert sqwell.lib.sqw_md_sample_next(b._h, b._p, 11.0, 1, sqwell.ffi.NULL, out, err) == 0
-    assert len(calls) == 1 and x.events > 10 * 500  # chunked: many chunks of 500
-    assert np.array_equal(a.positions, b.positions) and x.events == out.events
-    # measured: T 6e-16, Pxy 8e-15 relative (the window's integral split at the chunks)
-    assert x.T == pytest.approx(out.T, rel=5e-15) and x.Pxy == pytest.approx(out.Pxy, rel=5e-14)
+    assert sqwell.lib.sqw_md_sample_next(b._h, b._p, 201.0, 1, sqwell.ffi.NULL, out, err) == 0
+    assert x.events > 3 * sqwell._api.constants["SQW_MD_PROGRESS_EVENTS"]
+    assert np.array_equal(a.positions, b.positions)
+    y = sqwell._api.types.convert(out[0], sqwell.ffi.typeof("sqw_md_sample"))
+    assert x == y
+
+
+@pytest.mark.parametrize("call", ["series", "sample", "md_run", "ensemble"])
+def test_ctrl_c_stops_one_endless_sample(call):
+    # one sample of 1e299 t0 (the library's budget, 4e9 events, would take
+    # half an hour): Ctrl-C is seen by the progress hook within it, also in
+    # the first sample of a fresh simulation (no event rate known yet)
+    main = threading.main_thread().ident
+    sent = {}
+
+    def killer():
+        time.sleep(0.4)
+        sent["t"] = time.monotonic()
+        signal.pthread_kill(main, signal.SIGINT)
+    k = threading.Thread(target=killer)
+    k.start()
+    caught = None
+    s = None
+    try:
+        if call == "series":
+            s = sqwell.Simulation(cells=4)
+            s.series(1e300, 1e299)
+        elif call == "sample":
+            s = sqwell.Simulation(cells=4)
+            s.sample(1e299)
+        elif call == "md_run":
+            sqwell.md_run(time=1e300, sample=1e299, cells=4)
+        else:
+            sqwell.ensemble(seeds=2, jobs=2, time=1e300, sample=1e299, cells=4)
+    except KeyboardInterrupt:
+        caught = time.monotonic()
+    k.join()
+    assert caught is not None and caught - sent["t"] < 0.6, (caught, sent)
+    if s is not None:  # stopped at an event, and usable
+        f = s.info
+        assert 0 < f.t < 1e299 and s.run(1.0) == f.t + 1.0

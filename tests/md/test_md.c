@@ -465,6 +465,29 @@ static void scales(void) {
     sqw_md_free(md);
     md = NULL;
   }
+  /* md accepts lambda and phi the theory does not: the default T0 (the
+   * theory's Bagnold T) is then refused naming md's parameter, and a
+   * given T0 runs */
+  const struct { double lambda, phi; const char *name, *range; } th[] = {
+      {1.00005, 0.01, "lambda", "lambda >= 1.0001"},
+      {nextafter(1, 2), 0.01, "lambda", "lambda >= 1.0001"},
+      {1.5, 0.5, "phi", "phi < 0.5"},
+      {1.2, 0.6, "phi", "phi < 0.5"},
+  };
+  for (size_t j = 0; j < sizeof th / sizeof th[0]; j++) {
+    sqw_md_params q = p;
+    q.lambda = th[j].lambda, q.phi = th[j].phi, q.cells = 4;
+    err.message[0] = 0;
+    int st = sqw_md_new(&q, &md, &err);
+    CHECK(st == SQW_EINVAL && md == NULL && strcmp(err.param, th[j].name) == 0 &&
+              strstr(err.message, th[j].range) && strstr(err.message, "give T0"),
+          "lambda %.17g phi %g, default T0: %d %s", th[j].lambda, th[j].phi, st, err.message);
+    q.T0 = 2;
+    st = sqw_md_new(&q, &md, &err);
+    CHECK(st == SQW_OK, "lambda %.17g phi %g T0 2: %s", th[j].lambda, th[j].phi, err.message);
+    sqw_md_free(md);
+    md = NULL;
+  }
 }
 
 /* An elastic gas cannot collapse: dense and hot (core hits per

@@ -247,11 +247,164 @@ static void sampled(void) {
     sqw_md_free(fresh);
     fresh = NULL;
     CHECK_OK(sqw_md_checkpoint_read(ck, &fresh, &err));
-    st = fresh ? sqw_md_run_from(fresh, &p, &o, NULL, 0, NULL, NULL, &rr, &err) : -1;
-    CHECK(st == SQW_EINVAL && strstr(err.message, "no run"), "no run: %s", err.message);
+    /* at t = 0 it starts the run: sqw_md_run's, bitwise */
+    rec again = {0};
+    st = fresh ? sqw_md_run_from(fresh, &p, &o, NULL, 0, record, &again, &rr, &err) : -1;
+    CHECK(st == SQW_OK && again.n == 40 && again.first == 0 &&
+              memcmp(again.s, full.s, 40 * sizeof *again.s) == 0 &&
+              memcmp(&rr.summary, &rf.summary, sizeof rr.summary) == 0 &&
+              memcmp(&rr.info, &rf.info, sizeof rr.info) == 0,
+          "a run from a fresh simulation's checkpoint is not sqw_md_run's: %d %s", st,
+          err.message);
+    sqw_md_free(fresh);
+  }
+  /* a simulation advanced since sqw_md_new, carrying no run, is refused */
+  fresh = NULL;
+  sqw_md_new(&p, &fresh, NULL);
+  if (fresh) {
+    CHECK_OK(sqw_md_advance(fresh, 0.5, BUDGET, &err));
+    st = sqw_md_run_from(fresh, &p, &o, NULL, 0, NULL, NULL, &rr, &err);
+    CHECK(st == SQW_EINVAL && strstr(err.message, "no run") && strstr(err.message, "t = 0.5"),
+          "an advanced simulation without a run: %d %s", st, err.message);
     sqw_md_free(fresh);
   }
   unlink(ck);
+}
+
+/* The progress hook (sqw_md_progress_set): called after every
+ * SQW_MD_PROGRESS_EVENTS events of a call, between events; a nonzero
+ * return stops the call there with that status and the simulation goes
+ * on bitwise as if it had not stopped; a hook changes nothing else. */
+typedef struct hook_ctx {
+  int calls, stop_at, status;
+  double t[64];
+} hook_ctx;
+
+static int hook(void *ctx, const sqw_md *md) {
+  hook_ctx *h = ctx;
+  sqw_md_info f;
+  sqw_md_info_get(md, &f, NULL);
+  if (h->calls < 64) h->t[h->calls] = f.t;
+  return ++h->calls == h->stop_at ? h->status : 0;
+}
+
+static uint64_t events_of(const sqw_md *md) {
+  sqw_md_info f;
+  sqw_md_info_get(md, &f, NULL);
+  uint64_t n = 0;
+  for (int k = 0; k < SQW_MD_EV_KINDS; k++) n += f.events[k];
+  return n;
+}
+
+static void progress_hook(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 4, p.phi = 0.05, p.gammadot = 0.5;
+  sqw_error err = {0};
+  CHECK(sqw_md_progress_set(NULL, hook, NULL, &err) == SQW_EINVAL && strcmp(err.param, "md") == 0,
+        "a NULL md: %s", err.message);
+  sqw_md *a = NULL, *b = NULL;
+  if (sqw_md_new(&p, &a, &err) || sqw_md_new(&p, &b, &err)) {
+    CHECK(0, "sqw_md_new: %s", err.message);
+    sqw_md_free(a);
+    return;
+  }
+  /* every SQW_MD_PROGRESS_EVENTS events of each call, counted by the
+   * events' own counters; the trajectory is the one without a hook */
+  hook_ctx h = {0};
+  CHECK_OK(sqw_md_progress_set(a, hook, &h, &err));
+  uint64_t calls_want = 0;
+  for (int k = 1; k <= 3; k++) {
+    uint64_t e0 = events_of(a);
+    CHECK_OK(sqw_md_advance(a, 15.0 * k, BUDGET, &err));
+    calls_want += (events_of(a) - e0) / SQW_MD_PROGRESS_EVENTS;
+    CHECK_OK(sqw_md_advance(b, 15.0 * k, BUDGET, &err));
+  }
+  snap sa, sb;
+  take(a, &sa), take(b, &sb);
+  CHECK(calls_want >= 3 && (uint64_t)h.calls == calls_want, "hook calls %d, events say %llu",
+        h.calls, (unsigned long long)calls_want);
+  CHECK(same(&sa, &sb), "a hook changed the run");
+  for (int k = 1; k < h.calls && k < 64; k++)
+    CHECK(h.t[k] > h.t[k - 1] && h.t[k] < 45, "hook call %d at t = %g after %g", k, h.t[k],
+          h.t[k - 1]);
+  free(sa.x), free(sb.x);
+  /* a stop: the hook's status, the clock at an event before t_end, and
+   * going on gives the uninterrupted trajectory */
+  h = (hook_ctx){0};
+  h.stop_at = 2, h.status = SQW_ERANGE;
+  uint64_t e0 = events_of(a);
+  int st = sqw_md_advance(a, 90, BUDGET, &err);
+  sqw_md_info f;
+  sqw_md_info_get(a, &f, NULL);
+  CHECK(st == SQW_ERANGE && strstr(err.message, "progress hook") && h.calls == 2 &&
+            f.t == h.t[1] && f.t > 45 && f.t < 90 &&
+            events_of(a) - e0 == 2 * (uint64_t)SQW_MD_PROGRESS_EVENTS,
+        "a stopping hook: status %d, t = %g, %llu events: %s", st, f.t,
+        (unsigned long long)(events_of(a) - e0), err.message);
+  CHECK_OK(sqw_md_progress_set(a, NULL, NULL, &err));
+  CHECK_OK(sqw_md_advance(a, 90, BUDGET, &err));
+  CHECK_OK(sqw_md_advance(b, 90, BUDGET, &err));
+  sqw_md_info fa, fb;
+  sqw_md_info_get(a, &fa, NULL);
+  sqw_md_info_get(b, &fb, NULL);
+  double *xa = malloc(12 * fa.n * sizeof *xa);
+  if (xa) {
+    sqw_md_state_get(a, xa, xa + 3 * fa.n, NULL);
+    sqw_md_state_get(b, xa + 6 * fa.n, xa + 9 * fa.n, NULL);
+    CHECK(memcmp(xa, xa + 6 * fa.n, 6 * fa.n * sizeof *xa) == 0 &&
+              memcmp(fa.events, fb.events, sizeof fa.events) == 0,
+          "after a stop the run is not the uninterrupted one");
+    free(xa);
+  }
+  /* a checkpoint does not carry the hook */
+  char ck[128];
+  path_in(ck, sizeof ck, "hook.ck");
+  h = (hook_ctx){0};
+  CHECK_OK(sqw_md_progress_set(a, hook, &h, &err));
+  CHECK_OK(sqw_md_checkpoint_write(a, NULL, NULL, 0, ck, &err));
+  sqw_md *r = NULL;
+  CHECK_OK(sqw_md_checkpoint_read(ck, &r, &err));
+  if (r) {
+    CHECK_OK(sqw_md_advance(r, 120, BUDGET, &err));
+    CHECK(h.calls == 0 && events_of(r) - events_of(a) > SQW_MD_PROGRESS_EVENTS,
+          "a restored simulation called the writer's hook %d times", h.calls);
+    sqw_md_free(r);
+  }
+  unlink(ck);
+  sqw_md_free(a), sqw_md_free(b);
+  /* a run from a fresh simulation with a hook: sqw_md_run's, bitwise; a
+   * hook that stops it: its status, *out untouched */
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 60, o.sample = 30, o.discard = 0; /* samples of about 9e4 events: the hook is called in each */
+  sqw_md_result r0, r1, r2;
+  CHECK_OK(sqw_md_run(&p, &o, NULL, NULL, &r0, &err));
+  sqw_md *m = NULL;
+  h = (hook_ctx){0};
+  if (sqw_md_new(&p, &m, &err) == SQW_OK) {
+    sqw_md_progress_set(m, hook, &h, NULL);
+    st = sqw_md_run_from(m, &p, &o, NULL, 0, NULL, NULL, &r1, &err);
+    CHECK(st == SQW_OK && h.calls > 0 && memcmp(&r1.summary, &r0.summary, sizeof r0.summary) == 0 &&
+              memcmp(&r1.info, &r0.info, sizeof r0.info) == 0,
+          "a hooked run from sqw_md_new is not sqw_md_run's: %d %s (%d calls)", st, err.message,
+          h.calls);
+    sqw_md_free(m);
+  }
+  m = NULL;
+  h = (hook_ctx){0};
+  h.stop_at = 1, h.status = SQW_EINVAL;
+  memset(&r2, 0x5a, sizeof r2);
+  unsigned char untouched[sizeof r2];
+  memcpy(untouched, &r2, sizeof r2);
+  if (sqw_md_new(&p, &m, &err) == SQW_OK) {
+    sqw_md_progress_set(m, hook, &h, NULL);
+    st = sqw_md_run_from(m, &p, &o, NULL, 0, NULL, NULL, &r2, &err);
+    CHECK(st == SQW_EINVAL && h.calls == 1 && strstr(err.message, "progress hook") &&
+              memcmp(untouched, &r2, sizeof r2) == 0,
+          "a run stopped by its hook: %d %s", st, err.message);
+    sqw_md_free(m);
+  }
 }
 
 /* Every bad file refused, the message naming it and the reason. */
@@ -506,6 +659,7 @@ void suite_md_checkpoint(void) {
   }
   bitwise();
   sampled();
+  progress_hook();
   refusals();
   failed_write();
   rmdir(dir);

@@ -271,8 +271,10 @@ static void list_contract(void) {
     int so[2] = {77, 77};
     memset(o, 0x5a, sizeof o);
     memcpy(og, o, sizeof o);
-    CHECK(sqw_flow_curve_eval(m, Tbad, 2, o, so, &err) == SQW_EINVAL && strstr(err.message, "T[i]"),
-          "flow with a NaN: %s", err.message);
+    CHECK(sqw_flow_curve_eval(m, Tbad, 2, o, so, &err) == SQW_EINVAL &&
+              strncmp(err.message, "T[1] = nan is out of range", 26) == 0 &&
+              strcmp(err.param, "T") == 0 && err.index == 1 && isnan(err.value),
+          "flow with a NaN: %s (param %s, index %lld)", err.message, err.param, err.index);
     CHECK(memcmp(o, og, sizeof o) == 0 && so[0] == 77 && so[1] == 77, "flow wrote nothing");
   }
   /* the flow curve labels pieces and zeroes the points without a state */

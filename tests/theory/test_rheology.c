@@ -269,7 +269,9 @@ static void bad_inputs(void) {
     CHECK(sqw_stability_eval(m, bad[i], 0, &stab, &err) == SQW_EINVAL && strstr(err.message, "T"),
           "stability T");
     double Ts[2] = {1.0, bad[i]};
-    CHECK(sqw_flow_curve_eval(m, Ts, 2, s, ps, &err) == SQW_EINVAL && strstr(err.message, "T[i]"), "flow T");
+    CHECK(sqw_flow_curve_eval(m, Ts, 2, s, ps, &err) == SQW_EINVAL && strncmp(err.message, "T[1] = ", 7) == 0 &&
+              err.index == 1 && strcmp(err.param, "T") == 0,
+          "flow T: %s (index %lld)", err.message, err.index);
   }
   CHECK(sqw_stability_eval(m, 1, (sqw_matrix)5, &stab, &err) == SQW_EINVAL &&
             strstr(err.message, "matrix"), "matrix kind");
