@@ -18,7 +18,9 @@ void md_bc_init(sqw_md *md) {
   }
 }
 
-int md_bc_params_check(const sqw_md_params *p, double *amin, sqw_error *err) {
+int md_bc_params_check(const sqw_md_params *p, double *amin, const char **where,
+                       sqw_error *err) {
+  *where = "";
   switch (p->boundary) {
   case SQW_MD_PERIODIC:
     if (p->gammadot != 0)
@@ -28,10 +30,28 @@ int md_bc_params_check(const sqw_md_params *p, double *amin, sqw_error *err) {
     *amin = M_SQRT2;
     return SQW_OK;
   case SQW_MD_LEES_EDWARDS: *amin = M_SQRT2; return SQW_OK;
-  case SQW_MD_WALLS: *amin = 2; return SQW_OK;
+  case SQW_MD_WALLS:
+    *amin = 2;
+    *where = " between walls";
+    return SQW_OK;
   }
   return sqwi_fail_param(err, SQW_EINVAL, "boundary", -1, (double)((int)p->boundary),
                          "boundary = %d is not a boundary kind", (int)p->boundary);
+}
+
+/* Next to a wall the flow slips (Appendix A takes the rate from the bulk):
+ * the slabs that many from each wall are left out of the fit. */
+#define MD_BC_WALL_SLABS 2
+
+int md_bc_bulk_slabs(const sqw_md *md, int nslab, int *lo, int *hi) {
+  switch (md->p.boundary) {
+  case SQW_MD_WALLS:
+    *lo = MD_BC_WALL_SLABS, *hi = nslab - MD_BC_WALL_SLABS;
+    return 1;
+  case SQW_MD_LEES_EDWARDS:
+  case SQW_MD_PERIODIC: break;
+  }
+  return 0;
 }
 
 /* The wall at y = +L/2 moves at +U, the one at -L/2 at -U.  Bounce-back

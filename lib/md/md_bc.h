@@ -24,8 +24,16 @@ void md_bc_init(sqw_md *md);
 /* What the boundary asks of the parameters before a simulation exists:
  * periodic boxes take no shear; the FCC start's lattice constant a must
  * exceed amin (sqrt 2 d, or 2 d between walls, whose outer layers sit a/4
- * from them).  SQW_EINVAL naming gammadot, or sets *amin. */
-int md_bc_params_check(const sqw_md_params *p, double *amin, sqw_error *err);
+ * from them).  SQW_EINVAL naming gammadot, or sets *amin and *where. */
+int md_bc_params_check(const sqw_md_params *p, double *amin, const char **where,
+                       sqw_error *err);
+/* Where a start that does not fit is (*where: " between walls" or "", for
+ * the message) is set by md_bc_params_check too.  The bulk shear rate:
+ * returns 1 when the boundary does not impose the rate on the particles
+ * (walls), and sets the slabs [*lo, *hi) of an nslab-slab v_x profile
+ * across y whose slope it is; 0 when it does (Lees-Edwards: gammadot;
+ * periodic: 0). */
+int md_bc_bulk_slabs(const sqw_md *md, int nslab, int *lo, int *hi);
 /* Executes i's wall hit at the clock and predicts it again. */
 int md_wall_event(sqw_md *md, int32_t i, sqw_error *err);
 

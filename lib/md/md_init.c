@@ -110,13 +110,14 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   /* the FCC start: nearest neighbours a/sqrt(2) apart must not overlap,
    * and what the boundary needs of it (md_bc.c) */
   double amin;
-  if ((st = md_bc_params_check(p, &amin, err))) return st;
+  const char *where;
+  if ((st = md_bc_params_check(p, &amin, &where, err))) return st;
   double L = box_side(p), a = L / p->cells;
   if (!(a > amin * (1 + 1e-9))) {
     double phimax = 4 * (M_PI / 6) / (amin * amin * amin);
     return sqwi_fail_param(err, SQW_EINVAL, "phi", -1, (double)(p->phi),
                     "phi = %.17g is too high for the FCC start%s: need phi < %.6g",
-                    p->phi, p->boundary == SQW_MD_WALLS ? " between walls" : "",
+                    p->phi, where,
                     phimax);
   }
   double range = p->eps > 0 ? p->lambda : 1, cw_max = L / (4 * range);

@@ -4,12 +4,14 @@
  * window, reset, clusters, one normalised record), the summary of a series
  * of records through the series estimator (sqw_series_stats_eval, one
  * discard detected on T), and the run driver.  Only the public md API is
- * used here, so the engine can change underneath. */
+ * used here, so the engine can change underneath, and md_bc.h for where the
+ * bulk of the flow is. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
+#include "md_bc.h"
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
@@ -18,10 +20,8 @@ _Static_assert(SQW_MD_NFIELDS <= 32, "sqw_md_summary.f holds 32 fields");
 /* Events per sampling step: far above any physical run (the paper's
  * system does ~2e5 events per t0 at most), so only a runaway stops here. */
 #define EVENTS_PER_SAMPLE 4000000000ULL
-/* Walls: slabs of the v_x profile and the ones left out next to each
- * wall (they slip; Appendix A takes the rate from the bulk). */
+/* Slabs of the v_x profile for a bulk shear rate (md_bc_bulk_slabs). */
 #define NSLAB 12
-#define NSLAB_WALL 2
 
 static const char *const field_names[SQW_MD_NFIELDS] = {
     "T", "eta", "eta_k", "eta_c", "dT", "dT_k", "Pxy", "Pk_xy", "Pc_xy", "p", "p_k", "p_c",
@@ -114,21 +114,24 @@ SQW_API int sqw_md_cluster_find(const sqw_md *md, const sqw_md_params *p, double
   return st;
 }
 
-/* Walls: least-squares slope of the mean v_x profile over the central
- * slabs. */
+/* The least-squares slope of the mean v_x profile over the bulk slabs,
+ * where the boundary does not impose the rate (md_bc_bulk_slabs: walls);
+ * else the rate imposed, gammadot. */
 static int bulk_rate(const sqw_md *md, double L, double *rate, sqw_error *err) {
+  int lo, hi;
+  if (!md_bc_bulk_slabs(md, NSLAB, &lo, &hi)) return SQW_OK; /* *rate stays gammadot */
   double vx[NSLAB];
   int st = sqw_md_profile_get(md, NSLAB, NULL, vx, err);
   if (st) return st;
   double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
-  for (int s = NSLAB_WALL; s < NSLAB - NSLAB_WALL; s++) {
+  for (int s = lo; s < hi; s++) {
     if (!isfinite(vx[s])) continue; /* an empty slab */
     double y = (s + 0.5) * L / NSLAB - L / 2;
     sx += y, sy += vx[s], sxx += y * y, sxy += y * vx[s], n += 1;
   }
   double den = n * sxx - sx * sx;
   if (!(n >= 2 && den > 0))
-    return sqwi_fail(err, SQW_ENOCONV, "walls: fewer than 2 occupied bulk slabs for the shear rate");
+    return sqwi_fail(err, SQW_ENOCONV, "fewer than 2 occupied bulk slabs for the shear rate");
   *rate = (n * sxy - sx * sy) / den;
   return SQW_OK;
 }
@@ -179,7 +182,7 @@ SQW_API int sqw_md_sample_next(sqw_md *md, const sqw_md_params *p, double t_end,
     if (k != SQW_MD_EV_STALE) nev += w.events[k];
   s.events = (double)nev;
   s.gammadot_bulk = g;
-  if (p->boundary == SQW_MD_WALLS && (st = bulk_rate(md, f.L, &s.gammadot_bulk, err))) return st;
+  if ((st = bulk_rate(md, f.L, &s.gammadot_bulk, err))) return st;
   s.M2 = s.n_clusters = NAN;
   if (clusters) {
     sqw_cluster_stats cs;
