@@ -202,10 +202,13 @@ class Model(CHandle):
                 a.ffi.from_buffer("int[]", status, require_writable=True), err)
         if st:
             msg = a.message(st, err)
-            if msg.startswith("T[i] "):  # name the element the user gave
-                bad = ~((flat >= a.constants["SQW_T_MIN"]) & (flat <= a.constants["SQW_T_MAX"]))
-                idx = np.unravel_index(int(np.argmax(bad)), T.shape) if T.shape else ()
-                msg = "T[%s]%s" % (", ".join(map(str, idx)), msg[4:])
+            k = int(err.index)
+            head = "T[%d]" % k
+            if a.ffi.string(err.param) == b"T" and 0 <= k < n and msg.startswith(head):
+                # the element as the user indexes it (err.index is the flat one)
+                idx = np.unravel_index(k, T.shape) if T.shape else None
+                name = "T" if idx is None else "T[%s]" % ", ".join(map(str, idx))
+                msg = name + msg[len(head):]
             raise from_status(st, msg)
         return _flow_result(cbuf, flat, status).reshape(T.shape)
 

@@ -111,6 +111,8 @@ def test_flow_curve_bad_element_is_named(paper):
         paper.flow_curve(T)
     with pytest.raises(sqwell.InvalidArgument, match=r"^T\[0\] = nan"):
         paper.flow_curve([nan, 1.0])
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T = nan is out of range"):
+        paper.flow_curve(nan)  # a scalar has no index
     for bad in (["a", "b"], np.array([1 + 1j]), [None]):
         with pytest.raises(TypeError):
             paper.flow_curve(bad)
