@@ -23,11 +23,15 @@ from ._errors import InvalidArgument
 _RENAMED = {"lambda": "lambda_"}
 
 
-def as_user(message):
-    """A C message with the C field names the user types differently."""
-    for c, py in _RENAMED.items():
-        message = re.sub(r"\b%s\b" % c, py, message)
-    return message
+def as_user(message, param):
+    """A C message about the parameter `param` (sqw_error.param, bytes or
+    str) with that parameter's C name as the user types it (lambda ->
+    lambda_).  Decided by the error's field, never by the text: a message
+    about another parameter is returned as it is."""
+    if isinstance(param, bytes):
+        param = param.decode("utf-8", "replace")
+    py = _RENAMED.get(param)
+    return re.sub(r"\b%s\b" % re.escape(param), py, message) if py else message
 
 
 def _is_array(x):

@@ -58,7 +58,7 @@ def run_opts(time=None, sample=None, discard=None, clusters=None):
 
 def check(st, err):
     if st:
-        raise from_status(st, _args.as_user(a.message(st, err)))
+        raise from_status(st, _args.as_user(a.message(st, err), a.ffi.string(err.param)))
 
 
 def field_names():

@@ -58,7 +58,7 @@ class Model(CHandle):
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_model_new(p, out, err)
         if st:
-            raise from_status(st, _args.as_user(a.message(st, err)))
+            raise from_status(st, _args.as_user(a.message(st, err), a.ffi.string(err.param)))
         self._own(out[0], a.lib.sqw_model_free)
 
     def _args(self):

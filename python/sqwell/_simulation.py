@@ -91,7 +91,7 @@ class Simulation(CHandle):
         err = a.ffi.new("sqw_error *")
         st = a.lib.sqw_md_new(p, out, err)
         if st:
-            raise from_status(st, _args.as_user(a.message(st, err)))
+            raise from_status(st, _args.as_user(a.message(st, err), a.ffi.string(err.param)))
         self._lock = threading.RLock()
         self._own(out[0], a.lib.sqw_md_free)
         self._p = p  # the parameters md was made from (the sampling calls need them)

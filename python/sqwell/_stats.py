@@ -45,7 +45,7 @@ def _raise(st, err, discard=None):
             and math.isfinite(err.hi)):
         msg = ("discard = %d is out of range: need %d <= discard <= len(x) - 2 = %d "
                "(or None: detected)" % (discard, err.lo, err.hi))
-    elif msg.startswith("n = "):  # C's n is the length of the x the user gave
+    elif param == "n":  # C's n is the length of the x the user gave
         msg = re.sub(r"\bn\b", "len(x)", msg)
     raise from_status(st, msg)
 
