@@ -106,7 +106,11 @@ typedef struct sqw_md_params {
                          way N (3 T0 + (gammadot L)^2) <= 1e-6 DBL_MAX,
                          so velocities and energies stay finite:
                          SQW_EINVAL naming T0 (given) or SQW_ERANGE naming
-                         gammadot (its Bagnold T0 under- or overflows)     */
+                         gammadot (its Bagnold T0 under- or overflows
+                         those bounds).  The default needs phi < 0.5 and
+                         a Bagnold T0 <= SQW_T_MAX (the theory's ranges;
+                         lambda does not enter it): SQW_EINVAL naming phi
+                         or gammadot otherwise (give T0)                   */
   sqw_md_boundary boundary; /* default SQW_MD_LEES_EDWARDS                 */
   sqw_md_wall wall;   /* default SQW_MD_WALL_BOUNCE_BACK                   */
   uint64_t seed;      /* seed of xoshiro256** (via splitmix64), default 1  */
@@ -164,10 +168,12 @@ SQW_API void sqw_md_free(sqw_md *md);
 SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
                            sqw_error *err);
 
-/* A progress hook: called by every call that advances md (sqw_md_advance,
- * sqw_md_sample_next, sqw_md_run_from on it) after each
- * SQW_MD_PROGRESS_EVENTS executed events of that call, between two events
- * (the state is consistent: the clock is the last event's time).  A
+/* A progress hook: called within the calls that advance md
+ * (sqw_md_advance, sqw_md_sample_next, sqw_md_run_from on it) after every
+ * SQW_MD_PROGRESS_EVENTS events md executes, counted from its creation
+ * across calls (a run of many short samples calls it too; a checkpoint
+ * keeps the count), between two events (the state is consistent: the
+ * clock is the last event's time).  A
  * nonzero return stops the advance there with that status (use an
  * sqw_status) and the message "stopped by the progress hook at t = ..."; md
  * stays usable (advancing it again goes on from its clock, the events those
@@ -474,7 +480,9 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * bench-ckpt).  SQW_EINVAL (a path that is not a regular file or whose
  * folder cannot take the temporary file), SQW_EIO (a write that failed
  * part-way: disk full, file size limit; the old file stays), each
- * message naming the file and the system's reason; SQW_ENOMEM. */
+ * message naming the file (a name of 72 bytes or more shortened to its
+ * first 24 and last 44 around "...", so that the reason always fits) and
+ * the system's reason; SQW_ENOMEM. */
 SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                                     const sqw_md_sample *s, size_t ns, const char *path,
                                     sqw_error *err);
@@ -508,7 +516,9 @@ SQW_API int sqw_md_params_get(const sqw_md *md, sqw_md_params *out, sqw_error *e
 /* sqw_md_run with checkpoints and restart.  from = NULL: a new run from
  * p, exactly sqw_md_run's.  from = a simulation at t = 0 that carries no
  * run (from sqw_md_new(p), its progress hook set, say): the same run, from
- * it, bitwise.  from = a simulation from
+ * it, bitwise; a run stopped part-way (by its hook or callback) returns no
+ * result and cannot be taken up again from that md unless it wrote a
+ * checkpoint (then read the checkpoint and continue it).  from = a simulation from
  * sqw_md_checkpoint_read: the run it carried continues (from is used and
  * advanced, not freed): p must equal its parameters field by field (p's
  * T0 may be NAN: the checkpoint's rules) and o's sample, discard and

@@ -101,7 +101,7 @@ static const md_array md_arrays[] = {
  * from md_arrays would be restored as the writer's address.  When this
  * fails, list any new owned array above (and any new field in
  * layout_fingerprint), then set the new size here. */
-_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1016,
+_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1024,
                "struct sqw_md changed: update md_arrays, layout_fingerprint and this size");
 
 static void *array_get(const sqw_md *md, const md_array *a) {
@@ -287,6 +287,17 @@ static void out_array(ck_out *o, const sqw_md *md, const md_array *a) {
 
 /* The folder of path, for the temporary name and the fsync after the
  * rename ("." when path has no slash). */
+/* A path as messages show it: whole up to CK_SHOWN - 1 bytes, else its
+ * head and tail (the file's name) around "...", so that the reason after
+ * it always fits in sqw_error.message. */
+#define CK_SHOWN 72
+static const char *ck_shown(const char *path, char buf[CK_SHOWN]) {
+  size_t n = strlen(path);
+  if (n < CK_SHOWN) return path;
+  snprintf(buf, CK_SHOWN, "%.24s...%s", path, path + n - (CK_SHOWN - 1 - 27));
+  return buf;
+}
+
 static char *dir_of(const char *path) {
   const char *s = strrchr(path, '/');
   size_t n = s ? (size_t)(s - path) : 1;
@@ -310,11 +321,13 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
                           "ns = %zu samples is out of range: at most %d (SQW_MD_MAX_SAMPLES)",
                           ns, SQW_MD_MAX_SAMPLES);
   if (!*path) return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "path is empty");
+  char sbuf[CK_SHOWN];
+  const char *shown = ck_shown(path, sbuf);
   /* a device or a folder is never renamed over */
   struct stat sb;
   if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
     return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN,
-                          "checkpoint '%s' exists and is not a regular file", path);
+                          "checkpoint '%s' exists and is not a regular file", shown);
   size_t plen = strlen(path);
   char *tmp = malloc(plen + 32), *dir = dir_of(path);
   if (!tmp || !dir) {
@@ -337,8 +350,8 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
     return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
   }
   if ((out.fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
-    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' (%s)",
-                  path, tmp, strerror(errno));
+    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' in "
+                  "its folder (%s)", shown, tmp + dn, strerror(errno));
     free(tmp), free(dir), free(out.buf);
     return st;
   }
@@ -377,7 +390,7 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   if (out.failed) {
     unlink(tmp);
     st = sqwi_fail(err, SQW_EIO, "checkpoint '%s': cannot write it (%s); the old file is "
-                  "left as it was", path, strerror(out.failed));
+                  "left as it was", shown, strerror(out.failed));
   } else {
     /* the rename itself survives a crash once the folder is synced */
     int dfd = open(dir, O_RDONLY);
@@ -430,6 +443,8 @@ static const char *struct_inconsistent(const sqw_md *m) {
     return "the calendar lists are inconsistent";
   if (m->le != (p->boundary == SQW_MD_LEES_EDWARDS) || m->walls != (p->boundary == SQW_MD_WALLS))
     return "the boundary is inconsistent";
+  if (m->progress_left < 1 || m->progress_left > SQW_MD_PROGRESS_EVENTS)
+    return "the progress count is inconsistent";
   return NULL;
 }
 
@@ -440,11 +455,13 @@ static int refuse(sqw_error *err, const char *path, const char *why) {
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "path", path)) || (st = sqwi_check_ptr(err, "out", out))) return st;
+  char sbuf[CK_SHOWN];
+  const char *shown = ck_shown(path, sbuf);
   struct stat pre; /* before the open, which would wait on a FIFO */
   if (stat(path, &pre) == 0 && !S_ISREG(pre.st_mode))
-    return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': not a regular file", path);
+    return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': not a regular file", shown);
   FILE *fp = fopen(path, "rb");
-  if (!fp) return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", path,
+  if (!fp) return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", shown,
                            strerror(errno));
   sqw_md *md = NULL;
   ck_header h;
@@ -455,18 +472,18 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     /* shorter than a header with the right magic is truncated, else foreign */
     int trunc = !ferror(fp) && memcmp(h.magic, CK_MAGIC, 8) == 0;
     fclose(fp);
-    return refuse(err, path, trunc ? "truncated (shorter than its header)"
+    return refuse(err, shown, trunc ? "truncated (shorter than its header)"
                                    : "not a checkpoint of sqwell md (no SQWMDCK magic)");
   }
   if (h.order != CK_ORDER) {
     fclose(fp);
-    return refuse(err, path, "written on a machine of the other byte order");
+    return refuse(err, shown, "written on a machine of the other byte order");
   }
   if (h.format != CK_FORMAT) {
     snprintf(why, sizeof why, "format version %u, this library reads version %u",
              (unsigned)h.format, CK_FORMAT);
     fclose(fp);
-    return refuse(err, path, why);
+    return refuse(err, shown, why);
   }
   /* the reserved bytes: the version's after its NUL, and the last word */
   size_t vlen = strnlen(h.version, sizeof h.version), zpos = 0;
@@ -482,17 +499,17 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     snprintf(why, sizeof why, "its reserved header byte %zu is not 0 (bytes after the "
              "version's NUL and 56-63 are written 0): damaged or not written by libsqwell", zpos);
     fclose(fp);
-    return refuse(err, path, why);
+    return refuse(err, shown, why);
   }
   if (strcmp(h.version, sqw_version()) != 0) {
     snprintf(why, sizeof why, "written by libsqwell %.15s, this is %s (a restart continues "
              "bitwise only under the same version)", h.version, sqw_version());
     fclose(fp);
-    return refuse(err, path, why);
+    return refuse(err, shown, why);
   }
   if (h.layout != layout_fingerprint()) {
     fclose(fp);
-    return refuse(err, path, "its layout fingerprint differs from this build's "
+    return refuse(err, shown, "its layout fingerprint differs from this build's "
                   "(another build of the engine)");
   }
   if (fstat(fileno(fp), &sb) != 0 || (uint64_t)sb.st_size != CK_HEADER + h.length) {
@@ -500,13 +517,13 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
              (uint64_t)sb.st_size < CK_HEADER + h.length ? "truncated" : "longer than written",
              (long long)sb.st_size, (unsigned long long)(CK_HEADER + h.length));
     fclose(fp);
-    return refuse(err, path, why);
+    return refuse(err, shown, why);
   }
   ck_in in = {fp, {FNV_OFFSET, {0}, 0}, h.length, 0};
   const char *bad = NULL;
   if (!(md = calloc(1, sizeof *md))) {
     fclose(fp);
-    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s'", path);
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s'", shown);
   }
   in_get(&in, md, sizeof *md);
   /* nothing in the struct is a pointer any more */
@@ -530,7 +547,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     if (!p) {
       fclose(fp);
       sqw_md_free(md);
-      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (%s)", path,
+      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (%s)", shown,
                       a->name);
     }
     array_set(md, a, p);
@@ -551,11 +568,19 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
     if (!(md->ck_s = malloc(run.ns * sizeof *md->ck_s))) {
       fclose(fp);
       sqw_md_free(md);
-      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (series)", path);
+      return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint '%s' (series)", shown);
     }
     if (in_get(&in, md->ck_s, run.ns * sizeof *md->ck_s)) bad = "truncated";
   }
-  if (!bad && sum_end(&in.sum) != h.checksum) bad = "corrupt (its checksum does not match)";
+  /* a structure check that failed first on a damaged file: the rest is
+   * hashed too (in a small buffer), and a checksum that fails says what
+   * happened better than the field it happened to hit */
+  if (bad && !in.short_read) {
+    char buf[1 << 16];
+    while (in.left && !in.short_read) in_get(&in, buf, in.left < sizeof buf ? in.left : sizeof buf);
+  }
+  if (!in.short_read && in.left == 0 && sum_end(&in.sum) != h.checksum)
+    bad = "corrupt (its checksum does not match)";
   /* the renumbering's maps index every array: inverse permutations */
   for (size_t i = 0; !bad && i < md->n; i++)
     if (md->id[i] < 0 || (size_t)md->id[i] >= md->n || md->slot[md->id[i]] != (int32_t)i)
@@ -563,7 +588,7 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   fclose(fp);
   if (bad) {
     sqw_md_free(md);
-    return refuse(err, path, bad);
+    return refuse(err, shown, bad);
   }
   md->ck_n = run.ns;
   md->ck_has_run = run.has_run != 0;

@@ -153,20 +153,17 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
     return sqwi_fail_param(err, SQW_EINVAL, "gammadot", -1, p->gammadot,
                           "gammadot = %.17g: the default T0 (the Bagnold temperature) needs "
                           "gammadot > 0: give T0", p->gammadot);
-  /* the theory's ranges are narrower than md's: say so, naming md's
+  /* the theory's phi range is narrower than md's: say so, naming md's
    * parameter, rather than pass on a range md itself does not have */
-  if (!(p->lambda >= SQW_LAMBDA_MIN))
-    return sqwi_fail_param(err, SQW_EINVAL, "lambda", -1, p->lambda,
-                          "lambda = %.17g: the default T0 (the Bagnold temperature of the "
-                          "theory) needs lambda >= %g (SQW_LAMBDA_MIN): give T0", p->lambda,
-                          SQW_LAMBDA_MIN);
   if (!(p->phi < SQWI_PHI_MAX))
     return sqwi_fail_param(err, SQW_EINVAL, "phi", -1, p->phi,
                           "phi = %.17g: the default T0 (the Bagnold temperature of the "
                           "theory) needs phi < %g: give T0", p->phi, SQWI_PHI_MAX);
   sqw_params tp;
   sqw_params_default(&tp);
-  tp.e = p->e, tp.lambda = p->lambda, tp.phi = p->phi;
+  /* Bagnold's T is the hard core's alone: lambda does not enter it, so
+   * the default one stands in for any md lambda (hard spheres too) */
+  tp.e = p->e, tp.phi = p->phi;
   tp.method = SQW_METHOD_PLAIN; /* Bagnold is closed form: no tables */
   sqw_model *m = NULL;
   int st = sqw_model_new(&tp, &m, err);
@@ -304,6 +301,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   for (size_t c = 0; c < nc * nc; c++) md->ihead[c] = -1;
   for (size_t i = 0; i < n; i++) md->id[i] = md->slot[i] = (int32_t)i;
   md->renumber_every = n >= MD_RENUMBER_MIN_N ? MD_RENUMBER_EVENTS * n : 0;
+  md->progress_left = SQW_MD_PROGRESS_EVENTS;
   md->renumber_left = md->renumber_every;
   if ((st = setup(md, T0, err))) {
     sqw_md_free(md);

@@ -192,6 +192,8 @@ struct sqw_md {
    * never written to a checkpoint) */
   sqw_md_progress_fn progress;
   void *progress_ctx;
+  uint64_t progress_left;  /* events until the hook's next call, counted
+                              across calls (1 .. SQW_MD_PROGRESS_EVENTS) */
 };
 
 /* Counts one executed event under its public kind. */

@@ -9,7 +9,6 @@
 
 int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
   int st = SQW_OK;
-  uint32_t until_hook = SQW_MD_PROGRESS_EVENTS;
   for (uint64_t done = 0; done < max_events; done++) {
     md_slot top;
     if ((st = md_cal_top(md, &top, err))) return st;
@@ -50,8 +49,8 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
       md_renumber(md);
       md->renumber_left = md->renumber_every;
     }
-    if (--until_hook == 0) {
-      until_hook = SQW_MD_PROGRESS_EVENTS;
+    if (--md->progress_left == 0) {
+      md->progress_left = SQW_MD_PROGRESS_EVENTS;
       int h = md->progress ? md->progress(md->progress_ctx, md) : 0;
       if (h) return sqwi_fail(err, h, "stopped by the progress hook at t = %.17g", md->now);
     }

@@ -422,7 +422,8 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
   if ((st = sqw_md_params_get(md, &c, err)) ||
       (st = sqw_md_checkpoint_series_get(md, &r, &cs, &ns, err)) || (st = sqw_md_info_get(md, &f, err)))
     return st;
-  if ((st = params_match(p, &c, "the checkpoint's", err))) return st;
+  if ((st = params_match(p, &c, r.time > 0 ? "the checkpoint's" : "the simulation's", err)))
+    return st;
 #define DIFF(name, a, b, fmt)                                                              \
   if ((a) != (b))                                                                          \
     return sqwi_fail_param(err, SQW_EINVAL, name, -1, (double)(a),                          \

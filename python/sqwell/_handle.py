@@ -27,6 +27,13 @@ class CHandle:
     _users = 0
     _mu = None
 
+    def _fresh(self):
+        """InvalidArgument when this object already holds a C object: a
+        second __init__ must not touch anything (a lock, a hook) that a
+        running call on it relies on, so it is refused before it starts."""
+        if self._mu is not None:
+            raise InvalidArgument("this %s is already initialised: make a new one" % self._what)
+
     def _own(self, ptr, free):
         """Takes ownership of a new C pointer freed by free(ptr), once: a
         second __init__ on a live object would reset the count of running

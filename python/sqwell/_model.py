@@ -45,6 +45,7 @@ class Model(CHandle):
 
     def __init__(self, e=None, lambda_=None, phi=None, nu12=None, method=None,
                  hardcore=None, density=None):
+        self._fresh()
         p = a.ffi.new("sqw_params *")
         a.lib.sqw_params_default(p)
         _args.fill(p, "e", e, _real)

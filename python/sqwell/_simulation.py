@@ -81,6 +81,7 @@ class Simulation(CHandle):
     def __init__(self, e=None, lambda_=None, phi=None, gammadot=None, cells=None,
                  boundary=None, T0=None, seed=None, eps=None, wall=None,
                  cell_width=None, collapse_hits=None, collapse_time=None):
+        self._fresh()
         if "sqw_md_new" not in a.md_functions:
             raise ImportError("sqwell: the declarations %s have no sqwell_md.h" % a.decls_path)
         p = _md.md_params(e=e, lambda_=lambda_, phi=phi, gammadot=gammadot, cells=cells,

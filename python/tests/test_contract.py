@@ -452,3 +452,29 @@ def test_second_init_is_refused_and_leaves_the_object_alive():
         m.__init__()
     assert m.rates(1.0) is not None
     m.close()
+
+
+def test_second_init_during_a_run_leaves_the_lock_and_hook_alone():
+    # red team: a second __init__ replaced the lock before it was refused,
+    # so a third thread entered the C engine beside the running call (hang)
+    s = sqwell.Simulation()
+    ref = sqwell.Simulation()
+    lock, hook = s._lock, s._progress
+    done = {}
+
+    def runner():
+        done["t"] = s.run(20)
+    t = threading.Thread(target=runner)
+    t.start()
+    time.sleep(0.1)
+    with pytest.raises(sqwell.InvalidArgument, match="already initialised"):
+        s.__init__(cells=3)
+    assert s._lock is lock and s._progress is hook
+    other = threading.Thread(target=lambda: done.setdefault("u", s.run(1)))
+    other.start()
+    t.join(60)
+    other.join(60)
+    assert not t.is_alive() and not other.is_alive()
+    assert done["t"] == 20 and done["u"] == 21  # one after the other
+    ref.run(21)
+    assert np.array_equal(s.positions, ref.positions)

@@ -469,8 +469,6 @@ static void scales(void) {
    * theory's Bagnold T) is then refused naming md's parameter, and a
    * given T0 runs */
   const struct { double lambda, phi; const char *name, *range; } th[] = {
-      {1.00005, 0.01, "lambda", "lambda >= 1.0001"},
-      {nextafter(1, 2), 0.01, "lambda", "lambda >= 1.0001"},
       {1.5, 0.5, "phi", "phi < 0.5"},
       {1.2, 0.6, "phi", "phi < 0.5"},
   };
@@ -485,6 +483,28 @@ static void scales(void) {
     q.T0 = 2;
     st = sqw_md_new(&q, &md, &err);
     CHECK(st == SQW_OK, "lambda %.17g phi %g T0 2: %s", th[j].lambda, th[j].phi, err.message);
+    sqw_md_free(md);
+    md = NULL;
+  }
+  /* lambda does not enter Bagnold's T: any md lambda (below the theory's
+   * SQW_LAMBDA_MIN too, hard spheres or the well) takes the default T0,
+   * the same as lambda 1.5's */
+  sqw_md_info f0;
+  sqw_md_params q0 = p;
+  q0.cells = 4;
+  CHECK_OK(sqw_md_new(&q0, &md, &err));
+  sqw_md_info_get(md, &f0, NULL);
+  sqw_md_free(md);
+  md = NULL;
+  const double lams[] = {nextafter(1, 2), 1.00005, 1.2, 2};
+  for (size_t j = 0; j < 2 * sizeof lams / sizeof lams[0]; j++) {
+    sqw_md_params q = q0;
+    q.lambda = lams[j / 2], q.eps = (double)(j % 2);
+    int st = sqw_md_new(&q, &md, &err);
+    sqw_md_info f;
+    if (st == SQW_OK) sqw_md_info_get(md, &f, NULL);
+    CHECK(st == SQW_OK && f.T0 == f0.T0, "lambda %.17g eps %g, default T0: %d %s (T0 %.17g, %.17g)",
+          q.lambda, q.eps, st, err.message, st ? NAN : f.T0, f0.T0);
     sqw_md_free(md);
     md = NULL;
   }

@@ -8,6 +8,7 @@
  * version or layout) is refused naming it; a failed write leaves the old
  * checkpoint whole and no temporary file behind. */
 #include <dirent.h>
+#include <errno.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -258,6 +259,18 @@ static void sampled(void) {
           err.message);
     sqw_md_free(fresh);
   }
+  /* p against a fresh simulation: named, and "the simulation's" */
+  fresh = NULL;
+  sqw_md_new(&p, &fresh, NULL);
+  if (fresh) {
+    sqw_md_params q = p;
+    q.e = 0.9;
+    st = sqw_md_run_from(fresh, &q, &o, NULL, 0, NULL, NULL, &rr, &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "e") == 0 &&
+              strstr(err.message, "the simulation's e"),
+          "a fresh simulation of other parameters: %d %s", st, err.message);
+    sqw_md_free(fresh);
+  }
   /* a simulation advanced since sqw_md_new, carrying no run, is refused */
   fresh = NULL;
   sqw_md_new(&p, &fresh, NULL);
@@ -309,17 +322,20 @@ static void progress_hook(void) {
     sqw_md_free(a);
     return;
   }
-  /* every SQW_MD_PROGRESS_EVENTS events of each call, counted by the
-   * events' own counters; the trajectory is the one without a hook */
+  /* every SQW_MD_PROGRESS_EVENTS events since creation, across calls (a
+   * first call shorter than the interval, then calls of ~1/40 of it),
+   * counted by the events' own counters; the trajectory is the one
+   * without a hook */
   hook_ctx h = {0};
+  CHECK_OK(sqw_md_advance(a, 3, BUDGET, &err));
+  CHECK_OK(sqw_md_advance(b, 3, BUDGET, &err));
+  uint64_t e_set = events_of(a);
   CHECK_OK(sqw_md_progress_set(a, hook, &h, &err));
-  uint64_t calls_want = 0;
-  for (int k = 1; k <= 3; k++) {
-    uint64_t e0 = events_of(a);
-    CHECK_OK(sqw_md_advance(a, 15.0 * k, BUDGET, &err));
-    calls_want += (events_of(a) - e0) / SQW_MD_PROGRESS_EVENTS;
-    CHECK_OK(sqw_md_advance(b, 15.0 * k, BUDGET, &err));
+  for (int k = 1; k <= 120; k++) {
+    CHECK_OK(sqw_md_advance(a, 3 + 0.375 * k, BUDGET, &err));
+    CHECK_OK(sqw_md_advance(b, 3 + 0.375 * k, BUDGET, &err));
   }
+  uint64_t calls_want = events_of(a) / SQW_MD_PROGRESS_EVENTS - e_set / SQW_MD_PROGRESS_EVENTS;
   snap sa, sb;
   take(a, &sa), take(b, &sb);
   CHECK(calls_want >= 3 && (uint64_t)h.calls == calls_want, "hook calls %d, events say %llu",
@@ -329,8 +345,9 @@ static void progress_hook(void) {
     CHECK(h.t[k] > h.t[k - 1] && h.t[k] < 45, "hook call %d at t = %g after %g", k, h.t[k],
           h.t[k - 1]);
   free(sa.x), free(sb.x);
-  /* a stop: the hook's status, the clock at an event before t_end, and
-   * going on gives the uninterrupted trajectory */
+  /* a stop: the hook's status, the clock at an event before t_end (the
+   * second multiple of the interval), and going on gives the
+   * uninterrupted trajectory */
   h = (hook_ctx){0};
   h.stop_at = 2, h.status = SQW_ERANGE;
   uint64_t e0 = events_of(a);
@@ -339,7 +356,7 @@ static void progress_hook(void) {
   sqw_md_info_get(a, &f, NULL);
   CHECK(st == SQW_ERANGE && strstr(err.message, "progress hook") && h.calls == 2 &&
             f.t == h.t[1] && f.t > 45 && f.t < 90 &&
-            events_of(a) - e0 == 2 * (uint64_t)SQW_MD_PROGRESS_EVENTS,
+            events_of(a) == (e0 / SQW_MD_PROGRESS_EVENTS + 2) * SQW_MD_PROGRESS_EVENTS,
         "a stopping hook: status %d, t = %g, %llu events: %s", st, f.t,
         (unsigned long long)(events_of(a) - e0), err.message);
   CHECK_OK(sqw_md_progress_set(a, NULL, NULL, &err));
@@ -377,7 +394,7 @@ static void progress_hook(void) {
    * hook that stops it: its status, *out untouched */
   sqw_md_run_opts o;
   sqw_md_run_opts_default(&o);
-  o.time = 60, o.sample = 30, o.discard = 0; /* samples of about 9e4 events: the hook is called in each */
+  o.time = 60, o.sample = 0.5; /* samples of 1/40 of the hook's interval */
   sqw_md_result r0, r1, r2;
   CHECK_OK(sqw_md_run(&p, &o, NULL, NULL, &r0, &err));
   sqw_md *m = NULL;
@@ -491,17 +508,20 @@ static void refusals(void) {
     sqw_md *m2 = NULL;
     sqw_error err = {0};
     int st = sqw_md_checkpoint_read(bad, &m2, &err);
-    CHECK(st == SQW_EINVAL && m2 == NULL && strstr(err.message, bad),
+    /* in the payload: the checksum's diagnosis, or truncated where the
+     * flip made a count larger than the file */
+    CHECK(st == SQW_EINVAL && m2 == NULL && strstr(err.message, bad) &&
+              (pos < 64 || strstr(err.message, "corrupt") || strstr(err.message, "truncated")),
           "bit %d of byte %zu flipped: status %d '%s'", bit, pos, st, err.message);
     sqw_md_free(m2);
   }
   /* and in the last byte, the first payload byte, the checksum itself */
-  size_t at[] = {64, n - 1, 48};
-  for (size_t i = 0; i < 3; i++) {
+  size_t at[] = {64, n - 1, 48, 100}; /* 100: in the parameters, checked before the sum */
+  for (size_t i = 0; i < 4; i++) {
     memcpy(c, b, n);
     c[at[i]] ^= 1;
     spit(bad, c, n);
-    expect_refused(bad, i < 2 ? "" : "corrupt", "a flipped bit at a boundary");
+    expect_refused(bad, "corrupt", "a flipped bit at a boundary");
   }
   memcpy(c, b, n);
   c[48] ^= 1;
@@ -644,6 +664,23 @@ static void failed_write(void) {
             S_ISDIR(sb.st_mode),
         "a folder as the checkpoint: %d %s", st, err.message);
   CHECK(sqw_md_checkpoint_write(NULL, NULL, NULL, 0, ck, NULL) == SQW_EINVAL, "md NULL");
+  /* a long name is shortened in the message, so that the reason fits */
+  {
+    char lng[400];
+    int k = snprintf(lng, sizeof lng, "%s/nodir/", dir);
+    memset(lng + k, 'z', 300);
+    lng[k + 300] = 0;
+    sqw_error e2 = {0};
+    st = sqw_md_checkpoint_write(md, NULL, NULL, 0, lng, &e2);
+    CHECK(st == SQW_EINVAL && strstr(e2.message, "...zzzz") && strstr(e2.message, strerror(ENOENT)) &&
+              strlen(e2.message) < sizeof e2.message - 1,
+          "a long name: %s", e2.message);
+    sqw_md *r2 = NULL;
+    st = sqw_md_checkpoint_read(lng, &r2, &e2);
+    CHECK(st == SQW_EINVAL && r2 == NULL && strstr(e2.message, "...zzzz") &&
+              strstr(e2.message, strerror(ENOENT)),
+          "a long name read: %s", e2.message);
+  }
   CHECK(sqw_md_checkpoint_read(NULL, &r, NULL) == SQW_EINVAL, "path NULL");
   sqw_md_free(r);
   sqw_md_free(md);

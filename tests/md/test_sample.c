@@ -84,8 +84,22 @@ static void record_vs_window(sqw_md_boundary b) {
     CHECK(isnan(s.eta) && isnan(s.eta_k) && isnan(s.eta_c), "no viscosity at rest");
   }
   /* walls: the bulk rate is a fit to the profile; elsewhere the imposed one */
-  if (b == SQW_MD_WALLS) CHECK(isfinite(s.gammadot_bulk) && s.gammadot_bulk != g, "bulk rate %g", s.gammadot_bulk);
-  else CHECK(s.gammadot_bulk == g, "gammadot_bulk %g", s.gammadot_bulk);
+  if (b == SQW_MD_WALLS) {
+    CHECK(isfinite(s.gammadot_bulk) && s.gammadot_bulk != g, "bulk rate %g", s.gammadot_bulk);
+    /* the documented fit by hand: least squares of the mean v_x of 12
+     * slabs against their centres, the 2 next to each wall left out */
+    double vx[12], sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
+    CHECK_OK(sqw_md_profile_get(c, 12, NULL, vx, NULL));
+    for (int k = 2; k < 10; k++)
+      if (isfinite(vx[k])) {
+        double y = (k + 0.5) * f.L / 12 - f.L / 2;
+        sx += y, sy += vx[k], sxx += y * y, sxy += y * vx[k], m += 1;
+      }
+    CHECK_REL(s.gammadot_bulk, (m * sxy - sx * sy) / (m * sxx - sx * sx), 1e-12,
+              "the bulk rate is the fit over the central 8 of 12 slabs");
+  } else {
+    CHECK(s.gammadot_bulk == g, "gammadot_bulk %g", s.gammadot_bulk);
+  }
   /* clusters of the same state by hand */
   double pos[3 * 108];
   sqw_md_state_get(c, pos, NULL, NULL);
