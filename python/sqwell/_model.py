@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
 
+import numbers
+
 from . import _api as a
 from . import _args, _types
 from ._errors import InvalidArgument, from_status
@@ -187,6 +189,21 @@ class Model(CHandle):
             T = np.asarray(T)
         except (ValueError, TypeError, OverflowError):
             raise TypeError("T must be real numbers (an array of any shape)") from None
+        if T.dtype.kind == "O" and T.size and all(
+                isinstance(x, numbers.Real) and not isinstance(x, bool) for x in T.flat):
+            # Python ints beyond int64 (2**70) are numbers: as doubles, or
+            # named where a double cannot hold them
+            vals = []
+            for k, x in enumerate(T.flat):
+                try:
+                    vals.append(float(x))
+                except OverflowError:
+                    idx = ", ".join(map(str, np.unravel_index(k, T.shape))) if T.ndim else ""
+                    raise InvalidArgument(
+                        "T%s is out of range: an integer of %d digits, a double holds at most "
+                        "%.17g" % ("[%s]" % idx if idx else "", len(str(abs(int(x)))),
+                                   1.7976931348623157e308)) from None
+            T = np.array(vals, np.float64).reshape(T.shape)
         if T.dtype.kind not in "iuf":
             raise TypeError("T must be real numbers, not %s" % T.dtype)
         flat = np.ascontiguousarray(T, dtype=np.float64).ravel()

@@ -2,6 +2,7 @@
 """Every class of bad input raises, with the C status and a message that
 names the parameter as the Python caller spelled it; never a NaN."""
 
+import fractions
 import math
 
 import numpy as np
@@ -116,6 +117,12 @@ def test_flow_curve_bad_element_is_named(paper):
     for bad in (["a", "b"], np.array([1 + 1j]), [None]):
         with pytest.raises(TypeError):
             paper.flow_curve(bad)
+    # Python ints beyond int64 are numbers too: as doubles, or named
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T\[1\] = 1.1805916207174113e\+21 is out of range"):
+        paper.flow_curve([1.0, 2 ** 70])
+    assert paper.flow_curve([fractions.Fraction(3, 2), 2])["T"][0] == 1.5  # an object array of reals
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T\[0, 1\] is out of range: an integer of 401 digits"):
+        paper.flow_curve([[1.0, 10 ** 400]])
 
 
 @pytest.mark.parametrize("kw,match", [
