@@ -54,6 +54,14 @@ int cli_is_tmp_name(const char *path);
  * theory rows, whose steady states cost 0.4 s on the plain path). */
 typedef enum { MODEL_NONE, MODEL_LIGHT, MODEL_FULL } model_need;
 
+/* The global options (sqwell.c's table, in this order) and a command's
+ * set of them (command.globals). */
+enum { G_E, G_LAMBDA, G_PHI, G_NU12, G_METHOD, G_HARDCORE, G_DENSITY, G_FORMAT, NGLOBAL };
+#define GU(g) (1u << (g))
+#define GU_MODEL (GU(G_E) | GU(G_LAMBDA) | GU(G_PHI) | GU(G_NU12) | GU(G_METHOD) | GU(G_HARDCORE) | \
+                  GU(G_DENSITY))
+#define GU_ALL (GU_MODEL | GU(G_FORMAT))
+
 typedef struct cli_ctx cli_ctx;
 /* A subcommand: its options (besides the global ones), what it needs and
  * its handler.  check (may be NULL) tests what the table cannot (one
@@ -68,6 +76,16 @@ typedef struct command {
   model_need model;
   int (*check)(cli_ctx *cx);
   int (*run)(cli_ctx *cx, doc *d);
+  /* The global options the command reads (GU bits): one given that it
+   * does not read is refused before anything runs (exit 2), never
+   * silently ignored. */
+  unsigned globals;
+  /* 1: the dilute theory only, --density enskog refused up front */
+  int dilute_only;
+  /* NULL, or for a global option g that was given: why this run does
+   * not use it (into buf; NULL: it does, or g is not in globals and the
+   * text is a hint where to give the value instead) */
+  const char *(*unused)(const cli_ctx *cx, int g, char *buf, size_t n);
 } command;
 #define CMD_OPTS(table, type) \
   .opts = (table), .nopts = (int)(sizeof(table) / sizeof((table)[0])), .args_size = sizeof(type)
@@ -99,6 +117,9 @@ void cli_err(const cli_ctx *cx, const char *fmt, ...) __attribute__((format(prin
  * exists, else the real path of its folder and its name; malloc'd, NULL
  * when out of memory.  Two outputs alias when their ids are equal. */
 char *cli_file_id(const char *path);
+/* strerror(errnum) into buf (strerror_r: a sweep's tasks are threads) */
+const char *cli_strerror(int errnum, char *buf, size_t n);
+#define CLI_STRERROR(e) cli_strerror((e), (char[128]){0}, 128)
 /* 1 if paths a and b name one file (or memory ran out), else 0. */
 int cli_same_file(const char *a, const char *b);
 /* The file id (cli_file_id) of the snapshot a frame name "F.NNNNNN"

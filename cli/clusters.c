@@ -305,6 +305,14 @@ static const opt_spec clusters_opts[] = {
      .help = "the fit's largest size, > kmin (with --kmin)"},
 };
 
+/* lambda is the default --cutoff, and no more */
+static const char *clusters_unused(const cli_ctx *cx, int g, char *buf, size_t n) {
+  if (g != G_LAMBDA || !cx->given[CL_CUTOFF].name) return NULL;
+  snprintf(buf, n, "lambda is the default of --cutoff, and --cutoff = %s is given",
+           OPT_QUOTED(cx, CL_CUTOFF));
+  return buf;
+}
+
 /* --kmin/--kmax: both or neither, kmin < kmax. */
 static int check_clusters(cli_ctx *cx) {
   const clusters_args *a = cx->args;
@@ -367,9 +375,11 @@ static int check_fit(const cli_ctx *cx, const char *file, const snapshot *s, dou
   const clusters_args *a = cx->args;
   quoted q;
   if (!(cutoff < Lmin / 2)) {
+    char range[160];
+    opt_range_text(range, sizeof range, "cutoff", 0, 1, Lmin / 2, 1, 0, 1);
     if (!isnan(a->cutoff))
-      cli_err(cx, "sqwell: --cutoff = %s is out of range: need cutoff < %.17g, half the "
-              "smallest side of %s's box\n", OPT_QUOTED(cx, CL_CUTOFF), Lmin / 2, quote(&q, file));
+      cli_err(cx, "sqwell: --cutoff = %s is out of range: need %s, half the smallest side of "
+              "%s's box\n", OPT_QUOTED(cx, CL_CUTOFF), range, quote(&q, file));
     else
       cli_err(cx, "sqwell: the cutoff (lambda = %.17g, no --cutoff given) must be below "
               "%.17g, half the smallest side of %s's box\n", cutoff, Lmin / 2, quote(&q, file));
@@ -401,6 +411,11 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
                                           : SQW_MD_LEES_EDWARDS;
   int periodic_y = b != SQW_MD_WALLS;
   double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
+  /* the offset as the images see it, in [0, Lx) (fmod is exact): what the
+   * output says is the shift used, whatever multiple of Lx was added */
+  shift = fmod(shift, s.L[0]);
+  if (shift < 0) shift += s.L[0];
+  if (!(shift < s.L[0])) shift = 0; /* -tiny + Lx rounded to Lx */
   sqw_cluster_box box;
   sqw_error berr = {0};
   if (sqw_md_boundary_box(b, s.L, shift, &box, &berr)) {
@@ -455,4 +470,5 @@ done:
 
 const command cmd_clusters_def = {
     "clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
-    CMD_OPTS(clusters_opts, clusters_args), FMT_TEXT, MODEL_NONE, check_clusters, cmd_clusters};
+    CMD_OPTS(clusters_opts, clusters_args), FMT_TEXT, MODEL_NONE, check_clusters, cmd_clusters,
+    .globals = GU(G_LAMBDA) | GU(G_FORMAT), .unused = clusters_unused};

@@ -253,6 +253,14 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
     sqw_critical c;
     sqw_error err = {0};
     int st = sqw_critical_find(cx->model, &c, &err);
+    if (st == SQW_ENOSOL && cx->params.e == 1) { /* said in flow's words, not critical's */
+      cli_err(cx, "sqwell: --e = %s: no sheared steady state exists at e = 1 (no cooling, "
+                  "zeta = 0), so there is no flow curve (its default --Tmin is %g T_lb; with "
+                  "--Tmin every row says exists false)\n",
+              cx->global_given[G_E].name ? quote(&(quoted){{0}}, cx->global_given[G_E].value) : "1",
+              FLOW_TMIN_OVER_TLB);
+      return EXIT_NOSOL;
+    }
     if (st) return report(cx, st, &err);
     Tmin = isfinite(c.T_lb) ? FLOW_TMIN_OVER_TLB * c.T_lb : SQW_T_MIN;
     if (!(Tmax > Tmin)) return flow_range_error(cx, Tmin, NULL);
@@ -440,37 +448,48 @@ static const opt_spec no_opts[1]; /* nopts 0 below */
 #define CMD_NO_OPTS .opts = no_opts, .nopts = 0, .args_size = sizeof(no_args)
 
 static const command version_def = {"version", "print the library version", CMD_NO_OPTS,
-                                    FMT_TEXT, MODEL_NONE, NULL, cmd_version};
+                                    FMT_TEXT, MODEL_NONE, NULL, cmd_version,
+    .globals = GU(G_FORMAT)};
 static const command integrals_def = {
     "integrals", "reduced integrals zeta1, nu0, nu11, nu12 and their T-derivatives at T",
-    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_integrals};
+    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_integrals,
+    .globals = GU(G_LAMBDA) | GU(G_NU12) | GU(G_METHOD) | GU(G_FORMAT)};
 static const command rates_def = {
     "rates", "collision frequency nu and cooling rate zeta (1/t0) at T",
-    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_rates};
+    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_rates,
+    .globals = GU_ALL};
 static const command bagnold_def = {
     "bagnold", "hard-sphere Bagnold T, eta, dT at a shear rate", CMD_OPTS(G_opts, G_args),
-    FMT_TEXT, MODEL_LIGHT, NULL, cmd_bagnold};
+    FMT_TEXT, MODEL_LIGHT, NULL, cmd_bagnold,
+    .globals = GU(G_E) | GU(G_PHI) | GU(G_DENSITY) | GU(G_FORMAT), .dilute_only = 1};
 static const command steady_def = {
     "steady", "steady state at T: gammadot, eta, Pxy, dP, dT, stability",
-    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_steady};
+    CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_steady,
+    .globals = GU_ALL, .dilute_only = 1};
 static const command shear_def = {
     "shear", "every steady state at a shear rate, one per monotone piece",
-    CMD_OPTS(G_opts, G_args), FMT_TEXT, MODEL_FULL, check_G, cmd_shear};
+    CMD_OPTS(G_opts, G_args), FMT_TEXT, MODEL_FULL, check_G, cmd_shear,
+    .globals = GU_ALL, .dilute_only = 1};
 static const command enskog_def = {
     "enskog", "Grad-Enskog steady state at T or at a shear rate: total and kinetic stresses",
-    CMD_OPTS(enskog_opts, enskog_args), FMT_TEXT, MODEL_FULL, check_enskog, cmd_enskog};
+    CMD_OPTS(enskog_opts, enskog_args), FMT_TEXT, MODEL_FULL, check_enskog, cmd_enskog,
+    .globals = GU_ALL};
 static const command flow_def = {
     "flow", "flow curve at N log-spaced temperatures in [Tmin, Tmax]",
-    CMD_OPTS(flow_opts, flow_args), FMT_TEXT, MODEL_FULL, check_flow, cmd_flow};
+    CMD_OPTS(flow_opts, flow_args), FMT_TEXT, MODEL_FULL, check_flow, cmd_flow,
+    .globals = GU_ALL, .dilute_only = 1};
 static const command critical_def = {
     "critical", "critical point T_c, gammadot_c, eta_c, C1, C2, T_lb, T_nu0, every fold",
-    CMD_NO_OPTS, FMT_TEXT, MODEL_FULL, NULL, cmd_critical};
+    CMD_NO_OPTS, FMT_TEXT, MODEL_FULL, NULL, cmd_critical,
+    .globals = GU_ALL, .dilute_only = 1};
 static const command evolve_def = {
     "evolve", "time series of T, dP, Pxy at a fixed shear rate, and why it stopped",
-    CMD_OPTS(evolve_opts, evolve_args), FMT_TEXT, MODEL_FULL, check_evolve, cmd_evolve};
+    CMD_OPTS(evolve_opts, evolve_args), FMT_TEXT, MODEL_FULL, check_evolve, cmd_evolve,
+    .globals = GU_ALL, .dilute_only = 1};
 static const command stability_def = {
     "stability", "eigenvalues of the fixed-shear Jacobian or the paper's matrix at T",
-    CMD_OPTS(stability_opts, stability_args), FMT_TEXT, MODEL_FULL, NULL, cmd_stability};
+    CMD_OPTS(stability_opts, stability_args), FMT_TEXT, MODEL_FULL, NULL, cmd_stability,
+    .globals = GU_ALL, .dilute_only = 1};
 
 /* commands[0] is what runs without a command */
 const command *const commands[] = {

@@ -118,3 +118,8 @@ int cli_is_tmp_name(const char *path) {
   size_t n = strlen(b);
   return n >= 9 && strncmp(b, ".sqw-", 5) == 0 && strcmp(b + n - 4, ".tmp") == 0;
 }
+
+const char *cli_strerror(int errnum, char *buf, size_t n) {
+  if (strerror_r(errnum, buf, n) != 0) snprintf(buf, n, "error %d", errnum);
+  return buf;
+}

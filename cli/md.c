@@ -6,6 +6,7 @@
  * theory's steady states and Bagnold beside them; every input and the
  * version in the output.  Files (--snapshot, frames, --ck) are written
  * under a temporary name and renamed when complete. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -39,7 +40,8 @@ typedef struct md_args {
 enum { MD_TIME = 5, MD_DISCARD, MD_SAMPLE, MD_SEED, MD_SEEDS, MD_JOBS };
 enum { MD_CHECKPOINT = 15, MD_CK_EVERY, MD_RESTART };
 static const opt_spec md_opts[] = {
-    {.name = "gammadot", OPT_NUM(md_args, gammadot), .lo = 0, .hi = HUGE_VAL, .meta = "G",
+    {.name = "gammadot", OPT_NUM(md_args, gammadot), .lo = SQW_MD_GAMMADOT_MIN, .zero_ok = 1,
+     .hi = HUGE_VAL, .meta = "G",
      .help = "shear rate (default 0.1; periodic: 0)"},
     {.name = "cells", OPT_INT(md_args, cells), .lo = 1, .hi = 812, .meta = "K",
      .help = "fcc cells per side, N = 4 K^3 (default 7: 1372)"},
@@ -47,7 +49,7 @@ static const opt_spec md_opts[] = {
      .help = "Lees-Edwards shear, periodic at rest, or moving walls"},
     {.name = "wall", OPT_ENUM(md_args, wall, wall_words), .def = "bounce-back",
      .help = "the walls' collision rule"},
-    {.name = "T0", OPT_NUM(md_args, T0), .lo = 0, .lo_open = 1, .hi = HUGE_VAL, .meta = "T",
+    {.name = "T0", OPT_NUM(md_args, T0), .lo = SQW_T_MIN, .hi = SQW_T_MAX, .meta = "T",
      .help = "start temperature (default the Bagnold one)"},
     [MD_TIME] = {.name = "time", OPT_NUM(md_args, time), .lo = 0, .lo_open = 1, .hi = HUGE_VAL,
                  .def = "5000", .meta = "t", .help = "length of the run"},
@@ -107,10 +109,14 @@ static int is_frame_of(const char *ck, const char *snapshot) {
 /* --checkpoint, --checkpoint-every, --restart against the rest. */
 static int read_ck_options(cli_ctx *cx, const md_run *run) {
   if (run->ck_every > 0 && run->checkpoint && run->o.time / run->ck_every > SQW_MD_MAX_CHECKPOINTS) {
+    /* the least dt the test above accepts (the quotient rounds) */
+    double lo = run->o.time / SQW_MD_MAX_CHECKPOINTS;
+    while (run->o.time / lo > SQW_MD_MAX_CHECKPOINTS) lo = nextafter(lo, INFINITY);
+    char range[160];
+    opt_range_text(range, sizeof range, "checkpoint-every", lo, 0, HUGE_VAL, 0, 0, 1);
     cli_err(cx, "sqwell: --checkpoint-every = %s is out of range: at most %d checkpoints in "
-                "--time = %s, need --checkpoint-every >= %.6g\n",
-            OPT_QUOTED(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, OPT_QUOTED(cx, MD_TIME),
-            run->o.time / SQW_MD_MAX_CHECKPOINTS);
+                "--time = %s, need %s\n",
+            OPT_QUOTED(cx, MD_CK_EVERY), SQW_MD_MAX_CHECKPOINTS, OPT_QUOTED(cx, MD_TIME), range);
     return EXIT_USAGE;
   }
   if (run->ck_every > 0 && !run->checkpoint) {
@@ -161,6 +167,28 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
   return EXIT_OK;
 }
 
+/* --gammadot, or its default: 0 at rest (periodic), else 0.1 */
+static double md_gammadot(const md_args *a) {
+  return !isnan(a->gammadot) ? a->gammadot : a->boundary == SQW_MD_PERIODIC ? 0 : 0.1;
+}
+
+/* Why a run has no theory rows (theory_rows: the steady states of a
+ * sheared square-well gas), or NULL if it has them. */
+static const char *md_no_theory(const md_args *a) {
+  if (a->boundary == SQW_MD_PERIODIC) return "--boundary periodic";
+  if (!(md_gammadot(a) > 0)) return "--gammadot 0";
+  if (a->eps != 1) return "--eps 0";
+  return NULL;
+}
+
+/* nu12, method, hardcore, density: the theory rows' model, and no more */
+static const char *md_unused(const cli_ctx *cx, int g, char *buf, size_t n) {
+  const char *why = g == G_NU12 || g == G_METHOD || g == G_HARDCORE || g == G_DENSITY
+                        ? md_no_theory(cx->args) : NULL;
+  if (why) snprintf(buf, n, "md's theory rows use it, and a run with %s has none", why);
+  return why ? buf : NULL;
+}
+
 /* The options into p and the run controls, every value checked before
  * anything is computed (the library checks p). */
 static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
@@ -169,7 +197,7 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   sqw_md_params_default(p);
   p->boundary = (sqw_md_boundary)a->boundary; /* bc_words is indexed by value */
   p->wall = walls[a->wall];
-  p->gammadot = !isnan(a->gammadot) ? a->gammadot : p->boundary == SQW_MD_PERIODIC ? 0 : 0.1;
+  p->gammadot = md_gammadot(a);
   if (a->cells) p->cells = (int)a->cells;
   p->seed = (uint64_t)a->seed;
   p->eps = a->eps;
@@ -193,12 +221,16 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
   opt_quote(cx, MD_TIME, qt, sizeof qt);
   opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
   if (!isnan(a->discard) && !(a->discard < a->time)) {
-    cli_err(cx, "sqwell: --discard = %s is out of range: need 0 <= discard < time = %s\n",
-            OPT_QUOTED(cx, MD_DISCARD), OPT_QUOTED(cx, MD_TIME));
+    char range[160];
+    opt_range_text(range, sizeof range, "discard", 0, 0, a->time, 1, 0, 1);
+    cli_err(cx, "sqwell: --discard = %s is out of range: need %s (--time = %s)\n",
+            OPT_QUOTED(cx, MD_DISCARD), range, OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
   if (!(a->sample <= a->time)) {
-    cli_err(cx, "sqwell: %s is out of range: need 0 < sample <= time = %s\n", qs,
+    char range[160];
+    opt_range_text(range, sizeof range, "sample", 0, 1, a->time, 0, 0, 1);
+    cli_err(cx, "sqwell: %s is out of range: need %s (--time = %s)\n", qs, range,
             OPT_QUOTED(cx, MD_TIME));
     return EXIT_USAGE;
   }
@@ -357,7 +389,16 @@ typedef struct out_file {
   char *tmp;               /* the name written (path itself if not regular) */
   FILE *fp;
   int direct;              /* direct: a device or pipe, written in place  */
+  int werr;                /* errno of the first failed write, or 0       */
 } out_file;
+
+/* Records the errno of f's first failed write (call after writing), so
+ * that the message at the end gives the reason (ENOSPC, EFBIG, EIO):
+ * the stream's error flag outlives errno.  1 if f has failed. */
+static int out_check(out_file *f, int errnum) {
+  if (f->fp && ferror(f->fp) && !f->werr) f->werr = errnum ? errnum : EIO;
+  return f->werr != 0;
+}
 
 /* Opens a temporary sibling of path (cli_tmp_name: "DIR/.sqw-PID-H-TAG.tmp",
  * short whatever path's length) for writing; a path that exists and is not
@@ -373,9 +414,10 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
   int fifo_fd = f->direct && S_ISFIFO(sb.st_mode) ? open(path, O_WRONLY | O_NONBLOCK) : -2;
   if (fifo_fd >= 0) fcntl(fifo_fd, F_SETFL, fcntl(fifo_fd, F_GETFL) & ~O_NONBLOCK);
   if (fifo_fd == -1 || !(f->fp = fifo_fd >= 0 ? fdopen(fifo_fd, "w") : fopen(f->tmp, "w"))) {
+    int e = errno;
     if (fifo_fd >= 0) close(fifo_fd);
     quoted q;
-    cli_err(cx, "sqwell: %s: cannot write '%s'\n", what, quote(&q, path));
+    cli_err(cx, "sqwell: %s: cannot write '%s' (%s)\n", what, quote(&q, path), CLI_STRERROR(e));
     free(f->tmp);
     f->tmp = NULL;
     return EXIT_USAGE;
@@ -383,17 +425,28 @@ static int out_open(const cli_ctx *cx, out_file *f, const char *path, const char
   return EXIT_OK;
 }
 
+/* "error writing F (reason)" of a failed write: EXIT_NUM */
+static int out_failed(const out_file *f) {
+  quoted q;
+  cli_err(f->cx, "sqwell: %s: error writing '%s' (%s)\n", f->what, quote(&q, f->path),
+          CLI_STRERROR(f->werr ? f->werr : EIO));
+  return EXIT_NUM;
+}
+
 /* Closes f; renames it to its name if keep and everything was written,
  * removes it otherwise. */
 static int out_close(out_file *f, int keep) {
   if (!f->tmp) return EXIT_OK;
-  int bad = f->fp ? (ferror(f->fp) | (fclose(f->fp) != 0)) : 0;
+  errno = 0;
+  out_check(f, errno);
+  int bad = f->werr != 0;
+  if (f->fp && fclose(f->fp) != 0 && !bad) bad = 1, f->werr = errno ? errno : EIO;
   int rc = EXIT_OK;
   quoted q;
-  if (keep && bad)
-    cli_err(f->cx, "sqwell: %s: error writing '%s'\n", f->what, quote(&q, f->path)), rc = EXIT_NUM;
+  if (keep && bad) rc = out_failed(f);
   if (keep && !bad && !f->direct && rename(f->tmp, f->path) != 0) {
-    cli_err(f->cx, "sqwell: %s: cannot rename to '%s'\n", f->what, quote(&q, f->path));
+    cli_err(f->cx, "sqwell: %s: cannot rename to '%s' (%s)\n", f->what, quote(&q, f->path),
+            CLI_STRERROR(errno));
     rc = EXIT_NUM;
   }
   if ((!keep || rc) && !f->direct) unlink(f->tmp);
@@ -426,7 +479,9 @@ static int write_frame(const cli_ctx *cx, const sqw_md *md, const char *path, co
   out_file f;
   int rc = out_open(cx, &f, path, "--snapshot", "frame");
   if (rc) return rc;
+  errno = 0;
   rc = write_xyz(md, f.fp, bc);
+  out_check(&f, errno);
   int rc2 = out_close(&f, rc == EXIT_OK);
   return rc ? rc : rc2;
 }
@@ -445,6 +500,7 @@ typedef struct md_ctx {
   size_t nsnap;
   int tty, rc; /* rc: a CLI failure inside the callback */
   int final_done; /* the final frame is written */
+  size_t frames_from, frames_to; /* the frames this run wrote, by number (none: from > to) */
 } md_ctx;
 
 /* The series row of a sample. */
@@ -490,6 +546,7 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
   int st0 = series_row(c, s);
   if (st0) return st0;
   if (c->ck.fp) {
+    errno = 0;
     sqw_cluster_stats cs;
     sqw_error err = {0};
     int st = sqw_md_cluster_find(md, c->p, 0, c->hist, &cs, &err);
@@ -498,6 +555,8 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
       if (c->hist[j])
         fprintf(c->ck.fp, "%.17g,%zu,%zu,%.17g\n", s->t, j, c->hist[j],
                 (double)c->hist[j] / (double)cs.n);
+    /* a full disk stops the run now, not after the simulation */
+    if (out_check(&c->ck, errno)) return c->rc = out_failed(&c->ck), SQW_EIO;
   }
   /* a frame at the first sample time at or after each multiple of dt */
   if (frame_due(c, s->t)) {
@@ -507,9 +566,13 @@ static int on_sample(void *vctx, const sqw_md *md, const sqw_md_sample *s, size_
     c->rc = write_frame(c->cx, md, name, sqw_md_boundary_name(c->p->boundary));
     free(name);
     if (c->rc) return SQW_EINVAL;
+    if (c->frames_from > c->frames_to) c->frames_from = c->nsnap;
+    c->frames_to = c->nsnap;
   }
   if (c->snap && c->snap->fp && k + 1 == c->nsamp) {
+    errno = 0;
     if (write_xyz(md, c->snap->fp, sqw_md_boundary_name(c->p->boundary))) return SQW_ENOMEM;
+    if (out_check(c->snap, errno)) return c->rc = out_failed(c->snap), SQW_EIO;
     c->final_done = 1;
   }
   if (c->tty)
@@ -558,7 +621,7 @@ static int is_warned(int f) {
  * in units of the honest error (only where that error can be trusted). */
 static void theory_rows(cli_ctx *cx, doc *d, const sqw_md_params *p, const double mean[],
                         const double err[], const int judged[]) {
-  if (!cx->model || !(p->gammadot > 0) || p->eps != 1 || p->boundary == SQW_MD_PERIODIC) return;
+  if (!cx->model || md_no_theory(cx->args)) return;
   sqw_steady st[8];
   size_t ns = 0;
   sqw_bagnold b;
@@ -771,7 +834,9 @@ static int ck_value(const char *opt, const sqw_md_params *c, const sqw_md_run_op
                 c->eps, (double)c->cells, (double)c->seed};
   for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
     if (strcmp(opt, names[i]) != 0) continue;
-    if (!isnan(v[i])) snprintf(buf, n, "%s = %.17g", opt, v[i]);
+    char num[32];
+    opt_num_text(v[i], num, sizeof num); /* as short as reads back: 0.9, not 0.90000000000000002 */
+    if (!isnan(v[i])) snprintf(buf, n, "%s = %s", opt, num);
     else snprintf(buf, n, "%s %s", opt, i == 2 ? "not given (detected from T)" : "the Bagnold one");
     return 1;
   }
@@ -789,9 +854,17 @@ static void run_value(const cli_ctx *cx, const char *opt, const sqw_md_params *p
     snprintf(buf, n, "--%s not given (%s)", opt, strcmp(opt, "discard") == 0 ? "detected from T"
                                                 : strcmp(opt, "T0") == 0 ? "the Bagnold one"
                                                                          : "the default");
-  else
-    snprintf(buf, n, "--%s = %.17g", opt, strcmp(opt, "e") == 0 ? p->e
-                                          : strcmp(opt, "lambda") == 0 ? p->lambda : p->phi);
+  else {
+    /* a global option: as typed, else the value this run uses */
+    int g = strcmp(opt, "e") == 0 ? G_E : strcmp(opt, "lambda") == 0 ? G_LAMBDA : G_PHI;
+    char num[32];
+    opt_num_text(g == G_E ? p->e : g == G_LAMBDA ? p->lambda : p->phi, num, sizeof num);
+    if (cx->global_given[g].name)
+      snprintf(buf, n, "--%s = %s", cx->global_given[g].name,
+               quote(&(quoted){{0}}, cx->global_given[g].value));
+    else
+      snprintf(buf, n, "--%s = %s (unset)", opt, num);
+  }
 }
 
 static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *p,
@@ -837,6 +910,29 @@ static int replay(md_ctx *c, const sqw_md *from) {
   return SQW_OK;
 }
 
+/* What a stop signal leaves: no document, --snapshot or --ck (their
+ * temporaries removed), but the frames written before it and the last
+ * checkpoint of --checkpoint-every, each whole (docs/md.md). */
+static void stopped_message(const cli_ctx *cx, const md_ctx *c) {
+  const md_run *run = c->run;
+  char frames[200] = "", ck[200] = "";
+  quoted q;
+  struct stat sb;
+  if (c->frames_from == c->frames_to)
+    snprintf(frames, sizeof frames, "the frame '%s.%06zu' (--snapshot-every)",
+             quote(&q, run->snapshot), c->frames_from);
+  else if (c->frames_from < c->frames_to)
+    snprintf(frames, sizeof frames, "the frames '%s.%06zu' to .%06zu (--snapshot-every)",
+             quote(&q, run->snapshot), c->frames_from, c->frames_to);
+  if (run->checkpoint && run->ck_every > 0 && stat(run->checkpoint, &sb) == 0)
+    snprintf(ck, sizeof ck, "the checkpoint '%s' as last written (--checkpoint-every; "
+             "--restart continues it)", quote(&q, run->checkpoint));
+  cli_err(cx, "sqwell md: stopped by %s: no document, --snapshot or --ck written (their "
+              "temporary files removed)%s%s%s%s\n", cli_stop_name(cli_stopped()),
+          frames[0] || ck[0] ? "; kept, each whole: " : "", frames,
+          frames[0] && ck[0] ? " and " : "", ck);
+}
+
 static int cmd_md(cli_ctx *cx, doc *d) {
   sqw_md_params p;
   md_run run;
@@ -844,7 +940,8 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   if (rc) return rc;
   sqw_error err = {0};
   /* progress on a terminal, never inside a sweep (messages captured) */
-  md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2)};
+  md_ctx c = {.cx = cx, .d = d, .p = &p, .run = &run, .tty = !cx->errf && isatty(2),
+              .frames_from = 1, .frames_to = 0};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
   /* SIGINT, SIGTERM, SIGHUP stop the run at its next sample (cli.h): the
@@ -862,7 +959,12 @@ static int cmd_md(cli_ctx *cx, doc *d) {
   if (run.snapshot && (rc = out_open(cx, &snap, run.snapshot, "--snapshot", "snapshot"))) goto done;
   if (run.ck) {
     if ((rc = out_open(cx, &c.ck, run.ck, "--ck", "ck"))) goto done;
+    errno = 0;
     fputs("t,k,n_k,c_k\n", c.ck.fp);
+    if (out_check(&c.ck, errno)) {
+      rc = out_failed(&c.ck);
+      goto done;
+    }
     if (!(c.hist = malloc(((size_t)4 * p.cells * p.cells * p.cells + 1) * sizeof *c.hist))) {
       rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
       goto done;
@@ -914,9 +1016,7 @@ static int cmd_md(cli_ctx *cx, doc *d) {
 done:
   if (cli_stopped() && (own || cx->errf)) { /* whatever was under way: nothing is kept */
     rc = EXIT_SIGNAL + cli_stopped();
-    if (!cx->errf)
-      cli_err(cx, "sqwell md: stopped by %s: no output written (its temporary files removed)\n",
-              cli_stop_name(cli_stopped()));
+    if (!cx->errf) stopped_message(cx, &c);
   }
   if (snap.tmp) {
     int r2 = out_close(&snap, rc == EXIT_OK);
@@ -935,4 +1035,5 @@ done:
 
 const command cmd_md_def = {
     "md", "event-driven MD: time series, steady means with honest errors, theory beside",
-    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_FULL, check_md, cmd_md};
+    CMD_OPTS(md_opts, md_args), FMT_TEXT, MODEL_FULL, check_md, cmd_md,
+    .globals = GU_ALL, .unused = md_unused};

@@ -4,6 +4,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,31 +43,92 @@ const char *quote(quoted *q, const char *text) {
   return q->s;
 }
 
-/* "lo <= name <= hi" and its one-sided forms */
-static void describe_range(const opt_spec *s, char *buf, size_t n) {
-  int has_lo = isfinite(s->lo), has_hi = isfinite(s->hi);
-  const char *lo_op = s->lo_open ? "<" : "<=", *hi_op = s->hi_open ? "<" : "<=";
-  const char *kind = s->type == OT_INT ? "an integer " : "";
-  if (has_lo && has_hi)
-    snprintf(buf, n, "%s%.17g %s %s %s %.17g", kind, s->lo, lo_op, s->name, hi_op, s->hi);
-  else if (has_lo)
-    snprintf(buf, n, "%s%s %s %.17g", kind, s->name, s->lo_open ? ">" : ">=", s->lo);
-  else if (has_hi)
-    snprintf(buf, n, "%s%s %s %.17g", kind, s->name, hi_op, s->hi);
-  else
-    snprintf(buf, n, "%s", s->type == OT_INT ? "an integer" : "a finite number");
+void opt_num_text(double v, char *buf, size_t n) {
+  /* an integer as its digits (1e15 is 1000000000000000), else the fewest
+   * digits that read back as v (1e-12, not 9.9999999999999998e-13) */
+  if (v == floor(v) && fabs(v) < 9007199254740992.0) {
+    snprintf(buf, n, "%.0f", v);
+    return;
+  }
+  for (int p = 1; p <= 17; p++) {
+    snprintf(buf, n, "%.*g", p, v);
+    if (strtod(buf, NULL) == v) return;
+  }
+}
+
+/* "lo op name op hi" of one interval; lo or hi infinite: one-sided */
+static size_t interval(char *buf, size_t n, const char *name, double lo, int lo_open, double hi,
+                       int hi_open) {
+  char a[32], b[32];
+  opt_num_text(lo, a, sizeof a);
+  opt_num_text(hi, b, sizeof b);
+  int w;
+  if (isfinite(lo) && isfinite(hi) && lo == hi) w = snprintf(buf, n, "%s = %s", name, a);
+  else if (isfinite(lo) && isfinite(hi))
+    w = snprintf(buf, n, "%s %s %s %s %s", a, lo_open ? "<" : "<=", name, hi_open ? "<" : "<=", b);
+  else if (isfinite(lo)) w = snprintf(buf, n, "%s %s %s", name, lo_open ? ">" : ">=", a);
+  else if (isfinite(hi)) w = snprintf(buf, n, "%s %s %s", name, hi_open ? "<" : "<=", b);
+  else w = snprintf(buf, n, "%s", "a finite number");
+  return w < 0 ? 0 : (size_t)w < n ? (size_t)w : n - 1;
+}
+
+size_t opt_range_text(char *buf, size_t n, const char *name, double lo, int lo_open, double hi,
+                      int hi_open, int zero_ok, int exact) {
+  size_t k = 0;
+  buf[0] = 0;
+  if (!exact) { /* the help's short form */
+    if (zero_ok) k += (size_t)snprintf(buf, n, "%s = 0 or ", name);
+    return k + interval(buf + k, n - k, name, lo, lo_open, hi, hi_open);
+  }
+  /* what the parser accepts: the interval's normal doubles, and 0 */
+  if (!isfinite(lo)) lo = -DBL_MAX, lo_open = 0;
+  if (!isfinite(hi)) hi = DBL_MAX, hi_open = 0;
+  double plo = lo, nhi = hi;
+  int plo_open = lo_open, nhi_open = hi_open;
+  if (!(lo >= DBL_MIN)) plo = DBL_MIN, plo_open = 0;
+  if (!(hi <= -DBL_MIN)) nhi = -DBL_MIN, nhi_open = 0;
+  int pos = hi > plo || (hi == plo && !hi_open && !plo_open);
+  int neg = nhi > lo || (nhi == lo && !nhi_open && !lo_open);
+  int zero = zero_ok || ((lo < 0 || (lo == 0 && !lo_open)) && (hi > 0 || (hi == 0 && !hi_open)));
+  if (pos && neg && lo == -hi && lo_open == hi_open) { /* symmetric: |name| */
+    char abs_name[80];
+    snprintf(abs_name, sizeof abs_name, "|%s|", name);
+    if (zero) k += (size_t)snprintf(buf, n, "0 or ");
+    return k + interval(buf + k, n - k, abs_name, DBL_MIN, 0, hi, hi_open);
+  }
+  if (neg) {
+    k += interval(buf + k, n - k, name, lo, lo_open, nhi, nhi_open);
+    if (k < n - 1) k += (size_t)snprintf(buf + k, n - k, "%s", zero || pos ? ", " : "");
+  }
+  if (zero && k < n - 1) k += (size_t)snprintf(buf + k, n - k, "%s", pos ? "0 or " : "0");
+  if (pos && k < n - 1) k += interval(buf + k, n - k, name, plo, plo_open, hi, hi_open);
+  if (!pos && !neg && !zero) k += (size_t)snprintf(buf + k, n - k, "no value");
+  return k < n ? k : n - 1;
+}
+
+/* The range of spec s as its messages state it: exact (every value stated
+ * is accepted: no subnormal, no inf) or the help's short form. */
+static void describe_range(const opt_spec *s, char *buf, size_t n, int exact) {
+  if (s->type == OT_INT) { /* integers: 0 and every |v| >= 1 are normal */
+    size_t k = (size_t)snprintf(buf, n, "an integer ");
+    if (!isfinite(s->lo) && !isfinite(s->hi)) snprintf(buf, n, "an integer");
+    else opt_range_text(buf + k, n - k, s->name, s->lo, s->lo_open, s->hi, s->hi_open, 0, 0);
+    return;
+  }
+  opt_range_text(buf, n, s->name, s->lo, s->lo_open, s->hi, s->hi_open, s->zero_ok, exact);
 }
 
 int opt_range_error(const opt_spec *s, const char *name, const char *value, FILE *errf) {
   if (!errf) errf = stderr;
-  char range[160];
+  char range[200];
   quoted q;
-  describe_range(s, range, sizeof range);
+  describe_range(s, range, sizeof range, 1);
   fprintf(errf, "sqwell: --%s = %s is out of range: need %s\n", name, quote(&q, value), range);
   return USAGE;
 }
 
 static int in_range(const opt_spec *s, double v) {
+  if (s->zero_ok && v == 0) return 1;
   return isfinite(v) && (s->lo_open ? v > s->lo : v >= s->lo) &&
          (s->hi_open ? v < s->hi : v <= s->hi) && (s->type != OT_INT || v == floor(v));
 }
@@ -82,8 +144,8 @@ static int number(const opt_spec *s, const char *name, const char *text, const c
     return USAGE;
   }
   if (!why && in_range(s, *v)) return 0;
-  char range[160];
-  describe_range(s, range, sizeof range);
+  char range[200];
+  describe_range(s, range, sizeof range, 1);
   if (why == PARSE_NOT_DOUBLE) {
     /* a decimal number no double holds: read, it would be 0 or a
      * subnormal with lost digits, or inf (a value the user did not give) */
@@ -222,7 +284,7 @@ int opt_find(const opt_spec *specs, int n, const char *name, int *alias) {
 void opt_help(const opt_spec *specs, int n, FILE *fp) {
   for (int i = 0; i < n; i++) {
     const opt_spec *s = &specs[i];
-    char lhs[224], range[160] = "";
+    char lhs[224], range[200] = "";
     char words[96] = "";
     for (int w = 0; s->type == OT_ENUM && s->words[w]; w++)
       snprintf(words + strlen(words), sizeof words - strlen(words), "%s%s", w ? "|" : "",
@@ -231,7 +293,7 @@ void opt_help(const opt_spec *specs, int n, FILE *fp) {
     /* "a finite number" says nothing in a help line */
     if ((s->type == OT_NUM || s->type == OT_INT || s->type == OT_LIST) &&
         (isfinite(s->lo) || isfinite(s->hi))) {
-      describe_range(s, range, sizeof range);
+      describe_range(s, range, sizeof range, 0);
       if (s->type == OT_LIST) strcat(range, " each");
     }
     fprintf(fp, "  %-22s %s", lhs, s->help);

@@ -36,6 +36,7 @@ typedef struct opt_spec {
   size_t off;                /* of the member in the command's args struct   */
   double lo, hi;             /* OT_NUM, OT_INT, OT_LIST                      */
   int lo_open, hi_open;
+  int zero_ok;               /* OT_NUM: 0 is accepted too (lo > 0)          */
   const char *const *words;  /* OT_ENUM: NULL-ended                          */
   const char *def;           /* default, parsed like a typed value; NULL:
                                 none (NAN, 0, -1 or NULL: "not given")       */
@@ -77,6 +78,16 @@ int opt_find(const opt_spec *specs, int n, const char *name, int *alias);
 void opt_help(const opt_spec *specs, int n, FILE *fp);
 /* "--name = VALUE is out of range: need ...": the range of spec s. */
 int opt_range_error(const opt_spec *s, const char *name, const char *value, FILE *errf);
+/* A range as a message states it, into buf: with exact, the values the
+ * parser accepts in it, so that every value stated is accepted (0 and
+ * the normal doubles: "0 or 2.2250738585072014e-308 <= time <= 1e+15",
+ * an infinite end as the largest double); else the help's short form
+ * ("time > 0").  zero_ok: 0 besides the interval.  Returns the length. */
+size_t opt_range_text(char *buf, size_t n, const char *name, double lo, int lo_open, double hi,
+                      int hi_open, int zero_ok, int exact);
+/* A number as messages show it: an integer's digits, else the fewest
+ * digits that read back as v (1e-12, 1.0001; never 17 digits of noise). */
+void opt_num_text(double v, char *buf, size_t n);
 
 /* Parses a whole string as a decimal floating-point number ("nan" and
  * "inf" included, so that the range check can name them); hexadecimal,

@@ -8,6 +8,7 @@
  * is checked (options.c, then the parameters, then the command's own
  * check) before a model exists, and a model is made only for a command
  * that needs one. */
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -29,26 +30,28 @@ static const char *const density_words[] = {"dilute", "enskog", NULL};
 static const char *const format_words[] = {"text", "csv", "json", NULL};
 
 /* e, lambda and phi have no default here: unset keeps sqw_params_default's,
- * which the help quotes */
-static const opt_spec global_opts[] = {
-    {.name = "e", OPT_NUM(global_args, e), OPT_ANY, .meta = "E",
-     .help = "restitution coefficient, 0 < E <= 1 (0.99)"},
-    {.name = "lambda", OPT_NUM(global_args, lambda), OPT_ANY, .meta = "L",
-     .help = "well range / diameter, 1.0001 <= L <= 100 (1.5)"},
-    {.name = "phi", OPT_NUM(global_args, phi), OPT_ANY, .meta = "PHI",
-     .help = "packing fraction, 1e-12 <= PHI < 0.5 (0.01)"},
-    {.name = "nu12", OPT_ENUM(global_args, nu12, nu12_words), .def = "printed",
-     .help = "prefactor of nu12: 2/5 as printed, or 1/5 as derived"},
-    {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",
-     .help = "tabulated fast path, or adaptive 2D quadrature at every T (the oracle)"},
-    {.name = "hardcore", OPT_ENUM(global_args, hardcore, hardcore_words), .def = "first-order",
-     .help = "hard core first order in 1-e (the paper), or exact in e"},
-    {.name = "density", OPT_ENUM(global_args, density, density_words), .def = "dilute",
-     .help = "Boltzmann gas, or Enskog (chi(phi), collisional transfer: command enskog)"},
-    {.name = "format", OPT_ENUM(global_args, format, format_words),
-     .help = "output format (text; csv for map)"},
+ * which the help quotes; their ranges are sqw_params_check's, stated by
+ * the parser so that a message gives every value it accepts (a subnormal
+ * e is no value of "0 < e <= 1") */
+static const opt_spec global_opts[NGLOBAL] = {
+    [G_E] = {.name = "e", OPT_NUM(global_args, e), .lo = 0, .lo_open = 1, .hi = 1, .meta = "E",
+             .help = "restitution coefficient (unset: 0.99)"},
+    [G_LAMBDA] = {.name = "lambda", OPT_NUM(global_args, lambda), .lo = SQW_LAMBDA_MIN,
+                  .hi = SQW_LAMBDA_MAX, .meta = "L", .help = "well range / diameter (unset: 1.5)"},
+    [G_PHI] = {.name = "phi", OPT_NUM(global_args, phi), .lo = SQW_PHI_MIN, .hi = 0.5,
+               .hi_open = 1, .meta = "PHI", .help = "packing fraction (unset: 0.01)"},
+    [G_NU12] = {.name = "nu12", OPT_ENUM(global_args, nu12, nu12_words), .def = "printed",
+                .help = "prefactor of nu12: 2/5 as printed, or 1/5 as derived"},
+    [G_METHOD] = {.name = "method", OPT_ENUM(global_args, method, method_words), .def = "fast",
+                  .help = "tabulated fast path, or adaptive 2D quadrature at every T (the oracle)"},
+    [G_HARDCORE] = {.name = "hardcore", OPT_ENUM(global_args, hardcore, hardcore_words),
+                    .def = "first-order", .help = "hard core first order in 1-e (the paper), or exact in e"},
+    [G_DENSITY] = {.name = "density", OPT_ENUM(global_args, density, density_words),
+                   .def = "dilute",
+                   .help = "Boltzmann gas, or Enskog (chi(phi), collisional transfer: command enskog)"},
+    [G_FORMAT] = {.name = "format", OPT_ENUM(global_args, format, format_words),
+                  .help = "output format (text; csv for map)"},
 };
-enum { NGLOBAL = (int)(sizeof global_opts / sizeof global_opts[0]) };
 
 static void print_global_help(FILE *fp) {
   fprintf(fp,
@@ -88,14 +91,16 @@ void cli_err(const cli_ctx *cx, const char *fmt, ...) {
   va_end(ap);
 }
 
-static int write_failed(const cli_ctx *cx) {
-  cli_err(cx, "sqwell: cannot write the output\n");
+/* errnum: the failed call's errno, or 0 when it is not known */
+static int write_failed(const cli_ctx *cx, int errnum) {
+  if (errnum) cli_err(cx, "sqwell: cannot write the output (%s)\n", CLI_STRERROR(errnum));
+  else cli_err(cx, "sqwell: cannot write the output\n");
   return EXIT_WRITE_FAILED;
 }
 
 /* Why a document did not render: memory, a field past its capacity (a
  * bug: a test of the command shows it), or the write. */
-static int render_failed(const cli_ctx *cx, const doc *d) {
+static int render_failed(const cli_ctx *cx, const doc *d, int errnum) {
   if (d->overflow) {
     cli_err(cx, "sqwell: internal error: output field '%s' exceeds the document's "
                     "capacity (output.h)\n", d->overflow);
@@ -105,11 +110,13 @@ static int render_failed(const cli_ctx *cx, const doc *d) {
     cli_err(cx, "sqwell: out of memory\n");
     return EXIT_NUM;
   }
-  return write_failed(cx);
+  return write_failed(cx, errnum);
 }
 
 int emit_rows(cli_ctx *cx, doc *d) {
-  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(cx, d) : EXIT_OK;
+  errno = 0;
+  return doc_flush(d, cx->format, cx->out ? cx->out : stdout) ? render_failed(cx, d, errno)
+                                                              : EXIT_OK;
 }
 
 /* Every path ends here.  A failed write is exit 3 even when glibc dropped
@@ -117,8 +124,9 @@ int emit_rows(cli_ctx *cx, doc *d) {
  * ferror, not only fflush. */
 static int finish(int rc) {
   if (rc == EXIT_WRITE_FAILED) return EXIT_NUM;
+  errno = 0;
   if (fflush(stdout) != 0 || ferror(stdout)) {
-    write_failed(NULL);
+    write_failed(NULL, errno);
     return EXIT_NUM;
   }
   return rc;
@@ -358,9 +366,50 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
  * `take` the document is handed to it (while the arguments it may point
  * into are alive) instead of being rendered; with check_only nothing runs
  * past the command's checks. */
+/* Every global option given is one the command reads (command.globals,
+ * and its unused() for this run), and a dilute-only command is not given
+ * --density enskog: an option accepted and then ignored, or failing once
+ * the model is built ("no convergence" rows of map), is refused here,
+ * naming the option as typed. */
+static int check_globals(const cli_ctx *cx) {
+  const command *c = cx->cmd;
+  for (int g = 0; g < NGLOBAL; g++) {
+    const opt_given *v = &cx->global_given[g];
+    if (!v->name) continue;
+    char buf[200], uses[160];
+    const char *why = c->unused ? c->unused(cx, g, buf, sizeof buf) : NULL;
+    if (!why && (c->globals & GU(g))) continue;
+    if (!why) { /* the ones it reads, as a hint */
+      size_t k = 0;
+      uses[0] = 0;
+      for (int h = 0; h < G_FORMAT && k < sizeof uses; h++)
+        if (c->globals & GU(h))
+          k += (size_t)snprintf(uses + k, sizeof uses - k, "%s--%s", k ? ", " : "",
+                                global_opts[h].name);
+      if (k) snprintf(buf, sizeof buf, "of the model's options it reads only %s", uses);
+      else snprintf(buf, sizeof buf, "it reads none of the model's options");
+      why = buf;
+    }
+    quoted q;
+    cli_err(cx, "sqwell: --%s = %s: command %s does not use it (%s); refused rather than "
+                "ignored\n", v->name, quote(&q, v->value), c->name, why);
+    return EXIT_USAGE;
+  }
+  if (c->dilute_only && cx->params.density == SQW_DENSITY_ENSKOG) {
+    quoted q;
+    cli_err(cx, "sqwell: --%s = %s: command %s is the dilute theory's; an Enskog model's "
+                "steady states are command enskog (--T T or --gammadot G)\n",
+            cx->global_given[G_DENSITY].name, quote(&q, cx->global_given[G_DENSITY].value),
+            c->name);
+    return EXIT_USAGE;
+  }
+  return EXIT_OK;
+}
+
 static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int check_only) {
   const command *cmd = cx->cmd;
-  int rc = cmd->check ? cmd->check(cx) : EXIT_OK;
+  int rc = check_globals(cx);
+  if (!rc && cmd->check) rc = cmd->check(cx);
   if (rc || check_only) return rc;
   sqw_error err = {0};
   if (models->admit && (rc = models->admit(cmd->name, &err))) return report(cx, rc, &err);
@@ -373,8 +422,8 @@ static int run(cli_ctx *cx, const cli_models *models, const cli_take *take, int 
   rc = cmd->run(cx, &d);
   if (rc == EXIT_SUMMARY_PRINTED) rc = EXIT_OK;
   else if (rc == EXIT_OK && take) take->fn(&d, cx->format, take->ctx);
-  else if (rc == EXIT_OK && doc_render(&d, cx->format, cx->out ? cx->out : stdout))
-    rc = render_failed(cx, &d);
+  else if (rc == EXIT_OK && (errno = 0, doc_render(&d, cx->format, cx->out ? cx->out : stdout)))
+    rc = render_failed(cx, &d, errno);
   doc_free(&d);
   if (cmd->model == MODEL_FULL) models->release(cx->model);
   else sqw_model_free(cx->model);

@@ -169,4 +169,5 @@ static int cmd_summary(cli_ctx *cx, doc *d) {
 static const opt_spec no_opts[1];
 const command cmd_summary_def = {
     "summary", "the main job: critical point and flow curve for the parameters",
-    .opts = no_opts, .nopts = 0, .args_size = 1, FMT_TEXT, MODEL_FULL, NULL, cmd_summary};
+    .opts = no_opts, .nopts = 0, .args_size = 1, FMT_TEXT, MODEL_FULL, NULL, cmd_summary,
+    .globals = GU_ALL, .dilute_only = 1};

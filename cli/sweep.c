@@ -103,6 +103,7 @@ typedef struct take_ctx {
   const char *out; /* the task's file for its whole document, or NULL */
   size_t task;
   int oom, failed;
+  int werr; /* errno of the task file's failed write */
 } take_ctx;
 static void take_scalars(doc *d, out_format fmt, void *vctx) {
   take_ctx *t = vctx;
@@ -123,12 +124,15 @@ static void take_scalars(doc *d, out_format fmt, void *vctx) {
   char tag[32];
   snprintf(tag, sizeof tag, "task-%zu", t->task);
   char *part = cli_tmp_name(t->out, tag);
+  errno = 0;
   FILE *fp = part ? fopen(part, "w") : NULL;
-  int bad = !fp || doc_render(d, fmt, fp) != 0;
-  if (fp) bad |= fclose(fp) != 0;
-  if (bad || cli_stopped() || rename(part, t->out)) {
+  int bad = !fp || doc_render(d, fmt, fp) != 0, e = bad ? errno : 0;
+  if (fp && fclose(fp) != 0 && !bad) bad = 1, e = errno;
+  if (!bad && !cli_stopped() && rename(part, t->out)) bad = 1, e = errno;
+  if (bad || cli_stopped()) {
     if (part) unlink(part);
     t->failed = 1;
+    t->werr = e ? e : !part ? ENOMEM : EIO;
   }
   free(part);
 }
@@ -241,7 +245,8 @@ static char *run_task(const sweep *s, size_t i, FILE *devnull) {
   if (errf) fclose(errf);
   char msg[512] = "";
   if (ebuf) last_message(ebuf, strlen(ebuf), msg, sizeof msg);
-  if (rc == EXIT_OK && t.failed) snprintf(msg, sizeof msg, "cannot write '%s'", out), rc = EXIT_NUM;
+  if (rc == EXIT_OK && t.failed)
+    snprintf(msg, sizeof msg, "cannot write '%s' (%s)", out, CLI_STRERROR(t.werr)), rc = EXIT_NUM;
   free(ebuf);
   bad |= jrow_add_str(&r, "status", rc == EXIT_OK && !t.oom ? "ok" : "failed") ||
          jrow_add_num(&r, "exit", rc) || jrow_add_str(&r, "message", rc ? msg : "") ||
@@ -1128,7 +1133,8 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     /* a new journal starts with its header; a line cut by a kill goes */
     if ((!fresh && cut >= 0 && truncate(jpath, cut)) ||
         !(s.journal = fopen(jpath, fresh ? "w" : "a"))) {
-      fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, jpath));
+      fprintf(stderr, "sqwell: --output: cannot write '%s' (%s)\n", quote(&(quoted){{0}}, jpath),
+              CLI_STRERROR(errno));
       rc = EXIT_USAGE;
       goto out;
     }
@@ -1139,7 +1145,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     if (fresh) fprintf(s.journal, "%s\n", h);
     if (ferror(s.journal) || fflush(s.journal) || fsync(fileno(s.journal))) {
       fprintf(stderr, "sqwell: --output: cannot write the journal '%s' (%s)\n",
-              quote(&(quoted){{0}}, jpath), strerror(errno ? errno : EIO));
+              quote(&(quoted){{0}}, jpath), CLI_STRERROR(errno ? errno : EIO));
       rc = EXIT_NUM;
       goto out;
     }
@@ -1168,7 +1174,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   if (st && s.jerr) {
     fprintf(stderr, "sqwell: sweep: cannot write the journal '%s' (%s): the rows before are in "
             "it, the same command resumes from them\n", quote(&(quoted){{0}}, jpath),
-            strerror(s.jerr));
+            CLI_STRERROR(s.jerr));
     rc = EXIT_NUM;
     goto out;
   }
@@ -1183,15 +1189,18 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
   }
   FILE *fp = a->output ? fopen(tmp, "w") : (cx->out ? cx->out : stdout);
   if (!fp) {
-    fprintf(stderr, "sqwell: --output: cannot write '%s'\n", quote(&(quoted){{0}}, tmp));
+    fprintf(stderr, "sqwell: --output: cannot write '%s' (%s)\n", quote(&(quoted){{0}}, tmp),
+            CLI_STRERROR(errno));
     rc = EXIT_USAGE;
     goto out;
   }
-  int bad = write_result(&s, cx->format, fp);
+  errno = 0;
+  int bad = write_result(&s, cx->format, fp), werr = bad ? errno : 0;
   if (a->output) {
-    bad |= fflush(fp) != 0 || fsync(fileno(fp)) != 0;
-    bad |= fclose(fp) != 0;
-    if (bad || cli_stopped() || rename(tmp, a->output)) {
+    if (!bad && (fflush(fp) != 0 || fsync(fileno(fp)) != 0)) bad = 1, werr = errno;
+    if (fclose(fp) != 0 && !bad) bad = 1, werr = errno;
+    if (!bad && !cli_stopped() && rename(tmp, a->output)) bad = 1, werr = errno;
+    if (bad || cli_stopped()) {
       unlink(tmp);
       if (cli_stopped()) {
         fprintf(stderr, "sqwell sweep: stopped by %s: the result is not written; the journal "
@@ -1201,7 +1210,8 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
         goto out;
       }
       quoted q;
-      fprintf(stderr, "sqwell: --output: error writing '%s'\n", quote(&q, a->output));
+      fprintf(stderr, "sqwell: --output: error writing '%s' (%s)\n", quote(&q, a->output),
+              CLI_STRERROR(werr ? werr : EIO));
       rc = EXIT_NUM;
       goto out;
     }
@@ -1233,4 +1243,7 @@ out:
 
 const command cmd_sweep_def = {
     "sweep", "every task of a plan (a grid of options x seeds) on threads or MPI ranks",
-    CMD_OPTS(sweep_opts, sweep_args), FMT_JSON, MODEL_NONE, check_sweep, cmd_sweep};
+    CMD_OPTS(sweep_opts, sweep_args), FMT_JSON, MODEL_NONE, check_sweep, cmd_sweep,
+    /* the model's options belong to the plan: cmd_sweep refuses them
+     * ("give it in the plan"), on every rank of an MPI run at once */
+    .globals = GU_ALL};

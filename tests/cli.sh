@@ -293,11 +293,11 @@ expect_fail 2 "twice" evolve --gammadot 0.03 --T0 1 --time 10 --tmax 10
 expect_fail 2 "option --time given twice, as --time and as --tmax" evolve --gammadot 0.03 --time 1e6 --tmax 5
 # a value a double cannot hold: the option's own range, not a 0 it refuses
 # (the message said "out of range" as for any value: it says why: no double holds it)
-expect_fail 2 "time = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need 0 < time <= 1000000000000000" evolve --gammadot 0.03 --T0 1 --time 1e-320
+expect_fail 2 "time = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need 2.2250738585072014e-308 <= time <= 1000000000000000" evolve --gammadot 0.03 --T0 1 --time 1e-320
 expect_fail 2 "e-list: 1e-320 is not representable as a double: its magnitude is below the smallest normal one" map --lambda-list 1.5 --e-list 0.5,1e-320
 expect_fail 2 "e = 1e-320 is not representable as a double: its magnitude is below the smallest normal one" --e 1e-320 md --cells 3
 expect_fail 2 "e = 1e-310 is not representable as a double" --e 1e-310 bagnold --gammadot 0.1
-expect_fail 2 "gammadot = 1e400 is not representable as a double: its magnitude is above the largest, 1.7976931348623157e+308 (it would be read as inf); need gammadot >= 0" md --gammadot 1e400
+expect_fail 2 "gammadot = 1e400 is not representable as a double: its magnitude is above the largest, 1.7976931348623157e+308 (it would be read as inf); need 0 or 1e-08 <= gammadot <= 1.7976931348623157e+308" md --gammadot 1e400
 # a text table's columns stay apart for values that fill the width (19:
 # -1.23456789012e-300 was glued to the column before it): every row has as
 # many words as the head, and the dP column reads back the value given
@@ -487,11 +487,11 @@ grep -q '^done 0$' "$tmp/rt.out" && ok || bad "JSON round trip: $(grep -v '^FAIL
 # Every message about a value the user typed names
 # the option with its dashes and shows the value as typed, also where the
 # library checks it (it prints "name = %.17g", which is not what was typed)
-expect_msg 2 "sqwell: --e = 1e30 is out of range: need 0 < e <= 1" --e 1e30 version
-expect_msg 2 "sqwell: --e = -0 is out of range: need 0 < e <= 1" --e -0 rates --T 1
+expect_msg 2 "sqwell: --e = 1e30 is out of range: need 2.2250738585072014e-308 <= e <= 1" --e 1e30 version
+expect_msg 2 "sqwell: --e = -0 is out of range: need 2.2250738585072014e-308 <= e <= 1" --e -0 rates --T 1
 expect_msg 2 "sqwell: --lambda = 9999999999999999999999 is out of range: need 1.0001 <= lambda <= 100" \
   rates --T 1 --lambda 9999999999999999999999
-expect_msg 2 "sqwell: --phi = 1e-13 is out of range: need 9.9999999999999998e-13 <= phi < 0.5" --phi=1e-13 critical
+expect_msg 2 "sqwell: --phi = 1e-13 is out of range: need 1e-12 <= phi < 0.5" --phi=1e-13 critical
 expect_msg 2 "sqwell: --gammadot = 1e30 is out of range: need 0 < gammadot <= " bagnold --gammadot 1e30
 expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " shear --gammadot 2e4
 expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " evolve --gammadot 2e4 --T0 1 --time 1
@@ -501,8 +501,8 @@ expect_msg 2 "sqwell: --Pxy0 = 0.9 is out of range: need -0.88191710368819687 <=
 expect_msg 2 "sqwell: --T0 = 0.00001 is out of range: need T0 > T_lb = " evolve --gammadot 0.1 --T0 0.00001 --time 1
 expect_msg 1 "sqwell: --T = 0.0010: no steady state at or below T_lb = " steady --T 0.0010
 expect_msg 2 "sqwell: --cells = 1: the box" md --cells 1
-expect_msg 2 "sqwell: --discard = 0.1 is out of range: need 0 <= discard < time = 0.1" md --discard 0.1 --time 0.1
-expect_msg 2 "sqwell: --sample = 0.3 is out of range: need 0 < sample <= time = 0.2" md --sample 0.3 --time 0.2
+expect_msg 2 "sqwell: --discard = 0.1 is out of range: need 0 or 2.2250738585072014e-308 <= discard < 0.1 (--time = 0.1)" md --discard 0.1 --time 0.1
+expect_msg 2 "sqwell: --sample = 0.3 is out of range: need 2.2250738585072014e-308 <= sample <= 0.2 (--time = 0.2)" md --sample 0.3 --time 0.2
 expect_msg 2 "sqwell: --lambda = 4.0 is out of range: need 1 < lambda <= 2" --lambda 4.0 md
 
 # a font escape written through an interpreting printf is a form feed: the
