@@ -73,6 +73,44 @@ done
 e10k=$(awk 'BEGIN { for (i = 0; i < 10000; i++) printf "%s0.9", i ? "," : "" }')
 l101=$(awk 'BEGIN { for (i = 0; i < 101; i++) printf "%s1.5", i ? "," : "" }')
 "$S" map --e-list "$e10k" --lambda-list "$l101" >"$tmp/out" 2>"$tmp/err"; rc=$?
-[ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "--e-list (10000 values) x --lambda-list (101 values) is 1010000 points: at most 1000000" "$tmp/err" &&
+[ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "--e-list (10000 values) x --lambda-list (101 values) is 1010000 points, about 252 s at 0.00025 s a point on the fast path: at most 1000000 points" "$tmp/err" &&
   ok || bad "map of 1010000 points: exit $rc, $(cat "$tmp/err")"
+# the cap bounds the time on the plain path too, which costs some 1000 times
+# more a point: 1000 points (1001 were accepted, and 1e6, some 3 days)
+e1001=$(awk 'BEGIN { for (i = 0; i < 1001; i++) printf "%s0.9", i ? "," : "" }')
+"$S" --method plain map --e-list "$e1001" --lambda-list 1.5 >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "--e-list (1001 values) x --lambda-list (1 values) is 1001 points, about 250 s at 0.25 s a point on the plain path: at most 1000 points with --method plain" "$tmp/err" &&
+  ok || bad "plain map of 1001 points: exit $rc, $(cat "$tmp/err")"
+"$S" map --e-list "$e1001" --lambda-list 1.5 >/dev/null 2>&1 && ok || bad "fast map of 1001 points refused"
+# and the cap's ratio of the two costs (0.25 s / 0.25 ms) is at least what a
+# point costs on the plain path over the fast one (CPU time: 8 plain points
+# against 10000 fast ones, over e 0.5 .. 0.97 and lambda 1.1 .. 3; 800 measured)
+python3 - "$S" <<'EOF' >"$tmp/ratio" && ok || bad "the plain path's cost a point over the fast one's exceeds the cap's ratio, 1000: $(cat "$tmp/ratio")"
+import resource, subprocess, sys
+def cpu(args):
+    t0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run([sys.argv[1]] + args, check=True, stdout=subprocess.DEVNULL)
+    t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (t1.ru_utime + t1.ru_stime) - (t0.ru_utime + t0.ru_stime)
+es = ",".join("%.6f" % (0.5 + 0.47 * i / 1249) for i in range(1250))
+fast = cpu(["map", "--e-list", es, "--lambda-list", "1.2,1.5,2,3,1.3,1.8,2.5,1.1"]) / 10000
+plain = cpu(["--method", "plain", "map", "--e-list", "0.5,0.7,0.9,0.97", "--lambda-list", "1.2,3"]) / 8
+print("fast %.3g s, plain %.3g s a point: ratio %.0f" % (fast, plain, plain / fast))
+sys.exit(not plain / fast < 1000)
+EOF
+# the global options map does not read are refused up front, naming the
+# option as typed: --e and --lambda (its axes are the lists), --density
+# enskog (gave every row "no-convergence", exit 0)
+for o in "--e 0.9:e-list" "--lambda 1.3:lambda-list"; do
+  a=${o%%:*} l=${o##*:}
+  # shellcheck disable=SC2086
+  "$S" $a map --e-list 0.9 --lambda-list 1.5 >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: ${a% *} = ${a#* }: command map does not use it (its grid's values of ${l%-list} are --$l)" "$tmp/err" &&
+    ok || bad "map with $a: exit $rc, $(cat "$tmp/out" "$tmp/err")"
+done
+"$S" --density enskog map --e-list 0.9,0.95 --lambda-list 1.5 >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: --density = enskog: command map is the dilute theory's" "$tmp/err" &&
+  ok || bad "map with --density enskog: exit $rc, $(cat "$tmp/out" "$tmp/err")"
+"$S" --density dilute --hardcore exact map --e-list 0.9 --lambda-list 1.5 | grep -q '^1.5,0.9[0-9]*,ok,' && ok || bad "map reads --density dilute and --hardcore"
 summary
+

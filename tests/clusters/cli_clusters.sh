@@ -5,10 +5,10 @@
 # named).  Usage: tests/clusters/cli_clusters.sh build/sqwell
 . "$(dirname "$0")/../cli_lib.sh"
 S=$SQW_BIN # the runner is applied per call below (sq)
-# SQW_RUNNER (e.g. valgrind) wraps every call of the tool; clusters does
-# not use the model, so --method plain spares the fast path's tables
-# (most of a call's time under valgrind); one call below keeps the default
-sq() { ${SQW_RUNNER:-} "$S" --method plain "$@"; }
+# SQW_RUNNER (e.g. valgrind) wraps every call of the tool.  clusters makes
+# no model (no tables to spare): a model option such as --method is refused
+# as unused (it was accepted and ignored), tested below
+sq() { ${SQW_RUNNER:-} "$S" "$@"; }
 json() { sq --format json clusters "$@"; }
 
 # B's image above, at (x_B + shift, y_B + 20), is 0.4 from A; C and D are
@@ -27,12 +27,33 @@ want='{"n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift"
 [ "$(json --snapshot "$f")" = "$want" ] && ok || bad "LE snapshot JSON: $(json --snapshot "$f")"
 json --snapshot "$f" --boundary periodic | grep -q '"boundary": "periodic", "shift": 0, .*"n_clusters": 4, "largest": 2, "M2": 1.399999' && ok || bad "periodic: B apart from A"
 json --snapshot "$f" --shift 0 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift overrides shift="
-json --snapshot "$f" --shift 27 | grep -q '"shift": 27, .*"n_clusters": 3,' && ok || bad "--shift 27 = 7 mod Lx"
+# the shift as used, reduced into [0, Lx): 27, -13 and 20 k + 7 are the
+# file's 7 (it was printed as given, 1e+300 for a shift the images read mod Lx)
+for sh in 27 -13 2000000000000007; do
+  json --snapshot "$f" --shift $sh | grep -q '"shift": 7, .*"n_clusters": 3,' && ok || bad "--shift $sh = 7 mod Lx: $(json --snapshot "$f" --shift $sh)"
+done
+json --snapshot "$f" --shift -1e-300 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift -1e-300: 0, not Lx"
 json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0, .*"n_clusters": 4,' && ok || bad "walls"
 # the cutoff defaults to lambda: C and D (1.4 apart) split at lambda = 1.3
 sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
 json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
-${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output (default method)"
+${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output"
+# the model's options clusters does not read are refused, naming the option
+# as typed (they were accepted and ignored); lambda is read as the default
+# cutoff only, so refused beside --cutoff
+for o in "--e 0.9" "--phi 0.05" "--nu12 derived" "--method plain" "--hardcore exact" "--density enskog"; do
+  # shellcheck disable=SC2086
+  sq $o clusters --snapshot "$f" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: ${o% *} = ${o#* }: command clusters does not use it" "$tmp/err" &&
+    ok || bad "clusters $o: exit $rc, $(cat "$tmp/err")"
+done
+sq --lambda 1.2 clusters --snapshot "$f" --cutoff 1.5 >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--lambda = 1.2: command clusters does not use it (lambda is the default of --cutoff, and --cutoff = 1.5 is given)" "$tmp/err" &&
+  ok || bad "clusters --lambda beside --cutoff: exit $rc, $(cat "$tmp/err")"
+# without --cutoff, lambda is the cutoff: B's image is 0.4 from A, C and D
+# are 1.4 apart: --lambda 1.2 keeps C and D apart (M2 = (4 + 1 + 1 + 1) / 5)
+sq --format csv --lambda 1.2 clusters --snapshot "$f" | awk -F, 'NR == 2 {exit !($7 == 1.2 && $12 == 1.4)}' &&
+  ok || bad "clusters --lambda 1.2 is the cutoff: $(sq --format csv --lambda 1.2 clusters --snapshot "$f" | head -n 2)"
 [ "$(sq --format csv clusters --snapshot "$f" | head -n 1)" = "n,Lx,Ly,Lz,boundary,shift,cutoff,time,gammadot,n_clusters,largest,M2,snapshot,k,n_k,c_k" ] \
   && [ "$(sq --format csv clusters --snapshot "$f" | wc -l)" -eq 3 ] && ok || bad "CSV header and one row per size"
 
@@ -132,7 +153,7 @@ mkdir -p "$tmp/d$esc[31m"; cp "$tmp/esc.xyz" "$tmp/d$esc[31m/s.xyz"
 sq clusters --snapshot "$tmp/d$esc[31m/s.xyz" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && ! grep -q "$esc" "$tmp/err" && ok || bad "an escape sequence in the file name reaches stderr"
 sq clusters --snapshot "$f" --cutoff 1e-320 >/dev/null 2>"$tmp/err"
-[ $? -eq 2 ] && grep -q -- "--cutoff = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need cutoff > 0" "$tmp/err" && ok || bad "--cutoff 1e-320: $(cat "$tmp/err")"
+[ $? -eq 2 ] && grep -q -- "--cutoff = 1e-320 is not representable as a double: its magnitude is below the smallest normal one, 2.2250738585072014e-308 (it would be read as 0 or lose its digits); need 2.2250738585072014e-308 <= cutoff <= 1.7976931348623157e+308" "$tmp/err" && ok || bad "--cutoff 1e-320: $(cat "$tmp/err")"
 sq --lambda 30 clusters --snapshot "$f" >/dev/null 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "lambda = 30" "$tmp/err" && ok || bad "cutoff = lambda beyond half the box: $(cat "$tmp/err")"
 # coincident particles are one cluster, whatever the cutoff (strictly
