@@ -460,7 +460,7 @@ static const command rates_def = {
     .globals = GU_ALL};
 static const command bagnold_def = {
     "bagnold", "hard-sphere Bagnold T, eta, dT at a shear rate", CMD_OPTS(G_opts, G_args),
-    FMT_TEXT, MODEL_LIGHT, NULL, cmd_bagnold,
+    FMT_TEXT, MODEL_LIGHT, check_G, cmd_bagnold,
     .globals = GU(G_E) | GU(G_PHI) | GU(G_DENSITY) | GU(G_FORMAT), .dilute_only = 1};
 static const command steady_def = {
     "steady", "steady state at T: gammadot, eta, Pxy, dP, dT, stability",

@@ -248,6 +248,12 @@ void model_words(doc *d, const sqw_params *p) {
   doc_str(d, "density", density_words[p->density == SQW_DENSITY_ENSKOG]);
 }
 
+/* 1 if the library refuses gammadot as out of range on model m */
+static int gammadot_refused(const sqw_model *m, double g) {
+  sqw_bagnold b;
+  return sqw_bagnold_eval(m, g, &b, NULL) == SQW_EINVAL;
+}
+
 int check_gammadot(const cli_ctx *cx, double gammadot) {
   sqw_model *m = NULL;
   sqw_bagnold b;
@@ -255,6 +261,24 @@ int check_gammadot(const cli_ctx *cx, double gammadot) {
   int st = light_model(&cx->params, &m, &err);
   /* the range check comes first; ENOSOL (e = 1) is for the command */
   if (st == SQW_OK && (st = sqw_bagnold_eval(m, gammadot, &b, &err)) != SQW_EINVAL) st = SQW_OK;
+  const opt_given *g = given_as(cx, "gammadot", 8);
+  if (st == SQW_EINVAL && g && gammadot > 0 && sqw_bagnold_eval(m, 1, &b, NULL) == SQW_OK) {
+    /* above the largest shear rate whose Bagnold T is at most SQW_T_MAX
+     * (T = c gammadot^2): that rate found to the ulp and stated with the
+     * parser's range, every value of which is accepted (the library's
+     * "0 < gammadot" offers subnormals the parser refuses) */
+    double top = sqrt(SQW_T_MAX / b.T);
+    for (int i = 0; i < 64 && gammadot_refused(m, top); i++) top = nextafter(top, 0);
+    for (int i = 0; i < 64 && !gammadot_refused(m, nextafter(top, INFINITY)); i++)
+      top = nextafter(top, INFINITY);
+    char range[160];
+    quoted q;
+    opt_range_text(range, sizeof range, "gammadot", 0, 1, top, 0, 0, 1);
+    cli_err(cx, "sqwell: --%s = %s is out of range: need %s (its Bagnold temperature would "
+                "exceed T = %g above)\n", g->name, quote(&q, g->value), range, SQW_T_MAX);
+    sqw_model_free(m);
+    return EXIT_USAGE;
+  }
   sqw_model_free(m);
   return st ? report(cx, st, &err) : EXIT_OK;
 }

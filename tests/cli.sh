@@ -231,7 +231,7 @@ expect_msg 2 "--kmin = (none), --kmax = 2: need both" clusters --snapshot /nonex
 # the ranges the table knows are checked before any model, the value as typed
 expect_msg 2 "--T = 1.0000000000000001e12 is out of range: need 1e-08 <= T <= 1000000000000" rates --T 1.0000000000000001e12
 # a range only the library knows: its bound, the value as typed
-expect_msg 2 "--gammadot = 1e300 is out of range: need 0 < gammadot <= 12130.968487313245" shear --gammadot 1e300
+expect_msg 2 "--gammadot = 1e300 is out of range: need 2.2250738585072014e-308 <= gammadot <= 12130.968487313245" shear --gammadot 1e300
 
 # row 10: CSV is a table with data or nothing: no header without a row
 "$S" --format csv shear --gammadot 0.01 >"$tmp/out" 2>"$tmp/err" && [ ! -s "$tmp/out" ] && ok \
@@ -492,9 +492,9 @@ expect_msg 2 "sqwell: --e = -0 is out of range: need 2.2250738585072014e-308 <= 
 expect_msg 2 "sqwell: --lambda = 9999999999999999999999 is out of range: need 1.0001 <= lambda <= 100" \
   rates --T 1 --lambda 9999999999999999999999
 expect_msg 2 "sqwell: --phi = 1e-13 is out of range: need 1e-12 <= phi < 0.5" --phi=1e-13 critical
-expect_msg 2 "sqwell: --gammadot = 1e30 is out of range: need 0 < gammadot <= " bagnold --gammadot 1e30
-expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " shear --gammadot 2e4
-expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 0 < gammadot <= " evolve --gammadot 2e4 --T0 1 --time 1
+expect_msg 2 "sqwell: --gammadot = 1e30 is out of range: need 2.2250738585072014e-308 <= gammadot <= " bagnold --gammadot 1e30
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 2.2250738585072014e-308 <= gammadot <= " shear --gammadot 2e4
+expect_msg 2 "sqwell: --gammadot = 2e4 is out of range: need 2.2250738585072014e-308 <= gammadot <= " evolve --gammadot 2e4 --T0 1 --time 1
 expect_msg 2 "sqwell: --dP0 = 5 is out of range: need -1.5 <= dP0 <= 3" evolve --gammadot 0.1 --T0 1 --time 1 --dP0 5
 expect_msg 2 "sqwell: --Pxy0 = 0.9 is out of range: need -0.88191710368819687 <= Pxy0 <= 0.88191710368819687" \
   evolve --gammadot 0.1 --T0 1 --time 1 --dP0 2 --Pxy0 0.9
@@ -518,5 +518,138 @@ for c in "" version integrals rates bagnold steady shear flow critical map evolv
     grep -q -- "^  --$o " docs/cli.md && ok || bad "docs/cli.md lacks ${c:-global} --$o"
   done
 done
+
+# Every global option against every command (second red team, C1/C2): a
+# command either reads the option (its output differs from the run
+# without it) or refuses it before anything runs (exit 2, nothing on
+# stdout, the option named as typed); never accepted and ignored (the
+# same output: map's --e, --lambda; version's, bagnold's --lambda) nor
+# failing late (--density enskog map: rows of "no-convergence", exit 0).
+"$S" md --cells 2 --time 8 --sample 1 --snapshot "$tmp/g.xyz" >/dev/null 2>&1
+for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "steady --T 1" \
+         "shear --gammadot 0.1" "enskog --T 1" "flow --points 3" "critical" \
+         "map --e-list 0.9 --lambda-list 1.5" "evolve --gammadot 0.05 --T0 1 --time 5" \
+         "stability --T 1" "clusters --snapshot $tmp/g.xyz" "clusters --snapshot $tmp/g.xyz --cutoff 1.2" \
+         "md --cells 2 --time 8 --sample 1" "md --cells 2 --time 8 --sample 1 --boundary periodic --T0 1" \
+         "md --cells 2 --time 8 --sample 1 --eps 0" ""; do
+  # shellcheck disable=SC2086
+  "$S" --format csv $c >"$tmp/base" 2>/dev/null || bad "global options: '$c' alone failed"
+  for o in "--e 0.9" "--lambda 1.3" "--phi 0.05" "--nu12 derived" "--method plain" "--hardcore exact" \
+           "--density enskog"; do
+    # (evolve on the plain path runs out of its evaluation budget: issue 20 row 13)
+    [ "$o $c" = "--method plain evolve --gammadot 0.05 --T0 1 --time 5" ] && continue
+    # shellcheck disable=SC2086
+    "$S" --format csv $o $c >"$tmp/out" 2>"$tmp/err"; rc=$?
+    if [ $rc -eq 0 ]; then
+      cmp -s "$tmp/out" "$tmp/base" && bad "'$o' accepted and ignored by '$c'" || ok
+    else
+      [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: ${o% *} = ${o#* }: command " "$tmp/err" && ok ||
+        bad "'$o $c': exit $rc, not refused naming the option: $(head -c 300 "$tmp/err")"
+    fi
+  done
+done
+# the refusals' words: what the command reads, or where the value goes
+expect_msg 2 "sqwell: --e = 0.9: command integrals does not use it (of the model's options it reads only --lambda, --nu12, --method); refused rather than ignored" --e 0.9 integrals --T 1
+expect_msg 2 "sqwell: --lambda = 2: command version does not use it (it reads none of the model's options)" --lambda 2 version
+expect_msg 2 "sqwell: --density = enskog: command critical is the dilute theory's; an Enskog model's steady states are command enskog (--T T or --gammadot G)" --density enskog critical
+expect_msg 2 "sqwell: --nu12 = derived: command md does not use it (md's theory rows use it, and a run with --boundary periodic has none)" --nu12 derived md --boundary periodic
+expect_msg 2 "sqwell: --hardcore = exact: command md does not use it (md's theory rows use it, and a run with --gammadot 0 has none)" --hardcore exact md --gammadot 0
+# a sweep's task is checked the same way, before any task runs
+printf 'command = bagnold\ngammadot = 0.1\nlambda = 1.3, 1.5\n' >"$tmp/g.plan"
+expect_msg 2 "--lambda = 1.3: command bagnold does not use it" sweep --plan "$tmp/g.plan"
+# flow at e = 1 says why in flow's words (it said "no critical point")
+expect_msg 1 "sqwell: --e = 1: no sheared steady state exists at e = 1 (no cooling, zeta = 0), so there is no flow curve" --e 1 flow
+
+# Every range a message states holds only values the option accepts (G:
+# "need a finite number" for a subnormal --e, "need gammadot >= 0" for md's
+# 1e-320, "need T0 > 0" for 1e400).  For every numeric option of every
+# command (from its --help) a few hostile values provoke its messages; each
+# range stated is parsed, and its ends (closed) or the doubles next to
+# them (open), and 0 when stated, are given back: none may be refused by a
+# message stating that same range again, nor as not representable (a value
+# within it that another option narrows, --sample above --time, is refused
+# with the narrower range, which is checked in its turn).
+python3 - "$S" "$tmp" >"$tmp/ranges" 2>&1 <<'EOF'
+import math, re, subprocess, sys
+S, tmp = sys.argv[1], sys.argv[2]
+snap = tmp + "/g.xyz"
+# a base line per command whose checks pass and whose work is refused at
+# once after them (md: a restart file that does not exist; sweep: a plan)
+base = {"": ["rates", "--T", "1"], "integrals": ["--T", "1"], "rates": ["--T", "1"],
+        "bagnold": ["--gammadot", "0.1"], "steady": ["--T", "1"], "shear": ["--gammadot", "0.1"],
+        "enskog": ["--T", "1"], "flow": ["--points", "3"], "map": ["--e-list", "0.9", "--lambda-list", "1.5"],
+        "evolve": ["--gammadot", "0.05", "--T0", "1", "--time", "5"], "stability": ["--T", "1"],
+        "clusters": ["--snapshot", snap], "md": ["--cells", "3", "--restart", tmp + "/none.ck"],
+        "sweep": ["--plan", tmp + "/none.plan"]}
+def opts(cmd):
+    h = subprocess.run([S] + ([cmd] if cmd else []) + ["--help"], capture_output=True, text=True).stdout
+    if not cmd:
+        h = h.split("commands:")[0]
+    # the numeric ones: not a file, not one of words
+    return [m.group(1) for m in re.finditer(r"^  --([A-Za-z0-9-]+) (?!FILE)(?!\S*\|)\S+ ", h, re.M)]
+def line(cmd, name, val):
+    b = list(base[cmd])
+    if cmd == "":  # a global option
+        return ["--" + name, val] + b
+    if "--" + name in b:
+        b[b.index("--" + name) + 1] = val
+    else:
+        b += ["--" + name, val]
+    return [cmd] + b
+def run(args):
+    r = subprocess.run([S] + args, capture_output=True, text=True, timeout=120)
+    return r.returncode, r.stderr
+num = r"(-?[0-9.]+(?:e[-+]?[0-9]+)?)"
+def values(rng, name):
+    """the values the range text states at its ends"""
+    out = []
+    rng = re.sub(r"^an integer ", "", rng)
+    for part in re.split(r", | or ", rng):
+        part = part.strip()
+        if part == "0":
+            out.append(0.0); continue
+        nm = re.escape(name)
+        m = re.fullmatch(num + r" (<=?) (\|?)" + nm + r"\|? (<=?) " + num, part)
+        if m:
+            lo, lop, ab, hop, hi = float(m.group(1)), m.group(2), m.group(3), m.group(4), float(m.group(5))
+            a = lo if lop == "<=" else math.nextafter(lo, math.inf)
+            z = hi if hop == "<=" else math.nextafter(hi, -math.inf)
+            out += [a, z] + ([-a, -z] if ab else [])
+            continue
+        m = re.fullmatch(nm + r" (>=?|<=?) " + num, part)
+        if m:
+            v, op = float(m.group(2)), m.group(1)
+            out.append(v if "=" in op else math.nextafter(v, math.inf if ">" in op else -math.inf))
+            continue
+        # a range in other terms (md: "N (gammadot L)^2 <= X"): no end to give back
+    return out
+fails = checked = 0
+for cmd in base:
+    for name in opts(cmd):
+        seen = set()
+        for bad in ["1e-320", "-1e-320", "1e400", "-1e400", "-1", "0", "0.5", "1e308", "-1e308"]:
+            rc, err = run(line(cmd, name, bad))
+            for m in re.finditer(r"--" + re.escape(name) + r"(?: = |: )\S+ (?:is out of range|is not representable as a double).*?; need (.*)$|--" + re.escape(name) + r" = \S+ is out of range: need (.*)$", err, re.M):
+                rng = (m.group(1) or m.group(2))
+                rng = re.sub(r" \(.*$|, half the .*$", "", rng).strip()
+                if rng in seen:
+                    continue
+                seen.add(rng)
+                for v in values(rng, name):
+                    text = repr(v) if v != int(v) or abs(v) >= 1e16 else "%d" % v
+                    rc2, err2 = run(line(cmd, name, text))
+                    checked += 1
+                    pre = r"--%s(?: = |: )%s " % (re.escape(name), re.escape(text))
+                    same = re.search(pre + r"is out of range: need (.*)$", err2, re.M)
+                    if re.search(pre + "is not representable", err2) or (
+                            same and re.sub(r" \(.*$|, half the .*$", "", same.group(1)).strip() == rng):
+                        fails += 1
+                        print("FAIL: %s --%s: the range '%s' offers %s, refused: %s" % (cmd or "global", name, rng, text, err2.strip()[:300]))
+print("checked %d values, %d refused" % (checked, fails))
+sys.exit(1 if fails or checked < 100 else 0)
+EOF
+rc=$?
+grep '^FAIL' "$tmp/ranges" | head -n 20 | while read -r l; do echo "$l"; done
+[ $rc -eq 0 ] && ok || bad "ranges: $(tail -n 3 "$tmp/ranges")"
 
 summary
