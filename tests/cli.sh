@@ -167,9 +167,10 @@ expect_fail 2 "method" --method fastest rates --T 1
 # expect_write_fail DESC REDIRECT ARGS...: REDIRECT is "full" or "closed"
 expect_write_fail() {
   desc=$1 how=$2; shift 2
-  if [ "$how" = full ]; then "$S" "$@" >/dev/full 2>"$tmp/err"; rc=$?
-  else "$S" "$@" >&- 2>"$tmp/err"; rc=$?; fi
-  [ "$rc" -eq 3 ] && grep -q "cannot write" "$tmp/err" && ok \
+  # the reason too (strerror of the failing call: it was "cannot write the output" alone)
+  if [ "$how" = full ]; then "$S" "$@" >/dev/full 2>"$tmp/err"; rc=$? why="No space left on device"
+  else "$S" "$@" >&- 2>"$tmp/err"; rc=$? why="Bad file descriptor"; fi
+  [ "$rc" -eq 3 ] && grep -q "^sqwell: cannot write the output ($why)$" "$tmp/err" && ok \
     || bad "$desc: sqwell $* >$how exited $rc: $(cat "$tmp/err")"
 }
 for n in 1237 1255 1630 2473; do
@@ -195,7 +196,7 @@ expect_write_fail "row 2" closed rates --help
 # row 1b: SIGPIPE ignored (inherited), the reader goes away after 10 bytes
 for n in 1237 2473 20000; do
   sh -c "trap '' PIPE; { \"$S\" --format json flow --Tmin 0.01 --Tmax 10 --points $n 2>\"$tmp/err\"; echo \$? >\"$tmp/rc\"; } | head -c 10 >/dev/null"
-  [ "$(cat "$tmp/rc")" = 3 ] && grep -q "cannot write" "$tmp/err" && ok || bad "row 1b: n = $n into head -c 10 exited $(cat "$tmp/rc")"
+  [ "$(cat "$tmp/rc")" = 3 ] && grep -q "^sqwell: cannot write the output (Broken pipe)$" "$tmp/err" && ok || bad "row 1b: n = $n into head -c 10 exited $(cat "$tmp/rc"): $(cat "$tmp/err")"
 done
 # errors still go to stderr and keep their code when stdout is closed
 "$S" rates --T 0 >&- 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "T = 0 is out of range" "$tmp/err" && ok || bad "usage error with stdout closed"

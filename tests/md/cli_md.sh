@@ -339,6 +339,42 @@ for sig in TERM:143 HUP:129; do
   pid=$!; sleep 0.5; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
   [ "$rc" -eq 143 ] && ! grep -q "refused" "$d/err2" && ok || bad "SIG$name: the checkpoint left is not whole: $rc $(cat "$d/err2")"
 done
+# the stop message says what stays (it said "no output written" beside the
+# frames of --snapshot-every and the checkpoint written before the signal):
+# the frames it names are those on disk, each whole, and the checkpoint
+d="$tmp/sigF"; mkdir -p "$d"
+"$S" md --cells 5 --time 100000 --snapshot "$d/f.xyz" --snapshot-every 2 --checkpoint "$d/f.ck" \
+  --checkpoint-every 20 >"$d/out" 2>"$d/err" &
+pid=$!
+i=0; while [ ! -s "$d/f.ck" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+sleep 0.3
+kill -TERM "$pid" 2>/dev/null
+wait "$pid"; rc=$?
+n=$(ls "$d" | grep -c '^f\.xyz\.[0-9]\{6\}$')
+last=$(ls "$d" | grep '^f\.xyz\.[0-9]\{6\}$' | sort | tail -n 1)
+want="sqwell md: stopped by SIGTERM: no document, --snapshot or --ck written (their temporary files removed); kept, each whole: the frames '$d/f.xyz.000001' to .${last#f.xyz.} (--snapshot-every) and the checkpoint '$d/f.ck' as last written (--checkpoint-every; --restart continues it)"
+[ "$rc" -eq 143 ] && [ "$n" -ge 2 ] && [ "$last" = "$(printf 'f.xyz.%06d' "$n")" ] && [ "$(cat "$d/err")" = "$want" ] &&
+  [ ! -e "$d/f.xyz" ] && ! ls -A "$d" | grep -q '\.tmp' && ok ||
+  bad "stop message with frames: exit $rc, $n frames (last $last): $(cat "$d/err")"
+cut=0
+for f in "$d"/f.xyz.0*; do # each frame whole: its count line, the lattice line, its particles
+  [ "$(wc -l <"$f")" -eq $(($(head -n 1 "$f") + 2)) ] || cut=1
+done
+[ $cut -eq 0 ] && ok || bad "a frame kept after the signal is cut"
+# without frames or checkpoints nothing stays, and it says only that
+d="$tmp/sigN"; mkdir -p "$d"
+"$S" md --cells 5 --time 100000 --snapshot "$d/f.xyz" >"$d/out" 2>"$d/err" &
+pid=$!; sleep 1; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+[ "$rc" -eq 143 ] && [ "$(cat "$d/err")" = "sqwell md: stopped by SIGTERM: no document, --snapshot or --ck written (their temporary files removed)" ] &&
+  [ -z "$(ls -A "$d" | grep -v '^out$\|^err$')" ] && ok || bad "stop message without frames: $rc $(cat "$d/err"; ls -A "$d")"
+# a failed write says why (ENOSPC on /dev/full), and stops the run at the
+# failed frame rather than after the simulation
+"$S" md --cells 3 --time 20 --snapshot /dev/full >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 3 ] && grep -q "^sqwell: --snapshot: error writing '/dev/full' (No space left on device)$" "$tmp/err" &&
+  ! grep -q warning "$tmp/err" && ok || bad "--snapshot /dev/full: exit $rc, $(cat "$tmp/err")"
+"$S" md --cells 3 --time 20 --ck "$tmp/nodir/x.csv" >/dev/null 2>"$tmp/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "^sqwell: --ck: cannot write '.*nodir/x.csv' (No such file or directory)$" "$tmp/err" && ok ||
+  bad "--ck into a missing folder: exit $rc, $(cat "$tmp/err")"
 # inelastic collapse (exit 3): e = 0.05 at phi = 0.3
 "$S" --e 0.05 --phi 0.3 md --cells 3 --eps 0 --boundary periodic --T0 1 --time 100 \
   --snapshot "$tmp/x.xyz" --ck "$tmp/x.csv" >/dev/null 2>"$tmp/err"
@@ -434,6 +470,11 @@ expect_fail 2 "--discard = 5 contradicts the checkpoint '.*c3.bin' (discard not 
 expect_fail 2 "--discard not given (detected from T) contradicts the checkpoint '.*c4.bin' (discard = 4 there)" $o --time 40 --restart "$tmp/c4.bin"
 expect_fail 2 "--sample = 1 contradicts the checkpoint '.*c3.bin' (sample = 2 there)" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
 "$S" $o --time 40 --restart "$tmp/c3.bin" --discard 5 2>&1 | grep -qi nan && bad "a restart's refusal printed nan" || ok
+# the values in these messages as typed or as short as reads back: e was
+# "0.90000000000000002 there", --e unset "0.98999999999999999"
+expect_fail 2 "^sqwell: --e = 0.8 contradicts the checkpoint '.*c3.bin' (e = 0.9 there)" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "^sqwell: --e = 0.99 (unset) contradicts the checkpoint '.*c3.bin' (e = 0.9 there)" md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
+expect_fail 2 "^sqwell: --gammadot = 0.4 contradicts the checkpoint '.*c3.bin' (gammadot = 0.5 there)" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
 expect_fail 2 "--checkpoint-every needs" $o --time 10 --checkpoint-every 2
 # each checkpoint holds the series so far: at most 10000 in a run (one
 # every 1e-9 t0 of 10 t0 at --sample 0.001 took 115 s, quadratic in the run)
@@ -486,8 +527,8 @@ mkdir -p "$tmp/end" && (cd "$tmp/end" && "$SA" md --cells 2 --time 6 --checkpoin
 [ "$rc" -eq 2 ] && grep -q "checkpoint '.*doc2' is the file the output document goes to" "$tmp/err" && ok ||
   bad "--checkpoint = stdout's file: exit $rc $(cat "$tmp/err")"
 # ranges that failed after the whole run (x[0] of the series) or gave NaN
-expect_fail 2 "^sqwell: --gammadot = 1e-150 is out of range: need gammadot = 0 or gammadot >= 1e-08" md --cells 2 --time 5 --gammadot 1e-150 --T0 1
-expect_fail 2 "^sqwell: --T0 = 1e-300 is out of range: need T0 >= 1e-08" md --cells 2 --time 5 --T0 1e-300
+expect_fail 2 "^sqwell: --gammadot = 1e-150 is out of range: need 0 or 1e-08 <= gammadot <= 1.7976931348623157e+308" md --cells 2 --time 5 --gammadot 1e-150 --T0 1
+expect_fail 2 "^sqwell: --T0 = 1e-300 is out of range: need 1e-08 <= T0 <= 1000000000000" md --cells 2 --time 5 --T0 1e-300
 # a FIFO as an input or as an output without a reader is refused at once
 # (the open would wait for the other end forever)
 mkfifo "$tmp/ff"
