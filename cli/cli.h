@@ -76,15 +76,19 @@ typedef struct command {
   model_need model;
   int (*check)(cli_ctx *cx);
   int (*run)(cli_ctx *cx, doc *d);
-  /* The global options the command reads (GU bits): one given that it
-   * does not read is refused before anything runs (exit 2), never
-   * silently ignored. */
-  unsigned globals;
+  /* The global options the command reads (GU bits), and those its result
+   * does not depend on (the reduced integrals on e, a hard-sphere state
+   * on lambda, the version on any): one of these given is accepted with
+   * a note on stderr; any other given is refused before anything runs
+   * (exit 2: map's --e, whose values are --e-list's), never silently
+   * ignored. */
+  unsigned globals, indifferent;
   /* 1: the dilute theory only, --density enskog refused up front */
   int dilute_only;
   /* NULL, or for a global option g that was given: why this run does
-   * not use it (into buf; NULL: it does, or g is not in globals and the
-   * text is a hint where to give the value instead) */
+   * not use it (into buf; NULL: it does).  For g in globals the answer
+   * is a note (a run whose result does not depend on g: md without
+   * theory rows); else it is the note's or the refusal's words. */
   const char *(*unused)(const cli_ctx *cx, int g, char *buf, size_t n);
 } command;
 #define CMD_OPTS(table, type) \

@@ -471,4 +471,5 @@ done:
 const command cmd_clusters_def = {
     "clusters", "cluster statistics (n_clusters, M2, largest, c_k) of an extended XYZ snapshot",
     CMD_OPTS(clusters_opts, clusters_args), FMT_TEXT, MODEL_NONE, check_clusters, cmd_clusters,
-    .globals = GU(G_LAMBDA) | GU(G_FORMAT), .unused = clusters_unused};
+    .globals = GU(G_LAMBDA) | GU(G_FORMAT), .indifferent = GU_MODEL & ~GU(G_LAMBDA),
+    .unused = clusters_unused};

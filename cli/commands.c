@@ -449,11 +449,12 @@ static const opt_spec no_opts[1]; /* nopts 0 below */
 
 static const command version_def = {"version", "print the library version", CMD_NO_OPTS,
                                     FMT_TEXT, MODEL_NONE, NULL, cmd_version,
-    .globals = GU(G_FORMAT)};
+    .globals = GU(G_FORMAT), .indifferent = GU_MODEL};
 static const command integrals_def = {
     "integrals", "reduced integrals zeta1, nu0, nu11, nu12 and their T-derivatives at T",
     CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_integrals,
-    .globals = GU(G_LAMBDA) | GU(G_NU12) | GU(G_METHOD) | GU(G_FORMAT)};
+    .globals = GU(G_LAMBDA) | GU(G_NU12) | GU(G_METHOD) | GU(G_FORMAT),
+    .indifferent = GU(G_E) | GU(G_PHI) | GU(G_HARDCORE) | GU(G_DENSITY)};
 static const command rates_def = {
     "rates", "collision frequency nu and cooling rate zeta (1/t0) at T",
     CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_rates,
@@ -461,7 +462,8 @@ static const command rates_def = {
 static const command bagnold_def = {
     "bagnold", "hard-sphere Bagnold T, eta, dT at a shear rate", CMD_OPTS(G_opts, G_args),
     FMT_TEXT, MODEL_LIGHT, check_G, cmd_bagnold,
-    .globals = GU(G_E) | GU(G_PHI) | GU(G_DENSITY) | GU(G_FORMAT), .dilute_only = 1};
+    .globals = GU(G_E) | GU(G_PHI) | GU(G_DENSITY) | GU(G_FORMAT), .dilute_only = 1,
+    .indifferent = GU(G_LAMBDA) | GU(G_NU12) | GU(G_METHOD) | GU(G_HARDCORE)};
 static const command steady_def = {
     "steady", "steady state at T: gammadot, eta, Pxy, dP, dT, stability",
     CMD_OPTS(T_opts, T_args), FMT_TEXT, MODEL_FULL, NULL, cmd_steady,

@@ -391,10 +391,11 @@ static int set_globals(cli_ctx *cx, const opt_given *gg) {
  * into are alive) instead of being rendered; with check_only nothing runs
  * past the command's checks. */
 /* Every global option given is one the command reads (command.globals,
- * and its unused() for this run), and a dilute-only command is not given
- * --density enskog: an option accepted and then ignored, or failing once
- * the model is built ("no convergence" rows of map), is refused here,
- * naming the option as typed. */
+ * and its unused() for this run), one its result does not depend on (a
+ * note on stderr says so), or refused here, naming it as typed; and a
+ * dilute-only command is refused --density enskog: an option accepted and
+ * then silently ignored (map's --e), or failing once the model is built
+ * ("no convergence" rows of map), is neither. */
 static int check_globals(const cli_ctx *cx) {
   const command *c = cx->cmd;
   for (int g = 0; g < NGLOBAL; g++) {
@@ -402,7 +403,8 @@ static int check_globals(const cli_ctx *cx) {
     if (!v->name) continue;
     char buf[200], uses[160];
     const char *why = c->unused ? c->unused(cx, g, buf, sizeof buf) : NULL;
-    if (!why && (c->globals & GU(g))) continue;
+    int reads = (c->globals & GU(g)) != 0;
+    if (reads && !why) continue;
     if (!why) { /* the ones it reads, as a hint */
       size_t k = 0;
       uses[0] = 0;
@@ -415,6 +417,11 @@ static int check_globals(const cli_ctx *cx) {
       why = buf;
     }
     quoted q;
+    if (reads || (c->indifferent & GU(g))) { /* the result is the same with it: said, not refused */
+      cli_err(cx, "sqwell: note: --%s = %s does not enter command %s (%s)\n", v->name,
+              quote(&q, v->value), c->name, why);
+      continue;
+    }
     cli_err(cx, "sqwell: --%s = %s: command %s does not use it (%s); refused rather than "
                 "ignored\n", v->name, quote(&q, v->value), c->name, why);
     return EXIT_USAGE;

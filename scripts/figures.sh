@@ -58,7 +58,8 @@ csv $M flow --Tmin "$(awk -v t="$Tc" 'BEGIN{print 0.7*t}')" --Tmax "$(awk -v t="
 {
   echo "gammadot,T,eta,dT"
   for g in $(awk -v a="$glo" -v b="$ghi" 'BEGIN{for (i = 0; i <= 60; i++) printf "%.10g\n", a * (b/a)^(i/60)}'); do
-    csv $M bagnold --gammadot "$g" | cols - gammadot T eta dT | sed -n 2p
+    # (hard spheres: bagnold reads e and phi, and refuses --lambda as unused)
+    csv --e "$E" --phi "$PHI" bagnold --gammadot "$g" | cols - gammadot T eta dT | sed -n 2p
   done
 } >"$D/bagnold.csv"
 # rates over T (T,nu,zeta,dnu_dT,dzeta_dT)

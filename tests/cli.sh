@@ -521,11 +521,13 @@ for c in "" version integrals rates bagnold steady shear flow critical map evolv
 done
 
 # Every global option against every command (second red team, C1/C2): a
-# command either reads the option (its output differs from the run
-# without it) or refuses it before anything runs (exit 2, nothing on
-# stdout, the option named as typed); never accepted and ignored (the
-# same output: map's --e, --lambda; version's, bagnold's --lambda) nor
-# failing late (--density enskog map: rows of "no-convergence", exit 0).
+# command reads the option (its output differs from the run without it),
+# or its result does not depend on it and a note on stderr says so (the
+# same output: version's, integrals' --e, bagnold's --lambda), or it
+# refuses it before anything runs (exit 2, nothing on stdout, the option
+# named as typed: map's --e, --lambda, whose values are the lists'); never
+# accepted and silently ignored, nor failing late (--density enskog map:
+# rows of "no-convergence", exit 0).
 "$S" md --cells 2 --time 8 --sample 1 --snapshot "$tmp/g.xyz" >/dev/null 2>&1
 for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "steady --T 1" \
          "shear --gammadot 0.1" "enskog --T 1" "flow --points 3" "critical" \
@@ -541,8 +543,11 @@ for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "ste
     [ "$o $c" = "--method plain evolve --gammadot 0.05 --T0 1 --time 5" ] && continue
     # shellcheck disable=SC2086
     "$S" --format csv $o $c >"$tmp/out" 2>"$tmp/err"; rc=$?
-    if [ $rc -eq 0 ]; then
-      cmp -s "$tmp/out" "$tmp/base" && bad "'$o' accepted and ignored by '$c'" || ok
+    if [ $rc -eq 0 ] && cmp -s "$tmp/out" "$tmp/base"; then
+      grep -q -- "^sqwell: note: ${o% *} = ${o#* } does not enter command " "$tmp/err" && ok ||
+        bad "'$o' accepted and silently ignored by '$c'"
+    elif [ $rc -eq 0 ]; then
+      ok # read (md echoes the words beside a note when it has no theory rows)
     else
       [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: ${o% *} = ${o#* }: command " "$tmp/err" && ok ||
         bad "'$o $c': exit $rc, not refused naming the option: $(head -c 300 "$tmp/err")"
@@ -550,14 +555,22 @@ for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "ste
   done
 done
 # the refusals' words: what the command reads, or where the value goes
-expect_msg 2 "sqwell: --e = 0.9: command integrals does not use it (of the model's options it reads only --lambda, --nu12, --method); refused rather than ignored" --e 0.9 integrals --T 1
-expect_msg 2 "sqwell: --lambda = 2: command version does not use it (it reads none of the model's options)" --lambda 2 version
+expect_note() { # TEXT ARGS...: exit 0, TEXT a line of stderr
+  text=$1; shift
+  "$S" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ "$rc" -eq 0 ] && [ -s "$tmp/out" ] && grep -qxF -- "$text" "$tmp/err" && ok \
+    || bad "sqwell $*: exit $rc, want 0 and '$text' in: $(cat "$tmp/err")"
+}
+expect_note "sqwell: note: --e = 0.9 does not enter command integrals (of the model's options it reads only --lambda, --nu12, --method)" --e 0.9 integrals --T 1
+expect_note "sqwell: note: --lambda = 2 does not enter command version (it reads none of the model's options)" --lambda 2 version
+expect_note "sqwell: note: --method = plain does not enter command bagnold (of the model's options it reads only --e, --phi, --density)" --method plain bagnold --gammadot 0.1
+expect_note "sqwell: note: --nu12 = derived does not enter command md (md's theory rows use it, and a run with --boundary periodic has none)" --nu12 derived md --boundary periodic --cells 2 --time 4 --T0 1
+expect_note "sqwell: note: --hardcore = exact does not enter command md (md's theory rows use it, and a run with --gammadot 0 has none)" --hardcore exact md --gammadot 0 --cells 2 --time 4 --T0 1
 expect_msg 2 "sqwell: --density = enskog: command critical is the dilute theory's; an Enskog model's steady states are command enskog (--T T or --gammadot G)" --density enskog critical
-expect_msg 2 "sqwell: --nu12 = derived: command md does not use it (md's theory rows use it, and a run with --boundary periodic has none)" --nu12 derived md --boundary periodic
-expect_msg 2 "sqwell: --hardcore = exact: command md does not use it (md's theory rows use it, and a run with --gammadot 0 has none)" --hardcore exact md --gammadot 0
+expect_msg 2 "sqwell: --density = enskog: command bagnold is the dilute theory's" --density enskog bagnold --gammadot 0.1
 # a sweep's task is checked the same way, before any task runs
-printf 'command = bagnold\ngammadot = 0.1\nlambda = 1.3, 1.5\n' >"$tmp/g.plan"
-expect_msg 2 "--lambda = 1.3: command bagnold does not use it" sweep --plan "$tmp/g.plan"
+printf 'command = map\ne-list = 0.9\nlambda-list = 1.5\ne = 0.8, 0.9\n' >"$tmp/g.plan"
+expect_msg 2 "--e = 0.8: command map does not use it (its grid's values of e are --e-list)" sweep --plan "$tmp/g.plan"
 # flow at e = 1 says why in flow's words (it said "no critical point")
 expect_msg 1 "sqwell: --e = 1: no sheared steady state exists at e = 1 (no cooling, zeta = 0), so there is no flow curve" --e 1 flow
 

@@ -6,8 +6,8 @@
 . "$(dirname "$0")/../cli_lib.sh"
 S=$SQW_BIN # the runner is applied per call below (sq)
 # SQW_RUNNER (e.g. valgrind) wraps every call of the tool.  clusters makes
-# no model (no tables to spare): a model option such as --method is refused
-# as unused (it was accepted and ignored), tested below
+# no model (no tables to spare): a model option such as --method does not
+# enter it, and a note says so (it was accepted and silently ignored)
 sq() { ${SQW_RUNNER:-} "$S" "$@"; }
 json() { sq --format json clusters "$@"; }
 
@@ -38,17 +38,19 @@ json --snapshot "$f" --boundary walls | grep -q '"boundary": "walls", "shift": 0
 sq --lambda 1.3 --format json clusters --snapshot "$f" | grep -q '"cutoff": 1.3, .*"n_clusters": 4,' && ok || bad "cutoff = lambda"
 json --snapshot "$f" --cutoff 0.3 | grep -q '"n_clusters": 5, "largest": 1, "M2": 1,' && ok || bad "--cutoff 0.3: monomers"
 ${SQW_RUNNER:-} "$S" clusters --snapshot "$f" | grep -q '^M2  *1.8$' && ok || bad "text output"
-# the model's options clusters does not read are refused, naming the option
-# as typed (they were accepted and ignored); lambda is read as the default
-# cutoff only, so refused beside --cutoff
+# the model's options clusters does not read are said not to enter it,
+# naming the option as typed (they were accepted silently); lambda is read
+# as the default cutoff only, so said so beside --cutoff; the output is the
+# same as without them
+sq --format csv clusters --snapshot "$f" >"$tmp/base"
 for o in "--e 0.9" "--phi 0.05" "--nu12 derived" "--method plain" "--hardcore exact" "--density enskog"; do
   # shellcheck disable=SC2086
-  sq $o clusters --snapshot "$f" >"$tmp/out" 2>"$tmp/err"; rc=$?
-  [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q -- "^sqwell: ${o% *} = ${o#* }: command clusters does not use it" "$tmp/err" &&
+  sq --format csv $o clusters --snapshot "$f" >"$tmp/out" 2>"$tmp/err"; rc=$?
+  [ $rc -eq 0 ] && cmp -s "$tmp/out" "$tmp/base" && grep -q -- "^sqwell: note: ${o% *} = ${o#* } does not enter command clusters" "$tmp/err" &&
     ok || bad "clusters $o: exit $rc, $(cat "$tmp/err")"
 done
 sq --lambda 1.2 clusters --snapshot "$f" --cutoff 1.5 >"$tmp/out" 2>"$tmp/err"; rc=$?
-[ $rc -eq 2 ] && grep -q -- "--lambda = 1.2: command clusters does not use it (lambda is the default of --cutoff, and --cutoff = 1.5 is given)" "$tmp/err" &&
+[ $rc -eq 0 ] && grep -qx -- "sqwell: note: --lambda = 1.2 does not enter command clusters (lambda is the default of --cutoff, and --cutoff = 1.5 is given)" "$tmp/err" &&
   ok || bad "clusters --lambda beside --cutoff: exit $rc, $(cat "$tmp/err")"
 # without --cutoff, lambda is the cutoff: B's image is 0.4 from A, C and D
 # are 1.4 apart: --lambda 1.2 keeps C and D apart (M2 = (4 + 1 + 1 + 1) / 5)
