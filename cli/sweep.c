@@ -1005,6 +1005,11 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
  * named with its task, and nothing is computed. */
 static int check_tasks(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
+  /* the first note of a task (an option its command's result does not
+   * depend on: check_globals), said once for the plan, not lost in the
+   * task's captured messages */
+  char note[512] = "";
+  size_t noted = 0, first = 0;
   for (size_t i = 0; i < p->ntasks; i++) {
     char **argv;
     int argc;
@@ -1035,7 +1040,20 @@ static int check_tasks(const sweep *s, const cli_ctx *cx) {
       free(ebuf);
       return rc;
     }
+    const char *n = ebuf ? strstr(ebuf, "sqwell: note: ") : NULL;
+    if (n && !noted++) {
+      size_t k = strcspn(n + 14, "\n");
+      snprintf(note, sizeof note, "%.*s", (int)(k < sizeof note - 1 ? k : sizeof note - 1), n + 14);
+      first = i;
+    }
     free(ebuf);
+  }
+  if (noted) {
+    char *key = plan_key(p, first);
+    fprintf(stderr, "sqwell: %s: task %zu (%s): note: %s%s\n", quote(&(quoted){{0}}, s->plan_path),
+            first, quote(&(quoted){{0}}, key ? key : ""), note,
+            noted > 1 ? " (and the like in other tasks)" : "");
+    free(key);
   }
   return clashes(s, cx);
 }

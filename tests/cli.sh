@@ -568,7 +568,12 @@ expect_note "sqwell: note: --nu12 = derived does not enter command md (md's theo
 expect_note "sqwell: note: --hardcore = exact does not enter command md (md's theory rows use it, and a run with --gammadot 0 has none)" --hardcore exact md --gammadot 0 --cells 2 --time 4 --T0 1
 expect_msg 2 "sqwell: --density = enskog: command critical is the dilute theory's; an Enskog model's steady states are command enskog (--T T or --gammadot G)" --density enskog critical
 expect_msg 2 "sqwell: --density = enskog: command bagnold is the dilute theory's" --density enskog bagnold --gammadot 0.1
-# a sweep's task is checked the same way, before any task runs
+# a sweep's task is checked the same way, before any task runs; a note is
+# said once for the plan (it was lost with the tasks' captured messages)
+printf 'command = bagnold\ngammadot = 0.1\nlambda = 1.3, 1.5\n' >"$tmp/n.plan"
+"$S" --format csv sweep --plan "$tmp/n.plan" >"$tmp/out" 2>"$tmp/err"; rc=$?
+[ $rc -eq 0 ] && [ "$(cat "$tmp/err")" = "sqwell: $tmp/n.plan: task 0 (bagnold --gammadot 0.1 --lambda 1.3): note: --lambda = 1.3 does not enter command bagnold (of the model's options it reads only --e, --phi, --density) (and the like in other tasks)" ] &&
+  ok || bad "sweep's note: exit $rc, $(cat "$tmp/err")"
 printf 'command = map\ne-list = 0.9\nlambda-list = 1.5\ne = 0.8, 0.9\n' >"$tmp/g.plan"
 expect_msg 2 "--e = 0.8: command map does not use it (its grid's values of e are --e-list)" sweep --plan "$tmp/g.plan"
 # flow at e = 1 says why in flow's words (it said "no critical point")
