@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <float.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,29 +57,41 @@ void opt_num_text(double v, char *buf, size_t n) {
   }
 }
 
-/* "lo op name op hi" of one interval; lo or hi infinite: one-sided */
-static size_t interval(char *buf, size_t n, const char *name, double lo, int lo_open, double hi,
-                       int hi_open) {
+/* Appends to the string at buf (n bytes, k used), cut at its end; the new length */
+static size_t append(char *buf, size_t n, size_t k, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static size_t append(char *buf, size_t n, size_t k, const char *fmt, ...) {
+  if (k >= n) return n ? n - 1 : 0;
+  va_list ap;
+  va_start(ap, fmt);
+  int w = vsnprintf(buf + k, n - k, fmt, ap);
+  va_end(ap);
+  return w < 0 ? k : k + (size_t)w < n ? k + (size_t)w : n - 1;
+}
+
+/* "lo op name op hi" of one interval (appended); lo or hi infinite: one-sided */
+static size_t interval(char *buf, size_t n, size_t k, const char *name, double lo, int lo_open,
+                       double hi, int hi_open) {
   char a[32], b[32];
   opt_num_text(lo, a, sizeof a);
   opt_num_text(hi, b, sizeof b);
-  int w;
-  if (isfinite(lo) && isfinite(hi) && lo == hi) w = snprintf(buf, n, "%s = %s", name, a);
-  else if (isfinite(lo) && isfinite(hi))
-    w = snprintf(buf, n, "%s %s %s %s %s", a, lo_open ? "<" : "<=", name, hi_open ? "<" : "<=", b);
-  else if (isfinite(lo)) w = snprintf(buf, n, "%s %s %s", name, lo_open ? ">" : ">=", a);
-  else if (isfinite(hi)) w = snprintf(buf, n, "%s %s %s", name, hi_open ? "<" : "<=", b);
-  else w = snprintf(buf, n, "%s", "a finite number");
-  return w < 0 ? 0 : (size_t)w < n ? (size_t)w : n - 1;
+  if (isfinite(lo) && isfinite(hi) && lo == hi) return append(buf, n, k, "%s = %s", name, a);
+  if (isfinite(lo) && isfinite(hi))
+    return append(buf, n, k, "%s %s %s %s %s", a, lo_open ? "<" : "<=", name,
+                  hi_open ? "<" : "<=", b);
+  if (isfinite(lo)) return append(buf, n, k, "%s %s %s", name, lo_open ? ">" : ">=", a);
+  if (isfinite(hi)) return append(buf, n, k, "%s %s %s", name, hi_open ? "<" : "<=", b);
+  return append(buf, n, k, "a finite number");
 }
 
 size_t opt_range_text(char *buf, size_t n, const char *name, double lo, int lo_open, double hi,
                       int hi_open, int zero_ok, int exact) {
   size_t k = 0;
+  if (!n) return 0;
   buf[0] = 0;
   if (!exact) { /* the help's short form */
-    if (zero_ok) k += (size_t)snprintf(buf, n, "%s = 0 or ", name);
-    return k + interval(buf + k, n - k, name, lo, lo_open, hi, hi_open);
+    if (zero_ok) k = append(buf, n, k, "%s = 0 or ", name);
+    return interval(buf, n, k, name, lo, lo_open, hi, hi_open);
   }
   /* what the parser accepts: the interval's normal doubles, and 0 */
   if (!isfinite(lo)) lo = -DBL_MAX, lo_open = 0;
@@ -93,26 +106,28 @@ size_t opt_range_text(char *buf, size_t n, const char *name, double lo, int lo_o
   if (pos && neg && lo == -hi && lo_open == hi_open) { /* symmetric: |name| */
     char abs_name[80];
     snprintf(abs_name, sizeof abs_name, "|%s|", name);
-    if (zero) k += (size_t)snprintf(buf, n, "0 or ");
-    return k + interval(buf + k, n - k, abs_name, DBL_MIN, 0, hi, hi_open);
+    if (zero) k = append(buf, n, k, "0 or ");
+    return interval(buf, n, k, abs_name, DBL_MIN, 0, hi, hi_open);
   }
   if (neg) {
-    k += interval(buf + k, n - k, name, lo, lo_open, nhi, nhi_open);
-    if (k < n - 1) k += (size_t)snprintf(buf + k, n - k, "%s", zero || pos ? ", " : "");
+    k = interval(buf, n, k, name, lo, lo_open, nhi, nhi_open);
+    if (zero || pos) k = append(buf, n, k, ", ");
   }
-  if (zero && k < n - 1) k += (size_t)snprintf(buf + k, n - k, "%s", pos ? "0 or " : "0");
-  if (pos && k < n - 1) k += interval(buf + k, n - k, name, plo, plo_open, hi, hi_open);
-  if (!pos && !neg && !zero) k += (size_t)snprintf(buf + k, n - k, "no value");
-  return k < n ? k : n - 1;
+  if (zero) k = append(buf, n, k, "%s", pos ? "0 or " : "0");
+  if (pos) k = interval(buf, n, k, name, plo, plo_open, hi, hi_open);
+  if (!pos && !neg && !zero) k = append(buf, n, k, "no value");
+  return k;
 }
 
 /* The range of spec s as its messages state it: exact (every value stated
  * is accepted: no subnormal, no inf) or the help's short form. */
 static void describe_range(const opt_spec *s, char *buf, size_t n, int exact) {
-  if (s->type == OT_INT) { /* integers: 0 and every |v| >= 1 are normal */
-    size_t k = (size_t)snprintf(buf, n, "an integer ");
-    if (!isfinite(s->lo) && !isfinite(s->hi)) snprintf(buf, n, "an integer");
-    else opt_range_text(buf + k, n - k, s->name, s->lo, s->lo_open, s->hi, s->hi_open, 0, 0);
+  if (s->type == OT_INT) { /* integers: 0 and every |v| >= 1 are normal (the ranges are finite) */
+    size_t k = append(buf, n, 0, "an integer");
+    if (isfinite(s->lo) || isfinite(s->hi)) {
+      k = append(buf, n, k, " ");
+      opt_range_text(buf + k, n - k, s->name, s->lo, s->lo_open, s->hi, s->hi_open, 0, 0);
+    }
     return;
   }
   opt_range_text(buf, n, s->name, s->lo, s->lo_open, s->hi, s->hi_open, s->zero_ok, exact);
