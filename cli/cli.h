@@ -124,6 +124,11 @@ char *cli_file_id(const char *path);
 /* strerror(errnum) into buf (strerror_r: a sweep's tasks are threads) */
 const char *cli_strerror(int errnum, char *buf, size_t n);
 #define CLI_STRERROR(e) cli_strerror((e), (char[128]){0}, 128)
+/* 1 if path's last name with `extra` bytes more is a name its folder
+ * takes (pathconf's NAME_MAX; unknown, or no such folder: 1, the folder's
+ * own check says more); else 0, with *len the name's bytes and *max the
+ * folder's limit. */
+int cli_name_fits(const char *path, size_t extra, size_t *len, long *max);
 /* 1 if paths a and b name one file (or memory ran out), else 0. */
 int cli_same_file(const char *a, const char *b);
 /* The file id (cli_file_id) of the snapshot a frame name "F.NNNNNN"

@@ -159,9 +159,11 @@ static int parse_comment(reader *r, char *p, snapshot *s, int *ncol) {
       if (s->boundary) return bad(r, "boundary given twice");
       if (sqw_md_boundary_parse(val, &s->bkind, NULL)) {
         quoted q;
-        return bad(r, "boundary=%s: need %s, %s or %s", quote(&q, val),
-                   sqw_md_boundary_name(SQW_MD_LEES_EDWARDS), sqw_md_boundary_name(SQW_MD_PERIODIC),
-                   sqw_md_boundary_name(SQW_MD_WALLS));
+        /* the words of the one name table, in its order */
+        static const char *const words[] = {SQW_MD_BOUNDARY_NAMES};
+        _Static_assert(sizeof words / sizeof words[0] == 3, "the message lists three kinds");
+        return bad(r, "boundary=%s: need %s, %s or %s", quote(&q, val), words[0], words[1],
+                   words[2]);
       }
       s->boundary = val;
     } /* other keys: ignored */
@@ -405,11 +407,12 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   rc = read_snapshot(cx, file, &s, &text);
   size_t *hist = NULL;
   if (rc) goto done;
-  /* the option, else the file's boundary=, else Lees-Edwards */
+  /* the option, else the file's boundary=, else md's default */
+  sqw_md_params dp;
+  sqw_md_params_default(&dp);
   sqw_md_boundary b = a->boundary >= 0 ? (sqw_md_boundary)a->boundary
                       : s.boundary        ? s.bkind
-                                          : SQW_MD_LEES_EDWARDS;
-  int periodic_y = b != SQW_MD_WALLS;
+                                          : dp.boundary;
   double shift = !isnan(a->shift) ? a->shift : s.has_shift ? s.shift : 0;
   /* the offset as the images see it, in [0, Lx) (fmod is exact): what the
    * output says is the shift used, whatever multiple of Lx was added */
@@ -422,7 +425,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
     rc = report(cx, SQW_EINVAL, &berr);
     goto done;
   }
-  if ((rc = check_fit(cx, file, &s, cutoff, periodic_y))) goto done;
+  if ((rc = check_fit(cx, file, &s, cutoff, box.periodic_y))) goto done;
   hist = malloc((s.n + 1) * sizeof *hist);
   if (!hist) {
     cli_err(cx, "sqwell: out of memory\n");

@@ -12,6 +12,20 @@
 
 #include "cli.h"
 
+int cli_name_fits(const char *path, size_t extra, size_t *len, long *max) {
+  const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+  size_t dn = slash ? (size_t)(slash - path) + 1 : 0;
+  char *dir = malloc(dn + 2);
+  if (!dir) return 1; /* no memory: the write itself will say */
+  memcpy(dir, path, dn);
+  strcpy(dir + dn, dn ? "" : ".");
+  long nmax = pathconf(dir, _PC_NAME_MAX);
+  free(dir);
+  *len = strlen(base) + extra;
+  *max = nmax;
+  return !(nmax > 0 && *len > (size_t)nmax);
+}
+
 char *cli_file_id(const char *path) {
   struct stat st;
   char *id;

@@ -169,13 +169,14 @@ static int read_ck_options(cli_ctx *cx, const md_run *run) {
 
 /* --gammadot, or its default: 0 at rest (periodic), else 0.1 */
 static double md_gammadot(const md_args *a) {
-  return !isnan(a->gammadot) ? a->gammadot : a->boundary == SQW_MD_PERIODIC ? 0 : 0.1;
+  return !isnan(a->gammadot) ? a->gammadot
+                              : sqw_md_boundary_shear(a->boundary) == SQW_MD_SHEAR_NONE ? 0 : 0.1;
 }
 
 /* Why a run has no theory rows (theory_rows: the steady states of a
  * sheared square-well gas), or NULL if it has them. */
 static const char *md_no_theory(const md_args *a) {
-  if (a->boundary == SQW_MD_PERIODIC) return "--boundary periodic";
+  if (sqw_md_boundary_shear(a->boundary) == SQW_MD_SHEAR_NONE) return "--boundary periodic";
   if (!(md_gammadot(a) > 0)) return "--gammadot 0";
   if (a->eps != 1) return "--eps 0";
   return NULL;
@@ -254,25 +255,33 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
     cli_err(cx, "sqwell: --snapshot-every needs --snapshot FILE\n");
     return EXIT_USAGE;
   }
-  if (run->snap_every > 0) {
-    /* the frames FILE.NNNNNN must be names the folder takes: a --snapshot
-     * near NAME_MAX was refused at its first frame, mid-run */
-    const char *sl = strrchr(run->snapshot, '/'), *base = sl ? sl + 1 : run->snapshot;
-    size_t dn = sl ? (size_t)(sl - run->snapshot) + 1 : 0;
-    char *dir = malloc(dn + 2);
-    if (!dir) return EXIT_NUM;
-    memcpy(dir, run->snapshot, dn);
-    strcpy(dir + dn, dn ? "" : ".");
-    long nmax = pathconf(dir, _PC_NAME_MAX);
-    free(dir);
-    double frames = floor(run->o.time / run->snap_every) + 1;
-    int digits = frames >= 1e6 ? (int)floor(log10(frames)) + 1 : 6;
-    if (nmax > 0 && strlen(base) + 1 + (size_t)digits > (size_t)nmax) {
-      quoted q;
-      cli_err(cx, "sqwell: --snapshot '%s': its frames (--snapshot-every) would be named "
-              "FILE.%0*d, %zu bytes, more than its folder takes (%ld): give a shorter name\n",
-              quote(&q, run->snapshot), digits, 1, strlen(base) + 1 + (size_t)digits, nmax);
-      return EXIT_USAGE;
+  /* every output's final name (and the frames FILE.NNNNNN of
+   * --snapshot-every) must be one the folder takes: the files are written
+   * under short temporary names, and a name near NAME_MAX failed only at
+   * the rename, after the whole run */
+  {
+    const char *outs[3] = {run->snapshot, run->ck, run->checkpoint},
+               *what[3] = {"--snapshot", "--ck", "--checkpoint"};
+    for (int i = 0; i < 3; i++) {
+      if (!outs[i]) continue;
+      int digits = 0;
+      if (i == 0 && run->snap_every > 0) {
+        double frames = floor(run->o.time / run->snap_every) + 1;
+        digits = frames >= 1e6 ? (int)floor(log10(frames)) + 1 : 6;
+      }
+      size_t want = 0;
+      long nmax = 0;
+      if (!cli_name_fits(outs[i], digits ? (size_t)digits + 1 : 0, &want, &nmax)) {
+        quoted q;
+        if (digits)
+          cli_err(cx, "sqwell: --snapshot '%s': its frames (--snapshot-every) would be named "
+                  "FILE.%0*d, %zu bytes, more than its folder takes (%ld): give a shorter name\n",
+                  quote(&q, outs[i]), digits, 1, want, nmax);
+        else
+          cli_err(cx, "sqwell: %s '%s': a name of %zu bytes, more than its folder takes (%ld): "
+                  "give a shorter name\n", what[i], quote(&q, outs[i]), want, nmax);
+        return EXIT_USAGE;
+      }
     }
   }
   if (run->seeds > 1 && (run->snapshot || run->ck)) {
@@ -306,23 +315,27 @@ static int read_options(cli_ctx *cx, sqw_md_params *p, md_run *run) {
 }
 
 /* The cost of a run, estimated before it starts (docs/md.md "Cost"): the
- * events per t0 of the dilute gas at the temperature T the run holds (T0,
- * or the Bagnold temperature of the shear rate when higher: shear heats
- * the gas to it), N/2 * 4 n sqrt(pi T) pair collisions per t0 (times
- * 1 + 2 lambda^2 with the well: its entries and exits) and N * 3
+ * events per t0 of the gas at the temperature T the run holds (T0, or the
+ * Bagnold temperature of the shear rate when higher: shear heats the gas
+ * to it), N/2 * 4 n chi sqrt(pi T) pair collisions per t0 (chi the
+ * Carnahan-Starling contact value, Enskog's factor of the collision rate;
+ * times 1 + 2 lambda^2 with the well: its entries and exits) and N * 3
  * sqrt(2 T / pi) / w cell crossings (w = lambda, the least cell width),
  * times --time and the seeds.  Within a factor 2 of the events counted
- * at phi <= 0.1 (tests/md/cli_md.sh); the engine does about 2e6 events/s
- * at N = 1372 (docs/performance.md). */
+ * from phi = 0.01 to 0.49 (tests/md/cli_md.sh; without chi it was 3.4x
+ * low at 0.49); the engine does about 2e6 events/s at N = 1372
+ * (docs/performance.md). */
 #define MD_CLI_MAX_EVENTS 1e12 /* refused: about a week of one core      */
 #define MD_CLI_WARN_EVENTS 2e9 /* warned: about 15 minutes or more       */
-/* one sample at most: a signal is acted on between samples, and the
- * library gives one sample 4e9 events at most (about 8 minutes here) */
+/* one sample at most: the library gives one sample 4e9 events at most
+ * (about 30 minutes here), and the estimate is within a factor 2 */
 #define MD_CLI_MAX_SAMPLE_EVENTS 1e9
 static double md_events_estimate(const sqw_md_params *p, const md_run *run, double T) {
   double N = 4.0 * p->cells * p->cells * p->cells, n = 6 * p->phi / M_PI;
   double w = p->eps > 0 ? p->lambda : 1;
-  double pair = 0.5 * N * 4 * n * sqrt(M_PI * T) * (p->eps > 0 ? 1 + 2 * p->lambda * p->lambda : 1);
+  double chi = (1 - p->phi / 2) / ((1 - p->phi) * (1 - p->phi) * (1 - p->phi));
+  double pair = 0.5 * N * 4 * n * chi * sqrt(M_PI * T) *
+                (p->eps > 0 ? 1 + 2 * p->lambda * p->lambda : 1);
   double cross = N * 3 * sqrt(2 * T / M_PI) / w;
   return (pair + cross) * run->o.time * (double)run->seeds;
 }
@@ -358,7 +371,8 @@ static int check_md(cli_ctx *cx) {
     char qs[128];
     opt_quote(cx, MD_SAMPLE, qs, sizeof qs);
     cli_err(cx, "sqwell: %s is too long a sample: about %.2g events each (N = %.0f, T ~ %.3g), at "
-            "most %.0e (a stop signal is acted on between samples): give a smaller --sample\n",
+            "most %.0e (the library runs at most 4e9 events in one sample): give a smaller "
+            "--sample\n",
             qs, ev1, 4.0 * p.cells * p.cells * p.cells, T, MD_CLI_MAX_SAMPLE_EVENTS);
     return EXIT_USAGE;
   }
@@ -519,7 +533,8 @@ static int series_row(md_ctx *c, const sqw_md_sample *s) {
   row_num(r, "clusters", s->n_clusters);
   row_num(r, "inside", s->inside);
   row_num(r, "events", s->events);
-  if (c->p->boundary == SQW_MD_WALLS) row_num(r, "gammadot_bulk", s->gammadot_bulk);
+  if (sqw_md_boundary_shear(c->p->boundary) == SQW_MD_SHEAR_DRIVEN)
+    row_num(r, "gammadot_bulk", s->gammadot_bulk);
   return SQW_OK;
 }
 
@@ -534,6 +549,16 @@ static int frame_due(md_ctx *c, double t) {
   c->next_snap = (floor(lim / dt) + 1) * dt;
   if (!(c->next_snap > lim)) c->next_snap = nextafter(lim, INFINITY);
   return 1;
+}
+
+/* The progress hook (every SQW_MD_PROGRESS_EVENTS events): a stop signal
+ * ends the run there, within a sample, as on_sample does between them. */
+static int md_progress(void *vctx, const sqw_md *md) {
+  md_ctx *c = vctx;
+  (void)md;
+  if (!cli_stopped()) return 0;
+  c->rc = EXIT_SIGNAL + cli_stopped();
+  return SQW_EINVAL;
 }
 
 /* The sampling callback: a series row, the c_k rows, frames. */
@@ -706,7 +731,8 @@ static int summary_doc(cli_ctx *cx, doc *d, const sqw_md_params *p, const md_run
   doc_num(d, "N", (double)res[0].info.n);
   doc_num(d, "L", res[0].info.L);
   doc_num(d, "steady_samples", (double)s0->f[SQW_MD_F_T].n); /* used, after the discard */
-  if (p->boundary == SQW_MD_WALLS) doc_num(d, "gammadot_bulk", mean[SQW_MD_F_GAMMADOT_BULK]);
+  if (sqw_md_boundary_shear(p->boundary) == SQW_MD_SHEAR_DRIVEN)
+    doc_num(d, "gammadot_bulk", mean[SQW_MD_F_GAMMADOT_BULK]);
   else doc_null(d, "gammadot_bulk");
   for (size_t i = 0; i < sizeof headline / sizeof *headline; i++) {
     int f = headline[i];
@@ -883,8 +909,8 @@ static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *
             "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,
             opt[0] == 'b' ? sqw_md_boundary_name(c.boundary)
                           : c.wall == SQW_MD_WALL_PRINTED ? "printed" : "bounce-back");
-  else if (strcmp(opt, "time") != 0 && ck_value(opt, &c, &o, there, sizeof there) &&
-           !strstr(err->message, "grid")) {
+  else if (strcmp(opt, "time") != 0 && ck_value(opt, &c, &o, there, sizeof there)) {
+    /* (the library's grid message names time: it goes to the last branch) */
     /* the two values, each as its run gave it (the library's message
      * printed a NAN discard, "detected", as "nan") */
     run_value(cx, opt, p, here, sizeof here);
@@ -944,7 +970,8 @@ static int cmd_md(cli_ctx *cx, doc *d) {
               .frames_from = 1, .frames_to = 0};
   c.next_snap = run.snap_every > 0 ? run.snap_every : INFINITY;
   out_file snap = {0};
-  /* SIGINT, SIGTERM, SIGHUP stop the run at its next sample (cli.h): the
+  /* SIGINT, SIGTERM, SIGHUP stop the run within SQW_MD_PROGRESS_EVENTS
+   * events (md_progress) or at its next sample (cli.h): the
    * handlers are the process's, so a command run in-process (a sweep's
    * task, on threads) installs none and sees the sweep's; an ensemble has
    * no callback to stop it and writes no file, so it keeps the default
@@ -991,8 +1018,18 @@ static int cmd_md(cli_ctx *cx, doc *d) {
       rc = report(cx, SQW_ENOMEM, &(sqw_error){.status = SQW_ENOMEM, .message = "out of memory"});
       goto done;
     }
-    st = sqw_md_run_from(from, &p, &run.o, run.checkpoint, run.ck_every, on_sample, &c, &res[0],
+    /* the run's simulation carries the progress hook: a fresh one (the
+     * same run as from NULL, bitwise) or the restored one */
+    sqw_md *fresh = NULL, *sim = from;
+    if (!from && (st = sqw_md_new(&p, &fresh, &err))) {
+      rc = report(cx, st, &err);
+      goto done;
+    }
+    if (!from) sim = fresh;
+    sqw_md_progress_set(sim, md_progress, &c, NULL);
+    st = sqw_md_run_from(sim, &p, &run.o, run.checkpoint, run.ck_every, on_sample, &c, &res[0],
                          &err);
+    sqw_md_free(fresh);
     if (c.tty) fputc('\n', stderr);
     /* a checkpoint of the run's end leaves no sample to run: its state
      * is the final frame (it was written empty) */

@@ -67,6 +67,19 @@ SQW_API const char *sqw_md_boundary_name(sqw_md_boundary b);
 SQW_API int sqw_md_boundary_parse(const char *name, sqw_md_boundary *out,
                                   sqw_error *err);
 
+/* How a boundary kind shears the gas: not at all (gammadot must be 0),
+ * by imposing the rate on every particle (the images move with it), or by
+ * driving it from outside (the walls: the rate the gas takes is measured,
+ * sqw_md_sample.gammadot_bulk).  What a front end needs to know of a kind
+ * besides its name, kept beside the name table. */
+typedef enum sqw_md_shear {
+  SQW_MD_SHEAR_NONE = 0,    /* periodic                                      */
+  SQW_MD_SHEAR_IMPOSED = 1, /* Lees-Edwards                                  */
+  SQW_MD_SHEAR_DRIVEN = 2   /* walls                                         */
+} sqw_md_shear;
+/* The sqw_md_shear of b; -1 for a value that is not a kind. */
+SQW_API int sqw_md_boundary_shear(sqw_md_boundary b);
+
 /* The cluster box (sqwell_cluster.h) of a box of sides L[3] under
  * boundary b: Lees-Edwards images offset by `shift` in x across y,
  * plain periodic, or walls in y (no image across them).  The one place

@@ -20,6 +20,13 @@ SQW_API const char *sqw_md_boundary_name(sqw_md_boundary b) {
   return (int)b >= 0 && (int)b < SQW_MD_BOUNDARY_KINDS ? names[b] : NULL;
 }
 
+static const sqw_md_shear shears[SQW_MD_BOUNDARY_KINDS] = {
+    SQW_MD_SHEAR_IMPOSED, SQW_MD_SHEAR_NONE, SQW_MD_SHEAR_DRIVEN};
+
+SQW_API int sqw_md_boundary_shear(sqw_md_boundary b) {
+  return sqw_md_boundary_name(b) ? (int)shears[b] : -1;
+}
+
 SQW_API int sqw_md_boundary_parse(const char *name, sqw_md_boundary *out, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "out", out)) || (st = sqwi_check_ptr(err, "boundary", name)))

@@ -52,7 +52,8 @@ rc=$?
 import csv, json, math, re, sys
 def est(N, phi, lam, T, time):
     n = 6 * phi / math.pi
-    return (N / 2 * 4 * n * math.sqrt(math.pi * T) * (1 + 2 * lam * lam) + N * 3 * math.sqrt(2 * T / math.pi) / lam) * time
+    chi = (1 - phi / 2) / (1 - phi) ** 3  # Carnahan-Starling
+    return (N / 2 * 4 * n * chi * math.sqrt(math.pi * T) * (1 + 2 * lam * lam) + N * 3 * math.sqrt(2 * T / math.pi) / lam) * time
 err = open(sys.argv[1]).read()
 m = re.search(r"warning: --time = 1e4: about ([0-9.e+]+) events", err)
 T = json.load(open(sys.argv[2]))["T"]
@@ -64,6 +65,25 @@ ev = sum(float(r["events"]) for r in rows) / len(rows)
 Tm = sum(float(r["T"]) for r in rows) / len(rows)
 ratio = est(256, 0.01, 1.5, Tm, 1) / ev
 assert 0.5 < ratio < 2, ratio
+EOF2
+# dense: the collision rate grows with chi (3.4x at phi = 0.49); the
+# estimate of hard spheres at rest against the events a run counts
+"$S" --e 1 --phi 0.49 --format csv md --boundary periodic --eps 0 --T0 1 --gammadot 0 --cells 4 \
+  --time 4 --sample 0.5 >"$tmp/dense.csv" 2>/dev/null
+"$S" --e 1 --phi 0.49 md --boundary periodic --eps 0 --T0 1 --gammadot 0 --cells 4 --time 1e7 \
+  --sample 1e6 --snapshot "$tmp/no/such/x.xyz" >/dev/null 2>"$tmp/dense.err"
+"$PY" - "$tmp/dense.csv" "$tmp/dense.err" <<'EOF2' && ok || bad "the dense estimate: $(cat "$tmp/dense.err")"
+import csv, math, re, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r.get("t") and r.get("events")]
+rows = [r for r in rows if float(r["t"]) > 1]
+ev = sum(float(r["events"]) for r in rows) / (0.5 * len(rows))  # samples of 0.5 t0
+phi, N = 0.49, 256
+n, chi = 6 * phi / math.pi, (1 - phi / 2) / (1 - phi) ** 3
+want = N / 2 * 4 * n * chi * math.sqrt(math.pi) + N * 3 * math.sqrt(2 / math.pi)
+assert 0.5 < want / ev < 2, (want, ev)
+# a sample of 1e6 t0 is about 5e9 events: refused by the per-sample cap
+m = re.search(r"--sample = 1e6 is too long a sample: about ([0-9.e+]+) events", open(sys.argv[2]).read())
+assert m and abs(float(m.group(1)) / (want * 1e6) - 1) < 0.01, m
 EOF2
 # too short for a steady mean: an error naming what was typed and what is
 # a default (never NaN means with exit 0)
@@ -367,6 +387,16 @@ d="$tmp/sigN"; mkdir -p "$d"
 pid=$!; sleep 1; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
 [ "$rc" -eq 143 ] && [ "$(cat "$d/err")" = "sqwell md: stopped by SIGTERM: no document, --snapshot or --ck written (their temporary files removed)" ] &&
   [ -z "$(ls -A "$d" | grep -v '^out$\|^err$')" ] && ok || bad "stop message without frames: $rc $(cat "$d/err"; ls -A "$d")"
+# within one long sample (about 3e7 events, tens of seconds; a background
+# job of sh ignores SIGINT, hence TERM): the signal
+# is acted on by the progress hook, not at the end of the sample
+d="$tmp/sigL"; mkdir -p "$d"
+t0=$(date +%s)
+"$S" md --cells 6 --time 4000 --sample 2000 --discard 0 >"$d/out" 2>"$d/err" &
+pid=$!; sleep 1; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+t1=$(date +%s)
+[ "$rc" -eq 143 ] && [ $((t1 - t0)) -le 4 ] && [ ! -s "$d/out" ] && grep -q "stopped by SIGTERM" "$d/err" && ok ||
+  bad "SIGTERM within a long sample: exit $rc after $((t1 - t0)) s: $(cat "$d/err")"
 # a failed write says why (ENOSPC on /dev/full), and stops the run at the
 # failed frame rather than after the simulation
 "$S" md --cells 3 --time 20 --snapshot /dev/full >/dev/null 2>"$tmp/err"; rc=$?

@@ -681,6 +681,30 @@ static void boundary_names(void) {
   CHECK(sqw_md_boundary_parse(NULL, &b, &err) == SQW_EINVAL && strcmp(err.param, "boundary") == 0,
         "NULL name: %s", err.message);
   CHECK(sqw_md_boundary_parse("walls", NULL, &err) == SQW_EINVAL, "NULL out");
+  /* the shear property against what the engine does with each kind: none
+   * refuses a shear rate, driven measures the rate the gas takes */
+  CHECK(sqw_md_boundary_shear((sqw_md_boundary)3) == -1, "no shear kind for a non-kind");
+  for (int k = 0; k < 3; k++) {
+    int sh = sqw_md_boundary_shear(kinds[k]);
+    sqw_md_params p;
+    sqw_md_params_default(&p);
+    p.cells = 3, p.boundary = kinds[k], p.T0 = 50, p.gammadot = 0.5;
+    if (kinds[k] == SQW_MD_WALLS) p.phi = 0.005;
+    sqw_md *md = NULL;
+    sqw_error e2 = {0};
+    int st = sqw_md_new(&p, &md, &e2);
+    CHECK((sh == SQW_MD_SHEAR_NONE) == (st == SQW_EINVAL && strcmp(e2.param, "gammadot") == 0),
+          "%s: shear kind %d, gammadot 0.5 gives %d %s", want[k], sh, st, e2.message);
+    if (st == SQW_OK) {
+      sqw_md_sample smp;
+      CHECK_OK(sqw_md_sample_next(md, &p, 2, 0, NULL, &smp, &e2));
+      CHECK((sh == SQW_MD_SHEAR_DRIVEN) == (smp.gammadot_bulk != p.gammadot) &&
+                (sh == SQW_MD_SHEAR_IMPOSED || sh == SQW_MD_SHEAR_DRIVEN),
+            "%s: shear kind %d, bulk rate %g at gammadot %g", want[k], sh, smp.gammadot_bulk,
+            p.gammadot);
+    }
+    sqw_md_free(md);
+  }
   /* the one boundary -> cluster geometry map */
   const double L[3] = {10, 11, 12};
   sqw_cluster_box box;
