@@ -61,10 +61,10 @@ extern "C" {
 
 #define SQW_VERSION_MAJOR 0
 #define SQW_VERSION_MINOR 5
-#define SQW_VERSION_PATCH 1
+#define SQW_VERSION_PATCH 2
 #define SQW_VERSION_NUMBER \
   (SQW_VERSION_MAJOR * 10000 + SQW_VERSION_MINOR * 100 + SQW_VERSION_PATCH)
-#define SQW_VERSION_STRING "0.5.1"
+#define SQW_VERSION_STRING "0.5.2"
 
 #if defined(SQW_BUILDING_LIBRARY) && defined(__GNUC__)
 #define SQW_API __attribute__((visibility("default")))
