@@ -310,7 +310,7 @@ int md_renumber(sqw_md *md);
 #define MD_RENUMBER_MIN_N 65536
 
 /* md_run.c: the main loop of sqw_md_advance (arguments checked). */
-int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err);
+int md_advance(sqw_md *md, double t_end, uint64_t max_events, int *hooked, sqw_error *err);
 
 /* md_observables.c */
 /* Adds the integral of S over [t_obs, t] (free flight). */

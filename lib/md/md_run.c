@@ -7,7 +7,7 @@
 
 #include "md_bc.h"
 
-int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
+int md_advance(sqw_md *md, double t_end, uint64_t max_events, int *hooked, sqw_error *err) {
   int st = SQW_OK;
   for (uint64_t done = 0; done < max_events; done++) {
     md_slot top;
@@ -52,7 +52,10 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, sqw_error *err) {
     if (--md->progress_left == 0) {
       md->progress_left = SQW_MD_PROGRESS_EVENTS;
       int h = md->progress ? md->progress(md->progress_ctx, md) : 0;
-      if (h) return sqwi_fail(err, h, "stopped by the progress hook at t = %.17g", md->now);
+      if (h) {
+        *hooked = 1;
+        return sqwi_fail(err, h, "stopped by the progress hook at t = %.17g", md->now);
+      }
     }
   }
   if (isinf(t_end)) return SQW_OK;
@@ -77,9 +80,12 @@ SQW_API int sqw_md_advance(sqw_md *md, double t_end, uint64_t max_events,
     return sqwi_fail_param(err, SQW_EINVAL, "t_end", -1, (double)(t_end),
                     "t_end = %.17g is out of range: need t_end >= the clock "
                     "t = %.17g", t_end, md->now);
-  st = md_advance(md, t_end, max_events, err);
-  /* the running sums drift by round-off over many events: restart them */
-  md_obs_recompute_S(md);
+  int hooked = 0;
+  st = md_advance(md, t_end, max_events, &hooked, err);
+  /* the running sums drift by round-off over many events: restart them,
+   * except where the hook stopped the call: its continuation is then one
+   * uninterrupted call's, sums and windows too, to the bit */
+  if (!hooked) md_obs_recompute_S(md);
   return st;
 }
 

@@ -362,18 +362,11 @@ static void progress_hook(void) {
   CHECK_OK(sqw_md_progress_set(a, NULL, NULL, &err));
   CHECK_OK(sqw_md_advance(a, 90, BUDGET, &err));
   CHECK_OK(sqw_md_advance(b, 90, BUDGET, &err));
-  sqw_md_info fa, fb;
-  sqw_md_info_get(a, &fa, NULL);
-  sqw_md_info_get(b, &fb, NULL);
-  double *xa = malloc(12 * fa.n * sizeof *xa);
-  if (xa) {
-    sqw_md_state_get(a, xa, xa + 3 * fa.n, NULL);
-    sqw_md_state_get(b, xa + 6 * fa.n, xa + 9 * fa.n, NULL);
-    CHECK(memcmp(xa, xa + 6 * fa.n, 6 * fa.n * sizeof *xa) == 0 &&
-              memcmp(fa.events, fb.events, sizeof fa.events) == 0,
-          "after a stop the run is not the uninterrupted one");
-    free(xa);
-  }
+  /* state, counters, energy and window: the uninterrupted call's, bitwise
+   * (a stop by the hook leaves the running sums as they were) */
+  take(a, &sa), take(b, &sb);
+  CHECK(same(&sa, &sb), "after a stop the run is not the uninterrupted one");
+  free(sa.x), free(sb.x);
   /* a checkpoint does not carry the hook */
   char ck[128];
   path_in(ck, sizeof ck, "hook.ck");
