@@ -140,11 +140,13 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
 }
 
 /* Visits every particle filed in cell c (a bucket may hold others). */
-static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
-  if (!((md->occ[c >> 6] >> (c & 63)) & 1)) return 0;
+static inline int visit_list(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
   for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
     if (k != i && md_cell_of(md, &md->part[k]) == c && f(md, i, k, ctx)) return 1;
   return 0;
+}
+static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
+  return ((md->occ[c >> 6] >> (c & 63)) & 1) && visit_list(md, i, c, f, ctx);
 }
 
 /* Visits every particle filed in x-cells cx-1..cx+1, z-cells cz-1..cz+1 of
@@ -167,9 +169,53 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
   return 0;
 }
 
+/* The occupancy bits of cells c .. c + 2 (bits 0 .. 2). */
+static inline uint64_t occ3(const sqw_md *md, int32_t c) {
+  int32_t b = c & 63;
+  uint64_t bits = md->occ[c >> 6] >> b;
+  if (b > 61) bits |= md->occ[(c >> 6) + 1] << (64 - b);
+  return bits & 7;
+}
+
+/* md_for_layer away from every edge of the grid (most crossings): no
+ * coordinate wraps and no row lies beyond a wall, so the layer's 9 cells
+ * are its centre cell c plus fixed strides.  A layer across y or z is 3
+ * runs of 3 x-cells, 3 consecutive bits of the occupancy map each; one
+ * across x is 9 single bits (y and z strides), tested before any list is
+ * read.  The cells are visited in the order of the general loop below. */
+static int layer_inner(sqw_md *md, int32_t i, int d, int32_t c, md_visit f, void *ctx) {
+  int32_t nc = md->nc, nc2 = nc * nc;
+  if (d != 0) {
+    /* rows along x: (y, z) over the two-by-three grid of the other dims */
+    int32_t s = d == 1 ? nc : nc2; /* the stride of the other dimension */
+    int32_t lo = d == 1 ? 0 : -1, hi = d == 1 ? 0 : 1; /* y offsets */
+    for (int32_t y = lo; y <= hi; y++)
+      for (int32_t z = (d == 1 ? -1 : 0); z <= (d == 1 ? 1 : 0); z++) {
+        int32_t c0 = c + (d == 1 ? z * s : y * s) - 1;
+        uint64_t bits = occ3(md, c0);
+        for (int32_t x = 0; bits; x++, bits >>= 1)
+          if ((bits & 1) && visit_list(md, i, c0 + x, f, ctx)) return 1;
+      }
+    return 0;
+  }
+  for (int32_t y = -1; y <= 1; y++)
+    for (int32_t z = -1; z <= 1; z++) {
+      int32_t cc = c + y * nc2 + z * nc;
+      if (visit_cell(md, i, cc, f, ctx)) return 1;
+    }
+  return 0;
+}
+
 int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc, n[3], c[3][3];
+  {
+    int q[3] = {p->ci[0], p->ci[1], p->ci[2]}, inner = 1;
+    q[d] += step;
+    for (int a = 0; a < 3; a++)
+      inner &= a == d ? (q[a] >= 0 && q[a] < nc) : (q[a] >= 1 && q[a] < nc - 1);
+    if (inner) return layer_inner(md, i, d, (q[1] * nc + q[2]) * nc + q[0], f, ctx);
+  }
   /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
   for (int a = 0; a < 3; a++) {
     if (a == d) {
@@ -190,12 +236,7 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
   for (int y = 0; y < n[1]; y++)
     for (int z = 0; z < n[2]; z++) {
       int32_t base = (c[1][y] * nc + c[2][z]) * nc;
-      if (run) {
-        int32_t c0 = base + c[0][0], b = c0 & 63;
-        uint64_t bits = md->occ[c0 >> 6] >> b;
-        if (b > 61) bits |= md->occ[(c0 >> 6) + 1] << (64 - b);
-        if (!(bits & 7)) continue;
-      }
+      if (run && !occ3(md, base + c[0][0])) continue;
       for (int x = 0; x < n[0]; x++)
         if (visit_cell(md, i, base + c[0][x], f, ctx)) return 1;
     }
