@@ -177,32 +177,34 @@ static inline uint64_t occ3(const sqw_md *md, int32_t c) {
   return bits & 7;
 }
 
-/* md_for_layer away from every edge of the grid (most crossings): no
- * coordinate wraps and no row lies beyond a wall, so the layer's 9 cells
- * are its centre cell c plus fixed strides.  A layer across y or z is 3
- * runs of 3 x-cells, 3 consecutive bits of the occupancy map each; one
- * across x is 9 single bits (y and z strides), tested before any list is
- * read.  The cells are visited in the order of the general loop below. */
-static int layer_inner(sqw_md *md, int32_t i, int d, int32_t c, md_visit f, void *ctx) {
+/* The rows (y, z) of 3 x-cells around centre cell c, y in y0 .. y1 and
+ * z in z0 .. z1 (offsets), away from every edge of the grid: no coordinate
+ * wraps and no row lies beyond a wall, so each row is 3 consecutive bits
+ * of the occupancy map, read at once before any list.  The order (y, then
+ * z, then x) is that of visit_row's and md_for_layer's general loops. */
+static int visit_block(sqw_md *md, int32_t i, int32_t c, int y0, int y1, int z0, int z1,
+                       md_visit f, void *ctx) {
   int32_t nc = md->nc, nc2 = nc * nc;
-  if (d != 0) {
-    /* rows along x: (y, z) over the two-by-three grid of the other dims */
-    int32_t s = d == 1 ? nc : nc2; /* the stride of the other dimension */
-    int32_t lo = d == 1 ? 0 : -1, hi = d == 1 ? 0 : 1; /* y offsets */
-    for (int32_t y = lo; y <= hi; y++)
-      for (int32_t z = (d == 1 ? -1 : 0); z <= (d == 1 ? 1 : 0); z++) {
-        int32_t c0 = c + (d == 1 ? z * s : y * s) - 1;
-        uint64_t bits = occ3(md, c0);
-        for (int32_t x = 0; bits; x++, bits >>= 1)
-          if ((bits & 1) && visit_list(md, i, c0 + x, f, ctx)) return 1;
-      }
-    return 0;
-  }
-  for (int32_t y = -1; y <= 1; y++)
-    for (int32_t z = -1; z <= 1; z++) {
-      int32_t cc = c + y * nc2 + z * nc;
-      if (visit_cell(md, i, cc, f, ctx)) return 1;
+  for (int32_t y = y0; y <= y1; y++)
+    for (int32_t z = z0; z <= z1; z++) {
+      int32_t c0 = c + y * nc2 + z * nc - 1;
+      uint64_t bits = occ3(md, c0);
+      for (int32_t x = 0; bits; x++, bits >>= 1)
+        if ((bits & 1) && visit_list(md, i, c0 + x, f, ctx)) return 1;
     }
+  return 0;
+}
+
+/* md_for_layer away from every edge (most crossings): the layer across y
+ * or z is 3 rows of visit_block; the one across x is 9 single cells at the
+ * y and z strides. */
+static int layer_inner(sqw_md *md, int32_t i, int d, int32_t c, md_visit f, void *ctx) {
+  if (d == 1) return visit_block(md, i, c, 0, 0, -1, 1, f, ctx);
+  if (d == 2) return visit_block(md, i, c, -1, 1, 0, 0, f, ctx);
+  int32_t nc = md->nc, nc2 = nc * nc;
+  for (int32_t y = -1; y <= 1; y++)
+    for (int32_t z = -1; z <= 1; z++)
+      if (visit_cell(md, i, c + y * nc2 + z * nc, f, ctx)) return 1;
   return 0;
 }
 
@@ -246,6 +248,9 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc;
+  if (p->ci[0] >= 1 && p->ci[0] < nc - 1 && p->ci[1] >= 1 && p->ci[1] < nc - 1 &&
+      p->ci[2] >= 1 && p->ci[2] < nc - 1)
+    return visit_block(md, i, md_cell_of(md, p), -1, 1, -1, 1, f, ctx);
   for (int dy = -1; dy <= 1; dy++) {
     int y = p->ci[1] + dy;
     int cx = p->ci[0], row = y;
