@@ -43,6 +43,14 @@ static inline double md_bc_offset(const sqw_md *md, double t) {
   return 0;
 }
 
+/* x - L rint(x / L), bitwise, with the division only where it can shift:
+ * for |x| <= L/2, x / L is at most 1/2 in magnitude (L/2 is exact and
+ * division rounds monotonically) and rint of it 0 (ties to even), so the
+ * guard changes no result and takes a division off every pair separation. */
+static inline double md_bc_wrap_sep(double x, double L, double half_L) {
+  return fabs(x) > half_L ? x - L * rint(x / L) : x;
+}
+
 /* The separation r and relative velocity v of a pair (raw differences in
  * the box) to the minimum image: across y = +-L/2 the image is shifted by
  * +-D and moves with +-gammadot L under Lees-Edwards (docs/simulation.md
@@ -58,11 +66,11 @@ static inline void md_bc_min_image(const sqw_md *md, double r[3], double v[3]) {
       r[1] += L, r[0] += md->le_offset, v[0] += md->le_speed;
     }
     break;
-  case SQW_MD_PERIODIC: r[1] -= L * rint(r[1] / L); break;
+  case SQW_MD_PERIODIC: r[1] = md_bc_wrap_sep(r[1], L, md->half_L); break;
   case SQW_MD_WALLS: break;
   }
-  r[0] -= L * rint(r[0] / L);
-  r[2] -= L * rint(r[2] / L);
+  r[0] = md_bc_wrap_sep(r[0], L, md->half_L);
+  r[2] = md_bc_wrap_sep(r[2], L, md->half_L);
 }
 
 /* Whether particle p (filed in its cell) is also filed in the image list:
