@@ -12,7 +12,7 @@
 
 #include "harness.h"
 #include "sqwell_cluster.h"
-#include "md/md_internal.h"
+#include "md/md_bc.h"
 
 /* SQW_MD_SCALE=K (0.05 ... 1000, default 1) lengthens or shortens the MD
  * runs: make validate uses 10, make check-valgrind 0.1 (memcheck needs the
@@ -779,7 +779,29 @@ static void event_kinds(void) {
         "the merged outcomes are filed under STALE and CELL");
 }
 
+/* md_bc_wrap_sep (every pair separation) against x - L rint(x / L), the
+ * expression it stands for, bitwise: on random separations out to
+ * +-2.5 L (under Lees-Edwards dx is shifted by D < L first) and on the hard
+ * ones, +-L/2 and their neighbours, +-L and 0. */
+static void wrap_sep(void) {
+  md_rng g;
+  md_rng_seed(&g, 2112);
+  long bad = 0, n = 0;
+  for (int k = 0; k < 20000; k++) {
+    double L = 4 + 400 * md_rng_uniform(&g), h = L / 2;
+    double ys[] = {h, -h, nextafter(h, 0), nextafter(h, L), nextafter(-h, 0),
+                   nextafter(-h, -L), (5 * md_rng_uniform(&g) - 2.5) * L,
+                   (md_rng_uniform(&g) - 0.5) * L, L, -L, 0};
+    for (size_t j = 0; j < sizeof ys / sizeof ys[0]; j++, n++) {
+      double a = md_bc_wrap_sep(ys[j], L, h), b = ys[j] - L * rint(ys[j] / L);
+      if (memcmp(&a, &b, sizeof a)) bad++;
+    }
+  }
+  CHECK(bad == 0, "md_bc_wrap_sep differs from x - L rint(x/L) in %ld of %ld cases", bad, n);
+}
+
 void suite_md(void) {
+  wrap_sep();
   boundary_names();
   event_kinds();
   block_mean();
