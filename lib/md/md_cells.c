@@ -177,47 +177,64 @@ static inline uint64_t occ3(const sqw_md *md, int32_t c) {
   return bits & 7;
 }
 
-/* The rows (y, z) of 3 x-cells around centre cell c, y in y0 .. y1 and
- * z in z0 .. z1 (offsets), away from every edge of the grid: no coordinate
- * wraps and no row lies beyond a wall, so each row is 3 consecutive bits
- * of the occupancy map, read at once before any list.  The order (y, then
- * z, then x) is that of visit_row's and md_for_layer's general loops. */
-static int visit_block(sqw_md *md, int32_t i, int32_t c, int y0, int y1, int z0, int z1,
-                       md_visit f, void *ctx) {
-  int32_t nc = md->nc, nc2 = nc * nc;
-  for (int32_t y = y0; y <= y1; y++)
-    for (int32_t z = z0; z <= z1; z++) {
-      int32_t c0 = c + y * nc2 + z * nc - 1;
-      uint64_t bits = occ3(md, c0);
-      for (int32_t x = 0; bits; x++, bits >>= 1)
-        if ((bits & 1) && visit_list(md, i, c0 + x, f, ctx)) return 1;
-    }
+/* The occupancy bit of cell c. */
+static inline uint32_t occ1(const sqw_md *md, int32_t c) {
+  return (uint32_t)(md->occ[c >> 6] >> (c & 63)) & 1;
+}
+
+/* Visits the cells of a 3 x 3 x 3 block around cell c whose bits are set in
+ * mask, lowest bit first: bit b = 9 j2 + 3 j1 + j0 is the cell
+ * c + (j2 - 1) s2 + (j1 - 1) s1 + (j0 - 1) s0.  The occupancy is read into
+ * the mask first, without a branch per cell (a branch on an occupancy bit
+ * is one no predictor guesses), and the loop runs once per occupied cell. */
+static int visit_mask(sqw_md *md, int32_t i, uint32_t mask, int32_t c, int32_t s2, int32_t s1,
+                      int32_t s0, md_visit f, void *ctx) {
+  while (mask) {
+    int b = __builtin_ctz(mask);
+    mask &= mask - 1;
+    int32_t cc = c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0;
+    if (visit_list(md, i, cc, f, ctx)) return 1;
+  }
   return 0;
 }
 
-/* md_for_layer away from every edge (most crossings): the layer across y
- * or z is 3 rows of visit_block; the one across x is 9 single cells at the
- * y and z strides. */
-static int layer_inner(sqw_md *md, int32_t i, int d, int32_t c, md_visit f, void *ctx) {
-  if (d == 1) return visit_block(md, i, c, 0, 0, -1, 1, f, ctx);
-  if (d == 2) return visit_block(md, i, c, -1, 1, 0, 0, f, ctx);
+/* md_for_neighbours and md_for_layer away from every edge of the grid (most
+ * searches): no coordinate wraps and no row lies beyond a wall, so the
+ * cells are the centre cell c plus fixed strides, visited in the order of
+ * the general loops (y, then z, then x).  The layer entered across
+ * dimension d is the 3 x 3 block of the other two (bits 9 .. 17: j2 = 1). */
+static int block_inner(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
   int32_t nc = md->nc, nc2 = nc * nc;
-  for (int32_t y = -1; y <= 1; y++)
-    for (int32_t z = -1; z <= 1; z++)
-      if (visit_cell(md, i, c + y * nc2 + z * nc, f, ctx)) return 1;
-  return 0;
+  uint32_t mask = 0;
+  for (int y = 0; y < 3; y++)
+    for (int z = 0; z < 3; z++)
+      mask |= (uint32_t)occ3(md, c + (y - 1) * nc2 + (z - 1) * nc - 1) << (9 * y + 3 * z);
+  return visit_mask(md, i, mask, c, nc2, nc, 1, f, ctx);
+}
+static int layer_inner(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
+  int32_t nc = md->nc, nc2 = nc * nc;
+  /* per d: the stride of d, and those of the layer's (j1, j0): (y, z), (z, x), (y, x) */
+  const int32_t sd[3] = {1, nc2, nc}, s1[3] = {nc2, nc, nc2}, s0[3] = {nc, 1, 1};
+  int32_t c = md_cell_of(md, &md->part[i]) + step * sd[d];
+  uint32_t mask = 0;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      mask |= occ1(md, c + (a - 1) * s1[d] + (b - 1) * s0[d]) << (9 + 3 * a + b);
+  return visit_mask(md, i, mask, c, 0, s1[d], s0[d], f, ctx);
+}
+
+/* Whether particle p's cell is off every edge of the grid (1 .. nc-2 in
+ * each dimension), tested without a branch per comparison. */
+static inline int cell_inner(const sqw_md *md, const md_part *p) {
+  uint32_t w = (uint32_t)md->nc - 2;
+  return ((uint32_t)(p->ci[0] - 1) < w) & ((uint32_t)(p->ci[1] - 1) < w) &
+         ((uint32_t)(p->ci[2] - 1) < w);
 }
 
 int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc, n[3], c[3][3];
-  {
-    int q[3] = {p->ci[0], p->ci[1], p->ci[2]}, inner = 1;
-    q[d] += step;
-    for (int a = 0; a < 3; a++)
-      inner &= a == d ? (q[a] >= 0 && q[a] < nc) : (q[a] >= 1 && q[a] < nc - 1);
-    if (inner) return layer_inner(md, i, d, (q[1] * nc + q[2]) * nc + q[0], f, ctx);
-  }
+  if (cell_inner(md, p)) return layer_inner(md, i, d, step, f, ctx);
   /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
   for (int a = 0; a < 3; a++) {
     if (a == d) {
@@ -248,9 +265,7 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc;
-  if (p->ci[0] >= 1 && p->ci[0] < nc - 1 && p->ci[1] >= 1 && p->ci[1] < nc - 1 &&
-      p->ci[2] >= 1 && p->ci[2] < nc - 1)
-    return visit_block(md, i, md_cell_of(md, p), -1, 1, -1, 1, f, ctx);
+  if (cell_inner(md, p)) return block_inner(md, i, md_cell_of(md, p), f, ctx);
   for (int dy = -1; dy <= 1; dy++) {
     int y = p->ci[1] + dy;
     int cx = p->ci[0], row = y;
