@@ -177,6 +177,10 @@ static inline uint64_t occ3(const sqw_md *md, int32_t c) {
   return bits & 7;
 }
 
+/* From this N on the neighbour search prefetches (visit_mask): below, the
+ * records are in cache and the extra pass costs 2 % (N = 1372). */
+#define MD_PREFETCH_MIN_N 65536
+
 /* The occupancy bit of cell c. */
 static inline uint32_t occ1(const sqw_md *md, int32_t c) {
   return (uint32_t)(md->occ[c >> 6] >> (c & 63)) & 1;
@@ -189,6 +193,13 @@ static inline uint32_t occ1(const sqw_md *md, int32_t c) {
  * is one no predictor guesses), and the loop runs once per occupied cell. */
 static int visit_mask(sqw_md *md, int32_t i, uint32_t mask, int32_t c, int32_t s2, int32_t s1,
                       int32_t s0, md_visit f, void *ctx) {
+  /* at large N (the working set beyond the caches) the lists' first
+   * records are fetched together, not one miss after another */
+  for (uint32_t m = md->n >= MD_PREFETCH_MIN_N ? mask : 0; m; m &= m - 1) {
+    int b = __builtin_ctz(m);
+    int32_t k = md->head[md_bucket(md, c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0)];
+    if (k >= 0) __builtin_prefetch(&md->part[k]);
+  }
   while (mask) {
     int b = __builtin_ctz(mask);
     mask &= mask - 1;
