@@ -191,21 +191,20 @@ static inline uint32_t occ1(const sqw_md *md, int32_t c) {
  * c + (j2 - 1) s2 + (j1 - 1) s1 + (j0 - 1) s0.  The occupancy is read into
  * the mask first, without a branch per cell (a branch on an occupancy bit
  * is one no predictor guesses), and the loop runs once per occupied cell. */
+static inline int32_t mask_cell(uint32_t mask, int32_t c, int32_t s2, int32_t s1, int32_t s0) {
+  int b = __builtin_ctz(mask); /* the lowest set bit */
+  return c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0;
+}
 static int visit_mask(sqw_md *md, int32_t i, uint32_t mask, int32_t c, int32_t s2, int32_t s1,
                       int32_t s0, md_visit f, void *ctx) {
   /* at large N (the working set beyond the caches) the lists' first
    * records are fetched together, not one miss after another */
   for (uint32_t m = md->n >= MD_PREFETCH_MIN_N ? mask : 0; m; m &= m - 1) {
-    int b = __builtin_ctz(m);
-    int32_t k = md->head[md_bucket(md, c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0)];
+    int32_t k = md->head[md_bucket(md, mask_cell(m, c, s2, s1, s0))];
     if (k >= 0) __builtin_prefetch(&md->part[k]);
   }
-  while (mask) {
-    int b = __builtin_ctz(mask);
-    mask &= mask - 1;
-    int32_t cc = c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0;
-    if (visit_list(md, i, cc, f, ctx)) return 1;
-  }
+  for (; mask; mask &= mask - 1)
+    if (visit_list(md, i, mask_cell(mask, c, s2, s1, s0), f, ctx)) return 1;
   return 0;
 }
 
