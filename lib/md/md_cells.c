@@ -140,11 +140,13 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
 }
 
 /* Visits every particle filed in cell c (a bucket may hold others). */
-static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
-  if (!((md->occ[c >> 6] >> (c & 63)) & 1)) return 0;
+static inline int visit_list(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
   for (int32_t k = md->head[md_bucket(md, c)]; k >= 0; k = md->part[k].next)
     if (k != i && md_cell_of(md, &md->part[k]) == c && f(md, i, k, ctx)) return 1;
   return 0;
+}
+static inline int visit_cell(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
+  return ((md->occ[c >> 6] >> (c & 63)) & 1) && visit_list(md, i, c, f, ctx);
 }
 
 /* Visits every particle filed in x-cells cx-1..cx+1, z-cells cz-1..cz+1 of
@@ -167,9 +169,82 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
   return 0;
 }
 
+/* The occupancy bits of cells c .. c + 2 (bits 0 .. 2). */
+static inline uint64_t occ3(const sqw_md *md, int32_t c) {
+  int32_t b = c & 63;
+  uint64_t bits = md->occ[c >> 6] >> b;
+  if (b > 61) bits |= md->occ[(c >> 6) + 1] << (64 - b);
+  return bits & 7;
+}
+
+/* From this N on the neighbour search prefetches (visit_mask): below, the
+ * records are in cache and the extra pass costs 2 % (N = 1372). */
+#define MD_PREFETCH_MIN_N 65536
+
+/* The occupancy bit of cell c. */
+static inline uint32_t occ1(const sqw_md *md, int32_t c) {
+  return (uint32_t)(md->occ[c >> 6] >> (c & 63)) & 1;
+}
+
+/* Visits the cells of a 3 x 3 x 3 block around cell c whose bits are set in
+ * mask, lowest bit first: bit b = 9 j2 + 3 j1 + j0 is the cell
+ * c + (j2 - 1) s2 + (j1 - 1) s1 + (j0 - 1) s0.  The occupancy is read into
+ * the mask first, without a branch per cell (a branch on an occupancy bit
+ * is one no predictor guesses), and the loop runs once per occupied cell. */
+static inline int32_t mask_cell(uint32_t mask, int32_t c, int32_t s2, int32_t s1, int32_t s0) {
+  int b = __builtin_ctz(mask); /* the lowest set bit */
+  return c + (b / 9 - 1) * s2 + (b / 3 % 3 - 1) * s1 + (b % 3 - 1) * s0;
+}
+static int visit_mask(sqw_md *md, int32_t i, uint32_t mask, int32_t c, int32_t s2, int32_t s1,
+                      int32_t s0, md_visit f, void *ctx) {
+  /* at large N (the working set beyond the caches) the lists' first
+   * records are fetched together, not one miss after another */
+  for (uint32_t m = md->n >= MD_PREFETCH_MIN_N ? mask : 0; m; m &= m - 1) {
+    int32_t k = md->head[md_bucket(md, mask_cell(m, c, s2, s1, s0))];
+    if (k >= 0) __builtin_prefetch(&md->part[k]);
+  }
+  for (; mask; mask &= mask - 1)
+    if (visit_list(md, i, mask_cell(mask, c, s2, s1, s0), f, ctx)) return 1;
+  return 0;
+}
+
+/* md_for_neighbours and md_for_layer away from every edge of the grid (most
+ * searches): no coordinate wraps and no row lies beyond a wall, so the
+ * cells are the centre cell c plus fixed strides, visited in the order of
+ * the general loops (y, then z, then x).  The layer entered across
+ * dimension d is the 3 x 3 block of the other two (bits 9 .. 17: j2 = 1). */
+static int block_inner(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) {
+  int32_t nc = md->nc, nc2 = nc * nc;
+  uint32_t mask = 0;
+  for (int y = 0; y < 3; y++)
+    for (int z = 0; z < 3; z++)
+      mask |= (uint32_t)occ3(md, c + (y - 1) * nc2 + (z - 1) * nc - 1) << (9 * y + 3 * z);
+  return visit_mask(md, i, mask, c, nc2, nc, 1, f, ctx);
+}
+static int layer_inner(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
+  int32_t nc = md->nc, nc2 = nc * nc;
+  /* per d: the stride of d, and those of the layer's (j1, j0): (y, z), (z, x), (y, x) */
+  const int32_t sd[3] = {1, nc2, nc}, s1[3] = {nc2, nc, nc2}, s0[3] = {nc, 1, 1};
+  int32_t c = md_cell_of(md, &md->part[i]) + step * sd[d];
+  uint32_t mask = 0;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      mask |= occ1(md, c + (a - 1) * s1[d] + (b - 1) * s0[d]) << (9 + 3 * a + b);
+  return visit_mask(md, i, mask, c, 0, s1[d], s0[d], f, ctx);
+}
+
+/* Whether particle p's cell is off every edge of the grid (1 .. nc-2 in
+ * each dimension), tested without a branch per comparison. */
+static inline int cell_inner(const sqw_md *md, const md_part *p) {
+  uint32_t w = (uint32_t)md->nc - 2;
+  return ((uint32_t)(p->ci[0] - 1) < w) & ((uint32_t)(p->ci[1] - 1) < w) &
+         ((uint32_t)(p->ci[2] - 1) < w);
+}
+
 int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc, n[3], c[3][3];
+  if (cell_inner(md, p)) return layer_inner(md, i, d, step, f, ctx);
   /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
   for (int a = 0; a < 3; a++) {
     if (a == d) {
@@ -190,12 +265,7 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
   for (int y = 0; y < n[1]; y++)
     for (int z = 0; z < n[2]; z++) {
       int32_t base = (c[1][y] * nc + c[2][z]) * nc;
-      if (run) {
-        int32_t c0 = base + c[0][0], b = c0 & 63;
-        uint64_t bits = md->occ[c0 >> 6] >> b;
-        if (b > 61) bits |= md->occ[(c0 >> 6) + 1] << (64 - b);
-        if (!(bits & 7)) continue;
-      }
+      if (run && !occ3(md, base + c[0][0])) continue;
       for (int x = 0; x < n[0]; x++)
         if (visit_cell(md, i, base + c[0][x], f, ctx)) return 1;
     }
@@ -205,6 +275,7 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
   const md_part *p = &md->part[i];
   int nc = md->nc;
+  if (cell_inner(md, p)) return block_inner(md, i, md_cell_of(md, p), f, ctx);
   for (int dy = -1; dy <= 1; dy++) {
     int y = p->ci[1] + dy;
     int cx = p->ci[0], row = y;
