@@ -9,6 +9,11 @@
 . "$(dirname "$0")/../cli_lib.sh"
 small="--cells 3 --time 10 --sample 1"
 PY=${PYTHON:-python3}
+# until the run in folder $1 has begun (its --snapshot's temporary exists:
+# the signal handlers are in place), at most 120 s (valgrind starts slowly)
+wait_started() {
+  i=0; while ! ls -A "$1" | grep -q '\.tmp$' && [ $i -lt 1200 ]; do sleep 0.1; i=$((i + 1)); done
+}
 expect_fail 2 cells md --cells 0
 expect_fail 2 cells md --cells 2.5
 expect_fail 2 phi --phi 0.3 md --boundary walls --cells 3
@@ -384,19 +389,21 @@ done
 # without frames or checkpoints nothing stays, and it says only that
 d="$tmp/sigN"; mkdir -p "$d"
 "$S" md --cells 5 --time 100000 --snapshot "$d/f.xyz" >"$d/out" 2>"$d/err" &
-pid=$!; sleep 1; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+pid=$!; wait_started "$d"; sleep 0.3; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
 [ "$rc" -eq 143 ] && [ "$(cat "$d/err")" = "sqwell md: stopped by SIGTERM: no document, --snapshot or --ck written (their temporary files removed)" ] &&
   [ -z "$(ls -A "$d" | grep -v '^out$\|^err$')" ] && ok || bad "stop message without frames: $rc $(cat "$d/err"; ls -A "$d")"
 # within one long sample (about 3e7 events, tens of seconds; a background
 # job of sh ignores SIGINT, hence TERM): the signal
 # is acted on by the progress hook, not at the end of the sample
 d="$tmp/sigL"; mkdir -p "$d"
+"$S" md --cells 6 --time 4000 --sample 2000 --discard 0 --snapshot "$d/s.xyz" >"$d/out" 2>"$d/err" &
+pid=$!; wait_started "$d"; sleep 1
 t0=$(date +%s)
-"$S" md --cells 6 --time 4000 --sample 2000 --discard 0 >"$d/out" 2>"$d/err" &
-pid=$!; sleep 1; kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
 t1=$(date +%s)
-[ "$rc" -eq 143 ] && [ $((t1 - t0)) -le 4 ] && [ ! -s "$d/out" ] && grep -q "stopped by SIGTERM" "$d/err" && ok ||
-  bad "SIGTERM within a long sample: exit $rc after $((t1 - t0)) s: $(cat "$d/err")"
+# natively 0.1 s; the sample itself is about 15 s (12 min under valgrind)
+[ "$rc" -eq 143 ] && [ $((t1 - t0)) -le 10 ] && [ ! -s "$d/out" ] && grep -q "stopped by SIGTERM" "$d/err" && ok ||
+  bad "SIGTERM within a long sample: exit $rc $((t1 - t0)) s after the signal: $(cat "$d/err")"
 # a failed write says why (ENOSPC on /dev/full), and stops the run at the
 # failed frame rather than after the simulation
 "$S" md --cells 3 --time 20 --snapshot /dev/full >/dev/null 2>"$tmp/err"; rc=$?
