@@ -78,6 +78,6 @@ int md_wall_event(sqw_md *md, int32_t i, sqw_error *err) {
   md->wall_dK += 0.5 * (V[0] * V[0] + V[1] * V[1] + V[2] * V[2]) - K0;
   md->wall_px[top] += p->v[0] - vx0;
   md_count(md, MD_OUT_WALL);
-  p->coll++;
+  md->ev[i].coll++;
   return md_predict(md, i, err);
 }

@@ -83,7 +83,7 @@ static inline void md_bc_min_image(const sqw_md *md, double r[3], double v[3]) {
 
 /* Whether particle p (filed in its cell) is also filed in the image list:
  * the top row under Lees-Edwards. */
-static inline int md_bc_has_image(const sqw_md *md, const md_part *p) {
+static inline int md_bc_has_image(const sqw_md *md, const md_event *p) {
   switch (md->p.boundary) {
   case SQW_MD_LEES_EDWARDS: return p->ci[1] == md->nc - 1;
   case SQW_MD_PERIODIC:
@@ -129,15 +129,16 @@ static inline int md_bc_wall_ahead(const sqw_md *md, int row, double y, double v
  * Lees-Edwards, its x and v_x: docs/simulation.md s.3).  icell is its image
  * cell before (-1: none).  Returns the image cell its new place keeps
  * (-1: to be computed from the position). */
-static inline int md_bc_wrap(const sqw_md *md, md_part *p, int d, int step, int icell) {
+static inline int md_bc_wrap(const sqw_md *md, md_part *p, md_event *q, int d, int step,
+                             int icell) {
   int nc = md->nc;
   if (d == 1) switch (md->p.boundary) {
     case SQW_MD_LEES_EDWARDS:
       if (step > 0) {
         /* out through y = +L/2: the particle becomes its own image below the
          * bottom row, which was filed in x-cell icell */
-        p->ci[1] = 0;
-        p->ci[0] = (int16_t)icell;
+        q->ci[1] = 0;
+        q->ci[0] = (int16_t)icell;
         p->r[1] -= md->L;
         p->r[0] = md_near_cell(md, p->r[0] - md->le_offset, icell);
         p->v[0] -= md->le_speed;
@@ -145,18 +146,18 @@ static inline int md_bc_wrap(const sqw_md *md, md_part *p, int d, int step, int 
       } else {
         /* out through y = -L/2: into the top row at x + D; its image there
          * (x + D - D) is where it was, so its image cell is its old cell */
-        int keep = p->ci[0];
-        p->ci[1] = (int16_t)(nc - 1);
+        int keep = q->ci[0];
+        q->ci[1] = (int16_t)(nc - 1);
         p->r[1] += md->L;
         p->r[0] = md_wrap_x(md, p->r[0] + md->le_offset);
         p->v[0] += md->le_speed;
-        p->ci[0] = (int16_t)md_cell_coord(md, p->r[0]);
+        q->ci[0] = (int16_t)md_cell_coord(md, p->r[0]);
         return keep;
       }
     case SQW_MD_PERIODIC:
     case SQW_MD_WALLS: break; /* walls: a wall hit comes first, never this */
     }
-  p->ci[d] = (int16_t)md_wrap(p->ci[d] + step, nc); /* periodic */
+  q->ci[d] = (int16_t)md_wrap(q->ci[d] + step, nc); /* periodic */
   p->r[d] -= step * md->L;
   return -1;
 }
@@ -189,7 +190,7 @@ static inline int md_bc_plain_row(const sqw_md *md, int y) {
 /* The row a particle p in row 0 or nc-1 sees across y = -+L/2 (y = -1 or
  * nc): returns 0 when there is none (walls), else 1 with the row to visit
  * (*row, -1: the image list of the top row) around x-cell *cx. */
-static inline int md_bc_row_beyond(const sqw_md *md, const md_part *p, int y, int *cx,
+static inline int md_bc_row_beyond(const sqw_md *md, const md_event *p, int y, int *cx,
                                    int *row) {
   switch (md->p.boundary) {
   case SQW_MD_WALLS: return 0;

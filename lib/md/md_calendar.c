@@ -13,7 +13,7 @@
  * everything rebucketed when the rate drifts by more than 4x or the ring
  * runs empty.  The list links sit in md_event beside the time they are
  * filed by.
- * part[i].where: heap slot (>= 0), MD_CAL_OVF, or ring slot s as -2 - s. */
+ * ev[i].where: heap slot (>= 0), MD_CAL_OVF, or ring slot s as -2 - s. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -30,7 +30,7 @@
 
 static inline void put(sqw_md *md, int32_t slot, md_slot s) {
   md->heap[slot] = s;
-  md->part[s.i].where = slot;
+  md->ev[s.i].where = slot;
 }
 
 static void sift_up(sqw_md *md, int32_t slot, md_slot s) {
@@ -91,12 +91,12 @@ static void list_push(sqw_md *md, int32_t i, int32_t where) {
   md->ev[i].cnext = *h;
   if (*h >= 0) md->ev[*h].cprev = i;
   *h = i;
-  md->part[i].where = where;
+  md->ev[i].where = where;
   if (where != MD_CAL_OVF) md->ring_count++;
 }
 
 static void list_unlink(sqw_md *md, int32_t i) {
-  int32_t where = md->part[i].where, nx = md->ev[i].cnext, pv = md->ev[i].cprev;
+  int32_t where = md->ev[i].where, nx = md->ev[i].cnext, pv = md->ev[i].cprev;
   if (pv >= 0) md->ev[pv].cnext = nx; else *list_head(md, where) = nx;
   if (nx >= 0) md->ev[nx].cprev = pv;
   if (where != MD_CAL_OVF) md->ring_count--;
@@ -115,7 +115,7 @@ static int place(sqw_md *md, int32_t i, sqw_error *err) {
 }
 
 static void unplace(sqw_md *md, int32_t i) {
-  int32_t w = md->part[i].where;
+  int32_t w = md->ev[i].where;
   if (w >= 0)
     heap_remove(md, w);
   else
@@ -217,6 +217,8 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
     md->ring[s] = -1;
     while (k >= 0) {
       int32_t next = md->ev[k].cnext;
+      /* its hot record is read when it is popped, a few events from now */
+      __builtin_prefetch(&md->part[k]);
       md->ring_count--;
       if ((st = heap_push(md, (md_slot){.t = md_ev_time(&md->ev[k]), .i = k}, err))) return st;
       k = next;

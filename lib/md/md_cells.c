@@ -23,31 +23,30 @@
 
 #include "md_bc.h"
 
-/* Doubly linked lists through next/prev (or inext/iprev); -1 ends. */
-#define LINK(headp, nx, pv)                                  \
+/* Doubly linked lists through next/prev (or inext/iprev); -1 ends.  The
+ * forward link is in N (the hot records for the cells' lists, which every
+ * search walks), the back link in P (the events, md_event). */
+#define LINK(headp, N, nx, P, pv)                            \
   do {                                                       \
-    md_part *P = md->part;                                   \
-    P[i].pv = -1;                                            \
-    P[i].nx = *(headp);                                      \
-    if (*(headp) >= 0) P[*(headp)].pv = i;                   \
+    (P)[i].pv = -1;                                          \
+    (N)[i].nx = *(headp);                                    \
+    if (*(headp) >= 0) (P)[*(headp)].pv = i;                 \
     *(headp) = i;                                            \
   } while (0)
-#define UNLINK(headp, nx, pv)                                \
+#define UNLINK(headp, N, nx, P, pv)                          \
   do {                                                       \
-    md_part *P = md->part;                                   \
-    if (P[i].pv >= 0) P[P[i].pv].nx = P[i].nx; else *(headp) = P[i].nx; \
-    if (P[i].nx >= 0) P[P[i].nx].pv = P[i].pv;               \
+    if ((P)[i].pv >= 0) (N)[(P)[i].pv].nx = (N)[i].nx; else *(headp) = (N)[i].nx; \
+    if ((N)[i].nx >= 0) (P)[(N)[i].nx].pv = (P)[i].pv;       \
   } while (0)
 
 void md_cell_insert(sqw_md *md, int32_t i) {
-  md_part *p = &md->part[i];
-  int32_t c = md_cell_of(md, p);
-  LINK(&md->head[md_bucket(md, c)], next, prev);
+  int32_t c = md->part[i].cell = md_cell_index(md, md->ev[i].ci);
+  LINK(&md->head[md_bucket(md, c)], md->part, next, md->ev, prev);
   md->occ[c >> 6] |= 1ULL << (c & 63);
 }
 void md_cell_remove(sqw_md *md, int32_t i) {
   int32_t c = md_cell_of(md, &md->part[i]), *h = &md->head[md_bucket(md, c)];
-  UNLINK(h, next, prev);
+  UNLINK(h, md->part, next, md->ev, prev);
   /* the cell is empty when its bucket holds no other particle of it */
   int32_t k = *h;
   if (md->bshift)
@@ -55,24 +54,25 @@ void md_cell_remove(sqw_md *md, int32_t i) {
   if (k < 0) md->occ[c >> 6] &= ~(1ULL << (c & 63));
 }
 void md_image_insert(sqw_md *md, int32_t i) {
-  md_part *p = &md->part[i];
-  LINK(&md->ihead[p->ci[2] * md->nc + p->icell], inext, iprev);
+  md_event *p = &md->ev[i];
+  LINK(&md->ihead[p->ci[2] * md->nc + p->icell], md->ev, inext, md->ev, iprev);
 }
 void md_image_remove(sqw_md *md, int32_t i) {
-  md_part *p = &md->part[i];
-  UNLINK(&md->ihead[p->ci[2] * md->nc + p->icell], inext, iprev);
+  md_event *p = &md->ev[i];
+  UNLINK(&md->ihead[p->ci[2] * md->nc + p->icell], md->ev, inext, md->ev, iprev);
   p->icell = -1;
 }
 
 void md_cell_file(sqw_md *md, int32_t i) {
   md_part *p = &md->part[i];
-  p->ci[0] = md_cell_coord(md, p->r[0]);
-  p->ci[1] = md_cell_coord(md, p->r[1] + md->half_L);
-  p->ci[2] = md_cell_coord(md, p->r[2]);
+  md_event *q = &md->ev[i];
+  q->ci[0] = (int16_t)md_cell_coord(md, p->r[0]);
+  q->ci[1] = (int16_t)md_cell_coord(md, p->r[1] + md->half_L);
+  q->ci[2] = (int16_t)md_cell_coord(md, p->r[2]);
   md_cell_insert(md, i);
-  p->icell = -1;
-  if (md_bc_has_image(md, p)) {
-    p->icell = md_bc_image_cell(md, p->r[0]);
+  q->icell = -1;
+  if (md_bc_has_image(md, q)) {
+    q->icell = md_bc_image_cell(md, p->r[0]);
     md_image_insert(md, i);
   }
 }
@@ -85,37 +85,38 @@ static double leave_time(double x, double v, double lo, double w) {
 }
 
 void md_next_crossing(sqw_md *md, int32_t i) {
-  md_part *p = &md->part[i];
+  const md_part *p = &md->part[i];
+  md_event *q = &md->ev[i];
   double dt0 = md->now - p->t, off[3] = {0, -md->half_L, 0}, best = INFINITY;
   int xkind = MD_NONE * 8;
   for (int d = 0; d < 3; d++) {
     double x = p->r[d] + p->v[d] * dt0, v = p->v[d], dt;
     int kind = MD_CELL;
-    if (d == 1 && md_bc_wall_ahead(md, p->ci[1], x, v, &dt)) {
+    if (d == 1 && md_bc_wall_ahead(md, q->ci[1], x, v, &dt)) {
       kind = MD_WALL;
     } else {
-      dt = leave_time(x, v, p->ci[d] * md->cell_side + off[d], md->cell_side);
+      dt = leave_time(x, v, q->ci[d] * md->cell_side + off[d], md->cell_side);
     }
     if (dt < best) {
       best = dt;
       xkind = kind * 8 + 2 * d + (v > 0);
     }
   }
-  if (p->icell >= 0) {
+  if (q->icell >= 0) {
     double v = md_bc_image_vx(md, p);
-    double xm = md_near_cell(md, md_bc_image_x(md, p, dt0), p->icell);
-    double dt = leave_time(xm, v, p->icell * md->cell_side, md->cell_side);
+    double xm = md_near_cell(md, md_bc_image_x(md, p, dt0), q->icell);
+    double dt = leave_time(xm, v, q->icell * md->cell_side, md->cell_side);
     if (dt < best) {
       best = dt;
       xkind = MD_IMAGE * 8 + (v > 0);
     }
   }
   md->ev[i].tx = md->now + best;
-  p->xkind = (uint8_t)xkind;
+  q->xkind = (uint8_t)xkind;
 }
 
 int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
-  md_part *p = &md->part[i];
+  md_event *p = &md->ev[i];
   int nc = md->nc, d = what >> 1, step = (what & 1) ? 1 : -1;
   int icell = p->icell, new_icell = -1;
   if (image) {
@@ -130,10 +131,10 @@ int md_do_crossing(sqw_md *md, int32_t i, int32_t what, int image) {
   if (c >= 0 && c < nc)
     p->ci[d] = (int16_t)c;
   else
-    new_icell = md_bc_wrap(md, p, d, step, icell);
+    new_icell = md_bc_wrap(md, &md->part[i], p, d, step, icell);
   md_cell_insert(md, i);
   if (md_bc_has_image(md, p)) {
-    p->icell = new_icell >= 0 ? new_icell : md_bc_image_cell(md, p->r[0]);
+    p->icell = new_icell >= 0 ? new_icell : md_bc_image_cell(md, md->part[i].r[0]);
     md_image_insert(md, i);
   }
   return md_bc_layer_ok(md, p->ci[1]);
@@ -161,7 +162,7 @@ static int visit_row(sqw_md *md, int32_t i, int cx, int y, int cz, md_visit f,
       if (y >= 0) {
         if (visit_cell(md, i, (y * nc + z) * nc + x, f, ctx)) return 1;
       } else {
-        for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->part[k].inext)
+        for (int32_t k = md->ihead[z * nc + x]; k >= 0; k = md->ev[k].inext)
           if (f(md, i, k, ctx)) return 1;
       }
     }
@@ -235,14 +236,14 @@ static int layer_inner(sqw_md *md, int32_t i, int d, int step, md_visit f, void 
 
 /* Whether particle p's cell is off every edge of the grid (1 .. nc-2 in
  * each dimension), tested without a branch per comparison. */
-static inline int cell_inner(const sqw_md *md, const md_part *p) {
+static inline int cell_inner(const sqw_md *md, const md_event *p) {
   uint32_t w = (uint32_t)md->nc - 2;
   return ((uint32_t)(p->ci[0] - 1) < w) & ((uint32_t)(p->ci[1] - 1) < w) &
          ((uint32_t)(p->ci[2] - 1) < w);
 }
 
 int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
-  const md_part *p = &md->part[i];
+  const md_event *p = &md->ev[i];
   int nc = md->nc, n[3], c[3][3];
   if (cell_inner(md, p)) return layer_inner(md, i, d, step, f, ctx);
   /* the wrapped coordinates of the layer: 1 in dimension d, 3 in the others */
@@ -273,9 +274,9 @@ int md_for_layer(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) 
 }
 
 int md_for_neighbours(sqw_md *md, int32_t i, md_visit f, void *ctx) {
-  const md_part *p = &md->part[i];
+  const md_event *p = &md->ev[i];
   int nc = md->nc;
-  if (cell_inner(md, p)) return block_inner(md, i, md_cell_of(md, p), f, ctx);
+  if (cell_inner(md, p)) return block_inner(md, i, md_cell_of(md, &md->part[i]), f, ctx);
   for (int dy = -1; dy <= 1; dy++) {
     int y = p->ci[1] + dy;
     int cx = p->ci[0], row = y;

@@ -37,7 +37,8 @@
 #include "md_internal.h"
 
 #define CK_MAGIC "SQWMDCK\n"
-#define CK_FORMAT 1u
+/* 2 (0.5.2): the particle record split into md_part (hot), md_event and md_guard */
+#define CK_FORMAT 2u
 #define CK_ORDER 0x01020304u
 #define CK_HEADER 64
 
@@ -85,6 +86,7 @@ typedef struct md_array {
 static const md_array md_arrays[] = {
     MD_ARRAY(part, CK_N, CK_N),
     MD_ARRAY(ev, CK_N, CK_N),
+    MD_ARRAY(guard, CK_N, CK_N),
     MD_ARRAY(head, CK_NBUCKET, CK_NBUCKET),
     MD_ARRAY(ihead, CK_NC2, CK_NC2),
     MD_ARRAY(ncap, CK_N, CK_N),
@@ -101,7 +103,7 @@ static const md_array md_arrays[] = {
  * from md_arrays would be restored as the writer's address.  When this
  * fails, list any new owned array above (and any new field in
  * layout_fingerprint), then set the new size here. */
-_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1024,
+_Static_assert(sizeof(void *) != 8 || sizeof(sqw_md) == 1032,
                "struct sqw_md changed: update md_arrays, layout_fingerprint and this size");
 
 static void *array_get(const sqw_md *md, const md_array *a) {
@@ -173,13 +175,13 @@ static uint64_t sum_end(const ck_sum *c) {
 static uint64_t layout_fingerprint(void) {
 #define F(T, f) offsetof(T, f)
   const uint64_t v[] = {
-      sizeof(sqw_md), sizeof(md_part), sizeof(md_event), sizeof(md_slot),
+      sizeof(sqw_md), sizeof(md_part), sizeof(md_event), sizeof(md_guard), sizeof(md_slot),
       sizeof(sqw_md_params), sizeof(sqw_md_sample), sizeof(void *), sizeof(size_t),
       MD_NARRAYS, SQW_MD_EV_KINDS,
-      F(md_part, r), F(md_part, v), F(md_part, t), F(md_part, coll), F(md_part, where),
-      F(md_part, next), F(md_part, prev), F(md_part, icell), F(md_part, inext),
-      F(md_part, iprev), F(md_part, ci), F(md_part, pkind), F(md_part, xkind),
-      F(md_part, hits), F(md_part, hit_t0),
+      F(md_part, r), F(md_part, v), F(md_part, t), F(md_part, next), F(md_part, cell),
+      F(md_event, coll), F(md_event, where), F(md_event, prev), F(md_event, icell),
+      F(md_event, inext), F(md_event, iprev), F(md_event, ci), F(md_event, pkind),
+      F(md_event, xkind), F(md_guard, hit_t0), F(md_guard, hits), F(md_guard, pad),
       F(md_event, tp), F(md_event, tx), F(md_event, partner), F(md_event, pcoll),
       F(md_event, cnext), F(md_event, cprev),
       F(md_slot, t), F(md_slot, i),
@@ -543,7 +545,8 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
       bad = in.short_read ? "truncated" : "an array's count is inconsistent";
       break;
     }
-    void *p = calloc(cap ? cap : 1, a->size);
+    /* records of one cache line each (md_part, md_event) start on a line */
+    void *p = a->size % 64 ? calloc(cap ? cap : 1, a->size) : md_calloc_lines(cap, a->size);
     if (!p) {
       fclose(fp);
       sqw_md_free(md);

@@ -110,7 +110,7 @@ static int predict_pair(sqw_md *md, int32_t i, int32_t k, void *vctx) {
     cx->t = isnan(dt) ? NAN : t;
     cx->kind = kind;
     cx->partner = k;
-    cx->pcoll = md->part[k].coll;
+    cx->pcoll = md->ev[k].coll;
     if (isnan(dt)) return 1;
   }
   return 0;
@@ -131,7 +131,7 @@ static int finish(sqw_md *md, int32_t i, const pair_ctx *cx, sqw_error *err) {
   e->tp = cx->t;
   e->partner = cx->partner;
   e->pcoll = cx->pcoll;
-  md->part[i].pkind = (uint8_t)cx->kind;
+  md->ev[i].pkind = (uint8_t)cx->kind;
   if (md->heap_ready) return md_heap_update(md, i, err);
   return SQW_OK;
 }
@@ -149,9 +149,9 @@ int md_predict(sqw_md *md, int32_t i, sqw_error *err) {
  * when that time comes: no pair event is ever later than the calendar. */
 int md_predict_layer(sqw_md *md, int32_t i, int d, int step, sqw_error *err) {
   const md_event *e = &md->ev[i];
-  if (e->partner >= 0 && md->part[e->partner].coll != e->pcoll) return md_predict(md, i, err);
+  if (e->partner >= 0 && md->ev[e->partner].coll != e->pcoll) return md_predict(md, i, err);
   pair_ctx cx = {.t = e->tp, .partner = e->partner, .pcoll = e->pcoll,
-                 .kind = md->part[i].pkind};
+                 .kind = md->ev[i].pkind};
   md_next_crossing(md, i);
   md_for_layer(md, i, d, step, predict_pair, &cx);
   return finish(md, i, &cx, err);
@@ -164,7 +164,7 @@ int md_predict_layer(sqw_md *md, int32_t i, int d, int step, sqw_error *err) {
  * its own collision rate, not by the clock.  An elastic gas cannot
  * collapse: the guard is off at e = 1. */
 static int collapse_guard(sqw_md *md, int32_t i, sqw_error *err) {
-  md_part *p = &md->part[i];
+  md_guard *p = &md->guard[i];
   double T = (md->S[0] + md->S[1] + md->S[2]) / (3 * (double)md->n);
   double window = md->p.collapse_time / (md->omega1 * sqrt(T > 0 ? T : 0));
   if (!(md->now - p->hit_t0 <= window)) p->hit_t0 = md->now, p->hits = 0;
@@ -238,8 +238,8 @@ int md_pair_event(sqw_md *md, int32_t i, int32_t k, int kind,
     md_obs_S(md, i, +1);
     md_obs_S(md, k, +1);
     /* velocities changed: predictions made with the old ones are stale */
-    md->part[i].coll++;
-    md->part[k].coll++;
+    md->ev[i].coll++;
+    md->ev[k].coll++;
   }
   if ((st = md_predict(md, i, err))) return st;
   return md_predict(md, k, err);

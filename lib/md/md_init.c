@@ -178,7 +178,12 @@ static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err) {
 
 static void *alloc(sqw_md *md, size_t n, size_t size) {
   md->bytes += n * size;
-  return calloc(n ? n : 1, size);
+  return calloc(n ? n : 1, size); /* pages never written stay unmapped */
+}
+/* The same for the records of one cache line each, aligned to lines. */
+static void *alloc_lines(sqw_md *md, size_t n, size_t size) {
+  md->bytes += n * size;
+  return md_calloc_lines(n, size);
 }
 
 /* Captured pairs from the distances, once (docs/simulation.md s.4). */
@@ -277,8 +282,9 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
                (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;
-  md->part = alloc(md, n, sizeof *md->part);
-  md->ev = alloc(md, n, sizeof *md->ev);
+  md->part = alloc_lines(md, n, sizeof *md->part);
+  md->ev = alloc_lines(md, n, sizeof *md->ev);
+  md->guard = alloc(md, n, sizeof *md->guard);
   md->head = alloc(md, (size_t)md->nbucket, sizeof *md->head);
   md->ihead = alloc(md, nc * nc, sizeof *md->ihead);
   md->ncap = alloc(md, n, sizeof *md->ncap);
@@ -291,7 +297,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->occ = alloc(md, (nc * nc * nc + 63) / 64, sizeof *md->occ);
   md->id = alloc(md, n, sizeof *md->id);
   md->slot = alloc(md, n, sizeof *md->slot);
-  if (!md->id || !md->slot || !md->part || !md->ev || !md->head || !md->ihead || !md->ncap || !md->cap ||
+  if (!md->id || !md->slot || !md->part || !md->ev || !md->guard || !md->head || !md->ihead || !md->ncap || !md->cap ||
       !md->heap || !md->ring ||
       !md->occ) {
     sqw_md_free(md);
@@ -317,6 +323,7 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
 SQW_API void sqw_md_free(sqw_md *md) {
   if (!md) return;
   free(md->part);
+  free(md->guard);
   free(md->ev);
   free(md->head);
   free(md->ihead);

@@ -4,6 +4,8 @@
 #define SQW_MD_INTERNAL_H
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "internal.h"
 #include "sqwell_md.h"
@@ -57,41 +59,69 @@ static const uint8_t md_outcome_kind[] = {
 _Static_assert(sizeof md_outcome_kind == MD_OUTCOMES,
                "md_outcome_kind has one entry per md_outcome");
 
-/* One particle; its position is stored at its own time t (lazy update:
- * r(now) = r + v (now - t)).  coll counts the velocity changes, so that a
- * prediction made with an older value is recognised as stale. */
+/* One particle, in three records: md_part, the fields that a neighbour
+ * search and a prediction read of every neighbour (one 64-byte cache line,
+ * the array aligned to lines); md_event, its events and the rest, read for
+ * the popped particle, its partner and a prediction's winner; md_guard.
+ * Its position is stored at its own time t (lazy update:
+ * r(now) = r + v (now - t)). */
 typedef struct md_part {
   double r[3], v[3], t;
-  uint32_t coll;
-  int32_t where;      /* its place in the calendar (md_calendar.c): heap
-                         slot, MD_CAL_OVF, or -2 - ring slot; kept here,
-                         where the popped particle's record is read anyway */
-  int32_t next, prev; /* doubly linked list of that cell's bucket        */
-  int32_t icell;      /* top row under Lees-Edwards: x-index of the image
-                         shifted by -D(t), filed in the image list; -1   */
-  int32_t inext, iprev;
-  int16_t ci[3];      /* cell coordinates (nc <= MD_NC_MAX)              */
-  uint8_t pkind;      /* kind of the pair event ev.tp                    */
-  uint8_t xkind;      /* kind of ev.tx (MD_CELL, MD_IMAGE, MD_WALL,
-                         MD_NONE) x 8 + its direction 2 dim + (dir > 0)  */
-  uint32_t hits;      /* collapse guard: core hits since hit_t0          */
-  double hit_t0;      /* collapse guard: start of the counting interval  */
+  int32_t next;       /* forward link of its cell bucket list (the back
+                         link is md_event.prev: only a removal reads it) */
+  int32_t cell;       /* the cell it is filed in, md_cell_index(ci):
+                         what a bucket's visitors compare                */
 } md_part;
+_Static_assert(sizeof(md_part) == 64, "the hot record is one cache line");
 
-/* A particle's next events: its earliest known pair event (tp, with
- * partner and the partner's coll then; tp = INFINITY and partner = -1:
- * none) and its next crossing of a cell or image wall, or wall hit (tx;
- * kind and direction in md_part.xkind).  The calendar holds min(tp, tx).
- * Keeping tp across crossings lets a crossing scan only the layer of cells
- * it enters (md_predict_layer). */
+/* n elements of size bytes, zeroed, aligned to 64-byte lines (so that an
+ * md_part is one line); NULL when out of memory.  Freed by free. */
+static inline void *md_calloc_lines(size_t n, size_t size) {
+  size_t b = (n ? n : 1) * size;
+  if (size && b / size != (n ? n : 1)) return NULL;
+  b = (b + 63) & ~(size_t)63; /* aligned_alloc wants a multiple */
+  void *p = b ? aligned_alloc(64, b) : NULL;
+  if (p) memset(p, 0, b);
+  return p;
+}
+
+/* A particle's next events and the rest of its state: its earliest
+ * known pair event (tp, with partner and the partner's coll then;
+ * tp = INFINITY and partner = -1: none) and its next crossing of a cell or
+ * image wall, or wall hit (tx; kind and direction in xkind).  The calendar
+ * holds min(tp, tx).  Keeping tp across crossings lets a crossing scan only
+ * the layer of cells it enters (md_predict_layer).  One 64-byte line, read
+ * for the popped particle, its partner and a prediction's winner, never
+ * for the other neighbours (they read md_part only). */
 typedef struct md_event {
   double tp, tx;
   int32_t partner;
   uint32_t pcoll;        /* partner's coll at prediction                 */
   int32_t cnext, cprev;  /* the calendar's bucket list (md_calendar.c):
-                            next to the time it is filed by, one cache
-                            line for both                                */
+                            next to the time it is filed by              */
+  uint32_t coll;         /* velocity changes: a prediction made with an
+                            older value is recognised as stale           */
+  int32_t where;         /* its place in the calendar: heap slot,
+                            MD_CAL_OVF, or -2 - ring slot                */
+  int32_t prev;          /* back link of its cell bucket list (removal)  */
+  int32_t icell;         /* top row under Lees-Edwards: x-index of the
+                            image shifted by -D(t), filed in the image
+                            list; -1                                     */
+  int32_t inext, iprev;
+  int16_t ci[3];         /* cell coordinates (nc <= MD_NC_MAX)           */
+  uint8_t pkind;         /* kind of the pair event tp                    */
+  uint8_t xkind;         /* kind of tx (MD_CELL, MD_IMAGE, MD_WALL,
+                            MD_NONE) x 8 + its direction 2 dim + (dir > 0) */
 } md_event;
+_Static_assert(sizeof(md_event) == 64, "the event record is one cache line");
+
+/* The inelastic-collapse guard's count (md_events.c), read at core hits
+ * only. */
+typedef struct md_guard {
+  double hit_t0;         /* start of the counting interval               */
+  uint32_t hits;         /* core hits since hit_t0                       */
+  uint32_t pad;          /* 0: no uninitialised padding in a checkpoint  */
+} md_guard;
 
 static inline double md_ev_time(const md_event *e) { return e->tp <= e->tx ? e->tp : e->tx; }
 
@@ -138,8 +168,9 @@ struct sqw_md {
   double now;              /* the clock (t0)                              */
   double le_offset;        /* Lees-Edwards offset D(now) = gammadot L now
                               mod L, in [0, L); else 0 (d)                */
-  md_part *part;
-  md_event *ev;
+  md_part *part;           /* hot records, 64-byte aligned               */
+  md_event *ev;            /* events and the rest, 64-byte aligned       */
+  md_guard *guard;         /* collapse guard                             */
   int32_t *head;           /* nbucket list heads (md_bucket)              */
   int32_t *ihead;          /* nc^2 image heads (x, z) of the top row      */
   uint8_t *ncap;           /* captured partners per particle              */
@@ -249,7 +280,12 @@ static inline int32_t md_bucket(const sqw_md *md, int32_t c) { return c >> md->b
 /* md_cells.c */
 /* The index of the cell particle p is filed in. */
 static inline int32_t md_cell_of(const sqw_md *md, const md_part *p) {
-  return (p->ci[1] * md->nc + p->ci[2]) * md->nc + p->ci[0];
+  (void)md;
+  return p->cell;
+}
+/* The index of the cell of coordinates ci (md_cell_insert stores it). */
+static inline int32_t md_cell_index(const sqw_md *md, const int16_t ci[3]) {
+  return (ci[1] * md->nc + ci[2]) * md->nc + ci[0];
 }
 void md_cell_insert(sqw_md *md, int32_t i);
 void md_cell_remove(sqw_md *md, int32_t i);

@@ -60,6 +60,7 @@ static uint64_t *radix_sort(uint64_t *a, uint64_t *b, size_t n) {
 typedef struct md_item {
   md_part part;
   md_event ev;
+  md_guard guard;
   uint8_t ncap;
   int32_t id;
   int32_t cap[MD_MAXCAP_MAX];
@@ -68,6 +69,7 @@ typedef struct md_item {
 static void get_item(const sqw_md *md, int32_t i, md_item *t) {
   t->part = md->part[i];
   t->ev = md->ev[i];
+  t->guard = md->guard[i];
   t->ncap = md->ncap[i];
   t->id = md->id[i];
   if (md->maxcap)
@@ -77,6 +79,7 @@ static void get_item(const sqw_md *md, int32_t i, md_item *t) {
 static void put_item(sqw_md *md, int32_t i, const md_item *t) {
   md->part[i] = t->part;
   md->ev[i] = t->ev;
+  md->guard[i] = t->guard;
   md->ncap[i] = t->ncap;
   md->id[i] = t->id;
   if (md->maxcap)
@@ -86,6 +89,7 @@ static void put_item(sqw_md *md, int32_t i, const md_item *t) {
 static void move_item(sqw_md *md, int32_t to, int32_t from) {
   md->part[to] = md->part[from];
   md->ev[to] = md->ev[from];
+  md->guard[to] = md->guard[from];
   md->ncap[to] = md->ncap[from];
   md->id[to] = md->id[from];
   if (md->maxcap)
@@ -104,7 +108,7 @@ int md_renumber(sqw_md *md) {
     free(b);
     return 0;
   }
-  for (size_t i = 0; i < n; i++) a[i] = morton(md->part[i].ci) << 31 | (uint64_t)i;
+  for (size_t i = 0; i < n; i++) a[i] = morton(md->ev[i].ci) << 31 | (uint64_t)i;
   uint64_t *sorted = radix_sort(a, b, n);
   /* from[j]: the old number of the particle that becomes j; to[i]: the
    * new number of old i; the bitmap of the moves done (after to[]) */
@@ -140,8 +144,9 @@ int md_renumber(sqw_md *md) {
   /* every stored index to the new numbers */
   for (size_t i = 0; i < n; i++) {
     md_part *p = &md->part[i];
-    p->next = relabel(to, p->next), p->prev = relabel(to, p->prev);
-    p->inext = relabel(to, p->inext), p->iprev = relabel(to, p->iprev);
+    md_event *q = &md->ev[i];
+    p->next = relabel(to, p->next), q->prev = relabel(to, q->prev);
+    q->inext = relabel(to, q->inext), q->iprev = relabel(to, q->iprev);
     md->ev[i].partner = relabel(to, md->ev[i].partner);
     md->ev[i].cnext = relabel(to, md->ev[i].cnext);
     md->ev[i].cprev = relabel(to, md->ev[i].cprev);

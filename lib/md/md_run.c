@@ -24,19 +24,18 @@ int md_advance(sqw_md *md, double t_end, uint64_t max_events, int *hooked, sqw_e
     md_obs_flight(md, t);
     md->now = t;
     md->le_offset = md_bc_offset(md, t);
-    md_event *e = &md->ev[i];
-    md_part *p = &md->part[i];
+    const md_event *e = &md->ev[i];
     if (e->tp <= e->tx) {
-      if (md->part[e->partner].coll != e->pcoll) {
+      if (md->ev[e->partner].coll != e->pcoll) {
         md_count(md, MD_OUT_OUTDATED);
         st = md_predict(md, i, err);
       } else {
-        st = md_pair_event(md, i, e->partner, p->pkind, err);
+        st = md_pair_event(md, i, e->partner, e->pkind, err);
       }
-    } else if (p->xkind >> 3 == MD_WALL) {
+    } else if (e->xkind >> 3 == MD_WALL) {
       st = md_wall_event(md, i, err);
     } else {
-      int what = p->xkind & 7, image = p->xkind >> 3 == MD_IMAGE;
+      int what = e->xkind & 7, image = e->xkind >> 3 == MD_IMAGE;
       md_to_now(md, i);
       md_count(md, image ? MD_OUT_IMAGE : MD_OUT_CELL);
       if (md_do_crossing(md, i, what, image))

@@ -194,7 +194,7 @@ static void le_crossing(void) {
   double v0[3] = {0.3, 40, -0.2}, r0[3];
   memcpy(r0, q->r, sizeof r0);
   md_cell_remove(md, 0);
-  if (q->icell >= 0) md_image_remove(md, 0);
+  if (md->ev[0].icell >= 0) md_image_remove(md, 0);
   memcpy(q->v, v0, sizeof v0);
   md_cell_file(md, 0);
   md_predict(md, 0, NULL);
@@ -346,7 +346,7 @@ static void errors(void) {
                               b->v[d] = a->v[d];
   b->t = md->now;
   md_cell_remove(md, 1);
-  if (b->icell >= 0) md_image_remove(md, 1);
+  if (md->ev[1].icell >= 0) md_image_remove(md, 1);
   md_cell_file(md, 1);
   CHECK(md_predict(md, 1, &err) == SQW_ENOCONV && strstr(err.message, "overlap"),
         "overlap: %s", err.message);
@@ -545,11 +545,11 @@ static int graze_case(sqw_md *md, md_rng *g) {
     for (int j = 0; j < 2; j++) {
       md_part *q = &md->part[j];
       md_cell_remove(md, j);
-      if (q->icell >= 0) md_image_remove(md, j);
+      if (md->ev[j].icell >= 0) md_image_remove(md, j);
       for (int d = 0; d < 3; d++)
         q->r[d] = c[d] - (j ? u[d] : 0), q->v[d] = (j ? -0.5 : 0.5) * w[d];
       q->t = md->now;
-      q->coll++; /* the others' predictions with j are void */
+      md->ev[j].coll++; /* the others' predictions with j are void */
       md_cell_file(md, j);
     }
     double r[3], v[3], rn2 = 0, b = 0, vn = 0;
@@ -598,11 +598,11 @@ static void exit_noop(void) {
   for (int j = 0; j < 2; j++) {
     md_part *q = &md->part[j];
     md_cell_remove(md, j);
-    if (q->icell >= 0) md_image_remove(md, j);
+    if (md->ev[j].icell >= 0) md_image_remove(md, j);
     q->r[0] = L / 2 + 1.2 * j, q->r[1] = 0, q->r[2] = L / 2;
     q->v[0] = j ? -0.5 : 0.5, q->v[1] = 0.1, q->v[2] = 0; /* approaching */
     q->t = md->now;
-    q->coll++;
+    md->ev[j].coll++;
     md_cell_file(md, j);
   }
   sqw_error err = {0};
@@ -736,9 +736,12 @@ static int same_particle(const sqw_md *a, const sqw_md *b, int32_t k) {
   int32_t i = a->slot[k], j = b->slot[k];
   const md_part *p = &a->part[i], *q = &b->part[j];
   const md_event *e = &a->ev[i], *f = &b->ev[j];
+  const md_guard *g = &a->guard[i], *h = &b->guard[j];
   if (memcmp(p->r, q->r, sizeof p->r) || memcmp(p->v, q->v, sizeof p->v) ||
-      memcmp(&p->t, &q->t, sizeof p->t) || p->coll != q->coll || p->where != q->where ||
-      p->pkind != q->pkind || p->xkind != q->xkind || p->hits != q->hits ||
+      memcmp(&p->t, &q->t, sizeof p->t) || p->cell != q->cell || e->coll != f->coll ||
+      e->where != f->where || memcmp(e->ci, f->ci, sizeof e->ci) || e->icell != f->icell ||
+      e->pkind != f->pkind || e->xkind != f->xkind || g->hits != h->hits ||
+      memcmp(&g->hit_t0, &h->hit_t0, sizeof g->hit_t0) ||
       memcmp(&e->tp, &f->tp, sizeof e->tp) || memcmp(&e->tx, &f->tx, sizeof e->tx) ||
       e->pcoll != f->pcoll || (e->partner < 0) != (f->partner < 0) ||
       (e->partner >= 0 && a->id[e->partner] != b->id[f->partner]) || a->ncap[i] != b->ncap[j])
@@ -867,6 +870,65 @@ static void wrap_sep(void) {
   CHECK(bad == 0, "md_bc_wrap_sep differs from x - L rint(x/L) in %ld of %ld cases", bad, n);
 }
 
+/* The trajectory pinned: FNV-1a 64 of the final positions and velocities
+ * (sqw_md_state_get, bytes in that order) and the events of every kind
+ * (sqw_md_info) of four runs of N = 500, as the
+ * tree before the particle record was split (0.5.2, 6a2be7d) computed them
+ * with the Makefile's flags on x86-64 and glibc's libm.  A change of the
+ * engine's layout or of the order of its loops must leave these bits; one
+ * that changes the arithmetic (a new formula, another event order at equal
+ * times) changes them, and is then to be justified and the pins renewed.
+ * Each is run with renumbering off and with one every 37 events (the same
+ * bits: a renumbering is a relabelling). */
+static uint64_t fnv_bytes(const void *b, size_t n, uint64_t h) {
+  const unsigned char *c = b;
+  for (size_t i = 0; i < n; i++) h = (h ^ c[i]) * 1099511628211ULL;
+  return h;
+}
+static void golden_case(const char *what, const sqw_md_params *p, double t, uint64_t want,
+                        uint64_t want_events) {
+  for (int renum = 0; renum < 2; renum++) {
+    sqw_md *md = make(p);
+    if (!md) return;
+    md->renumber_every = md->renumber_left = renum ? 37 : 0;
+    if (run(md, t)) {
+      sqw_md_free(md);
+      return;
+    }
+    size_t n = md->n;
+    double *x = malloc(6 * n * sizeof *x);
+    if (!x) {
+      CHECK(0, "%s: out of memory", what);
+      sqw_md_free(md);
+      return;
+    }
+    sqw_md_state_get(md, x, x + 3 * n, NULL);
+    uint64_t h = fnv_bytes(x, 6 * n * sizeof *x, 14695981039346656037ULL), ev = 0;
+    sqw_md_info f;
+    sqw_md_info_get(md, &f, NULL);
+    for (int k = 0; k < SQW_MD_EV_KINDS; k++) ev += f.events[k]; /* stale ones too */
+    CHECK(h == want && ev == want_events && (renum == 0 || md->renumbers > 100),
+          "%s (renumbering %s, %llu renumberings): hash %016llx, %llu events; pinned %016llx, "
+          "%llu events", what, renum ? "every 37 events" : "off",
+          (unsigned long long)md->renumbers, (unsigned long long)h, (unsigned long long)ev,
+          (unsigned long long)want, (unsigned long long)want_events);
+    free(x);
+    sqw_md_free(md);
+  }
+}
+static void golden(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p); /* the paper's system: Lees-Edwards, square well */
+  p.cells = 5;
+  golden_case("Lees-Edwards, square well, phi 0.01, N 500", &p, 10, 0x7e0095315ba162f0ULL, 81337);
+  p.boundary = SQW_MD_WALLS;
+  golden_case("walls, square well, phi 0.01, N 500", &p, 10, 0xa3ec3b0ed26f46bfULL, 81758);
+  p.eps = 0, p.e = 1, p.gammadot = 0, p.T0 = 1, p.boundary = SQW_MD_PERIODIC;
+  golden_case("periodic, hard spheres, phi 0.01, N 500", &p, 100, 0x9345f9140ee192e5ULL, 104330);
+  p.phi = 0.1;
+  golden_case("periodic, hard spheres, phi 0.1, N 500", &p, 20, 0xedc6a2f9019fe641ULL, 32571);
+}
+
 void suite_md(void) {
   wrap_sep();
   boundary_names();
@@ -886,4 +948,5 @@ void suite_md(void) {
   exit_noop();
   memory();
   renumber();
+  golden();
 }

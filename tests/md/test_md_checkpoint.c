@@ -526,6 +526,12 @@ static void refusals(void) {
   c[8] ^= 2;
   spit(bad, c, n);
   expect_refused(bad, "format version", "another format version");
+  /* format 1 (0.5.1: one 104-byte particle record) is refused by its number */
+  memcpy(c, b, n);
+  uint32_t old_format = 1;
+  memcpy(c + 8, &old_format, 4);
+  spit(bad, c, n);
+  expect_refused(bad, "format version 1, this library reads version 2", "format 1");
   memcpy(c, b, n);
   uint32_t order;
   memcpy(&order, c + 12, 4);
