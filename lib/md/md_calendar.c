@@ -217,7 +217,9 @@ int md_cal_top(sqw_md *md, md_slot *top, sqw_error *err) {
     md->ring[s] = -1;
     while (k >= 0) {
       int32_t next = md->ev[k].cnext;
-      /* its hot record is read when it is popped, a few events from now */
+      /* its hot record (md_part) is read when it is popped, a few events
+       * from now: fetched here, it is in cache then (at N = 702464 this
+       * is 1.02x the pair event rate, docs/performance.md "Fourth pass") */
       __builtin_prefetch(&md->part[k]);
       md->ring_count--;
       if ((st = heap_push(md, (md_slot){.t = md_ev_time(&md->ev[k]), .i = k}, err))) return st;
