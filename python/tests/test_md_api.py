@@ -104,8 +104,9 @@ def test_ensemble_statistics_recomputed():
     assert (m, err, c2) == (e.mean[k], e.err[k], e.chi2_dof[k])
 
 
-@pytest.mark.parametrize("call", ["md_run", "ensemble"])
-def test_ctrl_c_stops_the_run_driver_at_a_sample(call):
+def _ctrl_c_latency(run):
+    """Seconds from a SIGINT sent 0.4 s into run() to its KeyboardInterrupt
+    (None: none came)."""
     main = threading.main_thread().ident
     sent = {}
 
@@ -117,14 +118,19 @@ def test_ctrl_c_stops_the_run_driver_at_a_sample(call):
     k.start()
     caught = None
     try:
-        if call == "md_run":
-            sqwell.md_run(time=2000, sample=1)  # N = 1372: about 30 s
-        else:
-            sqwell.ensemble(seeds=4, jobs=2, time=2000, sample=1)
+        run()
     except KeyboardInterrupt:
         caught = time.monotonic()
     k.join()
-    assert caught is not None and caught - sent["t"] < 0.6, caught
+    return None if caught is None else caught - sent["t"]
+
+
+@pytest.mark.parametrize("call", ["md_run", "ensemble"])
+def test_ctrl_c_stops_the_run_driver_at_a_sample(call):
+    runs = {"md_run": lambda: sqwell.md_run(time=2000, sample=1),  # N = 1372: about 30 s
+            "ensemble": lambda: sqwell.ensemble(seeds=4, jobs=2, time=2000, sample=1)}
+    latency = _ctrl_c_latency(runs[call])
+    assert latency is not None and latency < 0.6, latency
 
 
 @pytest.mark.parametrize("call,name", [
@@ -165,32 +171,12 @@ def test_ctrl_c_stops_one_endless_sample(call):
     # one sample of 1e299 t0 (the library's budget, 4e9 events, would take
     # half an hour): Ctrl-C is seen by the progress hook within it, also in
     # the first sample of a fresh simulation (no event rate known yet)
-    main = threading.main_thread().ident
-    sent = {}
-
-    def killer():
-        time.sleep(0.4)
-        sent["t"] = time.monotonic()
-        signal.pthread_kill(main, signal.SIGINT)
-    k = threading.Thread(target=killer)
-    k.start()
-    caught = None
-    s = None
-    try:
-        if call == "series":
-            s = sqwell.Simulation(cells=4)
-            s.series(1e300, 1e299)
-        elif call == "sample":
-            s = sqwell.Simulation(cells=4)
-            s.sample(1e299)
-        elif call == "md_run":
-            sqwell.md_run(time=1e300, sample=1e299, cells=4)
-        else:
-            sqwell.ensemble(seeds=2, jobs=2, time=1e300, sample=1e299, cells=4)
-    except KeyboardInterrupt:
-        caught = time.monotonic()
-    k.join()
-    assert caught is not None and caught - sent["t"] < 0.6, (caught, sent)
+    s = sqwell.Simulation(cells=4) if call in ("series", "sample") else None
+    runs = {"series": lambda: s.series(1e300, 1e299), "sample": lambda: s.sample(1e299),
+            "md_run": lambda: sqwell.md_run(time=1e300, sample=1e299, cells=4),
+            "ensemble": lambda: sqwell.ensemble(seeds=2, jobs=2, time=1e300, sample=1e299, cells=4)}
+    latency = _ctrl_c_latency(runs[call])
+    assert latency is not None and latency < 0.6, latency
     if s is not None:  # stopped at an event, and usable
         f = s.info
         assert 0 < f.t < 1e299 and s.run(1.0) == f.t + 1.0
