@@ -934,6 +934,46 @@ static int frame_clashes(const sweep *s, const out_ref *outs, size_t no, const c
   return rc;
 }
 
+/* Every name the sweep writes must be one its folder takes, checked before
+ * anything runs: the result, its journal and the md tasks' checkpoints
+ * are named from --output, and a task's output is renamed into place only
+ * after the task's whole run. */
+static int names_fit(const sweep *s, const out_ref *outs, size_t no) {
+  size_t len;
+  long max;
+  quoted q;
+  if (s->output) {
+    long last = -1; /* the last checkpointed md task: the longest FILE.task-N.ck */
+    for (size_t i = 0; s->ck_every > 0 && i < s->p->ntasks; i++) {
+      char **argv;
+      int argc;
+      const char *out;
+      if (plan_argv(s->p, i, &argv, &argc, &out)) return EXIT_NUM;
+      if (checkpointed(s, argv, argc)) last = (long)i;
+      plan_argv_free(argv);
+    }
+    char ck[48];
+    snprintf(ck, sizeof ck, ".task-%ld.ck", last);
+    const char *suffix[3] = {"", ".journal", ck},
+               *what[3] = {"", "its journal FILE.journal would have ",
+                           "its md tasks' checkpoints FILE.task-N.ck would have "};
+    for (int k = 0; k < (last >= 0 ? 3 : 2); k++)
+      if (!cli_name_fits(s->output, strlen(suffix[k]), &len, &max)) {
+        fprintf(stderr, "sqwell: --output '%s': %sa name of %zu bytes, more than its folder "
+                        "takes (%ld): give a shorter name\n", quote(&q, s->output), what[k], len, max);
+        return EXIT_USAGE;
+      }
+  }
+  for (size_t i = 0; i < no; i++)
+    if (!cli_name_fits(outs[i].name, 0, &len, &max)) {
+      fprintf(stderr, "sqwell: %s: task %zu: output '%s': a name of %zu bytes, more than its "
+                      "folder takes (%ld): give a shorter name\n",
+              quote(&(quoted){{0}}, s->plan_path), outs[i].task, quote(&q, outs[i].name), len, max);
+      return EXIT_USAGE;
+    }
+  return EXIT_OK;
+}
+
 static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   pk *keys = calloc(p->ntasks, sizeof *keys);
@@ -992,6 +1032,7 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
       }
     }
     if (!rc) rc = frame_clashes(s, outs, no, jname);
+    if (!rc) rc = names_fit(s, outs, no);
   }
   for (size_t i = 0; keys && i < nk; i++) free((char *)keys[i].key);
   for (size_t i = 0; i < no; i++) free(outs[i].id), free(outs[i].name);

@@ -346,6 +346,25 @@ expect_fail 2 "ignored" --lambda 1.2 --format csv sweep --plan theory.plan
 printf 'task = --help\n' >d4; expect_fail 2 "cannot be swept" sweep --plan d4
 printf 'task = --e 0.9\n' >d5; expect_fail 2 "cannot be swept" sweep --plan d5
 
+# names the folder cannot take are refused before anything runs (they
+# failed at the rename, after the task or the whole sweep): a task's output,
+# the result's journal FILE.journal and an md task's FILE.task-N.ck
+n253=$(printf '%0253d' 0); n247=$(printf '%0247d' 0); n249=$(printf '%0249d' 0)
+printf 'task = --e 0.9 bagnold --gammadot 2\ntask %s.csv = --e 0.9 bagnold --gammadot 1\n' "$n253" >nl1
+expect_fail 2 "task 1: output" sweep --plan nl1 --output nl1.json
+[ ! -e nl1.json ] && [ ! -e "$n253.csv" ] && ok || bad "a refused plan left outputs"
+printf 'task = --e 0.9 bagnold --gammadot 1\n' >nl2
+expect_fail 2 "its journal FILE.journal would have a name of 257 bytes" sweep --plan nl2 --output "$n249"
+[ ! -e "$n249" ] && ok || bad "a refused --output was written"
+printf 'task = md --cells 2 --time 8 --sample 1 --discard 2\n' >nl3
+expect_fail 2 "FILE.task-N.ck would have a name of 257 bytes" sweep --plan nl3 --output "$n247" --checkpoint-every 1
+# the same name with no checkpointed md task, and one byte shorter with it: run
+"$S" sweep --plan nl2 --output "$n247" --checkpoint-every 1 2>err && [ -s "$n247" ] && ok ||
+  bad "a 247-byte --output with no md task was refused: $(cat err)"
+n245=$(printf '%0245d' 0)
+"$S" sweep --plan nl3 --output "$n245" --checkpoint-every 1 2>err && [ -s "$n245" ] && ok ||
+  bad "a 245-byte --output with FILE.task-0.ck of 255 bytes was refused: $(cat err)"
+
 if [ -n "$MPI_BIN" ]; then
   for np in 2 3; do
     mpirun --allow-run-as-root --oversubscribe -n "$np" "$MPI_BIN" sweep --plan md.plan --output m$np.json 2>merr; rc=$?
