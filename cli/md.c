@@ -904,6 +904,9 @@ static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *
   quoted q;
   sqw_md_params_get(from, &c, NULL);
   sqw_md_checkpoint_series_get(from, &o, NULL, &ns, NULL);
+  /* another boundary is the cause whatever field the library met first:
+   * --gammadot's default depends on it (0 for periodic) */
+  if (c.boundary != p->boundary) opt = "boundary";
   if (strcmp(opt, "boundary") == 0 || strcmp(opt, "wall") == 0)
     cli_err(cx, "sqwell: --%s contradicts the checkpoint '%s' (%s = %s there); give the "
             "options of the checkpointed run\n", opt, quote(&q, run->restart), opt,

@@ -496,6 +496,9 @@ o="md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2"
 expect_fail 2 "--seed" $o --time 40 --restart "$tmp/c3.bin" --seed 2
 expect_fail 2 "--cells" md --cells 4 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
 expect_fail 2 "--boundary" $o --time 40 --restart "$tmp/c3.bin" --boundary walls
+# periodic changes --gammadot's default (0): the boundary is named, not
+# the gammadot the library met first
+expect_fail 2 "^sqwell: --boundary contradicts the checkpoint '.*c3.bin' (boundary = lees-edwards there)" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --sample 2 --time 40 --restart "$tmp/c3.bin" --boundary periodic
 expect_fail 2 "--gammadot" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.4 --sample 2 --time 40 --restart "$tmp/c3.bin"
 expect_fail 2 "--e" --e 0.8 md --cells 3 --phi 0.05 --T0 1 --gammadot 0.5 --sample 2 --time 40 --restart "$tmp/c3.bin"
 expect_fail 2 "--sample" md --cells 3 --phi 0.05 --T0 1 --e 0.9 --gammadot 0.5 --sample 1 --time 40 --restart "$tmp/c3.bin"
