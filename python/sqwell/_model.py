@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Model: the Pythonic face of sqw_model.  Every number comes from one C call."""
 
-import numbers
 
 from . import _api as a
 from . import _args, _types
@@ -189,21 +188,15 @@ class Model(CHandle):
             T = np.asarray(T)
         except (ValueError, TypeError, OverflowError):
             raise TypeError("T must be real numbers (an array of any shape)") from None
-        if T.dtype.kind == "O" and T.size and all(
-                isinstance(x, numbers.Real) and not isinstance(x, bool) for x in T.flat):
-            # Python ints beyond int64 (2**70) are numbers: as doubles, or
-            # named where a double cannot hold them
-            vals = []
-            for k, x in enumerate(T.flat):
-                try:
-                    vals.append(float(x))
-                except OverflowError:
-                    idx = ", ".join(map(str, np.unravel_index(k, T.shape))) if T.ndim else ""
-                    raise InvalidArgument(
-                        "T%s is out of range: an integer of %d digits, a double holds at most "
-                        "%.17g" % ("[%s]" % idx if idx else "", len(str(abs(int(x)))),
-                                   1.7976931348623157e308)) from None
-            T = np.array(vals, np.float64).reshape(T.shape)
+        if T.dtype.kind == "O":
+            # Python numbers (ints beyond int64, Fractions, Decimals): each
+            # as a double, or named as the user indexes it where it is no
+            # real number or a double cannot hold it
+            def name(k):
+                idx = np.unravel_index(k, T.shape) if T.ndim else ()
+                return "T[%s]" % ", ".join(map(str, idx)) if idx else "T"
+            T = np.array([_args.real(name(k), x) for k, x in enumerate(T.flat)],
+                         np.float64).reshape(T.shape)
         if T.dtype.kind not in "iuf":
             raise TypeError("T must be real numbers, not %s" % T.dtype)
         flat = np.ascontiguousarray(T, dtype=np.float64).ravel()

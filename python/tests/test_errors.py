@@ -121,8 +121,22 @@ def test_flow_curve_bad_element_is_named(paper):
     with pytest.raises(sqwell.InvalidArgument, match=r"^T\[1\] = 1.1805916207174113e\+21 is out of range"):
         paper.flow_curve([1.0, 2 ** 70])
     assert paper.flow_curve([fractions.Fraction(3, 2), 2])["T"][0] == 1.5  # an object array of reals
-    with pytest.raises(sqwell.InvalidArgument, match=r"^T\[0, 1\] is out of range: an integer of 401 digits"):
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T\[0, 1\] = 10000.*0000 is out of range: need \|T\[0, 1\]\| <= 1.79"):
         paper.flow_curve([[1.0, 10 ** 400]])
+    # every element as a scalar T is converted: a huge Fraction is no
+    # "integer", a Real whose __float__ fails and a bool are named TypeErrors
+    with pytest.raises(sqwell.InvalidArgument, match=r"^T\[1\] = Fraction\(.* is out of range"):
+        paper.flow_curve(np.array([1.0, fractions.Fraction(10 ** 400, 3)], dtype=object))
+
+    class Broken(float):
+        def __float__(self):
+            raise ValueError("no value")
+    for bad, what in ((Broken(2.0), "Broken"), (True, "bool"), ("3", "str")):
+        with pytest.raises(TypeError, match=r"^T\[0, 1\] must be a real number, not %s" % what):
+            paper.flow_curve(np.array([[1.0, bad]], dtype=object))
+    # an empty object array is an empty T, as an empty list is
+    assert paper.flow_curve(np.array([], dtype=object)).shape == (0,)
+    assert paper.flow_curve(np.empty((2, 0), dtype=object)).shape == (2, 0)
 
 
 @pytest.mark.parametrize("kw,match", [
