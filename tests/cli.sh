@@ -529,6 +529,10 @@ done
 # accepted and silently ignored, nor failing late (--density enskog map:
 # rows of "no-convergence", exit 0).
 "$S" md --cells 2 --time 8 --sample 1 --snapshot "$tmp/g.xyz" >/dev/null 2>&1
+# This loop and the ranges' below (about 800 runs of parse-level checks)
+# use the bare binary under SQW_RUNNER: each run is 0.5 s of CPU under
+# valgrind, and the ASan run of this script covers them for memory errors.
+G=$SQW_BIN
 for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "steady --T 1" \
          "shear --gammadot 0.1" "enskog --T 1" "flow --points 3" "critical" \
          "map --e-list 0.9 --lambda-list 1.5" "evolve --gammadot 0.05 --T0 1 --time 5" \
@@ -536,13 +540,13 @@ for c in "version" "integrals --T 1" "rates --T 1" "bagnold --gammadot 0.1" "ste
          "md --cells 2 --time 8 --sample 1" "md --cells 2 --time 8 --sample 1 --boundary periodic --T0 1" \
          "md --cells 2 --time 8 --sample 1 --eps 0" ""; do
   # shellcheck disable=SC2086
-  "$S" --format csv $c >"$tmp/base" 2>/dev/null || bad "global options: '$c' alone failed"
+  "$G" --format csv $c >"$tmp/base" 2>/dev/null || bad "global options: '$c' alone failed"
   for o in "--e 0.9" "--lambda 1.3" "--phi 0.05" "--nu12 derived" "--method plain" "--hardcore exact" \
            "--density enskog"; do
     # (evolve on the plain path runs out of its evaluation budget: issue 20 row 13)
     [ "$o $c" = "--method plain evolve --gammadot 0.05 --T0 1 --time 5" ] && continue
     # shellcheck disable=SC2086
-    "$S" --format csv $o $c >"$tmp/out" 2>"$tmp/err"; rc=$?
+    "$G" --format csv $o $c >"$tmp/out" 2>"$tmp/err"; rc=$?
     if [ $rc -eq 0 ] && cmp -s "$tmp/out" "$tmp/base"; then
       grep -q -- "^sqwell: note: ${o% *} = ${o#* } does not enter command " "$tmp/err" && ok ||
         bad "'$o' accepted and silently ignored by '$c'"
@@ -588,7 +592,7 @@ expect_msg 1 "sqwell: --e = 1: no sheared steady state exists at e = 1 (no cooli
 # message stating that same range again, nor as not representable (a value
 # within it that another option narrows, --sample above --time, is refused
 # with the narrower range, which is checked in its turn).
-python3 - "$S" "$tmp" >"$tmp/ranges" 2>&1 <<'EOF'
+python3 - "$G" "$tmp" >"$tmp/ranges" 2>&1 <<'EOF'
 import math, re, subprocess, sys
 S, tmp = sys.argv[1], sys.argv[2]
 snap = tmp + "/g.xyz"
