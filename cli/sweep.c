@@ -185,6 +185,20 @@ static int checkpointed(const sweep *s, char **argv, int argc) {
   return 1;
 }
 
+/* The md tasks not done whose checkpoint OUTPUT.task-N.ck is on disk: what
+ * a stopped or killed sweep left part-way, to be continued from there. */
+static size_t unfinished_cks(const sweep *s) {
+  size_t k = 0, n = strlen(s->output) + 48;
+  char *ck = malloc(n);
+  struct stat sb;
+  for (size_t i = 0; ck && i < s->p->ntasks; i++) {
+    snprintf(ck, n, "%s.task-%zu.ck", s->output, i);
+    k += !s->rows[i].n && stat(ck, &sb) == 0;
+  }
+  free(ck);
+  return k;
+}
+
 /* Task i's md command line with --checkpoint CK --checkpoint-every dt and,
  * when CK exists (an earlier, killed sweep), --restart CK: a restarted md
  * run prints the uninterrupted run's bytes, so the row is the same.
@@ -1177,14 +1191,7 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
       fprintf(stderr, "sqwell sweep: resuming: %zu of %zu tasks done in %s%s\n", s.reused,
               p.ntasks, quote(&(quoted){{0}}, jpath), s.reused ? "" : " (nothing done yet)");
     if (s.ck_every > 0) { /* the md tasks a killed sweep left part-way */
-      size_t k = 0, n2 = strlen(a->output) + 48;
-      char *ck = malloc(n2);
-      struct stat sb;
-      for (size_t i = 0; ck && i < p.ntasks; i++) {
-        snprintf(ck, n2, "%s.task-%zu.ck", a->output, i);
-        k += !s.rows[i].n && stat(ck, &sb) == 0;
-      }
-      free(ck);
+      size_t k = unfinished_cks(&s);
       if (k)
         cli_err(cx, "sqwell sweep: %zu unfinished md task%s continue%s from %s.task-N.ck\n",
                 k, k > 1 ? "s" : "", k > 1 ? "" : "s", quote(&(quoted){{0}}, a->output));
@@ -1223,10 +1230,15 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
            : master          ? run_master(&s, t)
                              : run_worker(&s, t);
   if (own_stop && cli_stopped()) {
-    fprintf(stderr, "sqwell sweep: stopped by %s: %zu of %zu tasks done%s%s%s\n",
+    size_t k = s.ck_every > 0 && s.output ? unfinished_cks(&s) : 0;
+    char cks[160] = "";
+    if (k)
+      snprintf(cks, sizeof cks, "; the md tasks under way (%zu) keep their checkpoints "
+               "FILE.task-N.ck, which it continues", k);
+    fprintf(stderr, "sqwell sweep: stopped by %s: %zu of %zu tasks done%s%s%s%s\n",
             cli_stop_name(cli_stopped()), s.done, p.ntasks, jpath ? " and kept in " : "",
             jpath ? jpath : " (nothing written: without --output nothing is kept)",
-            jpath ? ": the same command resumes" : "");
+            jpath ? ": the same command resumes" : "", cks);
     rc = EXIT_SIGNAL + cli_stopped();
     goto out;
   }

@@ -138,6 +138,19 @@ left=$(ls c1.json.task-*.ck 2>/dev/null | wc -l)
   bad "checkpointed sweep: killed $killed, $left checkpoints, exit $rc: $(grep sweep cerr)"
 [ -s c0.json ] && cmp -s c0.json c1.json && ok || bad "a sweep resumed from md checkpoints differs from the straight one"
 ls c1.json.task-* >/dev/null 2>&1 && bad "checkpoints left after success: $(ls c1.json.task-*)" || ok
+# stopped by SIGTERM instead: the message names the checkpoints it keeps
+# (it said only "N of M tasks done"), and they are on disk
+"$S" sweep --plan ck.plan --output c3.json --checkpoint-every 5 2>c3err &
+pid=$!
+i=0
+while [ "$i" -lt 1200 ] && ! ls c3.json.task-*.ck >/dev/null 2>&1; do sleep 0.05; i=$((i + 1)); done
+kill -TERM "$pid" 2>/dev/null; wait "$pid"; rc=$?
+left=$(ls c3.json.task-*.ck 2>/dev/null | wc -l)
+[ "$rc" -eq 143 ] && [ "$left" -ge 1 ] &&
+  grep -q "stopped by SIGTERM: .*: the same command resumes; the md tasks under way ($left) keep their checkpoints FILE.task-N.ck" c3err && ok ||
+  bad "SIGTERM of a checkpointed sweep: exit $rc, $left checkpoints: $(cat c3err)"
+"$S" sweep --plan ck.plan --output c3.json --checkpoint-every 5 2>/dev/null && cmp -s c0.json c3.json && ok ||
+  bad "a sweep stopped by SIGTERM and resumed from its md checkpoints differs"
 printf 'SQWMDCK\nnot really' >c2.json.task-1.ck
 "$S" sweep --plan ck.plan --output c2.json --checkpoint-every 5 2>/dev/null && cmp -s c0.json c2.json &&
   [ ! -e c2.json.task-1.ck ] && ok || bad "a damaged task checkpoint was not dropped"
