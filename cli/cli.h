@@ -117,6 +117,10 @@ int report(const cli_ctx *cx, int status, const sqw_error *err);
  * stderr): every message of a command goes there, so that a sweep's row
  * carries it. */
 void cli_err(const cli_ctx *cx, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* A failed write of the output document: "sqwell: cannot write the output
+ * (REASON)" (errnum: the failed call's errno, or 0 when not known);
+ * returns EXIT_WRITE_FAILED. */
+int cli_write_failed(const cli_ctx *cx, int errnum);
 /* The identity of a file to write (files.c): "inode DEV:INO" when it
  * exists, else the real path of its folder and its name; malloc'd, NULL
  * when out of memory.  Two outputs alias when their ids are equal. */

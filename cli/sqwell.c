@@ -91,8 +91,7 @@ void cli_err(const cli_ctx *cx, const char *fmt, ...) {
   va_end(ap);
 }
 
-/* errnum: the failed call's errno, or 0 when it is not known */
-static int write_failed(const cli_ctx *cx, int errnum) {
+int cli_write_failed(const cli_ctx *cx, int errnum) {
   if (errnum) cli_err(cx, "sqwell: cannot write the output (%s)\n", CLI_STRERROR(errnum));
   else cli_err(cx, "sqwell: cannot write the output\n");
   return EXIT_WRITE_FAILED;
@@ -110,7 +109,7 @@ static int render_failed(const cli_ctx *cx, const doc *d, int errnum) {
     cli_err(cx, "sqwell: out of memory\n");
     return EXIT_NUM;
   }
-  return write_failed(cx, errnum);
+  return cli_write_failed(cx, errnum);
 }
 
 int emit_rows(cli_ctx *cx, doc *d) {
@@ -126,7 +125,7 @@ static int finish(int rc) {
   if (rc == EXIT_WRITE_FAILED) return EXIT_NUM;
   errno = 0;
   if (fflush(stdout) != 0 || ferror(stdout)) {
-    write_failed(NULL, errno);
+    cli_write_failed(NULL, errno);
     return EXIT_NUM;
   }
   return rc;

@@ -1288,8 +1288,8 @@ static int cmd_sweep(cli_ctx *cx, doc *d) {
     }
     fclose(s.journal), s.journal = NULL;
     unlink(jpath); /* the output holds every row now */
-  } else if (bad) {
-    rc = EXIT_WRITE_FAILED;
+  } else if (bad) { /* stdout: said here (a late flush's failure is said by finish) */
+    rc = cli_write_failed(cx, werr);
     goto out;
   }
   rc = s.failed ? EXIT_NUM : EXIT_OK;

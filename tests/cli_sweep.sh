@@ -359,6 +359,16 @@ expect_fail 2 "ignored" --lambda 1.2 --format csv sweep --plan theory.plan
 printf 'task = --help\n' >d4; expect_fail 2 "cannot be swept" sweep --plan d4
 printf 'task = --e 0.9\n' >d5; expect_fail 2 "cannot be swept" sweep --plan d5
 
+# a result stdout cannot take: exit 3 with the reason (a large one failed
+# in the document's write and exited 3 without a word; a small one only at
+# the final flush, which said it)
+awk 'BEGIN { printf "command = bagnold\ngammadot = "; for (i = 0; i < 100; i++) printf "%s%.3f", i ? ", " : "", 0.1 + 0.001 * i; print "" }' >full.plan
+"$S" sweep --plan full.plan >/dev/full 2>err; rc=$?
+[ "$rc" -eq 3 ] && grep -q "^sqwell: cannot write the output (No space left on device)" err && ok ||
+  bad "sweep >/dev/full: exit $rc: $(cat err)"
+"$S" sweep --plan full.plan 2>err >&-; rc=$?
+[ "$rc" -eq 3 ] && grep -q "^sqwell: cannot write the output (Bad file descriptor)" err && ok ||
+  bad "sweep with stdout closed: exit $rc: $(cat err)"
 # names the folder cannot take are refused before anything runs (they
 # failed at the rename, after the task or the whole sweep): a task's output,
 # the result's journal FILE.journal and an md task's FILE.task-N.ck
