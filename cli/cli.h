@@ -44,6 +44,11 @@ const char *cli_stop_name(int sig);
  * (malloc'd, NULL when out of memory).  Names of this form are the tool's
  * own: refused as outputs of a sweep's tasks. */
 char *cli_tmp_name(const char *path, const char *tag);
+/* 0 if a file can be created beside path (a temporary of cli_tmp_name's
+ * is made and removed at once), or path exists and is not a regular file
+ * (written in place); else the errno of the failed creation (ENOENT: no
+ * such folder).  For outputs written only after a long run. */
+int cli_can_create(const char *path);
 /* 1 if path's last name is of the form of cli_tmp_name's (".sqw-*.tmp"). */
 int cli_is_tmp_name(const char *path);
 

@@ -3,6 +3,8 @@
  * that are one file under different names ("./x" and "x", a symbolic or a
  * hard link, "d/../x") are refused before anything is written. */
 #include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -125,6 +127,17 @@ char *cli_tmp_name(const char *path, const char *tag) {
     h = (h ^ *p) * 0x100000001b3ULL;
   snprintf(t + dn, n - dn, ".sqw-%ld-%016llx-%s.tmp", (long)getpid(), h, tag);
   return t;
+}
+
+int cli_can_create(const char *path) {
+  struct stat sb;
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) return 0; /* written in place */
+  char *t = cli_tmp_name(path, "probe");
+  if (!t) return 0; /* no memory: the write itself will say */
+  int fd = open(t, O_WRONLY | O_CREAT | O_EXCL, 0600), e = errno;
+  if (fd >= 0) close(fd), unlink(t);
+  free(t);
+  return fd >= 0 ? 0 : e;
 }
 
 int cli_is_tmp_name(const char *path) {

@@ -978,13 +978,21 @@ static int names_fit(const sweep *s, const out_ref *outs, size_t no) {
         return EXIT_USAGE;
       }
   }
-  for (size_t i = 0; i < no; i++)
+  for (size_t i = 0; i < no; i++) {
+    int e = 0;
     if (!cli_name_fits(outs[i].name, 0, &len, &max)) {
       fprintf(stderr, "sqwell: %s: task %zu: output '%s': a name of %zu bytes, more than its "
                       "folder takes (%ld): give a shorter name\n",
               quote(&(quoted){{0}}, s->plan_path), outs[i].task, quote(&q, outs[i].name), len, max);
       return EXIT_USAGE;
     }
+    if ((e = cli_can_create(outs[i].name))) { /* no such folder, no permission */
+      fprintf(stderr, "sqwell: %s: task %zu: output '%s': cannot write there (%s)\n",
+              quote(&(quoted){{0}}, s->plan_path), outs[i].task, quote(&q, outs[i].name),
+              CLI_STRERROR(e));
+      return EXIT_USAGE;
+    }
+  }
   return EXIT_OK;
 }
 

@@ -256,10 +256,12 @@ cmp -s keep.plan theory.plan && ok || bad "the plan was overwritten through its 
 printf 'task a5.txt = bagnold --gammadot 1\n' >a5
 "$S" sweep --plan a5 >a5.txt 2>a5.err; rc=$?
 [ "$rc" -eq 2 ] && grep -q "a5.txt' is the standard output" a5.err && ok || bad "a task's whole file as the sweep's stdout: exit $rc"
-# a task that fails on its file: its row carries md's message (it went to stderr)
-printf 'task = md --cells 3 --time 10 --sample 1 --snapshot /nonexistent/dir/x.xyz\n' >a4
-"$S" sweep --plan a4 >a4.json 2>/dev/null; rc=$?
-[ "$rc" -eq 3 ] && grep -q '"message": "--snapshot: cannot write' a4.json && ok ||
+# a task that fails on its file: its row carries md's message (it went to
+# stderr); a folder that does not exist is refused before (below), so the
+# write fails at a file size limit (6 blocks: the row fits, the snapshot not)
+printf 'task = md --cells 3 --time 10 --sample 1 --snapshot a4.xyz\n' >a4
+(ulimit -f 6 && "$S" sweep --plan a4 >a4.json 2>/dev/null); rc=$?
+[ "$rc" -eq 3 ] && grep -q '"message": "--snapshot: error writing .a4.xyz. (File too large)' a4.json && ok ||
   bad "a failed md task's message: exit $rc: $(grep -o '"message": "[^"]*"' a4.json)"
 
 # a task that fails when it runs is a row, the others go on, exit 3
@@ -369,6 +371,13 @@ awk 'BEGIN { printf "command = bagnold\ngammadot = "; for (i = 0; i < 100; i++) 
 "$S" sweep --plan full.plan 2>err >&-; rc=$?
 [ "$rc" -eq 3 ] && grep -q "^sqwell: cannot write the output (Bad file descriptor)" err && ok ||
   bad "sweep with stdout closed: exit $rc: $(cat err)"
+# an output in a folder that does not exist: refused before anything runs
+# (the task ran, and failed only at its output; md alone refuses it at once)
+printf 'task = --e 0.9 bagnold --gammadot 2\ntask nodir/a.json = bagnold --gammadot 0.1\n' >nd1
+expect_fail 2 "nd1: task 1: output 'nodir/a.json': cannot write there (No such file or directory)" sweep --plan nd1 --output nd1.json
+printf 'task a.json = md --cells 2 --time 10 --snapshot nodir/s.xyz\n' >nd2
+expect_fail 2 "nd2: task 0: output 'nodir/s.xyz': cannot write there" sweep --plan nd2
+[ ! -e nd1.json ] && [ ! -e a.json ] && ! ls -A | grep -q '^\.sqw-' && ok || bad "a refused plan left files: $(ls -A)"
 # names the folder cannot take are refused before anything runs (they
 # failed at the rename, after the task or the whole sweep): a task's output,
 # the result's journal FILE.journal and an md task's FILE.task-N.ck
