@@ -896,7 +896,6 @@ static void run_value(const cli_ctx *cx, const char *opt, const sqw_md_params *p
 static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *p,
                            const sqw_md *from, int st, const sqw_error *err) {
   const char *opt = st == SQW_EINVAL ? option_of(err->param) : NULL;
-  if (!opt) return report(cx, st, err);
   sqw_md_params c;
   sqw_md_run_opts o;
   size_t ns = 0;
@@ -904,6 +903,20 @@ static int restart_refused(cli_ctx *cx, const md_run *run, const sqw_md_params *
   quoted q;
   sqw_md_params_get(from, &c, NULL);
   sqw_md_checkpoint_series_get(from, &o, NULL, &ns, NULL);
+  sqw_md_info info;
+  uint64_t nev = 0;
+  sqw_md_info_get(from, &info, NULL);
+  for (int k = 0; k < SQW_MD_EV_MAX; k++) nev += info.events[k];
+  /* advanced with no run (a fresh one is a run's start): the library's
+   * words name its C calls */
+  if (st == SQW_EINVAL && !(o.time > 0) && (info.t > 0 || nev > 0)) {
+    cli_err(cx, "sqwell: --restart '%s': the checkpoint holds a simulation at t = %.6g without "
+            "an md run (written through the API, e.g. Python's Simulation.checkpoint): "
+            "--restart continues the checkpoints of md --checkpoint only\n",
+            quote(&q, run->restart), info.t);
+    return EXIT_USAGE;
+  }
+  if (!opt) return report(cx, st, err);
   /* another boundary is the cause whatever field the library met first:
    * --gammadot's default depends on it (0 for periodic) */
   if (c.boundary != p->boundary) opt = "boundary";

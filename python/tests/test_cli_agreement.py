@@ -2,12 +2,14 @@
 """Every wrapped function against the CLI's JSON for the same input, bitwise."""
 
 import math
+import os
+import subprocess
 
 import numpy as np
 import pytest
 
 import sqwell
-from conftest import PARAMS, param_id, run_cli
+from conftest import CLI, PARAMS, param_id, run_cli
 
 FAST = [kw for kw in PARAMS if kw.get("method") != "plain"]
 PLAIN = [kw for kw in PARAMS if kw.get("method") == "plain"]
@@ -162,3 +164,20 @@ def test_enskog_model_refuses_the_dilute_flow_curve(models):
         m.steady(3.0)
     with pytest.raises(sqwell.InvalidArgument, match="hardcore"):
         sqwell.Model(hardcore="second-order")
+
+
+def test_cli_restart_of_an_api_checkpoint_without_a_run(tmp_path):
+    # a checkpoint written through the API after a plain run carries no md
+    # run: the CLI names --restart and the file (it gave the library's words,
+    # "continue it with sqw_md_sample_next", a C call a CLI user cannot make)
+    s = sqwell.Simulation(cells=2, seed=4)
+    s.run(10)
+    path = tmp_path / "api.ck"
+    s.checkpoint(path)
+    r = subprocess.run([os.path.abspath(CLI), "md", "--cells", "2", "--seed", "4", "--time",
+                        "100", "--restart", "api.ck"], capture_output=True, text=True,
+                       check=False, cwd=tmp_path)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.startswith("sqwell: --restart 'api.ck': the checkpoint holds a simulation "
+                               "at t = 10 without an md run"), r.stderr
+    assert "sqw_" not in r.stderr
