@@ -154,14 +154,16 @@ static void last_message(char *buf, size_t n, char *out, size_t cap) {
 }
 
 /* The index of a command line's command word (the one word that is not an
- * option nor an option's value), or -1 when there is not exactly one. */
-static int command_word(char **argv, int argc) {
+ * option nor an option's value), or -1 when there is not exactly one;
+ * *nwords (if not NULL): how many such words there are. */
+static int command_word(char **argv, int argc, int *nwords) {
   int at = -1, words = 0;
   for (int k = 1; k < argc; k++) {
     if (strncmp(argv[k], "--", 2) == 0) continue;
     int value = k > 1 && strncmp(argv[k - 1], "--", 2) == 0 && !strchr(argv[k - 1], '=');
     if (!value) words++, at = k;
   }
+  if (nwords) *nwords = words;
   return words == 1 ? at : -1;
 }
 
@@ -170,7 +172,7 @@ static int command_word(char **argv, int argc) {
  * per-sample file (--ck, --snapshot-every): a restart writes those from
  * the restart point on, so a resumed task would leave them short. */
 static int checkpointed(const sweep *s, char **argv, int argc) {
-  int c = command_word(argv, argc);
+  int c = command_word(argv, argc, NULL);
   if (!(s->ck_every > 0) || !s->output || c < 0 || strcmp(argv[c], "md") != 0) return 0;
   for (int k = 1; k < argc; k++) {
     if (strcmp(argv[k], "--checkpoint") == 0 || strcmp(argv[k], "--restart") == 0 ||
@@ -1078,12 +1080,14 @@ static int check_tasks(const sweep *s, const cli_ctx *cx) {
     int argc;
     const char *out;
     if (plan_argv(p, i, &argv, &argc, &out)) return EXIT_NUM;
-    int refused = 0, c = command_word(argv, argc);
+    int refused = 0, nw, c = command_word(argv, argc, &nw);
     for (int k = 1; k < argc; k++)
       if (strcmp(argv[k], "-h") == 0 || strcmp(argv[k], "--help") == 0) refused = 1;
-    /* no command word: the main job */
-    refused |= c < 0 || strcmp(argv[c], "sweep") == 0 || strcmp(argv[c], "version") == 0 ||
-               strcmp(argv[c], commands[0]->name) == 0;
+    /* no command word: the main job; more than one: the command's own
+     * parse names the stray word */
+    refused |= c < 0 ? nw == 0
+                     : strcmp(argv[c], "sweep") == 0 || strcmp(argv[c], "version") == 0 ||
+                           strcmp(argv[c], commands[0]->name) == 0;
     char *ebuf = NULL;
     size_t en = 0;
     FILE *errf = refused ? NULL : open_memstream(&ebuf, &en);

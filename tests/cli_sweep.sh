@@ -360,6 +360,10 @@ expect_fail 2 "ignored" --e 0.5 sweep --plan theory.plan
 expect_fail 2 "ignored" --lambda 1.2 --format csv sweep --plan theory.plan
 printf 'task = --help\n' >d4; expect_fail 2 "cannot be swept" sweep --plan d4
 printf 'task = --e 0.9\n' >d5; expect_fail 2 "cannot be swept" sweep --plan d5
+# a stray word is named by the command's own parse (it was "cannot be swept")
+printf 'task = bagnold --gammadot 0.1 extra\n' >d6
+expect_fail 2 "d6: task 0 (bagnold --gammadot 0.1 extra): unexpected argument 'extra' after command bagnold" sweep --plan d6
+printf 'task = version extra\n' >d7; expect_fail 2 "unexpected argument 'extra' after command version" sweep --plan d7
 
 # a result stdout cannot take: exit 3 with the reason (a large one failed
 # in the document's write and exited 3 without a word; a small one only at
