@@ -998,6 +998,60 @@ static int names_fit(const sweep *s, const out_ref *outs, size_t no) {
   return EXIT_OK;
 }
 
+/* Tasks of one point whose md seed ensembles share a seed: --seed S
+ * --seeds M runs S, ..., S+M-1, so "--seed 1 --seeds 2" and "--seed 2
+ * --seeds 2" both run seed 2, and their means are no independent samples
+ * of the point (a run twice is not two seeds). */
+typedef struct seed_span { char *key; double lo, hi; size_t i; } seed_span;
+static int span_cmp(const void *a, const void *b) {
+  const seed_span *x = a, *y = b;
+  int c = strcmp(x->key, y->key);
+  return c ? c : x->lo < y->lo ? -1 : x->lo > y->lo ? 1 : x->i < y->i ? -1 : x->i > y->i;
+}
+static int seed_overlaps(const sweep *s) {
+  const plan *p = s->p;
+  seed_span *v = calloc(p->ntasks ? p->ntasks : 1, sizeof *v);
+  size_t n = 0;
+  int rc = v ? EXIT_OK : EXIT_NUM;
+  for (size_t i = 0; i < p->ntasks && !rc; i++) {
+    char **argv;
+    int argc;
+    const char *out;
+    if (plan_argv(p, i, &argv, &argc, &out)) {
+      rc = EXIT_NUM;
+      break;
+    }
+    int c = command_word(argv, argc, NULL);
+    double seed = 1, seeds = 1; /* md's defaults */
+    for (int k = 1; c >= 0 && k < argc; k++) {
+      const char *w = argv[k], *eq = strchr(w, '=');
+      size_t nl = eq ? (size_t)(eq - w) : strlen(w);
+      const char *val = eq ? eq + 1 : k + 1 < argc ? argv[k + 1] : "";
+      double x;
+      if (nl == 6 && strncmp(w, "--seed", 6) == 0 && parse_double(val, &x) == PARSE_OK) seed = x;
+      if (nl == 7 && strncmp(w, "--seeds", 7) == 0 && parse_double(val, &x) == PARSE_OK) seeds = x;
+    }
+    if (c >= 0 && strcmp(argv[c], "md") == 0) {
+      v[n] = (seed_span){.key = point_key(p, i), .lo = seed, .hi = seed + seeds - 1, .i = i};
+      if (!v[n++].key) rc = EXIT_NUM;
+    }
+    plan_argv_free(argv);
+  }
+  if (!rc && n > 1) qsort(v, n, sizeof *v, span_cmp);
+  for (size_t k = 1; k < n && !rc; k++)
+    if (strcmp(v[k].key, v[k - 1].key) == 0 && v[k].lo <= v[k - 1].hi) {
+      fprintf(stderr, "sqwell: %s: tasks %zu and %zu both run seed %.17g (--seed S --seeds M "
+                      "runs S, ..., S+M-1): their means would count as independent seeds of "
+                      "one point\n", quote(&(quoted){{0}}, s->plan_path),
+              v[k - 1].i < v[k].i ? v[k - 1].i : v[k].i, v[k - 1].i < v[k].i ? v[k].i : v[k - 1].i,
+              v[k].lo);
+      rc = EXIT_USAGE;
+    }
+  for (size_t k = 0; k < n; k++) free(v[k].key);
+  free(v);
+  return rc;
+}
+
 static int clashes(const sweep *s, const cli_ctx *cx) {
   const plan *p = s->p;
   pk *keys = calloc(p->ntasks, sizeof *keys);
@@ -1057,6 +1111,7 @@ static int clashes(const sweep *s, const cli_ctx *cx) {
     }
     if (!rc) rc = frame_clashes(s, outs, no, jname);
     if (!rc) rc = names_fit(s, outs, no);
+    if (!rc) rc = seed_overlaps(s);
   }
   for (size_t i = 0; keys && i < nk; i++) free((char *)keys[i].key);
   for (size_t i = 0; i < no; i++) free(outs[i].id), free(outs[i].name);

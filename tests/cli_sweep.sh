@@ -360,6 +360,14 @@ expect_fail 2 "ignored" --e 0.5 sweep --plan theory.plan
 expect_fail 2 "ignored" --lambda 1.2 --format csv sweep --plan theory.plan
 printf 'task = --help\n' >d4; expect_fail 2 "cannot be swept" sweep --plan d4
 printf 'task = --e 0.9\n' >d5; expect_fail 2 "cannot be swept" sweep --plan d5
+# seed ensembles of one point that share a seed (seeds 1-2 and 2-3) were
+# one point of "2 independent seeds"; disjoint ones (1-2, 3-4) are fine
+printf 'task = md --cells 2 --time 10 --seeds 2 --seed 1\ntask = md --cells 2 --time 10 --seeds 2 --seed 2\n' >ov1
+expect_fail 2 "ov1: tasks 0 and 1 both run seed 2 (--seed S --seeds M runs S, ..., S+M-1)" sweep --plan ov1
+printf 'command = md\ncells = 2\ntime = 10\nseeds = 3\nseed = 1, 3\n' >ov2
+expect_fail 2 "ov2: tasks 0 and 1 both run seed 3" sweep --plan ov2
+printf 'task = md --cells 2 --time 10 --seeds 2 --seed 1\ntask = md --cells 2 --time 10 --seeds 2 --seed 3\ntask = md --cells 2 --time 10 --seeds 2 --seed 2 --gammadot 0.2\n' >ov3
+"$S" sweep --plan ov3 >ov3.json 2>err && grep -q '"seeds": 2' ov3.json && ok || bad "disjoint seed ensembles refused: $(cat err)"
 # a stray word is named by the command's own parse (it was "cannot be swept")
 printf 'task = bagnold --gammadot 0.1 extra\n' >d6
 expect_fail 2 "d6: task 0 (bagnold --gammadot 0.1 extra): unexpected argument 'extra' after command bagnold" sweep --plan d6
