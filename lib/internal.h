@@ -372,6 +372,24 @@ int sqwi_check_gammadot(sqw_error *err, const sqw_model *m, double gammadot);
  * result). */
 int sqwi_normal(const double *v, size_t n, int zero_ok);
 
+/* well_transfer.c: the square well's factors in the Grad-Enskog transfer
+ * (docs/physics.md section 12.4) at beta = eps/T >= 0 (0: hard spheres):
+ * the core's pair weight and the edge's dimensionless integrals, each
+ * the factor of chi (and of lambda^3 or lambda^4) in the coefficient it
+ * names.  SQW_ERANGE where exp(beta) overflows, SQW_EINVAL for beta < 0. */
+typedef struct sqwi_well_transfer {
+  double core;  /* g(d+)/chi = exp(beta): multiplies each hard-core term */
+  double iso;   /* edge, pressure: -(exp(beta) - 1)                      */
+  double aniso; /* edge, transfer of the kinetic anisotropy (k1)         */
+  double shear; /* edge, the partner's flow in P^c_xy (kc)               */
+  double flow;  /* edge, the partner's flow in the kinetic stress (c_a)  */
+} sqwi_well_transfer;
+int sqwi_well_transfer_eval(double beta, sqwi_well_transfer *out);
+/* enskog.c: the Grad-Enskog state at T with the well's transfer taken at
+ * beta (1/T is the model's; 0 gives the hard-sphere transfer of sections
+ * 12.1-12.2); a status, no message. */
+int sqwi_enskog_state(const sqw_model *m, double T, double beta, sqw_enskog *out);
+
 /* errors.c: checks m and T (in the accepted range); shared by every T
  * entry point. */
 int sqwi_check_model_T(sqw_error *err, const sqw_model *m, double T);

@@ -2,7 +2,8 @@
 /* enskog.c - the Grad-Enskog steady state of uniform shear flow
  * (docs/physics.md section 12): the collision rates of the model (times
  * chi for an Enskog model), and the collisional transfer of momentum at
- * core contact, linear in the shear rate and in the kinetic anisotropy.
+ * core contact and at the well's edge (section 12.4, well_transfer.c),
+ * linear in the shear rate and in the kinetic anisotropy.
  * A dilute model gives the Boltzmann state of section 5 in the same
  * struct (every transfer coefficient 0). */
 #include <float.h>
@@ -19,20 +20,37 @@ typedef struct transfer {
   double pc; /* P^c = pc T (isotropic part)                           */
 } transfer;
 
-static transfer transfer_of(const sqw_model *m) {
+/* At beta = eps/T (section 12.4); every coefficient 0 when dilute. */
+static int transfer_of(const sqw_model *m, double beta, transfer *out) {
   transfer t = {0};
-  if (m->p.density != SQW_DENSITY_ENSKOG) return t;
-  double e = m->p.e, phi = m->p.phi, chi = m->chi;
-  t.k1 = 0.8 * (1 + e) * phi * chi;
-  t.ca = 0.4 * (1 + e) * (1 - 3 * e) * phi * chi;
-  t.kc = 2.0 / 15.0 * (1 + e) * chi * m->Pn;
-  t.pc = 2 * (1 + e) * phi * chi;
-  return t;
+  if (m->p.density == SQW_DENSITY_ENSKOG) {
+    sqwi_well_transfer w;
+    int st = sqwi_well_transfer_eval(beta, &w);
+    if (st) return st;
+    double e = m->p.e, phi = m->p.phi, chi = m->chi;
+    double l3 = m->p.lambda * m->p.lambda * m->p.lambda, l4 = l3 * m->p.lambda;
+    /* the hard core's impulses at separation d (sections 12.1-12.2) ... */
+    t.k1 = 0.8 * (1 + e) * phi * chi;
+    t.ca = 0.4 * (1 + e) * (1 - 3 * e) * phi * chi;
+    t.kc = 2.0 / 15.0 * (1 + e) * chi * m->Pn;
+    t.pc = 2 * (1 + e) * phi * chi;
+    /* ... weighted by g(d+) = chi exp(eps/T), and the well edge's at
+     * lambda d (entry and escape elastic, bounce), section 12.4 */
+    t.k1 = t.k1 * w.core + 1.6 * phi * chi * l3 * w.aniso;
+    t.ca = t.ca * w.core + 1.6 * phi * chi * l3 * w.flow;
+    t.kc = t.kc * w.core + 2.0 / 15.0 * chi * m->Pn * l4 * w.shear;
+    t.pc = t.pc * w.core + 4 * phi * chi * l3 * w.iso;
+  }
+  *out = t;
+  return SQW_OK;
 }
 
 /* The state at T from the rates there; SQW_ENOSOL where none exists. */
-static int state_at(const sqw_model *m, double T, const sqw_rates *r, sqw_enskog *s) {
-  transfer t = transfer_of(m);
+static int state_at(const sqw_model *m, double T, double beta, const sqw_rates *r,
+                    sqw_enskog *s) {
+  transfer t;
+  int st = transfer_of(m, beta, &t);
+  if (st) return st;
   double nu = r->nu.value, zeta = r->zeta.value;
   if (!(nu > 0) || !(zeta > 0) || !(1 - t.ca > 0)) return SQW_ENOSOL;
   /* x = gammadot^2 solves (2/3) B x^2 + (A + B nu^2 - (2/3) C) x - C nu^2 = 0 */
@@ -67,17 +85,21 @@ static int state_at(const sqw_model *m, double T, const sqw_rates *r, sqw_enskog
   return SQW_OK;
 }
 
-/* The state at T, computed; nevals as elsewhere. */
-static int enskog_n(const sqw_model *m, double T, sqw_enskog *s) {
+int sqwi_enskog_state(const sqw_model *m, double T, double beta, sqw_enskog *s) {
   sqw_rates r;
   int st = sqwi_rates_n(m, T, 0, &r, NULL);
-  return st ? st : state_at(m, T, &r, s);
+  return st ? st : state_at(m, T, beta, &r, s);
+}
+
+/* The model's state at T: the well at beta = eps/T = 1/T (reduced). */
+static int enskog_n(const sqw_model *m, double T, sqw_enskog *s) {
+  return sqwi_enskog_state(m, T, 1 / T, s);
 }
 
 static int nosol(sqw_error *err, const sqw_model *m, double T) {
   sqw_rates r;
-  transfer t = transfer_of(m);
-  if (!(1 - t.ca > 0))
+  transfer t;
+  if (transfer_of(m, 1 / T, &t) == SQW_OK && !(1 - t.ca > 0))
     return sqwi_fail_param(err, SQW_ENOSOL, "phi", -1, m->p.phi,
                           "phi = %.17g, e = %.17g: the Grad-Enskog kinetic stress has no "
                           "steady state (1 - c_a = %.17g <= 0, docs/physics.md section 12)",
@@ -93,7 +115,10 @@ static int nosol(sqw_error *err, const sqw_model *m, double T) {
 static int failure(sqw_error *err, int st, const sqw_model *m, double T) {
   if (st == SQW_ENOSOL) return nosol(err, m, T);
   if (st == SQW_ERANGE)
-    return sqwi_fail(err, st, "Grad-Enskog state at T = %.17g is not representable", T);
+    return sqwi_fail(err, st, "Grad-Enskog state at T = %.17g is not representable%s", T,
+                     m->p.density == SQW_DENSITY_ENSKOG && !isfinite(exp(1 / T))
+                         ? " (the well's pair weight exp(eps/T) overflows)"
+                         : "");
   return sqwi_fail(err, st, "Grad-Enskog state at T = %.17g: %s", T, sqw_strerror(st));
 }
 
