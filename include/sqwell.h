@@ -376,7 +376,8 @@ SQW_API int sqw_flow_curve_eval(const sqw_model *m, const double *T, size_t n,
 /* The uniformly sheared steady state of the Grad-Enskog moment equations:
  * the kinetic stress from the model's rates (times chi for an Enskog
  * model) and the collision term of the shear-shifted partner; the
- * collisional transfer of momentum at core contact in the stresses.  Per
+ * collisional transfer of momentum in the stresses, at core contact
+ * (pair weight chi exp(eps/T)) and at the well's edge (section 12.4).  Per
  * particle and reduced like sqw_steady (P* = P/(n eps)); eta and eta_k
  * carry n* like sqw_steady's eta.  For a dilute model (density 0) every
  * transfer term is 0 and the state is sqw_steady_eval's (section 5). */
