@@ -271,7 +271,8 @@ figures:
 
 # The atlas (docs/atlas.md): MD seed ensembles against every theory variant
 # and Bagnold.  SUBSET=quick (default), dense (hard spheres, phi 0.05) or full; SEEDS, JOBS, SCALE (run
-# length factor); TABLE=docs/atlas.md rewrites the published table.
+# length factor); TABLE=docs/atlas.md rewrites the published table; MD_FROM=data/atlas_quick.csv
+# takes the MD from that stored run and computes only the theory (seconds).
 SUBSET ?= quick
 SEEDS  ?= 4
 JOBS   ?= 2
@@ -279,7 +280,8 @@ SCALE  ?= 1
 atlas:
 	@$(MAKE) --no-print-directory cli >/dev/null
 	$(PYTHON) scripts/atlas.py --cli $(CLI) --out $(B)/atlas --subset $(SUBSET) --seeds $(SEEDS) \
-	  --jobs $(JOBS) --scale $(SCALE) $(if $(TABLE),--table $(TABLE)) $(if $(MARKER),--marker $(MARKER))
+	  --jobs $(JOBS) --scale $(SCALE) $(if $(TABLE),--table $(TABLE)) $(if $(MARKER),--marker $(MARKER)) \
+	  $(if $(MD_FROM),--md-from $(MD_FROM))
 
 # ABI against the stored baseline abi/libsqwell.so.$(SOMAJOR).abi (libabigail):
 # removed symbols and changed types fail, added functions do not.  After a

@@ -214,6 +214,27 @@ def svg(rows, q, path):
     write(path, "\n".join(o) + "\n")
 
 
+# the columns of a row that are the state point and its MD run, not theory
+MD_KEYS = ("eps", "e", "phi", "gammadot", "gammadot_over_c", "seeds", "time", "N", "discard_used")
+
+
+def read_csv(path):
+    """The rows of an atlas CSV, each value as its type: int, float, str, or None if empty."""
+    def val(x):
+        if x == "":
+            return None
+        for t in (int, float):
+            try:
+                return t(x)
+            except ValueError:
+                pass
+        return x
+    with open(path) as f:
+        lines = f.read().splitlines()
+    keys = lines[0].split(",")
+    return [dict(zip(keys, map(val, ln.split(",")))) for ln in lines[1:] if ln]
+
+
 def write(path, text):
     tmp = path + ".part"
     with open(tmp, "w") as f:
@@ -232,12 +253,19 @@ def main():
     ap.add_argument("--cells", type=int, default=7)
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--table", default=None)
+    ap.add_argument("--md-from", default=None, metavar="CSV",
+                    help="take the MD columns from an atlas CSV written before (data/atlas_*.csv) and "
+                         "compute only the theory: the table again after a change of the theory")
     a = ap.parse_args()
     if not (a.seeds >= 2 and a.jobs >= 1 and 1 <= a.cells <= 20 and 0 < a.scale <= 100):
         sys.exit("atlas: need --seeds >= 2, --jobs >= 1, 1 <= --cells <= 20, 0 < --scale <= 100")
     os.makedirs(a.out, exist_ok=True)
     rows = []
-    pts = plan(a.subset, a.cli)
+    pts = [] if a.md_from else plan(a.subset, a.cli)
+    for r in read_csv(a.md_from) if a.md_from else []:
+        r = {k: v for k, v in r.items() if k in MD_KEYS or k.startswith("md_")}
+        r.update(theory_row(a.cli, r["e"], r["phi"], r["eps"], r["gammadot"]))
+        rows.append(r)
     for i, (e, phi, eps, g, k) in enumerate(pts):
         T0, t_run = run_length(a.cli, e, phi, g, a.scale)
         r = dict(eps=eps, e=e, phi=phi, gammadot=g, gammadot_over_c=k, seeds=a.seeds, time=t_run)
