@@ -183,22 +183,7 @@ class Model(CHandle):
         fields of Steady (same names; `stable` numpy bool) and `exists`
         (bool): where exists is False there is no steady state at that T,
         and every field but T is 0."""
-        T = _args.plain_array("T", T) if isinstance(T, np.ma.MaskedArray) else T
-        try:
-            T = np.asarray(T)
-        except (ValueError, TypeError, OverflowError):
-            raise TypeError("T must be real numbers (an array of any shape)") from None
-        if T.dtype.kind == "O":
-            # Python numbers (ints beyond int64, Fractions, Decimals): each
-            # as a double, or named as the user indexes it where it is no
-            # real number or a double cannot hold it
-            def name(k):
-                idx = np.unravel_index(k, T.shape) if T.ndim else ()
-                return "T[%s]" % ", ".join(map(str, idx)) if idx else "T"
-            T = np.array([_args.real(name(k), x) for k, x in enumerate(T.flat)],
-                         np.float64).reshape(T.shape)
-        if T.dtype.kind not in "iuf":
-            raise TypeError("T must be real numbers, not %s" % T.dtype)
+        T = _args.real_array("T", T)
         flat = np.ascontiguousarray(T, dtype=np.float64).ravel()
         n = flat.size
         # zeroed: C writes out[i] only where a state exists, so the other

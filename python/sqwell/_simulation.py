@@ -39,8 +39,16 @@ def _path(name, x):
     """A file name (str, bytes or os.PathLike) as the C char * it names."""
     try:
         b = os.fsencode(x)
-    except TypeError:
-        raise TypeError("%s must be a file name, not %s" % (name, type(x).__name__)) from None
+    except UnicodeError as exc:  # a str no file system encoding holds ('\ud800')
+        raise InvalidArgument("%s = %s is not a file name: %s"
+                              % (name, _args._short(x), exc)) from None
+    except MemoryError:
+        raise
+    except Exception as exc:  # no path, or an __fspath__ that fails
+        raise TypeError("%s must be a file name, not %s%s" % (
+            name, type(x).__name__, "" if isinstance(exc, TypeError) else
+            ": os.fspath(%s) raised %s: %s" % (name, type(exc).__name__,
+                                                _args._text(exc)))) from exc
     if not b or b"\0" in b:
         raise InvalidArgument("%s = %r is not a file name" % (name, x))
     return a.ffi.new("char[]", b)
@@ -50,6 +58,29 @@ def _flag(name, x):
     if not isinstance(x, (bool, np.bool_)):
         raise TypeError("%s must be True or False, not %s" % (name, type(x).__name__))
     return int(bool(x))
+
+
+def sample_count(t0, t_end, dt):
+    """The number of samples of series(t_end, dt) from the clock t0 (the
+    last at t_end), as sqw_md_run counts them (ceil((t_end - t0) / dt - 1e-9)),
+    2**62 at most."""
+    ratio = (t_end - t0) / dt
+    nsamp = int(math.ceil(ratio - 1e-9)) if ratio < 2 ** 62 else 2 ** 62
+    # t_end - t rounds (by up to the spacing of doubles at t): a
+    # sample t + k dt that lands on t_end is the last one, not one
+    # before it (t = 2, t_end = t + 1e-6, dt = 1e-7: 10 samples, not 11)
+    if nsamp > 1 and t0 + (nsamp - 1) * dt >= t_end:
+        nsamp -= 1
+    return nsamp
+
+
+def min_dt(t0, t_end, most):
+    """A dt near (t_end - t0) / most (the double at or above it) that
+    gives at most `most` samples: the bound told to a dt too small."""
+    dt = (t_end - t0) / most
+    while sample_count(t0, t_end, dt) > most:
+        dt = math.nextafter(dt, math.inf)
+    return dt
 
 
 class Simulation(CHandle):
@@ -348,17 +379,15 @@ class Simulation(CHandle):
                                       % (t_end, t0))
             if not (dt > 0 and dt <= t_end - t0):
                 raise InvalidArgument("dt = %r is out of range: need 0 < dt <= t_end - t" % dt)
-            ratio = (t_end - t0) / dt
-            nsamp = int(math.ceil(ratio - 1e-9)) if ratio < 2 ** 62 else 2 ** 62
-            # t_end - t rounds (by up to the spacing of doubles at t): a
-            # sample t + k dt that lands on t_end is the last one, not one
-            # before it (t = 2, t_end = t + 1e-6, dt = 1e-7: 10 samples, not 11)
-            if nsamp > 1 and t0 + (nsamp - 1) * dt >= t_end:
-                nsamp -= 1
-            if nsamp > a.constants["SQW_MD_MAX_SAMPLES"]:
-                raise InvalidArgument("dt = %r is out of range: (t_end - t) / dt = %d samples, "
-                                      "need at most SQW_MD_MAX_SAMPLES = %d"
-                                      % (dt, nsamp, a.constants["SQW_MD_MAX_SAMPLES"]))
+            nsamp = sample_count(t0, t_end, dt)
+            most = a.constants["SQW_MD_MAX_SAMPLES"]
+            if nsamp > most:
+                # the range of dt the user can give, not the C constant
+                raise InvalidArgument(
+                    "dt = %r is out of range: need dt >= (t_end - t) / %d = %r (at most %d "
+                    "samples, sqwell.SQW_MD_MAX_SAMPLES; this dt gives %s)"
+                    % (dt, most, min_dt(t0, t_end, most), most,
+                       "%d" % nsamp if nsamp < 2 ** 62 else "2**62 or more"))
             # the sample times as the loop below makes them: each must be
             # after the one before (far from 0, t + dt can round to t)
             times = t0 + np.arange(1, nsamp, dtype=np.float64) * dt

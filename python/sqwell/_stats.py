@@ -16,13 +16,7 @@ _MAX_LEVELS = 64
 
 def _series(x, min_n=0):
     """x as a contiguous 1-D float64 array (a copy only if needed)."""
-    x = _args.plain_array("x", x) if isinstance(x, np.ma.MaskedArray) else x
-    try:
-        arr = np.asarray(x)
-    except (TypeError, ValueError, OverflowError):
-        raise TypeError("x must be a 1-D array of real numbers") from None
-    if arr.dtype.kind not in "iuf":
-        raise TypeError("x must be a 1-D array of real numbers, not %s" % arr.dtype)
+    arr = _args.real_array("x", x, "a 1-D array of real numbers")
     if arr.ndim != 1:
         raise TypeError("x must be a 1-D array of real numbers, not of shape %s" % (arr.shape,))
     return np.ascontiguousarray(arr, dtype=np.float64)
@@ -58,12 +52,20 @@ def series_stats(x, discard=None):
     False means `err` is a lower bound, and `n_needed` says how many
     samples would do)."""
     arr = _series(x)
-    d = (a.constants["SQW_SERIES_DETECT"] if discard is None
-         else _args.c_size("discard", discard, reserved="SQW_SERIES_DETECT (detect)"))
+    detect = a.constants["SQW_SERIES_DETECT"]  # 2**64 - 1, spelled None
+    if discard is None:
+        d = given = detect
+    else:
+        # any int: one the C size_t cannot hold (-1), or the C marker, is
+        # handed over as 2**64 - 2, which C refuses as it refuses every
+        # discard > len(x) - 2, after its own checks of x; its message
+        # then shows the user's value and the range len(x) allows
+        given = _args.whole("discard", discard)
+        d = given if 0 <= given < detect else detect - 1
     out = a.ffi.new("sqw_series_stats *")
     err = a.ffi.new("sqw_error *")
     _raise(a.lib.sqw_series_stats_eval(_ptr(arr), arr.size, d, out, err), err,
-           None if discard is None else d)
+           None if discard is None else given)
     return a.types.convert(out[0], a.ffi.typeof("sqw_series_stats"))
 
 

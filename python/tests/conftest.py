@@ -86,3 +86,16 @@ def c_program(source, tmp_path, name="prog"):
                        capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     return str(exe)
+
+
+def odd_number(abc, exc):
+    """An instance of a registered subclass of abc (numbers.Integral or
+    numbers.Real) whose __int__, __index__ and __float__ raise exc, with
+    the default repr (an address, which tells nothing of a value): a
+    number of the numbers tower that no conversion can read."""
+    def fail(self, *args):
+        raise exc
+
+    ns = {m: (lambda self, *args: NotImplemented) for m in abc.__abstractmethods__}
+    ns.update(__int__=fail, __index__=fail, __float__=fail, __hash__=object.__hash__)
+    return type("Odd" + abc.__name__, (abc,), ns)()

@@ -9,6 +9,7 @@ import dataclasses
 import decimal
 import fractions
 import math
+import numbers
 import pickle
 import random
 import re
@@ -21,6 +22,7 @@ import numpy as np
 import pytest
 
 import sqwell
+from conftest import odd_number
 from sqwell import _api
 
 PROGRESS = _api.constants["SQW_MD_PROGRESS_EVENTS"]  # the hook's interval (65536 events)
@@ -239,7 +241,19 @@ _VALUES = [0, 1, -1, 2, 3, 7, 2 ** 31 + 3, -2 ** 31 - 1, 2 ** 63, 2 ** 64, -2 **
            True, False, np.float64(0.9), np.float32(1.2), np.int64(3), np.int8(-1),
            np.uint64(2 ** 64 - 1), np.bool_(True), np.float64("nan"), np.array(2.0),
            "0.9", "", b"1", "fast", "walls", 1 + 2j, [1.0], (1, 2), np.array([1.0, 2.0]),
-           object(), fractions.Fraction(1, 3), decimal.Decimal("0.95"), {"e": 1}]
+           object(), fractions.Fraction(1, 3), decimal.Decimal("0.95"), {"e": 1},
+           # issue 20, red team 5: numbers whose own conversion fails, numpy
+           # durations and dates (timedelta64 is a numbers.Integral), arrays
+           # of them, members of another enum
+           odd_number(numbers.Integral, ValueError("v")),
+           odd_number(numbers.Integral, OverflowError("o")),
+           odd_number(numbers.Real, ZeroDivisionError("z")),
+           odd_number(numbers.Real, OverflowError("o")),
+           odd_number(numbers.Real, RuntimeError("r")),
+           np.timedelta64(3), np.timedelta64(3, "ns"), np.timedelta64(1, "s"),
+           np.datetime64("2020-01-02"), np.arange(6).astype("m8[s]"),
+           np.array([1.0, np.timedelta64(2)], dtype=object), sqwell.Branch.UPPER,
+           sqwell.Method.PLAIN, sqwell.MdBoundary.WALLS, sqwell.Matrix.PAPER]
 
 
 def _model_targets(m):
@@ -304,8 +318,8 @@ def _long(v):
     try:
         return (not isinstance(v, (str, bytes, bool, complex, np.bool_))
                 and np.ndim(v) == 0 and 1 < float(v) < math.inf)
-    except (TypeError, ValueError, OverflowError):
-        return isinstance(v, int) and v > 0  # an int beyond a double
+    except Exception:  # an int beyond a double, or a number no float() reads
+        return isinstance(v, int) and v > 0
 
 
 def _named(name, exc):
