@@ -203,7 +203,7 @@ def choice(name, value, cls):
         raise TypeError("%s must be %s, not %s.%s (another enum)"
                         % (name, must, _type_name(value), value.name))
     if isinstance(value, str):
-        key = value.upper().replace("-", "_")
+        key = str.upper(value).replace("-", "_")  # a str subclass's own upper() is not asked
         if key in cls.__members__:
             return int(cls[key])
         shown = _short(value)

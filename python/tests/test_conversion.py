@@ -309,3 +309,15 @@ def test_a_path_that_fails_is_named():
             with pytest.raises(sqwell.InvalidArgument, match=r"^path = '\\ud800' is not a "
                                r"file name: 'utf-8' codec can't encode"):
                 call("\ud800")
+
+
+class _LoudStr(str):
+    def upper(self):
+        raise RuntimeError("upper")
+
+
+def test_a_name_is_read_as_its_characters():
+    # a str subclass is its characters: its own upper() is not asked
+    assert sqwell.Simulation(cells=2, T0=1.0, boundary=_LoudStr("Walls"))._p.boundary == 2
+    with pytest.raises(sqwell.InvalidArgument, match=r"^boundary = 'wall' is not one of"):
+        sqwell.Simulation(cells=2, T0=1.0, boundary=_LoudStr("wall"))
