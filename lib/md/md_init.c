@@ -245,6 +245,35 @@ static int setup(sqw_md *md, double T0, sqw_error *err) {
   return SQW_OK;
 }
 
+/* Cells per side: of nc = nc_max, nc_max - 1, ... 4 (every width from the
+ * least allowed up to L/4), the one of the least modelled cost per particle
+ * and unit time, in units of one neighbour visited and of sqrt(T) (which
+ * scales every rate alike):
+ *   crossings, 3 sqrt(2/pi) / w of them (<|v_x|> = sqrt(2 T/pi) per wall
+ *   pair), each MD_CROSSING_COST + the 9 n w^3 neighbours of the layer it
+ *   enters (md_predict_layer), plus pair events, m omega1 of them (omega1
+ *   the Enskog core-hit rate; m = 1 for hard spheres, 2 lambda^2 + 1 with a
+ *   well: entries and exits at the well's edge, core hits inside), each a
+ *   full search of the 27 n w^3 neighbours of the 27 cells.
+ * With n the number density: wider cells mean fewer crossings and more
+ * neighbours.  The cost a/w + b w^2 + c w^3 is convex in w, so the scan
+ * from the narrowest stops where it rises.  Dense gases and the paper's
+ * system (lambda 1.5, phi 0.01) keep the least width; hard spheres at
+ * phi 0.01 take about 1.9 (5 cells per particle at the lowest densities,
+ * where the crossings dominate: fewer cells than MD_CELLS_PER_PARTICLE). */
+static int cell_count(const sqw_md *md, int nc_max) {
+  double n = (double)md->n / (md->L * md->L * md->L);
+  double m = md->p.eps > 0 ? 2 * md->lambda2 + 1 : 1, best = INFINITY;
+  int nc_best = nc_max;
+  for (int nc = nc_max; nc >= 4; nc--) {
+    double w = md->L / nc, nw3 = n * w * w * w;
+    double g = 3 * sqrt(2 / M_PI) * (MD_CROSSING_COST + 9 * nw3) / w + m * md->omega1 * 27 * nw3;
+    if (!(g < best)) break;
+    best = g, nc_best = nc;
+  }
+  return nc_best;
+}
+
 SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   int st;
   double T0 = NAN;
@@ -262,12 +291,15 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->range = p->eps > 0 ? p->lambda : 1;
   md->range2 = md->range * md->range;
   md->lambda2 = p->lambda * p->lambda;
+  md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
+               (1 - p->phi / 2) / pow(1 - p->phi, 3);
   /* cells of at least range x cell_width, at most MD_CELLS_PER_PARTICLE per
-   * particle (and nc <= MD_NC_MAX), at least 4 per side (checked) */
+   * particle (and nc <= MD_NC_MAX), at least 4 per side (checked); of
+   * those, the width the cost model prefers (cell_count) */
   double ncw = floor(md->L / (md->range * p->cell_width));
   double ncap = floor(cbrt((double)MD_CELLS_PER_PARTICLE * (double)md->n));
   ncw = fmin(ncw, fmin(fmax(ncap, 4), MD_NC_MAX));
-  md->nc = (int)ncw;
+  md->nc = cell_count(md, (int)ncw);
   md->ncells = md->nc * md->nc * md->nc;
   /* hard spheres have no captured lists (128 B per particle): their
    * heads may take 4x more: one per cell at phi >= 0.066 (width 1) */
@@ -279,8 +311,6 @@ SQW_API int sqw_md_new(const sqw_md_params *p, sqw_md **out, sqw_error *err) {
   md->cell_side = md->L / md->nc;
   md->inv_cell_side = 1 / md->cell_side;
   md_bc_init(md);
-  md->omega1 = 4 * sqrt(M_PI) * (double)md->n / (md->L * md->L * md->L) *
-               (1 - p->phi / 2) / pow(1 - p->phi, 3);
   size_t n = md->n, nc = (size_t)md->nc;
   md->part = alloc_lines(md, n, sizeof *md->part);
   md->ev = alloc_lines(md, n, sizeof *md->ev);

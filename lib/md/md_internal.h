@@ -265,6 +265,15 @@ static inline double md_near_cell(const sqw_md *md, double x, int c) {
  * spheres, which have no captured lists); nc <= MD_NC_MAX keeps
  * nc^3 in int32 and the coordinates in int16. */
 #define MD_CELLS_PER_PARTICLE 32
+/* Within those bounds the cell width is chosen from a cost model
+ * (md_init.c, cell_count) in which a crossing event (calendar, cell lists,
+ * the next crossing, the layer's occupancy) costs MD_CROSSING_COST times
+ * one neighbour visited by a search (its record read, its pair predicted):
+ * fitted to the fastest widths measured, hard spheres at phi = 0.01 ...
+ * 0.1 and the square well at phi = 0.005 and 0.01 (docs/performance.md,
+ * fifth pass).  At low density the crossings dominate and the width tends
+ * to (MD_CROSSING_COST / (18 n))^(1/3), n the number density. */
+#define MD_CROSSING_COST 3.5
 #define MD_BUCKETS_PER_PARTICLE 2
 #define MD_NC_MAX 1290
 

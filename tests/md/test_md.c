@@ -654,6 +654,64 @@ static void memory(void) {
   }
 }
 
+/* The cell width (md_init.c, cell_count): within its bounds at every phi,
+ * the least width where the gas is dense or the well's events dominate
+ * (the paper's system: 1 x lambda, measured fastest), and at low density
+ * the closed form of the crossing-dominated limit, w^3 = MD_CROSSING_COST
+ * / (18 n), which the pair events shift by n^(2/3) (0.2 % at phi = 1e-5). */
+static void cell_rule(void) {
+  const double phis[] = {1e-9, 1e-6, 1e-3, 0.005, 0.01, 0.03, 0.1, 0.3};
+  for (int hs = 0; hs < 2; hs++)
+    for (size_t j = 0; j < sizeof phis / sizeof phis[0]; j++) {
+      sqw_md_params p;
+      sqw_md_params_default(&p);
+      p.cells = 6, p.phi = phis[j], p.T0 = 1, p.gammadot = 0, p.boundary = SQW_MD_PERIODIC;
+      if (hs) p.eps = 0, p.e = 1;
+      sqw_md *md = make(&p);
+      if (!md) continue;
+      double range = hs ? 1 : p.lambda, w = md->cell_side;
+      CHECK(md->nc >= 4 && md->nc <= MD_NC_MAX && w >= range * (1 - 1e-12) &&
+                (double)md->ncells <= fmax((double)MD_CELLS_PER_PARTICLE * (double)md->n, 64),
+            "%s, phi %g: nc %d, width %g", hs ? "hard spheres" : "square well", phis[j], md->nc, w);
+      if (phis[j] >= 0.1)
+        CHECK(md->nc == (int)floor(md->L / range), "phi %g: dense, least width: nc %d, L/range %g",
+              phis[j], md->nc, md->L / range);
+      sqw_md_free(md);
+    }
+  /* the paper's system at its sizes keeps the least width */
+  const int cells[] = {5, 7, 14, 28};
+  for (int j = 0; j < 4; j++) {
+    sqw_md_params p;
+    sqw_md_params_default(&p);
+    p.cells = cells[j];
+    sqw_md *md = make(&p);
+    if (!md) continue;
+    CHECK(md->nc == (int)floor(md->L / p.lambda), "paper's system, N %zu: nc %d, L/lambda %g",
+          md->n, md->nc, md->L / p.lambda);
+    sqw_md_free(md);
+  }
+  /* hard spheres at phi = 0.01 (N = 4000): wider than the least width */
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 10, p.phi = 0.01, p.eps = 0, p.e = 1, p.T0 = 1, p.gammadot = 0;
+  p.boundary = SQW_MD_PERIODIC;
+  sqw_md *md = make(&p);
+  if (md) {
+    CHECK(md->cell_side > 1.5 && md->cell_side < 2.5, "hard spheres, phi 0.01: width %g",
+          md->cell_side);
+    sqw_md_free(md);
+  }
+  /* the low-density limit, N = 32000 at phi = 1e-5: within a cell step */
+  p.cells = 20, p.phi = 1e-5;
+  md = make(&p);
+  if (md) {
+    double n = (double)md->n / (md->L * md->L * md->L), w = cbrt(MD_CROSSING_COST / (18 * n));
+    CHECK(fabs(md->nc - md->L / w) < 1 + 0.01 * md->L / w,
+          "phi 1e-5: nc %d, L/w %g (w = %g, the crossing-dominated limit)", md->nc, md->L / w, w);
+    sqw_md_free(md);
+  }
+}
+
 /* The one name table: every kind round-trips, nothing else parses, and
  * the words are the documented ones (docs/md.md, snapshot boundary=). */
 static void boundary_names(void) {
@@ -879,7 +937,11 @@ static void wrap_sep(void) {
  * that changes the arithmetic (a new formula, another event order at equal
  * times) changes them, and is then to be justified and the pins renewed.
  * Each is run with renumbering off and with one every 37 events (the same
- * bits: a renumbering is a relabelling). */
+ * bits: a renumbering is a relabelling).  The hard spheres at phi = 0.01
+ * were pinned anew in the fifth pass (cell_count: 16 cells per side, not
+ * 25; the crossings, and so the event order, are the new grid's): its pin
+ * is what the tree before (e6b6571) computes with cell_width = 1.8557,
+ * which gives the same 16 cells. */
 static uint64_t fnv_bytes(const void *b, size_t n, uint64_t h) {
   const unsigned char *c = b;
   for (size_t i = 0; i < n; i++) h = (h ^ c[i]) * 1099511628211ULL;
@@ -924,7 +986,7 @@ static void golden(void) {
   p.boundary = SQW_MD_WALLS;
   golden_case("walls, square well, phi 0.01, N 500", &p, 10, 0xa3ec3b0ed26f46bfULL, 81758);
   p.eps = 0, p.e = 1, p.gammadot = 0, p.T0 = 1, p.boundary = SQW_MD_PERIODIC;
-  golden_case("periodic, hard spheres, phi 0.01, N 500", &p, 100, 0x9345f9140ee192e5ULL, 104330);
+  golden_case("periodic, hard spheres, phi 0.01, N 500", &p, 100, 0x57d456bc3e1ae706ULL, 68041);
   p.phi = 0.1;
   golden_case("periodic, hard spheres, phi 0.1, N 500", &p, 20, 0xedc6a2f9019fe641ULL, 32571);
 }
@@ -947,6 +1009,7 @@ void suite_md(void) {
   graze();
   exit_noop();
   memory();
+  cell_rule();
   renumber();
   golden();
 }
