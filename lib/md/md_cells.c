@@ -224,14 +224,17 @@ static int block_inner(sqw_md *md, int32_t i, int32_t c, md_visit f, void *ctx) 
 }
 static int layer_inner(sqw_md *md, int32_t i, int d, int step, md_visit f, void *ctx) {
   int32_t nc = md->nc, nc2 = nc * nc;
-  /* per d: the stride of d, and those of the layer's (j1, j0): (y, z), (z, x), (y, x) */
-  const int32_t sd[3] = {1, nc2, nc}, s1[3] = {nc2, nc, nc2}, s0[3] = {nc, 1, 1};
-  int32_t c = md_cell_of(md, &md->part[i]) + step * sd[d];
+  /* the stride of d, and those of the layer's (j1, j0): (y, z), (z, x), (y, x) */
+  int32_t sd = d == 0 ? 1 : d == 1 ? nc2 : nc, s1 = d == 1 ? nc : nc2, s0 = d ? 1 : nc;
+  int32_t c = md_cell_of(md, &md->part[i]) + step * sd;
   uint32_t mask = 0;
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      mask |= occ1(md, c + (a - 1) * s1[d] + (b - 1) * s0[d]) << (9 + 3 * a + b);
-  return visit_mask(md, i, mask, c, 0, s1[d], s0[d], f, ctx);
+  if (d) /* the layer's rows run along x: three consecutive bits each */
+    for (int a = 0; a < 3; a++) mask |= (uint32_t)occ3(md, c + (a - 1) * s1 - 1) << (9 + 3 * a);
+  else
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        mask |= occ1(md, c + (a - 1) * s1 + (b - 1) * s0) << (9 + 3 * a + b);
+  return visit_mask(md, i, mask, c, 0, s1, s0, f, ctx);
 }
 
 /* Whether particle p's cell is off every edge of the grid (1 .. nc-2 in
