@@ -130,8 +130,11 @@ typedef struct sqw_md_params {
   double cell_width;  /* minimum cell width in units of the interaction
                          range (lambda, or 1 for hard spheres), >= 1
                          and <= L / (4 range), SQW_EINVAL naming it
-                         otherwise (4 cells per side); default 1
-                         (measured fastest, docs/md.md)                    */
+                         otherwise (4 cells per side); default 1.  The
+                         engine may take wider cells than this minimum
+                         where a cost model of crossings against
+                         neighbours says they are faster (dilute hard
+                         spheres; docs/md.md "Cells")                     */
   double collapse_hits; /* inelastic-collapse guard (only at e < 1: an
                            elastic gas cannot collapse): more core hits
                            than this by one particle within collapse_time
