@@ -578,11 +578,13 @@ typedef struct sqw_md_ensemble {
 } sqw_md_ensemble;
 
 /* The ensemble statistics of m >= 2 results (each field over the seeds
- * where it exists). */
+ * where it exists, n > 0).  A field a seed has must have a finite mean,
+ * |mean| <= SQW_SERIES_X_MAX: else SQW_EINVAL naming results[i]. */
 SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemble *out,
                                  sqw_error *err);
 
-/* Runs p with the seeds seeds[0..m-1] (p->seed ignored), m >= 2, on
+/* Runs p with the m different seeds seeds[0..m-1] (p->seed ignored;
+ * a seed given twice is SQW_EINVAL naming seeds[i]), m >= 2, on
  * `jobs` threads (1..256; pthreads), each seed's result into results[i]
  * (bitwise the same whatever jobs), then sqw_md_ensemble_eval.  The first
  * failing seed's status and message (by seed order) is returned. */

@@ -104,6 +104,10 @@ int sqwi_check_ptr(sqw_error *err, const char *name, const void *p);
 int sqwi_check_reserved(sqw_error *err, const char *name, const double *r);
 /* The same for a tail of n entries (a struct whose new fields took some). */
 int sqwi_check_reserved_n(sqw_error *err, const char *name, const double *r, int n);
+/* series.c: SQW_OK if x is a series of at least `least` samples, each
+ * finite with |x[i]| <= SQW_SERIES_X_MAX (so that sums of squares stay
+ * finite); else SQW_EINVAL naming n or x[i] with the accepted range. */
+int sqwi_check_series(const double *x, size_t n, size_t least, sqw_error *err);
 /* SQW_ENOCONV unless every value is finite. */
 int sqwi_check_finite(sqw_error *err, const char *what, const double *v,
                      size_t n);

@@ -23,6 +23,20 @@ SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemb
   int st;
   if ((st = sqwi_check_ptr(err, "results", r)) || (st = sqwi_check_ptr(err, "out", out))) return st;
   if (m < 2) return sqwi_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds: need at least 2", m);
+  /* a field a seed has (n > 0) has a mean a series gives: finite, and
+   * within the series' range, so that the squares below stay finite (a
+   * NaN was dropped in silence, +-1e308 gave sd = inf with SQW_OK) */
+  for (size_t i = 0; i < m; i++)
+    for (int f = 0; f < SQW_MD_NFIELDS; f++) {
+      const sqw_series_stats *s = &r[i].summary.f[f];
+      if (s->n > 0 && !(fabs(s->mean) <= SQW_SERIES_X_MAX))
+        return sqwi_fail_range(
+            err, sqwi_fail_param(err, SQW_EINVAL, "results", (long long)i, s->mean,
+                                 "results[%zu].summary.f[%d].mean = %.17g (n = %zu) is out of "
+                                 "range: need a finite |mean| <= %g",
+                                 i, f, s->mean, s->n, SQW_SERIES_X_MAX),
+            -SQW_SERIES_X_MAX, SQWI_CLOSED, SQW_SERIES_X_MAX, SQWI_CLOSED);
+    }
   sqw_md_ensemble e;
   memset(&e, 0, sizeof e);
   e.m = m;
@@ -85,6 +99,30 @@ static void *worker(void *arg) {
   }
 }
 
+typedef struct seed_at { uint64_t seed; size_t i; } seed_at;
+static int seed_cmp(const void *a, const void *b) {
+  const seed_at *x = a, *y = b;
+  return x->seed != y->seed ? (x->seed < y->seed ? -1 : 1) : x->i < y->i ? -1 : x->i > y->i;
+}
+
+/* One seed twice is one run counted as two: a zero scatter, err = 0 with
+ * SQW_OK.  O(m log m) on a sorted copy. */
+static int distinct_seeds(const uint64_t *seeds, size_t m, sqw_error *err) {
+  seed_at *v = malloc(m * sizeof *v);
+  if (!v) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu seeds", m);
+  for (size_t i = 0; i < m; i++) v[i] = (seed_at){seeds[i], i};
+  qsort(v, m, sizeof *v, seed_cmp);
+  int st = SQW_OK;
+  for (size_t k = 1; k < m && !st; k++)
+    if (v[k].seed == v[k - 1].seed)
+      st = sqwi_fail_param(err, SQW_EINVAL, "seeds", (long long)v[k].i, (double)v[k].seed,
+                           "seeds[%zu] = %llu is seeds[%zu] too: an ensemble needs m different "
+                           "seeds (a run twice is not two seeds)",
+                           v[k].i, (unsigned long long)v[k].seed, v[k - 1].i);
+  free(v);
+  return st;
+}
+
 SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o,
                                 const uint64_t *seeds, size_t m, int jobs,
                                 sqw_md_result *results, sqw_md_ensemble *out,
@@ -98,6 +136,7 @@ SQW_API int sqw_md_ensemble_run(const sqw_md_params *p, const sqw_md_run_opts *o
     return sqwi_fail_param(err, SQW_EINVAL, "m", -1, (double)(m), "m = %zu seeds is out of range: need 2 <= m <= 100000", m);
   if (jobs < 1 || jobs > 256)
     return sqwi_fail_param(err, SQW_EINVAL, "jobs", -1, (double)(jobs), "jobs = %d is out of range: need 1 <= jobs <= 256", jobs);
+  if ((st = distinct_seeds(seeds, m, err))) return st;
   if ((size_t)jobs > m) jobs = (int)m;
   pool P = {p, o, seeds, m, 0, results, calloc(m, sizeof(int)), calloc(m, sizeof(sqw_error)),
             PTHREAD_MUTEX_INITIALIZER};

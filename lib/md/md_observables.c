@@ -208,11 +208,11 @@ SQW_API int sqw_md_profile_get(const sqw_md *md, int nslab, double *density,
 SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
                               double *err_out, sqw_error *err) {
   int st;
-  if ((st = sqwi_check_ptr(err, "x", x)) || (st = sqwi_check_ptr(err, "mean", mean)) ||
-      (st = sqwi_check_ptr(err, "err_out", err_out)))
+  /* the series' own check: a NaN, an inf or a 1e300 (whose squares
+   * overflow) gave SQW_OK with a mean or error of nan or inf */
+  if ((st = sqwi_check_ptr(err, "mean", mean)) || (st = sqwi_check_ptr(err, "err_out", err_out)) ||
+      (st = sqwi_check_series(x, n, 2, err)))
     return st;
-  if (n < 2)
-    return sqwi_fail_param(err, SQW_EINVAL, "n", -1, (double)(n), "n = %zu is out of range: need n >= 2", n);
   double *b = malloc(n * sizeof *b);
   if (!b) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   memcpy(b, x, n * sizeof *b);

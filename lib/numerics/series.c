@@ -34,8 +34,7 @@
 #define MODEL_NR 11
 #define MODEL_DOF_MIN 0.5
 
-static int check_series(const double *x, size_t n, size_t least,
-                        sqw_error *err) {
+int sqwi_check_series(const double *x, size_t n, size_t least, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "x", x))) return st;
   /* every refusal with its accepted interval (sqwell.h: lo/hi) */
@@ -328,7 +327,7 @@ SQW_API int sqw_series_blocking_eval(const double *x, size_t n, double *err_leve
                                 double *err_level_err, size_t cap,
                                 size_t *nlevels, sqw_error *err) {
   int st;
-  if ((st = check_series(x, n, 2, err)) || (st = sqwi_check_ptr(err, "nlevels", nlevels)))
+  if ((st = sqwi_check_series(x, n, 2, err)) || (st = sqwi_check_ptr(err, "nlevels", nlevels)))
     return st;
   if (cap > 0 && ((st = sqwi_check_ptr(err, "err_level", err_level)) ||
                   (st = sqwi_check_ptr(err, "err_level_err", err_level_err))))
@@ -376,7 +375,7 @@ static size_t discard_of(const double *x, size_t n, double *ws) {
 SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
                                sqw_error *err) {
   int st;
-  if ((st = check_series(x, n, 4, err)) || (st = sqwi_check_ptr(err, "discard", discard)))
+  if ((st = sqwi_check_series(x, n, 4, err)) || (st = sqwi_check_ptr(err, "discard", discard)))
     return st;
   /* MSER needs one centred copy, not work_alloc's FFT buffer */
   double *ws = n <= SIZE_MAX / sizeof(double) ? malloc(n * sizeof *ws) : NULL;
@@ -389,7 +388,7 @@ SQW_API int sqw_series_discard_find(const double *x, size_t n, size_t *discard,
 SQW_API int sqw_series_stats_eval(const double *x, size_t n, size_t discard,
                                   sqw_series_stats *out, sqw_error *err) {
   int st;
-  if ((st = check_series(x, n, discard == SQW_SERIES_DETECT ? 4 : 2, err)) ||
+  if ((st = sqwi_check_series(x, n, discard == SQW_SERIES_DETECT ? 4 : 2, err)) ||
       (st = sqwi_check_ptr(err, "out", out)))
     return st;
   if (discard != SQW_SERIES_DETECT && discard > n - 2)

@@ -406,6 +406,22 @@ static void block_mean(void) {
   for (int i = 0; i < 64; i++) c[i] = 3;
   CHECK(sqw_md_block_mean(c, 64, &m, &e, NULL) == SQW_OK && m == 3 && e == 0, "constant");
   CHECK(sqw_md_block_mean(c, 1, &m, &e, NULL) == SQW_EINVAL, "one sample");
+  /* non-finite samples, and ones whose squares overflow, are refused by
+   * name (they gave SQW_OK with a mean or error of nan or inf) */
+  {
+    double bad[4][4] = {{1, NAN, 2, 3}, {1, INFINITY, 2, 3}, {1e300, -1e300, 1e300, 1},
+                        {1.7e308, 1.7e308, 1, 1}};
+    int where[4] = {1, 1, 0, 0};
+    for (int k = 0; k < 4; k++) {
+      sqw_error E = {0};
+      m = e = -7;
+      int st = sqw_md_block_mean(bad[k], 4, &m, &e, &E);
+      CHECK(st == SQW_EINVAL && strcmp(E.param, "x") == 0 && E.index == where[k] && m == -7 &&
+                e == -7,
+            "block mean of bad series %d: status %d param '%s' index %lld", k, st, E.param,
+            (long long)E.index);
+    }
+  }
   enum { N = 1 << 14 };
   static double x[N], y[N];
   md_rng r;

@@ -320,6 +320,20 @@ static void student_t(void) {
   CHECK_REL(E.f[SQW_MD_F_T].err, tan(M_PI * (0.8413447460685429 - 0.5)) * fabs(m[1] - m[0]) / 2,
             1e-12, "1 dof");
   CHECK(sqw_md_ensemble_eval(r, 1, &E, NULL) == SQW_EINVAL, "one seed");
+  /* a seed's field with samples (n > 0) and a mean no series gives: NaN
+   * was dropped in silence, +-1e308 gave sd = inf, both with SQW_OK */
+  {
+    const double badm[3] = {NAN, 1e308, -INFINITY};
+    for (int k = 0; k < 3; k++) {
+      sqw_error ee = {0};
+      r[1].summary.f[SQW_MD_F_T].mean = badm[k];
+      int st = sqw_md_ensemble_eval(r, 4, &E, &ee);
+      CHECK(st == SQW_EINVAL && strcmp(ee.param, "results") == 0 && ee.index == 1 &&
+                strstr(ee.message, "results[1].summary.f[0].mean"),
+            "bad mean %g: %d %s", badm[k], st, ee.message);
+    }
+    r[1].summary.f[SQW_MD_F_T].mean = m[1];
+  }
   /* coverage: 4 gaussian seeds, 20000 ensembles, |mean - mu| <= err in
    * 68.27 % of them (binomial sd 0.33 %) */
   sm_state = 4;
@@ -543,6 +557,16 @@ static void ensemble_threads(void) {
   CHECK(r1[0].summary.f[SQW_MD_F_T].mean != r1[1].summary.f[SQW_MD_F_T].mean, "seeds differ");
   CHECK(sqw_md_ensemble_run(&p, &o, seeds, 5, 0, r1, &e1, NULL) == SQW_EINVAL, "jobs 0");
   CHECK(sqw_md_ensemble_run(&p, &o, seeds, 1, 1, r1, &e1, NULL) == SQW_EINVAL, "one seed");
+  /* a seed twice is one run counted as two (sd = 0, err = 0 with SQW_OK):
+   * refused by name before anything runs */
+  {
+    uint64_t twice[4] = {11, 12, 13, 12};
+    sqw_error ee = {0};
+    int st = sqw_md_ensemble_run(&p, &o, twice, 4, 2, r1, &e1, &ee);
+    CHECK(st == SQW_EINVAL && strcmp(ee.param, "seeds") == 0 && ee.index == 3 &&
+              strstr(ee.message, "seeds[3] = 12 is seeds[1] too"),
+          "a seed twice: %d %s", st, ee.message);
+  }
   /* a failing seed's status comes back: e = 0.05 at phi = 0.3 collapses */
   p.e = 0.05, p.phi = 0.3, p.eps = 0, p.gammadot = 0, p.T0 = 1, p.boundary = SQW_MD_PERIODIC;
   int st = sqw_md_ensemble_run(&p, &o, seeds, 2, 2, r1, &e1, &e);
