@@ -15,7 +15,9 @@
  *
  * Conventions of the whole API
  *  - Every function that can fail returns an int status (enum sqw_status);
- *    results go through out-pointers and are written only on success.
+ *    results go through out-pointers and are written only on success
+ *    (a constructor's *out too: on failure it keeps what it held, so a
+ *    variable that holds an object still holds it and must still be freed).
  *  - Every such function takes a last argument `sqw_error *err`, which may
  *    be NULL.  On failure it receives the status and a message that names
  *    the offending parameter and its accepted range.
@@ -198,7 +200,8 @@ SQW_API int sqw_params_check(const sqw_params *p, sqw_error *err);
 
 typedef struct sqw_model sqw_model;
 
-/* Creates an immutable model for `p` (copied).  *out is NULL on failure.
+/* Creates an immutable model for `p` (copied).  *out is written on success
+ * only.
  * With SQW_METHOD_FAST this builds the Chebyshev tables (a few ms). */
 SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
                           sqw_error *err);
@@ -231,7 +234,7 @@ typedef struct sqw_tables sqw_tables;
  * sqw_params_check would reject, SQW_ENOMEM, SQW_ENOCONV where the tables
  * cannot reach their tolerance (not met from SQW_LAMBDA_MIN to
  * SQW_LAMBDA_MAX; were it, SQW_METHOD_PLAIN is the way, which
- * sqw_model_new takes by itself).  *out is NULL on failure. */
+ * sqw_model_new takes by itself).  *out is written on success only. */
 SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err);
 /* Drops the caller's reference; NULL is a no-op. */
 SQW_API void sqw_tables_free(sqw_tables *t);
@@ -243,7 +246,8 @@ SQW_API int sqw_tables_lambda_get(const sqw_tables *t, double *lambda,
  * own: costs microseconds.  p->lambda must equal the tables' lambda
  * exactly (SQW_EINVAL naming lambda otherwise).  With SQW_METHOD_PLAIN
  * the tables are not used and not referenced.  Results are identical to
- * those of a model from sqw_model_new with the same parameters. */
+ * those of a model from sqw_model_new with the same parameters.  *out is
+ * written on success only. */
 SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
                                       sqw_model **out, sqw_error *err);
 

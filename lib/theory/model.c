@@ -77,8 +77,7 @@ int sqwi_model_alloc(const sqw_params *p, sqw_model **out, sqw_error *err) {
 SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
                                       sqw_model **out, sqw_error *err) {
   int st;
-  if ((st = sqwi_check_ptr(err, "out", out))) return st;
-  *out = NULL;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st; /* *out untouched on failure */
   if ((st = sqwi_check_ptr(err, "tables", t))) return st;
   if ((st = sqw_params_check(p, err))) return st;
   double tl = 0;
@@ -109,8 +108,7 @@ SQW_API int sqw_model_new_with_tables(const sqw_params *p, sqw_tables *t,
 SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
                           sqw_error *err) {
   int st;
-  if ((st = sqwi_check_ptr(err, "out", out))) return st;
-  *out = NULL;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st; /* *out untouched on failure */
   if ((st = sqw_params_check(p, err)) || (st = sqwi_check_lambda(err, p->lambda)))
     return st;
   sqw_tables *t = NULL;
@@ -128,8 +126,10 @@ SQW_API int sqw_model_new(const sqw_params *p, sqw_model **out,
     return st;
   }
   /* and says so: sqw_model_params_get reports the path the model takes */
-  if ((st = sqwi_model_alloc(p, out, err))) return st;
-  (*out)->p.method = SQW_METHOD_PLAIN;
+  sqw_model *m;
+  if ((st = sqwi_model_alloc(p, &m, err))) return st;
+  m->p.method = SQW_METHOD_PLAIN;
+  *out = m;
   return SQW_OK;
 }
 

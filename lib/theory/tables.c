@@ -21,8 +21,7 @@ struct sqw_tables {
 
 SQW_API int sqw_tables_new(double lambda, sqw_tables **out, sqw_error *err) {
   int st;
-  if ((st = sqwi_check_ptr(err, "out", out))) return st;
-  *out = NULL;
+  if ((st = sqwi_check_ptr(err, "out", out))) return st; /* *out untouched on failure */
   if ((st = sqwi_check_range(err, "lambda", lambda, SQW_LAMBDA_MIN, SQWI_CLOSED, SQW_LAMBDA_MAX, SQWI_CLOSED)) ||
       (st = sqwi_check_lambda(err, lambda)))
     return st;

@@ -6,6 +6,7 @@
 
 #include "harness.h"
 #include "internal.h"
+#include "sqwell_md.h"
 
 #define CHECK_EINVAL(call, param)                                            \
   do {                                                                       \
@@ -22,11 +23,11 @@ static void bad_params(void) {
   const double bad_phi[] = {0, 0.5, -0.1, NAN, INFINITY, 0.6, -INFINITY};
   for (int i = 0; i < 7; i++) {
     sqw_params p;
-    sqw_model *m = (sqw_model *)&p; /* must be reset to NULL on failure */
+    sqw_model *m = (sqw_model *)&p; /* must be kept on failure (sqwell.h) */
     sqw_params_default(&p);
     p.e = bad_e[i];
     CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "e");
-    CHECK(m == NULL, "out reset");
+    CHECK(m == (sqw_model *)&p, "out kept");
     sqw_params_default(&p);
     p.lambda = bad_lambda[i];
     CHECK_EINVAL(sqw_model_new(&p, &m, &err_), "lambda");
@@ -105,7 +106,63 @@ static void strings(void) {
   CHECK(strcmp(sqw_strerror(SQW_OK), "success") == 0, "strerror ok");
 }
 
+/* Every constructor writes *out on success only (sqwell.h "Conventions"):
+ * a variable that already holds an object keeps it through a failed call
+ * (red team 5: sqw_model_new and sqw_tables_new set it to NULL, and the
+ * model it held leaked).  Each failure is a different early or late exit. */
+static void constructors_keep_out(void) {
+  sqw_params p;
+  sqw_params_default(&p);
+  sqw_model *held = NULL, *m;
+  sqw_tables *ht = NULL, *t;
+  CHECK_OK(sqw_model_new(&p, &held, NULL));
+  CHECK_OK(sqw_tables_new(p.lambda, &ht, NULL));
+  sqw_params bad = p;
+  bad.nu12 = 5;
+  m = held;
+  CHECK_EINVAL(sqw_model_new(&bad, &m, &err_), "nu12");
+  CHECK(m == held, "sqw_model_new (nu12 = 5) keeps *out: %p, held %p", (void *)m, (void *)held);
+  bad = p, bad.e = 2;
+  CHECK_EINVAL(sqw_model_new(&bad, &m, &err_), "e");
+  CHECK(m == held, "sqw_model_new (e = 2) keeps *out");
+  CHECK_EINVAL(sqw_model_new(NULL, &m, &err_), "p");
+  CHECK(m == held, "sqw_model_new (p NULL) keeps *out");
+  bad = p, bad.lambda = 1.25; /* valid, but not the tables' lambda */
+  CHECK_EINVAL(sqw_model_new_with_tables(&bad, ht, &m, &err_), "lambda");
+  CHECK(m == held, "sqw_model_new_with_tables (lambda mismatch) keeps *out");
+  CHECK_EINVAL(sqw_model_new_with_tables(&p, NULL, &m, &err_), "tables");
+  CHECK(m == held, "sqw_model_new_with_tables (tables NULL) keeps *out");
+  t = ht;
+  CHECK_EINVAL(sqw_tables_new(0.5, &t, &err_), "lambda");
+  CHECK(t == ht, "sqw_tables_new (lambda = 0.5) keeps *out");
+  CHECK_EINVAL(sqw_tables_new(NAN, &t, &err_), "lambda");
+  CHECK(t == ht, "sqw_tables_new (lambda NAN) keeps *out");
+  /* the md ones, which followed the rule already */
+  sqw_md_params mp;
+  sqw_md_params_default(&mp);
+  mp.cells = 2;
+  sqw_md *hmd = NULL, *md;
+  CHECK_OK(sqw_md_new(&mp, &hmd, NULL));
+  mp.e = 2;
+  md = hmd;
+  CHECK_EINVAL(sqw_md_new(&mp, &md, &err_), "e");
+  CHECK(md == hmd, "sqw_md_new (e = 2) keeps *out");
+  CHECK_EINVAL(sqw_md_checkpoint_read("/nonexistent/x.ck", &md, &err_), "/nonexistent/x.ck");
+  CHECK(md == hmd, "sqw_md_checkpoint_read (no file) keeps *out");
+  /* still the objects they were: usable, then freed once (ASan: no leak) */
+  sqw_params q;
+  CHECK(sqw_model_params_get(held, &q, NULL) == SQW_OK && q.e == p.e, "held model usable");
+  double lt = 0;
+  CHECK(sqw_tables_lambda_get(ht, &lt, NULL) == SQW_OK && lt == p.lambda, "held tables usable");
+  sqw_md_info inf;
+  CHECK(sqw_md_info_get(hmd, &inf, NULL) == SQW_OK && inf.n == 32, "held simulation usable");
+  sqw_model_free(held);
+  sqw_tables_free(ht);
+  sqw_md_free(hmd);
+}
+
 void suite_errors(void) {
+  constructors_keep_out();
   bad_params();
   bad_temperatures();
   elastic_bagnold_has_no_solution();
