@@ -48,7 +48,7 @@ LIB_OBJ  := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
 CLI_SRC  := $(wildcard cli/*.c)
 TEST_SRC := $(wildcard tests/*/test_*.c) tests/theory/oracle_inner.c cli/fmt.c
 HDR      := include/sqwell.h include/sqwell_md.h include/sqwell_cluster.h lib/internal.h \
-            lib/md/md_internal.h lib/md/md_bc.h
+            lib/md/md_internal.h lib/md/md_bc.h lib/md/md_runs.h
 
 STATIC   := $(B)/libsqwell.a
 SHARED   := $(B)/libsqwell.so.$(VERSION)

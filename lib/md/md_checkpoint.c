@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include "md_internal.h"
+#include "md_runs.h"
 
 #define CK_MAGIC "SQWMDCK\n"
 /* 2 (0.5.2): the particle record split into md_part (hot), md_event and md_guard */
@@ -311,20 +312,15 @@ static char *dir_of(const char *path) {
   return d;
 }
 
-SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
-                                    const sqw_md_sample *s, size_t ns, const char *path,
-                                    sqw_error *err) {
+/* The checks of a target path and its temporary file opened (created or
+ * truncated) for writing: the one place that says what a checkpoint path
+ * may be, used by the writer and by sqwi_md_checkpoint_path_check before
+ * a run.  On success *tmp and *dir are the caller's to free and *fd its
+ * to close; on failure nothing is left behind. */
+static int ck_open_tmp(const char *path, const char *shown, char **tmp_out, char **dir_out,
+                       int *fd, sqw_error *err) {
   int st;
-  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "path", path))) return st;
-  if (ns && !s) return sqwi_check_ptr(err, "s", s);
-  if (ns && !o) return sqwi_check_ptr(err, "o", o);
-  if (ns > SQW_MD_MAX_SAMPLES)
-    return sqwi_fail_param(err, SQW_EINVAL, "ns", -1, (double)ns,
-                          "ns = %zu samples is out of range: at most %d (SQW_MD_MAX_SAMPLES)",
-                          ns, SQW_MD_MAX_SAMPLES);
   if (!*path) return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "path is empty");
-  char sbuf[CK_SHOWN];
-  const char *shown = ck_shown(path, sbuf);
   /* a device or a folder is never renamed over */
   struct stat sb;
   if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
@@ -346,16 +342,49 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
   size_t dn = (size_t)(base - path);
   memcpy(tmp, path, dn);
   snprintf(tmp + dn, plen + 32 - dn, ".sqw-ck-%016llx.tmp", (unsigned long long)hb);
-  ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, malloc(CK_BUF), 0};
-  if (!out.buf) {
-    free(tmp), free(dir);
-    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
-  }
-  if ((out.fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
+  if ((*fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
     st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' in "
                   "its folder (%s)", shown, tmp + dn, strerror(errno));
-    free(tmp), free(dir), free(out.buf);
+    free(tmp), free(dir);
     return st;
+  }
+  *tmp_out = tmp, *dir_out = dir;
+  return SQW_OK;
+}
+
+int sqwi_md_checkpoint_path_check(const char *path, sqw_error *err) {
+  int st, fd;
+  if ((st = sqwi_check_ptr(err, "path", path))) return st;
+  char sbuf[CK_SHOWN], *tmp, *dir;
+  if ((st = ck_open_tmp(path, ck_shown(path, sbuf), &tmp, &dir, &fd, err))) return st;
+  close(fd);
+  unlink(tmp); /* the write creates it again */
+  free(tmp), free(dir);
+  return SQW_OK;
+}
+
+SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
+                                    const sqw_md_sample *s, size_t ns, const char *path,
+                                    sqw_error *err) {
+  int st;
+  if ((st = sqwi_check_ptr(err, "md", md)) || (st = sqwi_check_ptr(err, "path", path))) return st;
+  if (ns && !s) return sqwi_check_ptr(err, "s", s);
+  if (ns && !o) return sqwi_check_ptr(err, "o", o);
+  if (ns > SQW_MD_MAX_SAMPLES)
+    return sqwi_fail_param(err, SQW_EINVAL, "ns", -1, (double)ns,
+                          "ns = %zu samples is out of range: at most %d (SQW_MD_MAX_SAMPLES)",
+                          ns, SQW_MD_MAX_SAMPLES);
+  /* the run as sqw_md_run_from checks it, and its series against it and
+   * against md's clock: what the file carries, a restart trusts */
+  if (o && (st = sqwi_md_series_check(o, s, ns, md->now, err))) return st;
+  char sbuf[CK_SHOWN], *tmp, *dir;
+  const char *shown = ck_shown(path, sbuf);
+  ck_out out = {-1, {FNV_OFFSET, {0}, 0}, 0, NULL, 0};
+  if ((st = ck_open_tmp(path, shown, &tmp, &dir, &out.fd, err))) return st;
+  if (!(out.buf = malloc(CK_BUF))) {
+    close(out.fd), unlink(tmp);
+    free(tmp), free(dir);
+    return sqwi_fail(err, SQW_ENOMEM, "out of memory for the checkpoint's buffer");
   }
   ck_header h;
   memset(&h, 0, sizeof h);
@@ -588,6 +617,21 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   for (size_t i = 0; !bad && i < md->n; i++)
     if (md->id[i] < 0 || (size_t)md->id[i] >= md->n || md->slot[md->id[i]] != (int32_t)i)
       bad = "its particle numbering is inconsistent";
+  /* the run it carries, checked as at its write: its options as a run
+   * checks them, its series against them and against the clock */
+  char rwhy[sizeof err->message + 64];
+  if (!bad && (run.has_run > 1 || run.clusters > 1 || (!run.has_run && run.ns)))
+    bad = "its run section is inconsistent";
+  if (!bad && run.has_run) {
+    sqw_md_run_opts ro = {0};
+    ro.time = run.time, ro.sample = run.sample, ro.discard = run.discard;
+    ro.clusters = (int)run.clusters;
+    sqw_error re = {0};
+    if (sqwi_md_series_check(&ro, md->ck_s, run.ns, md->now, &re)) {
+      snprintf(rwhy, sizeof rwhy, "its run contradicts itself (%s)", re.message);
+      bad = rwhy;
+    }
+  }
   fclose(fp);
   if (bad) {
     sqw_md_free(md);

@@ -12,6 +12,7 @@
 
 #include "internal.h"
 #include "md_bc.h"
+#include "md_runs.h"
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
@@ -22,40 +23,6 @@ _Static_assert(SQW_MD_NFIELDS <= 32, "sqw_md_summary.f holds 32 fields");
 #define EVENTS_PER_SAMPLE 4000000000ULL
 /* Slabs of the v_x profile for a bulk shear rate (md_bc_bulk_slabs). */
 #define NSLAB 12
-
-static const char *const field_names[SQW_MD_NFIELDS] = {
-    "T", "eta", "eta_k", "eta_c", "dT", "dT_k", "Pxy", "Pk_xy", "Pc_xy", "p", "p_k", "p_c",
-    "Pk_ratio", "inside", "core_rate", "M2", "n_clusters", "events", "gammadot_bulk"};
-
-SQW_API const char *sqw_md_field_name(int field) {
-  return field >= 0 && field < SQW_MD_NFIELDS ? field_names[field] : NULL;
-}
-
-SQW_API double sqw_md_sample_get(const sqw_md_sample *s, int field) {
-  if (!s) return NAN;
-  switch (field) {
-    case SQW_MD_F_T: return s->T;
-    case SQW_MD_F_ETA: return s->eta;
-    case SQW_MD_F_ETA_K: return s->eta_k;
-    case SQW_MD_F_ETA_C: return s->eta_c;
-    case SQW_MD_F_DT: return s->dT;
-    case SQW_MD_F_DT_K: return s->dT_k;
-    case SQW_MD_F_PXY: return s->Pxy;
-    case SQW_MD_F_PK_XY: return s->Pk_xy;
-    case SQW_MD_F_PC_XY: return s->Pc_xy;
-    case SQW_MD_F_P: return s->p;
-    case SQW_MD_F_P_K: return s->p_k;
-    case SQW_MD_F_P_C: return s->p_c;
-    case SQW_MD_F_PK_RATIO: return s->Pk_ratio;
-    case SQW_MD_F_INSIDE: return s->inside;
-    case SQW_MD_F_CORE_RATE: return s->core_rate;
-    case SQW_MD_F_M2: return s->M2;
-    case SQW_MD_F_N_CLUSTERS: return s->n_clusters;
-    case SQW_MD_F_EVENTS: return s->events;
-    case SQW_MD_F_GAMMADOT_BULK: return s->gammadot_bulk;
-    default: return NAN;
-  }
-}
 
 /* SQW_OK if p is the parameters c that a simulation runs with (a NAN T0
  * matches any: the default, resolved there), else SQW_EINVAL naming the
@@ -271,6 +238,9 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
     if ((st = sqwi_check_reserved(err, "sqw_md_summary_opts", opts->reserved))) return st;
     o = *opts;
   }
+  /* every value before anything is computed, named as the caller indexes
+   * it: a success comes with finite numbers only */
+  if ((st = sqwi_md_samples_check(s, n, err))) return st;
   /* a last window shorter than the one before it (time not a multiple of
    * the sample interval) is left out: the estimator weighs every sample
    * alike, and that window's mean has the larger variance */
@@ -291,9 +261,13 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
   size_t discard = o.discard;
   if (detect && (st = sqw_series_discard_find(x, n, &discard, err))) goto done;
   r.discard = discard;
-  double dtsum = 0;
+  double dtsum = 0, m = (double)(n - discard);
   for (size_t i = discard; i < n; i++) dtsum += s[i].dt;
-  r.dt = dtsum / (double)(n - discard);
+  r.dt = dtsum / m;
+  if (!isfinite(r.dt)) { /* the sum overflowed: terms of at most DBL_MAX / m */
+    r.dt = 0;
+    for (size_t i = discard; i < n; i++) r.dt += s[i].dt / m;
+  }
   for (int f = 0; f < SQW_MD_NFIELDS && !st; f++) {
     for (size_t i = 0; i < n; i++) x[i] = sqw_md_sample_get(&s[i], f);
     st = column_stats(x, n, discard, &r.f[f], err);
@@ -354,58 +328,6 @@ done:
   free(x);
   if (!st) *out = r;
   return st;
-}
-
-SQW_API void sqw_md_run_opts_default(sqw_md_run_opts *o) {
-  if (!o) return;
-  memset(o, 0, sizeof *o);
-  o->time = 5000;
-  o->sample = 1;
-  o->discard = NAN;
-  o->clusters = 1;
-}
-
-/* Samples of a run and the ones the discard time leaves out; the k-th
- * sample (from 1) ends at k sample, the last at time. */
-static size_t run_samples(double time, double sample) {
-  return (size_t)ceil(time / sample - 1e-9);
-}
-static size_t discard_samples(double discard, double sample) {
-  return discard > 0 ? (size_t)ceil(discard / sample - 1e-9) : 0;
-}
-
-SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
-  int st;
-  if ((st = sqwi_check_ptr(err, "opts", o)) ||
-      (st = sqwi_check_reserved(err, "sqw_md_run_opts", o->reserved)) ||
-      (st = sqwi_check_range(err, "time", o->time, 0, SQWI_OPEN, INFINITY, SQWI_OPEN)) ||
-      (st = sqwi_check_range(err, "sample", o->sample, 0, SQWI_OPEN, o->time, SQWI_CLOSED)))
-    return st;
-  if (!isnan(o->discard) && (st = sqwi_check_range(err, "discard", o->discard, 0, SQWI_CLOSED, o->time, SQWI_OPEN)))
-    return st;
-  if (o->clusters != 0 && o->clusters != 1)
-    return sqwi_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);
-  double ns = ceil(o->time / o->sample - 1e-9);
-  if (!(ns <= SQW_MD_MAX_SAMPLES))
-    return sqwi_fail(err, SQW_EINVAL,
-                    "time / sample = %.6g samples is out of range: at most %d are kept "
-                    "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
-  size_t n = run_samples(o->time, o->sample);
-  /* a last window shorter than sample is left out of the summary */
-  if (o->time - (double)(n - 1) * o->sample < (1 - 1e-9) * o->sample) n--;
-  if (isnan(o->discard) ? n < 4 : n < discard_samples(o->discard, o->sample) + 2)
-    return sqwi_fail_param(err, SQW_EINVAL, "time", -1, (double)(o->time),
-                    isnan(o->discard)
-                        ? "time = %.6g with sample = %.6g gives %zu whole samples: need at "
-                          "least 4"
-                        : "time = %.6g with sample = %.6g gives %zu whole samples: need at "
-                          "least 2 after the discard",
-                    o->time, o->sample, n);
-  return SQW_OK;
-}
-
-SQW_API size_t sqw_md_run_samples(const sqw_md_run_opts *o) {
-  return sqw_md_run_opts_check(o, NULL) ? 0 : run_samples(o->time, o->sample);
 }
 
 /* A restarted run: p against the checkpoint's parameters and o against
@@ -485,7 +407,10 @@ SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_r
                         "time %.17g, need every >= %.17g", every, SQW_MD_MAX_CHECKPOINTS,
                         o->time, o->time / SQW_MD_MAX_CHECKPOINTS),
         o->time / SQW_MD_MAX_CHECKPOINTS, SQWI_CLOSED, INFINITY, SQWI_OPEN);
-  size_t n = run_samples(o->time, o->sample), k0 = 0;
+  /* the checkpoint's path too, before anything is computed: the writer's
+   * own checks, which would otherwise first run after the first sample */
+  if (checkpoint && (st = sqwi_md_checkpoint_path_check(checkpoint, err))) return st;
+  size_t n = sqwi_md_run_samples(o->time, o->sample), k0 = 0;
   sqw_md_sample *s = malloc(n * sizeof *s);
   if (!s) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
   sqw_md *md = from;
@@ -521,7 +446,7 @@ SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_r
   if (st) goto done;
   sqw_md_summary_opts so;
   sqw_md_summary_opts_default(&so);
-  if (!isnan(o->discard)) so.discard = discard_samples(o->discard, o->sample);
+  if (!isnan(o->discard)) so.discard = sqwi_md_discard_samples(o->discard, o->sample);
   if ((st = sqw_md_summarize(s, n, &so, &r.summary, err))) goto done;
   sqw_md_info_get(md, &r.info, NULL);
   *out = r;

@@ -447,11 +447,11 @@ static void refusals(void) {
   sqw_md *md = NULL;
   sqw_md_new(&p, &md, NULL);
   if (!md) return;
-  sqw_md_advance(md, 2, BUDGET, NULL);
   sqw_md_sample s[3];
   sqw_md_run_opts o;
   sqw_md_run_opts_default(&o);
-  for (int k = 0; k < 3; k++) sqw_md_sample_next(md, &p, 3 + k, 1, NULL, &s[k], NULL);
+  o.time = 10; /* the first 3 samples of its run: a consistent one */
+  for (int k = 0; k < 3; k++) sqw_md_sample_next(md, &p, 1 + k, 1, NULL, &s[k], NULL);
   CHECK_OK(sqw_md_checkpoint_write(md, &o, s, 3, ck, NULL));
   sqw_md_free(md);
   size_t n = 0;
@@ -687,6 +687,164 @@ static void failed_write(void) {
   unlink(ck);
 }
 
+
+/* sqw_md_run_from checks its checkpoint's path before anything runs
+ * (red team 5: each bad path ran the whole simulation, then EINVAL): no
+ * sample is taken (the callback counts them), and a good path leaves no
+ * file behind when the run stops before writing. */
+static int count_samples(void *ctx, const sqw_md *md, const sqw_md_sample *s, size_t k) {
+  (void)md, (void)s, (void)k;
+  return ++*(int *)ctx > 1 ? SQW_EINVAL : SQW_OK; /* stop at the second */
+}
+
+static void path_first(void) {
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 2, p.phi = 0.05, p.T0 = 1;
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 20;
+  char nodir[160], afile[160];
+  path_in(nodir, sizeof nodir, "nodir/x.ck");
+  path_in(afile, sizeof afile, "plain");
+  spit(afile, "x", 1);
+  char under_file[200]; /* a "folder" that is a regular file */
+  snprintf(under_file, sizeof under_file, "%s/x.ck", afile);
+  const char *bad[] = {"", nodir, dir, "/dev/null", "/dev/full", under_file, "/proc/self/status"};
+  const char *why[] = {"empty", "temporary", "not a regular file", "not a regular file",
+                       "not a regular file", "temporary", "temporary"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    int calls = 0;
+    sqw_md_result r;
+    sqw_error err = {0};
+    int st = sqw_md_run_from(NULL, &p, &o, bad[i], 0, count_samples, &calls, &r, &err);
+    CHECK(st == SQW_EINVAL && calls == 0 && strstr(err.message, why[i]) &&
+              (!*bad[i] || strstr(err.message, bad[i])),
+          "checkpoint '%s': status %d after %d samples: %s", bad[i], st, calls, err.message);
+  }
+  unlink(afile);
+  /* a good path: the run starts; stopped at its second sample, before the
+   * checkpoint at the end, it leaves neither the file nor the probe's
+   * temporary one */
+  char good[160];
+  path_in(good, sizeof good, "first.ck");
+  int calls = 0;
+  sqw_md_result r;
+  int st = sqw_md_run_from(NULL, &p, &o, good, 0, count_samples, &calls, &r, NULL);
+  struct stat sb;
+  CHECK(st == SQW_EINVAL && calls == 2 && stat(good, &sb) != 0 && count_tmp() == 0,
+        "a good path: status %d after %d samples, file %s, %d temporary files", st, calls,
+        stat(good, &sb) == 0 ? "written" : "absent", count_tmp());
+  /* and without the stop the run writes it, which reads back */
+  CHECK_OK(sqw_md_run_from(NULL, &p, &o, good, 0, NULL, NULL, &r, NULL));
+  sqw_md *md = NULL;
+  CHECK_OK(sqw_md_checkpoint_read(good, &md, NULL));
+  sqw_md_free(md);
+  unlink(good);
+}
+
+/* FNV-1a 64 over 8-byte words, the tail bytewise (md_checkpoint.c's
+ * definition, written again here), for a file changed on purpose. */
+static uint64_t fnv_words(const unsigned char *b, size_t n) {
+  uint64_t h = 14695981039346656037ULL, w;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) memcpy(&w, b + i, 8), h = (h ^ w) * 1099511628211ULL;
+  for (; i < n; i++) h = (h ^ b[i]) * 1099511628211ULL;
+  return h;
+}
+
+#define CHECK_WRITE_EINVAL(call, name)                                                   \
+  do {                                                                                   \
+    sqw_error e_ = {0};                                                                  \
+    int st_ = (call);                                                                    \
+    CHECK(st_ == SQW_EINVAL && strcmp(e_.param, name) == 0 && stat(ck, &sb) != 0,        \
+          "%s: status %d param '%s' (want '%s'): %s", #call, st_, e_.param, name,        \
+          e_.message);                                                                   \
+  } while (0)
+
+/* The run a checkpoint carries is checked as sqw_md_run_from checks its
+ * options, its series against them and against the clock, at write
+ * (SQW_EINVAL naming the field, nothing written) and at read (red team 5:
+ * time NAN, sample -1, 11 samples of a run of 10, samples at t = 0 were
+ * written, read back and restarted into a 13-row series). */
+static void run_contradictions(void) {
+  char ck[128];
+  path_in(ck, sizeof ck, "run.ck");
+  struct stat sb;
+  sqw_md_params p;
+  sqw_md_params_default(&p);
+  p.cells = 2, p.phi = 0.05, p.T0 = 1;
+  sqw_md *md = NULL;
+  sqw_md_new(&p, &md, NULL);
+  if (!md) return;
+  sqw_md_run_opts o;
+  sqw_md_run_opts_default(&o);
+  o.time = 10, o.sample = 1;
+  sqw_md_sample s[12], z[12];
+  memset(z, 0, sizeof z);
+  /* at t = 0: zeroed samples, and a run with none yet is the only one */
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, z, 3, ck, &e_), "s");
+  o.time = NAN;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, z, 0, ck, &e_), "time");
+  o.time = 10, o.sample = -1;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, z, 0, ck, &e_), "sample");
+  o.sample = 1, o.clusters = 2;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, z, 0, ck, &e_), "clusters");
+  o.clusters = 1;
+  for (int k = 0; k < 10; k++) CHECK_OK(sqw_md_sample_next(md, &p, k + 1, 1, NULL, &s[k], NULL));
+  /* the whole run of 10 samples: 11 are more than it has */
+  s[10] = s[9], s[10].t = 11;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 11, ck, &e_), "ns");
+  /* 3 of them at t = 10: not the clock's samples */
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 3, ck, &e_), "md");
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 0, ck, &e_), "md");
+  /* values as sqw_md_summarize refuses them */
+  sqw_md_sample keep = s[4];
+  s[4].T = INFINITY;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 10, ck, &e_), "s");
+  s[4] = keep, s[4].dt = -1;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 10, ck, &e_), "s");
+  s[4] = keep, s[4].t = 5.5;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 10, ck, &e_), "s");
+  s[4] = keep;
+  /* a time that is not a multiple of sample: its last sample is at time */
+  o.time = 9.5;
+  CHECK_WRITE_EINVAL(sqw_md_checkpoint_write(md, &o, s, 10, ck, &e_), "s");
+  o.time = 10;
+  CHECK_OK(sqw_md_checkpoint_write(md, &o, s, 10, ck, NULL));
+  size_t n = 0;
+  unsigned char *b = slurp(ck, &n);
+  sqw_md *r = NULL;
+  CHECK_OK(sqw_md_checkpoint_read(ck, &r, NULL));
+  sqw_md_free(r);
+  /* at read: the run section (time, sample, discard, clusters, has_run,
+   * ns: 48 bytes before the samples) changed, the checksum made to match */
+  size_t run_at = n - 10 * sizeof(sqw_md_sample) - 48;
+  const double times[] = {9, NAN, 1e300, -1};
+  for (int i = 0; b && n > run_at && i < 4; i++) {
+    unsigned char *c = malloc(n);
+    memcpy(c, b, n);
+    memcpy(c + run_at, &times[i], sizeof times[i]);
+    uint64_t h = fnv_words(c + 64, n - 64);
+    memcpy(c + 48, &h, 8);
+    char bad[128];
+    path_in(bad, sizeof bad, "run_bad.ck");
+    spit(bad, c, n);
+    free(c);
+    sqw_md *m2 = NULL;
+    sqw_error err = {0};
+    int st = sqw_md_checkpoint_read(bad, &m2, &err);
+    CHECK(st == SQW_EINVAL && m2 == NULL && strstr(err.message, "its run contradicts itself") &&
+              strstr(err.message, i == 0 ? "ns = 10" : i == 2 ? "SQW_MD_MAX_SAMPLES" : "time = "),
+          "a run section with time = %g: status %d: %s", times[i], st, err.message);
+    sqw_md_free(m2);
+    unlink(bad);
+  }
+  free(b);
+  unlink(ck);
+  sqw_md_free(md);
+}
+
 void suite_md_checkpoint(void) {
   snprintf(dir, sizeof dir, "/tmp/sqw_ck_XXXXXX");
   if (!mkdtemp(dir)) {
@@ -698,5 +856,7 @@ void suite_md_checkpoint(void) {
   progress_hook();
   refusals();
   failed_write();
+  path_first();
+  run_contradictions();
   rmdir(dir);
 }

@@ -505,12 +505,81 @@ static void params_checked(void) {
   sqw_md_free(md);
 }
 
+
+/* sqw_md_summarize checks every value before anything is computed, and
+ * names it as the caller indexes it, s[i].field (red team 5: dt NaN, inf
+ * or 1e308 gave OK with a non-finite summary.dt; dt = -1 and t = NaN were
+ * taken; a bad T was named x[3]); *out stays as it was on a refusal. */
+static void summary_refuses(void) {
+  enum { N = 64 };
+  sqw_md_sample s[N];
+  memset(s, 0, sizeof s);
+  for (int i = 0; i < N; i++) {
+    s[i].t = i + 1, s[i].dt = 1, s[i].gammadot = 0.1;
+    s[i].T = 1 + 0.1 * ((i * 7) % 5), s[i].eta = 0.3 + 0.01 * (i % 3);
+    s[i].eta_k = s[i].eta_c = s[i].dT = s[i].dT_k = s[i].Pxy = NAN;
+    s[i].M2 = s[i].n_clusters = NAN;
+  }
+  struct {
+    size_t i;
+    double *at; /* the field changed in s[i] */
+    double v;
+    const char *name; /* the message's "s[i].name = " */
+  } bad[] = {
+      {3, &s[3].dt, NAN, "s[3].dt = "},       {3, &s[3].dt, INFINITY, "s[3].dt = "},
+      {3, &s[3].dt, -1, "s[3].dt = "},        {0, &s[0].dt, 0, "s[0].dt = "},
+      {N - 1, &s[N - 1].dt, -1, "s[63].dt = "}, /* the short last window's rule saw it */
+      {3, &s[3].t, NAN, "s[3].t = "},         {3, &s[3].t, 3, "s[3].t = "}, /* = s[2].t */
+      {3, &s[3].T, INFINITY, "s[3].T = "},    {3, &s[3].T, NAN, "s[3].T = "},
+      {5, &s[5].T, 1e308, "s[5].T = "},       {5, &s[5].eta, -INFINITY, "s[5].eta = "},
+      {7, &s[7].p, 1e200, "s[7].p = "},       {2, &s[2].gammadot, NAN, "s[2].gammadot = "},
+      {2, &s[2].gammadot, -0.1, "s[2].gammadot = "},
+  };
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+    double keep = *bad[k].at;
+    *bad[k].at = bad[k].v;
+    sqw_md_summary r;
+    memset(&r, 0x5a, sizeof r);
+    unsigned char before[sizeof r];
+    memcpy(before, &r, sizeof r);
+    sqw_md_summary_opts so; /* with a given discard as with the detection */
+    sqw_md_summary_opts_default(&so);
+    for (int d = 0; d < 2; d++) {
+      so.discard = d ? 4 : SQW_SERIES_DETECT;
+      sqw_error e = {0};
+      int st = sqw_md_summarize(s, N, &so, &r, &e);
+      CHECK(st == SQW_EINVAL && strncmp(e.message, bad[k].name, strlen(bad[k].name)) == 0 &&
+                strcmp(e.param, "s") == 0 && e.index == (long long)bad[k].i &&
+                memcmp(before, &r, sizeof r) == 0,
+            "%s%g (discard %s): status %d, param %s[%lld], message '%s'", bad[k].name,
+            bad[k].v, d ? "4" : "detected", st, e.param, (long long)e.index, e.message);
+    }
+    *bad[k].at = keep;
+  }
+  /* a field absent (NAN in a sample) is still no error: its statistics
+   * are NAN (the documented rule), the others' finite */
+  sqw_md_summary r;
+  s[9].eta = NAN;
+  CHECK_OK(sqw_md_summarize(s, N, NULL, &r, NULL));
+  CHECK(isnan(r.f[SQW_MD_F_ETA].mean) && r.f[SQW_MD_F_ETA].n == 0 && isfinite(r.f[SQW_MD_F_T].mean),
+        "eta absent: mean %g n %zu", r.f[SQW_MD_F_ETA].mean, r.f[SQW_MD_F_ETA].n);
+  s[9].eta = 0.3;
+  /* windows of 1e308 each: the mean window is 1e308 (their sum overflows) */
+  for (int i = 0; i < N; i++) s[i].dt = 1e308;
+  CHECK_OK(sqw_md_summarize(s, N, NULL, &r, NULL));
+  CHECK_REL(r.dt, 1e308, 1e-14, "mean window of 1e308 each");
+  for (int i = 0; i < N; i++) s[i].dt = 1;
+  CHECK_OK(sqw_md_summarize(s, N, NULL, &r, NULL));
+  CHECK(r.dt == 1, "mean window of 1 each: %.17g", r.dt);
+}
+
 void suite_md_sample(void) {
   record_vs_window(SQW_MD_LEES_EDWARDS);
   record_vs_window(SQW_MD_WALLS);
   record_vs_window(SQW_MD_PERIODIC);
   eos_run();
   summary_synthetic();
+  summary_refuses();
   follows_T();
   walls_ratio();
   student_t();
