@@ -425,8 +425,13 @@ typedef struct sqw_md_summary {
 
 /* Applies sqw_series_stats_eval to every field of s[0..n-1] with one
  * discard (opts NULL: the defaults).  Needs n - discard >= 2 and, for the
- * detection, n >= 4: SQW_EINVAL otherwise (the message gives the numbers);
- * SQW_ENOMEM. */
+ * detection, n >= 4: SQW_EINVAL otherwise (the message gives the numbers).
+ * Every sample is checked before anything is computed: t finite and
+ * increasing, dt finite and > 0, gammadot finite and >= 0, T finite, and
+ * no field infinite or of size above SQW_SERIES_X_MAX (NAN is a field that
+ * does not exist; T always exists); else SQW_EINVAL naming the value as
+ * the caller indexes it, err->param "s" and err->index i ("s[3].T = inf
+ * is not finite").  SQW_ENOMEM. */
 SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summary_opts *opts,
                              sqw_md_summary *out, sqw_error *err);
 
@@ -488,7 +493,14 @@ SQW_API int sqw_md_run(const sqw_md_params *p, const sqw_md_run_opts *o, sqw_md_
  * renamed onto path, so a crash or a failed write leaves any old file at
  * path whole (a kill may leave the temporary, which the next write
  * replaces; one writer per path at a time).  A path that
- * exists and is not a regular file is refused.  A checkpoint of N = 10^6 particles is
+ * exists and is not a regular file is refused.  A run (o not NULL) is
+ * checked before anything is written, as sqw_md_run_from checks its
+ * options and as sqw_md_checkpoint_read checks it again: o as
+ * sqw_md_run_opts_check (SQW_EINVAL naming time, sample, discard or
+ * clusters), ns at most the run's sqw_md_run_samples(o) (naming ns),
+ * s[k].t exactly the run's k-th sample time (k + 1) sample (the run's
+ * last at time) and every sample as sqw_md_summarize checks it (naming s,
+ * index k), md's clock at s[ns-1].t (at 0 with ns = 0; naming md).  A checkpoint of N = 10^6 particles is
  * 164 MB, written in about 0.5 s with the fsync (docs/md.md, make
  * bench-ckpt).  SQW_EINVAL (a path that is not a regular file or whose
  * folder cannot take the temporary file), SQW_EIO (a write that failed
@@ -506,9 +518,11 @@ SQW_API int sqw_md_checkpoint_write(const sqw_md *md, const sqw_md_run_opts *o,
  * with sqw_md_free.  A file that is not a checkpoint (foreign), is
  * shorter or longer than its header says (truncated), fails its checksum
  * (corrupt), was written by another format version, another library
- * version or another build's layout, or whose sizes contradict its own
- * parameters is refused: SQW_EINVAL with a message naming the file and
- * the reason.  The checksum detects damage, not forgery: the arrays of a
+ * version or another build's layout, whose sizes contradict its own
+ * parameters, or whose run contradicts itself (the checks of
+ * sqw_md_checkpoint_write: its options, its series and the clock; "its
+ * run contradicts itself (...)" with that check's message) is refused:
+ * SQW_EINVAL with a message naming the file and the reason.  The checksum detects damage, not forgery: the arrays of a
  * file made to pass it and the size checks are trusted.  Memory stays
  * within a small multiple of the file's length.  *out is written on success only;
  * SQW_ENOMEM. */
@@ -545,8 +559,12 @@ SQW_API int sqw_md_params_get(const sqw_md *md, sqw_md_params *out, sqw_error *e
  * `every` (every = 0 or INFINITY: none on the way) and at the end;
  * every < 0 or NAN is SQW_EINVAL, and so is an every that would write
  * more than SQW_MD_MAX_CHECKPOINTS in o->time (each holds the series so
- * far: the writing stays linear in the run).  Errors as sqw_md_run's and
- * sqw_md_checkpoint_write's. */
+ * far: the writing stays linear in the run).  The checkpoint's path is
+ * checked before anything runs, with sqw_md_checkpoint_write's checks
+ * (not empty, not an existing file that is not a regular one, its folder
+ * taking the temporary file, which is created and removed again):
+ * SQW_EINVAL naming the file, no sample taken.  Errors as sqw_md_run's
+ * and sqw_md_checkpoint_write's. */
 #define SQW_MD_MAX_CHECKPOINTS 10000
 SQW_API int sqw_md_run_from(sqw_md *from, const sqw_md_params *p, const sqw_md_run_opts *o,
                             const char *checkpoint, double every, sqw_md_sample_fn on_sample,
