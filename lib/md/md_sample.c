@@ -4,8 +4,9 @@
  * window, reset, clusters, one normalised record), the summary of a series
  * of records through the series estimator (sqw_series_stats_eval, one
  * discard detected on T), and the run driver.  Only the public md API is
- * used here, so the engine can change underneath, and md_bc.h for where the
- * bulk of the flow is. */
+ * used here, so the engine can change underneath, md_bc.h for where the
+ * bulk of the flow is, and md_runs.h for what a run and its series are
+ * (the checks the checkpoint's writer and reader share). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
