@@ -56,10 +56,11 @@ SONAME   := libsqwell.so.$(SOMAJOR)
 CLI      := $(B)/sqwell
 TESTBIN  := $(B)/tests/test_sqwell
 REFGEN   := $(B)/tests/refgen
+DSMC     := $(B)/tests/oracle/dsmc_usf
 
 .PHONY: all lib cli deps run check tests install uninstall clean reference help bench \
         check-asan check-tsan check-valgrind fuzz fuzz-merge figures check-figures check-abi abi-baseline \
-        print-version python-check bench-md bench-ckpt validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate mutate-check atlas
+        print-version python-check bench-md bench-ckpt validate paper bench-fmt python install-python mpi check-mpi bench-peer mutate mutate-check atlas dsmc
 
 all: lib cli
 
@@ -86,6 +87,7 @@ help:
 	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~10 min; QUICK=1, ONLY=id,id)"
 	@echo "make mutate-check  only that the mutants' snippets still occur once (seconds)"
 	@echo "make atlas    MD ensembles against every theory variant (docs/atlas.md; ~30 min; SUBSET=full)"
+	@echo "make dsmc     the DSMC oracle's long self-tests, then DSMC beside MD and Grad (docs/atlas.md; ~15 min)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)
@@ -190,6 +192,7 @@ validate:
 	@SQW_MD_SCALE=4 SQW_MD_VERBOSE=1 ./$(TESTBIN) md_calib
 	@sh tests/md/validate_md.sh $(CLI)
 	@sh scripts/md_theory.sh $(CLI)
+	@./$(DSMC) check --long
 
 bench:
 	@$(MAKE) --no-print-directory deps
@@ -199,6 +202,19 @@ bench:
 $(REFGEN): tests/refgen/refgen.c
 	@mkdir -p $(@D)
 	$(CC) -std=c11 $(WARN) -O2 -o $@ $< -lm
+
+# The kinetic equation without closure: a DSMC of uniform shear flow, its
+# own code (no lib/), an independent oracle for the atlas (docs/atlas.md).
+# Its short self-tests run in make check (tests/run.sh); `make dsmc` runs
+# the long ones and writes data/dsmc_atlas.csv and the tables in docs/atlas.md.
+$(DSMC): tests/oracle/dsmc_usf.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(LDFLAGS) -lm
+
+dsmc:
+	@$(MAKE) --no-print-directory $(DSMC) $(CLI) >/dev/null
+	@nice ./$(DSMC) check --long
+	@python3 scripts/dsmc_atlas.py --dsmc $(DSMC) --cli $(CLI) --out data/dsmc_atlas.csv --table docs/atlas.md
 
 deps:
 	@sh scripts/deps.sh $(EXTRA_DEPS)
@@ -221,7 +237,7 @@ run:
 	@$(MAKE) --no-print-directory all >/dev/null
 	@./$(CLI)
 
-tests: $(TESTBIN) $(CLI)
+tests: $(TESTBIN) $(CLI) $(DSMC)
 
 check:
 	@$(MAKE) --no-print-directory deps EXTRA_DEPS="groff-base python3 python time"

@@ -75,6 +75,9 @@ if [ -z "$run" ]; then
   block "version tests" sh tests/version.sh "$cli"
 fi
 
+# the DSMC oracle of the atlas (tests/oracle/dsmc_usf.c) against closed forms
+block "DSMC oracle tests" $run "$(dirname "$testbin")/oracle/dsmc_usf" check
+
 # the modules of lib/ form a ladder (no dependency cycle)
 block "layering tests" python3 scripts/layers.py lib
 
