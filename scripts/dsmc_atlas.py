@@ -91,7 +91,19 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--replicas", type=int, default=10)
     ap.add_argument("--md-seeds", type=int, default=4)
+    ap.add_argument("--from-csv", default=None, help="no runs: the tables from this CSV (one this script wrote)")
     a = ap.parse_args()
+    if a.from_csv:
+        rows = []
+        for r in csv.DictReader(open(a.from_csv)):
+            for k, v in r.items():
+                try:
+                    r[k] = float(v) if v != "" else None
+                except ValueError:
+                    pass
+            rows.append(r)
+        tables(rows, a.table)
+        return
     if not (a.jobs >= 1 and a.replicas >= 2 and a.md_seeds >= 2):
         sys.exit("dsmc_atlas: need --jobs >= 1, --replicas >= 2, --md-seeds >= 2")
     pts = md_points()
@@ -137,8 +149,12 @@ def main():
         ",".join("" if r[k] is None else (repr(r[k]) if isinstance(r[k], float) else str(r[k]))
                  for k in keys) + "\n" for r in rows)
     atlas.write(a.out, text)
+    tables(rows, a.table)
+    print("dsmc_atlas: wrote %s" % a.out, file=sys.stderr)
 
-    # the tables
+
+def tables(rows, table):
+    """The markdown tables; into `table` between their markers if given."""
     main_t = ["| e | phi | gammadot | DSMC T | MD T | DSMC/MD - 1 | Grad-Enskog/DSMC - 1 | "
               "Bagnold/DSMC - 1 | DSMC eta | MD eta | DSMC/MD - 1 | Grad-Enskog/DSMC - 1 | "
               "DSMC P^k/P | MD P^k/P | DSMC P_yy/p | DSMC dT/T | MD dT/T | Grad-Enskog dT/T | DSMC a2 |",
@@ -159,15 +175,16 @@ def main():
             pm(r["md_dT"] / r["md_T"], r["md_dT_err"] / r["md_T"]) if r["md_dT"] else "-",
             r["ex_ens_dT"] / r["ex_ens_T"], pm(r["dsmc_a2"], r["dsmc_a2_err"])))
     dil_t = ["| e | Boltzmann DSMC T / T_B | DSMC eta / eta_B | DSMC dT/T (Bagnold's) | DSMC a2 | "
-             "-a P_xy / loss |", "|---" * 6 + "|"]
+             "a2 of the Gaussian with its <V_i V_j> | excess a2 | -a P_xy / loss |", "|---" * 8 + "|"]
     for r in rows:
         if r["kind"] != "boltzmann":
             continue
-        dil_t.append("| %g | %s | %s | %s (%.4f) | %s | %s |" % (
+        dil_t.append("| %g | %s | %s | %s (%.4f) | %s | %.4f | %.4f | %s |" % (
             r["e"], pm(r["dsmc_T"] / r["bagnold_T"], r["dsmc_T_err"] / r["bagnold_T"]),
             pm(r["dsmc_eta"] / r["bagnold_eta"], r["dsmc_eta_err"] / r["bagnold_eta"]),
             pm(r["dsmc_dT_T"], r["dsmc_dT_T_err"]), r["bagnold_dT"] / r["bagnold_T"],
-            pm(r["dsmc_a2"], r["dsmc_a2_err"]), pm(r["dsmc_balance"], r["dsmc_balance_err"], 5)))
+            pm(r["dsmc_a2"], r["dsmc_a2_err"]), r["dsmc_a2_gauss"], r["dsmc_a2"] - r["dsmc_a2_gauss"],
+            pm(r["dsmc_balance"], r["dsmc_balance_err"], 5)))
     conv_t = ["| e | phi | run | N | dt (mean free times) | T | eta | P^k/P | a2 |", "|---" * 9 + "|"]
     for r in rows:
         if r["e"] != 0.7 or r["model"] != "enskog":
@@ -180,15 +197,14 @@ def main():
             "dsmc-conv": "\n".join(conv_t) + "\n"}
     for k, v in tabs.items():
         print(v, file=sys.stdout)
-    if a.table:
-        text = open(a.table).read()
+    if table:
+        text = open(table).read()
         for k, v in tabs.items():
             b, e = "<!-- %s:begin -->\n" % k, "<!-- %s:end -->" % k
             if b in text and e in text:
                 i, j = text.index(b) + len(b), text.index(e)
                 text = text[:i] + v + text[j:]
-        atlas.write(a.table, text)
-    print("dsmc_atlas: wrote %s" % a.out, file=sys.stderr)
+        atlas.write(table, text)
 
 
 if __name__ == "__main__":

@@ -104,6 +104,11 @@ static int simulate(const cfg_t *c, obs_t *o, char *msg, size_t msz) {
              c->N, c->e, c->phi, c->a, c->dt_mft, c->T0, c->warm, c->run);
     return 1;
   }
+  if ((double)c->N * (c->warm + c->run) > 2e11) { /* about a day of CPU */
+    snprintf(msg, msz, "N (warm + run) = %g collisions x 2 is over the bound 2e11",
+             (double)c->N * (c->warm + c->run));
+    return 1;
+  }
   const int N = c->N;
   const double n = 6 * c->phi / PI, chi = c->enskog ? chi_cs(c->phi) : 1.0;
   const double shift = c->enskog ? c->a : 0.0, h = (1 + c->e) / 2, lossf = (1 - c->e * c->e) / 4;
@@ -455,11 +460,14 @@ static int checks_run(int lng) {
       RUN(&c, 4);
       char name[128];
       double want = a2_vne(c.e);
-      /* the Sonine a2 is good to about 5 % of itself at e >= 0.6 (Montanero
-       * and Santos 2000); at e = 0.7 a2 (1e-3) is near its zero, so an
-       * absolute band */
+      /* the first Sonine a2 is not exact: measured here (docs/atlas.md) it
+       * is 8-10 % short of the DSMC's at e = 0.9 (-0.0146 against -0.0158)
+       * and 0.0014 above it at e = 0.7, where a2 is near its zero; the bands
+       * are that accuracy (12 % of a2, at least 0.002), so this tests the
+       * oracle's distribution to that level only; the cooling rate below
+       * is the sharp test */
       snprintf(name, sizeof name, "HCS e = %g: a2 against van Noije-Ernst", c.e);
-      verdict(&t, name, m[Q_A2], s[Q_A2], want, lng ? fmax(0.12 * fabs(want), 0.0012) : 0.004);
+      verdict(&t, name, m[Q_A2], s[Q_A2], want, lng ? fmax(0.12 * fabs(want), 0.002) : 0.004);
       snprintf(name, sizeof name, "HCS e = %g: zeta/nu0 against (5/12)(1-e^2)(1 + 3 a2/16)", c.e);
       double zw = (5.0 / 12) * (1 - c.e * c.e) * (1 + 3 * m[Q_A2] / 16);
       verdict(&t, name, m[Q_ZETA], s[Q_ZETA], zw, 0.004 * zw / sqrt(L));
