@@ -87,7 +87,7 @@ help:
 	@echo "make mutate   mutation testing of lib/ (scripts/mutate/; ~10 min; QUICK=1, ONLY=id,id)"
 	@echo "make mutate-check  only that the mutants' snippets still occur once (seconds)"
 	@echo "make atlas    MD ensembles against every theory variant (docs/atlas.md; ~30 min; SUBSET=full)"
-	@echo "make dsmc     the DSMC oracle's long self-tests, then DSMC beside MD and Grad (docs/atlas.md; ~15 min)"
+	@echo "make dsmc     the DSMC oracle's long self-tests, then DSMC beside MD and Grad (docs/atlas.md; ~20 min)"
 
 lib: $(STATIC) $(SHARED) $(B)/libsqwell.so $(B)/$(SONAME)
 cli: $(CLI)

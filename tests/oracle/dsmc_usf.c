@@ -259,9 +259,9 @@ static int simulate(const cfg_t *c, obs_t *o, char *msg, size_t msz) {
 }
 
 /* ---- derived quantities of one replica ---- */
-enum { Q_T, Q_ETA, Q_ETAK, Q_PK, Q_PYY, Q_DT, Q_A2, Q_A2G, Q_PCXY, Q_BAL, Q_ZETA, Q_RATE, Q_N };
+enum { Q_T, Q_ETA, Q_ETAK, Q_PK, Q_PYY, Q_DT, Q_A2, Q_A2G, Q_PCXY, Q_BAL, Q_ZETA, Q_RATE, Q_MOM, Q_N };
 static const char *QNAME[Q_N] = {"T", "eta", "eta_k", "Pk_ratio", "Pyy_p", "dT_T", "a2", "a2_gauss",
-                                 "Pc_xy_ratio", "balance", "zeta_nu0", "rate_nuc"};
+                                 "Pc_xy_ratio", "balance", "zeta_nu0", "rate_nuc", "momentum"};
 
 static void derive(const cfg_t *c, const obs_t *o, double *q) {
   double n = o->n, Pkxy = n * o->K[3], Pxy = Pkxy + o->Pc[3];
@@ -283,6 +283,7 @@ static void derive(const cfg_t *c, const obs_t *o, double *q) {
   q[Q_BAL] = o->loss > 0 ? -c->a * Pxy / o->loss : 0;
   q[Q_ZETA] = o->zeta_nu0;
   q[Q_RATE] = o->rate;
+  q[Q_MOM] = o->Pmom;
 }
 
 /* R replicas with seeds seed + 1 .. seed + R: mean and standard error */
@@ -509,6 +510,8 @@ static int checks_run(int lng) {
     c.T0 = 500, c.warm = 20, c.run = 100 * L, c.seed = 41;
     RUN(&c, 4);
     verdict(&t, "USF e = 0.7 phi = 0.05: -a P_xy / loss rate (steady energy balance)", m[Q_BAL], s[Q_BAL], 1, 0.01 / sqrt(L));
+    /* collisions conserve momentum, streaming keeps sum V_y = 0: |sum V| stays at rounding */
+    verdict(&t, "USF e = 0.7 phi = 0.05: |sum V| / (N sqrt(T)) (momentum, largest over the run)", m[Q_MOM], s[Q_MOM], 0, 1e-10);
     if (!(m[Q_PCXY] > 0.05)) printf("FAIL collisional share of P_xy %g: not positive\n", m[Q_PCXY]), t.fail++;
     else t.pass++;
     c.e = 0.99, c.a = 0.6065484243656624, c.T0 = 96, c.warm = 100, c.run = 100 * L;
