@@ -76,7 +76,9 @@ if [ -z "$run" ]; then
 fi
 
 # the DSMC oracle of the atlas (tests/oracle/dsmc_usf.c) against closed forms
-block "DSMC oracle tests" $run "$(dirname "$testbin")/oracle/dsmc_usf" check
+# (not under SQW_RUNNER: a reference outside the library, 6 s of CPU that
+# valgrind makes 4 minutes; the ASan build checks its memory)
+block "DSMC oracle tests" "$(dirname "$testbin")/oracle/dsmc_usf" check
 
 # the modules of lib/ form a ladder (no dependency cycle)
 block "layering tests" python3 scripts/layers.py lib
