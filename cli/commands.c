@@ -197,7 +197,7 @@ enum { FLOW_TMIN, FLOW_TMAX, FLOW_POINTS };
 #define FLOW_TMIN_OVER_TLB 1.01
 static const opt_spec flow_opts[] = {
     [FLOW_TMIN] = {.name = "Tmin", OPT_NUM(flow_args, Tmin), T_RANGE, .meta = "A",
-                   .help = "lowest temperature, by default 1.01 T_lb (the curve starts at T_lb)"},
+                   .help = "lowest temperature, by default 1.01 T_lb (the curve starts at T_lb; 1e-8 if none)"},
     [FLOW_TMAX] = {.name = "Tmax", OPT_NUM(flow_args, Tmax), T_RANGE, .def = "1000", .meta = "B",
                    .help = "highest temperature, > Tmin"},
     [FLOW_POINTS] = {.name = "points", OPT_INT(flow_args, points), .lo = 2, .hi = 1e6,
@@ -261,7 +261,11 @@ static int cmd_flow(cli_ctx *cx, doc *d) {
               FLOW_TMIN_OVER_TLB);
       return EXIT_NOSOL;
     }
-    if (st) return report(cx, st, &err);
+    /* no minimum (ENOSOL at e < 1) means no T_lb either (gammadot rises
+     * to infinity at T_lb and in Bagnold's limit, so a T_lb makes one):
+     * the curve runs down to SQW_T_MIN, where the default starts */
+    if (st == SQW_ENOSOL) c.T_lb = NAN;
+    else if (st) return report(cx, st, &err);
     Tmin = isfinite(c.T_lb) ? FLOW_TMIN_OVER_TLB * c.T_lb : SQW_T_MIN;
     if (!(Tmax > Tmin)) return flow_range_error(cx, Tmin, NULL);
   }

@@ -582,6 +582,12 @@ printf 'command = map\ne-list = 0.9\nlambda-list = 1.5\ne = 0.8, 0.9\n' >"$tmp/g
 expect_msg 2 "--e = 0.8: command map does not use it (its grid's values of e are --e-list)" sweep --plan "$tmp/g.plan"
 # flow at e = 1 says why in flow's words (it said "no critical point")
 expect_msg 1 "sqwell: --e = 1: no sheared steady state exists at e = 1 (no cooling, zeta = 0), so there is no flow curve" --e 1 flow
+# a flow curve without T_lb (and so without a minimum) starts at SQW_T_MIN by
+# default: it exited 1, "no critical point", although every T has a state
+"$S" --format csv --e 0.9999999999999999 --lambda 1.0001 flow --points 2 >"$tmp/out" 2>"$tmp/err" &&
+  awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "T") c = i} NR > 1 && $1 == "true" {n++; T[n] = $c}
+           END {exit !(n == 2 && T[1] == 1e-08 && T[2] == 1000)}' "$tmp/out" && ok ||
+  bad "flow without T_lb: $(cat "$tmp/err" "$tmp/out")"
 
 # Every range a message states holds only values the option accepts (G:
 # "need a finite number" for a subnormal --e, "need gammadot >= 0" for md's
