@@ -19,24 +19,34 @@ typedef struct line {
 
 static int fit_line(const double *x, const double *y, const double *w,
                     size_t n, int fix_a, double a0, line *L) {
-  double W = 0, xm = 0, ym = 0, sxx = 0, sxy = 0;
+  /* the sums are of x scaled by its largest deviation s, so that distinct
+   * x 1e-300 apart do not underflow sxx to 0 (read as "one time"); b and
+   * the covariances take s back, and may overflow then: the callers'
+   * SQW_ERANGE naming the output */
+  double W = 0, xm = 0, ym = 0, sxx = 0, sxy = 0, s = 0;
   if (fix_a) {
+    for (size_t i = 0; i < n; i++) s = fmax(s, fabs(x[i]));
+    if (!(s > 0)) return SQW_EINVAL;
     for (size_t i = 0; i < n; i++) {
-      sxx += w[i] * x[i] * x[i];
-      sxy += w[i] * x[i] * (y[i] - a0);
+      double u = x[i] / s;
+      sxx += w[i] * u * u;
+      sxy += w[i] * u * (y[i] - a0);
     }
     if (!(sxx > 0)) return SQW_EINVAL;
-    L->a = a0, L->b = sxy / sxx, L->caa = 0, L->cab = 0, L->cbb = 1 / sxx;
+    L->a = a0, L->b = sxy / sxx / s, L->caa = 0, L->cab = 0, L->cbb = 1 / sxx / s / s;
   } else {
     for (size_t i = 0; i < n; i++) W += w[i], xm += w[i] * x[i], ym += w[i] * y[i];
     xm /= W, ym /= W;
+    for (size_t i = 0; i < n; i++) s = fmax(s, fabs(x[i] - xm));
+    if (!(s > 0)) return SQW_EINVAL;
     for (size_t i = 0; i < n; i++) {
-      sxx += w[i] * (x[i] - xm) * (x[i] - xm);
-      sxy += w[i] * (x[i] - xm) * (y[i] - ym);
+      double u = (x[i] - xm) / s;
+      sxx += w[i] * u * u;
+      sxy += w[i] * u * (y[i] - ym);
     }
     if (!(sxx > 0)) return SQW_EINVAL;
-    L->b = sxy / sxx, L->a = ym - L->b * xm;
-    L->cbb = 1 / sxx, L->cab = -xm / sxx, L->caa = 1 / W + xm * xm / sxx;
+    L->b = sxy / sxx / s, L->a = ym - L->b * xm;
+    L->cbb = 1 / sxx / s / s, L->cab = -xm * L->cbb, L->caa = 1 / W + xm * xm * L->cbb;
   }
   L->chi2 = 0;
   for (size_t i = 0; i < n; i++) {
@@ -108,7 +118,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
     m++;
   }
   if (m < p + 1)
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, "t_lo", -1, opts->t_lo,
                     "opts->t_lo, opts->t_hi: %zu points in [%g, %g], need at least %zu",
                     m, opts->t_lo, opts->t_hi, p + 1);
   double *x = workspace(m, err);
@@ -120,7 +130,7 @@ SQW_API int sqw_fit_m2(const double *t, const double *M2, size_t n,
   line L;
   st = fit_line(x, y, w, m, opts->fix_alpha1, opts->alpha1_value, &L);
   free(x);
-  if (st) return sqwi_fail(err, st, "t: every point of the window has the same time");
+  if (st) return sqwi_fail_param(err, st, "t", -1, NAN, "t: every point of the window has the same time");
   double s2 = L.chi2 / (double)(m - p); /* unit weights: variance from the scatter */
   static const char *const names[] = {"alpha1", "alpha2", "alpha1_err", "alpha2_err",
                                       "cov", "rms"};
@@ -160,7 +170,7 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
     if (counts[k] > 0) m++;
   }
   if (m < 3)
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, "counts", -1, (double)m,
                     "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 3",
                     m, kmin, kmax);
   double *x = workspace(m, err);
@@ -255,7 +265,7 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
     if (counts[k] > 0) nonempty++, N += counts[k], sum_nl += counts[k] * log((double)k);
   }
   if (nonempty < 2 || !isfinite(N))
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, "counts", -1, (double)nonempty,
                     "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 2 "
                     "(and a finite total)", nonempty, kmin, kmax);
   double beta;

@@ -343,7 +343,7 @@ static int ck_open_tmp(const char *path, const char *shown, char **tmp_out, char
   memcpy(tmp, path, dn);
   snprintf(tmp + dn, plen + 32 - dn, ".sqw-ck-%016llx.tmp", (unsigned long long)hb);
   if ((*fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644)) < 0) {
-    st = sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot create its temporary file '%s' in "
+    st = sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "checkpoint '%s': cannot create its temporary file '%s' in "
                   "its folder (%s)", shown, tmp + dn, strerror(errno));
     free(tmp), free(dir);
     return st;
@@ -480,7 +480,7 @@ static const char *struct_inconsistent(const sqw_md *m) {
 }
 
 static int refuse(sqw_error *err, const char *path, const char *why) {
-  return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s' is refused: %s", path, why);
+  return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "checkpoint '%s' is refused: %s", path, why);
 }
 
 SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *err) {
@@ -490,9 +490,9 @@ SQW_API int sqw_md_checkpoint_read(const char *path, sqw_md **out, sqw_error *er
   const char *shown = ck_shown(path, sbuf);
   struct stat pre; /* before the open, which would wait on a FIFO */
   if (stat(path, &pre) == 0 && !S_ISREG(pre.st_mode))
-    return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': not a regular file", shown);
+    return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "checkpoint '%s': not a regular file", shown);
   FILE *fp = fopen(path, "rb");
-  if (!fp) return sqwi_fail(err, SQW_EINVAL, "checkpoint '%s': cannot open it (%s)", shown,
+  if (!fp) return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN, "checkpoint '%s': cannot open it (%s)", shown,
                            strerror(errno));
   sqw_md *md = NULL;
   ck_header h;

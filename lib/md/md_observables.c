@@ -141,7 +141,7 @@ SQW_API int sqw_md_window_get(const sqw_md *md, sqw_md_window *out,
     return st;
   double dt = md->now - md->w_t0;
   if (!(dt > 0))
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, "md", -1, NAN,
                     "the averaging window is empty (t = %.17g): advance first",
                     md->now);
   sqw_md_window w;

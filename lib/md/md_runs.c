@@ -73,7 +73,7 @@ SQW_API int sqw_md_run_opts_check(const sqw_md_run_opts *o, sqw_error *err) {
     return sqwi_fail_param(err, SQW_EINVAL, "clusters", -1, (double)(o->clusters), "clusters = %d: need 0 or 1", o->clusters);
   double ns = ceil(o->time / o->sample - 1e-9);
   if (!(ns <= SQW_MD_MAX_SAMPLES))
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, "sample", -1, o->sample,
                     "time / sample = %.6g samples is out of range: at most %d are kept "
                     "(SQW_MD_MAX_SAMPLES)", ns, SQW_MD_MAX_SAMPLES);
   size_t n = sqwi_md_run_samples(o->time, o->sample);

@@ -249,7 +249,8 @@ SQW_API int sqw_md_summarize(const sqw_md_sample *s, size_t n, const sqw_md_summ
   if (n >= 3 && s[n - 1].dt < (1 - 1e-9) * s[n - 2].dt) n--;
   int detect = o.discard == SQW_SERIES_DETECT;
   if (detect ? n < 4 : (n < 2 || o.discard > n - 2))
-    return sqwi_fail(err, SQW_EINVAL,
+    return sqwi_fail_param(err, SQW_EINVAL, detect || n < 2 ? "n" : "discard", -1,
+                           detect || n < 2 ? (double)n : (double)o.discard,
                     detect ? "%zu samples: need at least 4 to detect the discard"
                            : "%zu samples with discard = %zu: need at least 2 after the discard",
                     n, o.discard);
@@ -361,7 +362,7 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
       *k0 = 0;
       return SQW_OK;
     }
-    return sqwi_fail(err, SQW_EINVAL, "the simulation carries no run (a checkpoint written "
+    return sqwi_fail_param(err, SQW_EINVAL, "md", -1, NAN, "the simulation carries no run (a checkpoint written "
                     "without one, or advanced since sqw_md_new: t = %.17g, %llu events): "
                     "continue it with sqw_md_sample_next", f.t, (unsigned long long)nev);
   }

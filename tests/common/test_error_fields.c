@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
 /* err's fields against the expected ones (lo/hi NAN: no interval) */
@@ -94,4 +95,61 @@ void suite_error_fields(void) {
   memset(&err, 0x5a, sizeof err);
   expect(&err, sqw_series_discard_find(x, 8, &dsc, &err), "series x NaN", "x", 3, NAN,
          -SQW_SERIES_X_MAX, SQW_SERIES_X_MAX);
+
+  /* every SQW_EINVAL names its parameter in err->param (red team 6: these
+   * left it "" though the message named the file, the window or the
+   * counts) */
+  {
+    const char *const paths[3] = {"/nonexistent/x.ck", "/etc/passwd", "/tmp"};
+    sqw_md *md = NULL;
+    for (int k = 0; k < 3; k++) {
+      memset(&err, 0x5a, sizeof err);
+      st = sqw_md_checkpoint_read(paths[k], &md, &err);
+      CHECK(st == SQW_EINVAL && strcmp(err.param, "path") == 0 && err.index == -1,
+            "checkpoint read %s: %d param '%s'", paths[k], st, err.param);
+    }
+    sqw_md_params_default(&q);
+    q.cells = 2;
+    CHECK_OK(sqw_md_new(&q, &md, NULL));
+    memset(&err, 0x5a, sizeof err);
+    st = sqw_md_checkpoint_write(md, NULL, NULL, 0, "/nonexistent/x.ck", &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "path") == 0, "checkpoint write: %d param '%s'",
+          st, err.param);
+    sqw_md_window w;
+    memset(&err, 0x5a, sizeof err);
+    st = sqw_md_window_get(md, &w, &err); /* nothing advanced: an empty window */
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "md") == 0, "empty window: %d param '%s'", st,
+          err.param);
+    sqw_md_free(md);
+  }
+  {
+    double t[4] = {1, 2, 3, 4}, M2[4] = {1, 2, 3, 4}, counts[8] = {0, 5, 0, 0, 0, 0, 0, 0};
+    sqw_fit_m2_opts fo;
+    memset(&fo, 0, sizeof fo);
+    fo.t_lo = 10, fo.t_hi = 20; /* no point inside */
+    sqw_fit_m2_result fr;
+    memset(&err, 0x5a, sizeof err);
+    st = sqw_fit_m2(t, M2, 4, &fo, &fr, &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "t_lo") == 0, "empty fit window: %d param '%s'",
+          st, err.param);
+    sqw_fit_powerlaw_result pr;
+    memset(&err, 0x5a, sizeof err);
+    st = sqw_fit_powerlaw_ml(counts, 8, 1, 6, &pr, &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "counts") == 0, "one bin: %d param '%s'", st,
+          err.param);
+    memset(&err, 0x5a, sizeof err);
+    st = sqw_fit_powerlaw(counts, 8, 1, 6, &pr, &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "counts") == 0, "one bin (least squares): %d "
+          "param '%s'", st, err.param);
+    /* distinct times 1e-300 apart are no "same time" (the sum of squares
+     * underflowed): a fit, or SQW_ERANGE naming the output that overflows */
+    double tt[4] = {0, 1e-300, 2e-300, 3e-300}, tu[4] = {0, 1e-150, 2e-150, 3e-150},
+           Mu[4] = {1, 1 / (1 - 1e-7), 1 / (1 - 2e-7), 1 / (1 - 3e-7)};
+    fo.t_lo = 0, fo.t_hi = 1;
+    st = sqw_fit_m2(tt, M2, 4, &fo, &fr, &err);
+    CHECK(st == SQW_ERANGE, "t 1e-300 apart: %d %s", st, err.message);
+    st = sqw_fit_m2(tu, Mu, 4, &fo, &fr, &err);
+    CHECK(st == SQW_OK && fabs(fr.K0 / 1e143 - 1) < 1e-6, "t 1e-150 apart: %d K0 %g %s", st,
+          fr.K0, err.message);
+  }
 }
