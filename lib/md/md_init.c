@@ -66,6 +66,8 @@ static int md_scales_check(const sqw_md_params *p, double T0, int resolved,
                   top / (3 * n), n);
 }
 
+static int resolve_T0(const sqw_md_params *p, double *T0, sqw_error *err);
+
 SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
   int st;
   if ((st = sqwi_check_ptr(err, "params", p)) ||
@@ -135,7 +137,11 @@ SQW_API int sqw_md_params_check(const sqw_md_params *p, sqw_error *err) {
                     "cells = %d: the box (L = %.6g) is narrower than 4 cells of "
                     "width %.6g (cell_width x interaction range); use more cells "
                     "or a smaller phi", p->cells, L, range * p->cell_width);
-  return SQW_OK;
+  /* and the default T0, which sqw_md_new would refuse (e = 1, or a
+   * Bagnold T past what the scales take): a check that passes is a
+   * simulation that can be made */
+  double T0;
+  return resolve_T0(p, &T0, err);
 }
 
 /* T0 default: the Bagnold temperature of the shear rate (the paper). */

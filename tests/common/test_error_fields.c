@@ -62,6 +62,23 @@ void suite_error_fields(void) {
   sqw_md_params_default(&q);
   q.e = -1;
   expect(&err, sqw_md_params_check(&q, &err), "md e", "e", -1, -1, 0, 1);
+  /* what sqw_md_new refuses, sqw_md_params_check refuses too (it passed
+   * e = 1 with the default T0, and a phi whose Bagnold T0 is past 1e12) */
+  {
+    sqw_md_params_default(&q);
+    q.cells = 3, q.e = 1;
+    sqw_md *md0 = NULL;
+    int s1 = sqw_md_params_check(&q, &err);
+    CHECK(s1 == SQW_EINVAL && strcmp(err.param, "e") == 0, "md e = 1, default T0: %d '%s'", s1,
+          err.param);
+    CHECK(sqw_md_new(&q, &md0, NULL) == SQW_EINVAL && md0 == NULL, "md_new agrees");
+    sqw_md_params_default(&q);
+    q.phi = 1e-12;
+    s1 = sqw_md_params_check(&q, &err);
+    CHECK(s1 == SQW_EINVAL && strstr(err.message, "1e+12"), "md phi 1e-12, default T0: %d %s", s1,
+          err.message);
+    CHECK(sqw_md_new(&q, &md0, NULL) == SQW_EINVAL && md0 == NULL, "md_new agrees at phi 1e-12");
+  }
 
   /* a failure without a parameter clears the fields of the one before */
   sqw_params_default(&p);
