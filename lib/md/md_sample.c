@@ -378,6 +378,14 @@ static int resume_check(const sqw_md *md, const sqw_md_params *p, const sqw_md_r
                           "time = %.17g is before the checkpoint's clock t = %.17g", o->time,
                           f.t);
   double want = ns == 0 ? 0 : ns < n ? (double)ns * o->sample : o->time;
+  /* the clock past the run it carries: advanced since the checkpoint (a
+   * continued run is not recorded back into it), not a grid mismatch */
+  if (ns > 0 && ns <= n && cs[ns - 1].t != f.t && f.t > cs[ns - 1].t)
+    return sqwi_fail_param(err, SQW_EINVAL, "md", -1, NAN,
+                          "the simulation advanced since its checkpoint (clock t = %.17g; the "
+                          "run it carries has %zu samples, to t = %.17g): a checkpoint's run "
+                          "is continued once; read the checkpoint again, or write one of this "
+                          "state with its run", f.t, ns, cs[ns - 1].t);
   if (ns > n || f.t != want || (ns > 0 && cs[ns - 1].t != f.t))
     return sqwi_fail_param(err, SQW_EINVAL, "time", -1, o->time,
                           "time = %.17g: the checkpoint's clock t = %.17g after %zu samples is "

@@ -236,6 +236,14 @@ static void sampled(void) {
   CHECK(memcmp(&rr.summary, &rf.summary, sizeof rr.summary) == 0,
         "the restarted summary differs from the uninterrupted run's");
   CHECK(memcmp(&rr.info, &rf.info, sizeof rr.info) == 0, "the final info differs");
+  /* continued once, its clock is past the run it carries: a second
+   * continuation says so (it said "not on this run's sample grid" of a
+   * time on the grid, with the stale count of samples) */
+  st = sqw_md_run_from(md, &p, &o, NULL, 0, NULL, NULL, &rr, &err);
+  CHECK(st == SQW_EINVAL && strcmp(err.param, "md") == 0 &&
+            strstr(err.message, "advanced since its checkpoint (clock t = 40; the run it "
+                                "carries has 20 samples, to t = 20)"),
+        "a second continuation: %d %s", st, err.message);
   sqw_md_free(md);
   /* a simulation that carries no run cannot continue one */
   sqw_md *fresh = NULL;
