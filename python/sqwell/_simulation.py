@@ -108,6 +108,10 @@ class Simulation(CHandle):
     TypeError: the engine has no copy of its state.
     """
     _what = "simulation"
+    # a half-made object (Simulation.__new__ alone) has no lock of its own
+    # and nothing to guard: its calls go on to _use(), which says it is
+    # closed (an AttributeError '_lock' escaped before)
+    _lock = contextlib.nullcontext()
 
     def __init__(self, e=None, lambda_=None, phi=None, gammadot=None, cells=None,
                  boundary=None, T0=None, seed=None, eps=None, wall=None,

@@ -492,3 +492,18 @@ def test_second_init_during_a_run_leaves_the_lock_and_hook_alone():
     assert done["t"] == 20 and done["u"] == 21  # one after the other
     ref.run(21)
     assert np.array_equal(s.positions, ref.positions)
+
+
+def test_half_made_objects_are_closed():
+    # Cls.__new__ without __init__: every call says the object is closed
+    # (Simulation.run gave AttributeError '_lock')
+    sim = sqwell.Simulation.__new__(sqwell.Simulation)
+    calls = [lambda: sim.run(1), lambda: sim.run_until(1), lambda: sim.advance_events(10),
+             lambda: sim.info, lambda: sim.sample(1), lambda: sim.series(2, 1)]
+    model = sqwell.Model.__new__(sqwell.Model)
+    calls += [lambda: model.critical_point(), lambda: model.flow_curve([1.0])]
+    for call in calls:
+        with pytest.raises(sqwell.InvalidArgument, match="is closed"):
+            call()
+    sim.close()
+    model.close()
