@@ -419,6 +419,7 @@ static int cmd_clusters(cli_ctx *cx, doc *d) {
   shift = fmod(shift, s.L[0]);
   if (shift < 0) shift += s.L[0];
   if (!(shift < s.L[0])) shift = 0; /* -tiny + Lx rounded to Lx */
+  shift += 0.0;                     /* -0 (fmod keeps the sign) is 0 */
   sqw_cluster_box box;
   sqw_error berr = {0};
   if (sqw_md_boundary_box(b, s.L, shift, &box, &berr)) {

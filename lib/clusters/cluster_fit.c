@@ -185,7 +185,7 @@ SQW_API int sqw_fit_powerlaw(const double *counts, size_t len, size_t kmin,
   if (st) return sqwi_fail(err, st, "counts: the fit is degenerate");
   const double v[] = {-L.b, sqrt(L.cbb), L.a, sqrt(L.caa), -L.cab, L.chi2 / (double)(m - 2)};
   if ((st = outputs_finite(err, "sqw_fit_powerlaw", powerlaw_names, v, 6))) return st;
-  out->beta = v[0];
+  out->beta = v[0] + 0.0; /* a flat law is beta = 0, not -0 */
   out->beta_err = v[1];
   out->ln_amp = v[2];
   out->ln_amp_err = v[3];
@@ -296,7 +296,7 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
   double res[6] = {beta, sqrt(1 / nv), ln_amp, sqrt((m.var + m.m1 * m.m1) / nv), m.m1 / nv,
                    dev / (double)(bins - 2)};
   if ((st = outputs_finite(err, "sqw_fit_powerlaw_ml", powerlaw_names, res, 6))) return st;
-  out->beta = res[0];
+  out->beta = res[0] + 0.0;
   out->beta_err = res[1];
   out->ln_amp = res[2];
   out->ln_amp_err = res[3];

@@ -102,7 +102,8 @@ SQW_API int sqw_evolve_opts_check(const sqw_evolve_opts *o, sqw_error *err) {
     return st;
   double pxx = o->T0 + 2 * o->dP0 / 3, pyy = o->T0 - o->dP0 / 3;
   double pxy_max = sqrt(fmax(pxx * pyy, 0)); /* Pxy^2 <= Pxx Pyy */
-  if ((st = sqwi_check_range(err, "Pxy0", o->Pxy0, -pxy_max, SQWI_CLOSED, pxy_max, SQWI_CLOSED)) ||
+  /* 0 - pxy_max, not -pxy_max: at pxy_max = 0 the range read "-0 <= Pxy0" */
+  if ((st = sqwi_check_range(err, "Pxy0", o->Pxy0, 0 - pxy_max, SQWI_CLOSED, pxy_max, SQWI_CLOSED)) ||
       (st = sqwi_check_range(err, "tmax", o->tmax, 0, SQWI_OPEN, SQW_TMAX_MAX, SQWI_CLOSED)) ||
       (st = sqwi_check_range(err, "steady_tol", o->steady_tol, 0, SQWI_CLOSED, 1, SQWI_OPEN)) ||
       (st = sqwi_check_reserved(err, "opts", o->reserved)))

@@ -27,6 +27,10 @@ want='{"n": 5, "Lx": 20, "Ly": 20, "Lz": 20, "boundary": "lees-edwards", "shift"
 [ "$(json --snapshot "$f")" = "$want" ] && ok || bad "LE snapshot JSON: $(json --snapshot "$f")"
 json --snapshot "$f" --boundary periodic | grep -q '"boundary": "periodic", "shift": 0, .*"n_clusters": 4, "largest": 2, "M2": 1.399999' && ok || bad "periodic: B apart from A"
 json --snapshot "$f" --shift 0 | grep -q '"shift": 0, .*"n_clusters": 4,' && ok || bad "--shift overrides shift="
+# a shift of -0 (fmod keeps the sign) is printed 0, in [0, Lx) as promised
+json --snapshot "$f" --shift -0 | grep -q '"shift": 0, ' && ok || bad "--shift -0 printed as -0"
+sed 's/shift=7/shift=-0/' "$f" >"$tmp/m0.xyz"
+json --snapshot "$tmp/m0.xyz" | grep -q '"shift": 0, ' && ok || bad "shift=-0 printed as -0"
 # the shift as used, reduced into [0, Lx): 27, -13 and 20 k + 7 are the
 # file's 7 (it was printed as given, 1e+300 for a shift the images read mod Lx)
 for sh in 27 -13 2000000000000007; do

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "harness.h"
+#include "sqwell.h"
 #include "sqwell_cluster.h"
 #include "sqwell_md.h"
 
@@ -165,6 +166,18 @@ void suite_error_fields(void) {
     fo.t_lo = 0, fo.t_hi = 1;
     st = sqw_fit_m2(tt, M2, 4, &fo, &fr, &err);
     CHECK(st == SQW_ERANGE, "t 1e-300 apart: %d %s", st, err.message);
+    /* no -0 in what is printed: a range "need -0 <= Pxy0 <= 0", a flat
+     * power law's beta */
+    sqw_evolve_opts eo = {0};
+    eo.gammadot = 0.1, eo.T0 = 1, eo.dP0 = 3, eo.Pxy0 = NAN, eo.tmax = 1;
+    st = sqw_evolve_opts_check(&eo, &err);
+    CHECK(st == SQW_EINVAL && err.lo == 0 && !signbit(err.lo) &&
+              strstr(err.message, "need 0 <= Pxy0 <= 0"),
+          "Pxy0's range at Pyy = 0: %s", err.message);
+    double flat[8] = {0, 3, 3, 3, 0, 0, 0, 0};
+    CHECK(sqw_fit_powerlaw(flat, 8, 1, 3, &pr, NULL) == SQW_OK && pr.beta == 0 &&
+              !signbit(pr.beta),
+          "a flat law's beta %g", pr.beta);
     st = sqw_fit_m2(tu, Mu, 4, &fo, &fr, &err);
     CHECK(st == SQW_OK && fabs(fr.K0 / 1e143 - 1) < 1e-6, "t 1e-150 apart: %d K0 %g %s", st,
           fr.K0, err.message);
