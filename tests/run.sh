@@ -79,6 +79,7 @@ fi
 # (not under SQW_RUNNER: a reference outside the library, 6 s of CPU that
 # valgrind makes 4 minutes; the ASan build checks its memory)
 block "DSMC oracle tests" "$(dirname "$testbin")/oracle/dsmc_usf" check
+block "DSMC oracle refusals" sh tests/oracle/cli_dsmc.sh "$(dirname "$testbin")/oracle/dsmc_usf"
 
 # the modules of lib/ form a ladder (no dependency cycle)
 block "layering tests" python3 scripts/layers.py lib

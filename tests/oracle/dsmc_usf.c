@@ -347,7 +347,7 @@ int main(int argc, char **argv) {
   }
   cfg_t c = {0};
   c.e = 0.9, c.phi = 0.01, c.a = 0, c.enskog = 1, c.N = 4000, c.dt_mft = 0.05, c.T0 = 0;
-  c.warm = 50, c.run = 500, c.seed = 1;
+  c.warm = NAN, c.run = NAN, c.seed = 1; /* defaults below: the atlas's protocol */
   double R = 10, N = c.N, seed = 1;
   int header = 0;
   for (int i = 2; i < argc; i++) {
@@ -377,7 +377,8 @@ int main(int argc, char **argv) {
     if (parse_double(o, argv[++i], dst)) return 2;
   }
   if (!(N >= 2 && N <= 1e7 && N == floor(N))) { fprintf(stderr, "dsmc_usf: --N: %g: give 2 .. 1e7\n", N); return 2; }
-  if (!(R >= 1 && R <= 1000 && R == floor(R))) { fprintf(stderr, "dsmc_usf: --replicas: %g: give 1 .. 1000\n", R); return 2; }
+  /* the error is the replicas' scatter: one replica has none (it printed nan) */
+  if (!(R >= 2 && R <= 1000 && R == floor(R))) { fprintf(stderr, "dsmc_usf: --replicas: %g: give 2 .. 1000 (the error is their scatter)\n", R); return 2; }
   if (!(seed >= 0 && seed < 1e15 && seed == floor(seed))) { fprintf(stderr, "dsmc_usf: --seed: %g: give an integer 0 .. 1e15\n", seed); return 2; }
   if (!(c.e > 0 && c.e <= 1)) { fprintf(stderr, "dsmc_usf: --e: %g: give 0 < e <= 1\n", c.e); return 2; }
   if (!(c.phi > 0 && c.phi < 0.5)) { fprintf(stderr, "dsmc_usf: --phi: %g: give 0 < phi < 0.5\n", c.phi); return 2; }
@@ -391,6 +392,31 @@ int main(int argc, char **argv) {
     else { fprintf(stderr, "dsmc_usf: --T0: give it (no steady state to start near at e = 1 or gammadot = 0)\n"); return 2; }
   }
   if (!(c.T0 > 0 && isfinite(c.T0))) { fprintf(stderr, "dsmc_usf: --T0: %g: give T0 > 0\n", c.T0); return 2; }
+  /* a start far from the steady state took the warm-up with it (T0 1e10:
+   * still cooling, eta < 0), and its steps shrank without end (1e-300):
+   * within a factor 100 of Bagnold's T, whose state is within 30 % */
+  if (!hcs && c.e < 1 && c.a > 0) {
+    double TB = T_bagnold(c.e, c.phi, c.a);
+    if (!(c.T0 >= 1e-2 * TB && c.T0 <= 1e2 * TB)) {
+      fprintf(stderr, "dsmc_usf: --T0: %g: give 1e-2 T_B <= T0 <= 1e2 T_B (T_B = %.6g, Bagnold's "
+                      "at this gammadot)\n", c.T0, TB);
+      return 2;
+    }
+  }
+  /* the atlas's protocol (docs/atlas.md): 8 and 40 cooling times, at least 60 and 600
+   * collisions per particle */
+  double ct = c.e < 1 ? 1 / (1 - c.e * c.e) : 0;
+  if (isnan(c.warm)) c.warm = fmax(60, 8 * ct);
+  if (isnan(c.run)) c.run = fmax(600, 40 * ct);
+  if (!(c.dt_mft >= 1e-3 && c.dt_mft <= 1)) { fprintf(stderr, "dsmc_usf: --dt: %g: give 1e-3 .. 1 (mean free times)\n", c.dt_mft); return 2; }
+  /* the work in all: every replica's collisions, and steps (each one a pass
+   * of candidate pairs) */
+  if (R * N * (c.warm + c.run) > 2e11 || (c.warm + c.run) / c.dt_mft > 1e9) {
+    fprintf(stderr, "dsmc_usf: --replicas %g x --N %g x (--warm + --run) %g = %g collisions, %g steps: "
+                    "over the bounds 2e11 and 1e9 (about a day of CPU)\n", R, N, c.warm + c.run,
+            R * N * (c.warm + c.run), (c.warm + c.run) / c.dt_mft);
+    return 2;
+  }
   if (c.e == 1 && c.a > 0 && !c.thermostat) { fprintf(stderr, "dsmc_usf: --e 1 with --gammadot > 0 heats without end: add --thermostat\n"); return 2; }
   c.N = (int)N, c.seed = (uint64_t)seed;
   double mean[Q_N], err[Q_N];
@@ -398,6 +424,20 @@ int main(int argc, char **argv) {
   if (replicas(&c, (int)R, mean, err, msg, sizeof msg)) {
     fprintf(stderr, "dsmc_usf: %s\n", msg);
     return 1;
+  }
+  /* success comes with finite numbers, and a steady state: heating equals
+   * the loss (balance 1) within its error or 2 % */
+  for (int i = 0; i < Q_N; i++)
+    if (!isfinite(mean[i]) || !isfinite(err[i])) {
+      fprintf(stderr, "dsmc_usf: %s = %g +- %g is not finite (a state out of a double's reach)\n",
+              QNAME[i], mean[i], err[i]);
+      return 3;
+    }
+  if (!hcs && c.a > 0 && !c.thermostat && !(fabs(mean[Q_BAL] - 1) <= fmax(4 * err[Q_BAL], 0.02))) {
+    fprintf(stderr, "dsmc_usf: not steady: heating / loss = %.4g +- %.2g over the run (1 when "
+                    "steady): give a longer --warm or a T0 nearer the steady state\n",
+            mean[Q_BAL], err[Q_BAL]);
+    return 3;
   }
   if (header) {
     printf("e,phi,gammadot,model,N,dt,warm,run,replicas");
