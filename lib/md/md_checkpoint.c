@@ -337,6 +337,15 @@ static int ck_open_tmp(const char *path, const char *shown, char **tmp_out, char
    * pile them up); one writer per checkpoint at a time.  Short whatever
    * the target's name: PATH.tmp would not exist for a name near NAME_MAX */
   const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+  /* a name its folder cannot take fails only at the rename, after the
+   * whole write (reported as an I/O failure): refused here */
+  long name_max = pathconf(dir, _PC_NAME_MAX);
+  if (name_max > 0 && strlen(base) > (size_t)name_max) {
+    free(tmp), free(dir);
+    return sqwi_fail_param(err, SQW_EINVAL, "path", -1, NAN,
+                           "checkpoint '%s': a name of %zu bytes, more than its folder takes "
+                           "(%ld)", shown, strlen(base), name_max);
+  }
   uint64_t hb = FNV_OFFSET;
   for (const unsigned char *c = (const unsigned char *)base; *c; c++) hb = (hb ^ *c) * FNV_PRIME;
   size_t dn = (size_t)(base - path);

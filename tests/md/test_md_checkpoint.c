@@ -731,6 +731,20 @@ static void path_first(void) {
           "checkpoint '%s': status %d after %d samples: %s", bad[i], st, calls, err.message);
   }
   unlink(afile);
+  /* a name longer than its folder takes: refused before the run (it was
+   * an I/O failure at the rename, after the run and the whole write) */
+  {
+    char name[301], longp[600];
+    memset(name, 'z', 300), name[300] = 0;
+    path_in(longp, sizeof longp, name);
+    int calls = 0;
+    sqw_md_result r;
+    sqw_error err = {0};
+    int st = sqw_md_run_from(NULL, &p, &o, longp, 0, count_samples, &calls, &r, &err);
+    CHECK(st == SQW_EINVAL && calls == 0 && strcmp(err.param, "path") == 0 &&
+              strstr(err.message, "a name of 300 bytes, more than its folder takes"),
+          "a 300-byte name: status %d after %d samples: %s", st, calls, err.message);
+  }
   /* a good path: the run starts; stopped at its second sample, before the
    * checkpoint at the end, it leaves neither the file nor the probe's
    * temporary one */
