@@ -401,7 +401,10 @@ typedef struct sqw_enskog {
 
 /* The state at T.  SQW_ENOSOL where none exists: nu <= 0 or zeta <= 0
  * (e = 1), a dilute model at nu <= zeta, or a density and e at which the
- * kinetic shear stress changes sign (1 - c_a <= 0, section 12).  No
+ * kinetic shear stress changes sign (1 - c_a <= 0, section 12).
+ * SQW_ERANGE below T = eps/709.78 for an Enskog model: the well's pair
+ * weight exp(eps/T) is past a double there (no state is computed; 1 - c_a
+ * is then far below 0 already at the weights a double holds).  No
  * landscape is built: one evaluation of the rates. */
 SQW_API int sqw_enskog_eval(const sqw_model *m, double T, sqw_enskog *out,
                             sqw_error *err);
@@ -410,7 +413,10 @@ SQW_API int sqw_enskog_eval(const sqw_model *m, double T, sqw_enskog *out,
  * largest T in [SQW_T_MIN, SQW_T_MAX] where gammadot(T) crosses it, found
  * by a scan down from SQW_T_MAX in factors of 2 and Brent's method (T to
  * 1e-15 relative).  SQW_ENOSOL if there is none; SQW_EINVAL if it would
- * lie above SQW_T_MAX.  Other states (colder pieces) are not searched. */
+ * lie above SQW_T_MAX, and, before any search, for a gammadot whose
+ * Bagnold temperature is above SQW_T_MAX (the rule for every shear rate,
+ * above), even where this model's colder state would lie below it.
+ * Other states (colder pieces) are not searched. */
 SQW_API int sqw_enskog_find(const sqw_model *m, double gammadot,
                              sqw_enskog *out, sqw_error *err);
 
@@ -594,7 +600,7 @@ SQW_API int sqw_evolve_run(const sqw_model *m, const sqw_evolve_opts *opts,
  * to var(mean); n_eff_model = var(x) / var(mean) of that fit; err_estimate
  * is the 68.27 % half-width of Student's t with n_eff_model - 1 dof (at
  * least 0.5).  Tested on AR(1) series from 5 to 100 tau long (coverage
- * 62-72 %, docs/statistics.md).  It assumes one slow time: a slow mode
+ * 63-76 %, docs/statistics.md).  It assumes one slow time: a slow mode
  * of small amplitude that the window does not resolve is not in it.  A constant series: err = 0, tau = 1/2, n_eff = n,
  * converged = 1. */
 typedef struct sqw_series_stats {

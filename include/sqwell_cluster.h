@@ -113,8 +113,10 @@ SQW_API int sqw_smol_product_ck(double K0, double t, size_t kmax, double *ck,
 /* M2(t) = M2_0 / (1 - K0 M2_0 t) of the printed equation from any start
  * with M1 = 1 and M2(0) = M2_0 >= 1 (the monodisperse start: M2_0 = 1).
  * Needs K0 > 0, t >= 0 finite; at or past the gel time t_g = 1/(K0 M2_0)
- * M2 is infinite: SQW_ERANGE, and so when t_g itself is not a finite
- * number (K0 M2_0 below DBL_MIN).  *t_gel (may be NULL) receives t_g. */
+ * M2 is infinite: SQW_ERANGE, and so before it where M2 is past the
+ * largest double, and when t_g itself is not a positive finite number
+ * (K0 M2_0 below DBL_MIN or above DBL_MAX).  *t_gel (may be NULL)
+ * receives t_g. */
 SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
                                 double *t_gel, sqw_error *err);
 

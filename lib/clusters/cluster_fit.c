@@ -264,10 +264,14 @@ SQW_API int sqw_fit_powerlaw_ml(const double *counts, size_t len, size_t kmin,
                       counts[k]);
     if (counts[k] > 0) nonempty++, N += counts[k], sum_nl += counts[k] * log((double)k);
   }
-  if (nonempty < 2 || !isfinite(N))
+  if (nonempty < 2)
     return sqwi_fail_param(err, SQW_EINVAL, "counts", -1, (double)nonempty,
-                    "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 2 "
-                    "(and a finite total)", nonempty, kmin, kmax);
+                    "counts: %zu non-empty bins in [kmin, kmax] = [%zu, %zu], need at least 2",
+                    nonempty, kmin, kmax);
+  if (!isfinite(N)) /* each count is finite, their sum is not */
+    return sqwi_fail_param(err, SQW_EINVAL, "counts", -1, N,
+                    "counts: their total over [kmin, kmax] = [%zu, %zu] is past the largest "
+                    "double: scale the counts down", kmin, kmax);
   double beta;
   if (ml_beta(sum_nl / N, kmin, kmax, &beta))
     return sqwi_fail(err, SQW_ENOCONV,

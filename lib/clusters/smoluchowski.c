@@ -45,14 +45,19 @@ SQW_API int sqw_smol_product_M2(double K0, double M2_0, double t, double *M2,
       (st = sqwi_check_range(err, "t", t, 0, SQWI_CLOSED, INFINITY, SQWI_OPEN)))
     return st;
   double tg = 1 / (K0 * M2_0), d = 1 - K0 * M2_0 * t;
-  if (!isfinite(tg) || K0 * M2_0 < DBL_MIN)
+  /* (K0 M2_0 past DBL_MAX gives tg = 0: as unrepresentable as below DBL_MIN) */
+  if (!isfinite(tg) || !(tg > 0) || K0 * M2_0 < DBL_MIN)
     return sqwi_fail_param(err, SQW_ERANGE, "K0", -1, (double)(K0),
                     "K0 = %g, M2_0 = %g: the gel time 1/(K0 M2_0) is not representable", K0,
                     M2_0);
-  if (!(d > 0) || !isfinite(M2_0 / d))
+  if (!(d > 0))
     return sqwi_fail_param(err, SQW_ERANGE, "t", -1, (double)(t),
                     "t = %.17g is at or past the gel time t_g = 1/(K0 M2_0) = "
                     "%.17g: M2 is infinite there", t, tg);
+  if (!isfinite(M2_0 / d)) /* before the gel time, but past a double */
+    return sqwi_fail_param(err, SQW_ERANGE, "t", -1, (double)(t),
+                    "t = %.17g, before the gel time t_g = %.17g: M2 = M2_0 / (1 - t/t_g) = "
+                    "%g / %g is past the largest double", t, tg, M2_0, d);
   *M2 = M2_0 / d;
   if (t_gel) *t_gel = tg;
   return SQW_OK;

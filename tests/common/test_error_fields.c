@@ -178,6 +178,21 @@ void suite_error_fields(void) {
     CHECK(sqw_fit_powerlaw(flat, 8, 1, 3, &pr, NULL) == SQW_OK && pr.beta == 0 &&
               !signbit(pr.beta),
           "a flat law's beta %g", pr.beta);
+    /* the reasons said are the real ones (red team 7): an M2 past a double
+     * before the gel time is not "at or past the gel time"; K0 M2_0 past
+     * DBL_MAX has no gel time; counts each finite whose total is not */
+    double M2v, tg;
+    st = sqw_smol_product_M2(1e-308, 1e308, 0.99999, &M2v, &tg, &err);
+    CHECK(st == SQW_ERANGE && strstr(err.message, "before the gel time"), "M2 past a double: %s",
+          err.message);
+    st = sqw_smol_product_M2(1.7e308, 1.7e308, 0, &M2v, &tg, &err);
+    CHECK(st == SQW_ERANGE && strstr(err.message, "not representable"), "no gel time: %s",
+          err.message);
+    double huge[6] = {0, 1e308, 1e308, 1e308, 1e308, 1e308};
+    st = sqw_fit_powerlaw_ml(huge, 6, 1, 5, &pr, &err);
+    CHECK(st == SQW_EINVAL && strcmp(err.param, "counts") == 0 &&
+              strstr(err.message, "total over [kmin, kmax] = [1, 5] is past the largest double"),
+          "counts whose total overflows: %s", err.message);
     st = sqw_fit_m2(tu, Mu, 4, &fo, &fr, &err);
     CHECK(st == SQW_OK && fabs(fr.K0 / 1e143 - 1) < 1e-6, "t 1e-150 apart: %d K0 %g %s", st,
           fr.K0, err.message);
