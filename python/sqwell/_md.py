@@ -84,6 +84,15 @@ def _stats_rows(cstats, shape):
     return out
 
 
+def _field_index(fields, name):
+    """The index of field `name`; KeyError naming the fields otherwise (the
+    tuple's ValueError "tuple.index(x): x not in tuple" said nothing)."""
+    try:
+        return fields.index(name)
+    except ValueError:
+        raise KeyError("no field %r: the fields are %s" % (name, ", ".join(fields))) from None
+
+
 @dataclasses.dataclass(frozen=True, eq=False)
 class MdRun:
     """The result of sqwell.md_run: `samples`, a structured array of every
@@ -102,8 +111,9 @@ class MdRun:
     info: object
 
     def __getitem__(self, name):
-        """The SeriesStats of one field: run["T"].mean."""
-        k = self.fields.index(name)
+        """The SeriesStats of one field: run["T"].mean (KeyError naming
+        the fields for a name that is none of them)."""
+        k = _field_index(self.fields, name)
         row = self.stats[k]
         return a.types.classes["sqw_series_stats"](**{f: row[f].item() for f in row.dtype.names})
 
@@ -278,8 +288,9 @@ class Ensemble:
     runs: tuple
 
     def __getitem__(self, name):
-        """(mean, err, chi2_dof) of one field: ens["T"]."""
-        k = self.fields.index(name)
+        """(mean, err, chi2_dof) of one field: ens["T"] (KeyError naming
+        the fields for a name that is none of them)."""
+        k = _field_index(self.fields, name)
         return float(self.mean[k]), float(self.err[k]), float(self.chi2_dof[k])
 
 

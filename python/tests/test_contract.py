@@ -507,3 +507,12 @@ def test_half_made_objects_are_closed():
             call()
     sim.close()
     model.close()
+
+
+def test_result_fields_by_name():
+    # a name that is no field is a KeyError naming the fields (it was the
+    # tuple's "ValueError: tuple.index(x): x not in tuple")
+    r = sqwell.md_run(time=20, cells=2, phi=0.001)
+    assert r["T"].mean > 0
+    with pytest.raises(KeyError, match="no field 'nope': the fields are T, eta"):
+        r["nope"]
