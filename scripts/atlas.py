@@ -24,6 +24,8 @@ full is the issue's whole grid (e 0.99, 0.9, 0.7; phi 0.01, 0.05; eps 0, 1; gamm
 from 1.2 to 50 gammadot_c), far more CPU.  --scale multiplies every run's length.
 """
 import argparse
+import csv
+import io
 import json
 import math
 import os
@@ -229,10 +231,12 @@ def read_csv(path):
             except ValueError:
                 pass
         return x
-    with open(path) as f:
-        lines = f.read().splitlines()
-    keys = lines[0].split(",")
-    return [dict(zip(keys, map(val, ln.split(",")))) for ln in lines[1:] if ln]
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if len(rows) < 2 or any(len(r) != len(rows[0]) for r in rows[1:]):
+        sys.exit("atlas: --md-from %s: need a header and rows of as many columns (an atlas CSV)"
+                 % path)
+    return [dict(zip(rows[0], map(val, r))) for r in rows[1:]]
 
 
 def write(path, text):
@@ -278,10 +282,14 @@ def main():
     keys = list(rows[0].keys())
     for r in rows:
         keys += [k for k in r if k not in keys]
-    csv = [",".join(keys)] + [",".join("" if r.get(k) is None else
-                                       (repr(r[k]) if isinstance(r[k], float) else str(r[k]))
-                                       for k in keys) for r in rows]
-    write(os.path.join(a.out, "atlas.csv"), "\n".join(csv) + "\n")
+    # csv quotes a field with a comma (an md_status message), so it reads back
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(keys)
+    for r in rows:
+        w.writerow(["" if r.get(k) is None else repr(r[k]) if isinstance(r[k], float) else str(r[k])
+                    for k in keys])
+    write(os.path.join(a.out, "atlas.csv"), buf.getvalue())
     tab = table(rows)
     write(os.path.join(a.out, "table.md"), tab)
     svg(rows, "T", os.path.join(a.out, "atlas_T.svg"))
