@@ -402,10 +402,12 @@ typedef struct sqw_enskog {
 /* The state at T.  SQW_ENOSOL where none exists: nu <= 0 or zeta <= 0
  * (e = 1), a dilute model at nu <= zeta, or a density and e at which the
  * kinetic shear stress changes sign (1 - c_a <= 0, section 12).
- * SQW_ERANGE below T = eps/709.78 for an Enskog model: the well's pair
- * weight exp(eps/T) is past a double there (no state is computed; 1 - c_a
- * is then far below 0 already at the weights a double holds).  No
- * landscape is built: one evaluation of the rates. */
+ * SQW_ERANGE below about T = eps/709 for an Enskog model: the well's pair
+ * weight exp(eps/T) and its edge terms are past a double there (no state
+ * is computed; 1 - c_a is far below 0 already at the weights a double
+ * holds).  For an Enskog model no landscape is built (one evaluation of
+ * the rates); a dilute model's state is sqw_steady_eval's, its gap nu -
+ * zeta integrated from T_lb within 1 % of it (the landscape built once). */
 SQW_API int sqw_enskog_eval(const sqw_model *m, double T, sqw_enskog *out,
                             sqw_error *err);
 

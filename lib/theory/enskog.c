@@ -46,7 +46,7 @@ static int transfer_of(const sqw_model *m, double beta, transfer *out) {
 }
 
 /* The state at T from the rates there; SQW_ENOSOL where none exists. */
-static int state_at(const sqw_model *m, double T, double beta, const sqw_rates *r,
+static int state_at(const sqw_model *m, double T, double beta, const sqw_rates *r, double gap,
                     sqw_enskog *s) {
   transfer t;
   int st = transfer_of(m, beta, &t);
@@ -58,7 +58,7 @@ static int state_at(const sqw_model *m, double T, double beta, const sqw_rates *
    * keeps the dilute gap nu - zeta whole: A - (2/3) C = T (nu - zeta)
    * + T nu ((1 + k1)(1 - ca) - 1) */
   double B = t.kc * sqrt(T), C = 1.5 * zeta * T;
-  double a1 = T * (nu - zeta) + T * nu * (t.k1 - t.ca - t.k1 * t.ca) + B * nu * nu;
+  double a1 = T * gap + T * nu * (t.k1 - t.ca - t.k1 * t.ca) + B * nu * nu;
   double a2 = 2.0 / 3.0 * B, c0 = C * nu * nu, x;
   if (a1 > 0) x = 2 * c0 / (a1 + sqrt(a1 * a1 + 4 * a2 * c0));
   else if (a2 > 0) x = (-a1 + sqrt(a1 * a1 + 4 * a2 * c0)) / (2 * a2);
@@ -88,7 +88,18 @@ static int state_at(const sqw_model *m, double T, double beta, const sqw_rates *
 int sqwi_enskog_state(const sqw_model *m, double T, double beta, sqw_enskog *s) {
   sqw_rates r;
   int st = sqwi_rates_n(m, T, 0, &r, NULL);
-  return st ? st : state_at(m, T, beta, &r, s);
+  if (st) return st;
+  double gap = r.nu.value - r.zeta.value;
+  if (m->p.density == SQW_DENSITY_DILUTE) {
+    /* the dilute state is sqw_steady_eval's: its gap nu - zeta integrated
+     * from T_lb within 1 % of it (subtracted, it lost every digit there:
+     * eta 53 % off at T_lb (1 + 1e-15)) */
+    const sqwi_landscape *L;
+    if ((st = sqwi_landscape_get(m, &L, NULL))) return st;
+    if (isfinite(L->T_lb) && !(T > L->T_lb)) return SQW_ENOSOL;
+    if ((st = sqwi_gap_at(m, L, T, &r, &gap, NULL))) return st;
+  }
+  return state_at(m, T, beta, &r, gap, s);
 }
 
 /* The model's state at T: the well at beta = eps/T = 1/T (reduced). */
@@ -176,6 +187,9 @@ SQW_API int sqw_enskog_find(const sqw_model *m, double gammadot, sqw_enskog *out
   for (double u = hi - SCAN_FACTOR;; u -= SCAN_FACTOR) {
     if (u < lo_end) u = lo_end;
     double f = shear_residual(u, &c, &s);
+    /* a state past a double's reach (gammadot -> inf, eta -> 0 where the
+     * dilute states end at T_lb) is the end of the states, as no state is */
+    if (s == SQW_ERANGE) s = SQW_ENOSOL;
     if (s == SQW_ENOSOL || (s == SQW_OK && f < 0)) {
       double a = u, fa = f;
       if (s == SQW_ENOSOL) { /* the states end inside (u, hi]: find the end */
@@ -184,6 +198,7 @@ SQW_API int sqw_enskog_find(const sqw_model *m, double gammadot, sqw_enskog *out
           double mid = 0.5 * (a + b);
           s = SQW_OK;
           double fm = shear_residual(mid, &c, &s);
+          if (s == SQW_ERANGE) s = SQW_ENOSOL;
           if (s == SQW_ENOSOL) a = mid;
           else if (s) return failure(err, s, m, exp(mid));
           else if (fm < 0) { a = mid; fa = fm; break; }

@@ -351,7 +351,42 @@ static void edge_quadrature(void) {
   gsl_set_error_handler(old);
 }
 
+/* A dilute model's Grad-Enskog state is sqw_steady_eval's, also within
+ * 1 % of T_lb, where the gap nu - zeta is integrated (subtracted, eta was
+ * 53 % off at T_lb (1 + 1e-15)); and below gammadot_c there is no state
+ * (SQW_ENOSOL; it was SQW_ERANGE from the unrepresentable states near
+ * T_lb). */
+static void dilute_near_lb(void) {
+  sqw_params p;
+  sqw_params_default(&p);
+  sqw_model *m = NULL;
+  if (sqw_model_new(&p, &m, NULL)) return;
+  sqw_critical c;
+  CHECK_OK(sqw_critical_find(m, &c, NULL));
+  for (int k = 2; k <= 15; k++) {
+    double T = c.T_lb * (1 + pow(10, -k));
+    sqw_steady st;
+    sqw_enskog en;
+    int a = sqw_steady_eval(m, T, &st, NULL), b = sqw_enskog_eval(m, T, &en, NULL);
+    if (a != SQW_OK) continue; /* past a double's reach: steady says so too */
+    CHECK(b == SQW_OK && fabs(en.gammadot / st.gammadot - 1) < 1e-12 &&
+              fabs(en.eta / st.eta - 1) < 1e-12 && fabs(en.Pxy / st.Pxy - 1) < 1e-12,
+          "T_lb (1 + 1e-%d): enskog gammadot %.17g eta %.17g, steady %.17g %.17g", k, en.gammadot,
+          en.eta, st.gammadot, st.eta);
+  }
+  sqw_model_free(m);
+  p.e = 0.5, p.phi = 0.3;
+  if (sqw_model_new(&p, &m, NULL)) return;
+  sqw_enskog en;
+  sqw_error err = {0};
+  int st = sqw_enskog_find(m, 1, &en, &err); /* gammadot_c = 7.69 */
+  CHECK(st == SQW_ENOSOL && strcmp(err.param, "gammadot") == 0, "below gammadot_c: %d %s", st,
+        err.message);
+  sqw_model_free(m);
+}
+
 void suite_enskog(void) {
+  dilute_near_lb();
   hard_spheres_published();
   elastic_limit();
   phi_to_zero();
