@@ -222,6 +222,9 @@ MD_KEYS = ("eps", "e", "phi", "gammadot", "gammadot_over_c", "seeds", "time", "N
 
 def read_csv(path):
     """The rows of an atlas CSV, each value as its type: int, float, str, or None if empty."""
+    if not os.path.isfile(path):
+        sys.exit("atlas: --md-from %s: no such file" % path)
+
     def val(x):
         if x == "":
             return None
@@ -236,7 +239,21 @@ def read_csv(path):
     if len(rows) < 2 or any(len(r) != len(rows[0]) for r in rows[1:]):
         sys.exit("atlas: --md-from %s: need a header and rows of as many columns (an atlas CSV)"
                  % path)
-    return [dict(zip(rows[0], map(val, r))) for r in rows[1:]]
+    out = [dict(zip(rows[0], map(val, r))) for r in rows[1:]]
+    # the state point and the MD means the theory is set beside: each in
+    # its range, or the rows are refused (a gammadot of -1 gave negative
+    # viscosities, 1e300 inf, md_T = 0 a traceback after the table)
+    def ok(v, lo, hi):
+        return isinstance(v, (int, float)) and math.isfinite(v) and lo < v <= hi
+    for i, r in enumerate(out, 2):
+        bad = [k for k, lo, hi in (("e", 0, 1), ("phi", 0, 0.5), ("gammadot", 0, 1e150))
+               if not ok(r.get(k), lo, hi)]
+        bad += [] if r.get("eps") in (0, 1) else ["eps"]
+        bad += [k for k in ("md_T", "md_eta") if r.get(k) is not None and not ok(r[k], 0, 1e300)]
+        if bad:
+            sys.exit("atlas: --md-from %s:%d: %s out of range (%s)"
+                     % (path, i, ", ".join(bad), ", ".join("%s = %r" % (k, r.get(k)) for k in bad)))
+    return out
 
 
 def write(path, text):
@@ -289,11 +306,12 @@ def main():
     for r in rows:
         w.writerow(["" if r.get(k) is None else repr(r[k]) if isinstance(r[k], float) else str(r[k])
                     for k in keys])
-    write(os.path.join(a.out, "atlas.csv"), buf.getvalue())
-    tab = table(rows)
-    write(os.path.join(a.out, "table.md"), tab)
+    # the figures first: a failure there leaves no table that looks complete
     svg(rows, "T", os.path.join(a.out, "atlas_T.svg"))
     svg(rows, "eta", os.path.join(a.out, "atlas_eta.svg"))
+    tab = table(rows)
+    write(os.path.join(a.out, "table.md"), tab)
+    write(os.path.join(a.out, "atlas.csv"), buf.getvalue())
     if a.table:
         text = open(a.table).read()
         b, e = "<!-- %s:begin -->\n" % a.marker, "<!-- %s:end -->" % a.marker
