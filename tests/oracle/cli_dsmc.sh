@@ -13,12 +13,16 @@ expect() { # CODE TEXT ARGS...: exit CODE, nothing on stdout, TEXT on stderr
   if [ "$rc" -eq "$code" ] && [ -z "$out" ] && grep -q -- "$text" "$errf"; then pass=$((pass + 1))
   else fail=$((fail + 1)); echo "FAIL: dsmc_usf $*: exit $rc, want $code with '$text': $(cat "$errf") $out"; fi
 }
-expect 2 "--replicas: 1: give 2 .. 1000" usf --gammadot 0.1 --N 100 --run 5 --warm 1 --replicas 1
-expect 2 "--T0: 1e+200: give 1e-2 T_B <= T0 <= 1e2 T_B" usf --gammadot 0.1 --N 100 --run 5 --replicas 2 --T0 1e200
-expect 2 "--T0: 1e-300" usf --gammadot 0.1 --N 100 --run 5 --replicas 2 --T0 1e-300
-expect 2 "--dt: 1e-300: give 1e-3 .. 1" usf --gammadot 0.1 --N 100 --run 5 --replicas 2 --dt 1e-300
+expect 2 "--replicas: 1: give 2 .. 1000" usf --gammadot 0.1 --N 100 --run 10 --warm 1 --replicas 1
+expect 2 "--T0: 1e+200: give 1e-2 T_B <= T0 <= 1e2 T_B" usf --gammadot 0.1 --N 100 --run 10 --replicas 2 --T0 1e200
+expect 2 "--T0: 1e-300" usf --gammadot 0.1 --N 100 --run 10 --replicas 2 --T0 1e-300
+expect 2 "--dt: 1e-300: give 1e-3 .. 1" usf --gammadot 0.1 --N 100 --run 10 --replicas 2 --dt 1e-300
 expect 2 "over the bounds 2e11 and 1e9" usf --gammadot 0.1 --N 1e7 --run 1e6 --replicas 1000
 # a start 9 times Bagnold's T with a warm-up of 1 collision: still cooling
-expect 3 "not steady: heating / loss = " usf --gammadot 0.1 --N 100 --run 5 --warm 1 --replicas 2 --T0 60
+expect 3 "not steady, or too short to tell: heating / loss = " usf --gammadot 0.1 --N 100 --run 10 --warm 1 --replicas 2 --T0 60
+# a run of about one step passed the steady check with a balance of 23.8 +- 24
+expect 2 "--run: 1e-300: give at least 10" usf --e 0.9 --gammadot 1 --N 100 --replicas 2 --warm 0 --run 1e-300
+# a default T0 out of reach is the --gammadot typed, not --T0
+expect 2 "--gammadot: 1e-300: its Bagnold temperature" usf --e 0.9 --gammadot 1e-300 --N 100 --replicas 2
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -71,9 +71,11 @@ typedef struct {
   int enskog;        /* 1: Enskog (chi, shifted partner); 0: Boltzmann */
   int N;             /* simulated particles */
   double dt_mft;     /* time step in mean free times 1/nu_c, nu_c = 4 n chi sqrt(pi T) */
-  double T0;         /* initial temperature; with thermostat, the fixed one */
+  double T0;         /* initial temperature; with thermostat, the one rescaled to */
   double warm, run;  /* collisions per particle: discarded, then averaged */
-  int thermostat;    /* 1: velocities rescaled to T0 after every step */
+  int thermostat;    /* 1: velocities rescaled to T0 at every pass (every 0.2 mean
+                        free times), T measured just before: under shear the
+                        mean T is above T0 by the heating of one pass */
   uint64_t seed;
 } cfg_t;
 
@@ -388,7 +390,14 @@ int main(int argc, char **argv) {
     c.thermostat = 1;
     if (c.T0 == 0) c.T0 = 1;
   } else if (c.T0 == 0) {
-    if (c.e < 1 && c.a > 0) c.T0 = T_bagnold(c.e, c.phi, c.a);
+    if (c.e < 1 && c.a > 0) {
+      c.T0 = T_bagnold(c.e, c.phi, c.a);
+      if (!(c.T0 > 0 && isfinite(c.T0))) { /* the default T0 from it: name what was typed */
+        fprintf(stderr, "dsmc_usf: --gammadot: %g: its Bagnold temperature %g is out of a double's "
+                        "reach\n", c.a, c.T0);
+        return 2;
+      }
+    }
     else { fprintf(stderr, "dsmc_usf: --T0: give it (no steady state to start near at e = 1 or gammadot = 0)\n"); return 2; }
   }
   if (!(c.T0 > 0 && isfinite(c.T0))) { fprintf(stderr, "dsmc_usf: --T0: %g: give T0 > 0\n", c.T0); return 2; }
@@ -408,6 +417,7 @@ int main(int argc, char **argv) {
   double ct = c.e < 1 ? 1 / (1 - c.e * c.e) : 0;
   if (isnan(c.warm)) c.warm = fmax(60, 8 * ct);
   if (isnan(c.run)) c.run = fmax(600, 40 * ct);
+  if (!(c.run >= 10)) { fprintf(stderr, "dsmc_usf: --run: %g: give at least 10 collisions per particle\n", c.run); return 2; }
   if (!(c.dt_mft >= 1e-3 && c.dt_mft <= 1)) { fprintf(stderr, "dsmc_usf: --dt: %g: give 1e-3 .. 1 (mean free times)\n", c.dt_mft); return 2; }
   /* the work in all: every replica's collisions, and steps (each one a pass
    * of candidate pairs) */
@@ -433,10 +443,13 @@ int main(int argc, char **argv) {
               QNAME[i], mean[i], err[i]);
       return 3;
     }
-  if (!hcs && c.a > 0 && !c.thermostat && !(fabs(mean[Q_BAL] - 1) <= fmax(4 * err[Q_BAL], 0.02))) {
-    fprintf(stderr, "dsmc_usf: not steady: heating / loss = %.4g +- %.2g over the run (1 when "
-                    "steady): give a longer --warm or a T0 nearer the steady state\n",
-            mean[Q_BAL], err[Q_BAL]);
+  /* and the balance known well enough to say so (a run of one step passed
+   * with 23.8 +- 24) */
+  if (!hcs && c.a > 0 && !c.thermostat &&
+      !(fabs(mean[Q_BAL] - 1) <= fmax(4 * err[Q_BAL], 0.02) && err[Q_BAL] <= 0.05)) {
+    fprintf(stderr, "dsmc_usf: not steady, or too short to tell: heating / loss = %.4g +- %.2g "
+                    "over the run (1 +- 0.05 when steady): give a longer --warm or --run, or a "
+                    "T0 nearer the steady state\n", mean[Q_BAL], err[Q_BAL]);
     return 3;
   }
   if (header) {
