@@ -127,8 +127,8 @@ static const opt_spec enskog_opts[] = {
 static int check_enskog(cli_ctx *cx) {
   const enskog_args *a = cx->args;
   if (isnan(a->T) == isnan(a->gammadot)) {
-    fprintf(stderr, "sqwell: command enskog needs one of --T and --gammadot\n"
-                    "(see sqwell --help)\n");
+    fprintf(stderr, "sqwell: command enskog needs %s of --T and --gammadot\n"
+                    "(see sqwell --help)\n", isnan(a->T) ? "one" : "only one");
     return EXIT_USAGE;
   }
   return isnan(a->gammadot) ? EXIT_OK : check_gammadot(cx, a->gammadot);

@@ -250,6 +250,13 @@ def read_csv(path):
                if not ok(r.get(k), lo, hi)]
         bad += [] if r.get("eps") in (0, 1) else ["eps"]
         bad += [k for k in ("md_T", "md_eta") if r.get(k) is not None and not ok(r[k], 0, 1e300)]
+        # every error >= 0 and finite where given (-0.26 flipped the sigmas'
+        # signs, nan and inf were printed), the run's size a number
+        bad += [k for k, v in r.items() if k.endswith("_err") and v is not None
+                and not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0)]
+        bad += [k for k, lo, hi in (("seeds", 1, 1e6), ("time", 0, 1e300)) if not ok(r.get(k), lo, hi)]
+        g = r.get("gammadot_over_c")
+        bad += [] if g is None or ok(g, 0, 1e300) else ["gammadot_over_c"]
         if bad:
             sys.exit("atlas: --md-from %s:%d: %s out of range (%s)"
                      % (path, i, ", ".join(bad), ", ".join("%s = %r" % (k, r.get(k)) for k in bad)))

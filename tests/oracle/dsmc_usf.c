@@ -323,8 +323,12 @@ static int parse_double(const char *name, const char *s, double *v) {
   char *end;
   errno = 0;
   double x = strtod(s, &end);
-  if (end == s || *end || errno || !isfinite(x)) {
+  if (end == s || *end || (errno && errno != ERANGE) || !isfinite(x)) {
     fprintf(stderr, "dsmc_usf: %s: not a number: '%s'\n", name, s);
+    return 1;
+  }
+  if (errno == ERANGE) { /* a subnormal (or one past a double): not "not a number" */
+    fprintf(stderr, "dsmc_usf: %s: '%s' is below the smallest normal double\n", name, s);
     return 1;
   }
   *v = x;
@@ -417,7 +421,22 @@ int main(int argc, char **argv) {
   double ct = c.e < 1 ? 1 / (1 - c.e * c.e) : 0;
   if (isnan(c.warm)) c.warm = fmax(60, 8 * ct);
   if (isnan(c.run)) c.run = fmax(600, 40 * ct);
-  if (!(c.run >= 10)) { fprintf(stderr, "dsmc_usf: --run: %g: give at least 10 collisions per particle\n", c.run); return 2; }
+  if (!(c.run >= 10 && c.run <= 1e6)) { fprintf(stderr, "dsmc_usf: --run: %g: give 10 .. 1e6 collisions per particle\n", c.run); return 2; }
+  if (!(c.warm >= 0 && c.warm <= 1e6)) { fprintf(stderr, "dsmc_usf: --warm: %g: give 0 .. 1e6 collisions per particle\n", c.warm); return 2; }
+  /* usf without shear or thermostat cools without end (each step fewer
+   * collisions: a hang, or a transient printed as a state): that is hcs */
+  if (!hcs && !(c.a > 0) && !c.thermostat) { fprintf(stderr, "dsmc_usf: --gammadot: 0 without --thermostat cools without end: give gammadot > 0, or use hcs\n"); return 2; }
+  /* the shift across a diameter against the thermal speed: a shear rate
+   * far above the collision rate at T0 makes the majorant's candidates per
+   * step past any bound (1e150 at e = 1, T0 = 1e-300) */
+  {
+    double nu0 = 16.0 / 5 * (6 * c.phi / PI) * chi_cs(c.enskog ? c.phi : 0) * sqrt(PI * c.T0);
+    if (!(c.a <= 100 * nu0)) {
+      fprintf(stderr, "dsmc_usf: --gammadot: %g is %g times the collision rate at T0 = %g: give "
+                      "a T0 where it is at most 100 (e.g. Bagnold's)\n", c.a, c.a / nu0, c.T0);
+      return 2;
+    }
+  }
   if (!(c.dt_mft >= 1e-3 && c.dt_mft <= 1)) { fprintf(stderr, "dsmc_usf: --dt: %g: give 1e-3 .. 1 (mean free times)\n", c.dt_mft); return 2; }
   /* the work in all: every replica's collisions, and steps (each one a pass
    * of candidate pairs) */
