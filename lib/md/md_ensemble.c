@@ -55,18 +55,24 @@ SQW_API int sqw_md_ensemble_eval(const sqw_md_result *r, size_t m, sqw_md_ensemb
       continue;
     }
     q->mean = sum / k;
-    double ss = 0, chi2 = 0;
+    /* the deviations in units of the largest (means of 1e-200 gave sd = 0
+     * with SQW_OK: their squares underflowed), and chi2 as (d/e_i)^2 */
+    double ss = 0, chi2 = 0, sc = 0;
+    for (size_t i = 0; i < m; i++) {
+      const sqw_series_stats *s = &r[i].summary.f[f];
+      if (s->n > 0 && isfinite(s->mean)) sc = fmax(sc, fabs(s->mean - q->mean));
+    }
     for (size_t i = 0; i < m; i++) {
       const sqw_series_stats *s = &r[i].summary.f[f];
       if (s->n == 0 || !isfinite(s->mean)) continue;
-      double d = s->mean - q->mean;
-      ss += d * d;
+      double d = s->mean - q->mean, u = sc > 0 ? d / sc : 0;
+      ss += u * u;
       /* against the error the seed reports: its plateau's, or where it
        * has none the model's estimate (its err is then a lower bound) */
       double e_i = s->converged ? s->err : s->err_estimate;
-      chi2 += e_i > 0 ? d * d / (e_i * e_i) : NAN;
+      chi2 += e_i > 0 ? (d / e_i) * (d / e_i) : NAN;
     }
-    q->sd = sqrt(ss / (k - 1));
+    q->sd = sc * sqrt(ss / (k - 1));
     q->err = gsl_cdf_tdist_Pinv(ONE_SIGMA, k - 1) * q->sd / sqrt(k);
     q->chi2_dof = chi2 / (k - 1);
     q->chi2_dof_99 = gsl_cdf_chisq_Pinv(0.99, k - 1) / (k - 1);

@@ -215,15 +215,19 @@ SQW_API int sqw_md_block_mean(const double *x, size_t n, double *mean,
     return st;
   double *b = malloc(n * sizeof *b);
   if (!b) return sqwi_fail(err, SQW_ENOMEM, "out of memory for %zu samples", n);
-  memcpy(b, x, n * sizeof *b);
-  double m = 0;
-  for (size_t i = 0; i < n; i++) m += b[i];
+  double m = 0, sc = 0;
+  for (size_t i = 0; i < n; i++) m += x[i];
   m /= (double)n;
+  /* the deviations in units of the largest, so that their squares do not
+   * underflow (samples of 1e-200 gave err = 0 with SQW_OK); the blocks'
+   * means of the scaled deviations have mean 0 */
+  for (size_t i = 0; i < n; i++) sc = fmax(sc, fabs(x[i] - m));
+  for (size_t i = 0; i < n; i++) b[i] = sc > 0 ? (x[i] - m) / sc : 0;
   double best = 0;
   for (size_t nb = n; nb >= 2; nb /= 2) {
     double v = 0;
-    for (size_t i = 0; i < nb; i++) v += (b[i] - m) * (b[i] - m);
-    double e = sqrt(v / ((double)nb * (double)(nb - 1)));
+    for (size_t i = 0; i < nb; i++) v += b[i] * b[i];
+    double e = sc * sqrt(v / ((double)nb * (double)(nb - 1)));
     /* with fewer blocks the estimate is itself too noisy (relative
      * 1/sqrt(2 (nb - 1))) to take the maximum over levels */
     if (e > best && (nb >= 16 || best == 0)) best = e;

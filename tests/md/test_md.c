@@ -427,6 +427,15 @@ static void block_mean(void) {
   md_rng r;
   md_rng_seed(&r, 3);
   for (int i = 0; i < N; i++) x[i] = md_rng_normal(&r);
+  /* scale-free: samples of 1e-200 have the error of 1 times 1e-200 (their
+   * squares underflowed: err = 0 with SQW_OK) */
+  {
+    double e1, es, m1, ms;
+    for (int i = 0; i < N; i++) y[i] = 1e-200 * x[i];
+    sqw_md_block_mean(x, N, &m1, &e1, NULL);
+    CHECK(sqw_md_block_mean(y, N, &ms, &es, NULL) == SQW_OK && fabs(es / 1e-200 / e1 - 1) < 1e-12,
+          "block mean at 1e-200: err %g, at 1: %g", es, e1);
+  }
   for (int i = 0; i < N; i++) y[i] = x[i / 16]; /* 1024 independent values, each 16 times */
   sqw_md_block_mean(x, N, &m, &e, NULL);
   /* the largest of the levels with >= 16 blocks: each estimate has

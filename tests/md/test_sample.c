@@ -334,6 +334,25 @@ static void student_t(void) {
     }
     r[1].summary.f[SQW_MD_F_T].mean = m[1];
   }
+  /* scale-free: means and errors of 1e-200 give sd and err 1e-200 times
+   * those of 1, and the same chi2 (sd = 0, chi2 nan with SQW_OK before) */
+  {
+    sqw_md_ensemble E1, Es;
+    CHECK_OK(sqw_md_ensemble_eval(r, 4, &E1, NULL));
+    sqw_md_result rs[4];
+    memcpy(rs, r, sizeof rs);
+    for (int i = 0; i < 4; i++) {
+      rs[i].summary.f[SQW_MD_F_T].mean *= 1e-200;
+      rs[i].summary.f[SQW_MD_F_T].err *= 1e-200;
+      rs[i].summary.f[SQW_MD_F_T].err_estimate *= 1e-200;
+    }
+    CHECK_OK(sqw_md_ensemble_eval(rs, 4, &Es, NULL));
+    const sqw_md_ensemble_stat *a1 = &E1.f[SQW_MD_F_T], *as = &Es.f[SQW_MD_F_T];
+    CHECK(fabs(as->sd / 1e-200 / a1->sd - 1) < 1e-12 && fabs(as->err / 1e-200 / a1->err - 1) < 1e-12 &&
+              fabs(as->chi2_dof / a1->chi2_dof - 1) < 1e-12,
+          "ensemble at 1e-200: sd %g err %g chi2 %g; at 1: %g %g %g", as->sd, as->err, as->chi2_dof,
+          a1->sd, a1->err, a1->chi2_dof);
+  }
   /* coverage: 4 gaussian seeds, 20000 ensembles, |mean - mu| <= err in
    * 68.27 % of them (binomial sd 0.33 %) */
   sm_state = 4;
